@@ -1,0 +1,1 @@
+# Google Benchmark programs (see docs/performance.md).

@@ -1,0 +1,1 @@
+# components: see docs/ (filled by the component-framework and plugin issues)

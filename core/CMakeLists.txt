@@ -1,0 +1,1 @@
+# core: see docs/ (filled by the component-framework and plugin issues)

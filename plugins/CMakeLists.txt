@@ -1,0 +1,1 @@
+# plugins: see docs/ (filled by the component-framework and plugin issues)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages railcar needs, and only those that are missing.
+# Idempotent; prints nothing when everything is already there.
+set -euo pipefail
+
+packages=(
+  cmake g++ make            # toolchain
+  gfortran                  # builds the independent Fortran transcription used as a cross-check test
+  libeigen3-dev             # mass matrix, linear algebra
+  libboost-dev              # Boost.DLL (header-only; used with std::filesystem)
+  libtomlplusplus-dev       # assembly files
+  libgtest-dev              # unit tests
+  libbenchmark-dev          # bench/
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}" >&2
+if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq >/dev/null
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
