@@ -12,3 +12,5 @@ add_executable(term_reference term_reference_main.cpp)
 target_link_libraries(term_reference PRIVATE term_reference_lib)
 # Built with the tests, placed at the top of the build tree for the README's command.
 set_target_properties(term_reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_subdirectory(tests)
+add_subdirectory(fortran)
