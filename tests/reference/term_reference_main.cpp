@@ -76,6 +76,13 @@ std::string g17(double v) {
   return buf;
 }
 
+/// For the human summary: enough digits to recognise the input, no noise.
+std::string short_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -137,11 +144,11 @@ int main(int argc, char** argv) {
     if (track_name == "random") {
       track = std::make_unique<term::ListingRandomTrack>(p, run.VEL, run.H, random);
       track_text = "class-" + std::to_string(random.track_class) + " random track (listing shape filter, seed " +
-                   g17(random.seed) + ")";
+                   short_number(random.seed) + ")";
     } else if (track_name == "harmonic") {
       track = std::make_unique<term::HarmonicTrack>(p, run.VEL, harmonic);
-      track_text = "harmonic rectified sine, amplitude " + g17(harmonic.amplitude) + " m, period " +
-                   g17(harmonic.period) + " m, rails staggered by a half cycle";
+      track_text = "harmonic rectified sine, amplitude " + short_number(harmonic.amplitude) + " m, period " +
+                   short_number(harmonic.period) + " m, rails staggered by a half cycle";
     } else {
       track = std::make_unique<term::FlatTrack>();
       track_text = "level track (no input)";
