@@ -1,1 +1,14 @@
-# components: see docs/ (filled by the component-framework and plugin issues)
+# railcar components: parameter schemas, bodies, connector force laws and the
+# registration table (docs/components.md).
+add_library(railcar_components STATIC
+  bodies/body_model.cpp
+  bodies/flexible_carbody.cpp
+  bodies/rigid_bodies.cpp
+  connectors/connector_schemas.cpp
+  registry.cpp
+  schema/components_doc.cpp)
+target_include_directories(railcar_components PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(railcar_components PUBLIC Eigen3::Eigen)
+
+add_executable(railcar_components_doc schema/components_doc_main.cpp)
+target_link_libraries(railcar_components_doc PRIVATE railcar_components)

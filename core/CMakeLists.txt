@@ -1,1 +1,20 @@
-# core: see docs/ (filled by the component-framework and plugin issues)
+# railcar core: assembly spec and TOML loader, assembler, force kernel,
+# integrator, run loop and the `railcar` command (docs/assembly-format.md, docs/model.md).
+add_library(railcar_core STATIC
+  spec/diagnostics.cpp
+  loader/toml_loader.cpp
+  assembler/model.cpp
+  assembler/assembler.cpp
+  kernel/force_kernel.cpp
+  integrator/rk4.cpp
+  run/run.cpp)
+target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
+
+# The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
+add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp)
+target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
+
+add_executable(railcar app/railcar_main.cpp)
+target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail)
+set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,1 +1,3 @@
 add_subdirectory(reference)
+add_subdirectory(components)
+add_subdirectory(framework)

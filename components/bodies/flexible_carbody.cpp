@@ -1,0 +1,70 @@
+#include "components/bodies/flexible_carbody.hpp"
+
+#include <cmath>
+
+namespace railcar {
+
+const ComponentSchema& flexible_carbody_schema() {
+  static const ComponentSchema s{
+      "flexible_carbody",
+      ComponentKind::body,
+      "Carbody with rigid vertical, lateral, pitch, roll and the first bending (q) and torsion (r) modes "
+      "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion.",
+      {
+          required("mass", "kg", 1e-6, kInf, "carbody mass M_C (listing MC)"),
+          required("pitch_inertia", "kg m^2", 1e-6, kInf, "pitch moment of inertia I_Cp (listing ICP)"),
+          required("roll_inertia", "kg m^2", 1e-6, kInf, "roll moment of inertia I_Cr (listing ICR)"),
+          required("length", "m", 1e-3, kInf, "carbody length L_car over which mass and stiffness are spread (LCAR)"),
+          required("mode_length", "m", 1e-3, kInf,
+                   "L_cen in the mode shapes cos(pi x/L_cen) and x/L_cen: the centreplate spacing (LCEN)"),
+          required("cg_height", "m", -kInf, kInf, "height of the centre of gravity above the centreplates (LCGCAR)"),
+          required("bending_stiffness", "N m^2", 0.0, kInf, "flexural rigidity EI (listing EI)"),
+          required("torsional_stiffness", "N m^2/rad", 0.0, kInf, "torsional rigidity GJ (listing GJR)"),
+          with_default("bending_mass_ratio", "1", 0.4118, 1e-6, 1.0,
+                       "bending modal mass / M_C, (1/L_car) int cos^2(pi x/L_cen) dx (eq. 3.3.13)"),
+          with_default("bending_coupling_ratio", "1", 0.4765, -1.0, 1.0,
+                       "bounce/bending coupling mass / M_C, (1/L_car) int cos(pi x/L_cen) dx (eq. 3.3.13)"),
+          with_default("bending_stiffness_ratio", "1", 0.4120, 0.0, 1.0,
+                       "modal stiffness = ratio EI pi^4 L_car / L_cen^4 (listing STIFF, .4120)"),
+          with_default("bending_damping", "N s/m", 125000.0, 0.0, kInf, "bending modal damping (FUNCT V(10) literal)"),
+          with_default("torsion_damping", "N m s/rad", 300000.0, 0.0, kInf,
+                       "torsion modal damping (eq. 3.5.4: 300 000; the listing's V(12) has 250 000)"),
+          with_default("torsion_load_factor", "1", 1.0, 0.0, kInf,
+                       "factor on connector loads in the torsion equation: 1 by virtual work; the listing's "
+                       "V(12) lacks the 1/2 of r/2 and needs 2"),
+      }};
+  return s;
+}
+
+BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d& position) {
+  const Eigen::Vector3d cg = position + Eigen::Vector3d(0.0, 0.0, v.at("cg_height"));
+  BodyModel b = make_body({"vertical", "lateral", "pitch", "roll", "bending", "torsion"}, cg);
+  const double MC = v.at("mass"), LCAR = v.at("length"), LCEN = v.at("mode_length");
+  const double LRATIO = LCEN / LCAR;
+  b.mode_length = LCEN;
+  const int z = b.vertical, y = b.lateral, th = b.pitch, ph = b.roll, q = b.bending, r = b.torsion;
+  b.mass(z, z) = MC;
+  b.mass(y, y) = MC;
+  b.mass(th, th) = v.at("pitch_inertia");
+  b.mass(ph, ph) = v.at("roll_inertia");
+  b.mass(q, q) = v.at("bending_mass_ratio") * MC;
+  // Bounce/bending coupling, symmetric (eq. 3.3.13); `listing` lags it.
+  const double coupling = v.at("bending_coupling_ratio") * MC;
+  b.mass(z, q) = b.mass(q, z) = coupling;
+  b.lagged_mass(z, q) = b.lagged_mass(q, z) = coupling;
+  // Torsion modal inertia: int (I_Cr/L_car) (x/L_cen)^2 dx = I_Cr / (12 LRATIO^2) (listing 1/COEFF(11)).
+  b.mass(r, r) = v.at("roll_inertia") / (12.0 * (LRATIO * LRATIO));
+  // Listing STIFF = (.4120 EI PI**4) / (LRATIO**4 LCAR**3); TWIST = GJR / (LRATIO**2 LCAR).
+  const double PI = std::acos(-1.0), PI2 = PI * PI, LR2 = LRATIO * LRATIO;
+  b.stiffness(q) = (v.at("bending_stiffness_ratio") * v.at("bending_stiffness") * (PI2 * PI2)) /
+                   ((LR2 * LR2) * (LCAR * LCAR * LCAR));
+  b.stiffness(r) = v.at("torsional_stiffness") / (LR2 * LCAR);
+  b.damping(q) = v.at("bending_damping");
+  b.damping(r) = v.at("torsion_damping");
+  // Gravity acts on the rigid vertical DOF only, as in the listing (V(2) - MC GRAV).
+  b.gravity_mass(z) = MC;
+  b.load_scale(r) = v.at("torsion_load_factor");
+  return b;
+}
+
+}  // namespace railcar

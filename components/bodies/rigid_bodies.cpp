@@ -1,0 +1,58 @@
+#include "components/bodies/rigid_bodies.hpp"
+
+namespace railcar {
+
+namespace {
+// A rigid body whose first DOF is "vertical" (mass m, pulled down by gravity)
+// and whose other DOFs are translations (mass m) or rotations (inertia).
+BodyModel rigid(const std::vector<std::string>& dofs, const Eigen::Vector3d& position, double mass,
+                double inertia) {
+  BodyModel b = make_body(dofs, position);
+  for (int i = 0; i < b.size(); ++i) {
+    const bool rotation = (i == b.pitch || i == b.roll);
+    b.mass(i, i) = rotation ? inertia : mass;
+  }
+  b.gravity_mass(b.vertical) = mass;
+  return b;
+}
+}  // namespace
+
+const ComponentSchema& bolster_schema() {
+  static const ComponentSchema s{"bolster",
+                                 ComponentKind::body,
+                                 "Truck bolster: vertical, lateral, roll (eqs. 3.7.7-3.7.12).",
+                                 {required("mass", "kg", 1e-6, kInf, "bolster mass M_B (listing MB)"),
+                                  required("roll_inertia", "kg m^2", 1e-6, kInf, "roll inertia I_B (listing IB)")}};
+  return s;
+}
+BodyModel build_bolster(const ParameterValues& v, const Eigen::Vector3d& position) {
+  return rigid({"vertical", "lateral", "roll"}, position, v.at("mass"), v.at("roll_inertia"));
+}
+
+const ComponentSchema& sideframe_schema() {
+  static const ComponentSchema s{
+      "sideframe",
+      ComponentKind::body,
+      "Truck sideframe: vertical, pitch. In the listing it is tied to its wheelsets (constraint "
+      "sideframe_on_wheelsets); with pedestal springs it moves on its own.",
+      {required("mass", "kg", 1e-6, kInf, "sideframe mass M_S (listing MS)"),
+       required("pitch_inertia", "kg m^2", 1e-6, kInf, "pitch inertia I_S (listing IS)")}};
+  return s;
+}
+BodyModel build_sideframe(const ParameterValues& v, const Eigen::Vector3d& position) {
+  return rigid({"vertical", "pitch"}, position, v.at("mass"), v.at("pitch_inertia"));
+}
+
+const ComponentSchema& wheelset_schema() {
+  static const ComponentSchema s{"wheelset",
+                                 ComponentKind::body,
+                                 "Wheelset: vertical, roll (eqs. 3.7.21-3.7.28).",
+                                 {required("mass", "kg", 1e-6, kInf, "wheelset mass M_W (listing MW)"),
+                                  required("roll_inertia", "kg m^2", 1e-6, kInf, "roll inertia I_W (listing IW)")}};
+  return s;
+}
+BodyModel build_wheelset(const ParameterValues& v, const Eigen::Vector3d& position) {
+  return rigid({"vertical", "roll"}, position, v.at("mass"), v.at("roll_inertia"));
+}
+
+}  // namespace railcar

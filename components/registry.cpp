@@ -1,0 +1,54 @@
+#include "components/registry.hpp"
+
+#include "components/bodies/flexible_carbody.hpp"
+#include "components/bodies/rigid_bodies.hpp"
+#include "components/connectors/connector_schemas.hpp"
+
+namespace railcar {
+
+namespace {
+const ComponentSchema& sideframe_on_wheelsets_schema() {
+  static const ComponentSchema s{
+      "sideframe_on_wheelsets",
+      ComponentKind::constraint,
+      "Ties a sideframe kinematically to its two wheelsets (listing V(26)..V(40)): the sideframe points "
+      "over the axles move with the wheelset points below them; the sideframe DOFs are removed "
+      "(q_full = T q). Keys: sideframe, wheelsets = [front, rear].",
+      {}};
+  return s;
+}
+}  // namespace
+
+const std::vector<RegistryEntry>& component_registry() {
+  static const std::vector<RegistryEntry> table = {
+      {&flexible_carbody_schema(), &build_flexible_carbody},
+      {&bolster_schema(), &build_bolster},
+      {&sideframe_schema(), &build_sideframe},
+      {&wheelset_schema(), &build_wheelset},
+      {&linear_spring_schema(), nullptr, ConnectorType::linear_spring},
+      {&viscous_damper_schema(), nullptr, ConnectorType::viscous_damper},
+      {&clearance_spring_schema(), nullptr, ConnectorType::clearance_spring},
+      {&slider_friction_schema(), nullptr, ConnectorType::slider_friction},
+      {&stucki_damper_schema(), nullptr, ConnectorType::stucki_damper},
+      {&wheel_rail_contact_schema(), nullptr, ConnectorType::wheel_rail_contact},
+      {&centreplate_schema(), nullptr, ConnectorType::centreplate},
+      {&sidebearer_schema(), nullptr, ConnectorType::sidebearer},
+      {&sideframe_on_wheelsets_schema(), nullptr, ConnectorType::count, ConstraintType::sideframe_on_wheelsets},
+  };
+  return table;
+}
+
+const RegistryEntry* find_component(const std::string& type) {
+  for (const auto& e : component_registry())
+    if (e.schema->type == type) return &e;
+  return nullptr;
+}
+
+const ComponentSchema& connector_schema(ConnectorType t) {
+  for (const auto& e : component_registry())
+    if (e.schema->kind == ComponentKind::connector && e.connector == t) return *e.schema;
+  static const ComponentSchema none{"?", ComponentKind::connector, "", {}};
+  return none;
+}
+
+}  // namespace railcar

@@ -1,0 +1,46 @@
+// The one explicit registration table of component types (no self-registration,
+// no if/else chain of names elsewhere). The loader validates against it, the
+// assembler builds from it, tools/docs generate docs/components.md from it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "components/bodies/body_model.hpp"
+#include "components/schema/parameter_spec.hpp"
+
+namespace railcar {
+
+/// Connector types known to the force kernel; each has one batch (one loop).
+enum class ConnectorType : int {
+  linear_spring,
+  viscous_damper,
+  clearance_spring,
+  slider_friction,
+  stucki_damper,
+  wheel_rail_contact,
+  centreplate,
+  sidebearer,
+  count
+};
+
+/// Constraint types: sideframe_on_wheelsets (listing V(26)..V(40)).
+enum class ConstraintType : int { sideframe_on_wheelsets };
+
+using BodyBuilder = BodyModel (*)(const ParameterValues&, const Eigen::Vector3d&);
+
+struct RegistryEntry {
+  const ComponentSchema* schema;
+  BodyBuilder build_body = nullptr;                    // bodies
+  ConnectorType connector = ConnectorType::count;      // connectors
+  ConstraintType constraint = ConstraintType::sideframe_on_wheelsets;  // constraints
+};
+
+/// All registered types, bodies first, then connectors, then constraints.
+const std::vector<RegistryEntry>& component_registry();
+/// nullptr if `type` is not registered.
+const RegistryEntry* find_component(const std::string& type);
+/// Schema of a connector type (for messages and docs).
+const ComponentSchema& connector_schema(ConnectorType t);
+
+}  // namespace railcar

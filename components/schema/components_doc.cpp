@@ -1,0 +1,49 @@
+#include "components/schema/components_doc.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "components/registry.hpp"
+
+namespace railcar {
+
+namespace {
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
+
+std::string components_markdown() {
+  std::string s =
+      "# Components\n\n"
+      "Generated from the registration table (`components/registry.cpp`) by `railcar_components_doc`; "
+      "do not edit by hand. Units are SI; angles in radians. A parameter without a default is required. "
+      "Structural keys (`name`, `type`, `position`, `a`, `b`, `point`, `direction`, `rail`, `sideframe`, "
+      "`wheelsets`) are described in docs/assembly-format.md.\n";
+  const char* headings[] = {"Bodies", "Connectors", "Constraints"};
+  for (int kind = 0; kind < 3; ++kind) {
+    s += std::string("\n## ") + headings[kind] + "\n";
+    for (const auto& e : component_registry()) {
+      const ComponentSchema& c = *e.schema;
+      if (static_cast<int>(c.kind) != kind) continue;
+      s += "\n### `" + c.type + "`\n\n" + c.doc + "\n";
+      if (!c.choices.empty())
+        for (const auto& [key, words] : c.choices) {
+          s += "\nChoice `" + key + "`: ";
+          for (size_t i = 0; i < words.size(); ++i) s += (i ? ", " : "") + std::string("`") + words[i] + "`";
+          s += " (default `" + words.front() + "`).\n";
+        }
+      if (c.parameters.empty()) continue;
+      s += "\n| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+      for (const auto& p : c.parameters)
+        s += "| `" + p.key + "` | " + p.unit + " | " + (p.fallback ? num(*p.fallback) : "required") + " | [" +
+             num(p.min) + ", " + num(p.max) + "] | " + p.doc + " |\n";
+    }
+  }
+  return s;
+}
+
+}  // namespace railcar

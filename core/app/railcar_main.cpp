@@ -1,0 +1,146 @@
+// railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s]
+//             [--numerics listing|exact] [--out DIR]
+// Loads and assembles the car, runs it on the assembly's rail input, writes
+// DIR/ymax.csv (index,name,ymax,tmax) and DIR/history.csv (every 100 steps).
+// A hand parser for now; the command-line issue replaces it.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/assembler/assembler.hpp"
+#include "core/loader/toml_loader.hpp"
+#include "core/rail/reference_tracks.hpp"
+#include "core/run/run.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kUsage =
+    "usage: railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s] [--numerics listing|exact] [--out DIR]\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+double positive(const std::string& what, const std::string& s) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v) || !(v > 0)) throw UsageError(what + ": expected a positive number, got '" + s + "'");
+  return v;
+}
+
+std::string g17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.size() < 2 || args[0] != "run") throw UsageError("expected 'run ASSEMBLY.toml'");
+    const std::string file = args[1];
+    std::string out_dir, numerics;
+    double speed = 0, duration = 0, dt = 0;
+    for (size_t i = 2; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto next = [&]() {
+        if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
+        return args[++i];
+      };
+      if (a == "--speed") speed = positive(a, next());
+      else if (a == "--duration") duration = positive(a, next());
+      else if (a == "--dt") dt = positive(a, next());
+      else if (a == "--out") out_dir = next();
+      else if (a == "--numerics") {
+        numerics = next();
+        if (numerics != "listing" && numerics != "exact") throw UsageError("--numerics: expected listing or exact");
+      } else throw UsageError("unknown option '" + a + "'");
+    }
+
+    railcar::LoadResult loaded = railcar::load_assembly(file);
+    if (!loaded.ok()) {
+      std::fputs(loaded.diagnostics.text().c_str(), stderr);
+      return 1;
+    }
+    railcar::AssemblySpec& spec = loaded.spec;
+    if (speed > 0) spec.solver.speed = speed;
+    if (duration > 0) spec.solver.duration = duration;
+    if (dt > 0) spec.solver.step = dt;
+    if (!numerics.empty()) spec.solver.numerics = numerics;
+    railcar::Diagnostics diag;
+    const auto model = railcar::assemble(spec, diag);
+    if (!model) {
+      std::fputs(diag.text().c_str(), stderr);
+      return 1;
+    }
+    const railcar::Model& m = *model;
+    auto rail = railcar::make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step);
+
+    const std::vector<std::string> names = railcar::state_names(m);
+    std::ostringstream hist;
+    hist << "t";
+    for (const auto& n : names) hist << ',' << n;
+    for (const auto& n : m.batch(railcar::ConnectorType::wheel_rail_contact).names) hist << ',' << n;
+    for (const auto& n : m.batch(railcar::ConnectorType::sidebearer).names) hist << ',' << n;
+    hist << '\n';
+    railcar::RunSettings s;
+    s.step = spec.solver.step;
+    s.duration = spec.solver.duration;
+    const railcar::RunOutput res = railcar::run(m, *rail, s, [&](double t, const std::vector<double>& y, const railcar::Data& d) {
+      hist << g17(t);
+      for (double v : y) hist << ',' << g17(v);
+      for (int t2 : {static_cast<int>(railcar::ConnectorType::wheel_rail_contact), static_cast<int>(railcar::ConnectorType::sidebearer)})
+        for (double f : d.force[t2]) hist << ',' << g17(f);
+      hist << '\n';
+    });
+    for (double v : res.y)
+      if (!std::isfinite(v)) throw std::runtime_error("the run produced a non-finite state (NaN or Inf)");
+
+    if (!out_dir.empty()) {
+      fs::create_directories(out_dir);
+      std::ostringstream ymax;
+      ymax << "index,name,ymax,tmax\n";
+      for (size_t i = 0; i < names.size(); ++i)
+        ymax << (i + 1) << ',' << names[i] << ',' << g17(res.ymax[i]) << ',' << g17(res.tmax[i]) << '\n';
+      write_atomically(fs::path(out_dir) / "ymax.csv", ymax.str());
+      write_atomically(fs::path(out_dir) / "history.csv", hist.str());
+    }
+    const int roll = m.dof("carbody.roll");
+    std::printf("railcar: %s, %d DOFs, %s numerics, rail %s\n", file.c_str(), m.nq, spec.solver.numerics.c_str(),
+                spec.rail.type.c_str());
+    std::printf("  speed %g m/s, step %g s, duration %g s (%ld steps), wall %.3f s\n", spec.solver.speed,
+                spec.solver.step, spec.solver.duration, res.steps, res.wall_seconds);
+    if (roll >= 0) std::printf("  max carbody roll %+.5f rad at t = %.4f s\n", res.ymax[roll], res.tmax[roll]);
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "railcar: error: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,282 @@
+#include "core/assembler/assembler.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "components/connectors/clearance_law.hpp"
+
+namespace railcar {
+
+namespace {
+
+struct BuiltBody {
+  const ComponentSpec* spec;
+  BodyModel model;
+  int start;
+};
+
+/// Appends one relative-coordinate row d = u_b - u_a to a batch, merging
+/// repeated DOFs (coefficients summed) and dropping zero sums.
+void add_row(ConnectorBatch& batch, const AxisCoefficients* a, int a_start, const AxisCoefficients* b, int b_start) {
+  std::map<int, double> row;
+  if (a)
+    for (size_t k = 0; k < a->dof.size(); ++k) row[a_start + a->dof[k]] -= a->coeff[k];
+  if (b)
+    for (size_t k = 0; k < b->dof.size(); ++k) row[b_start + b->dof[k]] += b->coeff[k];
+  for (const auto& [dof, c] : row)
+    if (c != 0.0) {
+      batch.dof.push_back(dof);
+      batch.coeff.push_back(c);
+    }
+  batch.row_start.push_back(static_cast<int>(batch.dof.size()));
+}
+
+const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
+
+}  // namespace
+
+std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
+  Model m;
+  m.numerics = spec.solver.numerics == "listing" ? Numerics::listing : Numerics::exact;
+  const double g = spec.solver.gravity;
+
+  // ---- Bodies and DOF numbering, in the order of the spec (car file, then trucks).
+  std::vector<BuiltBody> bodies;
+  std::map<std::string, int> body_index;
+  for (const auto& b : spec.bodies) {
+    BuiltBody bb{&b, b.entry->build_body(b.values, b.position), m.nq};
+    body_index[b.name] = static_cast<int>(bodies.size());
+    m.body_names.push_back(b.name);
+    m.body_dof_start.push_back(m.nq);
+    m.body_dof_count.push_back(bb.model.size());
+    for (const auto& d : bb.model.dof_names) m.dof_names.push_back(b.name + "." + d);
+    m.nq += bb.model.size();
+    bodies.push_back(std::move(bb));
+  }
+  const int nq = m.nq;
+  m.mass = Eigen::MatrixXd::Zero(nq, nq);
+  Eigen::MatrixXd lag = Eigen::MatrixXd::Zero(nq, nq);
+  m.stiffness.assign(nq, 0.0);
+  m.damping.assign(nq, 0.0);
+  m.gravity_force.assign(nq, 0.0);
+  m.load_scale.assign(nq, 1.0);
+  for (const auto& b : bodies) {
+    const int n = b.model.size(), s = b.start;
+    m.mass.block(s, s, n, n) = b.model.mass;
+    lag.block(s, s, n, n) = b.model.lagged_mass;
+    for (int k = 0; k < n; ++k) {
+      m.stiffness[s + k] = b.model.stiffness(k);
+      m.damping[s + k] = b.model.damping(k);
+      m.gravity_force[s + k] = -(b.model.gravity_mass(k) * g);  // listing: - (MC * GRAV)
+      m.load_scale[s + k] = b.model.load_scale(k);
+    }
+  }
+
+  auto find_body = [&](const std::string& name, const SourcePos& at, const std::string& subject) -> const BuiltBody* {
+    const auto it = body_index.find(name);
+    if (it != body_index.end()) return &bodies[it->second];
+    diag.error(at, subject, "unknown body '" + name + "'");
+    return nullptr;
+  };
+
+  // ---- Constraints: sideframe DOFs expressed through their wheelsets.
+  std::vector<int> dependent_of(nq, -1);  // full DOF -> row in the dependent list
+  std::vector<std::map<int, double>> dep_rows;  // over full (independent) wheelset DOFs
+  for (const auto& c : spec.constraints) {
+    const std::string subject = "constraint '" + c.name + "'";
+    const BuiltBody* sf = find_body(c.sideframe, c.refs_pos, subject);
+    const BuiltBody* wf = c.wheelsets.size() == 2 ? find_body(c.wheelsets[0], c.refs_pos, subject) : nullptr;
+    const BuiltBody* wr = c.wheelsets.size() == 2 ? find_body(c.wheelsets[1], c.refs_pos, subject) : nullptr;
+    if (!sf || !wf || !wr) continue;
+    if (sf->model.size() != 2 || sf->model.vertical < 0 || sf->model.pitch < 0) {
+      diag.error(c.refs_pos, subject, "body '" + c.sideframe + "' is not a sideframe (vertical, pitch)");
+      continue;
+    }
+    // Pedestal points: over each axle, at the sideframe's y and z. The sideframe's
+    // two vertical rows there must equal the wheelsets' (listing V(26), V(34)).
+    Eigen::Matrix2d A;
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2, nq);
+    const BuiltBody* w[2] = {wf, wr};
+    for (int r = 0; r < 2; ++r) {
+      const Eigen::Vector3d p(w[r]->model.origin.x(), sf->model.origin.y(), sf->model.origin.z());
+      const PointKinematics ks = sf->model.point(p), kw = w[r]->model.point(p);
+      A.row(r).setZero();
+      for (size_t k = 0; k < ks.vertical.dof.size(); ++k) A(r, ks.vertical.dof[k]) += ks.vertical.coeff[k];
+      for (size_t k = 0; k < kw.vertical.dof.size(); ++k) B(r, w[r]->start + kw.vertical.dof[k]) += kw.vertical.coeff[k];
+    }
+    if (std::abs(A.determinant()) < 1e-9) {
+      diag.error(c.refs_pos, subject, "the wheelsets are at the same x: the sideframe pitch is undetermined");
+      continue;
+    }
+    const Eigen::MatrixXd Tsf = A.inverse() * B;  // 2 x nq
+    for (int r = 0; r < 2; ++r) {
+      const int full = sf->start + r;
+      if (dependent_of[full] >= 0) {
+        diag.error(c.pos, subject, "sideframe '" + c.sideframe + "' is constrained twice");
+        continue;
+      }
+      std::map<int, double> row;
+      for (int k = 0; k < nq; ++k)
+        if (Tsf(r, k) != 0.0) row[k] = Tsf(r, k);
+      dependent_of[full] = static_cast<int>(dep_rows.size());
+      dep_rows.push_back(row);
+      m.dep_full.push_back(full);
+    }
+  }
+  std::vector<int> indep_of(nq, -1);
+  for (int k = 0; k < nq; ++k)
+    if (dependent_of[k] < 0) {
+      indep_of[k] = m.ni++;
+      m.indep_full.push_back(k);
+    }
+  m.T = Eigen::MatrixXd::Zero(nq, m.ni);
+  for (int k = 0; k < nq; ++k)
+    if (indep_of[k] >= 0) m.T(k, indep_of[k]) = 1.0;
+  for (size_t i = 0; i < dep_rows.size(); ++i) {
+    for (const auto& [full, c] : dep_rows[i]) {
+      if (indep_of[full] < 0) {
+        diag.error(spec.constraints.front().pos, "constraint", "a constraint refers to a constrained DOF '" + m.dof_names[full] + "'");
+        continue;
+      }
+      m.T(m.dep_full[i], indep_of[full]) = c;
+      m.dep_col.push_back(indep_of[full]);
+      m.dep_coef.push_back(c);
+    }
+    m.dep_start.push_back(static_cast<int>(m.dep_col.size()));
+  }
+
+  // ---- Reduced mass. exact: T^T M T. listing: without the lagged coupling and
+  // without the inertia of constrained bodies (the listing's sideframes).
+  Eigen::MatrixXd M = m.mass;
+  if (m.numerics == Numerics::listing) {
+    M -= lag;
+    for (int full : m.dep_full) {
+      M.row(full).setZero();
+      M.col(full).setZero();
+    }
+    for (int r = 0; r < nq; ++r)
+      for (int c = 0; c < nq; ++c)
+        if (lag(r, c) != 0.0) {
+          m.lag_row.push_back(r);
+          m.lag_col.push_back(c);
+          m.lag_value.push_back(lag(r, c));
+        }
+  }
+  m.reduced_mass = m.T.transpose() * M * m.T;
+
+  // Blocks: connected components of the reduced mass's sparsity, each factorised once.
+  std::vector<int> block_of(m.ni, -1);
+  for (int s = 0; s < m.ni; ++s) {
+    if (block_of[s] >= 0) continue;
+    std::vector<int> members{s}, stack{s};
+    block_of[s] = s;
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      for (int v = 0; v < m.ni; ++v)
+        if (block_of[v] < 0 && (m.reduced_mass(u, v) != 0.0 || m.reduced_mass(v, u) != 0.0)) {
+          block_of[v] = s;
+          members.push_back(v);
+          stack.push_back(v);
+        }
+    }
+    std::sort(members.begin(), members.end());
+    const int n = static_cast<int>(members.size());
+    Eigen::MatrixXd Mb(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) Mb(i, j) = m.reduced_mass(members[i], members[j]);
+    const Eigen::LLT<Eigen::MatrixXd> llt(Mb);
+    if (llt.info() != Eigen::Success || Mb.diagonal().minCoeff() <= 0.0) {
+      diag.error({spec.file, 1, 1}, "mass matrix",
+                 "not positive definite on DOF '" + m.dof_names[m.indep_full[members.front()]] + "'");
+      continue;
+    }
+    // 1x1 blocks keep the listing's COEFF = 1/m exactly; larger ones solve through the factor.
+    const Eigen::MatrixXd inv = (n == 1) ? Eigen::MatrixXd::Constant(1, 1, 1.0 / Mb(0, 0))
+                                         : Eigen::MatrixXd(llt.solve(Eigen::MatrixXd::Identity(n, n)));
+    m.block_inv_start.push_back(static_cast<int>(m.block_inv.size()));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) m.block_inv.push_back(inv(i, j));
+    m.block_dof.insert(m.block_dof.end(), members.begin(), members.end());
+    m.block_start.push_back(static_cast<int>(m.block_dof.size()));
+  }
+
+  // ---- Rail channels: wheelsets carrying a wheel/rail contact, front (largest x) first.
+  std::vector<int> axle_bodies;
+  for (const auto& c : spec.connectors)
+    if (c.entry->connector == ConnectorType::wheel_rail_contact) {
+      const auto it = body_index.find(c.a);
+      if (it != body_index.end() && std::find(axle_bodies.begin(), axle_bodies.end(), it->second) == axle_bodies.end())
+        axle_bodies.push_back(it->second);
+    }
+  std::stable_sort(axle_bodies.begin(), axle_bodies.end(),
+                   [&](int x, int y) { return bodies[x].model.origin.x() > bodies[y].model.origin.x(); });
+  for (int b : axle_bodies) m.axle_x.push_back(bodies[b].model.origin.x());
+  m.rail_channels = 2 * static_cast<int>(axle_bodies.size());
+
+  // ---- Connectors into their batches.
+  for (size_t t = 0; t < m.batches.size(); ++t) {
+    m.batches[t].type = static_cast<ConnectorType>(t);
+    m.batches[t].rows_per = (m.batches[t].type == ConnectorType::centreplate) ? 2 : 1;
+  }
+  for (const auto& c : spec.connectors) {
+    const std::string subject = "connector '" + c.name + "'";
+    const BuiltBody* a = find_body(c.a, c.a_pos, subject);
+    const BuiltBody* b = nullptr;
+    const bool to_rail = c.entry->schema->axes == ConnectorAxes::vertical_to_rail;
+    if (!to_rail && c.b != "ground") b = find_body(c.b, c.b_pos, subject);
+    if (!a || (!to_rail && c.b != "ground" && !b)) continue;
+    ConnectorBatch& batch = m.batches[static_cast<int>(c.entry->connector)];
+    const PointKinematics ka = a->model.point(c.position);
+    const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
+    if (batch.type == ConnectorType::centreplate) {
+      add_row(batch, &ka.vertical, a->start, b ? &kb.vertical : nullptr, b ? b->start : 0);
+      add_row(batch, &ka.lateral, a->start, b ? &kb.lateral : nullptr, b ? b->start : 0);
+    } else {
+      const bool lateral = c.direction == "lateral";
+      add_row(batch, &axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, b ? b->start : 0);
+    }
+    int rail = -1;
+    if (to_rail) {
+      const int body = body_index.at(c.a);
+      const int axle = static_cast<int>(std::find(axle_bodies.begin(), axle_bodies.end(), body) - axle_bodies.begin());
+      rail = 2 * axle + (c.rail == "right" ? 0 : 1);
+    }
+    batch.rail.push_back(rail);
+    // Parameters, in the order the kernel reads them (force_kernel.cpp).
+    static const std::map<ConnectorType, std::vector<std::string>> order = {
+        {ConnectorType::linear_spring, {"stiffness"}},
+        {ConnectorType::viscous_damper, {"damping"}},
+        {ConnectorType::clearance_spring, {"stiffness", "tension_clearance", "compression_clearance"}},
+        {ConnectorType::slider_friction, {"stiffness", "breakaway_force"}},
+        {ConnectorType::stucki_damper, {"c1", "c2", "c0", "breakpoint_velocity"}},
+        {ConnectorType::wheel_rail_contact, {"stiffness", "damping"}},
+        {ConnectorType::centreplate, {"vertical_stiffness", "lateral_stiffness"}},
+        {ConnectorType::sidebearer, {"stiffness", "gap"}},
+    };
+    const auto& keys = order.at(batch.type);
+    for (size_t k = 0; k < 4; ++k) batch.param[k].push_back(k < keys.size() ? c.values.at(keys[k]) : 0.0);
+    const auto law = c.values.words.find("law");
+    batch.law.push_back(static_cast<int>(law != c.values.words.end() && law->second == "listing" ? ClearanceLaw::listing
+                                                                                               : ClearanceLaw::continuous));
+    batch.memory.push_back(batch.type == ConnectorType::slider_friction ? m.slider_count++ : -1);
+    batch.names.push_back(c.name);
+    ++batch.count;
+  }
+
+  // ---- Initial state.
+  m.q0 = Eigen::VectorXd::Zero(nq);
+  for (const auto& [name, value] : spec.initial_state) {
+    const int k = m.dof(name);
+    if (k < 0) {
+      std::vector<std::string> names = m.dof_names;
+      diag.error(spec.initial_state_pos.at(name), "initial_state", "unknown DOF '" + name + "'");
+      continue;
+    }
+    m.q0(k) = value;
+  }
+  if (!diag.ok()) return std::nullopt;
+  return m;
+}
+
+}  // namespace railcar

@@ -1,0 +1,31 @@
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+int Model::dof(const std::string& name) const {
+  for (int k = 0; k < nq; ++k)
+    if (dof_names[k] == name) return k;
+  return -1;
+}
+
+std::pair<ConnectorType, int> Model::connector(const std::string& name) const {
+  for (const auto& b : batches)
+    for (int i = 0; i < b.count; ++i)
+      if (b.names[i] == name) return {b.type, i};
+  return {ConnectorType::count, -1};
+}
+
+Data::Data(const Model& m)
+    : slip(m.slider_count, 0.0),
+      slip_trial(m.slider_count, 0.0),
+      qdd_prev(m.nq, 0.0),
+      rail_z(m.rail_channels, 0.0),
+      rail_zd(m.rail_channels, 0.0),
+      Q(m.nq, 0.0),
+      Qi(m.ni, 0.0),
+      qddi(m.ni, 0.0),
+      qdd(m.nq, 0.0) {
+  for (size_t t = 0; t < force.size(); ++t) force[t].assign(m.batches[t].count * m.batches[t].rows_per, 0.0);
+}
+
+}  // namespace railcar

@@ -1,0 +1,100 @@
+// The compiled assembly (MuJoCo's mjModel in spirit): immutable flat arrays
+// with counts and offsets, read by the force kernel. Mutable numbers (slider
+// memories, lagged accelerations, rail inputs, scratch) live in Data.
+//
+// State layout: y = [q (nq positions), qd (nq velocities)], DOF k named
+// dof_names[k] ("carbody.roll", "bolster_lead.vertical").
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "components/registry.hpp"
+
+namespace railcar {
+
+enum class Numerics { exact, listing };
+
+/// One batch per connector type: structure of arrays. Connector i has rows
+/// i*rows_per .. i*rows_per + rows_per - 1 (centreplate: vertical then lateral);
+/// row r's relative coordinate is d = sum_{k in [row_start[r], row_start[r+1])}
+/// coeff[k] * q[dof[k]] (+ rail_z[rail[i]] for wheel/rail), and its generalised
+/// force is Q[dof[k]] -= coeff[k] * F (F acts +F on body a, -F on body b).
+struct ConnectorBatch {
+  ConnectorType type = ConnectorType::count;
+  int count = 0;
+  int rows_per = 1;
+  std::vector<int> row_start{0};
+  std::vector<int> dof;
+  std::vector<double> coeff;
+  std::vector<int> rail;                     // rail channel per connector, -1 if none
+  std::array<std::vector<double>, 4> param;  // per connector, meaning per type (see force_kernel.cpp)
+  std::vector<int> law;                      // ClearanceLaw per connector
+  std::vector<int> memory;                   // slider: index into Data::slip
+  std::vector<std::string> names;            // for output and tests only
+};
+
+struct Model {
+  Numerics numerics = Numerics::exact;
+  int nq = 0;  // full DOFs
+  std::vector<std::string> dof_names;
+  std::vector<std::string> body_names;
+  std::vector<int> body_dof_start, body_dof_count;
+
+  // Per full DOF.
+  std::vector<double> stiffness, damping, gravity_force, load_scale;
+
+  // Kinematic constraints q_full = T q_indep: independent DOF j is full DOF
+  // indep_full[j]; dependent DOF dep_full[i] = sum coef * q_indep[col] over
+  // [dep_start[i], dep_start[i+1]).
+  int ni = 0;
+  std::vector<int> indep_full, dep_full, dep_start{0}, dep_col;
+  std::vector<double> dep_coef;
+
+  // Reduced mass matrix, factorised once, stored as dense inverses of its
+  // independent blocks (connected components): block b covers independent
+  // DOFs block_dof[block_start[b] .. block_start[b+1]) and its inverse starts
+  // at block_inv[block_inv_start[b]] (row-major).
+  std::vector<int> block_start{0}, block_dof, block_inv_start;
+  std::vector<double> block_inv;
+
+  // `listing` numerics: mass entries moved to the right-hand side with the
+  // previous evaluation's accelerations (Q[lag_row] -= lag_value * qdd_prev[lag_col]).
+  std::vector<int> lag_row, lag_col;
+  std::vector<double> lag_value;
+
+  std::array<ConnectorBatch, static_cast<int>(ConnectorType::count)> batches;
+  int slider_count = 0;
+
+  // Rail channels: 2 per axle (right, left), axles front to back.
+  int rail_channels = 0;
+  std::vector<double> axle_x;  // car-frame x of each axle [m]
+
+  // For tests, diagnostics and output (not used by the kernel).
+  Eigen::MatrixXd mass;          // full consistent mass matrix (nq x nq)
+  Eigen::MatrixXd T;             // constraint transformation (nq x ni)
+  Eigen::MatrixXd reduced_mass;  // what is factorised (ni x ni)
+  Eigen::VectorXd q0;            // initial positions from [initial_state]
+
+  int dof(const std::string& name) const;  // -1 if absent
+  const ConnectorBatch& batch(ConnectorType t) const { return batches[static_cast<int>(t)]; }
+  /// (type, index in batch) of a named connector; type count if absent.
+  std::pair<ConnectorType, int> connector(const std::string& name) const;
+};
+
+/// Mutable evaluation data.
+struct Data {
+  std::vector<double> slip;        // slider memories (committed)
+  std::vector<double> slip_trial;  // exact numerics: this evaluation's candidate memories
+  std::vector<double> qdd_prev;    // previous evaluation's accelerations (listing lag)
+  std::vector<double> rail_z, rail_zd;
+  std::vector<double> Q, Qi, qddi, qdd;  // scratch
+  std::array<std::vector<double>, static_cast<int>(ConnectorType::count)> force;  // per row, last evaluation
+
+  explicit Data(const Model& m);
+  Data() = default;
+};
+
+}  // namespace railcar

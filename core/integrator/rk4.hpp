@@ -1,0 +1,22 @@
+// The shared fixed-step integrator: classical RK4 (thesis eq. 4.3.1, listing
+// RK4SYS), with the listing's rail-input stage rule. Other integrators can sit
+// beside it behind the same step signature.
+#pragma once
+
+#include <vector>
+
+#include "core/assembler/model.hpp"
+#include "core/rail/rail_input.hpp"
+
+namespace railcar {
+
+struct Rk4 {
+  std::vector<double> k1, k2, k3, k4, ytemp;
+  explicit Rk4(int n) : k1(n), k2(n), k3(n), k4(n), ytemp(n) {}
+
+  /// One step of size h from (t, y); t is advanced by h. first_call runs the
+  /// rail input's pre-run (the listing's X = X0 block) and clears the memories.
+  void step(const Model& m, Data& d, RailInput& rail, double& t, double* y, double h, bool first_call);
+};
+
+}  // namespace railcar

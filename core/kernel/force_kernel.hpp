@@ -1,0 +1,21 @@
+// The state derivative of an assembled car: one tight loop per connector type
+// over flat arrays (no virtual call, allocation, string or map look-up per
+// connector), then internal and gravity forces, the constraint projection
+// T^T Q, the block-diagonal mass solve and qdd_full = T qdd.
+#pragma once
+
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+/// ydot = f(y) with the rail inputs in d.rail_z / d.rail_zd. Slider memories:
+/// `listing` numerics commits them (d.slip) at every call, as the listing does;
+/// `exact` reads d.slip and leaves this call's candidates in d.slip_trial.
+/// d.qdd_prev is read (listing lag) and overwritten with this call's accelerations.
+void derivative(const Model& m, Data& d, const double* y, double* ydot);
+
+/// After an accepted step (exact numerics): evaluates the sliders at the new
+/// state y and commits their memories. A no-op for `listing` numerics.
+void commit_step(const Model& m, Data& d, const double* y);
+
+}  // namespace railcar

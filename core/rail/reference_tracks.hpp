@@ -1,0 +1,22 @@
+// The listing's random track (RAILF1..RAILR2) and the Section 5.1 harmonic
+// input, taken from the reference port (tests/reference/term_track) through an
+// adapter so that the assembled car sees exactly the reference's rail inputs.
+// Both need four axles (two two-axle trucks): the listing's transport lags are
+// the axle spacings. Moving the RAIL port into core/rail is left to a later
+// change (tests/reference is not ours to edit).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/assembler/model.hpp"
+#include "core/rail/rail_input.hpp"
+#include "core/spec/assembly_spec.hpp"
+
+namespace railcar {
+
+/// The rail input named by spec.rail for this model; throws std::invalid_argument
+/// (naming the problem) if the layout cannot carry it.
+std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m, double speed, double step);
+
+}  // namespace railcar

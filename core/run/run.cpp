@@ -1,0 +1,51 @@
+#include "core/run/run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/integrator/rk4.hpp"
+
+namespace railcar {
+
+std::vector<std::string> state_names(const Model& m) {
+  std::vector<std::string> names = m.dof_names;
+  for (const auto& n : m.dof_names) names.push_back(n + ".rate");
+  return names;
+}
+
+std::vector<double> initial_state(const Model& m) {
+  std::vector<double> y(2 * m.nq, 0.0);
+  for (int k = 0; k < m.nq; ++k) y[k] = m.q0(k);
+  return y;
+}
+
+RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
+              const std::function<void(double, const std::vector<double>&, const Data&)>& observer) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = 2 * m.nq;
+  RunOutput out;
+  out.ymax.assign(n, 0.0);
+  out.tmax.assign(n, 0.0);
+  Data d(m);
+  Rk4 rk4(n);
+  const std::vector<double> y0 = initial_state(m);
+  std::vector<double> y = y0;
+  double t = 0.0, t_new = t + s.step;
+  while (t_new <= s.duration) {
+    rk4.step(m, d, rail, t, y.data(), s.step, out.steps == 0);
+    ++out.steps;
+    for (int i = 0; i < n; ++i)
+      if (std::abs(y[i] - y0[i]) >= std::abs(out.ymax[i])) {
+        out.ymax[i] = y[i] - y0[i];
+        out.tmax[i] = t_new;
+      }
+    if (observer && out.steps % s.every == 0) observer(t_new, y, d);
+    t = t_new;  // the listing's XNEW = XTNEW
+    t_new = t + s.step;
+  }
+  out.y = y;
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace railcar

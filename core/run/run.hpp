@@ -1,0 +1,35 @@
+// The time loop of a run (the listing's MAIN): y = y0, t_new = t + h while
+// t_new <= duration (time by repeated addition), YMAX = max |y - y0| with its
+// sign and time (ties to the later time), an observer every `every` steps.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/assembler/model.hpp"
+#include "core/rail/rail_input.hpp"
+
+namespace railcar {
+
+struct RunSettings {
+  double step = 1e-4, duration = 5.0;
+  int every = 100;  // observer period [steps]
+};
+
+struct RunOutput {
+  std::vector<double> ymax, tmax, y;  // over the 2 nq states
+  long steps = 0;
+  double wall_seconds = 0;
+};
+
+/// Names of the 2 nq states: the DOF names, then "<dof>.rate".
+std::vector<std::string> state_names(const Model& m);
+
+/// Initial state: q0 from the model, zero velocities.
+std::vector<double> initial_state(const Model& m);
+
+RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
+              const std::function<void(double t, const std::vector<double>& y, const Data& d)>& observer = {});
+
+}  // namespace railcar

@@ -1,0 +1,15 @@
+# Unit tests of the component force laws, bodies and schemas, against
+# hand-computed numbers (every regime of issue 3).
+add_executable(railcar_component_tests
+  clearance_spring_test.cpp
+  sidebearer_test.cpp
+  slider_friction_test.cpp
+  stucki_damper_test.cpp
+  contact_test.cpp
+  bodies_test.cpp
+  registry_test.cpp
+  components_doc_test.cpp)
+target_link_libraries(railcar_component_tests PRIVATE railcar_components GTest::gtest_main)
+target_compile_definitions(railcar_component_tests PRIVATE RAILCAR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+include(GoogleTest)
+gtest_discover_tests(railcar_component_tests)

@@ -1,0 +1,87 @@
+// Bodies: point kinematics coefficients, mass matrices and the carbody's modal
+// numbers against the listing's COEFF/STIFF/TWIST expressions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/bodies/flexible_carbody.hpp"
+#include "components/bodies/rigid_bodies.hpp"
+
+namespace railcar {
+namespace {
+
+double coeff(const AxisCoefficients& a, int dof) {
+  double c = 0.0;
+  for (size_t k = 0; k < a.dof.size(); ++k)
+    if (a.dof[k] == dof) c += a.coeff[k];
+  return c;
+}
+
+ParameterValues listing_carbody() {
+  ParameterValues v;
+  v.numbers = {{"mass", 92915.0},        {"pitch_inertia", 92915.0 * 14.75 * 14.75 / 12.0},
+               {"roll_inertia", 92915.0 * 3.5 * 3.5 / 12.0}, {"length", 14.75},
+               {"mode_length", 11.89},   {"cg_height", 1.75},
+               {"bending_stiffness", 3e8}, {"torsional_stiffness", 2e8},
+               {"torsion_damping", 250000.0}, {"torsion_load_factor", 2.0}};
+  fill_defaults(flexible_carbody_schema(), v);
+  return v;
+}
+
+TEST(FlexibleCarbody, CentreplatePointKinematicsMatchTheListing) {
+  // Front right centreplate edge: x = LCEN/2, y = -DCEN/2 (right), on the centreplate plane.
+  const BodyModel b = build_flexible_carbody(listing_carbody(), {0.0, 0.0, 0.72});
+  const PointKinematics k = b.point({11.89 / 2.0, -0.178, 0.72});
+  EXPECT_EQ(coeff(k.vertical, b.vertical), 1.0);
+  EXPECT_DOUBLE_EQ(coeff(k.vertical, b.pitch), -5.945);      // -x theta (pitch about +y)
+  EXPECT_DOUBLE_EQ(coeff(k.vertical, b.roll), -0.178);       // y phi
+  EXPECT_DOUBLE_EQ(coeff(k.vertical, b.torsion), -0.089);    // y (x/Lcen) r = -0.178/2
+  EXPECT_EQ(coeff(k.vertical, b.bending), 0.0);              // node of cos(pi x/Lcen)
+  EXPECT_EQ(coeff(k.lateral, b.lateral), 1.0);
+  EXPECT_DOUBLE_EQ(coeff(k.lateral, b.roll), 1.75);          // -dz phi, dz = -LCGCAR
+  EXPECT_DOUBLE_EQ(coeff(k.lateral, b.torsion), 0.875);      // -dz (x/Lcen) r
+  // Mid-car: the bending shape is 1.
+  EXPECT_DOUBLE_EQ(coeff(b.point({0.0, 0.0, 0.72}).vertical, b.bending), 1.0);
+}
+
+TEST(FlexibleCarbody, ModalNumbersAreTheListingCoefficients) {
+  const BodyModel b = build_flexible_carbody(listing_carbody(), {0.0, 0.0, 0.72});
+  const double MC = 92915.0, LR = 11.89 / 14.75, PI = std::acos(-1.0);
+  EXPECT_DOUBLE_EQ(b.mass(b.bending, b.bending), .4118 * MC);
+  EXPECT_DOUBLE_EQ(b.mass(b.vertical, b.bending), .4765 * MC);  // COEFF(2)
+  EXPECT_DOUBLE_EQ(b.lagged_mass(b.bending, b.vertical), .4765 * MC);
+  EXPECT_DOUBLE_EQ(1.0 / b.mass(b.torsion, b.torsion), 12.0 * LR * LR / (MC * 3.5 * 3.5 / 12.0));  // COEFF(11)
+  EXPECT_DOUBLE_EQ(b.stiffness(b.bending), .4120 * 3e8 * std::pow(PI, 4) / (std::pow(LR, 4) * std::pow(14.75, 3)));
+  EXPECT_DOUBLE_EQ(b.stiffness(b.torsion), 2e8 / (LR * LR * 14.75));  // TWIST
+  EXPECT_EQ(b.load_scale(b.torsion), 2.0);
+  EXPECT_EQ(b.gravity_mass(b.vertical), MC);
+  EXPECT_EQ(b.gravity_mass(b.bending), 0.0);
+  // Symmetric positive definite.
+  EXPECT_TRUE(b.mass.isApprox(b.mass.transpose()));
+  EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(b.mass).info(), Eigen::Success);
+}
+
+TEST(RigidBodies, WheelsetContactPointAndBolsterLateral) {
+  ParameterValues w;
+  w.numbers = {{"mass", 1427.0}, {"roll_inertia", 850.0}};
+  const BodyModel ws = build_wheelset(w, {5.945 + 0.89, 0.0, 0.46});
+  const PointKinematics right_wheel = ws.point({5.945 + 0.89, -0.715, 0.0});
+  EXPECT_DOUBLE_EQ(coeff(right_wheel.vertical, ws.roll), -0.715);
+  // No lateral DOF, but rolling moves the contact point (0.46 below the axle) sideways: -dz phi.
+  EXPECT_DOUBLE_EQ(coeff(right_wheel.lateral, ws.roll), 0.46);
+  EXPECT_EQ(right_wheel.lateral.dof.size(), 1u);
+  EXPECT_EQ(ws.mass(ws.roll, ws.roll), 850.0);
+
+  ParameterValues bv;
+  bv.numbers = {{"mass", 619.0}, {"roll_inertia", 249.0}};
+  const BodyModel bo = build_bolster(bv, {5.945, 0.0, 0.60});
+  // Centreplate 0.12 above the bolster centre of gravity (LCGB): u_y = y - 0.12 beta.
+  EXPECT_NEAR(coeff(bo.point({5.945, 0.178, 0.72}).lateral, bo.roll), -0.12, 1e-15);
+  ParameterValues sv;
+  sv.numbers = {{"mass", 447.0}, {"pitch_inertia", 158.0}};
+  const BodyModel sf = build_sideframe(sv, {5.945, -1.005, 0.46});
+  EXPECT_DOUBLE_EQ(coeff(sf.point({5.945 + 0.89, -1.005, 0.46}).vertical, sf.pitch), -0.89);
+}
+
+}  // namespace
+}  // namespace railcar

@@ -1,0 +1,14 @@
+# Framework tests: loader messages, assembler structure, the assembled listing
+# car against the reference FUNCT, and every shipped assembly running.
+add_executable(railcar_framework_tests
+  loader_errors_test.cpp
+  assembler_test.cpp
+  listing_derivative_test.cpp
+  listing_run_test.cpp
+  assemblies_run_test.cpp)
+target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
+                      GTest::gtest_main)
+target_compile_definitions(railcar_framework_tests PRIVATE
+  RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+include(GoogleTest)
+gtest_discover_tests(railcar_framework_tests)
