@@ -1,0 +1,172 @@
+#include "fra_psd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <unsupported/Eigen/FFT>
+
+namespace railcar::fra_psd {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+[[noreturn]] void bad(const std::string& option, const std::string& what) {
+  throw std::invalid_argument("fra_psd: option '" + option + "' " + what);
+}
+
+// Integral of f over [a, b] by 4-point Gauss-Legendre. A bin is ~5e-4 rad/m
+// wide and the PSDs vary on the scale of Omega >= 0.02 rad/m, so the rule's
+// error (~(width/Omega)^8) is far below rounding.
+template <class F>
+double gauss4(F f, double a, double b) {
+  static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                  0.8611363115940526};
+  static constexpr double w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                  0.3478548451374538};
+  const double m = 0.5 * (a + b), r = 0.5 * (b - a);
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) sum += w[i] * f(m + r * x[i]);
+  return r * sum;
+}
+
+// Uniform in [0, 2 pi) from the top 53 bits of one draw: written out, not
+// std::uniform_real_distribution, whose algorithm differs between standard
+// libraries (the profile must be the same bit for bit wherever it is built).
+double phase_from(std::mt19937_64& rng) { return kTwoPi * (static_cast<double>(rng() >> 11) * 0x1.0p-53); }
+
+}  // namespace
+
+FraClass fra_class(int track_class) {
+  // Hamid and Yang (1981), FRA classes 1..6, as tabulated e.g. in Garg and
+  // Dukkipati (1984) and Zhai (2020): A_v [cm^2 rad/m], Omega_s, Omega_c [rad/m].
+  // (The alignment column A_a is not used: railcar has no lateral rail input.)
+  static constexpr double A_v_cm2[6] = {1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339};
+  static constexpr double Omega_s[6] = {0.6046, 0.9308, 0.8520, 1.1312, 0.8209, 0.4380};
+  constexpr double Omega_c = 0.8245;
+  if (track_class < 1 || track_class > 6)
+    bad("track_class", "must be an FRA class 1..6, got " + std::to_string(track_class));
+  const int i = track_class - 1;
+  return {A_v_cm2[i] * 1e-4, Omega_s[i], Omega_c};  // cm^2 -> m^2
+}
+
+double vertical_psd(const FraClass& c, double k, double W) {
+  const double Wc2 = c.Omega_c * c.Omega_c;
+  return k * c.A_v * Wc2 / (W * W * (W * W + Wc2));
+}
+
+double crosslevel_psd(const FraClass& c, double k, double W) {
+  const double Wc2 = c.Omega_c * c.Omega_c, Ws2 = c.Omega_s * c.Omega_s;
+  return 4.0 * k * c.A_v * Wc2 / ((W * W + Wc2) * (W * W + Ws2));
+}
+
+FraPsdTrack::FraPsdTrack(const FraPsdOptions& o) : o_(o) {
+  const FraClass cls = fra_class(o.track_class);
+  if (!(o.safety_factor > 0) || !std::isfinite(o.safety_factor)) bad("safety_factor", "must be > 0");
+  if (!(o.min_wavelength > 0) || !std::isfinite(o.min_wavelength)) bad("min_wavelength", "must be > 0 m");
+  if (!(o.max_wavelength > o.min_wavelength) || !std::isfinite(o.max_wavelength))
+    bad("max_wavelength", "must be finite and greater than min_wavelength");
+  // Ten steps per shortest wavelength keep the Hermite error below 1e-4 of
+  // that wavelength's amplitude (docs/track-inputs.md); also keeps the band
+  // well below the table's Nyquist wavenumber pi / h.
+  if (!(o.grid_step > 0) || !(o.grid_step <= o.min_wavelength / 10.0))
+    bad("grid_step", "must be > 0 and at most min_wavelength / 10");
+  if (!(o.repeat_length >= o.max_wavelength) || !(o.repeat_length <= 1e7))
+    bad("repeat_length", "must be between max_wavelength and 1e7 m");
+
+  // Table size: the smallest power of two with M h >= repeat_length (FFT size).
+  const double h = o.grid_step;
+  M_ = 1;
+  while (static_cast<double>(M_) * h < o.repeat_length) M_ *= 2;
+  if (M_ > (std::size_t{1} << 26)) bad("repeat_length", "/ grid_step needs more than 2^26 table points");
+  period_ = static_cast<double>(M_) * h;
+  line_spacing_ = kTwoPi / period_;
+
+  // Lines Omega_k = k dW on the uniform grid of the period's harmonics (so the
+  // tabulated sum is exact and periodic); line k owns the bin
+  // [Omega_k - dW/2, Omega_k + dW/2] clipped to the band [Omega_lo, Omega_hi].
+  const double W_lo = kTwoPi / o.max_wavelength, W_hi = kTwoPi / o.min_wavelength, dW = line_spacing_;
+  const auto k_first = static_cast<std::size_t>(std::floor(W_lo / dW + 0.5));
+  const auto k_last = static_cast<std::size_t>(std::ceil(W_hi / dW - 0.5));
+  std::mt19937_64 rng(o.seed);
+  auto make = [&](auto psd) {
+    std::vector<SpectralLine> lines;
+    for (std::size_t k = std::max<std::size_t>(k_first, 1); k <= k_last; ++k) {
+      const double W = static_cast<double>(k) * dW;
+      const double a = std::max(W - 0.5 * dW, W_lo), b = std::min(W + 0.5 * dW, W_hi);
+      if (!(b > a)) continue;
+      // amplitude^2 / 2 (the mean square of the cosine) = the PSD's bin integral.
+      const double power = gauss4(psd, a, b);
+      lines.push_back({W, std::sqrt(2.0 * power), phase_from(rng)});
+    }
+    return lines;
+  };
+  // Vertical phases first, then crosslevel: both are drawn whatever the
+  // switches say, so turning one off leaves the other unchanged.
+  vertical_ = make([&](double W) { return vertical_psd(cls, o.safety_factor, W); });
+  crosslevel_ = make([&](double W) { return crosslevel_psd(cls, o.safety_factor, W); });
+  if (!o.vertical)
+    for (auto& l : vertical_) l.amplitude = 0;
+  if (!o.crosslevel)
+    for (auto& l : crosslevel_) l.amplitude = 0;
+
+  // Tabulate value and slope at s_j = j h by inverse FFT:
+  //   sum_k a_k cos(Omega_k s_j + phi_k) = Re sum_k a_k e^{i phi_k} e^{2 pi i j k / M}.
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::Unscaled);
+  auto tabulate = [&](const std::vector<SpectralLine>& lines, std::vector<double>& z, std::vector<double>& d) {
+    std::vector<std::complex<double>> cz(M_), cd(M_), out;
+    for (const auto& l : lines) {
+      const auto k = static_cast<std::size_t>(std::lround(l.omega / dW));
+      const std::complex<double> c = std::polar(l.amplitude, l.phase);
+      cz[k] = c;
+      cd[k] = std::complex<double>(0.0, l.omega) * c;  // d/ds of e^{i Omega s}
+    }
+    z.resize(M_ + 1);
+    d.resize(M_ + 1);
+    fft.inv(out, cz);
+    for (std::size_t j = 0; j < M_; ++j) z[j] = out[j].real();
+    fft.inv(out, cd);
+    for (std::size_t j = 0; j < M_; ++j) d[j] = out[j].real();
+    z[M_] = z[0];
+    d[M_] = d[0];
+  };
+  tabulate(vertical_, zv_, dv_);
+  tabulate(crosslevel_, zc_, dc_);
+}
+
+RailPoint FraPsdTrack::at(double s) const {
+  // Cubic Hermite on the cell [j h, (j+1) h]; periodic in s.
+  const double h = o_.grid_step;
+  double u = s / h;
+  const double Md = static_cast<double>(M_);
+  u -= Md * std::floor(u / Md);
+  auto j = static_cast<std::size_t>(u);
+  if (j >= M_) j = M_ - 1;  // u rounded up to M
+  const double t = u - static_cast<double>(j);
+  const double t2 = t * t, omt = 1.0 - t;
+  const double h00 = (1.0 + 2.0 * t) * omt * omt, h10 = t * omt * omt, h01 = t2 * (3.0 - 2.0 * t),
+               h11 = t2 * (t - 1.0);
+  const double g00 = 6.0 * t2 - 6.0 * t, g10 = 3.0 * t2 - 4.0 * t + 1.0, g01 = -g00, g11 = 3.0 * t2 - 2.0 * t;
+  auto value = [&](const std::vector<double>& z, const std::vector<double>& d) {
+    return h00 * z[j] + h10 * h * d[j] + h01 * z[j + 1] + h11 * h * d[j + 1];
+  };
+  auto slope = [&](const std::vector<double>& z, const std::vector<double>& d) {
+    return (g00 * z[j] + g01 * z[j + 1]) / h + g10 * d[j] + g11 * d[j + 1];
+  };
+  const double v = value(zv_, dv_), vd = slope(zv_, dv_);
+  const double c = value(zc_, dc_), cd = slope(zc_, dc_);
+  RailPoint p;
+  p.left_z = v - 0.5 * c;
+  p.left_slope = vd - 0.5 * cd;
+  p.right_z = v + 0.5 * c;
+  p.right_slope = vd + 0.5 * cd;
+  return p;
+}
+
+}  // namespace railcar::fra_psd

@@ -1,0 +1,86 @@
+// fra_psd: FRA track classes 1-6 as a random rail profile, vertical profile and
+// crosslevel, synthesised from the Hamid and Yang (1981) power spectral densities
+// by a sum of cosines with seeded random phases (docs/track-inputs.md).
+//
+// Conventions (all SI):
+//  - Omega [rad/m] = 2 pi / wavelength; PSDs are one-sided in Omega, in
+//    m^2/(rad/m): the variance of a signal is the integral of its PSD over
+//    0 < Omega < infinity.
+//  - Vertical profile v(s) (the mean of the two rails):
+//      S_v(Omega) = k A_v Omega_c^2 / (Omega^2 (Omega^2 + Omega_c^2)).
+//  - Crosslevel c(s) = z_right - z_left, a height difference in metres:
+//      S_c(Omega) = 4 k A_v Omega_c^2 / ((Omega^2 + Omega_c^2)(Omega^2 + Omega_s^2)).
+//  - Rails: z_left = v - c/2, z_right = v + c/2; v and c independent.
+//  - k is the safety factor (0.25 by default, the usual value).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "railcar/rail_profile.hpp"
+
+namespace railcar::fra_psd {
+
+/// One row of the FRA table, converted to SI: A_v [m^2 rad/m] (the table's
+/// cm^2 rad/m times 1e-4), Omega_s, Omega_c [rad/m].
+struct FraClass {
+  double A_v = 0, Omega_s = 0, Omega_c = 0;
+};
+
+/// The table row of FRA class 1..6; throws std::invalid_argument otherwise.
+FraClass fra_class(int track_class);
+
+/// S_v and S_c above [m^2/(rad/m)] at Omega > 0 [rad/m], factor k.
+double vertical_psd(const FraClass& c, double k, double Omega);
+double crosslevel_psd(const FraClass& c, double k, double Omega);
+
+struct FraPsdOptions {
+  int track_class = 4;           // FRA class, 1..6
+  std::uint64_t seed = 1;        // seeds std::mt19937_64 directly
+  double min_wavelength = 1.5;   // [m] shortest wavelength synthesised
+  double max_wavelength = 300.0; // [m] longest wavelength synthesised
+  double safety_factor = 0.25;   // k [-], > 0
+  double grid_step = 0.05;       // [m] tabulation step h, <= min_wavelength / 10
+  double repeat_length = 10000.0;// [m] the profile repeats after L_p >= this
+  bool vertical = true;          // false: v = 0 (its phases are still drawn)
+  bool crosslevel = true;        // false: c = 0
+};
+
+/// One cosine of the sum: amplitude * cos(omega * s + phase).
+struct SpectralLine {
+  double omega = 0;      // [rad/m]
+  double amplitude = 0;  // [m]; amplitude^2 / 2 = integral of the PSD over the line's bin
+  double phase = 0;      // [rad], uniform in [0, 2 pi)
+};
+
+class FraPsdTrack : public RailProfile {
+ public:
+  /// Validates the options (std::invalid_argument naming the option), draws
+  /// the phases and tabulates the profile over one period.
+  explicit FraPsdTrack(const FraPsdOptions& o);
+
+  /// Cubic Hermite interpolation of the tabulated v, c and their exact slopes;
+  /// periodic with period() (defined for every s).
+  RailPoint at(double s) const override;
+
+  const FraPsdOptions& options() const { return o_; }
+  /// Lines on the uniform grid Omega_k = k * line_spacing(), bins clipped to the band.
+  const std::vector<SpectralLine>& vertical_lines() const { return vertical_; }
+  const std::vector<SpectralLine>& crosslevel_lines() const { return crosslevel_; }
+  double period() const { return period_; }              // L_p = M h [m]
+  double line_spacing() const { return line_spacing_; }  // 2 pi / L_p [rad/m]
+  /// The tabulated values at s = j h, j = 0..M (M+1 values, the last equal to the
+  /// first; for tests and diagnostics).
+  const std::vector<double>& vertical_table() const { return zv_; }
+  const std::vector<double>& crosslevel_table() const { return zc_; }
+
+ private:
+  FraPsdOptions o_;
+  double period_ = 0, line_spacing_ = 0;
+  std::size_t M_ = 0;
+  std::vector<SpectralLine> vertical_, crosslevel_;
+  // Tables of M+1 values (the last repeats the first): value and slope.
+  std::vector<double> zv_, dv_, zc_, dc_;
+};
+
+}  // namespace railcar::fra_psd

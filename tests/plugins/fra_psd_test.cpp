@@ -1,0 +1,308 @@
+// fra_psd: the FRA table against the listing's White constants, the lines'
+// power against the closed-form PSD integral, the tabulation against the direct
+// cosine sum, the Welch estimate against the 95 % chi-square band,
+// reproducibility and option errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "fra_psd/fra_psd.hpp"
+#include "welch.hpp"
+
+namespace {
+
+using railcar::fra_psd::FraClass;
+using railcar::fra_psd::FraPsdOptions;
+using railcar::fra_psd::FraPsdTrack;
+using railcar::fra_psd::SpectralLine;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Closed-form antiderivatives of S_v and S_c (partial fractions), written
+// independently of the generator's numerical bin integration.
+double vertical_antiderivative(const FraClass& c, double k, double W) {
+  return k * c.A_v * (-1.0 / W - std::atan(W / c.Omega_c) / c.Omega_c);
+}
+double crosslevel_antiderivative(const FraClass& c, double k, double W) {
+  const double Wc = c.Omega_c, Ws = c.Omega_s;
+  return 4.0 * k * c.A_v * Wc * Wc / (Ws * Ws - Wc * Wc) * (std::atan(W / Wc) / Wc - std::atan(W / Ws) / Ws);
+}
+double band_variance(const FraPsdTrack& t, bool vertical) {
+  const auto& o = t.options();
+  const FraClass c = railcar::fra_psd::fra_class(o.track_class);
+  const double lo = kTwoPi / o.max_wavelength, hi = kTwoPi / o.min_wavelength;
+  auto F = vertical ? vertical_antiderivative : crosslevel_antiderivative;
+  return F(c, o.safety_factor, hi) - F(c, o.safety_factor, lo);
+}
+double line_power(const std::vector<SpectralLine>& lines) {
+  double p = 0;
+  for (const auto& l : lines) p += 0.5 * l.amplitude * l.amplitude;
+  return p;
+}
+
+TEST(FraPsdTable, AgreesWithTheWhiteConstantsOfTheListingForClasses4To6) {
+  // RAILF1 (White et al. 1978, from the same FRA analysis) codes BOMEGC = 0.8246
+  // and BOMEGS = 1.13, 0.821, 0.438, AV = 2.39e-5, 9.35e-6, 1.5e-6 for classes
+  // 4, 5, 6: an independent check of the table typed in fra_psd.cpp.
+  const double listing_Ws[3] = {1.13, 0.821, 0.438}, listing_AV[3] = {2.39e-5, 9.35e-6, 1.5e-6};
+  // Tolerances: half a unit of the listing's last printed digit for Omega_s;
+  // one unit of the fourth decimal for Omega_c (0.8245 against 0.8246, the two
+  // sources round differently).
+  const double tol_Ws[3] = {0.005, 0.0005, 0.0005};
+  double ratio[3];
+  for (int i = 0; i < 3; ++i) {
+    const FraClass c = railcar::fra_psd::fra_class(4 + i);
+    EXPECT_NEAR(c.Omega_s, listing_Ws[i], tol_Ws[i]) << "class " << 4 + i;
+    EXPECT_NEAR(c.Omega_c, 0.8246, 1.0001e-4);
+    ratio[i] = listing_AV[i] / c.A_v;
+  }
+  // The listing's AV is proportional to A_v with one factor for all three
+  // classes (0.4446, 0.4463, 0.4425 found); 1 % allows for its 2-3 significant
+  // digits (1.5e-6 is only known to 3 %). A mistyped table entry breaks this.
+  RecordProperty("AV_over_Av_class4", std::to_string(ratio[0]));
+  EXPECT_NEAR(ratio[1] / ratio[0], 1.0, 0.01);
+  EXPECT_NEAR(ratio[2] / ratio[0], 1.0, 0.01);
+}
+
+TEST(FraPsdTable, RejectsClassesOutside1To6) {
+  EXPECT_THROW(railcar::fra_psd::fra_class(0), std::invalid_argument);
+  EXPECT_THROW(railcar::fra_psd::fra_class(7), std::invalid_argument);
+}
+
+class FraPsdClasses : public ::testing::TestWithParam<int> {};
+
+TEST_P(FraPsdClasses, LinePowerEqualsTheClosedFormPsdIntegralOverTheBand) {
+  FraPsdOptions o;
+  o.track_class = GetParam();
+  const FraPsdTrack t(o);
+  // 1e-10: the 4-point Gauss rule per bin is exact to ~1e-20 relative, summing
+  // ~9 000 positive terms loses ~1e-12; the closed forms lose ~1e-14.
+  EXPECT_NEAR(line_power(t.vertical_lines()) / band_variance(t, true), 1.0, 1e-10);
+  EXPECT_NEAR(line_power(t.crosslevel_lines()) / band_variance(t, false), 1.0, 1e-10);
+  // The first and last lines' bins are clipped to the band edges.
+  EXPECT_LE(std::abs(t.vertical_lines().front().omega - kTwoPi / o.max_wavelength), 0.5 * t.line_spacing());
+  EXPECT_LE(std::abs(t.vertical_lines().back().omega - kTwoPi / o.min_wavelength), 0.5 * t.line_spacing());
+}
+
+TEST_P(FraPsdClasses, RmsOverOnePeriodEqualsThePsdIntegral) {
+  // The tabulated profile is a trigonometric polynomial of period L_p sampled
+  // at M points per period with every line below Nyquist, so its mean square
+  // over the table is exactly sum a^2/2 (discrete Parseval). 1e-9: the FFT's
+  // rounding (~1e-15 log2 M of the largest amplitude) squared and summed.
+  FraPsdOptions o;
+  o.track_class = GetParam();
+  const FraPsdTrack t(o);
+  for (bool vertical : {true, false}) {
+    const auto& z = vertical ? t.vertical_table() : t.crosslevel_table();
+    double ms = 0;
+    for (std::size_t j = 0; j + 1 < z.size(); ++j) ms += z[j] * z[j];
+    ms /= static_cast<double>(z.size() - 1);
+    const double var = band_variance(t, vertical);
+    EXPECT_NEAR(ms / var, 1.0, 1e-9) << (vertical ? "vertical" : "crosslevel");
+    std::printf("[ rms      ] class %d %s: RMS %.6g m, sqrt(PSD integral) %.6g m, |ratio - 1| of squares %.2g\n",
+                GetParam(), vertical ? "vertical" : "crosslevel", std::sqrt(ms), std::sqrt(var), std::abs(ms / var - 1));
+    RecordProperty(vertical ? "vertical_rms_m" : "crosslevel_rms_m", std::to_string(std::sqrt(ms)));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllClasses, FraPsdClasses, ::testing::Values(1, 2, 3, 4, 5, 6));
+
+TEST(FraPsd, InterpolationMatchesTheDirectCosineSumWithinTheHermiteBound) {
+  FraPsdOptions o;
+  o.track_class = 4;
+  o.seed = 7;
+  const FraPsdTrack t(o);
+  const double h = o.grid_step;
+  // Cubic Hermite with exact node slopes: |e| <= h^4/384 max|f''''| and
+  // |e'| <= sqrt(3)/216 h^3 max|f''''| (Birkhoff-Priver); max|f''''| <= sum a Omega^4.
+  // Plus 1e-12 m for the FFT's rounding.
+  auto bounds = [&](const std::vector<SpectralLine>& lines) {
+    double f4 = 0;
+    for (const auto& l : lines) f4 += l.amplitude * std::pow(l.omega, 4);
+    return std::pair{std::pow(h, 4) / 384.0 * f4 + 1e-12, std::sqrt(3.0) / 216.0 * std::pow(h, 3) * f4 + 1e-11};
+  };
+  const auto [ev, ev1] = bounds(t.vertical_lines());
+  const auto [ec, ec1] = bounds(t.crosslevel_lines());
+  auto direct = [](const std::vector<SpectralLine>& lines, double s, double& z, double& d) {
+    z = d = 0;
+    for (const auto& l : lines) {
+      z += l.amplitude * std::cos(l.omega * s + l.phase);
+      d -= l.amplitude * l.omega * std::sin(l.omega * s + l.phase);
+    }
+  };
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> pick(-2.0 * t.period(), 2.0 * t.period());  // periodic in s
+  double worst_v = 0, worst_c = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double s = pick(rng);
+    const auto p = t.at(s);
+    double v, vd, c, cd;
+    direct(t.vertical_lines(), s, v, vd);
+    direct(t.crosslevel_lines(), s, c, cd);
+    // The direct sum at |s| ~ 2.6e4 m loses ~|s| Omega eps in each phase: 1e-12 m, inside the bounds.
+    EXPECT_NEAR(0.5 * (p.left_z + p.right_z), v, ev) << "s = " << s;
+    EXPECT_NEAR(p.right_z - p.left_z, c, ec) << "s = " << s;
+    EXPECT_NEAR(0.5 * (p.left_slope + p.right_slope), vd, ev1) << "s = " << s;
+    EXPECT_NEAR(p.right_slope - p.left_slope, cd, ec1) << "s = " << s;
+    worst_v = std::max(worst_v, std::abs(0.5 * (p.left_z + p.right_z) - v));
+    worst_c = std::max(worst_c, std::abs(p.right_z - p.left_z - c));
+  }
+  std::printf("[ interp   ] max |error| vertical %.3g m (bound %.3g), crosslevel %.3g m (bound %.3g)\n", worst_v, ev,
+              worst_c, ec);
+  RecordProperty("max_vertical_error_m", std::to_string(worst_v));
+  RecordProperty("max_crosslevel_error_m", std::to_string(worst_c));
+  RecordProperty("vertical_bound_m", std::to_string(ev));
+}
+
+struct WelchCase {
+  int track_class;
+  bool vertical;
+};
+
+class FraPsdWelch : public ::testing::TestWithParam<WelchCase> {};
+
+TEST_P(FraPsdWelch, EstimateLiesInsideThe95PercentChiSquareBandAcrossTheBand) {
+  // Record: one full period (repeat_length 5e4 m -> L_p = 2^20 * 0.05 = 52 428.8 m)
+  // sampled through at() every 0.25 m (Nyquist wavelength 0.5 m, below the
+  // band's 1.5 m, so nothing aliases). Welch: 8192-sample (2048 m) Hann
+  // segments at 50 % overlap, K = 50 segments, nu = 94.7: band [0.74, 1.29].
+  // Bins tested: Omega_j from 2 bins above Omega_lo to 2 bins below Omega_hi (the
+  // Hann main lobe is 2 bins wide each side), j >= 9; the curvature bias of the
+  // Hann average, S''/S sigma^2/2 with sigma^2 = 1/3 bin^2, is at most 1/j^2 = 1.2 %.
+  const auto [cls, vertical] = GetParam();
+  FraPsdOptions o;
+  o.track_class = cls;
+  o.seed = 20240 + static_cast<std::uint64_t>(cls);
+  o.repeat_length = 50000.0;
+  const FraPsdTrack t(o);
+  const double ds = 0.25;
+  const auto n = static_cast<std::size_t>(t.period() / ds);
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto p = t.at(static_cast<double>(i) * ds);
+    x[i] = vertical ? 0.5 * (p.left_z + p.right_z) : p.right_z - p.left_z;
+  }
+  const auto w = railcar::test::welch(x, ds, 8192);
+  const double nu = railcar::test::welch_dof(w.segments);
+  const double lo = railcar::test::chi2_over_nu_quantile(nu, -1.959964);
+  const double hi = railcar::test::chi2_over_nu_quantile(nu, 1.959964);
+  const FraClass c = railcar::fra_psd::fra_class(cls);
+  const double dW = w.omega[1];
+  const double W_lo = kTwoPi / o.max_wavelength + 2 * dW, W_hi = kTwoPi / o.min_wavelength - 2 * dW;
+  std::size_t tested = 0, inside = 0;
+  double sum_ratio = 0, sum_ratio2 = 0;
+  for (std::size_t j = 9; j < w.omega.size(); ++j) {
+    const double W = w.omega[j];
+    if (W < W_lo || W > W_hi) continue;
+    const double S = vertical ? railcar::fra_psd::vertical_psd(c, o.safety_factor, W)
+                              : railcar::fra_psd::crosslevel_psd(c, o.safety_factor, W);
+    const double r = w.psd[j] / S;
+    ++tested;
+    inside += (r >= lo && r <= hi);
+    sum_ratio += r;
+    sum_ratio2 += r * r;
+  }
+  const double coverage = static_cast<double>(inside) / static_cast<double>(tested);
+  const double mean_ratio = sum_ratio / static_cast<double>(tested);
+  const double sd_ratio = std::sqrt(sum_ratio2 / static_cast<double>(tested) - mean_ratio * mean_ratio);
+  RecordProperty("bins_tested", std::to_string(tested));
+  RecordProperty("coverage", std::to_string(coverage));
+  RecordProperty("mean_ratio", std::to_string(mean_ratio));
+  std::printf("[ welch    ] class %d %s: %zu segments, nu %.1f, band [%.3f, %.3f], %zu bins, %.1f %% inside, "
+              "mean ratio %.4f, sd %.4f (chi-square: %.4f)\n", cls, vertical ? "vertical" : "crosslevel",
+              w.segments, nu, lo, hi, tested, 100 * coverage, mean_ratio, sd_ratio, std::sqrt(2.0 / nu));
+  ASSERT_GT(tested, 1000u);  // the band spans 1 350 bins at this resolution
+  // 95 % expected inside; neighbouring Hann bins are correlated, which widens
+  // the spread of the count; 90 % is > 5 binomial standard deviations below 95 %.
+  EXPECT_GE(coverage, 0.90);
+  // The mean of ~1 350 ratios (each with sd sqrt(2/nu) = 0.145, ~900 independent)
+  // has sd ~0.005 plus <= 1.2 % bias at the lowest bins: 3 % is a wrong PSD level.
+  EXPECT_NEAR(mean_ratio, 1.0, 0.03);
+  // And the RMS of the record (one full period) is the band integral of the PSD:
+  // exact by Parseval on the 0.25 m grid; 1e-6 allows for at() reproducing
+  // the grid values only to ~1e-15 relative rounding and the sum's rounding.
+  double ms = 0;
+  for (double v : x) ms += v * v;
+  ms /= static_cast<double>(n);
+  EXPECT_NEAR(std::sqrt(ms / band_variance(t, vertical)), 1.0, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes4And6, FraPsdWelch,
+                         ::testing::Values(WelchCase{4, true}, WelchCase{4, false}, WelchCase{6, true},
+                                           WelchCase{6, false}),
+                         [](const auto& info) {
+                           return "Class" + std::to_string(info.param.track_class) +
+                                  (info.param.vertical ? "Vertical" : "Crosslevel");
+                         });
+
+TEST(FraPsd, SameSeedGivesTheSameProfileBitForBitAndAnotherSeedAnother) {
+  FraPsdOptions o;
+  o.track_class = 5;
+  o.repeat_length = 1000.0;  // small table: the check is about the phases
+  o.seed = 123;
+  const FraPsdTrack a(o), b(o);
+  o.seed = 124;
+  const FraPsdTrack c(o);
+  EXPECT_EQ(a.vertical_table(), b.vertical_table());
+  EXPECT_EQ(a.crosslevel_table(), b.crosslevel_table());
+  double diff = 0, rms = 0;
+  for (std::size_t j = 0; j < a.vertical_table().size(); ++j) {
+    diff = std::max(diff, std::abs(a.vertical_table()[j] - c.vertical_table()[j]));
+    rms += a.vertical_table()[j] * a.vertical_table()[j];
+  }
+  rms = std::sqrt(rms / static_cast<double>(a.vertical_table().size()));
+  for (double s : {0.0, 0.013, 17.5, 333.3, -40.0}) {
+    const auto p = a.at(s), q = b.at(s);
+    EXPECT_EQ(p.left_z, q.left_z);
+    EXPECT_EQ(p.right_z, q.right_z);
+    EXPECT_EQ(p.left_slope, q.left_slope);
+    EXPECT_EQ(p.right_slope, q.right_slope);
+  }
+  // Independent phases: the largest difference is of the order of the RMS.
+  EXPECT_GT(diff, 0.5 * rms);
+}
+
+TEST(FraPsd, SwitchingCrosslevelOffLeavesTheVerticalProfileUnchanged) {
+  FraPsdOptions o;
+  o.repeat_length = 1000.0;
+  const FraPsdTrack both(o);
+  o.crosslevel = false;
+  const FraPsdTrack vert(o);
+  EXPECT_EQ(both.vertical_table(), vert.vertical_table());
+  const auto p = vert.at(12.345);
+  EXPECT_EQ(p.left_z, p.right_z);  // no crosslevel: both rails the profile
+  o.crosslevel = true;
+  o.vertical = false;
+  const FraPsdTrack cross(o);
+  EXPECT_EQ(both.crosslevel_table(), cross.crosslevel_table());
+  const auto q = cross.at(12.345);
+  EXPECT_EQ(q.left_z, -q.right_z);
+}
+
+TEST(FraPsd, InvalidOptionsAreRejectedWithTheOptionsName) {
+  const std::vector<std::pair<std::string, std::function<void(FraPsdOptions&)>>> cases = {
+      {"track_class", [](FraPsdOptions& o) { o.track_class = 7; }},
+      {"safety_factor", [](FraPsdOptions& o) { o.safety_factor = 0; }},
+      {"min_wavelength", [](FraPsdOptions& o) { o.min_wavelength = -1; }},
+      {"max_wavelength", [](FraPsdOptions& o) { o.max_wavelength = 1.0; }},
+      {"grid_step", [](FraPsdOptions& o) { o.grid_step = 0.2; }},
+      {"repeat_length", [](FraPsdOptions& o) { o.repeat_length = 100.0; }},
+  };
+  for (const auto& [name, mutate] : cases) {
+    FraPsdOptions o;
+    mutate(o);
+    try {
+      FraPsdTrack t(o);
+      ADD_FAILURE() << name << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
