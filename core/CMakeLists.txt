@@ -4,6 +4,7 @@ add_library(railcar_core STATIC
   spec/diagnostics.cpp
   loader/toml_loader.cpp
   assembler/model.cpp
+  assembler/kernel_layout.cpp
   assembler/assembler.cpp
   kernel/force_kernel.cpp
   integrator/rk4.cpp

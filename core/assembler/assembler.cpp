@@ -1,5 +1,7 @@
 #include "core/assembler/assembler.hpp"
 
+#include "core/assembler/kernel_layout.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -15,20 +17,34 @@ struct BuiltBody {
   int start;
 };
 
-/// Appends one relative-coordinate row d = u_b - u_a to a batch, merging
-/// repeated DOFs (coefficients summed) and dropping zero sums.
-void add_row(ConnectorBatch& batch, const AxisCoefficients* a, int a_start, const AxisCoefficients* b, int b_start) {
+/// The coordinate d = u_b - u_a, merged with an identical one already in the
+/// table (same DOFs, same coefficients) or appended; repeated DOFs within it are
+/// summed and zero sums dropped. Returns its index.
+int add_coordinate(CoordinateTable& table, std::map<std::vector<std::pair<int, double>>, int>& known,
+                   const AxisCoefficients* a, int a_start, const AxisCoefficients* b, int b_start) {
   std::map<int, double> row;
   if (a)
     for (size_t k = 0; k < a->dof.size(); ++k) row[a_start + a->dof[k]] -= a->coeff[k];
   if (b)
     for (size_t k = 0; k < b->dof.size(); ++k) row[b_start + b->dof[k]] += b->coeff[k];
+  std::vector<std::pair<int, double>> terms;
   for (const auto& [dof, c] : row)
-    if (c != 0.0) {
-      batch.dof.push_back(dof);
-      batch.coeff.push_back(c);
-    }
-  batch.row_start.push_back(static_cast<int>(batch.dof.size()));
+    if (c != 0.0) terms.emplace_back(dof, c);
+  const auto it = known.find(terms);
+  if (it != known.end()) return it->second;
+  for (const auto& [dof, c] : terms) {
+    table.dof.push_back(dof);
+    table.coeff.push_back(c);
+  }
+  table.start.push_back(static_cast<int>(table.dof.size()));
+  known.emplace(terms, table.count);
+  return table.count++;
+}
+
+/// Connector types whose law reads the rate of its coordinate.
+bool reads_rate(ConnectorType t) {
+  return t == ConnectorType::viscous_damper || t == ConnectorType::slider_friction ||
+         t == ConnectorType::stucki_damper || t == ConnectorType::wheel_rail_contact;
 }
 
 const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
@@ -214,7 +230,15 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   for (int b : axle_bodies) m.axle_x.push_back(bodies[b].model.origin.x());
   m.rail_channels = 2 * static_cast<int>(axle_bodies.size());
 
-  // ---- Connectors into their batches.
+  // ---- Connectors into their batches, their coordinates into the shared table.
+  std::map<std::vector<std::pair<int, double>>, int> known_coordinates;
+  std::vector<char> rated(0);
+  auto coordinate = [&](const AxisCoefficients* ca, int sa, const AxisCoefficients* cb, int sb, ConnectorType t) {
+    const int c = add_coordinate(m.coords, known_coordinates, ca, sa, cb, sb);
+    rated.resize(m.coords.count, 0);
+    if (reads_rate(t)) rated[c] = 1;
+    return c;
+  };
   for (size_t t = 0; t < m.batches.size(); ++t) {
     m.batches[t].type = static_cast<ConnectorType>(t);
     m.batches[t].rows_per = (m.batches[t].type == ConnectorType::centreplate) ? 2 : 1;
@@ -229,12 +253,13 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     ConnectorBatch& batch = m.batches[static_cast<int>(c.entry->connector)];
     const PointKinematics ka = a->model.point(c.position);
     const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
+    const int bs = b ? b->start : 0;
     if (batch.type == ConnectorType::centreplate) {
-      add_row(batch, &ka.vertical, a->start, b ? &kb.vertical : nullptr, b ? b->start : 0);
-      add_row(batch, &ka.lateral, a->start, b ? &kb.lateral : nullptr, b ? b->start : 0);
+      batch.coord.push_back(coordinate(&ka.vertical, a->start, b ? &kb.vertical : nullptr, bs, batch.type));
+      batch.coord.push_back(coordinate(&ka.lateral, a->start, b ? &kb.lateral : nullptr, bs, batch.type));
     } else {
       const bool lateral = c.direction == "lateral";
-      add_row(batch, &axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, b ? b->start : 0);
+      batch.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, bs, batch.type));
     }
     int rail = -1;
     if (to_rail) {
@@ -264,6 +289,8 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     ++batch.count;
   }
 
+  m.coords.rated = rated;
+
   // ---- Initial state.
   m.q0 = Eigen::VectorXd::Zero(nq);
   for (const auto& [name, value] : spec.initial_state) {
@@ -276,6 +303,8 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     m.q0(k) = value;
   }
   if (!diag.ok()) return std::nullopt;
+  // The listing lag moves mass terms to the right-hand side; exact numerics keeps them in M.
+  lay_out_kernel(m, m.numerics == Numerics::listing ? lag : Eigen::MatrixXd::Zero(nq, nq));
   return m;
 }
 

@@ -24,7 +24,10 @@ Data::Data(const Model& m)
       Q(m.nq, 0.0),
       Qi(m.ni, 0.0),
       qddi(m.ni, 0.0),
-      qdd(m.nq, 0.0) {
+      qdd(m.nq, 0.0),
+      coord_x(m.coords.count, 0.0),
+      coord_v(m.coords.count, 0.0),
+      coord_f(m.coords.count, 0.0) {
   for (size_t t = 0; t < force.size(); ++t) force[t].assign(m.batches[t].count * m.batches[t].rows_per, 0.0);
 }
 

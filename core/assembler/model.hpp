@@ -17,18 +17,70 @@ namespace railcar {
 
 enum class Numerics { exact, listing };
 
-/// One batch per connector type: structure of arrays. Connector i has rows
-/// i*rows_per .. i*rows_per + rows_per - 1 (centreplate: vertical then lateral);
-/// row r's relative coordinate is d = sum_{k in [row_start[r], row_start[r+1])}
-/// coeff[k] * q[dof[k]] (+ rail_z[rail[i]] for wheel/rail), and its generalised
-/// force is Q[dof[k]] -= coeff[k] * F (F acts +F on body a, -F on body b).
+/// The relative coordinates the connectors measure, shared: coordinate c is
+///   d_c = sum_{k in [start[c], start[c+1])} coeff[k] * q[dof[k]]
+/// (+ a rail input for wheel/rail contacts). Connectors across the same two
+/// points share one coordinate, as the listing computes DBSR1V once for the
+/// spring, clearance spring, Stucki damper and friction of a suspension group;
+/// the kernel evaluates each coordinate (and its rate where a connector needs
+/// it) once, sums the connectors' forces per coordinate and scatters each sum
+/// once: Q[dof[k]] -= coeff[k] * F_c (F acts +F on body a, -F on body b).
+struct CoordinateTable {
+  int count = 0;
+  std::vector<int> start{0};
+  std::vector<int> dof;
+  std::vector<double> coeff;
+  std::vector<char> rated;  // per coordinate: some connector reads its rate
+};
+
+/// What the force kernel reads beyond the connector batches, compiled once by
+/// lay_out_kernel (core/assembler/kernel_layout.cpp) from the coordinate table,
+/// T, the mass blocks and the body terms, so that an evaluation is a few flat
+/// loops in the reduced (independent) coordinates.
+struct KernelLayout {
+  /// Coordinates [begin, end) with `width` terms each, their terms from offset
+  /// `term` of CoordinateTable::dof/coeff. Coordinates are ordered rated first,
+  /// then by width, so that each run is one loop of known width.
+  struct Group {
+    int begin, end, width, term;
+  };
+  std::vector<Group> position_groups;  // every coordinate
+  std::vector<Group> rate_groups;      // the rated ones
+
+  /// Generalised connector forces on the independent DOFs, (J T)^T with the
+  /// bodies' load scales folded in: for force row r, Qi[force_dof[r]] -=
+  /// sum of coeff * f[coord] over its terms. Rows are ordered by number of
+  /// terms; each run of equal width is one group (begin, end: rows; term: offset).
+  std::vector<int> force_dof, force_coord;
+  std::vector<double> force_coeff;
+  std::vector<Group> force_groups;
+
+  /// Body terms, reduced: Qi[j] = gravity[j] + sum of body_coef * y[body_state]
+  /// over the entries with body_row j (modal stiffness on q, damping on qd, through T^T).
+  std::vector<double> gravity;
+  std::vector<int> body_row, body_state;
+  std::vector<double> body_coef;
+
+  /// `listing` numerics, reduced: Qi[lag_row] -= lag_coef * qdd_prev[lag_col];
+  /// lag_cols lists the full DOFs whose accelerations must be kept.
+  std::vector<int> lag_row, lag_col, lag_cols;
+  std::vector<double> lag_coef;
+
+  /// Reduced mass solve: 1x1 blocks as a diagonal (independent DOF, its full
+  /// DOF, 1/m), larger blocks as dense inverses (row-major, from dense_inv_start).
+  std::vector<int> diag_dof, diag_full;
+  std::vector<double> diag_inv;
+  std::vector<int> dense_start{0}, dense_dof, dense_inv_start;
+  std::vector<double> dense_inv;
+};
+
+/// One batch per connector type: structure of arrays. Connector i reads
+/// coordinate coord[i * rows_per + r] for its row r (centreplate: vertical then lateral).
 struct ConnectorBatch {
   ConnectorType type = ConnectorType::count;
   int count = 0;
   int rows_per = 1;
-  std::vector<int> row_start{0};
-  std::vector<int> dof;
-  std::vector<double> coeff;
+  std::vector<int> coord;                    // per row
   std::vector<int> rail;                     // rail channel per connector, -1 if none
   std::array<std::vector<double>, 4> param;  // per connector, meaning per type (see force_kernel.cpp)
   std::vector<int> law;                      // ClearanceLaw per connector
@@ -65,6 +117,8 @@ struct Model {
   std::vector<int> lag_row, lag_col;
   std::vector<double> lag_value;
 
+  CoordinateTable coords;
+  KernelLayout kernel;
   std::array<ConnectorBatch, static_cast<int>(ConnectorType::count)> batches;
   int slider_count = 0;
 
@@ -91,6 +145,7 @@ struct Data {
   std::vector<double> qdd_prev;    // previous evaluation's accelerations (listing lag)
   std::vector<double> rail_z, rail_zd;
   std::vector<double> Q, Qi, qddi, qdd;  // scratch
+  std::vector<double> coord_x, coord_v, coord_f;  // per coordinate: value, rate, summed force
   std::array<std::vector<double>, static_cast<int>(ConnectorType::count)> force;  // per row, last evaluation
 
   explicit Data(const Model& m);

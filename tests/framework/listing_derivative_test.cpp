@@ -52,8 +52,11 @@ std::vector<double> acceleration_magnitude(const Model& m, const Data& d, const 
   std::vector<double> Q(m.nq, 0.0), Qi(m.ni, 0.0), qi(m.ni, 0.0), out(m.nq, 0.0);
   for (size_t t = 0; t < m.batches.size(); ++t) {
     const ConnectorBatch& b = m.batches[t];
-    for (int r = 0; r < b.count * b.rows_per; ++r)
-      for (int k = b.row_start[r]; k < b.row_start[r + 1]; ++k) Q[b.dof[k]] += std::abs(b.coeff[k] * d.force[t][r]);
+    for (int r = 0; r < b.count * b.rows_per; ++r) {
+      const int c = b.coord[r];
+      for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
+        Q[m.coords.dof[k]] += std::abs(m.coords.coeff[k] * d.force[t][r]);
+    }
   }
   for (int k = 0; k < m.nq; ++k)
     Q[k] = Q[k] * m.load_scale[k] + std::abs(m.gravity_force[k]) + std::abs(m.stiffness[k] * y[k]) +
