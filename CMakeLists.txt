@@ -24,8 +24,45 @@ find_package(benchmark REQUIRED)
 
 enable_testing()
 
+# ---- The plugin API (include/railcar/): all a plugin needs (docs/plugins.md).
+include(GNUInstallDirs)
+add_library(railcar_plugin_api INTERFACE)
+add_library(railcar::plugin_api ALIAS railcar_plugin_api)
+target_include_directories(railcar_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Boost.DLL's aliases; std::filesystem instead of boost_filesystem (Boost.DLL is then header-only).
+target_link_libraries(railcar_plugin_api INTERFACE Boost::headers)
+target_compile_definitions(railcar_plugin_api INTERFACE BOOST_DLL_USE_STD_FS)
+set_target_properties(railcar_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+include(cmake/railcar_plugin.cmake)
+# Where the build tree's plugins go and where they are installed; the host
+# searches both (core/plugins/plugin_registry.hpp).
+set(RAILCAR_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/railcar/plugins)
+set(RAILCAR_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/${RAILCAR_PLUGIN_INSTALL_DIR})
+
 add_subdirectory(core)
 add_subdirectory(components)
+# The host side of plugins (and the track as a function of distance); links
+# itself into railcar_core.
+add_subdirectory(core/plugins)
 add_subdirectory(plugins)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+# Built-in components use the public schema header too.
+target_link_libraries(railcar_components PUBLIC railcar_plugin_api)
+
+# ---- Install: the railcar command, the public headers, the plugins (installed
+# by plugins/*/CMakeLists.txt) and a package config with railcar::plugin_api.
+install(TARGETS railcar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/railcar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS railcar_plugin_api EXPORT railcarTargets)
+set(RAILCAR_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/railcar)
+install(EXPORT railcarTargets NAMESPACE railcar:: DESTINATION ${RAILCAR_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/railcarConfig.cmake.in ${PROJECT_BINARY_DIR}/railcarConfig.cmake
+  INSTALL_DESTINATION ${RAILCAR_CMAKE_DIR} PATH_VARS RAILCAR_PLUGIN_INSTALL_DIR)
+# The plugin ABI must match exactly, so only the same version is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/railcarConfigVersion.cmake COMPATIBILITY ExactVersion)
+install(FILES ${PROJECT_BINARY_DIR}/railcarConfig.cmake ${PROJECT_BINARY_DIR}/railcarConfigVersion.cmake
+  cmake/railcar_plugin.cmake DESTINATION ${RAILCAR_CMAKE_DIR})

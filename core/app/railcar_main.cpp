@@ -1,5 +1,8 @@
 // railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s]
 //             [--numerics listing|exact] [--out DIR]
+//             [--track NAME] [--track-param key=value]...
+// --track selects a plugin track generator (replacing the file's [rail]);
+// --track-param sets one of its parameters (docs/plugins.md).
 // Loads and assembles the car, runs it on the assembly's rail input, writes
 // DIR/ymax.csv (index,name,ymax,tmax) and DIR/history.csv (every 100 steps).
 // A hand parser for now; the command-line issue replaces it.
@@ -14,6 +17,7 @@
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/plugins/plugin_registry.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
 
@@ -22,7 +26,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* kUsage =
-    "usage: railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s] [--numerics listing|exact] [--out DIR]\n";
+    "usage: railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s] [--numerics listing|exact] [--out DIR]\n"
+    "                  [--track NAME] [--track-param key=value]...\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -65,6 +70,7 @@ int main(int argc, char** argv) {
     const std::string file = args[1];
     std::string out_dir, numerics;
     double speed = 0, duration = 0, dt = 0;
+    railcar::LoadOptions load_options;
     for (size_t i = 2; i < args.size(); ++i) {
       const std::string& a = args[i];
       auto next = [&]() {
@@ -75,13 +81,15 @@ int main(int argc, char** argv) {
       else if (a == "--duration") duration = positive(a, next());
       else if (a == "--dt") dt = positive(a, next());
       else if (a == "--out") out_dir = next();
+      else if (a == "--track") load_options.track = next();
+      else if (a == "--track-param") load_options.track_params.push_back(next());
       else if (a == "--numerics") {
         numerics = next();
         if (numerics != "listing" && numerics != "exact") throw UsageError("--numerics: expected listing or exact");
       } else throw UsageError("unknown option '" + a + "'");
     }
 
-    railcar::LoadResult loaded = railcar::load_assembly(file);
+    railcar::LoadResult loaded = railcar::load_assembly(file, load_options);
     if (!loaded.ok()) {
       std::fputs(loaded.diagnostics.text().c_str(), stderr);
       return 1;
@@ -91,6 +99,15 @@ int main(int argc, char** argv) {
     if (duration > 0) spec.solver.duration = duration;
     if (dt > 0) spec.solver.step = dt;
     if (!numerics.empty()) spec.solver.numerics = numerics;
+    // Until the force kernel calls plugin connector laws (core/plugins/plugin_connectors.hpp),
+    // refuse them rather than run a car without them.
+    for (const auto& pc : spec.plugin_connectors) {
+      railcar::Diagnostics pd;
+      pd.error(pc.base.pos, "connector '" + pc.base.name + "'",
+               pc.law->label() + ": the force kernel does not evaluate plugin connectors yet");
+      std::fputs(pd.text().c_str(), stderr);
+    }
+    if (!spec.plugin_connectors.empty()) return 1;
     railcar::Diagnostics diag;
     const auto model = railcar::assemble(spec, diag);
     if (!model) {
@@ -98,7 +115,17 @@ int main(int argc, char** argv) {
       return 1;
     }
     const railcar::Model& m = *model;
-    auto rail = railcar::make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step);
+    std::unique_ptr<railcar::RailInput> rail;
+    if (spec.rail.generator.empty()) {
+      rail = railcar::make_rail_input(spec, m);
+    } else {
+      try {  // its messages start with the generator key's file:line:col
+        rail = railcar::make_rail_input(spec, m);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 1;
+      }
+    }
 
     const std::vector<std::string> names = railcar::state_names(m);
     std::ostringstream hist;
@@ -130,8 +157,9 @@ int main(int argc, char** argv) {
       write_atomically(fs::path(out_dir) / "history.csv", hist.str());
     }
     const int roll = m.dof("carbody.roll");
+    const std::string rail_name = spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
     std::printf("railcar: %s, %d DOFs, %s numerics, rail %s\n", file.c_str(), m.nq, spec.solver.numerics.c_str(),
-                spec.rail.type.c_str());
+                rail_name.c_str());
     std::printf("  speed %g m/s, step %g s, duration %g s (%ld steps), wall %.3f s\n", spec.solver.speed,
                 spec.solver.step, spec.solver.duration, res.steps, res.wall_seconds);
     if (roll >= 0) std::printf("  max carbody roll %+.5f rad at t = %.4f s\n", res.ymax[roll], res.tmax[roll]);

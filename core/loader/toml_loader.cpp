@@ -1,8 +1,13 @@
 #include "core/loader/toml_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <set>
 #include <toml++/toml.h>
+
+#include "core/plugins/plugin_connectors.hpp"
+#include "core/plugins/plugin_registry.hpp"
 
 namespace railcar {
 
@@ -116,7 +121,7 @@ struct FileReader {
   /// Reads one [[body]], [[connector]] or [[constraint]] table. `offset` moves
   /// positions from the truck frame to the car frame; `suffix` renames.
   std::optional<ComponentSpec> component(const toml::table& t, ComponentKind kind, const Eigen::Vector3d& offset,
-                                         const std::string& suffix) {
+                                         const std::string& suffix, const PluginConnectorLaw** law_out = nullptr) {
     const char* kind_word = kind == ComponentKind::body ? "body" : kind == ComponentKind::connector ? "connector"
                                                                                                       : "constraint";
     ComponentSpec c;
@@ -135,14 +140,29 @@ struct FileReader {
     }
     const std::string type = type_node->as_string()->get();
     c.entry = find_component(type);
-    if (!c.entry || c.entry->schema->kind != kind) {
+    const ComponentSchema* found = c.entry && c.entry->schema->kind == kind ? c.entry->schema : nullptr;
+    if (!c.entry && kind == ComponentKind::connector) {
+      // Not built in: a plugin connector law of that name (loaded by name if needed).
+      try {
+        if (const PluginConnectorLaw* law = find_plugin_connector_law(type)) {
+          found = &law->schema;
+          if (law_out) *law_out = law;
+        }
+      } catch (const PluginError& e) {
+        diag.error(at(*type_node), subject, e.what());
+        return std::nullopt;
+      }
+    }
+    if (!found) {
       std::vector<std::string> names;
       for (const auto& e : component_registry())
         if (e.schema->kind == kind) names.push_back(e.schema->type);
+      if (kind == ComponentKind::connector)
+        for (const auto& n : plugin_registry().connector_law_names()) names.push_back(n);
       diag.error(at(*type_node), subject, "unknown " + std::string(kind_word) + " type '" + type + "'" + suggestion(type, names));
       return std::nullopt;
     }
-    const ComponentSchema& schema = *c.entry->schema;
+    const ComponentSchema& schema = *found;
 
     // Structural keys of this kind, then the schema's parameters and choices.
     std::vector<std::string> allowed = {"name", "type"};
@@ -154,8 +174,7 @@ struct FileReader {
       if (schema.axes == ConnectorAxes::vertical_or_lateral) allowed.push_back("direction");
     }
     if (kind == ComponentKind::constraint) allowed.insert(allowed.end(), {"sideframe", "wheelsets"});
-    for (const auto& p : schema.parameters) allowed.push_back(p.key);
-    for (const auto& [key, words] : schema.choices) allowed.push_back(key);
+    add_schema_keys(schema, allowed);
     check_keys(t, subject, allowed);
 
     auto need = [&](const char* key) -> const toml::node* {
@@ -208,11 +227,26 @@ struct FileReader {
       }
     }
 
-    // Schema parameters: required present, numbers in range; choices among their words.
+    schema_values(t, schema, subject, c.pos, c.values);
+    return c;
+  }
+
+  static void add_schema_keys(const ComponentSchema& schema, std::vector<std::string>& allowed) {
+    for (const auto& p : schema.parameters) allowed.push_back(p.key);
+    for (const auto& [key, words] : schema.choices) allowed.push_back(key);
+    for (const auto& x : schema.texts) allowed.push_back(x.key);
+  }
+
+  /// The one validation of schema values, for components, plugin connector laws
+  /// and track generators alike: required keys present, numbers in range (and
+  /// whole where the schema says so), choices among their words, texts strings
+  /// (paths relative to the file holding the key); then the defaults.
+  void schema_values(const toml::table& t, const ComponentSchema& schema, const std::string& subject,
+                     const SourcePos& table_pos, ParameterValues& out) {
     for (const auto& p : schema.parameters) {
       const auto* n = t.get(p.key);
       if (!n) {
-        if (p.required()) diag.error(c.pos, subject, "missing required parameter '" + p.key + "' [" + p.unit + "]: " + p.doc);
+        if (p.required()) diag.error(table_pos, subject, "missing required parameter '" + p.key + "' [" + p.unit + "]: " + p.doc);
         continue;
       }
       const auto v = number(*n, subject, p.key);
@@ -222,12 +256,18 @@ struct FileReader {
                                         std::to_string(p.min) + ", " + std::to_string(p.max) + "] " + p.unit);
         continue;
       }
-      c.values.numbers[p.key] = *v;
+      if (p.integer && std::floor(*v) != *v) {
+        diag.error(at(*n), subject, "key '" + p.key + "': expected a whole number, got " + std::to_string(*v));
+        continue;
+      }
+      out.numbers[p.key] = *v;
     }
     for (const auto& [key, words] : schema.choices) {
       const auto* n = t.get(key);
       if (!n) continue;
-      const auto w = word(*n, subject, key);
+      std::optional<std::string> w;
+      if (const auto* b = n->as_boolean()) w = b->get() ? "true" : "false";  // `vertical = false`
+      else w = word(*n, subject, key);
       if (!w) continue;
       if (std::find(words.begin(), words.end(), *w) == words.end()) {
         std::string list;
@@ -235,10 +275,46 @@ struct FileReader {
         diag.error(at(*n), subject, "key '" + key + "': '" + *w + "' is not one of " + list);
         continue;
       }
-      c.values.words[key] = *w;
+      out.words[key] = *w;
     }
-    fill_defaults(schema, c.values);
-    return c;
+    for (const auto& x : schema.texts) {
+      const auto* n = t.get(x.key);
+      if (!n) {
+        if (!x.fallback) diag.error(table_pos, subject, "missing required parameter '" + x.key + "' (text): " + x.doc);
+        continue;
+      }
+      auto w = word(*n, subject, x.key);
+      if (!w) continue;
+      if (x.is_path) {
+        // Relative to the file holding the key; command-line values ("--track-param") to the working directory.
+        const std::string holder = at(*n).file;
+        const fs::path path(*w);
+        if (path.is_relative() && holder.rfind("--", 0) != 0) w = (fs::path(holder).parent_path() / path).string();
+      }
+      out.words[x.key] = *w;
+    }
+    fill_defaults(schema, out);
+  }
+
+  /// A validated connector of a plugin law: its parameters in schema order, then the law's own check.
+  void plugin_connector(ComponentSpec c, const PluginConnectorLaw& law, AssemblySpec& spec) {
+    PluginConnectorSpec pc;
+    bool complete = true;  // a missing required parameter is already reported
+    for (const auto& p : law.schema.parameters) {
+      const auto it = c.values.numbers.find(p.key);
+      complete = complete && it != c.values.numbers.end();
+      pc.params.push_back(complete ? it->second : 0.0);
+    }
+    try {
+      const std::string problem = complete ? law.check(pc.params) : "";
+      if (!problem.empty()) diag.error(c.pos, "connector '" + c.name + "'", problem);
+    } catch (const PluginError& e) {
+      diag.error(c.pos, "connector '" + c.name + "'", e.what());
+    }
+    c.entry = nullptr;
+    pc.base = std::move(c);
+    pc.law = &law;
+    spec.plugin_connectors.push_back(std::move(pc));
   }
 
   /// Reads the [[body]], [[connector]] and [[constraint]] arrays of `root`.
@@ -256,8 +332,13 @@ struct FileReader {
         continue;
       }
       for (const auto& el : *arr) {
-        auto c = component(*el.as_table(), kind, offset, suffix);
+        const PluginConnectorLaw* law = nullptr;
+        auto c = component(*el.as_table(), kind, offset, suffix, &law);
         if (!c) continue;
+        if (law) {
+          plugin_connector(std::move(*c), *law, spec);
+          continue;
+        }
         auto& list = kind == ComponentKind::body ? spec.bodies : kind == ComponentKind::connector ? spec.connectors
                                                                                                   : spec.constraints;
         list.push_back(std::move(*c));
@@ -283,14 +364,19 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
 
 /// `extends = "base.toml"`: the base is read first and this file's tables are
 /// merged over it (tables key by key, arrays such as [[truck]] replaced whole).
-void merge_into(toml::table& base, const toml::table& over) {
+/// Nodes are moved, not copied: a TOML++ copy loses the node's source position.
+/// `top`: an overlay's [rail] that names a `type` or `generator` replaces the
+/// base's whole (a new rail input; the base's keys belong to the old one).
+void merge_into(toml::table& base, toml::table& over, bool top = true) {
   for (auto&& [k, v] : over) {
     if (k.str() == "extends") continue;
     auto* bt = base.get_as<toml::table>(k.str());
-    if (bt && v.is_table())
-      merge_into(*bt, *v.as_table());
+    const bool new_rail = top && k.str() == "rail" && v.is_table() &&
+                          (v.as_table()->contains("type") || v.as_table()->contains("generator"));
+    if (bt && v.is_table() && !new_rail)
+      merge_into(*bt, *v.as_table(), false);
     else
-      base.insert_or_assign(k, v);
+      base.insert_or_assign(k, std::move(v));
   }
 }
 
@@ -342,11 +428,42 @@ void read_solver(FileReader& r, const toml::table& root, AssemblySpec& spec) {
 void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   const auto* t = root.get_as<toml::table>("rail");
   if (!t) return;
-  r.check_keys(*t, "rail", {"type", "track_class", "seed", "amplitude", "period"});
+  if (const auto* g = t->get("generator")) {
+    // A plugin track generator: the table's other keys are its parameters.
+    const auto name = r.word(*g, "rail", "generator");
+    if (!name) return;
+    spec.rail.generator = *name;
+    spec.rail.generator_pos = r.at(*g);
+    if (const auto* ty = t->get("type"))
+      r.diag.error(r.at(*ty), "rail", "key 'type': give either 'type' (a built-in rail input) or 'generator', not both");
+    const PluginTrackGenerator* gen = nullptr;
+    try {
+      gen = plugin_registry().generator(*name);
+    } catch (const PluginError& e) {
+      r.diag.error(r.at(*g), "rail", e.what());
+      return;
+    }
+    if (!gen) {
+      r.diag.error(r.at(*g), "rail", "unknown track generator '" + *name + "': no loaded plugin provides it and no " +
+                                         *name + ".so is on the plugin search path" +
+                                         suggestion(*name, plugin_registry().generator_names()));
+      return;
+    }
+    spec.rail.generator_entry = gen;
+    std::vector<std::string> allowed = {"generator", "start_distance"};
+    FileReader::add_schema_keys(gen->schema, allowed);
+    r.check_keys(*t, "rail", allowed);
+    if (const auto* n = t->get("start_distance"))
+      if (auto v = r.number(*n, "rail", "start_distance")) spec.rail.start_distance = *v;
+    r.schema_values(*t, gen->schema, "rail", r.at(*g), spec.rail.generator_values);
+    return;
+  }
+  r.check_keys(*t, "rail", {"type", "generator", "track_class", "seed", "amplitude", "period"});
   if (const auto* n = t->get("type"))
     if (auto w = r.word(*n, "rail", "type")) {
       if (*w != "listing_random" && *w != "harmonic" && *w != "flat")
-        r.diag.error(r.at(*n), "rail", "key 'type': '" + *w + "' is not one of listing_random, harmonic, flat");
+        r.diag.error(r.at(*n), "rail", "key 'type': '" + *w + "' is not one of listing_random, harmonic, flat "
+                                       "(plugin track generators: generator = \"NAME\")");
       else
         spec.rail.type = *w;
     }
@@ -363,32 +480,116 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
     if (auto v = r.number(*n, "rail", "period")) spec.rail.period = *v;
 }
 
+/// `[plugins] load = ["name", "../lib/libfoo.so"]`: libraries loaded before any
+/// type is resolved; names along the search path, paths relative to the file
+/// holding the key.
+void read_plugins(FileReader& r, const toml::table& root, AssemblySpec& spec) {
+  const auto* t = root.get_as<toml::table>("plugins");
+  if (!t) return;
+  r.check_keys(*t, "plugins", {"load"});
+  const auto* n = t->get("load");
+  if (!n) return;
+  const auto* arr = n->as_array();
+  if (!arr) {
+    r.diag.error(r.at(*n), "plugins", "key 'load': expected an array of library names or paths");
+    return;
+  }
+  for (const auto& el : *arr) {
+    const auto* str = el.as_string();
+    if (!str) {
+      r.diag.error(r.at(el), "plugins", "key 'load': expected a library name or path (a string)");
+      continue;
+    }
+    const fs::path holder(r.at(el).file);
+    try {
+      spec.plugin_libraries.push_back(plugin_registry().load(str->get(), holder.parent_path()));
+    } catch (const PluginError& e) {
+      r.diag.error(r.at(el), "plugins", e.what());
+    }
+  }
+}
+
+/// --track NAME and --track-param key=value (core/app): written into the [rail]
+/// table as if the file had them, with source positions "--track:1:C" and
+/// "--track-param:N:C" (N = which --track-param, C = the column in its text).
+void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& diag) {
+  if (!o.track.empty()) {
+    toml::table rail;
+    try {
+      rail = toml::parse("generator = \"" + o.track + "\"", std::string_view("--track"));
+    } catch (const toml::parse_error& e) {
+      diag.error({"--track", 1, 1}, "", "bad generator name '" + o.track + "'");
+      return;
+    }
+    root.insert_or_assign("rail", std::move(rail));
+  }
+  if (o.track_params.empty()) return;
+  if (!root.get_as<toml::table>("rail")) root.insert_or_assign("rail", toml::table{});
+  toml::table& rail = *root.get_as<toml::table>("rail");
+  for (size_t i = 0; i < o.track_params.size(); ++i) {
+    const std::string& kv = o.track_params[i];
+    const int line = static_cast<int>(i) + 1;
+    const size_t eq = kv.find('=');
+    const std::string key = kv.substr(0, eq);
+    const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (eq == std::string::npos || !bare) {
+      diag.error({"--track-param", line, 1}, "rail", "expected key=value, got '" + kv + "'");
+      continue;
+    }
+    // Lines before it make the parsed node's line the option's number.
+    const std::string pad(i, '\n');
+    toml::table one;
+    try {
+      one = toml::parse(pad + kv, std::string_view("--track-param"));
+    } catch (const toml::parse_error&) {
+      // Not a TOML value (a bare file name): the text itself, as a string.
+      std::string quoted;
+      for (char ch : kv.substr(eq + 1)) quoted += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+      try {
+        one = toml::parse(pad + key + "=\"" + quoted + "\"", std::string_view("--track-param"));
+      } catch (const toml::parse_error&) {
+        diag.error({"--track-param", line, 1}, "rail", "cannot read '" + kv + "'");
+        continue;
+      }
+    }
+    for (auto&& [k, v] : one) rail.insert_or_assign(k, std::move(v));  // a copy would lose the source position
+  }
+  if (!rail.get("generator"))
+    diag.error({"--track-param", 1, 1}, "rail", "--track-param needs a track generator (--track NAME or [rail] generator)");
+}
+
 void check_unique_names(AssemblySpec& spec, Diagnostics& diag) {
   std::map<std::string, const ComponentSpec*> seen;
+  auto add = [&](const ComponentSpec& c) {
+    const auto [it, fresh] = seen.emplace(c.name, &c);
+    if (!fresh)
+      diag.error(c.pos, "'" + c.name + "'",
+                 "duplicate name (first defined at " + it->second->pos.file + ":" +
+                     std::to_string(it->second->pos.line) + ")");
+  };
   for (const auto* list : {&spec.bodies, &spec.connectors, &spec.constraints})
-    for (const auto& c : *list) {
-      const auto [it, fresh] = seen.emplace(c.name, &c);
-      if (!fresh)
-        diag.error(c.pos, "'" + c.name + "'",
-                   "duplicate name (first defined at " + it->second->pos.file + ":" +
-                       std::to_string(it->second->pos.line) + ")");
-    }
+    for (const auto& c : *list) add(c);
+  for (const auto& pc : spec.plugin_connectors) add(pc.base);
 }
 
 }  // namespace
 
-LoadResult load_assembly(const fs::path& car_file) {
+LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   LoadResult out;
   Diagnostics& diag = out.diagnostics;
   AssemblySpec& spec = out.spec;
   spec.file = car_file.string();
   auto root = parse_with_extends(car_file, diag, {}, 0);
   if (!root) return out;
+  apply_track_options(*root, options, diag);
 
   FileReader car{spec.file, {}, diag};
   car.check_keys(*root, "", {"car", "parameters", "solver", "rail", "options", "initial_state", "body", "truck",
-                             "connector", "constraint", "extends"});
+                             "connector", "constraint", "extends", "plugins"});
   car.read_parameters(*root);
+  read_plugins(car, *root, spec);  // first: plugins provide types used below
   if (const auto* d = root->get_as<toml::table>("car")) {
     car.check_keys(*d, "car", {"description"});
     if (const auto* s = d->get_as<std::string>("description")) spec.description = s->get();
@@ -444,11 +645,12 @@ LoadResult load_assembly(const fs::path& car_file) {
     if (const auto* omit = opts->get_as<toml::array>("omit_types"))
       for (const auto& el : *omit) {
         const auto* s = el.as_string();
-        if (!s || !find_component(s->get())) {
+        if (!s || (!find_component(s->get()) && !plugin_registry().find_connector_law(s->get()))) {
           diag.error(pos_of(el.source(), spec.file), "options", "key 'omit_types': unknown component type");
           continue;
         }
         std::erase_if(spec.connectors, [&](const ComponentSpec& c) { return c.type() == s->get(); });
+        std::erase_if(spec.plugin_connectors, [&](const PluginConnectorSpec& c) { return c.law->type == s->get(); });
       }
   }
   check_unique_names(spec, diag);

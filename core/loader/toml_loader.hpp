@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/spec/assembly_spec.hpp"
 
@@ -15,7 +17,17 @@ struct LoadResult {
   bool ok() const { return diagnostics.ok(); }
 };
 
-LoadResult load_assembly(const std::filesystem::path& car_file);
+/// Command-line overrides of the file (core/app): `--track NAME` replaces the
+/// [rail] table by `generator = NAME`; each `--track-param key=value` sets one
+/// key of [rail] (a TOML value, or else the text as a string). Both are
+/// validated with the file, their positions given as `--track:1:col` and
+/// `--track-param:N:col` (N = the option's number, col the column in key=value).
+struct LoadOptions {
+  std::string track;
+  std::vector<std::string> track_params;
+};
+
+LoadResult load_assembly(const std::filesystem::path& car_file, const LoadOptions& options = {});
 
 /// Edit distance, for "did you mean" suggestions.
 int edit_distance(const std::string& a, const std::string& b);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/rail/profile_rail.hpp"
 #include "term_track.hpp"
 
 namespace railcar {
@@ -47,6 +48,11 @@ std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m,
   o.amplitude = rail.amplitude;
   o.period = rail.period;
   return std::make_unique<ReferenceTrack>(std::make_unique<term::HarmonicTrack>(p, speed, o));
+}
+
+std::unique_ptr<RailInput> make_rail_input(const AssemblySpec& spec, const Model& m) {
+  if (!spec.rail.generator.empty()) return make_generator_rail(spec.rail, spec.solver, m.axle_x);
+  return make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step);
 }
 
 }  // namespace railcar

@@ -19,4 +19,9 @@ namespace railcar {
 /// (naming the problem) if the layout cannot carry it.
 std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m, double speed, double step);
 
+/// The run's rail input: a plugin track generator if spec.rail.generator is set
+/// (core/rail/profile_rail.hpp, with the solver's speed, step, duration and
+/// numerics), otherwise the built-in `type` above.
+std::unique_ptr<RailInput> make_rail_input(const AssemblySpec& spec, const Model& m);
+
 }  // namespace railcar

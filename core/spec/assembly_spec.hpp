@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,16 @@ struct ComponentSpec {
   const std::string& type() const { return entry->schema->type; }
 };
 
+struct PluginConnectorLaw;    // core/plugins/plugin_registry.hpp
+struct PluginTrackGenerator;  // core/plugins/plugin_registry.hpp
+
+/// A [[connector]] whose type is a plugin connector law (core/plugins/plugin_connectors.hpp).
+struct PluginConnectorSpec {
+  ComponentSpec base;  // as a built-in connector's, but entry == nullptr
+  const PluginConnectorLaw* law = nullptr;
+  std::vector<double> params;  // in the law's schema order, defaults filled in
+};
+
 struct SolverSpec {
   std::string numerics = "exact";  // "exact" | "listing"
   double gravity = 9.80665;        // [m/s^2]; the listing's GRAV is 9.8055
@@ -40,16 +51,27 @@ struct SolverSpec {
 };
 
 struct RailSpec {
-  std::string type = "flat";  // "listing_random" | "harmonic" | "flat"
+  std::string type = "flat";  // "listing_random" | "harmonic" | "flat" (the reference port's inputs)
   int track_class = 4;
   double seed = .08786786;
   double amplitude = 0.0127, period = 23.7744;  // harmonic [m]
+  // `generator = "NAME"`: a plugin track generator instead of `type`
+  // (core/rail/profile_rail.hpp); its parameters are the table's other keys.
+  std::string generator;  // empty: none
+  const PluginTrackGenerator* generator_entry = nullptr;
+  ParameterValues generator_values;  // validated by its schema, defaults filled in
+  SourcePos generator_pos;           // of the `generator` key, for run-time errors
+  // s_0 [m]: the lead axle's distance along the profile at t = 0; default
+  // x_lead - x_rear, so that the rear axle starts at s = 0.
+  std::optional<double> start_distance;
 };
 
 struct AssemblySpec {
   std::string file;
   std::string description;
   std::vector<ComponentSpec> bodies, connectors, constraints;
+  std::vector<PluginConnectorSpec> plugin_connectors;  // core/plugins/plugin_connectors.hpp
+  std::vector<std::string> plugin_libraries;           // files loaded for [plugins] load
   SolverSpec solver;
   RailSpec rail;
   std::map<std::string, double> initial_state;  // DOF name -> position [m or rad]

@@ -1,7 +1,8 @@
 // A rail input as a function of distance along the track: what a track-input
 // generator provides. Each wheelset samples it at its own position
 // s_i(t) = s_0 + V t - x_i, so the transport lag between wheelsets follows from
-// the geometry, and one profile serves every wheelset.
+// the geometry, and one profile serves every wheelset. Part of the plugin ABI
+// (include/railcar/plugin.hpp): a change here needs a new kAbiVersion.
 #pragma once
 
 #include <limits>
@@ -24,6 +25,19 @@ class RailProfile {
   /// may throw std::out_of_range. Generators defined everywhere keep the defaults.
   virtual double first_s() const { return -std::numeric_limits<double>::infinity(); }
   virtual double last_s() const { return std::numeric_limits<double>::infinity(); }
+
+  /// Sampled generators only (term_random): the profile is a sequence of samples
+  /// k = 1..sample_count() at s = (k - 1) sample_spacing(), and listing_sample(k)
+  /// returns sample k exactly as the generator computed it, with the rails'
+  /// time rates [m/s] (not slopes) in the *_slope fields. `listing` numerics use
+  /// it to reproduce the listing's index pattern (core/rail/profile_rail.hpp).
+  /// Generators that are not sampled keep the defaults (0 samples).
+  virtual long sample_count() const { return 0; }
+  virtual double sample_spacing() const { return 0.0; }
+  virtual RailPoint listing_sample(long k) const {
+    (void)k;
+    return {};
+  }
 };
 
 }  // namespace railcar

@@ -2,3 +2,9 @@
 add_library(railcar_harmonic STATIC harmonic.cpp)
 target_include_directories(railcar_harmonic PUBLIC ${PROJECT_SOURCE_DIR}/plugins ${PROJECT_SOURCE_DIR}/include)
 set_target_properties(railcar_harmonic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden visibility: linked into the plugin below, which must export only its two aliases.
+set_target_properties(railcar_harmonic PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+railcar_add_plugin(railcar_plugin_harmonic harmonic_plugin.cpp)
+target_link_libraries(railcar_plugin_harmonic PRIVATE railcar_harmonic)
+set_target_properties(railcar_plugin_harmonic PROPERTIES OUTPUT_NAME harmonic LIBRARY_OUTPUT_DIRECTORY ${RAILCAR_PLUGIN_BUILD_DIR})
+install(TARGETS railcar_plugin_harmonic LIBRARY DESTINATION ${RAILCAR_PLUGIN_INSTALL_DIR})

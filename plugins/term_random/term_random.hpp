@@ -74,7 +74,14 @@ class TermRandomTrack : public RailProfile {
   /// Throws std::out_of_range for k outside [1, samples()].
   RailSample sample(long k) const;
   long samples() const { return static_cast<long>(n_); }
-  double sample_spacing() const { return ds_; }  // ds = V DT [m]
+  double sample_spacing() const override { return ds_; }  // ds = V DT [m]
+  /// RailProfile's sampled interface: samples() and sample(k) with YLD, YRD
+  /// in the *_slope fields (they are time rates [m/s]).
+  long sample_count() const override { return samples(); }
+  RailPoint listing_sample(long k) const override {
+    const RailSample r = sample(k);
+    return {r.YL, r.YLD, r.YR, r.YRD};
+  }
   const ShapeFilter& filter() const { return filter_; }
   const TermRandomOptions& options() const { return o_; }
 

@@ -1,0 +1,238 @@
+#include "core/plugins/plugin_registry.hpp"
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <cstdlib>
+#include <set>
+
+#include "components/registry.hpp"
+
+namespace railcar {
+
+namespace fs = std::filesystem;
+
+/// One loaded library. `library` is declared first so that it is unloaded last,
+/// after the manifest (whose strings and schemas the plugin built) is gone.
+struct LoadedPlugin {
+  boost::dll::shared_library library;
+  std::string file;
+  plugin::Manifest manifest;
+  std::string label() const {
+    return "plugin '" + manifest.plugin + "' " + manifest.version + " (" + file + ")";
+  }
+};
+
+namespace {
+
+/// Runs plugin code; any exception it throws becomes a PluginError naming `who`.
+/// The message is copied inside the handler, while the library (which may own
+/// the exception's type and text) is still loaded.
+template <class F>
+auto guarded(const std::string& who, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const PluginError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PluginError(who + ": " + e.what());
+  } catch (...) {
+    throw PluginError(who + ": threw an exception that is not a std::exception");
+  }
+}
+
+bool looks_like_path(const std::string& s) {
+  return s.find('/') != std::string::npos || (s.size() > 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+}
+
+}  // namespace
+
+std::string PluginTrackGenerator::label() const {
+  return "track generator '" + name + "' (" + plugin + ", " + library + ")";
+}
+
+std::shared_ptr<const RailProfile> PluginTrackGenerator::make(const ParameterValues& values,
+                                                              const plugin::RunContext& run) const {
+  std::unique_ptr<RailProfile> p = guarded(label(), [&] { return entry->make(values, run); });
+  if (!p) throw PluginError(label() + ": made no profile");
+  // The library stays loaded as long as the profile: its vtable and destructor live there.
+  std::shared_ptr<const LoadedPlugin> keep = owner;
+  return std::shared_ptr<const RailProfile>(p.release(), [keep](const RailProfile* q) { delete q; });
+}
+
+std::string PluginConnectorLaw::label() const {
+  return "connector law '" + type + "' (" + plugin + ", " + library + ")";
+}
+
+std::string PluginConnectorLaw::check(const std::vector<double>& params) const {
+  if (!law->check) return "";
+  return guarded(label(), [&] { return law->check(params.data()); });
+}
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {}
+PluginRegistry::~PluginRegistry() = default;
+
+std::vector<fs::path> PluginRegistry::default_search_path() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("RAILCAR_PLUGIN_PATH")) {
+    std::string s = env;
+    size_t start = 0;
+    while (start <= s.size()) {
+      const size_t end = std::min(s.find(':', start), s.size());
+      if (end > start) dirs.emplace_back(s.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  // Installed: <prefix>/bin/railcar next to <prefix>/<libdir>/railcar/plugins.
+  std::error_code ec;
+  const fs::path program = boost::dll::program_location(ec);
+  if (!ec) dirs.push_back(program.parent_path().parent_path() / RAILCAR_PLUGIN_INSTALL_DIR);
+  dirs.emplace_back(RAILCAR_PLUGIN_BUILD_DIR);
+  return dirs;
+}
+
+fs::path PluginRegistry::locate(const std::string& name) const {
+  for (const auto& dir : search_path_)
+    for (const std::string& file : {name + ".so", "lib" + name + ".so"}) {
+      std::error_code ec;
+      if (fs::is_regular_file(dir / file, ec)) return dir / file;
+    }
+  return {};
+}
+
+std::string PluginRegistry::load(const std::string& name_or_path, const fs::path& base_dir) {
+  fs::path file;
+  if (looks_like_path(name_or_path)) {
+    file = fs::path(name_or_path);
+    if (file.is_relative() && !base_dir.empty()) file = base_dir / file;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw PluginError("plugin library '" + file.string() + "': no such file");
+  } else {
+    file = locate(name_or_path);
+    if (file.empty()) {
+      std::string dirs;
+      for (const auto& d : search_path_) dirs += (dirs.empty() ? "" : ", ") + d.string();
+      throw PluginError("plugin library '" + name_or_path + "' not found: no " + name_or_path + ".so or lib" +
+                        name_or_path + ".so in " + (dirs.empty() ? "an empty search path" : dirs) +
+                        " (set RAILCAR_PLUGIN_PATH or give a path)");
+    }
+  }
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(file, ec);
+  const std::string shown = (ec ? file : canonical).string();
+  for (const auto& p : plugins_)
+    if (p->file == shown) return shown;  // already loaded: nothing to do
+
+  auto lp = std::make_shared<LoadedPlugin>();
+  lp->file = shown;
+  try {
+    // Local visibility: the plugin's symbols never satisfy another library's
+    // references; now: unresolved symbols fail here, not in the middle of a run.
+    lp->library.load(fs::path(shown), boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
+  } catch (const std::exception& e) {
+    throw PluginError("plugin library '" + shown + "': cannot load: " + e.what());
+  }
+  // The ABI version first, before any plugin code runs.
+  if (!lp->library.has(plugin::kAbiVersionAlias))
+    throw PluginError("plugin library '" + shown + "': not a railcar plugin (it exports no '" +
+                      plugin::kAbiVersionAlias + "'; build it with RAILCAR_PLUGIN, docs/plugins.md)");
+  const std::uint32_t abi = lp->library.get_alias<const std::uint32_t>(plugin::kAbiVersionAlias);
+  if (abi != plugin::kAbiVersion)
+    throw PluginError("plugin library '" + shown + "': plugin ABI version " + std::to_string(abi) +
+                      ", but this railcar needs ABI version " + std::to_string(plugin::kAbiVersion) +
+                      " (rebuild the plugin against this railcar)");
+  if (!lp->library.has(plugin::kManifestAlias))
+    throw PluginError("plugin library '" + shown + "': exports no '" + plugin::kManifestAlias + "'");
+  auto& manifest_fn = lp->library.get_alias<plugin::ManifestFunction>(plugin::kManifestAlias);
+  lp->manifest = guarded("plugin library '" + shown + "': manifest", [&] { return manifest_fn(); });
+  const plugin::Manifest& mf = lp->manifest;
+  const std::string who = lp->label();
+
+  // Check the whole manifest before registering any of it (all or nothing).
+  std::set<std::string> own;
+  auto claim = [&](const std::string& what, const std::string& name) {
+    if (name.empty()) throw PluginError(who + ": a " + what + " without a name");
+    if (!own.insert(name).second) throw PluginError(who + ": provides '" + name + "' twice");
+    if (find_component(name))
+      throw PluginError(who + ": " + what + " '" + name + "' collides with the built-in component type '" + name +
+                        "' (components/registry.cpp)");
+    if (const auto* g = find_generator(name))
+      throw PluginError(who + ": " + what + " '" + name + "' collides with " + g->label());
+    if (const auto* l = find_connector_law(name))
+      throw PluginError(who + ": " + what + " '" + name + "' collides with " + l->label());
+  };
+  for (const auto& g : mf.track_generators) {
+    claim("track generator", g.name);
+    if (!g.make) throw PluginError(who + ": track generator '" + g.name + "' has no factory (make)");
+  }
+  for (const auto& l : mf.connector_laws) {
+    claim("connector law", l.name);
+    if (!l.force) throw PluginError(who + ": connector law '" + l.name + "' has no force function");
+    if (l.memory_slots < 0) throw PluginError(who + ": connector law '" + l.name + "' has negative memory_slots");
+    if (!l.schema.choices.empty() || !l.schema.texts.empty())
+      throw PluginError(who + ": connector law '" + l.name + "': a law's parameters must be numbers (no choices or texts)");
+  }
+
+  const std::string plugin_name = "plugin '" + mf.plugin + "' " + mf.version;
+  for (const auto& g : mf.track_generators) {
+    PluginTrackGenerator e{g.name, shown, plugin_name, g.version, g.schema, &g, lp};
+    e.schema.type = g.name;
+    e.schema.kind = ComponentKind::track_generator;
+    generators_.push_back(std::move(e));
+  }
+  for (const auto& l : mf.connector_laws) {
+    PluginConnectorLaw e{l.name, shown, plugin_name, l.version, l.schema, &l, lp};
+    e.schema.type = l.name;
+    e.schema.kind = ComponentKind::connector;
+    e.schema.axes = ConnectorAxes::vertical_or_lateral;
+    laws_.push_back(std::move(e));
+  }
+  plugins_.push_back(std::move(lp));
+  return shown;
+}
+
+const PluginTrackGenerator* PluginRegistry::find_generator(const std::string& name) const {
+  for (const auto& g : generators_)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+const PluginConnectorLaw* PluginRegistry::find_connector_law(const std::string& type) const {
+  for (const auto& l : laws_)
+    if (l.type == type) return &l;
+  return nullptr;
+}
+
+const PluginTrackGenerator* PluginRegistry::generator(const std::string& name) {
+  if (const auto* g = find_generator(name)) return g;
+  if (name.empty() || looks_like_path(name) || locate(name).empty()) return nullptr;
+  load(name);
+  return find_generator(name);
+}
+
+const PluginConnectorLaw* PluginRegistry::connector_law(const std::string& type) {
+  if (const auto* l = find_connector_law(type)) return l;
+  if (type.empty() || looks_like_path(type) || locate(type).empty()) return nullptr;
+  load(type);
+  return find_connector_law(type);
+}
+
+std::vector<std::string> PluginRegistry::generator_names() const {
+  std::vector<std::string> v;
+  for (const auto& g : generators_) v.push_back(g.name);
+  return v;
+}
+
+std::vector<std::string> PluginRegistry::connector_law_names() const {
+  std::vector<std::string> v;
+  for (const auto& l : laws_) v.push_back(l.type);
+  return v;
+}
+
+PluginRegistry& plugin_registry() {
+  // Deliberately leaked: never destroyed, so no library is unloaded while
+  // anything made from it may still be alive (static destruction order).
+  static PluginRegistry* r = new PluginRegistry(PluginRegistry::default_search_path());
+  return *r;
+}
+
+}  // namespace railcar

@@ -1,0 +1,111 @@
+#include "core/rail/profile_rail.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/plugins/plugin_registry.hpp"
+
+namespace railcar {
+
+namespace {
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+}  // namespace
+
+ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector<double> axle_x, double speed,
+                         double step, double start_distance, bool listing_indices, std::string label)
+    : profile_(std::move(profile)), axle_x_(std::move(axle_x)), speed_(speed), step_(step), s0_(start_distance),
+      listing_(listing_indices && profile_->sample_count() > 0), label_(std::move(label)) {
+  if (axle_x_.empty()) throw std::invalid_argument(label_ + ": the car has no axle on the rails (no wheel_rail_contact)");
+  if (!(speed_ > 0)) throw std::invalid_argument(label_ + ": speed must be > 0 m/s");
+  for (double x : axle_x_) behind_.push_back(axle_x_.front() - x);
+  if (!listing_) return;
+  // The listing samples every DT = H/2; its NUMs are INT(TLAG / DT), TLAG = lag / VEL.
+  const double DT = step_ / 2.0;
+  const double ds = speed_ * DT;
+  if (!(std::abs(profile_->sample_spacing() - ds) <= 1e-12 * ds))  // the same product, up to rounding
+    throw std::invalid_argument(label_ + ": listing numerics need samples every V H / 2 = " + num(ds) +
+                                " m, the profile's are " + num(profile_->sample_spacing()) + " m apart");
+  for (double x : axle_x_) {
+    const double TLAG = (x - axle_x_.back()) / speed_;
+    k0_.push_back(std::max(1L, static_cast<long>(TLAG / DT)));
+  }
+  k_ = k0_;
+}
+
+long ProfileRail::last_index(double duration) const {
+  // Two updates per step; steps <= duration / H (time by repeated addition may add one).
+  const long steps = static_cast<long>(duration / step_) + 1;
+  return *std::max_element(k0_.begin(), k0_.end()) + 2 * steps;
+}
+
+void ProfileRail::update(double t, bool first_call, double* z, double* zd) {
+  const int n = static_cast<int>(axle_x_.size());
+  try {
+    if (listing_) {
+      if (first_call) k_ = k0_;
+      else
+        for (long& k : k_) ++k;
+      for (int i = 0; i < n; ++i) {
+        const RailPoint p = profile_->listing_sample(k_[i]);  // *_slope hold the time rates
+        z[2 * i] = p.right_z, zd[2 * i] = p.right_slope;
+        z[2 * i + 1] = p.left_z, zd[2 * i + 1] = p.left_slope;
+      }
+      return;
+    }
+    for (int i = 0; i < n; ++i) {
+      const RailPoint p = profile_->at(s0_ + speed_ * t - behind_[i]);
+      z[2 * i] = p.right_z, zd[2 * i] = speed_ * p.right_slope;
+      z[2 * i + 1] = p.left_z, zd[2 * i + 1] = speed_ * p.left_slope;
+    }
+  } catch (const std::exception& e) {
+    // Profile code runs in the plugin (still loaded: profile_ holds it).
+    throw std::runtime_error(label_ + " at t = " + num(t) + " s: " + e.what());
+  }
+}
+
+double start_distance(const RailSpec& rail, const std::vector<double>& axle_x) {
+  if (rail.start_distance) return *rail.start_distance;
+  return axle_x.empty() ? 0.0 : axle_x.front() - axle_x.back();
+}
+
+std::unique_ptr<RailInput> make_generator_rail(const RailSpec& rail, const SolverSpec& solver,
+                                               const std::vector<double>& axle_x) {
+  const SourcePos& at = rail.generator_pos;
+  const std::string where = at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: rail: ";
+  if (!rail.generator_entry) throw std::invalid_argument(where + "generator '" + rail.generator + "' not resolved");
+  const PluginTrackGenerator& g = *rail.generator_entry;
+  try {
+    if (axle_x.empty()) throw std::invalid_argument("the car has no axle on the rails (no wheel_rail_contact)");
+    plugin::RunContext ctx;
+    ctx.speed = solver.speed;
+    ctx.step = solver.step;
+    ctx.duration = solver.duration;
+    ctx.start_distance = start_distance(rail, axle_x);
+    ctx.axle_x = axle_x;
+    auto profile = g.make(rail.generator_values, ctx);
+    auto input = std::make_unique<ProfileRail>(profile, axle_x, ctx.speed, ctx.step, ctx.start_distance,
+                                               solver.numerics == "listing", g.label());
+    if (input->listing_indices()) {
+      const long need = input->last_index(ctx.duration);
+      if (profile->sample_count() < need)
+        throw std::invalid_argument("the profile has " + std::to_string(profile->sample_count()) +
+                                    " samples but the run needs " + std::to_string(need));
+    } else if (profile->first_s() > ctx.first_s() || profile->last_s() < ctx.last_s()) {
+      throw std::invalid_argument("the profile covers s = [" + num(profile->first_s()) + ", " +
+                                  num(profile->last_s()) + "] m but the run needs [" + num(ctx.first_s()) + ", " +
+                                  num(ctx.last_s()) + "] m");
+    }
+    return input;
+  } catch (const PluginError& e) {
+    throw PluginError(where + e.what());
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(where + g.label() + ": " + e.what());
+  }
+}
+
+}  // namespace railcar

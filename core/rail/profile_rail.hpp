@@ -1,0 +1,72 @@
+// The track as a function of distance (issue 4): a RailInput that samples one
+// RailProfile for every axle at its own position along the track,
+//
+//   s_i(t) = s_0 + V t - x_i,   x_i = x_lead - axle_x[i]   (>= 0),
+//
+// Model::axle_x being car-frame x (forward positive, front axle first): x_i is
+// axle i's distance behind the lead axle and s_0 is the lead axle's distance at
+// t = 0 (default x_lead - x_rear: the rear axle starts at s = 0, where
+// profiles begin). Channel 2i is axle i's right rail, 2i + 1 its left:
+// z = the profile's height, zd = V * slope (a wheel running at V sees the rail
+// move at V dz/ds). The transport lag between axles follows from the geometry,
+// for any layout.
+//
+// `listing` numerics with a sampled profile (RailProfile::sample_count() > 0,
+// term_random): the listing's four shape filters are one sequence seen with
+// index offsets, so instead of at(s) the rail reproduces the listing's pattern
+// by index: at the first call axle i takes sample
+//   k_i = max(1, INT((axle_x[i] - x_rear) / V / DT)),  DT = H / 2
+// (the listing's NUM1 = INT(TLAG1/DT) for the lead axle, ..., and one call for
+// the rear axle, RAILR2), and every later update (RK stages 2 and 4) advances
+// every k_i by one. Sample k is the rail at s = (k - 1) V DT, so this is the
+// same s_i(t) as above up to the truncation of the lags, with s_0 = x_lead -
+// x_rear. The profile must be sampled at V DT (term_random made by the run).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rail/rail_input.hpp"
+#include "core/spec/assembly_spec.hpp"
+#include "railcar/plugin.hpp"
+
+namespace railcar {
+
+class ProfileRail : public RailInput {
+ public:
+  /// `label` names the profile's source in error messages. `listing_indices`:
+  /// the listing's index pattern (requires a sampled profile with spacing V H / 2).
+  /// Throws std::invalid_argument for an empty axle list, V <= 0 or a sample spacing that
+  /// does not fit the listing pattern.
+  ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector<double> axle_x, double speed, double step,
+              double start_distance, bool listing_indices, std::string label);
+  void update(double t, bool first_call, double* z, double* zd) override;
+
+  bool listing_indices() const { return listing_; }
+  /// Listing pattern: each axle's current sample index.
+  const std::vector<long>& indices() const { return k_; }
+  /// Listing pattern: the largest index a run of `duration` reaches (for sizing checks).
+  long last_index(double duration) const;
+
+ private:
+  std::shared_ptr<const RailProfile> profile_;
+  std::vector<double> axle_x_, behind_;  // behind_[i] = x_lead - axle_x[i]
+  double speed_, step_, s0_;
+  bool listing_;
+  std::string label_;
+  std::vector<long> k_, k0_;
+};
+
+/// s_0 for a rail spec and axle layout: spec.start_distance or x_lead - x_rear.
+double start_distance(const RailSpec& rail, const std::vector<double>& axle_x);
+
+/// The rail input of a `[rail] generator`: makes the profile through the
+/// plugin with the run's context and checks that it covers the run (every
+/// axle, t in [0, duration]); throws std::runtime_error (PluginError or
+/// std::invalid_argument) whose message starts with the generator key's
+/// position, e.g. `car.toml:40:13: error: rail: track generator 'measured' (...): ...`.
+std::unique_ptr<RailInput> make_generator_rail(const RailSpec& rail, const SolverSpec& solver,
+                                               const std::vector<double>& axle_x);
+
+}  // namespace railcar

@@ -1,0 +1,48 @@
+// fra_psd as a plugin: FRA classes 1-6 from the Hamid and Yang PSDs.
+#include "fra_psd/fra_psd.hpp"
+#include "railcar/plugin.hpp"
+
+namespace {
+
+using namespace railcar;
+
+std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunContext&) {
+  fra_psd::FraPsdOptions o;
+  o.track_class = static_cast<int>(v.at("track_class"));
+  o.seed = static_cast<std::uint64_t>(v.at("seed"));
+  o.min_wavelength = v.at("min_wavelength");
+  o.max_wavelength = v.at("max_wavelength");
+  o.safety_factor = v.at("safety_factor");
+  o.grid_step = v.at("grid_step");
+  o.repeat_length = v.at("repeat_length");
+  o.vertical = v.word("vertical") == "true";
+  o.crosslevel = v.word("crosslevel") == "true";
+  return std::make_unique<fra_psd::FraPsdTrack>(o);  // periodic: defined for every s
+}
+
+plugin::Manifest manifest() {
+  const std::vector<std::string> yes_no = {"true", "false"};
+  plugin::TrackGenerator g;
+  g.name = "fra_psd";
+  g.version = "1.0";
+  g.schema = {"fra_psd", ComponentKind::track_generator,
+              "FRA track classes 1-6, vertical profile and crosslevel, from the one-sided Hamid and Yang PSDs "
+              "in m^2/(rad/m) with safety factor k, as a sum of cosines with seeded random phases over "
+              "[min_wavelength, max_wavelength]; periodic after repeat_length (docs/track-inputs.md).",
+              {integer_with_default("track_class", 4, 1, 6, "FRA class"),
+               integer_with_default("seed", 1, 0, 9007199254740992.0, "seeds std::mt19937_64 (whole numbers up to 2^53)"),
+               with_default("min_wavelength", "m", 1.5, 0.0, kInf, "shortest wavelength synthesised"),
+               with_default("max_wavelength", "m", 300.0, 0.0, kInf, "longest wavelength synthesised"),
+               with_default("safety_factor", "1", 0.25, 0.0, kInf, "k of the PSDs"),
+               with_default("grid_step", "m", 0.05, 0.0, kInf, "tabulation step h, <= min_wavelength / 10"),
+               with_default("repeat_length", "m", 10000.0, 0.0, kInf,
+                            "the profile repeats after L_p >= this (choose it longer than the run)")},
+              ConnectorAxes::vertical_or_lateral,
+              {{"vertical", yes_no}, {"crosslevel", yes_no}}};
+  g.make = &make;
+  return {"fra_psd", "1.0", {g}, {}};
+}
+
+}  // namespace
+
+RAILCAR_PLUGIN(manifest)
