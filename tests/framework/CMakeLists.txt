@@ -5,10 +5,13 @@ add_executable(railcar_framework_tests
   assembler_test.cpp
   listing_derivative_test.cpp
   listing_run_test.cpp
+  listing_run_b_test.cpp
+  doc_example_test.cpp
   assemblies_run_test.cpp)
 target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
                       GTest::gtest_main)
 target_compile_definitions(railcar_framework_tests PRIVATE
-  RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+  RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+  RAILCAR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 include(GoogleTest)
 gtest_discover_tests(railcar_framework_tests)
