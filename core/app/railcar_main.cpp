@@ -99,15 +99,6 @@ int main(int argc, char** argv) {
     if (duration > 0) spec.solver.duration = duration;
     if (dt > 0) spec.solver.step = dt;
     if (!numerics.empty()) spec.solver.numerics = numerics;
-    // Until the force kernel calls plugin connector laws (core/plugins/plugin_connectors.hpp),
-    // refuse them rather than run a car without them.
-    for (const auto& pc : spec.plugin_connectors) {
-      railcar::Diagnostics pd;
-      pd.error(pc.base.pos, "connector '" + pc.base.name + "'",
-               pc.law->label() + ": the force kernel does not evaluate plugin connectors yet");
-      std::fputs(pd.text().c_str(), stderr);
-    }
-    if (!spec.plugin_connectors.empty()) return 1;
     railcar::Diagnostics diag;
     const auto model = railcar::assemble(spec, diag);
     if (!model) {

@@ -1,6 +1,7 @@
 #include "core/assembler/assembler.hpp"
 
 #include "core/assembler/kernel_layout.hpp"
+#include "core/plugins/plugin_connectors.hpp"
 
 #include <algorithm>
 #include <map>
@@ -289,6 +290,28 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     ++batch.count;
   }
 
+  // ---- Plugin connectors: one-axis connectors like the built-ins, law through a pointer.
+  for (const auto& pc : spec.plugin_connectors) {
+    const ComponentSpec& c = pc.base;
+    const std::string subject = "connector '" + c.name + "'";
+    const BuiltBody* a = find_body(c.a, c.a_pos, subject);
+    const BuiltBody* b = c.b != "ground" ? find_body(c.b, c.b_pos, subject) : nullptr;
+    if (!a || (c.b != "ground" && !b)) continue;
+    const PointKinematics ka = a->model.point(c.position);
+    const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
+    const bool lateral = c.direction == "lateral";
+    PluginConnectorBatch& pb = m.plugin_connectors;
+    // The law may read the rate: mark the coordinate rated (reads_rate of an unknown law).
+    pb.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr,
+                                  b ? b->start : 0, ConnectorType::viscous_damper));
+    pb.params.insert(pb.params.end(), pc.params.begin(), pc.params.end());
+    pb.param_start.push_back(static_cast<int>(pb.params.size()));
+    pb.memory_start.push_back(pb.memory_start.back() + pc.law->law->memory_slots);
+    pb.force.push_back(pc.law->law->force);
+    pb.label.push_back(pc.law->label());
+    pb.names.push_back(c.name);
+    ++pb.count;
+  }
   m.coords.rated = rated;
 
   // ---- Initial state.

@@ -27,7 +27,9 @@ Data::Data(const Model& m)
       qdd(m.nq, 0.0),
       coord_x(m.coords.count, 0.0),
       coord_v(m.coords.count, 0.0),
-      coord_f(m.coords.count, 0.0) {
+      coord_f(m.coords.count, 0.0),
+      plugin_memory(m.plugin_connectors.memory_start.back(), 0.0),
+      plugin_force(m.plugin_connectors.count, 0.0) {
   for (size_t t = 0; t < force.size(); ++t) force[t].assign(m.batches[t].count * m.batches[t].rows_per, 0.0);
 }
 

@@ -88,6 +88,20 @@ struct ConnectorBatch {
   std::vector<std::string> names;            // for output and tests only
 };
 
+/// Connectors whose law comes from a plugin (core/plugins/plugin_connectors.hpp):
+/// evaluated after the built-in loops, once per instance, through the law's
+/// function pointer (MuJoCo style). Instance i reads coordinate coord[i],
+/// params [param_start[i], param_start[i+1]) and memory slots
+/// [memory_start[i], memory_start[i+1]) of Data::plugin_memory.
+struct PluginConnectorBatch {
+  int count = 0;
+  std::vector<int> coord, param_start{0}, memory_start{0};
+  std::vector<double> params;
+  std::vector<double (*)(const double*, double, double, double*)> force;
+  std::vector<std::string> label;  // type, plugin and library, for messages
+  std::vector<std::string> names;
+};
+
 struct Model {
   Numerics numerics = Numerics::exact;
   int nq = 0;  // full DOFs
@@ -120,6 +134,7 @@ struct Model {
   CoordinateTable coords;
   KernelLayout kernel;
   std::array<ConnectorBatch, static_cast<int>(ConnectorType::count)> batches;
+  PluginConnectorBatch plugin_connectors;
   int slider_count = 0;
 
   // Rail channels: 2 per axle (right, left), axles front to back.
@@ -146,6 +161,8 @@ struct Data {
   std::vector<double> rail_z, rail_zd;
   std::vector<double> Q, Qi, qddi, qdd;  // scratch
   std::vector<double> coord_x, coord_v, coord_f;  // per coordinate: value, rate, summed force
+  std::vector<double> plugin_memory;               // plugin connector laws' memory (zero at the start)
+  std::vector<double> plugin_force;                // per plugin connector, last evaluation
   std::array<std::vector<double>, static_cast<int>(ConnectorType::count)> force;  // per row, last evaluation
 
   explicit Data(const Model& m);

@@ -12,6 +12,7 @@ void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, d
     rail.update(t, true, d.rail_z.data(), d.rail_zd.data());
     std::fill(d.slip.begin(), d.slip.end(), 0.0);
     std::fill(d.qdd_prev.begin(), d.qdd_prev.end(), 0.0);
+    std::fill(d.plugin_memory.begin(), d.plugin_memory.end(), 0.0);
   }
   derivative(m, d, y, k1.data());
   for (int i = 0; i < n; ++i) ytemp[i] = y[i] + (h * k1[i]) / 2.0;

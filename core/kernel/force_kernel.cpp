@@ -1,6 +1,8 @@
 #include "core/kernel/force_kernel.hpp"
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "components/connectors/centreplate.hpp"
 #include "components/connectors/clearance_spring.hpp"
@@ -224,6 +226,24 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
       const double F = sidebearer_force(K[i], G[i], static_cast<ClearanceLaw>(b.law[i]), x[b.coord[i]]);
       out[i] = F;
       f[b.coord[i]] += F;
+    }
+  }
+
+  {  // Plugin connector laws, once per instance through the law's pointer.
+    const PluginConnectorBatch& pb = m.plugin_connectors;
+    double* mem = d.plugin_memory.data();
+    for (int i = 0; i < pb.count; ++i) {
+      const int c = pb.coord[i];
+      double F;
+      try {
+        F = pb.force[i](pb.params.data() + pb.param_start[i], x[c], v[c], mem + pb.memory_start[i]);
+      } catch (const std::exception& e) {
+        throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + e.what());
+      } catch (...) {
+        throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): unknown exception");
+      }
+      d.plugin_force[i] = F;
+      f[c] += F;
     }
   }
 

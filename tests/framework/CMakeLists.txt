@@ -7,6 +7,7 @@ add_executable(railcar_framework_tests
   listing_run_test.cpp
   listing_run_b_test.cpp
   doc_example_test.cpp
+  plugin_connector_test.cpp
   assemblies_run_test.cpp)
 target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
                       GTest::gtest_main)
@@ -14,4 +15,6 @@ target_compile_definitions(railcar_framework_tests PRIVATE
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
   RAILCAR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 include(GoogleTest)
+# The plugin connector test loads the hydraulic_damper plugin from the build tree.
+add_dependencies(railcar_framework_tests railcar_plugin_hydraulic_damper)
 gtest_discover_tests(railcar_framework_tests)

@@ -299,9 +299,13 @@ TEST(PluginRun, GeneratorErrorsAtRunTimeExitWithStatusOne) {
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR
                          "/listing_car.toml --duration 0.01 --track measured --track-param file=/no/such.csv"),
                  "/no/such.csv: error: cannot open file (option 'file')");
-  // Until the force kernel evaluates plugin connectors, refused rather than dropped.
-  expect_failure(railcar("run " + car_file("damper_run", std::string(kDamper) + "c2_compression = 2.0e3\n")),
-                 "the force kernel does not evaluate plugin connectors yet");
+}
+
+TEST(PluginRun, APluginConnectorRunsFromTheCommandLine) {
+  const Command c = railcar("run " + car_file("damper_run", std::string(kDamper) + "c2_compression = 2.0e3\n") +
+                            " --duration 0.05");
+  EXPECT_TRUE(c.exited);
+  EXPECT_EQ(c.status, 0) << c.err;
 }
 
 TEST(PluginRun, ShippedGeneratorsRunTheListingCar) {
