@@ -2,3 +2,9 @@
 add_executable(railcar_derivative_bench derivative_bench.cpp)
 target_link_libraries(railcar_derivative_bench PRIVATE railcar_core term_reference_lib benchmark::benchmark)
 target_compile_definitions(railcar_derivative_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+
+add_executable(railcar_run_bench run_bench.cpp)
+target_link_libraries(railcar_run_bench PRIVATE railcar_core railcar_reference_rail term_reference_lib benchmark::benchmark)
+target_compile_definitions(railcar_run_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+# The track plugins are loaded from the build tree at run time.
+add_dependencies(railcar_run_bench railcar_plugin_term_random railcar_plugin_fra_psd)

@@ -61,6 +61,35 @@ void write_atomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
+/// The short human summary: run conditions, carbody roll and bounce, the peak
+/// wheel/rail force over its static value, wall time.
+void print_summary(const std::string& file, const railcar::AssemblySpec& spec, const railcar::Model& m,
+                   const railcar::RunOutput& res) {
+  const std::string rail_name = spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+  std::printf("railcar: %s, %d DOFs, %s numerics, rail %s\n", file.c_str(), m.nq, spec.solver.numerics.c_str(),
+              rail_name.c_str());
+  std::printf("  speed %g m/s, step %g s, duration %g s (%ld steps)\n", spec.solver.speed, spec.solver.step,
+              spec.solver.duration, res.steps);
+  const int roll = m.dof("carbody.roll"), bounce = m.dof("carbody.vertical");
+  if (roll >= 0)
+    std::printf("  max carbody roll        %+.5f rad (%+.3f deg) at t = %.4f s\n", res.ymax[roll],
+                res.ymax[roll] * 180.0 / 3.14159265358979323846, res.tmax[roll]);
+  if (bounce >= 0)
+    std::printf("  max carbody bounce      %+.5f m from the initial state at t = %.4f s\n", res.ymax[bounce],
+                res.tmax[bounce]);
+  const auto& names = m.batch(railcar::ConnectorType::wheel_rail_contact).names;
+  if (!names.empty()) {
+    const double static_load = railcar::total_weight(m) / static_cast<double>(names.size());
+    size_t k = 0;
+    for (size_t i = 1; i < names.size(); ++i)
+      if (res.wheel_force_max[i] > res.wheel_force_max[k]) k = i;
+    std::printf("  peak wheel/rail force   %.3f x static (%.1f kN at %s; static %.1f kN = total weight / %zu)\n",
+                res.wheel_force_max[k] / static_load, res.wheel_force_max[k] / 1e3, names[k].c_str(),
+                static_load / 1e3, names.size());
+  }
+  std::printf("  wall time               %.3f s\n", res.wall_seconds);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -147,13 +176,10 @@ int main(int argc, char** argv) {
       write_atomically(fs::path(out_dir) / "ymax.csv", ymax.str());
       write_atomically(fs::path(out_dir) / "history.csv", hist.str());
     }
-    const int roll = m.dof("carbody.roll");
-    const std::string rail_name = spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
-    std::printf("railcar: %s, %d DOFs, %s numerics, rail %s\n", file.c_str(), m.nq, spec.solver.numerics.c_str(),
-                rail_name.c_str());
-    std::printf("  speed %g m/s, step %g s, duration %g s (%ld steps), wall %.3f s\n", spec.solver.speed,
-                spec.solver.step, spec.solver.duration, res.steps, res.wall_seconds);
-    if (roll >= 0) std::printf("  max carbody roll %+.5f rad at t = %.4f s\n", res.ymax[roll], res.tmax[roll]);
+    print_summary(file, spec, m, res);
+    if (!out_dir.empty())
+      std::printf("  wrote %s and %s\n", (fs::path(out_dir) / "ymax.csv").c_str(),
+                  (fs::path(out_dir) / "history.csv").c_str());
     return 0;
   } catch (const UsageError& e) {
     std::fprintf(stderr, "railcar: error: %s\n%s", e.what(), kUsage);

@@ -1,7 +1,9 @@
 #include "core/run/run.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/integrator/rk4.hpp"
 
@@ -19,6 +21,17 @@ std::vector<double> initial_state(const Model& m) {
   return y;
 }
 
+double total_weight(const Model& m) {
+  double w = 0.0;
+  const std::string suffix = ".vertical";
+  for (int k = 0; k < m.nq; ++k) {
+    const std::string& n = m.dof_names[k];
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      w -= m.gravity_force[k];
+  }
+  return w;
+}
+
 RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
               const std::function<void(double, const std::vector<double>&, const Data&)>& observer) {
   const auto start = std::chrono::steady_clock::now();
@@ -30,6 +43,9 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
   Rk4 rk4(n);
   const std::vector<double> y0 = initial_state(m);
   std::vector<double> y = y0;
+  const std::vector<double>& wheel = d.force[static_cast<int>(ConnectorType::wheel_rail_contact)];
+  out.wheel_force_max.assign(wheel.size(), -std::numeric_limits<double>::infinity());
+  out.wheel_force_min.assign(wheel.size(), std::numeric_limits<double>::infinity());
   double t = 0.0, t_new = t + s.step;
   while (t_new <= s.duration) {
     rk4.step(m, d, rail, t, y.data(), s.step, out.steps == 0);
@@ -39,6 +55,10 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
         out.ymax[i] = y[i] - y0[i];
         out.tmax[i] = t_new;
       }
+    for (size_t w = 0; w < wheel.size(); ++w) {
+      out.wheel_force_max[w] = std::max(out.wheel_force_max[w], wheel[w]);
+      out.wheel_force_min[w] = std::min(out.wheel_force_min[w], wheel[w]);
+    }
     if (observer && out.steps % s.every == 0) observer(t_new, y, d);
     t = t_new;  // the listing's XNEW = XTNEW
     t_new = t + s.step;

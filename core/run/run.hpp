@@ -19,9 +19,16 @@ struct RunSettings {
 
 struct RunOutput {
   std::vector<double> ymax, tmax, y;  // over the 2 nq states
+  // Extremes over every step of each wheel/rail contact force (the step's last
+  // evaluation, as the listing printed them) [N], in the batch's order.
+  std::vector<double> wheel_force_max, wheel_force_min;
   long steps = 0;
   double wall_seconds = 0;
 };
+
+/// The weight the wheels carry at rest: minus the sum of the gravity forces on
+/// the vertical DOFs (`*.vertical`) [N].
+double total_weight(const Model& m);
 
 /// Names of the 2 nq states: the DOF names, then "<dof>.rate".
 std::vector<std::string> state_names(const Model& m);

@@ -1,0 +1,94 @@
+// Whole 5 s runs at 7 m/s, H = 1e-4 on class-4 track, side by side in one
+// benchmark run (docs/performance.md): the reference port's run (a) with its
+// four RAIL generators, and the assembled listing car with `exact` numerics on
+// one profile per run (term_random: the listing's filter run once; fra_psd: the
+// FRA class-4 PSD). "Setup" variants include building the track profile.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "core/assembler/assembler.hpp"
+#include "core/loader/toml_loader.hpp"
+#include "core/rail/reference_tracks.hpp"
+#include "core/run/run.hpp"
+#include "term_run.hpp"
+
+namespace {
+
+struct Case {
+  railcar::AssemblySpec spec;
+  railcar::Model model;
+};
+
+Case load(const std::string& numerics, const std::string& track, const std::vector<std::string>& params) {
+  railcar::LoadOptions o;
+  o.track = track;
+  o.track_params = params;
+  railcar::LoadResult r = railcar::load_assembly(RAILCAR_ASSEMBLIES_DIR "/listing_car.toml", o);
+  if (!r.ok()) throw std::runtime_error(r.diagnostics.text());
+  r.spec.solver.numerics = numerics;
+  railcar::Diagnostics diag;
+  auto m = railcar::assemble(r.spec, diag);
+  if (!m) throw std::runtime_error(diag.text());
+  return {r.spec, std::move(*m)};
+}
+
+railcar::RunSettings five_seconds(const railcar::AssemblySpec& spec) {
+  railcar::RunSettings s;
+  s.step = spec.solver.step;
+  s.duration = 5.0;
+  s.every = 1000000000;
+  return s;
+}
+
+void BM_RunA_Reference(benchmark::State& st) {
+  const term::Parameters p = term::listing_parameters();
+  term::RunOptions o;  // 7 m/s, 1e-4, 5 s
+  o.NFACT = 1000000000;
+  for (auto _ : st) {
+    term::ListingRandomTrack track(p, o.VEL, o.H);
+    const auto r = term::run(p, track, o, term::listing_Y0());
+    benchmark::DoNotOptimize(r.YMAX.data());
+  }
+}
+BENCHMARK(BM_RunA_Reference)->Unit(benchmark::kMillisecond);
+
+// The assembled car on the listing's four generators (the reference adapter), listing numerics.
+void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
+  const Case c = load("listing", "", {});
+  for (auto _ : st) {
+    auto rail = railcar::make_rail_input(c.spec, c.model);
+    const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
+    benchmark::DoNotOptimize(r.ymax.data());
+  }
+}
+BENCHMARK(BM_Run_Assembled_ListingRails_Listing)->Unit(benchmark::kMillisecond);
+
+void run_profile(benchmark::State& st, const std::string& track, const std::vector<std::string>& params,
+                 bool include_setup) {
+  const Case c = load("exact", track, params);
+  std::unique_ptr<railcar::RailInput> rail;
+  if (!include_setup) rail = railcar::make_rail_input(c.spec, c.model);
+  for (auto _ : st) {
+    if (include_setup) rail = railcar::make_rail_input(c.spec, c.model);
+    const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
+    benchmark::DoNotOptimize(r.ymax.data());
+  }
+}
+
+const std::vector<std::string> kFra = {"track_class=4", "repeat_length=600"};
+
+void BM_Run_Assembled_TermRandom_Exact(benchmark::State& st) { run_profile(st, "term_random", {}, false); }
+void BM_Run_Assembled_TermRandom_Exact_WithSetup(benchmark::State& st) { run_profile(st, "term_random", {}, true); }
+void BM_Run_Assembled_FraPsd_Exact(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false); }
+void BM_Run_Assembled_FraPsd_Exact_WithSetup(benchmark::State& st) { run_profile(st, "fra_psd", kFra, true); }
+BENCHMARK(BM_Run_Assembled_TermRandom_Exact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run_Assembled_TermRandom_Exact_WithSetup)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run_Assembled_FraPsd_Exact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run_Assembled_FraPsd_Exact_WithSetup)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
