@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/assembler/assembler.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
@@ -22,7 +23,8 @@ struct Case {
   railcar::Model model;
 };
 
-Case load(const std::string& numerics, const std::string& track, const std::vector<std::string>& params) {
+Case load(const std::string& numerics, const std::string& track, const std::vector<std::string>& params,
+          bool compiled) {
   railcar::LoadOptions o;
   o.track = track;
   o.track_params = params;
@@ -32,6 +34,8 @@ Case load(const std::string& numerics, const std::string& track, const std::vect
   railcar::Diagnostics diag;
   auto m = railcar::assemble(r.spec, diag);
   if (!m) throw std::runtime_error(diag.text());
+  std::string why;
+  if (compiled && !railcar::attach_compiled_kernel(*m, &why)) throw std::runtime_error("no compiled kernel: " + why);
   return {r.spec, std::move(*m)};
 }
 
@@ -57,7 +61,7 @@ BENCHMARK(BM_RunA_Reference)->Unit(benchmark::kMillisecond);
 
 // The assembled car on the listing's four generators (the reference adapter), listing numerics.
 void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
-  const Case c = load("listing", "", {});
+  const Case c = load("listing", "", {}, false);
   for (auto _ : st) {
     auto rail = railcar::make_rail_input(c.spec, c.model);
     const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
@@ -67,8 +71,8 @@ void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
 BENCHMARK(BM_Run_Assembled_ListingRails_Listing)->Unit(benchmark::kMillisecond);
 
 void run_profile(benchmark::State& st, const std::string& track, const std::vector<std::string>& params,
-                 bool include_setup) {
-  const Case c = load("exact", track, params);
+                 bool include_setup, bool compiled) {
+  const Case c = load("exact", track, params, compiled);
   std::unique_ptr<railcar::RailInput> rail;
   if (!include_setup) rail = railcar::make_rail_input(c.spec, c.model);
   for (auto _ : st) {
@@ -80,10 +84,15 @@ void run_profile(benchmark::State& st, const std::string& track, const std::vect
 
 const std::vector<std::string> kFra = {"track_class=4", "repeat_length=600"};
 
-void BM_Run_Assembled_TermRandom_Exact(benchmark::State& st) { run_profile(st, "term_random", {}, false); }
-void BM_Run_Assembled_TermRandom_Exact_WithSetup(benchmark::State& st) { run_profile(st, "term_random", {}, true); }
-void BM_Run_Assembled_FraPsd_Exact(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false); }
-void BM_Run_Assembled_FraPsd_Exact_WithSetup(benchmark::State& st) { run_profile(st, "fra_psd", kFra, true); }
+// The generic kernel, then the layout-specialised compiled kernel (docs/model.md).
+void BM_Run_Assembled_TermRandom_Exact_Generic(benchmark::State& st) { run_profile(st, "term_random", {}, false, false); }
+void BM_Run_Assembled_FraPsd_Exact_Generic(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false, false); }
+void BM_Run_Assembled_TermRandom_Exact(benchmark::State& st) { run_profile(st, "term_random", {}, false, true); }
+void BM_Run_Assembled_TermRandom_Exact_WithSetup(benchmark::State& st) { run_profile(st, "term_random", {}, true, true); }
+void BM_Run_Assembled_FraPsd_Exact(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false, true); }
+void BM_Run_Assembled_FraPsd_Exact_WithSetup(benchmark::State& st) { run_profile(st, "fra_psd", kFra, true, true); }
+BENCHMARK(BM_Run_Assembled_TermRandom_Exact_Generic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run_Assembled_FraPsd_Exact_Generic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_TermRandom_Exact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_TermRandom_Exact_WithSetup)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_FraPsd_Exact)->Unit(benchmark::kMillisecond);

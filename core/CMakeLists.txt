@@ -7,15 +7,28 @@ add_library(railcar_core STATIC
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
   kernel/force_kernel.cpp
+  kernel/kernel_codegen.cpp
+  kernel/compiled_kernel.cpp
   integrator/rk4.cpp
   run/run.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
+# The compiled kernel (kernel/compiled_kernel.cpp) compiles its generated source
+# with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
+target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
 # The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
 add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp)
 target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
 
+# Static equilibrium, linearisation and modes, and their commands (docs/model.md).
+add_library(railcar_analysis STATIC
+  analysis/force_evaluation.cpp
+  analysis/static_equilibrium.cpp
+  analysis/modes.cpp
+  app/modes_command.cpp)
+target_link_libraries(railcar_analysis PUBLIC railcar_core)
+
 add_executable(railcar app/railcar_main.cpp)
-target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail)
+target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis)
 set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,8 @@
 // railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s]
 //             [--numerics listing|exact] [--out DIR]
-//             [--track NAME] [--track-param key=value]...
+//             [--track NAME] [--track-param key=value]... [--kernel compiled|generic]
+// --kernel compiled (the default) compiles the model's force kernel at run time
+// and falls back to the generic kernel if that fails (docs/model.md).
 // --track selects a plugin track generator (replacing the file's [rail]);
 // --track-param sets one of its parameters (docs/plugins.md).
 // Loads and assembles the car, runs it on the assembly's rail input, writes
@@ -15,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "core/app/modes_command.hpp"
 #include "core/assembler/assembler.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -27,7 +31,7 @@ namespace {
 
 const char* kUsage =
     "usage: railcar run ASSEMBLY.toml [--speed m/s] [--duration s] [--dt s] [--numerics listing|exact] [--out DIR]\n"
-    "                  [--track NAME] [--track-param key=value]...\n";
+    "                  [--track NAME] [--track-param key=value]... [--kernel compiled|generic]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -94,10 +98,12 @@ void print_summary(const std::string& file, const railcar::AssemblySpec& spec, c
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0] == "modes") return railcar::modes_command({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "equilibrium") return railcar::equilibrium_command({args.begin() + 1, args.end()});
   try {
-    if (args.size() < 2 || args[0] != "run") throw UsageError("expected 'run ASSEMBLY.toml'");
+    if (args.size() < 2 || args[0] != "run") throw UsageError("expected 'run ASSEMBLY.toml', 'modes ASSEMBLY.toml' or 'equilibrium ASSEMBLY.toml'");
     const std::string file = args[1];
-    std::string out_dir, numerics;
+    std::string out_dir, numerics, kernel = "compiled";
     double speed = 0, duration = 0, dt = 0;
     railcar::LoadOptions load_options;
     for (size_t i = 2; i < args.size(); ++i) {
@@ -115,6 +121,9 @@ int main(int argc, char** argv) {
       else if (a == "--numerics") {
         numerics = next();
         if (numerics != "listing" && numerics != "exact") throw UsageError("--numerics: expected listing or exact");
+      } else if (a == "--kernel") {
+        kernel = next();
+        if (kernel != "compiled" && kernel != "generic") throw UsageError("--kernel: expected compiled or generic");
       } else throw UsageError("unknown option '" + a + "'");
     }
 
@@ -129,11 +138,12 @@ int main(int argc, char** argv) {
     if (dt > 0) spec.solver.step = dt;
     if (!numerics.empty()) spec.solver.numerics = numerics;
     railcar::Diagnostics diag;
-    const auto model = railcar::assemble(spec, diag);
+    auto model = railcar::assemble(spec, diag);
     if (!model) {
       std::fputs(diag.text().c_str(), stderr);
       return 1;
     }
+    if (kernel == "compiled") railcar::attach_compiled_kernel(*model);  // warns and keeps the generic one on failure
     const railcar::Model& m = *model;
     std::unique_ptr<railcar::RailInput> rail;
     if (spec.rail.generator.empty()) {

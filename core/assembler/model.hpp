@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@
 namespace railcar {
 
 enum class Numerics { exact, listing };
+
+struct CompiledKernel;  // core/kernel/compiled_kernel.hpp
 
 /// The relative coordinates the connectors measure, shared: coordinate c is
 ///   d_c = sum_{k in [start[c], start[c+1])} coeff[k] * q[dof[k]]
@@ -146,6 +149,11 @@ struct Model {
   Eigen::MatrixXd T;             // constraint transformation (nq x ni)
   Eigen::MatrixXd reduced_mass;  // what is factorised (ni x ni)
   Eigen::VectorXd q0;            // initial positions from [initial_state]
+
+  // The layout-specialised kernel generated and compiled for this Model, if
+  // attached (attach_compiled_kernel, core/kernel/compiled_kernel.hpp);
+  // derivative() and commit_step() then run it. It bakes in the parameters above.
+  std::shared_ptr<const CompiledKernel> compiled_kernel;
 
   int dof(const std::string& name) const;  // -1 if absent
   const ConnectorBatch& batch(ConnectorType t) const { return batches[static_cast<int>(t)]; }

@@ -12,6 +12,7 @@
 #include "components/connectors/stucki_damper.hpp"
 #include "components/connectors/viscous_damper.hpp"
 #include "components/connectors/wheel_rail_contact.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 
 namespace railcar {
 
@@ -142,6 +143,7 @@ void sliders(const Model& m, Data& d, bool commit, bool accumulate) {
 }  // namespace
 
 void derivative(const Model& m, Data& d, const double* y, double* ydot) {
+  if (m.compiled_kernel) return compiled_derivative(m, d, y, ydot);
   const int nq = m.nq;
   const double* q = y;
   const double* qd = y + nq;
@@ -290,6 +292,7 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
 
 void commit_step(const Model& m, Data& d, const double* y) {
   if (m.numerics == Numerics::listing) return;
+  if (m.compiled_kernel) return compiled_commit_step(m, d, y);
   evaluate_coordinates(m, y, y + m.nq, d.coord_x.data(), d.coord_v.data());
   sliders(m, d, true, false);
 }

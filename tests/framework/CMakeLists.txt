@@ -8,6 +8,7 @@ add_executable(railcar_framework_tests
   listing_run_b_test.cpp
   doc_example_test.cpp
   plugin_connector_test.cpp
+  compiled_kernel_test.cpp
   assemblies_run_test.cpp)
 target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
                       GTest::gtest_main)
@@ -17,4 +18,5 @@ target_compile_definitions(railcar_framework_tests PRIVATE
 include(GoogleTest)
 # The plugin connector test loads the hydraulic_damper plugin from the build tree.
 add_dependencies(railcar_framework_tests railcar_plugin_hydraulic_damper)
-gtest_discover_tests(railcar_framework_tests)
+# The compiled kernel's cache (core/kernel/compiled_kernel.hpp) in the build tree, not ~/.cache.
+gtest_discover_tests(railcar_framework_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")

@@ -30,7 +30,8 @@ target_compile_definitions(railcar_plugin_loading_tests PRIVATE
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
   RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 include(GoogleTest)
-gtest_discover_tests(railcar_plugin_loading_tests)
+# The railcar command compiles its kernel (docs/model.md): cache it in the build tree, not ~/.cache.
+gtest_discover_tests(railcar_plugin_loading_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
 
 # The example of docs/plugins.md, built out of tree against an installed railcar.
 add_test(NAME plugin_out_of_tree

@@ -1,0 +1,60 @@
+#include "core/analysis/force_evaluation.hpp"
+
+#include <algorithm>
+
+#include "core/kernel/force_kernel.hpp"
+
+namespace railcar {
+
+ForceEvaluation::ForceEvaluation(const Model& m) : model(m), data(model), y_(2 * m.nq, 0.0), ydot_(2 * m.nq, 0.0) {
+  const int n = model.batch(ConnectorType::slider_friction).count;
+  slider_fixed.assign(n, 0);
+  slider_force.assign(n, 0.0);
+  slider_memory.assign(n, 0.0);
+}
+
+double ForceEvaluation::coordinate(int c, const Eigen::VectorXd& q) const {
+  const CoordinateTable& ct = model.coords;
+  double s = 0.0;
+  for (int k = ct.start[c]; k < ct.start[c + 1]; ++k) s += ct.coeff[k] * q[ct.dof[k]];
+  return s;
+}
+
+Eigen::VectorXd ForceEvaluation::forces(const Eigen::VectorXd& qi, const Eigen::VectorXd& qdi) {
+  const int nq = model.nq;
+  const Eigen::VectorXd q = model.T * qi, qd = model.T * qdi;
+  for (int k = 0; k < nq; ++k) {
+    y_[k] = q[k];
+    y_[nq + k] = qd[k];
+  }
+  const ConnectorBatch& sb = model.batch(ConnectorType::slider_friction);
+  for (int i = 0; i < sb.count; ++i) {
+    const int s = sb.memory[i];
+    if (slider_fixed[i]) {
+      data.slip[s] = slider_memory[i];
+    } else {
+      const double d = coordinate(sb.coord[i], q);
+      // K_F (d + s) with s = -d is exactly 0; otherwise F up to round-off.
+      data.slip[s] = slider_force[i] == 0.0 ? -d : slider_force[i] / sb.param[0][i] - d;
+    }
+  }
+  std::fill(data.qdd_prev.begin(), data.qdd_prev.end(), 0.0);
+  derivative(model, data, y_.data(), ydot_.data());
+  return Eigen::Map<const Eigen::VectorXd>(data.Qi.data(), model.ni);
+}
+
+Eigen::MatrixXd ForceEvaluation::mass() const {
+  Eigen::MatrixXd M = model.reduced_mass;
+  if (!model.lag_value.empty()) {
+    Eigen::MatrixXd lag = Eigen::MatrixXd::Zero(model.nq, model.nq);
+    for (size_t e = 0; e < model.lag_value.size(); ++e) lag(model.lag_row[e], model.lag_col[e]) = model.lag_value[e];
+    M += model.T.transpose() * lag * model.T;
+  }
+  return M;
+}
+
+void ForceEvaluation::switch_off(ConnectorType t, int i) { model.batches[static_cast<int>(t)].param[0][i] = 0.0; }
+
+std::string connector_type_name(ConnectorType t) { return connector_schema(t).type; }
+
+}  // namespace railcar

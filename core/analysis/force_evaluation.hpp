@@ -1,0 +1,52 @@
+// The generalised forces Q_i(q_i, qd_i) on the independent DOFs of an
+// assembled car, evaluated through railcar::derivative (the one force kernel)
+// on a private copy of the Model that the analyses may edit: switch a contact
+// off (stiffness 0), let a slider always stick (breakaway infinite). Level,
+// fixed track (rail inputs 0). The listing lag (qdd_prev) is cleared before
+// every evaluation, so Q_i is the force of the state alone.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+class ForceEvaluation {
+ public:
+  explicit ForceEvaluation(const Model& m);
+
+  Model model;  // the copy that is evaluated
+  Data data;
+
+  /// Per slider (index in the slider batch): with `fixed`, its memory is
+  /// `memory` (a locked wedge: force K_F (d + s)); otherwise the memory is set
+  /// from the current d at every evaluation so that the force is `force`
+  /// (s = -d for force 0: exactly no force and no stiffness).
+  std::vector<char> slider_fixed;
+  std::vector<double> slider_force, slider_memory;
+
+  Eigen::VectorXd full(const Eigen::VectorXd& qi) const { return model.T * qi; }
+  /// Relative coordinate c (CoordinateTable) at the full positions q (rail 0).
+  double coordinate(int c, const Eigen::VectorXd& q) const;
+  /// Q_i [N or N m]; leaves the connector forces of this state in `data`.
+  Eigen::VectorXd forces(const Eigen::VectorXd& qi, const Eigen::VectorXd& qdi);
+
+  /// The mass the linear analyses use: the reduced mass the kernel factorises,
+  /// plus (listing numerics) the lagged bounce/bending coupling T^T M_lag T,
+  /// which the listing's lag converges to (docs/model.md).
+  Eigen::MatrixXd mass() const;
+
+  /// Stiffness parameter (param[0]) of connector i of type t set to zero.
+  void switch_off(ConnectorType t, int i);
+
+ private:
+  std::vector<double> y_, ydot_;
+};
+
+/// Type name of a connector batch ("clearance_spring").
+std::string connector_type_name(ConnectorType t);
+
+}  // namespace railcar

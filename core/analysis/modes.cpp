@@ -1,0 +1,219 @@
+#include "core/analysis/modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/analysis/force_evaluation.hpp"
+
+namespace railcar {
+
+namespace {
+
+constexpr double kHuge = 1e300;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+std::string body_of(const std::string& dof) { return dof.substr(0, dof.rfind('.')); }
+std::string kind_of(const std::string& dof) { return dof.substr(dof.rfind('.') + 1); }
+std::string stem_of(const std::string& body) { return body.substr(0, body.find('_')); }
+
+std::string word(const std::string& kind) { return kind == "vertical" ? "bounce" : kind; }
+
+}  // namespace
+
+LinearModel linearise(const Model& m, const EquilibriumResult& r, const ModalOptions& o) {
+  LinearModel lin;
+  ForceEvaluation ev(m);
+  const int ni = m.ni;
+  for (int j = 0; j < ni; ++j) lin.dof_names.push_back(m.dof_names[m.indep_full[j]]);
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(r.q.data(), m.nq);
+  Eigen::VectorXd qi(ni);
+  for (int j = 0; j < ni; ++j) qi[j] = q[m.indep_full[j]];
+
+  // Contacts as at rest: what is open stays open (switched off in the copy).
+  size_t row = 0;
+  int off = 0;
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
+    const ConnectorType type = static_cast<ConnectorType>(t);
+    const ConnectorBatch& b = m.batch(type);
+    for (int i = 0; i < b.count; ++i)
+      for (int k = 0; k < b.rows_per; ++k, ++row) {
+        const ConnectorRest& c = r.connectors[row];
+        if (k != 0 || !c.gap_element) continue;
+        if (!c.in_contact) {
+          ev.switch_off(type, i);
+          if (type == ConnectorType::wheel_rail_contact) ev.model.batches[t].param[1][i] = 0.0;
+          ++off;
+        } else if (std::abs(c.clearance) < 10.0 * o.position_step && type != ConnectorType::clearance_spring &&
+                   type != ConnectorType::sidebearer) {
+          lin.notes.push_back("'" + c.name + "' is in contact within 10 steps of its edge: the differences may cross it");
+        }
+      }
+  }
+  lin.notes.push_back(std::to_string(off) + " gap elements and contacts open at rest are left out");
+
+  // Friction: locked (memory of the rest force) or sliding (constant force).
+  ConnectorBatch& sb = ev.model.batches[static_cast<int>(ConnectorType::slider_friction)];
+  int locked = 0;
+  for (int i = 0; i < sb.count; ++i) {
+    const double s = r.slip[sb.memory[i]];
+    const double d = ev.coordinate(sb.coord[i], q);
+    const double force = s == -d ? 0.0 : sb.param[0][i] * (d + s);
+    const bool can_lock = std::abs(force) + sb.param[0][i] * o.position_step < sb.param[1][i];
+    if (o.friction == FrictionLinearisation::locked && can_lock) {
+      ev.slider_fixed[i] = 1;
+      ev.slider_memory[i] = s;
+      ++locked;
+    } else {
+      if (o.friction == FrictionLinearisation::locked)
+        lin.notes.push_back("'" + sb.names[i] + "' carries its breakaway force at rest: treated as sliding");
+      ev.slider_force[i] = force;
+      if (force != 0.0) sb.param[1][i] = kHuge;
+    }
+  }
+  if (sb.count > 0)
+    lin.notes.push_back(std::to_string(locked) + " of " + std::to_string(sb.count) + " friction sliders locked");
+  if (m.batch(ConnectorType::stucki_damper).count > 0 && o.damping)
+    lin.notes.push_back("Stucki dampers (compression only) at v = 0: the central difference gives C1/2");
+
+  lin.M = ev.mass();
+  lin.K.resize(ni, ni);
+  lin.C = Eigen::MatrixXd::Zero(ni, ni);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(ni);
+  for (int j = 0; j < ni; ++j) {
+    Eigen::VectorXd qp = qi, qm = qi;
+    qp[j] += o.position_step;
+    qm[j] -= o.position_step;
+    lin.K.col(j) = -(ev.forces(qp, zero) - ev.forces(qm, zero)) / (2.0 * o.position_step);
+    if (o.damping) {
+      Eigen::VectorXd vp = zero, vm = zero;
+      vp[j] = o.rate_step;
+      vm[j] = -o.rate_step;
+      lin.C.col(j) = -(ev.forces(qi, vp) - ev.forces(qi, vm)) / (2.0 * o.rate_step);
+    }
+  }
+  return lin;
+}
+
+std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
+  const int n = static_cast<int>(lin.M.rows());
+  const Eigen::MatrixXd Minv = lin.M.llt().solve(Eigen::MatrixXd::Identity(n, n));
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomLeftCorner(n, n) = -Minv * lin.K;
+  A.bottomRightCorner(n, n) = -Minv * lin.C;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
+  std::set<std::string> flexible;  // bodies with modal DOFs (carbodies)
+  for (const auto& d : m.dof_names)
+    if (kind_of(d) == "bending" || kind_of(d) == "torsion") flexible.insert(body_of(d));
+
+  std::vector<Mode> modes;
+  for (int k = 0; k < 2 * n; ++k) {
+    const std::complex<double> lam = es.eigenvalues()[k];
+    const double mag = std::abs(lam);
+    const bool osc = std::abs(lam.imag()) > 1e-9 * std::max(mag, 1.0);
+    if (osc && lam.imag() < 0) continue;  // one of each conjugate pair
+    Mode md;
+    md.eigenvalue = lam;
+    md.oscillatory = osc;
+    md.frequency = mag / kTwoPi;
+    md.damped_frequency = osc ? lam.imag() / kTwoPi : 0.0;
+    md.damping_ratio = mag > 0 ? -lam.real() / mag : 0.0;
+    if (std::abs(md.damping_ratio) < 1e-12) md.damping_ratio = 0.0;  // round-off of an undamped pair
+    Eigen::VectorXcd phi = es.eigenvectors().col(k).head(n);
+    int big = 0;
+    phi.cwiseAbs().maxCoeff(&big);
+    phi /= phi[big];
+    md.shape = phi;
+    // Energy fractions and the name.
+    Eigen::VectorXd e(n);
+    for (int j = 0; j < n; ++j) e[j] = lin.M(j, j) * std::norm(phi[j]);
+    e /= e.sum();
+    std::vector<int> order(n);
+    for (int j = 0; j < n; ++j) order[j] = j;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return e[a] > e[b]; });
+    for (int j : order)
+      if (e[j] >= 0.05 && md.dominant.size() < 5) md.dominant.push_back({lin.dof_names[j], e[j]});
+    std::map<std::string, double> category;
+    std::map<std::string, std::vector<int>> members;
+    for (int j = 0; j < n; ++j) {
+      const std::string body = body_of(lin.dof_names[j]), kind = kind_of(lin.dof_names[j]);
+      std::string key;
+      if (flexible.count(body))
+        key = (kind == "lateral" || kind == "roll") ? body + " sway" : body + " " + word(kind);
+      else
+        key = stem_of(body) + " " + word(kind);
+      category[key] += e[j];
+      members[key].push_back(j);
+    }
+    auto top = std::max_element(category.begin(), category.end(),
+                                [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::string name = top->first;
+    const std::vector<int>& mem = members[top->first];
+    if (name.size() > 5 && name.compare(name.size() - 5, 5, " sway") == 0) {
+      const std::string body = name.substr(0, name.size() - 5);
+      int y = -1, r = -1;
+      for (int j : mem) (kind_of(lin.dof_names[j]) == "lateral" ? y : r) = j;
+      if (r < 0 || e[r] < 0.1 * top->second) {
+        name = body + " lateral";
+      } else {
+        const double dz = y < 0 ? 0.0 : (phi[y] * std::conj(phi[r])).real() / std::norm(phi[r]);
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s roll (centre %.2f m %s the cg)", dz < 0 ? "lower-centre" : "upper-centre",
+                      std::abs(dz), dz < 0 ? "below" : "above");
+        name = buf;
+      }
+    } else if (mem.size() >= 2) {
+      // Two or more bodies of one kind (both bolsters, all wheelsets): in phase or not.
+      std::vector<int> ms = mem;
+      std::sort(ms.begin(), ms.end(), [&](int a, int b) { return e[a] > e[b]; });
+      if (e[ms[1]] >= 0.2 * top->second) name += (phi[ms[0]] * std::conj(phi[ms[1]])).real() > 0 ? ", in phase" : ", anti-phase";
+    }
+    if (!osc && mag < 1e-6) name += " (rigid: no stiffness)";
+    md.name = name;
+    modes.push_back(md);
+  }
+  std::stable_sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
+    if (a.oscillatory != b.oscillatory) return a.oscillatory;
+    return a.frequency < b.frequency;
+  });
+  return modes;
+}
+
+ModalResult modal_analysis(const Model& m, const ModalOptions& o) {
+  ModalResult res;
+  res.equilibrium = static_equilibrium(m, o.equilibrium);
+  if (!res.equilibrium.found) return res;
+  res.linear = linearise(m, res.equilibrium, o);
+  res.modes = modes_of(res.linear, m);
+  return res;
+}
+
+std::string modes_report(const ModalResult& r) {
+  std::ostringstream o;
+  char line[512];
+  for (const auto& n : r.linear.notes) o << "  note: " << n << "\n";
+  o << "  mode  f_n [Hz]  zeta     name                                      dominant DOFs (kinetic energy share)\n";
+  int k = 0;
+  for (const Mode& md : r.modes) {
+    std::string dom;
+    for (const auto& d : md.dominant) {
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%s %.0f%%", dom.empty() ? "" : ", ", d.dof.c_str(), 100.0 * d.fraction);
+      dom += b;
+    }
+    if (md.oscillatory)
+      std::snprintf(line, sizeof line, "  %4d  %8.3f  %7.4f  %-40s  %s\n", ++k, md.frequency, md.damping_ratio,
+                    md.name.c_str(), dom.c_str());
+    else
+      std::snprintf(line, sizeof line, "  %4d  real eigenvalue %+.4g 1/s (non-oscillatory)  %-24s  %s\n", ++k,
+                    md.eigenvalue.real(), md.name.c_str(), dom.c_str());
+    o << line;
+  }
+  return o.str();
+}
+
+}  // namespace railcar

@@ -1,0 +1,90 @@
+// Static equilibrium of an assembled car on level track, from the assembly
+// alone (docs/model.md, "Static equilibrium and modes"): Newton on the
+// generalised forces Q_i(q_i) of the independent DOFs, with a finite-difference
+// Jacobian and a mass-proportional (pseudo-transient) regularisation that lets
+// the first iterations "fall" onto the contacts from q = 0.
+//
+// Friction at rest: every slider_friction carries no load. Its memory is set
+// from the current relative displacement at every evaluation, s = -d, so that
+// K_F (d + s) = 0 exactly and the element adds neither force nor stiffness.
+//
+// Contacts (centreplates, sidebearers, clearance springs, wheels) are whatever
+// the kernel's gates say at each iterate; the iteration stops only when the
+// residual is small at a state, so the active set is consistent with the
+// result. When a gap element with the listing's K*delta law keeps switching
+// (the load it would need lies inside its jump K*gap, so there is no rest
+// position with the friction unloaded), and friction acts on the same
+// coordinate, the element is held at its clearance edge by that friction: the
+// coordinate is pinned there (one extra equation), the slider carries the
+// reaction, and the result is accepted only if the reaction is within the
+// sliders' breakaway force. That is the rest position in which the friction
+// carries the least load. Otherwise the result says why there is no rest.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+struct EquilibriumOptions {
+  int max_iterations = 200;
+  /// Converged when max |Q_i| <= tolerance * total weight (N and N m alike;
+  /// the round-off of Q_i is ~1e-15 of the weight).
+  double tolerance = 1e-11;
+  /// Finite-difference step of the Jacobian [m or rad]: the connector laws are
+  /// piecewise linear, so a forward difference is exact away from a gate.
+  double fd_step = 1e-8;
+  /// Let friction hold a switching K*delta gap element at its edge (see above).
+  bool friction_may_hold = true;
+};
+
+/// One connector row at rest: its relative coordinate d (docs/assembly-format.md
+/// sign rule) and force; for gap elements the clearance left.
+struct ConnectorRest {
+  std::string name, type;
+  std::string row;            // "vertical" or "lateral" (centreplate rows), else ""
+  double deflection = 0.0;    // d [m]
+  double force = 0.0;         // F [N] (+F on body a)
+  double clearance = 0.0;     // gap left before contact [m] (gap elements; <= 0 in contact)
+  bool gap_element = false;   // clearance_spring, sidebearer, centreplate (lift-off)
+  bool in_contact = false;
+};
+
+/// A gap element held at its clearance edge by friction on its coordinate.
+struct HeldElement {
+  std::string clearance_element;
+  std::vector<std::string> sliders;
+  double edge = 0.0;          // d pinned at [m]
+  double friction_force = 0.0;  // the sliders' force at rest [N]
+  double capacity = 0.0;      // sum of their breakaway forces [N]
+};
+
+struct EquilibriumResult {
+  bool found = false;
+  /// One line: "rest with the friction unloaded", "rest with friction holding
+  /// ...", or "no equilibrium ...: <reason>".
+  std::string status;
+  std::vector<double> q;      // full DOFs [m, rad] (the last iterate if not found)
+  std::vector<double> slip;   // slider memories giving the rest friction forces
+  int iterations = 0;
+  double residual = 0.0;      // max |Q_i| at q [N or N m]
+  double total_weight = 0.0;  // [N]
+  std::vector<ConnectorRest> connectors;
+  std::vector<HeldElement> held;
+};
+
+EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& options = {});
+
+/// The rest state as y = [q, 0] (2 nq), to use as an initial state.
+std::vector<double> rest_state(const Model& m, const EquilibriumResult& r);
+
+/// A copy of the model whose q0 is the rest position.
+Model with_rest_initial_state(const Model& m, const EquilibriumResult& r);
+
+/// The printed report: status, wheel loads and their sum against the weight,
+/// every connector's deflection and force, centreplate and sidebearer loads and clearances.
+std::string equilibrium_report(const Model& m, const EquilibriumResult& r);
+
+}  // namespace railcar

@@ -1,0 +1,117 @@
+#include "core/app/modes_command.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "core/analysis/modes.hpp"
+#include "core/assembler/assembler.hpp"
+#include "core/loader/toml_loader.hpp"
+
+namespace railcar {
+
+namespace {
+
+struct Parsed {
+  std::string file, numerics;
+  FrictionLinearisation friction = FrictionLinearisation::locked;
+  bool damping = true;
+};
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+Parsed parse(const std::vector<std::string>& args, bool modes) {
+  Parsed p;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto next = [&]() {
+      if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "--numerics") {
+      p.numerics = next();
+      if (p.numerics != "listing" && p.numerics != "exact") throw UsageError("--numerics: expected listing or exact");
+    } else if (modes && a == "--friction") {
+      const std::string f = next();
+      if (f == "locked") p.friction = FrictionLinearisation::locked;
+      else if (f == "sliding") p.friction = FrictionLinearisation::sliding;
+      else throw UsageError("--friction: expected locked or sliding, got '" + f + "'");
+    } else if (modes && a == "--undamped") {
+      p.damping = false;
+    } else if (!a.empty() && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "'");
+    } else if (p.file.empty()) {
+      p.file = a;
+    } else {
+      throw UsageError("unexpected argument '" + a + "'");
+    }
+  }
+  if (p.file.empty()) throw UsageError("expected ASSEMBLY.toml");
+  return p;
+}
+
+std::optional<Model> load(const Parsed& p) {
+  LoadResult loaded = load_assembly(p.file);
+  if (!loaded.ok()) {
+    std::fputs(loaded.diagnostics.text().c_str(), stderr);
+    return std::nullopt;
+  }
+  if (!p.numerics.empty()) loaded.spec.solver.numerics = p.numerics;
+  Diagnostics diag;
+  auto model = assemble(loaded.spec, diag);
+  if (!model) std::fputs(diag.text().c_str(), stderr);
+  return model;
+}
+
+int run_command(const std::vector<std::string>& args, bool modes) {
+  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction locked|sliding] [--numerics listing|exact] "
+                              "[--undamped]\n"
+                            : "usage: railcar equilibrium ASSEMBLY.toml [--numerics listing|exact]\n";
+  try {
+    const Parsed p = parse(args, modes);
+    const auto model = load(p);
+    if (!model) return 1;
+    const Model& m = *model;
+    std::printf("railcar %s: %s, %d DOFs (%d independent), %s numerics\n", modes ? "modes" : "equilibrium",
+                p.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact");
+    if (!modes) {
+      const EquilibriumResult r = static_equilibrium(m);
+      std::fputs(equilibrium_report(m, r).c_str(), stdout);
+      return r.found ? 0 : 1;
+    }
+    ModalOptions o;
+    o.friction = p.friction;
+    o.damping = p.damping;
+    const ModalResult r = modal_analysis(m, o);
+    const EquilibriumResult& eq = r.equilibrium;
+    std::printf("static equilibrium: %s (%d iterations, residual %.3g)\n", eq.status.c_str(), eq.iterations,
+                eq.residual);
+    if (!eq.found) return 1;
+    for (const char* dof : {"carbody.vertical", "bolster_lead.vertical", "wheelset_front_lead.vertical"}) {
+      const int k = m.dof(dof);
+      if (k >= 0) std::printf("  %-30s %+.6f m\n", dof, eq.q[k]);
+    }
+    for (const auto& h : eq.held)
+      std::printf("  %s held at its clearance edge by %.0f N of friction (breakaway %.0f N)\n",
+                  h.clearance_element.c_str(), h.friction_force, h.capacity);
+    std::printf("modes (friction %s%s):\n", p.friction == FrictionLinearisation::locked ? "locked" : "sliding",
+                p.damping ? "" : ", undamped");
+    std::fputs(modes_report(r).c_str(), stdout);
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "railcar: error: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int modes_command(const std::vector<std::string>& args) { return run_command(args, true); }
+int equilibrium_command(const std::vector<std::string>& args) { return run_command(args, false); }
+
+}  // namespace railcar

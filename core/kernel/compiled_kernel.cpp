@@ -1,0 +1,228 @@
+#include "core/kernel/compiled_kernel.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/dll/shared_library.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#ifndef RAILCAR_CXX_COMPILER
+#define RAILCAR_CXX_COMPILER "c++"
+#endif
+
+extern char** environ;
+
+namespace railcar {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The flags the generated unit is compiled with: optimised, but no
+/// reassociation and no contraction into fused multiply-adds, exactly like the
+/// generic kernel (top-level CMakeLists.txt), so the bits agree.
+const char* const kFlags[] = {"-std=c++17", "-O2",     "-ffp-contract=off",   "-fno-fast-math",
+                              "-fPIC",      "-shared", "-fvisibility=hidden", "-w"};
+
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+std::vector<std::string> compiler_command() {
+  std::string s = env("RAILCAR_CXX");
+  if (s.empty()) s = RAILCAR_CXX_COMPILER;
+  std::vector<std::string> words;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) words.push_back(w);
+  if (words.empty()) throw Failure("no compiler: RAILCAR_CXX is blank");
+  return words;
+}
+
+bool usable_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return fs::is_directory(dir, ec) && ::access(dir.c_str(), W_OK | X_OK) == 0;
+}
+
+/// RAILCAR_CACHE_DIR, else $XDG_CACHE_HOME/railcar, else ~/.cache/railcar;
+/// if that cannot be created or written, railcar-cache-UID in the temp folder.
+fs::path cache_dir() {
+  fs::path dir;
+  if (!env("RAILCAR_CACHE_DIR").empty()) dir = env("RAILCAR_CACHE_DIR");
+  else if (!env("XDG_CACHE_HOME").empty()) dir = fs::path(env("XDG_CACHE_HOME")) / "railcar";
+  else if (!env("HOME").empty()) dir = fs::path(env("HOME")) / ".cache" / "railcar";
+  if (!dir.empty() && usable_dir(dir)) return dir;
+  std::error_code ec;
+  const fs::path tmp = fs::temp_directory_path(ec) / ("railcar-cache-" + std::to_string(::getuid()));
+  if (!ec && usable_dir(tmp)) return tmp;
+  throw Failure("no writable cache folder (tried '" + dir.string() + "' and '" + tmp.string() + "')");
+}
+
+std::optional<std::string> read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw Failure("cannot write '" + p.string() + "'");
+}
+
+std::string first_lines(const std::string& text, int n) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; n > 0 && std::getline(in, line);) {
+    if (line.empty()) continue;
+    out += (out.empty() ? "" : " | ") + line;
+    --n;
+  }
+  return out;
+}
+
+/// Runs `argv` with stdout and stderr to `log`; throws Failure unless it exits with 0.
+void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) throw Failure("cannot run the compiler '" + argv[0] + "': " + std::strerror(err));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw Failure("lost the compiler process: " + std::string(std::strerror(errno)));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  const std::string out = first_lines(read_text(log).value_or(""), 2);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw Failure("cannot run the compiler '" + argv[0] + "'" + (out.empty() ? "" : ": " + out));
+  throw Failure("the compiler '" + argv[0] + "' failed (" +
+                (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                   : "signal " + std::to_string(WTERMSIG(status))) +
+                ")" + (out.empty() ? "" : ": " + out));
+}
+
+std::shared_ptr<const CompiledKernel> load(const fs::path& so) {
+  auto lib = std::make_shared<boost::dll::shared_library>(
+      so, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
+  auto k = std::make_shared<CompiledKernel>();
+  const int abi = lib->get<int()>("railcar_generated_abi")();
+  if (abi != kGeneratedKernelAbi)
+    throw Failure("'" + so.string() + "' has interface version " + std::to_string(abi) + ", expected " +
+                  std::to_string(kGeneratedKernelAbi));
+  k->derivative = &lib->get<void(const double*, double*, RailcarGeneratedData*)>("railcar_generated_derivative");
+  k->commit = &lib->get<void(const double*, RailcarGeneratedData*)>("railcar_generated_commit");
+  k->file = so.string();
+  k->library = std::move(lib);
+  return k;
+}
+
+/// Finds m's kernel in the cache or compiles it there; throws on any failure.
+std::shared_ptr<const CompiledKernel> build(const Model& m) {
+  const std::vector<std::string> cxx = compiler_command();
+  std::string command;
+  for (const auto& w : cxx) command += w + " ";
+  for (const char* f : kFlags) command += std::string(f) + " ";
+  // The cached source records the command, so another compiler or other flags give another file.
+  const std::string content = "// " + command + "\n" + generate_kernel_source(m);
+  const fs::path dir = cache_dir();
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(content));
+  static std::atomic<int> counter{0};
+  // kernel-HASH.{cpp,so}; a different source under the same hash (a collision) goes to kernel-HASH-N.
+  for (int n = 0; n < 8; ++n) {
+    const std::string name = "kernel-" + std::string(hash) + (n ? "-" + std::to_string(n) : "");
+    const fs::path src = dir / (name + ".cpp"), so = dir / (name + ".so");
+    const std::optional<std::string> cached = read_text(src);
+    std::error_code ec;
+    if (cached && *cached != content) continue;
+    if (cached && fs::exists(so, ec)) {
+      try {
+        return load(so);
+      } catch (const std::exception&) {
+        // A damaged cache entry: compile it again below.
+      }
+    }
+    const std::string tmp = name + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    const fs::path tmp_src = dir / (tmp + ".cpp"), tmp_so = dir / (tmp + ".so"), log = dir / (tmp + ".log");
+    auto clean = [&] {
+      fs::remove(tmp_src, ec);
+      fs::remove(tmp_so, ec);
+      fs::remove(log, ec);
+    };
+    try {
+      write_text(tmp_src, content);
+      std::vector<std::string> argv = cxx;
+      argv.insert(argv.end(), std::begin(kFlags), std::end(kFlags));
+      argv.insert(argv.end(), {"-o", tmp_so.string(), tmp_src.string()});
+      run_compiler(argv, log);
+      // The library first, then its source: a matching source always has its library.
+      fs::rename(tmp_so, so);
+      fs::rename(tmp_src, src);
+    } catch (...) {
+      clean();
+      throw;
+    }
+    clean();
+    return load(so);
+  }
+  throw Failure("too many cache entries with the hash " + std::string(hash) + " in '" + dir.string() + "'");
+}
+
+}  // namespace
+
+bool attach_compiled_kernel(Model& m, std::string* why) {
+  m.compiled_kernel.reset();
+  if (env("RAILCAR_COMPILED_KERNEL") == "0") {
+    if (why) *why = "disabled by RAILCAR_COMPILED_KERNEL=0";
+    return false;
+  }
+  try {
+    m.compiled_kernel = build(m);
+    if (why) why->clear();
+    return true;
+  } catch (const std::exception& e) {
+    if (why) *why = e.what();
+    std::fprintf(stderr, "railcar: warning: compiled kernel unavailable, using the generic kernel: %s\n", e.what());
+    return false;
+  }
+}
+
+void rethrow_plugin_failure(const Model& m, int i) {
+  const PluginConnectorBatch& pb = m.plugin_connectors;
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + e.what());
+  } catch (...) {
+    throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): unknown exception");
+  }
+}
+
+}  // namespace railcar

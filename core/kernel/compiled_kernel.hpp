@@ -1,0 +1,81 @@
+// The compiled kernel (docs/model.md, "The compiled kernel"): the Model's
+// generated force kernel (core/kernel/kernel_codegen.hpp) compiled at run time
+// into a shared library in a cache folder and loaded, so that derivative() and
+// commit_step() run straight-line code with every coefficient a literal. Same
+// bits as the generic kernel; optional: if anything fails, the generic kernel
+// is used.
+//
+// Environment:
+//   RAILCAR_COMPILED_KERNEL=0  never compile (attach returns false, with a note)
+//   RAILCAR_CXX                the compiler command (default: the one railcar was
+//                              built with); words split at spaces
+//   RAILCAR_CACHE_DIR          the cache folder (default $XDG_CACHE_HOME/railcar,
+//                              else ~/.cache/railcar, else railcar-cache in the temp folder)
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/assembler/model.hpp"
+#include "core/kernel/kernel_codegen.hpp"
+
+namespace railcar {
+
+/// One loaded generated kernel. `library` (a boost::dll::shared_library) keeps
+/// the code loaded as long as this object lives; Model::compiled_kernel shares it.
+struct CompiledKernel {
+  std::shared_ptr<const void> library;
+  std::string file;  // the loaded library, for messages
+  void (*derivative)(const double*, double*, RailcarGeneratedData*) = nullptr;
+  void (*commit)(const double*, RailcarGeneratedData*) = nullptr;
+};
+
+/// Generates m's kernel, compiles it (or finds it in the cache), loads it and
+/// stores it in m.compiled_kernel. Returns false, leaving m on the generic
+/// kernel, if it is disabled (RAILCAR_COMPILED_KERNEL=0) or anything fails; a
+/// failure is reported by one warning line on stderr naming the reason (the
+/// reason is also left in *why if given). Attach once the Model is final: the
+/// kernel bakes in its parameters (detach before editing them).
+bool attach_compiled_kernel(Model& m, std::string* why = nullptr);
+
+/// Back to the generic kernel.
+inline void detach_compiled_kernel(Model& m) { m.compiled_kernel.reset(); }
+
+/// The pointers the generated functions read, into m and d.
+inline RailcarGeneratedData bind_generated_data(const Model& m, Data& d) {
+  RailcarGeneratedData g{};
+  g.slip = d.slip.data();
+  g.slip_trial = d.slip_trial.data();
+  g.qdd_prev = d.qdd_prev.data();
+  g.rail_z = d.rail_z.data();
+  g.rail_zd = d.rail_zd.data();
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) g.force[t] = d.force[t].data();
+  g.plugin_memory = d.plugin_memory.data();
+  g.plugin_force = d.plugin_force.data();
+  g.plugin_params = m.plugin_connectors.params.data();
+  g.plugin_law = m.plugin_connectors.force.data();
+  g.plugin_failed = -1;
+  return g;
+}
+
+/// Called in a handler: rethrows the current exception as the generic kernel
+/// reports a plugin law's exception (naming plugin connector i).
+[[noreturn]] void rethrow_plugin_failure(const Model& m, int i);
+
+/// The compiled kernel's derivative and commit (force_kernel.cpp dispatches
+/// here when m.compiled_kernel is set).
+inline void compiled_derivative(const Model& m, Data& d, const double* y, double* ydot) {
+  RailcarGeneratedData g = bind_generated_data(m, d);
+  try {
+    m.compiled_kernel->derivative(y, ydot, &g);
+  } catch (...) {
+    if (g.plugin_failed >= 0) rethrow_plugin_failure(m, g.plugin_failed);
+    throw;
+  }
+}
+inline void compiled_commit_step(const Model& m, Data& d, const double* y) {
+  RailcarGeneratedData g = bind_generated_data(m, d);
+  m.compiled_kernel->commit(y, &g);
+}
+
+}  // namespace railcar

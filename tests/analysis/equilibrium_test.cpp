@@ -1,0 +1,233 @@
+// Static equilibrium (core/analysis/static_equilibrium.hpp): a body on springs
+// (exact), the three outcomes of a K*delta bump stop (in contact under the
+// continuous law; held at its edge by friction; no rest), and the listing car
+// against a hand chain of its load path and against the reference's settled
+// state (docs/term-listing.md, "How far the listing's Y0 is from rest").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/analysis/static_equilibrium.hpp"
+#include "core/run/run.hpp"
+#include "test_util.hpp"
+
+namespace railcar {
+namespace {
+
+constexpr double kG = 9.80665;
+
+/// A bolster (vertical, lateral, roll) at z = 0.5 on two vertical springs to
+/// ground at y = +-1, a lateral spring at its centre, and optionally a bump
+/// stop (clearance spring, gap 0.03 m) and a friction slider beside each spring.
+std::string body_on_springs(const std::string& stop_law, double friction) {
+  std::string s = R"(
+[car]
+description = "one body on springs"
+[solver]
+gravity = 9.80665
+[[body]]
+name = "block"
+type = "bolster"
+position = [0.0, 0.0, 0.5]
+mass = 1000.0
+roll_inertia = 400.0
+[[connector]]
+name = "lateral"
+type = "linear_spring"
+a = "block"
+b = "ground"
+point = [0.0, 0.0, 0.5]
+direction = "lateral"
+stiffness = 2.0e5
+)";
+  char b[512];
+  for (const char* side : {"right", "left"}) {
+    const double y = side[0] == 'r' ? -1.0 : 1.0;
+    std::snprintf(b, sizeof b,
+                  "[[connector]]\nname = \"spring_%s\"\ntype = \"linear_spring\"\na = \"block\"\nb = \"ground\"\n"
+                  "point = [0.0, %g, 0.5]\ndirection = \"vertical\"\nstiffness = 1.0e5\n",
+                  side, y);
+    s += b;
+    if (!stop_law.empty()) {
+      std::snprintf(b, sizeof b,
+                    "[[connector]]\nname = \"stop_%s\"\ntype = \"clearance_spring\"\na = \"block\"\nb = "
+                    "\"ground\"\npoint = [0.0, %g, 0.5]\ndirection = \"vertical\"\nstiffness = 1.0e6\n"
+                    "tension_clearance = 0.03\ncompression_clearance = 0.03\nlaw = \"%s\"\n",
+                    side, y, stop_law.c_str());
+      s += b;
+    }
+    if (friction > 0) {
+      std::snprintf(b, sizeof b,
+                    "[[connector]]\nname = \"wedge_%s\"\ntype = \"slider_friction\"\na = \"block\"\nb = "
+                    "\"ground\"\npoint = [0.0, %g, 0.5]\ndirection = \"vertical\"\nstiffness = 1.0e9\n"
+                    "breakaway_force = %.17g\n",
+                    side, y, friction);
+      s += b;
+    }
+  }
+  return s;
+}
+
+const ConnectorRest& row(const EquilibriumResult& r, const std::string& name, const std::string& which = "") {
+  for (const auto& c : r.connectors)
+    if (c.name == name && c.row == which) return c;
+  ADD_FAILURE() << "no connector " << name;
+  return r.connectors.front();
+}
+
+TEST(StaticEquilibrium, ABodyOnTwoSpringsRestsAtMgOverTwoK) {
+  const Model m = test::inline_model("springs", body_on_springs("", 0.0));
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  EXPECT_EQ(r.status, "rest with the friction unloaded");
+  // Linear springs: the only error is round-off in Q (~1e-16 of m g).
+  EXPECT_NEAR(r.q[m.dof("block.vertical")], -1000.0 * kG / 2e5, 1e-14);
+  EXPECT_EQ(r.q[m.dof("block.roll")], 0.0);
+  EXPECT_NEAR(row(r, "spring_right").force, 1000.0 * kG / 2.0, 1e-9);
+}
+
+TEST(StaticEquilibrium, AContinuousBumpStopRestsInContactWithTheFrictionUnloaded) {
+  // Free deflection m g / 2k = 49 mm passes the 30 mm gap: k d + K_s (d - c) = m g / 2.
+  const Model m = test::inline_model("continuous", body_on_springs("continuous", 3000.0));
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  EXPECT_EQ(r.status, "rest with the friction unloaded");
+  const double d = (1000.0 * kG / 2.0 + 1e6 * 0.03) / (1e5 + 1e6);
+  EXPECT_NEAR(r.q[m.dof("block.vertical")], -d, 1e-14);
+  EXPECT_TRUE(row(r, "stop_left").in_contact);
+  EXPECT_NEAR(row(r, "stop_left").clearance, 0.03 - d, 1e-14);
+  EXPECT_EQ(row(r, "wedge_left").force, 0.0);  // unloaded by construction: s = -d
+}
+
+TEST(StaticEquilibrium, AListingLawBumpStopWithoutFrictionHasNoRestAndSaysWhy) {
+  // K*delta: just short of the gap k c = 3000 N < 4903 N; in contact (k + K_s) d = 4903 N
+  // gives d = 4.5 mm, not in contact. The load lies inside the jump K_s c = 30 kN.
+  const Model m = test::inline_model("listing_nofriction", body_on_springs("listing", 0.0));
+  const EquilibriumResult r = static_equilibrium(m);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.status.find("no equilibrium without friction"), std::string::npos) << r.status;
+  EXPECT_NE(r.status.find("'stop_right' (K*delta law) needs a load inside its jump of 3e+04 N"), std::string::npos)
+      << r.status;
+  EXPECT_NE(r.status.find("no friction acts on its coordinate"), std::string::npos) << r.status;
+}
+
+TEST(StaticEquilibrium, FrictionHoldsAListingLawBumpStopAtItsEdgeWhenItCan) {
+  const Model m = test::inline_model("listing_held", body_on_springs("listing", 3000.0));
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  ASSERT_EQ(r.held.size(), 2u);
+  EXPECT_NEAR(r.q[m.dof("block.vertical")], -0.03, 1e-15);  // at the edge: d = c
+  // The wedge carries what the spring cannot: m g / 2 - k c = 1903.3 N (< 3000 N).
+  for (const auto& h : r.held) EXPECT_NEAR(h.friction_force, 1000.0 * kG / 2.0 - 1e5 * 0.03, 1e-6) << h.clearance_element;
+  EXPECT_FALSE(row(r, "stop_right").in_contact);
+  EXPECT_EQ(row(r, "stop_right").clearance, 0.0);
+
+  const Model weak = test::inline_model("listing_weak", body_on_springs("listing", 1000.0));
+  const EquilibriumResult w = static_equilibrium(weak);
+  EXPECT_FALSE(w.found);
+  EXPECT_NE(w.status.find("friction cannot hold"), std::string::npos) << w.status;
+  EXPECT_NE(w.status.find("it would carry 1903 N, its breakaway force is 1000 N"), std::string::npos) << w.status;
+}
+
+// ---- The listing car.
+
+struct ListingNumbers {
+  double MC = 92915.0, MB = 619.0, MS = 447.0, MW = 1427.0, g = 9.8055;
+  double KRAIL = 1.75e7, KSUSV = 3.93e6, KCENV = 3.75e7, CSVT = 0.05;
+  double weight() const { return (MC + 2 * MB + 4 * MS + 4 * MW) * g; }
+};
+
+TEST(StaticEquilibrium, ListingCarFollowsTheHandLoadPath) {
+  const Model m = test::shipped("listing_car.toml");
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  std::printf("%s", equilibrium_report(m, r).c_str());
+  const ListingNumbers L;
+  // Relative 1e-12: the residual is below 1e-11 of the weight by the
+  // convergence test, and each step of the chain is a linear spring.
+  ASSERT_NEAR(r.total_weight, L.weight(), 1e-12 * L.weight());
+  double sum = 0.0;
+  for (const auto& c : r.connectors)
+    if (c.type == "wheel_rail_contact") {
+      sum += c.force;
+      EXPECT_NEAR(c.force, L.weight() / 8.0, 1e-9 * L.weight()) << c.name;  // symmetric car: W/8 per wheel
+    }
+  EXPECT_NEAR(sum, r.total_weight, 1e-9 * r.total_weight);
+  const double zw = -L.weight() / 8.0 / L.KRAIL;
+  for (const char* w : {"wheelset_front_lead", "wheelset_rear_lead", "wheelset_front_trailing", "wheelset_rear_trailing"})
+    EXPECT_NEAR(r.q[m.dof(std::string(w) + ".vertical")], zw, 1e-12) << w;
+  // The sideframes follow the wheelsets (T has no offset), the bolster is held at
+  // the bump-stop edge CSVT above them, and the carbody sits MC g / (4 KCENV) lower.
+  EXPECT_NEAR(r.q[m.dof("sideframe_left_lead.vertical")], zw, 1e-12);
+  const double zb = zw - L.CSVT, zc = zb - L.MC * L.g / (4.0 * L.KCENV);
+  EXPECT_NEAR(r.q[m.dof("bolster_lead.vertical")], zb, 1e-12);
+  EXPECT_NEAR(r.q[m.dof("bolster_trailing.vertical")], zb, 1e-12);
+  EXPECT_NEAR(r.q[m.dof("carbody.vertical")], zc, 1e-12);
+  // The four vertical wedges carry what the nest spring cannot below the stop.
+  ASSERT_EQ(r.held.size(), 4u);
+  for (const auto& h : r.held) {
+    EXPECT_NEAR(h.friction_force, (L.MC + 2 * L.MB) * L.g / 4.0 - L.KSUSV * L.CSVT, 1e-6) << h.clearance_element;
+    EXPECT_EQ(h.capacity, 55000.0);
+  }
+  // No gravity on the bending mode: its rest value is only the round-off of
+  // cos(pi/2) = 6e-17 times the centreplate loads over STIFF (~1e-17 m).
+  EXPECT_LT(std::abs(r.q[m.dof("carbody.bending")]), 1e-12);
+  // Left/right symmetric: no roll, no lateral, equal sidebearer clearances (open).
+  for (const char* d : {"carbody.roll", "carbody.lateral", "carbody.pitch", "carbody.torsion", "bolster_lead.roll",
+                        "bolster_lead.lateral", "wheelset_front_lead.roll"})
+    EXPECT_LT(std::abs(r.q[m.dof(d)]), 1e-12) << d;
+  const ConnectorRest& sr = row(r, "sidebearer_right_lead");
+  const ConnectorRest& sl = row(r, "sidebearer_left_lead");
+  EXPECT_FALSE(sr.in_contact);
+  EXPECT_NEAR(sr.clearance, sl.clearance, 1e-12);
+  // Sidebearers and centreplates share the plane z = 0.72: the gap closes by the centreplate compression.
+  EXPECT_NEAR(sr.clearance, 0.0065 - L.MC * L.g / (4.0 * L.KCENV), 1e-12);
+  EXPECT_NEAR(row(r, "centreplate_right_lead", "vertical").force, L.MC * L.g / 4.0, 1e-6);
+}
+
+TEST(StaticEquilibrium, ListingCarAgainstTheReferenceSettledStateAndY0) {
+  // The reference run on level track (docs/term-listing.md) stops at ZC -0.06588,
+  // ZB -0.05981, ZS -0.01012, ZW -0.00712 (5 digits). Two known differences:
+  // its sideframes keep Y0's 3 mm offset below the wheelsets (a kinematic tie
+  // integrates accelerations only), ours follow T q exactly; and its wedges
+  // stopped the nest at 49.69 mm instead of the 50 mm edge. Removing both, the
+  // positions must agree to the table's rounding (1e-5 m).
+  const Model m = test::shipped("listing_car.toml");
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  const double ref_zc = -0.06588, ref_zb = -0.05981, ref_zs = -0.01012, ref_zw = -0.00712;
+  const double offset = ref_zs - ref_zw;           // -0.003: Y0's sideframe offset
+  const double nest_ref = ref_zs - ref_zb;         // 0.04969: where its wedges stopped
+  const double shift = -offset - (0.05 - nest_ref);  // ours minus reference, bolster and carbody (+2.69 mm)
+  EXPECT_NEAR(r.q[m.dof("wheelset_front_lead.vertical")], ref_zw, 1e-5);
+  EXPECT_NEAR(r.q[m.dof("bolster_lead.vertical")] - shift, ref_zb, 1e-5);
+  EXPECT_NEAR(r.q[m.dof("carbody.vertical")] - shift, ref_zc, 1e-5);
+  EXPECT_NEAR(r.q[m.dof("carbody.vertical")] - r.q[m.dof("bolster_lead.vertical")], ref_zc - ref_zb, 1e-5);
+  // Y0 (the file's [initial_state]) is not the rest: carbody bending 10 mm, wheelsets 0.9 mm high.
+  EXPECT_NEAR(m.q0[m.dof("carbody.bending")] - r.q[m.dof("carbody.bending")], -0.01, 1e-12);
+  EXPECT_NEAR(m.q0[m.dof("wheelset_front_lead.vertical")] - r.q[m.dof("wheelset_front_lead.vertical")], -0.00088, 1e-5);
+}
+
+TEST(StaticEquilibrium, ExactAndListingNumericsHaveTheSameRest) {
+  // Statics do not depend on how the mass is treated (the lag is cleared).
+  const EquilibriumResult a = static_equilibrium(test::shipped("listing_car.toml", "listing"));
+  const EquilibriumResult b = static_equilibrium(test::shipped("listing_car.toml", "exact"));
+  ASSERT_TRUE(a.found && b.found);
+  for (size_t k = 0; k < a.q.size(); ++k) EXPECT_NEAR(a.q[k], b.q[k], 1e-13) << k;
+}
+
+TEST(StaticEquilibrium, Table4AndTable3CarsHaveNoRestShortOfTheStopsAndSayWhy) {
+  // Each nest needs (MC + 2 MB) g / 4 = 231 kN; the spring gives 196.5 kN at the
+  // 50 mm edge, so the wedge would carry 34.5 kN, above 22 kN (Table 4) and 9 kN (Table 3).
+  for (const char* file : {"table4_car.toml", "table3_car.toml"}) {
+    const EquilibriumResult r = static_equilibrium(test::shipped(file));
+    EXPECT_FALSE(r.found) << file;
+    EXPECT_NE(r.status.find("friction cannot hold 'bottoming_"), std::string::npos) << file << ": " << r.status;
+    std::printf("%s: %s\n", file, r.status.c_str());
+  }
+}
+
+}  // namespace
+}  // namespace railcar
