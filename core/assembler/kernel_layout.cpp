@@ -34,6 +34,7 @@ void order_coordinates(Model& m) {
   ct = std::move(sorted);
   for (auto& b : m.batches)
     for (int& c : b.coord) c = new_index[c];
+  for (int& c : m.plugin_connectors.coord) c = new_index[c];
 }
 
 void group(const CoordinateTable& ct, bool rated_only, std::vector<KernelLayout::Group>& out) {

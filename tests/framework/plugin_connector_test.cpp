@@ -5,21 +5,32 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "core/kernel/force_kernel.hpp"
 #include "core/run/run.hpp"
 
 namespace railcar {
 namespace {
 
+/// The listing car with one more connector. A full copy of the car file (truck
+/// paths made absolute), not an `extends` overlay: an overlay's [[connector]]
+/// list replaces the base's, which would drop the centreplates and sidebearers.
 std::filesystem::path write_car(const std::string& name, const std::string& connector) {
   const auto dir = std::filesystem::temp_directory_path() / "railcar_plugin_connector_test";
   std::filesystem::create_directories(dir);
   const auto file = dir / (name + ".toml");
-  std::ofstream(file) << "extends = \"" RAILCAR_ASSEMBLIES_DIR "/listing_car.toml\"\n\n" << connector;
+  std::ifstream in(RAILCAR_ASSEMBLIES_DIR "/listing_car.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string car = text.str();
+  const std::string rel = "file = \"trucks/", abs = "file = \"" RAILCAR_ASSEMBLIES_DIR "/trucks/";
+  for (size_t p = car.find(rel); p != std::string::npos; p = car.find(rel, p + abs.size())) car.replace(p, rel.size(), abs);
+  std::ofstream(file) << car << "\n" << connector;
   return file;
 }
 
@@ -72,6 +83,8 @@ TEST(PluginConnector, TheDamperChangesTheRun) {
                                               "direction = \"vertical\"\ndamping = 50000.0\n");
   const auto without = write_car("plain", "");
   const RunOutput a = run_car(with, "exact", n), b = run_car(without, "exact", n);
+  // And both are whole cars: the carbody rests on its centreplates (it does not fall through).
+  EXPECT_GT(b.y[0], -0.2);
   double diff = 0;
   for (size_t i = 0; i < a.y.size(); ++i) diff = std::max(diff, std::abs(a.y[i] - b.y[i]));
   EXPECT_GT(diff, 1e-6);
