@@ -14,18 +14,26 @@ void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, d
     std::fill(d.qdd_prev.begin(), d.qdd_prev.end(), 0.0);
     std::fill(d.plugin_memory.begin(), d.plugin_memory.end(), 0.0);
   }
-  derivative(m, d, y, k1.data());
-  for (int i = 0; i < n; ++i) ytemp[i] = y[i] + (h * k1[i]) / 2.0;
+  // Distinct arrays (restrict): the stage updates vectorise. Same operations and
+  // order as RK4SYS (eq. 4.3.1).
+  double* __restrict yt = ytemp.data();
+  double* __restrict y_ = y;
+  const double* __restrict a = k1.data();
+  const double* __restrict b = k2.data();
+  const double* __restrict c = k3.data();
+  const double* __restrict e = k4.data();
+  derivative(m, d, y_, k1.data());
+  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * a[i]) / 2.0;
   const double thalf = t + (h / 2.0);
   rail.update(thalf, false, d.rail_z.data(), d.rail_zd.data());  // stage 2
-  derivative(m, d, ytemp.data(), k2.data());
-  for (int i = 0; i < n; ++i) ytemp[i] = y[i] + (h * k2[i]) / 2.0;
-  derivative(m, d, ytemp.data(), k3.data());  // stage 3 reuses stage 2's rail
-  for (int i = 0; i < n; ++i) ytemp[i] = y[i] + (h * k3[i]);
+  derivative(m, d, yt, k2.data());
+  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * b[i]) / 2.0;
+  derivative(m, d, yt, k3.data());  // stage 3 reuses stage 2's rail
+  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * c[i]);
   t = t + h;
   rail.update(t, false, d.rail_z.data(), d.rail_zd.data());  // stage 4
-  derivative(m, d, ytemp.data(), k4.data());
-  for (int i = 0; i < n; ++i) y[i] = y[i] + h * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]) / 6.0;
+  derivative(m, d, yt, k4.data());
+  for (int i = 0; i < n; ++i) y_[i] = y_[i] + h * (a[i] + 2.0 * (b[i] + c[i]) + e[i]) / 6.0;
   commit_step(m, d, y);
 }
 
