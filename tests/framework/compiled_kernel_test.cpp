@@ -26,6 +26,7 @@
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
+#include "car_copy.hpp"
 #include "listing_map.hpp"
 
 namespace railcar {
@@ -74,16 +75,11 @@ fs::path write_plugin_car() {
   const auto dir = scratch("cars");
   fs::create_directories(dir);
   const auto file = dir / "hydraulic.toml";
-  std::ifstream in(testing::assembly_path("listing_car.toml"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string car = text.str();
-  const std::string rel = "file = \"trucks/", abs = "file = \"" RAILCAR_ASSEMBLIES_DIR "/trucks/";
-  for (size_t p = car.find(rel); p != std::string::npos; p = car.find(rel, p + abs.size())) car.replace(p, rel.size(), abs);
-  std::ofstream(file) << car << "\n[[connector]]\nname = \"extra_damper\"\ntype = \"hydraulic_damper\"\n"
-                         "a = \"carbody\"\nb = \"bolster_lead\"\npoint = [5.945, 0.3, 0.72]\ndirection = \"vertical\"\n"
-                         "c1_rebound = 50000.0\nc2_rebound = 1000.0\nblowoff_rebound = 1500.0\n"
-                         "c1_compression = 40000.0\nc2_compression = 2000.0\nblowoff_compression = 2500.0\n";
+  testing::write_car_copy_with("listing_car.toml", file,
+                               "[[connector]]\nname = \"extra_damper\"\ntype = \"hydraulic_damper\"\n"
+                               "a = \"carbody\"\nb = \"bolster_lead\"\npoint = [5.945, 0.3, 0.72]\ndirection = \"vertical\"\n"
+                               "c1_rebound = 50000.0\nc2_rebound = 1000.0\nblowoff_rebound = 1500.0\n"
+                               "c1_compression = 40000.0\nc2_compression = 2000.0\nblowoff_compression = 2500.0\n");
   return file;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "car_copy.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -17,20 +18,12 @@
 namespace railcar {
 namespace {
 
-/// The listing car with one more connector. A full copy of the car file (truck
-/// paths made absolute), not an `extends` overlay: an overlay's [[connector]]
-/// list replaces the base's, which would drop the centreplates and sidebearers.
+/// The listing car with one more connector (tests/framework/car_copy.hpp).
 std::filesystem::path write_car(const std::string& name, const std::string& connector) {
   const auto dir = std::filesystem::temp_directory_path() / "railcar_plugin_connector_test";
   std::filesystem::create_directories(dir);
   const auto file = dir / (name + ".toml");
-  std::ifstream in(RAILCAR_ASSEMBLIES_DIR "/listing_car.toml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string car = text.str();
-  const std::string rel = "file = \"trucks/", abs = "file = \"" RAILCAR_ASSEMBLIES_DIR "/trucks/";
-  for (size_t p = car.find(rel); p != std::string::npos; p = car.find(rel, p + abs.size())) car.replace(p, rel.size(), abs);
-  std::ofstream(file) << car << "\n" << connector;
+  testing::write_car_copy_with("listing_car.toml", file, connector);
   return file;
 }
 
