@@ -1,6 +1,7 @@
 // term_reference: runs the C++ port of the TERM listing.
 //   term_reference VEL H XT NFACT [--params listing|table4|table3] [--no-stucki]
 //                  [--track random|harmonic AMP PERIOD|flat] [--class 4|5|6] [--seed S]
+//                  [--semi-gauge A] [--sine AMP WLENG]
 //                  [--out DIR] [--quiet]
 // VEL, H, XT, NFACT are the listing's four interactive inputs, in its order.
 #include <cmath>
@@ -25,6 +26,7 @@ namespace {
 const char* kUsage =
     "usage: term_reference VEL H XT NFACT [--params listing|table4|table3] [--no-stucki]\n"
     "                      [--track random|harmonic AMP PERIOD|flat] [--class 4|5|6] [--seed S]\n"
+    "                      [--semi-gauge A] [--sine AMP WLENG]\n"
     "                      [--out DIR] [--quiet]\n"
     "  VEL vehicle speed [m/s], H step [s], XT duration [s], NFACT output every NFACT steps\n";
 
@@ -128,6 +130,13 @@ int main(int argc, char** argv) {
         if (random.track_class < 4 || random.track_class > 6) throw UsageError("--class must be 4, 5 or 6");
       } else if (a == "--seed") {
         random.seed = parse_double("--seed", next("seed"));
+      } else if (a == "--semi-gauge") {
+        random.semi_gauge = parse_double("--semi-gauge", next("semi-gauge A [m]"));
+        if (!(random.semi_gauge > 0)) throw UsageError("--semi-gauge must be positive");
+      } else if (a == "--sine") {
+        random.sine_amplitude = parse_double("--sine AMP", next("AMP [m]"));
+        random.sine_wavelength = parse_double("--sine WLENG", next("WLENG [m]"));
+        if (!(random.sine_wavelength >= 0)) throw UsageError("--sine WLENG must be >= 0 (0: no sine)");
       } else if (a == "--out") {
         out_dir = next("directory");
       } else if (a == "--quiet") {

@@ -1,0 +1,27 @@
+# The term_reference driver end to end: a short run writes ymax.csv (header +
+# 56 states) and history.csv (header + one row every NFACT steps), and bad
+# arguments exit with status 2 and a message. Run as: cmake -DEXE=... -DOUT=... -P this file.
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${EXE}" 7 1e-4 0.1 10 --out "${OUT}" --quiet RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "term_reference exited with ${rc}")
+endif()
+file(STRINGS "${OUT}/ymax.csv" ymax)
+list(LENGTH ymax n)
+list(GET ymax 0 header)
+if(NOT n EQUAL 57 OR NOT header STREQUAL "index,name,ymax,tmax")
+  message(FATAL_ERROR "ymax.csv: ${n} lines, header '${header}'")
+endif()
+file(STRINGS "${OUT}/history.csv" hist)
+list(LENGTH hist nh)
+# 0.1 s at 1e-4 is 999 steps (time by repeated addition), every 10 steps: 99 rows.
+if(NOT nh EQUAL 100)
+  message(FATAL_ERROR "history.csv: ${nh} lines, expected 100")
+endif()
+foreach(bad "7 0 5 100" "7 1e-4 5 100 --class 3" "7 1e-4 5 100 --track nope" "7 1e-4 5 100 --sine 0.01")
+  separate_arguments(args UNIX_COMMAND "${bad}")
+  execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "term_reference: error:")
+    message(FATAL_ERROR "'${bad}': exit ${rc}, stderr '${err}'")
+  endif()
+endforeach()
