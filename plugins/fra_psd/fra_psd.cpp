@@ -85,6 +85,8 @@ FraPsdTrack::FraPsdTrack(const FraPsdOptions& o) : o_(o) {
   while (static_cast<double>(M_) * h < o.repeat_length) M_ *= 2;
   if (M_ > (std::size_t{1} << 26)) bad("repeat_length", "/ grid_step needs more than 2^26 table points");
   period_ = static_cast<double>(M_) * h;
+  inv_h_ = 1.0 / h;
+  inv_M_ = 1.0 / static_cast<double>(M_);  // M is a power of two: exact, u * inv_M == u / M
   line_spacing_ = kTwoPi / period_;
 
   // Lines Omega_k = k dW on the uniform grid of the period's harmonics (so the
@@ -143,9 +145,9 @@ FraPsdTrack::FraPsdTrack(const FraPsdOptions& o) : o_(o) {
 RailPoint FraPsdTrack::at(double s) const {
   // Cubic Hermite on the cell [j h, (j+1) h]; periodic in s.
   const double h = o_.grid_step;
-  double u = s / h;
+  double u = s * inv_h_;
   const double Md = static_cast<double>(M_);
-  u -= Md * std::floor(u / Md);
+  u -= Md * std::floor(u * inv_M_);
   auto j = static_cast<std::size_t>(u);
   if (j >= M_) j = M_ - 1;  // u rounded up to M
   const double t = u - static_cast<double>(j);
@@ -157,7 +159,7 @@ RailPoint FraPsdTrack::at(double s) const {
     return h00 * z[j] + h10 * h * d[j] + h01 * z[j + 1] + h11 * h * d[j + 1];
   };
   auto slope = [&](const std::vector<double>& z, const std::vector<double>& d) {
-    return (g00 * z[j] + g01 * z[j + 1]) / h + g10 * d[j] + g11 * d[j + 1];
+    return (g00 * z[j] + g01 * z[j + 1]) * inv_h_ + g10 * d[j] + g11 * d[j + 1];
   };
   const double v = value(zv_, dv_), vd = slope(zv_, dv_);
   const double c = value(zc_, dc_), cd = slope(zc_, dc_);

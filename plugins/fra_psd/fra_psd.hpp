@@ -78,6 +78,7 @@ class FraPsdTrack : public RailProfile {
   FraPsdOptions o_;
   double period_ = 0, line_spacing_ = 0;
   std::size_t M_ = 0;
+  double inv_h_ = 0, inv_M_ = 0;  // 1/h and 1/M: at() runs 8 times a step; divisions are slow
   std::vector<SpectralLine> vertical_, crosslevel_;
   // Tables of M+1 values (the last repeats the first): value and slope.
   std::vector<double> zv_, dv_, zc_, dc_;
