@@ -234,10 +234,11 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   // ---- Connectors into their batches, their coordinates into the shared table.
   std::map<std::vector<std::pair<int, double>>, int> known_coordinates;
   std::vector<char> rated(0);
-  auto coordinate = [&](const AxisCoefficients* ca, int sa, const AxisCoefficients* cb, int sb, ConnectorType t) {
+  // `needs_rate`: some connector on this coordinate reads its rate.
+  auto coordinate = [&](const AxisCoefficients* ca, int sa, const AxisCoefficients* cb, int sb, bool needs_rate) {
     const int c = add_coordinate(m.coords, known_coordinates, ca, sa, cb, sb);
     rated.resize(m.coords.count, 0);
-    if (reads_rate(t)) rated[c] = 1;
+    if (needs_rate) rated[c] = 1;
     return c;
   };
   for (size_t t = 0; t < m.batches.size(); ++t) {
@@ -256,11 +257,11 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
     const int bs = b ? b->start : 0;
     if (batch.type == ConnectorType::centreplate) {
-      batch.coord.push_back(coordinate(&ka.vertical, a->start, b ? &kb.vertical : nullptr, bs, batch.type));
-      batch.coord.push_back(coordinate(&ka.lateral, a->start, b ? &kb.lateral : nullptr, bs, batch.type));
+      batch.coord.push_back(coordinate(&ka.vertical, a->start, b ? &kb.vertical : nullptr, bs, reads_rate(batch.type)));
+      batch.coord.push_back(coordinate(&ka.lateral, a->start, b ? &kb.lateral : nullptr, bs, reads_rate(batch.type)));
     } else {
       const bool lateral = c.direction == "lateral";
-      batch.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, bs, batch.type));
+      batch.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, bs, reads_rate(batch.type)));
     }
     int rail = -1;
     if (to_rail) {
@@ -301,9 +302,9 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
     const bool lateral = c.direction == "lateral";
     PluginConnectorBatch& pb = m.plugin_connectors;
-    // The law may read the rate: mark the coordinate rated (reads_rate of an unknown law).
+    // A plugin law may read the rate.
     pb.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr,
-                                  b ? b->start : 0, ConnectorType::viscous_damper));
+                                  b ? b->start : 0, true));
     pb.params.insert(pb.params.end(), pc.params.begin(), pc.params.end());
     pb.param_start.push_back(static_cast<int>(pb.params.size()));
     pb.memory_start.push_back(pb.memory_start.back() + pc.law->law->memory_slots);

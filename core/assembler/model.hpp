@@ -167,7 +167,7 @@ struct Data {
   std::vector<double> slip_trial;  // exact numerics: this evaluation's candidate memories
   std::vector<double> qdd_prev;    // previous evaluation's accelerations (listing lag)
   std::vector<double> rail_z, rail_zd;
-  std::vector<double> Q, Qi, qddi, qdd;  // scratch
+  std::vector<double> Qi, qddi;  // scratch: reduced generalised forces and accelerations
   std::vector<double> coord_x, coord_v, coord_f;  // per coordinate: value, rate, summed force
   std::vector<double> plugin_memory;               // plugin connector laws' memory (zero at the start)
   std::vector<double> plugin_force;                // per plugin connector, last evaluation
