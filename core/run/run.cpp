@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/integrator/rk4.hpp"
 
@@ -32,8 +33,16 @@ double total_weight(const Model& m) {
   return w;
 }
 
-RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
-              const std::function<void(double, const std::vector<double>&, const Data&)>& observer) {
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::completed: return "completed";
+    case RunStatus::failed: return "failed";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "?";
+}
+
+RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   const int n = 2 * m.nq;
   RunOutput out;
@@ -59,10 +68,17 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
       out.wheel_force_max[w] = std::max(out.wheel_force_max[w], wheel[w]);
       out.wheel_force_min[w] = std::min(out.wheel_force_min[w], wheel[w]);
     }
+    if (s.on_step) s.on_step(t_new, y, d);
     if (observer && out.steps % s.every == 0) observer(t_new, y, d);
     t = t_new;  // the listing's XNEW = XTNEW
     t_new = t + s.step;
+    if (s.stop && s.stop->load(std::memory_order_relaxed)) {
+      out.status = RunStatus::interrupted;
+      out.reason = "interrupted at t = " + std::to_string(t) + " s";
+      break;
+    }
   }
+  out.t_end = t;
   out.y = y;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

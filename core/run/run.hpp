@@ -3,6 +3,7 @@
 // sign and time (ties to the later time), an observer every `every` steps.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -12,10 +13,22 @@
 
 namespace railcar {
 
+using StepObserver = std::function<void(double t, const std::vector<double>& y, const Data& d)>;
+
 struct RunSettings {
   double step = 1e-4, duration = 5.0;
   int every = 100;  // observer period [steps]
+  /// Called after every step (summary metrics accumulate here); empty = none.
+  StepObserver on_step;
+  /// Polled after every step; when it reads true the run stops with status
+  /// `interrupted` (the command line sets it from SIGINT/SIGTERM).
+  const std::atomic<bool>* stop = nullptr;
 };
+
+/// How a run ended. `failed`: the state became non-finite or ran away
+/// (RunOutput::reason says when, which state, and the likely cause).
+enum class RunStatus { completed, failed, interrupted };
+const char* to_string(RunStatus s);
 
 struct RunOutput {
   std::vector<double> ymax, tmax, y;  // over the 2 nq states
@@ -24,6 +37,10 @@ struct RunOutput {
   std::vector<double> wheel_force_max, wheel_force_min;
   long steps = 0;
   double wall_seconds = 0;
+  RunStatus status = RunStatus::completed;
+  std::string reason;     // empty when completed
+  double t_end = 0;       // time of the last completed step [s]
+  int failed_state = -1;  // index into state_names() of the state that failed, or -1
 };
 
 /// The weight the wheels carry at rest: minus the sum of the gravity forces on
@@ -36,7 +53,7 @@ std::vector<std::string> state_names(const Model& m);
 /// Initial state: q0 from the model, zero velocities.
 std::vector<double> initial_state(const Model& m);
 
-RunOutput run(const Model& m, RailInput& rail, const RunSettings& s,
-              const std::function<void(double t, const std::vector<double>& y, const Data& d)>& observer = {});
+/// `observer` is called every s.every steps (history output), s.on_step every step.
+RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepObserver& observer = {});
 
 }  // namespace railcar
