@@ -82,6 +82,18 @@ void run_profile(benchmark::State& st, const std::string& track, const std::vect
   }
 }
 
+// Level rails (no profile to sample): what the run loop and kernel cost by themselves.
+void BM_Run_Assembled_Flat_Exact(benchmark::State& st) {
+  Case c = load("exact", "", {}, true);
+  c.spec.rail = railcar::RailSpec{};  // type "flat"
+  for (auto _ : st) {
+    auto rail = railcar::make_rail_input(c.spec, c.model);
+    const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
+    benchmark::DoNotOptimize(r.ymax.data());
+  }
+}
+BENCHMARK(BM_Run_Assembled_Flat_Exact)->Unit(benchmark::kMillisecond);
+
 const std::vector<std::string> kFra = {"track_class=4", "repeat_length=600"};
 
 // The generic kernel, then the layout-specialised compiled kernel (docs/model.md).
@@ -89,12 +101,17 @@ void BM_Run_Assembled_TermRandom_Exact_Generic(benchmark::State& st) { run_profi
 void BM_Run_Assembled_FraPsd_Exact_Generic(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false, false); }
 void BM_Run_Assembled_TermRandom_Exact(benchmark::State& st) { run_profile(st, "term_random", {}, false, true); }
 void BM_Run_Assembled_TermRandom_Exact_WithSetup(benchmark::State& st) { run_profile(st, "term_random", {}, true, true); }
+// term_random with its filter run every 25 mm (`sample_spacing`) instead of the listing's 0.35 mm.
+void BM_Run_Assembled_TermRandom25mm_Exact_WithSetup(benchmark::State& st) {
+  run_profile(st, "term_random", {"sample_spacing=0.025"}, true, true);
+}
 void BM_Run_Assembled_FraPsd_Exact(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false, true); }
 void BM_Run_Assembled_FraPsd_Exact_WithSetup(benchmark::State& st) { run_profile(st, "fra_psd", kFra, true, true); }
 BENCHMARK(BM_Run_Assembled_TermRandom_Exact_Generic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_FraPsd_Exact_Generic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_TermRandom_Exact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_TermRandom_Exact_WithSetup)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run_Assembled_TermRandom25mm_Exact_WithSetup)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_FraPsd_Exact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Run_Assembled_FraPsd_Exact_WithSetup)->Unit(benchmark::kMillisecond);
 

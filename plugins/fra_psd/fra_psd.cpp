@@ -140,6 +140,13 @@ FraPsdTrack::FraPsdTrack(const FraPsdOptions& o) : o_(o) {
   };
   tabulate(vertical_, zv_, dv_);
   tabulate(crosslevel_, zc_, dc_);
+  nodes_.resize(4 * (M_ + 1));
+  for (std::size_t j = 0; j <= M_; ++j) {
+    nodes_[4 * j] = zv_[j];
+    nodes_[4 * j + 1] = dv_[j];
+    nodes_[4 * j + 2] = zc_[j];
+    nodes_[4 * j + 3] = dc_[j];
+  }
 }
 
 RailPoint FraPsdTrack::at(double s) const {
@@ -147,7 +154,9 @@ RailPoint FraPsdTrack::at(double s) const {
   const double h = o_.grid_step;
   double u = s * inv_h_;
   const double Md = static_cast<double>(M_);
-  u -= Md * std::floor(u * inv_M_);
+  // Within the first period (every s of an ordinary run) floor(u / M) is 0 and
+  // the reduction would subtract 0: skip its dependent chain.
+  if (!(u >= 0.0 && u < Md)) u -= Md * std::floor(u * inv_M_);
   auto j = static_cast<std::size_t>(u);
   if (j >= M_) j = M_ - 1;  // u rounded up to M
   const double t = u - static_cast<double>(j);
@@ -155,14 +164,12 @@ RailPoint FraPsdTrack::at(double s) const {
   const double h00 = (1.0 + 2.0 * t) * omt * omt, h10 = t * omt * omt, h01 = t2 * (3.0 - 2.0 * t),
                h11 = t2 * (t - 1.0);
   const double g00 = 6.0 * t2 - 6.0 * t, g10 = 3.0 * t2 - 4.0 * t + 1.0, g01 = -g00, g11 = 3.0 * t2 - 2.0 * t;
-  auto value = [&](const std::vector<double>& z, const std::vector<double>& d) {
-    return h00 * z[j] + h10 * h * d[j] + h01 * z[j + 1] + h11 * h * d[j + 1];
-  };
-  auto slope = [&](const std::vector<double>& z, const std::vector<double>& d) {
-    return (g00 * z[j] + g01 * z[j + 1]) * inv_h_ + g10 * d[j] + g11 * d[j + 1];
-  };
-  const double v = value(zv_, dv_), vd = slope(zv_, dv_);
-  const double c = value(zc_, dc_), cd = slope(zc_, dc_);
+  const double* a = &nodes_[4 * j];  // node j: zv, dv, zc, dc; node j + 1 follows
+  const double* b = a + 4;
+  auto value = [&](int z, int d) { return h00 * a[z] + h10 * h * a[d] + h01 * b[z] + h11 * h * b[d]; };
+  auto slope = [&](int z, int d) { return (g00 * a[z] + g01 * b[z]) * inv_h_ + g10 * a[d] + g11 * b[d]; };
+  const double v = value(0, 1), vd = slope(0, 1);
+  const double c = value(2, 3), cd = slope(2, 3);
   RailPoint p;
   p.left_z = v - 0.5 * c;
   p.left_slope = vd - 0.5 * cd;

@@ -82,6 +82,10 @@ class FraPsdTrack : public RailProfile {
   std::vector<SpectralLine> vertical_, crosslevel_;
   // Tables of M+1 values (the last repeats the first): value and slope.
   std::vector<double> zv_, dv_, zc_, dc_;
+  // The same four tables interleaved by node (zv, dv, zc, dc of node j at 4 j),
+  // so that one at() reads one or two cache lines: each axle walks its own
+  // part of the table and at() is called 8 times per step.
+  std::vector<double> nodes_;
 };
 
 }  // namespace railcar::fra_psd

@@ -125,6 +125,41 @@ TEST(ProfileRail, ExactNumericsSampleSection51AtSOfTAsTheReferenceHarmonicInput)
   EXPECT_GT(worst, 0.012);  // the input did reach its amplitude 0.0127 m
 }
 
+TEST(ProfileRail, TermRandomSampleSpacingRunsTheFilterAtThatStepAndListingNumericsRefuseIt) {
+  LoadOptions o;
+  o.track = "term_random";
+  o.track_params = {"sample_spacing=0.025"};
+  LoadResult r = listing_car(o);  // numerics = "listing" in the file
+  Diagnostics diag;
+  const auto m = assemble(r.spec, diag);
+  ASSERT_TRUE(m) << diag.text();
+  try {
+    make_rail_input(r.spec, *m);
+    ADD_FAILURE() << "listing numerics accepted a 25 mm profile";
+  } catch (const std::exception& e) {
+    // The listing's index pattern needs V H / 2 = 7 * 5e-5 = 0.35 mm.
+    EXPECT_NE(std::string(e.what()).find("listing numerics need samples every V H / 2 = 0.00035 m, the profile's "
+                                         "are 0.025 m apart"),
+              std::string::npos)
+        << e.what();
+  }
+  r.spec.solver.numerics = "exact";
+  const auto me = assemble(r.spec, diag);
+  ASSERT_TRUE(me) << diag.text();
+  auto coarse = make_rail_input(r.spec, *me);
+  // Between the nodes, s_i(t) falls anywhere: the rails are finite and move.
+  std::vector<double> z(me->rail_channels), zd(me->rail_channels);
+  double moved = 0;
+  for (double t : {0.0, 0.01, 1.2345, 5.0}) {
+    coarse->update(t, t == 0.0, z.data(), zd.data());
+    for (int c = 0; c < me->rail_channels; ++c) {
+      ASSERT_TRUE(std::isfinite(z[c]) && std::isfinite(zd[c]));
+      moved += std::abs(zd[c]);
+    }
+  }
+  EXPECT_GT(moved, 0.0);
+}
+
 TEST(ProfileRail, MeasuredProfileShorterThanTheRunIsRefusedWithItsPosition) {
   const std::filesystem::path dir = RAILCAR_TEST_TMP;
   std::filesystem::create_directories(dir);

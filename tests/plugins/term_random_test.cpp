@@ -91,21 +91,24 @@ TEST(TermRandom, ProfileAtTheNodesIsTheSamplesAndItsSlopeIsTheListingsDerivative
   EXPECT_THROW(t.sample(t.samples() + 1), std::out_of_range);
 }
 
-TEST(TermRandom, WelchEstimateOfTheVerticalProfileLiesInTheBandOfTheDiscreteFiltersPsd) {
+// The Welch check below at sample spacing ds = speed * sample_interval.
+// `warm` samples from the filter's zero state are dropped, then N are analysed;
+// warm + N must stay short of RAN's cycle from the listing seed (173 402 filter
+// calls, docs/term-listing.md).
+void expect_welch_in_band(double speed, double sample_interval, long warm, long N) {
   // X1 = (YL + YR)/2 of the filter x_k = P x_{k-1} + q u_k (u ~ N(0,1) white):
   // H(z) = (Q11 (z - P22) + P12 Q21) / ((z - P11)(z - P22)) up to a factor z,
   // one-sided PSD in rad/m on the grid ds: G(Omega) = |H(e^{i Omega ds})|^2 ds / pi.
-  // V = 20 m/s, DT = 0.05 s (ds = 1 m; the filter is an exact zero-order-hold
-  // discretisation at any DT). 2 000 warm-up samples (41 correlation lengths
+  // The filter is an exact zero-order-hold discretisation at any DT. At
+  // V = 20 m/s, DT = 0.05 s (ds = 1 m): 2 000 warm-up samples (41 correlation lengths
   // 1/Omega_r = 48.5 m) and 160 000 samples: 3.9e6 RAN calls, short of RAN's
   // cycle from the listing seed (4.16e6, docs/term-listing.md).
   // Welch: 4096-sample Hann segments, 50 % overlap, K = 77, nu = 145.9, band
   // [0.78, 1.24]; all bins 1..2047 (the PSD is smooth on the bin scale: bias < 0.2 %).
   TermRandomOptions o;
-  o.speed = 20.0;
-  o.sample_interval = 0.05;
-  const long warm = 2000, N = 160000;
-  o.length = static_cast<double>(warm + N) * 1.0;
+  o.speed = speed;
+  o.sample_interval = sample_interval;
+  o.length = static_cast<double>(warm + N) * speed * sample_interval;
   const TermRandomTrack t(o);
   std::vector<double> x(N);
   for (long i = 0; i < N; ++i) {
@@ -133,35 +136,47 @@ TEST(TermRandom, WelchEstimateOfTheVerticalProfileLiesInTheBandOfTheDiscreteFilt
   }
   const double coverage = static_cast<double>(inside) / static_cast<double>(tested);
   const double mean_ratio = sum_ratio / static_cast<double>(tested);
-  std::printf("[ welch    ] term_random class 4 X1: %zu segments, nu %.1f, band [%.3f, %.3f], %zu bins, "
-              "%.1f %% inside, mean ratio %.4f\n", w.segments, nu, lo, hi, tested, 100 * coverage, mean_ratio);
-  RecordProperty("coverage", std::to_string(coverage));
-  RecordProperty("mean_ratio", std::to_string(mean_ratio));
+  std::printf("[ welch    ] term_random class 4 X1, ds %g m: %zu segments, nu %.1f, band [%.3f, %.3f], %zu bins, "
+              "%.1f %% inside, mean ratio %.4f\n", ds, w.segments, nu, lo, hi, tested, 100 * coverage, mean_ratio);
   EXPECT_GE(coverage, 0.90);           // 95 % expected; 90 % is > 5 binomial sd below
   EXPECT_NEAR(mean_ratio, 1.0, 0.03);  // sd of the mean ~0.005 (2 047 bins)
 
   // The PSD integrates to the filter's stationary variance (the reference
   // port's closed-form Lyapunov solution): trapezoid rule on a smooth periodic
-  // integrand, 20 000 points, exact to rounding; tolerance 1e-9.
+  // integrand, exact to rounding once the grid resolves the peak at Omega_r
+  // (its poles lie ~Omega_r ds inside the unit circle): 20 000 / ds[m] points;
+  // tolerance 1e-9.
   term::RailShapeFilter ref;
   double seed = o.seed;
   ref.call(o.speed, 4, o.sample_interval, .77, 0.0, 11.89, seed);
   const double var = ref.vertical_variance();
-  const int n = 20000;
+  const int n = static_cast<int>(std::ceil(20000.0 / ds));
   const double Wn = std::numbers::pi / ds;
   double integral = 0;
   for (int i = 0; i <= n; ++i) integral += (i == 0 || i == n ? 0.5 : 1.0) * G(Wn * i / n);
   integral *= Wn / n;
   EXPECT_NEAR(integral / var, 1.0, 1e-9);
   // The record's mean square against it: relative standard error sqrt(2 tau/T)
-  // with tau = 1/Omega_r = 48.5 m, T = 160 000 m; 4 standard errors = 9.9 %.
+  // with tau = 1/Omega_r = 48.5 m and T = N ds (ds = 1 m: 4 standard errors = 9.9 %).
   double ms = 0;
   for (double v : x) ms += v * v;
   ms /= static_cast<double>(N);
-  const double tau = 1.0 / static_cast<double>(0.02061f);
-  std::printf("[ rms      ] term_random class 4 X1: RMS %.5f m, sqrt(variance) %.5f m, ratio of squares %.4f\n",
+  const double tau = 1.0 / static_cast<double>(0.02061f) / ds;  // in samples
+  std::printf("[ rms      ] term_random class 4 X1, ds %g m: RMS %.5f m, sqrt(variance) %.5f m, ratio of squares %.4f\n", ds,
               std::sqrt(ms), std::sqrt(var), ms / var);
   EXPECT_NEAR(ms / var, 1.0, 4.0 * std::sqrt(2.0 * tau / static_cast<double>(N)));
+}
+
+TEST(TermRandom, WelchEstimateOfTheVerticalProfileLiesInTheBandOfTheDiscreteFiltersPsd) {
+  expect_welch_in_band(20.0, 0.05, 2000, 160000);  // ds = 1 m
+}
+
+TEST(TermRandom, AtA25mmSpacingTooTheWelchEstimateLiesInTheBand) {
+  // The `sample_spacing` an `exact` run may ask for (docs/track-inputs.md):
+  // the same discretisation at a finer step, here 25 mm (V = 20 m/s, DT = 1.25 ms).
+  // Warm-up 19 400 samples = 485 m = 10 correlation lengths 1/Omega_r (the
+  // start-up transient decays as exp(-2 s Omega_r): 2e-9); then 150 000 (3.75 km).
+  expect_welch_in_band(20.0, 0.00125, 19400, 150000);
 }
 
 TEST(TermRandom, SameSeedGivesTheSameProfileBitForBitAndAnotherSeedAnother) {
