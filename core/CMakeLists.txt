@@ -10,7 +10,8 @@ add_library(railcar_core STATIC
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
   integrator/rk4.cpp
-  run/run.cpp)
+  run/run.cpp
+  run/run_metrics.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
 # The compiled kernel (kernel/compiled_kernel.cpp) compiles its generated source
@@ -26,6 +27,7 @@ add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
+  analysis/static_reference.cpp
   app/modes_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
 

@@ -1,0 +1,378 @@
+#include "core/run/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <ostream>
+#include <stdexcept>
+
+#include "core/run/run.hpp"
+
+namespace railcar {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+const std::vector<double>& forces(const Data& d, ConnectorType t) { return d.force[static_cast<int>(t)]; }
+
+/// A coordinate is vertical when one of its terms is a `.vertical` DOF: u_z
+/// always carries the bodies' vertical DOF, u_y never does (docs/assembly-format.md,
+/// point kinematics). The Model keeps no connector direction, so this is how we tell.
+bool is_vertical(const Model& m, int c) {
+  const std::string suffix = ".vertical";
+  for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) {
+    const std::string& n = m.dof_names[m.coords.dof[k]];
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) return true;
+  }
+  return false;
+}
+
+std::string name_or_empty(const std::vector<std::string>& names, int i) { return i >= 0 ? names[i] : std::string(); }
+
+std::string format(const char* fmt, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
+
+}  // namespace
+
+const char* to_string(AarCase c) {
+  switch (c) {
+    case AarCase::none: return "none";
+    case AarCase::twist_and_roll: return "twist and roll";
+    case AarCase::pitch_and_bounce: return "pitch and bounce";
+  }
+  return "?";
+}
+
+RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(o)) {
+  const StaticReference& st = o_.statics;
+  const ConnectorBatch& wheels = m.batch(ConnectorType::wheel_rail_contact);
+  if (!st.wheel_load.empty() && static_cast<int>(st.wheel_load.size()) != wheels.count)
+    throw std::invalid_argument("run metrics: " + std::to_string(st.wheel_load.size()) + " static wheel loads for " +
+                                std::to_string(wheels.count) + " wheel/rail contacts");
+  if (!st.q.empty() && static_cast<int>(st.q.size()) != m.nq)
+    throw std::invalid_argument("run metrics: a static position of " + std::to_string(st.q.size()) + " DOFs for " +
+                                std::to_string(m.nq));
+
+  roll_ = m.dof("carbody.roll");
+  bounce_ = m.dof("carbody.vertical");
+  pitch_ = m.dof("carbody.pitch");
+  if (bounce_ >= 0) bounce0_ = m.q0(bounce_);
+
+  // Static wheel loads: the caller's (static equilibrium), else the weight shared equally.
+  const double share = wheels.count > 0 ? total_weight(m) / wheels.count : 0.0;
+  static_load_.assign(wheels.count, share);
+  if (!st.wheel_load.empty()) static_load_ = st.wheel_load;
+  std::string source;
+  if (st.wheel_load.empty())
+    source = "total weight / " + std::to_string(wheels.count) + " wheels (" + format("%.6g", share) + " N each)" +
+             (st.source.empty() ? "" : "; " + st.source);
+  else
+    source = st.source.empty() ? "the caller's static wheel loads" : st.source;
+  source += st.q.empty() ? "; suspension travel from the initial state q0" : "; suspension travel from that rest position";
+  s_.static_load_source = source;
+
+  s_.wheels.resize(wheels.count);
+  for (int w = 0; w < wheels.count; ++w) {
+    WheelMetrics& wm = s_.wheels[w];
+    wm.name = wheels.names[w];
+    wm.static_load_N = static_load_[w];
+    wm.force_min_N = wm.ratio_min = std::numeric_limits<double>::infinity();
+    wm.force_max_N = wm.ratio_max = -std::numeric_limits<double>::infinity();
+  }
+  const ConnectorBatch& sb = m.batch(ConnectorType::sidebearer);
+  for (int i = 0; i < sb.count; ++i) s_.sidebearers.push_back({sb.names[i], 0.0});
+
+  auto coordinate = [&](int c, const Eigen::VectorXd& q) {
+    Coordinate k{m.coords.start[c], m.coords.start[c + 1], 0.0};
+    for (int e = k.start; e < k.end; ++e) k.rest += m.coords.coeff[e] * q(m.coords.dof[e]);
+    return k;
+  };
+  const Eigen::VectorXd rest_q = st.q.empty() ? m.q0 : Eigen::Map<const Eigen::VectorXd>(st.q.data(), m.nq).eval();
+  const ConnectorBatch& cp = m.batch(ConnectorType::centreplate);
+  for (int i = 0; i < cp.count; ++i) centreplate_.push_back(coordinate(cp.coord[2 * i], rest_q));
+  const ConnectorBatch& ls = m.batch(ConnectorType::linear_spring);
+  for (int i = 0; i < ls.count; ++i)
+    if (is_vertical(m, ls.coord[i])) {
+      nest_.push_back(coordinate(ls.coord[i], rest_q));
+      nest_index_.push_back(i);
+    }
+  const ConnectorBatch& cs = m.batch(ConnectorType::clearance_spring);
+  for (int i = 0; i < cs.count; ++i)
+    if (is_vertical(m, cs.coord[i])) clearance_vertical_.push_back(i);
+
+  s_.roll_max_rad = -std::numeric_limits<double>::infinity();
+  s_.roll_min_rad = std::numeric_limits<double>::infinity();
+  s_.wheel_load_ratio_min = std::numeric_limits<double>::infinity();
+}
+
+double RunMetrics::value(const Coordinate& c, const double* q) const {
+  const int* dof = m_->coords.dof.data();
+  const double* coeff = m_->coords.coeff.data();
+  double x = 0.0;
+  for (int e = c.start; e < c.end; ++e) x += coeff[e] * q[dof[e]];
+  return x;
+}
+
+void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
+  const double dt = t - t_prev_;  // this record stands for (t_prev, t]
+  t_prev_ = t;
+  ++s_.steps;
+  s_.time_s = t;
+  const double* q = y.data();
+
+  if (roll_ >= 0) {
+    const double r = q[roll_];
+    if (r > s_.roll_max_rad) s_.roll_max_rad = r;
+    if (r < s_.roll_min_rad) s_.roll_min_rad = r;
+    if (std::abs(r) >= s_.roll_abs_max_rad) {
+      s_.roll_abs_max_rad = std::abs(r);
+      s_.roll_abs_max_time_s = t;
+    }
+  }
+  if (bounce_ >= 0) {
+    const double z = q[bounce_];
+    s_.bounce_abs_max_m = std::max(s_.bounce_abs_max_m, std::abs(z));
+    if (std::abs(z - bounce0_) >= s_.bounce_from_initial_max_m) {
+      s_.bounce_from_initial_max_m = std::abs(z - bounce0_);
+      s_.bounce_from_initial_time_s = t;
+    }
+  }
+  if (pitch_ >= 0) s_.pitch_abs_max_rad = std::max(s_.pitch_abs_max_rad, std::abs(q[pitch_]));
+
+  {  // Wheels: F / static by division, so that ratio_max is RunOutput::wheel_force_max / static exactly.
+    const double* f = forces(d, ConnectorType::wheel_rail_contact).data();
+    bool lifted = false;
+    const int n = static_cast<int>(s_.wheels.size());
+    for (int w = 0; w < n; ++w) {
+      WheelMetrics& wm = s_.wheels[w];
+      const double F = f[w], r = F / static_load_[w];
+      wm.force_min_N = std::min(wm.force_min_N, F);
+      wm.force_max_N = std::max(wm.force_max_N, F);
+      wm.ratio_min = std::min(wm.ratio_min, r);
+      wm.ratio_max = std::max(wm.ratio_max, r);
+      if (r < s_.wheel_load_ratio_min) {
+        s_.wheel_load_ratio_min = r;
+        s_.wheel_load_ratio_min_time_s = t;
+        ratio_min_at_ = w;
+      }
+      if (!(F > 0.0)) {  // no compressive load: open, or the contact damper pulls (eq. 3.4.25 as listed)
+        wm.lift_time_s += dt;
+        lifted = true;
+      }
+    }
+    if (lifted) s_.wheel_lift_time_s += dt;
+  }
+  {  // Sidebearers: in contact while F > 0 (eq. 3.4.19).
+    const double* f = forces(d, ConnectorType::sidebearer).data();
+    bool contact = false;
+    const int n = static_cast<int>(s_.sidebearers.size());
+    for (int i = 0; i < n; ++i) {
+      if (f[i] > s_.sidebearer_force_max_N) {
+        s_.sidebearer_force_max_N = f[i];
+        sidebearer_at_ = i;
+      }
+      if (f[i] > 0.0) {
+        s_.sidebearers[i].time_s += dt;
+        contact = true;
+      }
+    }
+    if (contact) s_.sidebearer_contact_time_s += dt;
+  }
+  {  // Centreplate edges: the gap -d of the vertical row once the bowl lifts (eqs. 3.4.13-3.4.18).
+    const double* f = forces(d, ConnectorType::centreplate).data();
+    bool lifted = false;
+    const int n = static_cast<int>(centreplate_.size());
+    for (int i = 0; i < n; ++i) {
+      const double gap = -value(centreplate_[i], q);
+      if (gap > s_.centreplate_separation_max_m) {
+        s_.centreplate_separation_max_m = gap;
+        separation_at_ = i;
+      }
+      if (f[2 * i] == 0.0) lifted = true;
+    }
+    if (lifted) s_.centreplate_lift_time_s += dt;
+  }
+  {  // Vertical suspension: nest travel from rest; bottoming while a clearance spring acts (CFSR1V != 0).
+    const int n = static_cast<int>(nest_.size());
+    for (int i = 0; i < n; ++i) {
+      const double travel = std::abs(value(nest_[i], q) - nest_[i].rest);
+      if (travel > s_.suspension_travel_max_m) {
+        s_.suspension_travel_max_m = travel;
+        travel_at_ = i;
+      }
+    }
+    const double* f = forces(d, ConnectorType::clearance_spring).data();
+    for (int i : clearance_vertical_)
+      if (f[i] != 0.0) {
+        s_.bottoming_time_s += dt;
+        break;
+      }
+  }
+}
+
+MetricsSummary RunMetrics::summary() const {
+  MetricsSummary s = s_;
+  const Model& m = *m_;
+  s.wheel_load_ratio_min_at = name_or_empty(m.batch(ConnectorType::wheel_rail_contact).names, ratio_min_at_);
+  s.sidebearer_force_max_at = name_or_empty(m.batch(ConnectorType::sidebearer).names, sidebearer_at_);
+  s.centreplate_separation_max_at = name_or_empty(m.batch(ConnectorType::centreplate).names, separation_at_);
+  s.suspension_travel_max_at =
+      travel_at_ >= 0 ? m.batch(ConnectorType::linear_spring).names[nest_index_[travel_at_]] : std::string();
+  s.wheel_load_ratio_max = -std::numeric_limits<double>::infinity();
+  for (const WheelMetrics& w : s.wheels)
+    if (w.ratio_max > s.wheel_load_ratio_max) {
+      s.wheel_load_ratio_max = w.ratio_max;
+      s.wheel_load_ratio_max_at = w.name;
+    }
+
+  const bool none = s.steps == 0;
+  if (none || roll_ < 0) {
+    s.roll_max_rad = s.roll_min_rad = s.roll_abs_max_rad = s.roll_abs_max_time_s = kNaN;
+    s.roll_p2p_rad = kNaN;
+  } else {
+    s.roll_p2p_rad = s.roll_max_rad - s.roll_min_rad;
+  }
+  if (none || bounce_ < 0) s.bounce_abs_max_m = s.bounce_from_initial_max_m = s.bounce_from_initial_time_s = kNaN;
+  if (none || pitch_ < 0) s.pitch_abs_max_rad = kNaN;
+  if (none || s.wheels.empty()) {
+    s.wheel_load_ratio_min = s.wheel_load_ratio_max = s.wheel_load_ratio_min_time_s = kNaN;
+    for (WheelMetrics& w : s.wheels) w.force_min_N = w.force_max_N = w.ratio_min = w.ratio_max = kNaN;
+  }
+  if (none || s.sidebearers.empty()) s.sidebearer_force_max_N = kNaN;
+  if (none || centreplate_.empty()) s.centreplate_separation_max_m = kNaN;
+  if (none || nest_.empty()) s.suspension_travel_max_m = kNaN;
+  return s;
+}
+
+std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s) {
+  std::vector<std::pair<std::string, double>> v = {
+      {"steps", static_cast<double>(s.steps)},
+      {"time_s", s.time_s},
+      {"roll_max_rad", s.roll_max_rad},
+      {"roll_max_deg", s.roll_max_rad * kDegPerRad},
+      {"roll_min_rad", s.roll_min_rad},
+      {"roll_min_deg", s.roll_min_rad * kDegPerRad},
+      {"roll_abs_max_rad", s.roll_abs_max_rad},
+      {"roll_abs_max_deg", s.roll_abs_max_rad * kDegPerRad},
+      {"roll_abs_max_time_s", s.roll_abs_max_time_s},
+      {"roll_p2p_rad", s.roll_p2p_rad},
+      {"roll_p2p_deg", s.roll_p2p_rad * kDegPerRad},
+      {"bounce_abs_max_m", s.bounce_abs_max_m},
+      {"bounce_from_initial_max_m", s.bounce_from_initial_max_m},
+      {"bounce_from_initial_time_s", s.bounce_from_initial_time_s},
+      {"pitch_abs_max_rad", s.pitch_abs_max_rad},
+      {"pitch_abs_max_deg", s.pitch_abs_max_rad * kDegPerRad},
+      {"wheel_load_ratio_min", s.wheel_load_ratio_min},
+      {"wheel_load_ratio_min_time_s", s.wheel_load_ratio_min_time_s},
+      {"wheel_load_ratio_max", s.wheel_load_ratio_max},
+      {"wheel_lift_time_s", s.wheel_lift_time_s},
+      {"sidebearer_force_max_N", s.sidebearer_force_max_N},
+      {"sidebearer_contact_time_s", s.sidebearer_contact_time_s},
+      {"centreplate_separation_max_m", s.centreplate_separation_max_m},
+      {"centreplate_lift_time_s", s.centreplate_lift_time_s},
+      {"suspension_travel_max_m", s.suspension_travel_max_m},
+      {"bottoming_time_s", s.bottoming_time_s},
+  };
+  for (const WheelMetrics& w : s.wheels) {
+    const std::string p = "wheel." + w.name + ".";
+    v.emplace_back(p + "static_load_N", w.static_load_N);
+    v.emplace_back(p + "force_min_N", w.force_min_N);
+    v.emplace_back(p + "force_max_N", w.force_max_N);
+    v.emplace_back(p + "ratio_min", w.ratio_min);
+    v.emplace_back(p + "ratio_max", w.ratio_max);
+    v.emplace_back(p + "lift_time_s", w.lift_time_s);
+  }
+  for (const ContactTime& c : s.sidebearers) v.emplace_back("sidebearer." + c.name + ".contact_time_s", c.time_s);
+  return v;
+}
+
+namespace {
+
+void json_string(std::ostream& os, const std::string& text) {
+  os << '"';
+  for (const char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      os << '\\' << ch;
+    } else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      os << buf;
+    } else {
+      os << ch;
+    }
+  }
+  os << '"';
+}
+
+void json_number(std::ostream& os, double x) {
+  if (!std::isfinite(x)) {
+    os << "null";
+    return;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);  // round-trips; %g never prints a bare "." or a leading "+"
+  os << buf;
+}
+
+}  // namespace
+
+void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
+  const std::pair<const char*, const std::string*> strings[] = {
+      {"static_load_source", &s.static_load_source},
+      {"wheel_load_ratio_min_at", &s.wheel_load_ratio_min_at},
+      {"wheel_load_ratio_max_at", &s.wheel_load_ratio_max_at},
+      {"sidebearer_force_max_at", &s.sidebearer_force_max_at},
+      {"centreplate_separation_max_at", &s.centreplate_separation_max_at},
+      {"suspension_travel_max_at", &s.suspension_travel_max_at},
+  };
+  os << "{\n";
+  bool first = true;
+  for (const auto& [key, value] : strings) {
+    os << (first ? "  " : ",\n  ");
+    first = false;
+    json_string(os, key);
+    os << ": ";
+    json_string(os, *value);
+  }
+  for (const auto& [key, value] : flat_metrics(s)) {
+    os << ",\n  ";
+    json_string(os, key);
+    os << ": ";
+    json_number(os, value);
+  }
+  os << "\n}\n";
+}
+
+AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o) {
+  AarVerdict v;
+  v.applies = o.aar_case != AarCase::none;
+  v.roll_p2p_deg = s.roll_p2p_rad * kDegPerRad;
+  v.roll_limit_deg = o.roll_limit_deg;
+  v.min_wheel_ratio = s.wheel_load_ratio_min;
+  v.min_wheel_limit = o.min_wheel_load_ratio;
+  // Written as "within the limit" so that a NaN (no roll DOF, no step) fails.
+  const bool roll_ok = v.roll_p2p_deg <= v.roll_limit_deg;
+  const bool wheel_ok = v.min_wheel_ratio >= v.min_wheel_limit;
+  v.pass = roll_ok && wheel_ok;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "carbody roll %.3f deg peak-to-peak (limit %.3g deg: %s), minimum wheel load %.2f %% of static "
+                "(limit %.3g %%: %s)",
+                v.roll_p2p_deg, v.roll_limit_deg, roll_ok ? "within" : "exceeded", 100.0 * v.min_wheel_ratio,
+                100.0 * v.min_wheel_limit, wheel_ok ? "within" : "below");
+  if (v.applies)
+    v.text = std::string("AAR Chapter XI ") + to_string(o.aar_case) + ": " + (v.pass ? "PASS" : "FAIL") + ": " + buf;
+  else
+    v.text = std::string("AAR Chapter XI: not applicable (not a twist-and-roll or pitch-and-bounce run): ") + buf;
+  return v;
+}
+
+}  // namespace railcar

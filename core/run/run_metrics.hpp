@@ -1,0 +1,153 @@
+// The summary metrics of a run (issue #5; docs/metrics.md): carbody roll,
+// bounce and pitch, wheel loads over their static values, wheel lift,
+// sidebearer contact, centreplate separation, suspension travel and bottoming,
+// and an AAR Chapter XI-style verdict for twist-and-roll and pitch-and-bounce runs.
+//
+// RunMetrics::record is called after every step (RunSettings::on_step) with
+// the step's time, state y = [q, qd] and Data. It reads
+//  - displacements from y (the committed state): carbody DOFs, and the
+//    centreplate and spring-nest coordinates d_c = sum coeff q (CoordinateTable);
+//  - contact states and forces from d.force, the step's last evaluation, the
+//    forces RunOutput::wheel_force_max/min are taken from (as the listing printed them).
+// Every record stands for the interval (t_prev, t] (t_prev = 0 for the first):
+// a time metric is the sum of t - t_prev over the records in that state, i.e.
+// steps x h up to the rounding of t by repeated addition.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+/// The static reference the ratios and travels are measured from. Empty
+/// vectors mean the fallback: each wheel carries total_weight(m) / wheels and
+/// the spring nests' static coordinates are those of the model's q0.
+/// core/analysis/static_reference.hpp fills it from the static-equilibrium solver.
+struct StaticReference {
+  std::vector<double> wheel_load;  // [N] per wheel_rail_contact, in the batch's order
+  std::vector<double> q;           // full DOFs at rest [m, rad] (nq)
+  std::string source;              // how the loads were found; with empty loads, why the fallback is used
+};
+
+/// The AAR Chapter XI test regimes the verdict applies to (the caller knows its track).
+enum class AarCase { none, twist_and_roll, pitch_and_bounce };
+const char* to_string(AarCase c);
+
+struct MetricsOptions {
+  double roll_limit_deg = 6.0;         // carbody roll, peak-to-peak [deg]
+  double min_wheel_load_ratio = 0.10;  // lowest vertical wheel load / static [-]
+  AarCase aar_case = AarCase::none;    // none: the verdict does not apply
+  StaticReference statics;
+};
+
+/// One wheel/rail contact. Ratios are F / static_load; lifted means F <= 0
+/// (no compressive load: the contact is open, or its damper pulls, as the listing allows).
+struct WheelMetrics {
+  std::string name;
+  double static_load_N = 0;
+  double force_min_N = 0, force_max_N = 0;
+  double ratio_min = 0, ratio_max = 0;
+  double lift_time_s = 0;
+};
+
+/// A connector's time in contact (sidebearer: F > 0).
+struct ContactTime {
+  std::string name;
+  double time_s = 0;
+};
+
+/// Unavailable values (no carbody roll DOF, no sidebearers, no record yet) are NaN.
+struct MetricsSummary {
+  long steps = 0;         // records
+  double time_s = 0;      // time covered: t of the last record [s]
+  std::string static_load_source;
+
+  // Carbody (DOFs carbody.roll, .vertical, .pitch at the car centre), from the
+  // nominal position; roll positive lowers the right side, pitch lowers the front.
+  double roll_max_rad = 0, roll_min_rad = 0;     // largest and smallest roll
+  double roll_abs_max_rad = 0, roll_abs_max_time_s = 0;  // max |roll| (ties: the later time)
+  double roll_p2p_rad = 0;                       // roll_max - roll_min
+  double bounce_abs_max_m = 0;                   // max |z| (z includes the static sag)
+  double bounce_from_initial_max_m = 0, bounce_from_initial_time_s = 0;  // max |z - z0|, z0 = q0
+  double pitch_abs_max_rad = 0;                  // max |pitch|
+
+  // Wheel/rail contacts.
+  std::vector<WheelMetrics> wheels;
+  double wheel_load_ratio_min = 0, wheel_load_ratio_max = 0;  // over all wheels
+  std::string wheel_load_ratio_min_at, wheel_load_ratio_max_at;
+  double wheel_load_ratio_min_time_s = 0;
+  double wheel_lift_time_s = 0;  // time with at least one wheel lifted (not the sum of the wheels' times)
+
+  // Sidebearers (contact: F > 0).
+  double sidebearer_force_max_N = 0;
+  std::string sidebearer_force_max_at;
+  double sidebearer_contact_time_s = 0;  // time with at least one sidebearer in contact
+  std::vector<ContactTime> sidebearers;
+
+  // Centreplate edges: separation = -d of the vertical row when d < 0 (the
+  // bowl lifted off; d = u_bolster - u_carbody, compression positive).
+  double centreplate_separation_max_m = 0;
+  std::string centreplate_separation_max_at;
+  double centreplate_lift_time_s = 0;  // time with at least one edge unloaded (vertical F == 0)
+
+  // Vertical suspension: travel = |d - d_static| of each vertical linear
+  // spring (spring nest, pedestal); bottoming = a vertical clearance spring's F != 0.
+  double suspension_travel_max_m = 0;
+  std::string suspension_travel_max_at;
+  double bottoming_time_s = 0;  // time with at least one vertical clearance spring engaged
+};
+
+class RunMetrics {
+ public:
+  /// Precomputes every index; throws std::invalid_argument if o.statics has
+  /// the wrong sizes.
+  explicit RunMetrics(const Model& m, MetricsOptions o = {});
+  /// After every step; no allocation.
+  void record(double t, const std::vector<double>& y, const Data& d);
+  MetricsSummary summary() const;
+
+ private:
+  struct Coordinate {  // one relative coordinate d_c, evaluated from y
+    int start, end;    // its terms in CoordinateTable::dof/coeff
+    double rest;       // its static value (suspension travel only)
+  };
+  double value(const Coordinate& c, const double* q) const;
+
+  const Model* m_;
+  MetricsOptions o_;
+  MetricsSummary s_;  // names and static loads filled in the constructor, extremes in record()
+  int roll_ = -1, bounce_ = -1, pitch_ = -1;
+  double bounce0_ = 0;
+  double t_prev_ = 0;
+  std::vector<double> static_load_;         // per wheel [N]
+  int ratio_min_at_ = -1, ratio_max_at_ = -1, sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
+  std::vector<int> clearance_vertical_;     // indices into the clearance_spring batch
+  std::vector<Coordinate> centreplate_, nest_;
+  std::vector<int> nest_index_;             // linear_spring batch index of each nest_
+};
+
+/// Named scalars in a stable order, units in the names ("roll_max_deg",
+/// "wheel.wheel_front_right_lead.ratio_min"); NaN where unavailable.
+std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s);
+
+/// One JSON object: "static_load_source", then flat_metrics' names and values
+/// (non-finite values as null).
+void write_metrics_json(std::ostream& os, const MetricsSummary& s);
+
+/// AAR Chapter XI-style check (docs/metrics.md): roll_p2p_deg <= roll_limit_deg
+/// and min_wheel_ratio >= min_wheel_limit, the limits inclusive. `pass` is
+/// computed whether or not the verdict `applies` (o.aar_case != none); a
+/// missing value (NaN) fails.
+struct AarVerdict {
+  bool applies;
+  bool pass;
+  double roll_p2p_deg, roll_limit_deg, min_wheel_ratio, min_wheel_limit;
+  std::string text;
+};
+AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o);
+
+}  // namespace railcar
