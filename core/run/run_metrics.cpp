@@ -67,24 +67,25 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
 
   // Static wheel loads: the caller's (static equilibrium), else the weight shared equally.
   const double share = wheels.count > 0 ? total_weight(m) / wheels.count : 0.0;
-  static_load_.assign(wheels.count, share);
-  if (!st.wheel_load.empty()) static_load_ = st.wheel_load;
+  std::vector<double> static_load(wheels.count, share);
+  if (!st.wheel_load.empty()) static_load = st.wheel_load;
   std::string source;
   if (st.wheel_load.empty())
-    source = "total weight / " + std::to_string(wheels.count) + " wheels (" + format("%.6g", share) + " N each)" +
+    source = "total weight / " + std::to_string(wheels.count) + " wheels (" + format("%.1f", share) + " N each)" +
              (st.source.empty() ? "" : "; " + st.source);
   else
     source = st.source.empty() ? "the caller's static wheel loads" : st.source;
   source += st.q.empty() ? "; suspension travel from the initial state q0" : "; suspension travel from that rest position";
   s_.static_load_source = source;
+  s_.settle_time_s = o_.settle_time_s;
 
   s_.wheels.resize(wheels.count);
   for (int w = 0; w < wheels.count; ++w) {
     WheelMetrics& wm = s_.wheels[w];
     wm.name = wheels.names[w];
-    wm.static_load_N = static_load_[w];
-    wm.force_min_N = wm.ratio_min = std::numeric_limits<double>::infinity();
-    wm.force_max_N = wm.ratio_max = -std::numeric_limits<double>::infinity();
+    wm.static_load_N = static_load[w];
+    wm.force_min_N = std::numeric_limits<double>::infinity();
+    wm.force_max_N = -std::numeric_limits<double>::infinity();
   }
   const ConnectorBatch& sb = m.batch(ConnectorType::sidebearer);
   for (int i = 0; i < sb.count; ++i) s_.sidebearers.push_back({sb.names[i], 0.0});
@@ -109,7 +110,6 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
 
   s_.roll_max_rad = -std::numeric_limits<double>::infinity();
   s_.roll_min_rad = std::numeric_limits<double>::infinity();
-  s_.wheel_load_ratio_min = std::numeric_limits<double>::infinity();
 }
 
 double RunMetrics::value(const Coordinate& c, const double* q) const {
@@ -123,8 +123,9 @@ double RunMetrics::value(const Coordinate& c, const double* q) const {
 void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
   const double dt = t - t_prev_;  // this record stands for (t_prev, t]
   t_prev_ = t;
-  ++s_.steps;
   s_.time_s = t;
+  if (t <= o_.settle_time_s) return;
+  ++s_.steps;
   const double* q = y.data();
 
   if (roll_ >= 0) {
@@ -146,22 +147,18 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
   }
   if (pitch_ >= 0) s_.pitch_abs_max_rad = std::max(s_.pitch_abs_max_rad, std::abs(q[pitch_]));
 
-  {  // Wheels: F / static by division, so that ratio_max is RunOutput::wheel_force_max / static exactly.
+  {  // Wheels: forces only here; the ratios are formed in summary().
     const double* f = forces(d, ConnectorType::wheel_rail_contact).data();
     bool lifted = false;
     const int n = static_cast<int>(s_.wheels.size());
     for (int w = 0; w < n; ++w) {
       WheelMetrics& wm = s_.wheels[w];
-      const double F = f[w], r = F / static_load_[w];
-      wm.force_min_N = std::min(wm.force_min_N, F);
-      wm.force_max_N = std::max(wm.force_max_N, F);
-      wm.ratio_min = std::min(wm.ratio_min, r);
-      wm.ratio_max = std::max(wm.ratio_max, r);
-      if (r < s_.wheel_load_ratio_min) {
-        s_.wheel_load_ratio_min = r;
-        s_.wheel_load_ratio_min_time_s = t;
-        ratio_min_at_ = w;
+      const double F = f[w];
+      if (F <= wm.force_min_N) {
+        wm.force_min_N = F;
+        wm.force_min_time_s = t;
       }
+      wm.force_max_N = std::max(wm.force_max_N, F);
       if (!(F > 0.0)) {  // no compressive load: open, or the contact damper pulls (eq. 3.4.25 as listed)
         wm.lift_time_s += dt;
         lifted = true;
@@ -220,17 +217,28 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
 MetricsSummary RunMetrics::summary() const {
   MetricsSummary s = s_;
   const Model& m = *m_;
-  s.wheel_load_ratio_min_at = name_or_empty(m.batch(ConnectorType::wheel_rail_contact).names, ratio_min_at_);
   s.sidebearer_force_max_at = name_or_empty(m.batch(ConnectorType::sidebearer).names, sidebearer_at_);
   s.centreplate_separation_max_at = name_or_empty(m.batch(ConnectorType::centreplate).names, separation_at_);
   s.suspension_travel_max_at =
       travel_at_ >= 0 ? m.batch(ConnectorType::linear_spring).names[nest_index_[travel_at_]] : std::string();
+  // Ratios by division, so that ratio_max is RunOutput::wheel_force_max / static
+  // bit for bit; dividing by a positive load keeps the order, so the extremes
+  // of the ratios are the ratios of the extremes.
+  s.wheel_load_ratio_min = std::numeric_limits<double>::infinity();
   s.wheel_load_ratio_max = -std::numeric_limits<double>::infinity();
-  for (const WheelMetrics& w : s.wheels)
+  for (WheelMetrics& w : s.wheels) {
+    w.ratio_min = w.force_min_N / w.static_load_N;
+    w.ratio_max = w.force_max_N / w.static_load_N;
+    if (w.ratio_min < s.wheel_load_ratio_min) {
+      s.wheel_load_ratio_min = w.ratio_min;
+      s.wheel_load_ratio_min_time_s = w.force_min_time_s;
+      s.wheel_load_ratio_min_at = w.name;
+    }
     if (w.ratio_max > s.wheel_load_ratio_max) {
       s.wheel_load_ratio_max = w.ratio_max;
       s.wheel_load_ratio_max_at = w.name;
     }
+  }
 
   const bool none = s.steps == 0;
   if (none || roll_ < 0) {
@@ -243,7 +251,7 @@ MetricsSummary RunMetrics::summary() const {
   if (none || pitch_ < 0) s.pitch_abs_max_rad = kNaN;
   if (none || s.wheels.empty()) {
     s.wheel_load_ratio_min = s.wheel_load_ratio_max = s.wheel_load_ratio_min_time_s = kNaN;
-    for (WheelMetrics& w : s.wheels) w.force_min_N = w.force_max_N = w.ratio_min = w.ratio_max = kNaN;
+    for (WheelMetrics& w : s.wheels) w.force_min_N = w.force_max_N = w.ratio_min = w.ratio_max = w.force_min_time_s = kNaN;
   }
   if (none || s.sidebearers.empty()) s.sidebearer_force_max_N = kNaN;
   if (none || centreplate_.empty()) s.centreplate_separation_max_m = kNaN;
@@ -255,6 +263,7 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
   std::vector<std::pair<std::string, double>> v = {
       {"steps", static_cast<double>(s.steps)},
       {"time_s", s.time_s},
+      {"settle_time_s", s.settle_time_s},
       {"roll_max_rad", s.roll_max_rad},
       {"roll_max_deg", s.roll_max_rad * kDegPerRad},
       {"roll_min_rad", s.roll_min_rad},
@@ -284,6 +293,7 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
     const std::string p = "wheel." + w.name + ".";
     v.emplace_back(p + "static_load_N", w.static_load_N);
     v.emplace_back(p + "force_min_N", w.force_min_N);
+    v.emplace_back(p + "force_min_time_s", w.force_min_time_s);
     v.emplace_back(p + "force_max_N", w.force_max_N);
     v.emplace_back(p + "ratio_min", w.ratio_min);
     v.emplace_back(p + "ratio_max", w.ratio_max);

@@ -11,7 +11,8 @@
 //    forces RunOutput::wheel_force_max/min are taken from (as the listing printed them).
 // Every record stands for the interval (t_prev, t] (t_prev = 0 for the first):
 // a time metric is the sum of t - t_prev over the records in that state, i.e.
-// steps x h up to the rounding of t by repeated addition.
+// steps x h up to the rounding of t by repeated addition. The time of an
+// extreme is the later one on a tie (as the run loop's TMAX).
 #pragma once
 
 #include <iosfwd>
@@ -42,6 +43,10 @@ struct MetricsOptions {
   double min_wheel_load_ratio = 0.10;  // lowest vertical wheel load / static [-]
   AarCase aar_case = AarCase::none;    // none: the verdict does not apply
   StaticReference statics;
+  /// Records at t <= settle_time_s are skipped: the start-up transient of a run
+  /// that does not start at rest (the listing's Y0 lifts a wheel for ~16 ms).
+  /// 0 keeps every step, so that the extremes match RunOutput's.
+  double settle_time_s = 0.0;
 };
 
 /// One wheel/rail contact. Ratios are F / static_load; lifted means F <= 0
@@ -49,8 +54,8 @@ struct MetricsOptions {
 struct WheelMetrics {
   std::string name;
   double static_load_N = 0;
-  double force_min_N = 0, force_max_N = 0;
-  double ratio_min = 0, ratio_max = 0;
+  double force_min_N = 0, force_min_time_s = 0, force_max_N = 0;
+  double ratio_min = 0, ratio_max = 0;  // force_min_N / static_load_N, force_max_N / static_load_N
   double lift_time_s = 0;
 };
 
@@ -62,8 +67,9 @@ struct ContactTime {
 
 /// Unavailable values (no carbody roll DOF, no sidebearers, no record yet) are NaN.
 struct MetricsSummary {
-  long steps = 0;         // records
-  double time_s = 0;      // time covered: t of the last record [s]
+  long steps = 0;            // records counted (after the settling time)
+  double time_s = 0;         // t of the last record [s]
+  double settle_time_s = 0;  // records at t <= this were skipped [s]
   std::string static_load_source;
 
   // Carbody (DOFs carbody.roll, .vertical, .pitch at the car centre), from the
@@ -123,8 +129,7 @@ class RunMetrics {
   int roll_ = -1, bounce_ = -1, pitch_ = -1;
   double bounce0_ = 0;
   double t_prev_ = 0;
-  std::vector<double> static_load_;         // per wheel [N]
-  int ratio_min_at_ = -1, ratio_max_at_ = -1, sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
+  int sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
   std::vector<int> clearance_vertical_;     // indices into the clearance_spring batch
   std::vector<Coordinate> centreplate_, nest_;
   std::vector<int> nest_index_;             // linear_spring batch index of each nest_
