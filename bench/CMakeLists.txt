@@ -8,3 +8,7 @@ target_link_libraries(railcar_run_bench PRIVATE railcar_core railcar_reference_r
 target_compile_definitions(railcar_run_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 # The track plugins are loaded from the build tree at run time.
 add_dependencies(railcar_run_bench railcar_plugin_term_random railcar_plugin_fra_psd)
+
+add_executable(railcar_run_metrics_bench run_metrics_bench.cpp)
+target_link_libraries(railcar_run_metrics_bench PRIVATE railcar_core benchmark::benchmark)
+target_compile_definitions(railcar_run_metrics_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")

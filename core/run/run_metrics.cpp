@@ -182,17 +182,19 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
     }
     if (contact) s_.sidebearer_contact_time_s += dt;
   }
-  {  // Centreplate edges: the gap -d of the vertical row once the bowl lifts (eqs. 3.4.13-3.4.18).
+  {  // Centreplate edges (eqs. 3.4.13-3.4.18): once an edge is unloaded (FCER1V = 0), its
+     // gap -d from y; only then, so that a loaded plate costs no coordinate evaluation.
     const double* f = forces(d, ConnectorType::centreplate).data();
     bool lifted = false;
     const int n = static_cast<int>(centreplate_.size());
     for (int i = 0; i < n; ++i) {
+      if (f[2 * i] != 0.0) continue;
+      lifted = true;
       const double gap = -value(centreplate_[i], q);
       if (gap > s_.centreplate_separation_max_m) {
         s_.centreplate_separation_max_m = gap;
         separation_at_ = i;
       }
-      if (f[2 * i] == 0.0) lifted = true;
     }
     if (lifted) s_.centreplate_lift_time_s += dt;
   }

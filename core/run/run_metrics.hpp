@@ -94,8 +94,9 @@ struct MetricsSummary {
   double sidebearer_contact_time_s = 0;  // time with at least one sidebearer in contact
   std::vector<ContactTime> sidebearers;
 
-  // Centreplate edges: separation = -d of the vertical row when d < 0 (the
-  // bowl lifted off; d = u_bolster - u_carbody, compression positive).
+  // Centreplate edges: separation = -d of the vertical row (d from y, d =
+  // u_bolster - u_carbody, compression positive) at the steps where the edge is
+  // unloaded (its vertical force 0 at the step's last evaluation); 0 if none lifts.
   double centreplate_separation_max_m = 0;
   std::string centreplate_separation_max_at;
   double centreplate_lift_time_s = 0;  // time with at least one edge unloaded (vertical F == 0)
@@ -110,7 +111,7 @@ struct MetricsSummary {
 class RunMetrics {
  public:
   /// Precomputes every index; throws std::invalid_argument if o.statics has
-  /// the wrong sizes.
+  /// the wrong sizes. Keeps a pointer to m: m must outlive this object.
   explicit RunMetrics(const Model& m, MetricsOptions o = {});
   /// After every step; no allocation.
   void record(double t, const std::vector<double>& y, const Data& d);
