@@ -267,6 +267,24 @@ TEST(RunMetrics, SuspensionTravelIsTheVerticalNestCoordinateFromRest) {
   }
 }
 
+TEST(RunMetrics, SuspensionTravelCoversPedestalSprings) {
+  // The pedestal variant keeps the sideframes free on springs over each axle
+  // (a = sideframe, b = wheelset, d = u_wheelset - u_sideframe): raising one
+  // wheelset 4 mm compresses its two pedestals by 4 mm and leaves the nests alone.
+  LoadResult r = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "listing_car_pedestal.toml");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  Diagnostics diag;
+  const auto m = assemble(r.spec, diag);
+  ASSERT_TRUE(m) << diag.text();
+  RunMetrics metrics(*m);
+  History h(*m, 1e-4);
+  h.q("wheelset_front_lead.vertical") += 0.004;
+  h.step(metrics);
+  const MetricsSummary s = metrics.summary();
+  EXPECT_NEAR(s.suspension_travel_max_m, 0.004, 1e-15);  // rounding of (-0.008 + 0.004) - (-0.008)
+  EXPECT_EQ(s.suspension_travel_max_at, "pedestal_right_front_lead");
+}
+
 TEST(RunMetrics, BottomingTimeCountsOnlyVerticalClearanceSprings) {
   const Model m = test::listing_car();
   RunMetrics metrics(m);
