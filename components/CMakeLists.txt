@@ -6,7 +6,8 @@ add_library(railcar_components STATIC
   bodies/rigid_bodies.cpp
   connectors/connector_schemas.cpp
   registry.cpp
-  schema/components_doc.cpp)
+  schema/components_doc.cpp
+  schema/solver_schema.cpp)
 target_include_directories(railcar_components PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_components PUBLIC Eigen3::Eigen)
 

@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include "components/schema/physical_bounds.hpp"
+
 namespace railcar {
+
+using namespace bounds;
 
 const ComponentSchema& flexible_carbody_schema() {
   static const ComponentSchema s{
@@ -11,25 +15,25 @@ const ComponentSchema& flexible_carbody_schema() {
       "Carbody with rigid vertical, lateral, pitch, roll and the first bending (q) and torsion (r) modes "
       "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion.",
       {
-          required("mass", "kg", 1e-6, kInf, "carbody mass M_C (listing MC)"),
-          required("pitch_inertia", "kg m^2", 1e-6, kInf, "pitch moment of inertia I_Cp (listing ICP)"),
-          required("roll_inertia", "kg m^2", 1e-6, kInf, "roll moment of inertia I_Cr (listing ICR)"),
-          required("length", "m", 1e-3, kInf, "carbody length L_car over which mass and stiffness are spread (LCAR)"),
-          required("mode_length", "m", 1e-3, kInf,
+          required("mass", "kg", kMinPositive, kMaxMass, "carbody mass M_C (listing MC)"),
+          required("pitch_inertia", "kg m^2", kMinPositive, kMaxInertia, "pitch moment of inertia I_Cp (listing ICP)"),
+          required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll moment of inertia I_Cr (listing ICR)"),
+          required("length", "m", 1e-3, kMaxLength, "carbody length L_car over which mass and stiffness are spread (LCAR)"),
+          required("mode_length", "m", 1e-3, kMaxLength,
                    "L_cen in the mode shapes cos(pi x/L_cen) and x/L_cen: the centreplate spacing (LCEN)"),
-          required("cg_height", "m", -kInf, kInf, "height of the centre of gravity above the centreplates (LCGCAR)"),
-          required("bending_stiffness", "N m^2", 0.0, kInf, "flexural rigidity EI (listing EI)"),
-          required("torsional_stiffness", "N m^2/rad", 0.0, kInf, "torsional rigidity GJ (listing GJR)"),
+          required("cg_height", "m", -kMaxLength, kMaxLength, "height of the centre of gravity above the centreplates (LCGCAR)"),
+          required("bending_stiffness", "N m^2", kMinPositive, kMaxRigidity, "flexural rigidity EI (listing EI)"),
+          required("torsional_stiffness", "N m^2/rad", kMinPositive, kMaxRigidity, "torsional rigidity GJ (listing GJR)"),
           with_default("bending_mass_ratio", "1", 0.4118, 1e-6, 1.0,
                        "bending modal mass / M_C, (1/L_car) int cos^2(pi x/L_cen) dx (eq. 3.3.13)"),
           with_default("bending_coupling_ratio", "1", 0.4765, -1.0, 1.0,
                        "bounce/bending coupling mass / M_C, (1/L_car) int cos(pi x/L_cen) dx (eq. 3.3.13)"),
           with_default("bending_stiffness_ratio", "1", 0.4120, 0.0, 1.0,
                        "modal stiffness = ratio EI pi^4 L_car / L_cen^4 (listing STIFF, .4120)"),
-          with_default("bending_damping", "N s/m", 125000.0, 0.0, kInf, "bending modal damping (FUNCT V(10) literal)"),
-          with_default("torsion_damping", "N m s/rad", 300000.0, 0.0, kInf,
+          with_default("bending_damping", "N s/m", 125000.0, 0.0, kMaxModalDamping, "bending modal damping (FUNCT V(10) literal)"),
+          with_default("torsion_damping", "N m s/rad", 300000.0, 0.0, kMaxModalDamping,
                        "torsion modal damping (eq. 3.5.4: 300 000; the listing's V(12) has 250 000)"),
-          with_default("torsion_load_factor", "1", 1.0, 0.0, kInf,
+          with_default("torsion_load_factor", "1", 1.0, 0.0, kMaxFactor,
                        "factor on connector loads in the torsion equation: 1 by virtual work; the listing's "
                        "V(12) lacks the 1/2 of r/2 and needs 2"),
       }};

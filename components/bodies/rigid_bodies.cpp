@@ -1,6 +1,10 @@
 #include "components/bodies/rigid_bodies.hpp"
 
+#include "components/schema/physical_bounds.hpp"
+
 namespace railcar {
+
+using namespace bounds;
 
 namespace {
 // A rigid body whose first DOF is "vertical" (mass m, pulled down by gravity)
@@ -21,8 +25,8 @@ const ComponentSchema& bolster_schema() {
   static const ComponentSchema s{"bolster",
                                  ComponentKind::body,
                                  "Truck bolster: vertical, lateral, roll (eqs. 3.7.7-3.7.12).",
-                                 {required("mass", "kg", 1e-6, kInf, "bolster mass M_B (listing MB)"),
-                                  required("roll_inertia", "kg m^2", 1e-6, kInf, "roll inertia I_B (listing IB)")}};
+                                 {required("mass", "kg", kMinPositive, kMaxMass, "bolster mass M_B (listing MB)"),
+                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_B (listing IB)")}};
   return s;
 }
 BodyModel build_bolster(const ParameterValues& v, const Eigen::Vector3d& position) {
@@ -35,8 +39,8 @@ const ComponentSchema& sideframe_schema() {
       ComponentKind::body,
       "Truck sideframe: vertical, pitch. In the listing it is tied to its wheelsets (constraint "
       "sideframe_on_wheelsets); with pedestal springs it moves on its own.",
-      {required("mass", "kg", 1e-6, kInf, "sideframe mass M_S (listing MS)"),
-       required("pitch_inertia", "kg m^2", 1e-6, kInf, "pitch inertia I_S (listing IS)")}};
+      {required("mass", "kg", kMinPositive, kMaxMass, "sideframe mass M_S (listing MS)"),
+       required("pitch_inertia", "kg m^2", kMinPositive, kMaxInertia, "pitch inertia I_S (listing IS)")}};
   return s;
 }
 BodyModel build_sideframe(const ParameterValues& v, const Eigen::Vector3d& position) {
@@ -47,8 +51,8 @@ const ComponentSchema& wheelset_schema() {
   static const ComponentSchema s{"wheelset",
                                  ComponentKind::body,
                                  "Wheelset: vertical, roll (eqs. 3.7.21-3.7.28).",
-                                 {required("mass", "kg", 1e-6, kInf, "wheelset mass M_W (listing MW)"),
-                                  required("roll_inertia", "kg m^2", 1e-6, kInf, "roll inertia I_W (listing IW)")}};
+                                 {required("mass", "kg", kMinPositive, kMaxMass, "wheelset mass M_W (listing MW)"),
+                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_W (listing IW)")}};
   return s;
 }
 BodyModel build_wheelset(const ParameterValues& v, const Eigen::Vector3d& position) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "components/registry.hpp"
+#include "components/schema/solver_schema.hpp"
 
 namespace railcar {
 
@@ -13,6 +14,15 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
+}
+
+std::string parameter_table(const ComponentSchema& c) {
+  if (c.parameters.empty()) return "";
+  std::string s = "\n| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& p : c.parameters)
+    s += "| `" + p.key + "` | " + p.unit + " | " + (p.fallback ? num(*p.fallback) : "required") + " | [" +
+         num(p.min) + ", " + num(p.max) + "] | " + p.doc + " |\n";
+  return s;
 }
 }  // namespace
 
@@ -36,13 +46,13 @@ std::string components_markdown() {
           for (size_t i = 0; i < words.size(); ++i) s += (i ? ", " : "") + std::string("`") + words[i] + "`";
           s += " (default `" + words.front() + "`).\n";
         }
-      if (c.parameters.empty()) continue;
-      s += "\n| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
-      for (const auto& p : c.parameters)
-        s += "| `" + p.key + "` | " + p.unit + " | " + (p.fallback ? num(*p.fallback) : "required") + " | [" +
-             num(p.min) + ", " + num(p.max) + "] | " + p.doc + " |\n";
+      s += parameter_table(c);
     }
   }
+  // The run settings, with the same bounds the loader checks (docs/robustness.md).
+  const ComponentSchema& solver = solver_schema();
+  s += "\n## Solver\n\n" + solver.doc + " Choice `numerics`: `exact`, `listing` (default `exact`).\n" +
+       parameter_table(solver);
   return s;
 }
 
