@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     railcar::LoadResult loaded = railcar::load_assembly(file, load_options);
     if (!loaded.ok()) {
       std::fputs(loaded.diagnostics.text().c_str(), stderr);
-      return 1;
+      return 2;
     }
     railcar::AssemblySpec& spec = loaded.spec;
     if (speed > 0) spec.solver.speed = speed;
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     auto model = railcar::assemble(spec, diag);
     if (!model) {
       std::fputs(diag.text().c_str(), stderr);
-      return 1;
+      return 2;
     }
     if (kernel == "compiled") railcar::attach_compiled_kernel(*model);  // warns and keeps the generic one on failure
     const railcar::Model& m = *model;

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <set>
 #include <toml++/toml.h>
+
+#include "components/schema/physical_bounds.hpp"
+#include "components/schema/solver_schema.hpp"
 
 #include "core/plugins/plugin_connectors.hpp"
 #include "core/plugins/plugin_registry.hpp"
@@ -32,6 +37,13 @@ namespace {
 
 using Params = std::map<std::string, double>;
 
+/// Numbers in messages: "1e+300", "0.007", "nan" (std::to_string prints 1e300 with 301 digits).
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
 // The node's own file when TOML++ knows it (nodes merged from an `extends` base).
 SourcePos pos_of(const toml::source_region& r, const std::string& file) {
   return {r.path ? *r.path : file, static_cast<int>(r.begin.line), static_cast<int>(r.begin.column)};
@@ -56,7 +68,13 @@ struct FileReader {
   SourcePos at(const toml::node& n) const { return pos_of(n.source(), file); }
 
   std::optional<double> number(const toml::node& n, const std::string& subject, const std::string& key) {
-    if (n.is_number()) return n.value<double>();
+    if (n.is_number()) {
+      // TOML allows nan and inf; no railcar number may be either.
+      const double v = *n.value<double>();
+      if (std::isfinite(v)) return v;
+      diag.error(at(n), subject, "key '" + key + "': value " + fmt(v) + " is not a finite number");
+      return std::nullopt;
+    }
     if (const auto* s = n.as_string()) {
       // "$name" or "-$name": a number from the file's [parameters] (or the truck's overrides).
       const std::string& text = s->get();
@@ -91,6 +109,11 @@ struct FileReader {
     for (int i = 0; i < 3; ++i) {
       const auto x = number(*arr->get(i), subject, key);
       if (!x) return std::nullopt;
+      if (std::abs(*x) > bounds::kMaxLength) {
+        diag.error(at(*arr->get(i)), subject, "key '" + key + "': coordinate " + fmt(*x) + " m is beyond " +
+                                                  fmt(bounds::kMaxLength) + " m from the car centre");
+        return std::nullopt;
+      }
       v[i] = *x;
     }
     return v;
@@ -103,10 +126,18 @@ struct FileReader {
     for (auto&& [k, v] : *t) {
       const std::string key(k.str());
       if (params.count(key)) continue;
-      if (v.is_number())
-        params[key] = *v.value<double>();
-      else
+      if (!v.is_number()) {
         diag.error(at(v), "parameters", "key '" + key + "': expected a number");
+        continue;
+      }
+      const double x = *v.value<double>();
+      if (!std::isfinite(x))
+        diag.error(at(v), "parameters", "key '" + key + "': value " + fmt(x) + " is not a finite number");
+      else if (std::abs(x) > bounds::kMaxParameter)
+        diag.error(at(v), "parameters", "key '" + key + "': value " + fmt(x) + " is beyond the bound |x| <= " +
+                                            fmt(bounds::kMaxParameter) + " of any parameter (SI units)");
+      else
+        params[key] = x;
     }
   }
 
@@ -206,6 +237,9 @@ struct FileReader {
           }
       } else {
         body_ref("b", c.b, c.b_pos);
+        // d = u_b - u_a would be identically 0 (or, to ground, a spring from the ground to itself).
+        if (!c.a.empty() && c.a == c.b)
+          diag.error(c.b_pos, subject, "key 'b': connects '" + c.a + "' to itself (a and b must differ)");
       }
       if (schema.axes == ConnectorAxes::vertical_or_lateral) {
         if (const auto* n = need("direction"))
@@ -252,12 +286,12 @@ struct FileReader {
       const auto v = number(*n, subject, p.key);
       if (!v) continue;
       if (!p.in_range(*v)) {
-        diag.error(at(*n), subject, "key '" + p.key + "': value " + std::to_string(*v) + " out of range [" +
-                                        std::to_string(p.min) + ", " + std::to_string(p.max) + "] " + p.unit);
+        diag.error(at(*n), subject, "key '" + p.key + "': value " + fmt(*v) + " out of range [" + fmt(p.min) + ", " +
+                                        fmt(p.max) + "] " + p.unit);
         continue;
       }
       if (p.integer && std::floor(*v) != *v) {
-        diag.error(at(*n), subject, "key '" + p.key + "': expected a whole number, got " + std::to_string(*v));
+        diag.error(at(*n), subject, "key '" + p.key + "': expected a whole number, got " + fmt(*v));
         continue;
       }
       out.numbers[p.key] = *v;
@@ -349,9 +383,19 @@ struct FileReader {
 
 std::optional<toml::table> parse(const fs::path& path, const std::string& shown, Diagnostics& diag,
                                  const SourcePos& referenced_at) {
-  if (!fs::exists(path)) {
-    diag.error(referenced_at.file.empty() ? SourcePos{shown, 1, 1} : referenced_at, "",
-               "cannot open assembly file '" + shown + "'");
+  const SourcePos where = referenced_at.file.empty() ? SourcePos{shown, 1, 1} : referenced_at;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    // ec: why it cannot even be looked at (a symbolic link loop); else it is not there.
+    diag.error(where, "", "cannot open assembly file '" + shown + "'" + (ec ? ": " + ec.message() : ""));
+    return std::nullopt;
+  }
+  if (fs::is_directory(path, ec)) {
+    diag.error(where, "", "cannot read assembly file '" + shown + "': it is a directory");
+    return std::nullopt;
+  }
+  if (!std::ifstream(path)) {  // TOML++ would call this a syntax error
+    diag.error(where, "", "cannot read assembly file '" + shown + "' (no read permission?)");
     return std::nullopt;
   }
   try {
@@ -380,9 +424,31 @@ void merge_into(toml::table& base, toml::table& over, bool top = true) {
   }
 }
 
+/// The file's identity for cycle checks: the same file by any path.
+fs::path identity(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal() : c;
+}
+
+/// " -> " joined file names of a chain, for cycle messages.
+std::string chain_text(const std::vector<fs::path>& chain, const fs::path& last) {
+  std::string s;
+  for (const auto& p : chain) s += p.filename().string() + " -> ";
+  return s + last.filename().string();
+}
+
 /// Parses `path`, following a chain of `extends` (relative to each file).
+/// `chain` holds the files already on the chain (identities): a file that
+/// extends one of them is a cycle, reported before it is read again.
 std::optional<toml::table> parse_with_extends(const fs::path& path, Diagnostics& diag, const SourcePos& at,
-                                              int depth) {
+                                              std::vector<fs::path>& chain) {
+  const fs::path id = identity(path);
+  if (std::find(chain.begin(), chain.end(), id) != chain.end()) {
+    diag.error(at, "", "key 'extends': a cycle of overlays (" + chain_text(chain, id) + ")");
+    return std::nullopt;
+  }
+  chain.push_back(id);
   auto root = parse(path, path.string(), diag, at);
   if (!root) return std::nullopt;
   const auto* ext = root->get("extends");
@@ -392,11 +458,7 @@ std::optional<toml::table> parse_with_extends(const fs::path& path, Diagnostics&
     diag.error(ext_pos, "", "key 'extends': expected a file name");
     return std::nullopt;
   }
-  if (depth > 8) {
-    diag.error(ext_pos, "", "key 'extends': chain deeper than 8 files (a cycle?)");
-    return std::nullopt;
-  }
-  auto base = parse_with_extends(path.parent_path() / ext->as_string()->get(), diag, ext_pos, depth + 1);
+  auto base = parse_with_extends(path.parent_path() / ext->as_string()->get(), diag, ext_pos, chain);
   if (!base) return std::nullopt;
   merge_into(*base, *root);
   return base;
@@ -405,24 +467,20 @@ std::optional<toml::table> parse_with_extends(const fs::path& path, Diagnostics&
 void read_solver(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   const auto* t = root.get_as<toml::table>("solver");
   if (!t) return;
-  r.check_keys(*t, "solver", {"numerics", "gravity", "step", "duration", "speed"});
-  if (const auto* n = t->get("numerics"))
-    if (auto w = r.word(*n, "solver", "numerics")) {
-      if (*w != "listing" && *w != "exact")
-        r.diag.error(r.at(*n), "solver", "key 'numerics': '" + *w + "' is not one of exact, listing");
-      else
-        spec.solver.numerics = *w;
-    }
+  // The numbers and their bounds are declared once (components/schema/solver_schema.cpp).
+  const ComponentSchema& schema = solver_schema();
+  std::vector<std::string> allowed;
+  FileReader::add_schema_keys(schema, allowed);
+  r.check_keys(*t, "solver", allowed);
+  ParameterValues v;
+  r.schema_values(*t, schema, "solver", r.at(*t), v);
+  if (const auto it = v.words.find("numerics"); it != v.words.end()) spec.solver.numerics = it->second;
   const std::pair<const char*, double*> numbers[] = {{"gravity", &spec.solver.gravity},
                                                     {"step", &spec.solver.step},
                                                     {"duration", &spec.solver.duration},
                                                     {"speed", &spec.solver.speed}};
   for (const auto& [key, out] : numbers)
-    if (const auto* n = t->get(key))
-      if (auto v = r.number(*n, "solver", key)) {
-        if (!(*v > 0)) r.diag.error(r.at(*n), "solver", std::string("key '") + key + "': must be positive");
-        else *out = *v;
-      }
+    if (const auto it = v.numbers.find(key); it != v.numbers.end()) *out = it->second;
 }
 
 void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
@@ -474,10 +532,21 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
     }
   if (const auto* n = t->get("seed"))
     if (auto v = r.number(*n, "rail", "seed")) spec.rail.seed = *v;
-  if (const auto* n = t->get("amplitude"))
-    if (auto v = r.number(*n, "rail", "amplitude")) spec.rail.amplitude = *v;
-  if (const auto* n = t->get("period"))
-    if (auto v = r.number(*n, "rail", "period")) spec.rail.period = *v;
+  // Harmonic input (docs/robustness.md): an amplitude beyond a clearance-sized
+  // 1 m or a period outside [0.1 m, 1 km] is a typo.
+  auto bounded = [&](const char* key, double lo, double hi, double& out) {
+    const auto* n = t->get(key);
+    if (!n) return;
+    const auto v = r.number(*n, "rail", key);
+    if (!v) return;
+    if (*v < lo || *v > hi)
+      r.diag.error(r.at(*n), "rail", std::string("key '") + key + "': value " + fmt(*v) + " out of range [" + fmt(lo) +
+                                         ", " + fmt(hi) + "] m");
+    else
+      out = *v;
+  };
+  bounded("amplitude", 0.0, bounds::kMaxClearance, spec.rail.amplitude);
+  bounded("period", 0.1, bounds::kMaxLength, spec.rail.period);
 }
 
 /// `[plugins] load = ["name", "../lib/libfoo.so"]`: libraries loaded before any
@@ -581,18 +650,28 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   Diagnostics& diag = out.diagnostics;
   AssemblySpec& spec = out.spec;
   spec.file = car_file.string();
-  auto root = parse_with_extends(car_file, diag, {}, 0);
+  std::vector<fs::path> chain;  // the car file and its bases: no truck file may be one of them
+  auto root = parse_with_extends(car_file, diag, {}, chain);
   if (!root) return out;
   apply_track_options(*root, options, diag);
 
   FileReader car{spec.file, {}, diag};
   car.check_keys(*root, "", {"car", "parameters", "solver", "rail", "options", "initial_state", "body", "truck",
                              "connector", "constraint", "extends", "plugins"});
+  // A section of the wrong TOML type would otherwise be skipped in silence.
+  for (const char* key : {"car", "parameters", "solver", "rail", "options", "initial_state", "plugins"})
+    if (const auto* n = root->get(key); n && !n->is_table())
+      diag.error(car.at(*n), "", std::string("key '") + key + "': expected a table [" + key + "]");
+  if (const auto* n = root->get("truck"); n && !(n->is_array() && n->as_array()->is_array_of_tables()))
+    diag.error(car.at(*n), "truck", "expected an array of tables [[truck]]");
   car.read_parameters(*root);
   read_plugins(car, *root, spec);  // first: plugins provide types used below
   if (const auto* d = root->get_as<toml::table>("car")) {
     car.check_keys(*d, "car", {"description"});
-    if (const auto* s = d->get_as<std::string>("description")) spec.description = s->get();
+    if (const auto* n = d->get("description")) {
+      if (const auto* s = n->as_string()) spec.description = s->get();
+      else diag.error(car.at(*n), "car", "key 'description': expected a string");
+    }
   }
   read_solver(car, *root, spec);
   read_rail(car, *root, spec);
@@ -617,9 +696,24 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
       // Relative to the file that holds this [[truck]] (a base reached through `extends`, or the car file).
       const fs::path holder = file->source().path ? fs::path(*file->source().path) : car_file;
       const fs::path truck_path = holder.parent_path() / file->get();
-      auto troot = parse(truck_path, truck_path.string(), diag, pos_of(file->source(), spec.file));
+      const SourcePos file_pos = pos_of(file->source(), spec.file);
+      if (std::find(chain.begin(), chain.end(), identity(truck_path)) != chain.end()) {
+        diag.error(file_pos, subject, "key 'file': '" + file->get() + "' is the car file itself or one of its bases "
+                                      "(a car cannot include itself as a truck)");
+        continue;
+      }
+      auto troot = parse(truck_path, truck_path.string(), diag, file_pos);
       if (!troot) continue;
+      // Sub-assemblies do not nest: [truck] is the truck file's description.
+      if (const auto* inner = troot->get("truck"); inner && !inner->is_table()) {
+        diag.error(pos_of(inner->source(), truck_path.string()), "",
+                   "key 'truck': a truck file's [truck] is its description table; truck files cannot include "
+                   "[[truck]] sub-assemblies");
+        continue;
+      }
       FileReader truck{truck_path.string(), {}, diag};
+      if (const auto* n = t->get("parameters"); n && !n->is_table())
+        diag.error(car.at(*n), subject, "key 'parameters': expected a table { NAME = value }");
       if (const auto* over = t->get_as<toml::table>("parameters"))
         for (auto&& [k, v] : *over)
           if (auto x = car.number(v, subject, std::string(k.str()))) truck.params[std::string(k.str())] = *x;
@@ -635,6 +729,12 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   if (const auto* init = root->get_as<toml::table>("initial_state"))
     for (auto&& [k, v] : *init)
       if (auto x = car.number(v, "initial_state", std::string(k.str()))) {
+        if (std::abs(*x) > bounds::kMaxInitialOffset) {
+          diag.error(car.at(v), "initial_state", "key '" + std::string(k.str()) + "': value " + fmt(*x) +
+                                                     " is beyond the bound |q0| <= " + fmt(bounds::kMaxInitialOffset) +
+                                                     " (m or rad) of an initial position");
+          continue;
+        }
         spec.initial_state[std::string(k.str())] = *x;
         spec.initial_state_pos[std::string(k.str())] = pos_of(k.source(), spec.file);
       }
@@ -642,6 +742,8 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   // options.omit_types: drop connectors of the named types (e.g. the Stucki dampers).
   if (const auto* opts = root->get_as<toml::table>("options")) {
     car.check_keys(*opts, "options", {"omit_types"});
+    if (const auto* n = opts->get("omit_types"); n && !n->is_array())
+      diag.error(car.at(*n), "options", "key 'omit_types': expected an array of connector type names");
     if (const auto* omit = opts->get_as<toml::array>("omit_types"))
       for (const auto& el : *omit) {
         const auto* s = el.as_string();
@@ -654,6 +756,8 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
       }
   }
   check_unique_names(spec, diag);
+  if (diag.ok() && spec.bodies.empty())
+    diag.error({spec.file, 1, 1}, "", "no bodies: the assembly has no [[body]] and no [[truck]] (an empty file?)");
   return out;
 }
 

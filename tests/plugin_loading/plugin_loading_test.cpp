@@ -1,6 +1,6 @@
 // Plugin loading (issue 4, "Checks: Loading"): every way a plugin library can be
 // wrong gives a PluginError naming the file, and `railcar run` turns it into a
-// message and exit status 1, never a crash; the shipped plugins load and
+// message and exit status 2 (a load error), never a crash; the shipped plugins load and
 // provide what they say; a plugin connector law is validated like a built-in.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -240,7 +240,7 @@ TEST(PluginLoader, GeneratorParametersAreValidatedWithPositions) {
   const LoadResult r = load_assembly(f);
   EXPECT_EQ(r.diagnostics.text(),
             f + ":7:1: error: rail: unknown key 'sed' (did you mean 'seed'?)\n" + f +
-                ":6:15: error: rail: key 'track_class': value 7.000000 out of range [1.000000, 6.000000] 1\n" + f +
+                ":6:15: error: rail: key 'track_class': value 7 out of range [1, 6] 1\n" + f +
                 ":8:12: error: rail: key 'vertical': 'maybe' is not one of true, false\n");
 }
 
@@ -249,7 +249,7 @@ TEST(PluginLoader, CommandLineTrackOptionsAreValidatedWithTheirPositions) {
   o.track = "fra_psd";
   o.track_params = {"seed=2", "track_class=4.5", "crosslevel=false"};
   const LoadResult r = load_assembly(RAILCAR_ASSEMBLIES_DIR "/listing_car.toml", o);
-  EXPECT_EQ(r.diagnostics.text(), "--track-param:2:13: error: rail: key 'track_class': expected a whole number, got 4.500000\n");
+  EXPECT_EQ(r.diagnostics.text(), "--track-param:2:13: error: rail: key 'track_class': expected a whole number, got 4.5\n");
   o.track_params = {"seed=2", "crosslevel=false"};
   const LoadResult ok = load_assembly(RAILCAR_ASSEMBLIES_DIR "/listing_car.toml", o);
   ASSERT_TRUE(ok.ok()) << ok.diagnostics.text();
@@ -259,15 +259,17 @@ TEST(PluginLoader, CommandLineTrackOptionsAreValidatedWithTheirPositions) {
   EXPECT_EQ(ok.spec.rail.generator_values.at("track_class"), 4.0);  // the default
 }
 
-// ---- `railcar run`: a message and exit status 1, never a crash.
+// ---- `railcar run`: a message and exit status 2 (a load error: the plugin
+// libraries load, and generators make their profile, when the car is loaded and
+// assembled), never a crash.
 
 void expect_failure(const Command& c, const std::string& message) {
   EXPECT_TRUE(c.exited) << "crashed: " << c.err;
-  EXPECT_EQ(c.status, 1) << c.err;
+  EXPECT_EQ(c.status, 2) << c.err;
   EXPECT_NE(c.err.find(message), std::string::npos) << c.err;
 }
 
-TEST(PluginRun, EveryLoadingFailureExitsWithStatusOneAndAMessage) {
+TEST(PluginRun, EveryLoadingFailureExitsWithStatusTwoAndAMessage) {
   expect_failure(railcar("run " + car_file("load_missing", "[plugins]\nload = [\"no_such_plugin\"]\n")),
                  "load_missing.toml:5:9: error: plugins: plugin library 'no_such_plugin' not found");
   expect_failure(railcar("run " + car_file("load_path", "[plugins]\nload = [\"../nowhere/libx.so\"]\n")),
@@ -293,7 +295,7 @@ TEST(PluginRun, EveryLoadingFailureExitsWithStatusOneAndAMessage) {
                  "threw an exception that is not a std::exception");
 }
 
-TEST(PluginRun, GeneratorErrorsAtRunTimeExitWithStatusOne) {
+TEST(PluginRun, GeneratorErrorsBeforeTheRunExitWithStatusTwo) {
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.01 --track nope"),
                  "--track:1:13: error: rail: unknown track generator 'nope'");
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR

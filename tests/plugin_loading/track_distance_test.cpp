@@ -133,19 +133,15 @@ TEST(ProfileRail, MeasuredProfileShorterThanTheRunIsRefusedWithItsPosition) {
   o.track = "measured";
   o.track_params = {"file=" + (dir / "short.csv").string()};
   LoadResult r = listing_car(o);
+  // The assembler makes the profile once to check it (docs/robustness.md): a load error, before any run.
   Diagnostics diag;
-  const auto m = assemble(r.spec, diag);
-  ASSERT_TRUE(m);
-  try {
-    make_rail_input(r.spec, *m);
-    ADD_FAILURE() << "no error";
-  } catch (const std::exception& e) {
-    // 5 s at 7 m/s from s_0 = x_lead - x_rear = 13.62 m (rear axle at 0).
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind("--track:1:13: error: rail: track generator 'measured' (plugin 'measured' 1.0, ", 0), 0u) << what;
-    EXPECT_NE(what.find("short.csv: error: the profile covers s = [0, 20] m but the run needs [0, 48.6"), std::string::npos)
-        << what;
-  }
+  EXPECT_FALSE(assemble(r.spec, diag));
+  // 5 s at 7 m/s from s_0 = x_lead - x_rear = 13.62 m (rear axle at 0).
+  const std::string what = diag.text();
+  EXPECT_EQ(what.rfind("--track:1:13: error: rail: track generator 'measured' (plugin 'measured' 1.0, ", 0), 0u) << what;
+  EXPECT_NE(what.find("short.csv: error: the profile covers s = [0, 20] m but the run needs [0, 48.6"), std::string::npos)
+      << what;
+  EXPECT_EQ(diag.list().size(), 1u) << what;
 }
 
 /// Heights of a generator's profile at 500 points over 0..400 m.
