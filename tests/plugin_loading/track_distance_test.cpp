@@ -131,18 +131,14 @@ TEST(ProfileRail, TermRandomSampleSpacingRunsTheFilterAtThatStepAndListingNumeri
   o.track_params = {"sample_spacing=0.025"};
   LoadResult r = listing_car(o);  // numerics = "listing" in the file
   Diagnostics diag;
-  const auto m = assemble(r.spec, diag);
-  ASSERT_TRUE(m) << diag.text();
-  try {
-    make_rail_input(r.spec, *m);
-    ADD_FAILURE() << "listing numerics accepted a 25 mm profile";
-  } catch (const std::exception& e) {
-    // The listing's index pattern needs V H / 2 = 7 * 5e-5 = 0.35 mm.
-    EXPECT_NE(std::string(e.what()).find("listing numerics need samples every V H / 2 = 0.00035 m, the profile's "
-                                         "are 0.025 m apart"),
-              std::string::npos)
-        << e.what();
-  }
+  // The profile is made when the car is assembled; the listing's index pattern
+  // needs V H / 2 = 7 * 5e-5 = 0.35 mm.
+  EXPECT_FALSE(assemble(r.spec, diag));
+  EXPECT_NE(diag.text().find("listing numerics need samples every V H / 2 = 0.00035 m, the profile's are 0.025 m "
+                             "apart"),
+            std::string::npos)
+      << diag.text();
+  diag = Diagnostics{};
   r.spec.solver.numerics = "exact";
   const auto me = assemble(r.spec, diag);
   ASSERT_TRUE(me) << diag.text();
