@@ -33,6 +33,7 @@ const std::vector<RegistryEntry>& component_registry() {
       {&wheel_rail_contact_schema(), nullptr, ConnectorType::wheel_rail_contact},
       {&centreplate_schema(), nullptr, ConnectorType::centreplate},
       {&sidebearer_schema(), nullptr, ConnectorType::sidebearer},
+      {&constant_contact_sidebearer_schema(), nullptr, ConnectorType::constant_contact_sidebearer},
       {&sideframe_on_wheelsets_schema(), nullptr, ConnectorType::count, ConstraintType::sideframe_on_wheelsets},
   };
   return table;

@@ -21,6 +21,7 @@ enum class ConnectorType : int {
   wheel_rail_contact,
   centreplate,
   sidebearer,
+  constant_contact_sidebearer,
   count
 };
 

@@ -15,6 +15,7 @@ BodyModel make_body(const std::vector<std::string>& dof_names, const Eigen::Vect
   b.stiffness = Eigen::VectorXd::Zero(n);
   b.damping = Eigen::VectorXd::Zero(n);
   b.gravity_mass = Eigen::VectorXd::Zero(n);
+  b.gravity_stiffness = Eigen::VectorXd::Zero(n);
   b.load_scale = Eigen::VectorXd::Ones(n);
   for (int i = 0; i < n; ++i) {
     if (dof_names[i] == "vertical") b.vertical = i;

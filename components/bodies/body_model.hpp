@@ -42,6 +42,9 @@ struct BodyModel {
   Eigen::VectorXd stiffness;          // internal modal stiffness per DOF (diagonal)
   Eigen::VectorXd damping;            // internal modal damping per DOF (diagonal)
   Eigen::VectorXd gravity_mass;       // m on each DOF that gravity pulls down (-m g)
+  /// Stiffness per unit gravity on each DOF: the assembler adds g times this to
+  /// `stiffness` (the carbody's -M_C h in roll and pitch, gravity_stiffness option).
+  Eigen::VectorXd gravity_stiffness;
   /// Factor on connector generalised forces per DOF (1 except the listing's
   /// torsion equation, which lacks the 1/2 of its kinematics: see carbody).
   Eigen::VectorXd load_scale;

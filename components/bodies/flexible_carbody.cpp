@@ -9,7 +9,10 @@ const ComponentSchema& flexible_carbody_schema() {
       "flexible_carbody",
       ComponentKind::body,
       "Carbody with rigid vertical, lateral, pitch, roll and the first bending (q) and torsion (r) modes "
-      "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion.",
+      "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion. "
+      "Corrections beyond the listing (docs/model.md), off by default: gravity_stiffness = true adds the "
+      "destabilising -M_C g cg_height of the raised centre of gravity to the roll and pitch stiffness; "
+      "weight_on_bending = true applies the weight to the bending mode, -bending_coupling_ratio M_C g.",
       {
           required("mass", "kg", 1e-6, kInf, "carbody mass M_C (listing MC)"),
           required("pitch_inertia", "kg m^2", 1e-6, kInf, "pitch moment of inertia I_Cp (listing ICP)"),
@@ -32,7 +35,10 @@ const ComponentSchema& flexible_carbody_schema() {
           with_default("torsion_load_factor", "1", 1.0, 0.0, kInf,
                        "factor on connector loads in the torsion equation: 1 by virtual work; the listing's "
                        "V(12) lacks the 1/2 of r/2 and needs 2"),
-      }};
+      },
+      ConnectorAxes::vertical_or_lateral,
+      // Corrected physics, off by default (the listing has neither): docs/model.md.
+      {{"gravity_stiffness", {"false", "true"}}, {"weight_on_bending", {"false", "true"}}}};
   return s;
 }
 
@@ -63,6 +69,23 @@ BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d
   b.damping(r) = v.at("torsion_damping");
   // Gravity acts on the rigid vertical DOF only, as in the listing (V(2) - MC GRAV).
   b.gravity_mass(z) = MC;
+  // weight_on_bending: the weight is a uniform field, so its generalised force is
+  // the mass matrix times the field, Q = -M e_z g: on q, -(MC/L_car) g int cos(pi
+  // x/L_cen) dx over the body = -0.4765 MC g (the coupling entry of eq. 3.3.13).
+  // A free-falling body then keeps q'' = 0; the listing's V(10) has no weight term.
+  if (v.word("weight_on_bending") == "true") b.gravity_mass(q) = coupling;
+  // gravity_stiffness: the supports (centreplates, sidebearers) carry the weight
+  // M_C g at h = cg_height below the cg. A support point at dz = -h moves up by
+  // h phi^2 / 2 under a roll phi (exact rotation, second order), so its upward
+  // force M_C g does the work M_C g h phi^2 / 2: K_roll += -M_C g h (the
+  // potential M_C g h cos(phi) of a body rocking about its support plane). The
+  // same holds in pitch. The listing linearises the kinematics (eq. 3.4.15) and
+  // drops it.
+  if (v.word("gravity_stiffness") == "true") {
+    const double h = v.at("cg_height");
+    b.gravity_stiffness(ph) = -(MC * h);
+    b.gravity_stiffness(th) = -(MC * h);
+  }
   b.load_scale(r) = v.at("torsion_load_factor");
   return b;
 }

@@ -40,9 +40,14 @@ const ComponentSchema& slider_friction_schema() {
       "slider_friction",
       ComponentKind::connector,
       "Coulomb friction of Heller et al. (eqs. 3.6.1-3.6.5): friction spring K_F in series with a slip "
-      "memory; sticks below the breakaway force F_C (listing QFSR1V, XR1OLD).",
+      "memory; sticks below the breakaway force F_C (listing QFSR1V, XR1OLD). memory = numerics: the slip "
+      "memory is updated as [solver] numerics says (listing: at every evaluation; exact: once per step); "
+      "memory = integrated: the stuck position is a state integrated with the car, ds/dt = -v while sliding "
+      "in the direction of the force, 0 while stuck, the force clamped to F_C (docs/model.md).",
       {required("stiffness", "N/m", 1e-6, kInf, "friction spring K_F (listing KSUSFV, KSUSFL)"),
-       required("breakaway_force", "N", 0.0, kInf, "F_C (listing FRICTV, FRICTL)")}};
+       required("breakaway_force", "N", 0.0, kInf, "F_C (listing FRICTV, FRICTL)")},
+      ConnectorAxes::vertical_or_lateral,
+      {{"memory", {"numerics", "integrated"}}}};
   return s;
 }
 
@@ -93,6 +98,19 @@ const ComponentSchema& sidebearer_schema() {
        required("gap", "m", 0.0, kInf, "clearance (listing CCB)")},
       ConnectorAxes::vertical_or_lateral,
       kLawChoice};
+  return s;
+}
+
+const ComponentSchema& constant_contact_sidebearer_schema() {
+  static const ComponentSchema s{
+      "constant_contact_sidebearer",
+      ComponentKind::connector,
+      "Constant-contact sidebearer: a preloaded elastic pad, preload + K d + C v while the elastic force "
+      "preload + K d is positive, never pulling; lifts off at d = -preload/K. Replaces the gapped "
+      "sidebearer of the listing (eq. 3.4.19) in layouts with constant-contact sidebearers.",
+      {required("stiffness", "N/m", 0.0, kInf, "pad stiffness K (typically 1-2 MN/m)"),
+       required("preload", "N", 0.0, kInf, "pad force at d = 0, both bodies at their nominal positions"),
+       with_default("damping", "N s/m", 0.0, 0.0, kInf, "pad damping C")}};
   return s;
 }
 

@@ -14,5 +14,6 @@ const ComponentSchema& stucki_damper_schema();
 const ComponentSchema& wheel_rail_contact_schema();
 const ComponentSchema& centreplate_schema();
 const ComponentSchema& sidebearer_schema();
+const ComponentSchema& constant_contact_sidebearer_schema();
 
 }  // namespace railcar

@@ -46,6 +46,8 @@ LinearModel linearise(const Model& m, const EquilibriumResult& r, const ModalOpt
         if (!c.in_contact) {
           ev.switch_off(type, i);
           if (type == ConnectorType::wheel_rail_contact) ev.model.batches[t].param[1][i] = 0.0;
+          if (type == ConnectorType::constant_contact_sidebearer)  // its preload and damping too
+            ev.model.batches[t].param[1][i] = ev.model.batches[t].param[2][i] = 0.0;
           ++off;
         } else if (std::abs(c.clearance) < 10.0 * o.position_step && type != ConnectorType::clearance_spring &&
                    type != ConnectorType::sidebearer) {

@@ -30,7 +30,7 @@ struct Pin {
 std::vector<char> gates(const Model& m, const Data& d) {
   std::vector<char> g;
   for (ConnectorType t : {ConnectorType::clearance_spring, ConnectorType::sidebearer, ConnectorType::centreplate,
-                          ConnectorType::wheel_rail_contact}) {
+                          ConnectorType::wheel_rail_contact, ConnectorType::constant_contact_sidebearer}) {
     const auto& f = d.force[static_cast<int>(t)];
     const int rows = m.batch(t).rows_per;
     for (size_t r = 0; r < f.size(); r += rows) g.push_back(f[r] != 0.0);
@@ -41,7 +41,7 @@ std::vector<char> gates(const Model& m, const Data& d) {
 /// (type, index) of gate number k in `gates` order.
 std::pair<ConnectorType, int> gate_element(const Model& m, int k) {
   for (ConnectorType t : {ConnectorType::clearance_spring, ConnectorType::sidebearer, ConnectorType::centreplate,
-                          ConnectorType::wheel_rail_contact}) {
+                          ConnectorType::wheel_rail_contact, ConnectorType::constant_contact_sidebearer}) {
     if (k < m.batch(t).count) return {t, k};
     k -= m.batch(t).count;
   }
@@ -159,6 +159,7 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
       const double d = ev.coordinate(c, ev.full(qi));
       Pin p{t, i, c, 0.0, -1, {}};
       p.edge = t == ConnectorType::sidebearer ? b.param[1][i] : (d > 0 ? b.param[1][i] : -b.param[2][i]);
+      p.edge -= std::copysign(o.pin_inside, p.edge);
       for (int j = 0; j < sliders.count; ++j)
         if (sliders.coord[j] == c) p.sliders.push_back(j);
       const double jump = std::abs(b.param[0][i] * p.edge);
@@ -244,6 +245,10 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
           c.gap_element = true;
           c.clearance = b.param[1][i] - c.deflection;
           c.in_contact = !pinned && c.force != 0.0;
+        } else if (type == ConnectorType::constant_contact_sidebearer) {
+          c.gap_element = true;  // lifts off at d = -preload/K
+          c.clearance = b.param[0][i] > 0.0 ? -(c.deflection + b.param[1][i] / b.param[0][i]) : 0.0;
+          c.in_contact = c.force != 0.0;
         } else if (type == ConnectorType::centreplate || type == ConnectorType::wheel_rail_contact) {
           c.gap_element = r == 0;
           c.clearance = -c.deflection;
@@ -274,6 +279,7 @@ std::vector<double> rest_state(const Model& m, const EquilibriumResult& r) {
 Model with_rest_initial_state(const Model& m, const EquilibriumResult& r) {
   Model out = m;
   out.q0 = Eigen::Map<const Eigen::VectorXd>(r.q.data(), m.nq);
+  out.slip0 = r.slip;  // the memories that give the rest friction forces (Data starts there)
   return out;
 }
 
@@ -303,7 +309,7 @@ std::string equilibrium_report(const Model& m, const EquilibriumResult& r) {
   o << line;
   o << "  centreplates and sidebearers: load [N], d [m], clearance [m]:\n";
   for (const auto& c : r.connectors)
-    if (c.type == "centreplate" || c.type == "sidebearer") {
+    if (c.type == "centreplate" || c.type == "sidebearer" || c.type == "constant_contact_sidebearer") {
       std::snprintf(line, sizeof line, "    %-32s %-9s %12.2f  d %+.6f  clearance %+.6f  %s\n", c.name.c_str(),
                     c.row.c_str(), c.force, c.deflection, c.clearance,
                     c.in_contact || (c.type == "centreplate" && c.row == "lateral" && c.force != 0) ? "contact" : "open");

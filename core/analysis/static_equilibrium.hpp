@@ -38,6 +38,10 @@ struct EquilibriumOptions {
   double fd_step = 1e-8;
   /// Let friction hold a switching K*delta gap element at its edge (see above).
   bool friction_may_hold = true;
+  /// Pin a held element this far inside its clearance [m] (0: at the edge). The
+  /// kernel's gate d > clearance then sees it open whatever the last bits of d
+  /// (a run from the rest uses 1e-12 m, core/analysis/rest_start.cpp).
+  double pin_inside = 0.0;
 };
 
 /// One connector row at rest: its relative coordinate d (docs/assembly-format.md
@@ -80,7 +84,7 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
 /// The rest state as y = [q, 0] (2 nq), to use as an initial state.
 std::vector<double> rest_state(const Model& m, const EquilibriumResult& r);
 
-/// A copy of the model whose q0 is the rest position.
+/// A copy of the model whose q0 is the rest position and slip0 the rest slider memories.
 Model with_rest_initial_state(const Model& m, const EquilibriumResult& r);
 
 /// The printed report: status, wheel loads and their sum against the weight,

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "components/connectors/clearance_law.hpp"
+#include "components/connectors/slider_friction.hpp"
 
 namespace railcar {
 
@@ -45,7 +46,8 @@ int add_coordinate(CoordinateTable& table, std::map<std::vector<std::pair<int, d
 /// Connector types whose law reads the rate of its coordinate.
 bool reads_rate(ConnectorType t) {
   return t == ConnectorType::viscous_damper || t == ConnectorType::slider_friction ||
-         t == ConnectorType::stucki_damper || t == ConnectorType::wheel_rail_contact;
+         t == ConnectorType::stucki_damper || t == ConnectorType::wheel_rail_contact ||
+         t == ConnectorType::constant_contact_sidebearer;
 }
 
 const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
@@ -83,6 +85,8 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     lag.block(s, s, n, n) = b.model.lagged_mass;
     for (int k = 0; k < n; ++k) {
       m.stiffness[s + k] = b.model.stiffness(k);
+      // Only where a body asks for it, so that the faithful cars keep their bits.
+      if (b.model.gravity_stiffness(k) != 0.0) m.stiffness[s + k] += b.model.gravity_stiffness(k) * g;
       m.damping[s + k] = b.model.damping(k);
       m.gravity_force[s + k] = -(b.model.gravity_mass(k) * g);  // listing: - (MC * GRAV)
       m.load_scale[s + k] = b.model.load_scale(k);
@@ -280,12 +284,20 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
         {ConnectorType::wheel_rail_contact, {"stiffness", "damping"}},
         {ConnectorType::centreplate, {"vertical_stiffness", "lateral_stiffness"}},
         {ConnectorType::sidebearer, {"stiffness", "gap"}},
+        {ConnectorType::constant_contact_sidebearer, {"stiffness", "preload", "damping"}},
     };
     const auto& keys = order.at(batch.type);
     for (size_t k = 0; k < 4; ++k) batch.param[k].push_back(k < keys.size() ? c.values.at(keys[k]) : 0.0);
-    const auto law = c.values.words.find("law");
-    batch.law.push_back(static_cast<int>(law != c.values.words.end() && law->second == "listing" ? ClearanceLaw::listing
-                                                                                               : ClearanceLaw::continuous));
+    if (batch.type == ConnectorType::slider_friction) {  // law holds the slider's SliderMemory
+      const bool integrated = c.values.word("memory") == "integrated";
+      batch.law.push_back(static_cast<int>(integrated ? SliderMemory::integrated : SliderMemory::numerics));
+      if (integrated) m.integrated_slip.push_back(m.slider_count);
+    } else {
+      const auto law = c.values.words.find("law");
+      batch.law.push_back(static_cast<int>(law != c.values.words.end() && law->second == "listing"
+                                               ? ClearanceLaw::listing
+                                               : ClearanceLaw::continuous));
+    }
     batch.memory.push_back(batch.type == ConnectorType::slider_friction ? m.slider_count++ : -1);
     batch.names.push_back(c.name);
     ++batch.count;

@@ -18,6 +18,7 @@ std::pair<ConnectorType, int> Model::connector(const std::string& name) const {
 Data::Data(const Model& m)
     : slip(m.slider_count, 0.0),
       slip_trial(m.slider_count, 0.0),
+      slip_rate(m.slider_count, 0.0),
       qdd_prev(m.nq, 0.0),
       rail_z(m.rail_channels, 0.0),
       rail_zd(m.rail_channels, 0.0),
@@ -29,6 +30,7 @@ Data::Data(const Model& m)
       plugin_memory(m.plugin_connectors.memory_start.back(), 0.0),
       plugin_force(m.plugin_connectors.count, 0.0) {
   for (size_t t = 0; t < force.size(); ++t) force[t].assign(m.batches[t].count * m.batches[t].rows_per, 0.0);
+  if (static_cast<int>(m.slip0.size()) == m.slider_count) slip = slip_trial = m.slip0;
 }
 
 }  // namespace railcar

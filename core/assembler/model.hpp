@@ -139,6 +139,9 @@ struct Model {
   std::array<ConnectorBatch, static_cast<int>(ConnectorType::count)> batches;
   PluginConnectorBatch plugin_connectors;
   int slider_count = 0;
+  /// Memory slots (Data::slip) of the sliders with memory = integrated: the
+  /// integrator advances them with their rates Data::slip_rate (core/integrator/rk4.cpp).
+  std::vector<int> integrated_slip;
 
   // Rail channels: 2 per axle (right, left), axles front to back.
   int rail_channels = 0;
@@ -149,6 +152,10 @@ struct Model {
   Eigen::MatrixXd T;             // constraint transformation (nq x ni)
   Eigen::MatrixXd reduced_mass;  // what is factorised (ni x ni)
   Eigen::VectorXd q0;            // initial positions from [initial_state]
+  /// Initial slider memories (Data::slip at the start of a run); empty = all
+  /// zero, the listing's XR1OLD = 0. A start at rest sets them to the memories
+  /// that give the rest friction forces (core/analysis/rest_start.hpp).
+  std::vector<double> slip0;
 
   // The layout-specialised kernel generated and compiled for this Model, if
   // attached (attach_compiled_kernel, core/kernel/compiled_kernel.hpp);
@@ -165,6 +172,7 @@ struct Model {
 struct Data {
   std::vector<double> slip;        // slider memories (committed)
   std::vector<double> slip_trial;  // exact numerics: this evaluation's candidate memories
+  std::vector<double> slip_rate;   // integrated sliders: ds/dt of this evaluation (others untouched)
   std::vector<double> qdd_prev;    // previous evaluation's accelerations (listing lag)
   std::vector<double> rail_z, rail_zd;
   std::vector<double> Qi, qddi;  // scratch: reduced generalised forces and accelerations

@@ -1,18 +1,56 @@
 #include "core/integrator/rk4.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "components/connectors/slider_friction.hpp"
 
 #include "core/kernel/force_kernel.hpp"
 
 namespace railcar {
 
+namespace {
+
+// An integrated slider's memory must start consistent, |K_F (d + s)| <= F_C: a
+// start whose memory is zero while d is not (the listing's Y0 with XR1OLD = 0)
+// would otherwise hold the force at the clamp until d has travelled back by the
+// whole excess. Such a memory starts where the listing's first evaluation puts
+// it, s = sign(K_F (d + s)) F_C / K_F - d (slider_friction.hpp); a consistent
+// one (a start at rest) is kept.
+void project_integrated_memories(const Model& m, Data& d, const double* q) {
+  const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
+  for (int i = 0; i < b.count; ++i) {
+    if (b.law[i] != static_cast<int>(SliderMemory::integrated)) continue;
+    const int c = b.coord[i];
+    double x = 0.0;
+    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) x += m.coords.coeff[k] * q[m.coords.dof[k]];
+    const double K = b.param[0][i], FC = b.param[1][i];
+    double& s = d.slip[b.memory[i]];
+    const double trial = K * (x + s);
+    if (!(std::abs(trial) < FC)) s = ((trial > 0.0 ? 1.0 : -1.0) * FC) / K - x;
+  }
+}
+
+}  // namespace
+
 void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, double h, bool first_call) {
   const int n = 2 * m.nq;
   if (first_call) {
     rail.update(t, true, d.rail_z.data(), d.rail_zd.data());
-    std::fill(d.slip.begin(), d.slip.end(), 0.0);
+    // The slider memories are not cleared here: Data starts them at the Model's
+    // slip0 (zero, the listing's XR1OLD = 0, unless the run starts at rest, whose
+    // memories hold the car where the equilibrium solver found it).
     std::fill(d.qdd_prev.begin(), d.qdd_prev.end(), 0.0);
+    project_integrated_memories(m, d, y);
     std::fill(d.plugin_memory.begin(), d.plugin_memory.end(), 0.0);
+  }
+  // Integrated slider memories (memory = integrated) ride along with y, the
+  // same RK4 combination of their stage rates; none in the faithful cars.
+  const std::vector<int>& slots = m.integrated_slip;
+  const int ns = static_cast<int>(slots.size());
+  if (ns) {
+    s0.resize(ns), r1.resize(ns), r2.resize(ns), r3.resize(ns);
+    for (int j = 0; j < ns; ++j) s0[j] = d.slip[slots[j]];
   }
   // Distinct arrays (restrict): the stage updates vectorise. Same operations and
   // order as RK4SYS (eq. 4.3.1).
@@ -23,16 +61,21 @@ void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, d
   const double* __restrict c = k3.data();
   const double* __restrict e = k4.data();
   derivative(m, d, y_, k1.data());
+  for (int j = 0; j < ns; ++j) r1[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r1[j]) / 2.0;
   for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * a[i]) / 2.0;
   const double thalf = t + (h / 2.0);
   rail.update(thalf, false, d.rail_z.data(), d.rail_zd.data());  // stage 2
   derivative(m, d, yt, k2.data());
+  for (int j = 0; j < ns; ++j) r2[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r2[j]) / 2.0;
   for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * b[i]) / 2.0;
   derivative(m, d, yt, k3.data());  // stage 3 reuses stage 2's rail
+  for (int j = 0; j < ns; ++j) r3[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r3[j]);
   for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * c[i]);
   t = t + h;
   rail.update(t, false, d.rail_z.data(), d.rail_zd.data());  // stage 4
   derivative(m, d, yt, k4.data());
+  for (int j = 0; j < ns; ++j)
+    d.slip[slots[j]] = s0[j] + h * (r1[j] + 2.0 * (r2[j] + r3[j]) + d.slip_rate[slots[j]]) / 6.0;
   for (int i = 0; i < n; ++i) y_[i] = y_[i] + h * (a[i] + 2.0 * (b[i] + c[i]) + e[i]) / 6.0;
   commit_step(m, d, y);
 }

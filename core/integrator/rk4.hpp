@@ -12,10 +12,13 @@ namespace railcar {
 
 struct Rk4 {
   std::vector<double> k1, k2, k3, k4, ytemp;
+  std::vector<double> s0, r1, r2, r3;  // integrated slider memories: start and stage rates
   explicit Rk4(int n) : k1(n), k2(n), k3(n), k4(n), ytemp(n) {}
 
   /// One step of size h from (t, y); t is advanced by h. first_call runs the
-  /// rail input's pre-run (the listing's X = X0 block) and clears the memories.
+  /// rail input's pre-run (the listing's X = X0 block) and clears the listing
+  /// lag and the plugin memories; the slider memories start as Data has them
+  /// (Model::slip0).
   void step(const Model& m, Data& d, RailInput& rail, double& t, double* y, double h, bool first_call);
 };
 

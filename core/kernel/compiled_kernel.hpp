@@ -46,6 +46,7 @@ inline RailcarGeneratedData bind_generated_data(const Model& m, Data& d) {
   RailcarGeneratedData g{};
   g.slip = d.slip.data();
   g.slip_trial = d.slip_trial.data();
+  g.slip_rate = d.slip_rate.data();
   g.qdd_prev = d.qdd_prev.data();
   g.rail_z = d.rail_z.data();
   g.rail_zd = d.rail_zd.data();

@@ -6,6 +6,7 @@
 
 #include "components/connectors/centreplate.hpp"
 #include "components/connectors/clearance_spring.hpp"
+#include "components/connectors/constant_contact_sidebearer.hpp"
 #include "components/connectors/linear_spring.hpp"
 #include "components/connectors/sidebearer.hpp"
 #include "components/connectors/slider_friction.hpp"
@@ -120,7 +121,8 @@ void evaluate_coordinates(const Model& m, const double* q, const double* qd, dou
   gather(m.kernel.rate_groups, m.coords, qd, v);
 }
 
-// Sliders: param[0] = K_F, param[1] = F_C. `commit` writes d.slip, else d.slip_trial.
+// Sliders: param[0] = K_F, param[1] = F_C, law = SliderMemory. `commit` writes
+// d.slip, else d.slip_trial; integrated sliders read d.slip and write d.slip_rate.
 // With `accumulate`, the forces are added to the coordinates' sums (a derivative
 // evaluation); without, only the memories are updated (commit_step).
 void sliders(const Model& m, Data& d, bool commit, bool accumulate) {
@@ -133,6 +135,14 @@ void sliders(const Model& m, Data& d, bool commit, bool accumulate) {
   double* f = d.coord_f.data();
   for (int i = 0; i < b.count; ++i) {
     const int s = b.memory[i], c = b.coord[i];
+    if (b.law[i] == static_cast<int>(SliderMemory::integrated)) {
+      if (!accumulate) continue;  // its memory is the integrator's, never committed here
+      const SliderRate r = integrated_slider_friction(K[i], FC[i], x[c], v[c], d.slip[s]);
+      d.slip_rate[s] = r.slip_rate;
+      out[i] = r.force;
+      f[c] += r.force;
+      continue;
+    }
     const SliderResult r = slider_friction(K[i], FC[i], x[c], v[c], d.slip[s]);
     memory[s] = r.slip;
     out[i] = r.force;
@@ -228,6 +238,17 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
       const double F = sidebearer_force(K[i], G[i], static_cast<ClearanceLaw>(b.law[i]), x[b.coord[i]]);
       out[i] = F;
       f[b.coord[i]] += F;
+    }
+  }
+  {  // Constant-contact sidebearers: param = K, preload, C.
+    const ConnectorBatch& b = batch_of<ConnectorType::constant_contact_sidebearer>(m);
+    double* out = force_of<ConnectorType::constant_contact_sidebearer>(d);
+    const double *K = b.param[0].data(), *P = b.param[1].data(), *C = b.param[2].data();
+    for (int i = 0; i < b.count; ++i) {
+      const int c = b.coord[i];
+      const double F = constant_contact_sidebearer_force(K[i], P[i], C[i], x[c], v[c]);
+      out[i] = F;
+      f[c] += F;
     }
   }
 

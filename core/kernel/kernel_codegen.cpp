@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/connectors/clearance_law.hpp"
+#include "components/connectors/slider_friction.hpp"
 
 // The generated code mirrors core/kernel/force_kernel.cpp statement for
 // statement; where the generic kernel starts a sum at 0.0 (gather_any,
@@ -24,7 +25,7 @@ namespace {
 #define RAILCAR_STRINGIFY_(...) #__VA_ARGS__
 #define RAILCAR_STRINGIFY(...) RAILCAR_STRINGIFY_(__VA_ARGS__)
 
-static_assert(static_cast<int>(ConnectorType::count) == 8, "RailcarGeneratedData::force has one entry per type");
+static_assert(static_cast<int>(ConnectorType::count) == 9, "RailcarGeneratedData::force has one entry per type");
 
 /// A double literal that reads back as exactly `v` (%.17g round-trips; the
 /// compiler converts decimal literals correctly rounded).
@@ -91,6 +92,8 @@ class Generator {
     v(m.batch(ConnectorType::wheel_rail_contact));
     x(m.batch(ConnectorType::centreplate));
     x(m.batch(ConnectorType::sidebearer));
+    x(m.batch(ConnectorType::constant_contact_sidebearer));
+    v(m.batch(ConnectorType::constant_contact_sidebearer));
     for (int c : m.plugin_connectors.coord) need_x_[c] = need_v_[c] = 1;
   }
 
@@ -146,6 +149,19 @@ class Generator {
     const ConnectorBatch& b = m_.batch(ConnectorType::slider_friction);
     const int s = b.memory[i], c = b.coord[i];
     const std::string K = lit(b.param[0][i]), FC = lit(b.param[1][i]);
+    if (b.law[i] == static_cast<int>(SliderMemory::integrated)) {  // integrated_slider_friction()
+      if (!accumulate) return;  // its memory is the integrator's
+      o_ << "  {  // " << comment(b.names[i]) << " (integrated memory)\n"
+         << "    const double trial = " << K << " * (" << x(c) << " + slip[" << s << "]);\n"
+         << "    const bool sliding = !(__builtin_fabs(trial) < " << FC << ") && (" << v(c) << " * trial > 0.0);\n"
+         << "    const double F = trial > " << FC << " ? " << FC << " : (trial < " << lit(-b.param[1][i]) << " ? "
+         << lit(-b.param[1][i]) << " : trial);\n"
+         << "    slip_rate[" << s << "] = sliding ? -" << v(c) << " : 0.0;\n"
+         << "    out" << type(ConnectorType::slider_friction) << "[" << i << "] = F;\n"
+         << "    " << f(c) << " += F;\n"
+         << "  }\n";
+      return;
+    }
     o_ << "  {  // " << comment(b.names[i]) << "\n"
        << "    const double s_old = slip[" << s << "];\n"
        << "    const double trial = " << K << " * (" << x(c) << " + s_old);\n"
@@ -175,10 +191,11 @@ class Generator {
        << "                                                RailcarGeneratedData* __restrict d) {\n"
        << "  double* __restrict const slip = d->slip;\n"
        << "  double* __restrict const slip_trial = d->slip_trial;\n"
+       << "  double* __restrict const slip_rate = d->slip_rate;\n"
        << "  double* __restrict const qdd_prev = d->qdd_prev;\n"
        << "  const double* __restrict const rail_z = d->rail_z;\n"
        << "  const double* __restrict const rail_zd = d->rail_zd;\n"
-       << "  (void)slip; (void)slip_trial; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n";
+       << "  (void)slip; (void)slip_trial; (void)slip_rate; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n";
     pointers();
     for (int k = 0; k < nq; ++k) o_ << "  ydot[" << k << "] = y[" << nq + k << "];\n";
     coordinates(need_x_, need_v_);
@@ -256,6 +273,19 @@ class Generator {
         const bool listing = b.law[i] == static_cast<int>(ClearanceLaw::listing);
         simple(b.type, i, b.coord[i],
                "!(" + d + " > " + G + ") ? 0.0 : " + (listing ? K + " * " + d : K + " * (" + d + " - " + G + ")"));
+      }
+    }
+    {  // constant_contact_sidebearer_force()
+      const ConnectorBatch& b = m.batch(ConnectorType::constant_contact_sidebearer);
+      for (int i = 0; i < b.count; ++i) {
+        const int c = b.coord[i];
+        o_ << "  {  // " << comment(b.names[i]) << "\n"
+           << "    const double elastic = " << lit(b.param[1][i]) << " + " << lit(b.param[0][i]) << " * " << x(c) << ";\n"
+           << "    const double fv = elastic + " << lit(b.param[2][i]) << " * " << v(c) << ";\n"
+           << "    const double F = !(elastic > 0.0) ? 0.0 : (fv > 0.0 ? fv : 0.0);\n"
+           << "    out" << type(b.type) << "[" << i << "] = F;\n"
+           << "    " << f(c) << " += F;\n"
+           << "  }\n";
       }
     }
     {

@@ -24,7 +24,7 @@ namespace railcar {
 
 /// Version of the interface below; part of the generated source, so a change
 /// also changes every cache key.
-inline constexpr int kGeneratedKernelAbi = 1;
+inline constexpr int kGeneratedKernelAbi = 2;  // 2: slip_rate (integrated slider memories)
 
 // What the generated functions read and write beyond y and ydot: pointers into
 // the Model and Data arrays, bound per call (core/kernel/compiled_kernel.cpp).
@@ -35,10 +35,11 @@ inline constexpr int kGeneratedKernelAbi = 1;
   struct RailcarGeneratedData {                                           \
     double* slip;                                                         \
     double* slip_trial;                                                   \
+    double* slip_rate;                                                    \
     double* qdd_prev;                                                     \
     const double* rail_z;                                                 \
     const double* rail_zd;                                                \
-    double* force[8];                                                     \
+    double* force[9];                                                     \
     double* plugin_memory;                                                \
     double* plugin_force;                                                 \
     const double* plugin_params;                                          \

@@ -405,7 +405,14 @@ std::optional<toml::table> parse_with_extends(const fs::path& path, Diagnostics&
 void read_solver(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   const auto* t = root.get_as<toml::table>("solver");
   if (!t) return;
-  r.check_keys(*t, "solver", {"numerics", "gravity", "step", "duration", "speed"});
+  r.check_keys(*t, "solver", {"numerics", "gravity", "step", "duration", "speed", "start"});
+  if (const auto* n = t->get("start"))
+    if (auto w = r.word(*n, "solver", "start")) {
+      if (*w != "rest" && *w != "initial_state")
+        r.diag.error(r.at(*n), "solver", "key 'start': '" + *w + "' is not one of rest, initial_state");
+      else
+        spec.solver.start = *w;
+    }
   if (const auto* n = t->get("numerics"))
     if (auto w = r.word(*n, "solver", "numerics")) {
       if (*w != "listing" && *w != "exact")
@@ -560,6 +567,55 @@ void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& d
     diag.error({"--track-param", 1, 1}, "rail", "--track-param needs a track generator (--track NAME or [rail] generator)");
 }
 
+/// `[options] set = { "TYPE.KEY" = value }`: KEY (a parameter or a choice of
+/// TYPE's schema, validated by it) set on every body, connector or constraint of
+/// built-in type TYPE, over the value each file gave. One overlay line then
+/// switches a law or an option on for the whole car.
+void apply_type_settings(FileReader& r, const toml::table& set, AssemblySpec& spec) {
+  for (auto&& [k, v] : set) {
+    const std::string full(k.str());
+    const SourcePos where = pos_of(k.source(), r.file);
+    const auto dot = full.find('.');
+    const RegistryEntry* entry = dot == std::string::npos ? nullptr : find_component(full.substr(0, dot));
+    if (!entry) {
+      r.diag.error(where, "options", "key 'set': '" + full + "' is not TYPE.KEY of a built-in component type");
+      continue;
+    }
+    const ComponentSchema& schema = *entry->schema;
+    const std::string key = full.substr(dot + 1);
+    std::optional<double> number;
+    std::optional<std::string> word;
+    if (const ParameterSpec* p = schema.find(key)) {
+      number = r.number(v, "options", full);
+      if (number && !p->in_range(*number)) {
+        r.diag.error(r.at(v), "options", "key '" + full + "': value " + std::to_string(*number) + " out of range [" +
+                                             std::to_string(p->min) + ", " + std::to_string(p->max) + "] " + p->unit);
+        number.reset();
+      }
+      if (!number) continue;
+    } else if (const auto c = schema.choices.find(key); c != schema.choices.end()) {
+      if (const auto* b = v.as_boolean()) word = b->get() ? "true" : "false";
+      else word = r.word(v, "options", full);
+      if (word && std::find(c->second.begin(), c->second.end(), *word) == c->second.end()) {
+        std::string list;
+        for (const auto& x : c->second) list += (list.empty() ? "" : ", ") + x;
+        r.diag.error(r.at(v), "options", "key '" + full + "': '" + *word + "' is not one of " + list);
+        word.reset();
+      }
+      if (!word) continue;
+    } else {
+      r.diag.error(where, "options", "key 'set': '" + schema.type + "' has no parameter or choice '" + key + "'");
+      continue;
+    }
+    for (auto* list : {&spec.bodies, &spec.connectors, &spec.constraints})
+      for (auto& c : *list)
+        if (c.entry == entry) {
+          if (number) c.values.numbers[key] = *number;
+          else c.values.words[key] = *word;
+        }
+  }
+}
+
 void check_unique_names(AssemblySpec& spec, Diagnostics& diag) {
   std::map<std::string, const ComponentSpec*> seen;
   auto add = [&](const ComponentSpec& c) {
@@ -639,9 +695,16 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
         spec.initial_state_pos[std::string(k.str())] = pos_of(k.source(), spec.file);
       }
 
+  // [solver] start: the file's choice, else the initial state where one is given, else rest.
+  if (spec.solver.start.empty()) spec.solver.start = root->get("initial_state") ? "initial_state" : "rest";
+
+  // options.set: one key on every component of a type (the corrected-physics overlays).
+  if (const auto* opts = root->get_as<toml::table>("options"))
+    if (const auto* set = opts->get_as<toml::table>("set")) apply_type_settings(car, *set, spec);
+
   // options.omit_types: drop connectors of the named types (e.g. the Stucki dampers).
   if (const auto* opts = root->get_as<toml::table>("options")) {
-    car.check_keys(*opts, "options", {"omit_types"});
+    car.check_keys(*opts, "options", {"omit_types", "set"});
     if (const auto* omit = opts->get_as<toml::array>("omit_types"))
       for (const auto& el : *omit) {
         const auto* s = el.as_string();

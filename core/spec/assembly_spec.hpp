@@ -48,6 +48,10 @@ struct SolverSpec {
   double step = 1e-4;              // [s]
   double duration = 5.0;           // [s]
   double speed = 7.0;              // [m/s]
+  /// Where `railcar run` starts: "initial_state" (the file's [initial_state],
+  /// the listing's Y0) or "rest" (static equilibrium, core/analysis/rest_start.hpp).
+  /// The loader resolves an absent key: "initial_state" if the file has that table, else "rest".
+  std::string start;
 };
 
 struct RailSpec {

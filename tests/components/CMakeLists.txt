@@ -3,6 +3,7 @@
 add_executable(railcar_component_tests
   clearance_spring_test.cpp
   sidebearer_test.cpp
+  constant_contact_sidebearer_test.cpp
   slider_friction_test.cpp
   stucki_damper_test.cpp
   contact_test.cpp

@@ -85,3 +85,41 @@ TEST(RigidBodies, WheelsetContactPointAndBolsterLateral) {
 
 }  // namespace
 }  // namespace railcar
+
+namespace railcar {
+namespace {
+
+TEST(FlexibleCarbody, CorrectionsAreOffByDefault) {
+  const BodyModel b = build_flexible_carbody(listing_carbody(), {0.0, 0.0, 0.72});
+  EXPECT_EQ(b.gravity_stiffness(b.roll), 0.0);
+  EXPECT_EQ(b.gravity_stiffness(b.pitch), 0.0);
+  EXPECT_EQ(b.gravity_mass(b.bending), 0.0);  // the listing's V(10) has no weight term
+  EXPECT_EQ(b.gravity_mass(b.vertical), 92915.0);
+}
+
+TEST(FlexibleCarbody, GravityStiffnessIsMinusMassTimesCgHeightInRollAndPitch) {
+  ParameterValues v = listing_carbody();
+  v.words["gravity_stiffness"] = "true";
+  const BodyModel b = build_flexible_carbody(v, {0.0, 0.0, 0.72});
+  // Per unit g: -M_C h = -92915 * 1.75 = -162601.25 kg m (the assembler multiplies by g).
+  EXPECT_EQ(b.gravity_stiffness(b.roll), -162601.25);
+  EXPECT_EQ(b.gravity_stiffness(b.pitch), -162601.25);
+  EXPECT_EQ(b.gravity_stiffness(b.vertical), 0.0);
+  EXPECT_EQ(b.gravity_stiffness(b.torsion), 0.0);
+}
+
+TEST(FlexibleCarbody, WeightOnBendingIsTheCouplingMassTimesG) {
+  ParameterValues v = listing_carbody();
+  v.words["weight_on_bending"] = "true";
+  const BodyModel b = build_flexible_carbody(v, {0.0, 0.0, 0.72});
+  // (1/L_car) int_{-L_car/2}^{L_car/2} cos(pi x / L_cen) dx = (2 L_cen / (pi L_car)) sin(pi L_car / (2 L_cen))
+  // = 0.51318 * sin(1.94865) = 0.47698 for the listing car; the listing's .4765 (eq. 3.3.13) is within 5e-4 of it.
+  const double PI = std::acos(-1.0);
+  const double exact = 2.0 * 11.89 / (PI * 14.75) * std::sin(PI * 14.75 / (2.0 * 11.89));
+  EXPECT_NEAR(exact, 0.47698, 5e-6);
+  EXPECT_NEAR(b.gravity_mass(b.bending) / 92915.0, exact, 6e-4);  // 0.4765 vs 0.47698: the listing's rounding
+  EXPECT_EQ(b.gravity_mass(b.bending), b.mass(b.vertical, b.bending));  // Q = -M e_z g: free fall keeps q'' = 0
+}
+
+}  // namespace
+}  // namespace railcar

@@ -24,7 +24,7 @@ TEST(Registry, EveryTypeIsRegisteredOnceWithWellFormedParameters) {
       }
     }
   }
-  EXPECT_EQ(types.size(), 13u);
+  EXPECT_EQ(types.size(), 14u);
 }
 
 TEST(Registry, FindsByNameAndRejectsUnknown) {

@@ -38,3 +38,41 @@ TEST(SliderFriction, ReturnsToStickWhenTheMotionReverses) {
 
 }  // namespace
 }  // namespace railcar
+
+namespace railcar {
+namespace {
+
+// Integrated memory (memory = integrated): force clamped to F_C, ds/dt = -v while sliding.
+TEST(IntegratedSliderFriction, SticksBelowBreakawayWithZeroRate) {
+  // d + s = 3e-5: K (d + s) = 3e4 N < F_C: stuck, ds/dt = 0 whatever v.
+  const SliderRate r = integrated_slider_friction(KF, FC, 2e-5, 0.3, 1e-5);
+  EXPECT_NEAR(r.force, 3.0e4, 1e-6);  // one rounding of d + s: < 1e-11 N
+  EXPECT_EQ(r.slip_rate, 0.0);
+}
+
+TEST(IntegratedSliderFriction, SlidesWhenLoadedBeyondBreakawayAndClampsTheForce) {
+  // d = 1e-4, s = 0: trial 1e5 N >= F_C and v trial > 0: sliding, F = F_C, ds/dt = -v.
+  const SliderRate up = integrated_slider_friction(KF, FC, 1e-4, 0.1, 0.0);
+  EXPECT_EQ(up.force, FC);
+  EXPECT_EQ(up.slip_rate, -0.1);
+  const SliderRate down = integrated_slider_friction(KF, FC, -1e-4, -0.2, 0.0);
+  EXPECT_EQ(down.force, -FC);
+  EXPECT_EQ(down.slip_rate, 0.2);
+  // Exactly at the bound, still loading: sliding (the listing's test is |trial| < F_C for stick).
+  const SliderRate edge = integrated_slider_friction(1.0, 2.0, 2.0, 1e-3, 0.0);
+  EXPECT_EQ(edge.force, 2.0);
+  EXPECT_EQ(edge.slip_rate, -1e-3);
+}
+
+TEST(IntegratedSliderFriction, UnloadingBeyondTheBoundSticksAtTheBound) {
+  // Same overshoot, moving back (v trial < 0): stuck (rate 0), the force held at F_C until
+  // K (d + s) falls below it.
+  const SliderRate back = integrated_slider_friction(KF, FC, 1e-4, -0.1, 0.0);
+  EXPECT_EQ(back.force, FC);
+  EXPECT_EQ(back.slip_rate, 0.0);
+  const SliderRate at_rest = integrated_slider_friction(KF, FC, 1e-4, 0.0, 0.0);  // v = 0: not sliding
+  EXPECT_EQ(at_rest.slip_rate, 0.0);
+}
+
+}  // namespace
+}  // namespace railcar
