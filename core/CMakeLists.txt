@@ -26,7 +26,10 @@ add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
-  app/modes_command.cpp)
+  analysis/rest_start.cpp
+  analysis/frequency_response.cpp
+  app/modes_command.cpp
+  app/frequency_response_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
 
 add_executable(railcar app/railcar_main.cpp)

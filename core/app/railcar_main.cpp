@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/rest_start.hpp"
 #include "core/app/modes_command.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/kernel/compiled_kernel.hpp"
@@ -143,6 +144,7 @@ int main(int argc, char** argv) {
       std::fputs(diag.text().c_str(), stderr);
       return 1;
     }
+    *model = railcar::model_at_start(*model, spec.solver.start);  // [solver] start (core/analysis/rest_start.hpp)
     if (kernel == "compiled") railcar::attach_compiled_kernel(*model);  // warns and keeps the generic one on failure
     const railcar::Model& m = *model;
     std::unique_ptr<railcar::RailInput> rail;

@@ -1,7 +1,9 @@
-# Static equilibrium and modes (core/analysis/) against hand calculations and
-# the reference's settled state (docs/validation.md, "Static equilibrium").
-add_executable(railcar_analysis_tests equilibrium_test.cpp modes_test.cpp)
-target_link_libraries(railcar_analysis_tests PRIVATE railcar_analysis GTest::gtest_main)
+# Static equilibrium, modes, frequency response, the rest start, the corrected
+# physics and the alternative layouts (core/analysis/, assemblies/) against hand
+# calculations and the reference's settled state (docs/validation.md, "Static equilibrium").
+add_executable(railcar_analysis_tests equilibrium_test.cpp modes_test.cpp frequency_response_test.cpp
+               rest_start_test.cpp corrected_physics_test.cpp layouts_test.cpp)
+target_link_libraries(railcar_analysis_tests PRIVATE railcar_analysis railcar_reference_rail GTest::gtest_main)
 target_compile_definitions(railcar_analysis_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 include(GoogleTest)
 gtest_discover_tests(railcar_analysis_tests)

@@ -1,5 +1,7 @@
 // The compiled kernel (core/kernel/compiled_kernel.hpp, docs/model.md): for the
-// listing, Table 4 and Table 3 cars and a car with a plugin connector, under
+// listing, Table 4 and Table 3 cars, a car with a plugin connector, the
+// corrected-physics car (continuous laws, gravity stiffness, weight on bending,
+// integrated friction memory) and the constant-contact sidebearer car, under
 // both numerics, on 1000 random states spanning contact open and closed and
 // slider stick and slip, the generated straight-line kernel gives the generic
 // kernel's results bit for bit (accelerations, slider memories, lagged
@@ -123,7 +125,11 @@ TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
   ASSERT_TRUE(attach_compiled_kernel(compiled, &why)) << why;
   ASSERT_TRUE(compiled.compiled_kernel);
   ASSERT_FALSE(generic.compiled_kernel);
-  for (ConnectorType t : {ConnectorType::centreplate, ConnectorType::sidebearer, ConnectorType::wheel_rail_contact,
+  // The constant-contact car has pads instead of gapped sidebearers: its pads take the sidebearer checks.
+  const ConnectorType side = generic.batch(ConnectorType::sidebearer).count > 0
+                                 ? ConnectorType::sidebearer
+                                 : ConnectorType::constant_contact_sidebearer;
+  for (ConnectorType t : {ConnectorType::centreplate, side, ConnectorType::wheel_rail_contact,
                           ConnectorType::slider_friction})
     ASSERT_GT(generic.batch(t).count, 0);
   if (car.file == kPluginCar) {
@@ -142,7 +148,7 @@ TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const ConnectorBatch& sliders = generic.batch(ConnectorType::slider_friction);
   const int kWheel = static_cast<int>(ConnectorType::wheel_rail_contact);
-  const int kSide = static_cast<int>(ConnectorType::sidebearer);
+  const int kSide = static_cast<int>(side);
   const int kSlider = static_cast<int>(ConnectorType::slider_friction);
   const int kCentre = static_cast<int>(ConnectorType::centreplate);
   const int kStucki = static_cast<int>(ConnectorType::stucki_damper);
@@ -183,6 +189,7 @@ TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
     EXPECT_SAME_ARRAY(yg, yc, "ydot");
     EXPECT_SAME_ARRAY(dg.slip, dc.slip, "slip");
     EXPECT_SAME_ARRAY(dg.slip_trial, dc.slip_trial, "slip_trial");
+    EXPECT_SAME_ARRAY(dg.slip_rate, dc.slip_rate, "slip_rate");
     EXPECT_SAME_ARRAY(dg.qdd_prev, dc.qdd_prev, "qdd_prev");
     EXPECT_SAME_ARRAY(dg.plugin_memory, dc.plugin_memory, "plugin memory");
     EXPECT_SAME_ARRAY(dg.plugin_force, dc.plugin_force, "plugin force");
@@ -242,7 +249,10 @@ INSTANTIATE_TEST_SUITE_P(Cars, CompiledKernelBits,
                          ::testing::Values(Car{"listing_car.toml", "listing"}, Car{"listing_car.toml", "exact"},
                                            Car{"table4_car.toml", "listing"}, Car{"table4_car.toml", "exact"},
                                            Car{"table3_car.toml", "listing"}, Car{"table3_car.toml", "exact"},
-                                           Car{kPluginCar, "listing"}, Car{kPluginCar, "exact"}),
+                                           Car{kPluginCar, "listing"}, Car{kPluginCar, "exact"},
+                                           Car{"listing_car_corrected.toml", "listing"},
+                                           Car{"listing_car_corrected.toml", "exact"},
+                                           Car{"listing_car_ccsb.toml", "listing"}, Car{"listing_car_ccsb.toml", "exact"}),
                          [](const auto& info) {
                            std::string n = fs::path(info.param.file).stem().string() + "_" + info.param.numerics;
                            for (char& ch : n)

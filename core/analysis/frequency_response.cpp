@@ -1,0 +1,126 @@
+#include "core/analysis/frequency_response.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/analysis/force_evaluation.hpp"
+
+namespace railcar {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+int independent_of(const Model& m, const std::string& dof) {
+  const int full = m.dof(dof);
+  for (int j = 0; j < m.ni; ++j)
+    if (m.indep_full[j] == full) return j;
+  return -1;
+}
+}  // namespace
+
+RailInputMap rail_input_map(const Model& m, const EquilibriumResult& rest, double rail_step, double rate_step) {
+  ForceEvaluation ev(m);
+  const ConnectorBatch& sb = m.batch(ConnectorType::slider_friction);
+  for (int i = 0; i < sb.count; ++i) {  // the rest memories; the rail does not move them at fixed q
+    ev.slider_fixed[i] = 1;
+    ev.slider_memory[i] = rest.slip[sb.memory[i]];
+  }
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(rest.q.data(), m.nq);
+  Eigen::VectorXd qi(m.ni);
+  for (int j = 0; j < m.ni; ++j) qi[j] = q[m.indep_full[j]];
+  const Eigen::VectorXd qdi = Eigen::VectorXd::Zero(m.ni);
+  RailInputMap B{Eigen::MatrixXd::Zero(m.ni, m.rail_channels), Eigen::MatrixXd::Zero(m.ni, m.rail_channels)};
+  for (int ch = 0; ch < m.rail_channels; ++ch) {
+    for (int which = 0; which < 2; ++which) {
+      std::vector<double>& input = which == 0 ? ev.data.rail_z : ev.data.rail_zd;
+      const double h = which == 0 ? rail_step : rate_step;
+      input[ch] = h;
+      const Eigen::VectorXd up = ev.forces(qi, qdi);
+      input[ch] = -h;
+      const Eigen::VectorXd down = ev.forces(qi, qdi);
+      input[ch] = 0.0;
+      (which == 0 ? B.Bz : B.Bv).col(ch) = (up - down) / (2.0 * h);
+    }
+  }
+  return B;
+}
+
+Eigen::VectorXd rail_pattern(const Model& m, RailPattern pattern) {
+  Eigen::VectorXd p(m.rail_channels);
+  for (int ch = 0; ch < m.rail_channels; ++ch) {
+    const bool right = ch % 2 == 0;  // channels: 2 per axle, right then left
+    p[ch] = pattern == RailPattern::vertical ? 1.0 : (right ? -0.5 : 0.5);
+  }
+  return p;
+}
+
+Eigen::VectorXcd frequency_response(const LinearModel& lin, const RailInputMap& B, const Eigen::VectorXd& p,
+                                    double omega) {
+  const std::complex<double> iw(0.0, omega);
+  const Eigen::MatrixXcd D = (-omega * omega) * lin.M.cast<std::complex<double>>() +
+                             iw * lin.C.cast<std::complex<double>>() + lin.K.cast<std::complex<double>>();
+  const Eigen::VectorXcd f = (B.Bz * p).cast<std::complex<double>>() + iw * (B.Bv * p).cast<std::complex<double>>();
+  return D.partialPivLu().solve(f);
+}
+
+FrequencyResponseTable frequency_response_table(const Model& m, const std::vector<double>& frequencies_hz,
+                                                const ModalOptions& o, const std::string& roll_dof,
+                                                const std::string& bounce_dof) {
+  FrequencyResponseTable t;
+  t.modal = modal_analysis(m, o);
+  if (!t.modal.equilibrium.found) return t;
+  const int jr = independent_of(m, roll_dof), jz = independent_of(m, bounce_dof);
+  if (jr < 0 || jz < 0)
+    throw std::invalid_argument("frequency response: no independent DOF '" + (jr < 0 ? roll_dof : bounce_dof) + "'");
+  const RailInputMap B = rail_input_map(m, t.modal.equilibrium);
+  const Eigen::VectorXd cross = rail_pattern(m, RailPattern::crosslevel), vert = rail_pattern(m, RailPattern::vertical);
+  for (double f : frequencies_hz) {
+    const double w = kTwoPi * f;
+    t.frequency.push_back(f);
+    t.roll_per_crosslevel.push_back(frequency_response(t.modal.linear, B, cross, w)[jr]);
+    t.bounce_per_vertical.push_back(frequency_response(t.modal.linear, B, vert, w)[jz]);
+  }
+  for (const Mode& md : t.modal.modes)
+    if (md.oscillatory && md.name.find("centre roll") != std::string::npos) {
+      t.roll_frequency = md.frequency;  // modes are sorted by frequency: the first is the lowest
+      break;
+    }
+  t.rock_and_roll_speed = t.roll_frequency * kJointedRailLength;
+  return t;
+}
+
+std::string frequency_response_report(const Model& m, const FrequencyResponseTable& t) {
+  std::ostringstream o;
+  char line[256];
+  // The crosslevel angle u / s of a crosslevel u over the contact spacing s of the front axle.
+  // The first contact's coordinate d = z_rail - u_wheel carries -dy on its
+  // wheelset's roll (u = z + dy roll): |dy| is half the spacing.
+  double spacing = 0.0;
+  const ConnectorBatch& w = m.batch(ConnectorType::wheel_rail_contact);
+  if (w.count > 0) {
+    const int c = w.coord[0];
+    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) {
+      const std::string& n = m.dof_names[m.coords.dof[k]];
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".roll") == 0) spacing = 2.0 * std::abs(m.coords.coeff[k]);
+    }
+  }
+  o << "  f [Hz]   |roll/crosslevel| [rad/m]  roll/crosslevel angle  phase [deg]   |bounce/vertical|  phase [deg]\n";
+  for (size_t k = 0; k < t.frequency.size(); ++k) {
+    const std::complex<double> r = t.roll_per_crosslevel[k], z = t.bounce_per_vertical[k];
+    std::snprintf(line, sizeof line, "  %7.3f  %24.5g  %21.4f  %11.1f   %17.4f  %11.1f\n", t.frequency[k], std::abs(r),
+                  std::abs(r) * spacing, std::arg(r) * 360.0 / kTwoPi, std::abs(z), std::arg(z) * 360.0 / kTwoPi);
+    o << line;
+  }
+  if (t.roll_frequency > 0.0) {
+    std::snprintf(line, sizeof line,
+                  "  carbody roll mode %.3f Hz: rock-and-roll critical speed on 39-ft (11.89 m) rails "
+                  "V = %.3f x 11.8872 = %.2f m/s (%.1f km/h)\n",
+                  t.roll_frequency, t.roll_frequency, t.rock_and_roll_speed, 3.6 * t.rock_and_roll_speed);
+    o << line;
+  }
+  return o.str();
+}
+
+}  // namespace railcar

@@ -1,0 +1,103 @@
+#include "core/app/frequency_response_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/analysis/frequency_response.hpp"
+#include "core/assembler/assembler.hpp"
+#include "core/loader/toml_loader.hpp"
+
+namespace railcar {
+
+namespace {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr const char* kUsage =
+    "usage: railcar frequency-response ASSEMBLY.toml [--from Hz] [--to Hz] [--points N] "
+    "[--friction locked|sliding] [--numerics listing|exact]\n";
+
+double positive_number(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v > 0) || !std::isfinite(v))
+    throw UsageError(option + ": expected a positive number, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+int frequency_response_command(const std::vector<std::string>& args) {
+  try {
+    std::string file, numerics;
+    // Default band: 0.2-10 Hz holds the carbody's rigid modes (roll ~1-3 Hz,
+    // bounce ~2-4 Hz on freight trucks); log-spaced, 60 points.
+    double from = 0.2, to = 10.0;
+    int points = 60;
+    ModalOptions o;
+    for (size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto next = [&]() {
+        if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
+        return args[++i];
+      };
+      if (a == "--from") from = positive_number(a, next());
+      else if (a == "--to") to = positive_number(a, next());
+      else if (a == "--points") {
+        const double n = positive_number(a, next());
+        if (n < 2 || std::floor(n) != n) throw UsageError("--points: expected a whole number >= 2");
+        points = static_cast<int>(n);
+      } else if (a == "--friction") {
+        const std::string f = next();
+        if (f == "locked") o.friction = FrictionLinearisation::locked;
+        else if (f == "sliding") o.friction = FrictionLinearisation::sliding;
+        else throw UsageError("--friction: expected locked or sliding, got '" + f + "'");
+      } else if (a == "--numerics") {
+        numerics = next();
+        if (numerics != "listing" && numerics != "exact") throw UsageError("--numerics: expected listing or exact");
+      } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
+      else if (file.empty()) file = a;
+      else throw UsageError("unexpected argument '" + a + "'");
+    }
+    if (file.empty()) throw UsageError("expected ASSEMBLY.toml");
+    if (!(to > from)) throw UsageError("--to must be above --from");
+
+    LoadResult loaded = load_assembly(file);
+    if (!loaded.ok()) {
+      std::fputs(loaded.diagnostics.text().c_str(), stderr);
+      return 1;
+    }
+    if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
+    Diagnostics diag;
+    const auto model = assemble(loaded.spec, diag);
+    if (!model) {
+      std::fputs(diag.text().c_str(), stderr);
+      return 1;
+    }
+    std::vector<double> f;
+    for (int k = 0; k < points; ++k) f.push_back(from * std::pow(to / from, k / double(points - 1)));
+    const FrequencyResponseTable t = frequency_response_table(*model, f, o);
+    std::printf("railcar frequency-response: %s, friction %s, all axles in phase\n", file.c_str(),
+                o.friction == FrictionLinearisation::locked ? "locked" : "sliding");
+    std::printf("static equilibrium: %s\n", t.modal.equilibrium.status.c_str());
+    if (!t.modal.equilibrium.found) return 1;
+    std::fputs(frequency_response_report(*model, t).c_str(), stdout);
+    return 0;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "railcar: error: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace railcar

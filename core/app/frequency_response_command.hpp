@@ -1,0 +1,17 @@
+// railcar frequency-response ASSEMBLY.toml [--from Hz] [--to Hz] [--points N]
+//                             [--friction locked|sliding] [--numerics listing|exact]
+// The carbody roll per crosslevel and bounce per vertical rail input of the
+// linear model about rest, and the rock-and-roll critical speed from the roll
+// mode (core/analysis/frequency_response.hpp). args are the words after the
+// command name (the command line wires it). Exit codes: 0 done, 1 load/assembly
+// error or no equilibrium, 2 bad arguments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace railcar {
+
+int frequency_response_command(const std::vector<std::string>& args);
+
+}  // namespace railcar

@@ -1,0 +1,180 @@
+// The corrected-physics options (docs/model.md, "Corrected physics"): off in the
+// faithful cars, on in assemblies/listing_car_corrected.toml, with hand numbers;
+// the `[options] set` key that switches them; the integrated friction memory.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/connectors/clearance_law.hpp"
+#include "components/connectors/slider_friction.hpp"
+#include "core/analysis/rest_start.hpp"
+#include "core/analysis/static_equilibrium.hpp"
+#include "core/kernel/force_kernel.hpp"
+#include "core/rail/rail_input.hpp"
+#include "core/run/run.hpp"
+#include "test_util.hpp"
+
+namespace railcar {
+namespace {
+
+constexpr double MC = 92915.0, H_CG = 1.75, G_LISTING = 9.8055;  // listing MC, LCGCAR, GRAV
+
+TEST(CorrectedPhysics, TheFaithfulListingCarHasNone) {
+  const Model m = test::shipped("listing_car.toml");
+  EXPECT_EQ(m.stiffness[m.dof("carbody.roll")], 0.0);
+  EXPECT_EQ(m.stiffness[m.dof("carbody.pitch")], 0.0);
+  EXPECT_EQ(m.gravity_force[m.dof("carbody.bending")], 0.0);
+  EXPECT_EQ(m.load_scale[m.dof("carbody.torsion")], 2.0);
+  for (int law : m.batch(ConnectorType::clearance_spring).law) EXPECT_EQ(law, static_cast<int>(ClearanceLaw::listing));
+  for (int law : m.batch(ConnectorType::sidebearer).law) EXPECT_EQ(law, static_cast<int>(ClearanceLaw::listing));
+  for (int law : m.batch(ConnectorType::slider_friction).law) EXPECT_EQ(law, static_cast<int>(SliderMemory::numerics));
+  EXPECT_TRUE(m.integrated_slip.empty());
+}
+
+TEST(CorrectedPhysics, TheCorrectedOverlaySwitchesEveryOptionOn) {
+  const Model m = test::shipped("listing_car_corrected.toml");
+  // -M_C h g = -92915 * 1.75 * 9.8055 = -1 594 386.5 N m/rad in roll and in pitch.
+  EXPECT_DOUBLE_EQ(m.stiffness[m.dof("carbody.roll")], -MC * H_CG * G_LISTING);
+  EXPECT_NEAR(m.stiffness[m.dof("carbody.roll")], -1594386.5, 0.1);
+  EXPECT_DOUBLE_EQ(m.stiffness[m.dof("carbody.pitch")], -MC * H_CG * G_LISTING);
+  // Weight on the bending mode: -0.4765 M_C g = -434 116 N.
+  EXPECT_DOUBLE_EQ(m.gravity_force[m.dof("carbody.bending")], -(0.4765 * MC) * G_LISTING);
+  EXPECT_EQ(m.load_scale[m.dof("carbody.torsion")], 1.0);
+  for (int law : m.batch(ConnectorType::clearance_spring).law)
+    EXPECT_EQ(law, static_cast<int>(ClearanceLaw::continuous));
+  for (int law : m.batch(ConnectorType::sidebearer).law) EXPECT_EQ(law, static_cast<int>(ClearanceLaw::continuous));
+  EXPECT_EQ(m.integrated_slip.size(), 8u);  // 2 trucks x (2 vertical + 2 lateral wedges)
+  // Only the options change: the same numerics, masses and the other stiffnesses.
+  const Model f = test::shipped("listing_car.toml");
+  EXPECT_EQ(m.numerics, f.numerics);
+  EXPECT_EQ(m.stiffness[m.dof("carbody.bending")], f.stiffness[f.dof("carbody.bending")]);
+  EXPECT_EQ((m.mass - f.mass).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(CorrectedPhysics, TheWeightBendsTheCarbodyByItsModalForceOverItsModalStiffness) {
+  // The centreplates and sidebearers sit at x = +-L_cen/2, the nodes of cos(pi x/L_cen),
+  // so nothing else loads the mode at rest: q = -0.4765 M_C g / K_q with the listing's
+  // STIFF = .412 EI pi^4 / (LRATIO^4 LCAR^3) = 8.883e6 N/m -> q = -48.9 mm.
+  const Model m = test::shipped("listing_car_corrected.toml");
+  const double PI = std::acos(-1.0), LR = 11.89 / 14.75;
+  const double Kq = 0.412 * 3e8 * std::pow(PI, 4) / (std::pow(LR, 4) * std::pow(14.75, 3));
+  const double q_hand = -(0.4765 * MC * G_LISTING) / Kq;
+  EXPECT_NEAR(q_hand, -0.04887, 5e-5);
+  const EquilibriumResult r = static_equilibrium(m);
+  ASSERT_TRUE(r.found) << r.status;
+  // cos(pi/2) in floating point is 6e-17, not 0: the supports' share is ~1e-16 relative.
+  EXPECT_NEAR(r.q[m.dof("carbody.bending")], q_hand, 1e-9 * std::abs(q_hand));
+  // The faithful car's bending rests at 0 (no load on the mode at all).
+  const EquilibriumResult f = static_equilibrium(test::shipped("listing_car.toml"));
+  ASSERT_TRUE(f.found) << f.status;
+  EXPECT_NEAR(f.q[m.dof("carbody.bending")], 0.0, 1e-12);
+}
+
+// ---- [options] set: errors named at the key.
+std::string load_errors(const std::string& set_lines) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_set_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "car.toml";
+  {
+    std::ofstream f(file);
+    f << "extends = \"" << RAILCAR_ASSEMBLIES_DIR << "/listing_car.toml\"\n[options.set]\n" << set_lines;
+  }
+  const LoadResult r = load_assembly(file);
+  std::filesystem::remove_all(dir);
+  return r.ok() ? "" : r.diagnostics.text();
+}
+
+TEST(OptionsSet, RejectsUnknownTypesKeysWordsAndOutOfRangeNumbers) {
+  EXPECT_NE(load_errors("\"clearance_sprung.law\" = \"continuous\"\n").find("not TYPE.KEY of a built-in component type"),
+            std::string::npos);
+  EXPECT_NE(load_errors("\"sidebearer.lawn\" = \"continuous\"\n").find("'sidebearer' has no parameter or choice 'lawn'"),
+            std::string::npos);
+  EXPECT_NE(load_errors("\"sidebearer.law\" = \"smooth\"\n").find("'smooth' is not one of continuous, listing"),
+            std::string::npos);
+  EXPECT_NE(load_errors("\"flexible_carbody.torsion_load_factor\" = -1.0\n").find("out of range"), std::string::npos);
+  EXPECT_EQ(load_errors("\"flexible_carbody.gravity_stiffness\" = true\n"), "");
+}
+
+TEST(OptionsSet, SetsTheKeyOnEveryComponentOfTheType) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_set2_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "car.toml";
+  {
+    std::ofstream f(file);
+    f << "extends = \"" << RAILCAR_ASSEMBLIES_DIR << "/listing_car.toml\"\n[options.set]\n"
+      << "\"slider_friction.breakaway_force\" = 12345.0\n";
+  }
+  const Model m = test::load_model(file);
+  std::filesystem::remove_all(dir);
+  const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
+  ASSERT_EQ(b.count, 8);
+  for (int i = 0; i < b.count; ++i) EXPECT_EQ(b.param[1][i], 12345.0) << b.names[i];
+}
+
+// ---- Integrated friction memory.
+// A 1000 kg block on a lateral spring k = 1e5 N/m (omega = 10 rad/s) and a lateral
+// friction wedge F_C = 1000 N to ground, released from x0 = 0.105 m. Coulomb free
+// vibration (Den Hartog): each half cycle ends 2 F_C / k = 0.02 m closer to the
+// centre, 0.105 -> -0.085 -> 0.065 -> -0.045 -> 0.025 -> -0.005, and there it stays
+// (|k x| = 500 N < F_C). Vertically it hangs on two springs, decoupled.
+std::string block_on_wedge(const std::string& memory) {
+  std::string t = "[car]\ndescription = \"block on a friction wedge\"\n[solver]\nnumerics = \"listing\"\n"
+                  "[initial_state]\n\"block.lateral\" = 0.105\n"
+                  "[[body]]\nname = \"block\"\ntype = \"bolster\"\nposition = [0.0, 0.0, 0.5]\nmass = 1000.0\n"
+                  "roll_inertia = 400.0\n";
+  for (const char* side : {"right", "left"})
+    t += std::string("[[connector]]\nname = \"hang_") + side +
+         "\"\ntype = \"linear_spring\"\na = \"block\"\nb = \"ground\"\npoint = [0.0, " +
+         (side[0] == 'r' ? "-1.0" : "1.0") + ", 0.5]\ndirection = \"vertical\"\nstiffness = 1e5\n";
+  t += "[[connector]]\nname = \"spring\"\ntype = \"linear_spring\"\na = \"block\"\nb = \"ground\"\n"
+       "point = [0.0, 0.0, 0.5]\ndirection = \"lateral\"\nstiffness = 1e5\n"
+       "[[connector]]\nname = \"wedge\"\ntype = \"slider_friction\"\na = \"block\"\nb = \"ground\"\n"
+       "point = [0.0, 0.0, 0.5]\ndirection = \"lateral\"\nstiffness = 1e9\nbreakaway_force = 1000.0\n"
+       "memory = \"" + memory + "\"\n";
+  return t;
+}
+
+TEST(IntegratedFriction, CoulombFreeVibrationLosesFourFcOverKPerCycleAndStops) {
+  const Model m = test::inline_model("block_on_wedge", block_on_wedge("integrated"));
+  ASSERT_EQ(m.integrated_slip.size(), 1u);
+  const int y = m.dof("block.lateral");
+  double first_min = 0.0;
+  RunSettings s;
+  s.step = 1e-4;
+  s.duration = 3.0;
+  s.on_step = [&](double t, const std::vector<double>& st, const Data&) {
+    if (t < 0.4) first_min = std::min(first_min, st[y]);  // first half period pi/omega = 0.314 s
+  };
+  FlatRail rail(m.rail_channels);
+  const RunOutput out = run(m, rail, s);
+  ASSERT_EQ(out.status, RunStatus::completed);
+  // Tolerance 1e-5 m: the friction spring's elastic travel 2 F_C / K_F = 2e-6 m and its
+  // undamped ringing (~1e-6 m) at each reversal; RK4 at omega h = 1e-3 adds ~1e-10.
+  EXPECT_NEAR(first_min, -0.085, 1e-5);
+  EXPECT_NEAR(out.y[y], -0.005, 1e-5);  // at rest after 5 half cycles (1.57 s)
+  EXPECT_NEAR(out.y[m.nq + y], 0.0, 2e-3);  // only the wedge spring's ringing is left: 1e-6 m x 1000 rad/s
+}
+
+TEST(IntegratedFriction, AnEvaluationReadsTheMemoryWithoutWritingIt) {
+  // Sliding state (d = 0.01 m, v = 0.5 m/s, memory 0): the listing's memory jumps at the
+  // evaluation itself; the integrated one stays and reports ds/dt = -v instead.
+  for (const std::string memory : {"integrated", "numerics"}) {
+    const Model m = test::inline_model("block_" + memory, block_on_wedge(memory));
+    Data d(m);
+    std::vector<double> st(2 * m.nq, 0.0), ydot(2 * m.nq);
+    st[m.dof("block.lateral")] = -0.01;  // d = u_ground - u_block = +0.01
+    st[m.nq + m.dof("block.lateral")] = -0.5;  // v = +0.5
+    derivative(m, d, st.data(), ydot.data());
+    derivative(m, d, st.data(), ydot.data());
+    if (memory == "integrated") {
+      EXPECT_EQ(d.slip[0], 0.0);
+      EXPECT_EQ(d.slip_rate[0], -0.5);
+      EXPECT_EQ(d.force[static_cast<int>(ConnectorType::slider_friction)][0], 1000.0);
+    } else {
+      EXPECT_DOUBLE_EQ(d.slip[0], 1000.0 / 1e9 - 0.01);  // s = F_C / K_F - d, overwritten per call
+    }
+  }
+}
+
+}  // namespace
+}  // namespace railcar
