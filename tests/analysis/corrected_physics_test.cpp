@@ -7,6 +7,7 @@
 
 #include "components/connectors/clearance_law.hpp"
 #include "components/connectors/slider_friction.hpp"
+#include "core/analysis/modes.hpp"
 #include "core/analysis/rest_start.hpp"
 #include "core/analysis/static_equilibrium.hpp"
 #include "core/kernel/force_kernel.hpp"
@@ -68,6 +69,56 @@ TEST(CorrectedPhysics, TheWeightBendsTheCarbodyByItsModalForceOverItsModalStiffn
   const EquilibriumResult f = static_equilibrium(test::shipped("listing_car.toml"));
   ASSERT_TRUE(f.found) << f.status;
   EXPECT_NEAR(f.q[m.dof("carbody.bending")], 0.0, 1e-12);
+}
+
+// A carbody on four vertical springs k at (+-L_cen/2, +-b) in the centreplate plane,
+// h = cg_height below the cg, laterally free: its roll is decoupled (the springs'
+// torsion terms cancel by symmetry) with stiffness 4 k b^2, and the gravity
+// stiffness takes M_C g h off it: f = sqrt((4 k b^2 - M_C g h) / I_Cr) / 2 pi.
+double carbody_frequency(const std::string& dof, const std::string& options) {
+  std::string t = "[car]\ndescription = \"carbody on four springs\"\n"
+                  "[[body]]\nname = \"carbody\"\ntype = \"flexible_carbody\"\nposition = [0.0, 0.0, 0.72]\n"
+                  "cg_height = 1.75\nmass = 92915.0\npitch_inertia = 1684568.3\nroll_inertia = 94850.7\n"
+                  "length = 14.75\nmode_length = 11.89\nbending_stiffness = 3e8\ntorsional_stiffness = 2e8\n"
+                  + options;
+  for (const char* x : {"5.945", "-5.945"})
+    for (const char* y : {"1.0", "-1.0"})
+      t += std::string("[[connector]]\nname = \"spring_") + x + "_" + y +
+           "\"\ntype = \"linear_spring\"\na = \"carbody\"\nb = \"ground\"\npoint = [" + x + ", " + y +
+           ", 0.72]\ndirection = \"vertical\"\nstiffness = 1e6\n";
+  const Model m = test::inline_model("four_springs", t);
+  const ModalResult r = modal_analysis(m);
+  EXPECT_TRUE(r.equilibrium.found) << r.equilibrium.status;
+  for (const Mode& md : r.modes)
+    if (md.oscillatory && !md.dominant.empty() && md.dominant[0].dof == dof) return md.frequency;
+  ADD_FAILURE() << "no mode of " << dof;
+  return 0.0;
+}
+
+TEST(CorrectedPhysics, GravityStiffnessLowersTheRollFrequencyByHand) {
+  const double TWO_PI = 2.0 * std::acos(-1.0), Mgh = 92915.0 * 9.80665 * 1.75;
+  // 4 k b^2 = 4e6 N m/rad; M_C g h = 1.5946e6 N m/rad: 1.0335 Hz without, 0.8015 Hz with.
+  const double f0 = std::sqrt(4e6 / 94850.7) / TWO_PI, fg = std::sqrt((4e6 - Mgh) / 94850.7) / TWO_PI;
+  EXPECT_NEAR(f0, 1.0335, 1e-4);
+  EXPECT_NEAR(fg, 0.8015, 1e-4);
+  // 1e-7 relative: the modes test's bound for central differences of linear forces.
+  EXPECT_NEAR(carbody_frequency("carbody.roll", "gravity_stiffness = false\n"), f0, 1e-7 * f0);
+  EXPECT_NEAR(carbody_frequency("carbody.roll", "gravity_stiffness = true\n"), fg, 1e-7 * fg);
+}
+
+TEST(CorrectedPhysics, TorsionLoadFactorOneGivesTheVirtualWorkStiffness) {
+  // Same car. A spring at (+-L_cen/2, +-b) moves by +-b r / 2 under the twist r, so the four
+  // give k b^2 = 1e6 N m on r by virtual work; the listing's factor 2 doubles it. With the
+  // modal TWIST = GJ / (LRATIO^2 L_car) = 2.0866e7 and the modal inertia I_Cr / (12 LRATIO^2)
+  // = 12 164 kg m^2: f = sqrt((TWIST + factor k b^2) / I_r) / 2 pi = 6.7480 Hz (1), 6.9006 Hz (2).
+  const double TWO_PI = 2.0 * std::acos(-1.0), LR2 = (11.89 / 14.75) * (11.89 / 14.75);
+  const double twist = 2e8 / (LR2 * 14.75), Ir = 94850.7 / (12.0 * LR2);
+  const double f1 = std::sqrt((twist + 1e6) / Ir) / TWO_PI, f2 = std::sqrt((twist + 2e6) / Ir) / TWO_PI;
+  EXPECT_NEAR(f1, 6.7480, 1e-4);
+  EXPECT_NEAR(f2, 6.9006, 1e-4);
+  // The torsion damping (300 000 N m s) leaves |lambda| = sqrt(K / M) of a single DOF.
+  EXPECT_NEAR(carbody_frequency("carbody.torsion", "torsion_load_factor = 1.0\n"), f1, 1e-7 * f1);
+  EXPECT_NEAR(carbody_frequency("carbody.torsion", "torsion_load_factor = 2.0\n"), f2, 1e-7 * f2);
 }
 
 // ---- [options] set: errors named at the key.
