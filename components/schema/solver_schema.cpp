@@ -15,7 +15,9 @@ const ComponentSchema& solver_schema() {
        with_default("duration", "s", 5.0, 1e-9, 86400.0, "simulated time (listing XT)"),
        with_default("speed", "m/s", 7.0, 1e-6, 200.0, "car speed V (listing VEL)")},
       ConnectorAxes::vertical_or_lateral,
-      {{"numerics", {"exact", "listing"}}}};
+      // start: where `railcar run` starts (core/analysis/rest_start.hpp); when
+      // the key is absent the loader picks initial_state if the file has one, else rest.
+      {{"numerics", {"exact", "listing"}}, {"start", {"rest", "initial_state"}}}};
   return s;
 }
 
