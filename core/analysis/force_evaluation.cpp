@@ -7,6 +7,10 @@
 namespace railcar {
 
 ForceEvaluation::ForceEvaluation(const Model& m) : model(m), data(model), y_(2 * m.nq, 0.0), ydot_(2 * m.nq, 0.0) {
+  // The analyses edit this copy's parameters (switch_off, locked wedges), which
+  // a compiled kernel has baked in: evaluate with the generic kernel, which
+  // reads them (bit-identical to the compiled one on the same parameters).
+  model.compiled_kernel.reset();
   const int n = model.batch(ConnectorType::slider_friction).count;
   slider_fixed.assign(n, 0);
   slider_force.assign(n, 0.0);

@@ -8,4 +8,5 @@ add_executable(railcar_analysis_tests equilibrium_test.cpp modes_test.cpp freque
 target_link_libraries(railcar_analysis_tests PRIVATE railcar_analysis railcar_reference_rail GTest::gtest_main)
 target_compile_definitions(railcar_analysis_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 include(GoogleTest)
-gtest_discover_tests(railcar_analysis_tests)
+# The compiled kernel's cache (core/kernel/compiled_kernel.hpp) in the build tree, not ~/.cache.
+gtest_discover_tests(railcar_analysis_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")

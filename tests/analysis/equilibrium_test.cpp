@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/analysis/static_equilibrium.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/run/run.hpp"
 #include "test_util.hpp"
 
@@ -216,6 +217,21 @@ TEST(StaticEquilibrium, ExactAndListingNumericsHaveTheSameRest) {
   const EquilibriumResult b = static_equilibrium(test::shipped("listing_car.toml", "exact"));
   ASSERT_TRUE(a.found && b.found);
   for (size_t k = 0; k < a.q.size(); ++k) EXPECT_NEAR(a.q[k], b.q[k], 1e-13) << k;
+}
+
+TEST(StaticEquilibrium, ACarWithItsCompiledKernelAttachedRestsWhereTheGenericOneDoes) {
+  // The solver edits its copy's parameters (locked wedges, contacts off), which
+  // a compiled kernel bakes in; it must evaluate with the generic kernel. The
+  // two kernels are bit-identical on the same parameters, so the rests are equal.
+  Model generic = test::shipped("listing_car.toml", "listing");
+  Model compiled = generic;
+  std::string why;
+  ASSERT_TRUE(attach_compiled_kernel(compiled, &why)) << why;
+  const EquilibriumResult a = static_equilibrium(generic), b = static_equilibrium(compiled);
+  ASSERT_TRUE(a.found && b.found) << b.status;
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.slip, b.slip);
 }
 
 TEST(StaticEquilibrium, Table4AndTable3CarsHaveNoRestShortOfTheStopsAndSayWhy) {
