@@ -6,6 +6,7 @@
 #include <set>
 #include <toml++/toml.h>
 
+#include "core/loader/set_override.hpp"
 #include "core/plugins/plugin_connectors.hpp"
 #include "core/plugins/plugin_registry.hpp"
 
@@ -584,6 +585,8 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   auto root = parse_with_extends(car_file, diag, {}, 0);
   if (!root) return out;
   apply_track_options(*root, options, diag);
+  SetOverrides sets(options.sets, diag);
+  sets.apply_to_car(*root);
 
   FileReader car{spec.file, {}, diag};
   car.check_keys(*root, "", {"car", "parameters", "solver", "rail", "options", "initial_state", "body", "truck",
@@ -619,15 +622,26 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
       const fs::path truck_path = holder.parent_path() / file->get();
       auto troot = parse(truck_path, truck_path.string(), diag, pos_of(file->source(), spec.file));
       if (!troot) continue;
+      sets.apply_to_truck(*troot, name->get());
       FileReader truck{truck_path.string(), {}, diag};
       if (const auto* over = t->get_as<toml::table>("parameters"))
         for (auto&& [k, v] : *over)
           if (auto x = car.number(v, subject, std::string(k.str()))) truck.params[std::string(k.str())] = *x;
       truck.check_keys(*troot, "", {"truck", "parameters", "body", "connector", "constraint"});
       truck.read_parameters(*troot);
-      for (const auto& [k, v] : truck.params)
-        if (const auto* declared = troot->get_as<toml::table>("parameters"); !declared || !declared->get(k))
-          diag.error(pos_of(t->source(), spec.file), subject, "parameter '" + k + "' is not declared in " + truck_path.string());
+      // An override the truck file does not declare: at the override's key (a
+      // `--set truck.<name>.parameters.<NAME>` included), with a suggestion.
+      if (const auto* over = t->get_as<toml::table>("parameters")) {
+        const auto* declared = troot->get_as<toml::table>("parameters");
+        std::vector<std::string> names;
+        if (declared)
+          for (auto&& [k, v] : *declared) names.emplace_back(k.str());
+        for (auto&& [k, v] : *over)
+          if (!declared || !declared->get(k.str()))
+            diag.error(pos_of(k.source(), spec.file), subject,
+                       "parameter '" + std::string(k.str()) + "' is not declared in " + truck_path.string() +
+                           suggestion(std::string(k.str()), names));
+      }
       truck.components(*troot, spec, offset, "_" + name->get());
     }
   }
@@ -653,6 +667,7 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
         std::erase_if(spec.plugin_connectors, [&](const PluginConnectorSpec& c) { return c.law->type == s->get(); });
       }
   }
+  sets.report_unapplied();
   check_unique_names(spec, diag);
   return out;
 }

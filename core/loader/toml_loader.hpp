@@ -22,9 +22,20 @@ struct LoadResult {
 /// key of [rail] (a TOML value, or else the text as a string). Both are
 /// validated with the file, their positions given as `--track:1:col` and
 /// `--track-param:N:col` (N = the option's number, col the column in key=value).
+///
+/// Each `--set dotted.path=value` overrides one key anywhere in the assembly,
+/// written into the parsed TOML tree before anything is validated, so that it
+/// is checked exactly as the file would be (positions `--set:N:col`). Paths:
+/// `solver.speed`, `parameters.MC`, `rail.seed`, `body.<name>.<key>`,
+/// `connector.<name>.<key>`, `truck.<name>.parameters.<NAME>`, ...: an array of
+/// tables ([[body]], [[truck]]) is entered by an entry's `name`; a body or
+/// connector of a truck by its suffixed name (`bolster_lead`), which edits that
+/// truck's copy of its file. A segment may be quoted (`initial_state."carbody.roll"`).
+/// A `[parameters]` name must already exist (a new one would change nothing).
 struct LoadOptions {
   std::string track;
   std::vector<std::string> track_params;
+  std::vector<std::string> sets;
 };
 
 LoadResult load_assembly(const std::filesystem::path& car_file, const LoadOptions& options = {});

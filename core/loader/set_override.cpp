@@ -1,0 +1,205 @@
+#include "core/loader/set_override.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "core/loader/toml_loader.hpp"
+
+namespace railcar {
+
+namespace {
+
+const char* const kSource = "--set";
+// Arrays of tables entered by an entry's `name`; the first three may also be
+// reached in a truck file (as `<name>_<truck>`).
+const std::vector<std::string> kNamedSections = {"body", "connector", "constraint", "truck"};
+
+bool in_trucks_too(const std::string& section) { return section != "truck"; }
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_d = 3;  // as the loader: only close matches (at most 2 edits)
+  for (const auto& c : candidates) {
+    const int d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+toml::source_region region(int line, int column, size_t length) {
+  toml::source_region r;
+  r.begin = {static_cast<toml::source_index>(line), static_cast<toml::source_index>(column)};
+  r.end = {static_cast<toml::source_index>(line), static_cast<toml::source_index>(column + length)};
+  r.path = std::make_shared<const std::string>(kSource);
+  return r;
+}
+
+/// The first `count` segments, dotted and in quotes ('solver.speed'). Built by
+/// appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+std::string joined(const std::vector<std::string>& path, size_t count) {
+  std::string s = "'";
+  for (size_t i = 0; i < count && i < path.size(); ++i) {
+    if (i) s += '.';
+    s += path[i];
+  }
+  return s += "'";
+}
+
+std::vector<std::string> entry_names(const toml::table& root, const std::string& section, const std::string& suffix) {
+  std::vector<std::string> names;
+  if (const auto* arr = root.get_as<toml::array>(section))
+    for (const auto& el : *arr)
+      if (const auto* t = el.as_table())
+        if (const auto* n = t->get_as<std::string>("name")) names.push_back(n->get() + suffix);
+  return names;
+}
+
+toml::table* entry_named(toml::array& arr, const std::string& name) {
+  for (auto& el : arr)
+    if (auto* t = el.as_table())
+      if (const auto* n = t->get_as<std::string>("name"); n && n->get() == name) return t;
+  return nullptr;
+}
+
+}  // namespace
+
+SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag) : diag_(diag) {
+  for (size_t i = 0; i < texts.size(); ++i) {
+    Override o;
+    o.line = static_cast<int>(i) + 1;
+    o.text = texts[i];
+    // Split the path at dots outside double quotes; find the '=' after it.
+    size_t eq = std::string::npos;
+    bool quoted = false, ok = true;
+    std::string seg;
+    int seg_col = 1;
+    for (size_t k = 0; k < o.text.size(); ++k) {
+      const char ch = o.text[k];
+      if (ch == '"') {
+        quoted = !quoted;
+      } else if (!quoted && (ch == '.' || ch == '=')) {
+        ok = ok && !seg.empty();
+        o.path.push_back(seg);
+        o.column.push_back(seg_col);
+        seg.clear();
+        seg_col = static_cast<int>(k) + 2;
+        if (ch == '=') {
+          eq = k;
+          break;
+        }
+      } else {
+        seg += ch;
+      }
+    }
+    if (eq == std::string::npos || !ok || quoted) {
+      diag_.error({kSource, o.line, 1}, "", "expected dotted.path=value (e.g. solver.speed=12 or body.carbody.mass=9e4), got '" + o.text + "'");
+      continue;
+    }
+    // The value as TOML, under a stand-in key as long as the path, on line N, so
+    // that the value node's position is the option's number and the value's column.
+    const std::string pad(i, '\n'), stand_in(eq, 'x');
+    try {
+      o.holder = toml::parse(pad + stand_in + o.text.substr(eq), std::string_view(kSource));
+    } catch (const toml::parse_error&) {
+      // Not a TOML value (a bare word or file name): the text itself, as a string.
+      std::string escaped;
+      for (char ch : o.text.substr(eq + 1)) escaped += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+      try {
+        o.holder = toml::parse(pad + stand_in + "=\"" + escaped + "\"", std::string_view(kSource));
+      } catch (const toml::parse_error&) {
+        diag_.error({kSource, o.line, static_cast<int>(eq) + 2}, "", "cannot read the value in '" + o.text + "'");
+        continue;
+      }
+    }
+    overrides_.push_back(std::move(o));
+  }
+}
+
+SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const std::vector<std::string>& path) {
+  auto fail = [&](size_t seg, const std::string& message) {
+    diag_.error({kSource, o.line, o.column[seg]}, "", message);
+    return Outcome::error;
+  };
+  toml::table* t = &root;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const std::string& seg = path[i];
+    const bool named_section =
+        t == &root && std::find(kNamedSections.begin(), kNamedSections.end(), seg) != kNamedSections.end();
+    toml::node* child = t->get(seg);
+    if (!child && named_section) {
+      if (i + 2 >= path.size()) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
+      o.section = seg, o.missing_name = path[i + 1];
+      return Outcome::missing_entry;
+    }
+    if (!child) {
+      // A table the file does not have (e.g. [solver]); the loader checks its name.
+      t->insert(toml::key(seg, region(o.line, o.column[i], seg.size())), toml::table{});
+      child = t->get(seg);
+    }
+    if (auto* arr = child->as_array()) {
+      if (!arr->is_array_of_tables()) return fail(i, joined(path, i + 1) + " is an array of values, not of tables");
+      if (i + 2 >= path.size()) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
+      toml::table* entry = entry_named(*arr, path[i + 1]);
+      if (!entry) {
+        o.section = seg, o.missing_name = path[i + 1];
+        return Outcome::missing_entry;
+      }
+      t = entry;
+      ++i;
+      continue;
+    }
+    if (!child->is_table()) return fail(i + 1, joined(path, i + 1) + " is a value, not a table");
+    t = child->as_table();
+  }
+  const std::string& key = path.back();
+  const size_t last = path.size() - 1;
+  if (path.size() == 2 && path[0] == "parameters" && !t->get(key)) {
+    std::vector<std::string> names;
+    for (auto&& [k, v] : *t) names.emplace_back(k.str());
+    return fail(last, "unknown parameter '" + key + "'" + did_you_mean(key, names) +
+                          " (--set overrides a parameter of the file; it does not add one)");
+  }
+  toml::node* value = &o.holder.begin()->second;  // the one stand-in key
+  if (const toml::node* old = t->get(key); old && (old->is_table() || old->is_array_of_tables()) &&
+                                             !(value->is_table() || value->is_array_of_tables()))
+    return fail(last, joined(path, path.size()) + " is a table: give a key inside it (" + o.text.substr(0, o.text.find('=')) +
+                          ".<key>)");
+  // Moved, not copied: a TOML++ copy loses the node's source position.
+  t->insert_or_assign(toml::key(key, region(o.line, o.column[last], key.size())), std::move(*value));
+  return Outcome::applied;
+}
+
+void SetOverrides::apply_to_car(toml::table& root) {
+  for (const auto& s : kNamedSections)
+    for (auto& n : entry_names(root, s, "")) names_[s].push_back(n);
+  for (auto& o : overrides_) o.applied = apply(root, o, o.path) != Outcome::missing_entry;
+}
+
+void SetOverrides::apply_to_truck(toml::table& truck_root, const std::string& truck_name) {
+  const std::string suffix = "_" + truck_name;
+  for (const auto& s : kNamedSections)
+    if (in_trucks_too(s))
+      for (auto& n : entry_names(truck_root, s, suffix)) names_[s].push_back(n);
+  for (auto& o : overrides_) {
+    if (o.applied || !in_trucks_too(o.section)) continue;
+    const std::string& name = o.missing_name;
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    std::vector<std::string> path = o.path;
+    const auto at = std::find(path.begin(), path.end(), o.section);
+    *(at + 1) = name.substr(0, name.size() - suffix.size());
+    o.applied = apply(truck_root, o, path) != Outcome::missing_entry;
+  }
+}
+
+void SetOverrides::report_unapplied() {
+  for (auto& o : overrides_) {
+    if (o.applied) continue;
+    const auto at = std::find(o.path.begin(), o.path.end(), o.section);
+    const int column = o.column[static_cast<size_t>(at - o.path.begin()) + 1];
+    diag_.error({kSource, o.line, column}, "",
+                "no [[" + o.section + "]] named '" + o.missing_name + "'" + did_you_mean(o.missing_name, names_[o.section]));
+    o.applied = true;
+  }
+}
+
+}  // namespace railcar

@@ -1,0 +1,52 @@
+// `--set dotted.path=value` (LoadOptions::sets, docs/assembly-format.md): an
+// override written into the parsed TOML tree before validation, so that the
+// loader checks it exactly as if the file had it. Every node it creates carries
+// the source position `--set:N:col` (N = the option's number, col = the column
+// in its text), so messages point at the option.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/spec/diagnostics.hpp"
+
+namespace railcar {
+
+class SetOverrides {
+ public:
+  /// Parses every `path=value`; malformed ones are reported and dropped.
+  SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag);
+
+  /// Applies them to the (merged) car file tree. One that enters [[body]],
+  /// [[connector]] or [[constraint]] by a name the car file lacks is kept for
+  /// the trucks (a truck's bodies are named `<body>_<truck>`).
+  void apply_to_car(toml::table& root);
+  /// Applies the kept ones naming `<x>_<truck_name>` to that truck's own tree.
+  void apply_to_truck(toml::table& truck_root, const std::string& truck_name);
+  /// Reports the ones no tree had a place for (unknown names, with suggestions).
+  void report_unapplied();
+
+ private:
+  struct Override {
+    int line = 0;                    // the option's number, 1-based
+    std::string text;                // as given
+    std::vector<std::string> path;   // segments, quotes removed
+    std::vector<int> column;         // 1-based column of each segment in `text`
+    toml::table holder;              // holds the parsed value under one key
+    bool applied = false;
+    // Kept for the trucks: the section and entry name the car file lacked.
+    std::string section, missing_name;
+  };
+  enum class Outcome { applied, missing_entry, error };
+
+  Outcome apply(toml::table& root, Override& o, const std::vector<std::string>& path);
+
+  std::vector<Override> overrides_;
+  std::map<std::string, std::vector<std::string>> names_;  // section -> entry names seen (suffixed)
+  Diagnostics& diag_;
+};
+
+}  // namespace railcar
