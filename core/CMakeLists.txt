@@ -3,6 +3,7 @@
 add_library(railcar_core STATIC
   spec/diagnostics.cpp
   loader/toml_loader.cpp
+  loader/set_override.cpp
   assembler/model.cpp
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
@@ -29,6 +30,21 @@ add_library(railcar_analysis STATIC
   app/modes_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
 
-add_executable(railcar app/railcar_main.cpp)
-target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis)
+# The command line (docs/cli.md): CLI11 (Debian libcli11-dev, header-only, with a CMake config).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)  # sweep workers
+add_executable(railcar
+  app/railcar_main.cpp
+  app/run_command.cpp
+  app/sweep_command.cpp
+  app/describe_command.cpp
+  app/plot_command.cpp
+  app/analysis_commands.cpp
+  app/case_options.cpp
+  app/case_run.cpp
+  app/history_channels.cpp
+  app/staged_output.cpp
+  app/progress.cpp
+  app/stop_signals.cpp)
+target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
 set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,6 +11,8 @@ packages=(
   libtomlplusplus-dev       # assembly files
   libgtest-dev              # unit tests
   libbenchmark-dev          # bench/
+  libcli11-dev              # the railcar command line (CLI11, header-only)
+  gnuplot-nox               # railcar plot (PNG through its pngcairo terminal)
 )
 
 missing=()

@@ -72,14 +72,14 @@ int run_command(const std::vector<std::string>& args, bool modes) {
   try {
     const Parsed p = parse(args, modes);
     const auto model = load(p);
-    if (!model) return 1;
+    if (!model) return 2;  // bad input (docs/cli.md exit statuses)
     const Model& m = *model;
     std::printf("railcar %s: %s, %d DOFs (%d independent), %s numerics\n", modes ? "modes" : "equilibrium",
                 p.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact");
     if (!modes) {
       const EquilibriumResult r = static_equilibrium(m);
       std::fputs(equilibrium_report(m, r).c_str(), stdout);
-      return r.found ? 0 : 1;
+      return r.found ? 0 : 3;  // no rest: a computation that failed, like a failed run
     }
     ModalOptions o;
     o.friction = p.friction;
@@ -88,7 +88,7 @@ int run_command(const std::vector<std::string>& args, bool modes) {
     const EquilibriumResult& eq = r.equilibrium;
     std::printf("static equilibrium: %s (%d iterations, residual %.3g)\n", eq.status.c_str(), eq.iterations,
                 eq.residual);
-    if (!eq.found) return 1;
+    if (!eq.found) return 3;
     for (const char* dof : {"carbody.vertical", "bolster_lead.vertical", "wheelset_front_lead.vertical"}) {
       const int k = m.dof(dof);
       if (k >= 0) std::printf("  %-30s %+.6f m\n", dof, eq.q[k]);

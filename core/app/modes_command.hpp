@@ -2,8 +2,8 @@
 // railcar equilibrium ASSEMBLY.toml [--numerics listing|exact]
 // The static equilibrium on level track and the linear modes about it
 // (core/analysis/, docs/model.md "Static equilibrium and modes"). args are the
-// words after the command name. Exit codes: 0 done, 1 load/assembly error or no
-// equilibrium, 2 bad arguments.
+// words after the command name. Exit codes (docs/cli.md): 0 done, 2 bad arguments or a
+// load/assembly error, 3 no equilibrium, 1 an internal error.
 #pragma once
 
 #include <string>

@@ -225,7 +225,7 @@ TEST(ModesCommand, ExitCodesForACarWithRestOneWithoutAndBadArguments) {
   const std::string dir = RAILCAR_ASSEMBLIES_DIR;
   EXPECT_EQ(modes_command({dir + "/listing_car.toml", "--friction", "sliding"}), 0);
   EXPECT_EQ(equilibrium_command({dir + "/listing_car.toml"}), 0);
-  EXPECT_EQ(modes_command({dir + "/table4_car.toml"}), 1);  // no rest: the status says why
+  EXPECT_EQ(modes_command({dir + "/table4_car.toml"}), 3);  // no rest: the status says why
   EXPECT_EQ(modes_command({dir + "/listing_car.toml", "--friction", "stuck"}), 2);
   EXPECT_EQ(modes_command({}), 2);
 }

@@ -1,6 +1,6 @@
 // Plugin loading (issue 4, "Checks: Loading"): every way a plugin library can be
 // wrong gives a PluginError naming the file, and `railcar run` turns it into a
-// message and exit status 1, never a crash; the shipped plugins load and
+// message and exit status 2 (bad input, docs/cli.md), never a crash; the shipped plugins load and
 // provide what they say; a plugin connector law is validated like a built-in.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -259,15 +259,15 @@ TEST(PluginLoader, CommandLineTrackOptionsAreValidatedWithTheirPositions) {
   EXPECT_EQ(ok.spec.rail.generator_values.at("track_class"), 4.0);  // the default
 }
 
-// ---- `railcar run`: a message and exit status 1, never a crash.
+// ---- `railcar run`: a message and exit status 2 (bad input), never a crash.
 
 void expect_failure(const Command& c, const std::string& message) {
   EXPECT_TRUE(c.exited) << "crashed: " << c.err;
-  EXPECT_EQ(c.status, 1) << c.err;
+  EXPECT_EQ(c.status, 2) << c.err;
   EXPECT_NE(c.err.find(message), std::string::npos) << c.err;
 }
 
-TEST(PluginRun, EveryLoadingFailureExitsWithStatusOneAndAMessage) {
+TEST(PluginRun, EveryLoadingFailureExitsWithStatusTwoAndAMessage) {
   expect_failure(railcar("run " + car_file("load_missing", "[plugins]\nload = [\"no_such_plugin\"]\n")),
                  "load_missing.toml:5:9: error: plugins: plugin library 'no_such_plugin' not found");
   expect_failure(railcar("run " + car_file("load_path", "[plugins]\nload = [\"../nowhere/libx.so\"]\n")),
@@ -293,7 +293,7 @@ TEST(PluginRun, EveryLoadingFailureExitsWithStatusOneAndAMessage) {
                  "threw an exception that is not a std::exception");
 }
 
-TEST(PluginRun, GeneratorErrorsAtRunTimeExitWithStatusOne) {
+TEST(PluginRun, GeneratorErrorsAtRunTimeExitWithStatusTwo) {
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.01 --track nope"),
                  "--track:1:13: error: rail: unknown track generator 'nope'");
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR

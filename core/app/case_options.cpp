@@ -1,0 +1,88 @@
+#include "core/app/case_options.hpp"
+
+#include <cmath>
+
+#include "core/app/exit_codes.hpp"
+#include "core/assembler/assembler.hpp"
+#include "core/kernel/compiled_kernel.hpp"
+#include "core/rail/reference_tracks.hpp"
+
+namespace railcar {
+
+const CLI::Validator& positive_number() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
+          return "expected a positive number, got '" + s + "'";
+        return "";
+      },
+      "POSITIVE");
+  return v;
+}
+
+const CLI::Validator& positive_count() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const long x = std::strtol(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0' || x < 1) return "expected a whole number >= 1, got '" + s + "'";
+        return "";
+      },
+      "COUNT");
+  return v;
+}
+
+void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
+  cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
+  if (with_speed)
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S");
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S");
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S");
+  cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
+      ->check(CLI::IsMember({"listing", "exact"}));
+  cmd.add_option("--kernel", o.kernel, "compiled (generated and cached, the default) or generic; same results")
+      ->check(CLI::IsMember({"compiled", "generic"}));
+  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME");
+  cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE");
+  cmd.add_option("--set", o.load.sets,
+                 "override any key of the assembly by dotted path, validated like the file (repeatable; docs/assembly-format.md)")
+      ->type_name("PATH=VALUE");
+}
+
+LoadedCase load_case(const CaseOptions& o) {
+  LoadResult loaded = load_assembly(o.file, o.load);
+  if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
+  LoadedCase c;
+  c.spec = std::move(loaded.spec);
+  // The explicit options win over the file and over --set.
+  if (o.speed) c.spec.solver.speed = *o.speed;
+  if (o.duration) c.spec.solver.duration = *o.duration;
+  if (o.dt) c.spec.solver.step = *o.dt;
+  if (!o.numerics.empty()) c.spec.solver.numerics = o.numerics;
+  Diagnostics diag;
+  auto model = assemble(c.spec, diag);
+  if (!model) throw BadInput(diag.text());
+  // STABLE-STEP CHECK: the robust branch provides a check of the step against
+  // the stiffest connector; call it here, on (c.spec.solver.step, *model), and
+  // throw BadInput with its message.
+  c.model = std::make_unique<Model>(std::move(*model));
+  c.kernel = "generic";
+  if (o.kernel == "compiled" && attach_compiled_kernel(*c.model)) c.kernel = "compiled";  // warns on fallback
+  return c;
+}
+
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m) {
+  try {
+    return make_rail_input(spec, m);
+  } catch (const std::exception& e) {
+    throw BadInput(std::string(e.what()) + "\n");
+  }
+}
+
+std::string rail_name(const AssemblySpec& spec) {
+  return spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+}
+
+}  // namespace railcar

@@ -1,0 +1,51 @@
+// What `run` and `sweep` share: the options that choose an assembly and its run
+// conditions, and turning them into a validated spec, an assembled Model (with
+// its compiled kernel) and the rail input of one case.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/assembler/model.hpp"
+#include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_input.hpp"
+
+namespace railcar {
+
+struct CaseOptions {
+  std::string file;
+  std::optional<double> speed, duration, dt;  // override [solver] (after any --set)
+  std::string numerics;                       // "" = the file's
+  std::string kernel = "compiled";
+  LoadOptions load;                           // --track, --track-param, --set
+};
+
+/// A CLI11 check: a finite number > 0 (CLI::PositiveNumber lets NaN through).
+const CLI::Validator& positive_number();
+
+/// A CLI11 check: a whole number >= 1 (CLI::PositiveNumber's message prints DBL_MAX).
+const CLI::Validator& positive_count();
+
+/// Adds ASSEMBLY.toml and the run-condition options to `cmd` (`--speed` only if with_speed).
+void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed);
+
+struct LoadedCase {
+  AssemblySpec spec;
+  std::unique_ptr<Model> model;
+  std::string kernel;  // the kernel in use: "compiled", or "generic" (asked for, or the fallback)
+};
+
+/// Loads, applies the overrides, assembles and attaches the kernel. Throws
+/// BadInput with the loader's or assembler's diagnostics.
+LoadedCase load_case(const CaseOptions& o);
+
+/// The rail input of `spec` on `m`; throws BadInput (messages start with the
+/// generator key's file:line:col).
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m);
+
+/// "listing_random", "harmonic", "flat" or "generator NAME".
+std::string rail_name(const AssemblySpec& spec);
+
+}  // namespace railcar

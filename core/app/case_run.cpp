@@ -1,0 +1,158 @@
+#include "core/app/case_run.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "core/app/case_options.hpp"
+
+namespace railcar {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\', out += ch;
+    else if (ch == '\n') out += "\\n";
+    else if (static_cast<unsigned char>(ch) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+      out += buf;
+    } else out += ch;
+  }
+  return out + "\"";
+}
+
+namespace {
+
+std::string json_text(const std::string& s) { return json_string(s); }
+
+// JSON has no NaN or Inf: null.
+std::string json_number(double v) { return std::isfinite(v) ? number_text(v) : "null"; }
+
+}  // namespace
+
+std::string number_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io) {
+  RunSettings s;
+  s.step = spec.solver.step;
+  s.duration = spec.solver.duration;
+  s.every = io.every;
+  s.stop = io.stop;
+  long steps = 0;
+  double t_last = 0.0;
+  // The progress is looked at every 256 steps: a clock read per step would cost ~1 %.
+  const double expected_steps = std::floor(s.duration / s.step);
+  s.on_step = [&](double t, const std::vector<double>&, const Data&) {
+    ++steps;
+    t_last = t;
+    if (io.progress && (steps & 255) == 0) io.progress->update(static_cast<double>(steps) / expected_steps);
+  };
+  StepObserver observer;
+  if (io.history) {
+    std::ostream& h = *io.history;
+    h << "t";
+    for (const auto& c : *io.channels) h << ',' << c.name;
+    h << '\n';
+    observer = [&](double t, const std::vector<double>& y, const Data& d) {
+      h << number_text(t);
+      for (const auto& c : *io.channels) h << ',' << number_text(c.value(y, d));
+      h << '\n';
+    };
+  }
+  CaseRun c;
+  try {
+    c.output = run(m, rail, s, observer);
+  } catch (const std::exception& e) {
+    // A plugin connector law or track profile that throws mid-run (its message names it).
+    c.output = RunOutput{};
+    c.output.status = RunStatus::failed;
+    c.output.reason = e.what();
+    c.output.steps = steps;
+    c.output.t_end = t_last;
+  }
+  // Until the run loop detects it itself (the robust branch): a non-finite end state is a failure.
+  if (c.output.status == RunStatus::completed)
+    for (size_t i = 0; i < c.output.y.size(); ++i)
+      if (!std::isfinite(c.output.y[i])) {
+        c.output.status = RunStatus::failed;
+        c.output.failed_state = static_cast<int>(i);
+        c.output.reason = "the state became non-finite (NaN or Inf; " + state_names(m)[i] +
+                          " at the end); the step may be too large for the stiffest connector";
+        break;
+      }
+  if (io.progress) {
+    if (c.output.status == RunStatus::completed) io.progress->update(1.0);
+    io.progress->finish();
+  }
+  if (io.history) io.history->flush();
+  c.results = case_results(m, c.output);
+  return c;
+}
+
+Scalars case_results(const Model& m, const RunOutput& out) {
+  const bool have = !out.ymax.empty();
+  auto extreme = [&](const char* dof, bool time) {
+    const int k = m.dof(dof);
+    if (!have || k < 0) return kNaN;
+    return time ? out.tmax[static_cast<size_t>(k)] : out.ymax[static_cast<size_t>(k)];
+  };
+  double fmax = kNaN, fmin = kNaN;
+  for (size_t w = 0; w < out.wheel_force_max.size(); ++w) {
+    fmax = w == 0 ? out.wheel_force_max[w] : std::fmax(fmax, out.wheel_force_max[w]);
+    fmin = w == 0 ? out.wheel_force_min[w] : std::fmin(fmin, out.wheel_force_min[w]);
+  }
+  const size_t wheels = m.batch(ConnectorType::wheel_rail_contact).names.size();
+  const double static_load = wheels ? total_weight(m) / static_cast<double>(wheels) : kNaN;
+  return {{"carbody_roll_max_rad", extreme("carbody.roll", false)},
+          {"carbody_roll_time_s", extreme("carbody.roll", true)},
+          {"carbody_bounce_max_m", extreme("carbody.vertical", false)},
+          {"carbody_bounce_time_s", extreme("carbody.vertical", true)},
+          {"wheel_force_max_N", fmax},
+          {"wheel_force_max_over_static", fmax / static_load},
+          {"wheel_force_min_N", fmin},
+          {"wheel_force_min_over_static", fmin / static_load}};
+}
+
+std::string ymax_csv(const Model& m, const RunOutput& out) {
+  std::ostringstream s;
+  s << "index,name,ymax,tmax\n";
+  const std::vector<std::string> names = state_names(m);
+  if (out.ymax.size() != names.size()) return s.str();  // the run threw before it finished
+  for (size_t i = 0; i < names.size(); ++i)
+    s << (i + 1) << ',' << names[i] << ',' << number_text(out.ymax[i]) << ',' << number_text(out.tmax[i]) << '\n';
+  return s.str();
+}
+
+std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c) {
+  const RunOutput& o = c.output;
+  std::ostringstream j;
+  j << "{\n"
+    << "  \"file\": " << json_text(spec.file) << ",\n"
+    << "  \"conditions\": {\"speed\": " << json_number(spec.solver.speed) << ", \"dt\": " << json_number(spec.solver.step)
+    << ", \"duration\": " << json_number(spec.solver.duration) << ", \"numerics\": " << json_text(spec.solver.numerics)
+    << ", \"track\": " << json_text(rail_name(spec)) << ", \"kernel\": " << json_text(kernel) << "},\n"
+    << "  \"status\": " << json_text(to_string(o.status)) << ",\n"
+    << "  \"reason\": " << json_text(o.reason) << ",\n"
+    << "  \"steps\": " << o.steps << ",\n"
+    << "  \"t_end\": " << json_number(o.t_end) << ",\n"
+    << "  \"wall_seconds\": " << json_number(o.wall_seconds) << ",\n"
+    << "  \"results\": {";
+  for (size_t i = 0; i < c.results.size(); ++i)
+    j << (i ? ", " : "") << json_text(c.results[i].first) << ": " << json_number(c.results[i].second);
+  j << "}\n}\n";
+  return j.str();
+}
+
+}  // namespace railcar

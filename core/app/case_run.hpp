@@ -1,0 +1,56 @@
+// One simulation case, as `run` does it and as each `sweep` case does it (the
+// same code, so a sweep row equals a single run bit for bit): the run loop with
+// the history written as it goes, the status (a thrown plugin error or a
+// non-finite end state becomes `failed`), the summary scalars, and the output
+// files ymax.csv and summary.json (docs/cli.md).
+#pragma once
+
+#include <atomic>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/app/history_channels.hpp"
+#include "core/app/progress.hpp"
+#include "core/run/run.hpp"
+#include "core/spec/assembly_spec.hpp"
+
+namespace railcar {
+
+/// Named scalars of a finished case, in output order.
+using Scalars = std::vector<std::pair<std::string, double>>;
+
+struct CaseRun {
+  RunOutput output;  // ymax/tmax empty if the run threw
+  Scalars results;   // case_results()
+};
+
+struct CaseIo {
+  std::ostream* history = nullptr;  // header and rows of the channels below; none if null
+  const std::vector<HistoryChannel>* channels = nullptr;
+  int every = 100;                  // history period [steps]
+  Progress* progress = nullptr;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io);
+
+/// The summary scalars of docs/cli.md ("results"): carbody roll and bounce
+/// extremes with their times, wheel/rail force extremes absolute and over the
+/// static wheel load (total weight / wheels). NaN where the run gave none.
+Scalars case_results(const Model& m, const RunOutput& out);
+
+/// %.17g: every double written round-trips exactly (bit-for-bit comparisons).
+std::string number_text(double v);
+
+/// A JSON string literal (quotes and control characters escaped).
+std::string json_string(const std::string& s);
+
+/// ymax.csv: index,name,ymax,tmax (the listing's YMAX: max |y - y0| with sign, and its time).
+std::string ymax_csv(const Model& m, const RunOutput& out);
+
+/// summary.json of one case (docs/cli.md).
+std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c);
+
+}  // namespace railcar

@@ -1,0 +1,21 @@
+// The railcar subcommands (docs/cli.md). Each add_*_command registers its
+// CLI11 subcommand, options and help; when the command line selects it, its
+// callback stores in `action` the work to do, which railcar_main runs after
+// parsing and whose return value is the exit status (core/app/exit_codes.hpp).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace railcar {
+
+using CommandAction = std::function<int()>;
+
+void add_run_command(CLI::App& app, CommandAction& action);
+void add_sweep_command(CLI::App& app, CommandAction& action);
+void add_describe_command(CLI::App& app, CommandAction& action);
+void add_plot_command(CLI::App& app, CommandAction& action);
+/// `modes` and `equilibrium`, wrapping core/app/modes_command.hpp.
+void add_analysis_commands(CLI::App& app, CommandAction& action);
+
+}  // namespace railcar

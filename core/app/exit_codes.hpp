@@ -1,0 +1,25 @@
+// The exit status of every railcar command (docs/cli.md, README): scripts and
+// sweeps branch on it, so each value has one meaning across commands.
+#pragma once
+
+#include <stdexcept>
+
+namespace railcar {
+
+enum ExitCode : int {
+  kExitCompleted = 0,
+  kExitInternal = 1,    // a bug or an unexpected system failure
+  kExitBadInput = 2,    // usage, option values, assembly or track errors, unwritable output
+  kExitRunFailed = 3,   // a run failed numerically (non-finite or runaway state), or a sweep case did
+  kExitSigint = 130,    // 128 + SIGINT: interrupted, partial outputs written
+  kExitSigterm = 143,   // 128 + SIGTERM
+};
+
+/// Bad input found after the command line was parsed: the message is printed
+/// as is (diagnostics already in `file:line:col: error:` form) and the command
+/// exits with kExitBadInput.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace railcar

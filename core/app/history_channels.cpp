@@ -1,0 +1,92 @@
+#include "core/app/history_channels.hpp"
+
+#include <fnmatch.h>
+
+#include "core/app/exit_codes.hpp"
+#include "core/run/run.hpp"
+
+namespace railcar {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Translations are along z or y [m]; pitch, roll and the torsion twist are angles [rad].
+std::string dof_unit(const std::string& dof) {
+  for (const char* angle : {".pitch", ".roll", ".torsion"})
+    if (ends_with(dof, angle)) return "rad";
+  return "m";
+}
+
+}  // namespace
+
+double HistoryChannel::value(const std::vector<double>& y, const Data& d) const {
+  switch (source) {
+    case Source::state: return y[static_cast<size_t>(index)];
+    case Source::rail: return d.rail_z[static_cast<size_t>(index)];
+    case Source::force: return d.force[static_cast<size_t>(type)][static_cast<size_t>(index)];
+    case Source::plugin_force: return d.plugin_force[static_cast<size_t>(index)];
+  }
+  return 0.0;
+}
+
+std::vector<HistoryChannel> all_history_channels(const Model& m) {
+  std::vector<HistoryChannel> out;
+  const std::vector<std::string> names = state_names(m);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool rate = static_cast<int>(i) >= m.nq;
+    const std::string u = dof_unit(m.dof_names[i % static_cast<size_t>(m.nq)]);
+    out.push_back({names[i], rate ? u + "/s" : u, HistoryChannel::Source::state, 0, static_cast<int>(i)});
+  }
+  for (int c = 0; c < m.rail_channels; ++c)
+    out.push_back({"rail." + std::to_string(c / 2 + 1) + (c % 2 == 0 ? ".right" : ".left"), "m",
+                   HistoryChannel::Source::rail, 0, c});
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
+    const ConnectorBatch& b = m.batches[static_cast<size_t>(t)];
+    for (int i = 0; i < b.count; ++i)
+      for (int r = 0; r < b.rows_per; ++r) {
+        // Centreplates have two rows: vertical then lateral (core/assembler/model.hpp).
+        const std::string row = b.rows_per == 1 ? "" : r == 0 ? ".vertical" : ".lateral";
+        out.push_back({"force." + b.names[static_cast<size_t>(i)] + row, "N", HistoryChannel::Source::force, t,
+                       i * b.rows_per + r});
+      }
+  }
+  for (int i = 0; i < m.plugin_connectors.count; ++i)
+    out.push_back({"force." + m.plugin_connectors.names[static_cast<size_t>(i)], "N",
+                   HistoryChannel::Source::plugin_force, 0, i});
+  return out;
+}
+
+std::vector<HistoryChannel> default_history_channels(const Model& m) {
+  std::vector<HistoryChannel> out;
+  for (const auto& c : all_history_channels(m)) {
+    const bool wanted = c.source == HistoryChannel::Source::state ||
+                        (c.source == HistoryChannel::Source::force &&
+                         (c.type == static_cast<int>(ConnectorType::wheel_rail_contact) ||
+                          c.type == static_cast<int>(ConnectorType::sidebearer)));
+    if (wanted) out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<HistoryChannel> select_history_channels(const Model& m, const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return default_history_channels(m);
+  const std::vector<HistoryChannel> all = all_history_channels(m);
+  std::vector<char> chosen(all.size(), 0);
+  for (const auto& p : patterns) {
+    bool any = false;
+    for (size_t i = 0; i < all.size(); ++i)
+      if (fnmatch(p.c_str(), all[i].name.c_str(), 0) == 0) chosen[i] = 1, any = true;
+    if (!any)
+      throw BadInput("--channels: '" + p + "' matches no channel (names: '<dof>', '<dof>.rate', "
+                     "'rail.<axle>.<right|left>', 'force.<connector>'; `railcar describe` lists the DOFs and connectors)");
+  }
+  std::vector<HistoryChannel> out;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (chosen[i]) out.push_back(all[i]);
+  return out;
+}
+
+}  // namespace railcar

@@ -1,0 +1,59 @@
+#include "core/app/progress.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace railcar {
+
+namespace {
+
+std::string eta_text(double seconds) {
+  char buf[32];
+  if (!std::isfinite(seconds)) return "?";
+  if (seconds < 100) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60);
+  return buf;
+}
+
+}  // namespace
+
+Progress::Progress(std::string label, bool quiet)
+    : Progress(std::move(label), quiet ? Mode::none : isatty(STDERR_FILENO) ? Mode::bar : Mode::lines) {}
+
+Progress::Progress(std::string label, Mode mode)
+    : label_(std::move(label)), mode_(mode), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+
+void Progress::update(double fraction) {
+  if (mode_ == Mode::none) return;
+  fraction = std::fmin(std::fmax(fraction, 0.0), 1.0);
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : NAN;
+  if (mode_ == Mode::lines) {
+    if (fraction * 10 + 1e-9 < next_tenth_) return;
+    while (next_tenth_ <= fraction * 10 + 1e-9) ++next_tenth_;
+    // The 10 % step reached, not the exact fraction: the lines read 10 %, 20 %, ...
+    std::fprintf(stderr, "railcar %s: %3d%% done, %.1f s elapsed, ETA %s\n", label_.c_str(), 10 * (next_tenth_ - 1),
+                 elapsed, eta_text(eta).c_str());
+    return;
+  }
+  // The bar: redrawn at most 10 times a second (and at the end).
+  if (fraction < 1 && drawn_ && now - last_draw_ < std::chrono::milliseconds(100)) return;
+  last_draw_ = now;
+  drawn_ = true;
+  constexpr int width = 30;
+  const int filled = static_cast<int>(fraction * width);
+  std::string bar(static_cast<size_t>(filled), '#');
+  bar.append(static_cast<size_t>(width - filled), '.');
+  std::fprintf(stderr, "\rrailcar %s [%s] %3.0f%%  ETA %-8s", label_.c_str(), bar.c_str(), 100 * fraction,
+               eta_text(eta).c_str());
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (mode_ == Mode::bar && drawn_) std::fputc('\n', stderr);
+  drawn_ = false;
+}
+
+}  // namespace railcar

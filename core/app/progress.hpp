@@ -1,0 +1,32 @@
+// Progress of a run or sweep on stderr (stdout carries the summary): on a
+// terminal a bar with percentage and ETA redrawn in place; otherwise (a log
+// file, a pipe, CI) one plain line at every 10 %; nothing when quiet.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace railcar {
+
+class Progress {
+ public:
+  enum class Mode { none, bar, lines };
+  /// `label` starts each line ("run", "sweep"). Mode: none if quiet, bar if
+  /// stderr is a terminal, else lines.
+  Progress(std::string label, bool quiet);
+  Progress(std::string label, Mode mode);
+  /// fraction of the work done, in [0, 1]; cheap when nothing is to be shown.
+  void update(double fraction);
+  /// Ends the bar's line (the last state stays visible).
+  void finish();
+  Mode mode() const { return mode_; }
+
+ private:
+  std::string label_;
+  Mode mode_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  int next_tenth_ = 1;  // lines: the next 10 % step to report
+  bool drawn_ = false;
+};
+
+}  // namespace railcar

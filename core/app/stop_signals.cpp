@@ -1,0 +1,38 @@
+#include "core/app/stop_signals.hpp"
+
+#include <csignal>
+
+namespace railcar {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void on_stop_signal(int sig) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, sig);
+  g_stop.store(true);
+}
+
+}  // namespace
+
+const std::atomic<bool>& install_stop_handlers() {
+  static const bool installed = [] {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;  // the second one kills, should the run not stop
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    return true;
+  }();
+  (void)installed;
+  return g_stop;
+}
+
+int stop_signal() { return g_signal.load(); }
+
+int interrupted_exit_code() { return 128 + (stop_signal() ? stop_signal() : SIGINT); }
+
+}  // namespace railcar
