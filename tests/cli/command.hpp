@@ -1,0 +1,92 @@
+// Runs the real railcar executable (RAILCAR_EXE, from CMake) as a child
+// process with an argument list (no shell), capturing stdout, stderr and the
+// exit status; or starts it in the background for the signal test.
+#pragma once
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace railcar::cli_test {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;  // exit status, or -1 if killed by a signal
+  std::string out, err;
+};
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+/// A scratch folder per test (ctest runs the tests in parallel).
+inline fs::path scratch(const std::string& test) {
+  const fs::path d = fs::path(RAILCAR_TEST_TMP) / test;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// Starts railcar with `args`, stdout and stderr to the given files; returns its pid.
+inline pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+  std::vector<std::string> words = {RAILCAR_EXE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+inline int wait_status(pid_t pid) {
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+/// Runs railcar to the end; `dir` holds the captured streams.
+inline Result railcar(const std::vector<std::string>& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  Result r;
+  r.status = wait_status(start(args, out, err));
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) v.push_back(l);
+  return v;
+}
+
+inline std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> v;
+  std::stringstream ss(line);
+  for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+  return v;
+}
+
+inline const std::string kCar = RAILCAR_ASSEMBLIES_DIR "/listing_car.toml";
+
+}  // namespace railcar::cli_test

@@ -1,0 +1,214 @@
+// railcar run end to end (docs/cli.md): outputs, --set, bad input, channels,
+// progress, the staged output folder and SIGTERM.
+#include <gtest/gtest.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <csignal>
+#include <thread>
+
+#include "command.hpp"
+
+namespace railcar::cli_test {
+namespace {
+
+namespace pt = boost::property_tree;
+
+pt::ptree json(const fs::path& file) {
+  pt::ptree t;
+  pt::read_json(file.string(), t);
+  return t;
+}
+
+// 0.3 s (3000 steps) keeps each run to a few tens of milliseconds; the generic
+// kernel avoids compiling one per test (it gives the same bits, docs/model.md).
+std::vector<std::string> short_run(const fs::path& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {"run", kCar, "--duration", "0.3", "--kernel", "generic", "--quiet", "--out", out.string()};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+TEST(CliRun, WritesYmaxHistoryAndSummary) {
+  const fs::path d = scratch("run_outputs");
+  const Result r = railcar(short_run(d / "out"), d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("max carbody roll"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("peak wheel/rail force"), std::string::npos) << r.out;
+  const auto ymax = lines(slurp(d / "out/ymax.csv"));
+  ASSERT_EQ(ymax.size(), 57u);  // header + 2 x 28 states
+  EXPECT_EQ(ymax[0], "index,name,ymax,tmax");
+  const auto hist = lines(slurp(d / "out/history.csv"));
+  // 0.3 s at 1e-4: 3000 steps (t by repeated addition ends at 0.29999999999998328); a row every 100.
+  ASSERT_EQ(hist.size(), 31u);
+  const auto header = fields(hist[0]);
+  EXPECT_EQ(header[0], "t");
+  EXPECT_EQ(header[1], "carbody.vertical");
+  // The default columns: 56 states, 8 wheel/rail and 4 sidebearer forces.
+  EXPECT_EQ(header.size(), 1u + 56 + 8 + 4);
+  EXPECT_EQ(header.back(), "force.sidebearer_left_trailing");
+  for (size_t i = 1; i < hist.size(); ++i) EXPECT_EQ(fields(hist[i]).size(), header.size()) << i;
+  const pt::ptree s = json(d / "out/summary.json");
+  EXPECT_EQ(s.get<std::string>("status"), "completed");
+  EXPECT_EQ(s.get<std::string>("conditions.speed"), "7");
+  EXPECT_EQ(s.get<std::string>("conditions.duration"), "0.29999999999999999");
+  EXPECT_EQ(s.get<std::string>("conditions.kernel"), "generic");
+  EXPECT_EQ(s.get<std::string>("conditions.numerics"), "listing");
+  EXPECT_EQ(s.get<long>("steps"), 3000);
+  for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(CliRun, SetSolverSpeedIsTheSpeedOption) {
+  const fs::path d = scratch("run_set_speed");
+  ASSERT_EQ(railcar(short_run(d / "a", {"--speed", "9.5"}), d).status, 0);
+  ASSERT_EQ(railcar(short_run(d / "b", {"--set", "solver.speed=9.5"}), d).status, 0);
+  ASSERT_EQ(railcar(short_run(d / "c"), d).status, 0);
+  EXPECT_EQ(slurp(d / "a/ymax.csv"), slurp(d / "b/ymax.csv"));
+  EXPECT_EQ(slurp(d / "a/history.csv"), slurp(d / "b/history.csv"));
+  EXPECT_NE(slurp(d / "a/ymax.csv"), slurp(d / "c/ymax.csv"));  // the speed does change the run
+  EXPECT_EQ(json(d / "b/summary.json").get<std::string>("conditions.speed"), "9.5");
+}
+
+TEST(CliRun, SetChangesParametersOfTheCarAndOfATruck) {
+  const fs::path d = scratch("run_set_params");
+  ASSERT_EQ(railcar(short_run(d / "base"), d).status, 0);
+  const std::string base = slurp(d / "base/ymax.csv");
+  for (const std::string set : {"parameters.MC=80000", "body.carbody.cg_height=1.9", "body.bolster_lead.mass=700",
+                                "truck.lead.parameters.KSUSV=4.5e6", "connector.centreplate_right_lead.vertical_stiffness=5e7",
+                                "connector.nest_right_vertical_lead.stiffness=4.5e6"}) {
+    const Result r = railcar(short_run(d / "set", {"--set", set}), d);
+    ASSERT_EQ(r.status, 0) << set << ": " << r.err;
+    EXPECT_NE(slurp(d / "set/ymax.csv"), base) << set << " changed nothing";
+  }
+}
+
+void expect_bad_input(const std::vector<std::string>& extra, const std::string& message, const std::string& test) {
+  const fs::path d = scratch(test);
+  const Result r = railcar(short_run(d / "out", extra), d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << "stderr: " << r.err;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(CliRun, BadSetPathsAndValuesAreBadInputWithPositions) {
+  expect_bad_input({"--set", "body.carbdy.mass=1"}, "--set:1:6: error: no [[body]] named 'carbdy' (did you mean 'carbody'?)",
+                   "bad_set_1");
+  expect_bad_input({"--set", "body.carbody.mas=1"}, "--set:1:14: error: body 'carbody': unknown key 'mas' (did you mean 'mass'?)",
+                   "bad_set_2");
+  expect_bad_input({"--set", "solver.speed=9", "--set", "solver.speed=fast"},
+                   "--set:2:14: error: solver: key 'speed': expected a number", "bad_set_3");
+  expect_bad_input({"--set", "parameters.MCC=1"}, "--set:1:12: error: unknown parameter 'MCC' (did you mean 'MC'?)",
+                   "bad_set_4");
+  expect_bad_input({"--set", "solvr.speed=3"}, "--set:1:1: error: unknown key 'solvr' (did you mean 'solver'?)",
+                   "bad_set_5");
+  expect_bad_input({"--set", "truck.lead.parameters.KSUSVV=1"},
+                   "--set:1:23: error: truck 'lead': parameter 'KSUSVV' is not declared in", "bad_set_6");
+  expect_bad_input({"--set", "solver.speed"}, "--set:1:1: error: expected dotted.path=value", "bad_set_7");
+  expect_bad_input({"--set", "body.carbody.mass=-5"}, "--set:1:19: error: body 'carbody': key 'mass': value", "bad_set_8");
+}
+
+TEST(CliRun, BadOptionValuesAreBadInput) {
+  expect_bad_input({"--dt", "0"}, "--dt: expected a positive number, got '0'", "bad_value_dt");
+  expect_bad_input({"--duration", "nan"}, "--duration: expected a positive number, got 'nan'", "bad_value_duration");
+  expect_bad_input({"--speed", "-3"}, "--speed: expected a positive number, got '-3'", "bad_value_speed");
+  expect_bad_input({"--numerics", "fast"}, "--numerics", "bad_value_numerics");
+  expect_bad_input({"--track", "nope"}, "--track:1:13: error: rail: unknown track generator 'nope'", "bad_value_track");
+  expect_bad_input({"--channels", "carbdy.*"}, "--channels: 'carbdy.*' matches no channel", "bad_value_channels");
+  expect_bad_input({"--every", "0"}, "--every: expected a whole number >= 1, got '0'", "bad_value_every");
+  const fs::path d = scratch("bad_out");
+  const Result r = railcar(short_run("/proc/railcar-cannot-write-here"), d);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("output directory '/proc/railcar-cannot-write-here' cannot be written"), std::string::npos) << r.err;
+  const Result missing = railcar({"run", "/no/such/car.toml"}, d);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("cannot open assembly file '/no/such/car.toml'"), std::string::npos) << missing.err;
+  EXPECT_EQ(railcar({"run"}, d).status, 2);
+  EXPECT_EQ(railcar({"fly", kCar}, d).status, 2);
+}
+
+TEST(CliRun, ANumericallyFailedRunExitsWithThreeAndSaysWhy) {
+  // A 10 ms step is far beyond RK4's limit for the centreplate and sidebearer
+  // springs (~4e8 N/m on a ~600 kg bolster: omega h ~ 8 >> 2.8): the state grows
+  // ~1e2.4 a step and overflows to Inf and NaN within 3 s (300 steps).
+  const fs::path d = scratch("run_failed");
+  const Result r = railcar(short_run(d / "out", {"--dt", "0.01", "--duration", "3"}), d);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_EQ(json(d / "out/summary.json").get<std::string>("status"), "failed");
+  EXPECT_FALSE(json(d / "out/summary.json").get<std::string>("reason").empty());
+  EXPECT_TRUE(fs::exists(d / "out/history.csv"));
+}
+
+TEST(CliRun, ChannelsSelectHistoryColumnsByGlob) {
+  const fs::path d = scratch("run_channels");
+  const Result r = railcar(short_run(d / "out", {"--channels", "carbody.roll*", "--channels", "force.centreplate_*_lead.*",
+                                                 "--channels", "rail.1.*", "--every", "1000"}),
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto hist = lines(slurp(d / "out/history.csv"));
+  ASSERT_EQ(hist.size(), 4u);  // 3000 steps, every 1000: 3 rows
+  EXPECT_EQ(hist[0], "t,carbody.roll,carbody.roll.rate,rail.1.right,rail.1.left,"
+                     "force.centreplate_right_lead.vertical,force.centreplate_right_lead.lateral,"
+                     "force.centreplate_left_lead.vertical,force.centreplate_left_lead.lateral");
+  EXPECT_EQ(fields(hist[1])[0], "0.10000000000000184");  // t after 1000 additions of 1e-4
+}
+
+TEST(CliRun, ProgressIsLinesWhenNotATerminalAndNothingWhenQuiet) {
+  const fs::path d = scratch("run_progress");
+  const Result quiet = railcar(short_run(d / "q"), d);
+  ASSERT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.err, "");
+  const Result loud = railcar({"run", kCar, "--duration", "0.3", "--kernel", "generic"}, d);
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  EXPECT_EQ(loud.err.find('\r'), std::string::npos) << loud.err;  // no bar redrawn in place
+  const auto l = lines(loud.err);
+  ASSERT_EQ(l.size(), 10u) << loud.err;  // one line at every 10 %
+  EXPECT_EQ(l[0].rfind("railcar run:  10% done", 0), 0u) << l[0];
+  EXPECT_EQ(l[9].rfind("railcar run: 100% done", 0), 0u) << l[9];
+}
+
+TEST(CliRun, AnExistingOutputFolderIsReplacedWholeOrLeftAlone) {
+  const fs::path d = scratch("run_swap");
+  fs::create_directories(d / "out");
+  std::ofstream(d / "out/old.txt") << "previous";
+  // Bad input: the old folder is untouched.
+  ASSERT_EQ(railcar(short_run(d / "out", {"--dt", "-1"}), d).status, 2);
+  EXPECT_EQ(slurp(d / "out/old.txt"), "previous");
+  ASSERT_EQ(railcar(short_run(d / "out"), d).status, 0);
+  EXPECT_FALSE(fs::exists(d / "out/old.txt"));  // the new output replaced the folder whole
+  EXPECT_TRUE(fs::exists(d / "out/summary.json"));
+}
+
+TEST(CliRun, SigtermStopsCleanlyWithStatus143AndPartialOutputs) {
+  const fs::path d = scratch("run_sigterm");
+  const pid_t pid = start({"run", kCar, "--duration", "1000", "--kernel", "generic", "--quiet", "--out", (d / "out").string()},
+                          d / "stdout.txt", d / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  // Wait until the run is under way: the staged history has rows.
+  const fs::path staged = d / ("out.tmp-" + std::to_string(pid)) / "history.csv";
+  for (int i = 0; i < 600 && !(fs::exists(staged) && fs::file_size(staged) > 20000); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(staged));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_status(pid), 143) << slurp(d / "stderr.txt");
+  const auto s = json(d / "out/summary.json");
+  EXPECT_EQ(s.get<std::string>("status"), "interrupted");
+  EXPECT_LT(s.get<double>("t_end"), 1000.0);
+  const auto hist = lines(slurp(d / "out/history.csv"));
+  EXPECT_GT(hist.size(), 2u);
+  // Every row is complete: the history was flushed at a row boundary.
+  EXPECT_EQ(fields(hist.back()).size(), fields(hist[0]).size());
+}
+
+TEST(CliHelp, EveryCommandHasHelpWithExamples) {
+  const fs::path d = scratch("help");
+  for (const std::string cmd : {"run", "sweep", "describe", "plot", "modes", "equilibrium"}) {
+    const Result r = railcar({cmd, "--help"}, d);
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << cmd << ": " << r.out;
+  }
+  const Result top = railcar({"--help"}, d);
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.out.find("sweep"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace railcar::cli_test

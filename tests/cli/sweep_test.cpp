@@ -1,0 +1,112 @@
+// railcar sweep, describe and plot end to end (docs/cli.md).
+#include <gtest/gtest.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include "command.hpp"
+
+namespace railcar::cli_test {
+namespace {
+
+namespace pt = boost::property_tree;
+
+TEST(CliSweep, RowsEqualSingleRunsBitForBit) {
+  const fs::path d = scratch("sweep_bits");
+  // The default (compiled) kernel in both, shared through the build tree's cache.
+  const Result s = railcar({"sweep", kCar, "--speeds", "6:8:2", "--duration", "0.3", "--jobs", "2", "--case-outputs",
+                            "--quiet", "--out", (d / "sweep").string()},
+                           d);
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto rows = lines(slurp(d / "sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  const auto header = fields(rows[0]);
+  EXPECT_EQ(header[0], "speed_m_s");
+  EXPECT_EQ(header[1], "status");
+  EXPECT_EQ(header.back(), "reason");
+  const char* cases[] = {"cases/001-speed-6", "cases/002-speed-8"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string speed = i == 0 ? "6" : "8";
+    const fs::path one = d / ("run" + speed);
+    const Result r = railcar({"run", kCar, "--speed", speed, "--duration", "0.3", "--quiet", "--out", one.string()}, d);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto row = fields(rows[static_cast<size_t>(i) + 1]);
+    EXPECT_EQ(row[0], speed);
+    EXPECT_EQ(row[1], "completed");
+    pt::ptree sum;
+    pt::read_json((one / "summary.json").string(), sum);
+    EXPECT_EQ(row[2], sum.get<std::string>("steps"));
+    EXPECT_EQ(row[3], sum.get<std::string>("t_end"));
+    // Every result column, as %.17g text: equal text is equal bits.
+    for (size_t c = 4; c + 1 < header.size(); ++c)
+      EXPECT_EQ(row[c], sum.get<std::string>("results." + header[c])) << header[c] << " at " << speed;
+    EXPECT_EQ(slurp(d / "sweep" / cases[i] / "ymax.csv"), slurp(one / "ymax.csv"));
+    EXPECT_EQ(slurp(d / "sweep" / cases[i] / "history.csv"), slurp(one / "history.csv"));
+  }
+}
+
+TEST(CliSweep, FailedCasesAreReportedAndExitThree) {
+  const fs::path d = scratch("sweep_failed");
+  // A 10 ms step overflows the state (see CliRun.ANumericallyFailedRun...).
+  const Result s = railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "3", "--dt", "0.01", "--kernel", "generic",
+                            "--quiet", "--out", (d / "sweep").string()},
+                           d);
+  EXPECT_EQ(s.status, 3) << s.err;
+  const auto rows = lines(slurp(d / "sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(fields(rows[i])[1], "failed") << rows[i];
+}
+
+TEST(CliSweep, BadSpeedsAreBadInput) {
+  const fs::path d = scratch("sweep_bad");
+  for (const std::string speeds : {"8:4:1", "4:12", "4:12:0", "a,b"}) {
+    const Result s = railcar({"sweep", kCar, "--speeds", speeds, "--quiet"}, d);
+    EXPECT_EQ(s.status, 2) << speeds;
+    EXPECT_NE(s.err.find("--speeds"), std::string::npos) << s.err;
+  }
+}
+
+TEST(CliSweep, ProgressLinesCountCases) {
+  const fs::path d = scratch("sweep_progress");
+  const Result s = railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--kernel", "generic"}, d);
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto l = lines(s.err);
+  ASSERT_EQ(l.size(), 2u) << s.err;  // 50 % and 100 %: two cases
+  EXPECT_EQ(l[1].rfind("railcar sweep: 100% done", 0), 0u) << l[1];
+}
+
+TEST(CliDescribe, ListsDofsBodiesConnectorsAndLoads) {
+  const fs::path d = scratch("describe");
+  const Result r = railcar({"describe", kCar}, d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("28 DOFs (20 independent, 8 constrained)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("carbody.roll"), std::string::npos);
+  EXPECT_NE(r.out.find("sideframe_right_lead.vertical"), std::string::npos);
+  EXPECT_NE(r.out.find("constrained"), std::string::npos);
+  EXPECT_NE(r.out.find("flexible_carbody"), std::string::npos);
+  EXPECT_NE(r.out.find("listing_car.toml:"), std::string::npos);       // a car-file component's source
+  EXPECT_NE(r.out.find("three_piece_truck.toml:"), std::string::npos);  // a truck component's source
+  EXPECT_NE(r.out.find("Total weight"), std::string::npos);
+  EXPECT_NE(r.out.find("Static axle load"), std::string::npos);
+  const Result bad = railcar({"describe", kCar, "--set", "body.carbody.mas=1"}, d);
+  EXPECT_EQ(bad.status, 2);
+}
+
+TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("plot");
+  ASSERT_EQ(railcar({"run", kCar, "--duration", "0.3", "--kernel", "generic", "--quiet", "--out", (d / "run").string()}, d).status, 0);
+  const Result p = railcar({"plot", (d / "run").string()}, d);
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto files = lines(p.out);
+  ASSERT_EQ(files.size(), 4u) << p.out;  // roll, bounce, wheel forces, sidebearer forces
+  for (const auto& f : files) {
+    const std::string png = slurp(f);
+    ASSERT_GT(png.size(), 8u) << f;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << f;
+  }
+  EXPECT_EQ(railcar({"plot", (d / "nothing").string()}, d).status, 2);
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
