@@ -35,20 +35,38 @@ const CLI::Validator& positive_count() {
 }
 
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
+  // A scalar option given twice: the last one wins (as in most tools; scripts append overrides).
+  constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
   cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
   if (with_speed)
-    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S");
-  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S");
-  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S");
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S")
+        ->multi_option_policy(last);
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S")
+      ->multi_option_policy(last);
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S")
+      ->multi_option_policy(last);
   cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
-      ->check(CLI::IsMember({"listing", "exact"}));
+      ->check(CLI::IsMember({"listing", "exact"}))
+      ->multi_option_policy(last);
   cmd.add_option("--kernel", o.kernel, "compiled (generated and cached, the default) or generic; same results")
-      ->check(CLI::IsMember({"compiled", "generic"}));
-  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME");
+      ->check(CLI::IsMember({"compiled", "generic"}))
+      ->multi_option_policy(last);
+  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME")
+      ->multi_option_policy(last);
   cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE");
   cmd.add_option("--set", o.load.sets,
                  "override any key of the assembly by dotted path, validated like the file (repeatable; docs/assembly-format.md)")
       ->type_name("PATH=VALUE");
+  cmd.add_option("--aar", o.aar, "the AAR Chapter XI regime the verdict in summary.json is for (docs/metrics.md)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, AarCase>{{"none", AarCase::none},
+                                                                         {"twist-and-roll", AarCase::twist_and_roll},
+                                                                         {"pitch-and-bounce", AarCase::pitch_and_bounce}}))
+      ->type_name("none|twist-and-roll|pitch-and-bounce")
+      ->multi_option_policy(last);
+  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (a start-up transient; default 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("S")
+      ->multi_option_policy(last);
 }
 
 LoadedCase load_case(const CaseOptions& o) {

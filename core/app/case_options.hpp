@@ -11,6 +11,7 @@
 #include "core/assembler/model.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_input.hpp"
+#include "core/run/run_metrics.hpp"
 
 namespace railcar {
 
@@ -20,6 +21,8 @@ struct CaseOptions {
   std::string numerics;                       // "" = the file's
   std::string kernel = "compiled";
   LoadOptions load;                           // --track, --track-param, --set
+  AarCase aar = AarCase::none;                // --aar: the regime the verdict is for
+  double settle_time_s = 0.0;                 // --settle-time: metrics skip t <= this
 };
 
 /// A CLI11 check: a finite number > 0 (CLI::PositiveNumber lets NaN through).

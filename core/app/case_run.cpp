@@ -5,7 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "core/analysis/static_reference.hpp"
 #include "core/app/case_options.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 
 namespace railcar {
 
@@ -39,9 +41,33 @@ std::string json_number(double v) { return std::isfinite(v) ? number_text(v) : "
 }  // namespace
 
 std::string number_text(double v) {
+  if (std::isnan(v)) return "nan";  // not "-nan": a NaN's sign means nothing
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_time_s) {
+  MetricsOptions o;
+  o.aar_case = aar;
+  o.settle_time_s = settle_time_s;
+  // On the generic kernel: the equilibrium solver evaluates forces on edited
+  // copies of the Model, which a compiled kernel (its parameters baked in)
+  // would not see; with one attached it returns zero wheel loads.
+  Model generic = m;
+  detach_compiled_kernel(generic);
+  o.statics = static_reference(generic);
+  return o;
+}
+
+CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, const std::string& reason) {
+  CaseRun c;
+  c.output.status = status;
+  c.output.reason = reason;
+  c.results = case_results(m, c.output);
+  c.metrics = RunMetrics(m, o).summary();  // nothing recorded: NaN
+  c.aar = aar_verdict(c.metrics, o);
+  return c;
 }
 
 CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io) {
@@ -54,7 +80,9 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   double t_last = 0.0;
   // The progress is looked at every 256 steps: a clock read per step would cost ~1 %.
   const double expected_steps = std::floor(s.duration / s.step);
-  s.on_step = [&](double t, const std::vector<double>&, const Data&) {
+  RunMetrics metrics(m, *io.metrics);
+  s.on_step = [&](double t, const std::vector<double>& y, const Data& d) {
+    metrics.record(t, y, d);
     ++steps;
     t_last = t;
     if (io.progress && (steps & 255) == 0) io.progress->update(static_cast<double>(steps) / expected_steps);
@@ -98,7 +126,17 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   }
   if (io.history) io.history->flush();
   c.results = case_results(m, c.output);
+  c.metrics = metrics.summary();
+  c.aar = aar_verdict(c.metrics, *io.metrics);
   return c;
+}
+
+Scalars case_columns(const CaseRun& c) {
+  Scalars v = {{"steps", static_cast<double>(c.output.steps)}, {"t_end_s", c.output.t_end}};
+  v.insert(v.end(), c.results.begin(), c.results.end());
+  for (auto& [name, x] : flat_metrics(c.metrics)) v.emplace_back("metrics." + name, x);
+  v.emplace_back("aar_pass", c.aar.pass ? 1.0 : 0.0);
+  return v;
 }
 
 Scalars case_results(const Model& m, const RunOutput& out) {
@@ -151,7 +189,19 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
     << "  \"results\": {";
   for (size_t i = 0; i < c.results.size(); ++i)
     j << (i ? ", " : "") << json_text(c.results[i].first) << ": " << json_number(c.results[i].second);
-  j << "}\n}\n";
+  j << "},\n  \"metrics\": ";
+  write_metrics_json(j, c.metrics);
+  // write_metrics_json ends its object with a newline.
+  std::string text = j.str();
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  std::ostringstream k;
+  k << text << ",\n  \"aar\": {\"applies\": " << (c.aar.applies ? "true" : "false")
+    << ", \"pass\": " << (c.aar.pass ? "true" : "false") << ", \"roll_p2p_deg\": " << json_number(c.aar.roll_p2p_deg)
+    << ", \"roll_limit_deg\": " << json_number(c.aar.roll_limit_deg)
+    << ", \"min_wheel_ratio\": " << json_number(c.aar.min_wheel_ratio)
+    << ", \"min_wheel_limit\": " << json_number(c.aar.min_wheel_limit) << ", \"text\": " << json_text(c.aar.text)
+    << "}\n}\n";
+  return k.str();
   return j.str();
 }
 

@@ -14,6 +14,7 @@
 #include "core/app/history_channels.hpp"
 #include "core/app/progress.hpp"
 #include "core/run/run.hpp"
+#include "core/run/run_metrics.hpp"
 #include "core/spec/assembly_spec.hpp"
 
 namespace railcar {
@@ -22,8 +23,10 @@ namespace railcar {
 using Scalars = std::vector<std::pair<std::string, double>>;
 
 struct CaseRun {
-  RunOutput output;  // ymax/tmax empty if the run threw
-  Scalars results;   // case_results()
+  RunOutput output;     // ymax/tmax empty if the run threw
+  Scalars results;      // case_results()
+  MetricsSummary metrics;  // core/run/run_metrics.hpp, of the steps done
+  AarVerdict aar{};
 };
 
 struct CaseIo {
@@ -32,7 +35,18 @@ struct CaseIo {
   int every = 100;                  // history period [steps]
   Progress* progress = nullptr;
   const std::atomic<bool>* stop = nullptr;
+  const MetricsOptions* metrics = nullptr;  // required: case_metrics_options()
 };
+
+/// The metrics' options of a case: the static wheel loads and rest position
+/// from the static-equilibrium solver (core/analysis/static_reference.hpp; its
+/// fallback when there is no rest), the AAR regime and the settling time.
+/// Deterministic, so a sweep computes it once for all its cases.
+MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_time_s);
+
+/// A case that did not run (its rail could not be made, or a sweep stopped
+/// before it): its status and reason, NaN results and metrics.
+CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, const std::string& reason);
 
 CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io);
 
@@ -49,6 +63,10 @@ std::string json_string(const std::string& s);
 
 /// ymax.csv: index,name,ymax,tmax (the listing's YMAX: max |y - y0| with sign, and its time).
 std::string ymax_csv(const Model& m, const RunOutput& out);
+
+/// What sweep.csv has of a case after its speed and status: steps, t_end_s,
+/// the results, the flat metrics (core/run/run_metrics.hpp) and aar_pass (1 or 0).
+Scalars case_columns(const CaseRun& c);
 
 /// summary.json of one case (docs/cli.md).
 std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c);

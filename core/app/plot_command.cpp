@@ -1,6 +1,6 @@
 // railcar plot DIR: PNG plots through gnuplot from the CSV files of `run`
 // (history.csv: one plot per --channels pattern, its matching columns against
-// time) and `sweep` (sweep.csv: one plot per result column against speed).
+// time) and `sweep` (sweep.csv: one plot per result or metric column against speed).
 // Axes carry units, taken from the column names (docs/cli.md). The data are
 // re-written for gnuplot as plain columns, so quoted CSV fields (a failed
 // case's reason) never reach it. One PNG per plot, each listed on stdout.
@@ -73,8 +73,9 @@ std::string unit_of(const std::string& name) {
   if (dof.find('.') != std::string::npos) return rate ? "m/s" : "m";
   // sweep.csv columns end in their unit.
   for (const auto& [tail, unit] : std::vector<std::pair<std::string, std::string>>{
-           {"_rad", "rad"}, {"_m", "m"}, {"_N", "N"}, {"_s", "s"}, {"_over_static", "1 (ratio to static)"}})
+           {"_rad", "rad"}, {"_deg", "deg"}, {"_m", "m"}, {"_N", "N"}, {"_s", "s"}, {"_over_static", "1 (ratio to static)"}})
     if (ends_with(name, tail)) return unit;
+  if (name.find("ratio") != std::string::npos) return "1 (ratio to static)";
   return "";
 }
 
@@ -175,7 +176,18 @@ int plot_main(const PlotOptions& o) {
     const Table t = read_csv(dir / "sweep.csv");
     for (size_t c = 0; c < t.header.size(); ++c) {
       const std::string& name = t.header[c];
-      if (c == 0 || name == "status" || name == "reason" || name == "steps" || name == "t_end_s") continue;
+      bool wanted = false;
+      if (o.channels.empty()) {
+        // By default the car-level numbers: not bookkeeping, not per wheel or sidebearer.
+        const bool bookkeeping = c == 0 || name == "status" || name == "reason" || name == "steps" ||
+                                 name == "t_end_s" || name == "aar_pass" || name == "metrics.steps" ||
+                                 name == "metrics.time_s" || name == "metrics.settle_time_s";
+        const bool per_connector = name.rfind("metrics.wheel.", 0) == 0 || name.rfind("metrics.sidebearer.", 0) == 0;
+        wanted = !bookkeeping && !per_connector;
+      } else {
+        for (const auto& p : o.channels) wanted = wanted || (c > 0 && fnmatch(p.c_str(), name.c_str(), 0) == 0);
+      }
+      if (!wanted) continue;
       const std::string u = unit_of(name);
       one(t, 0, {c}, name + " (" + o.dir + ")", "speed V [m/s]", name + (u.empty() ? "" : " [" + u + "]"),
           dir / ("sweep-" + safe_name(name) + ".png"));
@@ -193,8 +205,9 @@ void add_plot_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--what", o->what, "history, sweep or all (default: all that DIR has)")
       ->check(CLI::IsMember({"history", "sweep", "all"}));
   cmd->add_option("--channels", o->channels,
-                  "history plots: one plot per glob pattern, with every matching column (repeatable; default "
-                  "carbody.roll, carbody.vertical, force.wheel*, force.sidebearer*)")
+                  "history: one plot per glob pattern, with every matching column (default carbody.roll, "
+                  "carbody.vertical, force.wheel*, force.sidebearer*); sweep: the columns to plot (default: the "
+                  "car-level results and metrics) (repeatable)")
       ->type_name("PATTERN");
   cmd->footer("Examples:\n  railcar plot run-default\n"
               "  railcar plot run-default --channels 'carbody.*' --channels 'force.centreplate*'\n"

@@ -68,8 +68,10 @@ int run_main(const RunOptions& o) {
     history.open(out->path("history.csv"), std::ios::binary | std::ios::trunc);
     if (!history) throw BadInput("cannot write " + out->path("history.csv").string());
   }
+  const MetricsOptions metrics = case_metrics_options(m, o.c.aar, o.c.settle_time_s);
   Progress progress("run", o.quiet);
   CaseIo io;
+  io.metrics = &metrics;
   io.history = out ? &history : nullptr;
   io.channels = &channels;
   io.every = o.every;
@@ -84,6 +86,7 @@ int run_main(const RunOptions& o) {
     out->commit();
   }
   print_summary(o.c.file, lc.spec, m, c.output);
+  if (c.aar.applies) std::printf("  %s\n", c.aar.text.c_str());
   if (out) {
     const std::string d = out->dir().string();
     std::printf("  wrote %s/ymax.csv, %s/history.csv and %s/summary.json\n", d.c_str(), d.c_str(), d.c_str());

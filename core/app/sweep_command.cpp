@@ -92,6 +92,7 @@ int sweep_main(const SweepOptions& o) {
   std::unique_ptr<StagedOutput> out;
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out);
   const std::vector<HistoryChannel> channels = default_history_channels(base);
+  const MetricsOptions metrics = case_metrics_options(base, o.c.aar, o.c.settle_time_s);
 
   std::vector<CaseSlot> slots(speeds.size());
   for (size_t i = 0; i < speeds.size(); ++i) slots[i].speed = speeds[i];
@@ -117,12 +118,11 @@ int sweep_main(const SweepOptions& o) {
         history.open(out->path(std::string(folder) + "/history.csv"), std::ios::binary | std::ios::trunc);
       }
     } catch (const std::exception& e) {
-      slot.run.output.status = RunStatus::failed;
-      slot.run.output.reason = e.what();
-      slot.run.results = case_results(m, slot.run.output);
+      slot.run = unrun_case(m, metrics, RunStatus::failed, e.what());
     }
     if (rail) {
       CaseIo io;
+      io.metrics = &metrics;
       io.history = history.is_open() ? &history : nullptr;
       io.channels = &channels;
       io.stop = &stop;
@@ -142,9 +142,7 @@ int sweep_main(const SweepOptions& o) {
       try {
         run_one(slot, i);
       } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
-        slot.run.output.status = RunStatus::failed;
-        slot.run.output.reason = e.what();
-        slot.run.results = case_results(base, slot.run.output);
+        slot.run = unrun_case(base, metrics, RunStatus::failed, e.what());
       }
       std::lock_guard<std::mutex> lock(mutex);
       progress.update(static_cast<double>(++done) / static_cast<double>(slots.size()));
@@ -157,22 +155,16 @@ int sweep_main(const SweepOptions& o) {
 
   // sweep.csv: one row per case, in speed order.
   std::ostringstream csv;
-  csv << "speed_m_s,status,steps,t_end_s";
-  const Scalars names = case_results(base, RunOutput{});
-  for (const auto& [name, v] : names) csv << ',' << name;
+  csv << "speed_m_s,status";
+  for (const auto& [name, v] : case_columns(unrun_case(base, metrics, RunStatus::interrupted, ""))) csv << ',' << name;
   csv << ",reason\n";
   int failed = 0, interrupted = 0;
   for (auto& s : slots) {
-    if (!s.started) {
-      s.run.output.status = RunStatus::interrupted;
-      s.run.output.reason = "not started (the sweep was interrupted)";
-      s.run.results = case_results(base, s.run.output);
-    }
+    if (!s.started) s.run = unrun_case(base, metrics, RunStatus::interrupted, "not started (the sweep was interrupted)");
     failed += s.run.output.status == RunStatus::failed;
     interrupted += s.run.output.status == RunStatus::interrupted;
-    csv << number_text(s.speed) << ',' << to_string(s.run.output.status) << ',' << s.run.output.steps << ','
-        << number_text(s.run.output.t_end);
-    for (const auto& [name, v] : s.run.results) csv << ',' << number_text(v);
+    csv << number_text(s.speed) << ',' << to_string(s.run.output.status);
+    for (const auto& [name, v] : case_columns(s.run)) csv << ',' << number_text(v);
     csv << ',' << csv_text(s.run.output.reason) << '\n';
   }
   const bool stopped = stop.load();

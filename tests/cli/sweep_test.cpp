@@ -37,9 +37,29 @@ TEST(CliSweep, RowsEqualSingleRunsBitForBit) {
     pt::read_json((one / "summary.json").string(), sum);
     EXPECT_EQ(row[2], sum.get<std::string>("steps"));
     EXPECT_EQ(row[3], sum.get<std::string>("t_end"));
-    // Every result column, as %.17g text: equal text is equal bits.
-    for (size_t c = 4; c + 1 < header.size(); ++c)
-      EXPECT_EQ(row[c], sum.get<std::string>("results." + header[c])) << header[c] << " at " << speed;
+    // Every result and metric column, as %.17g text: equal text is equal bits.
+    // Metric names hold dots, so they are looked up with '/' as the path separator.
+    size_t metrics = 0;
+    for (size_t c = 4; c + 1 < header.size(); ++c) {
+      const std::string& name = header[c];
+      std::string single;
+      if (name.rfind("metrics.", 0) == 0) {
+        single = sum.get_child("metrics").get<std::string>(pt::ptree::path_type(name.substr(8), '/'));
+        ++metrics;
+      } else if (name == "aar_pass") {
+        single = sum.get<std::string>("aar.pass") == "true" ? "1" : "0";
+      } else {
+        single = sum.get<std::string>("results." + name);
+      }
+      // JSON writes a non-finite number as null, the CSV as nan or inf.
+      if (single == "null") EXPECT_TRUE(row[c] == "nan" || row[c] == "inf" || row[c] == "-inf") << name << ": " << row[c];
+      else EXPECT_EQ(row[c], single) << name << " at " << speed;
+    }
+    EXPECT_GT(metrics, 20u);  // the metrics branch's flat_metrics are all there
+    // Static wheel loads from the equilibrium solver, also with the compiled
+    // kernel attached: the listing car's W / 8 = 124 589.9 N (docs/metrics.md).
+    EXPECT_NEAR(sum.get_child("metrics").get<double>(pt::ptree::path_type("wheel.wheel_front_right_lead.static_load_N", '/')),
+                124589.9, 0.1);  // 0.1 N: the digits docs/metrics.md quotes
     EXPECT_EQ(slurp(d / "sweep" / cases[i] / "ymax.csv"), slurp(one / "ymax.csv"));
     EXPECT_EQ(slurp(d / "sweep" / cases[i] / "history.csv"), slurp(one / "history.csv"));
   }
