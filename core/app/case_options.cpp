@@ -36,6 +36,8 @@ const CLI::Validator& positive_count() {
 
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
   // A scalar option given twice: the last one wins (as in most tools; scripts append overrides).
+  // A list option takes one value per occurrence (repeat it): `--set a=1 car.toml`
+  // must not read car.toml as a second override.
   constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
   cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
   if (with_speed)
@@ -53,10 +55,12 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->multi_option_policy(last);
   cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME")
       ->multi_option_policy(last);
-  cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE");
+  cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
   cmd.add_option("--set", o.load.sets,
                  "override any key of the assembly by dotted path, validated like the file (repeatable; docs/assembly-format.md)")
-      ->type_name("PATH=VALUE");
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
   cmd.add_option("--aar", o.aar, "the AAR Chapter XI regime the verdict in summary.json is for (docs/metrics.md)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, AarCase>{{"none", AarCase::none},
                                                                          {"twist-and-roll", AarCase::twist_and_roll},

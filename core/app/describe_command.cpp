@@ -118,7 +118,8 @@ void add_describe_command(CLI::App& app, CommandAction& action) {
   CLI::App* cmd = app.add_subcommand("describe", "list the DOFs, bodies, connectors, weight and static axle loads of a car");
   o->c.kernel = "generic";
   cmd->add_option("assembly", o->c.file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
-  cmd->add_option("--set", o->c.load.sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
+  cmd->add_option("--set", o->c.load.sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
   cmd->add_option("--numerics", o->c.numerics, "listing or exact")->check(CLI::IsMember({"listing", "exact"}));
   cmd->add_flag("--no-equilibrium", o->no_equilibrium, "skip the static equilibrium (axle loads at rest)");
   cmd->footer("Examples:\n  railcar describe assemblies/listing_car.toml\n"

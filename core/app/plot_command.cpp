@@ -208,7 +208,8 @@ void add_plot_command(CLI::App& app, CommandAction& action) {
                   "history: one plot per glob pattern, with every matching column (default carbody.roll, "
                   "carbody.vertical, force.wheel*, force.sidebearer*); sweep: the columns to plot (default: the "
                   "car-level results and metrics) (repeatable)")
-      ->type_name("PATTERN");
+      ->type_name("PATTERN")
+      ->allow_extra_args(false);
   cmd->footer("Examples:\n  railcar plot run-default\n"
               "  railcar plot run-default --channels 'carbody.*' --channels 'force.centreplate*'\n"
               "  railcar plot sweep --what sweep\n"

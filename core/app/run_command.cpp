@@ -110,7 +110,8 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--channels", o->channels,
                   "history.csv columns: glob patterns on the channel names (repeatable; default: the states, "
                   "wheel/rail and sidebearer forces)")
-      ->type_name("PATTERN");
+      ->type_name("PATTERN")
+      ->allow_extra_args(false);
   cmd->add_flag("--quiet,-q", o->quiet, "no progress output");
   cmd->footer(
       "Examples:\n"

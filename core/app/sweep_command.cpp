@@ -199,8 +199,9 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
   add_case_options(*cmd, o->c, false);
   cmd->add_option("--speeds", o->speeds, "FIRST:LAST:STEP [m/s] (inclusive) or a list A,B,C")->required()->type_name("SPEEDS");
   cmd->add_option("--jobs,-j", o->jobs, "parallel cases (default: the hardware's threads)")->check(positive_count());
-  cmd->add_option("--out", o->out, "write sweep.csv and summary.json into DIR")->type_name("DIR");
-  cmd->add_flag("--case-outputs", o->case_outputs, "also DIR/cases/NNN-speed-V/{ymax.csv,history.csv,summary.json}");
+  CLI::Option* out = cmd->add_option("--out", o->out, "write sweep.csv and summary.json into DIR")->type_name("DIR");
+  cmd->add_flag("--case-outputs", o->case_outputs, "also DIR/cases/NNN-speed-V/{ymax.csv,history.csv,summary.json}")
+      ->needs(out);
   cmd->add_flag("--quiet,-q", o->quiet, "no progress output");
   cmd->footer(
       "Examples:\n"

@@ -68,6 +68,14 @@ TEST(CliRun, SetSolverSpeedIsTheSpeedOption) {
   EXPECT_EQ(json(d / "b/summary.json").get<std::string>("conditions.speed"), "9.5");
 }
 
+TEST(CliRun, AListOptionTakesOneValuePerOccurrence) {
+  const fs::path d = scratch("run_list_option");
+  // The assembly after a --set is the assembly, not a second override.
+  const Result r = railcar({"run", "--set", "solver.speed=8", kCar, "--duration", "0.01", "--kernel", "generic", "--quiet"}, d);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("speed 8 m/s"), std::string::npos) << r.out;
+}
+
 TEST(CliRun, SetChangesParametersOfTheCarAndOfATruck) {
   const fs::path d = scratch("run_set_params");
   ASSERT_EQ(railcar(short_run(d / "base"), d).status, 0);

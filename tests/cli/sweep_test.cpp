@@ -4,6 +4,9 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <csignal>
+#include <thread>
+
 #include "command.hpp"
 
 namespace railcar::cli_test {
@@ -77,6 +80,26 @@ TEST(CliSweep, FailedCasesAreReportedAndExitThree) {
   for (size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(fields(rows[i])[1], "failed") << rows[i];
 }
 
+TEST(CliSweep, SigintWritesEveryRowAndExits130) {
+  const fs::path d = scratch("sweep_sigint");
+  // One worker, two long cases: the signal comes during the first.
+  const pid_t pid = start({"sweep", kCar, "--speeds", "6,7", "--duration", "1000", "--jobs", "1", "--kernel", "generic",
+                           "--quiet", "--out", (d / "sweep").string()},
+                          d / "stdout.txt", d / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  const fs::path staged = d / ("sweep.tmp-" + std::to_string(pid));
+  for (int i = 0; i < 600 && !fs::exists(staged); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(staged));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the first case
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_status(pid), 130) << slurp(d / "stderr.txt");
+  const auto rows = lines(slurp(d / "sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(fields(rows[1])[1], "interrupted");
+  EXPECT_EQ(fields(rows[2])[1], "interrupted");
+  EXPECT_NE(rows[2].find("not started"), std::string::npos) << rows[2];
+}
+
 TEST(CliSweep, BadSpeedsAreBadInput) {
   const fs::path d = scratch("sweep_bad");
   for (const std::string speeds : {"8:4:1", "4:12", "4:12:0", "a,b"}) {
@@ -84,6 +107,7 @@ TEST(CliSweep, BadSpeedsAreBadInput) {
     EXPECT_EQ(s.status, 2) << speeds;
     EXPECT_NE(s.err.find("--speeds"), std::string::npos) << s.err;
   }
+  EXPECT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--case-outputs"}, d).status, 2);  // needs --out
 }
 
 TEST(CliSweep, ProgressLinesCountCases) {
