@@ -86,9 +86,9 @@ LoadedCase load_case(const CaseOptions& o) {
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
   if (!model) throw BadInput(diag.text());
-  // STABLE-STEP CHECK: the robust branch provides a check of the step against
-  // the stiffest connector; call it here, on (c.spec.solver.step, *model), and
-  // throw BadInput with its message.
+  // STABLE-STEP CHECK (call site for the robust branch's core/analysis/step_stability.hpp):
+  //   const std::string why = step_too_large_message(step_stability(*model), c.spec.solver.step);
+  //   if (!why.empty()) throw BadInput(why);  // exit 2: a step RK4 cannot take on this model
   c.model = std::make_unique<Model>(std::move(*model));
   c.kernel = "generic";
   if (o.kernel == "compiled" && attach_compiled_kernel(*c.model)) c.kernel = "compiled";  // warns on fallback

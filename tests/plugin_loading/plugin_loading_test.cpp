@@ -1,6 +1,6 @@
 // Plugin loading (issue 4, "Checks: Loading"): every way a plugin library can be
 // wrong gives a PluginError naming the file, and `railcar run` turns it into a
-// message and exit status 2 (bad input, docs/cli.md), never a crash; the shipped plugins load and
+// message and exit status 2 (a load error), never a crash; the shipped plugins load and
 // provide what they say; a plugin connector law is validated like a built-in.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -259,7 +259,9 @@ TEST(PluginLoader, CommandLineTrackOptionsAreValidatedWithTheirPositions) {
   EXPECT_EQ(ok.spec.rail.generator_values.at("track_class"), 4.0);  // the default
 }
 
-// ---- `railcar run`: a message and exit status 2 (bad input), never a crash.
+// ---- `railcar run`: a message and exit status 2 (a load error: the plugin
+// libraries load, and generators make their profile, when the car is loaded and
+// assembled), never a crash.
 
 void expect_failure(const Command& c, const std::string& message) {
   EXPECT_TRUE(c.exited) << "crashed: " << c.err;
@@ -293,7 +295,7 @@ TEST(PluginRun, EveryLoadingFailureExitsWithStatusTwoAndAMessage) {
                  "threw an exception that is not a std::exception");
 }
 
-TEST(PluginRun, GeneratorErrorsAtRunTimeExitWithStatusTwo) {
+TEST(PluginRun, GeneratorErrorsBeforeTheRunExitWithStatusTwo) {
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.01 --track nope"),
                  "--track:1:13: error: rail: unknown track generator 'nope'");
   expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR
