@@ -40,8 +40,17 @@ inline fs::path scratch(const std::string& test) {
   return d;
 }
 
-/// Starts railcar with `args`, stdout and stderr to the given files; returns its pid.
-inline pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+/// Starts railcar with `args`, stdout and stderr to the given files; returns its
+/// pid. `path`, if given, replaces the PATH it sees.
+inline pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err,
+                   const std::string& path = "") {
+  std::vector<std::string> env_words;
+  for (char** e = environ; *e; ++e)
+    if (path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
+  if (!path.empty()) env_words.push_back("PATH=" + path);
+  std::vector<char*> envp;
+  for (auto& w : env_words) envp.push_back(w.data());
+  envp.push_back(nullptr);
   std::vector<std::string> words = {RAILCAR_EXE};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -52,7 +61,7 @@ inline pid_t start(const std::vector<std::string>& args, const fs::path& out, co
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -64,10 +73,10 @@ inline int wait_status(pid_t pid) {
 }
 
 /// Runs railcar to the end; `dir` holds the captured streams.
-inline Result railcar(const std::vector<std::string>& args, const fs::path& dir) {
+inline Result railcar(const std::vector<std::string>& args, const fs::path& dir, const std::string& path = "") {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   Result r;
-  r.status = wait_status(start(args, out, err));
+  r.status = wait_status(start(args, out, err, path));
   r.out = slurp(out);
   r.err = slurp(err);
   return r;

@@ -150,6 +150,26 @@ TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
     EXPECT_EQ(png.substr(1, 3), "PNG") << f;
   }
   EXPECT_EQ(railcar({"plot", (d / "nothing").string()}, d).status, 2);
+  // Without gnuplot on the PATH: a clear message and bad input.
+  const Result none = railcar({"plot", (d / "run").string()}, d, "/nonexistent");
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("gnuplot not found"), std::string::npos) << none.err;
+}
+
+TEST(CliPlot, SweepCurvesOnePerColumn) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("plot_sweep");
+  ASSERT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--kernel", "generic", "--quiet", "--out",
+                     (d / "sweep").string()},
+                    d)
+                .status,
+            0);
+  const Result p = railcar({"plot", (d / "sweep").string(), "--channels", "metrics.roll_p2p_*"}, d);
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto files = lines(p.out);
+  ASSERT_EQ(files.size(), 2u) << p.out;  // metrics.roll_p2p_rad and metrics.roll_p2p_deg
+  EXPECT_NE(files[0].find("sweep-metrics.roll_p2p_rad.png"), std::string::npos) << files[0];
+  EXPECT_EQ(slurp(files[1]).substr(1, 3), "PNG");
 }
 
 }  // namespace
