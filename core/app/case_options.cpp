@@ -1,6 +1,7 @@
 #include "core/app/case_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/app/exit_codes.hpp"
 #include "core/assembler/assembler.hpp"
@@ -83,6 +84,12 @@ LoadedCase load_case(const CaseOptions& o) {
   if (o.duration) c.spec.solver.duration = *o.duration;
   if (o.dt) c.spec.solver.step = *o.dt;
   if (!o.numerics.empty()) c.spec.solver.numerics = o.numerics;
+  if (c.spec.solver.duration < c.spec.solver.step) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "duration %g s is shorter than one step (%g s): nothing would be computed",
+                  c.spec.solver.duration, c.spec.solver.step);
+    throw BadInput(buf);
+  }
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
   if (!model) throw BadInput(diag.text());

@@ -121,6 +121,7 @@ TEST(CliRun, BadOptionValuesAreBadInput) {
   expect_bad_input({"--numerics", "fast"}, "--numerics", "bad_value_numerics");
   expect_bad_input({"--track", "nope"}, "--track:1:13: error: rail: unknown track generator 'nope'", "bad_value_track");
   expect_bad_input({"--channels", "carbdy.*"}, "--channels: 'carbdy.*' matches no channel", "bad_value_channels");
+  expect_bad_input({"--dt", "0.5"}, "is shorter than one step", "bad_value_dt_duration");
   expect_bad_input({"--every", "0"}, "--every: expected a whole number >= 1, got '0'", "bad_value_every");
   const fs::path d = scratch("bad_out");
   const Result r = railcar(short_run("/proc/railcar-cannot-write-here"), d);
