@@ -1,0 +1,130 @@
+#include "core/app/case_options.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/app/exit_codes.hpp"
+#include "core/analysis/rest_start.hpp"
+#include "core/analysis/step_stability.hpp"
+#include "core/assembler/assembler.hpp"
+#include "core/kernel/compiled_kernel.hpp"
+#include "core/rail/reference_tracks.hpp"
+
+namespace railcar {
+
+const CLI::Validator& positive_number() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
+          return "expected a positive number, got '" + s + "'";
+        return "";
+      },
+      "POSITIVE");
+  return v;
+}
+
+const CLI::Validator& positive_count() {
+  static const CLI::Validator v(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const long x = std::strtol(s.c_str(), &end, 10);
+        if (s.empty() || *end != '\0' || x < 1) return "expected a whole number >= 1, got '" + s + "'";
+        return "";
+      },
+      "COUNT");
+  return v;
+}
+
+void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
+  // A scalar option given twice: the last one wins (as in most tools; scripts append overrides).
+  // A list option takes one value per occurrence (repeat it): `--set a=1 car.toml`
+  // must not read car.toml as a second override.
+  constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
+  cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
+  if (with_speed)
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S")
+        ->multi_option_policy(last);
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S")
+      ->multi_option_policy(last);
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S")
+      ->multi_option_policy(last);
+  cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
+      ->check(CLI::IsMember({"listing", "exact"}))
+      ->multi_option_policy(last);
+  cmd.add_option("--kernel", o.kernel, "compiled (generated and cached, the default) or generic; same results")
+      ->check(CLI::IsMember({"compiled", "generic"}))
+      ->multi_option_policy(last);
+  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME")
+      ->multi_option_policy(last);
+  cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  cmd.add_option("--set", o.load.sets,
+                 "override any key of the assembly by dotted path, validated like the file (repeatable; docs/assembly-format.md)")
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false);
+  cmd.add_option("--aar", o.aar, "the AAR Chapter XI regime the verdict in summary.json is for (docs/metrics.md)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, AarCase>{{"none", AarCase::none},
+                                                                         {"twist-and-roll", AarCase::twist_and_roll},
+                                                                         {"pitch-and-bounce", AarCase::pitch_and_bounce}}))
+      ->type_name("none|twist-and-roll|pitch-and-bounce")
+      ->multi_option_policy(last);
+  cmd.add_flag("--allow-unstable-step", o.unstable_step,
+               "run with a --dt above the RK4 stability estimate of the stiffest element (to study the failure)");
+  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (a start-up transient; default 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("S")
+      ->multi_option_policy(last);
+}
+
+LoadedCase load_case(const CaseOptions& o) {
+  LoadResult loaded = load_assembly(o.file, o.load);
+  if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
+  LoadedCase c;
+  c.spec = std::move(loaded.spec);
+  // The explicit options win over the file and over --set.
+  if (o.speed) c.spec.solver.speed = *o.speed;
+  if (o.duration) c.spec.solver.duration = *o.duration;
+  if (o.dt) c.spec.solver.step = *o.dt;
+  if (!o.numerics.empty()) c.spec.solver.numerics = o.numerics;
+  if (c.spec.solver.duration < c.spec.solver.step) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "duration %g s is shorter than one step (%g s): nothing would be computed",
+                  c.spec.solver.duration, c.spec.solver.step);
+    throw BadInput(buf);
+  }
+  Diagnostics diag;
+  auto model = assemble(c.spec, diag);
+  if (!model) throw BadInput(diag.text());
+  // A step RK4 cannot take on this model is bad input (exit 2), named by the
+  // element that limits it (core/analysis/step_stability.hpp), unless asked for.
+  if (!o.unstable_step) {
+    const std::string why = step_too_large_message(step_stability(*model), c.spec.solver.step);
+    if (!why.empty()) throw BadInput(why + " (--allow-unstable-step runs it anyway)");
+  }
+  // [solver] start: the file's [initial_state] (TERM's Y0) or the rest position.
+  try {
+    *model = model_at_start(*model, c.spec.solver.start);
+  } catch (const std::exception& e) {
+    throw BadInput(o.file + ": [solver] start = \"" + c.spec.solver.start + "\": " + e.what());
+  }
+  c.model = std::make_unique<Model>(std::move(*model));
+  c.kernel = "generic";
+  if (o.kernel == "compiled" && attach_compiled_kernel(*c.model)) c.kernel = "compiled";  // warns on fallback
+  return c;
+}
+
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m) {
+  try {
+    return make_rail_input(spec, m);
+  } catch (const std::exception& e) {
+    throw BadInput(std::string(e.what()) + "\n");
+  }
+}
+
+std::string rail_name(const AssemblySpec& spec) {
+  return spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+}
+
+}  // namespace railcar
