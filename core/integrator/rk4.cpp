@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "components/connectors/slider_friction.hpp"
-
 #include "core/kernel/force_kernel.hpp"
 
 namespace railcar {
