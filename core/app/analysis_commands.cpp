@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/app/commands.hpp"
+#include "core/app/frequency_response_command.hpp"
 #include "core/app/modes_command.hpp"
 
 namespace railcar {
@@ -24,6 +25,41 @@ std::vector<std::string> words(const AnalysisOptions& o) {
   if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
   if (o.undamped) w.push_back("--undamped");
   return w;
+}
+
+struct ResponseOptions {
+  std::string file, numerics, friction;
+  double from = 0, to = 0;
+  int points = 0;
+};
+
+std::vector<std::string> words(const ResponseOptions& o) {
+  std::vector<std::string> w = {o.file};
+  if (!o.numerics.empty()) w.insert(w.end(), {"--numerics", o.numerics});
+  if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
+  if (o.from > 0) w.insert(w.end(), {"--from", std::to_string(o.from)});
+  if (o.to > 0) w.insert(w.end(), {"--to", std::to_string(o.to)});
+  if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
+  return w;
+}
+
+void add_frequency_response_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<ResponseOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "frequency-response",
+      "carbody roll per crosslevel and bounce per vertical rail input of the linear model about rest, and the "
+      "rock-and-roll critical speed (docs/model.md)");
+  cmd->add_option("assembly", o->file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
+  cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
+      ->check(CLI::IsMember({"listing", "exact"}));
+  cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
+      ->check(CLI::IsMember({"locked", "sliding"}));
+  cmd->add_option("--from", o->from, "lowest frequency [Hz] (default 0.2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--to", o->to, "highest frequency [Hz] (default 10)")->check(CLI::PositiveNumber);
+  cmd->add_option("--points", o->points, "frequencies, log-spaced (default 60)")->check(CLI::Range(2, 100000));
+  cmd->footer("Example:\n  railcar frequency-response assemblies/listing_car.toml --from 0.3 --to 5\n"
+              "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
+  cmd->callback([o, &action] { action = [o] { return frequency_response_command(words(*o)); }; });
 }
 
 }  // namespace
@@ -51,6 +87,7 @@ void add_analysis_commands(CLI::App& app, CommandAction& action) {
       action = [o, modes] { return modes ? modes_command(words(*o)) : equilibrium_command(words(*o)); };
     });
   }
+  add_frequency_response_command(app, action);
 }
 
 }  // namespace railcar

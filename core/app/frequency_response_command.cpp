@@ -73,14 +73,14 @@ int frequency_response_command(const std::vector<std::string>& args) {
     LoadResult loaded = load_assembly(file);
     if (!loaded.ok()) {
       std::fputs(loaded.diagnostics.text().c_str(), stderr);
-      return 1;
+      return 2;  // bad input (core/app/exit_codes.hpp)
     }
     if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
     Diagnostics diag;
     const auto model = assemble(loaded.spec, diag);
     if (!model) {
       std::fputs(diag.text().c_str(), stderr);
-      return 1;
+      return 2;
     }
     std::vector<double> f;
     for (int k = 0; k < points; ++k) f.push_back(from * std::pow(to / from, k / double(points - 1)));
@@ -88,7 +88,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
     std::printf("railcar frequency-response: %s, friction %s, all axles in phase\n", file.c_str(),
                 o.friction == FrictionLinearisation::locked ? "locked" : "sliding");
     std::printf("static equilibrium: %s\n", t.modal.equilibrium.status.c_str());
-    if (!t.modal.equilibrium.found) return 1;
+    if (!t.modal.equilibrium.found) return 3;  // as modes: no static equilibrium
     std::fputs(frequency_response_report(*model, t).c_str(), stdout);
     return 0;
   } catch (const UsageError& e) {

@@ -3,8 +3,8 @@
 // The carbody roll per crosslevel and bounce per vertical rail input of the
 // linear model about rest, and the rock-and-roll critical speed from the roll
 // mode (core/analysis/frequency_response.hpp). args are the words after the
-// command name (the command line wires it). Exit codes: 0 done, 1 load/assembly
-// error or no equilibrium, 2 bad arguments.
+// command name (core/app/analysis_commands.cpp wires it). Exit codes as modes:
+// 0 done, 2 bad arguments or a load/assembly error, 3 no static equilibrium.
 #pragma once
 
 #include <string>

@@ -119,6 +119,17 @@ TEST(CliSweep, ProgressLinesCountCases) {
   EXPECT_EQ(l[1].rfind("railcar sweep: 100% done", 0), 0u) << l[1];
 }
 
+TEST(CliFrequencyResponse, PrintsTheTableAndTheRockAndRollSpeed) {
+  const fs::path d = scratch("frequency_response");
+  const Result r = railcar({"frequency-response", kCar, "--points", "5"}, d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // The listing car's lower-centre roll mode (tests/analysis: 0.543 Hz) times 11.8872 m.
+  EXPECT_NE(r.out.find("carbody roll mode 0.543 Hz"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("V = 0.543 x 11.8872 = 6.46 m/s"), std::string::npos) << r.out;
+  EXPECT_EQ(railcar({"frequency-response", kCar, "--points", "1"}, d).status, 2);
+  EXPECT_EQ(railcar({"frequency-response", "/no/such/car.toml"}, d).status, 2);
+}
+
 TEST(CliDescribe, ListsDofsBodiesConnectorsAndLoads) {
   const fs::path d = scratch("describe");
   const Result r = railcar({"describe", kCar}, d);
