@@ -12,3 +12,10 @@ add_dependencies(railcar_run_bench railcar_plugin_term_random railcar_plugin_fra
 add_executable(railcar_run_metrics_bench run_metrics_bench.cpp)
 target_link_libraries(railcar_run_metrics_bench PRIVATE railcar_core benchmark::benchmark)
 target_compile_definitions(railcar_run_metrics_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+
+# `railcar sweep` on 1 and 2 jobs, the real executable (sweep_bench.cpp).
+add_executable(railcar_sweep_bench sweep_bench.cpp)
+target_link_libraries(railcar_sweep_bench PRIVATE benchmark::benchmark)
+target_compile_definitions(railcar_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+                                                       RAILCAR_EXE="$<TARGET_FILE:railcar>")
+add_dependencies(railcar_sweep_bench railcar)

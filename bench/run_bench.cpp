@@ -39,6 +39,11 @@ Case load(const std::string& numerics, const std::string& track, const std::vect
   return {r.spec, std::move(*m)};
 }
 
+// Simulated seconds per CPU second of the 5 s runs.
+void throughput(benchmark::State& st) {
+  st.counters["sim_s_per_s"] = benchmark::Counter(5.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 railcar::RunSettings five_seconds(const railcar::AssemblySpec& spec) {
   railcar::RunSettings s;
   s.step = spec.solver.step;
@@ -56,6 +61,7 @@ void BM_RunA_Reference(benchmark::State& st) {
     const auto r = term::run(p, track, o, term::listing_Y0());
     benchmark::DoNotOptimize(r.YMAX.data());
   }
+  throughput(st);
 }
 BENCHMARK(BM_RunA_Reference)->Unit(benchmark::kMillisecond);
 
@@ -67,6 +73,7 @@ void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
     const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
     benchmark::DoNotOptimize(r.ymax.data());
   }
+  throughput(st);
 }
 BENCHMARK(BM_Run_Assembled_ListingRails_Listing)->Unit(benchmark::kMillisecond);
 
@@ -80,6 +87,7 @@ void run_profile(benchmark::State& st, const std::string& track, const std::vect
     const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
     benchmark::DoNotOptimize(r.ymax.data());
   }
+  throughput(st);
 }
 
 // Level rails (no profile to sample): what the run loop and kernel cost by themselves.
@@ -91,6 +99,7 @@ void BM_Run_Assembled_Flat_Exact(benchmark::State& st) {
     const auto r = railcar::run(c.model, *rail, five_seconds(c.spec));
     benchmark::DoNotOptimize(r.ymax.data());
   }
+  throughput(st);
 }
 BENCHMARK(BM_Run_Assembled_Flat_Exact)->Unit(benchmark::kMillisecond);
 

@@ -1,0 +1,33 @@
+// Sweep throughput (issue 5): `railcar sweep` of the listing car over eight
+// speeds (6 to 7.75 m/s, 2 s each, class-4 random track, the file's listing
+// numerics), on 1 and on 2 jobs, run as the real executable so that what is
+// measured is what a user runs (loading, assembling, the compiled kernel from
+// its cache, metrics, threads). Wall time (UseRealTime: the work is in the
+// child's threads); the counter is simulated car-seconds per wall second.
+// docs/performance.md gives the command and the ratio of the two.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+constexpr int kCases = 8;
+constexpr double kDuration = 2.0;
+
+void BM_Sweep(benchmark::State& st) {
+  const std::string cmd = std::string(RAILCAR_EXE) + " sweep " + RAILCAR_ASSEMBLIES_DIR +
+                          "/listing_car.toml --speeds 6:7.75:0.25 --duration " + std::to_string(kDuration) +
+                          " --quiet --jobs " + std::to_string(st.range(0)) + " > /dev/null";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);  // also warms the kernel cache
+  for (auto _ : st)
+    if (std::system(cmd.c_str()) != 0) st.SkipWithError("railcar sweep failed");
+  st.counters["sim_s_per_s"] =
+      benchmark::Counter(kCases * kDuration * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->ArgName("jobs")->UseRealTime()->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
