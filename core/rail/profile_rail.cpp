@@ -20,15 +20,17 @@ ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector
                          double step, double start_distance, bool listing_indices, std::string label)
     : profile_(std::move(profile)), axle_x_(std::move(axle_x)), speed_(speed), step_(step), s0_(start_distance),
       listing_(listing_indices && profile_->sample_count() > 0), label_(std::move(label)) {
-  if (axle_x_.empty()) throw std::invalid_argument(label_ + ": the car has no axle on the rails (no wheel_rail_contact)");
-  if (!(speed_ > 0)) throw std::invalid_argument(label_ + ": speed must be > 0 m/s");
+  // Construction errors carry no label: make_generator_rail puts the
+  // generator's position and label in front of them (label_ is for run time).
+  if (axle_x_.empty()) throw std::invalid_argument("the car has no axle on the rails (no wheel_rail_contact)");
+  if (!(speed_ > 0)) throw std::invalid_argument("speed must be > 0 m/s");
   for (double x : axle_x_) behind_.push_back(axle_x_.front() - x);
   if (!listing_) return;
   // The listing samples every DT = H/2; its NUMs are INT(TLAG / DT), TLAG = lag / VEL.
   const double DT = step_ / 2.0;
   const double ds = speed_ * DT;
   if (!(std::abs(profile_->sample_spacing() - ds) <= 1e-12 * ds))  // the same product, up to rounding
-    throw std::invalid_argument(label_ + ": listing numerics need samples every V H / 2 = " + num(ds) +
+    throw std::invalid_argument("listing numerics need samples every V H / 2 = " + num(ds) +
                                 " m, the profile's are " + num(profile_->sample_spacing()) + " m apart");
   for (double x : axle_x_) {
     const double TLAG = (x - axle_x_.back()) / speed_;

@@ -134,8 +134,9 @@ TEST(ProfileRail, TermRandomSampleSpacingRunsTheFilterAtThatStepAndListingNumeri
   // The profile is made when the car is assembled; the listing's index pattern
   // needs V H / 2 = 7 * 5e-5 = 0.35 mm.
   EXPECT_FALSE(assemble(r.spec, diag));
-  EXPECT_NE(diag.text().find("listing numerics need samples every V H / 2 = 0.00035 m, the profile's are 0.025 m "
-                             "apart"),
+  // The generator's position and label once, then the reason.
+  EXPECT_NE(diag.text().find("1.1, " + std::string(RAILCAR_TEST_PLUGIN_DIR) + "/term_random.so): listing numerics need "
+                             "samples every V H / 2 = 0.00035 m, the profile's are 0.025 m apart"),
             std::string::npos)
       << diag.text();
   diag = Diagnostics{};
