@@ -125,7 +125,7 @@ HL="$WORK/harmonic-listing.csv"; HE="$WORK/harmonic-exact.csv"
 gnuplot <<EOF
 $GP_HEAD
 set xlabel "time t [s]"
-set key outside bottom center horizontal
+set key outside top center horizontal
 set output "$OUT/fig11a_rail_input.png"
 set title "Fig. 11 analogue: harmonic rail input under the lead axle (Table 6: 0.0127 m, 23.7744 m, 6.7056 m/s)"
 set ylabel "rail height z [mm] (z up)"
@@ -147,18 +147,18 @@ plot "$HL" using 1:(\$3*1000) every ::1 with lines lw 2 title "carbody.vertical,
 set output "$OUT/fig12a_bolster_vertical.png"
 set title "Fig. 12 analogue: front (lead) bolster vertical, Table 4 car without Stucki dampers"
 set ylabel "bolster_lead.vertical z [mm] (from nominal, z up)"
-plot "$HL" using 1:(\$5*1000) every ::1 with lines lw 2 title "railcar, listing numerics", \
-     "$HE" using 1:(\$5*1000) every ::1 with lines lw 1 dt 2 title "railcar, exact numerics"
+plot "$HL" using 1:(\$5*1000) every 5::1 with lines lw 2 title "railcar, listing numerics", \
+     "$HE" using 1:(\$5*1000) every 5::1 with lines lw 1 dt 2 title "railcar, exact numerics"
 set output "$OUT/fig12b_bolster_roll.png"
 set title "Fig. 12 analogue: front (lead) bolster roll, Table 4 car without Stucki dampers"
 set ylabel "bolster_lead.roll [rad] (car frame: + lowers the right side)"
-plot "$HL" using 1:6 every ::1 with lines lw 2 title "railcar, listing numerics", \
-     "$HE" using 1:6 every ::1 with lines lw 1 dt 2 title "railcar, exact numerics"
+plot "$HL" using 1:6 every 5::1 with lines lw 2 title "railcar, listing numerics", \
+     "$HE" using 1:6 every 5::1 with lines lw 1 dt 2 title "railcar, exact numerics"
 set output "$OUT/fig12c_contact_force.png"
 set title "Fig. 12 analogue: front right lead wheel/rail contact force (wheel FR1)"
 set ylabel "contact force [kN]"
-plot "$HL" using 1:(\$7/1000) every ::1 with lines lw 2 title "railcar, listing numerics", \
-     "$HE" using 1:(\$7/1000) every ::1 with lines lw 1 dt 2 title "railcar, exact numerics"
+plot "$HL" using 1:(\$7/1000) every 2::1 with lines lw 2 title "railcar, listing numerics", \
+     "$HE" using 1:(\$7/1000) every 2::1 with lines lw 1 dt 2 title "railcar, exact numerics"
 EOF
 
 ###############################################################################
@@ -215,17 +215,19 @@ done
 } > "$OUT/sweep_summary.csv"
 
 # How much of a curve is the one track realisation: the Table 4 car with and
-# without dampers (listing numerics) on the same class-4 track from three
-# other seeds of the listing's generator ([rail] seed; docs/term-listing.md).
+# without dampers and the Table 3 car (listing numerics) on the class-4 track
+# from three other seeds of the listing's generator ([rail] seed;
+# docs/term-listing.md; the RAN cycle was measured for the listing's seed only).
 SEEDS="0.1234567 0.3456789 0.6543211"
-for car in table4_car table4_car_no_stucki; do
+SEED_CARS="table4_car table4_car_no_stucki table3_car"
+for car in $SEED_CARS; do
   for seed in $SEEDS; do
     d="$WORK/seed-$car-$seed"
     log "sweep $car, listing numerics, seed $seed"
     rc_ok "$RAILCAR" sweep "assemblies/$car.toml" --speeds "$SPEEDS" --duration 5 --dt 1e-4 \
       --numerics listing --set rail.seed="$seed" --jobs "$JOBS" --quiet --out "$d" > "$d.stdout"
   done
-  # speed, then |roll YMAX| [deg] for the listing seed and the three others, their mean, min, max
+  # speed, |roll YMAX| [deg] for the listing seed and the three others, their mean, min, max
   for s in listing $SEEDS; do
     f="$WORK/seed-$car-$s/sweep.csv"; [ "$s" = listing ] && f="$WORK/sweep-$car-listing/sweep.csv"
     csvcols "$f" carbody_roll_max_rad | awk 'NR > 1 { r = $1 < 0 ? -$1 : $1; printf "%.6g\n", r * 180 / 3.141592653589793 }' > "$WORK/seedcol-$car-$s"
@@ -235,9 +237,11 @@ for car in table4_car table4_car_no_stucki; do
     awk -F, '{ m = 0; lo = 1e9; hi = -1; for (i = 2; i <= 5; i++) { m += $i; if ($i < lo) lo = $i; if ($i > hi) hi = $i }
                printf "%s,%.4f,%.4f,%.4f\n", $0, m / 4, lo, hi }' > "$WORK/seeds-$car.dat"
 done
-{ echo "speed_m_s,table4_car_seed_listing,table4_car_seed_${SEEDS// /,table4_car_seed_},table4_car_mean,table4_car_min,table4_car_max,no_stucki_seed_listing,no_stucki_seed_${SEEDS// /,no_stucki_seed_},no_stucki_mean,no_stucki_min,no_stucki_max"
-  paste -d, "$WORK/seeds-table4_car.dat" <(cut -d, -f2- "$WORK/seeds-table4_car_no_stucki.dat")
-} > "$OUT/fig13_roll_seeds.csv"
+{ h="speed_m_s"
+  for car in $SEED_CARS; do h="$h,${car}_seed_listing,${car}_seed_${SEEDS// /,${car}_seed_},${car}_mean,${car}_min,${car}_max"; done
+  echo "$h"
+  paste -d, "$WORK/seeds-table4_car.dat" <(cut -d, -f2- "$WORK/seeds-table4_car_no_stucki.dat") <(cut -d, -f2- "$WORK/seeds-table3_car.dat")
+} > "$OUT/roll_seeds.csv"
 
 S() { echo "$WORK/sweep-$1-$2.dat"; }
 gnuplot <<EOF
@@ -301,6 +305,13 @@ plot "$WORK/seeds-table4_car.dat" using 1:7:8 with filledcurves fs transparent s
      "$WORK/seeds-table4_car.dat" using 1:6 with linespoints lw 2 pt 7 lc rgb "#8000c0" title "with dampers: mean of 4 seeds", \
      "$WORK/seeds-table4_car_no_stucki.dat" using 1:7:8 with filledcurves fs transparent solid 0.25 lc rgb "#20a0e0" title "without dampers: range over 4 seeds", \
      "$WORK/seeds-table4_car_no_stucki.dat" using 1:6 with linespoints lw 2 pt 5 lc rgb "#20a0e0" title "without dampers: mean of 4 seeds"
+set output "$OUT/fig17_roll_seeds_70t_vs_100t.png"
+set title "Fig. 17, four track realisations: max carbody roll, 70-ton and 100-ton cars with dampers, listing"
+set ylabel "max |carbody roll| from Y0 (YMAX) [deg]"
+plot "$WORK/seeds-table4_car.dat" using 1:7:8 with filledcurves fs transparent solid 0.25 lc rgb "#c00000" title "100-ton (Table 4): range over 4 seeds", \
+     "$WORK/seeds-table4_car.dat" using 1:6 with linespoints lw 2 pt 7 lc rgb "#c00000" title "100-ton (Table 4): mean of 4 seeds", \
+     "$WORK/seeds-table3_car.dat" using 1:7:8 with filledcurves fs transparent solid 0.25 lc rgb "#0050c0" title "70-ton (Table 3): range over 4 seeds", \
+     "$WORK/seeds-table3_car.dat" using 1:6 with linespoints lw 2 pt 5 lc rgb "#0050c0" title "70-ton (Table 3): mean of 4 seeds"
 set output "$OUT/fig14_rel_bounce_table4_car.png"
 set title "Fig. 14, over the wheelsets: max carbody bounce relative to the mean wheelset height, Table 4 car"
 set ylabel "max |r - mean r|, r = z_c - mean z_w, t > 0.5 s [mm]"
@@ -427,7 +438,7 @@ T4P='MW = 1430.0, FRICTV = 55000.0, FRICTL = 22000.0, CRAIL = 17500.0'
 T3P='MB = 527.0, IB = 243.0, MS = 350.0, IS = 113.0, MW = 1120.0, IW = 610.0, HALF_LS = 0.865, KSUSV = 3.56e6, KSUSL = 1.63e6, FRICTV = 55000.0, FRICTL = 9000.0, CRAIL = 17500.0'
 MODES="$OUT/modes.txt"
 : > "$MODES"
-for spec in "listing_car|assemblies/listing_car.toml" "table4_car|$(overlay table4_car "$T4P")" "table3_car|$(overlay table3_car "$T3P")"; do
+for spec in "listing_car|assemblies/listing_car.toml" "listing_car_no_stucki|assemblies/listing_car_no_stucki.toml" "table4_car|$(overlay table4_car "$T4P")" "table3_car|$(overlay table3_car "$T3P")"; do
   car=${spec%%|*}; file=${spec#*|}
   for fr in locked sliding; do
     log "modes $car, friction $fr"
@@ -438,14 +449,14 @@ for spec in "listing_car|assemblies/listing_car.toml" "table4_car|$(overlay tabl
   done
 done
 { echo "car,friction,lower_centre_roll_hz,critical_speed_m_s (f x 11.89 m)"
-  for car in listing_car table4_car table3_car; do for fr in locked sliding; do
+  for car in listing_car listing_car_no_stucki table4_car table3_car; do for fr in locked sliding; do
     awk -v car="$car" -v fr="$fr" '/lower-centre roll/ { printf "%s,%s,%s,%.2f\n", car, fr, $2, $2 * 11.89; exit }' "$WORK/modes-$car-$fr.txt"
   done; done
 } > "$OUT/roll_critical_speed.csv"
 
 T1=$(date +%s)
 { echo "scripts/studies.sh finished $(date -u '+%Y-%m-%d %H:%M:%S UTC') in $((T1 - T0)) s"
-  echo "railcar: $RAILCAR, commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown), jobs $JOBS"
+  echo "railcar: $RAILCAR, tree $(git describe --always --dirty 2>/dev/null || echo unknown), jobs $JOBS"
 } > "$OUT/run-info.txt"
 cat "$OUT/run-info.txt"
 du -sh "$OUT"
