@@ -59,7 +59,7 @@ y0_of() {
     END { print (v == "" ? 0 : v) }' assemblies/listing_car.toml
 }
 
-GP_HEAD='set terminal pngcairo size 800,500 font ",11"; set datafile separator ","; set grid; set key box opaque'
+GP_HEAD='set terminal pngcairo noenhanced size 800,500 font ",11"; set datafile separator ","; set grid; set key box opaque'
 
 ###############################################################################
 # 1. Section 5.1: the harmonic comparison run (Table 6), Table 7, Figs. 11-12
@@ -314,7 +314,7 @@ plot "$WORK/seeds-table4_car.dat" using 1:7:8 with filledcurves fs transparent s
      "$WORK/seeds-table3_car.dat" using 1:6 with linespoints lw 2 pt 5 lc rgb "#0050c0" title "70-ton (Table 3): mean of 4 seeds"
 set output "$OUT/fig14_rel_bounce_table4_car.png"
 set title "Fig. 14, over the wheelsets: max carbody bounce relative to the mean wheelset height, Table 4 car"
-set ylabel "max |r - mean r|, r = z_c - mean z_w, t > 0.5 s [mm]"
+set ylabel "max |r - mean r|, r = z(carbody) - mean z(wheelsets), t > 0.5 s [mm]"
 plot "$(S table4_car listing)" using 1:5 with linespoints lw 2 pt 7 title "with Stucki dampers, listing numerics", \
      "$(S table4_car exact)" using 1:5 with linespoints lw 1 dt 2 pt 6 title "with Stucki dampers, exact numerics", \
      "$(S table4_car_no_stucki listing)" using 1:5 with linespoints lw 2 pt 5 title "without dampers, listing numerics", \
