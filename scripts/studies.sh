@@ -313,20 +313,20 @@ plot "$WORK/seeds-table4_car.dat" using 1:7:8 with filledcurves fs transparent s
      "$WORK/seeds-table3_car.dat" using 1:7:8 with filledcurves fs transparent solid 0.25 lc rgb "#0050c0" title "70-ton (Table 3): range over 4 seeds", \
      "$WORK/seeds-table3_car.dat" using 1:6 with linespoints lw 2 pt 5 lc rgb "#0050c0" title "70-ton (Table 3): mean of 4 seeds"
 set output "$OUT/fig14_rel_bounce_table4_car.png"
-set title "Fig. 14, over the wheelsets: max carbody bounce relative to the mean wheelset height, Table 4 car"
-set ylabel "max |r - mean r|, r = z(carbody) - mean z(wheelsets), t > 0.5 s [mm]"
+set title "Fig. 14, over the wheelsets (r = z carbody - mean z wheelsets): Table 4 car"
+set ylabel "max |r - mean r| over t > 0.5 s [mm]"
 plot "$(S table4_car listing)" using 1:5 with linespoints lw 2 pt 7 title "with Stucki dampers, listing numerics", \
      "$(S table4_car exact)" using 1:5 with linespoints lw 1 dt 2 pt 6 title "with Stucki dampers, exact numerics", \
      "$(S table4_car_no_stucki listing)" using 1:5 with linespoints lw 2 pt 5 title "without dampers, listing numerics", \
      "$(S table4_car_no_stucki exact)" using 1:5 with linespoints lw 1 dt 2 pt 4 title "without dampers, exact numerics"
 set output "$OUT/fig14_rel_bounce_listing_car.png"
-set title "Fig. 14, over the wheelsets: max carbody bounce relative to the mean wheelset height, listing car"
+set title "Fig. 14, over the wheelsets (r = z carbody - mean z wheelsets): listing car"
 plot "$(S listing_car listing)" using 1:5 with linespoints lw 2 pt 7 title "with Stucki dampers, listing numerics", \
      "$(S listing_car exact)" using 1:5 with linespoints lw 1 dt 2 pt 6 title "with Stucki dampers, exact numerics", \
      "$(S listing_car_no_stucki listing)" using 1:5 with linespoints lw 2 pt 5 title "without dampers, listing numerics", \
      "$(S listing_car_no_stucki exact)" using 1:5 with linespoints lw 1 dt 2 pt 4 title "without dampers, exact numerics"
 set output "$OUT/fig18_rel_bounce_70t_vs_100t.png"
-set title "Fig. 18, over the wheelsets: max carbody bounce relative to the wheelsets, 70-ton and 100-ton cars"
+set title "Fig. 18, over the wheelsets (r = z carbody - mean z wheelsets): 70 and 100 ton"
 plot "$(S table4_car listing)" using 1:5 with linespoints lw 2 pt 7 title "100-ton (Table 4), listing numerics", \
      "$(S table4_car exact)" using 1:5 with linespoints lw 1 dt 2 pt 6 title "100-ton (Table 4), exact numerics", \
      "$(S table3_car listing)" using 1:5 with linespoints lw 2 pt 5 title "70-ton (Table 3), listing numerics", \
