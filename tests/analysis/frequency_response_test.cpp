@@ -86,7 +86,7 @@ TEST(FrequencyResponse, ListingCarRollResonanceSitsAtItsRollModeAndGivesTheRockA
 TEST(FrequencyResponseCommand, ExitCodes) {
   const std::string dir = RAILCAR_ASSEMBLIES_DIR;
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "5"}), 0);
-  EXPECT_EQ(frequency_response_command({dir + "/table4_car.toml"}), 1);  // no rest
+  EXPECT_EQ(frequency_response_command({dir + "/table4_car.toml"}), 3);  // no rest (as modes)
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "1.5"}), 2);
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--from", "3", "--to", "1"}), 2);
   EXPECT_EQ(frequency_response_command({}), 2);
