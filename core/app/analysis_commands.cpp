@@ -16,6 +16,7 @@ namespace {
 
 struct AnalysisOptions {
   std::string file, numerics, friction;
+  std::vector<std::string> sets;
   bool undamped = false;
 };
 
@@ -24,11 +25,13 @@ std::vector<std::string> words(const AnalysisOptions& o) {
   if (!o.numerics.empty()) w.insert(w.end(), {"--numerics", o.numerics});
   if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
   if (o.undamped) w.push_back("--undamped");
+  for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
 
 struct ResponseOptions {
   std::string file, numerics, friction;
+  std::vector<std::string> sets;
   double from = 0, to = 0;
   int points = 0;
 };
@@ -40,6 +43,7 @@ std::vector<std::string> words(const ResponseOptions& o) {
   if (o.from > 0) w.insert(w.end(), {"--from", std::to_string(o.from)});
   if (o.to > 0) w.insert(w.end(), {"--to", std::to_string(o.to)});
   if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
+  for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
 
@@ -54,6 +58,7 @@ void add_frequency_response_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember({"listing", "exact"}));
   cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
       ->check(CLI::IsMember({"locked", "sliding"}));
+  cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
   cmd->add_option("--from", o->from, "lowest frequency [Hz] (default 0.2)")->check(CLI::PositiveNumber);
   cmd->add_option("--to", o->to, "highest frequency [Hz] (default 10)")->check(CLI::PositiveNumber);
   cmd->add_option("--points", o->points, "frequencies, log-spaced (default 60)")->check(CLI::Range(2, 100000));
@@ -72,6 +77,7 @@ void add_analysis_commands(CLI::App& app, CommandAction& action) {
     cmd->add_option("assembly", o->file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
     cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
         ->check(CLI::IsMember({"listing", "exact"}));
+    cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
     if (modes) {
       cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
           ->check(CLI::IsMember({"locked", "sliding"}));

@@ -18,7 +18,7 @@ struct UsageError : std::runtime_error {
 
 constexpr const char* kUsage =
     "usage: railcar frequency-response ASSEMBLY.toml [--from Hz] [--to Hz] [--points N] "
-    "[--friction locked|sliding] [--numerics listing|exact]\n";
+    "[--friction locked|sliding] [--numerics listing|exact] [--set PATH=VALUE]...\n";
 
 double positive_number(const std::string& option, const std::string& text) {
   size_t used = 0;
@@ -38,6 +38,7 @@ double positive_number(const std::string& option, const std::string& text) {
 int frequency_response_command(const std::vector<std::string>& args) {
   try {
     std::string file, numerics;
+    std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
     // Default band: 0.2-10 Hz holds the carbody's rigid modes (roll ~1-3 Hz,
     // bounce ~2-4 Hz on freight trucks); log-spaced, 60 points.
     double from = 0.2, to = 10.0;
@@ -49,7 +50,8 @@ int frequency_response_command(const std::vector<std::string>& args) {
         if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
         return args[++i];
       };
-      if (a == "--from") from = positive_number(a, next());
+      if (a == "--set") sets.push_back(next());
+      else if (a == "--from") from = positive_number(a, next());
       else if (a == "--to") to = positive_number(a, next());
       else if (a == "--points") {
         const double n = positive_number(a, next());
@@ -70,7 +72,9 @@ int frequency_response_command(const std::vector<std::string>& args) {
     if (file.empty()) throw UsageError("expected ASSEMBLY.toml");
     if (!(to > from)) throw UsageError("--to must be above --from");
 
-    LoadResult loaded = load_assembly(file);
+    LoadOptions lo;
+    lo.sets = sets;
+    LoadResult loaded = load_assembly(file, lo);
     if (!loaded.ok()) {
       std::fputs(loaded.diagnostics.text().c_str(), stderr);
       return 2;  // bad input (core/app/exit_codes.hpp)

@@ -14,6 +14,7 @@ namespace {
 
 struct Parsed {
   std::string file, numerics;
+  std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
   FrictionLinearisation friction = FrictionLinearisation::locked;
   bool damping = true;
 };
@@ -30,7 +31,9 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
       if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
       return args[++i];
     };
-    if (a == "--numerics") {
+    if (a == "--set") {
+      p.sets.push_back(next());
+    } else if (a == "--numerics") {
       p.numerics = next();
       if (p.numerics != "listing" && p.numerics != "exact") throw UsageError("--numerics: expected listing or exact");
     } else if (modes && a == "--friction") {
@@ -53,7 +56,9 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
 }
 
 std::optional<Model> load(const Parsed& p) {
-  LoadResult loaded = load_assembly(p.file);
+  LoadOptions lo;
+  lo.sets = p.sets;
+  LoadResult loaded = load_assembly(p.file, lo);
   if (!loaded.ok()) {
     std::fputs(loaded.diagnostics.text().c_str(), stderr);
     return std::nullopt;
@@ -66,9 +71,9 @@ std::optional<Model> load(const Parsed& p) {
 }
 
 int run_command(const std::vector<std::string>& args, bool modes) {
-  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction locked|sliding] [--numerics listing|exact] "
+  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction locked|sliding] [--numerics listing|exact] [--set PATH=VALUE]... "
                               "[--undamped]\n"
-                            : "usage: railcar equilibrium ASSEMBLY.toml [--numerics listing|exact]\n";
+                            : "usage: railcar equilibrium ASSEMBLY.toml [--numerics listing|exact] [--set PATH=VALUE]...\n";
   try {
     const Parsed p = parse(args, modes);
     const auto model = load(p);

@@ -130,6 +130,21 @@ TEST(CliFrequencyResponse, PrintsTheTableAndTheRockAndRollSpeed) {
   EXPECT_EQ(railcar({"frequency-response", "/no/such/car.toml"}, d).status, 2);
 }
 
+TEST(CliModes, SetOverridesTheAssemblyAsForRun) {
+  const fs::path d = scratch("modes_set");
+  // The Table 4 car has no rest with its 22 kN wedges (exit 3); with the
+  // listing's 55 kN on both trucks the wedges hold it.
+  const std::string t4 = std::string(RAILCAR_ASSEMBLIES_DIR) + "/table4_car.toml";
+  EXPECT_EQ(railcar({"modes", t4}, d).status, 3);
+  const Result held = railcar({"modes", t4, "--set", "truck.lead.parameters.FRICTV=55000", "--set",
+                               "truck.trailing.parameters.FRICTV=55000"},
+                              d);
+  EXPECT_EQ(held.status, 0) << held.err;
+  const Result bad = railcar({"equilibrium", kCar, "--set", "body.carbdy.mass=1"}, d);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--set:1:6: error: no [[body]] named 'carbdy'"), std::string::npos) << bad.err;
+}
+
 TEST(CliDescribe, ListsDofsBodiesConnectorsAndLoads) {
   const fs::path d = scratch("describe");
   const Result r = railcar({"describe", kCar}, d);
