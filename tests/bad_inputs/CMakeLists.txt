@@ -1,0 +1,13 @@
+# The bad-input corpus (docs/robustness.md): expect.txt lists each broken file
+# and the message it must give, through load_assembly and through the railcar
+# command (exit status 2, no output directory). The fuzzers' crash inputs are
+# kept in tests/fuzz/regressions and run by railcar_fuzz_regression_tests.
+add_executable(railcar_bad_inputs_tests bad_inputs_test.cpp)
+target_link_libraries(railcar_bad_inputs_tests PRIVATE railcar_core GTest::gtest_main)
+# The measured track generator is loaded on demand from the build tree's plugin folder.
+add_dependencies(railcar_bad_inputs_tests railcar railcar_plugin_measured)
+target_compile_definitions(railcar_bad_inputs_tests PRIVATE
+  RAILCAR_EXE="$<TARGET_FILE:railcar>"
+  RAILCAR_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(railcar_bad_inputs_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
