@@ -10,6 +10,7 @@ add_library(railcar_core STATIC
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
   integrator/rk4.cpp
+  analysis/step_stability.cpp
   run/run.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)

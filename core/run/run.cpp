@@ -3,9 +3,11 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
+#include "core/analysis/step_stability.hpp"
 #include "core/integrator/rk4.hpp"
 
 namespace railcar {
@@ -42,6 +44,58 @@ const char* to_string(RunStatus s) {
   return "?";
 }
 
+namespace {
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+/// True if some connector coordinate or body stiffness acts on full DOF k.
+bool restored(const Model& m, int k) {
+  if (m.stiffness[k] != 0.0) return true;
+  for (size_t i = 0; i < m.coords.dof.size(); ++i)
+    if (m.coords.dof[i] == k && m.coords.coeff[i] != 0.0) return true;
+  // A constrained DOF moves with the DOFs it depends on.
+  return std::find(m.dep_full.begin(), m.dep_full.end(), k) != m.dep_full.end();
+}
+
+}  // namespace
+
+std::string failure_reason(const Model& m, double t, double step, int state, double value, double initial,
+                           double bound) {
+  const std::vector<std::string> names = state_names(m);
+  const bool rate = state >= m.nq;
+  const int dof = rate ? state - m.nq : state;
+  std::string what = "state '" + names[state] + "' ";
+  if (!std::isfinite(value))
+    what += "became " + fmt(value);
+  else if (rate)
+    what += "reached " + fmt(value) + (m.dof_names[dof].find("pitch") != std::string::npos ||
+                                               m.dof_names[dof].find("roll") != std::string::npos
+                                           ? " rad/s"
+                                           : " m/s") +
+            " (bound |rate| <= " + fmt(bound) + ")";
+  else
+    what += "moved " + fmt(value - initial) + " from its initial value (bound " + fmt(bound) + " m or rad)";
+  std::string cause;
+  const StepStability st = step_stability(m);
+  if (const StiffElement* e = st.limiting(); e && step > st.stable_step) {
+    cause = "likely cause: the step " + fmt(step) + " s is above the RK4 stability limit " + fmt(st.stable_step) +
+            " s of " + e->name + " (" + e->type + ", |lambda| = " + fmt(e->eigenvalue) +
+            " 1/s); use a step of at most " + fmt(st.recommended_step) + " s";
+  } else if (!restored(m, dof)) {
+    cause = "likely cause: a runaway with no restoring force: no connector or body stiffness acts on '" +
+            m.dof_names[dof] + "'";
+  } else {
+    cause = "likely cause: a runaway (the step " + fmt(step) + " s is within the stable-step estimate " +
+            fmt(st.stable_step) + " s): nothing holds '" + m.dof_names[dof] +
+            "' enough (a missing support, a negative effective stiffness or an input beyond the model)";
+  }
+  return "failed at t = " + fmt(t) + " s: " + what + "; " + cause;
+}
+
 RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   const int n = 2 * m.nq;
@@ -55,9 +109,31 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
   const std::vector<double>& wheel = d.force[static_cast<int>(ConnectorType::wheel_rail_contact)];
   out.wheel_force_max.assign(wheel.size(), -std::numeric_limits<double>::infinity());
   out.wheel_force_min.assign(wheel.size(), std::numeric_limits<double>::infinity());
+  // Per-state bound on |y - y0| (rates start at 0): one branch-free pass over
+  // the 2 nq states after each step, beside the YMAX pass (a few ns against the
+  // ~350 ns of an RK4 step). NaN fails the `<=` and is caught by the same test.
+  std::vector<double> bound(n, s.max_displacement);
+  for (int i = m.nq; i < n; ++i) bound[i] = s.max_rate;
   double t = 0.0, t_new = t + s.step;
   while (t_new <= s.duration) {
+    const double t_done = t;  // rk4.step advances t
     rk4.step(m, d, rail, t, y.data(), s.step, out.steps == 0);
+    bool sane = true;
+    for (int i = 0; i < n; ++i) sane &= std::abs(y[i] - y0[i]) <= bound[i];
+    if (!sane) {
+      // Name the worst state: a non-finite one, else the largest excess over its bound.
+      int worst = 0;
+      double excess = -1.0;
+      for (int i = 0; i < n; ++i) {
+        const double e = std::isfinite(y[i]) ? std::abs(y[i] - y0[i]) / bound[i] : kInf;
+        if (e > excess) excess = e, worst = i;
+      }
+      out.status = RunStatus::failed;
+      out.failed_state = worst;
+      out.reason = failure_reason(m, t_new, s.step, worst, y[worst], y0[worst], bound[worst]);
+      t = t_done;  // t_end: the last step that completed
+      break;
+    }
     ++out.steps;
     for (int i = 0; i < n; ++i)
       if (std::abs(y[i] - y0[i]) >= std::abs(out.ymax[i])) {

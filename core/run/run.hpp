@@ -23,6 +23,11 @@ struct RunSettings {
   /// Polled after every step; when it reads true the run stops with status
   /// `interrupted` (the command line sets it from SIGINT/SIGTERM).
   const std::atomic<bool>* stop = nullptr;
+  /// A state that leaves these bounds ends the run with status `failed`
+  /// (docs/robustness.md): |q - q0| over max_displacement [m or rad] (the
+  /// kinematics are small-angle: beyond 1 m or 1 rad the model means nothing),
+  /// |qd| over max_rate [m/s or rad/s] (faster than any train), or any NaN/inf.
+  double max_displacement = 1.0, max_rate = 100.0;
 };
 
 /// How a run ended. `failed`: the state became non-finite or ran away
@@ -31,7 +36,7 @@ enum class RunStatus { completed, failed, interrupted };
 const char* to_string(RunStatus s);
 
 struct RunOutput {
-  std::vector<double> ymax, tmax, y;  // over the 2 nq states
+  std::vector<double> ymax, tmax, y;  // over the 2 nq states; y at the end (failed: the failed step's state)
   // Extremes over every step of each wheel/rail contact force (the step's last
   // evaluation, as the listing printed them) [N], in the batch's order.
   std::vector<double> wheel_force_max, wheel_force_min;
@@ -43,6 +48,12 @@ struct RunOutput {
   int failed_state = -1;  // index into state_names() of the state that failed, or -1
 };
 
+/// Why a state left its bounds (RunOutput::reason): time, state and value,
+/// and the likely cause from the model (step above the stable-step estimate of
+/// core/analysis/step_stability.hpp, or a DOF that nothing restores).
+std::string failure_reason(const Model& m, double t, double step, int state, double value, double initial,
+                           double bound);
+
 /// The weight the wheels carry at rest: minus the sum of the gravity forces on
 /// the vertical DOFs (`*.vertical`) [N].
 double total_weight(const Model& m);
@@ -53,7 +64,8 @@ std::vector<std::string> state_names(const Model& m);
 /// Initial state: q0 from the model, zero velocities.
 std::vector<double> initial_state(const Model& m);
 
-/// `observer` is called every s.every steps (history output), s.on_step every step.
+/// `observer` is called every s.every steps (history output), s.on_step every
+/// step; neither sees a failed step (status `failed`: they have every step up to it).
 RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepObserver& observer = {});
 
 }  // namespace railcar

@@ -1,0 +1,168 @@
+#include "core/analysis/step_stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "components/registry.hpp"
+
+namespace railcar {
+
+namespace {
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+/// RK4's amplification factor R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
+double amplification(std::complex<double> z) {
+  return std::abs(1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0))));
+}
+
+/// Inverse effective mass w = g^T M^-1 h of a coordinate with full-DOF
+/// coefficients (dof, coeff), through T, the load scales and the block inverses.
+double inverse_mass(const Model& m, const std::vector<int>& dof, const std::vector<double>& coeff) {
+  Eigen::VectorXd g_full = Eigen::VectorXd::Zero(m.nq), h_full = Eigen::VectorXd::Zero(m.nq);
+  for (size_t k = 0; k < dof.size(); ++k) {
+    g_full(dof[k]) += coeff[k];
+    h_full(dof[k]) += coeff[k] * m.load_scale[dof[k]];
+  }
+  const Eigen::VectorXd g = m.T.transpose() * g_full, h = m.T.transpose() * h_full;
+  // M^-1 h, block by block (the inverses the kernel uses).
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(m.ni);
+  for (size_t b = 0; b + 1 < m.block_start.size(); ++b) {
+    const int begin = m.block_start[b], n = m.block_start[b + 1] - begin;
+    const double* inv = &m.block_inv[m.block_inv_start[b]];
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) x(m.block_dof[begin + i]) += inv[i * n + j] * h(m.block_dof[begin + j]);
+  }
+  return g.dot(x);
+}
+
+/// Fills the eigenvalue and stable step of an element from k, c and w.
+void finish(StiffElement& e) {
+  const double kw = e.stiffness * e.inverse_mass, cw = e.damping * e.inverse_mass;
+  e.omega = std::sqrt(std::max(kw, 0.0));
+  // s^2 + cw s + kw = 0.
+  const std::complex<double> disc = std::sqrt(std::complex<double>(cw * cw - 4.0 * kw, 0.0));
+  const std::complex<double> s1 = (-cw + disc) / 2.0, s2 = (-cw - disc) / 2.0;
+  e.eigenvalue = std::max(std::abs(s1), std::abs(s2));
+  e.frequency = e.eigenvalue / (2.0 * std::numbers::pi);
+  e.stable_step = std::min(rk4_stable_step(s1), rk4_stable_step(s2));
+}
+
+}  // namespace
+
+double rk4_stable_step(std::complex<double> s) {
+  const double r = std::abs(s);
+  if (r == 0.0) return std::numeric_limits<double>::infinity();
+  const std::complex<double> u = s / r;
+  // The boundary lies between |z| = 2.6 and 2.96 in the left half-plane: step
+  // out in 1e-3 until |R| > 1 (1e-12: round-off on the imaginary axis, where
+  // |R| = 1 - y^6/72 + y^8/576 is 1 to first order), then bisect.
+  const double tol = 1e-12;
+  double lo = 0.0, hi = 0.0;
+  for (double z = 1e-3; z < 4.0; z += 1e-3) {
+    if (amplification(z * u) > 1.0 + tol) {
+      hi = z;
+      break;
+    }
+    lo = z;
+  }
+  if (hi == 0.0) return std::numeric_limits<double>::infinity();  // Re s > 0 is not reached here (k, c >= 0)
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (amplification(mid * u) > 1.0 + tol ? hi : lo) = mid;
+  }
+  return lo / r;
+}
+
+StepStability step_stability(const Model& m) {
+  StepStability out;
+  auto coordinate = [&](int c) {
+    std::vector<int> dof(m.coords.dof.begin() + m.coords.start[c], m.coords.dof.begin() + m.coords.start[c + 1]);
+    std::vector<double> coeff(m.coords.coeff.begin() + m.coords.start[c],
+                              m.coords.coeff.begin() + m.coords.start[c + 1]);
+    return inverse_mass(m, dof, coeff);
+  };
+  auto add = [&](StiffElement e) {
+    if (e.stiffness <= 0.0 && e.damping <= 0.0) return;
+    finish(e);
+    out.elements.push_back(std::move(e));
+  };
+  static const char* kTypeNames[] = {"linear_spring",      "viscous_damper", "clearance_spring",
+                                     "slider_friction",    "stucki_damper",  "wheel_rail_contact",
+                                     "centreplate",        "sidebearer"};
+  for (const ConnectorBatch& b : m.batches) {
+    const int t = static_cast<int>(b.type);
+    for (int i = 0; i < b.count; ++i) {
+      for (int r = 0; r < b.rows_per; ++r) {
+        StiffElement e;
+        e.name = "connector '" + b.names[i] + "'";
+        e.type = kTypeNames[t];
+        const double p0 = b.param[0][i], p1 = b.param[1][i];
+        // Tangent stiffness and damping of each law where it is steepest (force_kernel.cpp).
+        switch (b.type) {
+          case ConnectorType::viscous_damper: e.damping = p0; break;
+          case ConnectorType::stucki_damper: e.damping = std::max(p0, p1); break;  // C1 v, then C2 v + C0
+          case ConnectorType::wheel_rail_contact: e.stiffness = p0, e.damping = p1; break;
+          case ConnectorType::centreplate:
+            e.stiffness = r == 0 ? p0 : p1;
+            e.type += r == 0 ? " (vertical row)" : " (lateral row)";
+            break;
+          default: e.stiffness = p0; break;  // springs, clearance springs (closed), friction (sticking), sidebearers
+        }
+        e.inverse_mass = coordinate(b.coord[i * b.rows_per + r]);
+        add(e);
+      }
+    }
+  }
+  // Plugin laws: central differences about d = 0, rate = 0, memory zeroed.
+  const PluginConnectorBatch& pb = m.plugin_connectors;
+  for (int i = 0; i < pb.count; ++i) {
+    const double* params = &pb.params[pb.param_start[i]];
+    std::vector<double> memory(pb.memory_start[i + 1] - pb.memory_start[i] + 1, 0.0);
+    auto force = [&](double d, double v) {
+      std::fill(memory.begin(), memory.end(), 0.0);
+      return pb.force[i](params, d, v, memory.data());
+    };
+    const double dd = 1e-6, dv = 1e-6;  // [m], [m/s]: inside any law's first region, far above round-off
+    StiffElement e;
+    e.name = "connector '" + pb.names[i] + "'";
+    e.type = pb.label[i];
+    e.stiffness = std::abs(force(dd, 0.0) - force(-dd, 0.0)) / (2.0 * dd);
+    e.damping = std::abs(force(0.0, dv) - force(0.0, -dv)) / (2.0 * dv);
+    e.inverse_mass = coordinate(pb.coord[i]);
+    add(e);
+  }
+  // Body modal stiffness and damping (carbody bending and torsion) on their own DOF.
+  for (int k = 0; k < m.nq; ++k) {
+    StiffElement e;
+    e.name = "body DOF '" + m.dof_names[k] + "'";
+    e.type = "body stiffness";
+    e.stiffness = m.stiffness[k];
+    e.damping = m.damping[k];
+    e.inverse_mass = inverse_mass(m, {k}, {1.0});
+    add(e);
+  }
+  std::stable_sort(out.elements.begin(), out.elements.end(),
+                   [](const StiffElement& a, const StiffElement& b) { return a.stable_step < b.stable_step; });
+  if (!out.elements.empty()) {
+    out.stable_step = out.elements.front().stable_step;
+    out.recommended_step = kRecommendedStepFraction * out.stable_step;
+  }
+  return out;
+}
+
+std::string step_too_large_message(const StepStability& s, double step) {
+  const StiffElement* e = s.limiting();
+  if (!e || step <= s.stable_step) return "";
+  return "step " + fmt(step) + " s is above the RK4 stability limit " + fmt(s.stable_step) + " s of " + e->name +
+         " (" + e->type + ", |lambda| = " + fmt(e->eigenvalue) + " 1/s, " + fmt(e->frequency) +
+         " Hz); a stable step: " + fmt(s.recommended_step) + " s or less";
+}
+
+}  // namespace railcar
