@@ -1,0 +1,60 @@
+// Replays, in the normal build (and under the sanitizers), every input kept in
+// tests/fuzz/regressions/<target>/ (the crashes and slow inputs the fuzzers
+// found, each fixed) and the seed corpora (the shipped assemblies and the
+// bad-input corpus) through the fuzz targets' bodies: none may crash.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "fuzz_entries.hpp"
+
+namespace railcar {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::uint8_t> bytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+/// The regular files under `dir` (symbolic links and folders left out).
+std::vector<fs::path> inputs(const fs::path& dir, const std::string& ext = "") {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    std::error_code ec;  // the bad-input corpus's symbolic-link loop has no status
+    if (!e.is_symlink(ec) && e.is_regular_file(ec) && (ext.empty() || e.path().extension() == ext))
+      out.push_back(e.path());
+  }
+  return out;
+}
+
+void replay(const std::vector<fs::path>& files, void (*target)(const std::uint8_t*, std::size_t)) {
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    const auto b = bytes(f);
+    target(b.data(), b.size());
+  }
+}
+
+const fs::path kRegressions = RAILCAR_FUZZ_DIR "/regressions";
+
+TEST(FuzzRegressions, AssemblyTextInputs) {
+  replay(inputs(kRegressions / "assembly"), &fuzz::assembly_text);
+  replay(inputs(RAILCAR_ASSEMBLIES_DIR, ".toml"), &fuzz::assembly_text);
+  replay(inputs(RAILCAR_BAD_INPUTS_DIR, ".toml"), &fuzz::assembly_text);
+}
+
+TEST(FuzzRegressions, MeasuredCsvInputs) {
+  replay(inputs(kRegressions / "measured_csv"), &fuzz::measured_csv);
+  replay(inputs(RAILCAR_BAD_INPUTS_DIR, ".csv"), &fuzz::measured_csv);
+}
+
+TEST(FuzzRegressions, TrackParamInputs) { replay(inputs(kRegressions / "track_params"), &fuzz::track_params); }
+
+}  // namespace
+}  // namespace railcar
