@@ -77,14 +77,35 @@ bool has_error_line(const std::string& text, const std::string& pattern) {
   return false;
 }
 
-/// Root reads a chmod-000 file: that entry cannot be tested then.
-bool skip_for_root(const Entry& e) { return e.file == "truck_unreadable.toml" && ::geteuid() == 0; }
+/// Root reads a chmod-000 file: as root, that entry is loaded in a child that
+/// has become user nobody, and the executable is run as nobody (setpriv, util-linux).
+bool unreadable_entry(const Entry& e) { return e.file == "truck_unreadable.toml"; }
+bool skip_for_root(const Entry& e) { return unreadable_entry(e) && ::geteuid() == 0; }
+bool have_setpriv() { return std::system("command -v setpriv >/dev/null 2>&1") == 0; }
 
 class LoadAssembly : public ::testing::TestWithParam<Entry> {};
 
+/// Root: load the unreadable entry in a child process that has become user
+/// nobody (root reads a chmod-000 file); its exit status says whether the message matched.
+bool matches_as_nobody(const Entry& e) {
+  const fs::path file = corpus_copy() / e.file;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
+    const LoadResult r = load_assembly(file);
+    ::_exit(has_error_line(r.diagnostics.text(), e.pattern) ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 TEST_P(LoadAssembly, FailsWithItsMessage) {
   const Entry& e = GetParam();
-  if (skip_for_root(e)) GTEST_SKIP() << "running as root: a chmod-000 file stays readable";
+  if (skip_for_root(e)) {
+    EXPECT_TRUE(matches_as_nobody(e)) << e.file << ": loaded as user nobody, no line matching '" << e.pattern << "'";
+    return;
+  }
   const LoadResult r = load_assembly(corpus_copy() / e.file);
   std::string text = r.diagnostics.text();
   if (r.ok()) {  // the problems found when assembling (references, support, the rail input)
@@ -110,9 +131,9 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run_railcar(const fs::path& file, const fs::path& out_dir) {
+Outcome run_railcar(const fs::path& file, const fs::path& out_dir, const std::string& as = "") {
   const fs::path err = out_dir.string() + ".stderr";
-  const std::string cmd = std::string("'") + RAILCAR_EXE + "' run '" + file.string() + "' --out '" + out_dir.string() +
+  const std::string cmd = as + "'" + RAILCAR_EXE + "' run '" + file.string() + "' --out '" + out_dir.string() +
                           "' --kernel generic >/dev/null 2>'" + err.string() + "'";
   const int rc = std::system(cmd.c_str());
   Outcome o;
@@ -129,9 +150,13 @@ class RailcarRun : public ::testing::TestWithParam<Entry> {};
 
 TEST_P(RailcarRun, ExitsWith2PrintsTheErrorAndWritesNothing) {
   const Entry& e = GetParam();
-  if (skip_for_root(e)) GTEST_SKIP() << "running as root: a chmod-000 file stays readable";
+  std::string as;
+  if (skip_for_root(e)) {
+    if (!have_setpriv()) GTEST_SKIP() << "running as root without setpriv: a chmod-000 file stays readable";
+    as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  }
   const fs::path out = corpus_copy() / ("out_" + name_of({e, 0}));
-  const Outcome o = run_railcar(corpus_copy() / e.file, out);
+  const Outcome o = run_railcar(corpus_copy() / e.file, out, as);
   EXPECT_EQ(o.status, 2) << e.file << "\n" << o.err;
   EXPECT_TRUE(has_error_line(o.err, e.pattern)) << e.file << ": no error line matching '" << e.pattern << "' in\n"
                                                 << o.err;
