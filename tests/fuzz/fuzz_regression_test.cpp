@@ -44,7 +44,7 @@ void replay(const std::vector<fs::path>& files, void (*target)(const std::uint8_
 const fs::path kRegressions = RAILCAR_FUZZ_DIR "/regressions";
 
 TEST(FuzzRegressions, AssemblyTextInputs) {
-  replay(inputs(kRegressions / "assembly"), &fuzz::assembly_text);
+  replay(inputs(kRegressions / "assembly_text"), &fuzz::assembly_text);
   replay(inputs(RAILCAR_ASSEMBLIES_DIR, ".toml"), &fuzz::assembly_text);
   replay(inputs(RAILCAR_BAD_INPUTS_DIR, ".toml"), &fuzz::assembly_text);
 }
