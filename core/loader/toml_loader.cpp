@@ -394,6 +394,10 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
     diag.error(where, "", "cannot read assembly file '" + shown + "': it is a directory");
     return std::nullopt;
   }
+  if (!fs::is_regular_file(path, ec)) {  // a pipe or a device: reading could block for ever
+    diag.error(where, "", "cannot read assembly file '" + shown + "': not a regular file");
+    return std::nullopt;
+  }
   if (!std::ifstream(path)) {  // TOML++ would call this a syntax error
     diag.error(where, "", "cannot read assembly file '" + shown + "' (no read permission?)");
     return std::nullopt;

@@ -6,8 +6,9 @@
 //  - RailcarRun: the real executable, `railcar run FILE --out DIR`, must exit
 //    with 2, print the line on stderr and not create DIR.
 // The corpus is copied to a temporary folder first, where the unreadable
-// truck file is made (chmod 000: git cannot store it).
+// truck file (chmod 000) and a named pipe are made (git stores neither).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,6 +54,8 @@ struct CorpusCopy {
     const fs::path unreadable = dir / "unreadable.inc.toml";
     fs::copy_file(dir / "small_truck.inc.toml", unreadable);
     fs::permissions(unreadable, fs::perms::none);
+    // A named pipe where a truck file should be: reading it would block (git cannot store one either).
+    if (::mkfifo((dir / "pipe.inc.toml").c_str(), 0644) != 0) ADD_FAILURE() << "mkfifo failed";
   }
   ~CorpusCopy() {
     std::error_code ec;
