@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
@@ -59,28 +60,48 @@ void measured_csv(const std::uint8_t* data, std::size_t size) {
   }
 }
 
-void track_params(const std::uint8_t* data, std::size_t size) {
-  // A valid car (one wheelset on the rails) that the overrides act on.
+namespace {
+// A valid car (one wheelset on the rails) that the overrides act on.
+const fs::path& small_car() {
   static const fs::path car = [] {
     const fs::path f = scratch("_car.toml");
-    std::ofstream(f) << "[[body]]\nname = \"ws\"\ntype = \"wheelset\"\nposition = [0.0, 0.0, 0.46]\n"
+    std::ofstream(f) << "[parameters]\nKR = 1.75e7\n"
+                        "[[body]]\nname = \"ws\"\ntype = \"wheelset\"\nposition = [0.0, 0.0, 0.46]\n"
                         "mass = 1427.0\nroll_inertia = 850.0\n"
                         "[[connector]]\nname = \"w\"\ntype = \"wheel_rail_contact\"\na = \"ws\"\nrail = \"right\"\n"
-                        "point = [0.0, -0.715, 0.0]\nstiffness = 1.75e7\ndamping = 22500.0\n";
+                        "point = [0.0, -0.715, 0.0]\nstiffness = \"$KR\"\ndamping = 22500.0\n";
     return f;
   }();
-  LoadOptions o;
-  o.track = "harmonic";
+  return car;
+}
+
+std::vector<std::string> lines_of(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> out;
   std::string line;
   for (std::size_t i = 0; i <= size; ++i) {
     if (i == size || data[i] == '\n') {
-      o.track_params.push_back(line);
+      out.push_back(line);
       line.clear();
     } else {
       line += static_cast<char>(data[i]);
     }
   }
-  const LoadResult r = load_assembly(car, o);
+  return out;
+}
+}  // namespace
+
+void track_params(const std::uint8_t* data, std::size_t size) {
+  LoadOptions o;
+  o.track = "harmonic";
+  o.track_params = lines_of(data, size);
+  const LoadResult r = load_assembly(small_car(), o);
+  (void)r.diagnostics.text();
+}
+
+void set_overrides(const std::uint8_t* data, std::size_t size) {
+  LoadOptions o;
+  o.sets = lines_of(data, size);
+  const LoadResult r = load_assembly(small_car(), o);
   (void)r.diagnostics.text();
 }
 

@@ -24,5 +24,7 @@ void measured_csv(const std::uint8_t* data, std::size_t size);
 /// (The --set overrides of the command-line branch, LoadOptions::sets, take the
 /// same path once they exist: add them here.)
 void track_params(const std::uint8_t* data, std::size_t size);
+/// `--set dotted.path=value` lines (LoadOptions::sets) on the same small car.
+void set_overrides(const std::uint8_t* data, std::size_t size);
 
 }  // namespace railcar::fuzz

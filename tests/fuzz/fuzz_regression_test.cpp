@@ -56,5 +56,16 @@ TEST(FuzzRegressions, MeasuredCsvInputs) {
 
 TEST(FuzzRegressions, TrackParamInputs) { replay(inputs(kRegressions / "track_params"), &fuzz::track_params); }
 
+TEST(FuzzRegressions, SetOverrideInputs) {
+  replay(inputs(kRegressions / "set_overrides"), &fuzz::set_overrides);
+  // scripts/fuzz.sh's seeds, and malformed paths (no '=', empty segments, an unclosed quote, binary).
+  for (const std::string& seed : std::vector<std::string>{"body.ws.mass=1500\nparameters.KR=2e7", "connector.w.damping=1e4\nsolver.speed=9",
+                                 "initial_state.\"ws.vertical\"=-0.001", "body..mass=1", "=", "body.\"ws=1",
+                                 std::string("\0\xff.\x01=\x02", 6)}) {
+    SCOPED_TRACE(seed);
+    fuzz::set_overrides(reinterpret_cast<const std::uint8_t*>(seed.data()), seed.size());
+  }
+}
+
 }  // namespace
 }  // namespace railcar
