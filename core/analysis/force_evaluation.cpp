@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/kernel/force_kernel.hpp"
 
 namespace railcar {
@@ -10,19 +11,14 @@ ForceEvaluation::ForceEvaluation(const Model& m) : model(m), data(model), y_(2 *
   // The analyses edit this copy's parameters (switch_off, locked wedges), which
   // a compiled kernel has baked in: evaluate with the generic kernel, which
   // reads them (bit-identical to the compiled one on the same parameters).
-  model.compiled_kernel.reset();
+  detach_compiled_kernel(model);
   const int n = model.batch(ConnectorType::slider_friction).count;
   slider_fixed.assign(n, 0);
   slider_force.assign(n, 0.0);
   slider_memory.assign(n, 0.0);
 }
 
-double ForceEvaluation::coordinate(int c, const Eigen::VectorXd& q) const {
-  const CoordinateTable& ct = model.coords;
-  double s = 0.0;
-  for (int k = ct.start[c]; k < ct.start[c + 1]; ++k) s += ct.coeff[k] * q[ct.dof[k]];
-  return s;
-}
+double ForceEvaluation::coordinate(int c, const Eigen::VectorXd& q) const { return model.coords.value(c, q.data()); }
 
 Eigen::VectorXd ForceEvaluation::forces(const Eigen::VectorXd& qi, const Eigen::VectorXd& qdi) {
   const int nq = model.nq;

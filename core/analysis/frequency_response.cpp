@@ -101,10 +101,8 @@ std::string frequency_response_report(const Model& m, const FrequencyResponseTab
   const ConnectorBatch& w = m.batch(ConnectorType::wheel_rail_contact);
   if (w.count > 0) {
     const int c = w.coord[0];
-    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) {
-      const std::string& n = m.dof_names[m.coords.dof[k]];
-      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".roll") == 0) spacing = 2.0 * std::abs(m.coords.coeff[k]);
-    }
+    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
+      if (m.dof_names[m.coords.dof[k]].ends_with(".roll")) spacing = 2.0 * std::abs(m.coords.coeff[k]);
   }
   o << "  f [Hz]   |roll/crosslevel| [rad/m]  roll/crosslevel angle  phase [deg]   |bounce/vertical|  phase [deg]\n";
   for (size_t k = 0; k < t.frequency.size(); ++k) {

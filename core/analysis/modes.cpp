@@ -155,7 +155,7 @@ std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
                                 [](const auto& a, const auto& b) { return a.second < b.second; });
     std::string name = top->first;
     const std::vector<int>& mem = members[top->first];
-    if (name.size() > 5 && name.compare(name.size() - 5, 5, " sway") == 0) {
+    if (name.size() > 5 && name.ends_with(" sway")) {
       const std::string body = name.substr(0, name.size() - 5);
       int y = -1, r = -1;
       for (int j : mem) (kind_of(lin.dof_names[j]) == "lateral" ? y : r) = j;

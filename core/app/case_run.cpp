@@ -51,12 +51,8 @@ MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_t
   MetricsOptions o;
   o.aar_case = aar;
   o.settle_time_s = settle_time_s;
-  // On the generic kernel: the equilibrium solver evaluates forces on edited
-  // copies of the Model, which a compiled kernel (its parameters baked in)
-  // would not see; with one attached it returns zero wheel loads.
-  Model generic = m;
-  detach_compiled_kernel(generic);
-  o.statics = static_reference(generic);
+  // The equilibrium solver evaluates on its own generic-kernel copy (force_evaluation.hpp).
+  o.statics = static_reference(m);
   return o;
 }
 

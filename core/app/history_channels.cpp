@@ -7,20 +7,12 @@
 
 namespace railcar {
 
-namespace {
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // Translations are along z or y [m]; pitch, roll and the torsion twist are angles [rad].
 std::string dof_unit(const std::string& dof) {
   for (const char* angle : {".pitch", ".roll", ".torsion"})
-    if (ends_with(dof, angle)) return "rad";
+    if (dof.ends_with(angle)) return "rad";
   return "m";
 }
-
-}  // namespace
 
 double HistoryChannel::value(const std::vector<double>& y, const Data& d) const {
   switch (source) {

@@ -22,6 +22,10 @@ struct HistoryChannel {
   double value(const std::vector<double>& y, const Data& d) const;
 };
 
+/// The unit of a DOF by its name: "rad" for pitch, roll and torsion, else "m"
+/// (history columns and `plot`'s axis labels).
+std::string dof_unit(const std::string& dof);
+
 /// Every channel of the model, in the order above.
 std::vector<HistoryChannel> all_history_channels(const Model& m);
 

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "core/app/commands.hpp"
+#include "core/app/history_channels.hpp"
 #include "core/app/exit_codes.hpp"
 
 namespace railcar {
@@ -58,23 +59,17 @@ Table read_csv(const fs::path& file) {
   return t;
 }
 
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 /// The unit of a history or sweep column, from its name (docs/cli.md).
 std::string unit_of(const std::string& name) {
   if (name.rfind("force.", 0) == 0) return "N";
   if (name.rfind("rail.", 0) == 0) return "m";
-  const bool rate = ends_with(name, ".rate");
+  const bool rate = name.ends_with(".rate");
   const std::string dof = rate ? name.substr(0, name.size() - 5) : name;
-  for (const char* angle : {".pitch", ".roll", ".torsion"})
-    if (ends_with(dof, angle)) return rate ? "rad/s" : "rad";
-  if (dof.find('.') != std::string::npos) return rate ? "m/s" : "m";
+  if (dof.find('.') != std::string::npos) return dof_unit(dof) + (rate ? "/s" : "");
   // sweep.csv columns end in their unit.
   for (const auto& [tail, unit] : std::vector<std::pair<std::string, std::string>>{
            {"_rad", "rad"}, {"_deg", "deg"}, {"_m", "m"}, {"_N", "N"}, {"_s", "s"}, {"_over_static", "1 (ratio to static)"}})
-    if (ends_with(name, tail)) return unit;
+    if (name.ends_with(tail)) return unit;
   if (name.find("ratio") != std::string::npos) return "1 (ratio to static)";
   return "";
 }

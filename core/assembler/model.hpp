@@ -34,6 +34,13 @@ struct CoordinateTable {
   std::vector<int> dof;
   std::vector<double> coeff;
   std::vector<char> rated;  // per coordinate: some connector reads its rate
+
+  /// d_c at the full positions q (no rail input), outside the kernel's loops.
+  double value(int c, const double* q) const {
+    double s = 0.0;
+    for (int k = start[c]; k < start[c + 1]; ++k) s += coeff[k] * q[dof[k]];
+    return s;
+  }
 };
 
 /// What the force kernel reads beyond the connector batches, compiled once by

@@ -20,9 +20,7 @@ void project_integrated_memories(const Model& m, Data& d, const double* q) {
   const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
   for (int i = 0; i < b.count; ++i) {
     if (b.law[i] != static_cast<int>(SliderMemory::integrated)) continue;
-    const int c = b.coord[i];
-    double x = 0.0;
-    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) x += m.coords.coeff[k] * q[m.coords.dof[k]];
+    const double x = m.coords.value(b.coord[i], q);
     const double K = b.param[0][i], FC = b.param[1][i];
     double& s = d.slip[b.memory[i]];
     const double trial = K * (x + s);

@@ -183,7 +183,7 @@ void SetOverrides::apply_to_truck(toml::table& truck_root, const std::string& tr
   for (auto& o : overrides_) {
     if (o.applied || !in_trucks_too(o.section)) continue;
     const std::string& name = o.missing_name;
-    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    if (name.size() == suffix.size() || !name.ends_with(suffix)) continue;
     std::vector<std::string> path = o.path;
     const auto at = std::find(path.begin(), path.end(), o.section);
     *(at + 1) = name.substr(0, name.size() - suffix.size());

@@ -41,7 +41,7 @@ auto guarded(const std::string& who, F&& f) -> decltype(f()) {
 }
 
 bool looks_like_path(const std::string& s) {
-  return s.find('/') != std::string::npos || (s.size() > 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+  return s.find('/') != std::string::npos || (s.size() > 3 && s.ends_with(".so"));
 }
 
 }  // namespace

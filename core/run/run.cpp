@@ -26,12 +26,8 @@ std::vector<double> initial_state(const Model& m) {
 
 double total_weight(const Model& m) {
   double w = 0.0;
-  const std::string suffix = ".vertical";
-  for (int k = 0; k < m.nq; ++k) {
-    const std::string& n = m.dof_names[k];
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      w -= m.gravity_force[k];
-  }
+  for (int k = 0; k < m.nq; ++k)
+    if (m.dof_names[k].ends_with(".vertical")) w -= m.gravity_force[k];
   return w;
 }
 

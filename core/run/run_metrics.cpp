@@ -23,11 +23,8 @@ const std::vector<double>& forces(const Data& d, ConnectorType t) { return d.for
 /// always carries the bodies' vertical DOF, u_y never does (docs/assembly-format.md,
 /// point kinematics). The Model keeps no connector direction, so this is how we tell.
 bool is_vertical(const Model& m, int c) {
-  const std::string suffix = ".vertical";
-  for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) {
-    const std::string& n = m.dof_names[m.coords.dof[k]];
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) return true;
-  }
+  for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
+    if (m.dof_names[m.coords.dof[k]].ends_with(".vertical")) return true;
   return false;
 }
 
@@ -91,9 +88,7 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
   for (int i = 0; i < sb.count; ++i) s_.sidebearers.push_back({sb.names[i], 0.0});
 
   auto coordinate = [&](int c, const Eigen::VectorXd& q) {
-    Coordinate k{m.coords.start[c], m.coords.start[c + 1], 0.0};
-    for (int e = k.start; e < k.end; ++e) k.rest += m.coords.coeff[e] * q(m.coords.dof[e]);
-    return k;
+    return Coordinate{m.coords.start[c], m.coords.start[c + 1], m.coords.value(c, q.data())};
   };
   const Eigen::VectorXd rest_q = st.q.empty() ? m.q0 : Eigen::Map<const Eigen::VectorXd>(st.q.data(), m.nq).eval();
   const ConnectorBatch& cp = m.batch(ConnectorType::centreplate);

@@ -55,7 +55,7 @@ TEST_P(Layouts, AssemblesRestsAndRunsOneSecond) {
       int wheels_on_axle = 0;
       for (const auto& c : eq.connectors)
         if (c.type == "wheel_rail_contact" && c.name.rfind(axle, 0) == 0 &&
-            c.name.compare(c.name.size() - truck.size(), truck.size(), truck) == 0)
+            c.name.ends_with(truck))
           f += c.force, ++wheels_on_axle;
       EXPECT_EQ(wheels_on_axle, 2);
       EXPECT_NEAR(f, total_weight(*m) / 4.0, 1e-6 * total_weight(*m)) << axle << truck;
