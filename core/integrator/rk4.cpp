@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "components/connectors/slider_friction.hpp"
+#include "core/integrator/wide_loop.hpp"
 #include "core/kernel/force_kernel.hpp"
 
 namespace railcar {
@@ -28,6 +29,26 @@ void project_integrated_memories(const Model& m, Data& d, const double* q) {
   }
 }
 
+/// yt = y + (h k) / 2, written x * 0.5 (the same correctly rounded value for
+/// every double, a power-of-two scaling) instead of RK4SYS's x / 2, whose
+/// division costs more than the rest of the update.
+RAILCAR_WIDE_LOOP void half_stage(double* __restrict yt, const double* __restrict y, const double* __restrict k,
+                                  double h, int n) {
+  for (int i = 0; i < n; ++i) yt[i] = y[i] + (h * k[i]) * 0.5;
+}
+
+/// yt = y + h k.
+RAILCAR_WIDE_LOOP void full_stage(double* __restrict yt, const double* __restrict y, const double* __restrict k,
+                                  double h, int n) {
+  for (int i = 0; i < n; ++i) yt[i] = y[i] + (h * k[i]);
+}
+
+/// y = y + h (k1 + 2 (k2 + k3) + k4) / 6, RK4SYS's order (eq. 4.3.1).
+RAILCAR_WIDE_LOOP void combine(double* __restrict y, const double* __restrict a, const double* __restrict b,
+                               const double* __restrict c, const double* __restrict e, double h, int n) {
+  for (int i = 0; i < n; ++i) y[i] = y[i] + h * (a[i] + 2.0 * (b[i] + c[i]) + e[i]) / 6.0;
+}
+
 }  // namespace
 
 void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, double h, bool first_call) {
@@ -49,33 +70,25 @@ void Rk4::step(const Model& m, Data& d, RailInput& rail, double& t, double* y, d
     s0.resize(ns), r1.resize(ns), r2.resize(ns), r3.resize(ns);
     for (int j = 0; j < ns; ++j) s0[j] = d.slip[slots[j]];
   }
-  // Distinct arrays (restrict): the stage updates vectorise. Same operations and
-  // order as RK4SYS (eq. 4.3.1), except that x / 2 is computed as x * 0.5: the
-  // same correctly rounded value for every double (a power-of-two scaling), without
-  // the divisions, which cost more than the rest of each stage update.
-  double* __restrict yt = ytemp.data();
-  double* __restrict y_ = y;
-  const double* __restrict a = k1.data();
-  const double* __restrict b = k2.data();
-  const double* __restrict c = k3.data();
-  const double* __restrict e = k4.data();
-  derivative(m, d, y_, k1.data());
+  // Same operations and order as RK4SYS (eq. 4.3.1), except x / 2 computed as
+  // x * 0.5 (half_stage).
+  derivative(m, d, y, k1.data());
   for (int j = 0; j < ns; ++j) r1[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r1[j]) * 0.5;
-  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * a[i]) * 0.5;
+  half_stage(ytemp.data(), y, k1.data(), h, n);
   const double thalf = t + h * 0.5;
   rail.update(thalf, false, d.rail_z.data(), d.rail_zd.data());  // stage 2
-  derivative(m, d, yt, k2.data());
+  derivative(m, d, ytemp.data(), k2.data());
   for (int j = 0; j < ns; ++j) r2[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r2[j]) * 0.5;
-  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * b[i]) * 0.5;
-  derivative(m, d, yt, k3.data());  // stage 3 reuses stage 2's rail
+  half_stage(ytemp.data(), y, k2.data(), h, n);
+  derivative(m, d, ytemp.data(), k3.data());  // stage 3 reuses stage 2's rail
   for (int j = 0; j < ns; ++j) r3[j] = d.slip_rate[slots[j]], d.slip[slots[j]] = s0[j] + (h * r3[j]);
-  for (int i = 0; i < n; ++i) yt[i] = y_[i] + (h * c[i]);
+  full_stage(ytemp.data(), y, k3.data(), h, n);
   t = t + h;
   rail.update(t, false, d.rail_z.data(), d.rail_zd.data());  // stage 4
-  derivative(m, d, yt, k4.data());
+  derivative(m, d, ytemp.data(), k4.data());
   for (int j = 0; j < ns; ++j)
     d.slip[slots[j]] = s0[j] + h * (r1[j] + 2.0 * (r2[j] + r3[j]) + d.slip_rate[slots[j]]) / 6.0;
-  for (int i = 0; i < n; ++i) y_[i] = y_[i] + h * (a[i] + 2.0 * (b[i] + c[i]) + e[i]) / 6.0;
+  combine(y, k1.data(), k2.data(), k3.data(), k4.data(), h, n);
   commit_step(m, d, y);
 }
 

@@ -2,13 +2,16 @@
 
 #include <chrono>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <string>
 
 #include "core/analysis/step_stability.hpp"
 #include "core/integrator/rk4.hpp"
+#include "core/integrator/wide_loop.hpp"
 
 namespace railcar {
 
@@ -55,6 +58,48 @@ bool restored(const Model& m, int k) {
     if (m.coords.dof[i] == k && m.coords.coeff[i] != 0.0) return true;
   // A constrained DOF moves with the DOFs it depends on.
   return std::find(m.dep_full.begin(), m.dep_full.end(), k) != m.dep_full.end();
+}
+
+/// One pass over the states after a step: is every |y - y0| within its bound
+/// (and no state NaN), and does some |y - y0| reach its |YMAX| so far? The
+/// comparisons are done on the bit patterns, so that the loop vectorises (GCC
+/// 12 does not vectorise a reduction over a double comparison): for doubles
+/// >= 0, and NaN with its sign cleared, the order of the bit patterns as signed
+/// 64-bit integers is the order of the values, with NaN above +infinity, and
+/// every pattern is below 2^63, so a difference of two of them does not
+/// overflow. bits(bound) - bits(|dy|) is negative exactly when |dy| > bound or
+/// dy is NaN; bits(|YMAX|) - bits(|dy|) - 1 is negative exactly when |dy| >=
+/// |YMAX|; the OR of the differences keeps any sign bit. (The bounds are > 0:
+/// RunSettings.) The update pass below runs only on the steps where some state
+/// reaches its YMAX (83 % of the listing car's first 2 s from Y0, fewer once a
+/// run has settled: tests/framework/run_step_checks_test.cpp).
+struct StepCheck {
+  bool within_bounds, new_ymax;
+};
+RAILCAR_WIDE_LOOP StepCheck check_step(const double* __restrict y, const double* __restrict y0,
+                                       const double* __restrict bound, const double* __restrict ymax_abs, int n) {
+  std::int64_t out_of_bounds = 0, reaches_ymax = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::int64_t magnitude = std::bit_cast<std::int64_t>(y[i] - y0[i]) & INT64_MAX;  // |dy|
+    out_of_bounds |= std::bit_cast<std::int64_t>(bound[i]) - magnitude;
+    reaches_ymax |= std::bit_cast<std::int64_t>(ymax_abs[i]) - magnitude - 1;
+  }
+  return {out_of_bounds >= 0, reaches_ymax < 0};
+}
+
+/// The listing's YMAX/TMAX: the deviation from Y0 of largest magnitude and its
+/// time, the later one on a tie (`>=`, as the listing's MAIN). Selects instead
+/// of branching, so that it vectorises; ymax_abs[i] = |ymax[i]|.
+RAILCAR_WIDE_LOOP void update_ymax(const double* __restrict y, const double* __restrict y0, double t, int n,
+                                   double* __restrict ymax, double* __restrict ymax_abs, double* __restrict tmax) {
+  for (int i = 0; i < n; ++i) {
+    const double dy = y[i] - y0[i], e = std::abs(dy);
+    const double old = ymax[i], old_abs = ymax_abs[i], old_t = tmax[i];  // loaded first: if-converted
+    const bool larger = __builtin_isgreaterequal(e, old_abs);  // `>=` without the trap on NaN: vectorises
+    ymax[i] = larger ? dy : old;
+    ymax_abs[i] = larger ? e : old_abs;
+    tmax[i] = larger ? t : old_t;
+  }
 }
 
 }  // namespace
@@ -106,17 +151,20 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
   out.wheel_force_max.assign(wheel.size(), -std::numeric_limits<double>::infinity());
   out.wheel_force_min.assign(wheel.size(), std::numeric_limits<double>::infinity());
   // Per-state bound on |y - y0| (rates start at 0): one branch-free pass over
-  // the 2 nq states after each step, beside the YMAX pass (a few ns against the
-  // ~350 ns of an RK4 step). NaN fails the `<=` and is caught by the same test.
+  // the 2 nq states after each step, then the YMAX pass, both written so that
+  // they vectorise (no early exit, no branch per state: with a branch, the two
+  // passes cost a fifth of a 5 s run on a profile). NaN fails the `<=` and is
+  // caught by the same test.
   std::vector<double> bound(n, s.max_displacement);
   for (int i = m.nq; i < n; ++i) bound[i] = s.max_rate;
+  // |YMAX| per state, kept beside YMAX so the pass does not recompute it.
+  std::vector<double> ymax_abs(n, 0.0);
   double t = 0.0, t_new = t + s.step;
   while (t_new <= s.duration) {
     const double t_done = t;  // rk4.step advances t
     rk4.step(m, d, rail, t, y.data(), s.step, out.steps == 0);
-    bool sane = true;
-    for (int i = 0; i < n; ++i) sane &= std::abs(y[i] - y0[i]) <= bound[i];
-    if (!sane) {
+    const StepCheck check = check_step(y.data(), y0.data(), bound.data(), ymax_abs.data(), n);
+    if (!check.within_bounds) {
       // Name the worst state: a non-finite one, else the largest excess over its bound.
       int worst = 0;
       double excess = -1.0;
@@ -131,11 +179,7 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
       break;
     }
     ++out.steps;
-    for (int i = 0; i < n; ++i)
-      if (std::abs(y[i] - y0[i]) >= std::abs(out.ymax[i])) {
-        out.ymax[i] = y[i] - y0[i];
-        out.tmax[i] = t_new;
-      }
+    if (check.new_ymax) update_ymax(y.data(), y0.data(), t_new, n, out.ymax.data(), ymax_abs.data(), out.tmax.data());
     for (size_t w = 0; w < wheel.size(); ++w) {
       out.wheel_force_max[w] = std::max(out.wheel_force_max[w], wheel[w]);
       out.wheel_force_min[w] = std::min(out.wheel_force_min[w], wheel[w]);

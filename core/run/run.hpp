@@ -27,6 +27,7 @@ struct RunSettings {
   /// (docs/robustness.md): |q - q0| over max_displacement [m or rad] (the
   /// kinematics are small-angle: beyond 1 m or 1 rad the model means nothing),
   /// |qd| over max_rate [m/s or rad/s] (faster than any train), or any NaN/inf.
+  /// Both must be > 0 (run.cpp compares them with |y - y0| as bit patterns).
   double max_displacement = 1.0, max_rate = 100.0;
 };
 
