@@ -25,6 +25,8 @@ ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector
   if (axle_x_.empty()) throw std::invalid_argument("the car has no axle on the rails (no wheel_rail_contact)");
   if (!(speed_ > 0)) throw std::invalid_argument("speed must be > 0 m/s");
   for (double x : axle_x_) behind_.push_back(axle_x_.front() - x);
+  s_.resize(axle_x_.size());
+  points_.resize(axle_x_.size());
   if (!listing_) return;
   // The listing samples every DT = H/2; its NUMs are INT(TLAG / DT), TLAG = lag / VEL.
   const double DT = step_ / 2.0;
@@ -59,8 +61,11 @@ void ProfileRail::update(double t, bool first_call, double* z, double* zd) {
       }
       return;
     }
+    // Every axle in one call (RailProfile::sample): one virtual call per update.
+    for (int i = 0; i < n; ++i) s_[i] = s0_ + speed_ * t - behind_[i];
+    profile_->sample(s_.data(), n, points_.data());
     for (int i = 0; i < n; ++i) {
-      const RailPoint p = profile_->at(s0_ + speed_ * t - behind_[i]);
+      const RailPoint& p = points_[i];
       z[2 * i] = p.right_z, zd[2 * i] = speed_ * p.right_slope;
       z[2 * i + 1] = p.left_z, zd[2 * i + 1] = speed_ * p.left_slope;
     }

@@ -56,6 +56,8 @@ class ProfileRail : public RailInput {
   bool listing_;
   std::string label_;
   std::vector<long> k_, k0_;
+  std::vector<double> s_;         // update's scratch: each axle's distance s_i(t)
+  std::vector<RailPoint> points_; // and its rails
 };
 
 /// s_0 for a rail spec and axle layout: spec.start_distance or x_lead - x_rear.

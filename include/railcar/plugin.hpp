@@ -33,7 +33,8 @@
 namespace railcar::plugin {
 
 /// Version 1: the first plugin ABI (railcar 0.1).
-inline constexpr std::uint32_t kAbiVersion = 1;
+/// Version 2: RailProfile::sample, all axles in one call (a new virtual function).
+inline constexpr std::uint32_t kAbiVersion = 2;
 
 /// The alias names (fixed: the host looks them up by these strings).
 inline constexpr const char* kAbiVersionAlias = "railcar_plugin_abi_version";

@@ -21,6 +21,13 @@ class RailProfile {
   virtual ~RailProfile() = default;
   /// The rails at distance s [m] from the start of the profile.
   virtual RailPoint at(double s) const = 0;
+  /// The rails at n distances at once: out[i] = at(s[i]), bit for bit. The
+  /// host samples every axle with one call per rail update (twice per RK4
+  /// step), so a generator that overrides this saves a virtual call per axle
+  /// and can share work between the axles (fra_psd). Added in ABI version 2.
+  virtual void sample(const double* s, int n, RailPoint* out) const {
+    for (int i = 0; i < n; ++i) out[i] = at(s[i]);
+  }
   /// The range of s over which the profile is defined [m]; outside it `at`
   /// may throw std::out_of_range. Generators defined everywhere keep the defaults.
   virtual double first_s() const { return -std::numeric_limits<double>::infinity(); }

@@ -278,7 +278,8 @@ TEST(PluginRun, EveryLoadingFailureExitsWithStatusTwoAndAMessage) {
   expect_failure(railcar("run " + car_file("load_no_alias", "[plugins]\nload = [\"no_alias\"]\n")),
                  "not a railcar plugin");
   expect_failure(railcar("run " + car_file("load_abi", "[plugins]\nload = [\"bad_abi\"]\n")),
-                 "plugin ABI version 999, but this railcar needs ABI version 1");
+                 "plugin ABI version 999, but this railcar needs ABI version " +
+                     std::to_string(railcar::plugin::kAbiVersion));
   expect_failure(railcar("run " + car_file("load_dup", "[plugins]\nload = [\"dup_a\", \"dup_b\"]\n")),
                  "load_dup.toml:5:18: error: plugins: plugin 'dup_b' 0.1 (" + kBad +
                      "/dup_b.so): track generator 'dup' collides with track generator 'dup' (plugin 'dup_a' 0.1, " +
