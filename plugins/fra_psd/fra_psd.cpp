@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -117,65 +118,99 @@ FraPsdTrack::FraPsdTrack(const FraPsdOptions& o) : o_(o) {
   if (!o.crosslevel)
     for (auto& l : crosslevel_) l.amplitude = 0;
 
-  // Tabulate value and slope at s_j = j h by inverse FFT:
-  //   sum_k a_k cos(Omega_k s_j + phi_k) = Re sum_k a_k e^{i phi_k} e^{2 pi i j k / M}.
+  // Tabulate value and slope at s_j = j h by inverse FFT. A real cosine sum is
+  // the transform of a Hermitian spectrum,
+  //   sum_k a_k cos(Omega_k s_j + phi_k) = sum_k (C_k e^{2 pi i j k / M} + conj(C_k) e^{-2 pi i j k / M}),
+  // C_k = a_k e^{i phi_k} / 2 (line k at bin k, its conjugate at bin M - k;
+  // k < M / 2, the band being below the table's Nyquist wavenumber), so a
+  // signal's value and slope come out of one complex transform as its real
+  // and imaginary parts. One transform per signal, so that switching one
+  // signal off leaves the other's tables unchanged bit for bit.
   Eigen::FFT<double> fft;
   fft.SetFlag(Eigen::FFT<double>::Unscaled);
   auto tabulate = [&](const std::vector<SpectralLine>& lines, std::vector<double>& z, std::vector<double>& d) {
-    std::vector<std::complex<double>> cz(M_), cd(M_), out;
+    std::vector<std::complex<double>> spectrum(M_), out;
+    const std::complex<double> i(0.0, 1.0);
     for (const auto& l : lines) {
       const auto k = static_cast<std::size_t>(std::lround(l.omega / dW));
-      const std::complex<double> c = std::polar(l.amplitude, l.phase);
-      cz[k] = c;
-      cd[k] = std::complex<double>(0.0, l.omega) * c;  // d/ds of e^{i Omega s}
+      const std::complex<double> C = 0.5 * std::polar(l.amplitude, l.phase);
+      const std::complex<double> D = std::complex<double>(0.0, l.omega) * C;  // d/ds of e^{i Omega s}
+      spectrum[k] += C + i * D;                                // value + i slope
+      spectrum[M_ - k] += std::conj(C) + i * std::conj(D);
     }
-    z.resize(M_ + 1);
-    d.resize(M_ + 1);
-    fft.inv(out, cz);
-    for (std::size_t j = 0; j < M_; ++j) z[j] = out[j].real();
-    fft.inv(out, cd);
-    for (std::size_t j = 0; j < M_; ++j) d[j] = out[j].real();
-    z[M_] = z[0];
-    d[M_] = d[0];
+    fft.inv(out, spectrum);
+    z.resize(M_ + 1), d.resize(M_ + 1);
+    for (std::size_t j = 0; j < M_; ++j) z[j] = out[j].real(), d[j] = out[j].imag();
+    z[M_] = z[0], d[M_] = d[0];
   };
-  tabulate(vertical_, zv_, dv_);
-  tabulate(crosslevel_, zc_, dc_);
-  nodes_.resize(4 * (M_ + 1));
-  for (std::size_t j = 0; j <= M_; ++j) {
-    nodes_[4 * j] = zv_[j];
-    nodes_[4 * j + 1] = dv_[j];
-    nodes_[4 * j + 2] = zc_[j];
-    nodes_[4 * j + 3] = dc_[j];
+  std::vector<double> dv, dc;
+  tabulate(vertical_, zv_, dv);
+  tabulate(crosslevel_, zc_, dc);
+
+  // Each cell's cubic Hermite interpolant in powers of t = s / h - j, for the
+  // rails (z_left = v - c/2, z_right = v + c/2): the same cubic as the Hermite
+  // basis form, evaluated by Horner with a third of the operations. Per cell
+  // 8 doubles, one cache line: c_0..c_3 of the left and the right rail.
+  cells_.resize(8 * M_);
+  for (std::size_t j = 0; j < M_; ++j) {
+    auto cubic = [&](const std::vector<double>& z, const std::vector<double>& d, double* c) {
+      const double z0 = z[j], z1 = z[j + 1], hd0 = h * d[j], hd1 = h * d[j + 1];
+      c[0] = z0;
+      c[1] = hd0;
+      c[2] = 3.0 * (z1 - z0) - (2.0 * hd0 + hd1);
+      c[3] = 2.0 * (z0 - z1) + (hd0 + hd1);
+    };
+    double v[4], c[4];
+    cubic(zv_, dv, v);
+    cubic(zc_, dc, c);
+    double* cell = &cells_[8 * j];
+    for (int p = 0; p < 4; ++p) {
+      cell[2 * p] = v[p] - 0.5 * c[p];      // left
+      cell[2 * p + 1] = v[p] + 0.5 * c[p];  // right
+    }
   }
 }
 
-RailPoint FraPsdTrack::at(double s) const {
-  // Cubic Hermite on the cell [j h, (j+1) h]; periodic in s.
-  const double h = o_.grid_step;
-  double u = s * inv_h_;
-  const double Md = static_cast<double>(M_);
+namespace {
+
+using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+
+// The rails at s from the cell table (FraPsdTrack::cells_): inline, so that
+// sample() runs it for every axle without a call.
+inline RailPoint evaluate(const double* cells, std::size_t M, double inv_h, double inv_M, double s) {
+  double u = s * inv_h;
+  const double Md = static_cast<double>(M);
   // Within the first period (every s of an ordinary run) floor(u / M) is 0 and
   // the reduction would subtract 0: skip its dependent chain.
-  if (!(u >= 0.0 && u < Md)) u -= Md * std::floor(u * inv_M_);
-  auto j = static_cast<std::size_t>(u);
-  if (j >= M_) j = M_ - 1;  // u rounded up to M
+  if (!(u >= 0.0 && u < Md)) u -= Md * std::floor(u * inv_M);
+  // 0 <= u <= M here: a signed conversion, which needs no unsigned fix-up.
+  auto j = static_cast<long>(u);
+  if (j >= static_cast<long>(M)) j = static_cast<long>(M) - 1;  // u rounded up to M
   const double t = u - static_cast<double>(j);
-  const double t2 = t * t, omt = 1.0 - t;
-  const double h00 = (1.0 + 2.0 * t) * omt * omt, h10 = t * omt * omt, h01 = t2 * (3.0 - 2.0 * t),
-               h11 = t2 * (t - 1.0);
-  const double g00 = 6.0 * t2 - 6.0 * t, g10 = 3.0 * t2 - 4.0 * t + 1.0, g01 = -g00, g11 = 3.0 * t2 - 2.0 * t;
-  const double* a = &nodes_[4 * j];  // node j: zv, dv, zc, dc; node j + 1 follows
-  const double* b = a + 4;
-  auto value = [&](int z, int d) { return h00 * a[z] + h10 * h * a[d] + h01 * b[z] + h11 * h * b[d]; };
-  auto slope = [&](int z, int d) { return (g00 * a[z] + g01 * b[z]) * inv_h_ + g10 * a[d] + g11 * b[d]; };
-  const double v = value(0, 1), vd = slope(0, 1);
-  const double c = value(2, 3), cd = slope(2, 3);
+  const double* c = cells + 8 * j;  // c_p of the left rail at 2 p, of the right at 2 p + 1
+  // z = c0 + t (c1 + t (c2 + t c3)); dz/ds = (c1 + t (2 c2 + 3 c3 t)) / h, for
+  // both rails at once: their coefficients are adjacent, so each c_p is one
+  // 2-wide vector, lane 0 the left rail and lane 1 the right (GCC's and
+  // Clang's vector extension; the same operations in the same order per lane).
+  Pair c0, c1, c2, c3;
+  std::memcpy(&c0, c, sizeof c0);
+  std::memcpy(&c1, c + 2, sizeof c1);
+  std::memcpy(&c2, c + 4, sizeof c2);
+  std::memcpy(&c3, c + 6, sizeof c3);
+  const Pair z = c0 + t * (c1 + t * (c2 + t * c3));
+  const Pair slope = (c1 + t * (2.0 * c2 + 3.0 * c3 * t)) * inv_h;
   RailPoint p;
-  p.left_z = v - 0.5 * c;
-  p.left_slope = vd - 0.5 * cd;
-  p.right_z = v + 0.5 * c;
-  p.right_slope = vd + 0.5 * cd;
+  p.left_z = z[0], p.left_slope = slope[0];
+  p.right_z = z[1], p.right_slope = slope[1];
   return p;
+}
+
+}  // namespace
+
+RailPoint FraPsdTrack::at(double s) const { return evaluate(cells_.data(), M_, inv_h_, inv_M_, s); }
+
+void FraPsdTrack::sample(const double* s, int n, RailPoint* out) const {
+  for (int i = 0; i < n; ++i) out[i] = evaluate(cells_.data(), M_, inv_h_, inv_M_, s[i]);
 }
 
 }  // namespace railcar::fra_psd

@@ -62,6 +62,8 @@ class FraPsdTrack : public RailProfile {
   /// Cubic Hermite interpolation of the tabulated v, c and their exact slopes;
   /// periodic with period() (defined for every s).
   RailPoint at(double s) const override;
+  /// at() for every s[i], inlined (the run's call, once per update for all axles).
+  void sample(const double* s, int n, RailPoint* out) const override;
 
   const FraPsdOptions& options() const { return o_; }
   /// Lines on the uniform grid Omega_k = k * line_spacing(), bins clipped to the band.
@@ -80,12 +82,13 @@ class FraPsdTrack : public RailProfile {
   std::size_t M_ = 0;
   double inv_h_ = 0, inv_M_ = 0;  // 1/h and 1/M: at() runs 8 times a step; divisions are slow
   std::vector<SpectralLine> vertical_, crosslevel_;
-  // Tables of M+1 values (the last repeats the first): value and slope.
-  std::vector<double> zv_, dv_, zc_, dc_;
-  // The same four tables interleaved by node (zv, dv, zc, dc of node j at 4 j),
-  // so that one at() reads one or two cache lines: each axle walks its own
-  // part of the table and at() is called 8 times per step.
-  std::vector<double> nodes_;
+  // Tables of M+1 values (the last repeats the first), for tests and diagnostics.
+  std::vector<double> zv_, zc_;
+  // Cell j's interpolant in powers of t = s / h - j, rails interleaved: c_p of
+  // the left rail at 8 j + 2 p, of the right at 8 j + 2 p + 1 (64 bytes a
+  // cell: at() reads one or two cache lines, and each axle stays in one cell
+  // for h / (V H / 2) calls, about 140 at 7 m/s).
+  std::vector<double> cells_;
 };
 
 }  // namespace railcar::fra_psd

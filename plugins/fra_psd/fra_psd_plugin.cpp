@@ -24,7 +24,7 @@ plugin::Manifest manifest() {
   const std::vector<std::string> yes_no = {"true", "false"};
   plugin::TrackGenerator g;
   g.name = "fra_psd";
-  g.version = "1.0";
+  g.version = "1.1";  // 1.1: cells in power form, one FFT per signal (the same profile to rounding)
   g.schema = {"fra_psd", ComponentKind::track_generator,
               "FRA track classes 1-6, vertical profile and crosslevel, from the one-sided Hamid and Yang PSDs "
               "in m^2/(rad/m) with safety factor k, as a sum of cosines with seeded random phases over "

@@ -159,6 +159,52 @@ TEST(FraPsd, InterpolationMatchesTheDirectCosineSumWithinTheHermiteBound) {
   RecordProperty("vertical_bound_m", std::to_string(ev));
 }
 
+TEST(FraPsd, AtNodesTheRailsAreTheTabulatedValuesExactly) {
+  // t = 0 in a cell: the power form's value is its c_0, the rail's table value
+  // z = v -+ c/2 at that node, bit for bit; at the far end of the cell (t -> 1)
+  // the cubic reaches the next node's value to rounding (c_0 + c_1 + c_2 + c_3
+  // = z_1 in exact arithmetic; 1e-15 m against values of ~1e-2 m: a few ulps).
+  FraPsdOptions o;
+  o.repeat_length = 1000.0;
+  o.seed = 11;
+  o.grid_step = 1.0 / 16.0;  // a power of two: s = j h and s / h are exact, so t is exactly 0 at a node
+  const FraPsdTrack t(o);
+  const auto& v = t.vertical_table();
+  const auto& c = t.crosslevel_table();
+  const double h = o.grid_step;
+  for (std::size_t j : {std::size_t{0}, std::size_t{1}, std::size_t{777}, v.size() - 2}) {
+    const auto p = t.at(static_cast<double>(j) * h);
+    EXPECT_EQ(p.left_z, v[j] - 0.5 * c[j]) << "node " << j;
+    EXPECT_EQ(p.right_z, v[j] + 0.5 * c[j]) << "node " << j;
+    const auto q = t.at(std::nextafter(static_cast<double>(j + 1) * h, 0.0));  // the end of cell j
+    EXPECT_NEAR(q.left_z, v[j + 1] - 0.5 * c[j + 1], 1e-15) << "node " << j + 1;
+    EXPECT_NEAR(q.right_z, v[j + 1] + 0.5 * c[j + 1], 1e-15) << "node " << j + 1;
+  }
+}
+
+TEST(FraPsd, SamplingManyDistancesAtOnceGivesTheBitsOfAt) {
+  // RailProfile::sample (the run's call, every axle at once) against at(),
+  // over the first period, beyond it and before 0 (the periodic reduction).
+  FraPsdOptions o;
+  o.repeat_length = 1000.0;
+  const FraPsdTrack t(o);
+  std::vector<double> s;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pick(-1.5 * t.period(), 2.5 * t.period());
+  for (int i = 0; i < 200; ++i) s.push_back(pick(rng));
+  s.push_back(0.0);
+  s.push_back(t.period());
+  std::vector<railcar::RailPoint> out(s.size());
+  t.sample(s.data(), static_cast<int>(s.size()), out.data());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto p = t.at(s[i]);
+    EXPECT_EQ(out[i].left_z, p.left_z) << "s = " << s[i];
+    EXPECT_EQ(out[i].right_z, p.right_z) << "s = " << s[i];
+    EXPECT_EQ(out[i].left_slope, p.left_slope) << "s = " << s[i];
+    EXPECT_EQ(out[i].right_slope, p.right_slope) << "s = " << s[i];
+  }
+}
+
 struct WelchCase {
   int track_class;
   bool vertical;
