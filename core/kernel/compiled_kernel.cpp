@@ -143,14 +143,46 @@ std::shared_ptr<const CompiledKernel> load(const fs::path& so) {
   return k;
 }
 
+/// The CPU this process runs on, as /proc/cpuinfo describes its first
+/// processor (vendor, model and feature flags), or "" where that cannot be
+/// read (then the kernel is built for the baseline, below).
+std::string cpu_identity() {
+#if defined(__x86_64__) && defined(__linux__)
+  std::ifstream in("/proc/cpuinfo");
+  std::string id;
+  for (std::string line; std::getline(in, line) && !line.empty();)
+    if (line.starts_with("vendor_id") || line.starts_with("model name") || line.starts_with("flags"))
+      id += line + "\n";
+  return id;
+#else
+  return "";
+#endif
+}
+
 /// Finds m's kernel in the cache or compiles it there; throws on any failure.
 std::shared_ptr<const CompiledKernel> build(const Model& m) {
   const std::vector<std::string> cxx = compiler_command();
+  std::vector<std::string> flags(std::begin(kFlags), std::end(kFlags));
+  // The kernel is compiled on the machine that runs it, so it may use every
+  // instruction set of this CPU: -march=native (AVX's three-operand encodings
+  // take a fifth of the listing car's derivative instructions away; the
+  // results are the same bits, -ffp-contract=off keeping FMA out). The cache
+  // key then includes the CPU, so that a cache folder shared by machines never
+  // gives one a kernel with instructions its CPU lacks. RAILCAR_KERNEL_PORTABLE
+  // (any value) builds for the baseline instead.
+  const std::string cpu = env("RAILCAR_KERNEL_PORTABLE").empty() ? cpu_identity() : "";
+  if (!cpu.empty()) flags.push_back("-march=native");
   std::string command;
   for (const auto& w : cxx) command += w + " ";
-  for (const char* f : kFlags) command += std::string(f) + " ";
-  // The cached source records the command, so another compiler or other flags give another file.
-  const std::string content = "// " + command + "\n" + generate_kernel_source(m);
+  for (const auto& f : flags) command += f + " ";
+  // The cached source records the command (and the CPU when the flags depend
+  // on it), so another compiler, other flags or another CPU give another file.
+  std::string content = "// " + command + "\n";
+  if (!cpu.empty()) {
+    std::istringstream lines(cpu);
+    for (std::string line; std::getline(lines, line);) content += "// cpu: " + line + "\n";
+  }
+  content += generate_kernel_source(m);
   const fs::path dir = cache_dir();
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(content));
@@ -179,7 +211,7 @@ std::shared_ptr<const CompiledKernel> build(const Model& m) {
     try {
       write_text(tmp_src, content);
       std::vector<std::string> argv = cxx;
-      argv.insert(argv.end(), std::begin(kFlags), std::end(kFlags));
+      argv.insert(argv.end(), flags.begin(), flags.end());
       argv.insert(argv.end(), {"-o", tmp_so.string(), tmp_src.string()});
       run_compiler(argv, log);
       // The library first, then its source: a matching source always has its library.

@@ -165,9 +165,12 @@ class Generator {
     o_ << "  {  // " << comment(b.names[i]) << "\n"
        << "    const double s_old = slip[" << s << "];\n"
        << "    const double trial = " << K << " * (" << x(c) << " + s_old);\n"
-       << "    const double direction = (" << v(c) << " > 0.0) ? 1.0 : -1.0;\n"
-       << "    const double s = (__builtin_fabs(trial) < " << FC << ") ? s_old : ((direction * " << FC << ") / " << K
-       << ") - " << x(c) << ";\n"
+       // (direction * F_C) / K with direction = +-1 is +-(F_C / K) bit for bit
+       // (rounding is symmetric in sign), so the quotient is folded here: no
+       // division on the sliding path, the same bits as the generic kernel.
+       << "    const double s = (__builtin_fabs(trial) < " << FC << ") ? s_old : (((" << v(c) << " > 0.0) ? "
+       << lit(b.param[1][i] / b.param[0][i]) << " : " << lit(-(b.param[1][i] / b.param[0][i])) << ") - " << x(c)
+       << ");\n"
        << "    const double F = " << K << " * (" << x(c) << " + s);\n"
        << "    " << target << "[" << s << "] = s;\n"
        << "    out" << type(ConnectorType::slider_friction) << "[" << i << "] = F;\n";
