@@ -358,5 +358,48 @@ TEST(CompiledKernelCache, TheSecondAttachLoadsTheCachedLibrary) {
   EXPECT_NE(generate_kernel_source(c), generate_kernel_source(l));
 }
 
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(CompiledKernelCache, ANativeKernelIsKeyedByTheCpuAndThePortableOneIsNot) {
+  // -march=native only with the CPU in the cached source (so in its hash):
+  // a cache folder shared by two machines gives each its own kernel.
+  // RAILCAR_KERNEL_PORTABLE builds for the baseline, under another name.
+  const fs::path dir = empty_cache("native");
+  const ScopedEnv cache("RAILCAR_CACHE_DIR", dir.string());
+  Model native = assemble_car({"listing_car.toml", "exact"});
+  ASSERT_TRUE(attach_compiled_kernel(native));
+  const std::string src = read_all(fs::path(native.compiled_kernel->file).replace_extension(".cpp"));
+  const std::string command = src.substr(0, src.find('\n'));
+  std::ifstream cpuinfo("/proc/cpuinfo");
+#if defined(__x86_64__) && defined(__linux__)
+  ASSERT_TRUE(cpuinfo) << "this test expects /proc/cpuinfo on x86-64 Linux";
+  EXPECT_NE(command.find("-march=native"), std::string::npos) << command;
+  EXPECT_NE(src.find("\n// cpu: model name"), std::string::npos) << "the CPU is not in the cached source";
+#else
+  EXPECT_EQ(command.find("-march=native"), std::string::npos) << command;
+#endif
+  const ScopedEnv portable("RAILCAR_KERNEL_PORTABLE", "1");
+  Model baseline = assemble_car({"listing_car.toml", "exact"});
+  ASSERT_TRUE(attach_compiled_kernel(baseline));
+  const std::string base_src = read_all(fs::path(baseline.compiled_kernel->file).replace_extension(".cpp"));
+  EXPECT_EQ(base_src.substr(0, base_src.find('\n')).find("-march=native"), std::string::npos);
+  EXPECT_EQ(base_src.find("// cpu: "), std::string::npos);
+#if defined(__x86_64__) && defined(__linux__)
+  EXPECT_NE(baseline.compiled_kernel->file, native.compiled_kernel->file);
+#endif
+  // The two give the same bits (no contraction into FMA in either).
+  const std::vector<double> y = initial_state(native);
+  Data dn(native), db(baseline);
+  std::vector<double> fn(y.size()), fb(y.size());
+  derivative(native, dn, y.data(), fn.data());
+  derivative(baseline, db, y.data(), fb.data());
+  EXPECT_EQ(fn, fb);
+}
+
 }  // namespace
 }  // namespace railcar
