@@ -5,6 +5,7 @@
 // FRA class-4 PSD). "Setup" variants include building the track profile.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,12 @@
 #include "term_run.hpp"
 
 namespace {
+
+// The machines are shared: other load only ever slows a repetition down, so
+// beside the median the minimum over repetitions is reported (the run least
+// disturbed; docs/performance.md gives both).
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+#define RUN_BENCHMARK(f) BENCHMARK(f)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", minimum)
 
 struct Case {
   railcar::AssemblySpec spec;
@@ -63,7 +70,7 @@ void BM_RunA_Reference(benchmark::State& st) {
   }
   throughput(st);
 }
-BENCHMARK(BM_RunA_Reference)->Unit(benchmark::kMillisecond);
+RUN_BENCHMARK(BM_RunA_Reference);
 
 // The assembled car on the listing's four generators (the reference adapter), listing numerics.
 void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
@@ -75,7 +82,7 @@ void BM_Run_Assembled_ListingRails_Listing(benchmark::State& st) {
   }
   throughput(st);
 }
-BENCHMARK(BM_Run_Assembled_ListingRails_Listing)->Unit(benchmark::kMillisecond);
+RUN_BENCHMARK(BM_Run_Assembled_ListingRails_Listing);
 
 void run_profile(benchmark::State& st, const std::string& track, const std::vector<std::string>& params,
                  bool include_setup, bool compiled) {
@@ -101,7 +108,7 @@ void BM_Run_Assembled_Flat_Exact(benchmark::State& st) {
   }
   throughput(st);
 }
-BENCHMARK(BM_Run_Assembled_Flat_Exact)->Unit(benchmark::kMillisecond);
+RUN_BENCHMARK(BM_Run_Assembled_Flat_Exact);
 
 const std::vector<std::string> kFra = {"track_class=4", "repeat_length=600"};
 
@@ -116,13 +123,13 @@ void BM_Run_Assembled_TermRandom25mm_Exact_WithSetup(benchmark::State& st) {
 }
 void BM_Run_Assembled_FraPsd_Exact(benchmark::State& st) { run_profile(st, "fra_psd", kFra, false, true); }
 void BM_Run_Assembled_FraPsd_Exact_WithSetup(benchmark::State& st) { run_profile(st, "fra_psd", kFra, true, true); }
-BENCHMARK(BM_Run_Assembled_TermRandom_Exact_Generic)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_FraPsd_Exact_Generic)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_TermRandom_Exact)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_TermRandom_Exact_WithSetup)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_TermRandom25mm_Exact_WithSetup)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_FraPsd_Exact)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Run_Assembled_FraPsd_Exact_WithSetup)->Unit(benchmark::kMillisecond);
+RUN_BENCHMARK(BM_Run_Assembled_TermRandom_Exact_Generic);
+RUN_BENCHMARK(BM_Run_Assembled_FraPsd_Exact_Generic);
+RUN_BENCHMARK(BM_Run_Assembled_TermRandom_Exact);
+RUN_BENCHMARK(BM_Run_Assembled_TermRandom_Exact_WithSetup);
+RUN_BENCHMARK(BM_Run_Assembled_TermRandom25mm_Exact_WithSetup);
+RUN_BENCHMARK(BM_Run_Assembled_FraPsd_Exact);
+RUN_BENCHMARK(BM_Run_Assembled_FraPsd_Exact_WithSetup);
 
 }  // namespace
 
