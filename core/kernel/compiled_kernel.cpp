@@ -143,46 +143,37 @@ std::shared_ptr<const CompiledKernel> load(const fs::path& so) {
   return k;
 }
 
-/// The CPU this process runs on, as /proc/cpuinfo describes its first
-/// processor (vendor, model and feature flags), or "" where that cannot be
-/// read (then the kernel is built for the baseline, below).
-std::string cpu_identity() {
-#if defined(__x86_64__) && defined(__linux__)
-  std::ifstream in("/proc/cpuinfo");
-  std::string id;
-  for (std::string line; std::getline(in, line) && !line.empty();)
-    if (line.starts_with("vendor_id") || line.starts_with("model name") || line.starts_with("flags"))
-      id += line + "\n";
-  return id;
-#else
-  return "";
+/// The instruction-set level the kernel is built for: "-march=x86-64-v3"
+/// (AVX2, FMA, BMI1/2, ...) where this CPU has it, else "" (the x86-64
+/// baseline). The kernel is compiled on the machine that runs it, so it may use
+/// what this CPU has: AVX's three-operand encodings take a fifth of the listing
+/// car's derivative instructions away, with the same bits (-ffp-contract=off
+/// keeps FMA out). A fixed level rather than -march=native, so that the
+/// compile command, and so the cache key, says what the library needs (a cache
+/// folder shared by machines gives a v3 kernel only to a v3 CPU), and so that
+/// valgrind, which does not decode AVX-512, still runs it.
+/// RAILCAR_KERNEL_PORTABLE (any value) asks for the baseline.
+std::string instruction_level() {
+  if (!env("RAILCAR_KERNEL_PORTABLE").empty()) return "";
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("x86-64-v3")) return "-march=x86-64-v3";
 #endif
+  return "";
 }
 
-/// Finds m's kernel in the cache or compiles it there; throws on any failure.
-std::shared_ptr<const CompiledKernel> build(const Model& m) {
+/// Finds m's kernel for `level` (instruction_level) in the cache or compiles it
+/// there; throws on any failure.
+std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& level) {
   const std::vector<std::string> cxx = compiler_command();
   std::vector<std::string> flags(std::begin(kFlags), std::end(kFlags));
-  // The kernel is compiled on the machine that runs it, so it may use every
-  // instruction set of this CPU: -march=native (AVX's three-operand encodings
-  // take a fifth of the listing car's derivative instructions away; the
-  // results are the same bits, -ffp-contract=off keeping FMA out). The cache
-  // key then includes the CPU, so that a cache folder shared by machines never
-  // gives one a kernel with instructions its CPU lacks. RAILCAR_KERNEL_PORTABLE
-  // (any value) builds for the baseline instead.
-  const std::string cpu = env("RAILCAR_KERNEL_PORTABLE").empty() ? cpu_identity() : "";
-  if (!cpu.empty()) flags.push_back("-march=native");
+  if (!level.empty()) flags.push_back(level);
   std::string command;
   for (const auto& w : cxx) command += w + " ";
   for (const auto& f : flags) command += f + " ";
-  // The cached source records the command (and the CPU when the flags depend
-  // on it), so another compiler, other flags or another CPU give another file.
-  std::string content = "// " + command + "\n";
-  if (!cpu.empty()) {
-    std::istringstream lines(cpu);
-    for (std::string line; std::getline(lines, line);) content += "// cpu: " + line + "\n";
-  }
-  content += generate_kernel_source(m);
+  // The cached source records the command, so another compiler, other flags
+  // or another instruction-set level give another file.
+  const std::string content = "// " + command + "\n" + generate_kernel_source(m);
   const fs::path dir = cache_dir();
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(content));
@@ -236,7 +227,13 @@ bool attach_compiled_kernel(Model& m, std::string* why) {
     return false;
   }
   try {
-    m.compiled_kernel = build(m);
+    const std::string level = instruction_level();
+    try {
+      m.compiled_kernel = build(m, level);
+    } catch (const Failure&) {
+      if (level.empty()) throw;
+      m.compiled_kernel = build(m, "");  // a compiler that does not know the level: the baseline
+    }
     if (why) why->clear();
     return true;
   } catch (const std::exception& e) {

@@ -365,40 +365,44 @@ std::string read_all(const fs::path& p) {
   return s.str();
 }
 
-TEST(CompiledKernelCache, ANativeKernelIsKeyedByTheCpuAndThePortableOneIsNot) {
-  // -march=native only with the CPU in the cached source (so in its hash):
-  // a cache folder shared by two machines gives each its own kernel.
-  // RAILCAR_KERNEL_PORTABLE builds for the baseline, under another name.
-  const fs::path dir = empty_cache("native");
+TEST(CompiledKernelCache, TheKernelIsBuiltForX8664V3WhereTheCpuHasItAndThePortableOneIsNot) {
+  // The level is in the compile command, so in the cache key: a v3 kernel
+  // and a baseline kernel are two files, and they give the same bits (no
+  // contraction into FMA in either). RAILCAR_KERNEL_PORTABLE asks for the baseline.
+  const fs::path dir = empty_cache("level");
   const ScopedEnv cache("RAILCAR_CACHE_DIR", dir.string());
-  Model native = assemble_car({"listing_car.toml", "exact"});
-  ASSERT_TRUE(attach_compiled_kernel(native));
-  const std::string src = read_all(fs::path(native.compiled_kernel->file).replace_extension(".cpp"));
+  Model fast = assemble_car({"listing_car.toml", "exact"});
+  ASSERT_TRUE(attach_compiled_kernel(fast));
+  const std::string src = read_all(fs::path(fast.compiled_kernel->file).replace_extension(".cpp"));
   const std::string command = src.substr(0, src.find('\n'));
-  std::ifstream cpuinfo("/proc/cpuinfo");
-#if defined(__x86_64__) && defined(__linux__)
-  ASSERT_TRUE(cpuinfo) << "this test expects /proc/cpuinfo on x86-64 Linux";
-  EXPECT_NE(command.find("-march=native"), std::string::npos) << command;
-  EXPECT_NE(src.find("\n// cpu: model name"), std::string::npos) << "the CPU is not in the cached source";
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+  __builtin_cpu_init();
+  const bool v3 = __builtin_cpu_supports("x86-64-v3");
 #else
-  EXPECT_EQ(command.find("-march=native"), std::string::npos) << command;
+  const bool v3 = false;
 #endif
+  EXPECT_EQ(command.find("-march=x86-64-v3") != std::string::npos, v3) << command;
   const ScopedEnv portable("RAILCAR_KERNEL_PORTABLE", "1");
   Model baseline = assemble_car({"listing_car.toml", "exact"});
   ASSERT_TRUE(attach_compiled_kernel(baseline));
   const std::string base_src = read_all(fs::path(baseline.compiled_kernel->file).replace_extension(".cpp"));
-  EXPECT_EQ(base_src.substr(0, base_src.find('\n')).find("-march=native"), std::string::npos);
-  EXPECT_EQ(base_src.find("// cpu: "), std::string::npos);
-#if defined(__x86_64__) && defined(__linux__)
-  EXPECT_NE(baseline.compiled_kernel->file, native.compiled_kernel->file);
-#endif
-  // The two give the same bits (no contraction into FMA in either).
-  const std::vector<double> y = initial_state(native);
-  Data dn(native), db(baseline);
-  std::vector<double> fn(y.size()), fb(y.size());
-  derivative(native, dn, y.data(), fn.data());
-  derivative(baseline, db, y.data(), fb.data());
-  EXPECT_EQ(fn, fb);
+  EXPECT_EQ(base_src.substr(0, base_src.find('\n')).find("-march="), std::string::npos);
+  if (v3) {
+    EXPECT_NE(baseline.compiled_kernel->file, fast.compiled_kernel->file);
+  }
+  // Same bits on random states around Y0 (the bit-identity tests above compare
+  // the default kernel with the generic one on 1000 states per car).
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  Data df(fast), db(baseline);
+  for (int k = 0; k < 100; ++k) {
+    std::vector<double> y = initial_state(fast);
+    for (double& v : y) v += jitter(rng);
+    std::vector<double> ff(y.size()), fb(y.size());
+    derivative(fast, df, y.data(), ff.data());
+    derivative(baseline, db, y.data(), fb.data());
+    ASSERT_EQ(ff, fb) << "state " << k;
+  }
 }
 
 }  // namespace
