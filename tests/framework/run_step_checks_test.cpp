@@ -31,6 +31,18 @@ ListingCar listing_car() {
   return {r.spec, m ? *m : Model{}};
 }
 
+// 0.05 s of run (a)'s car on its own rails at 7 m/s, H = 1e-4.
+RunSettings short_run() {
+  RunSettings s;
+  s.step = 1e-4;
+  s.duration = 0.05;
+  return s;
+}
+RunOutput run_on_its_rails(const ListingCar& car, const RunSettings& s) {
+  auto rail = make_rail_input(car.spec.rail, car.model, 7.0, s.step);
+  return run(car.model, *rail, s);
+}
+
 TEST(RunStepChecks, YmaxAndTmaxEqualTheListingsDefinitionOnEveryStep) {
   // 2 s of run (a)'s car and rails: some state sets a new maximum on every
   // step of the Y0 start-up transient and on fewer later, so both paths of
@@ -74,11 +86,8 @@ TEST(RunStepChecks, YmaxAndTmaxEqualTheListingsDefinitionOnEveryStep) {
 TEST(RunStepChecks, TheBoundIsInclusiveAndTheFirstStepBeyondItFails) {
   const ListingCar car = listing_car();
   const Model& m = car.model;
-  RunSettings s;
-  s.step = 1e-4;
-  s.duration = 0.05;
-  auto rail = make_rail_input(car.spec.rail, m, 7.0, 1e-4);
-  const RunOutput free_run = run(m, *rail, s);
+  RunSettings s = short_run();
+  const RunOutput free_run = run_on_its_rails(car, s);
   ASSERT_EQ(free_run.status, RunStatus::completed);
   // The largest displacement deviation of the free run and its state.
   int worst = 0;
@@ -88,12 +97,10 @@ TEST(RunStepChecks, TheBoundIsInclusiveAndTheFirstStepBeyondItFails) {
   ASSERT_GT(reach, 0.0);
 
   s.max_displacement = reach;  // exactly the largest |y - y0|: within
-  auto rail_at = make_rail_input(car.spec.rail, m, 7.0, 1e-4);
-  EXPECT_EQ(run(m, *rail_at, s).status, RunStatus::completed);
+  EXPECT_EQ(run_on_its_rails(car, s).status, RunStatus::completed);
 
   s.max_displacement = std::nextafter(reach, 0.0);  // one ulp below: fails where it is reached
-  auto rail_below = make_rail_input(car.spec.rail, m, 7.0, 1e-4);
-  const RunOutput failed = run(m, *rail_below, s);
+  const RunOutput failed = run_on_its_rails(car, s);
   ASSERT_EQ(failed.status, RunStatus::failed);
   EXPECT_EQ(failed.failed_state, worst);
   // t_end is the last completed step, one before the first step beyond the
@@ -105,15 +112,11 @@ TEST(RunStepChecks, TheBoundIsInclusiveAndTheFirstStepBeyondItFails) {
 
 TEST(RunStepChecks, ARateBeyondItsBoundFailsTheRunNamingTheRate) {
   const ListingCar car = listing_car();
-  const Model& m = car.model;
-  RunSettings s;
-  s.step = 1e-4;
-  s.duration = 0.05;
+  RunSettings s = short_run();
   s.max_rate = 1e-3;  // m/s or rad/s: the start-up transient is far faster
-  auto rail = make_rail_input(car.spec.rail, m, 7.0, 1e-4);
-  const RunOutput out = run(m, *rail, s);
+  const RunOutput out = run_on_its_rails(car, s);
   ASSERT_EQ(out.status, RunStatus::failed);
-  EXPECT_GE(out.failed_state, m.nq);  // a rate
+  EXPECT_GE(out.failed_state, car.model.nq);  // a rate
   EXPECT_NE(out.reason.find(".rate' reached"), std::string::npos) << out.reason;
   EXPECT_NE(out.reason.find("(bound |rate| <= 0.001)"), std::string::npos) << out.reason;
 }
