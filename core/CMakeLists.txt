@@ -12,6 +12,7 @@ add_library(railcar_core STATIC
   kernel/compiled_kernel.cpp
   integrator/rk4.cpp
   analysis/step_stability.cpp
+  run/json_text.cpp
   run/run.cpp
   run/run_metrics.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,35 +8,13 @@
 #include "core/analysis/static_reference.hpp"
 #include "core/app/case_options.hpp"
 #include "core/kernel/compiled_kernel.hpp"
+#include "core/run/json_text.hpp"
 
 namespace railcar {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\', out += ch;
-    else if (ch == '\n') out += "\\n";
-    else if (static_cast<unsigned char>(ch) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-      out += buf;
-    } else out += ch;
-  }
-  return out + "\"";
-}
-
-namespace {
-
-std::string json_text(const std::string& s) { return json_string(s); }
-
-// JSON has no NaN or Inf: null.
-std::string json_number(double v) { return std::isfinite(v) ? number_text(v) : "null"; }
 
 }  // namespace
 
@@ -173,18 +151,18 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
   const RunOutput& o = c.output;
   std::ostringstream j;
   j << "{\n"
-    << "  \"file\": " << json_text(spec.file) << ",\n"
+    << "  \"file\": " << json_string(spec.file) << ",\n"
     << "  \"conditions\": {\"speed\": " << json_number(spec.solver.speed) << ", \"dt\": " << json_number(spec.solver.step)
-    << ", \"duration\": " << json_number(spec.solver.duration) << ", \"numerics\": " << json_text(spec.solver.numerics)
-    << ", \"track\": " << json_text(rail_name(spec)) << ", \"kernel\": " << json_text(kernel) << "},\n"
-    << "  \"status\": " << json_text(to_string(o.status)) << ",\n"
-    << "  \"reason\": " << json_text(o.reason) << ",\n"
+    << ", \"duration\": " << json_number(spec.solver.duration) << ", \"numerics\": " << json_string(spec.solver.numerics)
+    << ", \"track\": " << json_string(rail_name(spec)) << ", \"kernel\": " << json_string(kernel) << "},\n"
+    << "  \"status\": " << json_string(to_string(o.status)) << ",\n"
+    << "  \"reason\": " << json_string(o.reason) << ",\n"
     << "  \"steps\": " << o.steps << ",\n"
     << "  \"t_end\": " << json_number(o.t_end) << ",\n"
     << "  \"wall_seconds\": " << json_number(o.wall_seconds) << ",\n"
     << "  \"results\": {";
   for (size_t i = 0; i < c.results.size(); ++i)
-    j << (i ? ", " : "") << json_text(c.results[i].first) << ": " << json_number(c.results[i].second);
+    j << (i ? ", " : "") << json_string(c.results[i].first) << ": " << json_number(c.results[i].second);
   j << "},\n  \"metrics\": ";
   write_metrics_json(j, c.metrics);
   // write_metrics_json ends its object with a newline.
@@ -195,7 +173,7 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
     << ", \"pass\": " << (c.aar.pass ? "true" : "false") << ", \"roll_p2p_deg\": " << json_number(c.aar.roll_p2p_deg)
     << ", \"roll_limit_deg\": " << json_number(c.aar.roll_limit_deg)
     << ", \"min_wheel_ratio\": " << json_number(c.aar.min_wheel_ratio)
-    << ", \"min_wheel_limit\": " << json_number(c.aar.min_wheel_limit) << ", \"text\": " << json_text(c.aar.text)
+    << ", \"min_wheel_limit\": " << json_number(c.aar.min_wheel_limit) << ", \"text\": " << json_string(c.aar.text)
     << "}\n}\n";
   return k.str();
   return j.str();

@@ -58,9 +58,6 @@ Scalars case_results(const Model& m, const RunOutput& out);
 /// %.17g: every double written round-trips exactly (bit-for-bit comparisons).
 std::string number_text(double v);
 
-/// A JSON string literal (quotes and control characters escaped).
-std::string json_string(const std::string& s);
-
 /// ymax.csv: index,name,ymax,tmax (the listing's YMAX: max |y - y0| with sign, and its time).
 std::string ymax_csv(const Model& m, const RunOutput& out);
 

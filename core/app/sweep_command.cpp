@@ -21,6 +21,7 @@
 #include "core/app/staged_output.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "core/run/json_text.hpp"
 
 namespace railcar {
 

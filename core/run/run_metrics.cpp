@@ -8,6 +8,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/run/json_text.hpp"
 #include "core/run/run.hpp"
 
 namespace railcar {
@@ -300,37 +301,6 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
   return v;
 }
 
-namespace {
-
-void json_string(std::ostream& os, const std::string& text) {
-  os << '"';
-  for (const char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      os << '\\' << ch;
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      os << buf;
-    } else {
-      os << ch;
-    }
-  }
-  os << '"';
-}
-
-void json_number(std::ostream& os, double x) {
-  if (!std::isfinite(x)) {
-    os << "null";
-    return;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);  // round-trips; %g never prints a bare "." or a leading "+"
-  os << buf;
-}
-
-}  // namespace
-
 void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
   const std::pair<const char*, const std::string*> strings[] = {
       {"static_load_source", &s.static_load_source},
@@ -345,15 +315,11 @@ void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
   for (const auto& [key, value] : strings) {
     os << (first ? "  " : ",\n  ");
     first = false;
-    json_string(os, key);
-    os << ": ";
-    json_string(os, *value);
+    os << json_string(key) << ": " << json_string(*value);
   }
   for (const auto& [key, value] : flat_metrics(s)) {
     os << ",\n  ";
-    json_string(os, key);
-    os << ": ";
-    json_number(os, value);
+    os << json_string(key) << ": " << json_number(value);
   }
   os << "\n}\n";
 }

@@ -4,33 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-
-#include <unistd.h>
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
 #include "listing_map.hpp"
+#include "tests/analysis/test_util.hpp"
 
 namespace railcar {
 namespace {
-
-namespace fs = std::filesystem;
-
-Model model_of(const std::string& toml) {
-  const fs::path f = fs::temp_directory_path() / ("railcar_run_failure_" + std::to_string(::getpid()) + ".toml");
-  std::ofstream(f) << toml;
-  LoadResult r = load_assembly(f);
-  fs::remove(f);
-  EXPECT_TRUE(r.ok()) << r.diagnostics.text();
-  Diagnostics diag;
-  auto m = assemble(r.spec, diag);
-  EXPECT_TRUE(m) << diag.text();
-  return m ? *m : Model{};
-}
 
 // A 1000 kg block on a 1e6 N/m spring (omega = 31.6 rad/s: RK4 is stable for
 // h < 2.83 / 31.6 = 0.0894 s), plus `extra`.
@@ -73,7 +56,7 @@ RunOutput run_observed(const Model& m, double step, double duration, Observed& s
 }
 
 TEST(RunFailure, StepTooLargeNamesTheStateTimeAndCause) {
-  const Model m = model_of(block_on_spring());
+  const Model m = test::inline_model("run_failure", block_on_spring());
   Observed seen;
   // h omega = 0.2 x 31.6 = 6.3: |R| = 47 per step, 1 m is left within a few steps.
   const RunOutput out = run_observed(m, 0.2, 100.0, seen);
@@ -93,7 +76,7 @@ TEST(RunFailure, StepTooLargeNamesTheStateTimeAndCause) {
 }
 
 TEST(RunFailure, ObserversHaveEveryStepUpToTheFailureAndNoneAfter) {
-  const Model m = model_of(block_on_spring());
+  const Model m = test::inline_model("run_failure", block_on_spring());
   Observed seen;
   const RunOutput out = run_observed(m, 0.2, 100.0, seen);
   ASSERT_EQ(out.status, RunStatus::failed);
@@ -112,7 +95,7 @@ TEST(RunFailure, RunawayWithNoRestoringForceIsNamed) {
   // A wheelset that only a lateral spring holds: gravity pulls its vertical
   // DOF, which no connector resists; it leaves the 1 m bound after
   // sqrt(2 / 9.81) = 0.45 s, with a step far inside the stable range.
-  const Model m = model_of(block_on_spring(R"(
+  const Model m = test::inline_model("run_failure", block_on_spring(R"(
 [[body]]
 name = "loose"
 type = "wheelset"
