@@ -4,7 +4,7 @@ add_library(railcar_components STATIC
   bodies/body_model.cpp
   bodies/flexible_carbody.cpp
   bodies/rigid_bodies.cpp
-  connectors/connector_schemas.cpp
+  connectors/connector_types.cpp
   registry.cpp
   schema/components_doc.cpp
   schema/solver_schema.cpp)

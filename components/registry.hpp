@@ -7,23 +7,10 @@
 #include <vector>
 
 #include "components/bodies/body_model.hpp"
+#include "components/connectors/connector_types.hpp"
 #include "components/schema/parameter_spec.hpp"
 
 namespace railcar {
-
-/// Connector types known to the force kernel; each has one batch (one loop).
-enum class ConnectorType : int {
-  linear_spring,
-  viscous_damper,
-  clearance_spring,
-  slider_friction,
-  stucki_damper,
-  wheel_rail_contact,
-  centreplate,
-  sidebearer,
-  constant_contact_sidebearer,
-  count
-};
 
 /// Constraint types: sideframe_on_wheelsets (listing V(26)..V(40)).
 enum class ConstraintType : int { sideframe_on_wheelsets };

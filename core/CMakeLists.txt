@@ -10,6 +10,7 @@ add_library(railcar_core STATIC
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp
   integrator/rk4.cpp
   analysis/step_stability.cpp
   run/json_text.cpp
@@ -17,6 +18,14 @@ add_library(railcar_core STATIC
   run/run_metrics.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
+# The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
+file(GLOB RAILCAR_LAW_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/components/connectors/*.hpp)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_law_headers.cmake
+  DEPENDS ${RAILCAR_LAW_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_law_headers.cmake
+  COMMENT "Embedding the connector law headers for the compiled kernel")
 # The compiled kernel (kernel/compiled_kernel.cpp) compiles its generated source
 # with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
 target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")

@@ -1,21 +1,42 @@
 // Centreplate edge (listing FCER1V/FCER1L, eqs. 3.4.13-3.4.18): a vertical
 // compression-only spring K_V (the bowl may lift) and a lateral spring K_L
 // that acts only while its vertical partner is in contact (listing:
-// IF(FCER1V .GT. 0) FCER1L = KCENL*DCER1L).
+// IF(FCER1V .GT. 0) FCER1L = KCENL*DCER1L). Two rows: vertical, lateral.
 #pragma once
+
+#include "components/connectors/connector_law.hpp"
 
 namespace railcar {
 
-struct CentreplateForces {
-  double vertical;
-  double lateral;
-};
+struct Centreplate : ConnectorLawBase<2> {
+  static constexpr const char* name = "centreplate";
+  static constexpr const char* keys[] = {"vertical_stiffness", "lateral_stiffness"};
+  static constexpr int stored = 2;
+  static constexpr bool gated = true;
+  static constexpr const char* row_names[] = {"vertical", "lateral"};
 
-inline CentreplateForces centreplate_forces(double vertical_stiffness, double lateral_stiffness, double d_vertical,
-                                            double d_lateral) {
-  const double fv = (d_vertical > 0.0) ? vertical_stiffness * d_vertical : 0.0;
-  const double fl = (fv > 0.0) ? lateral_stiffness * d_lateral : 0.0;
-  return {fv, fl};
-}
+  static LawOutput<2> evaluate(const double* p, int, const LawInput<2>& in) {
+    const double fv = (in.x[0] > 0.0) ? p[0] * in.x[0] : 0.0;
+    const double fl = (fv > 0.0) ? p[1] * in.x[1] : 0.0;
+    return {{fv, fl}};
+  }
+  static LawTangent tangent(const double* p, int, int row) { return {p[row], 0.0}; }
+  static LawGap rest_gap(const double*, int, int row, double d, double) { return {row == 0, -d, d > 0.0}; }
+  static void open(double* p) { p[0] = 0.0; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static const ComponentSchema& schema() {
+    using namespace bounds;
+    static const ComponentSchema s{
+        "centreplate",
+        ComponentKind::connector,
+        "Centreplate edge: compression-only vertical spring and a lateral spring that acts only while the "
+        "vertical one is in contact (listing FCER1V, FCER1L).",
+        {required("vertical_stiffness", "N/m", kMinPositive, kMaxStiffness, "K_cen,v (listing KCENV)"),
+         required("lateral_stiffness", "N/m", kMinPositive, kMaxStiffness, "K_cen,l (listing KCENL)")},
+        ConnectorAxes::vertical_and_lateral};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

@@ -4,16 +4,53 @@
 // listing's test `D > CSVT (tensile) .OR. D < -CSVC (compressive)`.
 #pragma once
 
-#include "components/connectors/clearance_law.hpp"
+#include "components/connectors/connector_law.hpp"
 
 namespace railcar {
 
-inline double clearance_spring_force(double stiffness, double tension_clearance, double compression_clearance,
-                                     ClearanceLaw law, double d) {
-  if (d > tension_clearance) return law == ClearanceLaw::listing ? stiffness * d : stiffness * (d - tension_clearance);
-  if (d < -compression_clearance)
-    return law == ClearanceLaw::listing ? stiffness * d : stiffness * (d + compression_clearance);
-  return 0.0;
-}
+struct ClearanceSpring : ConnectorLawBase<1> {
+  static constexpr const char* name = "clearance_spring";
+  static constexpr const char* keys[] = {"stiffness", "tension_clearance", "compression_clearance"};
+  static constexpr int stored = 3;
+  static constexpr bool gated = true;
+  static constexpr bool has_clearance_edge = true;
+
+  /// p = K, tension clearance CT, compression clearance CC; mode = ClearanceLaw.
+  static LawOutput<1> evaluate(const double* p, int mode, const LawInput<1>& in) {
+    const double d = in.x[0];
+    const bool listing = mode == static_cast<int>(ClearanceLaw::listing);
+    if (d > p[1]) return {{listing ? p[0] * d : p[0] * (d - p[1])}};
+    if (d < -p[2]) return {{listing ? p[0] * d : p[0] * (d + p[2])}};
+    return {{0.0}};
+  }
+  static LawTangent tangent(const double* p, int, int) { return {p[0], 0.0}; }  // closed
+  static LawGap rest_gap(const double* p, int, int, double d, double f) {
+    return {true, d >= 0 ? p[1] - d : p[2] + d, f != 0.0};
+  }
+  /// The K*d law jumps to K*clearance on touching: its edge on the side of d.
+  static double pin_edge(const double* p, int mode, double d) {
+    if (mode != static_cast<int>(ClearanceLaw::listing)) return NAN;
+    return d > 0 ? p[1] : -p[2];
+  }
+  static void open(double* p) { p[0] = 0.0; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static int mode(const std::map<std::string, std::string>& words) { return clearance_law_mode(words); }
+  static const ComponentSchema& schema() {
+    using namespace bounds;
+    static const ComponentSchema s{
+        "clearance_spring",
+        ComponentKind::connector,
+        "Spring acting outside a clearance band -compression_clearance <= d <= tension_clearance "
+        "(listing CFSR1V, CFSR1L: suspension bottoming and lateral stops). law = continuous: "
+        "K (d -/+ clearance); law = listing: K d.",
+        {required("stiffness", "N/m", kMinPositive, kMaxStiffness, "K (listing KSUSCV, KSUSCL)"),
+         required("tension_clearance", "m", 0.0, kMaxClearance, "clearance for d > 0 (listing CSVT, CSLT)"),
+         required("compression_clearance", "m", 0.0, kMaxClearance, "clearance for d < 0 (listing CSVC, CSLC)")},
+        ConnectorAxes::vertical_or_lateral,
+        clearance_law_choice()};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

@@ -8,14 +8,44 @@
 // (Modelica ElastoGap): the force is never negative.
 #pragma once
 
+#include "components/connectors/connector_law.hpp"
+
 namespace railcar {
 
-inline double constant_contact_sidebearer_force(double stiffness, double preload, double damping, double d,
-                                                double v) {
-  const double elastic = preload + stiffness * d;
-  if (!(elastic > 0.0)) return 0.0;
-  const double f = elastic + damping * v;
-  return f > 0.0 ? f : 0.0;
-}
+struct ConstantContactSidebearer : ConnectorLawBase<1> {
+  static constexpr const char* name = "constant_contact_sidebearer";
+  static constexpr bool reads_rate = true;
+  static constexpr const char* keys[] = {"stiffness", "preload", "damping"};
+  static constexpr int stored = 3;
+  static constexpr bool gated = true;
+
+  static LawOutput<1> evaluate(const double* p, int, const LawInput<1>& in) {
+    const double elastic = p[1] + p[0] * in.x[0];
+    if (!(elastic > 0.0)) return {{0.0}};
+    const double f = elastic + p[2] * in.v[0];
+    return {{f > 0.0 ? f : 0.0}};
+  }
+  static LawTangent tangent(const double* p, int, int) { return {p[0], p[2]}; }
+  /// Lifts off at d = -preload/K.
+  static LawGap rest_gap(const double* p, int, int, double d, double f) {
+    return {true, p[0] > 0.0 ? -(d + p[1] / p[0]) : 0.0, f != 0.0};
+  }
+  static void open(double* p) { p[0] = p[1] = p[2] = 0.0; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static const ComponentSchema& schema() {
+    using namespace bounds;
+    static const ComponentSchema s{
+        "constant_contact_sidebearer",
+        ComponentKind::connector,
+        "Constant-contact sidebearer: a preloaded elastic pad, preload + K d + C v while the elastic force "
+        "preload + K d is positive, never pulling; lifts off at d = -preload/K. Replaces the gapped "
+        "sidebearer of the listing (eq. 3.4.19) in layouts with constant-contact sidebearers.",
+        {required("stiffness", "N/m", kMinPositive, kMaxStiffness, "pad stiffness K (typically 1-2 MN/m)"),
+         required("preload", "N", 0.0, kMaxForce, "pad force at d = 0, both bodies at their nominal positions"),
+         with_default("damping", "N s/m", 0.0, 0.0, kMaxDamping, "pad damping C")}};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

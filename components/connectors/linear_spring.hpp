@@ -4,8 +4,25 @@
 // FSR1L = KSUSL*DBSR1L (eqs. 3.4.1-3.4.4).
 #pragma once
 
+#include "components/connectors/connector_law.hpp"
+
 namespace railcar {
 
-inline double linear_spring_force(double stiffness, double d) { return stiffness * d; }
+struct LinearSpring : ConnectorLawBase<1> {
+  static constexpr const char* name = "linear_spring";
+  static constexpr const char* keys[] = {"stiffness"};
+  static constexpr int stored = 1;
+  static LawOutput<1> evaluate(const double* p, int, const LawInput<1>& in) { return {{p[0] * in.x[0]}}; }
+  static LawTangent tangent(const double* p, int, int) { return {p[0], 0.0}; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static const ComponentSchema& schema() {
+    static const ComponentSchema s{"linear_spring", ComponentKind::connector,
+                                   "Linear spring F = K d along one axis (listing FSR1V, FSR1L).",
+                                   {required("stiffness", "N/m", bounds::kMinPositive, bounds::kMaxStiffness,
+                                             "K (listing KSUSV, KSUSL)")}};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

@@ -3,13 +3,45 @@
 // no force until d exceeds the gap (CCB), then K*d (listing) or K*(d - gap).
 #pragma once
 
-#include "components/connectors/clearance_law.hpp"
+#include "components/connectors/connector_law.hpp"
 
 namespace railcar {
 
-inline double sidebearer_force(double stiffness, double gap, ClearanceLaw law, double d) {
-  if (!(d > gap)) return 0.0;
-  return law == ClearanceLaw::listing ? stiffness * d : stiffness * (d - gap);
-}
+struct Sidebearer : ConnectorLawBase<1> {
+  static constexpr const char* name = "sidebearer";
+  static constexpr const char* keys[] = {"stiffness", "gap"};
+  static constexpr int stored = 2;
+  static constexpr bool gated = true;
+  static constexpr bool has_clearance_edge = true;
+  static constexpr bool default_channel = true;
+
+  static LawOutput<1> evaluate(const double* p, int mode, const LawInput<1>& in) {
+    const double d = in.x[0];
+    if (!(d > p[1])) return {{0.0}};
+    return {{mode == static_cast<int>(ClearanceLaw::listing) ? p[0] * d : p[0] * (d - p[1])}};
+  }
+  static LawTangent tangent(const double* p, int, int) { return {p[0], 0.0}; }
+  static LawGap rest_gap(const double* p, int, int, double d, double f) { return {true, p[1] - d, f != 0.0}; }
+  static double pin_edge(const double* p, int mode, double) {
+    return mode == static_cast<int>(ClearanceLaw::listing) ? p[1] : NAN;
+  }
+  static void open(double* p) { p[0] = 0.0; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static int mode(const std::map<std::string, std::string>& words) { return clearance_law_mode(words); }
+  static const ComponentSchema& schema() {
+    using namespace bounds;
+    static const ComponentSchema s{
+        "sidebearer",
+        ComponentKind::connector,
+        "Sidebearer: compression-only spring with a gap (listing FCBR1, eq. 3.4.19). law = continuous: "
+        "K (d - gap); law = listing: K d once d > gap.",
+        {required("stiffness", "N/m", kMinPositive, kMaxStiffness, "K_cb (listing KCB)"),
+         required("gap", "m", 0.0, kMaxClearance, "clearance (listing CCB)")},
+        ConnectorAxes::vertical_or_lateral,
+        clearance_law_choice()};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

@@ -5,12 +5,42 @@
 //   0             for v <= 0 (the cut: it never pulls).
 #pragma once
 
+#include "components/connectors/connector_law.hpp"
+
 namespace railcar {
 
-inline double stucki_damper_force(double c1, double c2, double c0, double breakpoint, double v) {
-  if (!(v > 0.0)) return 0.0;
-  if (v < breakpoint) return c1 * v;
-  return c2 * v + c0;
-}
+struct StuckiDamper : ConnectorLawBase<1> {
+  static constexpr const char* name = "stucki_damper";
+  static constexpr bool reads_position = false;
+  static constexpr bool reads_rate = true;
+  static constexpr const char* keys[] = {"c1", "c2", "c0", "breakpoint_velocity"};
+  static constexpr int stored = 4;
+  static constexpr const char* linearisation_note =
+      "Stucki dampers (compression only) at v = 0: the central difference gives C1/2";
+
+  static LawOutput<1> evaluate(const double* p, int, const LawInput<1>& in) {
+    const double v = in.v[0];
+    if (!(v > 0.0)) return {{0.0}};
+    if (v < p[3]) return {{p[0] * v}};
+    return {{p[1] * v + p[2]}};
+  }
+  static LawTangent tangent(const double* p, int, int) { return {0.0, p[0] > p[1] ? p[0] : p[1]}; }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static const ComponentSchema& schema() {
+    using namespace bounds;
+    static const ComponentSchema s{
+        "stucki_damper",
+        ComponentKind::connector,
+        "Stucki stabiliser, compression only: C1 v for 0 < v < v_b, C2 v + C0 above, 0 for v <= 0 "
+        "(listing DFSR1V).",
+        {required("c1", "N s/m", 0.0, kMaxDamping, "region-1 coefficient (listing CSUSV1)"),
+         required("c2", "N s/m", 0.0, kMaxDamping, "region-2 coefficient (listing CSUSV2)"),
+         required("c0", "N", 0.0, kMaxForce, "region-2 intercept (listing C0)"),
+         with_default("breakpoint_velocity", "m/s", 0.0254, kMinPositive, kMaxVelocity,
+                      "v_b between the regions (listing .0254)")}};
+    return s;
+  }
+#endif
+};
 
 }  // namespace railcar

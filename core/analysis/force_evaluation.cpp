@@ -12,7 +12,8 @@ ForceEvaluation::ForceEvaluation(const Model& m) : model(m), data(model), y_(2 *
   // a compiled kernel has baked in: evaluate with the generic kernel, which
   // reads them (bit-identical to the compiled one on the same parameters).
   detach_compiled_kernel(model);
-  const int n = model.batch(ConnectorType::slider_friction).count;
+  friction = friction_elements(model);
+  const int n = model.slider_count;
   slider_fixed.assign(n, 0);
   slider_force.assign(n, 0.0);
   slider_memory.assign(n, 0.0);
@@ -27,15 +28,14 @@ Eigen::VectorXd ForceEvaluation::forces(const Eigen::VectorXd& qi, const Eigen::
     y_[k] = q[k];
     y_[nq + k] = qd[k];
   }
-  const ConnectorBatch& sb = model.batch(ConnectorType::slider_friction);
-  for (int i = 0; i < sb.count; ++i) {
-    const int s = sb.memory[i];
-    if (slider_fixed[i]) {
-      data.slip[s] = slider_memory[i];
+  for (const FrictionElement& fe : friction) {
+    const int s = fe.slot;
+    if (slider_fixed[s]) {
+      data.slip[s] = slider_memory[s];
     } else {
-      const double d = coordinate(sb.coord[i], q);
       // K_F (d + s) with s = -d is exactly 0; otherwise F up to round-off.
-      data.slip[s] = slider_force[i] == 0.0 ? -d : slider_force[i] / sb.param[0][i] - d;
+      data.slip[s] = connector_info(fe.type).memory_for_force(model.batch(fe.type).p(fe.index),
+                                                              coordinate(fe.coord, q), slider_force[s]);
     }
   }
   std::fill(data.qdd_prev.begin(), data.qdd_prev.end(), 0.0);
@@ -53,7 +53,14 @@ Eigen::MatrixXd ForceEvaluation::mass() const {
   return M;
 }
 
-void ForceEvaluation::switch_off(ConnectorType t, int i) { model.batches[static_cast<int>(t)].param[0][i] = 0.0; }
+void ForceEvaluation::switch_off(ConnectorType t, int i) {
+  connector_info(t).open(model.batches[static_cast<int>(t)].p(i));
+}
+
+void ForceEvaluation::hold(const FrictionElement& f) {
+  connector_info(f.type).hold(model.batches[static_cast<int>(f.type)].p(f.index));
+}
+
 
 std::string connector_type_name(ConnectorType t) { return connector_schema(t).type; }
 

@@ -1,7 +1,8 @@
 // The generalised forces Q_i(q_i, qd_i) on the independent DOFs of an
 // assembled car, evaluated through railcar::derivative (the one force kernel)
 // on a private copy of the Model that the analyses may edit: switch a contact
-// off (stiffness 0), let a slider always stick (breakaway infinite). Level,
+// off (its law's open()), let a friction element always stick (its law's
+// hold()). Level,
 // fixed track (rail inputs 0). The listing lag (qdd_prev) is cleared before
 // every evaluation, so Q_i is the force of the state alone.
 #pragma once
@@ -21,12 +22,14 @@ class ForceEvaluation {
   Model model;  // the copy that is evaluated
   Data data;
 
-  /// Per slider (index in the slider batch): with `fixed`, its memory is
-  /// `memory` (a locked wedge: force K_F (d + s)); otherwise the memory is set
+  /// Per friction memory slot (FrictionElement::slot): with `fixed`, its memory
+  /// is `memory` (a locked wedge: force K_F (d + s)); otherwise the memory is set
   /// from the current d at every evaluation so that the force is `force`
   /// (s = -d for force 0: exactly no force and no stiffness).
   std::vector<char> slider_fixed;
   std::vector<double> slider_force, slider_memory;
+  /// The friction elements of `model`.
+  std::vector<FrictionElement> friction;
 
   Eigen::VectorXd full(const Eigen::VectorXd& qi) const { return model.T * qi; }
   /// Relative coordinate c (CoordinateTable) at the full positions q (rail 0).
@@ -39,8 +42,10 @@ class ForceEvaluation {
   /// which the listing's lag converges to (docs/model.md).
   Eigen::MatrixXd mass() const;
 
-  /// Stiffness parameter (param[0]) of connector i of type t set to zero.
+  /// Connector i of type t open: its law's open() on its parameters (no force).
   void switch_off(ConnectorType t, int i);
+  /// Friction element `f` never breaks away (its law's hold()).
+  void hold(const FrictionElement& f);
 
  private:
   std::vector<double> y_, ydot_;

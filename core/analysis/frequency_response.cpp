@@ -22,10 +22,9 @@ int independent_of(const Model& m, const std::string& dof) {
 
 RailInputMap rail_input_map(const Model& m, const EquilibriumResult& rest, double rail_step, double rate_step) {
   ForceEvaluation ev(m);
-  const ConnectorBatch& sb = m.batch(ConnectorType::slider_friction);
-  for (int i = 0; i < sb.count; ++i) {  // the rest memories; the rail does not move them at fixed q
-    ev.slider_fixed[i] = 1;
-    ev.slider_memory[i] = rest.slip[sb.memory[i]];
+  for (const FrictionElement& f : ev.friction) {  // the rest memories; the rail does not move them at fixed q
+    ev.slider_fixed[f.slot] = 1;
+    ev.slider_memory[f.slot] = rest.slip[f.slot];
   }
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(rest.q.data(), m.nq);
   Eigen::VectorXd qi(m.ni);

@@ -13,7 +13,6 @@ namespace railcar {
 
 namespace {
 
-constexpr double kHuge = 1e300;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 std::string body_of(const std::string& dof) { return dof.substr(0, dof.rfind('.')); }
@@ -36,50 +35,62 @@ LinearModel linearise(const Model& m, const EquilibriumResult& r, const ModalOpt
   // Contacts as at rest: what is open stays open (switched off in the copy).
   size_t row = 0;
   int off = 0;
+  std::set<std::string> notes;  // the laws' own words on their linearisation, once per type
   for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
     const ConnectorType type = static_cast<ConnectorType>(t);
     const ConnectorBatch& b = m.batch(type);
+    const ConnectorTypeInfo& info = connector_info(type);
     for (int i = 0; i < b.count; ++i)
       for (int k = 0; k < b.rows_per; ++k, ++row) {
         const ConnectorRest& c = r.connectors[row];
         if (k != 0 || !c.gap_element) continue;
         if (!c.in_contact) {
-          ev.switch_off(type, i);
-          if (type == ConnectorType::wheel_rail_contact) ev.model.batches[t].param[1][i] = 0.0;
-          if (type == ConnectorType::constant_contact_sidebearer)  // its preload and damping too
-            ev.model.batches[t].param[1][i] = ev.model.batches[t].param[2][i] = 0.0;
+          ev.switch_off(type, i);  // the law's open(): no force, no stiffness, no damping
           ++off;
-        } else if (std::abs(c.clearance) < 10.0 * o.position_step && type != ConnectorType::clearance_spring &&
-                   type != ConnectorType::sidebearer) {
+        } else if (std::abs(c.clearance) < 10.0 * o.position_step && !info.has_clearance_edge) {
           lin.notes.push_back("'" + c.name + "' is in contact within 10 steps of its edge: the differences may cross it");
         }
       }
   }
+  PluginConnectorBatch& pb = ev.model.plugin_connectors;  // plugin gap elements (plugin ABI 3)
+  for (int i = 0; i < pb.count; ++i, ++row) {
+    const ConnectorRest& c = r.connectors[row];
+    if (!c.gap_element || c.in_contact) continue;
+    pb.force[i] = [](const double*, double, double, double*) { return 0.0; };
+    ++off;
+  }
   lin.notes.push_back(std::to_string(off) + " gap elements and contacts open at rest are left out");
 
   // Friction: locked (memory of the rest force) or sliding (constant force).
-  ConnectorBatch& sb = ev.model.batches[static_cast<int>(ConnectorType::slider_friction)];
   int locked = 0;
-  for (int i = 0; i < sb.count; ++i) {
-    const double s = r.slip[sb.memory[i]];
-    const double d = ev.coordinate(sb.coord[i], q);
-    const double force = s == -d ? 0.0 : sb.param[0][i] * (d + s);
-    const bool can_lock = std::abs(force) + sb.param[0][i] * o.position_step < sb.param[1][i];
+  for (const FrictionElement& fe : ev.friction) {
+    const ConnectorTypeInfo& info = connector_info(fe.type);
+    const double* p = ev.model.batch(fe.type).p(fe.index);
+    const std::string& name = m.batch(fe.type).names[fe.index];
+    const double s = r.slip[fe.slot];
+    const double d = ev.coordinate(fe.coord, q);
+    const double force = info.force_of_memory(p, d, s);
+    const bool can_lock = std::abs(force) + p[0] * o.position_step < info.capacity(p, d);
     if (o.friction == FrictionLinearisation::locked && can_lock) {
-      ev.slider_fixed[i] = 1;
-      ev.slider_memory[i] = s;
+      ev.slider_fixed[fe.slot] = 1;
+      ev.slider_memory[fe.slot] = s;
       ++locked;
     } else {
       if (o.friction == FrictionLinearisation::locked)
-        lin.notes.push_back("'" + sb.names[i] + "' carries its breakaway force at rest: treated as sliding");
-      ev.slider_force[i] = force;
-      if (force != 0.0) sb.param[1][i] = kHuge;
+        lin.notes.push_back("'" + name + "' carries its breakaway force at rest: treated as sliding");
+      ev.slider_force[fe.slot] = force;
+      if (force != 0.0) ev.hold(fe);
     }
   }
-  if (sb.count > 0)
-    lin.notes.push_back(std::to_string(locked) + " of " + std::to_string(sb.count) + " friction sliders locked");
-  if (m.batch(ConnectorType::stucki_damper).count > 0 && o.damping)
-    lin.notes.push_back("Stucki dampers (compression only) at v = 0: the central difference gives C1/2");
+  if (!ev.friction.empty())
+    lin.notes.push_back(std::to_string(locked) + " of " + std::to_string(ev.friction.size()) +
+                        " friction elements locked");
+  for (const ConnectorBatch& b : m.batches) {
+    const ConnectorTypeInfo& info = connector_info(b.type);
+    if (b.count == 0 || !info.linearisation_note) continue;
+    if (info.memory_slots == 0 && !o.damping) continue;  // a damper's note concerns C only
+    if (notes.insert(info.linearisation_note).second) lin.notes.push_back(info.linearisation_note);
+  }
 
   lin.M = ev.mass();
   lin.K.resize(ni, ni);

@@ -6,7 +6,6 @@
 #include <limits>
 #include <sstream>
 
-#include "components/connectors/clearance_law.hpp"
 #include "core/analysis/force_evaluation.hpp"
 #include "core/run/run.hpp"
 
@@ -14,36 +13,37 @@ namespace railcar {
 
 namespace {
 
-constexpr double kHuge = 1e300;
-
-/// A gap element pinned at its clearance edge, held by the sliders on its coordinate.
+/// A gap element pinned at its clearance edge, held by the friction on its coordinate.
 struct Pin {
   ConnectorType type;
   int index;             // in its batch
   int coord;
   double edge;           // d at the edge [m]
-  int holder;            // slider (batch index) that carries the reaction
-  std::vector<int> sliders;
+  int holder;            // friction element (index in ForceEvaluation::friction) that carries the reaction
+  std::vector<int> sliders;  // every friction element on the coordinate (indices in ForceEvaluation::friction)
 };
 
-/// Gate of every gap element and contact row: in contact (force != 0).
+/// Gate of every gap element and contact (the laws that declare `gated`): in
+/// contact (row 0's force != 0), in list order.
 std::vector<char> gates(const Model& m, const Data& d) {
   std::vector<char> g;
-  for (ConnectorType t : {ConnectorType::clearance_spring, ConnectorType::sidebearer, ConnectorType::centreplate,
-                          ConnectorType::wheel_rail_contact, ConnectorType::constant_contact_sidebearer}) {
-    const auto& f = d.force[static_cast<int>(t)];
-    const int rows = m.batch(t).rows_per;
-    for (size_t r = 0; r < f.size(); r += rows) g.push_back(f[r] != 0.0);
+  for (const ConnectorBatch& b : m.batches) {
+    if (!connector_info(b.type).gated) continue;
+    const auto& f = d.force[static_cast<int>(b.type)];
+    for (size_t r = 0; r < f.size(); r += b.rows_per) g.push_back(f[r] != 0.0);
   }
+  const PluginConnectorBatch& pb = m.plugin_connectors;  // plugin gap elements: in contact by their clearance
+  for (int i = 0; i < pb.count; ++i)
+    if (pb.clearance[i]) g.push_back(!(pb.clearance[i](&pb.params[pb.param_start[i]], d.coord_x[pb.coord[i]]) > 0.0));
   return g;
 }
 
 /// (type, index) of gate number k in `gates` order.
 std::pair<ConnectorType, int> gate_element(const Model& m, int k) {
-  for (ConnectorType t : {ConnectorType::clearance_spring, ConnectorType::sidebearer, ConnectorType::centreplate,
-                          ConnectorType::wheel_rail_contact, ConnectorType::constant_contact_sidebearer}) {
-    if (k < m.batch(t).count) return {t, k};
-    k -= m.batch(t).count;
+  for (const ConnectorBatch& b : m.batches) {
+    if (!connector_info(b.type).gated) continue;
+    if (k < b.count) return {b.type, k};
+    k -= b.count;
   }
   return {ConnectorType::count, -1};
 }
@@ -75,7 +75,7 @@ Solve newton(ForceEvaluation& ev, const std::vector<Pin>& pins, Eigen::VectorXd 
   x.head(ni) = qi;
   for (int p = 0; p < np; ++p) x[ni + p] = 0.0;
   auto residual = [&](const Eigen::VectorXd& xx) {
-    for (int p = 0; p < np; ++p) ev.slider_memory[pins[p].holder] = xx[ni + p];
+    for (int p = 0; p < np; ++p) ev.slider_memory[ev.friction[pins[p].holder].slot] = xx[ni + p];
     Eigen::VectorXd r(n);
     r.head(ni) = ev.forces(xx.head(ni), zero);
     const Eigen::VectorXd q = ev.full(xx.head(ni));
@@ -122,7 +122,7 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
   EquilibriumResult res;
   res.total_weight = total_weight(m);
   const double weight = res.total_weight > 0 ? res.total_weight : 1.0;
-  const ConnectorBatch& sliders = m.batch(ConnectorType::slider_friction);
+  const std::vector<FrictionElement> friction = friction_elements(m);
   std::vector<Pin> pins;
   Eigen::VectorXd qi = Eigen::VectorXd::Zero(m.ni);
   Solve s;
@@ -132,8 +132,8 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     ev = ForceEvaluation(m);
     for (const Pin& p : pins) {
       ev.switch_off(p.type, p.index);  // at its edge: open, as the gate d > edge says
-      ev.model.batches[static_cast<int>(ConnectorType::slider_friction)].param[1][p.holder] = kHuge;
-      ev.slider_fixed[p.holder] = 1;
+      ev.hold(friction[p.holder]);
+      ev.slider_fixed[friction[p.holder].slot] = 1;
     }
     s = newton(ev, pins, qi, o, weight);
     res.iterations += s.iterations;
@@ -145,24 +145,28 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     for (size_t k = 0; k < s.flips.size(); ++k) {
       if (s.flips[k] < 2) continue;
       const auto [t, i] = gate_element(m, static_cast<int>(k));
-      const ConnectorBatch& b = m.batch(t);
-      const std::string name = "'" + b.names[i] + "'";
-      if (t != ConnectorType::clearance_spring && t != ConnectorType::sidebearer) {
-        why += "; " + name + " keeps opening and closing";
+      if (t == ConnectorType::count) {  // a plugin gap element: never pinned
+        why += "; a plugin gap element keeps opening and closing";
         continue;
       }
-      if (b.law[i] != static_cast<int>(ClearanceLaw::listing)) {
-        why += "; " + name + " keeps switching";
+      const ConnectorBatch& b = m.batch(t);
+      const ConnectorTypeInfo& info = connector_info(t);
+      const std::string name = "'" + b.names[i] + "'";
+      if (!info.has_clearance_edge) {
+        why += "; " + name + " keeps opening and closing";
         continue;
       }
       const int c = b.coord[i];
       const double d = ev.coordinate(c, ev.full(qi));
-      Pin p{t, i, c, 0.0, -1, {}};
-      p.edge = t == ConnectorType::sidebearer ? b.param[1][i] : (d > 0 ? b.param[1][i] : -b.param[2][i]);
+      Pin p{t, i, c, info.pin_edge(b.p(i), b.law[i], d), -1, {}};
+      if (std::isnan(p.edge)) {  // a continuous law: no jump to pin it at
+        why += "; " + name + " keeps switching";
+        continue;
+      }
       p.edge -= std::copysign(o.pin_inside, p.edge);
-      for (int j = 0; j < sliders.count; ++j)
-        if (sliders.coord[j] == c) p.sliders.push_back(j);
-      const double jump = std::abs(b.param[0][i] * p.edge);
+      for (size_t j = 0; j < friction.size(); ++j)
+        if (friction[j].coord == c) p.sliders.push_back(static_cast<int>(j));
+      const double jump = std::abs(b.p(i)[0] * p.edge);
       if (p.sliders.empty() || !o.friction_may_hold) {
         why += "; " + name + " (K*delta law) needs a load inside its jump of " + fmt("%.4g", jump) +
                " N at contact (d = " + fmt("%.4g", p.edge) + " m), and " +
@@ -182,25 +186,26 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
 
   // The state found (or the last iterate) and its report.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(m.ni);
-  for (size_t p = 0; p < pins.size(); ++p) ev.slider_memory[pins[p].holder] = s.s.size() ? s.s[p] : 0.0;
+  for (size_t p = 0; p < pins.size(); ++p) ev.slider_memory[friction[pins[p].holder].slot] = s.s.size() ? s.s[p] : 0.0;
   ev.forces(qi, zero);
   const Eigen::VectorXd q = ev.full(qi);
   res.q.assign(q.data(), q.data() + m.nq);
   res.residual = s.residual;
   res.slip.assign(m.slider_count, 0.0);
-  const auto& slider_forces = ev.data.force[static_cast<int>(ConnectorType::slider_friction)];
-  for (int j = 0; j < sliders.count; ++j) {
-    const double d = ev.coordinate(sliders.coord[j], q);
-    res.slip[sliders.memory[j]] = slider_forces[j] == 0.0 ? -d : slider_forces[j] / sliders.param[0][j] - d;
+  auto friction_force = [&](const FrictionElement& f) { return ev.data.force[static_cast<int>(f.type)][f.index]; };
+  for (const FrictionElement& f : friction) {
+    const double d = ev.coordinate(f.coord, q);
+    res.slip[f.slot] = connector_info(f.type).memory_for_force(m.batch(f.type).p(f.index), d, friction_force(f));
   }
   std::string held_failure;
   for (const Pin& p : pins) {
     HeldElement h;
     h.clearance_element = m.batch(p.type).names[p.index];
     for (int j : p.sliders) {
-      h.sliders.push_back(sliders.names[j]);
-      h.capacity += sliders.param[1][j];
-      h.friction_force += slider_forces[j];
+      const FrictionElement& f = friction[j];
+      h.sliders.push_back(m.batch(f.type).names[f.index]);
+      h.capacity += connector_info(f.type).capacity(m.batch(f.type).p(f.index), ev.coordinate(f.coord, q));
+      h.friction_force += friction_force(f);
     }
     h.edge = p.edge;
     if (std::abs(h.friction_force) > h.capacity && held_failure.empty())
@@ -208,7 +213,7 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
                      fmt("%.4g", h.edge) + " m): it would carry " + fmt("%.4g", std::abs(h.friction_force)) +
                      " N, its breakaway force is " + fmt("%.4g", h.capacity) +
                      " N; with the friction unloaded the load lies inside the K*delta jump of " +
-                     fmt("%.4g", std::abs(m.batch(p.type).param[0][p.index] * p.edge)) + " N";
+                     fmt("%.4g", std::abs(m.batch(p.type).p(p.index)[0] * p.edge)) + " N";
     res.held.push_back(h);
   }
   if (!failure.empty()) {
@@ -229,30 +234,20 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     for (int i = 0; i < b.count; ++i)
       for (int r = 0; r < b.rows_per; ++r) {
         ConnectorRest c;
+        const ConnectorTypeInfo& info = connector_info(type);
         c.name = b.names[i];
-        c.type = connector_type_name(type);
-        if (type == ConnectorType::centreplate) c.row = r == 0 ? "vertical" : "lateral";
+        c.type = info.name;
+        c.row = info.row_names[r];
         const int coord = b.coord[i * b.rows_per + r];
         c.deflection = ev.data.coord_x[coord];
         c.force = ev.data.force[t][i * b.rows_per + r];
         bool pinned = false;
         for (const Pin& p : pins) pinned |= p.type == type && p.index == i;
-        if (type == ConnectorType::clearance_spring) {
-          c.gap_element = true;
-          c.clearance = c.deflection >= 0 ? b.param[1][i] - c.deflection : b.param[2][i] + c.deflection;
-          c.in_contact = !pinned && c.force != 0.0;
-        } else if (type == ConnectorType::sidebearer) {
-          c.gap_element = true;
-          c.clearance = b.param[1][i] - c.deflection;
-          c.in_contact = !pinned && c.force != 0.0;
-        } else if (type == ConnectorType::constant_contact_sidebearer) {
-          c.gap_element = true;  // lifts off at d = -preload/K
-          c.clearance = b.param[0][i] > 0.0 ? -(c.deflection + b.param[1][i] / b.param[0][i]) : 0.0;
-          c.in_contact = c.force != 0.0;
-        } else if (type == ConnectorType::centreplate || type == ConnectorType::wheel_rail_contact) {
-          c.gap_element = r == 0;
-          c.clearance = -c.deflection;
-          c.in_contact = c.deflection > 0.0;
+        if (info.gated) {
+          const LawGap g = info.rest_gap(b.p(i), b.law[i], r, c.deflection, c.force);
+          c.gap_element = g.gap_element;
+          c.clearance = g.clearance;
+          c.in_contact = !pinned && g.in_contact;
         }
         if (pinned) c.clearance = 0.0;
         res.connectors.push_back(c);
@@ -265,6 +260,11 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     c.type = pb.label[i];
     c.deflection = ev.data.coord_x[pb.coord[i]];
     c.force = ev.data.plugin_force[i];
+    if (pb.clearance[i]) {  // a gap element by its own declaration (plugin ABI 3)
+      c.gap_element = true;
+      c.clearance = pb.clearance[i](&pb.params[pb.param_start[i]], c.deflection);
+      c.in_contact = !(c.clearance > 0.0);
+    }
     res.connectors.push_back(c);
   }
   return res;

@@ -93,48 +93,45 @@ StepStability step_stability(const Model& m) {
     finish(e);
     out.elements.push_back(std::move(e));
   };
-  static const char* kTypeNames[] = {"linear_spring",      "viscous_damper", "clearance_spring",
-                                     "slider_friction",    "stucki_damper",  "wheel_rail_contact",
-                                     "centreplate",        "sidebearer"};
   for (const ConnectorBatch& b : m.batches) {
-    const int t = static_cast<int>(b.type);
+    const ConnectorTypeInfo& info = connector_info(b.type);
     for (int i = 0; i < b.count; ++i) {
       for (int r = 0; r < b.rows_per; ++r) {
         StiffElement e;
         e.name = "connector '" + b.names[i] + "'";
-        e.type = kTypeNames[t];
-        const double p0 = b.param[0][i], p1 = b.param[1][i];
-        // Tangent stiffness and damping of each law where it is steepest (force_kernel.cpp).
-        switch (b.type) {
-          case ConnectorType::viscous_damper: e.damping = p0; break;
-          case ConnectorType::stucki_damper: e.damping = std::max(p0, p1); break;  // C1 v, then C2 v + C0
-          case ConnectorType::wheel_rail_contact: e.stiffness = p0, e.damping = p1; break;
-          case ConnectorType::centreplate:
-            e.stiffness = r == 0 ? p0 : p1;
-            e.type += r == 0 ? " (vertical row)" : " (lateral row)";
-            break;
-          default: e.stiffness = p0; break;  // springs, clearance springs (closed), friction (sticking), sidebearers
-        }
+        e.type = info.name;
+        if (!info.row_names[r].empty()) e.type += " (" + info.row_names[r] + " row)";
+        // The law's own tangent where it is steepest (connector_law.hpp).
+        const LawTangent tg = info.tangent(b.p(i), b.law[i], r);
+        e.stiffness = tg.stiffness;
+        e.damping = tg.damping;
         e.inverse_mass = coordinate(b.coord[i * b.rows_per + r]);
         add(e);
       }
     }
   }
-  // Plugin laws: central differences about d = 0, rate = 0, memory zeroed.
+  // Plugin laws: their declared tangent (plugin ABI 3), else central
+  // differences about d = 0, rate = 0, memory zeroed.
   const PluginConnectorBatch& pb = m.plugin_connectors;
   for (int i = 0; i < pb.count; ++i) {
     const double* params = &pb.params[pb.param_start[i]];
-    std::vector<double> memory(pb.memory_start[i + 1] - pb.memory_start[i] + 1, 0.0);
-    auto force = [&](double d, double v) {
-      std::fill(memory.begin(), memory.end(), 0.0);
-      return pb.force[i](params, d, v, memory.data());
-    };
-    const double dd = 1e-6, dv = 1e-6;  // [m], [m/s]: inside any law's first region, far above round-off
     StiffElement e;
     e.name = "connector '" + pb.names[i] + "'";
     e.type = pb.label[i];
-    e.stiffness = std::abs(force(dd, 0.0) - force(-dd, 0.0)) / (2.0 * dd);
-    e.damping = std::abs(force(0.0, dv) - force(0.0, -dv)) / (2.0 * dv);
+    if (pb.tangent[i]) {
+      pb.tangent[i](params, &e.stiffness, &e.damping);
+      e.stiffness = std::abs(e.stiffness);
+      e.damping = std::abs(e.damping);
+    } else {
+      std::vector<double> memory(pb.memory_start[i + 1] - pb.memory_start[i] + 1, 0.0);
+      auto force = [&](double d, double v) {
+        std::fill(memory.begin(), memory.end(), 0.0);
+        return pb.force[i](params, d, v, memory.data());
+      };
+      const double dd = 1e-6, dv = 1e-6;  // [m], [m/s]: inside any law's first region, far above round-off
+      e.stiffness = std::abs(force(dd, 0.0) - force(-dd, 0.0)) / (2.0 * dd);
+      e.damping = std::abs(force(0.0, dv) - force(0.0, -dv)) / (2.0 * dv);
+    }
     e.inverse_mass = coordinate(pb.coord[i]);
     add(e);
   }

@@ -39,8 +39,9 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
     const ConnectorBatch& b = m.batches[static_cast<size_t>(t)];
     for (int i = 0; i < b.count; ++i)
       for (int r = 0; r < b.rows_per; ++r) {
-        // Centreplates have two rows: vertical then lateral (core/assembler/model.hpp).
-        const std::string row = b.rows_per == 1 ? "" : r == 0 ? ".vertical" : ".lateral";
+        // A law with several rows names them (the centreplate: vertical, lateral).
+        const std::string& rn = connector_info(b.type).row_names[static_cast<size_t>(r)];
+        const std::string row = rn.empty() ? "" : "." + rn;
         out.push_back({"force." + b.names[static_cast<size_t>(i)] + row, "N", HistoryChannel::Source::force, t,
                        i * b.rows_per + r});
       }
@@ -56,8 +57,7 @@ std::vector<HistoryChannel> default_history_channels(const Model& m) {
   for (const auto& c : all_history_channels(m)) {
     const bool wanted = c.source == HistoryChannel::Source::state ||
                         (c.source == HistoryChannel::Source::force &&
-                         (c.type == static_cast<int>(ConnectorType::wheel_rail_contact) ||
-                          c.type == static_cast<int>(ConnectorType::sidebearer)));
+                         connector_info(static_cast<ConnectorType>(c.type)).default_channel);
     if (wanted) out.push_back(c);
   }
   return out;

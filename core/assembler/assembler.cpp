@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <map>
 
-#include "components/connectors/clearance_law.hpp"
-#include "components/connectors/slider_friction.hpp"
 
 namespace railcar {
 
@@ -42,13 +40,6 @@ int add_coordinate(CoordinateTable& table, std::map<std::vector<std::pair<int, d
   table.start.push_back(static_cast<int>(table.dof.size()));
   known.emplace(terms, table.count);
   return table.count++;
-}
-
-/// Connector types whose law reads the rate of its coordinate.
-bool reads_rate(ConnectorType t) {
-  return t == ConnectorType::viscous_damper || t == ConnectorType::slider_friction ||
-         t == ConnectorType::stucki_damper || t == ConnectorType::wheel_rail_contact ||
-         t == ConnectorType::constant_contact_sidebearer;
 }
 
 const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
@@ -260,7 +251,7 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   // ---- Rail channels: wheelsets carrying a wheel/rail contact, front (largest x) first.
   std::vector<int> axle_bodies;
   for (const auto& c : spec.connectors)
-    if (c.entry->connector == ConnectorType::wheel_rail_contact) {
+    if (connector_info(c.entry->connector).uses_rail) {
       const auto it = body_index.find(c.a);
       if (it != body_index.end() && std::find(axle_bodies.begin(), axle_bodies.end(), it->second) == axle_bodies.end())
         axle_bodies.push_back(it->second);
@@ -281,8 +272,10 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     return c;
   };
   for (size_t t = 0; t < m.batches.size(); ++t) {
-    m.batches[t].type = static_cast<ConnectorType>(t);
-    m.batches[t].rows_per = (m.batches[t].type == ConnectorType::centreplate) ? 2 : 1;
+    const ConnectorTypeInfo& info = connector_types()[t];
+    m.batches[t].type = info.type;
+    m.batches[t].rows_per = info.rows;
+    m.batches[t].stride = info.stored;
   }
   for (const auto& c : spec.connectors) {
     const std::string subject = "connector '" + c.name + "'";
@@ -292,48 +285,33 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     if (!to_rail && c.b != "ground") b = find_body(c.b, c.b_pos, subject);
     if (!a || (!to_rail && c.b != "ground" && !b)) continue;
     ConnectorBatch& batch = m.batches[static_cast<int>(c.entry->connector)];
+    const ConnectorTypeInfo& info = connector_info(batch.type);
     const PointKinematics ka = a->model.point(c.position);
     const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
     const int bs = b ? b->start : 0;
-    if (batch.type == ConnectorType::centreplate) {
-      batch.coord.push_back(coordinate(&ka.vertical, a->start, b ? &kb.vertical : nullptr, bs, reads_rate(batch.type)));
-      batch.coord.push_back(coordinate(&ka.lateral, a->start, b ? &kb.lateral : nullptr, bs, reads_rate(batch.type)));
-    } else {
-      const bool lateral = c.direction == "lateral";
-      batch.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr, bs, reads_rate(batch.type)));
+    // Rows: one axis chosen by `direction`, or (vertical, lateral) for a two-row law.
+    const bool lateral = c.direction == "lateral";
+    for (int r = 0; r < info.rows; ++r) {
+      const bool row_lateral = info.rows == 1 ? lateral : r == 1;
+      batch.coord.push_back(
+          coordinate(&axis(ka, row_lateral), a->start, b ? &axis(kb, row_lateral) : nullptr, bs, info.reads_rate));
     }
     int rail = -1;
-    if (to_rail) {
+    if (info.uses_rail) {
       const int body = body_index.at(c.a);
       const int axle = static_cast<int>(std::find(axle_bodies.begin(), axle_bodies.end(), body) - axle_bodies.begin());
       rail = 2 * axle + (c.rail == "right" ? 0 : 1);
     }
     batch.rail.push_back(rail);
-    // Parameters, in the order the kernel reads them (force_kernel.cpp).
-    static const std::map<ConnectorType, std::vector<std::string>> order = {
-        {ConnectorType::linear_spring, {"stiffness"}},
-        {ConnectorType::viscous_damper, {"damping"}},
-        {ConnectorType::clearance_spring, {"stiffness", "tension_clearance", "compression_clearance"}},
-        {ConnectorType::slider_friction, {"stiffness", "breakaway_force"}},
-        {ConnectorType::stucki_damper, {"c1", "c2", "c0", "breakpoint_velocity"}},
-        {ConnectorType::wheel_rail_contact, {"stiffness", "damping"}},
-        {ConnectorType::centreplate, {"vertical_stiffness", "lateral_stiffness"}},
-        {ConnectorType::sidebearer, {"stiffness", "gap"}},
-        {ConnectorType::constant_contact_sidebearer, {"stiffness", "preload", "damping"}},
-    };
-    const auto& keys = order.at(batch.type);
-    for (size_t k = 0; k < 4; ++k) batch.param[k].push_back(k < keys.size() ? c.values.at(keys[k]) : 0.0);
-    if (batch.type == ConnectorType::slider_friction) {  // law holds the slider's SliderMemory
-      const bool integrated = c.values.word("memory") == "integrated";
-      batch.law.push_back(static_cast<int>(integrated ? SliderMemory::integrated : SliderMemory::numerics));
-      if (integrated) m.integrated_slip.push_back(m.slider_count);
-    } else {
-      const auto law = c.values.words.find("law");
-      batch.law.push_back(static_cast<int>(law != c.values.words.end() && law->second == "listing"
-                                               ? ClearanceLaw::listing
-                                               : ClearanceLaw::continuous));
-    }
-    batch.memory.push_back(batch.type == ConnectorType::slider_friction ? m.slider_count++ : -1);
+    // Parameters in the order the law reads them, then what it derives.
+    const size_t at = batch.params.size();
+    batch.params.resize(at + info.stored, 0.0);
+    for (size_t k = 0; k < info.keys.size(); ++k) batch.params[at + k] = c.values.at(info.keys[k]);
+    info.derive(batch.params.data() + at);
+    const int mode = info.mode(c.values.words);
+    batch.law.push_back(mode);
+    if (info.memory_slots > 0 && info.integrated(mode)) m.integrated_slip.push_back(m.slider_count);
+    batch.memory.push_back(info.memory_slots > 0 ? m.slider_count++ : -1);
     batch.names.push_back(c.name);
     ++batch.count;
   }
@@ -356,6 +334,8 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     pb.param_start.push_back(static_cast<int>(pb.params.size()));
     pb.memory_start.push_back(pb.memory_start.back() + pc.law->law->memory_slots);
     pb.force.push_back(pc.law->law->force);
+    pb.tangent.push_back(pc.law->law->tangent);
+    pb.clearance.push_back(pc.law->law->clearance);
     pb.label.push_back(pc.law->label());
     pb.names.push_back(c.name);
     ++pb.count;

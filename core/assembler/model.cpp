@@ -1,5 +1,8 @@
 #include "core/assembler/model.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace railcar {
 
 int Model::dof(const std::string& name) const {
@@ -13,6 +16,33 @@ std::pair<ConnectorType, int> Model::connector(const std::string& name) const {
     for (int i = 0; i < b.count; ++i)
       if (b.names[i] == name) return {b.type, i};
   return {ConnectorType::count, -1};
+}
+
+namespace {
+int key_index(const ConnectorBatch& b, const std::string& key) {
+  const auto& keys = connector_info(b.type).keys;
+  for (size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] == key) return static_cast<int>(k);
+  throw std::out_of_range("connector type '" + std::string(connector_info(b.type).name) + "' has no parameter '" +
+                          key + "'");
+}
+}  // namespace
+
+double ConnectorBatch::param(int i, const std::string& key) const { return p(i)[key_index(*this, key)]; }
+
+void ConnectorBatch::set_param(int i, const std::string& key, double value) {
+  double* q = p(i);
+  q[key_index(*this, key)] = value;
+  connector_info(type).derive(q);
+}
+
+std::vector<FrictionElement> friction_elements(const Model& m) {
+  std::vector<FrictionElement> out;
+  for (const ConnectorBatch& b : m.batches)
+    if (connector_info(b.type).memory_slots > 0)
+      for (int i = 0; i < b.count; ++i) out.push_back({b.type, i, b.memory[i], b.coord[i]});
+  std::sort(out.begin(), out.end(), [](const FrictionElement& a, const FrictionElement& b) { return a.slot < b.slot; });
+  return out;
 }
 
 Data::Data(const Model& m)

@@ -84,18 +84,30 @@ struct KernelLayout {
   std::vector<double> dense_inv;
 };
 
-/// One batch per connector type: structure of arrays. Connector i reads
-/// coordinate coord[i * rows_per + r] for its row r (centreplate: vertical then lateral).
+/// One batch per connector type (components/connectors/connector_list.hpp).
+/// Connector i reads coordinate coord[i * rows_per + r] for its row r
+/// (centreplate: vertical then lateral) and its law's parameters
+/// params[i * stride ..]: the schema keys in the law's `keys` order, then what
+/// the law derives from them (connector_law.hpp). The parameters are data: the
+/// compiled kernel reads them from here at run time, so a new value needs no
+/// new kernel.
 struct ConnectorBatch {
   ConnectorType type = ConnectorType::count;
   int count = 0;
   int rows_per = 1;
-  std::vector<int> coord;                    // per row
-  std::vector<int> rail;                     // rail channel per connector, -1 if none
-  std::array<std::vector<double>, 4> param;  // per connector, meaning per type (see force_kernel.cpp)
-  std::vector<int> law;                      // ClearanceLaw per connector
-  std::vector<int> memory;                   // slider: index into Data::slip
-  std::vector<std::string> names;            // for output and tests only
+  int stride = 0;                  // doubles per instance (the law's `stored`)
+  std::vector<int> coord;          // per row
+  std::vector<int> rail;           // rail channel per connector, -1 if none
+  std::vector<double> params;      // per connector, `stride` each
+  std::vector<int> law;            // the law's mode per connector (ClearanceLaw, SliderMemory, ...)
+  std::vector<int> memory;         // friction laws: index into Data::slip; else -1
+  std::vector<std::string> names;  // for output and tests only
+
+  double* p(int i) { return params.data() + static_cast<size_t>(i) * stride; }
+  const double* p(int i) const { return params.data() + static_cast<size_t>(i) * stride; }
+  /// Parameter `key` of connector i (by its schema key), for analyses and tests.
+  double param(int i, const std::string& key) const;
+  void set_param(int i, const std::string& key, double value);
 };
 
 /// Connectors whose law comes from a plugin (core/plugins/plugin_connectors.hpp):
@@ -108,6 +120,9 @@ struct PluginConnectorBatch {
   std::vector<int> coord, param_start{0}, memory_start{0};
   std::vector<double> params;
   std::vector<double (*)(const double*, double, double, double*)> force;
+  /// The law's declared tangent and clearance (plugin ABI 3), nullptr where it declares none.
+  std::vector<void (*)(const double*, double*, double*)> tangent;
+  std::vector<double (*)(const double*, double)> clearance;
   std::vector<std::string> label;  // type, plugin and library, for messages
   std::vector<std::string> names;
 };
@@ -145,8 +160,10 @@ struct Model {
   KernelLayout kernel;
   std::array<ConnectorBatch, static_cast<int>(ConnectorType::count)> batches;
   PluginConnectorBatch plugin_connectors;
+  /// Friction memory slots (Data::slip), one per instance of a friction law
+  /// (slider_friction, variable_friction_wedge), in batch order.
   int slider_count = 0;
-  /// Memory slots (Data::slip) of the sliders with memory = integrated: the
+  /// Memory slots (Data::slip) of the friction laws with memory = integrated: the
   /// integrator advances them with their rates Data::slip_rate (core/integrator/rk4.cpp).
   std::vector<int> integrated_slip;
 
@@ -166,7 +183,9 @@ struct Model {
 
   // The layout-specialised kernel generated and compiled for this Model, if
   // attached (attach_compiled_kernel, core/kernel/compiled_kernel.hpp);
-  // derivative() and commit_step() then run it. It bakes in the parameters above.
+  // derivative() and commit_step() then run it. It bakes in the layout (indices,
+  // geometry) and reads every connector parameter, mass, stiffness and gravity
+  // term from the arrays above, so editing those needs no new kernel.
   std::shared_ptr<const CompiledKernel> compiled_kernel;
 
   int dof(const std::string& name) const;  // -1 if absent
@@ -174,6 +193,17 @@ struct Model {
   /// (type, index in batch) of a named connector; type count if absent.
   std::pair<ConnectorType, int> connector(const std::string& name) const;
 };
+
+/// One friction element: an instance of a law with a memory (slider_friction,
+/// variable_friction_wedge).
+struct FrictionElement {
+  ConnectorType type;
+  int index;  // in its batch
+  int slot;   // its memory, Data::slip[slot]
+  int coord;
+};
+/// Every friction element of m, in memory-slot order.
+std::vector<FrictionElement> friction_elements(const Model& m);
 
 /// Mutable evaluation data.
 struct Data {

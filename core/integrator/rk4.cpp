@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "components/connectors/slider_friction.hpp"
 #include "core/integrator/wide_loop.hpp"
 #include "core/kernel/force_kernel.hpp"
 
@@ -15,17 +14,17 @@ namespace {
 // start whose memory is zero while d is not (the listing's Y0 with XR1OLD = 0)
 // would otherwise hold the force at the clamp until d has travelled back by the
 // whole excess. Such a memory starts where the listing's first evaluation puts
-// it, s = sign(K_F (d + s)) F_C / K_F - d (slider_friction.hpp); a consistent
-// one (a start at rest) is kept.
+// it, s = sign(K_F (d + s)) F_C / K_F - d (slider_friction.hpp's heller_project,
+// through each friction law's project_memory); a consistent one (a start at rest) is kept.
 void project_integrated_memories(const Model& m, Data& d, const double* q) {
-  const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
-  for (int i = 0; i < b.count; ++i) {
-    if (b.law[i] != static_cast<int>(SliderMemory::integrated)) continue;
-    const double x = m.coords.value(b.coord[i], q);
-    const double K = b.param[0][i], FC = b.param[1][i];
-    double& s = d.slip[b.memory[i]];
-    const double trial = K * (x + s);
-    if (!(std::abs(trial) < FC)) s = ((trial > 0.0 ? 1.0 : -1.0) * FC) / K - x;
+  for (const ConnectorBatch& b : m.batches) {
+    const ConnectorTypeInfo& info = connector_info(b.type);
+    if (info.memory_slots == 0) continue;
+    for (int i = 0; i < b.count; ++i) {
+      if (!info.integrated(b.law[i])) continue;
+      double& s = d.slip[b.memory[i]];
+      s = info.project_memory(b.p(i), m.coords.value(b.coord[i], q), s);
+    }
   }
 }
 

@@ -1,10 +1,13 @@
 #include "core/kernel/compiled_kernel.hpp"
 
+#include "core/kernel/law_headers.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <boost/dll/shared_library.hpp>
 #include <cerrno>
@@ -14,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -128,6 +133,54 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
                 ")" + (out.empty() ? "" : ": " + out));
 }
 
+std::atomic<int> g_compilations{0};
+
+/// The law headers, written once per distinct text into DIR/laws-HASH (each file
+/// through a temporary and a rename, so that concurrent runs never see half a
+/// header); returns that folder and the hash, which is part of the cache key.
+std::pair<fs::path, std::string> law_include_dir(const fs::path& dir) {
+  std::string all;
+  for (const EmbeddedHeader& h : law_headers()) all += std::string(h.path) + '\n' + h.text + '\n';
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(all));
+  const fs::path root = dir / ("laws-" + std::string(hash));
+  for (const EmbeddedHeader& h : law_headers()) {
+    const fs::path file = root / h.path;
+    if (read_text(file) == std::optional<std::string>(h.text)) continue;
+    std::error_code ec;
+    fs::create_directories(file.parent_path(), ec);
+    const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
+    write_text(tmp, h.text);
+    fs::rename(tmp, file);
+  }
+  return {root, hash};
+}
+
+/// Keeps at most RAILCAR_CACHE_MAX_KERNELS (default 64) kernels in the folder,
+/// removing the least recently used (a hit refreshes a library's time) but
+/// never `keep`. Libraries another process has loaded stay mapped when removed.
+void prune_cache(const fs::path& dir, const fs::path& keep) {
+  long max_kernels = 64;
+  if (!env("RAILCAR_CACHE_MAX_KERNELS").empty()) max_kernels = std::max(1L, std::atol(env("RAILCAR_CACHE_MAX_KERNELS").c_str()));
+  std::vector<std::pair<fs::file_time_type, fs::path>> libs;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("kernel-", 0) != 0 || e.path().extension() != ".so" || name.find(".tmp-") != std::string::npos)
+      continue;
+    libs.emplace_back(fs::last_write_time(e.path(), ec), e.path());
+  }
+  if (static_cast<long>(libs.size()) <= max_kernels) return;
+  std::sort(libs.begin(), libs.end());
+  for (size_t i = 0; i + max_kernels < libs.size(); ++i) {
+    if (libs[i].second == keep) continue;
+    fs::path src = libs[i].second;
+    src.replace_extension(".cpp");
+    fs::remove(src, ec);  // the source first: a source without its library is never trusted
+    fs::remove(libs[i].second, ec);
+  }
+}
+
 std::shared_ptr<const CompiledKernel> load(const fs::path& so) {
   auto lib = std::make_shared<boost::dll::shared_library>(
       so, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
@@ -171,10 +224,21 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
   std::string command;
   for (const auto& w : cxx) command += w + " ";
   for (const auto& f : flags) command += f + " ";
-  // The cached source records the command, so another compiler, other flags
-  // or another instruction-set level give another file.
-  const std::string content = "// " + command + "\n" + generate_kernel_source(m);
   const fs::path dir = cache_dir();
+  const auto [laws, laws_hash] = law_include_dir(dir);
+  // The cached source records the command and the law headers' hash, so
+  // another compiler, other flags, another instruction-set level or another
+  // law gives another file. It holds no parameter value: models that differ
+  // only in values share it.
+  const std::string content =
+      "// " + command + "\n// laws " + laws_hash + "\n" + generate_kernel_source(m);
+  static std::mutex loaded_mutex;
+  // This process's kernels, by cache folder and source.
+  static std::map<std::string, std::weak_ptr<const CompiledKernel>> loaded;
+  std::lock_guard<std::mutex> lock(loaded_mutex);
+  const std::string key = dir.string() + '\n' + content;
+  if (auto k = loaded[key].lock()) return k;
+  flags.push_back("-I" + laws.string());
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(content));
   static std::atomic<int> counter{0};
@@ -187,7 +251,10 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
     if (cached && *cached != content) continue;
     if (cached && fs::exists(so, ec)) {
       try {
-        return load(so);
+        auto k = load(so);
+        fs::last_write_time(so, fs::file_time_type::clock::now(), ec);  // recently used
+        loaded[key] = k;
+        return k;
       } catch (const std::exception&) {
         // A damaged cache entry: compile it again below.
       }
@@ -205,6 +272,7 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
       argv.insert(argv.end(), flags.begin(), flags.end());
       argv.insert(argv.end(), {"-o", tmp_so.string(), tmp_src.string()});
       run_compiler(argv, log);
+      ++g_compilations;
       // The library first, then its source: a matching source always has its library.
       fs::rename(tmp_so, so);
       fs::rename(tmp_src, src);
@@ -213,12 +281,17 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
       throw;
     }
     clean();
-    return load(so);
+    auto k = load(so);
+    loaded[key] = k;
+    prune_cache(dir, so);
+    return k;
   }
   throw Failure("too many cache entries with the hash " + std::string(hash) + " in '" + dir.string() + "'");
 }
 
 }  // namespace
+
+int compiled_kernel_compilations() { return g_compilations.load(); }
 
 bool attach_compiled_kernel(Model& m, std::string* why) {
   m.compiled_kernel.reset();

@@ -1,9 +1,10 @@
 // The compiled kernel (docs/model.md, "The compiled kernel"): the Model's
 // generated force kernel (core/kernel/kernel_codegen.hpp) compiled at run time
 // into a shared library in a cache folder and loaded, so that derivative() and
-// commit_step() run straight-line code with every coefficient a literal. Same
-// bits as the generic kernel; optional: if anything fails, the generic kernel
-// is used.
+// commit_step() run straight-line code for the Model's layout (its parameters
+// are read from the Model at run time, so models that differ in parameter
+// values only share one kernel). Same bits as the generic kernel; optional: if
+// anything fails, the generic kernel is used.
 //
 // Environment:
 //   RAILCAR_COMPILED_KERNEL=0  never compile (attach returns false, with a note)
@@ -11,6 +12,8 @@
 //                              built with); words split at spaces
 //   RAILCAR_CACHE_DIR          the cache folder (default $XDG_CACHE_HOME/railcar,
 //                              else ~/.cache/railcar, else railcar-cache in the temp folder)
+//   RAILCAR_CACHE_MAX_KERNELS  how many kernels the folder keeps (default 64); past
+//                              that, the least recently used are removed
 #pragma once
 
 #include <memory>
@@ -34,9 +37,16 @@ struct CompiledKernel {
 /// stores it in m.compiled_kernel. Returns false, leaving m on the generic
 /// kernel, if it is disabled (RAILCAR_COMPILED_KERNEL=0) or anything fails; a
 /// failure is reported by one warning line on stderr naming the reason (the
-/// reason is also left in *why if given). Attach once the Model is final: the
-/// kernel bakes in its parameters (detach before editing them).
+/// reason is also left in *why if given). The kernel bakes in the layout
+/// (which connectors, coordinates and mass blocks there are, and the geometry)
+/// but reads parameter values from m: editing a value keeps it valid, editing
+/// the layout needs a new attach. Kernels are shared within the process and
+/// across processes through the cache folder.
 bool attach_compiled_kernel(Model& m, std::string* why = nullptr);
+
+/// How many times this process has run the compiler for a kernel (tests: a
+/// sweep over a parameter value compiles once).
+int compiled_kernel_compilations();
 
 /// Back to the generic kernel.
 inline void detach_compiled_kernel(Model& m) { m.compiled_kernel.reset(); }
@@ -50,7 +60,15 @@ inline RailcarGeneratedData bind_generated_data(const Model& m, Data& d) {
   g.qdd_prev = d.qdd_prev.data();
   g.rail_z = d.rail_z.data();
   g.rail_zd = d.rail_zd.data();
-  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) g.force[t] = d.force[t].data();
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
+    g.force[t] = d.force[t].data();
+    g.params[t] = m.batches[t].params.data();
+  }
+  g.gravity = m.kernel.gravity.data();
+  g.body_coef = m.kernel.body_coef.data();
+  g.lag_coef = m.kernel.lag_coef.data();
+  g.diag_inv = m.kernel.diag_inv.data();
+  g.dense_inv = m.kernel.dense_inv.data();
   g.plugin_memory = d.plugin_memory.data();
   g.plugin_force = d.plugin_force.data();
   g.plugin_params = m.plugin_connectors.params.data();

@@ -4,29 +4,12 @@
 #include <stdexcept>
 #include <string>
 
-#include "components/connectors/centreplate.hpp"
-#include "components/connectors/clearance_spring.hpp"
-#include "components/connectors/constant_contact_sidebearer.hpp"
-#include "components/connectors/linear_spring.hpp"
-#include "components/connectors/sidebearer.hpp"
-#include "components/connectors/slider_friction.hpp"
-#include "components/connectors/stucki_damper.hpp"
-#include "components/connectors/viscous_damper.hpp"
-#include "components/connectors/wheel_rail_contact.hpp"
+#include "components/connectors/connector_list.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 
 namespace railcar {
 
 namespace {
-
-template <ConnectorType T>
-const ConnectorBatch& batch_of(const Model& m) {
-  return m.batches[static_cast<int>(T)];
-}
-template <ConnectorType T>
-double* force_of(Data& d) {
-  return d.force[static_cast<int>(T)].data();
-}
 
 /// Coordinates of one group: `width` terms each, unrolled at compile time.
 template <int W>
@@ -121,33 +104,61 @@ void evaluate_coordinates(const Model& m, const double* q, const double* qd, dou
   gather(m.kernel.rate_groups, m.coords, qd, v);
 }
 
-// Sliders: param[0] = K_F, param[1] = F_C, law = SliderMemory. `commit` writes
-// d.slip, else d.slip_trial; integrated sliders read d.slip and write d.slip_rate.
-// With `accumulate`, the forces are added to the coordinates' sums (a derivative
-// evaluation); without, only the memories are updated (commit_step).
-void sliders(const Model& m, Data& d, bool commit, bool accumulate) {
-  const ConnectorBatch& b = batch_of<ConnectorType::slider_friction>(m);
-  double* out = force_of<ConnectorType::slider_friction>(d);
-  double* memory = commit ? d.slip.data() : d.slip_trial.data();
-  const double* K = b.param[0].data();
-  const double* FC = b.param[1].data();
+/// One batch of one law (connector_law.hpp), in connector order: each
+/// instance's rows read their coordinates (row 0 against the rail for a
+/// wheel/rail law), the law gives the forces, which are stored per row and, with
+/// `accumulate`, added to the coordinates' sums. A friction memory is written to
+/// d.slip when `commit` (listing numerics: every evaluation; commit_step), else
+/// to d.slip_trial; an integrated one is the integrator's: its rate goes to
+/// d.slip_rate and commit_step leaves it alone. Without `accumulate` (commit_step)
+/// only laws with memory run.
+template <class Law>
+void evaluate_batch(const ConnectorBatch& b, Data& d, bool commit, bool accumulate) {
+  constexpr int R = Law::rows;
+  if constexpr (Law::memory_slots == 0) {
+    if (!accumulate) return;
+  }
+  double* out = d.force[static_cast<int>(b.type)].data();
   const double *x = d.coord_x.data(), *v = d.coord_v.data();
   double* f = d.coord_f.data();
+  double* memory = commit ? d.slip.data() : d.slip_trial.data();
   for (int i = 0; i < b.count; ++i) {
-    const int s = b.memory[i], c = b.coord[i];
-    if (b.law[i] == static_cast<int>(SliderMemory::integrated)) {
-      if (!accumulate) continue;  // its memory is the integrator's, never committed here
-      const SliderRate r = integrated_slider_friction(K[i], FC[i], x[c], v[c], d.slip[s]);
-      d.slip_rate[s] = r.slip_rate;
-      out[i] = r.force;
-      f[c] += r.force;
-      continue;
+    LawInput<R> in;
+    const int* c = b.coord.data() + i * R;
+    for (int r = 0; r < R; ++r) {
+      in.x[r] = x[c[r]];
+      in.v[r] = Law::reads_rate ? v[c[r]] : 0.0;
     }
-    const SliderResult r = slider_friction(K[i], FC[i], x[c], v[c], d.slip[s]);
-    memory[s] = r.slip;
-    out[i] = r.force;
-    if (accumulate) f[c] += r.force;
+    if constexpr (Law::uses_rail) {
+      const int rl = b.rail[i];
+      in.x[0] = d.rail_z[rl] + x[c[0]];
+      in.v[0] = d.rail_zd[rl] + v[c[0]];
+    }
+    in.memory = Law::memory_slots > 0 ? d.slip[b.memory[i]] : 0.0;
+    if constexpr (Law::memory_slots > 0) {
+      if (!accumulate && Law::integrated(b.law[i])) continue;  // its memory is the integrator's
+    }
+    const LawOutput<R> o = Law::evaluate(b.p(i), b.law[i], in);
+    if constexpr (Law::memory_slots > 0) {
+      if (Law::integrated(b.law[i])) d.slip_rate[b.memory[i]] = o.memory_rate;
+      else memory[b.memory[i]] = o.memory;
+    }
+    for (int r = 0; r < R; ++r) {
+      out[i * R + r] = o.f[r];
+      if (accumulate) f[c[r]] += o.f[r];
+    }
   }
+}
+
+using BatchEvaluator = void (*)(const ConnectorBatch&, Data&, bool, bool);
+#define RAILCAR_EVALUATOR_ONE(name, Law) &evaluate_batch<Law>,
+constexpr BatchEvaluator kEvaluate[] = {RAILCAR_CONNECTOR_TYPES(RAILCAR_EVALUATOR_ONE)};
+#undef RAILCAR_EVALUATOR_ONE
+
+/// Every built-in batch, in list order.
+void evaluate_connectors(const Model& m, Data& d, bool commit, bool accumulate) {
+  for (int t = 0; t < kConnectorTypeCount; ++t)
+    if (m.batches[t].count > 0) kEvaluate[t](m.batches[t], d, commit, accumulate);
 }
 
 }  // namespace
@@ -163,94 +174,7 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
   double* f = d.coord_f.data();
   for (int c = 0; c < m.coords.count; ++c) f[c] = 0.0;
 
-  {  // Linear springs: param[0] = K.
-    const ConnectorBatch& b = batch_of<ConnectorType::linear_spring>(m);
-    double* out = force_of<ConnectorType::linear_spring>(d);
-    const double* K = b.param[0].data();
-    for (int i = 0; i < b.count; ++i) {
-      const double F = linear_spring_force(K[i], x[b.coord[i]]);
-      out[i] = F;
-      f[b.coord[i]] += F;
-    }
-  }
-  {  // Viscous dampers: param[0] = C.
-    const ConnectorBatch& b = batch_of<ConnectorType::viscous_damper>(m);
-    double* out = force_of<ConnectorType::viscous_damper>(d);
-    const double* C = b.param[0].data();
-    for (int i = 0; i < b.count; ++i) {
-      const double F = viscous_damper_force(C[i], v[b.coord[i]]);
-      out[i] = F;
-      f[b.coord[i]] += F;
-    }
-  }
-  {  // Clearance springs: param = K, tension clearance, compression clearance.
-    const ConnectorBatch& b = batch_of<ConnectorType::clearance_spring>(m);
-    double* out = force_of<ConnectorType::clearance_spring>(d);
-    const double *K = b.param[0].data(), *CT = b.param[1].data(), *CC = b.param[2].data();
-    for (int i = 0; i < b.count; ++i) {
-      const double F =
-          clearance_spring_force(K[i], CT[i], CC[i], static_cast<ClearanceLaw>(b.law[i]), x[b.coord[i]]);
-      out[i] = F;
-      f[b.coord[i]] += F;
-    }
-  }
-  sliders(m, d, m.numerics == Numerics::listing, true);
-  {  // Stucki dampers: param = C1, C2, C0, breakpoint velocity.
-    const ConnectorBatch& b = batch_of<ConnectorType::stucki_damper>(m);
-    double* out = force_of<ConnectorType::stucki_damper>(d);
-    const double *C1 = b.param[0].data(), *C2 = b.param[1].data(), *C0 = b.param[2].data(), *VB = b.param[3].data();
-    for (int i = 0; i < b.count; ++i) {
-      const double F = stucki_damper_force(C1[i], C2[i], C0[i], VB[i], v[b.coord[i]]);
-      out[i] = F;
-      f[b.coord[i]] += F;
-    }
-  }
-  {  // Wheel/rail contacts: param = K, C; d = z_rail - z_wheel.
-    const ConnectorBatch& b = batch_of<ConnectorType::wheel_rail_contact>(m);
-    double* out = force_of<ConnectorType::wheel_rail_contact>(d);
-    const double *K = b.param[0].data(), *C = b.param[1].data();
-    const double *rz = d.rail_z.data(), *rzd = d.rail_zd.data();
-    for (int i = 0; i < b.count; ++i) {
-      const int r = b.rail[i], c = b.coord[i];
-      const double F = wheel_rail_contact_force(K[i], C[i], rz[r] + x[c], rzd[r] + v[c]);
-      out[i] = F;
-      f[c] += F;
-    }
-  }
-  {  // Centreplate edges: param = K_V, K_L; rows 2i (vertical), 2i+1 (lateral).
-    const ConnectorBatch& b = batch_of<ConnectorType::centreplate>(m);
-    double* out = force_of<ConnectorType::centreplate>(d);
-    const double *KV = b.param[0].data(), *KL = b.param[1].data();
-    for (int i = 0; i < b.count; ++i) {
-      const int cv = b.coord[2 * i], cl = b.coord[2 * i + 1];
-      const CentreplateForces F = centreplate_forces(KV[i], KL[i], x[cv], x[cl]);
-      out[2 * i] = F.vertical;
-      out[2 * i + 1] = F.lateral;
-      f[cv] += F.vertical;
-      f[cl] += F.lateral;
-    }
-  }
-  {  // Sidebearers: param = K, gap.
-    const ConnectorBatch& b = batch_of<ConnectorType::sidebearer>(m);
-    double* out = force_of<ConnectorType::sidebearer>(d);
-    const double *K = b.param[0].data(), *G = b.param[1].data();
-    for (int i = 0; i < b.count; ++i) {
-      const double F = sidebearer_force(K[i], G[i], static_cast<ClearanceLaw>(b.law[i]), x[b.coord[i]]);
-      out[i] = F;
-      f[b.coord[i]] += F;
-    }
-  }
-  {  // Constant-contact sidebearers: param = K, preload, C.
-    const ConnectorBatch& b = batch_of<ConnectorType::constant_contact_sidebearer>(m);
-    double* out = force_of<ConnectorType::constant_contact_sidebearer>(d);
-    const double *K = b.param[0].data(), *P = b.param[1].data(), *C = b.param[2].data();
-    for (int i = 0; i < b.count; ++i) {
-      const int c = b.coord[i];
-      const double F = constant_contact_sidebearer_force(K[i], P[i], C[i], x[c], v[c]);
-      out[i] = F;
-      f[c] += F;
-    }
-  }
+  evaluate_connectors(m, d, m.numerics == Numerics::listing, true);
 
   {  // Plugin connector laws, once per instance through the law's pointer.
     const PluginConnectorBatch& pb = m.plugin_connectors;
@@ -315,7 +239,7 @@ void commit_step(const Model& m, Data& d, const double* y) {
   if (m.numerics == Numerics::listing) return;
   if (m.compiled_kernel) return compiled_commit_step(m, d, y);
   evaluate_coordinates(m, y, y + m.nq, d.coord_x.data(), d.coord_v.data());
-  sliders(m, d, true, false);
+  evaluate_connectors(m, d, true, false);
 }
 
 }  // namespace railcar

@@ -8,11 +8,11 @@
 #include <utility>
 #include <vector>
 
-#include "components/connectors/clearance_law.hpp"
-#include "components/connectors/slider_friction.hpp"
+#include "components/connectors/connector_types.hpp"
 
 // The generated code mirrors core/kernel/force_kernel.cpp statement for
-// statement; where the generic kernel starts a sum at 0.0 (gather_any,
+// statement, and calls the same law functions (components/connectors/*.hpp,
+// compiled into the unit) on the same inputs; where the generic kernel starts a sum at 0.0 (gather_any,
 // scatter_any, the dense mass solve, the dependent DOFs, the per-coordinate
 // force sums), so does the generated one ("0.0 + a*b": not folded by the
 // compiler, as 0.0 + -0.0 is +0.0), and where it starts at the first product
@@ -24,8 +24,6 @@ namespace {
 
 #define RAILCAR_STRINGIFY_(...) #__VA_ARGS__
 #define RAILCAR_STRINGIFY(...) RAILCAR_STRINGIFY_(__VA_ARGS__)
-
-static_assert(static_cast<int>(ConnectorType::count) == 9, "RailcarGeneratedData::force has one entry per type");
 
 /// A double literal that reads back as exactly `v` (%.17g round-trips; the
 /// compiler converts decimal literals correctly rounded).
@@ -76,24 +74,13 @@ bool scatter_is_fixed(int width) {                                     // force_
 class Generator {
  public:
   explicit Generator(const Model& m) : m_(m), need_x_(m.coords.count, 0), need_v_(m.coords.count, 0) {
-    auto x = [&](const ConnectorBatch& b) {
-      for (int c : b.coord) need_x_[c] = 1;
-    };
-    auto v = [&](const ConnectorBatch& b) {
-      for (int c : b.coord) need_v_[c] = 1;
-    };
-    x(m.batch(ConnectorType::linear_spring));
-    v(m.batch(ConnectorType::viscous_damper));
-    x(m.batch(ConnectorType::clearance_spring));
-    x(m.batch(ConnectorType::slider_friction));
-    v(m.batch(ConnectorType::slider_friction));
-    v(m.batch(ConnectorType::stucki_damper));
-    x(m.batch(ConnectorType::wheel_rail_contact));
-    v(m.batch(ConnectorType::wheel_rail_contact));
-    x(m.batch(ConnectorType::centreplate));
-    x(m.batch(ConnectorType::sidebearer));
-    x(m.batch(ConnectorType::constant_contact_sidebearer));
-    v(m.batch(ConnectorType::constant_contact_sidebearer));
+    for (const ConnectorBatch& b : m.batches) {
+      const ConnectorTypeInfo& info = connector_info(b.type);
+      for (int c : b.coord) {
+        if (info.reads_position || info.uses_rail) need_x_[c] = 1;
+        if (info.reads_rate) need_v_[c] = 1;
+      }
+    }
     for (int c : m.plugin_connectors.coord) need_x_[c] = need_v_[c] = 1;
   }
 
@@ -103,6 +90,8 @@ class Generator {
        << "// assembled model, straight-line. Do not edit; see docs/model.md.\n"
        << "// nq = " << m.nq << ", ni = " << m.ni << ", coordinates = " << m.coords.count
        << ", numerics = " << (m.numerics == Numerics::listing ? "listing" : "exact") << "\n"
+       << "#define RAILCAR_GENERATED_KERNEL 1\n"
+       << "#include \"components/connectors/connector_list.hpp\"\n"
        << RAILCAR_STRINGIFY(RAILCAR_GENERATED_DATA_STRUCT) << "\n"
        << "#define RAILCAR_EXPORT extern \"C\" __attribute__((visibility(\"default\")))\n"
        << "RAILCAR_EXPORT int railcar_generated_abi() { return " << kGeneratedKernelAbi << "; }\n\n";
@@ -139,52 +128,47 @@ class Generator {
 
   void pointers() {
     for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t)
-      if (m_.batches[t].count > 0) o_ << "  double* __restrict const out" << t << " = d->force[" << t << "];\n";
+      if (m_.batches[t].count > 0)
+        o_ << "  double* __restrict const out" << t << " = d->force[" << t << "];\n"
+           << "  const double* __restrict const P" << t << " = d->params[" << t << "];\n";
   }
 
   static int type(ConnectorType t) { return static_cast<int>(t); }
 
-  /// One slider (force_kernel.cpp sliders(), components/connectors/slider_friction.hpp).
-  void slider(int i, const char* target, bool accumulate) {
-    const ConnectorBatch& b = m_.batch(ConnectorType::slider_friction);
-    const int s = b.memory[i], c = b.coord[i];
-    const std::string K = lit(b.param[0][i]), FC = lit(b.param[1][i]);
-    if (b.law[i] == static_cast<int>(SliderMemory::integrated)) {  // integrated_slider_friction()
-      if (!accumulate) return;  // its memory is the integrator's
-      o_ << "  {  // " << comment(b.names[i]) << " (integrated memory)\n"
-         << "    const double trial = " << K << " * (" << x(c) << " + slip[" << s << "]);\n"
-         << "    const bool sliding = !(__builtin_fabs(trial) < " << FC << ") && (" << v(c) << " * trial > 0.0);\n"
-         << "    const double F = trial > " << FC << " ? " << FC << " : (trial < " << lit(-b.param[1][i]) << " ? "
-         << lit(-b.param[1][i]) << " : trial);\n"
-         << "    slip_rate[" << s << "] = sliding ? -" << v(c) << " : 0.0;\n"
-         << "    out" << type(ConnectorType::slider_friction) << "[" << i << "] = F;\n"
-         << "    " << f(c) << " += F;\n"
-         << "  }\n";
-      return;
+  /// Connector i of batch b, as force_kernel.cpp's evaluate_batch: the law's
+  /// inputs, its call, the memory, the stored forces and (accumulate) the sums.
+  /// memory_target: where a numerics memory goes (slip or slip_trial).
+  void instance(const ConnectorBatch& b, int i, const char* memory_target, bool accumulate) {
+    const ConnectorTypeInfo& info = connector_info(b.type);
+    const int R = info.rows, t = type(b.type), mode = b.law[i];
+    const bool with_memory = info.memory_slots > 0;
+    const bool integrated = with_memory && info.integrated(mode);
+    if (!accumulate && (!with_memory || integrated)) return;
+    std::string xs, vs;
+    for (int r = 0; r < R; ++r) {
+      const int c = b.coord[i * R + r];
+      std::string xr = info.reads_position || info.uses_rail ? x(c) : "0.0";
+      std::string vr = info.reads_rate ? v(c) : "0.0";
+      if (info.uses_rail && r == 0) {
+        if (b.rail[i] < 0 || b.rail[i] >= m_.rail_channels) throw std::logic_error("a rail law without a rail channel");
+        xr = "rail_z[" + std::to_string(b.rail[i]) + "] + " + x(c);
+        vr = "rail_zd[" + std::to_string(b.rail[i]) + "] + " + v(c);
+      }
+      xs += (r ? ", " : "") + xr;
+      vs += (r ? ", " : "") + vr;
     }
+    const std::string mem = with_memory ? "slip[" + std::to_string(b.memory[i]) + "]" : "0.0";
     o_ << "  {  // " << comment(b.names[i]) << "\n"
-       << "    const double s_old = slip[" << s << "];\n"
-       << "    const double trial = " << K << " * (" << x(c) << " + s_old);\n"
-       // (direction * F_C) / K with direction = +-1 is +-(F_C / K) bit for bit
-       // (rounding is symmetric in sign), so the quotient is folded here: no
-       // division on the sliding path, the same bits as the generic kernel.
-       << "    const double s = (__builtin_fabs(trial) < " << FC << ") ? s_old : (((" << v(c) << " > 0.0) ? "
-       << lit(b.param[1][i] / b.param[0][i]) << " : " << lit(-(b.param[1][i] / b.param[0][i])) << ") - " << x(c)
-       << ");\n"
-       << "    const double F = " << K << " * (" << x(c) << " + s);\n"
-       << "    " << target << "[" << s << "] = s;\n"
-       << "    out" << type(ConnectorType::slider_friction) << "[" << i << "] = F;\n";
-    if (accumulate) o_ << "    " << f(c) << " += F;\n";
+       << "    const railcar::LawInput<" << R << "> in{{" << xs << "}, {" << vs << "}, " << mem << "};\n"
+       << "    const railcar::LawOutput<" << R << "> o = " << info.law << "::evaluate(P" << t << " + "
+       << i * b.stride << ", " << mode << ", in);\n";
+    if (integrated) o_ << "    slip_rate[" << b.memory[i] << "] = o.memory_rate;\n";
+    else if (with_memory) o_ << "    " << memory_target << "[" << b.memory[i] << "] = o.memory;\n";
+    for (int r = 0; r < R; ++r) {
+      o_ << "    out" << t << "[" << i * R + r << "] = o.f[" << r << "];\n";
+      if (accumulate) o_ << "    " << f(b.coord[i * R + r]) << " += o.f[" << r << "];\n";
+    }
     o_ << "  }\n";
-  }
-
-  /// F = expr for connector i of batch t on coordinate c: out[i] = F; f_c += F.
-  void simple(ConnectorType t, int i, int c, const std::string& expr) {
-    o_ << "  {  // " << comment(m_.batch(t).names[i]) << "\n"
-       << "    const double F = " << expr << ";\n"
-       << "    out" << type(t) << "[" << i << "] = F;\n"
-       << "    " << f(c) << " += F;\n"
-       << "  }\n";
   }
 
   void derivative() {
@@ -198,99 +182,20 @@ class Generator {
        << "  double* __restrict const qdd_prev = d->qdd_prev;\n"
        << "  const double* __restrict const rail_z = d->rail_z;\n"
        << "  const double* __restrict const rail_zd = d->rail_zd;\n"
-       << "  (void)slip; (void)slip_trial; (void)slip_rate; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n";
+       << "  const double* __restrict const G = d->gravity;\n"
+       << "  const double* __restrict const BC = d->body_coef;\n"
+       << "  const double* __restrict const LC = d->lag_coef;\n"
+       << "  const double* __restrict const DI = d->diag_inv;\n"
+       << "  const double* __restrict const DN = d->dense_inv;\n"
+       << "  (void)slip; (void)slip_trial; (void)slip_rate; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n"
+       << "  (void)G; (void)BC; (void)LC; (void)DI; (void)DN;\n";
     pointers();
     for (int k = 0; k < nq; ++k) o_ << "  ydot[" << k << "] = y[" << nq + k << "];\n";
     coordinates(need_x_, need_v_);
     for (int c = 0; c < m.coords.count; ++c) o_ << "  double " << f(c) << " = 0.0;\n";
 
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::linear_spring);
-      for (int i = 0; i < b.count; ++i)
-        simple(b.type, i, b.coord[i], lit(b.param[0][i]) + " * " + x(b.coord[i]));
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::viscous_damper);
-      for (int i = 0; i < b.count; ++i)
-        simple(b.type, i, b.coord[i], lit(b.param[0][i]) + " * " + v(b.coord[i]));
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::clearance_spring);
-      for (int i = 0; i < b.count; ++i) {
-        const std::string K = lit(b.param[0][i]), CT = lit(b.param[1][i]), CC = lit(b.param[2][i]);
-        const std::string d = x(b.coord[i]);
-        const bool listing = b.law[i] == static_cast<int>(ClearanceLaw::listing);
-        simple(b.type, i, b.coord[i],
-               "(" + d + " > " + CT + ") ? " + (listing ? K + " * " + d : K + " * (" + d + " - " + CT + ")") + " : (" +
-                   d + " < " + lit(-b.param[2][i]) + ") ? " +
-                   (listing ? K + " * " + d : K + " * (" + d + " + " + CC + ")") + " : 0.0");
-      }
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
-      const bool listing = m.numerics == Numerics::listing;
-      for (int i = 0; i < b.count; ++i) slider(i, listing ? "slip" : "slip_trial", true);
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::stucki_damper);
-      for (int i = 0; i < b.count; ++i) {
-        const std::string vv = v(b.coord[i]);
-        simple(b.type, i, b.coord[i],
-               "!(" + vv + " > 0.0) ? 0.0 : (" + vv + " < " + lit(b.param[3][i]) + ") ? " + lit(b.param[0][i]) + " * " +
-                   vv + " : " + lit(b.param[1][i]) + " * " + vv + " + " + lit(b.param[2][i]));
-      }
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::wheel_rail_contact);
-      for (int i = 0; i < b.count; ++i) {
-        const int r = b.rail[i], c = b.coord[i];
-        if (r < 0 || r >= m.rail_channels) throw std::logic_error("wheel/rail contact without a rail channel");
-        o_ << "  {  // " << comment(b.names[i]) << "\n"
-           << "    const double dd = rail_z[" << r << "] + " << x(c) << ";\n"
-           << "    const double vv = rail_zd[" << r << "] + " << v(c) << ";\n"
-           << "    const double F = (dd > 0.0) ? " << lit(b.param[0][i]) << " * dd + " << lit(b.param[1][i])
-           << " * vv : 0.0;\n"
-           << "    out" << type(b.type) << "[" << i << "] = F;\n"
-           << "    " << f(c) << " += F;\n"
-           << "  }\n";
-      }
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::centreplate);
-      for (int i = 0; i < b.count; ++i) {
-        const int cv = b.coord[2 * i], cl = b.coord[2 * i + 1];
-        o_ << "  {  // " << comment(b.names[i]) << "\n"
-           << "    const double fv = (" << x(cv) << " > 0.0) ? " << lit(b.param[0][i]) << " * " << x(cv) << " : 0.0;\n"
-           << "    const double fl = (fv > 0.0) ? " << lit(b.param[1][i]) << " * " << x(cl) << " : 0.0;\n"
-           << "    out" << type(b.type) << "[" << 2 * i << "] = fv;\n"
-           << "    out" << type(b.type) << "[" << 2 * i + 1 << "] = fl;\n"
-           << "    " << f(cv) << " += fv;\n"
-           << "    " << f(cl) << " += fl;\n"
-           << "  }\n";
-      }
-    }
-    {
-      const ConnectorBatch& b = m.batch(ConnectorType::sidebearer);
-      for (int i = 0; i < b.count; ++i) {
-        const std::string K = lit(b.param[0][i]), G = lit(b.param[1][i]), d = x(b.coord[i]);
-        const bool listing = b.law[i] == static_cast<int>(ClearanceLaw::listing);
-        simple(b.type, i, b.coord[i],
-               "!(" + d + " > " + G + ") ? 0.0 : " + (listing ? K + " * " + d : K + " * (" + d + " - " + G + ")"));
-      }
-    }
-    {  // constant_contact_sidebearer_force()
-      const ConnectorBatch& b = m.batch(ConnectorType::constant_contact_sidebearer);
-      for (int i = 0; i < b.count; ++i) {
-        const int c = b.coord[i];
-        o_ << "  {  // " << comment(b.names[i]) << "\n"
-           << "    const double elastic = " << lit(b.param[1][i]) << " + " << lit(b.param[0][i]) << " * " << x(c) << ";\n"
-           << "    const double fv = elastic + " << lit(b.param[2][i]) << " * " << v(c) << ";\n"
-           << "    const double F = !(elastic > 0.0) ? 0.0 : (fv > 0.0 ? fv : 0.0);\n"
-           << "    out" << type(b.type) << "[" << i << "] = F;\n"
-           << "    " << f(c) << " += F;\n"
-           << "  }\n";
-      }
-    }
+    for (const ConnectorBatch& b : m.batches)
+      for (int i = 0; i < b.count; ++i) instance(b, i, m.numerics == Numerics::listing ? "slip" : "slip_trial", true);
     {
       const PluginConnectorBatch& pb = m.plugin_connectors;
       for (int i = 0; i < pb.count; ++i) {
@@ -312,11 +217,13 @@ class Generator {
 
     // Generalised forces on the independent DOFs, in force_kernel.cpp's order.
     const KernelLayout& L = m.kernel;
-    for (int j = 0; j < m.ni; ++j) o_ << "  double Qi" << j << " = " << lit(L.gravity[j]) << ";\n";
+    // Masses, inertias, modal stiffness and damping and gravity are data (d->gravity ..
+    // d->dense_inv, the Model's KernelLayout arrays): only their places are baked in.
+    for (int j = 0; j < m.ni; ++j) o_ << "  double Qi" << j << " = G[" << j << "];\n";
     for (size_t e = 0; e < L.body_coef.size(); ++e)
-      o_ << "  Qi" << L.body_row[e] << " += " << lit(L.body_coef[e]) << " * y[" << L.body_state[e] << "];\n";
+      o_ << "  Qi" << L.body_row[e] << " += BC[" << e << "] * y[" << L.body_state[e] << "];\n";
     for (size_t e = 0; e < L.lag_coef.size(); ++e)
-      o_ << "  Qi" << L.lag_row[e] << " -= " << lit(L.lag_coef[e]) << " * qdd_prev[" << L.lag_col[e] << "];\n";
+      o_ << "  Qi" << L.lag_row[e] << " -= LC[" << e << "] * qdd_prev[" << L.lag_col[e] << "];\n";
     for (const auto& g : L.force_groups)
       for (int r = g.begin; r < g.end; ++r) {
         const int t0 = g.term + (r - g.begin) * g.width;
@@ -331,17 +238,19 @@ class Generator {
     std::map<int, std::string> qdd;
     for (size_t i = 0; i < L.diag_dof.size(); ++i) {
       const int j = L.diag_dof[i];
-      o_ << "  const double qi" << j << " = " << lit(L.diag_inv[i]) << " * Qi" << j << ";\n";
+      o_ << "  const double qi" << j << " = DI[" << i << "] * Qi" << j << ";\n";
       have_qi[j] = 1;
       qdd[L.diag_full[i]] = idx("qi", j);
     }
     for (size_t bk = 0; bk + 1 < L.dense_start.size(); ++bk) {
       const int s = L.dense_start[bk], n = L.dense_start[bk + 1] - s;
-      const double* inv = L.dense_inv.data() + L.dense_inv_start[bk];
+      const int inv = L.dense_inv_start[bk];
       for (int r = 0; r < n; ++r) {
         const int j = L.dense_dof[s + r];
-        o_ << "  const double qi" << j << " = "
-           << sum(inv + r * n, n, true, [&](int c) { return idx("Qi", L.dense_dof[s + c]); }) << ";\n";
+        std::string e = "0.0";
+        for (int c = 0; c < n; ++c)
+          e += " + DN[" + std::to_string(inv + r * n + c) + "] * " + idx("Qi", L.dense_dof[s + c]);
+        o_ << "  const double qi" << j << " = " << e << ";\n";
         have_qi[j] = 1;
         qdd[m.indep_full[j]] = idx("qi", j);
       }
@@ -364,18 +273,30 @@ class Generator {
   void commit() {
     const Model& m = m_;
     o_ << "RAILCAR_EXPORT void railcar_generated_commit(const double* __restrict y, RailcarGeneratedData* __restrict d) {\n";
-    const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
-    if (m.numerics == Numerics::listing || b.count == 0) {
+    std::vector<char> nx(m.coords.count, 0), nv(m.coords.count, 0);
+    bool any = false;
+    for (const ConnectorBatch& b : m.batches) {
+      const ConnectorTypeInfo& info = connector_info(b.type);
+      if (info.memory_slots == 0) continue;
+      for (int i = 0; i < b.count; ++i) {
+        if (info.integrated(b.law[i])) continue;
+        any = true;
+        for (int r = 0; r < b.rows_per; ++r) nx[b.coord[i * b.rows_per + r]] = nv[b.coord[i * b.rows_per + r]] = 1;
+      }
+    }
+    if (m.numerics == Numerics::listing || !any) {
       o_ << "  (void)y;\n  (void)d;\n}\n";
       return;
     }
-    o_ << "  double* __restrict const slip = d->slip;\n"
-       << "  double* __restrict const out" << type(ConnectorType::slider_friction) << " = d->force["
-       << type(ConnectorType::slider_friction) << "];\n";
-    std::vector<char> nx(m.coords.count, 0), nv(m.coords.count, 0);
-    for (int c : b.coord) nx[c] = nv[c] = 1;
+    o_ << "  double* __restrict const slip = d->slip;\n";
+    for (const ConnectorBatch& b : m.batches)
+      if (b.count > 0 && connector_info(b.type).memory_slots > 0)
+        o_ << "  double* __restrict const out" << type(b.type) << " = d->force[" << type(b.type) << "];\n"
+           << "  const double* __restrict const P" << type(b.type) << " = d->params[" << type(b.type) << "];\n";
     coordinates(nx, nv);
-    for (int i = 0; i < b.count; ++i) slider(i, "slip", false);
+    for (const ConnectorBatch& b : m.batches)
+      if (connector_info(b.type).memory_slots > 0)
+        for (int i = 0; i < b.count; ++i) instance(b, i, "slip", false);
     o_ << "}\n";
   }
 };

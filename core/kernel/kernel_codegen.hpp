@@ -1,9 +1,12 @@
 // The layout-specialised force kernel (docs/model.md, "The compiled kernel"):
 // generate_kernel_source writes one C++ translation unit that computes exactly
 // what railcar::derivative (core/kernel/force_kernel.cpp) computes for one
-// Model, as straight-line code: every coefficient and parameter a literal that
-// round-trips exactly, every index a constant, the connector laws
-// (components/connectors/*.hpp) written out inline, and the floating-point
+// Model, as straight-line code keyed by the layout only: every index a
+// constant and every geometric coefficient (the coordinates' and the
+// constraints' terms) a literal that round-trips exactly, while the connector
+// parameters, masses, stiffnesses and gravity are read from the Model's arrays
+// (so a new parameter value needs no new kernel); the connector laws are the
+// very functions of components/connectors/*.hpp, which the unit includes; and the floating-point
 // operations in the generic kernel's order (coordinate sums term by term, the
 // per-coordinate force sums in connector order, the Qi sums, the mass solve),
 // so that, compiled without reassociation (-O2 -ffp-contract=off, no
@@ -24,12 +27,13 @@ namespace railcar {
 
 /// Version of the interface below; part of the generated source, so a change
 /// also changes every cache key.
-inline constexpr int kGeneratedKernelAbi = 2;  // 2: slip_rate (integrated slider memories)
+/// 2: slip_rate (integrated slider memories). 3: parameters and body terms read from arrays.
+inline constexpr int kGeneratedKernelAbi = 3;
 
 // What the generated functions read and write beyond y and ydot: pointers into
 // the Model and Data arrays, bound per call (core/kernel/compiled_kernel.cpp).
 // One definition, pasted as text into the generated unit. `force` is indexed by
-// ConnectorType (Data::force); plugin_failed is set to the plugin connector
+// ConnectorType (Data::force), and so is params (ConnectorBatch::params); plugin_failed is set to the plugin connector
 // index whose law threw, before the exception is rethrown.
 #define RAILCAR_GENERATED_DATA_STRUCT                                     \
   struct RailcarGeneratedData {                                           \
@@ -39,7 +43,13 @@ inline constexpr int kGeneratedKernelAbi = 2;  // 2: slip_rate (integrated slide
     double* qdd_prev;                                                     \
     const double* rail_z;                                                 \
     const double* rail_zd;                                                \
-    double* force[9];                                                     \
+    double* force[::railcar::kConnectorTypeCount];                        \
+    const double* params[::railcar::kConnectorTypeCount];                 \
+    const double* gravity;                                                \
+    const double* body_coef;                                              \
+    const double* lag_coef;                                               \
+    const double* diag_inv;                                               \
+    const double* dense_inv;                                              \
     double* plugin_memory;                                                \
     double* plugin_force;                                                 \
     const double* plugin_params;                                          \

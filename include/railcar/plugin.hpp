@@ -34,7 +34,9 @@ namespace railcar::plugin {
 
 /// Version 1: the first plugin ABI (railcar 0.1).
 /// Version 2: RailProfile::sample, all axles in one call (a new virtual function).
-inline constexpr std::uint32_t kAbiVersion = 2;
+/// Version 3: ConnectorLaw::tangent and ConnectorLaw::clearance (a plugin law
+/// declares its stiffness and damping and its contact gate, as built-in laws do).
+inline constexpr std::uint32_t kAbiVersion = 3;
 
 /// The alias names (fixed: the host looks them up by these strings).
 inline constexpr const char* kAbiVersionAlias = "railcar_plugin_abi_version";
@@ -80,6 +82,18 @@ struct ConnectorLaw {
   /// Optional check across parameters (in schema order) that ranges cannot
   /// express; returns "" when they are fine, otherwise the problem.
   std::string (*check)(const double* params) = nullptr;
+  /// Optional (ABI 3): the law's tangent stiffness dF/d delta [N/m] and damping
+  /// dF/d rate [N s/m] where it is steepest, for the RK4 stable-step estimate
+  /// (core/analysis/step_stability.hpp). Without it the host differentiates
+  /// `force` about delta = 0, rate = 0, which misses a law that stiffens away
+  /// from zero (a stop, a hardening spring).
+  void (*tangent)(const double* params, double* stiffness, double* damping) = nullptr;
+  /// Optional (ABI 3): for a gap element or contact (a stop, a bumper), the
+  /// clearance left at delta [m]: > 0 open by that much, <= 0 in contact. The
+  /// static equilibrium reports it, and the linearisation (modes, frequency
+  /// response) leaves the element out where it is open at rest, as it does the
+  /// built-in sidebearers and contacts. nullptr: the law always acts.
+  double (*clearance)(const double* params, double delta) = nullptr;
 };
 
 struct Manifest {

@@ -18,6 +18,13 @@ double force(const double* params, double, double rate, double*) {
   return hydraulic_damper::hydraulic_damper_force(options(params), rate);
 }
 
+/// Steepest where it is linear: the larger slope below blow-off (C2 <= C1).
+void tangent(const double* params, double* stiffness, double* damping) {
+  const HydraulicDamperOptions o = options(params);
+  *stiffness = 0.0;
+  *damping = o.c1_rebound > o.c1_compression ? o.c1_rebound : o.c1_compression;
+}
+
 std::string check(const double* params) {
   try {
     hydraulic_damper::HydraulicDamper d(options(params));  // validates c2 <= c1 and the signs
@@ -43,6 +50,7 @@ plugin::Manifest manifest() {
   l.memory_slots = 0;
   l.force = &force;
   l.check = &check;
+  l.tangent = &tangent;
   return {"hydraulic_damper", "1.0", {}, {l}};
 }
 

@@ -5,8 +5,7 @@
 
 #include <cmath>
 
-#include "components/connectors/clearance_law.hpp"
-#include "components/connectors/slider_friction.hpp"
+#include "components/connectors/connector_law.hpp"
 #include "core/analysis/modes.hpp"
 #include "core/analysis/rest_start.hpp"
 #include "core/analysis/static_equilibrium.hpp"
@@ -159,7 +158,7 @@ TEST(OptionsSet, SetsTheKeyOnEveryComponentOfTheType) {
   std::filesystem::remove_all(dir);
   const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
   ASSERT_EQ(b.count, 8);
-  for (int i = 0; i < b.count; ++i) EXPECT_EQ(b.param[1][i], 12345.0) << b.names[i];
+  for (int i = 0; i < b.count; ++i) EXPECT_EQ(b.param(i, "breakaway_force"), 12345.0) << b.names[i];
 }
 
 // ---- Integrated friction memory.

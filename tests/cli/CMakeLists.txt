@@ -1,6 +1,6 @@
 # The railcar command end to end (docs/cli.md): the real executable, run as a
 # child process, its outputs parsed.
-add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp)
+add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp every_assembly_test.cpp)
 target_link_libraries(railcar_cli_tests PRIVATE GTest::gtest_main Boost::headers)
 add_dependencies(railcar_cli_tests railcar)
 target_compile_definitions(railcar_cli_tests PRIVATE

@@ -6,6 +6,7 @@ add_executable(railcar_component_tests
   constant_contact_sidebearer_test.cpp
   slider_friction_test.cpp
   stucki_damper_test.cpp
+  variable_friction_wedge_test.cpp
   contact_test.cpp
   bodies_test.cpp
   registry_test.cpp

@@ -2,9 +2,7 @@
 // floating point up to one rounding of a product, hence DOUBLE_EQ (4 ulp).
 #include <gtest/gtest.h>
 
-#include "components/connectors/clearance_spring.hpp"
-#include "components/connectors/linear_spring.hpp"
-#include "components/connectors/viscous_damper.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

@@ -2,7 +2,7 @@
 // pulling, lift-off at d = -preload / K (hand numbers).
 #include <gtest/gtest.h>
 
-#include "components/connectors/constant_contact_sidebearer.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

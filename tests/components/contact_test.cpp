@@ -1,8 +1,7 @@
 // Wheel/rail contact (wheel lift) and centreplate lateral gating.
 #include <gtest/gtest.h>
 
-#include "components/connectors/centreplate.hpp"
-#include "components/connectors/wheel_rail_contact.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

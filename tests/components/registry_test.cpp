@@ -24,7 +24,23 @@ TEST(Registry, EveryTypeIsRegisteredOnceWithWellFormedParameters) {
       }
     }
   }
-  EXPECT_EQ(types.size(), 14u);
+  EXPECT_EQ(types.size(), component_registry().size());
+}
+
+TEST(Registry, EveryConnectorTypeInTheListIsRegisteredWithItsLawsKeys) {
+  for (const ConnectorTypeInfo& t : connector_types()) {
+    const RegistryEntry* e = find_component(t.name);
+    ASSERT_NE(e, nullptr) << t.name;
+    EXPECT_EQ(e->connector, t.type) << t.name;
+    EXPECT_EQ(e->schema->kind, ComponentKind::connector) << t.name;
+    // The law reads its keys in its own order: each is a key of its schema, once.
+    std::set<std::string> keys(t.keys.begin(), t.keys.end());
+    EXPECT_EQ(keys.size(), t.keys.size()) << t.name;
+    EXPECT_EQ(t.keys.size(), e->schema->parameters.size()) << t.name << ": every schema key is read by the law";
+    for (const auto& k : t.keys) EXPECT_NE(e->schema->find(k), nullptr) << t.name << "." << k;
+    EXPECT_GE(t.stored, static_cast<int>(t.keys.size())) << t.name;
+    EXPECT_EQ(static_cast<int>(t.row_names.size()), t.rows) << t.name;
+  }
 }
 
 TEST(Registry, FindsByNameAndRejectsUnknown) {

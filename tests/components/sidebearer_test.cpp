@@ -1,7 +1,7 @@
 // Sidebearer: gap open and closed, both laws.
 #include <gtest/gtest.h>
 
-#include "components/connectors/sidebearer.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

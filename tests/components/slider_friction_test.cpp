@@ -2,7 +2,7 @@
 // stick with the slip kept from the slip phase.
 #include <gtest/gtest.h>
 
-#include "components/connectors/slider_friction.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

@@ -1,7 +1,7 @@
 // Stucki stabiliser: region 1, region 2, the breakpoint and the compression-only cut.
 #include <gtest/gtest.h>
 
-#include "components/connectors/stucki_damper.hpp"
+#include "tests/components/law_call.hpp"
 
 namespace railcar {
 namespace {

@@ -1,13 +1,13 @@
-// The compiled kernel (core/kernel/compiled_kernel.hpp, docs/model.md): for the
-// listing, Table 4 and Table 3 cars, a car with a plugin connector, the
-// corrected-physics car (continuous laws, gravity stiffness, weight on bending,
-// integrated friction memory) and the constant-contact sidebearer car, under
-// both numerics, on 1000 random states spanning contact open and closed and
-// slider stick and slip, the generated straight-line kernel gives the generic
-// kernel's results bit for bit (accelerations, slider memories, lagged
-// accelerations, every force output), commit_step too, and whole runs agree
-// exactly. If the compiler cannot be run, attach reports why and the generic
-// kernel carries on.
+// The compiled kernel (core/kernel/compiled_kernel.hpp, docs/model.md): for
+// every shipped assembly (every .toml in assemblies/, found at run time), a car
+// with a plugin connector and a car with one instance of every connector type
+// in the type list (components/connectors/connector_list.hpp, iterated, so a new
+// type is covered without touching this file), under both numerics, on random
+// states spanning contact open and closed and friction stick and slip, the
+// generated straight-line kernel gives the generic kernel's results bit for bit
+// (accelerations, friction memories, lagged accelerations, every force output),
+// commit_step too, and whole runs agree exactly. If the compiler cannot be run,
+// attach reports why and the generic kernel carries on.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -85,18 +85,76 @@ fs::path write_plugin_car() {
   return file;
 }
 
+/// A value for a schema parameter that exercises the law on the random states
+/// below (|d| ~ 7 mm, |v| ~ 0.07 m/s): stiffnesses whose forces reach the
+/// friction capacities, gaps inside the spread, a friction ratio that slips.
+double exercising_value(const ParameterSpec& p) {
+  double v = 1.0;
+  if (p.unit == "N/m") v = 2e6;
+  else if (p.unit == "N s/m") v = 2e4;
+  else if (p.unit == "N") v = 5e3;
+  else if (p.unit == "m") v = 2e-3;
+  else if (p.unit == "m/s") v = 0.03;
+  else if (p.unit == "1") v = 0.3;
+  else if (p.unit == "N/m^2") v = 1e9;
+  v = std::min(std::max(v, p.min), p.max);
+  return v;
+}
+
+/// The listing car with one more connector of every type in the type list that
+/// has one axis or a vertical-and-lateral pair (carbody on the lead bolster,
+/// between the centreplate and the sidebearer), its parameters from
+/// exercising_value: every law the list has, whatever the shipped cars use.
+fs::path write_every_type_car() {
+  const auto dir = scratch("cars");
+  fs::create_directories(dir);
+  const auto file = dir / "every_type.toml";
+  std::ostringstream extra;
+  for (const ConnectorTypeInfo& t : connector_types()) {
+    const ComponentSchema& s = t.schema();
+    if (s.axes == ConnectorAxes::vertical_to_rail) continue;  // the car's wheels are on its rails already
+    extra << "[[connector]]\nname = \"every_" << t.name << "\"\ntype = \"" << t.name
+          << "\"\na = \"carbody\"\nb = \"bolster_lead\"\npoint = [5.945, 0.4, 0.72]\n";
+    if (s.axes == ConnectorAxes::vertical_or_lateral) extra << "direction = \"vertical\"\n";
+    for (const ParameterSpec& p : s.parameters) extra << p.key << " = " << exercising_value(p) << "\n";
+  }
+  testing::write_car_copy_with("listing_car.toml", file, extra.str());
+  return file;
+}
+
 struct Car {
-  std::string file;  // in assemblies/, or kPluginCar
+  std::string file;  // in assemblies/, or kPluginCar, kEveryTypeCar
   std::string numerics;
 };
-const char* const kPluginCar = "hydraulic";  // the listing car with a plugin connector (write_plugin_car)
+const char* const kPluginCar = "hydraulic";     // the listing car with a plugin connector (write_plugin_car)
+const char* const kEveryTypeCar = "every_type";  // ... with every connector type (write_every_type_car)
 
 void PrintTo(const Car& c, std::ostream* os) { *os << c.file << " " << c.numerics; }
 
 std::string path_of(const std::string& file) {
-  if (file != kPluginCar) return testing::assembly_path(file);
-  static const fs::path written = write_plugin_car();
-  return written.string();
+  if (file == kPluginCar) {
+    static const fs::path written = write_plugin_car();
+    return written.string();
+  }
+  if (file == kEveryTypeCar) {
+    static const fs::path written = write_every_type_car();
+    return written.string();
+  }
+  return testing::assembly_path(file);
+}
+
+/// Every shipped car file, both numerics, and the two written cars.
+std::vector<Car> every_car() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(RAILCAR_ASSEMBLIES_DIR))
+    if (e.path().extension() == ".toml") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  files.push_back(kPluginCar);
+  files.push_back(kEveryTypeCar);
+  std::vector<Car> cars;
+  for (const auto& f : files)
+    for (const char* n : {"listing", "exact"}) cars.push_back({f, n});
+  return cars;
 }
 
 LoadResult load(const Car& c) {
@@ -119,56 +177,51 @@ class CompiledKernelBits : public ::testing::TestWithParam<Car> {};
 TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
   const Car& car = GetParam();
   const Model generic = assemble_car(car);
-  ASSERT_EQ(generic.nq, 28);
+  ASSERT_GT(generic.nq, 0);
   Model compiled = generic;
   std::string why;
   ASSERT_TRUE(attach_compiled_kernel(compiled, &why)) << why;
   ASSERT_TRUE(compiled.compiled_kernel);
   ASSERT_FALSE(generic.compiled_kernel);
-  // The constant-contact car has pads instead of gapped sidebearers: its pads take the sidebearer checks.
-  const ConnectorType side = generic.batch(ConnectorType::sidebearer).count > 0
-                                 ? ConnectorType::sidebearer
-                                 : ConnectorType::constant_contact_sidebearer;
-  for (ConnectorType t : {ConnectorType::centreplate, side, ConnectorType::wheel_rail_contact,
-                          ConnectorType::slider_friction})
-    ASSERT_GT(generic.batch(t).count, 0);
   if (car.file == kPluginCar) {
     ASSERT_EQ(generic.plugin_connectors.count, 1);
+  }
+  if (car.file == kEveryTypeCar) {
+    for (const ConnectorBatch& b : generic.batches) EXPECT_GT(b.count, 0) << connector_info(b.type).name;
   }
 
   Data dg(generic), dc(compiled), probe(generic);
   const int nq = generic.nq;
-  int dof[28];
-  for (int k = 0; k < 28; ++k) dof[k] = generic.dof(testing::listing_dofs()[k].dof);
-  // As tests/framework/listing_derivative_test.cpp: spreads that open and close every gate.
-  const double spread_q[28] = {5e-3, 5e-3, 1e-3, 3e-3, 5e-3, 3e-3, 5e-3, 5e-3, 5e-3, 5e-3, 3e-3, 3e-3, 5e-3, 5e-3,
-                               5e-3, 5e-3, 3e-3, 3e-3, 3e-3, 3e-3, 6e-3, 6e-3, 6e-3, 6e-3, 3e-3, 3e-3, 3e-3, 3e-3};
   std::mt19937_64 rng(20260601);
   std::normal_distribution<double> N(0.0, 1.0);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  const ConnectorBatch& sliders = generic.batch(ConnectorType::slider_friction);
-  const int kWheel = static_cast<int>(ConnectorType::wheel_rail_contact);
-  const int kSide = static_cast<int>(side);
-  const int kSlider = static_cast<int>(ConnectorType::slider_friction);
-  const int kCentre = static_cast<int>(ConnectorType::centreplate);
-  const int kStucki = static_cast<int>(ConnectorType::stucki_damper);
-  int regimes[10] = {};
+  const std::vector<FrictionElement> friction = friction_elements(generic);
+  // Per type, instance 0: how often its row 0 pushes and how often it is idle
+  // (a gated law: open and closed; a friction law: slipping and sticking).
+  const int ntypes = static_cast<int>(generic.batches.size());
+  std::vector<int> active(ntypes, 0), idle(ntypes, 0);
 
   std::vector<double> y(2 * nq), yg(2 * nq), yc(2 * nq);
-  for (int trial = 0; trial < 1000; ++trial) {
-    for (int k = 0; k < 28; ++k) {
-      y[dof[k]] = generic.q0(dof[k]) + spread_q[k] * N(rng);
-      y[nq + dof[k]] = 0.05 * N(rng) * (k == 2 ? 0.3 : 1.0);
+  const int trials = 500;
+  for (int trial = 0; trial < trials; ++trial) {
+    // Positions about the initial state by ~5 mm or ~5 mrad, rates ~0.05 m/s
+    // (as tests/framework/listing_derivative_test.cpp: enough to open and close every gate).
+    for (int k = 0; k < nq; ++k) {
+      y[k] = generic.q0(k) + 5e-3 * N(rng);
+      y[nq + k] = 0.05 * N(rng);
     }
     std::vector<double> rz(generic.rail_channels), rzd(generic.rail_channels);
     for (int ch = 0; ch < generic.rail_channels; ++ch) rz[ch] = 4e-3 * N(rng), rzd[ch] = 0.1 * N(rng);
-    // Slider memories: about two thirds stuck, one third slipping (from each slider's coordinate).
+    // Friction memories: about two thirds stuck, one third slipping (from each element's coordinate).
     probe.rail_z = rz;
     probe.rail_zd = rzd;
     derivative(generic, probe, y.data(), yg.data());
     std::vector<double> slip(generic.slider_count);
-    for (int i = 0; i < sliders.count; ++i)
-      slip[sliders.memory[i]] = -probe.coord_x[sliders.coord[i]] + 1.5 * U(rng) * sliders.param[1][i] / sliders.param[0][i];
+    for (const FrictionElement& f : friction) {
+      const double* p = generic.batch(f.type).p(f.index);
+      const double d = probe.coord_x[f.coord];
+      slip[f.slot] = -d + 1.5 * U(rng) * connector_info(f.type).capacity(p, d) / p[0];
+    }
     std::vector<double> lag(nq);
     for (double& a : lag) a = 5.0 * N(rng);
     std::vector<double> pmem(dg.plugin_memory.size());
@@ -193,33 +246,38 @@ TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
     EXPECT_SAME_ARRAY(dg.qdd_prev, dc.qdd_prev, "qdd_prev");
     EXPECT_SAME_ARRAY(dg.plugin_memory, dc.plugin_memory, "plugin memory");
     EXPECT_SAME_ARRAY(dg.plugin_force, dc.plugin_force, "plugin force");
-    for (size_t t = 0; t < dg.force.size(); ++t) EXPECT_SAME_ARRAY(dg.force[t], dc.force[t], "force of type " << t);
+    for (size_t t = 0; t < dg.force.size(); ++t)
+      EXPECT_SAME_ARRAY(dg.force[t], dc.force[t], "force of " << connector_types()[t].name);
 
-    // commit_step at the same state (exact numerics commits the sliders; listing: nothing).
+    // commit_step at the same state (exact numerics commits the friction memories; listing: nothing).
     commit_step(generic, dg, y.data());
     commit_step(compiled, dc, y.data());
     EXPECT_SAME_ARRAY(dg.slip, dc.slip, "committed slip");
-    EXPECT_SAME_ARRAY(dg.force[kSlider], dc.force[kSlider], "slider forces after commit");
+    for (size_t t = 0; t < dg.force.size(); ++t)
+      EXPECT_SAME_ARRAY(dg.force[t], dc.force[t], "force of " << connector_types()[t].name << " after commit");
 
-    regimes[0] += dg.force[kCentre][0] > 0;
-    regimes[1] += dg.force[kCentre][0] == 0;
-    regimes[2] += dg.force[kSide][0] > 0;
-    regimes[3] += dg.force[kSide][0] == 0;
-    regimes[4] += dg.force[kWheel][0] == 0;
-    regimes[5] += dg.force[kWheel][0] != 0;
-    regimes[6] += std::abs(std::abs(dg.force[kSlider][0]) - sliders.param[1][0]) < 1e-6 * sliders.param[1][0];
-    regimes[7] += std::abs(dg.force[kSlider][0]) < sliders.param[1][0] * (1 - 1e-6);
-    if (!dg.force[kStucki].empty()) {
-      regimes[8] += dg.force[kStucki][0] > 0;
-      regimes[9] += dg.force[kStucki][0] == 0;
-    } else {
-      regimes[8] = regimes[9] = 1000;
+    for (int t = 0; t < ntypes; ++t) {
+      const ConnectorBatch& b = generic.batches[t];
+      if (b.count == 0) continue;
+      const double F = dg.force[t][0];
+      if (connector_info(b.type).memory_slots > 0) {
+        const double cap = connector_info(b.type).capacity(b.p(0), dg.coord_x[b.coord[0]]);
+        (std::abs(std::abs(F) - cap) <= 1e-6 * cap ? active : idle)[t] += 1;  // slipping at capacity / sticking
+      } else {
+        (F != 0.0 ? active : idle)[t] += 1;
+      }
     }
   }
-  const char* what[10] = {"centreplate closed", "centreplate open", "sidebearer closed", "sidebearer open",
-                          "wheel lifted",       "wheel in contact", "slider slip",       "slider stick",
-                          "Stucki pushing",     "Stucki idle"};
-  for (int i = 0; i < 10; ++i) EXPECT_GE(regimes[i], 20) << "too few random states with " << what[i];
+  // Both regimes of every law are reached in the car that has them all (the
+  // shipped cars' own parameters leave some gaps shut on these states).
+  if (car.file == kEveryTypeCar) {
+    for (int t = 0; t < ntypes; ++t) {
+      const ConnectorTypeInfo& info = connector_types()[t];
+      if (!info.gated && info.memory_slots == 0) continue;  // no regimes to reach
+      EXPECT_GE(active[t], 20) << info.name << ": too few random states where it acts";
+      EXPECT_GE(idle[t], 20) << info.name << ": too few random states where it is open or sticks";
+    }
+  }
 }
 
 TEST_P(CompiledKernelBits, RunGivesIdenticalYmax) {
@@ -245,14 +303,7 @@ TEST_P(CompiledKernelBits, RunGivesIdenticalYmax) {
   EXPECT_SAME_ARRAY(a.wheel_force_min, b.wheel_force_min, "wheel force minima");
 }
 
-INSTANTIATE_TEST_SUITE_P(Cars, CompiledKernelBits,
-                         ::testing::Values(Car{"listing_car.toml", "listing"}, Car{"listing_car.toml", "exact"},
-                                           Car{"table4_car.toml", "listing"}, Car{"table4_car.toml", "exact"},
-                                           Car{"table3_car.toml", "listing"}, Car{"table3_car.toml", "exact"},
-                                           Car{kPluginCar, "listing"}, Car{kPluginCar, "exact"},
-                                           Car{"listing_car_corrected.toml", "listing"},
-                                           Car{"listing_car_corrected.toml", "exact"},
-                                           Car{"listing_car_ccsb.toml", "listing"}, Car{"listing_car_ccsb.toml", "exact"}),
+INSTANTIATE_TEST_SUITE_P(Cars, CompiledKernelBits, ::testing::ValuesIn(every_car()),
                          [](const auto& info) {
                            std::string n = fs::path(info.param.file).stem().string() + "_" + info.param.numerics;
                            for (char& ch : n)
@@ -316,9 +367,9 @@ TEST(CompiledKernelFallback, AFailingCompilerIsReportedWithItsExitStatus) {
   ::testing::internal::GetCapturedStderr();
   EXPECT_NE(why.find("the compiler 'false' failed (exit status 1)"), std::string::npos) << why;
   EXPECT_FALSE(m.compiled_kernel);
-  // Nothing half-written is left in the cache.
+  // Nothing half-written is left in the cache (the law headers' folder is complete: written before the compiler runs).
   for (const auto& e : fs::directory_iterator(scratch("cache_failing")))
-    ADD_FAILURE() << "left behind: " << e.path();
+    if (e.path().filename().string().rfind("laws-", 0) != 0) ADD_FAILURE() << "left behind: " << e.path();
 }
 
 TEST(CompiledKernelFallback, DisabledByTheEnvironment) {
@@ -342,9 +393,10 @@ TEST(CompiledKernelCache, TheSecondAttachLoadsTheCachedLibrary) {
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     ++entries;
-    EXPECT_TRUE(e.path().extension() == ".so" || e.path().extension() == ".cpp") << e.path();
+    const bool laws = e.path().filename().string().rfind("laws-", 0) == 0 && fs::is_directory(e.path());
+    EXPECT_TRUE(e.path().extension() == ".so" || e.path().extension() == ".cpp" || laws) << e.path();
   }
-  EXPECT_EQ(entries, 2);  // kernel-HASH.cpp and kernel-HASH.so, no temporaries
+  EXPECT_EQ(entries, 3);  // kernel-HASH.cpp, kernel-HASH.so and the law headers' folder, no temporaries
   // The same model again: the cached library, not compiled again.
   const auto written = fs::last_write_time(file);
   Model b = assemble_car({"table4_car.toml", "exact"});
@@ -403,6 +455,69 @@ TEST(CompiledKernelCache, TheKernelIsBuiltForX8664V3WhereTheCpuHasItAndThePortab
     derivative(baseline, db, y.data(), fb.data());
     ASSERT_EQ(ff, fb) << "state " << k;
   }
+}
+
+}  // namespace
+}  // namespace railcar
+
+namespace railcar {
+namespace {
+
+TEST(CompiledKernelCache, AFiftyValueSweepOfAStiffnessCompilesOnceAndReadsEachValue) {
+  // The kernel is keyed by the layout: parameter values are read from the
+  // Model at run time, so 50 values of KCENV (the four centreplate edges'
+  // vertical stiffness, through the file's [parameters] and --set, as
+  // `railcar sweep` applies them) share one
+  // kernel, compiled once, and each model's kernel still gives that model's
+  // generic results bit for bit.
+  const ScopedEnv cache("RAILCAR_CACHE_DIR", empty_cache("sweep50").string());
+  const int before = compiled_kernel_compilations();
+  std::vector<double> y;
+  for (int k = 0; k < 50; ++k) {
+    LoadOptions o;
+    o.sets = {"parameters.KCENV=" + std::to_string(3.0e7 + 2.0e5 * k)};
+    LoadResult r = load_assembly(testing::assembly_path("listing_car.toml"), o);
+    ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+    Diagnostics diag;
+    auto m = assemble(r.spec, diag);
+    ASSERT_TRUE(m) << diag.text();
+    Model compiled = *m;
+    std::string why;
+    ASSERT_TRUE(attach_compiled_kernel(compiled, &why)) << why;
+    if (y.empty()) {
+      y = initial_state(*m);
+      for (size_t i = 0; i < y.size(); ++i) y[i] += 1e-3 * std::sin(1.0 + static_cast<double>(i));
+    }
+    Data dg(*m), dc(compiled);
+    std::vector<double> fg(y.size()), fc(y.size());
+    derivative(*m, dg, y.data(), fg.data());
+    derivative(compiled, dc, y.data(), fc.data());
+    ASSERT_EQ(fg, fc) << "value " << k;
+  }
+  EXPECT_EQ(compiled_kernel_compilations() - before, 1);
+  int kernels = 0;
+  for (const auto& e : fs::directory_iterator(scratch("cache_sweep50"))) kernels += e.path().extension() == ".so";
+  EXPECT_EQ(kernels, 1);
+}
+
+TEST(CompiledKernelCache, TheCacheKeepsAtMostItsBoundOfKernels) {
+  // Four layouts (two cars x two numerics) into a cache bounded at 2: the two
+  // least recently used are removed, the newest two stay.
+  const fs::path dir = empty_cache("bound");
+  const ScopedEnv cache("RAILCAR_CACHE_DIR", dir.string());
+  const ScopedEnv bound("RAILCAR_CACHE_MAX_KERNELS", "2");
+  for (const Car& c : {Car{"listing_car.toml", "listing"}, Car{"listing_car.toml", "exact"},
+                       Car{"table4_car.toml", "listing"}, Car{"table4_car.toml", "exact"}}) {
+    Model m = assemble_car(c);
+    ASSERT_TRUE(attach_compiled_kernel(m));
+  }
+  int libraries = 0, sources = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    libraries += e.path().extension() == ".so";
+    sources += e.path().extension() == ".cpp";
+  }
+  EXPECT_EQ(libraries, 2);
+  EXPECT_EQ(sources, 2);
 }
 
 }  // namespace

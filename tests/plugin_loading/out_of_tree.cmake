@@ -24,8 +24,8 @@ while(doc MATCHES "```[a-z]+ file=([A-Za-z_.]+)\n")
   string(SUBSTRING "${doc}" ${end} -1 doc)
   math(EXPR files "${files} + 1")
 endwhile()
-if(NOT files EQUAL 2)
-  message(FATAL_ERROR "expected 2 example files in docs/plugins.md, found ${files}")
+if(NOT files EQUAL 3)
+  message(FATAL_ERROR "expected 3 example files in docs/plugins.md, found ${files}")
 endif()
 
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${WORK}/src -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
@@ -58,3 +58,37 @@ file(SHA256 ${WORK}/out0/history.csv without_dip)
 if(rc OR with_dip STREQUAL without_dip)
   message(FATAL_ERROR "the dip did not change the run (rc ${rc})")
 endif()
+
+# The connector law: the listing car with a rubber stop between the carbody
+# and the lead bolster (a copy of the car file with its truck paths made
+# absolute: an `extends` overlay's [[connector]] would replace the car's list).
+file(READ ${SOURCE}/assemblies/listing_car.toml car)
+string(REPLACE "file = \"trucks/" "file = \"${SOURCE}/assemblies/trucks/" car "${car}")
+file(WRITE ${WORK}/stop_car.toml "${car}
+[[connector]]
+name = \"rubber_stop_lead\"
+type = \"rubber_stop\"
+a = \"carbody\"
+b = \"bolster_lead\"
+point = [5.945, 0.4, 0.72]
+direction = \"vertical\"
+k = 2e6
+h = 1e9
+gap = 0.02
+")
+foreach(cmd run equilibrium modes)
+  set(extra "")
+  if(cmd STREQUAL "run")
+    set(extra --duration 0.5 --out ${WORK}/out_stop)
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env RAILCAR_PLUGIN_PATH=${WORK}/build
+                          ${prefix}/bin/railcar ${cmd} ${WORK}/stop_car.toml ${extra}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${cmd}: ${out}${err}")
+  if(rc)
+    message(FATAL_ERROR "railcar ${cmd} with the rubber stop plugin failed: ${rc}")
+  endif()
+  if(cmd STREQUAL "equilibrium" AND NOT out MATCHES "rubber_stop_lead")
+    message(FATAL_ERROR "the equilibrium does not report the rubber stop")
+  endif()
+endforeach()

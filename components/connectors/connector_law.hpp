@@ -1,0 +1,146 @@
+// What a connector type is, in one place (docs/contributing.md). Each built-in
+// connector type is one header in this folder defining one struct that derives
+// from ConnectorLawBase and declares, as static members:
+//
+//   name              the TOML type, e.g. "linear_spring"
+//   rows              coordinates per instance (1; the centreplate: vertical, lateral)
+//   reads_rate        the law reads the coordinates' rates (the assembler evaluates them)
+//   reads_position    the law reads the coordinates themselves (default true)
+//   uses_rail         row 0 is measured against the rail input (d = z_rail + x)
+//   memory_slots      0, or 1 for a friction memory (Data::slip)
+//   keys              the schema keys in the order the law reads them, p[0..]
+//   stored            doubles per instance: keys, then derived values (derive())
+//   evaluate(p, mode, in)   THE force law; the generic kernel and the generated
+//                     kernel both call it (same operations, same bits)
+//   tangent(p, mode, row)   the steepest stiffness and damping (stable step)
+//   schema()          the parameter schema (outside the generated kernel only)
+// and, where the base's default does not fit: mode(words) (a choice such as
+// law = listing|continuous as a small int), derive(p), gated / rest_gap /
+// pin_edge (static equilibrium), open(p) (linearisation with the element open),
+// the friction-memory hooks, linearisation_note and default_channel.
+//
+// This header and the law headers are also compiled into every generated
+// kernel (core/kernel/kernel_codegen.cpp), where RAILCAR_GENERATED_KERNEL is
+// defined: everything a kernel does not need (schemas, std::string) sits
+// behind #ifndef RAILCAR_GENERATED_KERNEL, and the rest uses only <cmath>.
+#pragma once
+
+#include <cmath>
+
+namespace railcar {
+
+/// A law's inputs for one instance: each row's coordinate d and rate (0 for a
+/// law that reads no rate), and the committed memory (0 without one).
+template <int Rows>
+struct LawInput {
+  double x[Rows];
+  double v[Rows];
+  double memory;
+};
+
+/// A law's outputs: each row's force (+F on body a, -F on body b), and for a
+/// law with memory its new memory (numerics memory) or its rate (integrated memory).
+template <int Rows>
+struct LawOutput {
+  double f[Rows];
+  double memory = 0.0;
+  double memory_rate = 0.0;
+};
+
+/// Tangent stiffness and damping of one row where the law is steepest.
+struct LawTangent {
+  double stiffness = 0.0;
+  double damping = 0.0;
+};
+
+/// A gap element's state at rest (static equilibrium's report): the distance to
+/// its edge (> 0: open by that much) and whether it is in contact.
+struct LawGap {
+  bool gap_element = false;
+  double clearance = 0.0;
+  bool in_contact = false;
+};
+
+/// How a clearance element pushes once its gap is closed. The TERM listing uses
+/// K*delta (the whole relative displacement, so the force jumps from 0 to K*gap
+/// on touching: a sidebearer jumps to ~4 MN); the continuous law K*(delta - gap)
+/// is the Modelica ElastoGap statement. Chosen per connector by `law`.
+enum class ClearanceLaw : int { listing = 0, continuous = 1 };
+
+/// How a friction memory evolves (choice `memory`): as the numerics says
+/// (listing: overwritten at every evaluation; exact: once per accepted step), or
+/// integrated with the state by the integrator (corrected physics, docs/model.md).
+enum class SliderMemory : int { numerics = 0, integrated = 1 };
+
+/// Defaults of every hook; a law overrides what applies to it.
+template <int Rows>
+struct ConnectorLawBase {
+  static constexpr int rows = Rows;
+  static constexpr bool reads_position = true;
+  static constexpr bool reads_rate = false;
+  static constexpr bool uses_rail = false;
+  static constexpr int memory_slots = 0;
+  /// History channels written by default (`railcar run` without --channels).
+  static constexpr bool default_channel = false;
+  /// A gap element or contact: static equilibrium watches its gate (row 0's
+  /// force != 0) and the linearisation leaves it out where it is open at rest.
+  static constexpr bool gated = false;
+  /// How the linearisation treats the law, said in `railcar modes` (nullptr: nothing to say).
+  static constexpr const char* linearisation_note = nullptr;
+
+  static void derive(double*) {}
+  static LawGap rest_gap(const double*, int, int, double, double) { return {}; }
+  /// The edge d at which a K*delta law jumps, to pin it there (static
+  /// equilibrium); NaN where the law has no jump.
+  static double pin_edge(const double*, int, double) { return NAN; }
+  /// Parameters that make the element exert nothing (open), for the linearisation.
+  static void open(double*) {}
+  /// A memory that is integrated with the state (its rate in LawOutput::memory_rate).
+  static bool integrated(int) { return false; }
+};
+
+/// Hooks shared by the friction laws with a slip memory s: p[0] is the friction
+/// spring K_F, the force K_F (d + s), the breakaway capacity(p, d) as the law
+/// says. The analyses hold a friction element at a chosen force through these;
+/// a friction law also defines capacity, hold (never break away) and project_memory.
+struct FrictionLawBase : ConnectorLawBase<1> {
+  static constexpr int memory_slots = 1;
+  static constexpr bool reads_rate = true;
+  static constexpr const char* linearisation_note =
+      "friction: locked = the friction spring K_F about the rest memory; sliding = the rest friction force held "
+      "constant";
+  /// The memory s that gives force F at d: K_F (d + s) = F (s = -d exactly for F = 0).
+  static double memory_for_force(const double* p, double d, double F) { return F == 0.0 ? -d : F / p[0] - d; }
+  /// The force of memory s at d (0 exactly where s = -d).
+  static double force_of_memory(const double* p, double d, double s) { return s == -d ? 0.0 : p[0] * (d + s); }
+  static bool integrated(int mode) { return mode == static_cast<int>(SliderMemory::integrated); }
+};
+
+}  // namespace railcar
+
+#ifndef RAILCAR_GENERATED_KERNEL
+#include <map>
+#include <string>
+#include <vector>
+
+#include "components/schema/parameter_spec.hpp"
+#include "components/schema/physical_bounds.hpp"
+
+namespace railcar {
+/// The `law` choice of the clearance elements (first word: the default).
+inline const std::map<std::string, std::vector<std::string>>& clearance_law_choice() {
+  static const std::map<std::string, std::vector<std::string>> c = {{"law", {"continuous", "listing"}}};
+  return c;
+}
+inline int clearance_law_mode(const std::map<std::string, std::string>& words) {
+  const auto it = words.find("law");
+  return static_cast<int>(it != words.end() && it->second == "listing" ? ClearanceLaw::listing
+                                                                       : ClearanceLaw::continuous);
+}
+inline int slider_memory_mode(const std::map<std::string, std::string>& words) {
+  const auto it = words.find("memory");
+  return static_cast<int>(it != words.end() && it->second == "integrated" ? SliderMemory::integrated
+                                                                          : SliderMemory::numerics);
+}
+}  // namespace railcar
+#endif

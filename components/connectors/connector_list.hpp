@@ -1,0 +1,40 @@
+// The one list of built-in connector types. Everything per type is derived
+// from it: the ConnectorType enum, the registry, the generic kernel's loops,
+// the generated kernel's calls and the analyses' tables. Adding a type is one
+// law header (see connector_law.hpp) and its line here, plus its tests
+// (docs/contributing.md).
+//
+// The order is the kernel's evaluation order: each coordinate's force sum adds
+// the connectors in this order, so it is part of the listing's round-off
+// (append new types at the end).
+#pragma once
+
+#include "components/connectors/centreplate.hpp"
+#include "components/connectors/clearance_spring.hpp"
+#include "components/connectors/constant_contact_sidebearer.hpp"
+#include "components/connectors/linear_spring.hpp"
+#include "components/connectors/sidebearer.hpp"
+#include "components/connectors/slider_friction.hpp"
+#include "components/connectors/stucki_damper.hpp"
+#include "components/connectors/variable_friction_wedge.hpp"
+#include "components/connectors/viscous_damper.hpp"
+#include "components/connectors/wheel_rail_contact.hpp"
+
+// X(enum name, law struct)
+#define RAILCAR_CONNECTOR_TYPES(X)                             \
+  X(linear_spring, LinearSpring)                               \
+  X(viscous_damper, ViscousDamper)                             \
+  X(clearance_spring, ClearanceSpring)                         \
+  X(slider_friction, SliderFriction)                           \
+  X(stucki_damper, StuckiDamper)                               \
+  X(wheel_rail_contact, WheelRailContact)                      \
+  X(centreplate, Centreplate)                                  \
+  X(sidebearer, Sidebearer)                                    \
+  X(constant_contact_sidebearer, ConstantContactSidebearer)    \
+  X(variable_friction_wedge, VariableFrictionWedge)
+
+namespace railcar {
+#define RAILCAR_COUNT_ONE(name, Law) +1
+inline constexpr int kConnectorTypeCount = 0 RAILCAR_CONNECTOR_TYPES(RAILCAR_COUNT_ONE);
+#undef RAILCAR_COUNT_ONE
+}  // namespace railcar

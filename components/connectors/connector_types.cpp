@@ -1,0 +1,61 @@
+#include "components/connectors/connector_types.hpp"
+
+namespace railcar {
+
+namespace {
+
+template <class Law>
+ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
+  ConnectorTypeInfo i{t, Law::name, law, &Law::schema};
+  i.rows = Law::rows;
+  i.reads_position = Law::reads_position;
+  i.reads_rate = Law::reads_rate;
+  i.uses_rail = Law::uses_rail;
+  i.gated = Law::gated;
+  if constexpr (requires { Law::has_clearance_edge; }) i.has_clearance_edge = Law::has_clearance_edge;
+  else i.has_clearance_edge = false;
+  i.default_channel = Law::default_channel;
+  i.memory_slots = Law::memory_slots;
+  for (const char* k : Law::keys) i.keys.push_back(k);
+  i.stored = Law::stored;
+  if constexpr (requires { Law::row_names; }) {
+    for (const char* r : Law::row_names) i.row_names.push_back(r);
+  } else {
+    i.row_names.assign(Law::rows, "");
+  }
+  i.linearisation_note = Law::linearisation_note;
+  if constexpr (requires(const std::map<std::string, std::string>& w) { Law::mode(w); }) i.mode = &Law::mode;
+  else i.mode = [](const std::map<std::string, std::string>&) { return 0; };
+  i.derive = &Law::derive;
+  i.tangent = &Law::tangent;
+  i.rest_gap = &Law::rest_gap;
+  i.pin_edge = &Law::pin_edge;
+  i.open = &Law::open;
+  i.integrated = &Law::integrated;
+  if constexpr (Law::memory_slots > 0) {
+    i.memory_for_force = &Law::memory_for_force;
+    i.force_of_memory = &Law::force_of_memory;
+    i.capacity = &Law::capacity;
+    i.hold = &Law::hold;
+    i.project_memory = &Law::project_memory;
+  } else {
+    i.memory_for_force = i.force_of_memory = nullptr;
+    i.capacity = nullptr;
+    i.hold = nullptr;
+    i.project_memory = nullptr;
+  }
+  static_assert(sizeof(Law::keys) / sizeof(Law::keys[0]) <= static_cast<size_t>(Law::stored));
+  static_assert(Law::memory_slots == 0 || Law::memory_slots == 1, "one friction memory per instance at most");
+  return i;
+}
+
+}  // namespace
+
+const std::vector<ConnectorTypeInfo>& connector_types() {
+#define RAILCAR_INFO_ONE(name, Law) info_of<Law>(ConnectorType::name, "railcar::" #Law),
+  static const std::vector<ConnectorTypeInfo> table = {RAILCAR_CONNECTOR_TYPES(RAILCAR_INFO_ONE)};
+#undef RAILCAR_INFO_ONE
+  return table;
+}
+
+}  // namespace railcar

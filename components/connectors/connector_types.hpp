@@ -1,0 +1,53 @@
+// The built-in connector types as data, derived from the one list
+// (connector_list.hpp): the ConnectorType enum and, per type, what the
+// assembler, the analyses and the code generator need to know, read from the
+// law's own declarations (connector_law.hpp). No per-type switch anywhere else.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "components/connectors/connector_list.hpp"
+
+namespace railcar {
+
+#define RAILCAR_ENUM_ONE(name, Law) name,
+/// Connector types known to the force kernel; each has one batch (one loop).
+enum class ConnectorType : int { RAILCAR_CONNECTOR_TYPES(RAILCAR_ENUM_ONE) count };
+#undef RAILCAR_ENUM_ONE
+static_assert(static_cast<int>(ConnectorType::count) == kConnectorTypeCount);
+
+/// One type's declarations, as the law struct states them.
+struct ConnectorTypeInfo {
+  ConnectorType type;
+  const char* name;         // TOML type
+  const char* law;          // the law struct, as the generated kernel calls it ("railcar::LinearSpring")
+  const ComponentSchema& (*schema)();
+  int rows;
+  bool reads_position, reads_rate, uses_rail, gated, has_clearance_edge, default_channel;
+  int memory_slots;
+  std::vector<std::string> keys;   // schema keys in the order the law reads p[]
+  int stored;                      // doubles per instance (keys, then derived)
+  std::vector<std::string> row_names;  // "" for a one-row law
+  const char* linearisation_note;
+  int (*mode)(const std::map<std::string, std::string>& words);
+  void (*derive)(double* p);
+  LawTangent (*tangent)(const double* p, int mode, int row);
+  LawGap (*rest_gap)(const double* p, int mode, int row, double d, double f);
+  double (*pin_edge)(const double* p, int mode, double d);
+  void (*open)(double* p);
+  bool (*integrated)(int mode);
+  // Friction laws (memory_slots == 1) only; nullptr otherwise.
+  double (*memory_for_force)(const double* p, double d, double F);
+  double (*force_of_memory)(const double* p, double d, double s);
+  double (*capacity)(const double* p, double d);
+  void (*hold)(double* p);
+  double (*project_memory)(const double* p, double d, double s);
+};
+
+/// Every type, in list order (index = ConnectorType).
+const std::vector<ConnectorTypeInfo>& connector_types();
+inline const ConnectorTypeInfo& connector_info(ConnectorType t) { return connector_types()[static_cast<int>(t)]; }
+
+}  // namespace railcar
