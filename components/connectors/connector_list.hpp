@@ -9,6 +9,7 @@
 // (append new types at the end).
 #pragma once
 
+#include "components/connectors/bump_stop.hpp"
 #include "components/connectors/centreplate.hpp"
 #include "components/connectors/clearance_spring.hpp"
 #include "components/connectors/constant_contact_sidebearer.hpp"
@@ -31,7 +32,8 @@
   X(centreplate, Centreplate)                                  \
   X(sidebearer, Sidebearer)                                    \
   X(constant_contact_sidebearer, ConstantContactSidebearer)    \
-  X(variable_friction_wedge, VariableFrictionWedge)
+  X(variable_friction_wedge, VariableFrictionWedge)            \
+  X(bump_stop, BumpStop)
 
 namespace railcar {
 #define RAILCAR_COUNT_ONE(name, Law) +1

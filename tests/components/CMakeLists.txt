@@ -7,6 +7,7 @@ add_executable(railcar_component_tests
   slider_friction_test.cpp
   stucki_damper_test.cpp
   variable_friction_wedge_test.cpp
+  bump_stop_test.cpp
   contact_test.cpp
   bodies_test.cpp
   registry_test.cpp
