@@ -40,6 +40,15 @@ target_link_libraries(railcar_analysis PUBLIC railcar_core)
 # The command line (docs/cli.md): CLI11 (Debian libcli11-dev, header-only, with a CMake config).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # sweep workers
+# The command line's file and process handling, also linked by the fuzz targets
+# (tests/fuzz: out_folder, plot_inputs): the staged output folder, child
+# processes without a shell, and plot's CSV reading and gnuplot input.
+add_library(railcar_app_io STATIC
+  app/staged_output.cpp
+  app/child_process.cpp
+  app/plot_data.cpp
+  app/history_channels.cpp)
+target_link_libraries(railcar_app_io PUBLIC railcar_core)
 add_executable(railcar
   app/railcar_main.cpp
   app/run_command.cpp
@@ -49,9 +58,7 @@ add_executable(railcar
   app/analysis_commands.cpp
   app/case_options.cpp
   app/case_run.cpp
-  app/history_channels.cpp
-  app/staged_output.cpp
   app/progress.cpp
   app/stop_signals.cpp)
-target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+target_link_libraries(railcar PRIVATE railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
 set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

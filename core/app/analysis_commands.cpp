@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/app/case_options.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/frequency_response_command.hpp"
 #include "core/app/modes_command.hpp"
@@ -40,12 +41,15 @@ std::vector<std::string> words(const ResponseOptions& o) {
   std::vector<std::string> w = {o.file};
   if (!o.numerics.empty()) w.insert(w.end(), {"--numerics", o.numerics});
   if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
-  if (o.from > 0) w.insert(w.end(), {"--from", std::to_string(o.from)});
-  if (o.to > 0) w.insert(w.end(), {"--to", std::to_string(o.to)});
+  // short_number: std::to_string's %f would turn 1e-7 into "0.000000".
+  if (o.from > 0) w.insert(w.end(), {"--from", short_number(o.from)});
+  if (o.to > 0) w.insert(w.end(), {"--to", short_number(o.to)});
   if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
   for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
+
+constexpr double kMinHz = 1e-3, kMaxHz = 1e3;
 
 void add_frequency_response_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<ResponseOptions>();
@@ -59,9 +63,11 @@ void add_frequency_response_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
       ->check(CLI::IsMember({"locked", "sliding"}));
   cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
-  cmd->add_option("--from", o->from, "lowest frequency [Hz] (default 0.2)")->check(CLI::PositiveNumber);
-  cmd->add_option("--to", o->to, "highest frequency [Hz] (default 10)")->check(CLI::PositiveNumber);
-  cmd->add_option("--points", o->points, "frequencies, log-spaced (default 60)")->check(CLI::Range(2, 100000));
+  // 1 mHz to 1 kHz: far beyond the body modes (0.5-20 Hz) either way; outside it the
+  // linear model's response underflows or overflows (--to 1e300 printed -nan rows).
+  cmd->add_option("--from", o->from, "lowest frequency [Hz] (default 0.2)")->check(number_in(kMinHz, kMaxHz, "Hz"));
+  cmd->add_option("--to", o->to, "highest frequency [Hz] (default 10)")->check(number_in(kMinHz, kMaxHz, "Hz"));
+  cmd->add_option("--points", o->points, "frequencies, log-spaced (default 60)")->check(count_in(2, 100000));
   cmd->footer("Example:\n  railcar frequency-response assemblies/listing_car.toml --from 0.3 --to 5\n"
               "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
   cmd->callback([o, &action] { action = [o] { return frequency_response_command(words(*o)); }; });

@@ -1,6 +1,9 @@
 #include "core/app/case_options.hpp"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 #include "core/app/exit_codes.hpp"
@@ -9,32 +12,46 @@
 #include "core/assembler/assembler.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "components/schema/solver_schema.hpp"
 
 namespace railcar {
 
-const CLI::Validator& positive_number() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
-          return "expected a positive number, got '" + s + "'";
-        return "";
-      },
-      "POSITIVE");
-  return v;
+std::string short_number(double v) {
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
-const CLI::Validator& positive_count() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
+CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what) {
+  const std::string expected = "expected a number in [" + short_number(lo) + ", " + short_number(hi) + "]" +
+                               (unit.empty() ? "" : " " + unit) + (what.empty() ? "" : " (" + what + ")");
+  return CLI::Validator(
+      [lo, hi, expected](std::string& s) -> std::string {
         char* end = nullptr;
+        errno = 0;
+        const double x = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end != '\0' || !std::isfinite(x) || x < lo || x > hi) return expected + ", got '" + s + "'";
+        return "";
+      },
+      "NUMBER");
+}
+
+CLI::Validator count_in(long lo, long hi) {
+  const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, expected](std::string& s) -> std::string {
+        char* end = nullptr;
+        errno = 0;
         const long x = std::strtol(s.c_str(), &end, 10);
-        if (s.empty() || *end != '\0' || x < 1) return "expected a whole number >= 1, got '" + s + "'";
+        if (s.empty() || *end != '\0' || errno == ERANGE || x < lo || x > hi) return expected + ", got '" + s + "'";
         return "";
       },
       "COUNT");
-  return v;
+}
+
+CLI::Validator solver_bounds(const std::string& key) {
+  const ParameterSpec* p = solver_schema().find(key);
+  return number_in(p->min, p->max, p->unit, "the bounds of [solver] " + key);
 }
 
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
@@ -44,11 +61,11 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
   constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
   cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
   if (with_speed)
-    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S")
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(solver_bounds("speed"))->type_name("M/S")
         ->multi_option_policy(last);
-  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S")
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(solver_bounds("duration"))->type_name("S")
       ->multi_option_policy(last);
-  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S")
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S")
       ->multi_option_policy(last);
   cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
       ->check(CLI::IsMember({"listing", "exact"}))
@@ -72,8 +89,9 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->multi_option_policy(last);
   cmd.add_flag("--allow-unstable-step", o.unstable_step,
                "run with a --dt above the RK4 stability estimate of the stiffest element (to study the failure)");
+  cmd.add_flag("--allow-long", o.allow_long, "run more than 1e8 steps (duration / step; refused by default as a likely typo)");
   cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (a start-up transient; default 0)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"))
       ->type_name("S")
       ->multi_option_policy(last);
 }
@@ -93,6 +111,11 @@ LoadedCase load_case(const CaseOptions& o) {
     std::snprintf(buf, sizeof buf, "duration %g s is shorter than one step (%g s): nothing would be computed",
                   c.spec.solver.duration, c.spec.solver.step);
     throw BadInput(buf);
+  }
+  if (const double steps = c.spec.solver.duration / c.spec.solver.step; steps > kMaxSteps && !o.allow_long) {
+    throw BadInput("duration " + short_number(c.spec.solver.duration) + " s at step " + short_number(c.spec.solver.step) +
+                   " s is " + short_number(std::floor(steps)) + " steps, more than the limit of " + short_number(kMaxSteps) +
+                   " (a run of hours to years): check --duration and --dt, or pass --allow-long to run it");
   }
   Diagnostics diag;
   auto model = assemble(c.spec, diag);

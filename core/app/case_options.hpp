@@ -24,13 +24,27 @@ struct CaseOptions {
   AarCase aar = AarCase::none;                // --aar: the regime the verdict is for
   double settle_time_s = 0.0;                 // --settle-time: metrics skip t <= this
   bool unstable_step = false;                 // --allow-unstable-step: skip the stable-step check
+  bool allow_long = false;                    // --allow-long: run more than kMaxSteps steps
 };
 
-/// A CLI11 check: a finite number > 0 (CLI::PositiveNumber lets NaN through).
-const CLI::Validator& positive_number();
+/// Above this many RK4 steps (duration / step) a run is refused unless
+/// --allow-long (docs/cli.md): 1e8 steps of the listing car take about an
+/// hour, and a larger count is far more often a typo (--dt 1e-12) than a study.
+inline constexpr double kMaxSteps = 1e8;
 
-/// A CLI11 check: a whole number >= 1 (CLI::PositiveNumber's message prints DBL_MAX).
-const CLI::Validator& positive_count();
+/// The shortest text that reads back as `v` (std::to_chars): bounds in messages.
+std::string short_number(double v);
+
+/// A CLI11 check: a finite number in [lo, hi] ("expected a number in [lo, hi] UNIT WHAT").
+CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what = "");
+
+/// A CLI11 check: a whole number in [lo, hi], checked before CLI11 converts it
+/// (so that an overflow is this message, not CLI11's "Could not convert").
+CLI::Validator count_in(long lo, long hi);
+
+/// number_in with the bounds of the [solver] key `key` (components/schema/solver_schema.cpp):
+/// a command-line value is held to the bounds of the file's key it overrides.
+CLI::Validator solver_bounds(const std::string& key);
 
 /// Adds ASSEMBLY.toml and the run-condition options to `cmd` (`--speed` only if with_speed).
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed);

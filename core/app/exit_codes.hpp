@@ -9,8 +9,10 @@ namespace railcar {
 enum ExitCode : int {
   kExitCompleted = 0,
   kExitInternal = 1,    // a bug or an unexpected system failure
-  kExitBadInput = 2,    // usage, option values, assembly or track errors, unwritable output
-  kExitRunFailed = 3,   // a run failed numerically (non-finite or runaway state), or a sweep case did
+  kExitBadInput = 2,    // usage, option values, assembly or track errors, an output that cannot be
+                        // written or replaced (not a railcar output, disk full, stdout closed)
+  kExitRunFailed = 3,   // a run failed: non-finite or runaway state, a plugin that threw mid-run, or a sweep case did
+  kExitSighup = 129,    // 128 + SIGHUP
   kExitSigint = 130,    // 128 + SIGINT: interrupted, partial outputs written
   kExitSigterm = 143,   // 128 + SIGTERM
 };

@@ -31,11 +31,17 @@ void Progress::update(double fraction) {
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : NAN;
   if (mode_ == Mode::lines) {
-    if (fraction * 10 + 1e-9 < next_tenth_) return;
-    while (next_tenth_ <= fraction * 10 + 1e-9) ++next_tenth_;
-    // The 10 % step reached, not the exact fraction: the lines read 10 %, 20 %, ...
-    std::fprintf(stderr, "railcar %s: %3d%% done, %.1f s elapsed, ETA %s\n", label_.c_str(), 10 * (next_tenth_ - 1),
-                 elapsed, eta_text(eta).c_str());
+    // A long run still shows it is alive between its 10 % lines.
+    const bool minute = now - last_draw_ >= std::chrono::seconds(60);
+    if (fraction * 10 + 1e-9 < next_tenth_ && !minute) return;
+    last_draw_ = now;
+    int percent = static_cast<int>(100 * fraction);
+    if (fraction * 10 + 1e-9 >= next_tenth_) {
+      while (next_tenth_ <= fraction * 10 + 1e-9) ++next_tenth_;
+      percent = 10 * (next_tenth_ - 1);  // the 10 % step reached, not the exact fraction: 10 %, 20 %, ...
+    }
+    std::fprintf(stderr, "railcar %s: %3d%% done%s, %.1f s elapsed, ETA %s\n", label_.c_str(), percent,
+                 sim_text(fraction).c_str(), elapsed, eta_text(eta).c_str());
     return;
   }
   // The bar: redrawn at most 10 times a second (and at the end).
@@ -46,9 +52,16 @@ void Progress::update(double fraction) {
   const int filled = static_cast<int>(fraction * width);
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(width - filled), '.');
-  std::fprintf(stderr, "\rrailcar %s [%s] %3.0f%%  ETA %-8s", label_.c_str(), bar.c_str(), 100 * fraction,
-               eta_text(eta).c_str());
+  std::fprintf(stderr, "\rrailcar %s [%s] %3.0f%%%s  ETA %-8s", label_.c_str(), bar.c_str(), 100 * fraction,
+               sim_text(fraction).c_str(), eta_text(eta).c_str());
   std::fflush(stderr);
+}
+
+std::string Progress::sim_text(double fraction) const {
+  if (!(sim_duration_ > 0)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " (t = %.4g of %.4g s)", fraction * sim_duration_, sim_duration_);
+  return buf;
 }
 
 void Progress::finish() {

@@ -3,35 +3,27 @@
 // records the chosen command's work; it runs after parsing, and every error
 // becomes one documented exit status (core/app/exit_codes.hpp).
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/app/stop_signals.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app("railcar: vertical and roll dynamics of railway freight cars (a reimplementation of TERM)", "railcar");
-  app.require_subcommand(1);
-  app.footer(
-      "Examples:\n"
-      "  railcar run assemblies/listing_car.toml --out run-default\n"
-      "  railcar sweep assemblies/listing_car.toml --speeds 4:12:0.5 --duration 10 --out sweep\n"
-      "  railcar describe assemblies/listing_car.toml\n"
-      "  railcar plot sweep\n"
-      "`railcar COMMAND --help` describes each command. Exit status: 0 completed, 2 bad input, 3 a run failed,\n"
-      "130/143 interrupted, 1 internal error (docs/cli.md).\n");
-  railcar::CommandAction action;
-  railcar::add_run_command(app, action);
-  railcar::add_sweep_command(app, action);
-  railcar::add_describe_command(app, action);
-  railcar::add_plot_command(app, action);
-  railcar::add_analysis_commands(app, action);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" with status 0; every other one is a usage error.
-    return app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput;
-  }
+namespace {
+
+/// stdout's buffered lines go out now; a write error (a full disk, a closed
+/// pipe: SIGPIPE is ignored) is reported and turns `status` into bad output.
+int finish_stdout(int status) {
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
+  std::fprintf(stderr, "railcar: error: cannot write to standard output (%s)\n",
+               errno ? std::strerror(errno) : "write error");
+  return status == railcar::kExitCompleted ? railcar::kExitBadInput : status;
+}
+
+int run_action(const railcar::CommandAction& action) {
   try {
     return action();
   } catch (const railcar::BadInput& e) {
@@ -44,4 +36,35 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "railcar: internal error: %s\n", e.what());
     return railcar::kExitInternal;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Progress and summary lines appear as they are printed, also into a pipe or a log file.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  railcar::ignore_sigpipe();
+  CLI::App app("railcar: vertical and roll dynamics of railway freight cars (a reimplementation of TERM)", "railcar");
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  railcar run assemblies/listing_car.toml --out run-default\n"
+      "  railcar sweep assemblies/listing_car.toml --speeds 4:12:0.5 --duration 10 --out sweep\n"
+      "  railcar describe assemblies/listing_car.toml\n"
+      "  railcar plot sweep\n"
+      "`railcar COMMAND --help` describes each command. Exit status: 0 completed, 2 bad input (or an output that\n"
+      "cannot be written), 3 a run failed, 130/143/129 interrupted (SIGINT/SIGTERM/SIGHUP), 1 internal error (docs/cli.md).\n");
+  railcar::CommandAction action;
+  railcar::add_run_command(app, action);
+  railcar::add_sweep_command(app, action);
+  railcar::add_describe_command(app, action);
+  railcar::add_plot_command(app, action);
+  railcar::add_analysis_commands(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with status 0; every other one is a usage error.
+    return finish_stdout(app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput);
+  }
+  return finish_stdout(run_action(action));
 }

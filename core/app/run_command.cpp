@@ -3,6 +3,7 @@
 // (core/app/staged_output.hpp) and prints the short human summary.
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 
 #include "core/app/case_options.hpp"
@@ -22,7 +23,7 @@ struct RunOptions {
   std::string out;
   int every = 100;
   std::vector<std::string> channels;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 /// The short human summary (kept from before the CLI11 parser): run conditions,
@@ -64,12 +65,13 @@ int run_main(const RunOptions& o) {
   std::unique_ptr<StagedOutput> out;
   std::ofstream history;
   if (!o.out.empty()) {
-    out = std::make_unique<StagedOutput>(o.out);
+    out = std::make_unique<StagedOutput>(o.out, o.force);
     history.open(out->path("history.csv"), std::ios::binary | std::ios::trunc);
-    if (!history) throw BadInput("cannot write " + out->path("history.csv").string());
+    if (!history) throw BadInput("cannot write '" + out->path("history.csv").string() + "'");
   }
   const MetricsOptions metrics = case_metrics_options(m, o.c.aar, o.c.settle_time_s);
   Progress progress("run", o.quiet);
+  progress.set_simulated_time(lc.spec.solver.duration);
   CaseIo io;
   io.metrics = &metrics;
   io.history = out ? &history : nullptr;
@@ -78,12 +80,13 @@ int run_main(const RunOptions& o) {
   io.progress = &progress;
   io.stop = &stop;
   const CaseRun c = run_case(lc.spec, m, *rail, io);
+  bool clean = true;  // the previous output, if any, is gone (StagedOutput::commit)
   if (out) {
     history.close();
-    if (!history) throw std::runtime_error("cannot write " + out->path("history.csv").string());
+    if (!history) throw BadInput("cannot write '" + out->path("history.csv").string() + "' (disk full or not writable?)");
     out->write("ymax.csv", ymax_csv(m, c.output));
     out->write("summary.json", summary_json(lc.spec, lc.kernel, c));
-    out->commit();
+    clean = out->commit();
   }
   print_summary(o.c.file, lc.spec, m, c.output);
   if (c.aar.applies) std::printf("  %s\n", c.aar.text.c_str());
@@ -92,7 +95,7 @@ int run_main(const RunOptions& o) {
     std::printf("  wrote %s/ymax.csv, %s/history.csv and %s/summary.json\n", d.c_str(), d.c_str(), d.c_str());
   }
   switch (c.output.status) {
-    case RunStatus::completed: return kExitCompleted;
+    case RunStatus::completed: return clean ? kExitCompleted : kExitBadInput;
     case RunStatus::failed: return kExitRunFailed;
     case RunStatus::interrupted: return interrupted_exit_code();
   }
@@ -105,8 +108,13 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "simulate one car at one speed on its track");
   add_case_options(*cmd, o->c, true);
-  cmd->add_option("--out", o->out, "write ymax.csv, history.csv and summary.json into DIR")->type_name("DIR");
-  cmd->add_option("--every", o->every, "history.csv period [steps] (default 100)")->check(positive_count());
+  cmd->add_option("--out", o->out,
+                  "write ymax.csv, history.csv and summary.json into DIR (replaced whole; an existing DIR only if it "
+                  "is a railcar output)")
+      ->type_name("DIR");
+  cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output (all it holds is lost)");
+  cmd->add_option("--every", o->every, "history.csv period [steps] (default 100)")
+      ->check(count_in(1, std::numeric_limits<int>::max()));
   cmd->add_option("--channels", o->channels,
                   "history.csv columns: glob patterns on the channel names (repeatable; default: the states, "
                   "wheel/rail and sidebearer forces)")
@@ -120,7 +128,8 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       "  railcar run assemblies/listing_car.toml --set parameters.MC=80000 --set body.carbody.cg_height=1.9 --out light\n"
       "  railcar run assemblies/listing_car.toml --track fra_psd --track-param track_class=5 --out fra5\n"
       "  railcar run assemblies/listing_car.toml --channels 'carbody.*' --channels 'force.wheel_*' --every 10 --out wheels\n"
-      "Exit status: 0 completed, 2 bad input, 3 the run failed numerically, 130/143 interrupted (SIGINT/SIGTERM),\n"
+      "Exit status: 0 completed, 2 bad input or an output that cannot be written, 3 the run failed (numerically\n"
+      "or a plugin threw), 130/143/129 interrupted (SIGINT/SIGTERM/SIGHUP; what was computed is saved),\n"
       "1 internal error (docs/cli.md).\n");
   cmd->callback([o, &action] { action = [o] { return run_main(*o); }; });
 }

@@ -1,8 +1,16 @@
 #include "core/app/staged_output.hpp"
 
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cerrno>
 #include <fstream>
-#include <stdexcept>
+#include <sstream>
+#include <chrono>
 #include <system_error>
+#include <thread>
+#include <utility>
+#include <vector>
 #include <unistd.h>
 
 #include "core/app/exit_codes.hpp"
@@ -13,27 +21,113 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path sibling(const fs::path& dir, const std::string& tag) {
-  fs::path d = dir;
-  if (!d.has_filename()) d = d.parent_path();  // "out/" names the folder "out"
-  return d.string() + "." + tag + "-" + std::to_string(getpid());
+fs::path folder(const fs::path& dir) { return dir.has_filename() ? dir : dir.parent_path(); }  // "out/" is "out"
+
+fs::path sibling(const fs::path& dir, const std::string& tag, long pid) {
+  return dir.string() + "." + tag + "-" + std::to_string(pid);
+}
+
+/// The pid of `name` if it is `<base>.<tag>-<digits>`, else 0.
+long staging_pid(const std::string& name, const std::string& base, const std::string& tag) {
+  const std::string prefix = base + "." + tag + "-";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return 0;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::strtol(digits.c_str(), nullptr, 10);
+}
+
+bool dead(long pid) { return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
+
+void note(std::string& log, const std::string& line) {
+  std::fprintf(stderr, "railcar: %s\n", line.c_str());
+  log += line + "\n";
 }
 
 }  // namespace
 
-StagedOutput::StagedOutput(const fs::path& dir) : dir_(dir.has_filename() ? dir : dir.parent_path()) {
-  staging_ = sibling(dir_, "tmp");
+bool is_railcar_output(const fs::path& dir) {
   std::error_code ec;
-  if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
-    throw BadInput("output directory '" + dir_.string() + "' exists and is not a directory");
+  const fs::path m = dir / kOutputMarker;
+  if (!fs::is_regular_file(fs::symlink_status(m, ec))) return false;
+  std::ifstream f(m, std::ios::binary);
+  std::string text(256, '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(f.gcount()));
+  return text == kOutputMarkerText;
+}
+
+void check_replaceable(const fs::path& dir_in, bool force, const std::string& option) {
+  const fs::path dir = folder(dir_in);
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st))
+    throw BadInput(option + ": '" + dir.string() + "' exists and is not a folder: refusing to replace it");
+  if (force || is_railcar_output(dir)) return;
+  const bool empty = fs::is_empty(dir, ec);
+  if (!ec && empty) return;  // nothing in it to lose
+  throw BadInput(option + ": '" + dir.string() + "' exists and is not a railcar output (it has no " + kOutputMarker +
+                 " file): refusing to replace it; choose another folder, or pass --force to replace it and all it holds");
+}
+
+std::string clean_stale_staging(const fs::path& dir_in) {
+  const fs::path dir = folder(dir_in);
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  const std::string base = dir.filename().string();
+  std::string log;
+  std::error_code ec;
+  std::vector<std::pair<fs::path, long>> tmps, olds;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (const long p = staging_pid(name, base, "tmp"); dead(p)) tmps.emplace_back(it->path(), p);
+    if (const long p = staging_pid(name, base, "old"); dead(p)) olds.emplace_back(it->path(), p);
+  }
+  for (const auto& [old, pid] : olds) {
+    if (!is_railcar_output(old)) continue;  // not provably ours: left alone
+    std::error_code e;
+    if (!fs::exists(dir, e)) {
+      // The swap of process `pid` stopped between its two renames: this is the previous output.
+      fs::rename(old, dir, e);
+      note(log, e ? "cannot restore '" + old.string() + "' (left by process " + std::to_string(pid) +
+                        ") as '" + dir.string() + "': " + e.message()
+                  : "restored '" + dir.string() + "' from '" + old.string() + "' (left by process " +
+                        std::to_string(pid) + ", which died during its output swap)");
+    } else {
+      fs::remove_all(old, e);
+      note(log, (e ? "cannot remove stale '" : "removed stale '") + old.string() + "' (left by process " +
+                    std::to_string(pid) + ")" + (e ? ": " + e.message() : std::string()));
+    }
+  }
+  for (const auto& [tmp, pid] : tmps) {
+    if (!is_railcar_output(tmp)) continue;
+    std::error_code e;
+    fs::remove_all(tmp, e);
+    note(log, (e ? "cannot remove stale staging folder '" : "removed stale staging folder '") + tmp.string() +
+                  "' (left by process " + std::to_string(pid) + ")" + (e ? ": " + e.message() : std::string()));
+  }
+  return log;
+}
+
+StagedOutput::StagedOutput(const fs::path& dir, bool force) : dir_(folder(dir)), force_(force) {
+  check_replaceable(dir_, force);
+  clean_stale_staging(dir_);
+  staging_ = sibling(dir_, "tmp", getpid());
+  std::error_code ec;
+  if (fs::exists(staging_, ec) && !is_railcar_output(staging_))
+    throw BadInput("--out: '" + staging_.string() + "' exists and is not railcar's staging folder: refusing to use it");
   fs::remove_all(staging_, ec);
+  ec.clear();
   fs::create_directories(staging_, ec);
-  std::ofstream probe(staging_ / ".probe");
-  if (ec || !probe)
+  // The marker first: from here on the folder is provably railcar's.
+  std::ofstream marker(staging_ / kOutputMarker, std::ios::binary | std::ios::trunc);
+  marker << kOutputMarkerText;
+  marker.close();
+  if (ec || !marker) {
+    std::error_code e;
+    if (fs::exists(staging_ / kOutputMarker, e)) fs::remove_all(staging_, e);
     throw BadInput("output directory '" + dir_.string() + "' cannot be written (could not create '" +
                    staging_.string() + "'" + (ec ? ": " + ec.message() : std::string()) + ")");
-  probe.close();
-  fs::remove(staging_ / ".probe", ec);
+  }
 }
 
 StagedOutput::~StagedOutput() {
@@ -46,23 +140,53 @@ void StagedOutput::write(const std::string& name, const std::string& text) const
   std::ofstream f(path(name), std::ios::binary | std::ios::trunc);
   f << text;
   f.close();
-  if (!f) throw std::runtime_error("cannot write " + path(name).string());
+  if (!f) throw BadInput("cannot write '" + path(name).string() + "' (disk full or not writable?)");
 }
 
-void StagedOutput::commit() {
-  const fs::path old = sibling(dir_, "old");
+bool StagedOutput::commit() {
+  const fs::path old = sibling(dir_, "old", getpid());
   std::error_code ec;
-  fs::remove_all(old, ec);
-  const bool had_old = fs::exists(dir_, ec);
-  if (had_old) fs::rename(dir_, old);
+  if (fs::exists(old, ec) && is_railcar_output(old)) fs::remove_all(old, ec);
+  // The marker may have been lost with a full disk: without it the folder could not be replaced next time.
+  if (!is_railcar_output(staging_)) write(kOutputMarker, kOutputMarkerText);
+  // Checked again: DIR may have appeared (or changed) while the command computed.
+  // From here on a failure keeps the staging folder: it holds the computed output.
   try {
-    fs::rename(staging_, dir_);
-  } catch (...) {
-    if (had_old) fs::rename(old, dir_, ec);  // put the previous output back
-    throw;
+    check_replaceable(dir_, force_);
+  } catch (const BadInput& e) {
+    committed_ = true;
+    throw BadInput(std::string(e.what()) + "; the new output is left in '" + staging_.string() + "'");
+  }
+  const bool had_old = fs::exists(dir_, ec);
+  if (had_old) {
+    fs::rename(dir_, old, ec);
+    if (ec) committed_ = true;
+    if (ec)
+      throw BadInput("cannot replace output directory '" + dir_.string() + "' (rename to '" + old.string() +
+                     "': " + ec.message() + "); the new output is left in '" + staging_.string() + "'");
+  }
+  // Test seam (docs/robustness.md): the signal tests stop here, between the two renames.
+  if (const char* pause = std::getenv("RAILCAR_TEST_SWAP_PAUSE_MS"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::atol(pause)));
+  fs::rename(staging_, dir_, ec);
+  if (ec) {
+    committed_ = true;
+    std::string why = "cannot create output directory '" + dir_.string() + "' (rename from '" + staging_.string() +
+                      "': " + ec.message() + ")";
+    if (had_old) {
+      std::error_code back;
+      fs::rename(old, dir_, back);  // put the previous output back
+      if (back) why += "; the previous output could not be put back and is in '" + old.string() + "'";
+    }
+    throw BadInput(why + "; the new output is left in '" + staging_.string() + "'");
   }
   committed_ = true;
-  if (had_old) fs::remove_all(old, ec);
+  if (!had_old) return true;
+  fs::remove_all(old, ec);
+  if (!ec) return true;
+  std::fprintf(stderr, "railcar: error: the new output is in '%s', but the previous one could not be removed: '%s' is left (%s)\n",
+               dir_.c_str(), old.c_str(), ec.message().c_str());
+  return false;
 }
 
 }  // namespace railcar

@@ -11,7 +11,7 @@ std::atomic<int> g_signal{0};
 
 extern "C" void on_stop_signal(int sig) {
   int none = 0;
-  g_signal.compare_exchange_strong(none, sig);
+  g_signal.compare_exchange_strong(none, sig);  // the first signal decides the exit status
   g_stop.store(true);
 }
 
@@ -22,14 +22,17 @@ const std::atomic<bool>& install_stop_handlers() {
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;  // the second one kills, should the run not stop
-    sigaction(SIGINT, &sa, nullptr);
-    sigaction(SIGTERM, &sa, nullptr);
+    // No SA_RESETHAND: a second signal (an impatient Ctrl-C, `timeout` sending
+    // TERM then INT) would otherwise kill the process mid-swap with nothing saved.
+    sa.sa_flags = SA_RESTART;
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
     return true;
   }();
   (void)installed;
   return g_stop;
 }
+
+void ignore_sigpipe() { std::signal(SIGPIPE, SIG_IGN); }
 
 int stop_signal() { return g_signal.load(); }
 

@@ -1,20 +1,29 @@
-// SIGINT and SIGTERM stop a run cleanly: the handler only sets an atomic flag
-// (async-signal-safe), the run loop polls it (RunSettings::stop), and the
-// command writes what was computed and exits with 128 + the signal number.
+// SIGINT, SIGTERM and SIGHUP stop a run cleanly: the handler only sets an
+// atomic flag (async-signal-safe), the run loop polls it (RunSettings::stop),
+// and the command writes what was computed, swaps its output folder in whole
+// and exits with 128 + the first signal's number. Further stop signals are
+// noted and change nothing: they must not abandon the staging of what the
+// first one asked to save (SIGKILL still ends a stuck process; the next run
+// into the same folder cleans up after it, core/app/staged_output.hpp).
+// SIGPIPE is ignored (a closed progress pipe must not kill a run): writes to
+// the closed pipe fail with EPIPE instead, and stdout's are reported at exit.
 #pragma once
 
 #include <atomic>
 
 namespace railcar {
 
-/// Installs the handlers (once) and returns the flag they set. A second signal
-/// of the same kind gets the default action (a stuck run can still be killed).
+/// Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>& install_stop_handlers();
+
+/// Ignores SIGPIPE (every command, from main()). Child processes get the
+/// default action back (core/app/child_process.hpp).
+void ignore_sigpipe();
 
 /// The first stop signal received, 0 if none.
 int stop_signal();
 
-/// 130 for SIGINT, 143 for SIGTERM (128 + the signal).
+/// 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP (128 + the first signal).
 int interrupted_exit_code();
 
 }  // namespace railcar

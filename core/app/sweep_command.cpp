@@ -22,6 +22,7 @@
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/json_text.hpp"
+#include "components/schema/solver_schema.hpp"
 
 namespace railcar {
 
@@ -33,14 +34,16 @@ struct SweepOptions {
   CaseOptions c;
   std::string speeds, out;
   unsigned jobs = 0;  // 0: hardware_concurrency
-  bool quiet = false, case_outputs = false;
+  bool quiet = false, case_outputs = false, force = false;
 };
 
 double parse_speed(const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v) || !(v > 0))
-    throw BadInput("--speeds: expected positive numbers, got '" + s + "'");
+  const ParameterSpec& bounds = *solver_schema().find("speed");
+  if (s.empty() || *end != '\0' || !std::isfinite(v) || !bounds.in_range(v))
+    throw BadInput("--speeds: expected numbers in [" + short_number(bounds.min) + ", " + short_number(bounds.max) +
+                   "] m/s (the bounds of [solver] speed), got '" + s + "'");
   return v;
 }
 
@@ -91,7 +94,7 @@ int sweep_main(const SweepOptions& o) {
     make_case_rail(first, base);
   }
   std::unique_ptr<StagedOutput> out;
-  if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out);
+  if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
   const std::vector<HistoryChannel> channels = default_history_channels(base);
   const MetricsOptions metrics = case_metrics_options(base, o.c.aar, o.c.settle_time_s);
 
@@ -169,6 +172,7 @@ int sweep_main(const SweepOptions& o) {
     csv << ',' << csv_text(s.run.output.reason) << '\n';
   }
   const bool stopped = stop.load();
+  bool clean = true;  // the previous output, if any, is gone (StagedOutput::commit)
   if (out) {
     out->write("sweep.csv", csv.str());
     std::ostringstream j;
@@ -177,7 +181,7 @@ int sweep_main(const SweepOptions& o) {
       << ",\n  \"interrupted\": " << interrupted << ",\n  \"status\": \""
       << (stopped ? "interrupted" : failed ? "failed" : "completed") << "\"\n}\n";
     out->write("summary.json", j.str());
-    out->commit();
+    clean = out->commit();
   }
   std::printf("railcar sweep: %s, %zu speeds, %u jobs, %s numerics, rail %s, kernel %s\n", o.c.file.c_str(),
               slots.size(), jobs, lc.spec.solver.numerics.c_str(), rail_name(lc.spec).c_str(), lc.kernel.c_str());
@@ -189,7 +193,7 @@ int sweep_main(const SweepOptions& o) {
   }
   if (out) std::printf("  wrote %s/sweep.csv and %s/summary.json\n", out->dir().c_str(), out->dir().c_str());
   if (stopped) return interrupted_exit_code();
-  return failed ? kExitRunFailed : kExitCompleted;
+  return failed ? kExitRunFailed : clean ? kExitCompleted : kExitBadInput;
 }
 
 }  // namespace
@@ -199,8 +203,12 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
   CLI::App* cmd = app.add_subcommand("sweep", "run one car at many speeds, in parallel; one row per speed in sweep.csv");
   add_case_options(*cmd, o->c, false);
   cmd->add_option("--speeds", o->speeds, "FIRST:LAST:STEP [m/s] (inclusive) or a list A,B,C")->required()->type_name("SPEEDS");
-  cmd->add_option("--jobs,-j", o->jobs, "parallel cases (default: the hardware's threads)")->check(positive_count());
-  CLI::Option* out = cmd->add_option("--out", o->out, "write sweep.csv and summary.json into DIR")->type_name("DIR");
+  cmd->add_option("--jobs,-j", o->jobs, "parallel cases (default: the hardware's threads)")->check(count_in(1, 1024));
+  CLI::Option* out = cmd->add_option("--out", o->out,
+                                     "write sweep.csv and summary.json into DIR (replaced whole; an existing DIR only "
+                                     "if it is a railcar output)")
+                         ->type_name("DIR");
+  cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output (all it holds is lost)");
   cmd->add_flag("--case-outputs", o->case_outputs, "also DIR/cases/NNN-speed-V/{ymax.csv,history.csv,summary.json}")
       ->needs(out);
   cmd->add_flag("--quiet,-q", o->quiet, "no progress output");
@@ -210,7 +218,7 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
       "  railcar sweep assemblies/table4_car.toml --speeds 5,7,9 --duration 10 --jobs 2 --case-outputs --out t4\n"
       "  railcar sweep assemblies/listing_car.toml --speeds 4:12:1 --set parameters.MC=60000 --out light\n"
       "Exit status: 0 every case completed, 2 bad input, 3 some case failed (the others still ran),\n"
-      "130/143 interrupted (rows of finished cases kept), 1 internal error.\n");
+      "130/143/129 interrupted (rows of finished cases kept), 1 internal error.\n");
   cmd->callback([o, &action] { action = [o] { return sweep_main(*o); }; });
 }
 

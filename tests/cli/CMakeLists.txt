@@ -1,12 +1,20 @@
 # The railcar command end to end (docs/cli.md): the real executable, run as a
 # child process, its outputs parsed.
-add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp)
+add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp safety_test.cpp signal_test.cpp no_shell_test.cpp)
 target_link_libraries(railcar_cli_tests PRIVATE GTest::gtest_main Boost::headers)
-add_dependencies(railcar_cli_tests railcar)
+add_dependencies(railcar_cli_tests railcar railcar_plugin_harmonic)
 target_compile_definitions(railcar_cli_tests PRIVATE
   RAILCAR_EXE="$<TARGET_FILE:railcar>"
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+  RAILCAR_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:railcar_plugin_harmonic>"
   RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 include(GoogleTest)
 # The compiled kernel's cache in the build tree, not ~/.cache.
 gtest_discover_tests(railcar_cli_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
+
+# The staged output folder in process (core/app/staged_output.hpp): the
+# failures that cannot be arranged from outside (a rename that fails).
+add_executable(railcar_app_io_tests staged_output_test.cpp)
+target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_main)
+target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+gtest_discover_tests(railcar_app_io_tests)

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -80,6 +82,71 @@ inline Result railcar(const std::vector<std::string>& args, const fs::path& dir,
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// How spawn() starts railcar, beyond its arguments.
+struct Launch {
+  fs::path out, err;              // stdout and stderr files ("" with the fds below)
+  int out_fd = -1, err_fd = -1;   // or these descriptors (e.g. a pipe's write end)
+  std::string path;               // replaces PATH if not empty
+  std::vector<std::string> env;   // extra NAME=VALUE
+  long file_size_limit = -1;      // RLIMIT_FSIZE [bytes] (a full disk), SIGXFSZ ignored; -1: none
+};
+
+/// fork + execve (no shell): for what posix_spawn cannot set (a file size limit).
+inline pid_t spawn(const std::vector<std::string>& args, const Launch& l) {
+  std::vector<std::string> env_words;
+  for (char** e = environ; *e; ++e)
+    if (l.path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
+  if (!l.path.empty()) env_words.push_back("PATH=" + l.path);
+  env_words.insert(env_words.end(), l.env.begin(), l.env.end());
+  std::vector<char*> envp;
+  for (auto& w : env_words) envp.push_back(w.data());
+  envp.push_back(nullptr);
+  std::vector<std::string> words = {RAILCAR_EXE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // The child: only async-signal-safe calls from here.
+  const int out = l.out_fd >= 0 ? l.out_fd : open(l.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int err = l.err_fd >= 0 ? l.err_fd : open(l.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  dup2(out, 1);
+  dup2(err, 2);
+  if (l.file_size_limit >= 0) {
+    signal(SIGXFSZ, SIG_IGN);  // writes beyond the limit fail with EFBIG, as on a full disk
+    const rlimit r{static_cast<rlim_t>(l.file_size_limit), static_cast<rlim_t>(l.file_size_limit)};
+    setrlimit(RLIMIT_FSIZE, &r);
+  }
+  execve(argv[0], argv.data(), envp.data());
+  _exit(126);
+}
+
+/// spawn() to the end; `dir` holds the captured streams.
+inline Result railcar_with(const std::vector<std::string>& args, const fs::path& dir, Launch l) {
+  l.out = dir / "stdout.txt";
+  l.err = dir / "stderr.txt";
+  Result r;
+  r.status = wait_status(spawn(args, l));
+  r.out = slurp(l.out);
+  r.err = slurp(l.err);
+  return r;
+}
+
+/// The pid of a process that has exited (and been reaped): a dead railcar's.
+inline pid_t dead_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+inline bool have_gnuplot() {
+  for (const char* d : {"/usr/bin", "/usr/local/bin", "/bin"})
+    if (fs::exists(fs::path(d) / "gnuplot")) return true;
+  return false;
 }
 
 inline std::vector<std::string> lines(const std::string& text) {

@@ -6,8 +6,8 @@
 #     -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"
 option(RAILCAR_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
-add_library(railcar_fuzz_entries STATIC fuzz_entries.cpp)
-target_link_libraries(railcar_fuzz_entries PUBLIC railcar_core railcar_measured)
+add_library(railcar_fuzz_entries STATIC fuzz_entries.cpp fuzz_app_entries.cpp)
+target_link_libraries(railcar_fuzz_entries PUBLIC railcar_core railcar_measured railcar_app_io)
 
 add_executable(railcar_fuzz_regression_tests fuzz_regression_test.cpp)
 target_link_libraries(railcar_fuzz_regression_tests PRIVATE railcar_fuzz_entries GTest::gtest_main)
@@ -24,7 +24,7 @@ if(RAILCAR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "RAILCAR_FUZZ=ON needs clang (CC=clang-14 CXX=clang++-14)")
   endif()
-  foreach(target assembly_text measured_csv track_params set_overrides)
+  foreach(target assembly_text measured_csv track_params set_overrides out_folder plot_inputs)
     add_executable(railcar_fuzz_${target} fuzz_${target}_main.cpp)
     target_link_libraries(railcar_fuzz_${target} PRIVATE railcar_fuzz_entries)
     target_link_options(railcar_fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)

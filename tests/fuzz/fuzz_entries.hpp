@@ -27,4 +27,17 @@ void track_params(const std::uint8_t* data, std::size_t size);
 /// `--set dotted.path=value` lines (LoadOptions::sets) on the same small car.
 void set_overrides(const std::uint8_t* data, std::size_t size);
 
+/// The bytes as an --out folder name and the state it finds (fuzz_app_entries.cpp):
+/// byte 0 chooses what exists (a railcar output, a user's folder, a file, stale
+/// staging folders of a dead process) and --force; the rest is the folder's
+/// name in a scratch folder. StagedOutput must never remove or change a file it
+/// did not write without --force, and never anything outside its folder.
+void out_folder(const std::uint8_t* data, std::size_t size);
+
+/// The bytes as plot's inputs (fuzz_app_entries.cpp): a CSV text, then after a
+/// 0 byte --channels patterns one per line, as history.csv and as sweep.csv.
+/// Every gnuplot script built must be whole commands with balanced quotes, and
+/// every data line a row of numbers or NaN of the plot's width.
+void plot_inputs(const std::uint8_t* data, std::size_t size);
+
 }  // namespace railcar::fuzz

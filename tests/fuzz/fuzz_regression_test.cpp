@@ -67,5 +67,19 @@ TEST(FuzzRegressions, SetOverrideInputs) {
   }
 }
 
+TEST(FuzzRegressions, OutFolderInputs) {
+  replay(inputs(kRegressions / "out_folder"), &fuzz::out_folder);
+  // Every combination of what exists, with a plain name and a staging-like one.
+  for (int flags = 0; flags < 32; ++flags)
+    for (const std::string name : {"out", "out.tmp-1", "keep", "a b$(x)`y`"}) {
+      const std::string in = std::string(1, static_cast<char>(flags)) + name;
+      SCOPED_TRACE(flags);
+      SCOPED_TRACE(name);
+      fuzz::out_folder(reinterpret_cast<const std::uint8_t*>(in.data()), in.size());
+    }
+}
+
+TEST(FuzzRegressions, PlotInputs) { replay(inputs(kRegressions / "plot_inputs"), &fuzz::plot_inputs); }
+
 }  // namespace
 }  // namespace railcar

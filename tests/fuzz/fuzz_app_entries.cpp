@@ -1,0 +1,154 @@
+// The command line's fuzz targets (fuzz_entries.hpp): the --out folder handling
+// (core/app/staged_output.hpp) and plot's inputs (core/app/plot_data.hpp). A
+// broken invariant aborts (the fuzzer's crash), as a crash would.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "core/app/exit_codes.hpp"
+#include "core/app/plot_data.hpp"
+#include "core/app/staged_output.hpp"
+#include "fuzz_entries.hpp"
+
+namespace railcar::fuzz {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (ok) return;
+  std::fprintf(stderr, "fuzz invariant broken: %s\n", what);
+  std::abort();
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void put(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+long dead_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+}  // namespace
+
+void out_folder(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return;
+  const unsigned flags = data[0];
+  std::string name;
+  for (std::size_t i = 1; i < size && name.size() < 64; ++i)
+    if (data[i] != '/' && data[i] != 0) name += static_cast<char>(data[i]);
+  if (name.empty() || name == "." || name == "..") return;  // not a folder name in `work`
+  const fs::path root = fs::temp_directory_path() / ("railcar-fuzz-out-" + std::to_string(getpid()));
+  const fs::path work = root / "work", dir = work / name;
+  fs::remove_all(root);
+  fs::create_directories(work);
+  put(root / "outside", "outside");  // never touched
+  put(work / "keep", "keep");        // a sibling of the user's: never touched
+  const bool force = flags & 1;
+  bool users = false;
+  if (name != "keep") {
+    if (flags & 2) {  // a previous railcar output
+      fs::create_directories(dir);
+      put(dir / kOutputMarker, kOutputMarkerText);
+      put(dir / "summary.json", "old");
+    }
+    if (flags & 4) {  // the user's file in it (not railcar's without the marker)
+      fs::create_directories(dir);
+      put(dir / "notes", "user");
+      users = !(flags & 2);
+    }
+    if ((flags & 24) == 8) put(dir, "a file");
+    if (flags & 16) {  // stale staging folders of a dead process, one without the marker
+      const std::string pid = std::to_string(dead_pid());
+      fs::create_directories(work / (name + ".tmp-" + pid));
+      put(work / (name + ".tmp-" + pid) / kOutputMarker, kOutputMarkerText);
+      fs::create_directories(work / (name + ".old-" + pid + "0"));
+      put(work / (name + ".old-" + pid + "0") / "notes", "user");
+    }
+  }
+  const bool was_file = fs::is_regular_file(dir);
+  bool committed = false;
+  try {
+    StagedOutput o(dir, force);
+    o.write("summary.json", "new");
+    committed = o.commit();
+  } catch (const BadInput&) {
+  }
+  require(slurp(root / "outside") == "outside", "a file outside the output's folder changed");
+  if (name != "keep") require(slurp(work / "keep") == "keep", "a sibling of the output changed");
+  if (was_file) require(!committed && fs::is_regular_file(dir), "a file named as --out was replaced");
+  if (users && !force) require(slurp(dir / "notes") == "user", "a user's folder was replaced without --force");
+  if (committed) require(slurp(dir / "summary.json") == "new" && is_railcar_output(dir), "a commit left no whole output");
+  if (flags & 16)
+    for (const auto& e : fs::directory_iterator(work))
+      if (e.path().filename().string().find(".old-") != std::string::npos && !is_railcar_output(e.path()))
+        require(slurp(e.path() / "notes") == "user", "a staging-like folder without the marker was removed");
+  fs::remove_all(root);
+}
+
+void plot_inputs(const std::uint8_t* data, std::size_t size) {
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  const std::size_t cut = bytes.find('\0');
+  const std::string csv = bytes.substr(0, cut);
+  std::vector<std::string> patterns;
+  if (cut != std::string::npos) {
+    std::stringstream ss(bytes.substr(cut + 1));
+    for (std::string p; std::getline(ss, p);) patterns.push_back(p);
+  }
+  const CsvTable t = parse_csv(csv);
+  for (const bool history : {true, false}) {
+    std::vector<PlotSpec> plots;
+    try {
+      plots = history ? history_plots(t, patterns, "fuzz'dir`x`") : sweep_plots(t, patterns, "fuzz\ndir");
+    } catch (const BadInput&) {
+      continue;
+    }
+    for (const PlotSpec& p : plots) {
+      const std::string script = plot_script_text(t, p, "pngcairo");
+      std::stringstream lines(script);
+      for (std::string l; std::getline(lines, l);) {
+        require(l.rfind("set ", 0) == 0 || l.rfind("plot ", 0) == 0 || l.rfind("unset ", 0) == 0,
+                "a gnuplot script line that is not one of railcar's commands");
+        require(std::count(l.begin(), l.end(), '\'') % 2 == 0, "an unbalanced gnuplot string");
+        bool in_string = false;  // gnuplot substitutes `...` and @macros outside single quotes only
+        for (const char ch : l) {
+          if (ch == '\'') in_string = !in_string;
+          else if (!in_string) require(ch != '`' && ch != '@' && ch != '"', "a backquote, macro or double quote outside a string");
+        }
+      }
+      const std::string dat = plot_data_text(t, p);
+      std::stringstream rows(dat);
+      std::size_t n = 0;
+      for (std::string r; std::getline(rows, r); ++n) {
+        std::stringstream words(r);
+        std::size_t w = 0;
+        for (std::string x; words >> x; ++w) {
+          char* end = nullptr;
+          std::strtod(x.c_str(), &end);
+          require(x == "NaN" || *end == '\0', "a data field that is not a number");
+        }
+        require(w == p.ys.size() + 1, "a data row of the wrong width");
+      }
+      require(n == t.rows.size(), "a data row lost or added");
+      require(p.file.find('/') == std::string::npos && p.file.find("..") != 0, "a PNG name outside the folder");
+    }
+  }
+}
+
+}  // namespace railcar::fuzz
