@@ -115,16 +115,20 @@ TEST(CliRun, BadSetPathsAndValuesAreBadInputWithPositions) {
 }
 
 TEST(CliRun, BadOptionValuesAreBadInput) {
-  expect_bad_input({"--dt", "0"}, "--dt: expected a positive number, got '0'", "bad_value_dt");
-  expect_bad_input({"--duration", "nan"}, "--duration: expected a positive number, got 'nan'", "bad_value_duration");
-  expect_bad_input({"--speed", "-3"}, "--speed: expected a positive number, got '-3'", "bad_value_speed");
+  // The bounds of the [solver] keys they override (tests/cli/safety_test.cpp has the rest).
+  expect_bad_input({"--dt", "0"}, "--dt: expected a number in [1e-09, 1] s (the bounds of [solver] step), got '0'",
+                   "bad_value_dt");
+  expect_bad_input({"--duration", "nan"}, "--duration: expected a number in [1e-09, 86400] s (the bounds of [solver] duration), got 'nan'",
+                   "bad_value_duration");
+  expect_bad_input({"--speed", "-3"}, "--speed: expected a number in [1e-06, 200] m/s (the bounds of [solver] speed), got '-3'",
+                   "bad_value_speed");
   expect_bad_input({"--numerics", "fast"}, "--numerics", "bad_value_numerics");
   expect_bad_input({"--track", "nope"}, "--track:1:13: error: rail: unknown track generator 'nope'", "bad_value_track");
   expect_bad_input({"--channels", "carbdy.*"}, "--channels: 'carbdy.*' matches no channel", "bad_value_channels");
   expect_bad_input({"--dt", "0.5"}, "is shorter than one step", "bad_value_dt_duration");
   // Above the stable-step estimate of the stiffest element (core/analysis/step_stability.hpp).
   expect_bad_input({"--dt", "0.002"}, "step 0.002 s is above the RK4 stability limit", "bad_value_dt_unstable");
-  expect_bad_input({"--every", "0"}, "--every: expected a whole number >= 1, got '0'", "bad_value_every");
+  expect_bad_input({"--every", "0"}, "--every: expected a whole number in [1, 2147483647], got '0'", "bad_value_every");
   const fs::path d = scratch("bad_out");
   const Result r = railcar(short_run("/proc/railcar-cannot-write-here"), d);
   EXPECT_EQ(r.status, 2);
@@ -178,7 +182,7 @@ TEST(CliRun, ProgressIsLinesWhenNotATerminalAndNothingWhenQuiet) {
 
 TEST(CliRun, AnExistingOutputFolderIsReplacedWholeOrLeftAlone) {
   const fs::path d = scratch("run_swap");
-  fs::create_directories(d / "out");
+  ASSERT_EQ(railcar(short_run(d / "out"), d).status, 0);  // a railcar output (tests/cli/safety_test.cpp: others)
   std::ofstream(d / "out/old.txt") << "previous";
   // Bad input: the old folder is untouched.
   ASSERT_EQ(railcar(short_run(d / "out", {"--dt", "-1"}), d).status, 2);
