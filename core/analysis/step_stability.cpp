@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "components/registry.hpp"
 
@@ -127,7 +128,11 @@ StepStability step_stability(const Model& m) {
     std::vector<double> memory(pb.memory_start[i + 1] - pb.memory_start[i] + 1, 0.0);
     auto force = [&](double d, double v) {
       std::fill(memory.begin(), memory.end(), 0.0);
-      return pb.force[i](params, d, v, memory.data());
+      try {
+        return pb.force[i](params, d, v, memory.data());
+      } catch (const std::exception& e) {  // named as the force kernel names it (force_kernel.cpp)
+        throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + e.what());
+      }
     };
     const double dd = 1e-6, dv = 1e-6;  // [m], [m/s]: inside any law's first region, far above round-off
     StiffElement e;

@@ -123,7 +123,13 @@ LoadedCase load_case(const CaseOptions& o) {
   // A step RK4 cannot take on this model is bad input (exit 2), named by the
   // element that limits it (core/analysis/step_stability.hpp), unless asked for.
   if (!o.unstable_step) {
-    const std::string why = step_too_large_message(step_stability(*model), c.spec.solver.step);
+    StepStability stability;
+    try {
+      stability = step_stability(*model);
+    } catch (const std::exception& e) {  // a plugin law that throws when probed
+      throw BadInput(o.file + ": the stable-step estimate (before the run): " + e.what());
+    }
+    const std::string why = step_too_large_message(stability, c.spec.solver.step);
     if (!why.empty()) throw BadInput(why + " (--allow-unstable-step runs it anyway)");
   }
   // [solver] start: the file's [initial_state] (TERM's Y0) or the rest position.

@@ -7,6 +7,7 @@
 
 #include "core/analysis/static_reference.hpp"
 #include "core/app/case_options.hpp"
+#include "core/app/exit_codes.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/run/json_text.hpp"
 
@@ -30,7 +31,11 @@ MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_t
   o.aar_case = aar;
   o.settle_time_s = settle_time_s;
   // The equilibrium solver evaluates on its own generic-kernel copy (force_evaluation.hpp).
-  o.statics = static_reference(m);
+  try {
+    o.statics = static_reference(m);
+  } catch (const std::exception& e) {  // plugin code that throws (named by the force kernel)
+    throw BadInput(std::string("the static equilibrium (before the run): ") + e.what());
+  }
   return o;
 }
 

@@ -137,6 +137,20 @@ std::string failure_reason(const Model& m, double t, double step, int state, dou
   return "failed at t = " + fmt(t) + " s: " + what + "; " + cause;
 }
 
+std::string failed_input(const Model& m, const Data& d) {
+  for (size_t c = 0; c < d.rail_z.size(); ++c)
+    if (!(std::abs(d.rail_z[c]) <= kMaxRailHeight))
+      return "the rail input 'rail." + std::to_string(c / 2 + 1) + (c % 2 == 0 ? ".right" : ".left") + "' is " +
+             fmt(d.rail_z[c]) + " m (" + (std::isfinite(d.rail_z[c]) ? "beyond " + fmt(kMaxRailHeight) + " m" : "not a number") +
+             "): the track generator or measured profile gives an impossible height";
+  const PluginConnectorBatch& pb = m.plugin_connectors;
+  for (int i = 0; i < pb.count && static_cast<size_t>(i) < d.plugin_force.size(); ++i)
+    if (!std::isfinite(d.plugin_force[static_cast<size_t>(i)]))
+      return "connector '" + pb.names[i] + "' (" + pb.label[i] + ") returned the force " +
+             fmt(d.plugin_force[static_cast<size_t>(i)]) + " N";
+  return "";
+}
+
 RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepObserver& observer) {
   const auto start = std::chrono::steady_clock::now();
   const int n = 2 * m.nq;
@@ -175,6 +189,9 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
       out.status = RunStatus::failed;
       out.failed_state = worst;
       out.reason = failure_reason(m, t_new, s.step, worst, y[worst], y0[worst], bound[worst]);
+      // A bad input is the cause, whatever the model would suggest.
+      if (const std::string input = failed_input(m, d); !input.empty())
+        out.reason = out.reason.substr(0, out.reason.find("; likely cause: ")) + "; cause: " + input;
       t = t_done;  // t_end: the last step that completed
       break;
     }

@@ -55,6 +55,16 @@ struct RunOutput {
 std::string failure_reason(const Model& m, double t, double step, int state, double value, double initial,
                            double bound);
 
+/// An input that explains a failure better than the model can (issue #12: a
+/// NaN or 1e6 m rail was blamed on "a missing support"): a rail input in `d`
+/// that is non-finite or beyond kMaxRailHeight, or a plugin connector law whose
+/// last force is non-finite, named; "" if none.
+std::string failed_input(const Model& m, const Data& d);
+
+/// |rail height| above this is no track [m]: irregularities are mm to cm, a
+/// dip or a crosslevel a few cm; 1 m is already far beyond any.
+inline constexpr double kMaxRailHeight = 1.0;
+
 /// The weight the wheels carry at rest: minus the sum of the gravity forces on
 /// the vertical DOFs (`*.vertical`) [N].
 double total_weight(const Model& m);

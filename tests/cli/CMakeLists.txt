@@ -2,11 +2,16 @@
 # child process, its outputs parsed.
 add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp safety_test.cpp signal_test.cpp no_shell_test.cpp)
 target_link_libraries(railcar_cli_tests PRIVATE GTest::gtest_main Boost::headers)
-add_dependencies(railcar_cli_tests railcar railcar_plugin_harmonic)
+# A plugin failing on purpose mid-run (a throwing or NaN law, an impossible rail).
+railcar_add_plugin(test_plugin_cli_faults cli_faults_plugin.cpp)
+set_target_properties(test_plugin_cli_faults PROPERTIES OUTPUT_NAME cli_faults
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+add_dependencies(railcar_cli_tests railcar railcar_plugin_harmonic test_plugin_cli_faults)
 target_compile_definitions(railcar_cli_tests PRIVATE
   RAILCAR_EXE="$<TARGET_FILE:railcar>"
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
   RAILCAR_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:railcar_plugin_harmonic>"
+  RAILCAR_FAULTS_PLUGIN="$<TARGET_FILE:test_plugin_cli_faults>"
   RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 include(GoogleTest)
 # The compiled kernel's cache in the build tree, not ~/.cache.

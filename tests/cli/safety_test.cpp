@@ -243,6 +243,70 @@ TEST(CliPlot, AFullDiskListsNoTruncatedPng) {
   }
 }
 
+/// The listing car with tests/cli/cli_faults_plugin.cpp loaded and `extra` TOML appended.
+fs::path faulty_car(const fs::path& d, const std::string& extra) {
+  const fs::path f = d / "faulty.toml";
+  std::ofstream(f) << "extends = \"" << kCar << "\"\n[plugins]\nload = [\"" << RAILCAR_FAULTS_PLUGIN << "\"]\n" << extra;
+  return f;
+}
+
+std::string law_connector(const std::string& type, const std::string& rate) {
+  return "[[connector]]\nname = \"exploder\"\ntype = \"" + type +
+         "\"\na = \"carbody\"\nb = \"bolster_lead\"\npoint = [5.945, 0.0, 0.72]\ndirection = \"vertical\"\nrate = " + rate + "\n";
+}
+
+TEST(CliPluginFaults, AThrowingLawFailsTheRunWithThreeNamingTheConnectorAndPlugin) {
+  const fs::path d = scratch("fault_throwing_law");
+  const fs::path car = faulty_car(d, law_connector("throwing_law", "1e-3"));
+  for (const std::string kernel : {"generic", "compiled"}) {
+    const Result r = railcar({"run", car.string(), "--duration", "0.05", "--kernel", kernel, "--quiet", "--out",
+                              (d / "out").string()},
+                             d);
+    EXPECT_EQ(r.status, 3) << kernel << ": " << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+    const std::string summary = slurp(d / "out/summary.json");
+    EXPECT_TRUE(contains(summary, "connector 'exploder' (connector law 'throwing_law' (plugin 'cli_faults' 0.1,")) << summary;
+    EXPECT_TRUE(contains(summary, "law exploded on purpose")) << summary;
+  }
+  // Thrown already by the load-time probe of the stable step (at 1e-6 m/s): bad input, named.
+  const Result early = railcar({"run", faulty_car(d, law_connector("throwing_law", "1e-7")).string(), "--duration",
+                                "0.05", "--kernel", "generic", "--quiet"},
+                               d);
+  EXPECT_EQ(early.status, 2) << early.err;
+  EXPECT_TRUE(contains(early.err, "the stable-step estimate (before the run): connector 'exploder' (connector law "
+                                  "'throwing_law'"))
+      << early.err;
+}
+
+TEST(CliPluginFaults, NanForcesAndImpossibleRailsAreBlamedOnTheirInput) {
+  const fs::path d = scratch("fault_inputs");
+  const Result law = railcar({"run", faulty_car(d, law_connector("nan_law", "1e-3")).string(), "--duration", "0.05",
+                              "--kernel", "generic", "--quiet"},
+                             d);
+  EXPECT_EQ(law.status, 3);
+  EXPECT_TRUE(contains(law.out, "cause: connector 'exploder' (connector law 'nan_law' (plugin 'cli_faults'")) << law.out;
+  EXPECT_TRUE(contains(law.out, "returned the force nan N")) << law.out;
+  EXPECT_FALSE(contains(law.out, "missing support")) << law.out;
+  const fs::path car = faulty_car(d, "");
+  for (const auto& [height, text] : std::vector<std::pair<std::string, std::string>>{
+           {"1e6", "cause: the rail input 'rail.1.right' is 1e+06 m (beyond 1 m)"},
+           {"-1", "cause: the rail input 'rail.1.right' is nan m (not a number)"}}) {
+    const Result r = railcar({"run", car.string(), "--track", "bad_rail", "--track-param", "from=1", "--track-param",
+                              "height=" + height, "--duration", "0.5", "--kernel", "generic", "--quiet"},
+                             d);
+    EXPECT_EQ(r.status, 3) << height;
+    EXPECT_TRUE(contains(r.out, text)) << r.out;
+    EXPECT_FALSE(contains(r.out, "missing support")) << r.out;
+  }
+  // A profile whose at() throws mid-run: the run failed (3, docs/cli.md), naming the generator and its plugin.
+  const Result thrown = railcar({"run", car.string(), "--track", "bad_rail", "--track-param", "from=1", "--track-param",
+                                 "throws=1", "--duration", "0.5", "--kernel", "generic", "--quiet"},
+                                d);
+  EXPECT_EQ(thrown.status, 3);
+  EXPECT_TRUE(contains(thrown.out, "track generator 'bad_rail' (plugin 'cli_faults' 0.1,")) << thrown.out;
+  EXPECT_TRUE(contains(thrown.out, "rail profile exploded on purpose")) << thrown.out;
+}
+
 TEST(CliAssemblies, ListingCarCcsbRuns) {
   // Regression for the segfault in issue #12 (fixed by the one-law rewrite on main, not on this branch).
   const fs::path d = scratch("ccsb");
