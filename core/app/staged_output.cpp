@@ -82,8 +82,14 @@ std::string clean_stale_staging(const fs::path& dir_in) {
     if (const long p = staging_pid(name, base, "tmp"); dead(p)) tmps.emplace_back(it->path(), p);
     if (const long p = staging_pid(name, base, "old"); dead(p)) olds.emplace_back(it->path(), p);
   }
+  auto unproven = [&](const fs::path& f, long pid) {
+    if (is_railcar_output(f)) return false;
+    note(log, "left '" + f.string() + "' alone: named like the staging folder of process " + std::to_string(pid) +
+                  " (not running) but without railcar's " + kOutputMarker + " marker");
+    return true;
+  };
   for (const auto& [old, pid] : olds) {
-    if (!is_railcar_output(old)) continue;  // not provably ours: left alone
+    if (unproven(old, pid)) continue;  // not provably ours: left alone (a --force'd user folder, or not railcar's)
     std::error_code e;
     if (!fs::exists(dir, e)) {
       // The swap of process `pid` stopped between its two renames: this is the previous output.
@@ -99,7 +105,7 @@ std::string clean_stale_staging(const fs::path& dir_in) {
     }
   }
   for (const auto& [tmp, pid] : tmps) {
-    if (!is_railcar_output(tmp)) continue;
+    if (unproven(tmp, pid)) continue;
     std::error_code e;
     fs::remove_all(tmp, e);
     note(log, (e ? "cannot remove stale staging folder '" : "removed stale staging folder '") + tmp.string() +

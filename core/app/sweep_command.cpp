@@ -134,6 +134,8 @@ int sweep_main(const SweepOptions& o) {
     }
     std::lock_guard<std::mutex> lock(mutex);
     if (out && o.case_outputs && rail) {
+      history.close();  // a full disk: this case fails, saying so (the worker's catch)
+      if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, slot.run.output));
       out->write(std::string(folder) + "/summary.json", summary_json(spec, lc.kernel, slot.run));
     }

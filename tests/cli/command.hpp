@@ -42,28 +42,36 @@ inline fs::path scratch(const std::string& test) {
   return d;
 }
 
+/// railcar's argument and environment vectors (execve's), with the strings they point into.
+struct Command {
+  std::vector<std::string> words, env_words;
+  std::vector<char*> argv, envp;
+  /// `path`, if not empty, replaces PATH; `env` adds NAME=VALUE entries.
+  Command(const std::vector<std::string>& args, const std::string& path, const std::vector<std::string>& env = {}) {
+    for (char** e = environ; *e; ++e)
+      if (path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
+    if (!path.empty()) env_words.push_back("PATH=" + path);
+    env_words.insert(env_words.end(), env.begin(), env.end());
+    words = {RAILCAR_EXE};
+    words.insert(words.end(), args.begin(), args.end());
+    for (auto& w : env_words) envp.push_back(w.data());
+    envp.push_back(nullptr);
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+  }
+};
+
 /// Starts railcar with `args`, stdout and stderr to the given files; returns its
 /// pid. `path`, if given, replaces the PATH it sees.
 inline pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err,
                    const std::string& path = "") {
-  std::vector<std::string> env_words;
-  for (char** e = environ; *e; ++e)
-    if (path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
-  if (!path.empty()) env_words.push_back("PATH=" + path);
-  std::vector<char*> envp;
-  for (auto& w : env_words) envp.push_back(w.data());
-  envp.push_back(nullptr);
-  std::vector<std::string> words = {RAILCAR_EXE};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
+  Command c(args, path);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data()) != 0) pid = -1;
+  if (posix_spawn(&pid, c.argv[0], &fa, nullptr, c.argv.data(), c.envp.data()) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -95,19 +103,7 @@ struct Launch {
 
 /// fork + execve (no shell): for what posix_spawn cannot set (a file size limit).
 inline pid_t spawn(const std::vector<std::string>& args, const Launch& l) {
-  std::vector<std::string> env_words;
-  for (char** e = environ; *e; ++e)
-    if (l.path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
-  if (!l.path.empty()) env_words.push_back("PATH=" + l.path);
-  env_words.insert(env_words.end(), l.env.begin(), l.env.end());
-  std::vector<char*> envp;
-  for (auto& w : env_words) envp.push_back(w.data());
-  envp.push_back(nullptr);
-  std::vector<std::string> words = {RAILCAR_EXE};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
+  Command c(args, l.path, l.env);
   const pid_t pid = fork();
   if (pid != 0) return pid;
   // The child: only async-signal-safe calls from here.
@@ -120,7 +116,7 @@ inline pid_t spawn(const std::vector<std::string>& args, const Launch& l) {
     const rlimit r{static_cast<rlim_t>(l.file_size_limit), static_cast<rlim_t>(l.file_size_limit)};
     setrlimit(RLIMIT_FSIZE, &r);
   }
-  execve(argv[0], argv.data(), envp.data());
+  execve(c.argv[0], c.argv.data(), c.envp.data());
   _exit(126);
 }
 

@@ -100,6 +100,7 @@ TEST(CliOut, StaleStagingFoldersOfDeadProcessesAreCleanedAndReported) {
   EXPECT_FALSE(fs::exists(d / ("out.tmp-" + dead1)));
   EXPECT_FALSE(fs::exists(d / ("out.old-" + dead2)));
   EXPECT_TRUE(fs::exists(d / ("out.tmp-" + dead3)));
+  EXPECT_TRUE(contains(r.err, "left '" + (d / ("out.tmp-" + dead3)).string() + "' alone")) << r.err;
   EXPECT_TRUE(fs::exists(d / ("out.tmp-" + std::to_string(getpid()))));
   EXPECT_TRUE(fs::exists(d / ("other.tmp-" + dead1)));
   // A process that died between its two renames: DIR missing, its previous output in DIR.old-PID, put back.
@@ -139,6 +140,32 @@ TEST(CliOut, StdoutWriteErrorsAreReported) {
   close(l.out_fd);
   EXPECT_EQ(status, 2);
   EXPECT_TRUE(contains(slurp(d / "stderr.txt"), "cannot write to standard output")) << slurp(d / "stderr.txt");
+}
+
+TEST(CliOut, StdoutIsLineBufferedIntoAPipe) {
+  // plot lists each PNG as it is written: the first line must arrive while
+  // gnuplot still has three plots to draw (block buffering held it to the end).
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("stdout_lines");
+  ASSERT_EQ(railcar(short_run(d / "run"), d).status, 0);
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  Launch l;
+  l.out_fd = fds[1];
+  l.err = d / "plot.err";
+  const pid_t pid = spawn({"plot", (d / "run").string()}, l);
+  close(fds[1]);
+  std::string first;
+  for (char ch; read(fds[0], &ch, 1) == 1 && ch != '\n';) first += ch;
+  int raw = 0;
+  const bool running = waitpid(pid, &raw, WNOHANG) == 0;
+  EXPECT_TRUE(running) << "the first line came only at exit: " << first;
+  EXPECT_TRUE(contains(first, "history-carbody.roll.png")) << first;
+  char rest[4096];
+  while (read(fds[0], rest, sizeof rest) > 0) {
+  }
+  close(fds[0]);
+  if (running) EXPECT_EQ(wait_status(pid), 0) << slurp(d / "plot.err");
 }
 
 void expect_refused(const std::vector<std::string>& args, const std::string& message) {
