@@ -9,24 +9,12 @@
 #include <sys/stat.h>
 
 #include "command.hpp"
+#include "core/app/child_process.hpp"
 
 namespace railcar::cli_test {
 namespace {
 
-/// Runs a tool (by absolute path) with `args`, its stdout to `out`.
-int tool(const std::vector<std::string>& argv, const fs::path& out) {
-  std::vector<char*> a;
-  for (const auto& w : argv) a.push_back(const_cast<char*>(w.c_str()));
-  a.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, a[0], &fa, nullptr, a.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? wait_status(pid) : -1;
-}
+using railcar::run_child;
 
 TEST(CliNoShell, NoBinaryImportsACallThatStartsAShell) {
   const fs::path d = scratch("no_shell_nm");
@@ -35,7 +23,7 @@ TEST(CliNoShell, NoBinaryImportsACallThatStartsAShell) {
     if (e.path().extension() == ".so") binaries.push_back(e.path());
   ASSERT_GT(binaries.size(), 1u);
   for (const auto& b : binaries) {
-    ASSERT_EQ(tool({"nm", "-D", "--undefined-only", b.string()}, d / "nm.txt"), 0) << b;
+    ASSERT_EQ(run_child({"nm", "-D", "--undefined-only", b.string()}, {}, d / "nm.txt", "/dev/null"), 0) << b;
     const std::string symbols = slurp(d / "nm.txt");
     ASSERT_NE(symbols.find("GLIBC"), std::string::npos) << b << ": nm listed nothing";
     for (const auto& l : lines(symbols)) {
