@@ -4,6 +4,8 @@
 // numeric option held to its bounds, and plot's inputs, codes and injection.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "command.hpp"
 
 namespace railcar::cli_test {
@@ -112,6 +114,33 @@ TEST(CliOut, StaleStagingFoldersOfDeadProcessesAreCleanedAndReported) {
       << restore.err;
   EXPECT_TRUE(fs::exists(d / "out/summary.json"));
   EXPECT_FALSE(fs::exists(d / ("out.old-" + dead3)));
+}
+
+TEST(CliOut, ASwapThatCannotFinishIsExitTwoNamingWhatIsLeft) {
+  // A folder of the user's appears at DIR between the two renames (held open by
+  // the test seam): the new output cannot take its place, nor the old one go back.
+  const fs::path d = scratch("out_swap_fails");
+  ASSERT_EQ(railcar(short_run(d / "out"), d).status, 0);
+  const std::string before = slurp(d / "out/summary.json");
+  Launch l;
+  l.out = d / "run.out";
+  l.err = d / "run.err";
+  l.env.push_back("RAILCAR_TEST_SWAP_PAUSE_MS=400");
+  const pid_t pid = spawn(short_run(d / "out"), l);
+  const fs::path old = d / ("out.old-" + std::to_string(pid)), staged = d / ("out.tmp-" + std::to_string(pid));
+  for (int i = 0; i < 400 && !fs::exists(old); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_TRUE(fs::exists(old));
+  fs::create_directories(d / "out");
+  std::ofstream(d / "out/user.txt") << "user";
+  EXPECT_EQ(wait_status(pid), 2);
+  const std::string err = slurp(l.err);
+  EXPECT_FALSE(contains(err, "internal error")) << err;
+  EXPECT_TRUE(contains(err, "cannot create output directory '" + (d / "out").string() + "'")) << err;
+  EXPECT_TRUE(contains(err, "the previous output could not be put back and is in '" + old.string() + "'")) << err;
+  EXPECT_TRUE(contains(err, "the new output is left in '" + staged.string() + "'")) << err;
+  EXPECT_EQ(slurp(old / "summary.json"), before);
+  EXPECT_TRUE(fs::exists(staged / "summary.json"));
+  EXPECT_EQ(slurp(d / "out/user.txt"), "user");
 }
 
 TEST(CliOut, AFullDiskIsBadOutputAndKeepsThePreviousOutput) {
