@@ -7,6 +7,7 @@ add_library(railcar_components STATIC
   connectors/connector_schemas.cpp
   registry.cpp
   schema/components_doc.cpp
+  schema/number_format.cpp
   schema/solver_schema.cpp)
 target_include_directories(railcar_components PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_components PUBLIC Eigen3::Eigen)

@@ -3,14 +3,26 @@
 add_library(railcar_core STATIC
   spec/diagnostics.cpp
   loader/toml_loader.cpp
+  loader/file_reader.cpp
+  loader/component_reader.cpp
+  loader/extends.cpp
+  loader/solver_reader.cpp
+  loader/rail_reader.cpp
+  loader/plugins_reader.cpp
+  loader/track_options.cpp
+  loader/type_settings.cpp
+  loader/truck_reader.cpp
+  loader/connectivity.cpp
   loader/set_override.cpp
   assembler/model.cpp
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
+  assembler/total_weight.cpp
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
   integrator/rk4.cpp
+  rail/rail_check.cpp
   analysis/step_stability.cpp
   run/json_text.cpp
   run/run.cpp
@@ -30,9 +42,9 @@ add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
-  analysis/static_reference.cpp
   analysis/rest_start.cpp
   analysis/frequency_response.cpp
+  app/static_reference.cpp
   app/modes_command.cpp
   app/frequency_response_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)

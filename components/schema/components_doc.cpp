@@ -4,17 +4,13 @@
 #include <cstdio>
 
 #include "components/registry.hpp"
+#include "components/schema/number_format.hpp"
 #include "components/schema/solver_schema.hpp"
 
 namespace railcar {
 
 namespace {
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(double v) { return significant(v, 6); }
 
 std::string parameter_table(const ComponentSchema& c) {
   if (c.parameters.empty()) return "";

@@ -8,7 +8,7 @@
 
 #include "components/connectors/clearance_law.hpp"
 #include "core/analysis/force_evaluation.hpp"
-#include "core/run/run.hpp"
+#include "core/assembler/total_weight.hpp"
 
 namespace railcar {
 

@@ -6,16 +6,13 @@
 #include <numbers>
 
 #include "components/registry.hpp"
+#include "components/schema/number_format.hpp"
 
 namespace railcar {
 
 namespace {
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string fmt(double v) { return significant(v, 3); }
 
 /// RK4's amplification factor R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 double amplification(std::complex<double> z) {

@@ -9,6 +9,7 @@
 #include "core/assembler/assembler.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
@@ -96,7 +97,8 @@ LoadedCase load_case(const CaseOptions& o) {
   }
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
-  if (!model) throw BadInput(diag.text());
+  if (model) check_generator_rail(c.spec, *model, diag);  // with the speed and duration of this run
+  if (!diag.ok()) throw BadInput(diag.text());
   // A step RK4 cannot take on this model is bad input (exit 2), named by the
   // element that limits it (core/analysis/step_stability.hpp), unless asked for.
   if (!o.unstable_step) {

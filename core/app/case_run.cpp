@@ -5,8 +5,8 @@
 #include <limits>
 #include <sstream>
 
-#include "core/analysis/static_reference.hpp"
 #include "core/app/case_options.hpp"
+#include "core/app/static_reference.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/run/json_text.hpp"
 

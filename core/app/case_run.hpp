@@ -39,7 +39,7 @@ struct CaseIo {
 };
 
 /// The metrics' options of a case: the static wheel loads and rest position
-/// from the static-equilibrium solver (core/analysis/static_reference.hpp; its
+/// from the static-equilibrium solver (core/app/static_reference.hpp; its
 /// fallback when there is no rest), the AAR regime and the settling time.
 /// Deterministic, so a sweep computes it once for all its cases.
 MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_time_s);

@@ -7,6 +7,7 @@
 #include "core/analysis/frequency_response.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
@@ -82,7 +83,8 @@ int frequency_response_command(const std::vector<std::string>& args) {
     if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
     Diagnostics diag;
     const auto model = assemble(loaded.spec, diag);
-    if (!model) {
+    if (model) check_generator_rail(loaded.spec, *model, diag);
+    if (!diag.ok()) {
       std::fputs(diag.text().c_str(), stderr);
       return 2;
     }

@@ -7,6 +7,7 @@
 #include "core/analysis/modes.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
@@ -66,7 +67,11 @@ std::optional<Model> load(const Parsed& p) {
   if (!p.numerics.empty()) loaded.spec.solver.numerics = p.numerics;
   Diagnostics diag;
   auto model = assemble(loaded.spec, diag);
-  if (!model) std::fputs(diag.text().c_str(), stderr);
+  if (model) check_generator_rail(loaded.spec, *model, diag);
+  if (!diag.ok()) {
+    std::fputs(diag.text().c_str(), stderr);
+    return std::nullopt;
+  }
   return model;
 }
 

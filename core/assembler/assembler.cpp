@@ -2,7 +2,6 @@
 
 #include "core/assembler/kernel_layout.hpp"
 #include "core/plugins/plugin_connectors.hpp"
-#include "core/rail/profile_rail.hpp"
 
 #include <algorithm>
 #include <map>
@@ -67,24 +66,6 @@ void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
     diag.error({spec.file, 1, 1}, "rail",
                "rail type '" + spec.rail.type + "' needs 4 axles (two two-axle trucks), the car has " +
                    std::to_string(axles));
-}
-
-/// A plugin track generator's profile made once for this car and run, so that
-/// its problems (a malformed measured CSV, a profile that does not cover the
-/// run) are load errors with the generator key's position, not a failure at
-/// run time. Its message already starts with that position; it is kept whole.
-void check_generator_rail(const AssemblySpec& spec, const std::vector<double>& axle_x, Diagnostics& diag) {
-  if (spec.rail.generator.empty() || axle_x.empty()) return;
-  try {
-    (void)make_generator_rail(spec.rail, spec.solver, axle_x);
-  } catch (const std::exception& e) {
-    const SourcePos& at = spec.rail.generator_pos;
-    const std::string prefix =
-        at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: rail: ";
-    std::string what = e.what();
-    if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
-    diag.error(at, "rail", what);
-  }
 }
 
 }  // namespace
@@ -376,7 +357,6 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   // Whole-car checks, once every part is known to be right (an unknown body
   // would otherwise also read as a car that nothing carries).
   if (diag.ok()) check_support(spec, m.axle_x.size(), diag);
-  if (diag.ok()) check_generator_rail(spec, m.axle_x, diag);
   if (!diag.ok()) return std::nullopt;
   // The listing lag moves mass terms to the right-hand side; exact numerics keeps them in M.
   lay_out_kernel(m, m.numerics == Numerics::listing ? lag : Eigen::MatrixXd::Zero(nq, nq));

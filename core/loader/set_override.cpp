@@ -14,6 +14,10 @@ const char* const kSource = "--set";
 // reached in a truck file (as `<name>_<truck>`).
 const std::vector<std::string> kNamedSections = {"body", "connector", "constraint", "truck"};
 
+// The assembly's top-level tables: --set names keys inside them, never one whole.
+const std::vector<std::string> kSections = {"car",  "parameters", "solver",    "rail",       "options", "initial_state",
+                                            "body", "truck",      "connector", "constraint", "plugins"};
+
 bool in_trucks_too(const std::string& section) { return section != "truck"; }
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
@@ -120,7 +124,14 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
     diag_.error({kSource, o.line, o.column[seg]}, "", message);
     return Outcome::error;
   };
+  // A whole section or the overlay chain is not one key (docs/assembly-format.md).
+  if (path.size() == 1 && path[0] == "extends")
+    return fail(0, "'extends' cannot be set: the base file is read before any --set applies (write an overlay "
+                   "file that extends this one instead)");
+  if (path.size() == 1 && std::find(kSections.begin(), kSections.end(), path[0]) != kSections.end())
+    return fail(0, joined(path, 1) + " is a whole table: give a key inside it (" + path[0] + ".<key>=value)");
   toml::table* t = &root;
+  bool in_entry = false;  // t is an entry of an array of tables, addressed by its name
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const std::string& seg = path[i];
     const bool named_section =
@@ -145,11 +156,13 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
         return Outcome::missing_entry;
       }
       t = entry;
+      in_entry = true;
       ++i;
       continue;
     }
     if (!child->is_table()) return fail(i + 1, joined(path, i + 1) + " is a value, not a table");
     t = child->as_table();
+    in_entry = false;
   }
   const std::string& key = path.back();
   const size_t last = path.size() - 1;
@@ -159,7 +172,12 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
     return fail(last, "unknown parameter '" + key + "'" + did_you_mean(key, names) +
                           " (--set overrides a parameter of the file; it does not add one)");
   }
+  if (in_entry && key == "name")
+    return fail(last, joined(path, path.size()) + ": an entry is addressed by its name; --set cannot rename it");
   toml::node* value = &o.holder.begin()->second;  // the one stand-in key
+  if (value->is_table() || value->is_array_of_tables())
+    return fail(last, joined(path, path.size()) + ": a --set value is one key's value, not a table (set the keys "
+                      "inside it one by one: " + o.text.substr(0, o.text.find('=')) + ".<key>=value)");
   if (const toml::node* old = t->get(key); old && (old->is_table() || old->is_array_of_tables()) &&
                                              !(value->is_table() || value->is_array_of_tables()))
     return fail(last, joined(path, path.size()) + " is a table: give a key inside it (" + o.text.substr(0, o.text.find('=')) +

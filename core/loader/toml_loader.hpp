@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/spec/assembly_spec.hpp"
@@ -39,6 +40,14 @@ struct LoadOptions {
 };
 
 LoadResult load_assembly(const std::filesystem::path& car_file, const LoadOptions& options = {});
+
+/// The same for TOML text (tests, tools): messages name it `shown_name`
+/// (`shown_name:line:col`). Files it names by relative path (`extends`,
+/// [[truck]] file, [plugins] load, a measured track's file) are resolved in
+/// `base_dir`; the default "" is the current working directory. Files those
+/// files name are resolved relative to them, as always.
+LoadResult load_assembly_text(std::string_view text, std::string shown_name, const LoadOptions& options = {},
+                              const std::filesystem::path& base_dir = {});
 
 /// Edit distance, for "did you mean" suggestions.
 int edit_distance(const std::string& a, const std::string& b);

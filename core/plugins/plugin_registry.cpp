@@ -2,10 +2,13 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 
 #include "components/registry.hpp"
+#include "components/schema/number_format.hpp"
 
 namespace railcar {
 
@@ -23,6 +26,42 @@ struct LoadedPlugin {
 };
 
 namespace {
+
+/// A plugin's schema, checked once at load (all the loader relies on): at most
+/// kMaxSchemaEntries keys, each a name of its own (not empty, not twice, not a
+/// structural key of the table it will sit in), finite or infinite bounds but
+/// no NaN, min <= max, and a default inside its own range (whole if integer).
+void check_plugin_schema(const std::string& who, const ComponentSchema& schema,
+                         const std::vector<std::string>& reserved) {
+  const std::size_t entries = schema.parameters.size() + schema.choices.size() + schema.texts.size();
+  if (entries > kMaxSchemaEntries)
+    throw PluginError(who + ": declares " + std::to_string(entries) + " parameters, more than " +
+                      std::to_string(kMaxSchemaEntries));
+  std::set<std::string> keys;
+  auto claim_key = [&](const std::string& key) {
+    if (key.empty()) throw PluginError(who + ": a parameter without a key");
+    if (std::find(reserved.begin(), reserved.end(), key) != reserved.end())
+      throw PluginError(who + ": parameter key '" + key + "' is reserved (a structural key of its table)");
+    if (!keys.insert(key).second) throw PluginError(who + ": parameter key '" + key + "' is declared twice");
+  };
+  for (const auto& p : schema.parameters) {
+    claim_key(p.key);
+    if (std::isnan(p.min) || std::isnan(p.max) || p.min > p.max)
+      throw PluginError(who + ": parameter '" + p.key + "' has the range [" + exact(p.min) + ", " + exact(p.max) +
+                        "] (NaN or min > max)");
+    if (p.fallback && (!std::isfinite(*p.fallback) || !p.in_range(*p.fallback) ||
+                       (p.integer && std::floor(*p.fallback) != *p.fallback)))
+      throw PluginError(who + ": parameter '" + p.key + "' has the default " + exact(*p.fallback) +
+                        ", outside its own range [" + exact(p.min) + ", " + exact(p.max) + "]" +
+                        (p.integer ? " of whole numbers" : ""));
+  }
+  for (const auto& [key, words] : schema.choices) {
+    claim_key(key);
+    if (words.empty()) throw PluginError(who + ": choice '" + key + "' has no words");
+  }
+  for (const auto& t : schema.texts) claim_key(t.key);
+}
+
 
 /// Runs plugin code; any exception it throws becomes a PluginError naming `who`.
 /// The message is copied inside the handler, while the library (which may own
@@ -163,13 +202,18 @@ std::string PluginRegistry::load(const std::string& name_or_path, const fs::path
   for (const auto& g : mf.track_generators) {
     claim("track generator", g.name);
     if (!g.make) throw PluginError(who + ": track generator '" + g.name + "' has no factory (make)");
+    check_plugin_schema(who + ": track generator '" + g.name + "'", g.schema, {"generator", "start_distance"});
   }
   for (const auto& l : mf.connector_laws) {
     claim("connector law", l.name);
     if (!l.force) throw PluginError(who + ": connector law '" + l.name + "' has no force function");
-    if (l.memory_slots < 0) throw PluginError(who + ": connector law '" + l.name + "' has negative memory_slots");
+    if (l.memory_slots < 0 || l.memory_slots > kMaxLawMemorySlots)
+      throw PluginError(who + ": connector law '" + l.name + "' declares memory_slots = " +
+                        std::to_string(l.memory_slots) + ", outside [0, " + std::to_string(kMaxLawMemorySlots) + "]");
     if (!l.schema.choices.empty() || !l.schema.texts.empty())
       throw PluginError(who + ": connector law '" + l.name + "': a law's parameters must be numbers (no choices or texts)");
+    check_plugin_schema(who + ": connector law '" + l.name + "'", l.schema,
+                        {"name", "type", "a", "b", "point", "direction", "rail"});
   }
 
   const std::string plugin_name = "plugin '" + mf.plugin + "' " + mf.version;

@@ -67,6 +67,12 @@ struct PluginConnectorLaw {
   std::shared_ptr<const LoadedPlugin> owner;
 };
 
+/// Bounds on what a plugin declares, checked at load (docs/plugins.md): a
+/// connector law's memory per connector (the run allocates it for every
+/// connector of the law) and the keys of any schema.
+inline constexpr int kMaxLawMemorySlots = 64;
+inline constexpr std::size_t kMaxSchemaEntries = 64;
+
 class PluginRegistry {
  public:
   /// `search_path`: folders searched in order for a library given by name.

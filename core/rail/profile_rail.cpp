@@ -4,16 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "components/schema/number_format.hpp"
 #include "core/plugins/plugin_registry.hpp"
 
 namespace railcar {
 
 namespace {
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
+// Where a profile ends and what a run needs may differ in the last digit: every digit.
+std::string num(double v) { return exact(v); }
 }  // namespace
 
 ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector<double> axle_x, double speed,

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "components/schema/number_format.hpp"
 #include "core/analysis/step_stability.hpp"
 #include "core/integrator/rk4.hpp"
 #include "core/integrator/wide_loop.hpp"
@@ -27,13 +28,6 @@ std::vector<double> initial_state(const Model& m) {
   return y;
 }
 
-double total_weight(const Model& m) {
-  double w = 0.0;
-  for (int k = 0; k < m.nq; ++k)
-    if (m.dof_names[k].ends_with(".vertical")) w -= m.gravity_force[k];
-  return w;
-}
-
 const char* to_string(RunStatus s) {
   switch (s) {
     case RunStatus::completed: return "completed";
@@ -45,11 +39,7 @@ const char* to_string(RunStatus s) {
 
 namespace {
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string fmt(double v) { return significant(v, 6); }
 
 /// True if some connector coordinate or body stiffness acts on full DOF k.
 bool restored(const Model& m, int k) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/assembler/model.hpp"
+#include "core/assembler/total_weight.hpp"  // total_weight, for the run's callers
 #include "core/rail/rail_input.hpp"
 
 namespace railcar {
@@ -54,10 +55,6 @@ struct RunOutput {
 /// core/analysis/step_stability.hpp, or a DOF that nothing restores).
 std::string failure_reason(const Model& m, double t, double step, int state, double value, double initial,
                            double bound);
-
-/// The weight the wheels carry at rest: minus the sum of the gravity forces on
-/// the vertical DOFs (`*.vertical`) [N].
-double total_weight(const Model& m);
 
 /// Names of the 2 nq states: the DOF names, then "<dof>.rate".
 std::vector<std::string> state_names(const Model& m);

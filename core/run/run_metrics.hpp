@@ -27,7 +27,7 @@ namespace railcar {
 /// The static reference the ratios and travels are measured from. Empty
 /// vectors mean the fallback: each wheel carries total_weight(m) / wheels and
 /// the spring nests' static coordinates are those of the model's q0.
-/// core/analysis/static_reference.hpp fills it from the static-equilibrium solver.
+/// core/app/static_reference.hpp fills it from the static-equilibrium solver.
 struct StaticReference {
   std::vector<double> wheel_load;  // [N] per wheel_rail_contact, in the batch's order
   std::vector<double> q;           // full DOFs at rest [m, rad] (nq)

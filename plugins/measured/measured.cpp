@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +47,18 @@ MeasuredProfile::MeasuredProfile(const MeasuredOptions& o) : file_(o.file) {
   if (o.file.empty()) throw std::invalid_argument("measured: option 'file' is required");
   for (const auto* name : {&o.s_column, &o.left_column, &o.right_column})
     if (name->empty()) throw std::invalid_argument("measured: column-name options must not be empty");
+  // Only a regular file: a FIFO would block for ever, a device (/dev/zero) never end.
+  std::error_code ec;
+  const auto status = std::filesystem::status(o.file, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw std::invalid_argument(o.file + ": error: cannot open file (option 'file')");
+  if (!std::filesystem::is_regular_file(status))
+    throw std::invalid_argument(o.file + ": error: not a regular file (option 'file'; a pipe, device or folder "
+                                         "cannot be read as a track)");
+  const auto size = std::filesystem::file_size(o.file, ec);
+  if (!ec && size > kMaxFileBytes)
+    throw std::invalid_argument(o.file + ": error: the file has " + std::to_string(size) + " bytes, more than the " +
+                                std::to_string(kMaxFileBytes) + " a measured track may have (option 'file')");
   std::ifstream in(o.file);
   if (!in) throw std::invalid_argument(o.file + ": error: cannot open file (option 'file')");
 
@@ -92,7 +105,12 @@ MeasuredProfile::MeasuredProfile(const MeasuredOptions& o) : file_(o.file) {
       const Cell& cell = cells[idx[c]];
       std::string_view t = cell.text;
       if (t.empty()) fail(lineno, cell.col, "column '" + *names[c] + "': empty cell");
-      if (t.front() == '+') t.remove_prefix(1);
+      // One optional sign: from_chars takes a '-' itself, so "+-0.005" must not reach it.
+      if (t.front() == '+') {
+        t.remove_prefix(1);
+        if (!t.empty() && (t.front() == '-' || t.front() == '+'))
+          fail(lineno, cell.col, "column '" + *names[c] + "': '" + std::string(cell.text) + "' is not a number");
+      }
       const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v[c]);
       if (ec == std::errc::result_out_of_range)
         fail(lineno, cell.col, "column '" + *names[c] + "': '" + std::string(cell.text) + "' is out of range");

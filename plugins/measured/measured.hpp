@@ -9,8 +9,10 @@
 //    sensitive). The columns named by the options (default `s`, `left`,
 //    `right`) must each appear once; other columns are ignored.
 //  - Every later line is a record with as many cells as the header. The three
-//    used cells must be finite decimal numbers (std::from_chars syntax, an
-//    optional leading '+'): distance s [m] and rail heights [m, positive up].
+//    used cells must be finite decimal numbers (std::from_chars syntax, one
+//    optional leading sign '+' or '-'): distance s [m] and rail heights [m, positive up].
+//  - The file must be a regular file (not a pipe, device or folder) of at most
+//    kMaxFileBytes (256 MiB: about 8 million records, 350 km at 4 cm).
 //  - s must increase strictly from record to record; at least two records.
 // Errors are std::invalid_argument in the project's one format
 //   `<file>:<line>:<col>: error: <what>` (col = 1-based character column of the cell).
@@ -22,6 +24,9 @@
 #include "railcar/rail_profile.hpp"
 
 namespace railcar::measured {
+
+/// The largest measured-track file read [bytes].
+inline constexpr unsigned long long kMaxFileBytes = 256ull << 20;
 
 struct MeasuredOptions {
   std::string file;                  // CSV path (required)

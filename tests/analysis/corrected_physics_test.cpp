@@ -122,16 +122,14 @@ TEST(CorrectedPhysics, TorsionLoadFactorOneGivesTheVirtualWorkStiffness) {
 }
 
 // ---- [options] set: errors named at the key.
+// An overlay of the listing car, as text (its `extends` resolved in the assemblies folder).
+LoadResult listing_overlay(const std::string& set_lines) {
+  return load_assembly_text("extends = \"listing_car.toml\"\n[options.set]\n" + set_lines, "car.toml", {},
+                            RAILCAR_ASSEMBLIES_DIR);
+}
+
 std::string load_errors(const std::string& set_lines) {
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_set_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  const auto file = dir / "car.toml";
-  {
-    std::ofstream f(file);
-    f << "extends = \"" << RAILCAR_ASSEMBLIES_DIR << "/listing_car.toml\"\n[options.set]\n" << set_lines;
-  }
-  const LoadResult r = load_assembly(file);
-  std::filesystem::remove_all(dir);
+  const LoadResult r = listing_overlay(set_lines);
   return r.ok() ? "" : r.diagnostics.text();
 }
 
@@ -147,16 +145,7 @@ TEST(OptionsSet, RejectsUnknownTypesKeysWordsAndOutOfRangeNumbers) {
 }
 
 TEST(OptionsSet, SetsTheKeyOnEveryComponentOfTheType) {
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_set2_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  const auto file = dir / "car.toml";
-  {
-    std::ofstream f(file);
-    f << "extends = \"" << RAILCAR_ASSEMBLIES_DIR << "/listing_car.toml\"\n[options.set]\n"
-      << "\"slider_friction.breakaway_force\" = 12345.0\n";
-  }
-  const Model m = test::load_model(file);
-  std::filesystem::remove_all(dir);
+  const Model m = test::assembled(listing_overlay("\"slider_friction.breakaway_force\" = 12345.0\n"));
   const ConnectorBatch& b = m.batch(ConnectorType::slider_friction);
   ASSERT_EQ(b.count, 8);
   for (int i = 0; i < b.count; ++i) EXPECT_EQ(b.param[1][i], 12345.0) << b.names[i];

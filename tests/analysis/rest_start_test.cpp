@@ -77,19 +77,13 @@ TEST(RestStart, TheListingCarsKeepTheirInitialState) {
 TEST(RestStart, AFileWithoutInitialStateStartsAtRestAndBadWordsAreErrors) {
   const std::string body = "[car]\ndescription = \"x\"\n[[body]]\nname = \"block\"\ntype = \"bolster\"\n"
                            "position = [0.0, 0.0, 0.5]\nmass = 1.0\nroll_inertia = 1.0\n";
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_start_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  auto load_text = [&](const std::string& text) {
-    std::ofstream(dir / "car.toml") << text;
-    return load_assembly(dir / "car.toml");
-  };
+  auto load_text = [](const std::string& text) { return load_assembly_text(text, "car.toml"); };
   EXPECT_EQ(load_text(body).spec.solver.start, "rest");
   EXPECT_EQ(load_text("[initial_state]\n\"block.vertical\" = -0.01\n" + body).spec.solver.start, "initial_state");
   EXPECT_EQ(load_text("[solver]\nstart = \"initial_state\"\n" + body).spec.solver.start, "initial_state");
   const LoadResult bad = load_text("[solver]\nstart = \"settled\"\n" + body);
   EXPECT_FALSE(bad.ok());
   EXPECT_NE(bad.diagnostics.text().find("key 'start': 'settled' is not one of rest, initial_state"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(RestStart, NoRestIsAnErrorThatSaysWhy) {

@@ -1,22 +1,18 @@
 // Loading assemblies for the analysis tests: shipped files, and tiny inline
-// ones written to a temporary folder (the loader reads files).
+// ones read from their text (load_assembly_text: no temporary files).
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
-
-#include <unistd.h>  // getpid
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 
 namespace railcar::test {
 
-inline Model load_model(const std::filesystem::path& file, const std::string& numerics = "") {
-  LoadResult r = load_assembly(file);
+inline Model assembled(LoadResult r, const std::string& numerics = "") {
   EXPECT_TRUE(r.ok()) << r.diagnostics.text();
   if (!numerics.empty()) r.spec.solver.numerics = numerics;
   Diagnostics diag;
@@ -25,21 +21,17 @@ inline Model load_model(const std::filesystem::path& file, const std::string& nu
   return m ? *m : Model{};
 }
 
+inline Model load_model(const std::filesystem::path& file, const std::string& numerics = "") {
+  return assembled(load_assembly(file), numerics);
+}
+
 inline Model shipped(const std::string& name, const std::string& numerics = "") {
   return load_model(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / name, numerics);
 }
 
+/// Messages name it `<name>.toml`.
 inline Model inline_model(const std::string& name, const std::string& toml) {
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_analysis_" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  const auto file = dir / (name + ".toml");
-  {
-    std::ofstream f(file, std::ios::binary | std::ios::trunc);
-    f << toml;
-  }
-  Model m = load_model(file);
-  std::filesystem::remove_all(dir);
-  return m;
+  return assembled(load_assembly_text(toml, name + ".toml"));
 }
 
 }  // namespace railcar::test

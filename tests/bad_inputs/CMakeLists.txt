@@ -11,3 +11,10 @@ target_compile_definitions(railcar_bad_inputs_tests PRIVATE
   RAILCAR_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(railcar_bad_inputs_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
+
+# The generated corpus: one mutation per numeric key of the listing car and its
+# truck file, the outcome decided from the key's schema (mutation_test.cpp).
+add_executable(railcar_mutation_tests mutation_test.cpp)
+target_link_libraries(railcar_mutation_tests PRIVATE railcar_core GTest::gtest_main)
+target_compile_definitions(railcar_mutation_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+gtest_discover_tests(railcar_mutation_tests)

@@ -1,12 +1,12 @@
 // The bad-input corpus (docs/robustness.md): every entry of expect.txt must
 // fail to load with a `file:line:col: error: <message>` line matching its
 // pattern, never crash. Two suites over the same corpus:
-//  - LoadAssembly: load_assembly (and assemble, for the problems found there)
+//  - LoadAssembly: load_assembly (and assemble and check_generator_rail, for the problems found there)
 //    in-process: fast, and what the sanitizer build exercises;
 //  - RailcarRun: the real executable, `railcar run FILE --out DIR`, must exit
 //    with 2, print the line on stderr and not create DIR.
 // The corpus is copied to a temporary folder first, where the unreadable
-// truck file (chmod 000) and a named pipe are made (git stores neither).
+// truck file (chmod 000) and two named pipes are made (git stores neither).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -21,6 +21,7 @@
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 namespace {
@@ -56,6 +57,8 @@ struct CorpusCopy {
     fs::permissions(unreadable, fs::perms::none);
     // A named pipe where a truck file should be: reading it would block (git cannot store one either).
     if (::mkfifo((dir / "pipe.inc.toml").c_str(), 0644) != 0) ADD_FAILURE() << "mkfifo failed";
+    // And where a measured track should be (measured_csv_fifo.toml).
+    if (::mkfifo((dir / "fifo_track.csv").c_str(), 0644) != 0) ADD_FAILURE() << "mkfifo failed";
   }
   ~CorpusCopy() {
     std::error_code ec;
@@ -113,7 +116,9 @@ TEST_P(LoadAssembly, FailsWithItsMessage) {
   std::string text = r.diagnostics.text();
   if (r.ok()) {  // the problems found when assembling (references, support, the rail input)
     Diagnostics diag;
-    EXPECT_FALSE(assemble(r.spec, diag).has_value()) << e.file << " assembled";
+    const auto model = assemble(r.spec, diag);
+    if (model) check_generator_rail(r.spec, *model, diag);  // the rail check the command runs
+    EXPECT_FALSE(diag.ok()) << e.file << " assembled";
     text = diag.text();
   }
   EXPECT_TRUE(has_error_line(text, e.pattern)) << e.file << ": no error line matching '" << e.pattern << "' in\n"

@@ -9,7 +9,8 @@ add_executable(railcar_component_tests
   contact_test.cpp
   bodies_test.cpp
   registry_test.cpp
-  components_doc_test.cpp)
+  components_doc_test.cpp
+  number_format_test.cpp)
 target_link_libraries(railcar_component_tests PRIVATE railcar_components GTest::gtest_main)
 target_compile_definitions(railcar_component_tests PRIVATE RAILCAR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 include(GoogleTest)

@@ -22,3 +22,6 @@ include(GoogleTest)
 add_dependencies(railcar_framework_tests railcar_plugin_hydraulic_damper)
 # The compiled kernel's cache (core/kernel/compiled_kernel.hpp) in the build tree, not ~/.cache.
 gtest_discover_tests(railcar_framework_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
+
+# The include layers (layering_check.cmake): no cycle between directories returns.
+add_test(NAME source_layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)

@@ -37,17 +37,31 @@ mass = 1427.0
 roll_inertia = 850.0
 )";
 
-TEST_F(LoaderErrors, SyntaxErrorHasFileLineAndColumn) {
-  const std::string f = write("car.toml", "[solver]\nnumerics = \n");
-  const LoadResult r = load_assembly(f);
+// kBody on its rails: a car that loads.
+const std::string kCar = std::string(kBody) + R"(
+[[connector]]
+name = "wheel_r"
+type = "wheel_rail_contact"
+a = "ws"
+rail = "right"
+point = [0.0, -0.715, 0.0]
+stiffness = 1.75e7
+damping = 22500.0
+)";
+
+TEST(LoaderErrorsText, SyntaxErrorHasFileLineAndColumn) {
+  const std::string f = "car.toml";
+  const std::string text = "[solver]\nnumerics = \n";
+  const LoadResult r = load_assembly_text(text, f);
   ASSERT_EQ(r.diagnostics.list().size(), 1u);
   EXPECT_EQ(r.diagnostics.list()[0].pos.line, 2);
   EXPECT_NE(r.diagnostics.text().find(f + ":2:"), std::string::npos) << r.diagnostics.text();
   EXPECT_NE(r.diagnostics.text().find("error: TOML syntax"), std::string::npos);
 }
 
-TEST_F(LoaderErrors, CollectsEveryProblemWithPositionComponentAndKey) {
-  const std::string f = write("car.toml", std::string(kBody) + R"(
+TEST(LoaderErrorsText, CollectsEveryProblemWithPositionComponentAndKey) {
+  const std::string f = "car.toml";
+  const std::string text = std::string(kBody) + R"(
 [[connector]]
 name = "wheel_r"
 type = "wheel_rail_contact"
@@ -78,8 +92,8 @@ type = "wheelset"
 position = [1.0, 0.0, 0.46]
 mass = 1427.0
 roll_inertia = 850.0
-)");
-  const LoadResult r = load_assembly(f);
+)";
+  const LoadResult r = load_assembly_text(text, f);
   const std::string t = r.diagnostics.text();
   EXPECT_NE(t.find(f + ":15:1: error: connector 'wheel_r': unknown key 'stifness' (did you mean 'stiffness'?)"),
             std::string::npos) << t;
@@ -92,8 +106,9 @@ roll_inertia = 850.0
   EXPECT_EQ(r.diagnostics.list().size(), 6u) << t;
 }
 
-TEST_F(LoaderErrors, UnknownBodyIsReportedByTheAssemblerAtTheReference) {
-  const std::string f = write("car.toml", std::string(kBody) + R"(
+TEST(LoaderErrorsText, UnknownBodyIsReportedByTheAssemblerAtTheReference) {
+  const std::string f = "car.toml";
+  const std::string text = std::string(kBody) + R"(
 [[connector]]
 name = "sidebearer_L1"
 type = "sidebearer"
@@ -103,8 +118,8 @@ point = [0.0, 0.6, 0.7]
 direction = "vertical"
 stiffness = 1e8
 gap = 0.007
-)");
-  const LoadResult r = load_assembly(f);
+)";
+  const LoadResult r = load_assembly_text(text, f);
   ASSERT_TRUE(r.ok()) << r.diagnostics.text();
   Diagnostics diag;
   EXPECT_FALSE(assemble(r.spec, diag));
@@ -130,11 +145,97 @@ parameters = { MX = 1.0 }
   EXPECT_NE(t.find("error: truck 'trailing': parameter 'MX' is not declared in"), std::string::npos) << t;
 }
 
-TEST_F(LoaderErrors, MisspeltTopLevelSectionAndSolverValue) {
-  const std::string f = write("car.toml", "[solvr]\nstep = 1e-4\n[solver]\nnumerics = \"fast\"\n");
-  const std::string t = load_assembly(f).diagnostics.text();
+// TOML text (load_assembly_text): messages name the text; a truck file it
+// names is resolved in the given base folder, then in the working directory.
+TEST_F(LoaderErrors, TextFindsItsTruckInTheBaseFolder) {
+  write("truck.toml", "[parameters]\nMW = 1427.0\n" + kCar);
+  const std::string car = "[[truck]]\nname = \"lead\"\nfile = \"truck.toml\"\nposition = [0.0, 0.0, 0.0]\n";
+  const LoadResult r = load_assembly_text(car, "inline.toml", {}, dir_);
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  ASSERT_EQ(r.spec.bodies.size(), 1u) << r.diagnostics.text();
+  EXPECT_EQ(r.spec.bodies[0].name, "ws_lead");
+  EXPECT_EQ(r.spec.bodies[0].pos.file, (dir_ / "truck.toml").string());
+  // Without a base folder: the working directory, which has no truck.toml.
+  const std::string t = load_assembly_text(car, "inline.toml").diagnostics.text();
+  EXPECT_NE(t.find("inline.toml:3:8: error: cannot open assembly file 'truck.toml'"), std::string::npos) << t;
+}
+
+TEST(LoaderErrorsText, MisspeltTopLevelSectionAndSolverValue) {
+  const std::string f = "car.toml";
+  const std::string text = "[solvr]\nstep = 1e-4\n[solver]\nnumerics = \"fast\"\n";
+  const std::string t = load_assembly_text(text, f).diagnostics.text();
   EXPECT_NE(t.find(f + ":1:2: error: unknown key 'solvr' (did you mean 'solver'?)"), std::string::npos) << t;
   EXPECT_NE(t.find(f + ":4:12: error: solver: key 'numerics': 'fast' is not one of exact, listing"), std::string::npos) << t;
+}
+
+// --set names one key: a whole table, the overlay chain or an entry's name is
+// an error at the option (issue #12), not a silent replacement.
+TEST(LoaderErrorsText, SetRefusesWholeTablesAndStructuralKeys) {
+  const std::string car = kCar + "\n[solver]\nnumerics = \"listing\"\n";
+  auto error_of = [&](const std::string& set) {
+    LoadOptions o;
+    o.sets = {set};
+    return load_assembly_text(car, "car.toml", o).diagnostics.text();
+  };
+  EXPECT_EQ(error_of("solver={step=1e-4}"),
+            "--set:1:1: error: 'solver' is a whole table: give a key inside it (solver.<key>=value)\n");
+  EXPECT_EQ(error_of("rail={}"), "--set:1:1: error: 'rail' is a whole table: give a key inside it (rail.<key>=value)\n");
+  EXPECT_EQ(error_of("extends=base.toml"),
+            "--set:1:1: error: 'extends' cannot be set: the base file is read before any --set applies (write an "
+            "overlay file that extends this one instead)\n");
+  EXPECT_EQ(error_of("body.ws.name=other"),
+            "--set:1:9: error: 'body.ws.name': an entry is addressed by its name; --set cannot rename it\n");
+  EXPECT_EQ(error_of("options.set={\"sidebearer.law\"=\"continuous\"}"),
+            "--set:1:9: error: 'options.set': a --set value is one key's value, not a table (set the keys inside it "
+            "one by one: options.set.<key>=value)\n");
+  // A key inside a table is still an override.
+  LoadOptions o;
+  o.sets = {"solver.step=2e-4"};
+  const LoadResult r = load_assembly_text(car, "car.toml", o);
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  EXPECT_EQ(r.spec.solver.step, 2e-4);
+  EXPECT_EQ(r.spec.solver.numerics, "listing");
+}
+
+// An `extends` chain is read in a loop (no recursion: 20 000 files overflowed
+// the stack) and is at most kMaxExtendsChain = 100 files long (docs/assembly-format.md).
+TEST_F(LoaderErrors, ExtendsChainHasADocumentedLimit) {
+  write("base0.toml", kCar);
+  for (int k = 1; k < 100; ++k)
+    write("base" + std::to_string(k) + ".toml", "extends = \"base" + std::to_string(k - 1) + ".toml\"\n");
+  const LoadResult fine = load_assembly(dir_ / "base99.toml");  // 100 files: the limit
+  EXPECT_TRUE(fine.ok()) << fine.diagnostics.text();
+  write("base100.toml", "extends = \"base99.toml\"\n");
+  const std::string t = load_assembly(dir_ / "base100.toml").diagnostics.text();
+  EXPECT_NE(t.find(":1:11: error: key 'extends': the chain of overlays has more than 100 files (the limit)"),
+            std::string::npos) << t;
+  EXPECT_EQ(t.find('\n'), t.size() - 1) << t;  // one message
+}
+
+// Integers beyond 2^53 are refused at the key (TOML++ gives them no double).
+TEST(LoaderErrorsText, IntegerBeyondTwoToThe53IsRefusedAtTheKey) {
+  std::string car = kBody;
+  car.replace(car.find("mass = 1427.0"), 13, "mass = 9007199254740993");
+  const std::string t = load_assembly_text(car, "car.toml").diagnostics.text();
+  EXPECT_EQ(t, "car.toml:6:8: error: body 'ws': key 'mass': integer 9007199254740993 is beyond +-2^53 = "
+               "9007199254740992 (not exactly a double); expected a number within the key's range\n");
+  car.replace(car.find("9007199254740993"), 16, "9007199254740992");  // 2^53 itself is exact: a range error
+  EXPECT_NE(load_assembly_text(car, "car.toml").diagnostics.text().find("key 'mass': value 9007199254740992 out of range"),
+            std::string::npos);
+}
+
+// A value that is out of range because a --set changed the parameter it reads
+// is reported at its use, naming the option that set it (issue #12: such errors
+// were blamed on the file alone).
+TEST(LoaderErrorsText, RangeErrorFromASetParameterNamesTheOption) {
+  std::string car = "[parameters]\nMW = 1427.0\n" + kCar;
+  car.replace(car.find("mass = 1427.0"), 13, "mass = \"$MW\"");
+  LoadOptions o;
+  o.sets = {"parameters.MW=-5"};
+  const std::string t = load_assembly_text(car, "car.toml", o).diagnostics.text();
+  EXPECT_NE(t.find("car.toml:8:8: error: body 'ws': key 'mass': value -5 out of range [1e-06, 1e+07] kg (MW = -5 "
+                   "from --set:1:15)"),
+            std::string::npos) << t;
 }
 
 }  // namespace

@@ -92,16 +92,26 @@ TEST(RunFailure, ObserversHaveEveryStepUpToTheFailureAndNoneAfter) {
 }
 
 TEST(RunFailure, RunawayWithNoRestoringForceIsNamed) {
-  // A wheelset that only a lateral spring holds: gravity pulls its vertical
+  // A bolster that only a lateral spring holds: gravity pulls its vertical
   // DOF, which no connector resists; it leaves the 1 m bound after
-  // sqrt(2 / 9.81) = 0.45 s, with a step far inside the stable range.
+  // sqrt(2 / 9.81) = 0.45 s, with a step far inside the stable range. (A body
+  // that nothing connects at all is refused at load: bad_inputs/body_not_connected.toml.)
   const Model m = test::inline_model("run_failure", block_on_spring(R"(
 [[body]]
 name = "loose"
-type = "wheelset"
+type = "bolster"
 position = [2.0, 0.0, 0.46]
-mass = 1427.0
-roll_inertia = 850.0
+mass = 619.0
+roll_inertia = 249.0
+
+[[connector]]
+name = "loose_lateral"
+type = "linear_spring"
+a = "loose"
+b = "ground"
+point = [2.0, 0.0, 0.46]
+direction = "lateral"
+stiffness = 1e5
 )"));
   Observed seen;
   const RunOutput out = run_observed(m, 1e-3, 5.0, seen);

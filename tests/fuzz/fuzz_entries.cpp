@@ -10,6 +10,7 @@
 
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_check.hpp"
 #include "measured/measured.hpp"
 
 namespace railcar::fuzz {
@@ -33,12 +34,11 @@ void write(const fs::path& p, const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 void assembly_text(const std::uint8_t* data, std::size_t size) {
-  const fs::path file = scratch(".toml");
-  write(file, data, size);
-  const LoadResult r = load_assembly(file);
+  const LoadResult r =
+      load_assembly_text(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.toml", {}, scratch(".toml").parent_path());
   if (r.ok()) {
     Diagnostics diag;
-    (void)assemble(r.spec, diag);
+    if (const auto m = assemble(r.spec, diag)) check_generator_rail(r.spec, *m, diag);
   }
   (void)r.diagnostics.text();
 }

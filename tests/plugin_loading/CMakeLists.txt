@@ -11,6 +11,14 @@ foreach(dup a b)
   set_target_properties(test_plugin_dup_${dup} PROPERTIES OUTPUT_NAME dup_${dup} LIBRARY_OUTPUT_DIRECTORY ${BAD_PLUGIN_DIR})
   target_compile_definitions(test_plugin_dup_${dup} PRIVATE DUP_PLUGIN="dup_${dup}")
 endforeach()
+# One defect of a declared schema or size each (bad/bad_schema.cpp).
+foreach(defect 1 2 3 4 5)
+  railcar_add_plugin(test_plugin_bad_schema_${defect} bad/bad_schema.cpp)
+  set_target_properties(test_plugin_bad_schema_${defect} PROPERTIES OUTPUT_NAME bad_schema_${defect}
+                        LIBRARY_OUTPUT_DIRECTORY ${BAD_PLUGIN_DIR})
+  target_compile_definitions(test_plugin_bad_schema_${defect} PRIVATE BAD_SCHEMA=${defect})
+  list(APPEND BAD_SCHEMA_PLUGINS test_plugin_bad_schema_${defect})
+endforeach()
 target_compile_definitions(test_plugin_dup_a PRIVATE DUP_HEIGHT=0.001)
 target_compile_definitions(test_plugin_dup_b PRIVATE DUP_HEIGHT=0.002)
 
@@ -22,7 +30,7 @@ add_dependencies(railcar_plugin_loading_tests railcar
   railcar_plugin_term_random railcar_plugin_fra_psd railcar_plugin_harmonic railcar_plugin_measured
   railcar_plugin_hydraulic_damper
   test_plugin_bad_abi test_plugin_no_alias test_plugin_throwing_manifest test_plugin_throwing_generator
-  test_plugin_clash_builtin test_plugin_dup_a test_plugin_dup_b)
+  test_plugin_clash_builtin test_plugin_dup_a test_plugin_dup_b ${BAD_SCHEMA_PLUGINS})
 target_compile_definitions(railcar_plugin_loading_tests PRIVATE
   RAILCAR_EXE="$<TARGET_FILE:railcar>"
   RAILCAR_TEST_PLUGIN_DIR="${RAILCAR_PLUGIN_BUILD_DIR}"

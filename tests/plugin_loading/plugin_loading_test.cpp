@@ -119,6 +119,21 @@ TEST(PluginLoading, NameOfABuiltInComponentIsRefused) {
                 "'linear_spring' (components/registry.cpp)");
 }
 
+TEST(PluginLoading, DeclaredSizesAndSchemasAreCheckedAtLoadNamingThePlugin) {
+  auto r = registry();
+  const std::string who = "plugin 'bad_schema' 0.1 (" + kBad + "/bad_schema_";
+  const std::string law = ".so): connector law 'bad_schema_law'";
+  EXPECT_EQ(load_error(r, "bad_schema_1"), who + "1" + law + " declares memory_slots = 2000000000, outside [0, 64]");
+  EXPECT_EQ(load_error(r, "bad_schema_2"),
+            who + "2" + law + ": parameter 'stiffness' has the default 2e+09, outside its own range [0, 1e+09]");
+  EXPECT_EQ(load_error(r, "bad_schema_3"),
+            who + "3" + law + ": parameter 'stiffness' has the range [0, nan] (NaN or min > max)");
+  EXPECT_EQ(load_error(r, "bad_schema_4"), who + "4" + law + ": parameter key 'stiffness' is declared twice");
+  EXPECT_EQ(load_error(r, "bad_schema_5"),
+            who + "5" + law + ": parameter key 'point' is reserved (a structural key of its table)");
+  EXPECT_EQ(r.find_connector_law("bad_schema_law"), nullptr);  // nothing of a refused plugin is registered
+}
+
 TEST(PluginLoading, ExceptionsFromPluginCodeAreReportedNamingThePlugin) {
   auto r = registry();
   EXPECT_EQ(load_error(r, "throwing_manifest"),

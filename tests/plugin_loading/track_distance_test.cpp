@@ -12,6 +12,7 @@
 #include "core/loader/toml_loader.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "core/rail/profile_rail.hpp"
+#include "core/rail/rail_check.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
 
@@ -131,9 +132,12 @@ TEST(ProfileRail, TermRandomSampleSpacingRunsTheFilterAtThatStepAndListingNumeri
   o.track_params = {"sample_spacing=0.025"};
   LoadResult r = listing_car(o);  // numerics = "listing" in the file
   Diagnostics diag;
-  // The profile is made when the car is assembled; the listing's index pattern
-  // needs V H / 2 = 7 * 5e-5 = 0.35 mm.
-  EXPECT_FALSE(assemble(r.spec, diag));
+  // The profile is made by the rail check after assembly; the listing's index
+  // pattern needs V H / 2 = 7 * 5e-5 = 0.35 mm.
+  const auto ml = assemble(r.spec, diag);
+  ASSERT_TRUE(ml) << diag.text();
+  check_generator_rail(r.spec, *ml, diag);
+  EXPECT_FALSE(diag.ok());
   // The generator's position and label once, then the reason.
   EXPECT_NE(diag.text().find("1.1, " + std::string(RAILCAR_TEST_PLUGIN_DIR) + "/term_random.so): listing numerics need "
                              "samples every V H / 2 = 0.00035 m, the profile's are 0.025 m apart"),
@@ -165,9 +169,11 @@ TEST(ProfileRail, MeasuredProfileShorterThanTheRunIsRefusedWithItsPosition) {
   o.track = "measured";
   o.track_params = {"file=" + (dir / "short.csv").string()};
   LoadResult r = listing_car(o);
-  // The assembler makes the profile once to check it (docs/robustness.md): a load error, before any run.
+  // The rail check makes the profile once (docs/robustness.md): a load error, before any run.
   Diagnostics diag;
-  EXPECT_FALSE(assemble(r.spec, diag));
+  const auto m = assemble(r.spec, diag);
+  ASSERT_TRUE(m) << diag.text();
+  check_generator_rail(r.spec, *m, diag);
   // 5 s at 7 m/s from s_0 = x_lead - x_rear = 13.62 m (rear axle at 0).
   const std::string what = diag.text();
   EXPECT_EQ(what.rfind("--track:1:13: error: rail: track generator 'measured' (plugin 'measured' 1.0, ", 0), 0u) << what;

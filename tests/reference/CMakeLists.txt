@@ -7,6 +7,8 @@ add_library(term_reference_lib STATIC
   term_funct.cpp
   term_run.cpp)
 target_include_directories(term_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The RAIL shape filter is the term_random plugin's (one transcription of RAILF1).
+target_link_libraries(term_reference_lib PUBLIC railcar_term_random)
 
 add_executable(term_reference term_reference_main.cpp)
 target_link_libraries(term_reference PRIVATE term_reference_lib)

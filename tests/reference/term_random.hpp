@@ -2,6 +2,10 @@
 // (SUBROUTINES RAN, GAUSS and RAILF1/RAILR1/RAILF2/RAILR2 of Appendix A).
 #pragma once
 
+#include <optional>
+
+#include "term_random/term_random.hpp"  // plugins/: the RAILF1 transcription
+
 namespace term {
 
 /// SUBROUTINE RAN: SEED <- frac((pi + SEED)^5); returns the new SEED.
@@ -24,9 +28,10 @@ struct RailSample {
 /// with its own SAVEd state and its own SEED). Vertical profile X1 (states X1, X2)
 /// and crosslevel angle X3 (states X3..X5) of White et al. (1978), eqs. 2-4 and 2-5,
 /// as a discrete shape filter X(T+DT) = P X(T) + Q U(T), plus a discrete
-/// crosslevel sine of amplitude AMP and wavelength WLENG.
-/// Literals printed without a D exponent are REAL*4 in the listing and keep
-/// their single-precision value here.
+/// crosslevel sine of amplitude AMP and wavelength WLENG. The transcription
+/// exists once, in the term_random plugin (plugins/term_random/term_random.hpp,
+/// railcar::term_random::ShapeFilter); this is the listing's calling convention
+/// over it. The FORTRAN cross-check (tests/reference/fortran) holds it to the listing.
 class RailShapeFilter {
  public:
   /// The first call (NCALL = -1 in the listing) fixes V, ITRACK, DT, A, AMP and
@@ -34,7 +39,7 @@ class RailShapeFilter {
   /// Throws std::invalid_argument for ITRACK other than 4, 5, 6 (the listing STOPs).
   RailSample call(double V, int ITRACK, double DT, double A, double AMP, double WLENG, double& SEED);
 
-  int calls() const { return NCALL_ < 0 ? 0 : NCALL_; }
+  int calls() const { return calls_; }
 
   /// Steady-state variance of X1 (vertical profile) of this discrete filter,
   /// computed from its own P and Q (Lyapunov recursion); valid after the first call.
@@ -44,13 +49,8 @@ class RailShapeFilter {
   double P11 = 0, P12 = 0, P22 = 0, Q11 = 0, Q21 = 0;
 
  private:
-  int NCALL_ = -1;
-  double OMEGC = 0, OMEGR = 0, OMEGS = 0, OMEGD = 0, C1 = 0, C2 = 0;
-  double P33 = 0, P34 = 0, P35 = 0, P44 = 0, P45 = 0, P55 = 0;
-  double Q32 = 0, Q42 = 0, Q52 = 0;
-  double X1 = 0, X2 = 0, X3 = 0, X4 = 0, X5 = 0;
-  double YLSQ = 0, YRSQ = 0;
-  double A_ = 0, AMP_ = 0, DT_ = 0;
+  std::optional<railcar::term_random::ShapeFilter> filter_;
+  int calls_ = 0;
 };
 
 }  // namespace term

@@ -1,7 +1,8 @@
 // The static reference of the run metrics (core/run/run_metrics.hpp) from the
 // static-equilibrium solver: each wheel's share of the weight at rest and the
-// rest position. It lives here, not in railcar_core, because the solver is in
-// railcar_analysis (which links railcar_core, not the other way round).
+// rest position. It joins the two layers, above both: core/run does not know
+// the analysis (which uses the run's total_weight), so the join lives with the
+// commands (core/app), built into railcar_analysis with them.
 #pragma once
 
 #include "core/analysis/static_equilibrium.hpp"

@@ -1,4 +1,4 @@
-#include "core/analysis/static_reference.hpp"
+#include "core/app/static_reference.hpp"
 
 #include <map>
 #include <stdexcept>

@@ -1,0 +1,13 @@
+// The weight the wheels carry at rest, from the assembled model: used by the
+// run (wheel-load metrics) and by the static-equilibrium solver alike, so it
+// sits with the model, below both.
+#pragma once
+
+#include "core/assembler/model.hpp"
+
+namespace railcar {
+
+/// Minus the sum of the gravity forces on the vertical DOFs (`*.vertical`) [N].
+double total_weight(const Model& m);
+
+}  // namespace railcar

@@ -1,0 +1,92 @@
+#include <algorithm>
+#include <map>
+
+#include "core/loader/loader_detail.hpp"
+#include "core/loader/set_override.hpp"
+
+namespace railcar {
+namespace loader_detail {
+
+void read_trucks(FileReader& car, const toml::table& root, const std::vector<fs::path>& chain, SetOverrides& sets,
+                 AssemblySpec& spec) {
+  Diagnostics& diag = car.diag;
+  // Each [[truck]] reads its sub-assembly file with its own offset and suffix.
+  std::map<std::string, SourcePos> seen;  // truck name -> its name key
+  if (const auto* trucks = root.get_as<toml::array>("truck")) {
+    for (const auto& el : *trucks) {
+      const auto* t = el.as_table();
+      if (!t) continue;
+      car.check_keys(*t, "truck", {"name", "file", "position", "parameters"});
+      const auto* name = t->get_as<std::string>("name");
+      const auto* file = t->get_as<std::string>("file");
+      const std::string subject = "truck '" + (name ? name->get() : std::string("?")) + "'";
+      if (!name || !file) {
+        diag.error(pos_of(t->source(), spec.file), subject, "expected keys 'name' and 'file' (strings)");
+        continue;
+      }
+      if (!car.check_name(*t->get("name"), name->get(), "truck")) continue;
+      // A second truck of the same name would duplicate every body of the first (the same truck-file lines).
+      if (const auto [it, fresh] = seen.emplace(name->get(), car.at(*name)); !fresh) {
+        diag.error(car.at(*name), subject, "duplicate truck name (first at " + it->second.file + ":" +
+                                               std::to_string(it->second.line) + ")");
+        continue;
+      }
+      // The truck frame's origin in the car frame: required (a truck left out
+      // of place would silently sit at the car centre).
+      Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+      if (const auto* p = t->get("position")) {
+        if (auto v = car.vector3(*p, subject, "position")) offset = *v;
+      } else {
+        diag.error(pos_of(t->source(), spec.file), subject,
+                   "missing required key 'position' ([x, y, z] in metres: the truck centre in the car frame)");
+      }
+      // Relative to the file that holds this [[truck]] (a base reached through `extends`, or the car file).
+      const std::string holder = file->source().path ? *file->source().path : car.file;
+      const fs::path truck_path = car.origin.dir_of(holder) / file->get();
+      const SourcePos file_pos = pos_of(file->source(), spec.file);
+      if (std::find(chain.begin(), chain.end(), identity(truck_path)) != chain.end()) {
+        diag.error(file_pos, subject, "key 'file': '" + file->get() + "' is the car file itself or one of its bases "
+                                      "(a car cannot include itself as a truck)");
+        continue;
+      }
+      auto troot = parse(truck_path, truck_path.string(), diag, file_pos);
+      if (!troot) continue;
+      // Sub-assemblies do not nest: [truck] is the truck file's description.
+      if (const auto* inner = troot->get("truck"); inner && !inner->is_table()) {
+        diag.error(pos_of(inner->source(), truck_path.string()), "",
+                   "key 'truck': a truck file's [truck] is its description table; truck files cannot include "
+                   "[[truck]] sub-assemblies");
+        continue;
+      }
+      sets.apply_to_truck(*troot, name->get());
+      FileReader truck{truck_path.string(), {}, diag, car.origin};
+      if (const auto* n = t->get("parameters"); n && !n->is_table())
+        diag.error(car.at(*n), subject, "key 'parameters': expected a table { NAME = value }");
+      if (const auto* over = t->get_as<toml::table>("parameters"))
+        for (auto&& [k, v] : *over)
+          if (auto x = car.number(v, subject, std::string(k.str()))) {
+            truck.params[std::string(k.str())] = *x;
+            truck.param_pos[std::string(k.str())] = car.at(v);
+          }
+      truck.check_keys(*troot, "", {"truck", "parameters", "body", "connector", "constraint"});
+      truck.read_parameters(*troot);
+      // An override the truck file does not declare: at the override's key (a
+      // `--set truck.<name>.parameters.<NAME>` included), with a suggestion.
+      if (const auto* over = t->get_as<toml::table>("parameters")) {
+        const auto* declared = troot->get_as<toml::table>("parameters");
+        std::vector<std::string> names;
+        if (declared)
+          for (auto&& [k, v] : *declared) names.emplace_back(k.str());
+        for (auto&& [k, v] : *over)
+          if (!declared || !declared->get(k.str()))
+            diag.error(pos_of(k.source(), spec.file), subject,
+                       "parameter '" + std::string(k.str()) + "' is not declared in " + truck_path.string() +
+                           suggestion(std::string(k.str()), names));
+      }
+      truck.components(*troot, spec, offset, "_" + name->get());
+    }
+  }
+}
+
+}  // namespace loader_detail
+}  // namespace railcar

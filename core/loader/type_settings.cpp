@@ -1,0 +1,58 @@
+#include <algorithm>
+
+#include "components/schema/number_format.hpp"
+#include "core/loader/loader_detail.hpp"
+
+namespace railcar {
+namespace loader_detail {
+
+/// `[options] set = { "TYPE.KEY" = value }`: KEY (a parameter or a choice of
+/// TYPE's schema, validated by it) set on every body, connector or constraint of
+/// built-in type TYPE, over the value each file gave. One overlay line then
+/// switches a law or an option on for the whole car.
+void apply_type_settings(FileReader& r, const toml::table& set, AssemblySpec& spec) {
+  for (auto&& [k, v] : set) {
+    const std::string full(k.str());
+    const SourcePos where = pos_of(k.source(), r.file);
+    const auto dot = full.find('.');
+    const RegistryEntry* entry = dot == std::string::npos ? nullptr : find_component(full.substr(0, dot));
+    if (!entry) {
+      r.diag.error(where, "options", "key 'set': '" + full + "' is not TYPE.KEY of a built-in component type");
+      continue;
+    }
+    const ComponentSchema& schema = *entry->schema;
+    const std::string key = full.substr(dot + 1);
+    std::optional<double> number;
+    std::optional<std::string> word;
+    if (const ParameterSpec* p = schema.find(key)) {
+      number = r.number(v, "options", full);
+      if (number && !p->in_range(*number)) {
+        r.diag.error(r.at(v), "options", "key '" + full + "': value " + exact(*number) + " out of range [" +
+                                             exact(p->min) + ", " + exact(p->max) + "] " + p->unit);
+        number.reset();
+      }
+      if (!number) continue;
+    } else if (const auto c = schema.choices.find(key); c != schema.choices.end()) {
+      if (const auto* b = v.as_boolean()) word = b->get() ? "true" : "false";
+      else word = r.word(v, "options", full);
+      if (word && std::find(c->second.begin(), c->second.end(), *word) == c->second.end()) {
+        std::string list;
+        for (const auto& x : c->second) list += (list.empty() ? "" : ", ") + x;
+        r.diag.error(r.at(v), "options", "key '" + full + "': '" + *word + "' is not one of " + list);
+        word.reset();
+      }
+      if (!word) continue;
+    } else {
+      r.diag.error(where, "options", "key 'set': '" + schema.type + "' has no parameter or choice '" + key + "'");
+      continue;
+    }
+    for (auto* list : {&spec.bodies, &spec.connectors, &spec.constraints})
+      for (auto& c : *list)
+        if (c.entry == entry) {
+          if (number) c.values.numbers[key] = *number;
+          else c.values.words[key] = *word;
+        }
+  }
+}
+}  // namespace loader_detail
+}  // namespace railcar
