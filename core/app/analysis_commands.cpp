@@ -41,9 +41,9 @@ std::vector<std::string> words(const ResponseOptions& o) {
   std::vector<std::string> w = {o.file};
   if (!o.numerics.empty()) w.insert(w.end(), {"--numerics", o.numerics});
   if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
-  // short_number: std::to_string's %f would turn 1e-7 into "0.000000".
-  if (o.from > 0) w.insert(w.end(), {"--from", short_number(o.from)});
-  if (o.to > 0) w.insert(w.end(), {"--to", short_number(o.to)});
+  // exact (components/schema/number_format.hpp): std::to_string's %f would turn 1e-7 into "0.000000".
+  if (o.from > 0) w.insert(w.end(), {"--from", exact(o.from)});
+  if (o.to > 0) w.insert(w.end(), {"--to", exact(o.to)});
   if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
   for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;

@@ -12,18 +12,14 @@
 #include "core/assembler/assembler.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "components/schema/number_format.hpp"
 #include "components/schema/solver_schema.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
-std::string short_number(double v) {
-  char buf[40];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what) {
-  const std::string expected = "expected a number in [" + short_number(lo) + ", " + short_number(hi) + "]" +
+  const std::string expected = "expected a number in [" + exact(lo) + ", " + exact(hi) + "]" +
                                (unit.empty() ? "" : " " + unit) + (what.empty() ? "" : " (" + what + ")");
   return CLI::Validator(
       [lo, hi, expected](std::string& s) -> std::string {
@@ -113,13 +109,14 @@ LoadedCase load_case(const CaseOptions& o) {
     throw BadInput(buf);
   }
   if (const double steps = c.spec.solver.duration / c.spec.solver.step; steps > kMaxSteps && !o.allow_long) {
-    throw BadInput("duration " + short_number(c.spec.solver.duration) + " s at step " + short_number(c.spec.solver.step) +
-                   " s is " + short_number(std::floor(steps)) + " steps, more than the limit of " + short_number(kMaxSteps) +
+    throw BadInput("duration " + exact(c.spec.solver.duration) + " s at step " + exact(c.spec.solver.step) +
+                   " s is " + exact(std::floor(steps)) + " steps, more than the limit of " + exact(kMaxSteps) +
                    " (a run of hours to years): check --duration and --dt, or pass --allow-long to run it");
   }
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
-  if (!model) throw BadInput(diag.text());
+  if (model) check_generator_rail(c.spec, *model, diag);  // with the speed and duration of this run
+  if (!diag.ok()) throw BadInput(diag.text());
   // A step RK4 cannot take on this model is bad input (exit 2), named by the
   // element that limits it (core/analysis/step_stability.hpp), unless asked for.
   if (!o.unstable_step) {

@@ -3,6 +3,8 @@
 // its compiled kernel) and the rail input of one case.
 #pragma once
 
+#include "components/schema/number_format.hpp"
+
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
@@ -33,7 +35,7 @@ struct CaseOptions {
 inline constexpr double kMaxSteps = 1e8;
 
 /// The shortest text that reads back as `v` (std::to_chars): bounds in messages.
-std::string short_number(double v);
+
 
 /// A CLI11 check: a finite number in [lo, hi] ("expected a number in [lo, hi] UNIT WHAT").
 CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what = "");

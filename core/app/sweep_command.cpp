@@ -42,7 +42,7 @@ double parse_speed(const std::string& s) {
   const double v = std::strtod(s.c_str(), &end);
   const ParameterSpec& bounds = *solver_schema().find("speed");
   if (s.empty() || *end != '\0' || !std::isfinite(v) || !bounds.in_range(v))
-    throw BadInput("--speeds: expected numbers in [" + short_number(bounds.min) + ", " + short_number(bounds.max) +
+    throw BadInput("--speeds: expected numbers in [" + exact(bounds.min) + ", " + exact(bounds.max) +
                    "] m/s (the bounds of [solver] speed), got '" + s + "'");
   return v;
 }

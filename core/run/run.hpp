@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/assembler/model.hpp"
+#include "core/assembler/total_weight.hpp"  // total_weight, for the run's callers
 #include "core/rail/rail_input.hpp"
 
 namespace railcar {
@@ -64,10 +65,6 @@ std::string failed_input(const Model& m, const Data& d);
 /// |rail height| above this is no track [m]: irregularities are mm to cm, a
 /// dip or a crosslevel a few cm; 1 m is already far beyond any.
 inline constexpr double kMaxRailHeight = 1.0;
-
-/// The weight the wheels carry at rest: minus the sum of the gravity forces on
-/// the vertical DOFs (`*.vertical`) [N].
-double total_weight(const Model& m);
 
 /// Names of the 2 nq states: the DOF names, then "<dof>.rate".
 std::vector<std::string> state_names(const Model& m);
