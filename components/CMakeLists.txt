@@ -3,8 +3,11 @@
 add_library(railcar_components STATIC
   bodies/body_model.cpp
   bodies/flexible_carbody.cpp
+  bodies/flexible_carbody_2b.cpp
+  bodies/rigid_carbody.cpp
   bodies/rigid_bodies.cpp
   connectors/connector_schemas.cpp
+  constraints/sideframe_on_wheelsets.cpp
   registry.cpp
   schema/components_doc.cpp
   schema/solver_schema.cpp)

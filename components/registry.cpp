@@ -1,27 +1,18 @@
 #include "components/registry.hpp"
 
 #include "components/bodies/flexible_carbody.hpp"
+#include "components/bodies/flexible_carbody_2b.hpp"
+#include "components/bodies/rigid_carbody.hpp"
 #include "components/bodies/rigid_bodies.hpp"
 #include "components/connectors/connector_schemas.hpp"
 
 namespace railcar {
 
-namespace {
-const ComponentSchema& sideframe_on_wheelsets_schema() {
-  static const ComponentSchema s{
-      "sideframe_on_wheelsets",
-      ComponentKind::constraint,
-      "Ties a sideframe kinematically to its two wheelsets (listing V(26)..V(40)): the sideframe points "
-      "over the axles move with the wheelset points below them; the sideframe DOFs are removed "
-      "(q_full = T q). Keys: sideframe, wheelsets = [front, rear].",
-      {}};
-  return s;
-}
-}  // namespace
-
 const std::vector<RegistryEntry>& component_registry() {
   static const std::vector<RegistryEntry> table = {
       {&flexible_carbody_schema(), &build_flexible_carbody},
+      {&flexible_carbody_2b_schema(), &build_flexible_carbody_2b},
+      {&rigid_carbody_schema(), &build_rigid_carbody},
       {&bolster_schema(), &build_bolster},
       {&sideframe_schema(), &build_sideframe},
       {&wheelset_schema(), &build_wheelset},
@@ -34,7 +25,8 @@ const std::vector<RegistryEntry>& component_registry() {
       {&centreplate_schema(), nullptr, ConnectorType::centreplate},
       {&sidebearer_schema(), nullptr, ConnectorType::sidebearer},
       {&constant_contact_sidebearer_schema(), nullptr, ConnectorType::constant_contact_sidebearer},
-      {&sideframe_on_wheelsets_schema(), nullptr, ConnectorType::count, ConstraintType::sideframe_on_wheelsets},
+      {&sideframe_on_wheelsets_schema(), nullptr, ConnectorType::count, ConstraintType::sideframe_on_wheelsets,
+       &sideframe_on_wheelsets},
   };
   return table;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "components/bodies/body_model.hpp"
+#include "components/constraints/sideframe_on_wheelsets.hpp"
 #include "components/schema/parameter_spec.hpp"
 
 namespace railcar {
@@ -29,12 +30,16 @@ enum class ConnectorType : int {
 enum class ConstraintType : int { sideframe_on_wheelsets };
 
 using BodyBuilder = BodyModel (*)(const ParameterValues&, const Eigen::Vector3d&);
+/// A constraint's rows of T: the subject body's DOFs over the full DOFs of the
+/// bodies it is tied to (components/constraints/).
+using ConstraintBuilder = ConstraintRows (*)(const PlacedBody& subject, const std::vector<PlacedBody>& on, int nq);
 
 struct RegistryEntry {
   const ComponentSchema* schema;
   BodyBuilder build_body = nullptr;                    // bodies
   ConnectorType connector = ConnectorType::count;      // connectors
   ConstraintType constraint = ConstraintType::sideframe_on_wheelsets;  // constraints
+  ConstraintBuilder build_constraint = nullptr;                        // constraints
 };
 
 /// All registered types, bodies first, then connectors, then constraints.

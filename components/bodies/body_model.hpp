@@ -3,6 +3,13 @@
 // kinematics of any point on it. Built once at assembly from ParameterValues;
 // the force kernel never sees this type (it reads the compiled flat arrays).
 //
+// A body declares its freedoms (BodyDof): a name, a unit and a mode shape, i.e.
+// how a unit value of the DOF moves a point along +z and +y as a function of the
+// point's offset from the body origin. BodyModel::point only sums those shapes,
+// so a body with new mode shapes is a new component (components/bodies/), with
+// no change here or in core/. The rigid-body shapes shared by the built-in
+// bodies are in components/bodies/dof_shapes.hpp.
+//
 // Car frame (docs/assembly-format.md): x forward (toward the lead truck), y to
 // the left, z up, origin at the car centre on top of rail. Rotations follow the
 // right-hand rule: pitch about +y (positive lowers the front), roll about +x
@@ -11,6 +18,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,8 +40,22 @@ struct PointKinematics {
   AxisCoefficients lateral;   // along +y
 };
 
+/// Displacement of a point per unit DOF along one axis, given the point's offset
+/// (dx, dy, dz) = p - origin [m]. An exact 0 means the DOF does not move the
+/// point along that axis (no term is emitted).
+using ModeShape = std::function<double(const Eigen::Vector3d& offset)>;
+
+/// One freedom of a body, as the body component declares it.
+struct BodyDof {
+  std::string name;   // "vertical", "roll", "bending_2": the DOF is `<body>.<name>`
+  std::string unit;   // of the coordinate: "m", "rad", or "m" for a modal amplitude
+  ModeShape vertical; // u_z per unit DOF; empty: none
+  ModeShape lateral;  // u_y per unit DOF; empty: none
+};
+
 struct BodyModel {
-  std::vector<std::string> dof_names;  // e.g. {"vertical", "lateral", "roll"}
+  std::vector<BodyDof> dofs;           // declared freedoms, in the body's DOF order
+  std::vector<std::string> dof_names;  // dofs[i].name (kept for the assembler's DOF names)
   Eigen::Vector3d origin;              // reference point in the car frame [m]
   Eigen::MatrixXd mass;                // consistent mass matrix on the body's DOFs
   /// Entries of `mass` that `listing` numerics moves to the right-hand side with
@@ -48,25 +70,19 @@ struct BodyModel {
   /// Factor on connector generalised forces per DOF (1 except the listing's
   /// torsion equation, which lacks the 1/2 of its kinematics: see carbody).
   Eigen::VectorXd load_scale;
-  /// Local index of the DOF used for the kinematic quantity: -1 if absent.
-  int vertical = -1, lateral = -1, pitch = -1, roll = -1;
-  /// Carbody modes: first bending (shape cos(pi x / mode_length)) and first
-  /// torsion (roll angle r x / mode_length), x measured from `origin`.
-  int bending = -1, torsion = -1;
-  double mode_length = 0.0;
 
-  int size() const { return static_cast<int>(dof_names.size()); }
+  int size() const { return static_cast<int>(dofs.size()); }
+  /// Local index of the DOF declared as `name`, -1 if the body has none.
+  int dof_index(const std::string& name) const;
 
-  /// Small-angle kinematics of the point p (car frame), offsets
-  /// (dx, dy, dz) = p - origin, roll angle at dx: phi + r dx / L (torsion r):
-  ///   vertical: u_z = z - dx theta + dy (phi + r dx / L) + cos(pi dx / L) q
-  ///   lateral:  u_y = y - dz (phi + r dx / L)
-  /// with theta pitch about +y, phi roll about +x, q bending; terms of DOFs the
-  /// body lacks are absent.
+  /// Small-angle kinematics of the point p (car frame): along each axis, the
+  /// sum over the declared DOFs of shape(p - origin) q, in DOF order; DOFs whose
+  /// shape is absent or exactly 0 at p are left out (they cost kernel time and
+  /// add nothing).
   PointKinematics point(const Eigen::Vector3d& p) const;
 };
 
-/// A body with the given DOF names, zero matrices of the right size, load_scale 1.
-BodyModel make_body(const std::vector<std::string>& dof_names, const Eigen::Vector3d& origin);
+/// A body with the given DOFs, zero matrices of the right size, load_scale 1.
+BodyModel make_body(std::vector<BodyDof> dofs, const Eigen::Vector3d& origin);
 
 }  // namespace railcar

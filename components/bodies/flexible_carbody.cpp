@@ -1,30 +1,53 @@
 #include "components/bodies/flexible_carbody.hpp"
 
 #include <cmath>
+#include <numbers>
 
+#include "components/bodies/rigid_carbody.hpp"
 #include "components/schema/physical_bounds.hpp"
 
 namespace railcar {
 
 using namespace bounds;
 
+namespace {
+
+/// First bending q: u_z = cos(pi dx / L_cen) q (eq. 3.3.1). cos(pi/2) is 6e-17,
+/// not 0: a point over a centreplate (the mode's node) is given an exact zero,
+/// as the listing's equations have.
+BodyDof bending(double L) {
+  return {"bending", "m", [L](const Eigen::Vector3d& r) {
+            const double shape = std::cos(std::numbers::pi * r.x() / L);
+            return std::abs(shape) > 1e-12 ? shape : 0.0;
+          }, {}};
+}
+
+/// First torsion r: the roll angle at dx is r dx / L_cen (eq. 3.3.4), so
+/// u_z = dy (dx / L_cen) r and u_y = -dz (dx / L_cen) r.
+BodyDof torsion(double L) {
+  return {"torsion", "rad", [L](const Eigen::Vector3d& r) { return r.y() * (r.x() / L); },
+          [L](const Eigen::Vector3d& r) { return -r.z() * (r.x() / L); }};
+}
+
+}  // namespace
+
 const ComponentSchema& flexible_carbody_schema() {
   static const ComponentSchema s{
       "flexible_carbody",
       ComponentKind::body,
-      "Carbody with rigid vertical, lateral, pitch, roll and the first bending (q) and torsion (r) modes "
-      "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion. "
-      "Corrections beyond the listing (docs/model.md), off by default: gravity_stiffness = true adds the "
-      "destabilising -M_C g cg_height of the raised centre of gravity to the roll and pitch stiffness; "
-      "weight_on_bending = true applies the weight to the bending mode, -bending_coupling_ratio M_C g.",
+      std::string("Carbody with rigid vertical, lateral, pitch, roll and the first bending (q) and torsion (r) modes "
+                  "(thesis 3.3, eqs. 3.7.1-3.7.6). DOFs: vertical, lateral, pitch, roll, bending, torsion. "
+                  "Corrections beyond the listing (docs/model.md), off by default: ") +
+          carbody::kGravityStiffnessDoc +
+          "; weight_on_bending = true applies the weight to the bending mode, -bending_coupling_ratio M_C g.",
       {
-          required("mass", "kg", kMinPositive, kMaxMass, "carbody mass M_C (listing MC)"),
-          required("pitch_inertia", "kg m^2", kMinPositive, kMaxInertia, "pitch moment of inertia I_Cp (listing ICP)"),
-          required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll moment of inertia I_Cr (listing ICR)"),
+          carbody::mass(),
+          carbody::pitch_inertia(),
+          carbody::roll_inertia(),
           required("length", "m", 1e-3, kMaxLength, "carbody length L_car over which mass and stiffness are spread (LCAR)"),
           required("mode_length", "m", 1e-3, kMaxLength,
                    "L_cen in the mode shapes cos(pi x/L_cen) and x/L_cen: the centreplate spacing (LCEN)"),
-          required("cg_height", "m", -kMaxLength, kMaxLength, "height of the centre of gravity above the centreplates (LCGCAR)"),
+          carbody::cg_height(),
           required("bending_stiffness", "N m^2", kMinPositive, kMaxRigidity, "flexural rigidity EI (listing EI)"),
           required("torsional_stiffness", "N m^2/rad", kMinPositive, kMaxRigidity, "torsional rigidity GJ (listing GJR)"),
           with_default("bending_mass_ratio", "1", 0.4118, 1e-6, 1.0,
@@ -46,17 +69,15 @@ const ComponentSchema& flexible_carbody_schema() {
   return s;
 }
 
-BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d& position) {
-  const Eigen::Vector3d cg = position + Eigen::Vector3d(0.0, 0.0, v.at("cg_height"));
-  BodyModel b = make_body({"vertical", "lateral", "pitch", "roll", "bending", "torsion"}, cg);
+namespace carbody {
+
+BodyModel flexible_part(const ParameterValues& v, const Eigen::Vector3d& position, std::vector<BodyDof> modes) {
   const double MC = v.at("mass"), LCAR = v.at("length"), LCEN = v.at("mode_length");
+  std::vector<BodyDof> all = {bending(LCEN), torsion(LCEN)};
+  for (auto& d : modes) all.push_back(std::move(d));
+  BodyModel b = rigid_part(v, position, std::move(all));
   const double LRATIO = LCEN / LCAR;
-  b.mode_length = LCEN;
-  const int z = b.vertical, y = b.lateral, th = b.pitch, ph = b.roll, q = b.bending, r = b.torsion;
-  b.mass(z, z) = MC;
-  b.mass(y, y) = MC;
-  b.mass(th, th) = v.at("pitch_inertia");
-  b.mass(ph, ph) = v.at("roll_inertia");
+  const int z = 0, q = 4, r = 5;
   b.mass(q, q) = v.at("bending_mass_ratio") * MC;
   // Bounce/bending coupling, symmetric (eq. 3.3.13); `listing` lags it.
   const double coupling = v.at("bending_coupling_ratio") * MC;
@@ -71,27 +92,19 @@ BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d
   b.stiffness(r) = v.at("torsional_stiffness") / (LR2 * LCAR);
   b.damping(q) = v.at("bending_damping");
   b.damping(r) = v.at("torsion_damping");
-  // Gravity acts on the rigid vertical DOF only, as in the listing (V(2) - MC GRAV).
-  b.gravity_mass(z) = MC;
   // weight_on_bending: the weight is a uniform field, so its generalised force is
   // the mass matrix times the field, Q = -M e_z g: on q, -(MC/L_car) g int cos(pi
   // x/L_cen) dx over the body = -0.4765 MC g (the coupling entry of eq. 3.3.13).
   // A free-falling body then keeps q'' = 0; the listing's V(10) has no weight term.
   if (v.word("weight_on_bending") == "true") b.gravity_mass(q) = coupling;
-  // gravity_stiffness: the supports (centreplates, sidebearers) carry the weight
-  // M_C g at h = cg_height below the cg. A support point at dz = -h moves up by
-  // h phi^2 / 2 under a roll phi (exact rotation, second order), so its upward
-  // force M_C g does the work M_C g h phi^2 / 2: K_roll += -M_C g h (the
-  // potential M_C g h cos(phi) of a body rocking about its support plane). The
-  // same holds in pitch. The listing linearises the kinematics (eq. 3.4.15) and
-  // drops it.
-  if (v.word("gravity_stiffness") == "true") {
-    const double h = v.at("cg_height");
-    b.gravity_stiffness(ph) = -(MC * h);
-    b.gravity_stiffness(th) = -(MC * h);
-  }
   b.load_scale(r) = v.at("torsion_load_factor");
   return b;
+}
+
+}  // namespace carbody
+
+BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d& position) {
+  return carbody::flexible_part(v, position, {});
 }
 
 }  // namespace railcar

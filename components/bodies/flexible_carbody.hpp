@@ -13,4 +13,10 @@ namespace railcar {
 const ComponentSchema& flexible_carbody_schema();
 BodyModel build_flexible_carbody(const ParameterValues& v, const Eigen::Vector3d& position);
 
+namespace carbody {
+/// The flexible carbody's DOFs (vertical, lateral, pitch, roll, bending,
+/// torsion: local 0..5) followed by `modes`, everything of the six filled in.
+BodyModel flexible_part(const ParameterValues& v, const Eigen::Vector3d& position, std::vector<BodyDof> modes);
+}  // namespace carbody
+
 }  // namespace railcar

@@ -1,5 +1,6 @@
 #include "components/bodies/rigid_bodies.hpp"
 
+#include "components/bodies/dof_shapes.hpp"
 #include "components/schema/physical_bounds.hpp"
 
 namespace railcar {
@@ -8,15 +9,11 @@ using namespace bounds;
 
 namespace {
 // A rigid body whose first DOF is "vertical" (mass m, pulled down by gravity)
-// and whose other DOFs are translations (mass m) or rotations (inertia).
-BodyModel rigid(const std::vector<std::string>& dofs, const Eigen::Vector3d& position, double mass,
-                double inertia) {
-  BodyModel b = make_body(dofs, position);
-  for (int i = 0; i < b.size(); ++i) {
-    const bool rotation = (i == b.pitch || i == b.roll);
-    b.mass(i, i) = rotation ? inertia : mass;
-  }
-  b.gravity_mass(b.vertical) = mass;
+// and whose other DOFs are translations (unit m: mass m) or rotations (unit rad: inertia).
+BodyModel rigid(std::vector<BodyDof> dofs, const Eigen::Vector3d& position, double mass, double inertia) {
+  BodyModel b = make_body(std::move(dofs), position);
+  for (int i = 0; i < b.size(); ++i) b.mass(i, i) = b.dofs[i].unit == "rad" ? inertia : mass;
+  b.gravity_mass(0) = mass;
   return b;
 }
 }  // namespace
@@ -30,7 +27,7 @@ const ComponentSchema& bolster_schema() {
   return s;
 }
 BodyModel build_bolster(const ParameterValues& v, const Eigen::Vector3d& position) {
-  return rigid({"vertical", "lateral", "roll"}, position, v.at("mass"), v.at("roll_inertia"));
+  return rigid({dof_shapes::vertical(), dof_shapes::lateral(), dof_shapes::roll()}, position, v.at("mass"), v.at("roll_inertia"));
 }
 
 const ComponentSchema& sideframe_schema() {
@@ -44,7 +41,7 @@ const ComponentSchema& sideframe_schema() {
   return s;
 }
 BodyModel build_sideframe(const ParameterValues& v, const Eigen::Vector3d& position) {
-  return rigid({"vertical", "pitch"}, position, v.at("mass"), v.at("pitch_inertia"));
+  return rigid({dof_shapes::vertical(), dof_shapes::pitch()}, position, v.at("mass"), v.at("pitch_inertia"));
 }
 
 const ComponentSchema& wheelset_schema() {
@@ -56,7 +53,7 @@ const ComponentSchema& wheelset_schema() {
   return s;
 }
 BodyModel build_wheelset(const ParameterValues& v, const Eigen::Vector3d& position) {
-  return rigid({"vertical", "roll"}, position, v.at("mass"), v.at("roll_inertia"));
+  return rigid({dof_shapes::vertical(), dof_shapes::roll()}, position, v.at("mass"), v.at("roll_inertia"));
 }
 
 }  // namespace railcar

@@ -108,9 +108,16 @@ std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
   A.bottomLeftCorner(n, n) = -Minv * lin.K;
   A.bottomRightCorner(n, n) = -Minv * lin.C;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-  std::set<std::string> flexible;  // bodies with modal DOFs (carbodies)
-  for (const auto& d : m.dof_names)
+  // Carbodies, by their declared DOFs: modal DOFs (bending, torsion) or both
+  // pitch and roll (a rigid carbody; a bolster has no pitch, a sideframe no roll).
+  std::set<std::string> flexible, pitches, rolls;
+  for (const auto& d : m.dof_names) {
     if (kind_of(d) == "bending" || kind_of(d) == "torsion") flexible.insert(body_of(d));
+    if (kind_of(d) == "pitch") pitches.insert(body_of(d));
+    if (kind_of(d) == "roll") rolls.insert(body_of(d));
+  }
+  for (const auto& b : pitches)
+    if (rolls.count(b)) flexible.insert(b);
 
   std::vector<Mode> modes;
   for (int k = 0; k < 2 * n; ++k) {

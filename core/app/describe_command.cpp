@@ -80,10 +80,12 @@ int describe_main(const DescribeOptions& o) {
   }
   if (!spec.constraints.empty()) {
     std::printf("\nConstraints:\n");
-    for (const auto& k : spec.constraints)
-      std::printf("  %-30s %s: %s on %s, %s  (%s)\n", k.name.c_str(), k.type().c_str(), k.sideframe.c_str(),
-                  k.wheelsets.size() > 0 ? k.wheelsets[0].c_str() : "?", k.wheelsets.size() > 1 ? k.wheelsets[1].c_str() : "?",
+    for (const auto& k : spec.constraints) {
+      std::string on;
+      for (const auto& w : k.wheelsets) on += (on.empty() ? "" : ", ") + w;
+      std::printf("  %-30s %s: %s on %s  (%s)\n", k.name.c_str(), k.type().c_str(), k.sideframe.c_str(), on.c_str(),
                   where(k.pos).c_str());
+    }
   }
 
   const double weight = total_weight(m);

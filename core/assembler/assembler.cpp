@@ -54,8 +54,8 @@ bool reads_rate(ConnectorType t) {
 const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
 
 /// Something must carry the car (a wheel on a rail or a connector to the
-/// ground), else it falls for ever; and the listing's rail inputs have exactly
-/// four axle channels. Reported here, before a run, with the file's position.
+/// ground), else it falls for ever; and the built-in rail inputs need an axle
+/// to act on. Reported here, before a run, with the file's position.
 void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
   bool grounded = axles > 0;
   for (const auto& c : spec.connectors) grounded = grounded || c.a == "ground" || c.b == "ground";
@@ -63,10 +63,9 @@ void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
   if (!spec.bodies.empty() && !grounded)
     diag.error({spec.file, 1, 1}, "car",
                "nothing carries the car: no wheelset on a rail (wheel_rail_contact) and no connector to \"ground\"");
-  if (spec.rail.generator.empty() && spec.rail.type != "flat" && axles != 4 && grounded)
+  if (spec.rail.generator.empty() && spec.rail.type != "flat" && axles == 0 && grounded)
     diag.error({spec.file, 1, 1}, "rail",
-               "rail type '" + spec.rail.type + "' needs 4 axles (two two-axle trucks), the car has " +
-                   std::to_string(axles));
+               "rail type '" + spec.rail.type + "' needs at least one axle (a wheel_rail_contact), the car has none");
 }
 
 /// A plugin track generator's profile made once for this car and run, so that
@@ -135,47 +134,34 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     return nullptr;
   };
 
-  // ---- Constraints: sideframe DOFs expressed through their wheelsets.
+  // ---- Constraints: each constraint component gives the rows of T that express
+  // its subject's DOFs through other bodies' (components/constraints/).
   std::vector<int> dependent_of(nq, -1);  // full DOF -> row in the dependent list
-  std::vector<std::map<int, double>> dep_rows;  // over full (independent) wheelset DOFs
+  std::vector<std::map<int, double>> dep_rows;  // over full (independent) DOFs
   for (const auto& c : spec.constraints) {
     const std::string subject = "constraint '" + c.name + "'";
     const BuiltBody* sf = find_body(c.sideframe, c.refs_pos, subject);
-    const BuiltBody* wf = c.wheelsets.size() == 2 ? find_body(c.wheelsets[0], c.refs_pos, subject) : nullptr;
-    const BuiltBody* wr = c.wheelsets.size() == 2 ? find_body(c.wheelsets[1], c.refs_pos, subject) : nullptr;
-    if (!sf || !wf || !wr) continue;
-    if (sf->model.size() != 2 || sf->model.vertical < 0 || sf->model.pitch < 0) {
-      diag.error(c.refs_pos, subject, "body '" + c.sideframe + "' is not a sideframe (vertical, pitch)");
+    std::vector<PlacedBody> on;
+    bool known = sf != nullptr;
+    for (const auto& w : c.wheelsets)
+      if (const BuiltBody* wb = find_body(w, c.refs_pos, subject))
+        on.push_back({&wb->model, wb->start});
+      else
+        known = false;
+    if (!known) continue;
+    const ConstraintRows tie = c.entry->build_constraint({&sf->model, sf->start}, on, nq);
+    if (!tie.error.empty()) {
+      diag.error(c.refs_pos, subject, "body '" + c.sideframe + "': " + tie.error);
       continue;
     }
-    // Pedestal points: over each axle, at the sideframe's y and z. The sideframe's
-    // two vertical rows there must equal the wheelsets' (listing V(26), V(34)).
-    Eigen::Matrix2d A;
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2, nq);
-    const BuiltBody* w[2] = {wf, wr};
-    for (int r = 0; r < 2; ++r) {
-      const Eigen::Vector3d p(w[r]->model.origin.x(), sf->model.origin.y(), sf->model.origin.z());
-      const PointKinematics ks = sf->model.point(p), kw = w[r]->model.point(p);
-      A.row(r).setZero();
-      for (size_t k = 0; k < ks.vertical.dof.size(); ++k) A(r, ks.vertical.dof[k]) += ks.vertical.coeff[k];
-      for (size_t k = 0; k < kw.vertical.dof.size(); ++k) B(r, w[r]->start + kw.vertical.dof[k]) += kw.vertical.coeff[k];
-    }
-    if (std::abs(A.determinant()) < 1e-9) {
-      diag.error(c.refs_pos, subject, "the wheelsets are at the same x: the sideframe pitch is undetermined");
-      continue;
-    }
-    const Eigen::MatrixXd Tsf = A.inverse() * B;  // 2 x nq
-    for (int r = 0; r < 2; ++r) {
+    for (int r = 0; r < static_cast<int>(tie.rows.size()); ++r) {
       const int full = sf->start + r;
       if (dependent_of[full] >= 0) {
         diag.error(c.pos, subject, "sideframe '" + c.sideframe + "' is constrained twice");
         continue;
       }
-      std::map<int, double> row;
-      for (int k = 0; k < nq; ++k)
-        if (Tsf(r, k) != 0.0) row[k] = Tsf(r, k);
       dependent_of[full] = static_cast<int>(dep_rows.size());
-      dep_rows.push_back(row);
+      dep_rows.push_back(tie.rows[r]);
       m.dep_full.push_back(full);
     }
   }

@@ -255,10 +255,13 @@ struct FileReader {
       body_ref("sideframe", c.sideframe, c.refs_pos);
       if (const auto* n = need("wheelsets")) {
         const auto* arr = n->as_array();
-        if (!arr || arr->size() != 2 || !arr->get(0)->is_string() || !arr->get(1)->is_string())
-          diag.error(at(*n), subject, "key 'wheelsets': expected [\"front\", \"rear\"] body names");
+        bool names = arr && (arr->size() == 2 || arr->size() == 3);
+        for (size_t i = 0; names && i < arr->size(); ++i) names = arr->get(i)->is_string();
+        if (!names)
+          diag.error(at(*n), subject,
+                     "key 'wheelsets': expected [\"front\", \"rear\"] or [\"front\", \"middle\", \"rear\"] body names");
         else
-          for (size_t i = 0; i < 2; ++i) c.wheelsets.push_back(arr->get(i)->as_string()->get() + suffix);
+          for (size_t i = 0; i < arr->size(); ++i) c.wheelsets.push_back(arr->get(i)->as_string()->get() + suffix);
       }
     }
 

@@ -1,6 +1,8 @@
 #include "core/rail/reference_tracks.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include "core/rail/profile_rail.hpp"
 #include "term_track.hpp"
@@ -27,14 +29,85 @@ class ReferenceTrack : public RailInput {
   term::RailInputs r_;
 };
 
+/// The listing's random track for any number of axles (issue 13): one RAIL
+/// shape filter per axle, all with the listing's seed, so that every axle sees
+/// the same sequence with its own transport lag. At the first call axle i runs
+///   n_i = max(1, INT(((x_i - x_rear) / VEL) / DT)),  DT = H / 2,
+/// times (the listing's NUM1..NUM3 and the rear axle's single RAILR2 call), then
+/// one DT step per update, as ProfileRail's listing pattern. Used for layouts
+/// other than the listing's four axles, which keep term::ListingRandomTrack.
+class AxleRandomTrack : public RailInput {
+ public:
+  AxleRandomTrack(const std::vector<double>& axle_x, double VEL, double H, term::RandomTrackOptions o)
+      : VEL_(VEL), DT_(H / 2.0), o_(o), filters_(axle_x.size()), seeds_(axle_x.size(), o.seed) {
+    for (double x : axle_x) first_calls_.push_back(std::max(1, static_cast<int>(((x - axle_x.back()) / VEL) / DT_)));
+  }
+  void update(double, bool first_call, double* z, double* zd) override {
+    for (size_t i = 0; i < filters_.size(); ++i) {
+      term::RailSample s;
+      for (int n = first_call ? first_calls_[i] : 1; n > 0; --n)
+        s = filters_[i].call(VEL_, o_.track_class, DT_, o_.semi_gauge, o_.sine_amplitude, o_.sine_wavelength, seeds_[i]);
+      z[2 * i] = s.YR, zd[2 * i] = s.YRD;
+      z[2 * i + 1] = s.YL, zd[2 * i + 1] = s.YLD;
+    }
+  }
+
+ private:
+  double VEL_, DT_;
+  term::RandomTrackOptions o_;
+  std::vector<term::RailShapeFilter> filters_;
+  std::vector<double> seeds_;
+  std::vector<int> first_calls_;
+};
+
+/// The Section 5.1 harmonic input for any number of axles: axle i at
+/// s = VEL t - (x_lead - x_i) on term::HarmonicTrack's profile (right rail
+/// staggered by PERIOD/4), the four-axle formula with each axle's own distance.
+class AxleHarmonicTrack : public RailInput {
+ public:
+  AxleHarmonicTrack(const std::vector<double>& axle_x, double VEL, term::HarmonicTrackOptions o)
+      : VEL_(VEL), track_(term::listing_parameters(), VEL, o), stagger_(o.stagger < 0 ? o.period / 4.0 : o.stagger) {
+    for (double x : axle_x) behind_.push_back(axle_x.front() - x);
+  }
+  void update(double t, bool, double* z, double* zd) override {
+    for (size_t i = 0; i < behind_.size(); ++i) {
+      const double s = VEL_ * t - behind_[i];
+      double dz;
+      track_.profile(s - stagger_, z[2 * i], dz);
+      zd[2 * i] = VEL_ * dz;
+      track_.profile(s, z[2 * i + 1], dz);
+      zd[2 * i + 1] = VEL_ * dz;
+    }
+  }
+
+ private:
+  double VEL_;
+  term::HarmonicTrack track_;
+  double stagger_;
+  std::vector<double> behind_;
+};
+
 }  // namespace
 
 std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m, double speed, double step) {
   if (rail.type == "flat") return std::make_unique<FlatRail>(m.rail_channels);
-  if (m.axle_x.size() != 4)
-    throw std::invalid_argument("rail type '" + rail.type + "' needs 4 axles (two two-axle trucks), the car has " +
-                                std::to_string(m.axle_x.size()));
-  // The listing's lags: LS = axle spacing in a truck, LCEN = truck centre spacing.
+  if (m.axle_x.empty())
+    throw std::invalid_argument("rail type '" + rail.type + "' needs at least one axle (a wheel_rail_contact), the car has none");
+  if (m.axle_x.size() != 4) {
+    // Any other number of axles: each samples the track at its own distance.
+    if (rail.type == "listing_random") {
+      term::RandomTrackOptions o;
+      o.track_class = rail.track_class;
+      o.seed = rail.seed;
+      return std::make_unique<AxleRandomTrack>(m.axle_x, speed, step, o);
+    }
+    term::HarmonicTrackOptions o;
+    o.amplitude = rail.amplitude;
+    o.period = rail.period;
+    return std::make_unique<AxleHarmonicTrack>(m.axle_x, speed, o);
+  }
+  // Four axles, the listing's layout: its four generators with its lags, LS =
+  // axle spacing in the lead truck, LCEN = truck centre spacing (bit for bit).
   term::Parameters p = term::listing_parameters();
   p.LS = m.axle_x[0] - m.axle_x[1];
   p.LCEN = m.axle_x[0] - m.axle_x[2];

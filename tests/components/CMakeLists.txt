@@ -8,6 +8,8 @@ add_executable(railcar_component_tests
   stucki_damper_test.cpp
   contact_test.cpp
   bodies_test.cpp
+  body_dofs_test.cpp
+  sideframe_tie_test.cpp
   registry_test.cpp
   components_doc_test.cpp)
 target_link_libraries(railcar_component_tests PRIVATE railcar_components GTest::gtest_main)

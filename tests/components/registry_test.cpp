@@ -24,7 +24,7 @@ TEST(Registry, EveryTypeIsRegisteredOnceWithWellFormedParameters) {
       }
     }
   }
-  EXPECT_EQ(types.size(), 14u);
+  EXPECT_EQ(types.size(), 16u);  // 6 bodies (3 carbodies, bolster, sideframe, wheelset), 9 connectors, 1 constraint
 }
 
 TEST(Registry, FindsByNameAndRejectsUnknown) {

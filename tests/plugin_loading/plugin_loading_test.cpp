@@ -320,5 +320,17 @@ TEST(PluginRun, ShippedGeneratorsRunTheListingCar) {
   }
 }
 
+TEST(PluginRun, ShippedAxleLayoutsRunFiveSecondsAndDescribe) {
+  // Issue 13's acceptance for the six-axle car and the rigid-carbody listing car
+  // (docs/layouts.md): 5 s on listing_random (their own rail) and on fra_psd, and describe.
+  for (const std::string car : {"six_axle_car.toml", "listing_car_rigid.toml"}) {
+    for (const std::string args : {"run --duration 5", "run --duration 5 --track fra_psd", "describe"}) {
+      const Command c = railcar(args + " " RAILCAR_ASSEMBLIES_DIR "/" + car);
+      EXPECT_TRUE(c.exited) << car << " " << args;
+      EXPECT_EQ(c.status, 0) << car << " " << args << ": " << c.err;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace railcar
