@@ -3,6 +3,7 @@
 add_executable(railcar_framework_tests
   loader_errors_test.cpp
   assembler_test.cpp
+  body_component_test.cpp
   listing_derivative_test.cpp
   listing_run_test.cpp
   listing_run_b_test.cpp
