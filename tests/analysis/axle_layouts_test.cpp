@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "core/analysis/modes.hpp"
 #include "core/analysis/rest_start.hpp"
@@ -18,6 +19,20 @@
 
 namespace railcar {
 namespace {
+
+/// A shipped file, loaded and assembled, with its spec (for the rail and the start).
+struct Shipped {
+  LoadResult loaded;
+  std::optional<Model> model;
+};
+Shipped shipped(const std::string& file) {
+  Shipped s{load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / file), std::nullopt};
+  EXPECT_TRUE(s.loaded.ok()) << s.loaded.diagnostics.text();
+  Diagnostics diag;
+  s.model = assemble(s.loaded.spec, diag);
+  EXPECT_TRUE(s.model) << diag.text();
+  return s;
+}
 
 /// Sum of the rest forces of the wheels named `prefix`...`suffix`; `wheels` counts them.
 double wheel_load(const EquilibriumResult& r, const std::string& prefix, const std::string& suffix, int& wheels) {
@@ -55,11 +70,10 @@ void expect_roll_mode_and_a_run(const Model& m, const AssemblySpec& spec) {
 }
 
 TEST(SixAxleCar, AxleLoadsAreOneThirdOfEachTruckPlusTheWheelset) {
-  LoadResult lr = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "six_axle_car.toml");
-  ASSERT_TRUE(lr.ok()) << lr.diagnostics.text();
-  Diagnostics diag;
-  const auto m = assemble(lr.spec, diag);
-  ASSERT_TRUE(m) << diag.text();
+  const Shipped car = shipped("six_axle_car.toml");
+  const auto& m = car.model;
+  const LoadResult& lr = car.loaded;
+  ASSERT_TRUE(m);
   // Carbody 6 + per truck bolster 3, two sideframes 2 x 2, three wheelsets 3 x 2;
   // the four sideframes (2 DOFs each) are tied.
   EXPECT_EQ(m->nq, 6 + 2 * (3 + 4 + 6));
@@ -91,11 +105,10 @@ TEST(SixAxleCar, AxleLoadsAreOneThirdOfEachTruckPlusTheWheelset) {
 }
 
 TEST(ListingCarRigid, RigidCarbodyRestsAtTheHandDeflection) {
-  LoadResult lr = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "listing_car_rigid.toml");
-  ASSERT_TRUE(lr.ok()) << lr.diagnostics.text();
-  Diagnostics diag;
-  const auto m = assemble(lr.spec, diag);
-  ASSERT_TRUE(m) << diag.text();
+  const Shipped car = shipped("listing_car_rigid.toml");
+  const auto& m = car.model;
+  const LoadResult& lr = car.loaded;
+  ASSERT_TRUE(m);
   EXPECT_EQ(m->nq, 26);  // the listing car's 28 without bending and torsion
   EXPECT_EQ(m->dof("carbody.bending"), -1);
   EXPECT_EQ(m->dof("carbody.torsion"), -1);

@@ -8,7 +8,6 @@ add_executable(railcar_component_tests
   stucki_damper_test.cpp
   contact_test.cpp
   bodies_test.cpp
-  body_dofs_test.cpp
   sideframe_tie_test.cpp
   registry_test.cpp
   components_doc_test.cpp)

@@ -1,10 +1,14 @@
 // Bodies: point kinematics coefficients, mass matrices and the carbody's modal
-// numbers against the listing's COEFF/STIFF/TWIST expressions.
+// numbers against the listing's COEFF/STIFF/TWIST expressions; declared DOFs
+// and mode shapes, the rigid and the two-bending carbodies.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "components/bodies/dof_shapes.hpp"
 #include "components/bodies/flexible_carbody.hpp"
+#include "components/bodies/flexible_carbody_2b.hpp"
+#include "components/bodies/rigid_carbody.hpp"
 #include "components/bodies/rigid_bodies.hpp"
 
 namespace railcar {
@@ -119,6 +123,89 @@ TEST(FlexibleCarbody, WeightOnBendingIsTheCouplingMassTimesG) {
   EXPECT_NEAR(exact, 0.47698, 5e-6);
   EXPECT_NEAR(b.gravity_mass(b.dof_index("bending")) / 92915.0, exact, 6e-4);  // 0.4765 vs 0.47698: the listing's rounding
   EXPECT_EQ(b.gravity_mass(b.dof_index("bending")), b.mass(b.dof_index("vertical"), b.dof_index("bending")));  // Q = -M e_z g: free fall keeps q'' = 0
+}
+
+// Bodies declare their freedoms (components/bodies/body_model.hpp): a body with
+// a new mode shape moves points exactly as it declares; the rigid carbody has
+// the flexible one's rigid DOFs and no modes; the second bending mode of
+// flexible_carbody_2b is the free-free beam mode it cites.
+ParameterValues carbody_values(const ComponentSchema& schema) {
+  ParameterValues v;
+  v.numbers = {{"mass", 92915.0},   {"pitch_inertia", 1684568.3072916667}, {"roll_inertia", 94850.72916666667},
+               {"length", 14.75},   {"mode_length", 11.89}, {"cg_height", 1.75},
+               {"bending_stiffness", 3e8}, {"torsional_stiffness", 2e8}};
+  fill_defaults(schema, v);
+  return v;
+}
+
+TEST(BodyDofs, ANewModeShapeMovesPointsAsDeclared) {
+  // A test-local body: vertical plus a made-up "warp" mode, u_z = dx^2 dy, u_y = dz^3.
+  BodyDof warp{"warp", "m", [](const Eigen::Vector3d& r) { return r.x() * r.x() * r.y(); },
+               [](const Eigen::Vector3d& r) { return r.z() * r.z() * r.z(); }};
+  const BodyModel b = make_body({dof_shapes::vertical(), warp}, {1.0, 0.0, 0.5});
+  EXPECT_EQ(b.size(), 2);
+  EXPECT_EQ(b.dof_index("warp"), 1);
+  EXPECT_EQ(b.dof_names[1], "warp");
+  const PointKinematics k = b.point({3.0, 0.5, 1.5});  // offset (2, 0.5, 1)
+  EXPECT_EQ(coeff(k.vertical, 0), 1.0);
+  EXPECT_EQ(coeff(k.vertical, 1), 2.0);  // 2^2 * 0.5
+  EXPECT_EQ(coeff(k.lateral, 1), 1.0);   // 1^3
+  EXPECT_EQ(k.lateral.dof.size(), 1u);   // vertical has no lateral shape
+  // Where the shape is exactly zero no term is emitted.
+  EXPECT_EQ(b.point({3.0, 0.0, 0.5}).vertical.dof.size(), 1u);
+  EXPECT_EQ(b.point({3.0, 0.0, 0.5}).lateral.dof.size(), 0u);
+}
+
+TEST(RigidCarbody, HasTheRigidDofsOfTheFlexibleOneAndNoModes) {
+  const BodyModel r = build_rigid_carbody(carbody_values(rigid_carbody_schema()), {0.0, 0.0, 0.72});
+  const BodyModel f = build_flexible_carbody(carbody_values(flexible_carbody_schema()), {0.0, 0.0, 0.72});
+  EXPECT_EQ(r.dof_names, (std::vector<std::string>{"vertical", "lateral", "pitch", "roll"}));
+  EXPECT_EQ(r.dof_index("bending"), -1);
+  EXPECT_EQ(r.dof_index("torsion"), -1);
+  EXPECT_EQ(r.mass, f.mass.topLeftCorner(4, 4));
+  EXPECT_EQ(r.lagged_mass.norm(), 0.0);
+  EXPECT_EQ(r.gravity_mass(0), 92915.0);
+  EXPECT_EQ(r.origin, f.origin);
+  // A centreplate point moves as the flexible body's rigid part does.
+  const PointKinematics kr = r.point({5.945, -0.178, 0.72}), kf = f.point({5.945, -0.178, 0.72});
+  for (int d = 0; d < 4; ++d) {
+    EXPECT_EQ(coeff(kr.vertical, d), coeff(kf.vertical, d)) << d;
+    EXPECT_EQ(coeff(kr.lateral, d), coeff(kf.lateral, d)) << d;
+  }
+}
+
+TEST(FlexibleCarbody2b, SecondBendingIsTheFreeFreeBeamMode) {
+  const BodyModel b = build_flexible_carbody_2b(carbody_values(flexible_carbody_2b_schema()), {0.0, 0.0, 0.72});
+  const BodyModel f = build_flexible_carbody(carbody_values(flexible_carbody_schema()), {0.0, 0.0, 0.72});
+  const int q2 = b.dof_index("bending_2");
+  ASSERT_EQ(q2, 6);
+  EXPECT_EQ(b.mass.topLeftCorner(6, 6), f.mass);  // the first six DOFs are the flexible carbody's
+  const double L = 14.75, a = L / 2.0, ba = carbody::kSecondBendingHalfWavenumber;
+  // b a solves tan(b a) = tanh(b a) (free ends: phi'' = phi''' = 0 for the odd mode).
+  EXPECT_NEAR(std::tan(ba), std::tanh(ba), 1e-14);
+  EXPECT_NEAR(carbody::second_bending_shape(a, L), 1.0, 1e-15);
+  EXPECT_NEAR(carbody::second_bending_shape(-a, L), -1.0, 1e-15);
+  // Modal mass M_C int phi^2 dx / L_car = M_C / 4 and no coupling to bounce or pitch
+  // (int phi dx = int x phi dx = 0): Simpson's rule, 2000 panels (error ~1e-13).
+  double i2 = 0.0, i1 = 0.0, ix = 0.0;
+  const int n = 2000;
+  for (int k = 0; k <= n; ++k) {
+    const double x = -a + L * k / n, w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+    const double p = carbody::second_bending_shape(x, L);
+    i2 += w * p * p, i1 += w * p, ix += w * x * p;
+  }
+  const double h = L / n / 3.0;
+  EXPECT_NEAR(i2 * h / L, 0.25, 1e-10);
+  EXPECT_NEAR(i1 * h, 0.0, 1e-10);
+  EXPECT_NEAR(ix * h, 0.0, 1e-10);
+  EXPECT_EQ(b.mass(q2, q2), 92915.0 / 4.0);
+  for (int d = 0; d < 6; ++d) EXPECT_EQ(b.mass(q2, d), 0.0) << d;
+  // Modal stiffness EI (b L)^4 / (4 L^3) = 3e8 * 7.8532046^4 / (4 * 14.75^3).
+  EXPECT_NEAR(b.stiffness(q2), 3e8 * std::pow(7.85320462409584, 4) / (4.0 * std::pow(14.75, 3)), 1e-6);
+  // A centreplate point (x = 5.945) sees phi2(5.945); the centre is a node.
+  const PointKinematics k = b.point({5.945, 0.0, 0.72});
+  EXPECT_EQ(coeff(k.vertical, q2), carbody::second_bending_shape(5.945, L));
+  EXPECT_EQ(b.point({0.0, 0.0, 0.72}).vertical.dof.size(), 2u);  // vertical and bending only
 }
 
 }  // namespace
