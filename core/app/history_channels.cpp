@@ -29,7 +29,9 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
   const std::vector<std::string> names = state_names(m);
   for (size_t i = 0; i < names.size(); ++i) {
     const bool rate = static_cast<int>(i) >= m.nq;
-    const std::string u = dof_unit(m.dof_names[i % static_cast<size_t>(m.nq)]);
+    const size_t k = i % static_cast<size_t>(m.nq);
+    // The unit its body declares; a Model made without the assembler has none.
+    const std::string u = k < m.dof_units.size() ? m.dof_units[k] : dof_unit(m.dof_names[k]);
     out.push_back({names[i], rate ? u + "/s" : u, HistoryChannel::Source::state, 0, static_cast<int>(i)});
   }
   for (int c = 0; c < m.rail_channels; ++c)

@@ -102,7 +102,10 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     m.body_names.push_back(b.name);
     m.body_dof_start.push_back(m.nq);
     m.body_dof_count.push_back(bb.model.size());
-    for (const auto& d : bb.model.dof_names) m.dof_names.push_back(b.name + "." + d);
+    for (const auto& d : bb.model.dofs) {
+      m.dof_names.push_back(b.name + "." + d.name);
+      m.dof_units.push_back(d.unit);
+    }
     m.nq += bb.model.size();
     bodies.push_back(std::move(bb));
   }

@@ -116,6 +116,7 @@ struct Model {
   Numerics numerics = Numerics::exact;
   int nq = 0;  // full DOFs
   std::vector<std::string> dof_names;
+  std::vector<std::string> dof_units;  // per full DOF, as its body declares it ("m", "rad")
   std::vector<std::string> body_names;
   std::vector<int> body_dof_start, body_dof_count;
 
