@@ -138,5 +138,40 @@ TEST(ListingCarRigid, RigidCarbodyRestsAtTheHandDeflection) {
   expect_roll_mode_and_a_run(*m, lr.spec);
 }
 
+TEST(FlexibleCarbody2b, SecondBendingModeOfTheListingCarAgainstTwoDofHand) {
+  // The listing car with flexible_carbody_2b: its first six DOFs as before and
+  // bending_2 (odd free-free beam mode, 1 at the car ends, phi2(5.945) = 0.24992
+  // at the truck centres). The odd modes, pitch and bending_2, couple through the
+  // trucks (locked: k_t = 1/(1/(2 K_CENV) + 1/(2 (K_SUSV + K_SUSFV)) + 1/(4 K_RAIL))
+  // = 3.5566e7 N/m at x = +-5.945):
+  //   K = 2 k_t [[x^2, x phi2], [x phi2, phi2^2]] + diag(0, EI (7.8532)^4 / (4 L^3)),
+  //   M = diag(I_Cp, M_C / 4)  ->  5.921 Hz (pitch) and 10.224 Hz (bending_2).
+  // Left out: the truck bodies' inertia, which lowers the pitch by ~2 % (the
+  // flexible car's pitch is 6.032 Hz against 6.15 by the same hand formula) and
+  // the bending_2 by less. Tolerances 3 % (pitch) and 1 % (bending_2).
+  const Model m = test::inline_model("car2b", "extends = \"" RAILCAR_ASSEMBLIES_DIR "/listing_car.toml\"\n"
+                                              "[[body]]\nname = \"carbody\"\ntype = \"flexible_carbody_2b\"\n"
+                                              "position = [0.0, 0.0, 0.72]\ncg_height = 1.75\nmass = \"$MC\"\n"
+                                              "pitch_inertia = \"$ICP\"\nroll_inertia = \"$ICR\"\nlength = \"$LCAR\"\n"
+                                              "mode_length = \"$LCEN\"\nbending_stiffness = 3.0e8\n"
+                                              "torsional_stiffness = 2.0e8\ntorsion_damping = \"$CTORS\"\n"
+                                              "torsion_load_factor = 2.0\n");
+  ASSERT_EQ(m.nq, 29);
+  ModalOptions o;
+  o.damping = false;
+  o.friction = FrictionLinearisation::locked;
+  const ModalResult r = modal_analysis(m, o);
+  ASSERT_TRUE(r.equilibrium.found) << r.equilibrium.status;
+  const Mode *pitch = nullptr, *bending_2 = nullptr;
+  for (const auto& mode : r.modes) {
+    if (!pitch && mode.name == "carbody pitch") pitch = &mode;
+    if (!bending_2 && mode.name == "carbody bending_2") bending_2 = &mode;
+  }
+  ASSERT_NE(pitch, nullptr) << modes_report(r);
+  ASSERT_NE(bending_2, nullptr) << modes_report(r);
+  EXPECT_NEAR(pitch->frequency, 5.921, 0.03 * 5.921);
+  EXPECT_NEAR(bending_2->frequency, 10.224, 0.01 * 10.224);
+}
+
 }  // namespace
 }  // namespace railcar
