@@ -8,6 +8,7 @@ add_executable(railcar_component_tests
   stucki_damper_test.cpp
   contact_test.cpp
   bodies_test.cpp
+  sideframe_tie_test.cpp
   registry_test.cpp
   components_doc_test.cpp
   number_format_test.cpp)
