@@ -22,7 +22,7 @@ target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlp
 target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
 # The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
-add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp)
+add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
 target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
 
 # Static equilibrium, linearisation and modes, and their commands (docs/model.md).
@@ -49,9 +49,25 @@ add_executable(railcar
   app/analysis_commands.cpp
   app/case_options.cpp
   app/case_run.cpp
+  app/run_record.cpp
   app/history_channels.cpp
   app/staged_output.cpp
   app/progress.cpp
   app/stop_signals.cpp)
 target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+# summary.json's "reproduce" record (app/run_record.cpp): the version and the git
+# revision at configure time (a commit after configuring is not seen until the
+# next configure; "unknown" outside a git checkout). On that one file only, so
+# that a new revision recompiles nothing else.
+find_package(Git QUIET)
+set(RAILCAR_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _railcar_rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _railcar_rev_rc)
+  if(_railcar_rev_rc EQUAL 0)
+    set(RAILCAR_GIT_REVISION "${_railcar_rev}")
+  endif()
+endif()
+set_source_files_properties(app/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "RAILCAR_GIT_REVISION=\"${RAILCAR_GIT_REVISION}\";RAILCAR_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "components/bodies/body_role.hpp"
 #include "components/schema/physical_bounds.hpp"
 
 namespace railcar {
@@ -42,7 +43,7 @@ const ComponentSchema& flexible_carbody_schema() {
       },
       ConnectorAxes::vertical_or_lateral,
       // Corrected physics, off by default (the listing has neither): docs/model.md.
-      {{"gravity_stiffness", {"false", "true"}}, {"weight_on_bending", {"false", "true"}}}};
+      {{"gravity_stiffness", {"false", "true"}}, {"weight_on_bending", {"false", "true"}}, role_choice("carbody")}};
   return s;
 }
 

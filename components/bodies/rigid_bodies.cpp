@@ -1,5 +1,6 @@
 #include "components/bodies/rigid_bodies.hpp"
 
+#include "components/bodies/body_role.hpp"
 #include "components/schema/physical_bounds.hpp"
 
 namespace railcar {
@@ -26,7 +27,9 @@ const ComponentSchema& bolster_schema() {
                                  ComponentKind::body,
                                  "Truck bolster: vertical, lateral, roll (eqs. 3.7.7-3.7.12).",
                                  {required("mass", "kg", kMinPositive, kMaxMass, "bolster mass M_B (listing MB)"),
-                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_B (listing IB)")}};
+                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_B (listing IB)")},
+                                 ConnectorAxes::vertical_or_lateral,
+                                 {role_choice("bolster")}};
   return s;
 }
 BodyModel build_bolster(const ParameterValues& v, const Eigen::Vector3d& position) {
@@ -40,7 +43,9 @@ const ComponentSchema& sideframe_schema() {
       "Truck sideframe: vertical, pitch. In the listing it is tied to its wheelsets (constraint "
       "sideframe_on_wheelsets); with pedestal springs it moves on its own.",
       {required("mass", "kg", kMinPositive, kMaxMass, "sideframe mass M_S (listing MS)"),
-       required("pitch_inertia", "kg m^2", kMinPositive, kMaxInertia, "pitch inertia I_S (listing IS)")}};
+       required("pitch_inertia", "kg m^2", kMinPositive, kMaxInertia, "pitch inertia I_S (listing IS)")},
+      ConnectorAxes::vertical_or_lateral,
+      {role_choice("sideframe")}};
   return s;
 }
 BodyModel build_sideframe(const ParameterValues& v, const Eigen::Vector3d& position) {
@@ -52,7 +57,9 @@ const ComponentSchema& wheelset_schema() {
                                  ComponentKind::body,
                                  "Wheelset: vertical, roll (eqs. 3.7.21-3.7.28).",
                                  {required("mass", "kg", kMinPositive, kMaxMass, "wheelset mass M_W (listing MW)"),
-                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_W (listing IW)")}};
+                                  required("roll_inertia", "kg m^2", kMinPositive, kMaxInertia, "roll inertia I_W (listing IW)")},
+                                 ConnectorAxes::vertical_or_lateral,
+                                 {role_choice("wheelset")}};
   return s;
 }
 BodyModel build_wheelset(const ParameterValues& v, const Eigen::Vector3d& position) {

@@ -72,7 +72,13 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->multi_option_policy(last);
   cmd.add_flag("--allow-unstable-step", o.unstable_step,
                "run with a --dt above the RK4 stability estimate of the stiffest element (to study the failure)");
-  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (a start-up transient; default 0)")
+  cmd.add_option("--ramp-in", o.ramp_in,
+                 "fade the track in over this distance travelled [m] (0: none; default 10 for a start at rest, "
+                 "0 from the file's initial state; docs/track-inputs.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("M")
+      ->multi_option_policy(last);
+  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (the start-up transient; default 0.5)")
       ->check(CLI::NonNegativeNumber)
       ->type_name("S")
       ->multi_option_policy(last);
@@ -115,9 +121,9 @@ LoadedCase load_case(const CaseOptions& o) {
   return c;
 }
 
-std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m) {
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in) {
   try {
-    return make_rail_input(spec, m);
+    return make_rail_input(spec, m, ramp_in);
   } catch (const std::exception& e) {
     throw BadInput(std::string(e.what()) + "\n");
   }

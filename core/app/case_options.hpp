@@ -22,9 +22,19 @@ struct CaseOptions {
   std::string kernel = "compiled";
   LoadOptions load;                           // --track, --track-param, --set
   AarCase aar = AarCase::none;                // --aar: the regime the verdict is for
-  double settle_time_s = 0.0;                 // --settle-time: metrics skip t <= this
+  std::optional<double> settle_time_s;        // --settle-time: metrics skip t <= this; absent: kDefaultSettleTime_s
   bool unstable_step = false;                 // --allow-unstable-step: skip the stable-step check
+  std::optional<double> ramp_in;              // --ramp-in: the track ramp-in [m] (ramp_in_distance)
 };
+
+/// The metrics' settling time when --settle-time is not given [s]: past the
+/// listing start's wheel lift (the file's Y0 is not at rest: ~16 ms,
+/// docs/metrics.md) and a tenth of the thesis' 5 s runs, so that the headline
+/// figures are the ride's, not the start's. Stated in the printed summary.
+constexpr double kDefaultSettleTime_s = 0.5;
+
+/// The settling time in force: --settle-time, else kDefaultSettleTime_s.
+inline double settle_time(const CaseOptions& o) { return o.settle_time_s.value_or(kDefaultSettleTime_s); }
 
 /// A CLI11 check: a finite number > 0 (CLI::PositiveNumber lets NaN through).
 const CLI::Validator& positive_number();
@@ -47,7 +57,7 @@ LoadedCase load_case(const CaseOptions& o);
 
 /// The rail input of `spec` on `m`; throws BadInput (messages start with the
 /// generator key's file:line:col).
-std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m);
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in);
 
 /// "listing_random", "harmonic", "flat" or "generator NAME".
 std::string rail_name(const AssemblySpec& spec);

@@ -25,8 +25,18 @@ std::string number_text(double v) {
   return buf;
 }
 
-MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_time_s) {
+std::vector<std::string> carbody_names(const AssemblySpec& spec) {
+  std::vector<std::string> names;
+  for (const ComponentSpec& b : spec.bodies) {
+    const auto role = b.values.words.find("role");
+    if (role != b.values.words.end() && role->second == "carbody") names.push_back(b.name);
+  }
+  return names;
+}
+
+MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s) {
   MetricsOptions o;
+  o.carbodies = carbody_names(spec);
   o.aar_case = aar;
   o.settle_time_s = settle_time_s;
   // The equilibrium solver evaluates on its own generic-kernel copy (force_evaluation.hpp).
@@ -38,9 +48,10 @@ CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, co
   CaseRun c;
   c.output.status = status;
   c.output.reason = reason;
-  c.results = case_results(m, c.output);
   c.metrics = RunMetrics(m, o).summary();  // nothing recorded: NaN
+  c.results = case_results(m, c.output, c.metrics);
   c.aar = aar_verdict(c.metrics, o);
+  c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, o);
   return c;
 }
 
@@ -99,9 +110,10 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
     io.progress->finish();
   }
   if (io.history) io.history->flush();
-  c.results = case_results(m, c.output);
   c.metrics = metrics.summary();
+  c.results = case_results(m, c.output, c.metrics);
   c.aar = aar_verdict(c.metrics, *io.metrics);
+  c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, *io.metrics);
   return c;
 }
 
@@ -113,28 +125,31 @@ Scalars case_columns(const CaseRun& c) {
   return v;
 }
 
-Scalars case_results(const Model& m, const RunOutput& out) {
+Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics) {
   const bool have = !out.ymax.empty();
+  const std::string carbody = metrics.carbodies.empty() ? std::string() : metrics.carbodies.front().name;
   auto extreme = [&](const char* dof, bool time) {
-    const int k = m.dof(dof);
+    const int k = carbody.empty() ? -1 : m.dof(carbody + "." + dof);
     if (!have || k < 0) return kNaN;
     return time ? out.tmax[static_cast<size_t>(k)] : out.ymax[static_cast<size_t>(k)];
   };
-  double fmax = kNaN, fmin = kNaN;
-  for (size_t w = 0; w < out.wheel_force_max.size(); ++w) {
+  // Each wheel over its own static load (the metrics': from the equilibrium).
+  double fmax = kNaN, fmin = kNaN, rmax = kNaN, rmin = kNaN;
+  for (size_t w = 0; w < out.wheel_force_max.size() && w < metrics.wheels.size(); ++w) {
+    const double load = metrics.wheels[w].static_load_N;
     fmax = w == 0 ? out.wheel_force_max[w] : std::fmax(fmax, out.wheel_force_max[w]);
     fmin = w == 0 ? out.wheel_force_min[w] : std::fmin(fmin, out.wheel_force_min[w]);
+    rmax = w == 0 ? out.wheel_force_max[w] / load : std::fmax(rmax, out.wheel_force_max[w] / load);
+    rmin = w == 0 ? out.wheel_force_min[w] / load : std::fmin(rmin, out.wheel_force_min[w] / load);
   }
-  const size_t wheels = m.batch(ConnectorType::wheel_rail_contact).names.size();
-  const double static_load = wheels ? total_weight(m) / static_cast<double>(wheels) : kNaN;
-  return {{"carbody_roll_max_rad", extreme("carbody.roll", false)},
-          {"carbody_roll_time_s", extreme("carbody.roll", true)},
-          {"carbody_bounce_max_m", extreme("carbody.vertical", false)},
-          {"carbody_bounce_time_s", extreme("carbody.vertical", true)},
+  return {{"carbody_roll_max_rad", extreme("roll", false)},
+          {"carbody_roll_time_s", extreme("roll", true)},
+          {"carbody_bounce_max_m", extreme("vertical", false)},
+          {"carbody_bounce_time_s", extreme("vertical", true)},
           {"wheel_force_max_N", fmax},
-          {"wheel_force_max_over_static", fmax / static_load},
+          {"wheel_force_max_over_static", rmax},
           {"wheel_force_min_N", fmin},
-          {"wheel_force_min_over_static", fmin / static_load}};
+          {"wheel_force_min_over_static", rmin}};
 }
 
 std::string ymax_csv(const Model& m, const RunOutput& out) {
@@ -147,11 +162,14 @@ std::string ymax_csv(const Model& m, const RunOutput& out) {
   return s.str();
 }
 
-std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c) {
+std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c,
+                         const std::string& reproduce) {
   const RunOutput& o = c.output;
   std::ostringstream j;
   j << "{\n"
-    << "  \"file\": " << json_string(spec.file) << ",\n"
+    << "  \"file\": " << json_string(spec.file) << ",\n";
+  if (!reproduce.empty()) j << "  \"reproduce\": " << reproduce << ",\n";
+  j
     << "  \"conditions\": {\"speed\": " << json_number(spec.solver.speed) << ", \"dt\": " << json_number(spec.solver.step)
     << ", \"duration\": " << json_number(spec.solver.duration) << ", \"numerics\": " << json_string(spec.solver.numerics)
     << ", \"track\": " << json_string(rail_name(spec)) << ", \"kernel\": " << json_string(kernel) << "},\n"
@@ -174,9 +192,14 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
     << ", \"roll_limit_deg\": " << json_number(c.aar.roll_limit_deg)
     << ", \"min_wheel_ratio\": " << json_number(c.aar.min_wheel_ratio)
     << ", \"min_wheel_limit\": " << json_number(c.aar.min_wheel_limit) << ", \"text\": " << json_string(c.aar.text)
-    << "}\n}\n";
+    << "},\n  \"aar_carbodies\": [";
+  for (size_t i = 0; i < c.aar_carbodies.size(); ++i) {
+    const AarVerdict& v = c.aar_carbodies[i];
+    k << (i ? ", " : "") << "{\"body\": " << json_string(v.body) << ", \"pass\": " << (v.pass ? "true" : "false")
+      << ", \"roll_p2p_deg\": " << json_number(v.roll_p2p_deg) << ", \"text\": " << json_string(v.text) << "}";
+  }
+  k << "]\n}\n";
   return k.str();
-  return j.str();
 }
 
 }  // namespace railcar

@@ -26,7 +26,8 @@ struct CaseRun {
   RunOutput output;     // ymax/tmax empty if the run threw
   Scalars results;      // case_results()
   MetricsSummary metrics;  // core/run/run_metrics.hpp, of the steps done
-  AarVerdict aar{};
+  AarVerdict aar{};                     // the car: the largest carbody roll
+  std::vector<AarVerdict> aar_carbodies;  // one per carbody (aar_verdicts_per_carbody)
 };
 
 struct CaseIo {
@@ -38,11 +39,15 @@ struct CaseIo {
   const MetricsOptions* metrics = nullptr;  // required: case_metrics_options()
 };
 
-/// The metrics' options of a case: the static wheel loads and rest position
-/// from the static-equilibrium solver (core/analysis/static_reference.hpp; its
-/// fallback when there is no rest), the AAR regime and the settling time.
-/// Deterministic, so a sweep computes it once for all its cases.
-MetricsOptions case_metrics_options(const Model& m, AarCase aar, double settle_time_s);
+/// The bodies with role "carbody" (components/bodies/body_role.hpp), in file order.
+std::vector<std::string> carbody_names(const AssemblySpec& spec);
+
+/// The metrics' options of a case: the carbodies of `spec`, the static wheel
+/// loads and rest position from the static-equilibrium solver
+/// (core/analysis/static_reference.hpp; its fallback when there is no rest),
+/// the AAR regime and the settling time. Deterministic, so a sweep computes it
+/// once for all its cases.
+MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s);
 
 /// A case that did not run (its rail could not be made, or a sweep stopped
 /// before it): its status and reason, NaN results and metrics.
@@ -50,10 +55,11 @@ CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, co
 
 CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io);
 
-/// The summary scalars of docs/cli.md ("results"): carbody roll and bounce
-/// extremes with their times, wheel/rail force extremes absolute and over the
-/// static wheel load (total weight / wheels). NaN where the run gave none.
-Scalars case_results(const Model& m, const RunOutput& out);
+/// The summary scalars of docs/cli.md ("results"): the first carbody's roll and
+/// bounce extremes with their times (the listing's YMAX, signed, from the
+/// initial state), wheel/rail force extremes absolute and over that wheel's
+/// own static load (metrics.wheels: from the equilibrium). NaN where the run gave none.
+Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics);
 
 /// %.17g: every double written round-trips exactly (bit-for-bit comparisons).
 std::string number_text(double v);
@@ -65,7 +71,9 @@ std::string ymax_csv(const Model& m, const RunOutput& out);
 /// the results, the flat metrics (core/run/run_metrics.hpp) and aar_pass (1 or 0).
 Scalars case_columns(const CaseRun& c);
 
-/// summary.json of one case (docs/cli.md).
-std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c);
+/// summary.json of one case (docs/cli.md); `reproduce` (core/app/run_record.hpp),
+/// if not empty, is written as its "reproduce" object.
+std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c,
+                         const std::string& reproduce = "");
 
 }  // namespace railcar

@@ -9,6 +9,7 @@
 #include "core/app/case_run.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/app/run_record.hpp"
 #include "core/app/staged_output.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -25,9 +26,16 @@ struct RunOptions {
   bool quiet = false;
 };
 
-/// The short human summary (kept from before the CLI11 parser): run conditions,
-/// carbody roll and bounce, the peak wheel/rail force over its static value, wall time.
-void print_summary(const std::string& file, const AssemblySpec& spec, const Model& m, const RunOutput& res) {
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+/// The short human summary (docs/cli.md): run conditions; the metrics over
+/// t > settle time (each carbody's roll, bounce about rest and pitch; the wheel
+/// loads over each wheel's own static load), the listing's signed YMAX of the
+/// first carbody over every step, wall time. Every figure with its unit.
+void print_summary(const std::string& file, const AssemblySpec& spec, const Model& m, const CaseRun& c,
+                   const CaseOptions& co) {
+  const RunOutput& res = c.output;
+  const MetricsSummary& s = c.metrics;
   std::printf("railcar: %s, %d DOFs, %s numerics, rail %s\n", file.c_str(), m.nq, spec.solver.numerics.c_str(),
               rail_name(spec).c_str());
   std::printf("  speed %g m/s, step %g s, duration %g s (%ld steps)\n", spec.solver.speed, spec.solver.step,
@@ -35,22 +43,43 @@ void print_summary(const std::string& file, const AssemblySpec& spec, const Mode
   if (res.status != RunStatus::completed) std::printf("  status                  %s: %s\n", to_string(res.status), res.reason.c_str());
   // A failed run's extremes are those of a blown-up state: its reason says enough.
   if (res.ymax.empty() || res.status == RunStatus::failed) return;
-  const int roll = m.dof("carbody.roll"), bounce = m.dof("carbody.vertical");
-  if (roll >= 0)
-    std::printf("  max carbody roll        %+.5f rad (%+.3f deg) at t = %.4f s\n", res.ymax[roll],
-                res.ymax[roll] * 180.0 / 3.14159265358979323846, res.tmax[roll]);
-  if (bounce >= 0)
-    std::printf("  max carbody bounce      %+.5f m from the initial state at t = %.4f s\n", res.ymax[bounce],
-                res.tmax[bounce]);
-  const auto& names = m.batch(ConnectorType::wheel_rail_contact).names;
-  if (!names.empty() && res.steps > 0) {
-    const double static_load = total_weight(m) / static_cast<double>(names.size());
-    size_t k = 0;
-    for (size_t i = 1; i < names.size(); ++i)
-      if (res.wheel_force_max[i] > res.wheel_force_max[k]) k = i;
-    std::printf("  peak wheel/rail force   %.3f x static (%.1f kN at %s; static %.1f kN = total weight / %zu)\n",
-                res.wheel_force_max[k] / static_load, res.wheel_force_max[k] / 1e3, names[k].c_str(),
-                static_load / 1e3, names.size());
+  std::printf("  metrics over t > %g s (--settle-time%s), %ld steps; static loads: %s\n", s.settle_time_s,
+              co.settle_time_s ? "" : ", the default", s.steps, s.static_load_source.c_str());
+  if (s.steps == 0) std::printf("  no step after the settling time: no metrics (a shorter --settle-time gives them)\n");
+  if (s.carbodies.empty()) std::printf("  no body with role \"carbody\": no roll, bounce or pitch figures\n");
+  for (const CarbodyMetrics& b : s.carbodies) {
+    std::printf("  carbody %s\n", b.name.c_str());
+    std::printf("    roll                  |max| %.3f deg at t = %.4f s, peak-to-peak %.3f deg (max %+.3f, min %+.3f deg)\n",
+                b.roll_abs_max_rad * kDeg, b.roll_abs_max_time_s, b.roll_p2p_rad * kDeg, b.roll_max_rad * kDeg,
+                b.roll_min_rad * kDeg);
+    std::printf("    bounce about rest     |max| %.2f mm at t = %.4f s, peak-to-peak %.2f mm (max %+.2f, min %+.2f mm)\n",
+                b.bounce_abs_max_m * 1e3, b.bounce_abs_max_time_s, b.bounce_p2p_m * 1e3, b.bounce_max_m * 1e3,
+                b.bounce_min_m * 1e3);
+    std::printf("    pitch                 |max| %.4f deg, peak-to-peak %.4f deg\n", b.pitch_abs_max_rad * kDeg,
+                b.pitch_p2p_rad * kDeg);
+  }
+  if (!s.wheels.empty() && s.steps > 0) {
+    const WheelMetrics* lo = &s.wheels.front();
+    const WheelMetrics* hi = &s.wheels.front();
+    for (const WheelMetrics& w : s.wheels) {
+      if (w.ratio_min < lo->ratio_min) lo = &w;
+      if (w.ratio_max > hi->ratio_max) hi = &w;
+    }
+    std::printf("  wheel unloading         min F/F_static %.3f (-) at %s, t = %.4f s (its static load %.1f kN); "
+                "wheel lift %.4f s\n",
+                lo->ratio_min, lo->name.c_str(), lo->force_min_time_s, lo->static_load_N / 1e3, s.wheel_lift_time_s);
+    std::printf("  peak wheel/rail force   %.3f x static (%.1f kN at %s; its static load %.1f kN)\n", hi->ratio_max,
+                hi->force_max_N / 1e3, hi->name.c_str(), hi->static_load_N / 1e3);
+  }
+  if (!s.carbodies.empty()) {  // the listing's YMAX (signed, from the initial state, every step)
+    const std::string& name = s.carbodies.front().name;
+    const int roll = m.dof(name + ".roll"), bounce = m.dof(name + ".vertical");
+    if (roll >= 0)
+      std::printf("  max carbody roll        %+.5f rad (%+.3f deg) at t = %.4f s (YMAX of %s.roll: signed, every step)\n",
+                  res.ymax[roll], res.ymax[roll] * kDeg, res.tmax[roll], name.c_str());
+    if (bounce >= 0)
+      std::printf("  max carbody bounce      %+.5f m from the initial state at t = %.4f s (YMAX of %s.vertical)\n",
+                  res.ymax[bounce], res.tmax[bounce], name.c_str());
   }
   std::printf("  wall time               %.3f s\n", res.wall_seconds);
 }
@@ -60,7 +89,7 @@ int run_main(const RunOptions& o) {
   LoadedCase lc = load_case(o.c);
   const Model& m = *lc.model;
   const std::vector<HistoryChannel> channels = select_history_channels(m, o.channels);
-  std::unique_ptr<RailInput> rail = make_case_rail(lc.spec, m);
+  std::unique_ptr<RailInput> rail = make_case_rail(lc.spec, m, o.c.ramp_in);
   std::unique_ptr<StagedOutput> out;
   std::ofstream history;
   if (!o.out.empty()) {
@@ -68,7 +97,7 @@ int run_main(const RunOptions& o) {
     history.open(out->path("history.csv"), std::ios::binary | std::ios::trunc);
     if (!history) throw BadInput("cannot write " + out->path("history.csv").string());
   }
-  const MetricsOptions metrics = case_metrics_options(m, o.c.aar, o.c.settle_time_s);
+  const MetricsOptions metrics = case_metrics_options(lc.spec, m, o.c.aar, settle_time(o.c));
   Progress progress("run", o.quiet);
   CaseIo io;
   io.metrics = &metrics;
@@ -82,11 +111,16 @@ int run_main(const RunOptions& o) {
     history.close();
     if (!history) throw std::runtime_error("cannot write " + out->path("history.csv").string());
     out->write("ymax.csv", ymax_csv(m, c.output));
-    out->write("summary.json", summary_json(lc.spec, lc.kernel, c));
+    out->write("summary.json", summary_json(lc.spec, lc.kernel, c, reproduce_json(o.c, lc.spec, lc.kernel)));
     out->commit();
   }
-  print_summary(o.c.file, lc.spec, m, c.output);
-  if (c.aar.applies) std::printf("  %s\n", c.aar.text.c_str());
+  print_summary(o.c.file, lc.spec, m, c, o.c);
+  // Always: without --aar the line says the verdict does not apply, with the figures it would judge.
+  if (c.output.status != RunStatus::failed) {
+    std::printf("  %s\n", c.aar.text.c_str());
+    if (c.aar_carbodies.size() > 1)
+      for (const AarVerdict& v : c.aar_carbodies) std::printf("    %s\n", v.text.c_str());
+  }
   if (out) {
     const std::string d = out->dir().string();
     std::printf("  wrote %s/ymax.csv, %s/history.csv and %s/summary.json\n", d.c_str(), d.c_str(), d.c_str());

@@ -18,6 +18,7 @@
 #include "core/app/case_run.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/app/run_record.hpp"
 #include "core/app/staged_output.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -88,12 +89,12 @@ int sweep_main(const SweepOptions& o) {
   {  // Bad rail input fails the whole sweep as bad input, before any case runs.
     AssemblySpec first = lc.spec;
     first.solver.speed = speeds.front();
-    make_case_rail(first, base);
+    make_case_rail(first, base, o.c.ramp_in);
   }
   std::unique_ptr<StagedOutput> out;
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out);
   const std::vector<HistoryChannel> channels = default_history_channels(base);
-  const MetricsOptions metrics = case_metrics_options(base, o.c.aar, o.c.settle_time_s);
+  const MetricsOptions metrics = case_metrics_options(lc.spec, base, o.c.aar, settle_time(o.c));
 
   std::vector<CaseSlot> slots(speeds.size());
   for (size_t i = 0; i < speeds.size(); ++i) slots[i].speed = speeds[i];
@@ -113,7 +114,7 @@ int sweep_main(const SweepOptions& o) {
     std::unique_ptr<RailInput> rail;
     try {
       std::lock_guard<std::mutex> lock(mutex);
-      rail = make_rail_input(spec, m);
+      rail = make_rail_input(spec, m, o.c.ramp_in);
       if (out && o.case_outputs) {
         fs::create_directories(out->path(folder));
         history.open(out->path(std::string(folder) + "/history.csv"), std::ios::binary | std::ios::trunc);
@@ -132,7 +133,7 @@ int sweep_main(const SweepOptions& o) {
     std::lock_guard<std::mutex> lock(mutex);
     if (out && o.case_outputs && rail) {
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, slot.run.output));
-      out->write(std::string(folder) + "/summary.json", summary_json(spec, lc.kernel, slot.run));
+      out->write(std::string(folder) + "/summary.json", summary_json(spec, lc.kernel, slot.run, reproduce_json(o.c, spec, lc.kernel)));
     }
   };
   auto worker = [&] {
@@ -172,7 +173,8 @@ int sweep_main(const SweepOptions& o) {
   if (out) {
     out->write("sweep.csv", csv.str());
     std::ostringstream j;
-    j << "{\n  \"file\": " << json_string(lc.spec.file) << ",\n  \"cases\": " << slots.size() << ",\n  \"jobs\": " << jobs
+    j << "{\n  \"file\": " << json_string(lc.spec.file) << ",\n  \"reproduce\": " << reproduce_json(o.c, lc.spec, lc.kernel)
+      << ",\n  \"speeds\": " << json_string(o.speeds) << ",\n  \"cases\": " << slots.size() << ",\n  \"jobs\": " << jobs
       << ",\n  \"completed\": " << slots.size() - static_cast<size_t>(failed + interrupted) << ",\n  \"failed\": " << failed
       << ",\n  \"interrupted\": " << interrupted << ",\n  \"status\": \""
       << (stopped ? "interrupted" : failed ? "failed" : "completed") << "\"\n}\n";

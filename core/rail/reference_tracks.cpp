@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/rail/ramp_in_rail.hpp"
 #include "core/rail/profile_rail.hpp"
 #include "term_track.hpp"
 
@@ -50,9 +51,16 @@ std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m,
   return std::make_unique<ReferenceTrack>(std::make_unique<term::HarmonicTrack>(p, speed, o));
 }
 
-std::unique_ptr<RailInput> make_rail_input(const AssemblySpec& spec, const Model& m) {
-  if (!spec.rail.generator.empty()) return make_generator_rail(spec.rail, spec.solver, m.axle_x);
-  return make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step);
+double ramp_in_distance(const AssemblySpec& spec, std::optional<double> ramp_in) {
+  if (ramp_in) return *ramp_in;
+  return spec.solver.start == "rest" ? kDefaultRampIn_m : 0.0;
+}
+
+std::unique_ptr<RailInput> make_rail_input(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in) {
+  std::unique_ptr<RailInput> rail = spec.rail.generator.empty()
+                                        ? make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step)
+                                        : make_generator_rail(spec.rail, spec.solver, m.axle_x);
+  return with_ramp_in(std::move(rail), m.rail_channels, spec.solver.speed, ramp_in_distance(spec, ramp_in));
 }
 
 }  // namespace railcar

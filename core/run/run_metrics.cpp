@@ -58,10 +58,25 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
     throw std::invalid_argument("run metrics: a static position of " + std::to_string(st.q.size()) + " DOFs for " +
                                 std::to_string(m.nq));
 
-  roll_ = m.dof("carbody.roll");
-  bounce_ = m.dof("carbody.vertical");
-  pitch_ = m.dof("carbody.pitch");
-  if (bounce_ >= 0) bounce0_ = m.q0(bounce_);
+  for (const std::string& name : o_.carbodies) {
+    CarbodyDofs c;
+    c.roll = m.dof(name + ".roll");
+    c.bounce = m.dof(name + ".vertical");
+    c.pitch = m.dof(name + ".pitch");
+    if (c.roll < 0 && c.bounce < 0 && c.pitch < 0)
+      throw std::invalid_argument("run metrics: carbody '" + name + "' has no roll, vertical or pitch DOF");
+    if (c.bounce >= 0) {
+      c.z0 = m.q0(c.bounce);
+      c.z_rest = st.q.empty() ? c.z0 : st.q[c.bounce];
+    }
+    carbody_.push_back(c);
+    CarbodyMetrics cm;
+    cm.name = name;
+    cm.bounce_rest_m = c.z_rest;
+    cm.roll_max_rad = cm.bounce_max_m = cm.pitch_max_rad = -std::numeric_limits<double>::infinity();
+    cm.roll_min_rad = cm.bounce_min_m = cm.pitch_min_rad = std::numeric_limits<double>::infinity();
+    s_.carbodies.push_back(cm);
+  }
 
   // Static wheel loads: the caller's (static equilibrium), else the weight shared equally.
   const double share = wheels.count > 0 ? total_weight(m) / wheels.count : 0.0;
@@ -103,9 +118,6 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
   const ConnectorBatch& cs = m.batch(ConnectorType::clearance_spring);
   for (int i = 0; i < cs.count; ++i)
     if (is_vertical(m, cs.coord[i])) clearance_vertical_.push_back(i);
-
-  s_.roll_max_rad = -std::numeric_limits<double>::infinity();
-  s_.roll_min_rad = std::numeric_limits<double>::infinity();
 }
 
 double RunMetrics::value(const Coordinate& c, const double* q) const {
@@ -124,25 +136,39 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
   ++s_.steps;
   const double* q = y.data();
 
-  if (roll_ >= 0) {
-    const double r = q[roll_];
-    if (r > s_.roll_max_rad) s_.roll_max_rad = r;
-    if (r < s_.roll_min_rad) s_.roll_min_rad = r;
-    if (std::abs(r) >= s_.roll_abs_max_rad) {
-      s_.roll_abs_max_rad = std::abs(r);
-      s_.roll_abs_max_time_s = t;
+  for (size_t b = 0; b < carbody_.size(); ++b) {
+    const CarbodyDofs& c = carbody_[b];
+    CarbodyMetrics& cm = s_.carbodies[b];
+    if (c.roll >= 0) {
+      const double r = q[c.roll];
+      cm.roll_max_rad = std::max(cm.roll_max_rad, r);
+      cm.roll_min_rad = std::min(cm.roll_min_rad, r);
+      if (std::abs(r) >= cm.roll_abs_max_rad) {
+        cm.roll_abs_max_rad = std::abs(r);
+        cm.roll_abs_max_time_s = t;
+      }
+    }
+    if (c.bounce >= 0) {
+      const double z = q[c.bounce];
+      const double dz = z - c.z_rest;
+      cm.bounce_max_m = std::max(cm.bounce_max_m, dz);
+      cm.bounce_min_m = std::min(cm.bounce_min_m, dz);
+      if (std::abs(dz) >= cm.bounce_abs_max_m) {
+        cm.bounce_abs_max_m = std::abs(dz);
+        cm.bounce_abs_max_time_s = t;
+      }
+      if (std::abs(z - c.z0) >= cm.bounce_from_initial_max_m) {
+        cm.bounce_from_initial_max_m = std::abs(z - c.z0);
+        cm.bounce_from_initial_time_s = t;
+      }
+    }
+    if (c.pitch >= 0) {
+      const double p = q[c.pitch];
+      cm.pitch_max_rad = std::max(cm.pitch_max_rad, p);
+      cm.pitch_min_rad = std::min(cm.pitch_min_rad, p);
+      cm.pitch_abs_max_rad = std::max(cm.pitch_abs_max_rad, std::abs(p));
     }
   }
-  if (bounce_ >= 0) {
-    const double z = q[bounce_];
-    s_.bounce_abs_max_m = std::max(s_.bounce_abs_max_m, std::abs(z));
-    if (std::abs(z - bounce0_) >= s_.bounce_from_initial_max_m) {
-      s_.bounce_from_initial_max_m = std::abs(z - bounce0_);
-      s_.bounce_from_initial_time_s = t;
-    }
-  }
-  if (pitch_ >= 0) s_.pitch_abs_max_rad = std::max(s_.pitch_abs_max_rad, std::abs(q[pitch_]));
-
   {  // Wheels: forces only here; the ratios are formed in summary().
     const double* f = forces(d, ConnectorType::wheel_rail_contact).data();
     bool lifted = false;
@@ -239,14 +265,50 @@ MetricsSummary RunMetrics::summary() const {
   }
 
   const bool none = s.steps == 0;
-  if (none || roll_ < 0) {
-    s.roll_max_rad = s.roll_min_rad = s.roll_abs_max_rad = s.roll_abs_max_time_s = kNaN;
-    s.roll_p2p_rad = kNaN;
-  } else {
-    s.roll_p2p_rad = s.roll_max_rad - s.roll_min_rad;
+  for (size_t b = 0; b < s.carbodies.size(); ++b) {
+    CarbodyMetrics& c = s.carbodies[b];
+    const CarbodyDofs& k = carbody_[b];
+    if (none || k.roll < 0)
+      c.roll_max_rad = c.roll_min_rad = c.roll_abs_max_rad = c.roll_abs_max_time_s = c.roll_p2p_rad = kNaN;
+    else
+      c.roll_p2p_rad = c.roll_max_rad - c.roll_min_rad;
+    if (none || k.bounce < 0) {
+      c.bounce_max_m = c.bounce_min_m = c.bounce_abs_max_m = c.bounce_abs_max_time_s = c.bounce_p2p_m = kNaN;
+      c.bounce_from_initial_max_m = c.bounce_from_initial_time_s = kNaN;
+      if (k.bounce < 0) c.bounce_rest_m = kNaN;
+    } else {
+      c.bounce_p2p_m = c.bounce_max_m - c.bounce_min_m;
+    }
+    if (none || k.pitch < 0)
+      c.pitch_max_rad = c.pitch_min_rad = c.pitch_abs_max_rad = c.pitch_p2p_rad = kNaN;
+    else
+      c.pitch_p2p_rad = c.pitch_max_rad - c.pitch_min_rad;
   }
-  if (none || bounce_ < 0) s.bounce_abs_max_m = s.bounce_from_initial_max_m = s.bounce_from_initial_time_s = kNaN;
-  if (none || pitch_ < 0) s.pitch_abs_max_rad = kNaN;
+  // The headline: the largest over the carbodies, NaN if none has the figure
+  // (std::fmax ignores a NaN operand; a comparison with NaN is false).
+  s.roll_max_rad = s.roll_min_rad = s.roll_abs_max_rad = s.roll_abs_max_time_s = s.roll_p2p_rad = kNaN;
+  s.bounce_abs_max_m = s.bounce_p2p_m = s.bounce_from_initial_max_m = s.bounce_from_initial_time_s = kNaN;
+  s.pitch_abs_max_rad = s.pitch_p2p_rad = kNaN;
+  for (const CarbodyMetrics& c : s.carbodies) {
+    s.roll_max_rad = std::fmax(s.roll_max_rad, c.roll_max_rad);
+    s.roll_min_rad = std::fmin(s.roll_min_rad, c.roll_min_rad);
+    if (!(c.roll_abs_max_rad <= s.roll_abs_max_rad) && !std::isnan(c.roll_abs_max_rad)) {
+      s.roll_abs_max_rad = c.roll_abs_max_rad;
+      s.roll_abs_max_time_s = c.roll_abs_max_time_s;
+    }
+    if (!(c.roll_p2p_rad <= s.roll_p2p_rad) && !std::isnan(c.roll_p2p_rad)) {
+      s.roll_p2p_rad = c.roll_p2p_rad;
+      s.roll_p2p_at = c.name;
+    }
+    s.bounce_abs_max_m = std::fmax(s.bounce_abs_max_m, c.bounce_abs_max_m);
+    s.bounce_p2p_m = std::fmax(s.bounce_p2p_m, c.bounce_p2p_m);
+    if (!(c.bounce_from_initial_max_m <= s.bounce_from_initial_max_m) && !std::isnan(c.bounce_from_initial_max_m)) {
+      s.bounce_from_initial_max_m = c.bounce_from_initial_max_m;
+      s.bounce_from_initial_time_s = c.bounce_from_initial_time_s;
+    }
+    s.pitch_abs_max_rad = std::fmax(s.pitch_abs_max_rad, c.pitch_abs_max_rad);
+    s.pitch_p2p_rad = std::fmax(s.pitch_p2p_rad, c.pitch_p2p_rad);
+  }
   if (none || s.wheels.empty()) {
     s.wheel_load_ratio_min = s.wheel_load_ratio_max = s.wheel_load_ratio_min_time_s = kNaN;
     for (WheelMetrics& w : s.wheels) w.force_min_N = w.force_max_N = w.ratio_min = w.ratio_max = w.force_min_time_s = kNaN;
@@ -272,10 +334,13 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
       {"roll_p2p_rad", s.roll_p2p_rad},
       {"roll_p2p_deg", s.roll_p2p_rad * kDegPerRad},
       {"bounce_abs_max_m", s.bounce_abs_max_m},
+      {"bounce_p2p_m", s.bounce_p2p_m},
       {"bounce_from_initial_max_m", s.bounce_from_initial_max_m},
       {"bounce_from_initial_time_s", s.bounce_from_initial_time_s},
       {"pitch_abs_max_rad", s.pitch_abs_max_rad},
       {"pitch_abs_max_deg", s.pitch_abs_max_rad * kDegPerRad},
+      {"pitch_p2p_rad", s.pitch_p2p_rad},
+      {"pitch_p2p_deg", s.pitch_p2p_rad * kDegPerRad},
       {"wheel_load_ratio_min", s.wheel_load_ratio_min},
       {"wheel_load_ratio_min_time_s", s.wheel_load_ratio_min_time_s},
       {"wheel_load_ratio_max", s.wheel_load_ratio_max},
@@ -287,6 +352,26 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
       {"suspension_travel_max_m", s.suspension_travel_max_m},
       {"bottoming_time_s", s.bottoming_time_s},
   };
+  for (const CarbodyMetrics& c : s.carbodies) {
+    const std::string p = "carbody." + c.name + ".";
+    const std::pair<const char*, double> rad[] = {{"roll_max", c.roll_max_rad},       {"roll_min", c.roll_min_rad},
+                                                  {"roll_abs_max", c.roll_abs_max_rad}, {"roll_p2p", c.roll_p2p_rad},
+                                                  {"pitch_max", c.pitch_max_rad},     {"pitch_min", c.pitch_min_rad},
+                                                  {"pitch_abs_max", c.pitch_abs_max_rad}, {"pitch_p2p", c.pitch_p2p_rad}};
+    for (const auto& [key, x] : rad) {
+      v.emplace_back(p + key + "_rad", x);
+      v.emplace_back(p + key + "_deg", x * kDegPerRad);
+    }
+    const std::pair<const char*, double> other[] = {{"roll_abs_max_time_s", c.roll_abs_max_time_s},
+                                                    {"bounce_rest_m", c.bounce_rest_m},
+                                                    {"bounce_max_m", c.bounce_max_m},
+                                                    {"bounce_min_m", c.bounce_min_m},
+                                                    {"bounce_abs_max_m", c.bounce_abs_max_m},
+                                                    {"bounce_abs_max_time_s", c.bounce_abs_max_time_s},
+                                                    {"bounce_p2p_m", c.bounce_p2p_m},
+                                                    {"bounce_from_initial_max_m", c.bounce_from_initial_max_m}};
+    for (const auto& [key, x] : other) v.emplace_back(p + key, x);
+  }
   for (const WheelMetrics& w : s.wheels) {
     const std::string p = "wheel." + w.name + ".";
     v.emplace_back(p + "static_load_N", w.static_load_N);
@@ -304,6 +389,7 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
 void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
   const std::pair<const char*, const std::string*> strings[] = {
       {"static_load_source", &s.static_load_source},
+      {"roll_p2p_at", &s.roll_p2p_at},
       {"wheel_load_ratio_min_at", &s.wheel_load_ratio_min_at},
       {"wheel_load_ratio_max_at", &s.wheel_load_ratio_max_at},
       {"sidebearer_force_max_at", &s.sidebearer_force_max_at},
@@ -324,12 +410,15 @@ void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
   os << "\n}\n";
 }
 
-AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o) {
+namespace {
+
+AarVerdict verdict(double roll_p2p_rad, double min_wheel_ratio, const std::string& body, const MetricsOptions& o) {
   AarVerdict v;
   v.applies = o.aar_case != AarCase::none;
-  v.roll_p2p_deg = s.roll_p2p_rad * kDegPerRad;
+  v.body = body;
+  v.roll_p2p_deg = roll_p2p_rad * kDegPerRad;
   v.roll_limit_deg = o.roll_limit_deg;
-  v.min_wheel_ratio = s.wheel_load_ratio_min;
+  v.min_wheel_ratio = min_wheel_ratio;
   v.min_wheel_limit = o.min_wheel_load_ratio;
   // Written as "within the limit" so that a NaN (no roll DOF, no step) fails.
   const bool roll_ok = v.roll_p2p_deg <= v.roll_limit_deg;
@@ -337,14 +426,27 @@ AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o) {
   v.pass = roll_ok && wheel_ok;
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "carbody roll %.3f deg peak-to-peak (limit %.3g deg: %s), minimum wheel load %.2f %% of static "
+                "carbody%s%s roll %.3f deg peak-to-peak (limit %.3g deg: %s), minimum wheel load %.2f %% of static "
                 "(limit %.3g %%: %s)",
-                v.roll_p2p_deg, v.roll_limit_deg, roll_ok ? "within" : "exceeded", 100.0 * v.min_wheel_ratio,
-                100.0 * v.min_wheel_limit, wheel_ok ? "within" : "below");
+                body.empty() ? "" : " ", body.c_str(), v.roll_p2p_deg, v.roll_limit_deg,
+                roll_ok ? "within" : "exceeded", 100.0 * v.min_wheel_ratio, 100.0 * v.min_wheel_limit,
+                wheel_ok ? "within" : "below");
   if (v.applies)
     v.text = std::string("AAR Chapter XI ") + to_string(o.aar_case) + ": " + (v.pass ? "PASS" : "FAIL") + ": " + buf;
   else
     v.text = std::string("AAR Chapter XI: not applicable (not a twist-and-roll or pitch-and-bounce run): ") + buf;
+  return v;
+}
+
+}  // namespace
+
+AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o) {
+  return verdict(s.roll_p2p_rad, s.wheel_load_ratio_min, "", o);
+}
+
+std::vector<AarVerdict> aar_verdicts_per_carbody(const MetricsSummary& s, const MetricsOptions& o) {
+  std::vector<AarVerdict> v;
+  for (const CarbodyMetrics& c : s.carbodies) v.push_back(verdict(c.roll_p2p_rad, s.wheel_load_ratio_min, c.name, o));
   return v;
 }
 

@@ -43,6 +43,9 @@ struct MetricsOptions {
   double min_wheel_load_ratio = 0.10;  // lowest vertical wheel load / static [-]
   AarCase aar_case = AarCase::none;    // none: the verdict does not apply
   StaticReference statics;
+  /// The bodies measured as carbodies: those with role "carbody" in the
+  /// assembly (case_metrics_options fills it from the spec). None: NaN.
+  std::vector<std::string> carbodies;
   /// Records at t <= settle_time_s are skipped: the start-up transient of a run
   /// that does not start at rest (the listing's Y0 lifts a wheel for ~16 ms).
   /// 0 keeps every step, so that the extremes match RunOutput's.
@@ -65,21 +68,41 @@ struct ContactTime {
   double time_s = 0;
 };
 
-/// Unavailable values (no carbody roll DOF, no sidebearers, no record yet) are NaN.
+/// One body with role "carbody" (components/bodies/body_role.hpp), from its
+/// DOFs NAME.roll, NAME.vertical, NAME.pitch; NaN where the body has no such DOF.
+/// Roll positive lowers the right side, pitch lowers the front. Bounce is
+/// measured about the rest position z_rest (StaticReference::q, else q0).
+struct CarbodyMetrics {
+  std::string name;
+  double roll_max_rad = 0, roll_min_rad = 0;             // signed extremes, from the nominal position
+  double roll_abs_max_rad = 0, roll_abs_max_time_s = 0;  // max |roll| (ties: the later time)
+  double roll_p2p_rad = 0;                               // roll_max - roll_min
+  double bounce_rest_m = 0;                              // z_rest [m] (includes the static sag)
+  double bounce_max_m = 0, bounce_min_m = 0;             // signed extremes of z - z_rest [m]
+  double bounce_abs_max_m = 0, bounce_abs_max_time_s = 0;  // max |z - z_rest| [m]
+  double bounce_p2p_m = 0;                               // bounce_max - bounce_min [m]
+  double bounce_from_initial_max_m = 0, bounce_from_initial_time_s = 0;  // max |z - z0|, z0 = q0 (the listing's YMAX)
+  double pitch_max_rad = 0, pitch_min_rad = 0, pitch_abs_max_rad = 0, pitch_p2p_rad = 0;
+};
+
+/// Unavailable values (no carbody, no sidebearers, no record yet) are NaN.
 struct MetricsSummary {
   long steps = 0;            // records counted (after the settling time)
   double time_s = 0;         // t of the last record [s]
   double settle_time_s = 0;  // records at t <= this were skipped [s]
   std::string static_load_source;
 
-  // Carbody (DOFs carbody.roll, .vertical, .pitch at the car centre), from the
-  // nominal position; roll positive lowers the right side, pitch lowers the front.
-  double roll_max_rad = 0, roll_min_rad = 0;     // largest and smallest roll
-  double roll_abs_max_rad = 0, roll_abs_max_time_s = 0;  // max |roll| (ties: the later time)
-  double roll_p2p_rad = 0;                       // roll_max - roll_min
-  double bounce_abs_max_m = 0;                   // max |z| (z includes the static sag)
-  double bounce_from_initial_max_m = 0, bounce_from_initial_time_s = 0;  // max |z - z0|, z0 = q0
-  double pitch_abs_max_rad = 0;                  // max |pitch|
+  // Every carbody (MetricsOptions::carbodies), in that order.
+  std::vector<CarbodyMetrics> carbodies;
+  // The headline over all carbodies: the largest of each unsigned figure (and
+  // the body it is on), the signed roll extremes the largest and smallest of any.
+  double roll_max_rad = 0, roll_min_rad = 0;
+  double roll_abs_max_rad = 0, roll_abs_max_time_s = 0;
+  double roll_p2p_rad = 0;
+  std::string roll_p2p_at;  // the carbody of the largest roll_p2p_rad
+  double bounce_abs_max_m = 0, bounce_p2p_m = 0;  // about the rest position
+  double bounce_from_initial_max_m = 0, bounce_from_initial_time_s = 0;
+  double pitch_abs_max_rad = 0, pitch_p2p_rad = 0;
 
   // Wheel/rail contacts.
   std::vector<WheelMetrics> wheels;
@@ -123,12 +146,15 @@ class RunMetrics {
     double rest;       // its static value (suspension travel only)
   };
   double value(const Coordinate& c, const double* q) const;
+  struct CarbodyDofs {
+    int roll = -1, bounce = -1, pitch = -1;
+    double z0 = 0, z_rest = 0;
+  };
 
   const Model* m_;
   MetricsOptions o_;
   MetricsSummary s_;  // names and static loads filled in the constructor, extremes in record()
-  int roll_ = -1, bounce_ = -1, pitch_ = -1;
-  double bounce0_ = 0;
+  std::vector<CarbodyDofs> carbody_;  // parallel to s_.carbodies
   double t_prev_ = 0;
   int sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
   std::vector<int> clearance_vertical_;     // indices into the clearance_spring batch
@@ -137,7 +163,8 @@ class RunMetrics {
 };
 
 /// Named scalars in a stable order, units in the names ("roll_max_deg",
-/// "wheel.wheel_front_right_lead.ratio_min"); NaN where unavailable.
+/// "carbody.carbody.roll_p2p_deg", "wheel.wheel_front_right_lead.ratio_min");
+/// NaN where unavailable.
 std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s);
 
 /// One JSON object: "static_load_source", then flat_metrics' names and values
@@ -147,13 +174,19 @@ void write_metrics_json(std::ostream& os, const MetricsSummary& s);
 /// AAR Chapter XI-style check (docs/metrics.md): roll_p2p_deg <= roll_limit_deg
 /// and min_wheel_ratio >= min_wheel_limit, the limits inclusive. `pass` is
 /// computed whether or not the verdict `applies` (o.aar_case != none); a
-/// missing value (NaN) fails.
+/// missing value (NaN) fails. The car's verdict reads the headline roll (the
+/// largest carbody roll peak-to-peak); `body` is empty for it.
 struct AarVerdict {
   bool applies;
   bool pass;
   double roll_p2p_deg, roll_limit_deg, min_wheel_ratio, min_wheel_limit;
   std::string text;
+  std::string body;  // the carbody judged; empty: the whole car
 };
 AarVerdict aar_verdict(const MetricsSummary& s, const MetricsOptions& o);
+
+/// One verdict per carbody: its own roll peak-to-peak and the car's lowest
+/// wheel load (the wheels are not assigned to carbodies).
+std::vector<AarVerdict> aar_verdicts_per_carbody(const MetricsSummary& s, const MetricsOptions& o);
 
 }  // namespace railcar

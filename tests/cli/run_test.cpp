@@ -4,6 +4,9 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
+#include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <csignal>
 #include <thread>
 
@@ -30,9 +33,12 @@ std::vector<std::string> short_run(const fs::path& out, std::vector<std::string>
 
 TEST(CliRun, WritesYmaxHistoryAndSummary) {
   const fs::path d = scratch("run_outputs");
-  const Result r = railcar(short_run(d / "out"), d);
+  // The default settling time (0.5 s) is longer than this run: metrics from 0.1 s.
+  const Result r = railcar(short_run(d / "out", {"--settle-time", "0.1"}), d);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("max carbody roll"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("metrics over t > 0.1 s (--settle-time)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("wheel unloading         min F/F_static"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("peak wheel/rail force"), std::string::npos) << r.out;
   const auto ymax = lines(slurp(d / "out/ymax.csv"));
   ASSERT_EQ(ymax.size(), 57u);  // header + 2 x 28 states
@@ -219,6 +225,96 @@ TEST(CliHelp, EveryCommandHasHelpWithExamples) {
   const Result top = railcar({"--help"}, d);
   EXPECT_EQ(top.status, 0);
   EXPECT_NE(top.out.find("sweep"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
+
+namespace railcar::cli_test {
+namespace {
+
+// The listing car with its carbody renamed `hull` (a whole-word rename: the type
+// flexible_carbody keeps its name), written next to the run.
+fs::path renamed_car(const fs::path& d) {
+  std::string text = slurp(kCar);
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const bool word_start = i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
+    const size_t e = i + 7;
+    const bool word_end = e >= text.size() || !(std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '_');
+    if (word_start && text.compare(i, 7, "carbody") == 0 && word_end) {
+      out += "hull";
+      i = e;
+    } else {
+      out += text[i++];
+    }
+  }
+  const fs::path f = d / "hull_car.toml";
+  std::ofstream(f) << out;
+  // Its truck files, where its relative includes look for them.
+  fs::remove_all(d / "trucks");
+  fs::copy(fs::path(kCar).parent_path() / "trucks", d / "trucks", fs::copy_options::recursive);
+  return f;
+}
+
+TEST(CliRun, EveryBodyWithRoleCarbodyIsMeasuredWhateverItsName) {
+  const fs::path d = scratch("run_roles");
+  fs::create_directories(d);
+  const fs::path car = renamed_car(d);
+  const Result r = railcar({"run", car.string(), "--duration", "0.3", "--settle-time", "0.1", "--kernel", "generic",
+                            "--quiet", "--out", (d / "out").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("  carbody hull\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  const pt::ptree s = json(d / "out/summary.json");
+  const pt::ptree& m = s.get_child("metrics");
+  const double p2p = m.get<double>(pt::ptree::path_type("carbody.hull.roll_p2p_deg", '/'));
+  EXPECT_GT(p2p, 0.0);
+  EXPECT_EQ(m.get<double>("roll_p2p_deg"), p2p);  // the only carbody is the headline
+  EXPECT_EQ(m.get<std::string>("roll_p2p_at"), "hull");
+  EXPECT_EQ(s.get_child("aar_carbodies").front().second.get<std::string>("body"), "hull");
+
+  // role = "other" on it: nothing is measured as a carbody, and the summary says so.
+  const Result none = railcar({"run", car.string(), "--duration", "0.3", "--settle-time", "0.1", "--kernel", "generic",
+                               "--quiet", "--set", "body.hull.role=other"},
+                              d);
+  ASSERT_EQ(none.status, 0) << none.err;
+  EXPECT_NE(none.out.find("no body with role \"carbody\""), std::string::npos) << none.out;
+  // A word outside the choice is bad input naming the key.
+  const Result bad = railcar({"run", car.string(), "--quiet", "--set", "body.hull.role=roof"}, d);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("role"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
+
+namespace railcar::cli_test {
+namespace {
+
+TEST(CliRun, SummaryRecordsWhatRedoesTheRun) {
+  const fs::path d = scratch("run_reproduce");
+  const Result r = railcar(short_run(d / "out", {"--set", "parameters.MC=80000", "--ramp-in", "4", "--settle-time", "0.1",
+                                                 "--aar", "twist-and-roll"}),
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const pt::ptree s = json(d / "out/summary.json");
+  const pt::ptree& rep = s.get_child("reproduce");
+  EXPECT_EQ(rep.get_child("options.set").front().second.get_value<std::string>(), "parameters.MC=80000");
+  EXPECT_EQ(rep.get<std::string>("options.ramp_in"), "4");
+  EXPECT_EQ(rep.get<std::string>("options.settle_time"), "0.10000000000000001");
+  EXPECT_EQ(rep.get<std::string>("options.aar"), "twist-and-roll");
+  EXPECT_EQ(rep.get<std::string>("resolved.ramp_in_m"), "4");
+  EXPECT_EQ(rep.get<std::string>("resolved.start"), "initial_state");
+  EXPECT_EQ(rep.get<std::string>("resolved.kernel"), "generic");
+  EXPECT_FALSE(rep.get<std::string>("git_revision").empty());
+  // The hash by hand: FNV-1a 64 over the file's bytes.
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : slurp(kCar)) h = (h ^ ch) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  EXPECT_EQ(rep.get<std::string>("assembly_fnv1a64"), hex);
 }
 
 }  // namespace

@@ -185,8 +185,8 @@ TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
 TEST(CliPlot, SweepCurvesOnePerColumn) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_sweep");
-  ASSERT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--kernel", "generic", "--quiet", "--out",
-                     (d / "sweep").string()},
+  ASSERT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--settle-time", "0", "--kernel", "generic",
+                     "--quiet", "--out", (d / "sweep").string()},
                     d)
                 .status,
             0);

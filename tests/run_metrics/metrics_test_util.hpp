@@ -30,6 +30,14 @@ inline Model listing_car() {
   return m ? *m : Model{};
 }
 
+/// Options that measure the listing car's one carbody (its body `carbody`,
+/// role carbody by its type; the command line finds it with carbody_names).
+inline MetricsOptions carbody_options() {
+  MetricsOptions o;
+  o.carbodies = {"carbody"};
+  return o;
+}
+
 inline int index_of(const Model& m, const std::string& connector) {
   const int i = m.connector(connector).second;
   EXPECT_GE(i, 0) << connector;

@@ -39,7 +39,7 @@ Recorded run_listing_car(const MetricsOptions& o) {
 
 TEST(RunMetricsRun, AgreesWithTheRunOutputOfTheListingCar) {
   const Model m = test::listing_car();
-  const Recorded rec = run_listing_car({});
+  const Recorded rec = run_listing_car(test::carbody_options());
   const RunOutput& out = rec.out;
   const MetricsSummary& s = rec.summary;
   ASSERT_EQ(out.status, RunStatus::completed) << out.reason;
@@ -88,7 +88,7 @@ TEST(RunMetricsRun, StaticReferenceFromTheEquilibriumSolver) {
   for (double load : ref.wheel_load) EXPECT_NEAR(load, total_weight(m) / 8.0, 1e-9 * total_weight(m));
   EXPECT_EQ(ref.source.rfind("static equilibrium (rest", 0), 0u) << ref.source;
 
-  MetricsOptions o;
+  MetricsOptions o = test::carbody_options();
   o.statics = ref;
   const Recorded rec = run_listing_car(o);
   for (size_t w = 0; w < rec.summary.wheels.size(); ++w)
@@ -107,7 +107,7 @@ TEST(RunMetricsRun, StaticReferenceFallsBackWhenThereIsNoRest) {
   const StaticReference ref = static_reference(m);
   EXPECT_TRUE(ref.wheel_load.empty());
   EXPECT_TRUE(ref.q.empty());
-  MetricsOptions o;
+  MetricsOptions o = test::carbody_options();
   o.statics = ref;
   const MetricsSummary s = RunMetrics(m, o).summary();
   EXPECT_NE(s.static_load_source.find("total weight / 8 wheels"), std::string::npos) << s.static_load_source;

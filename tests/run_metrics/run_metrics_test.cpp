@@ -29,7 +29,7 @@ TEST(RunMetrics, StaticLoadFallbackIsTheWeightOverEightWheels) {
   // Listing masses: carbody 92915, per truck a bolster 619, 2 sideframes 447, 2 wheelsets 1427 [kg]; GRAV 9.8055.
   const double W = (92915.0 + 2 * (619.0 + 2 * 447.0 + 2 * 1427.0)) * 9.8055;
   EXPECT_NEAR(total_weight(m), W, 1e-9 * W);  // the sum of the gravity forces: round-off only
-  const MetricsSummary s = RunMetrics(m).summary();
+  const MetricsSummary s = RunMetrics(m, test::carbody_options()).summary();
   ASSERT_EQ(s.wheels.size(), 8u);
   EXPECT_EQ(s.wheels[0].name, "wheel_front_right_lead");
   for (const WheelMetrics& w : s.wheels) EXPECT_EQ(w.static_load_N, total_weight(m) / 8.0) << w.name;
@@ -45,7 +45,7 @@ TEST(RunMetrics, StaticLoadFallbackIsTheWeightOverEightWheels) {
 
 TEST(RunMetrics, RejectsStaticReferenceOfTheWrongSize) {
   const Model m = test::listing_car();
-  MetricsOptions o;
+  MetricsOptions o = test::carbody_options();
   o.statics.wheel_load = {1.0, 2.0};
   EXPECT_THROW(RunMetrics(m, o), std::invalid_argument);
   o.statics.wheel_load.clear();
@@ -55,7 +55,7 @@ TEST(RunMetrics, RejectsStaticReferenceOfTheWrongSize) {
 
 TEST(RunMetrics, RollSineGivesItsExtremesAndPeakToPeakInRadAndDegrees) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-3);
   // roll = 0.01 + 0.05 sin(2 pi t), 1 Hz, 1000 steps of 1 ms: the samples at
   // t = 0.25 s and 0.75 s are the crests, 0.06 and -0.04 rad.
@@ -81,12 +81,12 @@ TEST(RunMetrics, RollSineGivesItsExtremesAndPeakToPeakInRadAndDegrees) {
   EXPECT_NEAR(s.time_s, 1.0, kTimeTol);
 }
 
-TEST(RunMetrics, BounceFromTheInitialStateAndAbsoluteAndPitch) {
+TEST(RunMetrics, BounceAboutTheRestPositionFromTheInitialStateAndPitch) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   ASSERT_EQ(h.q("carbody.vertical"), -0.061);  // the listing's Y0
-  h.step(metrics);                             // at rest: 0 from the initial state, 0.061 absolute
+  h.step(metrics);                             // at q0: 0 from the initial state (= the rest here: no statics)
   h.q("carbody.vertical") = -0.071;            // 10 mm down
   h.q("carbody.pitch") = -0.002;
   h.step(metrics);
@@ -96,13 +96,86 @@ TEST(RunMetrics, BounceFromTheInitialStateAndAbsoluteAndPitch) {
   const MetricsSummary s = metrics.summary();
   EXPECT_NEAR(s.bounce_from_initial_max_m, 0.010, 1e-15);  // |-0.071 + 0.061|, rounding of the difference
   EXPECT_NEAR(s.bounce_from_initial_time_s, 2e-4, kTimeTol);
-  EXPECT_EQ(s.bounce_abs_max_m, 0.071);
+  // Without a static reference the rest is q0: bounce about it is the same 10 mm
+  // down, 6 mm up, peak-to-peak 16 mm (tolerances: rounding of the differences).
+  ASSERT_EQ(s.carbodies.size(), 1u);
+  const CarbodyMetrics& c = s.carbodies[0];
+  EXPECT_EQ(c.bounce_rest_m, -0.061);
+  EXPECT_NEAR(c.bounce_min_m, -0.010, 1e-15);
+  EXPECT_NEAR(c.bounce_max_m, 0.006, 1e-15);
+  EXPECT_NEAR(s.bounce_abs_max_m, 0.010, 1e-15);
+  EXPECT_NEAR(s.bounce_p2p_m, 0.016, 1e-15);
+  EXPECT_NEAR(c.bounce_abs_max_time_s, 2e-4, kTimeTol);
   EXPECT_EQ(s.pitch_abs_max_rad, 0.002);
+  EXPECT_NEAR(s.pitch_p2p_rad, 0.003, 1e-17);  // 0.001 - (-0.002): one rounding (ulp 4e-19)
+}
+
+TEST(RunMetrics, BounceIsMeasuredFromTheStaticRestPosition) {
+  const Model m = test::listing_car();
+  MetricsOptions o = test::carbody_options();
+  o.statics.q.assign(m.q0.data(), m.q0.data() + m.nq);
+  o.statics.q[m.dof("carbody.vertical")] = -0.065;  // the rest 4 mm below q0
+  RunMetrics metrics(m, o);
+  History h(m, 1e-4);
+  h.step(metrics);  // at q0: 4 mm above the rest
+  h.q("carbody.vertical") = -0.066;
+  h.step(metrics);  // 1 mm below it
+  const MetricsSummary s = metrics.summary();
+  EXPECT_NEAR(s.carbodies[0].bounce_max_m, 0.004, 1e-15);
+  EXPECT_NEAR(s.carbodies[0].bounce_min_m, -0.001, 1e-15);
+  EXPECT_NEAR(s.bounce_abs_max_m, 0.004, 1e-15);
+  EXPECT_NEAR(s.bounce_from_initial_max_m, 0.005, 1e-15);  // the listing's YMAX: from q0
+}
+
+TEST(RunMetrics, EveryCarbodyIsMeasuredAndTheHeadlineIsTheLargest) {
+  // Two bodies measured as carbodies (the listing car's bolsters stand in: a
+  // roll and a vertical DOF, no pitch): each gets its own figures.
+  const Model m = test::listing_car();
+  MetricsOptions o;
+  o.carbodies = {"bolster_lead", "bolster_trailing"};
+  RunMetrics metrics(m, o);
+  History h(m, 1e-4);
+  h.q("bolster_lead.roll") = 0.002;
+  h.q("bolster_trailing.roll") = -0.003;
+  h.step(metrics);
+  h.q("bolster_lead.roll") = -0.001;
+  h.q("bolster_trailing.roll") = 0.004;
+  h.step(metrics);
+  const MetricsSummary s = metrics.summary();
+  ASSERT_EQ(s.carbodies.size(), 2u);
+  EXPECT_EQ(s.carbodies[0].name, "bolster_lead");
+  EXPECT_NEAR(s.carbodies[0].roll_p2p_rad, 0.003, 1e-17);  // one rounding of the difference (ulp < 1e-18)
+  EXPECT_NEAR(s.carbodies[1].roll_p2p_rad, 0.007, 1e-17);
+  EXPECT_TRUE(std::isnan(s.carbodies[0].pitch_abs_max_rad));  // a bolster has no pitch DOF
+  EXPECT_EQ(s.roll_p2p_rad, s.carbodies[1].roll_p2p_rad);
+  EXPECT_EQ(s.roll_p2p_at, "bolster_trailing");
+  EXPECT_EQ(s.roll_abs_max_rad, 0.004);
+  EXPECT_EQ(s.roll_max_rad, 0.004);
+  EXPECT_EQ(s.roll_min_rad, -0.003);
+  std::map<std::string, double> flat;
+  for (const auto& [k, v] : flat_metrics(s)) flat[k] = v;
+  EXPECT_EQ(flat.at("carbody.bolster_trailing.roll_p2p_rad"), s.carbodies[1].roll_p2p_rad);
+  const std::vector<AarVerdict> v = aar_verdicts_per_carbody(s, o);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[1].body, "bolster_trailing");
+  EXPECT_NE(v[1].text.find("carbody bolster_trailing roll 0.401 deg"), std::string::npos) << v[1].text;
+}
+
+TEST(RunMetrics, NoCarbodyGivesNaNAndAnUnknownOneIsRejected) {
+  const Model m = test::listing_car();
+  RunMetrics none(m);
+  History h(m, 1e-4);
+  h.step(none);
+  EXPECT_TRUE(std::isnan(none.summary().roll_p2p_rad));
+  EXPECT_TRUE(none.summary().carbodies.empty());
+  MetricsOptions o;
+  o.carbodies = {"no_such_body"};
+  EXPECT_THROW(RunMetrics(m, o), std::invalid_argument);
 }
 
 TEST(RunMetrics, WheelLiftTimesAndLoadRatios) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   const double P = total_weight(m) / 8.0;
   const int rear_right_lead = index_of(m, "wheel_rear_right_lead");
@@ -143,7 +216,7 @@ TEST(RunMetrics, WheelLiftTimesAndLoadRatios) {
 
 TEST(RunMetrics, SettlingTimeSkipsTheStartUpTransient) {
   const Model m = test::listing_car();
-  MetricsOptions o;
+  MetricsOptions o = test::carbody_options();
   o.settle_time_s = 0.00995;  // between steps 99 and 100 (t = k 1e-4 up to rounding)
   RunMetrics metrics(m, o);
   History h(m, 1e-4);
@@ -164,7 +237,7 @@ TEST(RunMetrics, SettlingTimeSkipsTheStartUpTransient) {
 
 TEST(RunMetrics, StaticWheelLoadsFromTheCaller) {
   const Model m = test::listing_car();
-  MetricsOptions o;
+  MetricsOptions o = test::carbody_options();
   o.statics.wheel_load.assign(8, 1.0e5);
   o.statics.wheel_load[3] = 2.0e5;
   o.statics.source = "hand-made loads";
@@ -182,7 +255,7 @@ TEST(RunMetrics, StaticWheelLoadsFromTheCaller) {
 
 TEST(RunMetrics, SidebearerForceAndContactTime) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   const int right_lead = index_of(m, "sidebearer_right_lead");
   const int left_trailing = index_of(m, "sidebearer_left_trailing");
@@ -203,7 +276,7 @@ TEST(RunMetrics, SidebearerForceAndContactTime) {
 
 TEST(RunMetrics, CentreplateSeparationFollowsTheRollSign) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   // Y0 puts the carbody 1 mm lower than the bolsters (-0.061 vs -0.060 m), so
   // the edges start compressed by 1 mm (d = u_bolster - u_carbody = +0.001):
@@ -229,7 +302,7 @@ TEST(RunMetrics, CentreplateSeparationFollowsTheRollSign) {
 
 TEST(RunMetrics, CentreplateLiftTimeNeedsAnUnloadedEdge) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   auto& f = h.force(ConnectorType::centreplate);
   for (int i = 0; i < m.batch(ConnectorType::centreplate).count; ++i) f[2 * i] = 1.2e5;  // all edges loaded
@@ -243,7 +316,7 @@ TEST(RunMetrics, CentreplateLiftTimeNeedsAnUnloadedEdge) {
 TEST(RunMetrics, SuspensionTravelIsTheVerticalNestCoordinateFromRest) {
   const Model m = test::listing_car();
   {
-    RunMetrics metrics(m);  // rest = the initial state q0
+    RunMetrics metrics(m, test::carbody_options());  // rest = the initial state q0
     History h(m, 1e-4);
     h.step(metrics);
     EXPECT_EQ(metrics.summary().suspension_travel_max_m, 0.0);
@@ -255,7 +328,7 @@ TEST(RunMetrics, SuspensionTravelIsTheVerticalNestCoordinateFromRest) {
     EXPECT_EQ(s.suspension_travel_max_at, "nest_right_vertical_lead");
   }
   {
-    MetricsOptions o;  // rest from the caller: the lead bolster 10 mm lower than in q0
+    MetricsOptions o = test::carbody_options();  // rest from the caller: the lead bolster 10 mm lower than in q0
     o.statics.q.assign(m.q0.data(), m.q0.data() + m.nq);
     o.statics.q[m.dof("bolster_lead.vertical")] -= 0.01;
     RunMetrics metrics(m, o);
@@ -276,7 +349,7 @@ TEST(RunMetrics, SuspensionTravelCoversPedestalSprings) {
   Diagnostics diag;
   const auto m = assemble(r.spec, diag);
   ASSERT_TRUE(m) << diag.text();
-  RunMetrics metrics(*m);
+  RunMetrics metrics(*m, test::carbody_options());
   History h(*m, 1e-4);
   h.q("wheelset_front_lead.vertical") += 0.004;
   h.step(metrics);
@@ -287,7 +360,7 @@ TEST(RunMetrics, SuspensionTravelCoversPedestalSprings) {
 
 TEST(RunMetrics, BottomingTimeCountsOnlyVerticalClearanceSprings) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   const int stop = index_of(m, "stop_right_lateral_lead");
   const int bottoming = index_of(m, "bottoming_left_trailing");
@@ -305,15 +378,17 @@ TEST(RunMetrics, BottomingTimeCountsOnlyVerticalClearanceSprings) {
 
 TEST(RunMetrics, FlatMetricsHaveUniqueNamesInAStableOrder) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
   h.step(metrics);
   const auto flat = flat_metrics(metrics.summary());
-  ASSERT_EQ(flat.size(), 27u + 7u * 8u + 4u);  // 27 car-level values, 7 per wheel, 1 per sidebearer
+  // 30 car-level values, 24 per carbody (8 angles in rad and deg, 8 more), 7 per wheel, 1 per sidebearer.
+  ASSERT_EQ(flat.size(), 30u + 24u + 7u * 8u + 4u);
   EXPECT_EQ(flat[0].first, "steps");
   EXPECT_EQ(flat[3].first, "roll_max_rad");
   EXPECT_EQ(flat[4].first, "roll_max_deg");
-  EXPECT_EQ(flat[27].first, "wheel.wheel_front_right_lead.static_load_N");
+  EXPECT_EQ(flat[30].first, "carbody.carbody.roll_max_rad");
+  EXPECT_EQ(flat[54].first, "wheel.wheel_front_right_lead.static_load_N");
   EXPECT_EQ(flat.back().first, "sidebearer.sidebearer_left_trailing.contact_time_s");
   std::set<std::string> names;
   for (const auto& [k, v] : flat) EXPECT_TRUE(names.insert(k).second) << "duplicate " << k;
@@ -321,7 +396,7 @@ TEST(RunMetrics, FlatMetricsHaveUniqueNamesInAStableOrder) {
 
 TEST(RunMetrics, JsonIsOneValidObjectWithNullsForMissingValues) {
   const Model m = test::listing_car();
-  RunMetrics metrics(m);
+  RunMetrics metrics(m, test::carbody_options());
   {
     std::ostringstream os;
     write_metrics_json(os, metrics.summary());  // nothing recorded: NaNs
@@ -339,7 +414,7 @@ TEST(RunMetrics, JsonIsOneValidObjectWithNullsForMissingValues) {
   ASSERT_TRUE(obj) << os.str();
   EXPECT_EQ(obj->at("roll_max_rad").number, 0.02);  // %.17g round-trips
   EXPECT_TRUE(obj->at("static_load_source").is_string);
-  EXPECT_EQ(obj->size(), flat_metrics(metrics.summary()).size() + 6);  // + the six strings
+  EXPECT_EQ(obj->size(), flat_metrics(metrics.summary()).size() + 7);  // + the seven strings
   // The reader is strict: it rejects what write_metrics_json must never write.
   EXPECT_FALSE(test::FlatJsonReader("{\"a\": nan}").object());
   EXPECT_FALSE(test::FlatJsonReader("{\"a\": inf}").object());
