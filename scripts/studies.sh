@@ -67,7 +67,7 @@ GP_HEAD='set terminal pngcairo noenhanced size 800,500 font ",11"; set datafile 
 HARM=assemblies/table4_car_no_stucki_harmonic.toml
 for num in listing exact; do
   log "harmonic run (Table 6), $num numerics"
-  rc_ok "$RAILCAR" run "$HARM" --numerics "$num" --every 20 --quiet \
+  rc_ok "$RAILCAR" run "$HARM" --numerics "$num" --settle-time 0 --ramp-in 0 --every 20 --quiet \
     --channels 'carbody.*' --channels 'bolster_*.vertical' --channels 'bolster_*.roll' \
     --channels 'force.wheel_front_right_lead' --channels 'rail.1.*' \
     --out "$WORK/harmonic-$num" > "$WORK/harmonic-$num.stdout"
@@ -184,7 +184,7 @@ for car in $CARS; do
     d="$WORK/sweep-$car-$num"
     log "sweep $car, $num numerics, $SPEEDS m/s"
     rc_ok "$RAILCAR" sweep "assemblies/$car.toml" --speeds "$SPEEDS" --duration 5 --dt 1e-4 \
-      --numerics "$num" --jobs "$JOBS" --case-outputs --quiet --out "$d" > "$d.stdout"
+      --numerics "$num" --settle-time 0 --ramp-in 0 --jobs "$JOBS" --case-outputs --quiet --out "$d" > "$d.stdout"
     # the relative bounce of each case, in speed order (cases are NNN-speed-V)
     for c in "$d"/cases/*/; do rel_bounce "$c/history.csv"; done > "$d.rel"
     rm -rf "$d/cases"
@@ -225,7 +225,7 @@ for car in $SEED_CARS; do
     d="$WORK/seed-$car-$seed"
     log "sweep $car, listing numerics, seed $seed"
     rc_ok "$RAILCAR" sweep "assemblies/$car.toml" --speeds "$SPEEDS" --duration 5 --dt 1e-4 \
-      --numerics listing --set rail.seed="$seed" --jobs "$JOBS" --quiet --out "$d" > "$d.stdout"
+      --numerics listing --set rail.seed="$seed" --settle-time 0 --ramp-in 0 --jobs "$JOBS" --quiet --out "$d" > "$d.stdout"
   done
   # speed, |roll YMAX| [deg] for the listing seed and the three others, their mean, min, max
   for s in listing $SEEDS; do
@@ -342,11 +342,11 @@ for car in table4_car table3_car listing_car; do
   for num in listing exact; do
     log "contact forces at 7 m/s: $car, $num numerics"
     rc_ok "$RAILCAR" run "assemblies/$car.toml" --speed 7 --duration 5 --dt 1e-4 --numerics "$num" \
-      --every 10 --channels 'force.wheel*' --quiet --out "$WORK/f19-$car-$num" > "$WORK/f19-$car-$num.stdout"
+      --settle-time 0 --ramp-in 0 --every 10 --channels 'force.wheel*' --quiet --out "$WORK/f19-$car-$num" > "$WORK/f19-$car-$num.stdout"
     for st in 0 0.05 1; do
       d="$WORK/f19-$car-$num-settle$st"
       rc_ok "$RAILCAR" sweep "assemblies/$car.toml" --speeds 7 --duration 5 --dt 1e-4 --numerics "$num" \
-        --settle-time "$st" --jobs 1 --quiet --out "$d" > "$d.stdout"
+        --settle-time "$st" --ramp-in 0 --jobs 1 --quiet --out "$d" > "$d.stdout"
       src=$(grep -o '"static_load_source": *"[^"]*"' "$WORK/f19-$car-$num/summary.json" | sed 's/.*: *"//; s/"$//; s/,/;/g; s/ (.*//')
       awk -F, -v car="$car" -v num="$num" -v st="$st" -v src="$src" '
         NR == 1 { for (i = 1; i <= NF; i++) idx[$i] = i; next }
