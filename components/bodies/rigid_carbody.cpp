@@ -1,5 +1,7 @@
 #include "components/bodies/rigid_carbody.hpp"
 
+#include "components/bodies/body_role.hpp"
+
 #include "components/bodies/dof_shapes.hpp"
 #include "components/schema/physical_bounds.hpp"
 
@@ -63,7 +65,7 @@ const ComponentSchema& rigid_carbody_schema() {
           carbody::kGravityStiffnessDoc + ".",
       {carbody::mass(), carbody::pitch_inertia(), carbody::roll_inertia(), carbody::cg_height()},
       ConnectorAxes::vertical_or_lateral,
-      {{"gravity_stiffness", {"false", "true"}}}};
+      {{"gravity_stiffness", {"false", "true"}}, role_choice("carbody")}};
   return s;
 }
 
