@@ -3,10 +3,14 @@
 add_library(railcar_components STATIC
   bodies/body_model.cpp
   bodies/flexible_carbody.cpp
+  bodies/flexible_carbody_2b.cpp
+  bodies/rigid_carbody.cpp
   bodies/rigid_bodies.cpp
   connectors/connector_types.cpp
+  constraints/sideframe_on_wheelsets.cpp
   registry.cpp
   schema/components_doc.cpp
+  schema/number_format.cpp
   schema/solver_schema.cpp)
 target_include_directories(railcar_components PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_components PUBLIC Eigen3::Eigen)

@@ -3,15 +3,27 @@
 add_library(railcar_core STATIC
   spec/diagnostics.cpp
   loader/toml_loader.cpp
+  loader/file_reader.cpp
+  loader/component_reader.cpp
+  loader/extends.cpp
+  loader/solver_reader.cpp
+  loader/rail_reader.cpp
+  loader/plugins_reader.cpp
+  loader/track_options.cpp
+  loader/type_settings.cpp
+  loader/truck_reader.cpp
+  loader/connectivity.cpp
   loader/set_override.cpp
   assembler/model.cpp
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
+  assembler/total_weight.cpp
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp
   integrator/rk4.cpp
+  rail/rail_check.cpp
   analysis/step_stability.cpp
   run/json_text.cpp
   run/run.cpp
@@ -31,7 +43,7 @@ add_custom_command(
 target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
 # The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
-add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp)
+add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
 target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
 
 # Static equilibrium, linearisation and modes, and their commands (docs/model.md).
@@ -39,9 +51,9 @@ add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
-  analysis/static_reference.cpp
   analysis/rest_start.cpp
   analysis/frequency_response.cpp
+  app/static_reference.cpp
   app/modes_command.cpp
   app/frequency_response_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
@@ -49,6 +61,15 @@ target_link_libraries(railcar_analysis PUBLIC railcar_core)
 # The command line (docs/cli.md): CLI11 (Debian libcli11-dev, header-only, with a CMake config).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # sweep workers
+# The command line's file and process handling, also linked by the fuzz targets
+# (tests/fuzz: out_folder, plot_inputs): the staged output folder, child
+# processes without a shell, and plot's CSV reading and gnuplot input.
+add_library(railcar_app_io STATIC
+  app/staged_output.cpp
+  app/child_process.cpp
+  app/plot_data.cpp
+  app/history_channels.cpp)
+target_link_libraries(railcar_app_io PUBLIC railcar_core)
 add_executable(railcar
   app/railcar_main.cpp
   app/run_command.cpp
@@ -58,9 +79,23 @@ add_executable(railcar
   app/analysis_commands.cpp
   app/case_options.cpp
   app/case_run.cpp
-  app/history_channels.cpp
-  app/staged_output.cpp
+  app/run_record.cpp
   app/progress.cpp
   app/stop_signals.cpp)
-target_link_libraries(railcar PRIVATE railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+target_link_libraries(railcar PRIVATE railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+# summary.json's "reproduce" record (app/run_record.cpp): the version and the git
+# revision at configure time (a commit after configuring is not seen until the
+# next configure; "unknown" outside a git checkout). On that one file only, so
+# that a new revision recompiles nothing else.
+find_package(Git QUIET)
+set(RAILCAR_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _railcar_rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _railcar_rev_rc)
+  if(_railcar_rev_rc EQUAL 0)
+    set(RAILCAR_GIT_REVISION "${_railcar_rev}")
+  endif()
+endif()
+set_source_files_properties(app/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "RAILCAR_GIT_REVISION=\"${RAILCAR_GIT_REVISION}\";RAILCAR_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/analysis/force_evaluation.hpp"
-#include "core/run/run.hpp"
+#include "core/assembler/total_weight.hpp"
 
 namespace railcar {
 

@@ -4,18 +4,16 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "components/registry.hpp"
+#include "components/schema/number_format.hpp"
 
 namespace railcar {
 
 namespace {
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string fmt(double v) { return significant(v, 3); }
 
 /// RK4's amplification factor R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 double amplification(std::complex<double> z) {
@@ -118,15 +116,27 @@ StepStability step_stability(const Model& m) {
     StiffElement e;
     e.name = "connector '" + pb.names[i] + "'";
     e.type = pb.label[i];
+    // A plugin's exception is named as the force kernel names it (force_kernel.cpp).
+    auto named = [&](const std::exception& ex) {
+      return std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + ex.what());
+    };
     if (pb.tangent[i]) {
-      pb.tangent[i](params, &e.stiffness, &e.damping);
+      try {
+        pb.tangent[i](params, &e.stiffness, &e.damping);
+      } catch (const std::exception& ex) {
+        throw named(ex);
+      }
       e.stiffness = std::abs(e.stiffness);
       e.damping = std::abs(e.damping);
     } else {
       std::vector<double> memory(pb.memory_start[i + 1] - pb.memory_start[i] + 1, 0.0);
       auto force = [&](double d, double v) {
         std::fill(memory.begin(), memory.end(), 0.0);
-        return pb.force[i](params, d, v, memory.data());
+        try {
+          return pb.force[i](params, d, v, memory.data());
+        } catch (const std::exception& ex) {
+          throw named(ex);
+        }
       };
       const double dd = 1e-6, dv = 1e-6;  // [m], [m/s]: inside any law's first region, far above round-off
       e.stiffness = std::abs(force(dd, 0.0) - force(-dd, 0.0)) / (2.0 * dd);

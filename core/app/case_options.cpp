@@ -1,6 +1,9 @@
 #include "core/app/case_options.hpp"
 
+#include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 #include "core/app/exit_codes.hpp"
@@ -9,32 +12,42 @@
 #include "core/assembler/assembler.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "components/schema/number_format.hpp"
+#include "components/schema/solver_schema.hpp"
+#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
-const CLI::Validator& positive_number() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
+CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what) {
+  const std::string expected = "expected a number in [" + exact(lo) + ", " + exact(hi) + "]" +
+                               (unit.empty() ? "" : " " + unit) + (what.empty() ? "" : " (" + what + ")");
+  return CLI::Validator(
+      [lo, hi, expected](std::string& s) -> std::string {
         char* end = nullptr;
+        errno = 0;
         const double x = std::strtod(s.c_str(), &end);
-        if (s.empty() || *end != '\0' || !std::isfinite(x) || !(x > 0))
-          return "expected a positive number, got '" + s + "'";
+        if (s.empty() || *end != '\0' || !std::isfinite(x) || x < lo || x > hi) return expected + ", got '" + s + "'";
         return "";
       },
-      "POSITIVE");
-  return v;
+      "NUMBER");
 }
 
-const CLI::Validator& positive_count() {
-  static const CLI::Validator v(
-      [](std::string& s) -> std::string {
+CLI::Validator count_in(long lo, long hi) {
+  const std::string expected = "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, expected](std::string& s) -> std::string {
         char* end = nullptr;
+        errno = 0;
         const long x = std::strtol(s.c_str(), &end, 10);
-        if (s.empty() || *end != '\0' || x < 1) return "expected a whole number >= 1, got '" + s + "'";
+        if (s.empty() || *end != '\0' || errno == ERANGE || x < lo || x > hi) return expected + ", got '" + s + "'";
         return "";
       },
       "COUNT");
-  return v;
+}
+
+CLI::Validator solver_bounds(const std::string& key) {
+  const ParameterSpec* p = solver_schema().find(key);
+  return number_in(p->min, p->max, p->unit, "the bounds of [solver] " + key);
 }
 
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
@@ -44,11 +57,11 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
   constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
   cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
   if (with_speed)
-    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(positive_number())->type_name("M/S")
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(solver_bounds("speed"))->type_name("M/S")
         ->multi_option_policy(last);
-  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(positive_number())->type_name("S")
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(solver_bounds("duration"))->type_name("S")
       ->multi_option_policy(last);
-  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(positive_number())->type_name("S")
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S")
       ->multi_option_policy(last);
   cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
       ->check(CLI::IsMember({"listing", "exact"}))
@@ -72,8 +85,15 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->multi_option_policy(last);
   cmd.add_flag("--allow-unstable-step", o.unstable_step,
                "run with a --dt above the RK4 stability estimate of the stiffest element (to study the failure)");
-  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (a start-up transient; default 0)")
-      ->check(CLI::NonNegativeNumber)
+  cmd.add_flag("--allow-long", o.allow_long, "run more than 1e8 steps (duration / step; refused by default as a likely typo)");
+  cmd.add_option("--ramp-in", o.ramp_in,
+                 "fade the track in over this distance travelled [m] (0: none; default 10 for a start at rest, "
+                 "0 from the file's initial state; docs/track-inputs.md)")
+      ->check(number_in(0, 1e5, "m", "a ramp-in distance"))
+      ->type_name("M")
+      ->multi_option_policy(last);
+  cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (the start-up transient; default 0.5)")
+      ->check(number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"))
       ->type_name("S")
       ->multi_option_policy(last);
 }
@@ -94,13 +114,25 @@ LoadedCase load_case(const CaseOptions& o) {
                   c.spec.solver.duration, c.spec.solver.step);
     throw BadInput(buf);
   }
+  if (const double steps = c.spec.solver.duration / c.spec.solver.step; steps > kMaxSteps && !o.allow_long) {
+    throw BadInput("duration " + exact(c.spec.solver.duration) + " s at step " + exact(c.spec.solver.step) +
+                   " s is " + exact(std::floor(steps)) + " steps, more than the limit of " + exact(kMaxSteps) +
+                   " (a run of hours to years): check --duration and --dt, or pass --allow-long to run it");
+  }
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
-  if (!model) throw BadInput(diag.text());
+  if (model) check_generator_rail(c.spec, *model, diag);  // with the speed and duration of this run
+  if (!diag.ok()) throw BadInput(diag.text());
   // A step RK4 cannot take on this model is bad input (exit 2), named by the
   // element that limits it (core/analysis/step_stability.hpp), unless asked for.
   if (!o.unstable_step) {
-    const std::string why = step_too_large_message(step_stability(*model), c.spec.solver.step);
+    StepStability stability;
+    try {
+      stability = step_stability(*model);
+    } catch (const std::exception& e) {  // a plugin law that throws when probed
+      throw BadInput(o.file + ": the stable-step estimate (before the run): " + e.what());
+    }
+    const std::string why = step_too_large_message(stability, c.spec.solver.step);
     if (!why.empty()) throw BadInput(why + " (--allow-unstable-step runs it anyway)");
   }
   // [solver] start: the file's [initial_state] (TERM's Y0) or the rest position.
@@ -115,9 +147,9 @@ LoadedCase load_case(const CaseOptions& o) {
   return c;
 }
 
-std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m) {
+std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in) {
   try {
-    return make_rail_input(spec, m);
+    return make_rail_input(spec, m, ramp_in);
   } catch (const std::exception& e) {
     throw BadInput(std::string(e.what()) + "\n");
   }

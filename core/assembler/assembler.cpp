@@ -2,7 +2,6 @@
 
 #include "core/assembler/kernel_layout.hpp"
 #include "core/plugins/plugin_connectors.hpp"
-#include "core/rail/profile_rail.hpp"
 
 #include <algorithm>
 #include <map>
@@ -45,8 +44,8 @@ int add_coordinate(CoordinateTable& table, std::map<std::vector<std::pair<int, d
 const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
 
 /// Something must carry the car (a wheel on a rail or a connector to the
-/// ground), else it falls for ever; and the listing's rail inputs have exactly
-/// four axle channels. Reported here, before a run, with the file's position.
+/// ground), else it falls for ever; and the built-in rail inputs need an axle
+/// to act on. Reported here, before a run, with the file's position.
 void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
   bool grounded = axles > 0;
   for (const auto& c : spec.connectors) grounded = grounded || c.a == "ground" || c.b == "ground";
@@ -54,28 +53,9 @@ void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
   if (!spec.bodies.empty() && !grounded)
     diag.error({spec.file, 1, 1}, "car",
                "nothing carries the car: no wheelset on a rail (wheel_rail_contact) and no connector to \"ground\"");
-  if (spec.rail.generator.empty() && spec.rail.type != "flat" && axles != 4 && grounded)
+  if (spec.rail.generator.empty() && spec.rail.type != "flat" && axles == 0 && grounded)
     diag.error({spec.file, 1, 1}, "rail",
-               "rail type '" + spec.rail.type + "' needs 4 axles (two two-axle trucks), the car has " +
-                   std::to_string(axles));
-}
-
-/// A plugin track generator's profile made once for this car and run, so that
-/// its problems (a malformed measured CSV, a profile that does not cover the
-/// run) are load errors with the generator key's position, not a failure at
-/// run time. Its message already starts with that position; it is kept whole.
-void check_generator_rail(const AssemblySpec& spec, const std::vector<double>& axle_x, Diagnostics& diag) {
-  if (spec.rail.generator.empty() || axle_x.empty()) return;
-  try {
-    (void)make_generator_rail(spec.rail, spec.solver, axle_x);
-  } catch (const std::exception& e) {
-    const SourcePos& at = spec.rail.generator_pos;
-    const std::string prefix =
-        at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) + ": error: rail: ";
-    std::string what = e.what();
-    if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
-    diag.error(at, "rail", what);
-  }
+               "rail type '" + spec.rail.type + "' needs at least one axle (a wheel_rail_contact), the car has none");
 }
 
 }  // namespace
@@ -94,7 +74,10 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     m.body_names.push_back(b.name);
     m.body_dof_start.push_back(m.nq);
     m.body_dof_count.push_back(bb.model.size());
-    for (const auto& d : bb.model.dof_names) m.dof_names.push_back(b.name + "." + d);
+    for (const auto& d : bb.model.dofs) {
+      m.dof_names.push_back(b.name + "." + d.name);
+      m.dof_units.push_back(d.unit);
+    }
     m.nq += bb.model.size();
     bodies.push_back(std::move(bb));
   }
@@ -126,47 +109,34 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     return nullptr;
   };
 
-  // ---- Constraints: sideframe DOFs expressed through their wheelsets.
+  // ---- Constraints: each constraint component gives the rows of T that express
+  // its subject's DOFs through other bodies' (components/constraints/).
   std::vector<int> dependent_of(nq, -1);  // full DOF -> row in the dependent list
-  std::vector<std::map<int, double>> dep_rows;  // over full (independent) wheelset DOFs
+  std::vector<std::map<int, double>> dep_rows;  // over full (independent) DOFs
   for (const auto& c : spec.constraints) {
     const std::string subject = "constraint '" + c.name + "'";
     const BuiltBody* sf = find_body(c.sideframe, c.refs_pos, subject);
-    const BuiltBody* wf = c.wheelsets.size() == 2 ? find_body(c.wheelsets[0], c.refs_pos, subject) : nullptr;
-    const BuiltBody* wr = c.wheelsets.size() == 2 ? find_body(c.wheelsets[1], c.refs_pos, subject) : nullptr;
-    if (!sf || !wf || !wr) continue;
-    if (sf->model.size() != 2 || sf->model.vertical < 0 || sf->model.pitch < 0) {
-      diag.error(c.refs_pos, subject, "body '" + c.sideframe + "' is not a sideframe (vertical, pitch)");
+    std::vector<PlacedBody> on;
+    bool known = sf != nullptr;
+    for (const auto& w : c.wheelsets)
+      if (const BuiltBody* wb = find_body(w, c.refs_pos, subject))
+        on.push_back({&wb->model, wb->start});
+      else
+        known = false;
+    if (!known) continue;
+    const ConstraintRows tie = c.entry->build_constraint({&sf->model, sf->start}, on, nq);
+    if (!tie.error.empty()) {
+      diag.error(c.refs_pos, subject, "body '" + c.sideframe + "': " + tie.error);
       continue;
     }
-    // Pedestal points: over each axle, at the sideframe's y and z. The sideframe's
-    // two vertical rows there must equal the wheelsets' (listing V(26), V(34)).
-    Eigen::Matrix2d A;
-    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(2, nq);
-    const BuiltBody* w[2] = {wf, wr};
-    for (int r = 0; r < 2; ++r) {
-      const Eigen::Vector3d p(w[r]->model.origin.x(), sf->model.origin.y(), sf->model.origin.z());
-      const PointKinematics ks = sf->model.point(p), kw = w[r]->model.point(p);
-      A.row(r).setZero();
-      for (size_t k = 0; k < ks.vertical.dof.size(); ++k) A(r, ks.vertical.dof[k]) += ks.vertical.coeff[k];
-      for (size_t k = 0; k < kw.vertical.dof.size(); ++k) B(r, w[r]->start + kw.vertical.dof[k]) += kw.vertical.coeff[k];
-    }
-    if (std::abs(A.determinant()) < 1e-9) {
-      diag.error(c.refs_pos, subject, "the wheelsets are at the same x: the sideframe pitch is undetermined");
-      continue;
-    }
-    const Eigen::MatrixXd Tsf = A.inverse() * B;  // 2 x nq
-    for (int r = 0; r < 2; ++r) {
+    for (int r = 0; r < static_cast<int>(tie.rows.size()); ++r) {
       const int full = sf->start + r;
       if (dependent_of[full] >= 0) {
         diag.error(c.pos, subject, "sideframe '" + c.sideframe + "' is constrained twice");
         continue;
       }
-      std::map<int, double> row;
-      for (int k = 0; k < nq; ++k)
-        if (Tsf(r, k) != 0.0) row[k] = Tsf(r, k);
       dependent_of[full] = static_cast<int>(dep_rows.size());
-      dep_rows.push_back(row);
+      dep_rows.push_back(tie.rows[r]);
       m.dep_full.push_back(full);
     }
   }
@@ -356,7 +326,6 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   // Whole-car checks, once every part is known to be right (an unknown body
   // would otherwise also read as a car that nothing carries).
   if (diag.ok()) check_support(spec, m.axle_x.size(), diag);
-  if (diag.ok()) check_generator_rail(spec, m.axle_x, diag);
   if (!diag.ok()) return std::nullopt;
   // The listing lag moves mass terms to the right-hand side; exact numerics keeps them in M.
   lay_out_kernel(m, m.numerics == Numerics::listing ? lag : Eigen::MatrixXd::Zero(nq, nq));
