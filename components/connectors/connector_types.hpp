@@ -24,26 +24,27 @@ struct ConnectorTypeInfo {
   const char* name;         // TOML type
   const char* law;          // the law struct, as the generated kernel calls it ("railcar::LinearSpring")
   const ComponentSchema& (*schema)();
-  int rows;
-  bool reads_position, reads_rate, uses_rail, gated, has_clearance_edge, default_channel;
-  int memory_slots;
-  std::vector<std::string> keys;   // schema keys in the order the law reads p[]
-  int stored;                      // doubles per instance (keys, then derived)
-  std::vector<std::string> row_names;  // "" for a one-row law
-  const char* linearisation_note;
-  int (*mode)(const std::map<std::string, std::string>& words);
-  void (*derive)(double* p);
-  LawTangent (*tangent)(const double* p, int mode, int row);
-  LawGap (*rest_gap)(const double* p, int mode, int row, double d, double f);
-  double (*pin_edge)(const double* p, int mode, double d);
-  void (*open)(double* p);
-  bool (*integrated)(int mode);
+  int rows = 1;
+  bool reads_position = true, reads_rate = false, uses_rail = false, gated = false, has_clearance_edge = false,
+       default_channel = false;
+  int memory_slots = 0;
+  std::vector<std::string> keys = {};       // schema keys in the order the law reads p[]
+  int stored = 0;                           // doubles per instance (keys, then derived)
+  std::vector<std::string> row_names = {};  // "" for a one-row law
+  const char* linearisation_note = nullptr;
+  int (*mode)(const std::map<std::string, std::string>& words) = nullptr;
+  void (*derive)(double* p) = nullptr;
+  LawTangent (*tangent)(const double* p, int mode, int row) = nullptr;
+  LawGap (*rest_gap)(const double* p, int mode, int row, double d, double f) = nullptr;
+  double (*pin_edge)(const double* p, int mode, double d) = nullptr;
+  void (*open)(double* p) = nullptr;
+  bool (*integrated)(int mode) = nullptr;
   // Friction laws (memory_slots == 1) only; nullptr otherwise.
-  double (*memory_for_force)(const double* p, double d, double F);
-  double (*force_of_memory)(const double* p, double d, double s);
-  double (*capacity)(const double* p, double d);
-  void (*hold)(double* p);
-  double (*project_memory)(const double* p, double d, double s);
+  double (*memory_for_force)(const double* p, double d, double F) = nullptr;
+  double (*force_of_memory)(const double* p, double d, double s) = nullptr;
+  double (*capacity)(const double* p, double d) = nullptr;
+  void (*hold)(double* p) = nullptr;
+  double (*project_memory)(const double* p, double d, double s) = nullptr;
 };
 
 /// Every type, in list order (index = ConnectorType).

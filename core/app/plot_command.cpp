@@ -7,7 +7,9 @@
 // only once it is complete. One PNG per plot, each listed on stdout.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -61,6 +63,18 @@ struct WorkFolder {
   }
 };
 
+/// Whether any y column of `p` has a finite number (a metric of a run shorter
+/// than its settling time is empty or nan in every row: gnuplot would fail on it).
+bool has_points(const CsvTable& t, const PlotSpec& p) {
+  for (const auto& row : t.rows)
+    for (size_t y : p.ys) {
+      char* end = nullptr;
+      const double v = std::strtod(row[y].c_str(), &end);
+      if (end != row[y].c_str() && std::isfinite(v)) return true;
+    }
+  return false;
+}
+
 int plot_main(const PlotOptions& o) {
   const fs::path dir(o.dir);
   if (!fs::is_directory(dir)) throw BadInput("'" + o.dir + "' is not a folder (expected the --out folder of run or sweep)");
@@ -91,10 +105,16 @@ int plot_main(const PlotOptions& o) {
                                ? "pngcairo size 1000,600"
                                : "png size 1000,600";
   const WorkFolder work(dir);
-  int unwritten = 0, failed = 0;
+  int unwritten = 0, failed = 0, drawn = 0;
   for (const auto& [table, plots] : jobs)
     for (const PlotSpec& p : plots) {
       const fs::path png = dir / p.file;
+      if (!has_points(table, p)) {
+        std::fprintf(stderr, "railcar plot: note: %s not drawn: no finite value (a run shorter than its --settle-time?)\n",
+                     p.file.c_str());
+        continue;
+      }
+      ++drawn;
       if (!write_text(work.path / "plot.dat", plot_data_text(table, p)) ||
           !write_text(work.path / "plot.gp", plot_script_text(table, p, term))) {
         std::fprintf(stderr, "railcar plot: error: cannot write gnuplot's input for %s (disk full?)\n", png.c_str());
@@ -119,6 +139,9 @@ int plot_main(const PlotOptions& o) {
       }
       fs::remove(work.path / "plot.png", ec);
     }
+  if (drawn == 0 && !unwritten && !failed)
+    throw BadInput("nothing to plot in '" + o.dir + "': no chosen column has a finite value (a run shorter than its "
+                   "--settle-time has no metrics)");
   return unwritten ? kExitBadInput : failed ? kExitInternal : kExitCompleted;
 }
 
