@@ -54,17 +54,20 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # sweep workers
 # The command line's file and process handling, also linked by the fuzz targets
 # (tests/fuzz: out_folder, plot_inputs): the staged output folder, child
-# processes without a shell, and plot's CSV reading and gnuplot input.
+# processes without a shell, plot's CSV reading and gnuplot input, and the
+# sweep's statistics over seeds.
 add_library(railcar_app_io STATIC
   app/staged_output.cpp
   app/child_process.cpp
   app/plot_data.cpp
-  app/history_channels.cpp)
+  app/history_channels.cpp
+  app/seed_statistics.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
 add_executable(railcar
   app/railcar_main.cpp
   app/run_command.cpp
   app/sweep_command.cpp
+  app/sweep_grid.cpp
   app/describe_command.cpp
   app/plot_command.cpp
   app/analysis_commands.cpp

@@ -1,10 +1,16 @@
 // railcar sweep ASSEMBLY.toml --speeds A:B:STEP [options]: the same car at many
-// speeds, cases in parallel on std::thread workers (docs/cli.md). Each case is
-// independent: its own spec copy (with its speed), Model copy, Data (inside
-// run()) and RailInput; the compiled kernel is shared, being stateless (function
-// pointers into a loaded library; all mutable numbers live in Data). A case runs
-// through the same run_case() as `railcar run`, so its row equals a single run
-// of that speed bit for bit. A failed case does not stop the others.
+// speeds, and over a grid of overrides (--vary, --vary-track, --seeds,
+// --load-case: core/app/sweep_grid.hpp), cases in parallel on std::thread
+// workers (docs/cli.md). Each grid point is loaded, validated and assembled
+// from the sweep's options plus its overrides, exactly as `railcar run` with
+// them would be. Each case is independent: its own spec copy (with its speed),
+// Model copy, Data (inside run()) and RailInput; the compiled kernel is shared
+// by a point's cases, being stateless (function pointers into a loaded
+// library; all mutable numbers live in Data). A case runs through the same
+// run_case() as `railcar run`, so its row equals a single run with the same
+// options bit for bit. A failed case does not stop the others. With --seeds,
+// sweep-stats.csv holds each metric's statistics over the seeds
+// (core/app/seed_statistics.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +25,8 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/run_record.hpp"
+#include "core/app/seed_statistics.hpp"
+#include "core/app/sweep_grid.hpp"
 #include "core/app/staged_output.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -33,6 +41,7 @@ namespace fs = std::filesystem;
 
 struct SweepOptions {
   CaseOptions c;
+  SweepGridOptions grid;
   std::string speeds, out;
   unsigned jobs = 0;  // 0: hardware_concurrency
   bool quiet = false, case_outputs = false, force = false;
@@ -78,58 +87,145 @@ std::string csv_text(const std::string& s) {
   return q + "\"";
 }
 
+/// One grid point (with its seed): its options, loaded case and what its cases share.
+struct Variant {
+  GridPoint point;
+  CaseOptions options;
+  LoadedCase lc;
+  MetricsOptions metrics;
+  std::vector<HistoryChannel> channels;
+  std::string label;  // "load_case=empty truck.lead.parameters.FRICTV=20000 seed=3" (empty without a grid)
+};
+
 struct CaseSlot {
   double speed = 0;
+  size_t variant = 0;
   bool started = false;
   CaseRun run;
 };
 
+std::vector<std::string> column_names(const CaseRun& c) {
+  std::vector<std::string> names;
+  for (const auto& [name, v] : case_columns(c)) names.push_back(name);
+  return names;
+}
+
+/// Every grid point loaded as `run` would load it with its options: bad input
+/// anywhere in the grid fails the whole sweep (exit 2) before any case runs.
+std::vector<Variant> load_variants(const SweepOptions& o, const SweepGrid& grid, double first_speed) {
+  if (!grid.seeds.empty()) check_seeds_apply(grid, load_case(o.c).spec);
+  std::vector<Variant> variants;
+  for (const GridPoint& p : grid_points(grid)) {
+    Variant v;
+    v.point = p;
+    v.options = point_options(o.c, grid, p);
+    const auto columns = grid_columns(grid, true);
+    const auto values = grid_values(grid, p, true);
+    for (size_t i = 0; i < columns.size(); ++i) v.label += (i ? " " : "") + columns[i] + "=" + values[i];
+    try {
+      v.lc = load_case(v.options);
+      AssemblySpec first = v.lc.spec;  // bad rail input: bad input, before any case runs
+      first.solver.speed = first_speed;
+      make_case_rail(first, *v.lc.model, v.options.ramp_in);
+    } catch (const BadInput& e) {
+      if (v.label.empty()) throw;
+      std::string what = e.what();  // loader diagnostics are whole lines; other messages get railcar's prefix
+      const bool lines = !what.empty() && what.back() == '\n';
+      throw BadInput(what + (lines ? "" : " ") + "(in the sweep's grid point " + v.label + ")" + (lines ? "\n" : ""));
+    }
+    v.metrics = case_metrics_options(v.lc.spec, *v.lc.model, v.options.aar, settle_time(v.options));
+    v.channels = default_history_channels(*v.lc.model);
+    if (!variants.empty() && column_names(unrun_case(*v.lc.model, v.metrics, RunStatus::interrupted, "")) !=
+                                 column_names(unrun_case(*variants.front().lc.model, variants.front().metrics,
+                                                         RunStatus::interrupted, "")))
+      throw BadInput("the sweep's grid point " + v.label + " has other metric columns than " + variants.front().label +
+                     " (a different layout): sweep.csv needs one set of columns");
+    variants.push_back(std::move(v));
+  }
+  return variants;
+}
+
+/// sweep-stats.csv: per grid point without the seed and per speed, the
+/// statistics over its completed seeds of every numeric column of sweep.csv.
+std::string stats_csv(const SweepGrid& grid, const std::vector<Variant>& variants, const std::vector<CaseSlot>& slots) {
+  const size_t seeds = grid.seeds.size();
+  std::ostringstream csv;
+  csv << "speed_m_s";
+  for (const auto& c : grid_columns(grid, false)) csv << ',' << csv_text(c);
+  csv << ",seeds,completed";
+  const std::vector<std::string> names = column_names(slots.front().run);
+  for (const auto& n : names) csv << ',' << n << ".mean," << n << ".sd," << n << ".p5," << n << ".p50," << n << ".p95";
+  csv << '\n';
+  // Rows of sweep.csv are point-major, then speed, the seed innermost.
+  for (size_t first = 0; first < slots.size(); first += seeds) {
+    std::vector<std::vector<double>> values(names.size());
+    size_t completed = 0;
+    for (size_t k = first; k < first + seeds; ++k) {
+      if (slots[k].run.output.status != RunStatus::completed) continue;
+      ++completed;
+      const Scalars cols = case_columns(slots[k].run);
+      for (size_t c = 0; c < names.size(); ++c) values[c].push_back(cols[c].second);
+    }
+    const Variant& v = variants[slots[first].variant];
+    csv << number_text(slots[first].speed);
+    for (const auto& x : grid_values(grid, v.point, false)) csv << ',' << csv_text(x);
+    csv << ',' << seeds << ',' << completed;
+    for (auto& col : values) {
+      const SeedStatistics s = seed_statistics(std::move(col));
+      for (double x : {s.mean, s.sd, s.p5, s.p50, s.p95}) csv << ',' << number_text(x);
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
+
 int sweep_main(const SweepOptions& o) {
   const std::atomic<bool>& stop = install_stop_handlers();
   const std::vector<double> speeds = parse_speeds(o.speeds);
-  const LoadedCase lc = load_case(o.c);
-  const Model& base = *lc.model;
-  {  // Bad rail input fails the whole sweep as bad input, before any case runs.
-    AssemblySpec first = lc.spec;
-    first.solver.speed = speeds.front();
-    make_case_rail(first, base, o.c.ramp_in);
-  }
+  const SweepGrid grid = parse_sweep_grid(o.grid);
+  const size_t seeds = std::max<size_t>(1, grid.seeds.size());
+  if (grid_point_count(grid) * static_cast<double>(speeds.size()) > 100000)
+    throw BadInput("sweep: more than 100000 cases (grid points x speeds)");
+  const std::vector<Variant> variants = load_variants(o, grid, speeds.front());
+  const Variant& head = variants.front();  // the sweep's own options when there is no grid
   std::unique_ptr<StagedOutput> out;
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
-  const std::vector<HistoryChannel> channels = default_history_channels(base);
-  const MetricsOptions metrics = case_metrics_options(lc.spec, base, o.c.aar, settle_time(o.c));
 
-  std::vector<CaseSlot> slots(speeds.size());
-  for (size_t i = 0; i < speeds.size(); ++i) slots[i].speed = speeds[i];
+  // Rows: grid point (without the seed) outermost, then speed, the seed innermost.
+  std::vector<CaseSlot> slots;
+  for (size_t g = 0; g < variants.size() / seeds; ++g)
+    for (double v : speeds)
+      for (size_t k = 0; k < seeds; ++k) slots.push_back({v, g * seeds + k, false, {}});
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(speeds.size()));
+  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(slots.size()));
   Progress progress("sweep", o.quiet);
   std::mutex mutex;  // guards rail creation (plugin code), progress and the output folder
   std::atomic<size_t> next{0};
   size_t done = 0;
   auto run_one = [&](CaseSlot& slot, size_t i) {
-    AssemblySpec spec = lc.spec;
+    const Variant& var = variants[slot.variant];
+    AssemblySpec spec = var.lc.spec;
     spec.solver.speed = slot.speed;
-    const Model m = base;
+    const Model m = *var.lc.model;
     char folder[64];
     std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
     std::ofstream history;
     std::unique_ptr<RailInput> rail;
     try {
       std::lock_guard<std::mutex> lock(mutex);
-      rail = make_rail_input(spec, m, o.c.ramp_in);
+      rail = make_rail_input(spec, m, var.options.ramp_in);
       if (out && o.case_outputs) {
         fs::create_directories(out->path(folder));
         history.open(out->path(std::string(folder) + "/history.csv"), std::ios::binary | std::ios::trunc);
       }
     } catch (const std::exception& e) {
-      slot.run = unrun_case(m, metrics, RunStatus::failed, e.what());
+      slot.run = unrun_case(m, var.metrics, RunStatus::failed, e.what());
     }
     if (rail) {
       CaseIo io;
-      io.metrics = &metrics;
+      io.metrics = &var.metrics;
       io.history = history.is_open() ? &history : nullptr;
-      io.channels = &channels;
+      io.channels = &var.channels;
       io.stop = &stop;
       slot.run = run_case(spec, m, *rail, io);
     }
@@ -138,7 +234,8 @@ int sweep_main(const SweepOptions& o) {
       history.close();  // a full disk: this case fails, saying so (the worker's catch)
       if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, slot.run.output));
-      out->write(std::string(folder) + "/summary.json", summary_json(spec, lc.kernel, slot.run, reproduce_json(o.c, spec, lc.kernel)));
+      out->write(std::string(folder) + "/summary.json",
+                 summary_json(spec, var.lc.kernel, slot.run, reproduce_json(var.options, spec, var.lc.kernel)));
     }
   };
   auto worker = [&] {
@@ -149,7 +246,7 @@ int sweep_main(const SweepOptions& o) {
       try {
         run_one(slot, i);
       } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
-        slot.run = unrun_case(base, metrics, RunStatus::failed, e.what());
+        slot.run = unrun_case(*variants[slot.variant].lc.model, variants[slot.variant].metrics, RunStatus::failed, e.what());
       }
       std::lock_guard<std::mutex> lock(mutex);
       progress.update(static_cast<double>(++done) / static_cast<double>(slots.size()));
@@ -160,17 +257,23 @@ int sweep_main(const SweepOptions& o) {
   for (auto& t : threads) t.join();
   progress.finish();
 
-  // sweep.csv: one row per case, in speed order.
+  // sweep.csv: one row per case, in row order (speed order without a grid).
   std::ostringstream csv;
-  csv << "speed_m_s,status";
-  for (const auto& [name, v] : case_columns(unrun_case(base, metrics, RunStatus::interrupted, ""))) csv << ',' << name;
+  csv << "speed_m_s";
+  for (const auto& c : grid_columns(grid, true)) csv << ',' << csv_text(c);
+  csv << ",status";
+  for (const auto& name : column_names(unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, ""))) csv << ',' << name;
   csv << ",reason\n";
   int failed = 0, interrupted = 0;
   for (auto& s : slots) {
-    if (!s.started) s.run = unrun_case(base, metrics, RunStatus::interrupted, "not started (the sweep was interrupted)");
+    const Variant& var = variants[s.variant];
+    if (!s.started)
+      s.run = unrun_case(*var.lc.model, var.metrics, RunStatus::interrupted, "not started (the sweep was interrupted)");
     failed += s.run.output.status == RunStatus::failed;
     interrupted += s.run.output.status == RunStatus::interrupted;
-    csv << number_text(s.speed) << ',' << to_string(s.run.output.status);
+    csv << number_text(s.speed);
+    for (const auto& x : grid_values(grid, var.point, true)) csv << ',' << csv_text(x);
+    csv << ',' << to_string(s.run.output.status);
     for (const auto& [name, v] : case_columns(s.run)) csv << ',' << number_text(v);
     csv << ',' << csv_text(s.run.output.reason) << '\n';
   }
@@ -178,24 +281,39 @@ int sweep_main(const SweepOptions& o) {
   bool clean = true;  // the previous output, if any, is gone (StagedOutput::commit)
   if (out) {
     out->write("sweep.csv", csv.str());
+    if (!grid.seeds.empty()) out->write("sweep-stats.csv", stats_csv(grid, variants, slots));
     std::ostringstream j;
-    j << "{\n  \"file\": " << json_string(lc.spec.file) << ",\n  \"reproduce\": " << reproduce_json(o.c, lc.spec, lc.kernel)
-      << ",\n  \"speeds\": " << json_string(o.speeds) << ",\n  \"cases\": " << slots.size() << ",\n  \"jobs\": " << jobs
+    j << "{\n  \"file\": " << json_string(head.lc.spec.file) << ",\n  \"reproduce\": "
+      << reproduce_json(o.c, head.lc.spec, head.lc.kernel) << ",\n  \"speeds\": " << json_string(o.speeds);
+    if (!grid.empty()) j << ",\n  \"grid\": " << grid_json(grid, speeds);
+    j << ",\n  \"cases\": " << slots.size() << ",\n  \"jobs\": " << jobs
       << ",\n  \"completed\": " << slots.size() - static_cast<size_t>(failed + interrupted) << ",\n  \"failed\": " << failed
       << ",\n  \"interrupted\": " << interrupted << ",\n  \"status\": \""
       << (stopped ? "interrupted" : failed ? "failed" : "completed") << "\"\n}\n";
     out->write("summary.json", j.str());
     clean = out->commit();
   }
-  std::printf("railcar sweep: %s, %zu speeds, %u jobs, %s numerics, rail %s, kernel %s\n", o.c.file.c_str(),
-              slots.size(), jobs, lc.spec.solver.numerics.c_str(), rail_name(lc.spec).c_str(), lc.kernel.c_str());
+  const AssemblySpec& spec = head.lc.spec;
+  if (grid.empty())
+    std::printf("railcar sweep: %s, %zu speeds, %u jobs, %s numerics, rail %s, kernel %s\n", o.c.file.c_str(),
+                slots.size(), jobs, spec.solver.numerics.c_str(), rail_name(spec).c_str(), head.lc.kernel.c_str());
+  else
+    std::printf("railcar sweep: %s, %zu cases (%zu grid points x %zu speeds), %u jobs, %s numerics, rail %s, kernel %s\n",
+                o.c.file.c_str(), slots.size(), variants.size(), speeds.size(), jobs, spec.solver.numerics.c_str(),
+                rail_name(spec).c_str(), head.lc.kernel.c_str());
   std::printf("  %10s  %-11s  %14s  %14s  %s\n", "speed m/s", "status", "max roll rad", "wheel max/st", "wheel min/st");
   for (const auto& s : slots) {
     const auto& r = s.run.results;
-    std::printf("  %10g  %-11s  %+14.5f  %14.3f  %.3f%s%s\n", s.speed, to_string(s.run.output.status), r[0].second,
-                r[5].second, r[7].second, s.run.output.reason.empty() ? "" : "  ", s.run.output.reason.c_str());
+    const std::string& label = variants[s.variant].label;
+    std::printf("  %10g  %-11s  %+14.5f  %14.3f  %.3f%s%s%s%s\n", s.speed, to_string(s.run.output.status), r[0].second,
+                r[5].second, r[7].second, label.empty() ? "" : "  ", label.c_str(), s.run.output.reason.empty() ? "" : "  ",
+                s.run.output.reason.c_str());
   }
-  if (out) std::printf("  wrote %s/sweep.csv and %s/summary.json\n", out->dir().c_str(), out->dir().c_str());
+  if (out && !grid.seeds.empty())
+    std::printf("  wrote %s/sweep.csv, %s/sweep-stats.csv and %s/summary.json\n", out->dir().c_str(), out->dir().c_str(),
+                out->dir().c_str());
+  else if (out)
+    std::printf("  wrote %s/sweep.csv and %s/summary.json\n", out->dir().c_str(), out->dir().c_str());
   if (stopped) return interrupted_exit_code();
   return failed ? kExitRunFailed : clean ? kExitCompleted : kExitBadInput;
 }
@@ -207,6 +325,24 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
   CLI::App* cmd = app.add_subcommand("sweep", "run one car at many speeds, in parallel; one row per speed in sweep.csv");
   add_case_options(*cmd, o->c, false);
   cmd->add_option("--speeds", o->speeds, "FIRST:LAST:STEP [m/s] (inclusive) or a list A,B,C")->required()->type_name("SPEEDS");
+  cmd->add_option("--vary", o->grid.vary,
+                  "vary an assembly key, applied as --set (repeatable; each a grid axis): PATH=FIRST:LAST:STEP or PATH=A,B,C")
+      ->type_name("PATH=VALUES")
+      ->allow_extra_args(false);
+  cmd->add_option("--vary-track", o->grid.vary_track,
+                  "vary a track generator parameter, applied as --track-param (repeatable): KEY=FIRST:LAST:STEP or KEY=A,B,C")
+      ->type_name("KEY=VALUES")
+      ->allow_extra_args(false);
+  cmd->add_option("--seeds", o->grid.seeds,
+                  "the track generator's seed parameter, FIRST:LAST[:STEP] (whole numbers) or A,B,C; statistics over them "
+                  "in sweep-stats.csv")
+      ->type_name("SEEDS")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  cmd->add_option("--load-case", o->grid.load_cases,
+                  "a named load case, NAME=PATH=VALUE, one --set override of it per occurrence (repeat NAME for more); "
+                  "the cases are a grid axis")
+      ->type_name("NAME=PATH=VALUE")
+      ->allow_extra_args(false);
   cmd->add_option("--jobs,-j", o->jobs, "parallel cases (default: the hardware's threads)")->check(count_in(1, 1024));
   CLI::Option* out = cmd->add_option("--out", o->out,
                                      "write sweep.csv and summary.json into DIR (replaced whole; an existing DIR only "
@@ -221,6 +357,10 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
       "  railcar sweep assemblies/listing_car.toml --speeds 4:12:0.25 --out sweep\n"
       "  railcar sweep assemblies/table4_car.toml --speeds 5,7,9 --duration 10 --jobs 2 --case-outputs --out t4\n"
       "  railcar sweep assemblies/listing_car.toml --speeds 4:12:1 --set parameters.MC=60000 --out light\n"
+      "  railcar sweep assemblies/listing_car.toml --speeds 6,8 --vary truck.lead.parameters.FRICTV=20e3:60e3:20e3 --out frict\n"
+      "  railcar sweep assemblies/listing_car.toml --speeds 7 --track fra_psd --seeds 1:10 --out seeds\n"
+      "  railcar sweep assemblies/listing_car.toml --speeds 7 --load-case empty=parameters.MC=25000 "
+      "--load-case loaded=parameters.MC=100000 --out loads\n"
       "Exit status: 0 every case completed, 2 bad input, 3 some case failed (the others still ran),\n"
       "130/143/129 interrupted (rows of finished cases kept), 1 internal error.\n");
   cmd->callback([o, &action] { action = [o] { return sweep_main(*o); }; });
