@@ -358,7 +358,7 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
       "  railcar sweep assemblies/table4_car.toml --speeds 5,7,9 --duration 10 --jobs 2 --case-outputs --out t4\n"
       "  railcar sweep assemblies/listing_car.toml --speeds 4:12:1 --set parameters.MC=60000 --out light\n"
       "  railcar sweep assemblies/listing_car.toml --speeds 6,8 --vary truck.lead.parameters.FRICTV=20e3:60e3:20e3 --out frict\n"
-      "  railcar sweep assemblies/listing_car.toml --speeds 7 --track fra_psd --seeds 1:10 --out seeds\n"
+      "  railcar sweep assemblies/listing_car.toml --speeds 7 --track fra_psd --seeds 1:3 --out seeds\n"
       "  railcar sweep assemblies/listing_car.toml --speeds 7 --load-case empty=parameters.MC=25000 "
       "--load-case loaded=parameters.MC=100000 --out loads\n"
       "Exit status: 0 every case completed, 2 bad input, 3 some case failed (the others still ran),\n"

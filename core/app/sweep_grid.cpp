@@ -94,6 +94,7 @@ SweepGrid parse_sweep_grid(const SweepGridOptions& o) {
   SweepGrid g;
   for (const auto& kv : o.vary) {
     GridAxis a = parse_axis(kv, "--vary");
+    if (a.key == "solver.speed") throw BadInput("--vary solver.speed: the sweep's speeds are --speeds");  // each case sets its speed
     for (const auto& b : g.vary)
       if (b.key == a.key) throw BadInput("--vary: '" + a.key + "' is varied twice");
     g.vary.push_back(std::move(a));

@@ -190,6 +190,8 @@ TEST(CliSweepGrid, BadGridsAreBadInputNamingTheOption) {
       {{"--vary", "truck.lead.parameters.FRICTV=1,2", "--vary", "truck.lead.parameters.FRICTV=3"}, "'truck.lead.parameters.FRICTV' is varied twice"},
       {{"--vary", "parameters.NOPE=1,2"}, "NOPE"},  // the loader's own --set message
       {{"--vary", "truck.lead.parameters.FRICTV=20000,-5"}, "(in the sweep's grid point truck.lead.parameters.FRICTV=-5)"},
+      {{"--vary", "solver.speed=5,6"}, "--vary solver.speed: the sweep's speeds are --speeds"},
+      {{"--track", "fra_psd", "--seeds", "1:2", "--vary-track", "seed=3,4"}, "give the seeds once"},
       {{"--load-case", "empty"}, "--load-case: expected NAME=PATH=VALUE"},
       {{"--load-case", "a b=parameters.MC=1"}, "--load-case: expected NAME=PATH=VALUE"},
   };
@@ -238,7 +240,8 @@ TEST(CliSweepGrid, TheDocumentedGridExamplesRun) {
     for (std::string w; ss >> w;) args.push_back(w == "assemblies/listing_car.toml" ? kCar : w);
     for (size_t i = 0; i + 1 < args.size(); ++i)
       if (args[i] == "--out") args[i + 1] = (d / ("ex" + std::to_string(ran))).string();
-    for (const char* a : {"--duration", "0.3", "--kernel", "generic", "--quiet"}) args.push_back(a);
+    // 0.1 s: only that the example runs is tested here (the metrics are NaN within the default settling time).
+    for (const char* a : {"--duration", "0.1", "--kernel", "generic", "--quiet"}) args.push_back(a);
     const Result r = railcar(args, d);
     EXPECT_EQ(r.status, 0) << line << "\n" << r.err;
     ++ran;
