@@ -51,36 +51,96 @@ Eigen::VectorXd rail_pattern(const Model& m, RailPattern pattern) {
   Eigen::VectorXd p(m.rail_channels);
   for (int ch = 0; ch < m.rail_channels; ++ch) {
     const bool right = ch % 2 == 0;  // channels: 2 per axle, right then left
-    p[ch] = pattern == RailPattern::vertical ? 1.0 : (right ? -0.5 : 0.5);
+    p[ch] = pattern == RailPattern::crosslevel ? (right ? -0.5 : 0.5) : 1.0;
   }
   return p;
 }
 
-Eigen::VectorXcd frequency_response(const LinearModel& lin, const RailInputMap& B, const Eigen::VectorXd& p,
+Eigen::VectorXcd rail_phasors(const Model& m, RailPattern pattern, const TrackInput& in, double omega) {
+  const bool staggered = pattern == RailPattern::staggered_joints;
+  if ((in.travelling || staggered) && !(in.speed > 0.0))
+    throw std::invalid_argument("frequency response: a travelling input and staggered joints need a speed > 0");
+  const double L = in.rail_length > 0.0 ? in.rail_length : kJointedRailLength;
+  Eigen::VectorXcd p(m.rail_channels);
+  for (int ch = 0; ch < m.rail_channels; ++ch) {
+    const bool right = ch % 2 == 0;  // channels: 2 per axle, right then left, axles front to back
+    const size_t axle = static_cast<size_t>(ch / 2);
+    double lag = 0.0;  // [s]
+    if (in.travelling && axle < m.axle_x.size()) lag += (m.axle_x.front() - m.axle_x[axle]) / in.speed;
+    double w = 0.0;
+    if (staggered) {
+      w = 1.0;  // each rail's own profile, amplitude u
+      if (right) lag += 0.5 * L / in.speed;  // the right rail's joints half a rail behind the left's
+    } else {
+      w = pattern == RailPattern::vertical ? 1.0 : (right ? -0.5 : 0.5);
+    }
+    p[ch] = w * std::exp(std::complex<double>(0.0, -omega * lag));
+  }
+  return p;
+}
+
+Eigen::VectorXcd frequency_response(const LinearModel& lin, const RailInputMap& B, const Eigen::VectorXcd& p,
                                     double omega) {
   const std::complex<double> iw(0.0, omega);
   const Eigen::MatrixXcd D = (-omega * omega) * lin.M.cast<std::complex<double>>() +
                              iw * lin.C.cast<std::complex<double>>() + lin.K.cast<std::complex<double>>();
-  const Eigen::VectorXcd f = (B.Bz * p).cast<std::complex<double>>() + iw * (B.Bv * p).cast<std::complex<double>>();
+  const Eigen::VectorXcd f = B.Bz.cast<std::complex<double>>() * p + iw * (B.Bv.cast<std::complex<double>>() * p);
   return D.partialPivLu().solve(f);
+}
+
+Eigen::VectorXcd frequency_response(const LinearModel& lin, const RailInputMap& B, const Eigen::VectorXd& p,
+                                    double omega) {
+  return frequency_response(lin, B, Eigen::VectorXcd(p.cast<std::complex<double>>()), omega);
 }
 
 FrequencyResponseTable frequency_response_table(const Model& m, const std::vector<double>& frequencies_hz,
                                                 const ModalOptions& o, const std::string& roll_dof,
-                                                const std::string& bounce_dof) {
+                                                const std::string& bounce_dof, const TrackInput& input) {
   FrequencyResponseTable t;
+  t.input = input;
+  if (t.input.rail_length <= 0.0) t.input.rail_length = kJointedRailLength;
   t.modal = modal_analysis(m, o);
   if (!t.modal.equilibrium.found) return t;
   const int jr = independent_of(m, roll_dof), jz = independent_of(m, bounce_dof);
   if (jr < 0 || jz < 0)
     throw std::invalid_argument("frequency response: no independent DOF '" + (jr < 0 ? roll_dof : bounce_dof) + "'");
   const RailInputMap B = rail_input_map(m, t.modal.equilibrium);
-  const Eigen::VectorXd cross = rail_pattern(m, RailPattern::crosslevel), vert = rail_pattern(m, RailPattern::vertical);
-  for (double f : frequencies_hz) {
+  const TrackInput& in = t.input;
+  // Rock and roll: staggered joints met at their fundamental, V = f L, axles travelling.
+  const auto roll_at_fundamental = [&](double f) {
     const double w = kTwoPi * f;
+    const TrackInput at{true, f * in.rail_length, in.rail_length};
+    return std::abs(frequency_response(t.modal.linear, B, rail_phasors(m, RailPattern::staggered_joints, at, w), w)[jr]);
+  };
+  double largest = -1.0;
+  size_t peak = 0;
+  for (size_t k = 0; k < frequencies_hz.size(); ++k) {
+    const double f = frequencies_hz[k], w = kTwoPi * f;
     t.frequency.push_back(f);
-    t.roll_per_crosslevel.push_back(frequency_response(t.modal.linear, B, cross, w)[jr]);
-    t.bounce_per_vertical.push_back(frequency_response(t.modal.linear, B, vert, w)[jz]);
+    const auto response = [&](RailPattern pattern, const TrackInput& at, int dof) {
+      return frequency_response(t.modal.linear, B, rail_phasors(m, pattern, at, w), w)[dof];
+    };
+    t.roll_per_crosslevel.push_back(response(RailPattern::crosslevel, in, jr));
+    t.bounce_per_vertical.push_back(response(RailPattern::vertical, in, jz));
+    if (in.speed > 0.0) t.roll_per_staggered.push_back(response(RailPattern::staggered_joints, in, jr));
+    if (roll_at_fundamental(f) > largest) {
+      largest = roll_at_fundamental(f);
+      peak = k;
+    }
+  }
+  // Refined between the grid neighbours of the largest (a coarse grid would miss the peak).
+  t.response_peak_at_grid_end = peak == 0 || peak + 1 == frequencies_hz.size();
+  t.response_rock_and_roll_speed = frequencies_hz.empty() ? 0.0 : frequencies_hz[peak] * in.rail_length;
+  if (!t.response_peak_at_grid_end) {
+    const double lo = frequencies_hz[peak - 1], hi = frequencies_hz[peak + 1];
+    for (int j = 0; j <= 200; ++j) {
+      const double f = lo + (hi - lo) * j / 200.0;
+      const double roll = roll_at_fundamental(f);
+      if (roll > largest) {
+        largest = roll;
+        t.response_rock_and_roll_speed = f * in.rail_length;
+      }
+    }
   }
   for (const Mode& md : t.modal.modes)
     if (md.oscillatory && md.name.find("centre roll") != std::string::npos) {
@@ -104,18 +164,33 @@ std::string frequency_response_report(const Model& m, const FrequencyResponseTab
     for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
       if (m.dof_names[m.coords.dof[k]].ends_with(".roll")) spacing = 2.0 * std::abs(m.coords.coeff[k]);
   }
-  o << "  f [Hz]   |roll/crosslevel| [rad/m]  roll/crosslevel angle  phase [deg]   |bounce/vertical|  phase [deg]\n";
+  const bool staggered = !t.roll_per_staggered.empty();
+  o << "  f [Hz]   |roll/crosslevel| [rad/m]  roll/crosslevel angle  phase [deg]   |bounce/vertical|  phase [deg]";
+  o << (staggered ? "  |roll/staggered joints| [rad/m]\n" : "\n");
   for (size_t k = 0; k < t.frequency.size(); ++k) {
     const std::complex<double> r = t.roll_per_crosslevel[k], z = t.bounce_per_vertical[k];
-    std::snprintf(line, sizeof line, "  %7.3f  %24.5g  %21.4f  %11.1f   %17.4f  %11.1f\n", t.frequency[k], std::abs(r),
+    std::snprintf(line, sizeof line, "  %7.3f  %24.5g  %21.4f  %11.1f   %17.4f  %11.1f", t.frequency[k], std::abs(r),
                   std::abs(r) * spacing, std::arg(r) * 360.0 / kTwoPi, std::abs(z), std::arg(z) * 360.0 / kTwoPi);
     o << line;
+    if (staggered) {
+      std::snprintf(line, sizeof line, "  %31.5g", std::abs(t.roll_per_staggered[k]));
+      o << line;
+    }
+    o << "\n";
   }
   if (t.roll_frequency > 0.0) {
     std::snprintf(line, sizeof line,
                   "  carbody roll mode %.3f Hz: rock-and-roll critical speed on 39-ft (11.89 m) rails "
                   "V = %.3f x 11.8872 = %.2f m/s (%.1f km/h)\n",
                   t.roll_frequency, t.roll_frequency, t.rock_and_roll_speed, 3.6 * t.rock_and_roll_speed);
+    o << line;
+  }
+  if (t.response_rock_and_roll_speed > 0.0) {
+    std::snprintf(line, sizeof line,
+                  "  from the response: |roll| per rail amplitude of staggered joints (%.4g m rails) met at their "
+                  "fundamental V / L, axles travelling, is largest at V = %.2f m/s (%.1f km/h)%s\n",
+                  t.input.rail_length, t.response_rock_and_roll_speed, 3.6 * t.response_rock_and_roll_speed,
+                  t.response_peak_at_grid_end ? " (an end of the frequency band: widen --from/--to)" : "");
     o << line;
   }
   return o.str();

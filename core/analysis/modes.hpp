@@ -21,7 +21,11 @@ namespace railcar {
 enum class FrictionLinearisation { locked, sliding };
 
 struct ModalOptions {
-  FrictionLinearisation friction = FrictionLinearisation::locked;
+  // Sliding by default (issue #14): locked, the wedges' K_F = 1e9 N/m springs
+  // stand in series with the nests and hide the suspension (a 30 % stiffer
+  // nest leaves the modes as they were); sliding is the small-amplitude motion
+  // of a car whose wedges slip, the suspension's own springs acting.
+  FrictionLinearisation friction = FrictionLinearisation::sliding;
   bool damping = true;          // false: C = 0 (undamped modes)
   double position_step = 1e-8;  // [m or rad], central differences
   double rate_step = 1e-6;      // [m/s or rad/s]

@@ -31,9 +31,9 @@ std::vector<std::string> words(const AnalysisOptions& o) {
 }
 
 struct ResponseOptions {
-  std::string file, numerics, friction;
+  std::string file, numerics, friction, input;
   std::vector<std::string> sets;
-  double from = 0, to = 0;
+  double from = 0, to = 0, speed = 0;
   int points = 0;
 };
 
@@ -45,6 +45,8 @@ std::vector<std::string> words(const ResponseOptions& o) {
   if (o.from > 0) w.insert(w.end(), {"--from", exact(o.from)});
   if (o.to > 0) w.insert(w.end(), {"--to", exact(o.to)});
   if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
+  if (o.speed > 0) w.insert(w.end(), {"--speed", exact(o.speed)});
+  if (!o.input.empty()) w.insert(w.end(), {"--input", o.input});
   for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
@@ -60,15 +62,25 @@ void add_frequency_response_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("assembly", o->file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
   cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
       ->check(CLI::IsMember({"listing", "exact"}));
-  cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
+  cmd->add_option("--friction", o->friction,
+                  "friction linearised as sliding (default: the wedges carry their rest force, the nests act) or "
+                  "locked (the wedges stuck on their 1e9 N/m springs)")
       ->check(CLI::IsMember({"locked", "sliding"}));
   cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
+  cmd->add_option("--speed", o->speed, "forward speed [m/s] of the travelling input (default: [solver] speed)")
+      ->check(solver_bounds("speed"))
+      ->type_name("M/S");
+  cmd->add_option("--input", o->input,
+                  "travelling (default: each axle meets the track (x_lead - x_i) / V after the lead axle) or common "
+                  "(every axle in phase)")
+      ->check(CLI::IsMember({"travelling", "common"}));
   // 1 mHz to 1 kHz: far beyond the body modes (0.5-20 Hz) either way; outside it the
   // linear model's response underflows or overflows (--to 1e300 printed -nan rows).
   cmd->add_option("--from", o->from, "lowest frequency [Hz] (default 0.2)")->check(number_in(kMinHz, kMaxHz, "Hz"));
   cmd->add_option("--to", o->to, "highest frequency [Hz] (default 10)")->check(number_in(kMinHz, kMaxHz, "Hz"));
   cmd->add_option("--points", o->points, "frequencies, log-spaced (default 60)")->check(count_in(2, 100000));
-  cmd->footer("Example:\n  railcar frequency-response assemblies/listing_car.toml --from 0.3 --to 5\n"
+  cmd->footer("Examples:\n  railcar frequency-response assemblies/listing_car.toml --from 0.3 --to 5\n"
+              "  railcar frequency-response assemblies/listing_car.toml --speed 12 --input common\n"
               "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
   cmd->callback([o, &action] { action = [o] { return frequency_response_command(words(*o)); }; });
 }
@@ -85,11 +97,13 @@ void add_analysis_commands(CLI::App& app, CommandAction& action) {
         ->check(CLI::IsMember({"listing", "exact"}));
     cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
     if (modes) {
-      cmd->add_option("--friction", o->friction, "friction linearised as locked (default) or sliding")
+      cmd->add_option("--friction", o->friction,
+                      "friction linearised as sliding (default: the wedges carry their rest force, the nests act) "
+                      "or locked (the wedges stuck on their 1e9 N/m springs)")
           ->check(CLI::IsMember({"locked", "sliding"}));
       cmd->add_flag("--undamped", o->undamped, "drop the damping (undamped natural frequencies)");
       cmd->footer("Examples:\n  railcar modes assemblies/listing_car.toml\n"
-                  "  railcar modes assemblies/listing_car.toml --friction sliding --undamped\n"
+                  "  railcar modes assemblies/listing_car.toml --friction locked --undamped\n"
                   "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
     } else {
       cmd->footer("Example:\n  railcar equilibrium assemblies/listing_car.toml\n"

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/app/modes_command.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_check.hpp"
@@ -19,7 +20,8 @@ struct UsageError : std::runtime_error {
 
 constexpr const char* kUsage =
     "usage: railcar frequency-response ASSEMBLY.toml [--from Hz] [--to Hz] [--points N] "
-    "[--friction locked|sliding] [--numerics listing|exact] [--set PATH=VALUE]...\n";
+    "[--speed V] [--input travelling|common] [--friction sliding|locked] [--numerics listing|exact] "
+    "[--set PATH=VALUE]...\n";
 
 double positive_number(const std::string& option, const std::string& text) {
   size_t used = 0;
@@ -45,6 +47,8 @@ int frequency_response_command(const std::vector<std::string>& args) {
     double from = 0.2, to = 10.0;
     int points = 60;
     ModalOptions o;
+    double speed = 0.0;       // 0: the file's [solver] speed
+    bool travelling = true;   // the car running over the track, each axle with its own lag
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
       auto next = [&]() {
@@ -58,6 +62,16 @@ int frequency_response_command(const std::vector<std::string>& args) {
         const double n = positive_number(a, next());
         if (n < 2 || std::floor(n) != n) throw UsageError("--points: expected a whole number >= 2");
         points = static_cast<int>(n);
+      } else if (a == "--speed") {
+        speed = positive_number(a, next());
+        // The bounds of [solver] speed (components/schema/solver_schema.cpp).
+        if (speed < 1e-6 || speed > 200.0)
+          throw UsageError("--speed: expected a number in [1e-06, 200] m/s (the bounds of [solver] speed)");
+      } else if (a == "--input") {
+        const std::string in = next();
+        if (in == "travelling") travelling = true;
+        else if (in == "common") travelling = false;
+        else throw UsageError("--input: expected travelling or common, got '" + in + "'");
       } else if (a == "--friction") {
         const std::string f = next();
         if (f == "locked") o.friction = FrictionLinearisation::locked;
@@ -90,9 +104,20 @@ int frequency_response_command(const std::vector<std::string>& args) {
     }
     std::vector<double> f;
     for (int k = 0; k < points; ++k) f.push_back(from * std::pow(to / from, k / double(points - 1)));
-    const FrequencyResponseTable t = frequency_response_table(*model, f, o);
-    std::printf("railcar frequency-response: %s, friction %s, all axles in phase\n", file.c_str(),
-                o.friction == FrictionLinearisation::locked ? "locked" : "sliding");
+    TrackInput in;
+    in.travelling = travelling;
+    in.speed = speed > 0.0 ? speed : loaded.spec.solver.speed;
+    const FrequencyResponseTable t = frequency_response_table(*model, f, o, "carbody.roll", "carbody.vertical", in);
+    std::printf("railcar frequency-response: %s, friction %s, V = %.4g m/s%s\n", file.c_str(),
+                o.friction == FrictionLinearisation::locked ? "locked" : "sliding", in.speed,
+                speed > 0.0 ? "" : " (the file's [solver] speed)");
+    std::printf(travelling ? "input: travelling: the axle (x_lead - x_i) behind the lead axle meets the track "
+                             "(x_lead - x_i) / V later (wheelbase and truck-centre filtering)\n"
+                           : "input: common: every axle in phase (the car shaken in place; --input travelling "
+                             "for the running car)\n");
+    std::printf("input: staggered joints: each rail amplitude u, the right rail's joints %.4g m (half a rail) "
+                "behind the left's\n", 0.5 * t.input.rail_length);
+    std::fputs(linearisation_header(*model, o).c_str(), stdout);
     std::printf("static equilibrium: %s\n", t.modal.equilibrium.status.c_str());
     if (!t.modal.equilibrium.found) return 3;  // as modes: no static equilibrium
     std::fputs(frequency_response_report(*model, t).c_str(), stdout);

@@ -16,7 +16,7 @@ namespace {
 struct Parsed {
   std::string file, numerics;
   std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
-  FrictionLinearisation friction = FrictionLinearisation::locked;
+  FrictionLinearisation friction = ModalOptions{}.friction;  // sliding (core/analysis/modes.hpp says why)
   bool damping = true;
 };
 
@@ -76,7 +76,7 @@ std::optional<Model> load(const Parsed& p) {
 }
 
 int run_command(const std::vector<std::string>& args, bool modes) {
-  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction locked|sliding] [--numerics listing|exact] [--set PATH=VALUE]... "
+  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction sliding|locked] [--numerics listing|exact] [--set PATH=VALUE]... "
                               "[--undamped]\n"
                             : "usage: railcar equilibrium ASSEMBLY.toml [--numerics listing|exact] [--set PATH=VALUE]...\n";
   try {
@@ -106,6 +106,7 @@ int run_command(const std::vector<std::string>& args, bool modes) {
     for (const auto& h : eq.held)
       std::printf("  %s held at its clearance edge by %.0f N of friction (breakaway %.0f N)\n",
                   h.clearance_element.c_str(), h.friction_force, h.capacity);
+    std::fputs(linearisation_header(m, o).c_str(), stdout);
     std::printf("modes (friction %s%s):\n", p.friction == FrictionLinearisation::locked ? "locked" : "sliding",
                 p.damping ? "" : ", undamped");
     std::fputs(modes_report(r).c_str(), stdout);
@@ -120,6 +121,28 @@ int run_command(const std::vector<std::string>& args, bool modes) {
 }
 
 }  // namespace
+
+std::string linearisation_header(const Model& m, const ModalOptions& o) {
+  std::string h;
+  if (m.batch(ConnectorType::slider_friction).count > 0) {
+    if (o.friction == FrictionLinearisation::sliding)
+      h = "linearisation: friction sliding (the default): each wedge carries its rest force as a constant, no "
+          "stiffness and no damping, so the spring nests act; --friction locked freezes the wedges on their "
+          "K_F springs instead\n";
+    else
+      h = "linearisation: friction locked: each wedge stays stuck, its slider spring K_F (1e9 N/m) in parallel "
+          "with the nest, which it hides; the default --friction sliding lets the nests act\n";
+  } else {
+    h = "linearisation: no friction elements\n";
+  }
+  if (m.batch(ConnectorType::stucki_damper).count > 0)
+    h += o.damping ? "linearisation: Stucki dampers (compression only) about v = 0: C1 one way and 0 the other, so "
+                     "the central difference gives C1/2\n"
+                   : "linearisation: undamped (C = 0): Stucki and all other dampers left out\n";
+  else if (!o.damping)
+    h += "linearisation: undamped (C = 0)\n";
+  return h;
+}
 
 int modes_command(const std::vector<std::string>& args) { return run_command(args, true); }
 int equilibrium_command(const std::vector<std::string>& args) { return run_command(args, false); }

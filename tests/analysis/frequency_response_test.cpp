@@ -67,7 +67,12 @@ TEST(FrequencyResponse, ListingCarRollResonanceSitsAtItsRollModeAndGivesTheRockA
   const Model m = test::shipped("listing_car.toml");
   std::vector<double> f;
   for (int k = 0; k <= 400; ++k) f.push_back(0.2 + 0.01 * k);  // 0.2-4.2 Hz in 0.01 Hz steps
-  const FrequencyResponseTable t = frequency_response_table(m, f);
+  // Locked: the roll on the nests is at 36 Hz, out of the band. Sliding (the
+  // default) its 3.0 Hz peak (zeta 0.0006) is the band's largest; the
+  // lower-centre roll's is checked through the staggered joints below.
+  ModalOptions locked;
+  locked.friction = FrictionLinearisation::locked;
+  const FrequencyResponseTable t = frequency_response_table(m, f, locked);
   ASSERT_TRUE(t.modal.equilibrium.found) << t.modal.equilibrium.status;
   ASSERT_GT(t.roll_frequency, 0.2);
   EXPECT_DOUBLE_EQ(t.rock_and_roll_speed, t.roll_frequency * 11.8872);
@@ -83,6 +88,87 @@ TEST(FrequencyResponse, ListingCarRollResonanceSitsAtItsRollModeAndGivesTheRockA
               t.roll_frequency, f[peak], std::abs(t.roll_per_crosslevel[peak]), t.rock_and_roll_speed);
 }
 
+// The travelling input's geometric filter. The listing car (exact numerics: no
+// listing lag) is mirror-symmetric fore and aft, so its carbody bounce and roll
+// answer only the symmetric part of the axle inputs. Axles at x = +-L_c/2 +- b/2,
+// each lagging the lead by (x_lead - x_i) / V: the sum of the four phasors,
+// over 4, is e^{-i w x_lead / V} cos(w b / 2V) cos(w L_c / 2V), so the travelling
+// response is the common (all axles in phase) one times that factor.
+TEST(FrequencyResponse, TravellingInputIsTheCommonResponseTimesTheWheelbaseAndTruckCentreFilter) {
+  const Model m = test::shipped("listing_car.toml", "exact");
+  ASSERT_EQ(m.axle_x.size(), 4u);
+  const std::vector<double>& x = m.axle_x;
+  // Mirror symmetry of the layout, the premise of the factor.
+  ASSERT_NEAR(x[0], -x[3], 1e-12);
+  ASSERT_NEAR(x[1], -x[2], 1e-12);
+  const double b = x[0] - x[1], Lc = x[0] + x[1], V = 10.0;
+  EXPECT_NEAR(Lc, 11.89, 1e-9);  // the listing's LCEN
+  // The first truck-centre zero V / (2 L_c) = 0.4205 Hz, the first wheelbase zero
+  // V / (2 b), a truck-centre peak V / L_c (the trucks in phase again) and others.
+  const std::vector<double> f = {0.3, V / (2 * Lc), 0.7, V / Lc, 1.9, V / (2 * b)};
+  TrackInput travelling{true, V, 0.0}, common{false, V, 0.0};
+  const FrequencyResponseTable t = frequency_response_table(m, f, {}, "carbody.roll", "carbody.vertical", travelling);
+  const FrequencyResponseTable c = frequency_response_table(m, f, {}, "carbody.roll", "carbody.vertical", common);
+  ASSERT_TRUE(t.modal.equilibrium.found) << t.modal.equilibrium.status;
+  for (size_t k = 0; k < f.size(); ++k) {
+    const double w = kTwoPi * f[k];
+    const std::complex<double> filter =
+        std::exp(std::complex<double>(0.0, -w * x[0] / V)) * std::cos(w * b / (2 * V)) * std::cos(w * Lc / (2 * V));
+    // Relative to the common response: the same linear solve with other input
+    // weights, so only round-off of the solve (the 1e-7 bound of the hand case above).
+    EXPECT_NEAR(std::abs(t.bounce_per_vertical[k] - filter * c.bounce_per_vertical[k]), 0.0,
+                1e-7 * std::abs(c.bounce_per_vertical[k]))
+        << f[k] << " Hz";
+    EXPECT_NEAR(std::abs(t.roll_per_crosslevel[k] - filter * c.roll_per_crosslevel[k]), 0.0,
+                1e-7 * std::abs(c.roll_per_crosslevel[k]))
+        << f[k] << " Hz";
+  }
+  // The zeros: no bounce and no roll at V / (2 L_c) and V / (2 b).
+  for (size_t k : {size_t(1), size_t(5)}) {
+    EXPECT_LT(std::abs(t.bounce_per_vertical[k]), 1e-7 * std::abs(c.bounce_per_vertical[k])) << f[k];
+    EXPECT_LT(std::abs(t.roll_per_crosslevel[k]), 1e-7 * std::abs(c.roll_per_crosslevel[k])) << f[k];
+  }
+  // At V / L_c the trucks are in phase again: only the wheelbase's cos(pi b / L_c) is left.
+  EXPECT_NEAR(std::abs(t.bounce_per_vertical[3]) / std::abs(c.bounce_per_vertical[3]),
+              std::abs(std::cos(kTwoPi * b / (2 * Lc))), 1e-7);
+}
+
+// Staggered joints at their fundamental f = V / L: the right rail lags the
+// left by half a period, so the rails are in anti-phase, left u and right -u:
+// a crosslevel 2u, twice the crosslevel pattern (left +u/2, right -u/2).
+TEST(FrequencyResponse, StaggeredJointsAtTheRailLengthFrequencyAreTwiceTheCrosslevel) {
+  const Model m = test::shipped("listing_car.toml", "exact");
+  const double V = 8.0;
+  const std::vector<double> f = {V / kJointedRailLength, 2 * V / kJointedRailLength};
+  const FrequencyResponseTable t =
+      frequency_response_table(m, f, {}, "carbody.roll", "carbody.vertical", TrackInput{true, V, 0.0});
+  ASSERT_TRUE(t.modal.equilibrium.found) << t.modal.equilibrium.status;
+  ASSERT_EQ(t.roll_per_staggered.size(), 2u);
+  EXPECT_NEAR(std::abs(t.roll_per_staggered[0] - 2.0 * t.roll_per_crosslevel[0]), 0.0,
+              1e-9 * std::abs(t.roll_per_crosslevel[0]));
+  // At 2 V / L the rails are in phase: a vertical input, which a symmetric car does not roll on.
+  EXPECT_LT(std::abs(t.roll_per_staggered[1]), 1e-7 * std::abs(t.roll_per_crosslevel[1]));
+}
+
+// The rock-and-roll speed from the response (staggered joints met at V / L,
+// swept over the frequency grid) against the one from the roll mode, f_roll x L.
+TEST(FrequencyResponse, ResponseRockAndRollSpeedLiesAtTheRollModeSpeed) {
+  const Model m = test::shipped("listing_car.toml");
+  std::vector<double> f;
+  for (int k = 0; k <= 300; ++k) f.push_back(0.2 + 0.005 * k);  // 0.2-1.7 Hz in 0.005 Hz steps
+  const FrequencyResponseTable t = frequency_response_table(m, f);
+  ASSERT_TRUE(t.modal.equilibrium.found) << t.modal.equilibrium.status;
+  ASSERT_GT(t.roll_frequency, 0.2);
+  EXPECT_FALSE(t.response_peak_at_grid_end);
+  // At V / L the axle phases 2 pi (x_lead - x_i) / L do not depend on V, so the
+  // sweep is one fixed input pattern over frequency: it peaks at the roll mode
+  // within its damping shift (zeta^2 ~ 0.4 % for zeta 0.064) plus the grid step
+  // (0.005 x L = 0.06 m/s); 5 % also covers the other modes' share.
+  EXPECT_NEAR(t.response_rock_and_roll_speed, t.rock_and_roll_speed, 0.05 * t.rock_and_roll_speed);
+  std::printf("listing car: rock-and-roll speed %.2f m/s from the roll mode, %.2f m/s from the response\n",
+              t.rock_and_roll_speed, t.response_rock_and_roll_speed);
+}
+
 TEST(FrequencyResponseCommand, ExitCodes) {
   const std::string dir = RAILCAR_ASSEMBLIES_DIR;
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "5"}), 0);
@@ -90,6 +176,11 @@ TEST(FrequencyResponseCommand, ExitCodes) {
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "1.5"}), 2);
   EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--from", "3", "--to", "1"}), 2);
   EXPECT_EQ(frequency_response_command({}), 2);
+  EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "5", "--input", "common"}), 0);
+  EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--points", "5", "--speed", "12"}), 0);
+  EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--input", "rolling"}), 2);
+  EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--speed", "0"}), 2);
+  EXPECT_EQ(frequency_response_command({dir + "/listing_car.toml", "--speed", "300"}), 2);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "core/analysis/modes.hpp"
@@ -210,9 +211,44 @@ TEST(Modes, ListingCarSlidingFrictionPrint) {
   std::printf("%s", modes_report(r).c_str());
   // Sliding wedges: the suspension is softer, so roll and bounce drop against locked.
   ModalOptions lo;
+  lo.friction = FrictionLinearisation::locked;
   const ModalResult l = modal_analysis(m, lo);
   EXPECT_LT(r.modes[0].frequency, l.modes[0].frequency);
   EXPECT_LT(named(r.modes, "carbody torsion").frequency, named(l.modes, "carbody torsion").frequency);
+}
+
+// Issue #14: locked, the wedges' K_F = 1e9 N/m stands in parallel with each
+// nest, so a 30 % stiffer nest (KSUSV x 1.3 on both trucks, through --set as a
+// user would) leaves the modes as they were; sliding (the default) the nests act
+// and the carbody bounce and lower-centre roll rise. Undamped: with the Stucki
+// dampers linearised at C1/2 = 1.75e6 N s/m the nests (3.93e6 N/m) are bypassed
+// above K / C ~ 0.4 Hz, and the damped sliding modes barely move either
+// (bounce 7.055 -> 7.045 Hz; docs/model.md). Bounds: the nest stands in series
+// with the wheels and centreplates, so a mode on it rises by less than the
+// sqrt(1.3) = 14 % of the nest alone; by more than 1 % if it carries a fair
+// share (hand-run: bounce x 1.069, lower-centre roll x 1.026).
+TEST(Modes, AStifferNestChangesTheSlidingModesAndNotTheLockedOnes) {
+  const std::filesystem::path file = std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "listing_car.toml";
+  LoadOptions stiff;
+  stiff.sets = {"truck.lead.parameters.KSUSV=5.109e6", "truck.trailing.parameters.KSUSV=5.109e6"};  // 1.3 x 3.93e6
+  const Model stock = test::load_model(file), stiffer = test::assembled(load_assembly(file, stiff));
+  EXPECT_EQ(ModalOptions{}.friction, FrictionLinearisation::sliding);  // the default
+  ModalOptions sliding_o;
+  sliding_o.damping = false;
+  const ModalResult s0 = modal_analysis(stock, sliding_o), s1 = modal_analysis(stiffer, sliding_o);
+  ModalOptions locked = sliding_o;
+  locked.friction = FrictionLinearisation::locked;
+  const ModalResult l0 = modal_analysis(stock, locked), l1 = modal_analysis(stiffer, locked);
+  for (const ModalResult* r : {&s0, &s1, &l0, &l1}) ASSERT_TRUE(r->equilibrium.found) << r->equilibrium.status;
+  for (const char* mode : {"lower-centre roll", "carbody bounce"}) {
+    const double sliding = named(s1.modes, mode).frequency / named(s0.modes, mode).frequency;
+    const double locked_ratio = named(l1.modes, mode).frequency / named(l0.modes, mode).frequency;
+    EXPECT_GT(sliding, 1.01) << mode;
+    EXPECT_LT(sliding, std::sqrt(1.3)) << mode;
+    // Locked: 3.93e6 against 1e9 in parallel, a 0.12 % stiffer nest group at most: 0.06 % in f.
+    EXPECT_NEAR(locked_ratio, 1.0, 1e-3) << mode;
+    std::printf("%s: x %.4f sliding, x %.6f locked\n", mode, sliding, locked_ratio);
+  }
 }
 
 }  // namespace
@@ -228,6 +264,7 @@ TEST(ModesCommand, ExitCodesForACarWithRestOneWithoutAndBadArguments) {
   EXPECT_EQ(modes_command({dir + "/table4_car.toml"}), 3);  // no rest: the status says why
   EXPECT_EQ(modes_command({dir + "/listing_car.toml", "--friction", "stuck"}), 2);
   EXPECT_EQ(modes_command({}), 2);
+  EXPECT_EQ(modes_command({dir + "/listing_car.toml", "--set", "truck.lead.parameters.KSUSV=5.109e6"}), 0);
 }
 
 }  // namespace
