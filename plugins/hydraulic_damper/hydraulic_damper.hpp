@@ -1,7 +1,8 @@
 // hydraulic_damper: a hydraulic damper with blow-off (docs/track-inputs.md, last
 // section). Sign convention as railcar::viscous_damper_force: v = du_b/dt - du_a/dt
-// [m/s], v > 0 extension (rebound), v < 0 compression; F [N] has the sign of v
-// (F = C v for a plain viscous damper).
+// [m/s]; F [N] has the sign of v (F = C v for a plain viscous damper). "Rebound"
+// below is v >= 0: extension when a is below b; with a above b (the shipped
+// trucks' convention, docs/assembly-format.md sign rule) v > 0 is compression.
 //
 //   rebound (v >= 0):      F =  C1r v                          for  C1r v <= Fbr
 //                          F =  Fbr + C2r (v - Fbr / C1r)      beyond (blow-off)

@@ -1,6 +1,7 @@
 # The railcar command end to end (docs/cli.md): the real executable, run as a
 # child process, its outputs parsed.
-add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp safety_test.cpp signal_test.cpp no_shell_test.cpp)
+add_executable(railcar_cli_tests run_test.cpp sweep_test.cpp safety_test.cpp signal_test.cpp no_shell_test.cpp
+               docs_and_analysis_test.cpp)
 target_link_libraries(railcar_cli_tests PRIVATE railcar_app_io GTest::gtest_main Boost::headers)  # run_child: nm
 # A plugin failing on purpose mid-run (a throwing or NaN law, an impossible rail).
 railcar_add_plugin(test_plugin_cli_faults cli_faults_plugin.cpp)
@@ -10,6 +11,7 @@ add_dependencies(railcar_cli_tests railcar railcar_plugin_harmonic test_plugin_c
 target_compile_definitions(railcar_cli_tests PRIVATE
   RAILCAR_EXE="$<TARGET_FILE:railcar>"
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+  RAILCAR_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   RAILCAR_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:railcar_plugin_harmonic>"
   RAILCAR_FAULTS_PLUGIN="$<TARGET_FILE:test_plugin_cli_faults>"
   RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
