@@ -101,9 +101,15 @@ int plot_main(const PlotOptions& o) {
         ++unwritten;
         continue;
       }
-      // gnuplot's warnings go to stderr: stdout lists only the files written.
-      if (run_child({"gnuplot", "plot.gp"}, work.path) != 0) {
-        std::fprintf(stderr, "railcar plot: gnuplot failed on %s\n", png.c_str());
+      // gnuplot's messages are captured ("empty y range" on a constant column is
+      // a warning, not a fault) and shown only if it fails: stdout lists only the
+      // files written, stderr stays quiet on success.
+      if (run_child({"gnuplot", "plot.gp"}, work.path, {}, work.path / "gnuplot.err") != 0) {
+        std::error_code ec;
+        const std::string said = fs::exists(work.path / "gnuplot.err", ec) ? read_text(work.path / "gnuplot.err") : "";
+        std::fprintf(stderr, "railcar plot: gnuplot failed on %s%s%s", png.c_str(), said.empty() ? "" : ":\n",
+                     said.c_str());
+        if (said.empty() || said.back() != '\n') std::fputc('\n', stderr);
         ++failed;
         continue;
       }

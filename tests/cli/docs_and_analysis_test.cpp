@@ -4,6 +4,7 @@
 // real executable (docs/cli.md, docs/model.md).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <string>
@@ -97,6 +98,30 @@ TEST(CliAnalysis, FrequencyResponseTravelsAtTheFileSpeedByDefault) {
   const Result bad = railcar({"frequency-response", car, "--speed", "500"}, d);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--speed"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
+
+namespace railcar::cli_test {
+namespace {
+
+// Issue #14: gnuplot's "empty y range" warnings (a column that is the same at
+// every speed) reached the terminal. plot captures gnuplot's stderr and shows
+// it only when gnuplot fails.
+TEST(CliPlot, GnuplotWarningsDoNotReachTheTerminal) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("plot_quiet");
+  fs::create_directories(d / "sweep");
+  {
+    std::ofstream f(d / "sweep" / "sweep.csv");
+    // metrics.constant_m is the same in both rows: gnuplot warns "empty y range".
+    f << "speed_m_s,metrics.roll_p2p_rad,metrics.constant_m\n6,0.01,0.5\n7,0.02,0.5\n";
+  }
+  const Result p = railcar({"plot", (d / "sweep").string(), "--force"}, d);
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(p.err, "");
+  EXPECT_NE(p.out.find(".png"), std::string::npos) << p.out;
 }
 
 }  // namespace
