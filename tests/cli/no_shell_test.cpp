@@ -58,7 +58,9 @@ TEST(CliNoShell, NoCommandStartsAShellAndGnuplotGetsArgumentVectors) {
   l.env.push_back("RAILCAR_CACHE_DIR=" + (d / "cache").string());
   const std::vector<std::vector<std::string>> commands = {
       {"run", kCar, "--duration", "0.05", "--quiet", "--out", run},
-      {"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--kernel", "generic", "--quiet", "--out", sweep},
+      // --settle-time 0: with the 0.5 s default the 0.05 s cases have no metrics, and gnuplot fails on all-NaN columns.
+      {"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--settle-time", "0", "--kernel", "generic", "--quiet",
+       "--out", sweep},
       {"describe", kCar},
       {"equilibrium", kCar},
       {"modes", kCar},

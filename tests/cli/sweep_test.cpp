@@ -121,9 +121,9 @@ TEST(CliSweep, ProgressLinesCountCases) {
 
 TEST(CliFrequencyResponse, PrintsTheTableAndTheRockAndRollSpeed) {
   const fs::path d = scratch("frequency_response");
-  const Result r = railcar({"frequency-response", kCar, "--points", "5"}, d);
+  const Result r = railcar({"frequency-response", kCar, "--points", "5", "--friction", "locked"}, d);
   ASSERT_EQ(r.status, 0) << r.err;
-  // The listing car's lower-centre roll mode (tests/analysis: 0.543 Hz) times 11.8872 m.
+  // The listing car's lower-centre roll mode, wedges locked (tests/analysis: 0.543 Hz), times 11.8872 m.
   EXPECT_NE(r.out.find("carbody roll mode 0.543 Hz"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("V = 0.543 x 11.8872 = 6.46 m/s"), std::string::npos) << r.out;
   EXPECT_EQ(railcar({"frequency-response", kCar, "--points", "1"}, d).status, 2);
