@@ -82,8 +82,14 @@ std::vector<PlotSpec> history_plots(const CsvTable& t, const std::vector<std::st
     for (size_t c = 1; c < t.header.size(); ++c)
       if (matches(p, t.header[c])) {
         s.ys.push_back(c);
-        const std::string u = "[" + unit_of(t.header[c]) + "]";
-        if (units.find(u) == std::string::npos) units += (units.empty() ? "" : " ") + u;
+        // Appended piece by piece (not "[" + x + "]": a false -Wrestrict in GCC 12).
+        std::string u = "[";
+        u += unit_of(t.header[c]);
+        u += "]";
+        if (units.find(u) == std::string::npos) {
+          if (!units.empty()) units += " ";
+          units += u;
+        }
       }
     if (s.ys.empty()) {
       if (defaults) continue;

@@ -194,7 +194,9 @@ TEST(CliOut, StdoutIsLineBufferedIntoAPipe) {
   while (read(fds[0], rest, sizeof rest) > 0) {
   }
   close(fds[0]);
-  if (running) EXPECT_EQ(wait_status(pid), 0) << slurp(d / "plot.err");
+  if (running) {
+    EXPECT_EQ(wait_status(pid), 0) << slurp(d / "plot.err");
+  }
 }
 
 void expect_refused(const std::vector<std::string>& args, const std::string& message) {
@@ -266,7 +268,7 @@ TEST(CliPlot, FolderNamesNeverRunCommands) {
   EXPECT_TRUE(fs::exists(run / "history-carbody.roll.png")) << p.out << p.err;
   for (const auto& e : fs::recursive_directory_iterator(d))
     EXPECT_FALSE(contains(e.path().filename().string(), "INJECTED") && e.path().parent_path() != d) << e.path();
-  for (const fs::path where : {d, fs::current_path(), run})
+  for (const fs::path& where : {d, fs::current_path(), run})
     for (const char* f : {"INJECTED1", "INJECTED2"}) EXPECT_FALSE(fs::exists(where / f)) << where / f;
 }
 

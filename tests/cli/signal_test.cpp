@@ -75,14 +75,19 @@ TEST_P(SignalMatrix, LeavesTheNewOrTheOldOutputWhole) {
   const pid_t pid = spawn({"run", kCar, "--duration", duration, "--kernel", "generic", "--quiet", "--out", out.string()}, l);
   ASSERT_GT(pid, 0);
   const fs::path staged = d / ("out.tmp-" + std::to_string(pid)), old = d / ("out.old-" + std::to_string(pid));
-  if (c.when == When::mid_run)
+  if (c.when == When::mid_run) {
     ASSERT_TRUE(wait_for([&] { return fs::exists(staged / "history.csv") && fs::file_size(staged / "history.csv") > 20000; }));
-  if (c.when == When::swap) ASSERT_TRUE(wait_for([&] { return fs::exists(old); })) << slurp(l.err);
+  }
+  if (c.when == When::swap) {
+    ASSERT_TRUE(wait_for([&] { return fs::exists(old); })) << slurp(l.err);
+  }
   for (int i = 0; i < c.times; ++i) kill(pid, c.sig);
   if (c.sig == SIGPIPE && c.when != When::swap) {
     // Ignored (once main() has run): the run goes on; then TERM stops it as usual.
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (c.when == When::mid_run) EXPECT_TRUE(alive(pid)) << "SIGPIPE killed the run";
+    if (c.when == When::mid_run) {
+      EXPECT_TRUE(alive(pid)) << "SIGPIPE killed the run";
+    }
     kill(pid, SIGTERM);
   }
   const int expected = c.sig == SIGPIPE ? 143 : 128 + c.sig;
