@@ -13,6 +13,13 @@ packages=(
   libbenchmark-dev          # bench/
   libcli11-dev              # the railcar command line (CLI11, header-only)
   gnuplot-nox               # railcar plot (PNG through its pngcairo terminal)
+  nlohmann-json3-dev        # summary.json and every other JSON railcar reads or writes
+  pybind11-dev python3-dev  # the Python module `railcar` (docs/python.md)
+  python3-numpy             # histories returned to Python as arrays
+  python3-pytest            # the Python tests, run by ctest
+  python3-matplotlib        # the Python example's figure
+  python3-distributed       # Dask sweeps (railcar.sweep(..., client=...))
+  openmpi-bin libopenmpi-dev # mpirun -n N railcar sweep
 )
 
 missing=()
