@@ -24,6 +24,28 @@ find_package(benchmark REQUIRED)
 
 enable_testing()
 
+# ---- The Python module `railcar` (python/, docs/python.md): pybind11 and the
+# Debian interpreter (/usr/bin/python3, which has NumPy; a pyenv shim on PATH
+# may not). ON when both are found; OFF in the sanitize preset (an ASan
+# library cannot be loaded into an uninstrumented interpreter).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the railcar module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+set(_railcar_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_railcar_python_default ON)
+endif()
+option(RAILCAR_PYTHON "Build the Python module railcar (python/) and its tests" ${_railcar_python_default})
+if(RAILCAR_PYTHON)
+  # The module is a shared object linking the core's static libraries: they
+  # must be position-independent. No semantic interposition, so that -fPIC
+  # inlines and optimises as the executable's -fPIE does.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-semantic-interposition>)
+endif()
+
 # ---- The plugin API (include/railcar/): all a plugin needs (docs/plugins.md).
 include(GNUInstallDirs)
 add_library(railcar_plugin_api INTERFACE)
@@ -46,6 +68,9 @@ add_subdirectory(components)
 # itself into railcar_core.
 add_subdirectory(core/plugins)
 add_subdirectory(plugins)
+if(RAILCAR_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(tests)
 add_subdirectory(bench)
 

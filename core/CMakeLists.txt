@@ -54,6 +54,7 @@ add_library(railcar_analysis STATIC
   analysis/rest_start.cpp
   analysis/frequency_response.cpp
   app/static_reference.cpp
+  app/analysis_model.cpp
   app/modes_command.cpp
   app/frequency_response_command.cpp)
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
@@ -72,20 +73,25 @@ add_library(railcar_app_io STATIC
   app/history_channels.cpp
   app/seed_statistics.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
-add_executable(railcar
-  app/railcar_main.cpp
-  app/run_command.cpp
-  app/sweep_command.cpp
-  app/sweep_grid.cpp
-  app/describe_command.cpp
-  app/plot_command.cpp
-  app/analysis_commands.cpp
+# A case and a sweep's grid as a library (app/case_run.hpp, app/sweep_grid.hpp):
+# what the command and the Python module (python/) run.
+add_library(railcar_app STATIC
   app/case_options.cpp
   app/case_run.cpp
   app/run_record.cpp
   app/progress.cpp
-  app/stop_signals.cpp)
-target_link_libraries(railcar PRIVATE railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+  app/stop_signals.cpp
+  app/sweep_grid.cpp)
+target_link_libraries(railcar_app PUBLIC railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11
+                                         Threads::Threads)
+add_executable(railcar
+  app/railcar_main.cpp
+  app/run_command.cpp
+  app/sweep_command.cpp
+  app/describe_command.cpp
+  app/plot_command.cpp
+  app/analysis_commands.cpp)
+target_link_libraries(railcar PRIVATE railcar_app)
 # summary.json's "reproduce" record (app/run_record.cpp): the version and the git
 # revision at configure time (a commit after configuring is not seen until the
 # next configure; "unknown" outside a git checkout). On that one file only, so

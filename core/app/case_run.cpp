@@ -75,7 +75,10 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
     metrics.record(t, y, d);
     ++steps;
     t_last = t;
-    if (io.progress && (steps & 255) == 0) io.progress->update(static_cast<double>(steps) / expected_steps);
+    if ((steps & 255) == 0) {
+      if (io.progress) io.progress->update(static_cast<double>(steps) / expected_steps);
+      if (io.report) io.report(static_cast<double>(steps) / expected_steps);
+    }
   };
   StepObserver observer;
   if (io.history) {
@@ -87,7 +90,10 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
       h << number_text(t);
       for (const auto& c : *io.channels) h << ',' << number_text(c.value(y, d));
       h << '\n';
+      if (io.sample) io.sample(t, y, d);
     };
+  } else if (io.sample) {
+    observer = io.sample;
   }
   CaseRun c;
   try {
@@ -114,6 +120,7 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
     if (c.output.status == RunStatus::completed) io.progress->update(1.0);
     io.progress->finish();
   }
+  if (io.report && c.output.status == RunStatus::completed) io.report(1.0);
   if (io.history) io.history->flush();
   c.metrics = metrics.summary();
   c.results = case_results(m, c.output, c.metrics);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -35,6 +36,11 @@ struct CaseIo {
   const std::vector<HistoryChannel>* channels = nullptr;
   int every = 100;                  // history period [steps]
   Progress* progress = nullptr;
+  // In-process callers (the Python module, python/): the history rows as
+  // values, at the steps history.csv gets its lines (the same observer), and
+  // the fraction done where `progress` gets it.
+  StepObserver sample;
+  std::function<void(double fraction)> report;
   const std::atomic<bool>* stop = nullptr;
   const MetricsOptions* metrics = nullptr;  // required: case_metrics_options()
 };

@@ -5,10 +5,9 @@
 #include <stdexcept>
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/app/analysis_model.hpp"
+#include "core/app/exit_codes.hpp"
 #include "core/app/modes_command.hpp"
-#include "core/assembler/assembler.hpp"
-#include "core/loader/toml_loader.hpp"
-#include "core/rail/rail_check.hpp"
 
 namespace railcar {
 
@@ -87,26 +86,18 @@ int frequency_response_command(const std::vector<std::string>& args) {
     if (file.empty()) throw UsageError("expected ASSEMBLY.toml");
     if (!(to > from)) throw UsageError("--to must be above --from");
 
-    LoadOptions lo;
-    lo.sets = sets;
-    LoadResult loaded = load_assembly(file, lo);
-    if (!loaded.ok()) {
-      std::fputs(loaded.diagnostics.text().c_str(), stderr);
+    AnalysisModel am;
+    try {
+      am = load_analysis_model(file, sets, numerics);
+    } catch (const BadInput& e) {
+      std::fputs(e.what(), stderr);
       return 2;  // bad input (core/app/exit_codes.hpp)
     }
-    if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
-    Diagnostics diag;
-    const auto model = assemble(loaded.spec, diag);
-    if (model) check_generator_rail(loaded.spec, *model, diag);
-    if (!diag.ok()) {
-      std::fputs(diag.text().c_str(), stderr);
-      return 2;
-    }
-    std::vector<double> f;
-    for (int k = 0; k < points; ++k) f.push_back(from * std::pow(to / from, k / double(points - 1)));
+    const Model* model = &am.model;
+    const std::vector<double> f = log_spaced_frequencies(from, to, points);
     TrackInput in;
     in.travelling = travelling;
-    in.speed = speed > 0.0 ? speed : loaded.spec.solver.speed;
+    in.speed = speed > 0.0 ? speed : am.spec.solver.speed;
     const FrequencyResponseTable t = frequency_response_table(*model, f, o, "carbody.roll", "carbody.vertical", in);
     std::printf("railcar frequency-response: %s, friction %s, V = %.4g m/s%s\n", file.c_str(),
                 o.friction == FrictionLinearisation::locked ? "locked" : "sliding", in.speed,

@@ -5,9 +5,8 @@
 #include <stdexcept>
 
 #include "core/analysis/modes.hpp"
-#include "core/assembler/assembler.hpp"
-#include "core/loader/toml_loader.hpp"
-#include "core/rail/rail_check.hpp"
+#include "core/app/analysis_model.hpp"
+#include "core/app/exit_codes.hpp"
 
 namespace railcar {
 
@@ -57,22 +56,12 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
 }
 
 std::optional<Model> load(const Parsed& p) {
-  LoadOptions lo;
-  lo.sets = p.sets;
-  LoadResult loaded = load_assembly(p.file, lo);
-  if (!loaded.ok()) {
-    std::fputs(loaded.diagnostics.text().c_str(), stderr);
+  try {
+    return load_analysis_model(p.file, p.sets, p.numerics).model;
+  } catch (const BadInput& e) {
+    std::fputs(e.what(), stderr);
     return std::nullopt;
   }
-  if (!p.numerics.empty()) loaded.spec.solver.numerics = p.numerics;
-  Diagnostics diag;
-  auto model = assemble(loaded.spec, diag);
-  if (model) check_generator_rail(loaded.spec, *model, diag);
-  if (!diag.ok()) {
-    std::fputs(diag.text().c_str(), stderr);
-    return std::nullopt;
-  }
-  return model;
 }
 
 int run_command(const std::vector<std::string>& args, bool modes) {

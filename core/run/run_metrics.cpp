@@ -386,22 +386,23 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
   return v;
 }
 
+std::vector<std::pair<std::string, std::string>> metrics_texts(const MetricsSummary& s) {
+  return {{"static_load_source", s.static_load_source},
+          {"roll_p2p_at", s.roll_p2p_at},
+          {"wheel_load_ratio_min_at", s.wheel_load_ratio_min_at},
+          {"wheel_load_ratio_max_at", s.wheel_load_ratio_max_at},
+          {"sidebearer_force_max_at", s.sidebearer_force_max_at},
+          {"centreplate_separation_max_at", s.centreplate_separation_max_at},
+          {"suspension_travel_max_at", s.suspension_travel_max_at}};
+}
+
 void write_metrics_json(std::ostream& os, const MetricsSummary& s) {
-  const std::pair<const char*, const std::string*> strings[] = {
-      {"static_load_source", &s.static_load_source},
-      {"roll_p2p_at", &s.roll_p2p_at},
-      {"wheel_load_ratio_min_at", &s.wheel_load_ratio_min_at},
-      {"wheel_load_ratio_max_at", &s.wheel_load_ratio_max_at},
-      {"sidebearer_force_max_at", &s.sidebearer_force_max_at},
-      {"centreplate_separation_max_at", &s.centreplate_separation_max_at},
-      {"suspension_travel_max_at", &s.suspension_travel_max_at},
-  };
   os << "{\n";
   bool first = true;
-  for (const auto& [key, value] : strings) {
+  for (const auto& [key, value] : metrics_texts(s)) {
     os << (first ? "  " : ",\n  ");
     first = false;
-    os << json_string(key) << ": " << json_string(*value);
+    os << json_string(key) << ": " << json_string(value);
   }
   for (const auto& [key, value] : flat_metrics(s)) {
     os << ",\n  ";

@@ -167,7 +167,11 @@ class RunMetrics {
 /// NaN where unavailable.
 std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s);
 
-/// One JSON object: "static_load_source", then flat_metrics' names and values
+/// The named texts beside the numbers: static_load_source and the *_at names
+/// (the carbody, wheel, sidebearer, ... a headline figure is on), in a stable order.
+std::vector<std::pair<std::string, std::string>> metrics_texts(const MetricsSummary& s);
+
+/// One JSON object: metrics_texts(), then flat_metrics' names and values
 /// (non-finite values as null).
 void write_metrics_json(std::ostream& os, const MetricsSummary& s);
 

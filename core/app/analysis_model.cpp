@@ -1,0 +1,32 @@
+#include "core/app/analysis_model.hpp"
+
+#include <cmath>
+
+#include "core/app/exit_codes.hpp"
+#include "core/assembler/assembler.hpp"
+#include "core/loader/toml_loader.hpp"
+#include "core/rail/rail_check.hpp"
+
+namespace railcar {
+
+AnalysisModel load_analysis_model(const std::string& file, const std::vector<std::string>& sets,
+                                  const std::string& numerics) {
+  LoadOptions lo;
+  lo.sets = sets;
+  LoadResult loaded = load_assembly(file, lo);
+  if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
+  if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
+  Diagnostics diag;
+  auto model = assemble(loaded.spec, diag);
+  if (model) check_generator_rail(loaded.spec, *model, diag);
+  if (!diag.ok()) throw BadInput(diag.text());
+  return AnalysisModel{std::move(loaded.spec), std::move(*model)};
+}
+
+std::vector<double> log_spaced_frequencies(double from, double to, int points) {
+  std::vector<double> f;
+  for (int k = 0; k < points; ++k) f.push_back(from * std::pow(to / from, k / double(points - 1)));
+  return f;
+}
+
+}  // namespace railcar

@@ -1,0 +1,211 @@
+// Model.equilibrium, Model.modes and Model.frequency_response: the analyses
+// of `railcar equilibrium`, `modes` and `frequency-response` on the model
+// those commands load (core/app/analysis_model.hpp), as Python values, with
+// the commands' printed reports alongside. The GIL is released while they compute.
+#include <complex>
+
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "core/analysis/frequency_response.hpp"
+#include "core/app/analysis_model.hpp"
+#include "core/app/exit_codes.hpp"
+#include "core/app/modes_command.hpp"
+#include "python/src/bindings.hpp"
+#include "python/src/model.hpp"
+
+namespace py = pybind11;
+
+namespace railcar::python {
+
+namespace {
+
+std::string numerics_word(const py::object& v) {
+  if (v.is_none()) return "";
+  const std::string w = py::str(v).cast<std::string>();
+  if (w != "listing" && w != "exact") throw BadInput("numerics: expected listing or exact, got '" + w + "'");
+  return w;
+}
+
+FrictionLinearisation friction_word(const std::string& f) {
+  if (f == "locked") return FrictionLinearisation::locked;
+  if (f == "sliding") return FrictionLinearisation::sliding;
+  throw BadInput("friction: expected locked or sliding, got '" + f + "'");
+}
+
+AnalysisModel analysis_model(const PyModel& self, const std::string& numerics) {
+  std::lock_guard<std::mutex> lock(load_mutex());
+  return load_analysis_model(self.file(), self.sets(), numerics);
+}
+
+py::dict equilibrium_dict(const Model& m, const EquilibriumResult& r) {
+  py::dict d;
+  d["found"] = r.found;
+  d["status"] = r.status;
+  py::dict q;
+  for (size_t k = 0; k < r.q.size() && k < m.dof_names.size(); ++k) q[py::str(m.dof_names[k])] = r.q[k];
+  d["q"] = q;
+  d["iterations"] = r.iterations;
+  d["residual"] = r.residual;
+  d["total_weight"] = r.total_weight;
+  py::list connectors;
+  for (const ConnectorRest& c : r.connectors) {
+    py::dict e;
+    e["name"] = c.name;
+    e["type"] = c.type;
+    e["row"] = c.row;
+    e["deflection"] = c.deflection;
+    e["force"] = c.force;
+    e["clearance"] = c.clearance;
+    e["gap_element"] = c.gap_element;
+    e["in_contact"] = c.in_contact;
+    connectors.append(e);
+  }
+  d["connectors"] = connectors;
+  py::list held;
+  for (const HeldElement& h : r.held) {
+    py::dict e;
+    e["clearance_element"] = h.clearance_element;
+    e["sliders"] = h.sliders;
+    e["edge"] = h.edge;
+    e["friction_force"] = h.friction_force;
+    e["capacity"] = h.capacity;
+    held.append(e);
+  }
+  d["held"] = held;
+  d["report"] = equilibrium_report(m, r);
+  return d;
+}
+
+py::list modes_list(const std::vector<Mode>& modes) {
+  py::list l;
+  for (const Mode& md : modes) {
+    py::dict e;
+    e["eigenvalue"] = md.eigenvalue;
+    e["oscillatory"] = md.oscillatory;
+    e["frequency"] = md.frequency;
+    e["damped_frequency"] = md.damped_frequency;
+    e["damping_ratio"] = md.damping_ratio;
+    e["name"] = md.name;
+    py::list dom;
+    for (const DofShare& s : md.dominant) dom.append(py::make_tuple(s.dof, s.fraction));
+    e["dominant"] = dom;
+    e["shape"] = Eigen::VectorXcd(md.shape);
+    l.append(e);
+  }
+  return l;
+}
+
+py::array_t<std::complex<double>> complex_array(const std::vector<std::complex<double>>& v) {
+  return py::array_t<std::complex<double>>(static_cast<py::ssize_t>(v.size()), v.data());
+}
+
+}  // namespace
+
+void bind_analysis(py::class_<PyModel>& c) {
+  c.def(
+       "equilibrium",
+       [](const PyModel& self, const py::object& numerics) {
+         const std::string n = numerics_word(numerics);
+         AnalysisModel am;
+         EquilibriumResult r;
+         {
+           py::gil_scoped_release release;
+           am = analysis_model(self, n);
+           r = static_equilibrium(am.model);
+         }
+         return equilibrium_dict(am.model, r);
+       },
+       py::kw_only(), py::arg("numerics") = py::none(),
+       "The static equilibrium on level track (`railcar equilibrium`): found, status, q (DOF -> rest position), "
+       "iterations, residual, total_weight, connectors, held, report (the command's text).")
+      .def(
+          "modes",
+          [](const PyModel& self, const std::string& friction, bool damping, const py::object& numerics) {
+            ModalOptions o;
+            o.friction = friction_word(friction);
+            o.damping = damping;
+            const std::string n = numerics_word(numerics);
+            AnalysisModel am;
+            ModalResult r;
+            {
+              py::gil_scoped_release release;
+              am = analysis_model(self, n);
+              r = modal_analysis(am.model, o);
+            }
+            py::dict d;
+            d["equilibrium"] = equilibrium_dict(am.model, r.equilibrium);
+            d["modes"] = modes_list(r.modes);
+            d["dofs"] = r.linear.dof_names;
+            d["M"] = r.linear.M;
+            d["C"] = r.linear.C;
+            d["K"] = r.linear.K;
+            d["notes"] = r.linear.notes;
+            d["linearisation"] = linearisation_header(am.model, o);
+            d["report"] = r.equilibrium.found ? modes_report(r) : std::string();
+            return d;
+          },
+          py::kw_only(), py::arg("friction") = "sliding", py::arg("damping") = true, py::arg("numerics") = py::none(),
+          "The linear modes about rest (`railcar modes`; friction 'sliding' or 'locked', damping=False for "
+          "--undamped): equilibrium, modes (frequency [Hz], damping_ratio, name, dominant, shape, ...), dofs, "
+          "M, C, K, notes, linearisation and report (the command's text).")
+      .def(
+          "frequency_response",
+          [](const PyModel& self, const py::object& frequencies, double from_hz, double to_hz, int points,
+             const py::object& speed, const std::string& input, const std::string& friction, const py::object& numerics) {
+            ModalOptions o;
+            o.friction = friction_word(friction);
+            const std::string n = numerics_word(numerics);
+            if (input != "travelling" && input != "common")
+              throw BadInput("input: expected travelling or common, got '" + input + "'");
+            std::vector<double> f;
+            if (!frequencies.is_none()) {
+              f = frequencies.cast<std::vector<double>>();
+            } else {
+              if (!(from_hz > 0) || !(to_hz > from_hz)) throw BadInput("to_hz must be above from_hz, both positive");
+              if (points < 2) throw BadInput("points: expected a whole number >= 2");
+              f = log_spaced_frequencies(from_hz, to_hz, points);
+            }
+            double v = 0.0;
+            if (!speed.is_none()) {
+              v = speed.cast<double>();
+              if (!(v >= 1e-6 && v <= 200.0))
+                throw BadInput("speed: expected a number in [1e-06, 200] m/s (the bounds of [solver] speed)");
+            }
+            AnalysisModel am;
+            FrequencyResponseTable t;
+            {
+              py::gil_scoped_release release;
+              am = analysis_model(self, n);
+              TrackInput in;
+              in.travelling = input == "travelling";
+              in.speed = v > 0.0 ? v : am.spec.solver.speed;
+              t = frequency_response_table(am.model, f, o, "carbody.roll", "carbody.vertical", in);
+            }
+            py::dict d;
+            d["equilibrium"] = equilibrium_dict(am.model, t.modal.equilibrium);
+            d["frequency"] = py::array_t<double>(static_cast<py::ssize_t>(t.frequency.size()), t.frequency.data());
+            d["roll_per_crosslevel"] = complex_array(t.roll_per_crosslevel);
+            d["bounce_per_vertical"] = complex_array(t.bounce_per_vertical);
+            d["roll_per_staggered"] = complex_array(t.roll_per_staggered);
+            d["speed"] = t.input.speed;
+            d["rail_length"] = t.input.rail_length;
+            d["roll_frequency"] = t.roll_frequency;
+            d["rock_and_roll_speed"] = t.rock_and_roll_speed;
+            d["response_rock_and_roll_speed"] = t.response_rock_and_roll_speed;
+            d["response_peak_at_grid_end"] = t.response_peak_at_grid_end;
+            d["linearisation"] = linearisation_header(am.model, o);
+            d["report"] = t.modal.equilibrium.found ? frequency_response_report(am.model, t) : std::string();
+            return d;
+          },
+          py::kw_only(), py::arg("frequencies") = py::none(), py::arg("from_hz") = 0.2, py::arg("to_hz") = 10.0,
+          py::arg("points") = 60, py::arg("speed") = py::none(), py::arg("input") = "travelling",
+          py::arg("friction") = "sliding", py::arg("numerics") = py::none(),
+          "The carbody's response to rail inputs (`railcar frequency-response`): frequency [Hz] (given, or "
+          "from_hz..to_hz log-spaced as the command), roll_per_crosslevel [rad/m], bounce_per_vertical [m/m], "
+          "roll_per_staggered (complex NumPy arrays), the rock-and-roll speeds, equilibrium and report.");
+}
+
+}  // namespace railcar::python

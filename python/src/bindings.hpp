@@ -1,0 +1,19 @@
+// The pieces of the extension railcar._railcar (docs/python.md), one concept
+// per file: errors, the Model (loading and --set), its inspection, the run,
+// the linear analyses. module.cpp calls each bind_*.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace railcar::python {
+
+class PyModel;  // model.hpp
+
+void bind_errors(pybind11::module_& m);    // errors.cpp: railcar.BadInput
+void bind_model(pybind11::module_& m);     // model.cpp: railcar.load, Model
+void bind_inspect(pybind11::class_<PyModel>& c);  // inspect.cpp: dofs, bodies, ...
+void bind_run(pybind11::class_<PyModel>& c);            // run.cpp: Model.run
+void bind_analysis(pybind11::class_<PyModel>& c);       // analysis.cpp: equilibrium, modes, ...
+void bind_sweep_grid(pybind11::module_& m);             // sweep_grid.cpp: the grid of railcar.sweep
+
+}  // namespace railcar::python

@@ -1,0 +1,199 @@
+#include "python/src/run.hpp"
+
+#include <atomic>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "core/app/exit_codes.hpp"
+#include "components/schema/solver_schema.hpp"
+#include "core/app/history_channels.hpp"
+#include "core/rail/reference_tracks.hpp"
+#include "python/src/bindings.hpp"
+
+namespace py = pybind11;
+
+namespace railcar::python {
+
+namespace {
+
+py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
+
+/// A CLI11 check of core/app/case_options.hpp on the value's text, the message
+/// naming the keyword as the command line names its option.
+void check(const CLI::Validator& v, const char* keyword, const py::handle& value) {
+  std::string text = value_text(value);
+  const std::string why = v(text);
+  if (!why.empty()) throw BadInput(std::string(keyword) + ": " + why);
+}
+
+std::string word(const py::handle& value, const char* keyword, const std::vector<std::string>& allowed) {
+  const std::string w = py::str(value).cast<std::string>();
+  std::string list;
+  for (const auto& a : allowed) {
+    if (w == a) return w;
+    list += (list.empty() ? "" : ", ") + a;
+  }
+  throw BadInput(std::string(keyword) + ": " + w + " not in {" + list + "}");
+}
+
+const std::vector<std::string> kRunKeywords = {"speed",    "duration",    "dt",      "track",
+                                               "track_params", "numerics", "set",     "kernel",
+                                               "aar",      "settle_time", "ramp_in", "allow_unstable_step",
+                                               "allow_long"};
+
+}  // namespace
+
+CaseOptions case_options(const PyModel& m, const py::dict& kw) {
+  for (const auto& [k, v] : kw) {
+    const std::string key = py::str(k).cast<std::string>();
+    bool known = false;
+    for (const auto& r : kRunKeywords) known |= key == r;
+    if (!known) throw py::type_error("unexpected keyword argument '" + key + "'");
+  }
+  auto given = [&](const char* k) { return kw.contains(k) && !kw[k].is_none(); };
+  CaseOptions o;
+  o.file = m.file();
+  o.load.sets = m.sets();
+  if (given("set"))
+    for (auto& s : set_texts(kw["set"])) o.load.sets.push_back(s);
+  if (given("speed")) check(solver_bounds("speed"), "speed", kw["speed"]), o.speed = kw["speed"].cast<double>();
+  if (given("duration")) check(solver_bounds("duration"), "duration", kw["duration"]), o.duration = kw["duration"].cast<double>();
+  if (given("dt")) check(solver_bounds("step"), "dt", kw["dt"]), o.dt = kw["dt"].cast<double>();
+  if (given("numerics")) o.numerics = word(kw["numerics"], "numerics", {"listing", "exact"});
+  if (given("kernel")) o.kernel = word(kw["kernel"], "kernel", {"compiled", "generic"});
+  if (given("track")) o.load.track = py::str(kw["track"]).cast<std::string>();
+  if (given("track_params")) o.load.track_params = key_value_texts(kw["track_params"], "track_params");
+  if (given("aar")) {
+    const std::string a = word(kw["aar"], "aar", {"none", "twist-and-roll", "pitch-and-bounce"});
+    o.aar = a == "none" ? AarCase::none : a == "twist-and-roll" ? AarCase::twist_and_roll : AarCase::pitch_and_bounce;
+  }
+  if (given("settle_time")) {
+    check(number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"), "settle_time",
+          kw["settle_time"]);
+    o.settle_time_s = kw["settle_time"].cast<double>();
+  }
+  if (given("ramp_in")) check(number_in(0, 1e5, "m", "a ramp-in distance"), "ramp_in", kw["ramp_in"]), o.ramp_in = kw["ramp_in"].cast<double>();
+  if (given("allow_unstable_step")) o.unstable_step = kw["allow_unstable_step"].cast<bool>();
+  if (given("allow_long")) o.allow_long = kw["allow_long"].cast<bool>();
+  return o;
+}
+
+py::dict case_dict(const LoadedCase& lc, const CaseRun& c) {
+  const RunOutput& out = c.output;
+  const AssemblySpec& spec = lc.spec;
+  py::dict r;
+  r["status"] = std::string(to_string(out.status));
+  r["reason"] = out.reason;
+  r["steps"] = out.steps;
+  r["t_end"] = out.t_end;
+  r["wall_seconds"] = out.wall_seconds;
+  r["kernel"] = lc.kernel;
+  py::dict cond;
+  cond["speed"] = spec.solver.speed;
+  cond["dt"] = spec.solver.step;
+  cond["duration"] = spec.solver.duration;
+  cond["numerics"] = spec.solver.numerics;
+  cond["track"] = rail_name(spec);
+  r["conditions"] = cond;
+  py::dict results, metrics, columns;
+  for (const auto& [k, v] : c.results) results[py::str(k)] = v;
+  for (const auto& [k, v] : metrics_texts(c.metrics)) metrics[py::str(k)] = v;
+  for (const auto& [k, v] : flat_metrics(c.metrics)) metrics[py::str(k)] = v;
+  for (const auto& [k, v] : case_columns(c)) columns[py::str(k)] = v;
+  r["results"] = results;
+  r["metrics"] = metrics;
+  r["columns"] = columns;
+  py::dict aar;
+  aar["applies"] = c.aar.applies;
+  aar["pass"] = c.aar.pass;
+  aar["roll_p2p_deg"] = c.aar.roll_p2p_deg;
+  aar["roll_limit_deg"] = c.aar.roll_limit_deg;
+  aar["min_wheel_ratio"] = c.aar.min_wheel_ratio;
+  aar["min_wheel_limit"] = c.aar.min_wheel_limit;
+  aar["text"] = c.aar.text;
+  r["aar"] = aar;
+  // The listing's YMAX table (ymax.csv): empty if the run threw before it finished.
+  py::dict ymax;
+  const bool have = out.ymax.size() == static_cast<size_t>(2 * lc.model->nq);
+  ymax["name"] = have ? state_names(*lc.model) : std::vector<std::string>{};
+  ymax["ymax"] = array(have ? out.ymax : std::vector<double>{});
+  ymax["tmax"] = array(have ? out.tmax : std::vector<double>{});
+  r["ymax"] = ymax;
+  return r;
+}
+
+void bind_run(py::class_<PyModel>& c) {
+  c.def(
+      "run",
+      [](const PyModel& self, int every, const py::object& channels, const py::object& progress, const py::kwargs& kw) {
+        check(count_in(1, std::numeric_limits<int>::max()), "every", py::int_(every));
+        const CaseOptions o = case_options(self, kw);
+        std::vector<std::string> patterns;
+        if (!channels.is_none()) patterns = py::isinstance<py::str>(channels) ? std::vector<std::string>{channels.cast<std::string>()}
+                                                                               : channels.cast<std::vector<std::string>>();
+        LoadedCase lc;
+        CaseRun run;
+        std::vector<HistoryChannel> chosen;
+        std::vector<double> time;
+        std::vector<std::vector<double>> values;
+        std::optional<py::error_already_set> error;  // from the callback or a signal (Ctrl-C)
+        std::atomic<bool> stop{false};
+        {
+          py::gil_scoped_release release;  // other Python threads run meanwhile
+          std::unique_ptr<RailInput> rail;
+          {
+            std::lock_guard<std::mutex> lock(load_mutex());
+            lc = load_case(o);
+            chosen = select_history_channels(*lc.model, patterns);
+            rail = make_case_rail(lc.spec, *lc.model, o.ramp_in);
+          }
+          const MetricsOptions metrics = case_metrics_options(lc.spec, *lc.model, o.aar, settle_time(o));
+          values.resize(chosen.size());
+          CaseIo io;
+          io.metrics = &metrics;
+          io.every = every;
+          io.stop = &stop;
+          io.sample = [&](double t, const std::vector<double>& y, const Data& d) {
+            time.push_back(t);
+            for (size_t k = 0; k < chosen.size(); ++k) values[k].push_back(chosen[k].value(y, d));
+          };
+          double next = 0.0;  // the callback at every percent (the GIL is taken for it)
+          io.report = [&](double fraction) {
+            if (fraction < next && fraction < 1.0) return;
+            next = fraction + 0.01;
+            py::gil_scoped_acquire acquire;
+            try {
+              if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+              if (!progress.is_none()) progress(fraction);
+            } catch (py::error_already_set& e) {
+              if (!error) error.emplace(std::move(e));
+              stop = true;  // the run ends as `interrupted` at the next step
+            }
+          };
+          run = run_case(lc.spec, *lc.model, *rail, io);
+        }
+        if (error) throw *error;
+        py::dict r = case_dict(lc, run);
+        py::dict history, units;
+        for (size_t k = 0; k < chosen.size(); ++k) {
+          history[py::str(chosen[k].name)] = array(values[k]);
+          units[py::str(chosen[k].name)] = chosen[k].unit;
+        }
+        r["time"] = array(time);
+        r["history"] = history;
+        r["units"] = units;
+        return r;
+      },
+      py::kw_only(), py::arg("every") = 100, py::arg("channels") = py::none(), py::arg("progress") = py::none(),
+      "Runs one case as `railcar run` would with the same options (speed, duration, dt, track, track_params, "
+      "numerics, set, kernel, aar, settle_time, ramp_in, allow_unstable_step, allow_long; every and channels "
+      "as --every and --channels), the GIL released. progress(fraction) is called at every percent. Returns a "
+      "dict: time and history (NumPy arrays, the rows history.csv would hold), units, ymax (the YMAX table), "
+      "results, metrics, columns, aar, status, reason, steps, t_end, wall_seconds, kernel, conditions.");
+}
+
+}  // namespace railcar::python

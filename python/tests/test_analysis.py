@@ -1,0 +1,52 @@
+"""Model.equilibrium, modes and frequency_response: the analyses of the
+commands of the same names (the same report text), and their invariants."""
+import numpy as np
+import pytest
+
+import railcar
+from conftest import CAR, railcar_cli
+
+
+def test_equilibrium_is_the_commands_and_carries_the_weight():
+    car = railcar.load(CAR)
+    eq = car.equilibrium()
+    assert eq["found"]
+    assert eq["report"] in railcar_cli("equilibrium", CAR).stdout
+    # The wheel/rail contacts carry the whole weight: Newton stops at max |Q_i| <= 1e-11 W
+    # (static_equilibrium.hpp), so the sum is the weight to that and round-off.
+    wheels = sum(c["force"] for c in eq["connectors"] if c["type"] == "wheel_rail_contact")
+    assert wheels == pytest.approx(eq["total_weight"], rel=1e-9)
+    assert eq["total_weight"] == pytest.approx(car.total_weight, rel=1e-12)
+    assert set(eq["q"]) == set(car.dofs)
+
+
+def test_modes_as_the_command_with_friction_choices():
+    car = railcar.load(CAR)
+    for friction in ("sliding", "locked"):
+        m = car.modes(friction=friction)
+        cli = railcar_cli("modes", CAR, "--friction", friction).stdout
+        assert m["report"] and m["report"] in cli
+        assert m["linearisation"] in cli
+        f = [x["frequency"] for x in m["modes"] if x["oscillatory"]]
+        assert f == sorted(f) and all(x > 0 for x in f)
+        n = len(m["dofs"])
+        assert m["M"].shape == (n, n) and np.allclose(m["M"], m["M"].T)  # a mass matrix is symmetric
+    undamped = car.modes(damping=False)
+    assert all(abs(x["damping_ratio"]) < 1e-6 for x in undamped["modes"] if x["oscillatory"])
+    with pytest.raises(railcar.BadInput, match="friction"):
+        car.modes(friction="glued")
+
+
+def test_frequency_response_as_the_command():
+    car = railcar.load(CAR)
+    fr = car.frequency_response(from_hz=0.5, to_hz=5, points=12, speed=10)
+    cli = railcar_cli("frequency-response", CAR, "--from", "0.5", "--to", "5", "--points", "12", "--speed", "10").stdout
+    assert fr["report"] and fr["report"] in cli
+    f = fr["frequency"]
+    assert len(f) == 12 and f[0] == 0.5 and f[-1] == pytest.approx(5, rel=1e-15)
+    assert fr["roll_per_crosslevel"].dtype == np.complex128 and len(fr["bounce_per_vertical"]) == 12
+    own = car.frequency_response(frequencies=[1.0, 2.0], speed=10)
+    assert list(own["frequency"]) == [1.0, 2.0]
+    # The same frequency gives the same response whichever grid it is on.
+    grid = car.frequency_response(frequencies=[f[3]], speed=10)
+    assert grid["bounce_per_vertical"][0] == fr["bounce_per_vertical"][3]

@@ -1,0 +1,42 @@
+"""railcar.sweep(client=...) on a Dask LocalCluster of two worker processes:
+the serial sweep's rows, also when a worker is killed mid-sweep (its cases run
+again elsewhere, none lost or doubled)."""
+import os
+
+import pytest
+
+import railcar
+from conftest import CAR
+
+distributed = pytest.importorskip("distributed")
+
+GRID = dict(duration=0.6, vary={"truck.lead.parameters.FRICTV": [20000.0, 40000.0, 60000.0]})
+SPEEDS = [6.0, 8.0]
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  silence_logs=40) as c:
+        yield c
+
+
+def test_dask_sweep_equals_serial_despite_a_lost_worker(cluster):
+    serial = railcar.sweep(CAR, SPEEDS, jobs=1, **GRID)
+    with distributed.Client(cluster) as client:
+        assert railcar.sweep(CAR, SPEEDS, client=client, **GRID).to_csv() == serial.to_csv()
+
+        killed = []
+
+        def kill_a_busy_worker(fraction):
+            if killed:
+                return
+            busy = [w for w, keys in client.processing().items() if keys]
+            if busy:  # that worker's running case is lost with it: the scheduler runs it again
+                killed.append(busy[0])
+                client.run(os._exit, 1, workers=[busy[0]], wait=False)
+
+        result = railcar.sweep(CAR, SPEEDS, client=client, progress=kill_a_busy_worker, **GRID)
+        assert killed
+        assert sorted(r["index"] for r in result.rows) == list(range(len(serial)))  # each case once
+        assert result.to_csv() == serial.to_csv()

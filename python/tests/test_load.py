@@ -1,0 +1,73 @@
+"""railcar.load and what a Model shows: the DOFs, bodies, connectors and
+parameters of the listing car (as `railcar describe` lists them), overrides
+validated like --set with the command's messages."""
+import pytest
+
+import railcar
+from conftest import CAR, railcar_cli
+
+
+def test_inspect_listing_car():
+    car = railcar.load(CAR)
+    # The listing's 19 DOFs (docs/model.md): carbody 3, per truck bolster 3 + sideframes 2 + wheelsets 2 ... as described.
+    described = railcar_cli("describe", CAR, "--no-equilibrium").stdout
+    assert f"{len(car.dofs)} DOFs" in described
+    for name in car.dofs:
+        assert name in described
+    assert car.states == car.dofs + [d + ".rate" for d in car.dofs]
+    assert set(car.independent_dofs) <= set(car.dofs)
+    bodies = {b["name"]: b for b in car.bodies}
+    assert "carbody" in bodies and bodies["carbody"]["source"].startswith(CAR + ":")
+    connectors = {c["name"]: c for c in car.connectors}
+    assert any(c["type"] == "wheel_rail_contact" for c in connectors.values())
+    # The file's MC through its $MC reference: the carbody's mass.
+    assert car.parameters["solver.numerics"] == "listing"
+    assert car.parameters["solver.step"] == 1e-4
+    assert car.rail["type"] == "listing_random"
+    assert "carbody.roll" in car.channels and car.channels["carbody.roll"] == "rad"
+    assert car.total_weight > 0
+
+
+def test_set_changes_parameters_like_the_command_line():
+    car = railcar.load(CAR, set={"solver.speed": 11.5, "solver.numerics": "exact"})
+    assert car.parameters["solver.speed"] == 11.5
+    assert car.parameters["solver.numerics"] == "exact"
+    assert car.sets == ["solver.speed=11.5", "solver.numerics=exact"]
+    heavier = car.with_set({"parameters.MC": 120000.0})
+    assert heavier.total_weight > car.total_weight
+    assert car.sets == ["solver.speed=11.5", "solver.numerics=exact"]  # unchanged
+    car.set(["solver.duration=0.5"])  # the command line's own text works too
+    assert car.parameters["solver.duration"] == 0.5
+
+
+def test_bad_set_raises_the_command_line_message():
+    bad = "parameters.MC=-5"
+    with pytest.raises(railcar.BadInput) as e:
+        railcar.load(CAR, set=[bad])
+    cli = railcar_cli("describe", CAR, "--no-equilibrium", "--set", bad, check=False)
+    assert cli.returncode == 2
+    assert str(e.value) == cli.stderr  # the same `file:line:col: error:` lines
+    assert ": error: " in str(e.value)
+
+
+def test_unknown_key_is_named_with_its_position():
+    with pytest.raises(railcar.BadInput) as e:
+        railcar.load(CAR, set={"body.carbodyy.mass": 1.0})
+    assert str(e.value).startswith("--set:1:")
+    car = railcar.load(CAR)
+    with pytest.raises(railcar.BadInput):
+        car.set({"solver.step": -1.0})
+    assert car.sets == []  # a rejected override leaves the model as it was
+
+
+def test_missing_file():
+    with pytest.raises(railcar.BadInput) as e:
+        railcar.load("no/such/car.toml")
+    assert "no/such/car.toml" in str(e.value)
+
+
+def test_model_pickles_as_file_and_overrides():
+    import pickle
+    car = railcar.load(CAR, set={"solver.speed": 9.0})
+    back = pickle.loads(pickle.dumps(car))
+    assert back.sets == car.sets and back.dofs == car.dofs

@@ -1,0 +1,93 @@
+"""Model.run against `railcar run` with the same options: every history value,
+the YMAX table and the summary's results and metrics the same doubles (the
+command writes %.17g, which reads back exactly)."""
+import math
+
+import numpy as np
+import pytest
+
+import railcar
+from conftest import CAR, number, railcar_cli, read_csv, read_json, same
+
+
+def compare_with_cli(tmp_path, model, cli_args, **run):
+    out = tmp_path / "cli"
+    railcar_cli("run", model.file, *[a for s in model.sets for a in ("--set", s)], *cli_args, "--out", out, "-q")
+    r = model.run(**run)
+    header, rows = read_csv(out / "history.csv")
+    assert header == ["t"] + list(r["history"])
+    assert len(rows) == len(r["time"]) > 0
+    for j, name in enumerate(header):
+        column = r["time"] if name == "t" else r["history"][name]
+        assert isinstance(column, np.ndarray) and column.dtype == np.float64
+        for i, row in enumerate(rows):
+            assert same(number(row[j]), column[i]), (name, i, row[j], column[i])
+    yheader, yrows = read_csv(out / "ymax.csv")
+    assert [row[1] for row in yrows] == r["ymax"]["name"]
+    for i, row in enumerate(yrows):
+        assert same(number(row[2]), r["ymax"]["ymax"][i]) and same(number(row[3]), r["ymax"]["tmax"][i])
+    summary = read_json(out / "summary.json")
+    as_double = lambda v: math.nan if v is None else v  # JSON has null for NaN
+    for group in ("results", "metrics"):
+        assert set(summary[group]) == set(r[group])
+        for k, v in r[group].items():
+            if isinstance(v, str):  # static_load_source and the *_at names
+                assert summary[group][k] == v, (group, k)
+            else:
+                assert same(as_double(summary[group][k]), v), (group, k)
+    assert summary["status"] == r["status"] and summary["steps"] == r["steps"]
+    assert summary["conditions"]["kernel"] == r["kernel"]
+    return r
+
+
+def test_listing_car_bit_identical(tmp_path):
+    car = railcar.load(CAR)
+    r = compare_with_cli(tmp_path, car, ["--speed", "9", "--duration", "0.3"], speed=9, duration=0.3)
+    assert r["status"] == "completed" and r["steps"] == 3000
+    assert r["conditions"]["speed"] == 9.0
+
+
+def test_overrides_numerics_channels_every(tmp_path):
+    car = railcar.load(CAR, set={"parameters.MC": 80000.0})
+    r = compare_with_cli(tmp_path, car,
+                         ["--duration", "0.2", "--numerics", "exact", "--dt", "5e-5", "--every", "7",
+                          "--channels", "carbody.*", "--channels", "force.wheel_*", "--settle-time", "0.05"],
+                         duration=0.2, numerics="exact", dt=5e-5, every=7, channels=["carbody.*", "force.wheel_*"],
+                         settle_time=0.05)
+    assert all(n.startswith("carbody.") or n.startswith("force.wheel_") for n in r["history"])
+
+
+def test_plugin_track_with_parameters(tmp_path):
+    car = railcar.load(CAR)
+    compare_with_cli(tmp_path, car, ["--duration", "0.3", "--track", "harmonic", "--track-param", "amplitude=0.01"],
+                     duration=0.3, track="harmonic", track_params={"amplitude": 0.01})
+
+
+def test_bad_run_options_raise_with_the_bounds():
+    car = railcar.load(CAR)
+    with pytest.raises(railcar.BadInput, match=r"speed: expected a number in \[1e-06, 200\] m/s"):
+        car.run(speed=500.0)
+    with pytest.raises(railcar.BadInput, match="numerics"):
+        car.run(numerics="fast")
+    with pytest.raises(railcar.BadInput, match="matches"):
+        car.run(duration=0.01, channels=["nothing.like.this*"])
+    with pytest.raises(TypeError):
+        car.run(sped=3)
+    with pytest.raises(railcar.BadInput) as e:  # a bad --track-param: the loader's message
+        car.run(duration=0.01, track="harmonic", track_params={"amplitud": 0.01})
+    assert "--track-param:1:" in str(e.value)
+
+
+def test_progress_callback_and_its_exception():
+    car = railcar.load(CAR)
+    seen = []
+    r = car.run(duration=0.3, progress=seen.append)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) > 5
+    assert r["status"] == "completed"
+
+    def stop(fraction):
+        if fraction > 0.2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):  # the run stops at the next step and the exception comes through
+        car.run(duration=0.3, progress=stop)

@@ -1,0 +1,40 @@
+"""The GIL is released during a run: two Python threads run cases at the same
+time, each with the result it has alone."""
+import threading
+
+import railcar
+from conftest import CAR
+
+
+def test_two_threads_run_in_parallel_with_the_serial_results():
+    car = railcar.load(CAR)
+    speeds = [7.0, 11.0]
+    # Long enough (2 s simulated, ~60 callbacks each) that both runs are in progress together.
+    serial = [car.run(speed=v, duration=2.0, every=1000)["ymax"]["ymax"] for v in speeds]
+    log, lock = [], threading.Lock()
+    results = [None, None]
+    started = threading.Barrier(2)
+
+    def work(k):
+        first = [True]
+
+        def progress(fraction):
+            if first[0]:
+                first[0] = False
+                started.wait(timeout=30)  # both runs have begun before either goes on
+            with lock:
+                log.append((k, fraction))
+        results[k] = car.run(speed=speeds[k], duration=2.0, every=1000, progress=progress)["ymax"]["ymax"]
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for k in (0, 1):
+        assert (results[k] == serial[k]).all()
+    # With the GIL held through a run, the first thread past the barrier would finish its
+    # run before the other made a step: its callbacks would come in one block. Released,
+    # the two runs' callbacks interleave.
+    switches = sum(1 for a, b in zip(log, log[1:]) if a[0] != b[0])
+    assert switches >= 6, log
