@@ -72,20 +72,43 @@ add_library(railcar_app_io STATIC
   app/history_channels.cpp
   app/seed_statistics.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
-add_executable(railcar
-  app/railcar_main.cpp
-  app/run_command.cpp
-  app/sweep_command.cpp
-  app/sweep_grid.cpp
-  app/describe_command.cpp
-  app/plot_command.cpp
-  app/analysis_commands.cpp
+# A case and a sweep as a library (app/case_run.hpp, app/sweep_runner.hpp):
+# what the commands, MPI ranks and the Python module run.
+add_library(railcar_app STATIC
   app/case_options.cpp
   app/case_run.cpp
   app/run_record.cpp
   app/progress.cpp
-  app/stop_signals.cpp)
-target_link_libraries(railcar PRIVATE railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
+  app/stop_signals.cpp
+  app/sweep_grid.cpp
+  app/sweep_row.cpp
+  app/sweep_runner.cpp
+  app/sweep_outputs.cpp
+  app/mpi_launch.cpp)
+target_link_libraries(railcar_app PUBLIC railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11
+                                         Threads::Threads)
+# MPI sweeps (app/mpi_sweep.hpp, docs/scaling.md): Debian's Open MPI. ON when
+# found; the sanitizer preset turns it off (CMakePresets.json).
+find_package(MPI COMPONENTS CXX QUIET)
+option(RAILCAR_MPI "mpirun -n N railcar sweep over MPI ranks (needs MPI)" ${MPI_CXX_FOUND})
+if(RAILCAR_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "RAILCAR_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+  # Only this file includes mpi.h.
+  target_sources(railcar_app PRIVATE app/mpi_sweep.cpp)
+  target_link_libraries(railcar_app PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(railcar_app PRIVATE app/mpi_sweep_none.cpp)
+endif()
+add_executable(railcar
+  app/railcar_main.cpp
+  app/run_command.cpp
+  app/sweep_command.cpp
+  app/describe_command.cpp
+  app/plot_command.cpp
+  app/analysis_commands.cpp)
+target_link_libraries(railcar PRIVATE railcar_app)
 # summary.json's "reproduce" record (app/run_record.cpp): the version and the git
 # revision at configure time (a commit after configuring is not seen until the
 # next configure; "unknown" outside a git checkout). On that one file only, so

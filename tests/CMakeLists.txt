@@ -8,3 +8,7 @@ add_subdirectory(run_metrics)
 add_subdirectory(bad_inputs)
 add_subdirectory(fuzz)
 add_subdirectory(cli)
+# mpirun tests: only with MPI (RAILCAR_MPI, core/CMakeLists.txt; off in the sanitizer preset).
+if(RAILCAR_MPI)
+  add_subdirectory(mpi)
+endif()

@@ -26,3 +26,10 @@ add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.
 target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_main)
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)
+
+# The sweep library in process (core/app/sweep_runner.hpp): the rows' bytes,
+# cases run alone against the threaded sweep, the files from rows in case order.
+add_executable(railcar_sweep_runner_tests sweep_runner_test.cpp)
+target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_app GTest::gtest_main)
+target_compile_definitions(railcar_sweep_runner_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+gtest_discover_tests(railcar_sweep_runner_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")

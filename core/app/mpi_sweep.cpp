@@ -1,0 +1,160 @@
+// The MPI path of `railcar sweep` (core/app/mpi_sweep.hpp). Only the main
+// thread of a rank calls MPI (MPI_THREAD_FUNNELED); the case threads do not.
+#include "core/app/mpi_sweep.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "core/app/exit_codes.hpp"
+#include "core/app/stop_signals.hpp"
+
+namespace railcar {
+
+namespace {
+
+/// MPI_Init_thread / MPI_Finalize, also when the sweep throws (every rank
+/// must finalise, or mpirun reports the job as aborted).
+struct MpiSession {
+  MpiSession() {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int world_size() {
+  int n = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+/// The ranks on this node (sharing its memory): the threads a rank takes by
+/// default are the node's hardware threads divided among them.
+int node_ranks() {
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int n = 1;
+  MPI_Comm_size(node, &n);
+  MPI_Comm_free(&node);
+  return n;
+}
+
+int max_over_ranks(int v) {
+  int m = 0;
+  MPI_Allreduce(&v, &m, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return m;
+}
+
+int from_root(int v) {
+  MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return v;
+}
+
+/// Every rank's bytes, concatenated in rank order, on rank 0 (empty elsewhere).
+std::string gather_bytes(const std::string& mine, bool root) {
+  if (mine.size() > static_cast<size_t>(INT_MAX))
+    throw std::runtime_error("a rank's sweep rows exceed 2 GB (MPI_Gatherv counts are int): use more ranks");
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> counts(root ? static_cast<size_t>(world_size()) : 0), displs(counts.size());
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string all;
+  if (root) {
+    long long total = 0;
+    for (size_t r = 0; r < counts.size(); ++r) {
+      displs[r] = static_cast<int>(total);
+      total += counts[r];
+    }
+    if (total > INT_MAX) throw std::runtime_error("the sweep's rows exceed 2 GB (MPI_Gatherv displacements are int)");
+    all.resize(static_cast<size_t>(total));
+  }
+  MPI_Gatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return all;
+}
+
+}  // namespace
+
+bool mpi_launched() { return mpi_launch_size() > 0; }
+
+int mpi_sweep_main(const SweepOptions& given) {
+  MpiSession session;
+  const int rank = world_rank(), ranks = world_size();
+  const bool root = rank == 0;
+  SweepOptions o = given;
+  if (!root) o.quiet = true;  // only rank 0 prints
+  const std::atomic<bool>& stop = install_stop_handlers();
+
+  // 1. The plan, on rank 0 first: it compiles each grid point's kernel into the
+  // cache (core/kernel/compiled_kernel.cpp) and the other ranks then find it
+  // there. Bad input fails rank 0, which says so; every rank then exits alike.
+  std::unique_ptr<SweepPlan> plan;
+  std::unique_ptr<StagedOutput> out;
+  std::exception_ptr failure;
+  int code = kExitCompleted;
+  auto plan_here = [&] {
+    try {
+      if (o.case_outputs)
+        throw BadInput("--case-outputs: not under mpirun (each case's files would be on its rank's node); run the "
+                       "cases of interest with `railcar run`, or the sweep without mpirun");
+      plan = std::make_unique<SweepPlan>(o);
+      if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
+    } catch (const BadInput&) {
+      failure = std::current_exception();
+      code = kExitBadInput;
+    } catch (...) {
+      failure = std::current_exception();
+      code = kExitInternal;
+    }
+  };
+  if (root) plan_here();
+  if (const int root_code = from_root(code); root_code != kExitCompleted) {
+    if (failure) std::rethrow_exception(failure);  // rank 0: printed by railcar_main as for one process
+    return root_code;
+  }
+  if (!root) plan_here();
+  // A rank whose plan failed where rank 0's did not (its own file system, say) says so itself.
+  if (const int worst = max_over_ranks(code); worst != kExitCompleted) {
+    if (failure) std::rethrow_exception(failure);
+    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan the sweep (its message above)\n");
+    return worst;
+  }
+
+  // 2. This rank's cases, round-robin (case i on rank i mod N: a speed range's
+  // neighbours, which cost alike, go to different ranks).
+  std::vector<size_t> mine;
+  for (size_t i = static_cast<size_t>(rank); i < plan->size(); i += static_cast<size_t>(ranks)) mine.push_back(i);
+  unsigned jobs = o.jobs ? o.jobs
+                         : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(node_ranks()));
+  jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));
+  Progress progress("sweep (rank 0's cases)", o.quiet);
+  const std::vector<SweepRow> rows = run_sweep_cases(*plan, mine, jobs, &stop, &progress);
+  progress.finish();
+
+  // 3. The rows, as bytes, to rank 0, which writes and prints as one process would.
+  std::string bytes;
+  for (const SweepRow& r : rows) append_row_bytes(bytes, r);
+  const int signal = max_over_ranks(stop_signal());
+  const std::string all = gather_bytes(bytes, root);
+  if (root) {
+    const std::vector<SweepRow> ordered = rows_in_case_order(*plan, rows_from_bytes(all));
+    code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
+    if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+  }
+  return from_root(code);
+}
+
+}  // namespace railcar

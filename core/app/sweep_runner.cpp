@@ -1,0 +1,226 @@
+#include "core/app/sweep_runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "components/schema/solver_schema.hpp"
+#include "core/app/exit_codes.hpp"
+#include "core/app/run_record.hpp"
+#include "core/rail/reference_tracks.hpp"
+
+namespace railcar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double parse_speed(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  const ParameterSpec& bounds = *solver_schema().find("speed");
+  if (s.empty() || *end != '\0' || !std::isfinite(v) || !bounds.in_range(v))
+    throw BadInput("--speeds: expected numbers in [" + exact(bounds.min) + ", " + exact(bounds.max) +
+                   "] m/s (the bounds of [solver] speed), got '" + s + "'");
+  return v;
+}
+
+std::vector<std::string> column_names(const CaseRun& c) {
+  std::vector<std::string> names;
+  for (const auto& [name, v] : case_columns(c)) names.push_back(name);
+  return names;
+}
+
+std::vector<double> column_values(const CaseRun& c) {
+  std::vector<double> values;
+  for (const auto& [name, v] : case_columns(c)) values.push_back(v);
+  return values;
+}
+
+/// Every grid point loaded as `run` would load it with its options: bad input
+/// anywhere in the grid fails the whole sweep (exit 2) before any case runs.
+std::vector<SweepVariant> load_variants(const SweepOptions& o, const SweepGrid& grid, double first_speed) {
+  if (!grid.seeds.empty()) check_seeds_apply(grid, load_case(o.c).spec);
+  std::vector<SweepVariant> variants;
+  for (const GridPoint& p : grid_points(grid)) {
+    SweepVariant v;
+    v.point = p;
+    v.options = point_options(o.c, grid, p);
+    const auto columns = grid_columns(grid, true);
+    const auto values = grid_values(grid, p, true);
+    for (size_t i = 0; i < columns.size(); ++i) v.label += (i ? " " : "") + columns[i] + "=" + values[i];
+    try {
+      v.lc = load_case(v.options);
+      AssemblySpec first = v.lc.spec;  // bad rail input: bad input, before any case runs
+      first.solver.speed = first_speed;
+      make_case_rail(first, *v.lc.model, v.options.ramp_in);
+    } catch (const BadInput& e) {
+      if (v.label.empty()) throw;
+      std::string what = e.what();  // loader diagnostics are whole lines; other messages get railcar's prefix
+      const bool lines = !what.empty() && what.back() == '\n';
+      throw BadInput(what + (lines ? "" : " ") + "(in the sweep's grid point " + v.label + ")" + (lines ? "\n" : ""));
+    }
+    v.metrics = case_metrics_options(v.lc.spec, *v.lc.model, v.options.aar, settle_time(v.options));
+    v.channels = default_history_channels(*v.lc.model);
+    if (!variants.empty() && column_names(unrun_case(*v.lc.model, v.metrics, RunStatus::interrupted, "")) !=
+                                 column_names(unrun_case(*variants.front().lc.model, variants.front().metrics,
+                                                         RunStatus::interrupted, "")))
+      throw BadInput("the sweep's grid point " + v.label + " has other metric columns than " + variants.front().label +
+                     " (a different layout): sweep.csv needs one set of columns");
+    variants.push_back(std::move(v));
+  }
+  return variants;
+}
+
+SweepRow make_row(const SweepCase& c, const CaseRun& run) {
+  SweepRow r;
+  r.index = c.index;
+  r.status = run.output.status;
+  r.speed = c.speed;
+  r.values = column_values(run);
+  r.reason = run.output.reason;
+  return r;
+}
+
+}  // namespace
+
+std::vector<double> parse_speeds(const std::string& text) {
+  std::vector<std::string> parts;
+  const char sep = text.find(':') != std::string::npos ? ':' : ',';
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
+  std::vector<double> v;
+  if (sep == ',') {
+    for (const auto& p : parts) v.push_back(parse_speed(p));
+    if (v.empty()) throw BadInput("--speeds: no speed given");
+    return v;
+  }
+  if (parts.size() != 3) throw BadInput("--speeds: expected FIRST:LAST:STEP (e.g. 4:12:0.25) or a list 4,6,8, got '" + text + "'");
+  const double a = parse_speed(parts[0]), b = parse_speed(parts[1]), step = parse_speed(parts[2]);
+  if (b < a) throw BadInput("--speeds: LAST (" + parts[1] + ") is below FIRST (" + parts[0] + ")");
+  // The 1e-9 keeps a LAST that is a whole number of steps away despite rounding (4:12:0.1).
+  const double n = std::floor((b - a) / step + 1e-9);
+  if (n > 100000) throw BadInput("--speeds: more than 100000 cases");
+  for (int i = 0; i <= static_cast<int>(n); ++i) v.push_back(a + i * step);
+  return v;
+}
+
+SweepPlan::SweepPlan(SweepOptions o) : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
+  speeds_ = parse_speeds(o_.speeds);
+  grid_ = parse_sweep_grid(o_.grid);
+  const size_t seeds = std::max<size_t>(1, grid_.seeds.size());
+  if (grid_point_count(grid_) * static_cast<double>(speeds_.size()) > 100000)
+    throw BadInput("sweep: more than 100000 cases (grid points x speeds)");
+  variants_ = load_variants(o_, grid_, speeds_.front());
+  const SweepVariant& head = variants_.front();
+  columns_ = column_names(unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, ""));
+  for (size_t g = 0; g < variants_.size() / seeds; ++g)
+    for (double v : speeds_)
+      for (size_t k = 0; k < seeds; ++k) cases_.push_back({cases_.size(), v, g * seeds + k});
+}
+
+std::vector<std::string> SweepPlan::csv_columns() const {
+  std::vector<std::string> c{"speed_m_s"};
+  for (const auto& g : grid_columns(grid_, true)) c.push_back(g);
+  c.push_back("status");
+  c.insert(c.end(), columns_.begin(), columns_.end());
+  c.push_back("reason");
+  return c;
+}
+
+SweepRow SweepPlan::unrun_row(size_t i, RunStatus status, const std::string& reason) const {
+  const SweepCase& c = cases_.at(i);
+  const SweepVariant& var = variants_[c.variant];
+  return make_row(c, unrun_case(*var.lc.model, var.metrics, status, reason));
+}
+
+SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOutput* out) const {
+  const SweepCase& slot = cases_.at(i);
+  const SweepVariant& var = variants_[slot.variant];
+  try {
+    AssemblySpec spec = var.lc.spec;
+    spec.solver.speed = slot.speed;
+    const Model m = *var.lc.model;
+    char folder[64];
+    std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
+    std::ofstream history;
+    std::unique_ptr<RailInput> rail;
+    CaseRun result;
+    try {
+      std::lock_guard<std::mutex> lock(*mutex_);
+      rail = make_rail_input(spec, m, var.options.ramp_in);
+      if (out) {
+        fs::create_directories(out->path(folder));
+        history.open(out->path(std::string(folder) + "/history.csv"), std::ios::binary | std::ios::trunc);
+      }
+    } catch (const std::exception& e) {
+      result = unrun_case(m, var.metrics, RunStatus::failed, e.what());
+    }
+    if (rail) {
+      CaseIo io;
+      io.metrics = &var.metrics;
+      io.history = history.is_open() ? &history : nullptr;
+      io.channels = &var.channels;
+      io.stop = stop;
+      result = run_case(spec, m, *rail, io);
+    }
+    if (out && rail) {
+      std::lock_guard<std::mutex> lock(*mutex_);
+      history.close();  // a full disk: this case fails, saying so (the catch below)
+      if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
+      out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, result.output));
+      out->write(std::string(folder) + "/summary.json",
+                 summary_json(spec, var.lc.kernel, result, reproduce_json(var.options, spec, var.lc.kernel)));
+    }
+    return make_row(slot, result);
+  } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
+    return unrun_row(i, RunStatus::failed, e.what());
+  }
+}
+
+std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<size_t>& indices, unsigned jobs,
+                                      const std::atomic<bool>* stop, Progress* progress, const StagedOutput* case_out) {
+  std::vector<SweepRow> rows(indices.size());
+  std::vector<char> started(indices.size(), 0);
+  jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, indices.size()))));
+  std::mutex mutex;  // progress
+  std::atomic<size_t> next{0};
+  size_t done = 0;
+  auto worker = [&] {
+    for (size_t k; (k = next++) < indices.size();) {
+      if (stop && stop->load()) return;
+      started[k] = 1;
+      rows[k] = plan.run(indices[k], stop, case_out);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (progress) progress->update(static_cast<double>(++done) / static_cast<double>(indices.size()));
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  for (size_t k = 0; k < indices.size(); ++k)
+    if (!started[k]) rows[k] = plan.unrun_row(indices[k], RunStatus::interrupted, "not started (the sweep was interrupted)");
+  return rows;
+}
+
+std::vector<SweepRow> rows_in_case_order(const SweepPlan& plan, std::vector<SweepRow> rows) {
+  std::vector<SweepRow> all(plan.size());
+  std::vector<char> have(plan.size(), 0);
+  for (SweepRow& r : rows) {
+    if (r.index >= plan.size() || have[r.index])
+      throw std::runtime_error("sweep row " + std::to_string(r.index) + " is not one of the plan's cases, or came twice");
+    if (r.speed != plan.cases()[r.index].speed || r.values.size() != plan.value_columns().size())
+      throw std::runtime_error("sweep row " + std::to_string(r.index) + " does not match the plan's case");
+    have[r.index] = 1;
+    all[r.index] = std::move(r);
+  }
+  for (size_t i = 0; i < all.size(); ++i)
+    if (!have[i]) all[i] = plan.unrun_row(i, RunStatus::interrupted, "not started (the sweep was interrupted)");
+  return all;
+}
+
+}  // namespace railcar

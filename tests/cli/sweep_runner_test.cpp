@@ -1,0 +1,130 @@
+// The sweep library (core/app/sweep_runner.hpp) in process: a row's bytes
+// come back bit for bit; a case run alone, in any order, gives the row the
+// threaded sweep gives; the files depend only on the rows in case order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/app/sweep_runner.hpp"
+
+namespace railcar {
+namespace {
+
+double nan_with_payload(uint64_t payload) {
+  uint64_t bits = 0x7ff8000000000000ull | payload;
+  double d;
+  std::memcpy(&d, &bits, sizeof d);
+  return d;
+}
+
+TEST(SweepRowBytes, RoundTripBitForBit) {
+  SweepRow a;
+  a.index = 41;
+  a.status = RunStatus::failed;
+  a.speed = 7.25;
+  a.values = {1.0 / 3.0, -0.0, nan_with_payload(0x1234), std::numeric_limits<double>::infinity(), 5e-324};
+  a.reason = "the state became non-finite, \"quoted\"\nand a newline";
+  SweepRow b;  // no values, no reason
+  b.index = 0;
+  b.status = RunStatus::completed;
+  std::string bytes;
+  append_row_bytes(bytes, a);
+  append_row_bytes(bytes, b);
+  EXPECT_EQ(bytes.size(), 2 * 32 + 5 * 8 + a.reason.size());  // the header's 32 bytes; the doubles; the text
+  const std::vector<SweepRow> back = rows_from_bytes(bytes);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0], a);
+  EXPECT_EQ(back[1], b);
+  uint64_t bits = 0;  // the NaN's payload too: the bytes are the double's own
+  std::memcpy(&bits, &back[0].values[2], sizeof bits);
+  EXPECT_EQ(bits, 0x7ff8000000001234ull);
+  EXPECT_TRUE(std::signbit(back[0].values[1]));
+}
+
+TEST(SweepRowBytes, TruncatedOrForeignBytesThrow) {
+  SweepRow a;
+  a.values = {1, 2, 3};
+  a.reason = "why";
+  const std::string bytes = row_bytes(a);
+  for (size_t n : {size_t{1}, size_t{20}, bytes.size() - 4, bytes.size() - 1})
+    EXPECT_THROW(rows_from_bytes(std::string_view(bytes).substr(0, n)), std::runtime_error) << n;
+  std::string other = bytes;
+  other[0] ^= 1;
+  EXPECT_THROW(rows_from_bytes(other), std::runtime_error);
+  EXPECT_TRUE(rows_from_bytes("").empty());
+}
+
+SweepOptions listing_sweep() {
+  SweepOptions o;
+  o.c.file = RAILCAR_ASSEMBLIES_DIR "/listing_car.toml";
+  o.c.duration = 0.1;
+  o.c.kernel = "generic";  // no compiler in this test; the kernel's bits are the CLI tests' concern
+  o.speeds = "6,7,8";
+  o.grid.vary = {"truck.lead.parameters.FRICTV=20e3,40e3"};
+  return o;
+}
+
+std::string all_bytes(const std::vector<SweepRow>& rows) {
+  std::string b;
+  for (const auto& r : rows) append_row_bytes(b, r);
+  return b;
+}
+
+TEST(SweepPlan, CasesAloneInAnyOrderGiveTheThreadedSweepsRows) {
+  const SweepPlan plan(listing_sweep());
+  ASSERT_EQ(plan.size(), 6u);  // 2 grid points x 3 speeds, the point outermost
+  EXPECT_EQ(plan.cases()[4].speed, 7);
+  EXPECT_EQ(plan.cases()[4].variant, 1u);
+  const auto header = plan.csv_columns();
+  EXPECT_EQ(header.front(), "speed_m_s");
+  EXPECT_EQ(header[1], "truck.lead.parameters.FRICTV");
+  EXPECT_EQ(header[2], "status");
+  EXPECT_EQ(header.size(), plan.value_columns().size() + 4);
+  std::vector<size_t> all{0, 1, 2, 3, 4, 5};
+  const std::vector<SweepRow> threaded = run_sweep_cases(plan, all, 2, nullptr, nullptr);
+  std::vector<SweepRow> alone;  // backwards, one at a time, as a rank or a Dask worker would
+  for (size_t i = plan.size(); i-- > 0;) alone.push_back(rows_from_bytes(row_bytes(plan.run(i))).front());
+  const std::vector<SweepRow> ordered = rows_in_case_order(plan, alone);
+  EXPECT_EQ(all_bytes(ordered), all_bytes(threaded));
+  for (const auto& r : ordered) EXPECT_EQ(r.status, RunStatus::completed) << r.index << r.reason;
+  EXPECT_EQ(sweep_csv(plan, ordered), sweep_csv(plan, threaded));
+  EXPECT_NE(sweep_csv(plan, ordered).find("\n7,40e3,completed,"), std::string::npos) << sweep_csv(plan, ordered);
+  // The two grid points differ (the friction reaches the result).
+  EXPECT_NE(all_bytes({threaded[0]}).substr(32), all_bytes({threaded[3]}).substr(32));
+}
+
+TEST(SweepPlan, MissingRowsAreNotStartedAndStrangersRefused) {
+  const SweepPlan plan(listing_sweep());
+  std::vector<SweepRow> some{plan.run(1)};
+  const std::vector<SweepRow> all = rows_in_case_order(plan, some);
+  ASSERT_EQ(all.size(), 6u);
+  EXPECT_EQ(all[1], some[0]);
+  EXPECT_EQ(all[0].status, RunStatus::interrupted);
+  EXPECT_EQ(all[0].reason, "not started (the sweep was interrupted)");
+  EXPECT_TRUE(std::isnan(all[0].values[2]));
+  EXPECT_THROW(rows_in_case_order(plan, {some[0], some[0]}), std::runtime_error);  // a case twice
+  SweepRow stranger = some[0];
+  stranger.index = 6;
+  EXPECT_THROW(rows_in_case_order(plan, {stranger}), std::runtime_error);
+  stranger.index = 2;  // case 2 is 8 m/s, this row 7 m/s
+  EXPECT_THROW(rows_in_case_order(plan, {stranger}), std::runtime_error);
+  const std::string summary = sweep_summary_json(plan, all, false, {2, 0});
+  EXPECT_NE(summary.find("\"completed\": 1,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"interrupted\": 5,"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"ranks\""), std::string::npos) << summary;  // not an MPI job
+  EXPECT_NE(sweep_summary_json(plan, all, false, {1, 2}).find("\"ranks\": 2,"), std::string::npos);
+}
+
+TEST(SweepPlan, BadInputFailsThePlan) {
+  SweepOptions o = listing_sweep();
+  o.speeds = "8:4:1";
+  EXPECT_THROW(SweepPlan{o}, BadInput);
+  o = listing_sweep();
+  o.grid.vary = {"truck.lead.parameters.NOSUCH=1,2"};
+  EXPECT_THROW(SweepPlan{o}, BadInput);
+}
+
+}  // namespace
+}  // namespace railcar

@@ -1,0 +1,94 @@
+# `mpirun -n 2 railcar sweep` against a one-process sweep of the same grid
+# (core/app/mpi_sweep.hpp, docs/cli.md). Run by ctest as
+#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed -P mpi_sweep_test.cmake
+# CASE=same: a 2 x 3 grid (six cases, three per rank); sweep.csv equal byte
+# for byte; summary.json equal but for the line "ranks" (only an MPI job has
+# it; with --jobs 1 on both sides "jobs" is equal); the table on stdout once,
+# row for row the one process's; nothing on stderr.
+# CASE=failed: a track parameter that makes two of the four cases fail
+# mid-run (tests/cli/cli_faults_plugin.cpp's bad_rail, throws=1): exit 3 from
+# both, the failed rows reported, the others completed, the files equal as above.
+cmake_minimum_required(VERSION 3.20)
+
+# The flags a root user in a container with two cores needs: root allowed,
+# more ranks than cores allowed and unbound, shared memory only.
+set(mpirun ${MPIEXEC} -n 2 --allow-run-as-root --oversubscribe --bind-to none --mca btl self,vader
+           --mca btl_vader_single_copy_mechanism none)
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+if(CASE STREQUAL "same")
+  set(args sweep ${ASSEMBLY} --speeds 6,7,8 --duration 0.2 --vary truck.lead.parameters.FRICTV=20e3,40e3 --jobs 1 --quiet)
+  set(expect_status 0)
+elseif(CASE STREQUAL "failed")
+  file(WRITE ${WORK}/faulty.toml "extends = \"${ASSEMBLY}\"\n[plugins]\nload = [\"${FAULTS_PLUGIN}\"]\n")
+  set(args sweep ${WORK}/faulty.toml --speeds 6,7 --duration 0.5 --track bad_rail --track-param from=1
+           --track-param height=0 --vary-track throws=0,1 --kernel generic --jobs 1 --quiet)
+  set(expect_status 3)
+else()
+  message(FATAL_ERROR "CASE must be same or failed, got '${CASE}'")
+endif()
+
+execute_process(COMMAND ${RAILCAR} ${args} --out ${WORK}/one RESULT_VARIABLE one_rc OUTPUT_VARIABLE one_out ERROR_VARIABLE one_err)
+execute_process(COMMAND ${mpirun} ${RAILCAR} ${args} --out ${WORK}/two RESULT_VARIABLE two_rc OUTPUT_VARIABLE two_out ERROR_VARIABLE two_err)
+
+set(problems "")
+if(NOT one_rc EQUAL expect_status)
+  string(APPEND problems "\n  one process: exit ${one_rc}, expected ${expect_status}: ${one_err}")
+endif()
+if(NOT two_rc EQUAL expect_status)
+  string(APPEND problems "\n  mpirun -n 2: exit ${two_rc}, expected ${expect_status}: ${two_err}")
+endif()
+file(READ ${WORK}/one/sweep.csv one_csv)
+file(READ ${WORK}/two/sweep.csv two_csv)
+if(NOT one_csv STREQUAL two_csv)
+  string(APPEND problems "\n  sweep.csv differs:\n--- one\n${one_csv}--- two\n${two_csv}")
+endif()
+file(READ ${WORK}/one/summary.json one_json)
+file(READ ${WORK}/two/summary.json two_json)
+if(NOT two_json MATCHES "\n  \"ranks\": 2,\n")
+  string(APPEND problems "\n  summary.json of mpirun has no \"ranks\": 2:\n${two_json}")
+endif()
+string(REPLACE "\n  \"ranks\": 2," "" two_json_less "${two_json}")
+if(NOT one_json STREQUAL two_json_less)
+  string(APPEND problems "\n  summary.json differs (beyond \"ranks\"):\n--- one\n${one_json}--- two\n${two_json}")
+endif()
+# The table: one header line each ("N jobs" / "2 ranks x 1 jobs"), then the same rows; the "wrote" line names its folder.
+string(REPLACE "\n" ";" one_lines "${one_out}")
+string(REPLACE "\n" ";" two_lines "${two_out}")
+list(LENGTH one_lines n_one)
+list(LENGTH two_lines n_two)
+if(NOT n_one EQUAL n_two)
+  string(APPEND problems "\n  stdout has ${n_two} lines under mpirun, ${n_one} without (a rank not silent?):\n${two_out}")
+else()
+  list(GET two_lines 0 head)
+  if(NOT head MATCHES "2 ranks x 1 jobs")
+    string(APPEND problems "\n  stdout's first line does not say the ranks: ${head}")
+  endif()
+  list(SUBLIST one_lines 1 -1 one_table)
+  list(SUBLIST two_lines 1 -1 two_table)
+  string(REPLACE "${WORK}/one" "DIR" one_table "${one_table}")
+  string(REPLACE "${WORK}/two" "DIR" two_table "${two_table}")
+  if(NOT one_table STREQUAL two_table)
+    string(APPEND problems "\n  the printed table differs:\n--- one\n${one_out}--- two\n${two_out}")
+  endif()
+endif()
+if(NOT two_err STREQUAL "")
+  string(APPEND problems "\n  stderr under mpirun is not empty (--quiet; only rank 0 may print):\n${two_err}")
+endif()
+if(CASE STREQUAL "failed")
+  string(REGEX MATCHALL "\n[67],0,completed," completed "${two_csv}")
+  string(REGEX MATCHALL "\n[67],1,failed,[^\n]*rail profile exploded on purpose" failed "${two_csv}")
+  list(LENGTH completed n_completed)
+  list(LENGTH failed n_failed)
+  if(NOT n_completed EQUAL 2 OR NOT n_failed EQUAL 2)
+    string(APPEND problems "\n  expected 2 completed (throws=0) and 2 failed (throws=1) rows:\n${two_csv}")
+  endif()
+  if(NOT two_json MATCHES "\"completed\": 2,\n  \"failed\": 2,")
+    string(APPEND problems "\n  summary.json does not count 2 completed and 2 failed:\n${two_json}")
+  endif()
+endif()
+if(problems)
+  message(FATAL_ERROR "mpi sweep (${CASE}):${problems}")
+endif()
+message(STATUS "mpi sweep (${CASE}): mpirun -n 2 wrote the one process's files")
