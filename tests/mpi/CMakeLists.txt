@@ -1,6 +1,6 @@
 # `mpirun -n 2 railcar sweep` over localhost against one process
 # (mpi_sweep_test.cmake). Only with RAILCAR_MPI (off in the sanitizer preset).
-foreach(case same failed)
+foreach(case same failed bad)
   add_test(NAME mpi_sweep_${case}
            COMMAND ${CMAKE_COMMAND} -DRAILCAR=$<TARGET_FILE:railcar> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
                    -DASSEMBLY=${PROJECT_SOURCE_DIR}/assemblies/listing_car.toml

@@ -1,10 +1,11 @@
 # `mpirun -n 2 railcar sweep` against a one-process sweep of the same grid
 # (core/app/mpi_sweep.hpp, docs/cli.md). Run by ctest as
-#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed -P mpi_sweep_test.cmake
+#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad -P mpi_sweep_test.cmake
 # CASE=same: a 2 x 3 grid (six cases, three per rank); sweep.csv equal byte
 # for byte; summary.json equal but for the line "ranks" (only an MPI job has
 # it; with --jobs 1 on both sides "jobs" is equal); the table on stdout once,
 # row for row the one process's; nothing on stderr.
+# CASE=bad: bad input said once, by rank 0, and exit 2.
 # CASE=failed: a track parameter that makes two of the four cases fail
 # mid-run (tests/cli/cli_faults_plugin.cpp's bad_rail, throws=1): exit 3 from
 # both, the failed rows reported, the others completed, the files equal as above.
@@ -17,7 +18,19 @@ set(mpirun ${MPIEXEC} -n 2 --allow-run-as-root --oversubscribe --bind-to none --
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-if(CASE STREQUAL "same")
+if(CASE STREQUAL "bad")
+  # Bad input: said once (by rank 0), exit 2 from every rank, nothing written.
+  execute_process(COMMAND ${mpirun} ${RAILCAR} sweep ${ASSEMBLY} --speeds 8:4:1 --out ${WORK}/two
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REGEX MATCHALL "railcar: error: --speeds: LAST \\(4\\) is below FIRST \\(8\\)" said "${err}")
+  list(LENGTH said n_said)
+  if(NOT rc EQUAL 2 OR NOT n_said EQUAL 1 OR NOT out STREQUAL "" OR EXISTS ${WORK}/two)
+    message(FATAL_ERROR "mpi sweep (bad): exit ${rc} (expected 2), the error said ${n_said} times (expected once), "
+                        "stdout '${out}', folder written: ${WORK}/two\n${err}")
+  endif()
+  message(STATUS "mpi sweep (bad): said once, exit 2")
+  return()
+elseif(CASE STREQUAL "same")
   set(args sweep ${ASSEMBLY} --speeds 6,7,8 --duration 0.2 --vary truck.lead.parameters.FRICTV=20e3,40e3 --jobs 1 --quiet)
   set(expect_status 0)
 elseif(CASE STREQUAL "failed")
@@ -73,8 +86,13 @@ else()
     string(APPEND problems "\n  the printed table differs:\n--- one\n${one_out}--- two\n${two_out}")
   endif()
 endif()
-if(NOT two_err STREQUAL "")
-  string(APPEND problems "\n  stderr under mpirun is not empty (--quiet; only rank 0 may print):\n${two_err}")
+# Nothing of railcar's on stderr (--quiet); on a non-zero exit mpirun adds its own
+# notice ("N processes returned a non-zero exit code"), which is not railcar's.
+if(two_err MATCHES "railcar")
+  string(APPEND problems "\n  railcar wrote on stderr under mpirun (--quiet):\n${two_err}")
+endif()
+if(expect_status EQUAL 0 AND NOT two_err STREQUAL "")
+  string(APPEND problems "\n  stderr under mpirun is not empty:\n${two_err}")
 endif()
 if(CASE STREQUAL "failed")
   string(REGEX MATCHALL "\n[67],0,completed," completed "${two_csv}")
