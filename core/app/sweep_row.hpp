@@ -27,7 +27,7 @@ struct SweepRow {
 
 /// Appends the row's bytes to `bytes`: a little header (magic, index, status,
 /// speed, value count, reason length), the doubles' bytes, the reason. About
-/// 8 bytes per value plus 40: the listing car's row is ~0.5 kB.
+/// 8 bytes per value plus 32 and the reason: the listing car's 125 values make 1 032 bytes.
 void append_row_bytes(std::string& bytes, const SweepRow& row);
 std::string row_bytes(const SweepRow& row);
 

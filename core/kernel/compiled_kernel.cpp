@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -135,6 +136,42 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
 
 std::atomic<int> g_compilations{0};
 
+/// This machine's name, in temporary file names: in a cache folder shared by
+/// machines (a network file system), two processes may have the same pid.
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
+  for (char* c = name; *c; ++c)
+    if (*c == '/') *c = '_';
+  return name;
+}
+
+/// An exclusive flock(2) on `path` (created) for the object's life; nothing if
+/// the file cannot be opened or locked. The file is removed before the lock is
+/// released, so the cache folder holds no lock files: a process already
+/// waiting on it gets the lock and finds the library (renamed in before), one
+/// arriving later finds the library before it looks for a lock. Only after a
+/// failed compilation may two then compile at once, which the renames keep safe.
+class CacheLock {
+ public:
+  explicit CacheLock(fs::path path) : path_(std::move(path)), fd_(::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ >= 0)
+      while (::flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
+  }
+  ~CacheLock() {
+    if (fd_ < 0) return;
+    ::unlink(path_.c_str());
+    ::close(fd_);  // releases the lock
+  }
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+ private:
+  fs::path path_;
+  int fd_;
+};
+
 /// The law headers, written once per distinct text into DIR/laws-HASH (each file
 /// through a temporary and a rename, so that concurrent runs never see half a
 /// header); returns that folder and the hash, which is part of the cache key.
@@ -149,7 +186,7 @@ std::pair<fs::path, std::string> law_include_dir(const fs::path& dir) {
     if (read_text(file) == std::optional<std::string>(h.text)) continue;
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
-    const fs::path tmp = file.string() + ".tmp-" + std::to_string(::getpid());
+    const fs::path tmp = file.string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid());
     write_text(tmp, h.text);
     fs::rename(tmp, file);
   }
@@ -246,20 +283,33 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
   for (int n = 0; n < 8; ++n) {
     const std::string name = "kernel-" + std::string(hash) + (n ? "-" + std::to_string(n) : "");
     const fs::path src = dir / (name + ".cpp"), so = dir / (name + ".so");
-    const std::optional<std::string> cached = read_text(src);
     std::error_code ec;
-    if (cached && *cached != content) continue;
-    if (cached && fs::exists(so, ec)) {
-      try {
-        auto k = load(so);
-        fs::last_write_time(so, fs::file_time_type::clock::now(), ec);  // recently used
-        loaded[key] = k;
-        return k;
-      } catch (const std::exception&) {
-        // A damaged cache entry: compile it again below.
+    // The cached library if its source matches; false if another source holds the name.
+    auto cached = [&](std::shared_ptr<const CompiledKernel>& k) {
+      const std::optional<std::string> text = read_text(src);
+      if (text && *text != content) return false;
+      if (text && fs::exists(so, ec)) {
+        try {
+          k = load(so);
+          fs::last_write_time(so, fs::file_time_type::clock::now(), ec);  // recently used
+          loaded[key] = k;
+        } catch (const std::exception&) {
+          k.reset();  // a damaged cache entry: compiled again below
+        }
       }
-    }
-    const std::string tmp = name + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+      return true;
+    };
+    std::shared_ptr<const CompiledKernel> k;
+    if (!cached(k)) continue;
+    if (k) return k;
+    // Other processes using this cache folder (the MPI ranks of a node, runs in
+    // parallel) wait here while one compiles, then find its library: one
+    // compilation per folder. Without a lock (a file system that refuses
+    // flock) each compiles, which the renames below keep safe.
+    const CacheLock lock_file(dir / (name + ".lock"));
+    if (!cached(k)) continue;
+    if (k) return k;
+    const std::string tmp = name + ".tmp-" + host_name() + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     const fs::path tmp_src = dir / (tmp + ".cpp"), tmp_so = dir / (tmp + ".so"), log = dir / (tmp + ".log");
     auto clean = [&] {
       fs::remove(tmp_src, ec);
@@ -281,7 +331,7 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
       throw;
     }
     clean();
-    auto k = load(so);
+    k = load(so);
     loaded[key] = k;
     prune_cache(dir, so);
     return k;

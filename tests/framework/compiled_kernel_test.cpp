@@ -9,6 +9,7 @@
 // commit_step too, and whole runs agree exactly. If the compiler cannot be run,
 // attach reports why and the generic kernel carries on.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -498,6 +499,37 @@ TEST(CompiledKernelCache, AFiftyValueSweepOfAStiffnessCompilesOnceAndReadsEachVa
   int kernels = 0;
   for (const auto& e : fs::directory_iterator(scratch("cache_sweep50"))) kernels += e.path().extension() == ".so";
   EXPECT_EQ(kernels, 1);
+}
+
+TEST(CompiledKernelCache, TwoProcessesAtOnceCompileOnce) {
+  // Two processes (the MPI ranks of a node, core/app/mpi_sweep.hpp) wanting
+  // the same kernel from an empty cache at the same moment: one compiles (a
+  // few seconds), the other waits on the cache's lock and loads its library.
+  const fs::path dir = empty_cache("two_processes");
+  const ScopedEnv cache("RAILCAR_CACHE_DIR", dir.string());
+  Model parent = assemble_car({"listing_car.toml", "exact"});
+  Model child_model = assemble_car({"listing_car.toml", "exact"});
+  const int before = compiled_kernel_compilations();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // the child: its compilations as its exit status (99: none attached)
+    const bool ok = attach_compiled_kernel(child_model);
+    _exit(ok ? compiled_kernel_compilations() - before : 99);
+  }
+  ASSERT_TRUE(attach_compiled_kernel(parent));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int child = WEXITSTATUS(status);
+  ASSERT_NE(child, 99);
+  EXPECT_EQ(compiled_kernel_compilations() - before + child, 1);  // both attached, one compiled
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++entries;
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+    EXPECT_NE(e.path().extension(), ".lock") << e.path();
+  }
+  EXPECT_EQ(entries, 3);  // kernel-HASH.cpp, kernel-HASH.so, the law headers' folder
 }
 
 TEST(CompiledKernelCache, TheCacheKeepsAtMostItsBoundOfKernels) {
