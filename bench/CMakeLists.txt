@@ -19,3 +19,18 @@ target_link_libraries(railcar_sweep_bench PRIVATE benchmark::benchmark)
 target_compile_definitions(railcar_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                                                        RAILCAR_EXE="$<TARGET_FILE:railcar>")
 add_dependencies(railcar_sweep_bench railcar)
+
+# The parts of a sweep that do not scale with ranks, in process (sweep_serial_bench.cpp, docs/scaling.md).
+add_executable(railcar_sweep_serial_bench sweep_serial_bench.cpp)
+target_link_libraries(railcar_sweep_serial_bench PRIVATE railcar_app benchmark::benchmark)
+target_compile_definitions(railcar_sweep_serial_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+add_dependencies(railcar_sweep_serial_bench railcar_plugin_fra_psd)
+
+# `mpirun -n 1|2 railcar sweep`, the real executables (mpi_sweep_bench.cpp, docs/scaling.md).
+if(RAILCAR_MPI)
+  add_executable(railcar_mpi_sweep_bench mpi_sweep_bench.cpp)
+  target_link_libraries(railcar_mpi_sweep_bench PRIVATE benchmark::benchmark)
+  target_compile_definitions(railcar_mpi_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+                             RAILCAR_EXE="$<TARGET_FILE:railcar>" RAILCAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(railcar_mpi_sweep_bench railcar)
+endif()

@@ -98,20 +98,16 @@ int mpi_sweep_main(const SweepOptions& given) {
   if (!root) o.quiet = true;  // only rank 0 prints
   const std::atomic<bool>& stop = install_stop_handlers();
 
-  // 1. The plan, on rank 0 first: it compiles each grid point's kernel into the
-  // cache (core/kernel/compiled_kernel.cpp) and the other ranks then find it
-  // there. Bad input fails rank 0, which says so; every rank then exits alike.
+  // 1. The plan, on rank 0 first: it compiles the first grid point's kernel
+  // into the cache (core/kernel/compiled_kernel.cpp) and the other ranks then
+  // find it there. Bad input fails rank 0, which says so; every rank then exits alike.
   std::unique_ptr<SweepPlan> plan;
   std::unique_ptr<StagedOutput> out;
   std::exception_ptr failure;
   int code = kExitCompleted;
-  auto plan_here = [&] {
+  auto guarded = [&](const auto& step) {
     try {
-      if (o.case_outputs)
-        throw BadInput("--case-outputs: not under mpirun (each case's files would be on its rank's node); run the "
-                       "cases of interest with `railcar run`, or the sweep without mpirun");
-      plan = std::make_unique<SweepPlan>(o);
-      if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
+      step();
     } catch (const BadInput&) {
       failure = std::current_exception();
       code = kExitBadInput;
@@ -120,23 +116,35 @@ int mpi_sweep_main(const SweepOptions& given) {
       code = kExitInternal;
     }
   };
-  if (root) plan_here();
+  auto plan_here = [&] {
+    if (o.case_outputs)
+      throw BadInput("--case-outputs: not under mpirun (each case's files would be on its rank's node); run the "
+                     "cases of interest with `railcar run`, or the sweep without mpirun");
+    plan = std::make_unique<SweepPlan>(o, false);  // only the first grid point: the others as this rank needs them
+    if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
+  };
+  if (root) guarded(plan_here);
   if (const int root_code = from_root(code); root_code != kExitCompleted) {
     if (failure) std::rethrow_exception(failure);  // rank 0: printed by railcar_main as for one process
     return root_code;
   }
-  if (!root) plan_here();
-  // A rank whose plan failed where rank 0's did not (its own file system, say) says so itself.
+  if (!root) guarded(plan_here);
+
+  // 2. This rank's cases, a contiguous block (rank r: cases [r N / R, (r + 1) N / R)),
+  // so that it loads about P / R of the P grid points, not all of them; its
+  // grid points loaded (each checked as one process checks them all).
+  std::vector<size_t> mine;
+  if (!failure) {
+    const size_t n = plan->size(), r = static_cast<size_t>(rank), nr = static_cast<size_t>(ranks);
+    for (size_t i = r * n / nr; i < (r + 1) * n / nr; ++i) mine.push_back(i);
+    guarded([&] { plan->load_cases(mine); });
+  }
+  // A rank whose plan failed says so itself (its share of the grid has the bad point).
   if (const int worst = max_over_ranks(code); worst != kExitCompleted) {
     if (failure) std::rethrow_exception(failure);
-    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan the sweep (its message above)\n");
+    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan its share of the sweep (its message above)\n");
     return worst;
   }
-
-  // 2. This rank's cases, round-robin (case i on rank i mod N: a speed range's
-  // neighbours, which cost alike, go to different ranks).
-  std::vector<size_t> mine;
-  for (size_t i = static_cast<size_t>(rank); i < plan->size(); i += static_cast<size_t>(ranks)) mine.push_back(i);
   unsigned jobs = o.jobs ? o.jobs
                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(node_ranks()));
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));

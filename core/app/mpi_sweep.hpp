@@ -1,7 +1,7 @@
 // `mpirun -n N railcar sweep ...` (docs/cli.md "railcar sweep", docs/scaling.md):
-// the plan on every rank, the cases dealt round-robin over the ranks (each
-// rank's on its threads), the rows gathered as bytes (core/app/sweep_row.hpp)
-// on rank 0, which alone writes the files and prints: the same sweep.csv, bit
+// the plan on every rank, the cases dealt in contiguous blocks over the ranks
+// (each rank loading only its block's grid points and running its cases on
+// its threads), the rows gathered as bytes (core/app/sweep_row.hpp) on rank 0, which alone writes the files and prints: the same sweep.csv, bit
 // for bit, as one process. Only core/app/mpi_sweep.cpp includes mpi.h; without
 // RAILCAR_MPI, core/app/mpi_sweep_none.cpp stands in.
 #pragma once

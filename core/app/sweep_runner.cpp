@@ -41,39 +41,42 @@ std::vector<double> column_values(const CaseRun& c) {
   return values;
 }
 
-/// Every grid point loaded as `run` would load it with its options: bad input
-/// anywhere in the grid fails the whole sweep (exit 2) before any case runs.
-std::vector<SweepVariant> load_variants(const SweepOptions& o, const SweepGrid& grid, double first_speed) {
-  if (!grid.seeds.empty()) check_seeds_apply(grid, load_case(o.c).spec);
+/// Every grid point with its options and label, none loaded yet.
+std::vector<SweepVariant> grid_variants(const SweepOptions& o, const SweepGrid& grid) {
   std::vector<SweepVariant> variants;
+  const auto columns = grid_columns(grid, true);
   for (const GridPoint& p : grid_points(grid)) {
     SweepVariant v;
     v.point = p;
     v.options = point_options(o.c, grid, p);
-    const auto columns = grid_columns(grid, true);
     const auto values = grid_values(grid, p, true);
     for (size_t i = 0; i < columns.size(); ++i) v.label += (i ? " " : "") + columns[i] + "=" + values[i];
-    try {
-      v.lc = load_case(v.options);
-      AssemblySpec first = v.lc.spec;  // bad rail input: bad input, before any case runs
-      first.solver.speed = first_speed;
-      make_case_rail(first, *v.lc.model, v.options.ramp_in);
-    } catch (const BadInput& e) {
-      if (v.label.empty()) throw;
-      std::string what = e.what();  // loader diagnostics are whole lines; other messages get railcar's prefix
-      const bool lines = !what.empty() && what.back() == '\n';
-      throw BadInput(what + (lines ? "" : " ") + "(in the sweep's grid point " + v.label + ")" + (lines ? "\n" : ""));
-    }
-    v.metrics = case_metrics_options(v.lc.spec, *v.lc.model, v.options.aar, settle_time(v.options));
-    v.channels = default_history_channels(*v.lc.model);
-    if (!variants.empty() && column_names(unrun_case(*v.lc.model, v.metrics, RunStatus::interrupted, "")) !=
-                                 column_names(unrun_case(*variants.front().lc.model, variants.front().metrics,
-                                                         RunStatus::interrupted, "")))
-      throw BadInput("the sweep's grid point " + v.label + " has other metric columns than " + variants.front().label +
-                     " (a different layout): sweep.csv needs one set of columns");
     variants.push_back(std::move(v));
   }
   return variants;
+}
+
+/// A grid point loaded as `run` would load it with its options (bad input:
+/// BadInput naming the point); `head`, if given, the first point, whose metric
+/// columns every point must have.
+void load_variant(SweepVariant& v, double first_speed, const SweepVariant* head) {
+  try {
+    v.lc = load_case(v.options);
+    AssemblySpec first = v.lc.spec;  // bad rail input: bad input, before any case runs
+    first.solver.speed = first_speed;
+    make_case_rail(first, *v.lc.model, v.options.ramp_in);
+  } catch (const BadInput& e) {
+    if (v.label.empty()) throw;
+    std::string what = e.what();  // loader diagnostics are whole lines; other messages get railcar's prefix
+    const bool lines = !what.empty() && what.back() == '\n';
+    throw BadInput(what + (lines ? "" : " ") + "(in the sweep's grid point " + v.label + ")" + (lines ? "\n" : ""));
+  }
+  v.metrics = case_metrics_options(v.lc.spec, *v.lc.model, v.options.aar, settle_time(v.options));
+  v.channels = default_history_channels(*v.lc.model);
+  if (head && column_names(unrun_case(*v.lc.model, v.metrics, RunStatus::interrupted, "")) !=
+                  column_names(unrun_case(*head->lc.model, head->metrics, RunStatus::interrupted, "")))
+    throw BadInput("the sweep's grid point " + v.label + " has other metric columns than " + head->label +
+                   " (a different layout): sweep.csv needs one set of columns");
 }
 
 SweepRow make_row(const SweepCase& c, const CaseRun& run) {
@@ -109,19 +112,33 @@ std::vector<double> parse_speeds(const std::string& text) {
   return v;
 }
 
-SweepPlan::SweepPlan(SweepOptions o) : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
+SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
   speeds_ = parse_speeds(o_.speeds);
   grid_ = parse_sweep_grid(o_.grid);
   const size_t seeds = std::max<size_t>(1, grid_.seeds.size());
   if (grid_point_count(grid_) * static_cast<double>(speeds_.size()) > 100000)
     throw BadInput("sweep: more than 100000 cases (grid points x speeds)");
-  variants_ = load_variants(o_, grid_, speeds_.front());
+  if (!grid_.seeds.empty()) check_seeds_apply(grid_, load_case(o_.c).spec);
+  variants_ = grid_variants(o_, grid_);
+  // Bad input anywhere in the grid fails the whole sweep (exit 2) before any case runs.
+  load_variant(variants_.front(), speeds_.front(), nullptr);
+  if (load_all)
+    for (size_t v = 1; v < variants_.size(); ++v) load_variant(variants_[v], speeds_.front(), &variants_.front());
   const SweepVariant& head = variants_.front();
   columns_ = column_names(unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, ""));
   for (size_t g = 0; g < variants_.size() / seeds; ++g)
     for (double v : speeds_)
       for (size_t k = 0; k < seeds; ++k) cases_.push_back({cases_.size(), v, g * seeds + k});
 }
+
+void SweepPlan::load_cases(const std::vector<size_t>& indices) {
+  for (size_t i : indices) {
+    SweepVariant& v = variants_[cases_.at(i).variant];
+    if (!v.lc.model) load_variant(v, speeds_.front(), &variants_.front());
+  }
+}
+
+bool SweepPlan::loaded(size_t i) const { return variants_[cases_.at(i).variant].lc.model != nullptr; }
 
 std::vector<std::string> SweepPlan::csv_columns() const {
   std::vector<std::string> c{"speed_m_s"};
@@ -134,13 +151,15 @@ std::vector<std::string> SweepPlan::csv_columns() const {
 
 SweepRow SweepPlan::unrun_row(size_t i, RunStatus status, const std::string& reason) const {
   const SweepCase& c = cases_.at(i);
-  const SweepVariant& var = variants_[c.variant];
+  // A point not loaded here (another rank's) has the first point's columns (load_variant checks).
+  const SweepVariant& var = variants_[c.variant].lc.model ? variants_[c.variant] : variants_.front();
   return make_row(c, unrun_case(*var.lc.model, var.metrics, status, reason));
 }
 
 SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOutput* out) const {
   const SweepCase& slot = cases_.at(i);
   const SweepVariant& var = variants_[slot.variant];
+  if (!var.lc.model) throw std::logic_error("sweep case " + std::to_string(i) + ": its grid point is not loaded (load_cases)");
   try {
     AssemblySpec spec = var.lc.spec;
     spec.solver.speed = slot.speed;

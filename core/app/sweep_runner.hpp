@@ -66,8 +66,16 @@ class SweepPlan {
  public:
   /// Parses the speeds and grid, loads every grid point (compiling or finding
   /// its kernel) and lists the cases: grid point (without the seed) outermost,
-  /// then speed, the seed innermost. Throws BadInput.
-  explicit SweepPlan(SweepOptions o);
+  /// then speed, the seed innermost. Throws BadInput. With `load_all` false,
+  /// only the first grid point is loaded (it gives the columns): a process
+  /// that runs a share of the cases (an MPI rank) then loads its own with
+  /// load_cases(), so that the plan's cost does not grow with the whole grid.
+  explicit SweepPlan(SweepOptions o, bool load_all = true);
+
+  /// Loads the grid points of cases `indices` not loaded yet; throws BadInput as the constructor.
+  void load_cases(const std::vector<size_t>& indices);
+  /// Whether case i's grid point is loaded (run(i) needs it; a logic_error otherwise).
+  bool loaded(size_t i) const;
 
   const SweepOptions& options() const { return o_; }
   const SweepGrid& grid() const { return grid_; }

@@ -117,6 +117,32 @@ TEST(SweepPlan, MissingRowsAreNotStartedAndStrangersRefused) {
   EXPECT_NE(sweep_summary_json(plan, all, false, {1, 2}).find("\"ranks\": 2,"), std::string::npos);
 }
 
+TEST(SweepPlan, AShareLoadsOnlyItsGridPointsAndRunsAsTheWholePlan) {
+  const SweepPlan whole(listing_sweep());
+  SweepPlan share(listing_sweep(), false);  // as an MPI rank: the first point only
+  EXPECT_TRUE(share.loaded(0));
+  EXPECT_FALSE(share.loaded(4));
+  EXPECT_THROW(share.run(4), std::logic_error);
+  EXPECT_EQ(share.unrun_row(4, RunStatus::interrupted, "x").values.size(), share.value_columns().size());
+  share.load_cases({4, 5});
+  EXPECT_TRUE(share.loaded(3));  // the same grid point
+  EXPECT_EQ(row_bytes(share.run(4)), row_bytes(whole.run(4)));
+  EXPECT_EQ(share.csv_columns(), whole.csv_columns());
+  // A bad point is bad input when its share loads it, not before.
+  SweepOptions o = listing_sweep();
+  o.grid.vary = {"truck.lead.parameters.FRICTV=20000,-5"};
+  EXPECT_THROW(SweepPlan{o}, BadInput);
+  SweepPlan bad(o, false);
+  bad.load_cases({0, 1, 2});
+  try {
+    bad.load_cases({3});
+    ADD_FAILURE() << "no BadInput";
+  } catch (const BadInput& e) {
+    EXPECT_NE(std::string(e.what()).find("(in the sweep's grid point truck.lead.parameters.FRICTV=-5)"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SweepPlan, BadInputFailsThePlan) {
   SweepOptions o = listing_sweep();
   o.speeds = "8:4:1";

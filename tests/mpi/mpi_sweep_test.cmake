@@ -5,7 +5,7 @@
 # for byte; summary.json equal but for the line "ranks" (only an MPI job has
 # it; with --jobs 1 on both sides "jobs" is equal); the table on stdout once,
 # row for row the one process's; nothing on stderr.
-# CASE=bad: bad input said once, by rank 0, and exit 2.
+# CASE=bad: bad input said once (by rank 0, or by the rank whose block has the bad grid point), exit 2.
 # CASE=failed: a track parameter that makes two of the four cases fail
 # mid-run (tests/cli/cli_faults_plugin.cpp's bad_rail, throws=1): exit 3 from
 # both, the failed rows reported, the others completed, the files equal as above.
@@ -27,6 +27,16 @@ if(CASE STREQUAL "bad")
   if(NOT rc EQUAL 2 OR NOT n_said EQUAL 1 OR NOT out STREQUAL "" OR EXISTS ${WORK}/two)
     message(FATAL_ERROR "mpi sweep (bad): exit ${rc} (expected 2), the error said ${n_said} times (expected once), "
                         "stdout '${out}', folder written: ${WORK}/two\n${err}")
+  endif()
+  # A bad grid point in rank 1's block (cases 3 to 5): said once, by rank 1, exit 2, nothing written.
+  execute_process(COMMAND ${mpirun} ${RAILCAR} sweep ${ASSEMBLY} --speeds 6,7,8 --vary truck.lead.parameters.FRICTV=20e3,-5
+                          --kernel generic --out ${WORK}/two
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REGEX MATCHALL "in the sweep's grid point truck.lead.parameters.FRICTV=-5" said "${err}")
+  list(LENGTH said n_said)
+  if(NOT rc EQUAL 2 OR NOT n_said EQUAL 1 OR NOT out STREQUAL "" OR EXISTS ${WORK}/two)
+    message(FATAL_ERROR "mpi sweep (bad point on rank 1): exit ${rc} (expected 2), the error said ${n_said} times "
+                        "(expected once), stdout '${out}', folder written: ${WORK}/two\n${err}")
   endif()
   message(STATUS "mpi sweep (bad): said once, exit 2")
   return()
