@@ -11,7 +11,7 @@ pybind11_add_module(railcar_python MODULE NO_EXTRAS  # no LTO: a faster link, th
   src/inspect.cpp
   src/run.cpp
   src/analysis.cpp
-  src/sweep_grid.cpp)
+  src/sweep_plan.cpp)
 target_link_libraries(railcar_python PRIVATE railcar_app)
 set_target_properties(railcar_python PROPERTIES OUTPUT_NAME _railcar
                       LIBRARY_OUTPUT_DIRECTORY ${RAILCAR_PYTHON_DIR}/railcar)

@@ -1,37 +1,26 @@
 """railcar.sweep: `railcar sweep` from Python, on threads or a Dask cluster.
 
-The grid is the command's (core/app/sweep_grid.hpp, through
-railcar._railcar.sweep_grid): the same --vary, --vary-track, --seeds and
---load-case texts, the same messages and the same row order (grid point
-outermost, then speed, the seed innermost). Each case is Model.run of its
-point's overrides at its speed, so its row equals `railcar run` with those
-options bit for bit, wherever it ran.
+The plan is the command's (core/app/sweep_runner.hpp, through
+railcar._railcar.SweepPlan): the same speeds, --vary, --vary-track, --seeds
+and --load-case texts, the same messages, every grid point loaded before a
+case runs, and the same case order (grid point outermost, then speed, the
+seed innermost). A case runs alone through the command's code and comes back
+as its row's bytes (the doubles' own bytes), and sweep.csv, sweep-stats.csv
+and summary.json are written from the rows by the command's code, so they
+are the command's, whoever ran the cases.
 
 With client= (a dask.distributed.Client) each case is one task keyed by the
-sweep and the case's index. A task whose worker is lost is run again by the
-scheduler on another worker (distributed.scheduler.allowed-failures); the
-rows are put together by index, and every index is checked to be there
-exactly once, so a lost worker neither loses nor duplicates a case.
+sweep and the case's index; each worker process makes the plan once. A task
+whose worker is lost is run again by the scheduler on another worker
+(distributed.scheduler.allowed-failures); the rows are put together by index,
+and each index is checked to come back exactly once, so a lost worker neither
+loses nor duplicates a case.
 """
-import math
 import os
 import uuid
 from concurrent.futures import ThreadPoolExecutor
 
 from . import _railcar
-
-
-def _number_text(v):
-    """As the command line writes numbers (core/app/case_run.hpp number_text): %.17g, nan unsigned."""
-    v = float(v)
-    return "nan" if math.isnan(v) else "%.17g" % v
-
-
-def _csv_text(s):
-    s = str(s)
-    if not any(c in s for c in ',"\n'):
-        return s
-    return '"' + s.replace('"', '""').replace("\n", " ") + '"'
 
 
 def _value_text(v):
@@ -42,38 +31,25 @@ def _value_text(v):
     return str(v)
 
 
-def _speeds(speeds):
-    """A list of speeds [m/s]: "FIRST:LAST:STEP" (each FIRST + i STEP, as the command), "A,B,C" or numbers."""
+def _speeds_text(speeds):
+    """--speeds: "FIRST:LAST:STEP", "A,B,C", or numbers."""
     if isinstance(speeds, str):
-        if ":" in speeds:
-            parts = speeds.split(":")
-            if len(parts) != 3:
-                raise _railcar.BadInput(
-                    "speeds: expected FIRST:LAST:STEP (e.g. 4:12:0.25) or a list 4,6,8, got '%s'" % speeds)
-            a, b, step = (float(p) for p in parts)
-            if b < a:
-                raise _railcar.BadInput("speeds: LAST (%s) is below FIRST (%s)" % (parts[1], parts[0]))
-            n = math.floor((b - a) / step + 1e-9)  # the command's rounding guard (sweep_command.cpp)
-            return [a + i * step for i in range(int(n) + 1)]
-        return [float(p) for p in speeds.split(",")]
+        return speeds
     try:
-        return [float(v) for v in speeds]
+        return ",".join(_value_text(float(v)) for v in speeds)
     except TypeError:
-        return [float(speeds)]
+        return _value_text(float(speeds))
 
 
-def _axis_texts(axes, what):
+def _axis_texts(axes):
     """--vary / --vary-track texts from a list of "KEY=VALUES" or a dict {key: "A:B:S" | [values]}."""
     if axes is None:
         return []
     if isinstance(axes, str):
         return [axes]
     if isinstance(axes, dict):
-        out = []
-        for k, v in axes.items():
-            values = v if isinstance(v, str) else ",".join(_value_text(x) for x in v)
-            out.append("%s=%s" % (k, values))
-        return out
+        return ["%s=%s" % (k, v if isinstance(v, str) else ",".join(_value_text(x) for x in v))
+                for k, v in axes.items()]
     return [str(a) for a in axes]
 
 
@@ -99,35 +75,45 @@ def sweep_values(values):
     return [float(v) for v in _railcar.axis_values(values)]
 
 
-def _run_case(case):
-    """One case (a plain dict, so that Dask ships it): its row of sweep.csv, with its index."""
-    index, file, sets, speed, values, options = case
-    row = {"index": index, "speed_m_s": speed, "grid": values}
-    try:
-        r = _railcar.load(file, set=sets).run(speed=speed, **options)
-        row.update(status=r["status"], columns=r["columns"], reason=r["reason"])
-    except _railcar.BadInput as e:  # e.g. a rail that cannot be made at this speed: the case fails, the others go on
-        row.update(status="failed", columns=None, reason=str(e).strip())
-    return row
+_plans = {}  # a worker process's plans, by sweep: made once, then every case of it
+
+
+def _plan(spec):
+    plan = _plans.get(spec["token"])
+    if plan is None:
+        model = _railcar.load(spec["file"], set=spec["sets"])
+        plan = _railcar.SweepPlan(model, spec["speeds"], spec["vary"], spec["vary_track"], spec["seeds"],
+                                  spec["load_cases"], spec["run_options"])
+        _plans[spec["token"]] = plan
+    return plan
+
+
+def _run_case(spec, index):
+    """Case `index` of the sweep `spec` (plain values, so that Dask ships them): (index, row bytes)."""
+    return index, _plan(spec).run(index)
 
 
 class SweepResult:
-    """The rows of a sweep, in the command's row order.
+    """The rows of a sweep, in the command's case order.
 
     columns: sweep.csv's header; rows: one dict per case (index, speed_m_s,
-    grid values, status, the case's scalars, reason); result["NAME"] a NumPy
-    array of one numeric column; to_csv() the text `railcar sweep` writes.
+    grid, status, columns {name: value}, reason); result["NAME"]: a column
+    (NumPy array for numbers); to_csv(), stats_csv(), summary_json(): the
+    texts `railcar sweep` writes into sweep.csv, sweep-stats.csv (with seeds)
+    and summary.json.
     """
 
-    def __init__(self, grid_columns, rows):
-        self.grid_columns = list(grid_columns)
-        self.rows = rows
-        names = next((list(r["columns"]) for r in rows if r["columns"] is not None), [])
-        self.scalar_columns = names
-        for r in rows:  # a case that did not run: NaN, as the command's unrun case
-            if r["columns"] is None:
-                r["columns"] = {n: math.nan for n in names}
-        self.columns = ["speed_m_s"] + self.grid_columns + ["status"] + names + ["reason"]
+    def __init__(self, plan, row_bytes, jobs):
+        self._plan, self._bytes, self._jobs = plan, row_bytes, jobs
+        self.columns = plan.csv_columns
+        self.grid_columns = plan.grid_columns
+        self.value_columns = plan.value_columns
+        self.rows = []
+        for i, b in enumerate(row_bytes):
+            r = plan.row(b)
+            speed, grid = plan.case(i)
+            self.rows.append({"index": r["index"], "speed_m_s": r["speed_m_s"], "grid": grid, "status": r["status"],
+                              "columns": dict(zip(self.value_columns, r["values"])), "reason": r["reason"]})
 
     def __len__(self):
         return len(self.rows)
@@ -141,88 +127,69 @@ class SweepResult:
             return [r["grid"][k] for r in self.rows]
         if name in ("status", "reason"):
             return [r[name] for r in self.rows]
+        if name not in self.value_columns:
+            raise KeyError(name)
         return np.array([r["columns"][name] for r in self.rows])
 
     def to_csv(self):
-        lines = [",".join(["speed_m_s"] + [_csv_text(c) for c in self.grid_columns] + ["status"] +
-                          self.scalar_columns + ["reason"])]
-        for r in self.rows:
-            cells = [_number_text(r["speed_m_s"])] + [_csv_text(v) for v in r["grid"]] + [r["status"]]
-            cells += [_number_text(r["columns"][n]) for n in self.scalar_columns]
-            cells.append(_csv_text(r["reason"]))
-            lines.append(",".join(cells))
-        return "\n".join(lines) + "\n"
+        return self._plan.sweep_csv(self._bytes)
+
+    def stats_csv(self):
+        if not self._plan.seeds:
+            raise ValueError("sweep-stats.csv is the statistics over seeds: this sweep has none")
+        return self._plan.sweep_stats_csv(self._bytes)
+
+    def summary_json(self):
+        return self._plan.summary_json(self._bytes, self._jobs)
 
 
-def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, load_case=None, track=None,
-          track_params=None, client=None, jobs=None, progress=None, **run_options):
+def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, load_case=None, client=None, jobs=None,
+          progress=None, **run_options):
     """Runs a car over speeds and a grid, as `railcar sweep` does.
 
     model: a railcar.Model or a car file path (then set= applies); speeds:
     "FIRST:LAST:STEP", "A,B,C" or numbers; vary / vary_track: "KEY=VALUES"
     texts or {key: "A:B:S" or [values]}; seeds: "FIRST:LAST[:STEP]", "A,B,C" or
     ints; load_case: "NAME=PATH=VALUE" texts or {name: {path: value}}. Other
-    keywords (duration, dt, numerics, kernel, aar, settle_time, ramp_in, ...)
-    are Model.run's. client: a dask.distributed.Client mapping the cases over
-    its workers; else jobs threads (default: the machine's). progress(fraction)
-    is called as cases finish. Returns a SweepResult.
+    keywords (duration, dt, numerics, track, track_params, kernel, aar,
+    settle_time, ramp_in, ...) are Model.run's. client: a
+    dask.distributed.Client mapping the cases over its workers; else jobs
+    threads (default: the machine's). progress(fraction) is called as cases
+    finish. Returns a SweepResult.
     """
     if not isinstance(model, _railcar.Model):
         model = _railcar.load(os.fspath(model), set=set)
     elif set is not None:
         model = model.with_set(set)
-    for k in ("every", "channels", "progress"):
-        if k in run_options:
-            raise TypeError("sweep: %s= is Model.run's alone (a sweep keeps no history)" % k)
-    v = _speeds(speeds)
-    if not v:
-        raise _railcar.BadInput("speeds: no speed given")
-    tp = [] if track_params is None else (
-        ["%s=%s" % (k, _value_text(x)) for k, x in track_params.items()] if isinstance(track_params, dict)
-        else list(track_params))
-    grid = _railcar.sweep_grid(model, track or "", tp, _axis_texts(vary, "vary"), _axis_texts(vary_track, "vary_track"),
-                               _seeds_text(seeds), _load_case_texts(load_case), float(len(v)))
-    points = grid["points"] or [{"values": [], "sets": list(model.sets), "track_params": tp, "group": 0}]
-    # Every point loads here first, as the command loads every point before a case runs:
-    # bad input anywhere in the grid fails the sweep before anything is computed.
-    for p in points:
-        try:
-            _railcar.load(model.file, set=p["sets"])
-        except _railcar.BadInput as e:
-            label = " ".join("%s=%s" % cv for cv in zip(grid["columns"], p["values"]))
-            raise _railcar.BadInput(str(e).rstrip("\n") + (" (in the sweep's grid point %s)" % label if label else "")) from None
-    seeds_n = max(1, grid["seeds"])
-    file = os.path.abspath(model.file) if client is not None else model.file
-    cases = []
-    for g in range(len(points) // seeds_n):  # point (without its seed), then speed, the seed innermost
-        for speed in v:
-            for k in range(seeds_n):
-                p = points[g * seeds_n + k]
-                options = dict(run_options)
-                if track:
-                    options["track"] = track
-                options["track_params"] = p["track_params"]
-                cases.append((len(cases), file, p["sets"], speed, p["values"], options))
-    rows = [None] * len(cases)
+    spec = {"token": uuid.uuid4().hex, "file": os.path.abspath(model.file), "sets": list(model.sets),
+            "speeds": _speeds_text(speeds), "vary": _axis_texts(vary), "vary_track": _axis_texts(vary_track),
+            "seeds": _seeds_text(seeds), "load_cases": _load_case_texts(load_case), "run_options": dict(run_options)}
+    # Here, as the command does before any case runs: bad input anywhere in the grid fails the sweep.
+    plan = _railcar.SweepPlan(model, spec["speeds"], spec["vary"], spec["vary_track"], spec["seeds"],
+                              spec["load_cases"], spec["run_options"])
+    n = len(plan)
+    rows = [None] * n
 
-    def done(row):
-        if rows[row["index"]] is not None:
-            raise RuntimeError("sweep: case %d came back twice" % row["index"])
-        rows[row["index"]] = row
+    def done(index, row):
+        if rows[index] is not None:
+            raise RuntimeError("sweep: case %d came back twice" % index)
+        rows[index] = row
         if progress is not None:
-            progress(sum(r is not None for r in rows) / len(rows))
+            progress(sum(r is not None for r in rows) / n)
 
     if client is not None:
         from distributed import as_completed
-        tag = uuid.uuid4().hex[:12]
-        futures = [client.submit(_run_case, c, key="railcar-sweep-%s-%06d" % (tag, c[0]), pure=False) for c in cases]
+        jobs = sum(client.nthreads().values())
+        futures = [client.submit(_run_case, spec, i, key="railcar-sweep-%s-%06d" % (spec["token"][:12], i), pure=False)
+                   for i in range(n)]
         for f in as_completed(futures):
-            done(f.result())
+            done(*f.result())
     else:
-        with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:  # the GIL is released in runs
-            for row in pool.map(_run_case, cases):
-                done(row)
+        jobs = jobs or os.cpu_count() or 1
+        with ThreadPoolExecutor(max_workers=jobs) as pool:  # the GIL is released in the runs
+            for index, row in pool.map(lambda i: (i, plan.run(i)), range(n)):
+                done(index, row)
     missing = [i for i, r in enumerate(rows) if r is None]
     if missing:
         raise RuntimeError("sweep: cases %s never came back" % missing)
-    return SweepResult(grid["columns"], rows)
+    return SweepResult(plan, rows, jobs)

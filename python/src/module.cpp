@@ -8,5 +8,5 @@ PYBIND11_MODULE(_railcar, m) {
   m.doc() = "railcar: railway freight-car dynamics (docs/python.md)";
   railcar::python::bind_errors(m);
   railcar::python::bind_model(m);
-  railcar::python::bind_sweep_grid(m);
+  railcar::python::bind_sweep_plan(m);
 }

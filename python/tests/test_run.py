@@ -85,9 +85,12 @@ def test_progress_callback_and_its_exception():
     assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) > 5
     assert r["status"] == "completed"
 
+    class Enough(Exception):
+        pass
+
     def stop(fraction):
         if fraction > 0.2:
-            raise KeyboardInterrupt
+            raise Enough
 
-    with pytest.raises(KeyboardInterrupt):  # the run stops at the next step and the exception comes through
+    with pytest.raises(Enough):  # the run stops at the next step and the exception comes through
         car.run(duration=0.3, progress=stop)

@@ -1,15 +1,21 @@
 """railcar.sweep against `railcar sweep` with the same grid options: the same
 sweep.csv text (every number %.17g), rows in the command's order."""
+import json
+
 import pytest
 
 import railcar
-from conftest import CAR, railcar_cli
+from conftest import CAR, railcar_cli, read_json
+
+
+def cli_sweep(tmp_path, *args):
+    out = tmp_path / "cli"
+    railcar_cli("sweep", CAR, *args, "--out", out, "-q", "--jobs", "2")
+    return out
 
 
 def cli_sweep_csv(tmp_path, *args):
-    out = tmp_path / "cli"
-    railcar_cli("sweep", CAR, *args, "--out", out, "-q", "--jobs", "2")
-    return (out / "sweep.csv").read_text()
+    return (cli_sweep(tmp_path, *args) / "sweep.csv").read_text()
 
 
 def test_vary_and_load_case_as_the_command(tmp_path):
@@ -27,9 +33,14 @@ def test_vary_and_load_case_as_the_command(tmp_path):
 
 def test_seeds_on_a_generator_as_the_command(tmp_path):
     s = railcar.sweep(CAR, [7.0], duration=0.3, track="fra_psd", seeds=[1, 2], vary_track={"track_class": [4, 5]})
-    cli = cli_sweep_csv(tmp_path, "--speeds", "7", "--duration", "0.3", "--track", "fra_psd", "--seeds", "1,2",
-                        "--vary-track", "track_class=4,5")
-    assert s.to_csv() == cli
+    out = cli_sweep(tmp_path, "--speeds", "7", "--duration", "0.3", "--track", "fra_psd", "--seeds", "1,2",
+                    "--vary-track", "track_class=4,5")
+    assert s.to_csv() == (out / "sweep.csv").read_text()
+    assert s.stats_csv() == (out / "sweep-stats.csv").read_text()
+    cli_summary = read_json(out / "summary.json")
+    mine = json.loads(s.summary_json())
+    for k in ("grid", "cases", "completed", "failed", "status"):
+        assert mine[k] == cli_summary[k], k
     assert s["seed"] == ["1", "2", "1", "2"]
 
 

@@ -1,0 +1,120 @@
+// railcar._railcar.SweepPlan: `railcar sweep` as a library
+// (core/app/sweep_runner.hpp) for railcar.sweep (python/railcar/sweep.py):
+// the command's plan (speeds, --vary, --vary-track, --seeds, --load-case: the
+// same parsing, messages and case order), any case run alone with the GIL
+// released and its row handed back as bytes (core/app/sweep_row.hpp: the
+// doubles' own 8 bytes, so a row from a Dask worker writes the same text), and
+// the command's sweep.csv, sweep-stats.csv and summary.json from the rows.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "core/app/exit_codes.hpp"
+#include "core/app/sweep_runner.hpp"
+#include "python/src/bindings.hpp"
+#include "python/src/model.hpp"
+#include "python/src/run.hpp"
+
+namespace py = pybind11;
+
+namespace railcar::python {
+
+namespace {
+
+std::vector<SweepRow> rows_of(const SweepPlan& plan, const std::vector<py::bytes>& rows) {
+  std::vector<SweepRow> all;
+  for (const py::bytes& b : rows) {
+    const std::string_view v(b);
+    for (SweepRow& r : rows_from_bytes(v)) all.push_back(std::move(r));
+  }
+  return rows_in_case_order(plan, std::move(all));
+}
+
+}  // namespace
+
+void bind_sweep_plan(py::module_& m) {
+  m.def(
+      "axis_values",
+      [](const std::string& values) {
+        SweepGridOptions go;
+        go.vary = {"values=" + values};
+        return parse_sweep_grid(go).vary.front().values;
+      },
+      py::arg("values"), "The values of a --vary axis, FIRST:LAST:STEP or A,B,C, as the command reads them (texts).");
+  py::class_<SweepPlan, std::shared_ptr<SweepPlan>>(m, "SweepPlan",
+                                                     "The cases of a sweep, planned as `railcar sweep` plans them "
+                                                     "(internal: railcar.sweep uses it).")
+      .def(py::init([](const PyModel& model, const std::string& speeds, const std::vector<std::string>& vary,
+                       const std::vector<std::string>& vary_track, const std::string& seeds,
+                       const std::vector<std::string>& load_cases, const py::dict& run_options) {
+             if (run_options.contains("speed")) throw BadInput("speed: a sweep takes speeds, not speed");
+             SweepOptions o;
+             o.c = case_options(model, run_options);
+             o.speeds = speeds;
+             o.grid.vary = vary;
+             o.grid.vary_track = vary_track;
+             o.grid.seeds = seeds;
+             o.grid.load_cases = load_cases;
+             o.quiet = true;
+             py::gil_scoped_release release;  // it loads every grid point and compiles their kernels
+             std::lock_guard<std::mutex> lock(load_mutex());
+             return std::make_shared<SweepPlan>(std::move(o));
+           }),
+           py::arg("model"), py::arg("speeds"), py::arg("vary"), py::arg("vary_track"), py::arg("seeds"),
+           py::arg("load_cases"), py::arg("run_options"))
+      .def("__len__", &SweepPlan::size)
+      .def_property_readonly("csv_columns", &SweepPlan::csv_columns)
+      .def_property_readonly("value_columns", &SweepPlan::value_columns)
+      .def_property_readonly("grid_columns", [](const SweepPlan& p) { return grid_columns(p.grid(), true); })
+      .def_property_readonly("seeds", [](const SweepPlan& p) { return p.grid().seeds.size(); })
+      .def(
+          "case",
+          [](const SweepPlan& p, size_t i) {
+            const SweepCase& c = p.cases().at(i);
+            return py::make_tuple(c.speed, grid_values(p.grid(), p.variants()[c.variant].point, true));
+          },
+          "(speed, grid values) of case i")
+      .def(
+          "run",
+          [](const SweepPlan& p, size_t i) {
+            if (i >= p.size()) throw py::index_error("case " + std::to_string(i) + " of " + std::to_string(p.size()));
+            std::string bytes;
+            {
+              py::gil_scoped_release release;
+              bytes = row_bytes(p.run(i));
+            }
+            return py::bytes(bytes);
+          },
+          py::arg("i"), "Runs case i alone (the GIL released); its row as bytes (core/app/sweep_row.hpp).")
+      .def(
+          "row",
+          [](const SweepPlan&, const py::bytes& b) {
+            const std::vector<SweepRow> rows = rows_from_bytes(std::string_view(b));
+            if (rows.size() != 1) throw std::runtime_error("expected the bytes of one row");
+            const SweepRow& r = rows.front();
+            py::dict d;
+            d["index"] = r.index;
+            d["status"] = std::string(to_string(r.status));
+            d["speed_m_s"] = r.speed;
+            d["values"] = r.values;
+            d["reason"] = r.reason;
+            return d;
+          },
+          "One row's bytes as a dict: index, status, speed_m_s, values (value_columns order), reason.")
+      .def(
+          "sweep_csv", [](const SweepPlan& p, const std::vector<py::bytes>& rows) { return sweep_csv(p, rows_of(p, rows)); },
+          "sweep.csv's text from the rows (each case once; a missing one is written as not started)")
+      .def(
+          "sweep_stats_csv",
+          [](const SweepPlan& p, const std::vector<py::bytes>& rows) { return sweep_stats_csv(p, rows_of(p, rows)); },
+          "sweep-stats.csv's text (with seeds)")
+      .def(
+          "summary_json",
+          [](const SweepPlan& p, const std::vector<py::bytes>& rows, unsigned jobs) {
+            SweepParallelism how;
+            how.jobs = jobs;
+            return sweep_summary_json(p, rows_of(p, rows), false, how);
+          },
+          py::arg("rows"), py::arg("jobs"), "summary.json's text");
+}
+
+}  // namespace railcar::python
