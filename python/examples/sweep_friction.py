@@ -41,7 +41,7 @@ def main():
     # Both trucks' wedges together: one load case per friction value, each setting
     # FRICTV of the lead and the trailing truck (a --vary axis varies one key).
     values = railcar.sweep_values(a.friction)
-    cases = {"FRICTV=%g" % f: {"truck.lead.parameters.FRICTV": f, "truck.trailing.parameters.FRICTV": f}
+    cases = {"%gkN" % (f / 1e3): {"truck.lead.parameters.FRICTV": f, "truck.trailing.parameters.FRICTV": f}
              for f in values}
     s = railcar.sweep(a.car, a.speeds, duration=a.duration, load_case=cases, client=client)
     os.makedirs(a.out, exist_ok=True)
@@ -50,7 +50,7 @@ def main():
 
     fig, (roll, wheel) = plt.subplots(2, 1, sharex=True, figsize=(6, 6))
     speeds = sorted(set(s["speed_m_s"]))
-    frictv = [float(name.split("=")[1]) for name in s["load_case"]]
+    frictv = [float(name[:-2]) * 1e3 for name in s["load_case"]]  # "20kN": the case's name
     for v in speeds:
         rows = [i for i, x in enumerate(s["speed_m_s"]) if x == v]
         x = [frictv[i] / 1e3 for i in rows]

@@ -2,6 +2,7 @@
 the serial sweep's rows, also when a worker is killed mid-sweep (its cases run
 again elsewhere, none lost or doubled)."""
 import os
+import signal
 
 import pytest
 
@@ -33,8 +34,9 @@ def test_dask_sweep_equals_serial_despite_a_lost_worker(cluster):
                 return
             busy = [w for w, keys in client.processing().items() if keys]
             if busy:  # that worker's running case is lost with it: the scheduler runs it again
-                killed.append(busy[0])
-                client.run(os._exit, 1, workers=[busy[0]], wait=False)
+                pid = client.run(os.getpid, workers=[busy[0]])[busy[0]]
+                killed.append(pid)
+                os.kill(pid, signal.SIGKILL)  # a worker process of this test's cluster (its nanny starts another)
 
         result = railcar.sweep(CAR, SPEEDS, client=client, progress=kill_a_busy_worker, **GRID)
         assert killed

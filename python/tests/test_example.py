@@ -15,4 +15,4 @@ def test_sweep_friction_example(tmp_path):
     png = tmp_path / "f" / "roll_vs_friction.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = (tmp_path / "f" / "sweep.csv").read_text().splitlines()
-    assert len(rows) == 3 and rows[1].startswith("7,FRICTV=20000,completed")
+    assert len(rows) == 3 and rows[1].startswith("7,20kN,completed")
