@@ -9,7 +9,7 @@ from conftest import CAR, railcar_cli
 
 def test_inspect_listing_car():
     car = railcar.load(CAR)
-    # The listing's 19 DOFs (docs/model.md): carbody 3, per truck bolster 3 + sideframes 2 + wheelsets 2 ... as described.
+    # The DOFs `railcar describe` lists, by name and count.
     described = railcar_cli("describe", CAR, "--no-equilibrium").stdout
     assert f"{len(car.dofs)} DOFs" in described
     for name in car.dofs:
@@ -20,7 +20,6 @@ def test_inspect_listing_car():
     assert "carbody" in bodies and bodies["carbody"]["source"].startswith(CAR + ":")
     connectors = {c["name"]: c for c in car.connectors}
     assert any(c["type"] == "wheel_rail_contact" for c in connectors.values())
-    # The file's MC through its $MC reference: the carbody's mass.
     assert car.parameters["solver.numerics"] == "listing"
     assert car.parameters["solver.step"] == 1e-4
     assert car.rail["type"] == "listing_random"
