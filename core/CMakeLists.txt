@@ -27,7 +27,8 @@ add_library(railcar_core STATIC
   analysis/step_stability.cpp
   run/json_text.cpp
   run/run.cpp
-  run/run_metrics.cpp)
+  run/run_metrics.cpp
+  run/csv_header.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "core/app/exit_codes.hpp"
 #include "core/app/static_reference.hpp"
 #include "core/kernel/compiled_kernel.hpp"
+#include "core/run/csv_header.hpp"
 #include "core/run/json_text.hpp"
 
 namespace railcar {
@@ -80,8 +82,8 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   StepObserver observer;
   if (io.history) {
     std::ostream& h = *io.history;
-    h << "t";
-    for (const auto& c : *io.channels) h << ',' << c.name;
+    h << csv_header("t", "s");
+    for (const auto& c : *io.channels) h << ',' << csv_header(c.name, c.unit);
     h << '\n';
     observer = [&](double t, const std::vector<double>& y, const Data& d) {
       h << number_text(t);
@@ -122,12 +124,35 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   return c;
 }
 
-Scalars case_columns(const CaseRun& c) {
-  Scalars v = {{"steps", static_cast<double>(c.output.steps)}, {"t_end_s", c.output.t_end}};
-  v.insert(v.end(), c.results.begin(), c.results.end());
-  for (auto& [name, x] : flat_metrics(c.metrics)) v.emplace_back("metrics." + name, x);
-  v.emplace_back("aar_pass", c.aar.pass ? 1.0 : 0.0);
+namespace {
+
+// The results' names and units, in case_results() order: one definition.
+constexpr std::pair<const char*, const char*> kResults[] = {
+    {"carbody_roll_max_rad", "rad"},       {"carbody_roll_time_s", "s"},     {"carbody_bounce_max_m", "m"},
+    {"carbody_bounce_time_s", "s"},        {"wheel_force_max_N", "N"},       {"wheel_force_max_over_static", "1"},
+    {"wheel_force_min_N", "N"},            {"wheel_force_min_over_static", "1"}};
+
+std::vector<FlatMetric> columns_with_units(const CaseRun& c) {
+  std::vector<FlatMetric> v = {{"steps", static_cast<double>(c.output.steps), "1"}, {"t_end_s", c.output.t_end, "s"}};
+  for (size_t i = 0; i < c.results.size(); ++i)
+    v.push_back({c.results[i].first, c.results[i].second, i < std::size(kResults) ? kResults[i].second : ""});
+  for (FlatMetric& m : flat_metrics_with_units(c.metrics)) v.push_back({"metrics." + m.name, m.value, std::move(m.unit)});
+  v.push_back({"aar_pass", c.aar.pass ? 1.0 : 0.0, "1"});
   return v;
+}
+
+}  // namespace
+
+Scalars case_columns(const CaseRun& c) {
+  Scalars v;
+  for (FlatMetric& m : columns_with_units(c)) v.emplace_back(std::move(m.name), m.value);
+  return v;
+}
+
+std::vector<std::string> case_column_headers(const CaseRun& c) {
+  std::vector<std::string> h;
+  for (const FlatMetric& m : columns_with_units(c)) h.push_back(csv_header(m.name, m.unit));
+  return h;
 }
 
 Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics) {
@@ -147,23 +172,24 @@ Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary&
     rmax = w == 0 ? out.wheel_force_max[w] / load : std::fmax(rmax, out.wheel_force_max[w] / load);
     rmin = w == 0 ? out.wheel_force_min[w] / load : std::fmin(rmin, out.wheel_force_min[w] / load);
   }
-  return {{"carbody_roll_max_rad", extreme("roll", false)},
-          {"carbody_roll_time_s", extreme("roll", true)},
-          {"carbody_bounce_max_m", extreme("vertical", false)},
-          {"carbody_bounce_time_s", extreme("vertical", true)},
-          {"wheel_force_max_N", fmax},
-          {"wheel_force_max_over_static", rmax},
-          {"wheel_force_min_N", fmin},
-          {"wheel_force_min_over_static", rmin}};
+  const double values[] = {extreme("roll", false),     extreme("roll", true), extreme("vertical", false),
+                           extreme("vertical", true), fmax, rmax, fmin, rmin};
+  static_assert(std::size(values) == std::size(kResults));
+  Scalars r;
+  for (size_t i = 0; i < std::size(kResults); ++i) r.emplace_back(kResults[i].first, values[i]);
+  return r;
 }
 
 std::string ymax_csv(const Model& m, const RunOutput& out) {
   std::ostringstream s;
-  s << "index,name,ymax,tmax\n";
+  // ymax is in each row's own unit (its state's, from the channel definitions).
+  s << "index,name,unit,ymax," << csv_header("tmax", "s") << "\n";
+  const std::vector<HistoryChannel> states = all_history_channels(m);  // the 2 nq states come first
   const std::vector<std::string> names = state_names(m);
   if (out.ymax.size() != names.size()) return s.str();  // the run threw before it finished
   for (size_t i = 0; i < names.size(); ++i)
-    s << (i + 1) << ',' << names[i] << ',' << number_text(out.ymax[i]) << ',' << number_text(out.tmax[i]) << '\n';
+    s << (i + 1) << ',' << names[i] << ',' << states[i].unit << ',' << number_text(out.ymax[i]) << ','
+      << number_text(out.tmax[i]) << '\n';
   return s.str();
 }
 

@@ -64,12 +64,16 @@ Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary&
 /// %.17g: every double written round-trips exactly (bit-for-bit comparisons).
 std::string number_text(double v);
 
-/// ymax.csv: index,name,ymax,tmax (the listing's YMAX: max |y - y0| with sign, and its time).
+/// ymax.csv: index,name,unit,ymax,tmax [s] (the listing's YMAX: max |y - y0| with sign, and its time).
 std::string ymax_csv(const Model& m, const RunOutput& out);
 
 /// What sweep.csv has of a case after its speed and status: steps, t_end_s,
 /// the results, the flat metrics (core/run/run_metrics.hpp) and aar_pass (1 or 0).
 Scalars case_columns(const CaseRun& c);
+
+/// sweep.csv's headers of case_columns(c), "NAME [UNIT]" (core/run/csv_header.hpp),
+/// the units from the results' and metrics' definitions.
+std::vector<std::string> case_column_headers(const CaseRun& c);
 
 /// summary.json of one case (docs/cli.md); `reproduce` (core/app/run_record.hpp),
 /// if not empty, is written as its "reproduce" object.

@@ -1,10 +1,12 @@
-// railcar plot DIR: PNG plots through gnuplot from the CSV files of `run`
-// (history.csv: one plot per --channels pattern, its matching columns against
-// time) and `sweep` (sweep.csv: one plot per result or metric column against
-// speed). What is plotted and gnuplot's input come from core/app/plot_data.hpp;
-// here gnuplot runs, from an argument vector (never a shell), in a work folder
-// DIR/.plot-tmp-<pid> with fixed file names, and each PNG is moved into DIR
-// only once it is complete. One PNG per plot, each listed on stdout.
+// railcar plot DIR [DIR ...]: PNG figures through gnuplot from the CSV files
+// of `run` (history.csv: one figure per --channels pattern, its matching
+// columns against time) and `sweep` (sweep.csv and sweep-stats.csv: one
+// multi-panel figure of the key metrics against the swept variable, with the
+// seed bands), several folders overlaid with a legend. What is drawn and
+// gnuplot's input come from core/app/plot_data.hpp; here gnuplot runs, from an
+// argument vector (never a shell), in a work folder OUT/.plot-tmp-<pid> with
+// fixed file names, and each PNG is moved into OUT only once it is complete.
+// One PNG per figure, each listed on stdout.
 #include <unistd.h>
 
 #include <cmath>
@@ -28,7 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PlotOptions {
-  std::string dir, what = "all";
+  std::vector<std::string> dirs, labels;
+  std::string what = "all", out, name;
   std::vector<std::string> channels;
   bool force = false;
 };
@@ -63,91 +66,105 @@ struct WorkFolder {
   }
 };
 
-/// Whether any y column of `p` has a finite number (a metric of a run shorter
-/// than its settling time is empty or nan in every row: gnuplot would fail on it).
-bool has_points(const CsvTable& t, const PlotSpec& p) {
-  for (const auto& row : t.rows)
-    for (size_t y : p.ys) {
-      char* end = nullptr;
-      const double v = std::strtod(row[y].c_str(), &end);
-      if (end != row[y].c_str() && std::isfinite(v)) return true;
-    }
-  return false;
+/// The label of a folder: its name ("runs/damped/" -> "damped").
+std::string folder_label(const std::string& dir) {
+  fs::path p(dir);
+  while (!p.empty() && p.filename().empty()) p = p.parent_path();
+  const std::string l = p.filename().string();
+  return l.empty() || l == "." ? dir : l;
 }
 
 int plot_main(const PlotOptions& o) {
-  const fs::path dir(o.dir);
-  if (!fs::is_directory(dir)) throw BadInput("'" + o.dir + "' is not a folder (expected the --out folder of run or sweep)");
-  const bool history = (o.what == "history" || o.what == "all") && fs::exists(dir / "history.csv");
-  const bool sweep = (o.what == "sweep" || o.what == "all") && fs::exists(dir / "sweep.csv");
-  if (!history && !sweep)
-    throw BadInput("nothing to plot in '" + o.dir + "': no " +
-                   (o.what == "history" ? "history.csv" : o.what == "sweep" ? "sweep.csv" : "history.csv or sweep.csv"));
+  if (!o.labels.empty() && o.labels.size() != o.dirs.size())
+    throw BadInput("--label: " + std::to_string(o.labels.size()) + " labels for " + std::to_string(o.dirs.size()) +
+                   " folders (give one per folder, in the same order, or none)");
+  const bool want_history = o.what == "history" || o.what == "all";
+  const bool want_sweep = o.what == "sweep" || o.what == "all";
+  std::vector<PlotInput> inputs;
+  bool any_history = false, any_sweep = false;
+  for (size_t i = 0; i < o.dirs.size(); ++i) {
+    const fs::path dir(o.dirs[i]);
+    if (!fs::is_directory(dir))
+      throw BadInput("'" + o.dirs[i] + "' is not a folder (expected the --out folder of run or sweep)");
+    PlotInput in;
+    in.label = o.labels.empty() ? folder_label(o.dirs[i]) : o.labels[i];
+    const bool history = want_history && fs::exists(dir / "history.csv");
+    const bool sweep = want_sweep && fs::exists(dir / "sweep.csv");
+    if (!history && !sweep)
+      throw BadInput("nothing to plot in '" + o.dirs[i] + "': no " +
+                     (o.what == "history" ? "history.csv" : o.what == "sweep" ? "sweep.csv" : "history.csv or sweep.csv"));
+    // An empty file is a table with no header: keep one so that it is reported as having no rows.
+    auto table = [](const fs::path& f) {
+      CsvTable t = parse_csv(read_text(f));
+      if (t.header.empty()) t.header = {""};
+      return t;
+    };
+    if (history) in.history = table(dir / "history.csv");
+    if (sweep) {
+      in.sweep = table(dir / "sweep.csv");
+      if (fs::exists(dir / "sweep-stats.csv")) in.stats = parse_csv(read_text(dir / "sweep-stats.csv"));
+    }
+    any_history |= history;
+    any_sweep |= sweep;
+    inputs.push_back(std::move(in));
+  }
   // Everything is checked before any PNG is written.
-  std::vector<std::pair<CsvTable, std::vector<PlotSpec>>> jobs;
-  if (history) {
-    CsvTable t = parse_csv(read_text(dir / "history.csv"));
-    std::vector<PlotSpec> p = history_plots(t, o.channels, o.dir);
-    jobs.emplace_back(std::move(t), std::move(p));
-  }
-  if (sweep) {
-    CsvTable t = parse_csv(read_text(dir / "sweep.csv"));
-    std::vector<PlotSpec> p = sweep_plots(t, o.channels, o.dir);
-    jobs.emplace_back(std::move(t), std::move(p));
-  }
+  std::vector<Figure> figures;
+  if (any_history) figures = history_figures(inputs, o.channels, o.name.empty() ? "history" : o.name);
+  if (any_sweep) figures.push_back(sweep_figure(inputs, o.channels, o.name.empty() ? "sweep" : o.name));
+  const fs::path dir(o.out.empty() ? o.dirs.front() : o.out);
+  if (!o.out.empty() && !fs::is_directory(dir)) throw BadInput("--out: '" + o.out + "' is not a folder");
   if (!o.force && !is_railcar_output(dir))
-    throw BadInput("'" + o.dir + "' is not a railcar output (it has no " + kOutputMarker +
+    throw BadInput("'" + dir.string() + "' is not a railcar output (it has no " + kOutputMarker +
                    " file): refusing to write PNGs into it; pass --force to write them anyway");
   if (run_child({"gnuplot", "--version"}, {}, "/dev/null", "/dev/null") != 0)
     throw BadInput("gnuplot not found: install it (Debian: apt-get install gnuplot-nox; scripts/setup.sh does)");
-  // pngcairo draws antialiased lines; gnuplot-nox also has the older libgd png.
-  const std::string term = run_child({"gnuplot", "-e", "set terminal pngcairo"}, {}, "/dev/null", "/dev/null") == 0
-                               ? "pngcairo size 1000,600"
-                               : "png size 1000,600";
+  // pngcairo draws antialiased lines and transparent bands; gnuplot-nox also has the older libgd png.
+  const std::string term =
+      run_child({"gnuplot", "-e", "set terminal pngcairo"}, {}, "/dev/null", "/dev/null") == 0 ? "pngcairo" : "png";
   const WorkFolder work(dir);
   int unwritten = 0, failed = 0, drawn = 0;
-  for (const auto& [table, plots] : jobs)
-    for (const PlotSpec& p : plots) {
-      const fs::path png = dir / p.file;
-      if (!has_points(table, p)) {
-        std::fprintf(stderr, "railcar plot: note: %s not drawn: no finite value (a run shorter than its --settle-time?)\n",
-                     p.file.c_str());
-        continue;
-      }
-      ++drawn;
-      if (!write_text(work.path / "plot.dat", plot_data_text(table, p)) ||
-          !write_text(work.path / "plot.gp", plot_script_text(table, p, term))) {
-        std::fprintf(stderr, "railcar plot: error: cannot write gnuplot's input for %s (disk full?)\n", png.c_str());
-        ++unwritten;
-        continue;
-      }
-      // gnuplot's messages are captured ("empty y range" on a constant column is
-      // a warning, not a fault) and shown only if it fails: stdout lists only the
-      // files written, stderr stays quiet on success.
-      if (run_child({"gnuplot", "plot.gp"}, work.path, {}, work.path / "gnuplot.err") != 0) {
-        std::error_code ec;
-        const std::string said = fs::exists(work.path / "gnuplot.err", ec) ? read_text(work.path / "gnuplot.err") : "";
-        std::fprintf(stderr, "railcar plot: gnuplot failed on %s%s%s", png.c_str(), said.empty() ? "" : ":\n",
-                     said.c_str());
-        if (said.empty() || said.back() != '\n') std::fputc('\n', stderr);
-        ++failed;
-        continue;
-      }
-      std::error_code ec;
-      if (!fs::exists(work.path / "plot.png") || !complete_png(read_text(work.path / "plot.png"))) {
-        std::fprintf(stderr, "railcar plot: error: %s would be incomplete (disk full?): not written\n", png.c_str());
-        ++unwritten;
-      } else if (fs::rename(work.path / "plot.png", png, ec); ec) {
-        std::fprintf(stderr, "railcar plot: error: cannot write %s: %s\n", png.c_str(), ec.message().c_str());
-        ++unwritten;
-      } else {
-        std::printf("%s\n", png.c_str());
-      }
-      fs::remove(work.path / "plot.png", ec);
+  for (const Figure& f : figures) {
+    const fs::path png = dir / f.file;
+    if (!has_points(f)) {
+      std::fprintf(stderr, "railcar plot: note: %s not drawn: no finite value (a run shorter than its --settle-time?)\n",
+                   f.file.c_str());
+      continue;
     }
+    ++drawn;
+    bool written = true;
+    for (const auto& [name, text] : figure_data(f)) written = written && write_text(work.path / name, text);
+    if (!written || !write_text(work.path / "plot.gp", figure_script(f, term))) {
+      std::fprintf(stderr, "railcar plot: error: cannot write gnuplot's input for %s (disk full?)\n", png.c_str());
+      ++unwritten;
+      continue;
+    }
+    // gnuplot's messages are captured and shown only if it fails: stdout lists
+    // only the files written, stderr stays quiet on success. (The scripts set
+    // explicit ranges where gnuplot would warn of an empty one.)
+    if (run_child({"gnuplot", "plot.gp"}, work.path, {}, work.path / "gnuplot.err") != 0) {
+      std::error_code ec;
+      const std::string said = fs::exists(work.path / "gnuplot.err", ec) ? read_text(work.path / "gnuplot.err") : "";
+      std::fprintf(stderr, "railcar plot: gnuplot failed on %s%s%s", png.c_str(), said.empty() ? "" : ":\n", said.c_str());
+      if (said.empty() || said.back() != '\n') std::fputc('\n', stderr);
+      ++failed;
+      continue;
+    }
+    std::error_code ec;
+    if (!fs::exists(work.path / "plot.png") || !complete_png(read_text(work.path / "plot.png"))) {
+      std::fprintf(stderr, "railcar plot: error: %s would be incomplete (disk full?): not written\n", png.c_str());
+      ++unwritten;
+    } else if (fs::rename(work.path / "plot.png", png, ec); ec) {
+      std::fprintf(stderr, "railcar plot: error: cannot write %s: %s\n", png.c_str(), ec.message().c_str());
+      ++unwritten;
+    } else {
+      std::printf("%s\n", png.c_str());
+    }
+    fs::remove(work.path / "plot.png", ec);
+  }
   if (drawn == 0 && !unwritten && !failed)
-    throw BadInput("nothing to plot in '" + o.dir + "': no chosen column has a finite value (a run shorter than its "
-                   "--settle-time has no metrics)");
+    throw BadInput("nothing to plot: no chosen column has a finite value (a run shorter than its --settle-time has "
+                   "no metrics)");
   return unwritten ? kExitBadInput : failed ? kExitInternal : kExitCompleted;
 }
 
@@ -155,21 +172,36 @@ int plot_main(const PlotOptions& o) {
 
 void add_plot_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<PlotOptions>();
-  CLI::App* cmd = app.add_subcommand("plot", "PNG plots (gnuplot) of a run's history.csv or a sweep's sweep.csv");
-  cmd->add_option("dir", o->dir, "the --out folder of run or sweep")->required()->type_name("DIR");
-  cmd->add_option("--what", o->what, "history, sweep or all (default: all that DIR has)")
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "PNG figures (gnuplot) of runs' history.csv and sweeps' sweep.csv, several folders overlaid");
+  cmd->add_option("dir", o->dirs, "the --out folders of run or sweep (several: overlaid, with a legend)")
+      ->required()
+      ->type_name("DIR ...");
+  cmd->add_option("--label", o->labels, "the legend's name of each DIR, in order (default: the folder names)")
+      ->type_name("TEXT")
+      ->allow_extra_args(false);
+  cmd->add_option("--what", o->what, "history, sweep or all (default: all that the folders have)")
       ->check(CLI::IsMember({"history", "sweep", "all"}));
   cmd->add_option("--channels", o->channels,
-                  "history: one plot per glob pattern, with every matching column (default carbody.roll, "
-                  "carbody.vertical, force.wheel*, force.sidebearer*); sweep: the columns to plot (default: the "
-                  "car-level results and metrics) (repeatable; a pattern matching nothing is an error)")
+                  "history: one figure per glob pattern, with every matching column (default carbody.roll, "
+                  "carbody.vertical, force.wheel*, force.sidebearer*); sweep: one panel per matching column (default: "
+                  "the key metrics) (repeatable; a pattern matching nothing is an error)")
       ->type_name("PATTERN")
       ->allow_extra_args(false);
+  cmd->add_option("--out", o->out, "write the PNGs into this existing folder (default: the first DIR)")->type_name("FOLDER");
+  cmd->add_option("--name", o->name, "the PNGs' name stem (default: sweep, history)")
+      ->type_name("STEM")
+      ->check([](const std::string& s) {
+        const bool ok = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                                          std::string::npos && s[0] != '.';
+        return ok ? std::string() : std::string("--name: expected letters, digits, '_', '-', '.' (not first), got '" + s + "'");
+      });
   cmd->add_flag("--force", o->force, "write the PNGs even into a folder that is not a railcar output");
   cmd->footer("Examples:\n  railcar plot run-default\n"
               "  railcar plot run-default --channels 'carbody.*' --channels 'force.centreplate*'\n"
               "  railcar plot sweep --what sweep\n"
-              "Writes DIR/history-<pattern>.png and DIR/sweep-<column>.png and lists them on stdout.\n"
+              "  railcar plot damped undamped --label 'with dampers' --label 'without' --out damped\n"
+              "Writes OUT/history-<pattern>.png and OUT/sweep.png and lists them on stdout.\n"
               "Exit status: 0 done, 2 bad input (no data rows, a pattern matching nothing, not a railcar output),\n"
               "gnuplot missing or a PNG that cannot be written (disk full), 1 gnuplot failed.\n");
   cmd->callback([o, &action] { action = [o] { return plot_main(*o); }; });

@@ -2,17 +2,24 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 #include "core/app/exit_codes.hpp"
-#include "core/app/history_channels.hpp"
+#include "core/run/csv_header.hpp"
 
 namespace railcar {
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::string> csv_fields(const std::string& line) {
   std::vector<std::string> f(1);
@@ -22,24 +29,17 @@ std::vector<std::string> csv_fields(const std::string& line) {
     if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') f.back() += '"', ++i;
     else if (ch == '"') quoted = !quoted;
     else if (ch == ',' && !quoted) f.emplace_back();
+    else if (ch == '\r' && i + 1 == line.size()) break;  // CRLF files
     else f.back() += ch;
   }
   return f;
 }
 
-/// The unit of a history or sweep column, from its name (docs/cli.md).
-std::string unit_of(const std::string& name) {
-  if (name.rfind("force.", 0) == 0) return "N";
-  if (name.rfind("rail.", 0) == 0) return "m";
-  const bool rate = name.ends_with(".rate");
-  const std::string dof = rate ? name.substr(0, name.size() - 5) : name;
-  if (dof.find('.') != std::string::npos) return dof_unit(dof) + (rate ? "/s" : "");
-  // sweep.csv columns end in their unit.
-  for (const auto& [tail, unit] : std::vector<std::pair<std::string, std::string>>{
-           {"_rad", "rad"}, {"_deg", "deg"}, {"_m", "m"}, {"_N", "N"}, {"_s", "s"}, {"_over_static", "1 (ratio to static)"}})
-    if (name.ends_with(tail)) return unit;
-  if (name.find("ratio") != std::string::npos) return "1 (ratio to static)";
-  return "";
+/// A whole field as a finite number, else NaN (text, empty, "nan", "inf").
+double number(const std::string& f) {
+  char* end = nullptr;
+  const double v = std::strtod(f.c_str(), &end);
+  return !f.empty() && end != f.c_str() && *end == '\0' && std::isfinite(v) ? v : kNaN;
 }
 
 std::string safe_name(const std::string& s) {
@@ -50,10 +50,116 @@ std::string safe_name(const std::string& s) {
 
 bool matches(const std::string& pattern, const std::string& name) { return fnmatch(pattern.c_str(), name.c_str(), 0) == 0; }
 
-void need_rows(const CsvTable& t, const std::string& file) {
+void need_rows(const CsvTable& t, const std::string& file, const std::string& label) {
   if (t.header.size() < 2 || t.rows.empty())
-    throw BadInput(file + " has no data rows (an empty or unfinished run?): nothing to plot");
+    throw BadInput(file + " of '" + label + "' has no data rows (an empty or unfinished run?): nothing to plot");
 }
+
+std::string bracketed(const std::string& unit) { return unit.empty() ? std::string() : " [" + unit + "]"; }
+
+/// The column index by name (without its unit), or npos.
+size_t find_column(const CsvTable& t, const std::string& name) {
+  for (size_t c = 0; c < t.header.size(); ++c)
+    if (split_csv_header(t.header[c]).name == name) return c;
+  return std::string::npos;
+}
+
+std::string join(const std::vector<std::string>& parts, const std::string& sep) {
+  std::string s;
+  for (size_t i = 0; i < parts.size(); ++i) s += (i ? sep : "") + parts[i];
+  return s;
+}
+
+std::string labels_of(const std::vector<PlotInput>& in, bool (*has)(const PlotInput&)) {
+  std::vector<std::string> l;
+  for (const auto& i : in)
+    if (has(i)) l.push_back(i.label);
+  return join(l, ", ");
+}
+
+bool has_history(const PlotInput& i) { return !i.history.header.empty(); }
+bool has_sweep(const PlotInput& i) { return !i.sweep.header.empty(); }
+
+/// The last component of a dotted key ("truck.lead.parameters.FRICTV" -> "FRICTV"): legends stay short.
+std::string short_key(const std::string& key) {
+  const size_t dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+// sweep.csv: speed, the grid point's columns, status, the numbers, reason.
+struct SweepColumns {
+  size_t speed = 0, status = 0;
+  std::vector<size_t> grid;     // between speed and status
+  std::vector<size_t> numbers;  // after status, without reason
+};
+
+SweepColumns sweep_columns(const CsvTable& t, const std::string& label) {
+  SweepColumns s;
+  s.status = find_column(t, "status");
+  const std::string speed = split_csv_header(t.header[0]).name;
+  if (s.status == std::string::npos || (speed != "speed" && speed != "speed_m_s"))
+    throw BadInput("sweep.csv of '" + label + "' is not a railcar sweep table (expected 'speed [m/s]', the grid's columns, "
+                   "'status', ...; got '" + t.header[0] + "', ...)");
+  for (size_t c = 1; c < s.status; ++c) s.grid.push_back(c);
+  for (size_t c = s.status + 1; c < t.header.size(); ++c)
+    if (split_csv_header(t.header[c]).name != "reason") s.numbers.push_back(c);
+  return s;
+}
+
+/// The key metrics a sweep figure shows by default (the unsigned headlines of docs/metrics.md).
+const std::vector<std::string>& key_metrics() {
+  static const std::vector<std::string> k = {"metrics.roll_abs_max_deg",  "metrics.roll_p2p_deg",
+                                             "metrics.bounce_p2p_m",      "metrics.wheel_load_ratio_min",
+                                             "metrics.wheel_load_ratio_max", "metrics.wheel_lift_time_s"};
+  return k;
+}
+
+/// The metric names (without units) a sweep figure draws, in order, with their units.
+std::vector<std::pair<std::string, std::string>> sweep_panels(const std::vector<PlotInput>& in,
+                                                              const std::vector<std::string>& patterns) {
+  std::vector<std::pair<std::string, std::string>> all;  // every numeric column of every input, first seen first
+  for (const auto& i : in) {
+    if (!has_sweep(i)) continue;
+    for (size_t c : sweep_columns(i.sweep, i.label).numbers) {
+      const CsvHeaderField f = split_csv_header(i.sweep.header[c]);
+      if (std::none_of(all.begin(), all.end(), [&](const auto& a) { return a.first == f.name; }))
+        all.emplace_back(f.name, f.unit);
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  if (patterns.empty()) {
+    for (const auto& k : key_metrics())
+      for (const auto& a : all)
+        if (a.first == k) out.push_back(a);
+    if (!out.empty()) return out;
+    // A table without the key metrics (not a sweep of this version): its car-level numbers.
+    for (const auto& a : all) {
+      const std::string& n = a.first;
+      const bool bookkeeping = n == "steps" || n == "t_end_s" || n == "aar_pass" || n == "metrics.steps" ||
+                               n == "metrics.time_s" || n == "metrics.settle_time_s" || n.ends_with("time_s");
+      const bool per_connector = n.rfind("metrics.wheel.", 0) == 0 || n.rfind("metrics.sidebearer.", 0) == 0 ||
+                                 n.rfind("metrics.carbody.", 0) == 0;
+      if (!bookkeeping && !per_connector) out.push_back(a);
+    }
+    return out;
+  }
+  for (const auto& p : patterns) {
+    bool any = false;
+    for (const auto& a : all)
+      if (matches(p, a.first)) {
+        any = true;
+        if (std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.first == a.first; })) out.push_back(a);
+      }
+    if (!any) throw BadInput("--channels: '" + p + "' matches no column of sweep.csv");
+  }
+  return out;
+}
+
+/// The points of one input's sweep, grouped: x, and per metric the values.
+struct SweepSeries {
+  std::string group;  // "load_case=empty FRICTV=20000" (empty without other grid values)
+  std::vector<size_t> rows;  // into the source table, sorted by x
+};
 
 }  // namespace
 
@@ -63,73 +169,222 @@ CsvTable parse_csv(const std::string& text) {
   std::string line;
   if (std::getline(in, line)) t.header = csv_fields(line);
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line == "\r") continue;
     std::vector<std::string> f = csv_fields(line);
     if (f.size() >= t.header.size()) t.rows.push_back(std::move(f));
   }
   return t;
 }
 
-std::vector<PlotSpec> history_plots(const CsvTable& t, const std::vector<std::string>& patterns, const std::string& label) {
-  need_rows(t, "history.csv");
+std::vector<Figure> history_figures(const std::vector<PlotInput>& in, const std::vector<std::string>& patterns,
+                                    const std::string& stem) {
+  for (const auto& i : in)
+    if (has_history(i)) need_rows(i.history, "history.csv", i.label);
   const bool defaults = patterns.empty();
   const std::vector<std::string> ps =
       defaults ? std::vector<std::string>{"carbody.roll", "carbody.vertical", "force.wheel*", "force.sidebearer*"} : patterns;
-  std::vector<PlotSpec> plots;
+  const size_t inputs = static_cast<size_t>(std::count_if(in.begin(), in.end(), has_history));
+  std::vector<Figure> figures;
   for (const auto& p : ps) {
-    PlotSpec s;
-    std::string units;
-    for (size_t c = 1; c < t.header.size(); ++c)
-      if (matches(p, t.header[c])) {
-        s.ys.push_back(c);
-        // Appended piece by piece (not "[" + x + "]": a false -Wrestrict in GCC 12).
-        std::string u = "[";
-        u += unit_of(t.header[c]);
-        u += "]";
-        if (units.find(u) == std::string::npos) {
-          if (!units.empty()) units += " ";
-          units += u;
+    Panel panel;
+    std::vector<std::string> units, names;
+    int colour = 0;
+    for (const auto& i : in) {
+      if (!has_history(i)) continue;
+      const CsvTable& t = i.history;
+      if (panel.xlabel.empty()) panel.xlabel = "time " + t.header[0];
+      for (size_t c = 1; c < t.header.size(); ++c) {
+        const CsvHeaderField f = split_csv_header(t.header[c]);
+        if (!matches(p, f.name)) continue;
+        Curve k;
+        k.title = inputs > 1 ? i.label + ": " + f.name : f.name;
+        k.colour = ++colour;
+        for (const auto& r : t.rows) {
+          k.x.push_back(number(r[0]));
+          k.y.push_back(number(r[c]));
         }
+        panel.curves.push_back(std::move(k));
+        if (std::find(units.begin(), units.end(), f.unit) == units.end()) units.push_back(f.unit);
+        if (std::find(names.begin(), names.end(), f.name) == names.end()) names.push_back(f.name);
       }
-    if (s.ys.empty()) {
+    }
+    if (panel.curves.empty()) {
       if (defaults) continue;
       throw BadInput("--channels: '" + p + "' matches no column of history.csv");
     }
-    s.title = p + " (" + label + ")";
-    s.xlabel = "time t [s]";
-    s.ylabel = (s.ys.size() == 1 ? t.header[s.ys[0]] : p) + " " + units;
-    s.file = "history-" + safe_name(p) + ".png";
-    plots.push_back(std::move(s));
+    std::string u;
+    for (const auto& x : units) u += bracketed(x.empty() ? "?" : x);
+    panel.ylabel = (names.size() == 1 ? names[0] : p) + u;
+    Figure f;
+    f.title = p + " (" + labels_of(in, has_history) + ")";
+    f.file = stem + "-" + safe_name(p) + ".png";
+    f.panels.push_back(std::move(panel));
+    figures.push_back(std::move(f));
   }
-  return plots;
+  return figures;
 }
 
-std::vector<PlotSpec> sweep_plots(const CsvTable& t, const std::vector<std::string>& patterns, const std::string& label) {
-  need_rows(t, "sweep.csv");
-  std::vector<bool> used(patterns.size(), false);
-  std::vector<PlotSpec> plots;
-  for (size_t c = 1; c < t.header.size(); ++c) {
-    const std::string& name = t.header[c];
-    bool wanted = false;
-    if (patterns.empty()) {
-      // By default the car-level numbers: not bookkeeping, not per wheel or sidebearer.
-      const bool bookkeeping = name == "status" || name == "reason" || name == "steps" || name == "t_end_s" ||
-                               name == "aar_pass" || name == "metrics.steps" || name == "metrics.time_s" ||
-                               name == "metrics.settle_time_s";
-      const bool per_connector = name.rfind("metrics.wheel.", 0) == 0 || name.rfind("metrics.sidebearer.", 0) == 0;
-      wanted = !bookkeeping && !per_connector;
-    } else {
-      for (size_t i = 0; i < patterns.size(); ++i)
-        if (matches(patterns[i], name)) wanted = used[i] = true;
-    }
-    if (!wanted) continue;
-    const std::string u = unit_of(name);
-    plots.push_back({0, {c}, name + " (" + label + ")", "speed V [m/s]", name + (u.empty() ? "" : " [" + u + "]"),
-                     "sweep-" + safe_name(name) + ".png"});
+Figure sweep_figure(const std::vector<PlotInput>& in, const std::vector<std::string>& patterns, const std::string& stem) {
+  for (const auto& i : in)
+    if (has_sweep(i)) need_rows(i.sweep, "sweep.csv", i.label);
+  const auto metrics = sweep_panels(in, patterns);
+  std::vector<Panel> panels(metrics.size());
+  for (size_t m = 0; m < metrics.size(); ++m) {
+    panels[m].title = metrics[m].first;
+    panels[m].ylabel = metrics[m].first + bracketed(metrics[m].second);
+    panels[m].points = true;
   }
-  for (size_t i = 0; i < patterns.size(); ++i)
-    if (!used[i]) throw BadInput("--channels: '" + patterns[i] + "' matches no column of sweep.csv");
-  return plots;
+  const size_t inputs = static_cast<size_t>(std::count_if(in.begin(), in.end(), has_sweep));
+  std::string xlabel;
+  int colour = 0, seeds = 0;
+  for (const auto& i : in) {
+    if (!has_sweep(i)) continue;
+    const SweepColumns sc = sweep_columns(i.sweep, i.label);
+    // With sweep-stats.csv the points are its rows (the seed is not a column there).
+    const bool stats = !i.stats.header.empty() && !i.stats.rows.empty();
+    const CsvTable& src = stats ? i.stats : i.sweep;
+    std::vector<size_t> grid;  // the source's grid columns
+    if (stats) {
+      const size_t seeds_col = find_column(src, "seeds");
+      for (size_t c = 1; c < seeds_col && c < src.header.size(); ++c) grid.push_back(c);
+      if (seeds_col != std::string::npos) seeds = std::max(seeds, static_cast<int>(number(src.rows[0][seeds_col])));
+    } else {
+      grid = sc.grid;
+    }
+    // x: speed if it varies; else the first numeric grid column that does (a one-speed --vary sweep).
+    size_t x = 0;
+    auto distinct = [&](size_t c) {
+      std::vector<std::string> v;
+      for (const auto& r : src.rows)
+        if (std::find(v.begin(), v.end(), r[c]) == v.end()) v.push_back(r[c]);
+      return v;
+    };
+    if (distinct(0).size() < 2)
+      for (size_t c : grid) {
+        const auto v = distinct(c);
+        const bool numeric = std::all_of(v.begin(), v.end(), [](const std::string& s) { return !std::isnan(number(s)); });
+        if (numeric && v.size() > 1 && split_csv_header(src.header[c]).name != "seed") {
+          x = c;
+          break;
+        }
+      }
+    const CsvHeaderField xf = split_csv_header(src.header[x]);
+    const std::string this_x = (x == 0 ? std::string("speed") : xf.name) +
+                               bracketed(x == 0 && xf.unit.empty() ? std::string("m/s") : xf.unit);
+    if (xlabel.empty()) xlabel = this_x;
+    else if (xlabel != this_x)
+      throw BadInput("the sweeps are against different variables ('" + xlabel + "' and '" + this_x + "' of '" + i.label +
+                     "'): one figure needs one x axis");
+    // Groups: the rows with the same values in the other grid columns, first seen first.
+    std::vector<SweepSeries> series;
+    for (size_t r = 0; r < src.rows.size(); ++r) {
+      std::vector<std::string> parts;
+      for (size_t c : grid)
+        if (c != x) parts.push_back(short_key(split_csv_header(src.header[c]).name) + "=" + src.rows[r][c]);
+      const std::string g = join(parts, " ");
+      auto it = std::find_if(series.begin(), series.end(), [&](const SweepSeries& s) { return s.group == g; });
+      if (it == series.end()) it = series.insert(series.end(), SweepSeries{g, {}});
+      it->rows.push_back(r);
+    }
+    for (auto& s : series) {
+      std::stable_sort(s.rows.begin(), s.rows.end(),
+                       [&](size_t a, size_t b) { return number(src.rows[a][x]) < number(src.rows[b][x]); });
+      ++colour;
+      std::string title = inputs > 1 || s.group.empty() ? i.label : "";
+      if (!s.group.empty()) title += (title.empty() ? "" : ": ") + s.group;
+      for (size_t m = 0; m < metrics.size(); ++m) {
+        const std::string& name = metrics[m].first;
+        Curve k;
+        k.title = title;
+        k.colour = colour;
+        const size_t y = find_column(src, stats ? name + ".p50" : name);
+        if (y == std::string::npos) continue;  // an overlaid sweep without this metric
+        const size_t lo = stats ? find_column(src, name + ".p5") : std::string::npos;
+        const size_t hi = stats ? find_column(src, name + ".p95") : std::string::npos;
+        const size_t mean = stats ? find_column(src, name + ".mean") : std::string::npos;
+        for (size_t r : s.rows) {
+          const auto& row = src.rows[r];
+          k.x.push_back(number(row[x]));
+          k.y.push_back(number(row[y]));
+          if (lo != std::string::npos && hi != std::string::npos) {
+            k.lo.push_back(number(row[lo]));
+            k.hi.push_back(number(row[hi]));
+          }
+          if (mean != std::string::npos) k.y2.push_back(number(row[mean]));
+        }
+        panels[m].curves.push_back(std::move(k));
+      }
+    }
+  }
+  Figure f;
+  f.file = stem + ".png";
+  f.title = labels_of(in, has_sweep) + ": against " + xlabel;
+  if (seeds > 0)
+    f.note = "line: median over " + std::to_string(seeds) + " track seeds, band: 5-95 %, dashed: mean (sweep-stats.csv)";
+  // A panel with no finite value (a metric the car does not have) is left out, saying so.
+  std::vector<std::string> empty;
+  for (auto& p : panels) {
+    p.xlabel = xlabel;
+    Figure one;
+    one.panels.push_back(p);
+    if (has_points(one)) f.panels.push_back(std::move(p));
+    else empty.push_back(p.title);
+  }
+  if (!empty.empty()) f.note += (f.note.empty() ? "" : "; ") + std::string("no finite value: ") + join(empty, ", ");
+  return f;
+}
+
+bool has_points(const Figure& f) {
+  for (const auto& p : f.panels)
+    for (const auto& c : p.curves)
+      for (size_t i = 0; i < c.y.size(); ++i)
+        if (std::isfinite(c.y[i]) && std::isfinite(c.x[i])) return true;
+  return false;
+}
+
+namespace {
+
+std::string num_text(double v) {
+  if (!std::isfinite(v)) return "NaN";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+bool drawable(const Curve& c) {
+  for (size_t i = 0; i < c.y.size(); ++i)
+    if (std::isfinite(c.x[i]) && std::isfinite(c.y[i])) return true;
+  return false;
+}
+
+/// "set Xrange [a:b]" when every finite value is the same (gnuplot warns "empty
+/// range" and widens it itself otherwise), else autoscale.
+std::string range_command(const char* axis, double lo, double hi) {
+  if (!(lo <= hi)) return std::string("set ") + axis + "range [-1:1]\n";  // nothing finite: any range
+  if (hi > lo) return std::string("set autoscale ") + axis + "\n";
+  const double pad = lo == 0 ? 1.0 : std::fabs(lo) * 0.1;
+  return std::string("set ") + axis + "range [" + num_text(lo - pad) + ":" + num_text(hi + pad) + "]\n";
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> figure_data(const Figure& f) {
+  std::vector<std::pair<std::string, std::string>> files;
+  size_t k = 0;
+  for (const auto& p : f.panels)
+    for (const auto& c : p.curves) {
+      std::string d;
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        d += num_text(c.x[i]) + ' ' + num_text(c.y[i]);
+        d += ' ' + num_text(i < c.lo.size() ? c.lo[i] : kNaN) + ' ' + num_text(i < c.hi.size() ? c.hi[i] : kNaN);
+        d += ' ' + num_text(i < c.y2.size() ? c.y2[i] : kNaN) + '\n';
+      }
+      std::string name = "c";  // appended piece by piece: GCC 12's false -Wrestrict on "c" + ... + ".dat"
+      name += std::to_string(k++);
+      name += ".dat";
+      files.emplace_back(std::move(name), std::move(d));
+    }
+  return files;
 }
 
 std::string gnuplot_string(const std::string& s) {
@@ -141,32 +396,50 @@ std::string gnuplot_string(const std::string& s) {
   return q + "'";
 }
 
-std::string plot_data_text(const CsvTable& t, const PlotSpec& p) {
-  std::string d;
-  for (const auto& r : t.rows) {
-    // Data reach gnuplot as numbers or NaN only: a field is never script text, but keep it one token.
-    auto field = [](const std::string& f) {
-      char* end = nullptr;
-      const double v = std::strtod(f.c_str(), &end);
-      const bool number = !f.empty() && *end == '\0' && !std::isnan(v) && f.find_first_of(" \t") == std::string::npos;
-      return number ? f : std::string("NaN");
-    };
-    d += field(r[p.x]);
-    for (size_t y : p.ys) d += ' ' + field(r[y]);
-    d += '\n';
-  }
-  return d;
-}
-
-std::string plot_script_text(const CsvTable& t, const PlotSpec& p, const std::string& terminal) {
+std::string figure_script(const Figure& f, const std::string& terminal_name) {
+  const size_t n = std::max<size_t>(1, f.panels.size());
+  const size_t cols = n == 1 ? 1 : n <= 4 ? 2 : 3, rows = (n + cols - 1) / cols;
+  const size_t width = cols == 1 ? 1000 : 560 * cols, height = cols == 1 ? 600 : 400 * rows + 60;
   std::ostringstream g;
-  g << "set terminal " << terminal << "\nset output 'plot.png'\nset title " << gnuplot_string(p.title)
-    << " noenhanced\nset xlabel " << gnuplot_string(p.xlabel) << " noenhanced\nset ylabel " << gnuplot_string(p.ylabel)
-    << " noenhanced\nset grid\nset key outside right noenhanced\nset datafile missing 'NaN'\nplot ";
-  for (size_t i = 0; i < p.ys.size(); ++i)
-    g << (i ? ", " : "") << "'plot.dat' using 1:" << i + 2 << " with "
-      << (p.xlabel.rfind("speed", 0) == 0 ? "linespoints" : "lines") << " title " << gnuplot_string(t.header[p.ys[i]]);
-  g << "\nunset output\n";
+  g << "set terminal " << terminal_name << " size " << width << "," << height << "\nset output 'plot.png'\n"
+    << "set datafile missing 'NaN'\nset grid\n";
+  const std::string title = f.note.empty() ? f.title : f.title + " -- " + f.note;
+  if (f.panels.size() > 1) g << "set multiplot layout " << rows << "," << cols << " title " << gnuplot_string(title) << " noenhanced\n";
+  size_t k = 0;
+  for (size_t pi = 0; pi < f.panels.size(); ++pi) {
+    const Panel& p = f.panels[pi];
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    for (const auto& c : p.curves)
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) continue;
+        xlo = std::min(xlo, c.x[i]), xhi = std::max(xhi, c.x[i]);
+        for (const auto* v : {&c.y, &c.lo, &c.hi, &c.y2})
+          if (i < v->size() && std::isfinite((*v)[i])) ylo = std::min(ylo, (*v)[i]), yhi = std::max(yhi, (*v)[i]);
+      }
+    g << "set title " << gnuplot_string(f.panels.size() > 1 ? p.title : title) << " noenhanced\n"
+      << "set xlabel " << gnuplot_string(p.xlabel) << " noenhanced\nset ylabel " << gnuplot_string(p.ylabel)
+      << " noenhanced\n"
+      << range_command("x", xlo, xhi) << range_command("y", ylo, yhi);
+    // One legend: on the first panel of a multi-panel figure, beside a single one.
+    if (pi == 0) g << (f.panels.size() > 1 ? "set key top left box opaque noenhanced\n" : "set key outside right noenhanced\n");
+    else g << "unset key\n";
+    std::vector<std::string> items;
+    for (const auto& c : p.curves) {
+      std::string file = "'c";
+      file += std::to_string(k++);
+      file += ".dat'";
+      if (!drawable(c)) continue;  // gnuplot fails on a curve with no point
+      const std::string lc = " lc " + std::to_string(c.colour);
+      if (!c.lo.empty()) items.push_back(file + " using 1:3:4 with filledcurves fs transparent solid 0.2 noborder" + lc + " notitle");
+      items.push_back(file + " using 1:2 with " + (p.points ? "linespoints pt 7 ps 0.6" : "lines") + " lw 2" + lc +
+                      " title " + gnuplot_string(c.title));
+      if (!c.y2.empty()) items.push_back(file + " using 1:5 with lines dt 2" + lc + " notitle");
+    }
+    if (items.empty()) items.push_back("NaN notitle");  // not reached: figures without points are not drawn
+    g << "plot " << join(items, ", ") << "\n";
+  }
+  if (f.panels.size() > 1) g << "unset multiplot\n";
+  g << "unset output\n";
   return g.str();
 }
 

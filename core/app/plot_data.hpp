@@ -1,15 +1,25 @@
-// What `railcar plot` makes of a run's history.csv or a sweep's sweep.csv
-// (docs/cli.md), apart from running gnuplot (core/app/plot_command.cpp): the
-// CSV read, the plots chosen by --channels, and each plot's gnuplot script and
-// data. The script uses fixed file names (plot.dat, plot.png, in gnuplot's
-// working folder) and puts every user text (folder name, column names) in
-// single-quoted gnuplot strings, where gnuplot does no backquote, macro or
-// escape substitution, with control characters replaced: no folder or column
-// name can run a command or break the script (tests/fuzz: plot_inputs).
+// What `railcar plot` makes of the CSV files of runs and sweeps (docs/cli.md),
+// apart from running gnuplot (core/app/plot_command.cpp): the CSV read, the
+// figures chosen by --channels, and each figure's gnuplot script and data.
+//  - history.csv: one figure per --channels pattern, every matching column
+//    against time, of every input (overlaid, the input's label in the legend);
+//  - sweep.csv: ONE multi-panel figure of the key metrics against the swept
+//    variable (speed, or the one numeric --vary axis of a one-speed sweep),
+//    one line per other grid value and per input; with sweep-stats.csv (a
+//    --seeds sweep) the median over the seeds, their mean (dashed) and the
+//    5-95 % band.
+// Units on the axes come from the CSV headers (`NAME [UNIT]`, core/run/csv_header.hpp).
+// The script uses fixed file names (c<k>.dat, plot.png, in gnuplot's working
+// folder), data reach gnuplot as numbers or NaN only, and every user text
+// (folder name, label, column name, grid value) is in a single-quoted gnuplot
+// string, where gnuplot does no backquote, macro or escape substitution, with
+// control characters replaced: no folder or column name can run a command or
+// break the script (tests/fuzz: plot_inputs).
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace railcar {
@@ -22,25 +32,52 @@ struct CsvTable {
 /// Parses CSV text (quoted fields, "" inside quotes); rows narrower than the header are dropped.
 CsvTable parse_csv(const std::string& text);
 
-struct PlotSpec {
-  size_t x = 0;
-  std::vector<size_t> ys;
-  std::string title, xlabel, ylabel, file;  // file: the PNG's name inside the folder
+/// One line of a panel: y against x, optionally a band lo..hi and a second
+/// (dashed) line y2, all NaN where a row has no finite value.
+struct Curve {
+  std::string title;  // legend entry
+  std::vector<double> x, y, lo, hi, y2;  // lo, hi, y2 empty or of x's size
+  int colour = 1;     // the same series has the same colour in every panel
 };
 
-/// The plots of a history table: one per pattern (default: carbody.roll,
-/// carbody.vertical, force.wheel*, force.sidebearer*). Throws BadInput if the
-/// table has no rows, or an explicit pattern matches no column (a default
-/// pattern that matches nothing is skipped). `label` names the folder in titles.
-std::vector<PlotSpec> history_plots(const CsvTable& t, const std::vector<std::string>& patterns, const std::string& label);
+struct Panel {
+  std::string title, xlabel, ylabel;
+  std::vector<Curve> curves;
+  bool points = false;  // linespoints (a sweep) or lines (a history)
+};
 
-/// The plots of a sweep table: one per wanted column (default: the car-level
-/// results and metrics). Throws BadInput as history_plots.
-std::vector<PlotSpec> sweep_plots(const CsvTable& t, const std::vector<std::string>& patterns, const std::string& label);
+struct Figure {
+  std::string title, note, file;  // file: the PNG's name in the output folder
+  std::vector<Panel> panels;
+};
 
-/// gnuplot's input for `p`: the data (plot.dat) and the script writing plot.png.
-std::string plot_data_text(const CsvTable& t, const PlotSpec& p);
-std::string plot_script_text(const CsvTable& t, const PlotSpec& p, const std::string& terminal);
+/// One input of `railcar plot`: a folder's CSV tables and its label.
+struct PlotInput {
+  std::string label;
+  CsvTable history, sweep, stats;  // empty tables: the folder has none
+};
+
+/// The figures of the inputs' histories: one per pattern (default:
+/// carbody.roll, carbody.vertical, force.wheel*, force.sidebearer*), named
+/// `<stem>-<pattern>.png`. Patterns match the column names without their unit.
+/// Throws BadInput if a history has no rows, or an explicit pattern matches no
+/// column of any input (a default pattern that matches nothing is skipped).
+std::vector<Figure> history_figures(const std::vector<PlotInput>& in, const std::vector<std::string>& patterns,
+                                    const std::string& stem = "history");
+
+/// The one figure of the inputs' sweeps, `<stem>.png`: a panel per key metric
+/// (default: max |roll|, roll peak-to-peak, bounce peak-to-peak, the lowest and
+/// highest wheel load over static, wheel lift time; those the sweep has) or
+/// per column matching a --channels pattern. Throws BadInput as history_figures.
+Figure sweep_figure(const std::vector<PlotInput>& in, const std::vector<std::string>& patterns,
+                    const std::string& stem = "sweep");
+
+/// Whether any curve of `f` has a finite y (nothing to draw otherwise).
+bool has_points(const Figure& f);
+
+/// gnuplot's input for `f`: the data files (name, text) and the script writing plot.png.
+std::vector<std::pair<std::string, std::string>> figure_data(const Figure& f);
+std::string figure_script(const Figure& f, const std::string& terminal_name);
 
 /// A gnuplot single-quoted string of `s` (control characters as '?').
 std::string gnuplot_string(const std::string& s);

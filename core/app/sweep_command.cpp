@@ -30,6 +30,7 @@
 #include "core/app/staged_output.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "core/run/csv_header.hpp"
 #include "core/run/json_text.hpp"
 #include "components/schema/solver_schema.hpp"
 
@@ -104,11 +105,8 @@ struct CaseSlot {
   CaseRun run;
 };
 
-std::vector<std::string> column_names(const CaseRun& c) {
-  std::vector<std::string> names;
-  for (const auto& [name, v] : case_columns(c)) names.push_back(name);
-  return names;
-}
+/// sweep.csv's headers of a case's numeric columns, with their units.
+std::vector<std::string> column_names(const CaseRun& c) { return case_column_headers(c); }
 
 /// Every grid point loaded as `run` would load it with its options: bad input
 /// anywhere in the grid fails the whole sweep (exit 2) before any case runs.
@@ -150,11 +148,12 @@ std::vector<Variant> load_variants(const SweepOptions& o, const SweepGrid& grid,
 std::string stats_csv(const SweepGrid& grid, const std::vector<Variant>& variants, const std::vector<CaseSlot>& slots) {
   const size_t seeds = grid.seeds.size();
   std::ostringstream csv;
-  csv << "speed_m_s";
+  csv << csv_header("speed", "m/s");
   for (const auto& c : grid_columns(grid, false)) csv << ',' << csv_text(c);
   csv << ",seeds,completed";
   const std::vector<std::string> names = column_names(slots.front().run);
-  for (const auto& n : names) csv << ',' << n << ".mean," << n << ".sd," << n << ".p5," << n << ".p50," << n << ".p95";
+  for (const auto& n : names)
+    for (const char* stat : {"mean", "sd", "p5", "p50", "p95"}) csv << ',' << csv_stat_header(n, stat);
   csv << '\n';
   // Rows of sweep.csv are point-major, then speed, the seed innermost.
   for (size_t first = 0; first < slots.size(); first += seeds) {
@@ -259,7 +258,7 @@ int sweep_main(const SweepOptions& o) {
 
   // sweep.csv: one row per case, in row order (speed order without a grid).
   std::ostringstream csv;
-  csv << "speed_m_s";
+  csv << csv_header("speed", "m/s");
   for (const auto& c : grid_columns(grid, true)) csv << ',' << csv_text(c);
   csv << ",status";
   for (const auto& name : column_names(unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, ""))) csv << ',' << name;

@@ -319,38 +319,40 @@ MetricsSummary RunMetrics::summary() const {
   return s;
 }
 
-std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s) {
-  std::vector<std::pair<std::string, double>> v = {
-      {"steps", static_cast<double>(s.steps)},
-      {"time_s", s.time_s},
-      {"settle_time_s", s.settle_time_s},
-      {"roll_max_rad", s.roll_max_rad},
-      {"roll_max_deg", s.roll_max_rad * kDegPerRad},
-      {"roll_min_rad", s.roll_min_rad},
-      {"roll_min_deg", s.roll_min_rad * kDegPerRad},
-      {"roll_abs_max_rad", s.roll_abs_max_rad},
-      {"roll_abs_max_deg", s.roll_abs_max_rad * kDegPerRad},
-      {"roll_abs_max_time_s", s.roll_abs_max_time_s},
-      {"roll_p2p_rad", s.roll_p2p_rad},
-      {"roll_p2p_deg", s.roll_p2p_rad * kDegPerRad},
-      {"bounce_abs_max_m", s.bounce_abs_max_m},
-      {"bounce_p2p_m", s.bounce_p2p_m},
-      {"bounce_from_initial_max_m", s.bounce_from_initial_max_m},
-      {"bounce_from_initial_time_s", s.bounce_from_initial_time_s},
-      {"pitch_abs_max_rad", s.pitch_abs_max_rad},
-      {"pitch_abs_max_deg", s.pitch_abs_max_rad * kDegPerRad},
-      {"pitch_p2p_rad", s.pitch_p2p_rad},
-      {"pitch_p2p_deg", s.pitch_p2p_rad * kDegPerRad},
-      {"wheel_load_ratio_min", s.wheel_load_ratio_min},
-      {"wheel_load_ratio_min_time_s", s.wheel_load_ratio_min_time_s},
-      {"wheel_load_ratio_max", s.wheel_load_ratio_max},
-      {"wheel_lift_time_s", s.wheel_lift_time_s},
-      {"sidebearer_force_max_N", s.sidebearer_force_max_N},
-      {"sidebearer_contact_time_s", s.sidebearer_contact_time_s},
-      {"centreplate_separation_max_m", s.centreplate_separation_max_m},
-      {"centreplate_lift_time_s", s.centreplate_lift_time_s},
-      {"suspension_travel_max_m", s.suspension_travel_max_m},
-      {"bottoming_time_s", s.bottoming_time_s},
+std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s) {
+  // Each metric's unit is declared here, with its name, once: the CSV headers
+  // (core/run/csv_header.hpp) and the figures' axes take it from here.
+  std::vector<FlatMetric> v = {
+      {"steps", static_cast<double>(s.steps), "1"},
+      {"time_s", s.time_s, "s"},
+      {"settle_time_s", s.settle_time_s, "s"},
+      {"roll_max_rad", s.roll_max_rad, "rad"},
+      {"roll_max_deg", s.roll_max_rad * kDegPerRad, "deg"},
+      {"roll_min_rad", s.roll_min_rad, "rad"},
+      {"roll_min_deg", s.roll_min_rad * kDegPerRad, "deg"},
+      {"roll_abs_max_rad", s.roll_abs_max_rad, "rad"},
+      {"roll_abs_max_deg", s.roll_abs_max_rad * kDegPerRad, "deg"},
+      {"roll_abs_max_time_s", s.roll_abs_max_time_s, "s"},
+      {"roll_p2p_rad", s.roll_p2p_rad, "rad"},
+      {"roll_p2p_deg", s.roll_p2p_rad * kDegPerRad, "deg"},
+      {"bounce_abs_max_m", s.bounce_abs_max_m, "m"},
+      {"bounce_p2p_m", s.bounce_p2p_m, "m"},
+      {"bounce_from_initial_max_m", s.bounce_from_initial_max_m, "m"},
+      {"bounce_from_initial_time_s", s.bounce_from_initial_time_s, "s"},
+      {"pitch_abs_max_rad", s.pitch_abs_max_rad, "rad"},
+      {"pitch_abs_max_deg", s.pitch_abs_max_rad * kDegPerRad, "deg"},
+      {"pitch_p2p_rad", s.pitch_p2p_rad, "rad"},
+      {"pitch_p2p_deg", s.pitch_p2p_rad * kDegPerRad, "deg"},
+      {"wheel_load_ratio_min", s.wheel_load_ratio_min, "1"},
+      {"wheel_load_ratio_min_time_s", s.wheel_load_ratio_min_time_s, "s"},
+      {"wheel_load_ratio_max", s.wheel_load_ratio_max, "1"},
+      {"wheel_lift_time_s", s.wheel_lift_time_s, "s"},
+      {"sidebearer_force_max_N", s.sidebearer_force_max_N, "N"},
+      {"sidebearer_contact_time_s", s.sidebearer_contact_time_s, "s"},
+      {"centreplate_separation_max_m", s.centreplate_separation_max_m, "m"},
+      {"centreplate_lift_time_s", s.centreplate_lift_time_s, "s"},
+      {"suspension_travel_max_m", s.suspension_travel_max_m, "m"},
+      {"bottoming_time_s", s.bottoming_time_s, "s"},
   };
   for (const CarbodyMetrics& c : s.carbodies) {
     const std::string p = "carbody." + c.name + ".";
@@ -359,30 +361,36 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
                                                   {"pitch_max", c.pitch_max_rad},     {"pitch_min", c.pitch_min_rad},
                                                   {"pitch_abs_max", c.pitch_abs_max_rad}, {"pitch_p2p", c.pitch_p2p_rad}};
     for (const auto& [key, x] : rad) {
-      v.emplace_back(p + key + "_rad", x);
-      v.emplace_back(p + key + "_deg", x * kDegPerRad);
+      v.push_back({p + key + "_rad", x, "rad"});
+      v.push_back({p + key + "_deg", x * kDegPerRad, "deg"});
     }
-    const std::pair<const char*, double> other[] = {{"roll_abs_max_time_s", c.roll_abs_max_time_s},
-                                                    {"bounce_rest_m", c.bounce_rest_m},
-                                                    {"bounce_max_m", c.bounce_max_m},
-                                                    {"bounce_min_m", c.bounce_min_m},
-                                                    {"bounce_abs_max_m", c.bounce_abs_max_m},
-                                                    {"bounce_abs_max_time_s", c.bounce_abs_max_time_s},
-                                                    {"bounce_p2p_m", c.bounce_p2p_m},
-                                                    {"bounce_from_initial_max_m", c.bounce_from_initial_max_m}};
-    for (const auto& [key, x] : other) v.emplace_back(p + key, x);
+    const FlatMetric other[] = {{"roll_abs_max_time_s", c.roll_abs_max_time_s, "s"},
+                                {"bounce_rest_m", c.bounce_rest_m, "m"},
+                                {"bounce_max_m", c.bounce_max_m, "m"},
+                                {"bounce_min_m", c.bounce_min_m, "m"},
+                                {"bounce_abs_max_m", c.bounce_abs_max_m, "m"},
+                                {"bounce_abs_max_time_s", c.bounce_abs_max_time_s, "s"},
+                                {"bounce_p2p_m", c.bounce_p2p_m, "m"},
+                                {"bounce_from_initial_max_m", c.bounce_from_initial_max_m, "m"}};
+    for (const FlatMetric& m : other) v.push_back({p + m.name, m.value, m.unit});
   }
   for (const WheelMetrics& w : s.wheels) {
     const std::string p = "wheel." + w.name + ".";
-    v.emplace_back(p + "static_load_N", w.static_load_N);
-    v.emplace_back(p + "force_min_N", w.force_min_N);
-    v.emplace_back(p + "force_min_time_s", w.force_min_time_s);
-    v.emplace_back(p + "force_max_N", w.force_max_N);
-    v.emplace_back(p + "ratio_min", w.ratio_min);
-    v.emplace_back(p + "ratio_max", w.ratio_max);
-    v.emplace_back(p + "lift_time_s", w.lift_time_s);
+    v.push_back({p + "static_load_N", w.static_load_N, "N"});
+    v.push_back({p + "force_min_N", w.force_min_N, "N"});
+    v.push_back({p + "force_min_time_s", w.force_min_time_s, "s"});
+    v.push_back({p + "force_max_N", w.force_max_N, "N"});
+    v.push_back({p + "ratio_min", w.ratio_min, "1"});
+    v.push_back({p + "ratio_max", w.ratio_max, "1"});
+    v.push_back({p + "lift_time_s", w.lift_time_s, "s"});
   }
-  for (const ContactTime& c : s.sidebearers) v.emplace_back("sidebearer." + c.name + ".contact_time_s", c.time_s);
+  for (const ContactTime& c : s.sidebearers) v.push_back({"sidebearer." + c.name + ".contact_time_s", c.time_s, "s"});
+  return v;
+}
+
+std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s) {
+  std::vector<std::pair<std::string, double>> v;
+  for (FlatMetric& m : flat_metrics_with_units(s)) v.emplace_back(std::move(m.name), m.value);
   return v;
 }
 

@@ -162,9 +162,20 @@ class RunMetrics {
   std::vector<int> nest_index_;             // linear_spring batch index of each nest_
 };
 
-/// Named scalars in a stable order, units in the names ("roll_max_deg",
-/// "carbody.carbody.roll_p2p_deg", "wheel.wheel_front_right_lead.ratio_min");
-/// NaN where unavailable.
+/// One summary metric: its name (with its unit as a suffix where it has one:
+/// "roll_max_deg"), value (NaN where unavailable) and SI unit ("deg", "m",
+/// "N", "s"; "1" for a ratio or a count), the unit its CSV header carries.
+struct FlatMetric {
+  std::string name;
+  double value;
+  std::string unit;
+};
+
+/// Every metric in a stable order ("roll_max_deg", "carbody.carbody.roll_p2p_deg",
+/// "wheel.wheel_front_right_lead.ratio_min", ...), each with its unit.
+std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s);
+
+/// flat_metrics_with_units' names and values.
 std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s);
 
 /// One JSON object: "static_load_source", then flat_metrics' names and values

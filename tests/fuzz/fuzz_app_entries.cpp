@@ -113,14 +113,18 @@ void plot_inputs(const std::uint8_t* data, std::size_t size) {
   }
   const CsvTable t = parse_csv(csv);
   for (const bool history : {true, false}) {
-    std::vector<PlotSpec> plots;
+    std::vector<Figure> figures;
+    PlotInput in;
+    in.label = history ? "fuzz'dir`x`" : "fuzz\ndir";
+    (history ? in.history : in.sweep) = t;
+    if (!history) in.stats = t;  // the same text as sweep-stats.csv too
     try {
-      plots = history ? history_plots(t, patterns, "fuzz'dir`x`") : sweep_plots(t, patterns, "fuzz\ndir");
+      figures = history ? history_figures({in}, patterns) : std::vector<Figure>{sweep_figure({in}, patterns)};
     } catch (const BadInput&) {
       continue;
     }
-    for (const PlotSpec& p : plots) {
-      const std::string script = plot_script_text(t, p, "pngcairo");
+    for (const Figure& f : figures) {
+      const std::string script = figure_script(f, "pngcairo");
       std::stringstream lines(script);
       for (std::string l; std::getline(lines, l);) {
         require(l.rfind("set ", 0) == 0 || l.rfind("plot ", 0) == 0 || l.rfind("unset ", 0) == 0,
@@ -132,21 +136,21 @@ void plot_inputs(const std::uint8_t* data, std::size_t size) {
           else if (!in_string) require(ch != '`' && ch != '@' && ch != '"', "a backquote, macro or double quote outside a string");
         }
       }
-      const std::string dat = plot_data_text(t, p);
-      std::stringstream rows(dat);
-      std::size_t n = 0;
-      for (std::string r; std::getline(rows, r); ++n) {
-        std::stringstream words(r);
-        std::size_t w = 0;
-        for (std::string x; words >> x; ++w) {
-          char* end = nullptr;
-          std::strtod(x.c_str(), &end);
-          require(x == "NaN" || *end == '\0', "a data field that is not a number");
+      for (const auto& [name, dat] : figure_data(f)) {
+        require(name.find('/') == std::string::npos && name.rfind(".dat") == name.size() - 4, "a data file outside the folder");
+        std::stringstream rows(dat);
+        for (std::string r; std::getline(rows, r);) {
+          std::stringstream words(r);
+          std::size_t w = 0;
+          for (std::string x; words >> x; ++w) {
+            char* end = nullptr;
+            std::strtod(x.c_str(), &end);
+            require(x == "NaN" || *end == '\0', "a data field that is not a number");
+          }
+          require(w == 5, "a data row of the wrong width");
         }
-        require(w == p.ys.size() + 1, "a data row of the wrong width");
       }
-      require(n == t.rows.size(), "a data row lost or added");
-      require(p.file.find('/') == std::string::npos && p.file.find("..") != 0, "a PNG name outside the folder");
+      require(f.file.find('/') == std::string::npos && f.file.find("..") != 0, "a PNG name outside the folder");
     }
   }
 }
