@@ -42,7 +42,7 @@ start = "rest"
 row() {  # label, file
   local out roll wheel
   out="$("$railcar" run "$2" --out "$tmp/out")"
-  roll="$(awk -F, '$2 == "carbody.roll" { v = $3 < 0 ? -$3 : $3; printf "%.5f | %.3f", v, v * 57.29577951308232 }' "$tmp/out/ymax.csv")"
+  roll="$(awk -F, '$2 == "carbody.roll" { v = $4 < 0 ? -$4 : $4; printf "%.5f | %.3f", v, v * 57.29577951308232 }' "$tmp/out/ymax.csv")"
   wheel="$(sed -n 's/.*peak wheel\/rail force *\([0-9.]*\) x static (\([0-9.]*\) kN.*/\1 (\2 kN)/p' <<<"$out")"
   echo "| $1 | $roll | $wheel |"
 }

@@ -22,7 +22,7 @@ max_roll() {  # file, speed, extra run options...
   local file="$1" speed="$2"
   shift 2
   if "$railcar" run "$file" --speed "$speed" --out "$tmp/out" "$@" > "$tmp/log" 2>&1; then
-    awk -F, '$2 == "carbody.roll" { v = $3 < 0 ? -$3 : $3; printf "%.4f", v }' "$tmp/out/ymax.csv"
+    awk -F, '$2 == "carbody.roll" { v = $4 < 0 ? -$4 : $4; printf "%.4f", v }' "$tmp/out/ymax.csv"
   else
     printf "fail"
   fi

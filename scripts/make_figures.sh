@@ -8,11 +8,12 @@
 #
 #   scripts/make_figures.sh            the full studies into docs/studies/seeds/ (~15 min on 2 busy cores)
 #   scripts/make_figures.sh --seeds-only   the seed studies alone (not scripts/studies.sh)
-#   scripts/make_figures.sh --quick    the same commands, 2 speeds x 3 seeds x 0.6 s, into $FIGURES_WORK/figures
+#   scripts/make_figures.sh --quick    the same commands, 2 speeds x 2 seeds x 0.3 s, into $FIGURES_WORK/figures
 #                                      (the test `make_figures_quick`: seconds, and nothing in docs/ changes)
 #
 # Environment: RAILCAR (default build/railcar), JOBS (sweep threads, default 2),
-# FIGURES_WORK (sweep outputs, default build/figures-work; not committed).
+# FIGURES_WORK (sweep outputs, default build/figures-work; not committed),
+# FIGURES_REUSE=1 (keep a sweep whose sweep.csv is already there: figures only).
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -29,7 +30,7 @@ esac
 [ -x "$RAILCAR" ] || { echo "make_figures.sh: $RAILCAR not built" >&2; exit 2; }
 
 if [ "$QUICK" = 1 ]; then
-  SPEEDS=7,8; SEEDS=1:3; DURATION=0.6; SETTLE=0.2; JSPEEDS=7,8; JDURATION=0.6
+  SPEEDS=7,8; SEEDS=1:2; DURATION=0.3; SETTLE=0.1; JSPEEDS=7,8; JDURATION=0.3
   FIG="$WORK/figures"
 else
   # 7.5-9 m/s is where the thesis puts the roll resonance: every 0.5 m/s there.
@@ -44,15 +45,18 @@ log() { printf '[figures %4ds] %s\n' $(( $(date +%s) - T0 )) "$*"; }
 # and the others are written): keep going, say so.
 sweep() {
   local out=$1; shift
+  if [ "${FIGURES_REUSE:-0}" = 1 ] && [ -s "$WORK/$out/sweep.csv" ]; then log "reusing $WORK/$out"; return; fi
   log "sweep $out"
   local rc=0
   "$RAILCAR" sweep "$@" --jobs "$JOBS" --quiet --out "$WORK/$out" > "$WORK/$out.stdout" || rc=$?
   if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then echo "make_figures.sh: sweep $out exited $rc" >&2; exit "$rc"; fi
   if [ "$rc" -eq 3 ]; then log "note: sweep $out: some case failed (exit 3; see $WORK/$out/sweep.csv)"; fi
 }
-plot() {  # plot NAME DIR... [--label ...]: one figure into $FIG
+plot() {  # plot NAME DIR... [--label ...]: one figure, $FIG/NAME.png
   local name=$1; shift
+  rm -f "$FIG/$name.png"
   "$RAILCAR" plot "$@" --out "$FIG" --force --name "$name"
+  [ -s "$FIG/$name.png" ] || { echo "make_figures.sh: $FIG/$name.png not written" >&2; exit 1; }
 }
 
 # Every run starts at rest on the track as it is under the axles (the listing

@@ -27,14 +27,14 @@ rm -f "$OUT"/*.png "$OUT"/*.csv "$OUT"/*.txt
 
 log() { printf '[studies %4ds] %s\n' $(( $(date +%s) - T0 )) "$*"; }
 
-# csvcols FILE NAME... : the named columns of a CSV file with a header row, in
-# the order given (plain commas; sweep.csv's quoted reason comes last and is
+# csvcols FILE NAME... : the named columns of a CSV file with a header row
+# (names without their " [unit]", docs/cli.md), in the order given (plain commas; sweep.csv's quoted reason comes last and is
 # never asked for).
 csvcols() {
   local f=$1; shift
   awk -F, -v want="$*" '
     NR == 1 { n = split(want, w, " ");
-              for (i = 1; i <= NF; i++) idx[$i] = i;
+              for (i = 1; i <= NF; i++) { h = $i; sub(/ \[[^]]*\]$/, "", h); idx[h] = i }
               for (j = 1; j <= n; j++) if (!(w[j] in idx)) { print "csvcols: no column " w[j] > "/dev/stderr"; exit 1 }
               line = w[1]; for (j = 2; j <= n; j++) line = line "," w[j]; print line; next }
     { line = $(idx[w[1]]); for (j = 2; j <= n; j++) line = line "," $(idx[w[j]]); print line }' "$f"
@@ -89,8 +89,8 @@ T7="$OUT/table7.csv"
   echo "coordinate,symbol,dof,sign_listing,aar,term_thesis,y0,listing_ymax,listing_ymax_listing_sign,listing_tmax_s,listing_y0_plus_ymax_listing_sign,exact_ymax,exact_ymax_listing_sign,exact_tmax_s,exact_y0_plus_ymax_listing_sign"
   while IFS='|' read -r coord sym dof sign aar term; do
     y0=$(y0_of "$dof")
-    l=$(awk -F, -v n="$dof" '$2 == n { print $3 "," $4 }' "$WORK/harmonic-listing/ymax.csv")
-    e=$(awk -F, -v n="$dof" '$2 == n { print $3 "," $4 }' "$WORK/harmonic-exact/ymax.csv")
+    l=$(awk -F, -v n="$dof" '$2 == n { print $4 "," $5 }' "$WORK/harmonic-listing/ymax.csv")
+    e=$(awk -F, -v n="$dof" '$2 == n { print $4 "," $5 }' "$WORK/harmonic-exact/ymax.csv")
     awk -v c="$coord" -v s="$sym" -v d="$dof" -v sg="$sign" -v a="$aar" -v t="$term" \
         -v y0="$y0" -v l="$l" -v e="$e" 'BEGIN {
       split(l, L, ","); split(e, E, ",");
@@ -173,8 +173,8 @@ echo "car,numerics,speed_m_s,status,roll_ymax_rad,roll_tmax_s,roll_abs_max_deg,b
 # |rel - mean(rel)| over t > 0.5 s (after the start-up settling from Y0, which
 # is not the rest position). From a case's history.csv (every 100 steps, 0.01 s).
 rel_bounce() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "carbody.vertical") c = i;
-                                      if ($i ~ /^wheelset_.*\.vertical$/) w[++n] = i } next }
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { h = $i; sub(/ \[[^]]*\]$/, "", h); if (h == "carbody.vertical") c = i;
+                                      if (h ~ /^wheelset_.*\.vertical$/) w[++n] = i } next }
     $1 > 0.5 { s = 0; for (k = 1; k <= n; k++) s += $(w[k]); r[++m] = $c - s / n; sum += r[m] }
     END { mean = sum / m; for (j = 1; j <= m; j++) { d = r[j] - mean; if (d < 0) d = -d; if (d > x) x = d }
           printf "%.6g\n", x }' "$1"
@@ -349,7 +349,7 @@ for car in table4_car table3_car listing_car; do
         --settle-time "$st" --ramp-in 0 --jobs 1 --quiet --out "$d" > "$d.stdout"
       src=$(grep -o '"static_load_source": *"[^"]*"' "$WORK/f19-$car-$num/summary.json" | sed 's/.*: *"//; s/"$//; s/,/;/g; s/ (.*//')
       awk -F, -v car="$car" -v num="$num" -v st="$st" -v src="$src" '
-        NR == 1 { for (i = 1; i <= NF; i++) idx[$i] = i; next }
+        NR == 1 { for (i = 1; i <= NF; i++) { h = $i; sub(/ \[[^]]*\]$/, "", h); idx[h] = i } next }
         { best = -1; for (k in idx) if (k ~ /^metrics\.wheel\..*\.ratio_max$/ && $(idx[k]) + 0 > best) { best = $(idx[k]) + 0; w = k }
           sub(/^metrics\.wheel\./, "", w); sub(/\.ratio_max$/, "", w)
           printf "%s,%s,%s,%.1f,%s,%.4f,%s,%.0f,%.4f,%.4f\n", car, num, st, $(idx["metrics.wheel." w ".static_load_N"]), src,
@@ -357,7 +357,7 @@ for car in table4_car table3_car listing_car; do
                  $(idx["metrics.wheel_load_ratio_min"]), $(idx["metrics.wheel_lift_time_s"]) }' "$d/sweep.csv" >> "$PEAKS"
     done
     # FR1 force and the envelope over the eight wheels, every 10 steps
-    awk -F, 'NR == 1 { for (i = 2; i <= NF; i++) if ($i == "force.wheel_front_right_lead") c = i; print "t,fr1_N,max_N,min_N"; next }
+    awk -F, 'NR == 1 { for (i = 2; i <= NF; i++) if ($i == "force.wheel_front_right_lead [N]") c = i; print "t,fr1_N,max_N,min_N"; next }
              { mx = $2; mn = $2; for (i = 3; i <= NF; i++) { if ($i > mx) mx = $i; if ($i < mn) mn = $i }
                print $1 "," $c "," mx "," mn }' "$WORK/f19-$car-$num/history.csv" > "$WORK/f19-$car-$num.dat"
   done

@@ -150,7 +150,7 @@ std::string stats_csv(const SweepGrid& grid, const std::vector<Variant>& variant
   std::ostringstream csv;
   csv << csv_header("speed", "m/s");
   for (const auto& c : grid_columns(grid, false)) csv << ',' << csv_text(c);
-  csv << ",seeds,completed";
+  csv << ',' << csv_header("seeds", "1") << ',' << csv_header("completed", "1");
   const std::vector<std::string> names = column_names(slots.front().run);
   for (const auto& n : names)
     for (const char* stat : {"mean", "sd", "p5", "p50", "p95"}) csv << ',' << csv_stat_header(n, stat);

@@ -22,7 +22,17 @@ gtest_discover_tests(railcar_cli_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR
 # The staged output folder in process (core/app/staged_output.hpp): the
 # failures that cannot be arranged from outside (a rename that fails); the
 # sweep's statistics over seeds against hand-computed values.
-add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp)
+add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp plot_data_test.cpp)
 target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_main)
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)
+
+# scripts/make_figures.sh --quick: the figure script's every railcar command
+# (the seed studies' sweeps and `railcar plot` of each docs figure), on a
+# reduced grid into the build tree (issue #14: every figure by a script, in a test).
+find_program(RAILCAR_GNUPLOT gnuplot)
+if(RAILCAR_GNUPLOT)
+  add_test(NAME make_figures_quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/make_figures.sh --quick)
+  set_tests_properties(make_figures_quick PROPERTIES ENVIRONMENT
+    "RAILCAR=$<TARGET_FILE:railcar>;FIGURES_WORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/figures-quick;RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
+endif()

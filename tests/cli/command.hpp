@@ -16,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "core/run/csv_header.hpp"
+#include <vector>
+
 extern char** environ;
 
 namespace railcar::cli_test {
@@ -156,6 +159,13 @@ inline std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> v;
   std::stringstream ss(line);
   for (std::string f; std::getline(ss, f, ',');) v.push_back(f);
+  return v;
+}
+
+/// A CSV header's column names without their units ("carbody.roll [rad]" -> "carbody.roll").
+inline std::vector<std::string> names(const std::vector<std::string>& header) {
+  std::vector<std::string> v;
+  for (const auto& h : header) v.push_back(split_csv_header(h).name);
   return v;
 }
 

@@ -107,21 +107,59 @@ namespace railcar::cli_test {
 namespace {
 
 // Issue #14: gnuplot's "empty y range" warnings (a column that is the same at
-// every speed) reached the terminal. plot captures gnuplot's stderr and shows
-// it only when gnuplot fails.
+// every speed) reached the terminal. plot sets the range itself where gnuplot
+// would warn, and captures gnuplot's stderr, showing it only when gnuplot fails.
 TEST(CliPlot, GnuplotWarningsDoNotReachTheTerminal) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_quiet");
   fs::create_directories(d / "sweep");
   {
     std::ofstream f(d / "sweep" / "sweep.csv");
-    // metrics.constant_m is the same in both rows: gnuplot warns "empty y range".
-    f << "speed_m_s,metrics.roll_p2p_rad,metrics.constant_m\n6,0.01,0.5\n7,0.02,0.5\n";
+    // wheel_lift_time_s is the same in both rows: gnuplot would warn "empty y range".
+    f << "speed [m/s],status,metrics.roll_p2p_deg [deg],metrics.wheel_lift_time_s [s],reason\n"
+         "6,completed,0.01,0,\n7,completed,0.02,0,\n";
   }
   const Result p = railcar({"plot", (d / "sweep").string(), "--force"}, d);
   ASSERT_EQ(p.status, 0) << p.err;
   EXPECT_EQ(p.err, "");
-  EXPECT_NE(p.out.find(".png"), std::string::npos) << p.out;
+  EXPECT_EQ(p.out, (d / "sweep" / "sweep.png").string() + "\n");
+}
+
+// Issue #14: a sweep is ONE figure (it was a PNG per column, 32 of them); a
+// grid sweep (--load-case) draws, with one line per load case; several sweeps
+// overlay with their labels, written where --out says.
+TEST(CliPlot, ASweepIsOneFigureAndSweepsOverlay) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("plot_sweeps");
+  const std::vector<std::string> common = {"--speeds", "6,7", "--duration", "0.2", "--settle-time", "0.05",
+                                           "--kernel", "generic", "--jobs", "2", "--quiet"};
+  auto sweep = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> a = {"sweep", kCar};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    a.insert(a.end(), {"--out", (d / name).string()});
+    const Result r = railcar(a, d);
+    ASSERT_EQ(r.status, 0) << r.err;
+  };
+  sweep("seeds", {"--track", "fra_psd", "--seeds", "1:2"});
+  sweep("loads", {"--load-case", "light=parameters.MC=60000", "--load-case", "heavy=parameters.MC=92915"});
+  for (const char* dir : {"seeds", "loads"}) {
+    const Result p = railcar({"plot", (d / dir).string()}, d);
+    ASSERT_EQ(p.status, 0) << dir << ": " << p.err;
+    EXPECT_EQ(p.err, "") << dir;
+    EXPECT_EQ(p.out, (d / dir / "sweep.png").string() + "\n") << dir;
+    size_t pngs = 0;
+    for (const auto& e : fs::directory_iterator(d / dir)) pngs += e.path().extension() == ".png";
+    EXPECT_EQ(pngs, 1u) << dir;
+  }
+  const Result o = railcar({"plot", (d / "seeds").string(), (d / "loads").string(), "--label", "track seeds", "--label",
+                            "load cases", "--name", "both", "--out", (d / "loads").string()},
+                           d);
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, (d / "loads" / "both.png").string() + "\n");
+  const Result bad = railcar({"plot", (d / "seeds").string(), (d / "loads").string(), "--label", "one"}, d);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--label: 1 labels for 2 folders"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -42,16 +42,23 @@ TEST(CliRun, WritesYmaxHistoryAndSummary) {
   EXPECT_NE(r.out.find("peak wheel/rail force"), std::string::npos) << r.out;
   const auto ymax = lines(slurp(d / "out/ymax.csv"));
   ASSERT_EQ(ymax.size(), 57u);  // header + 2 x 28 states
-  EXPECT_EQ(ymax[0], "index,name,ymax,tmax");
+  EXPECT_EQ(ymax[0], "index,name,unit,ymax,tmax [s]");
+  EXPECT_EQ(ymax[1].rfind("1,carbody.vertical,m,", 0), 0u) << ymax[1];
+  EXPECT_NE(std::find_if(ymax.begin(), ymax.end(), [](const std::string& l) { return l.find(",carbody.roll,rad,") != std::string::npos; }),
+            ymax.end());
+  EXPECT_NE(std::find_if(ymax.begin(), ymax.end(), [](const std::string& l) { return l.find(",carbody.roll.rate,rad/s,") != std::string::npos; }),
+            ymax.end());
   const auto hist = lines(slurp(d / "out/history.csv"));
   // 0.3 s at 1e-4: 3000 steps (t by repeated addition ends at 0.29999999999998328); a row every 100.
   ASSERT_EQ(hist.size(), 31u);
   const auto header = fields(hist[0]);
-  EXPECT_EQ(header[0], "t");
-  EXPECT_EQ(header[1], "carbody.vertical");
+  EXPECT_EQ(header[0], "t [s]");
+  EXPECT_EQ(header[1], "carbody.vertical [m]");
+  EXPECT_NE(std::find(header.begin(), header.end(), "carbody.roll [rad]"), header.end());
+  EXPECT_NE(std::find(header.begin(), header.end(), "carbody.roll.rate [rad/s]"), header.end());
   // The default columns: 56 states, 8 wheel/rail and 4 sidebearer forces.
   EXPECT_EQ(header.size(), 1u + 56 + 8 + 4);
-  EXPECT_EQ(header.back(), "force.sidebearer_left_trailing");
+  EXPECT_EQ(header.back(), "force.sidebearer_left_trailing [N]");
   for (size_t i = 1; i < hist.size(); ++i) EXPECT_EQ(fields(hist[i]).size(), header.size()) << i;
   const pt::ptree s = json(d / "out/summary.json");
   EXPECT_EQ(s.get<std::string>("status"), "completed");
@@ -166,9 +173,9 @@ TEST(CliRun, ChannelsSelectHistoryColumnsByGlob) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto hist = lines(slurp(d / "out/history.csv"));
   ASSERT_EQ(hist.size(), 4u);  // 3000 steps, every 1000: 3 rows
-  EXPECT_EQ(hist[0], "t,carbody.roll,carbody.roll.rate,rail.1.right,rail.1.left,"
-                     "force.centreplate_right_lead.vertical,force.centreplate_right_lead.lateral,"
-                     "force.centreplate_left_lead.vertical,force.centreplate_left_lead.lateral");
+  EXPECT_EQ(hist[0], "t [s],carbody.roll [rad],carbody.roll.rate [rad/s],rail.1.right [m],rail.1.left [m],"
+                     "force.centreplate_right_lead.vertical [N],force.centreplate_right_lead.lateral [N],"
+                     "force.centreplate_left_lead.vertical [N],force.centreplate_left_lead.lateral [N]");
   EXPECT_EQ(fields(hist[1])[0], "0.10000000000000184");  // t after 1000 additions of 1e-4
 }
 

@@ -254,7 +254,7 @@ TEST(CliPlot, EmptyHistoryAndUnmatchedPatternsAreBadInputWithNoPng) {
   std::ofstream(d / "run/history.csv", std::ios::trunc) << header;
   const Result empty = railcar({"plot", (d / "run").string()}, d);
   EXPECT_EQ(empty.status, 2) << empty.err;
-  EXPECT_TRUE(contains(empty.err, "history.csv has no data rows")) << empty.err;
+  EXPECT_TRUE(contains(empty.err, "history.csv of 'run' has no data rows")) << empty.err;
   for (const auto& e : fs::directory_iterator(d / "run")) EXPECT_NE(e.path().extension(), ".png") << e.path();
 }
 

@@ -19,7 +19,7 @@ namespace pt = boost::property_tree;
 std::map<std::string, std::string> row_map(const std::vector<std::string>& header, const std::string& line) {
   const auto row = fields(line);
   std::map<std::string, std::string> m;
-  for (size_t c = 0; c < header.size() && c < row.size(); ++c) m[header[c]] = row[c];
+  for (size_t c = 0; c < header.size() && c < row.size(); ++c) m[split_csv_header(header[c]).name] = row[c];
   return m;
 }
 
@@ -32,10 +32,11 @@ void expect_row_is_run(const std::vector<std::string>& header, const std::map<st
   EXPECT_EQ(row.at("status"), "completed") << what;
   EXPECT_EQ(row.at("steps"), sum.get<std::string>("steps")) << what;
   EXPECT_EQ(row.at("t_end_s"), sum.get<std::string>("t_end")) << what;
-  const size_t first = static_cast<size_t>(std::find(header.begin(), header.end(), "t_end_s") - header.begin()) + 1;
+  const std::vector<std::string> plain = names(header);
+  const size_t first = static_cast<size_t>(std::find(plain.begin(), plain.end(), "t_end_s") - plain.begin()) + 1;
   size_t compared = 0;
   for (size_t c = first; c + 1 < header.size(); ++c) {
-    const std::string& name = header[c];
+    const std::string& name = plain[c];
     std::string single;
     if (name.rfind("metrics.", 0) == 0)
       single = sum.get_child("metrics").get<std::string>(pt::ptree::path_type(name.substr(8), '/'));
@@ -63,7 +64,7 @@ TEST(CliSweepGrid, EveryAxisRowEqualsASingleRunWithTheSameOverridesBitForBit) {
   ASSERT_EQ(rows.size(), 5u);
   const auto header = fields(rows[0]);
   const std::vector<std::string> lead(header.begin(), header.begin() + 6);
-  EXPECT_EQ(lead, (std::vector<std::string>{"speed_m_s", "load_case", "truck.lead.parameters.FRICTV", "track.track_class", "seed",
+  EXPECT_EQ(lead, (std::vector<std::string>{"speed [m/s]", "load_case", "truck.lead.parameters.FRICTV", "track.track_class", "seed",
                                             "status"}));
   // Point-major (FRICT), the seed innermost.
   const char* expect[][2] = {{"20000", "1"}, {"20000", "2"}, {"60000", "1"}, {"60000", "2"}};
@@ -123,13 +124,16 @@ TEST(CliSweepGrid, StatsOverThreeSeedsAreTheHandComputedOnes) {
   ASSERT_EQ(rows.size(), 7u);   // 2 speeds x 3 seeds
   ASSERT_EQ(stats.size(), 3u);  // one row per speed
   const auto header = fields(rows[0]), sheader = fields(stats[0]);
-  EXPECT_EQ(sheader[0], "speed_m_s");
-  EXPECT_EQ(sheader[1], "seeds");
-  EXPECT_EQ(sheader[2], "completed");
+  EXPECT_EQ(sheader[0], "speed [m/s]");
+  EXPECT_EQ(sheader[1], "seeds [1]");
+  EXPECT_EQ(sheader[2], "completed [1]");
+  // A statistic keeps its column's unit: NAME.STAT [UNIT].
+  EXPECT_NE(std::find(sheader.begin(), sheader.end(), "metrics.roll_p2p_deg.p95 [deg]"), sheader.end());
+  EXPECT_NE(std::find(sheader.begin(), sheader.end(), "metrics.bounce_abs_max_m.sd [m]"), sheader.end());
   size_t checked = 0;
   for (size_t g = 0; g < 2; ++g) {
     const auto st = row_map(sheader, stats[g + 1]);
-    EXPECT_EQ(st.at("speed_m_s"), g == 0 ? "6" : "7");
+    EXPECT_EQ(st.at("speed"), g == 0 ? "6" : "7");
     EXPECT_EQ(st.at("seeds"), "3");
     EXPECT_EQ(st.at("completed"), "3");
     std::vector<std::map<std::string, std::string>> seed_rows;
@@ -170,7 +174,7 @@ TEST(CliSweepGrid, WithoutGridOptionsThereIsNoStatsFileNorGridRecord) {
   ASSERT_EQ(s.status, 0) << s.err;
   EXPECT_FALSE(fs::exists(d / "sweep/sweep-stats.csv"));
   EXPECT_EQ(slurp(d / "sweep/summary.json").find("\"grid\""), std::string::npos);
-  EXPECT_EQ(lines(slurp(d / "sweep/sweep.csv"))[0].rfind("speed_m_s,status,steps,", 0), 0u);
+  EXPECT_EQ(lines(slurp(d / "sweep/sweep.csv"))[0].rfind("speed [m/s],status,steps [1],", 0), 0u);
 }
 
 TEST(CliSweepGrid, BadGridsAreBadInputNamingTheOption) {

@@ -23,10 +23,20 @@ TEST(CliSweep, RowsEqualSingleRunsBitForBit) {
   ASSERT_EQ(s.status, 0) << s.err;
   const auto rows = lines(slurp(d / "sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  const auto header = fields(rows[0]);
-  EXPECT_EQ(header[0], "speed_m_s");
-  EXPECT_EQ(header[1], "status");
-  EXPECT_EQ(header.back(), "reason");
+  const auto with_units = fields(rows[0]);
+  const auto header = names(with_units);
+  // Units in the headers (docs/cli.md), from the channel and metric definitions.
+  EXPECT_EQ(with_units[0], "speed [m/s]");
+  EXPECT_EQ(with_units[1], "status");
+  EXPECT_EQ(with_units[2], "steps [1]");
+  EXPECT_EQ(with_units[3], "t_end_s [s]");
+  EXPECT_EQ(with_units.back(), "reason");
+  for (const char* h : {"carbody_roll_max_rad [rad]", "wheel_force_max_N [N]", "wheel_force_min_over_static [1]",
+                        "metrics.roll_p2p_deg [deg]", "metrics.bounce_p2p_m [m]", "metrics.wheel_lift_time_s [s]",
+                        "metrics.wheel_load_ratio_min [1]", "metrics.sidebearer_force_max_N [N]", "aar_pass [1]"})
+    EXPECT_NE(std::find(with_units.begin(), with_units.end(), h), with_units.end()) << h;
+  for (size_t c = 2; c + 1 < with_units.size(); ++c)
+    EXPECT_FALSE(split_csv_header(with_units[c]).unit.empty()) << "no unit: " << with_units[c];
   const char* cases[] = {"cases/001-speed-6", "cases/002-speed-8"};
   for (int i = 0; i < 2; ++i) {
     const std::string speed = i == 0 ? "6" : "8";
@@ -182,7 +192,8 @@ TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
   EXPECT_NE(none.err.find("gnuplot not found"), std::string::npos) << none.err;
 }
 
-TEST(CliPlot, SweepCurvesOnePerColumn) {
+// --channels picks a sweep figure's panels; it is still one figure (issue #14: it was one PNG per column).
+TEST(CliPlot, SweepChannelsChooseThePanelsOfOneFigure) {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_sweep");
   ASSERT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--settle-time", "0", "--kernel", "generic",
@@ -193,9 +204,9 @@ TEST(CliPlot, SweepCurvesOnePerColumn) {
   const Result p = railcar({"plot", (d / "sweep").string(), "--channels", "metrics.roll_p2p_*"}, d);
   ASSERT_EQ(p.status, 0) << p.err;
   const auto files = lines(p.out);
-  ASSERT_EQ(files.size(), 2u) << p.out;  // metrics.roll_p2p_rad and metrics.roll_p2p_deg
-  EXPECT_NE(files[0].find("sweep-metrics.roll_p2p_rad.png"), std::string::npos) << files[0];
-  EXPECT_EQ(slurp(files[1]).substr(1, 3), "PNG");
+  ASSERT_EQ(files.size(), 1u) << p.out;  // metrics.roll_p2p_rad and metrics.roll_p2p_deg, two panels
+  EXPECT_NE(files[0].find("sweep.png"), std::string::npos) << files[0];
+  EXPECT_EQ(slurp(files[0]).substr(1, 3), "PNG");
 }
 
 }  // namespace
