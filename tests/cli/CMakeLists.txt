@@ -30,8 +30,10 @@ gtest_discover_tests(railcar_app_io_tests)
 # scripts/make_figures.sh --quick: the figure script's every railcar command
 # (the seed studies' sweeps and `railcar plot` of each docs figure), on a
 # reduced grid into the build tree (issue #14: every figure by a script, in a test).
+# About 13 s of CPU (nine sweeps): left out of the sanitizer pass, whose other
+# CLI tests run the same commands.
 find_program(RAILCAR_GNUPLOT gnuplot)
-if(RAILCAR_GNUPLOT)
+if(RAILCAR_GNUPLOT AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME make_figures_quick COMMAND ${PROJECT_SOURCE_DIR}/scripts/make_figures.sh --quick)
   set_tests_properties(make_figures_quick PROPERTIES ENVIRONMENT
     "RAILCAR=$<TARGET_FILE:railcar>;FIGURES_WORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/figures-quick;RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
