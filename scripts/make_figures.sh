@@ -6,7 +6,9 @@
 # figures of docs/studies/ (chapter 5, one track realisation each), so that
 # this one script regenerates every figure in docs/.
 #
-#   scripts/make_figures.sh            the full studies into docs/studies/seeds/ (~15 min on 2 busy cores)
+#   scripts/make_figures.sh            the seed studies into docs/studies/seeds/, then scripts/studies.sh
+#                                      (the seed studies: 19 min on the shared 2-core machine at load 15,
+#                                      an estimated 4-6 min on two idle cores; docs/studies.md, section 0)
 #   scripts/make_figures.sh --seeds-only   the seed studies alone (not scripts/studies.sh)
 #   scripts/make_figures.sh --quick    the same commands, 2 speeds x 2 seeds x 0.3 s, into $FIGURES_WORK/figures
 #                                      (the test `make_figures_quick`: seconds, and nothing in docs/ changes)
