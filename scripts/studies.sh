@@ -188,13 +188,13 @@ for car in $CARS; do
     # the relative bounce of each case, in speed order (cases are NNN-speed-V)
     for c in "$d"/cases/*/; do rel_bounce "$c/history.csv"; done > "$d.rel"
     rm -rf "$d/cases"
-    csvcols "$d/sweep.csv" speed_m_s status carbody_roll_max_rad carbody_roll_time_s metrics.roll_abs_max_deg \
+    csvcols "$d/sweep.csv" speed status carbody_roll_max_rad carbody_roll_time_s metrics.roll_abs_max_deg \
         carbody_bounce_max_m carbody_bounce_time_s metrics.bounce_abs_max_m \
         wheel_force_max_over_static wheel_force_min_over_static metrics.wheel_lift_time_s |
       awk -F, -v car="$car" -v num="$num" 'NR == FNR { rel[FNR + 1] = $1; next }
                                            FNR > 1 { print car "," num "," $0 "," rel[FNR] }' "$d.rel" - >> "$SWEEPS"
     # gnuplot input: speed, |roll YMAX| [deg], |bounce YMAX| [mm], max |z| [mm], relative bounce [mm]
-    csvcols "$d/sweep.csv" speed_m_s carbody_roll_max_rad carbody_bounce_max_m metrics.bounce_abs_max_m |
+    csvcols "$d/sweep.csv" speed carbody_roll_max_rad carbody_bounce_max_m metrics.bounce_abs_max_m |
       awk -F, 'NR == FNR { rel[FNR + 1] = $1; next }
                FNR > 1 { r = $2 < 0 ? -$2 : $2; b = $3 < 0 ? -$3 : $3;
                          printf "%s,%.6g,%.6g,%.6g,%.6g\n", $1, r * 180 / 3.141592653589793, b * 1000, $4 * 1000, rel[FNR] * 1000 }' "$d.rel" - > "$d.dat"
@@ -232,7 +232,7 @@ for car in $SEED_CARS; do
     f="$WORK/seed-$car-$s/sweep.csv"; [ "$s" = listing ] && f="$WORK/sweep-$car-listing/sweep.csv"
     csvcols "$f" carbody_roll_max_rad | awk 'NR > 1 { r = $1 < 0 ? -$1 : $1; printf "%.6g\n", r * 180 / 3.141592653589793 }' > "$WORK/seedcol-$car-$s"
   done
-  csvcols "$WORK/sweep-$car-listing/sweep.csv" speed_m_s | tail -n +2 |
+  csvcols "$WORK/sweep-$car-listing/sweep.csv" speed | tail -n +2 |
     paste -d, - $(for s in listing $SEEDS; do echo "$WORK/seedcol-$car-$s"; done) |
     awk -F, '{ m = 0; lo = 1e9; hi = -1; for (i = 2; i <= 5; i++) { m += $i; if ($i < lo) lo = $i; if ($i > hi) hi = $i }
                printf "%s,%.4f,%.4f,%.4f\n", $0, m / 4, lo, hi }' > "$WORK/seeds-$car.dat"
