@@ -194,7 +194,7 @@ void add_plot_command(CLI::App& app, CommandAction& action) {
       ->check([](const std::string& s) {
         const bool ok = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
                                           std::string::npos && s[0] != '.';
-        return ok ? std::string() : std::string("--name: expected letters, digits, '_', '-', '.' (not first), got '" + s + "'");
+        return ok ? std::string() : std::string("expected letters, digits, '_', '-', '.' (not first), got '" + s + "'");
       });
   cmd->add_flag("--force", o->force, "write the PNGs even into a folder that is not a railcar output");
   cmd->footer("Examples:\n  railcar plot run-default\n"
