@@ -9,6 +9,7 @@
 #include "core/app/seed_statistics.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/app/sweep_runner.hpp"
+#include "core/run/csv_header.hpp"
 #include "core/run/json_text.hpp"
 
 namespace railcar {
@@ -47,10 +48,10 @@ size_t column(const SweepPlan& plan, const std::string& name) {
 
 std::string sweep_csv(const SweepPlan& plan, const std::vector<SweepRow>& rows) {
   std::ostringstream csv;
-  csv << "speed_m_s";
+  csv << csv_header("speed", "m/s");
   for (const auto& c : grid_columns(plan.grid(), true)) csv << ',' << csv_text(c);
   csv << ",status";
-  for (const auto& name : plan.value_columns()) csv << ',' << name;
+  for (const auto& name : plan.value_headers()) csv << ',' << name;
   csv << ",reason\n";
   for (const auto& r : rows) {
     const SweepCase& c = plan.cases()[r.index];
@@ -67,11 +68,12 @@ std::string sweep_stats_csv(const SweepPlan& plan, const std::vector<SweepRow>& 
   const SweepGrid& grid = plan.grid();
   const size_t seeds = grid.seeds.size();
   std::ostringstream csv;
-  csv << "speed_m_s";
+  csv << csv_header("speed", "m/s");
   for (const auto& c : grid_columns(grid, false)) csv << ',' << csv_text(c);
-  csv << ",seeds,completed";
+  csv << ',' << csv_header("seeds", "1") << ',' << csv_header("completed", "1");
   const std::vector<std::string>& names = plan.value_columns();
-  for (const auto& n : names) csv << ',' << n << ".mean," << n << ".sd," << n << ".p5," << n << ".p50," << n << ".p95";
+  for (const auto& n : plan.value_headers())
+    for (const char* stat : {"mean", "sd", "p5", "p50", "p95"}) csv << ',' << csv_stat_header(n, stat);
   csv << '\n';
   // Rows of sweep.csv are point-major, then speed, the seed innermost.
   for (size_t first = 0; first < rows.size(); first += seeds) {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "components/schema/solver_schema.hpp"
+#include "core/run/csv_header.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/run_record.hpp"
 #include "core/rail/reference_tracks.hpp"
@@ -125,7 +126,9 @@ SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(s
   if (load_all)
     for (size_t v = 1; v < variants_.size(); ++v) load_variant(variants_[v], speeds_.front(), &variants_.front());
   const SweepVariant& head = variants_.front();
-  columns_ = column_names(unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, ""));
+  const CaseRun unrun = unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, "");
+  columns_ = column_names(unrun);
+  headers_ = case_column_headers(unrun);
   for (size_t g = 0; g < variants_.size() / seeds; ++g)
     for (double v : speeds_)
       for (size_t k = 0; k < seeds; ++k) cases_.push_back({cases_.size(), v, g * seeds + k});
@@ -141,10 +144,10 @@ void SweepPlan::load_cases(const std::vector<size_t>& indices) {
 bool SweepPlan::loaded(size_t i) const { return variants_[cases_.at(i).variant].lc.model != nullptr; }
 
 std::vector<std::string> SweepPlan::csv_columns() const {
-  std::vector<std::string> c{"speed_m_s"};
+  std::vector<std::string> c{csv_header("speed", "m/s")};
   for (const auto& g : grid_columns(grid_, true)) c.push_back(g);
   c.push_back("status");
-  c.insert(c.end(), columns_.begin(), columns_.end());
+  c.insert(c.end(), headers_.begin(), headers_.end());
   c.push_back("reason");
   return c;
 }

@@ -86,7 +86,9 @@ class SweepPlan {
   /// The value columns of every row (case_columns() names: steps, t_end_s, the
   /// results, metrics.*, aar_pass); SweepRow::values follow this order.
   const std::vector<std::string>& value_columns() const { return columns_; }
-  /// sweep.csv's header, as written (speed_m_s, grid columns, status, values, reason).
+  /// The value columns' CSV headers, "NAME [UNIT]" (case_column_headers()).
+  const std::vector<std::string>& value_headers() const { return headers_; }
+  /// sweep.csv's header, as written (speed [m/s], grid columns, status, value headers, reason).
   std::vector<std::string> csv_columns() const;
 
   /// Runs case `i` (deterministic: the same row whoever runs it, whenever).
@@ -106,7 +108,7 @@ class SweepPlan {
   std::vector<double> speeds_;
   std::vector<SweepVariant> variants_;
   std::vector<SweepCase> cases_;
-  std::vector<std::string> columns_;
+  std::vector<std::string> columns_, headers_;
   std::unique_ptr<std::mutex> mutex_;  // rail creation (plugin code) and the case folders
 };
 

@@ -1,6 +1,7 @@
 """Shared fixtures of the railcar module's tests (run by ctest: python/CMakeLists.txt
 sets PYTHONPATH to the built package, RAILCAR_EXE to the command, RAILCAR_SOURCE_DIR)."""
 import csv
+import re
 import json
 import math
 import os
@@ -31,6 +32,11 @@ def read_csv(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
+
+
+def field_name(header):
+    """A CSV header field without its unit: "carbody.roll [rad]" -> "carbody.roll"."""
+    return re.sub(r" \[[^\]]*\]$", "", header)
 
 
 def number(text):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import railcar
-from conftest import CAR, number, railcar_cli, read_csv, read_json, same
+from conftest import CAR, field_name, number, railcar_cli, read_csv, read_json, same
 
 
 def compare_with_cli(tmp_path, model, cli_args, **run):
@@ -15,6 +15,7 @@ def compare_with_cli(tmp_path, model, cli_args, **run):
     railcar_cli("run", model.file, *[a for s in model.sets for a in ("--set", s)], *cli_args, "--out", out, "-q")
     r = model.run(**run)
     header, rows = read_csv(out / "history.csv")
+    header = [field_name(h) for h in header]  # "NAME [UNIT]" (docs/cli.md)
     assert header == ["t"] + list(r["history"])
     assert len(rows) == len(r["time"]) > 0
     for j, name in enumerate(header):
@@ -24,8 +25,9 @@ def compare_with_cli(tmp_path, model, cli_args, **run):
             assert same(number(row[j]), column[i]), (name, i, row[j], column[i])
     yheader, yrows = read_csv(out / "ymax.csv")
     assert [row[1] for row in yrows] == r["ymax"]["name"]
+    assert yheader == ["index", "name", "unit", "ymax", "tmax [s]"]
     for i, row in enumerate(yrows):
-        assert same(number(row[2]), r["ymax"]["ymax"][i]) and same(number(row[3]), r["ymax"]["tmax"][i])
+        assert same(number(row[3]), r["ymax"]["ymax"][i]) and same(number(row[4]), r["ymax"]["tmax"][i])
     summary = read_json(out / "summary.json")
     as_double = lambda v: math.nan if v is None else v  # JSON has null for NaN
     for group in ("results", "metrics"):

@@ -78,7 +78,7 @@ TEST(SweepPlan, CasesAloneInAnyOrderGiveTheThreadedSweepsRows) {
   EXPECT_EQ(plan.cases()[4].speed, 7);
   EXPECT_EQ(plan.cases()[4].variant, 1u);
   const auto header = plan.csv_columns();
-  EXPECT_EQ(header.front(), "speed_m_s");
+  EXPECT_EQ(header.front(), "speed [m/s]");
   EXPECT_EQ(header[1], "truck.lead.parameters.FRICTV");
   EXPECT_EQ(header[2], "status");
   EXPECT_EQ(header.size(), plan.value_columns().size() + 4);
