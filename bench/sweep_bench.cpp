@@ -4,7 +4,8 @@
 // measured is what a user runs (loading, assembling, the compiled kernel from
 // its cache, metrics, threads). Wall time (UseRealTime: the work is in the
 // child's threads); the counter is simulated car-seconds per wall second.
-// docs/performance.md gives the command and the ratio of the two.
+// docs/performance.md gives the command and the ratio of the two. And the
+// Monte Carlo of issue #17 (BM_MonteCarlo, below).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -27,6 +28,21 @@ void BM_Sweep(benchmark::State& st) {
       benchmark::Counter(kCases * kDuration * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Sweep)->Arg(1)->Arg(2)->ArgName("jobs")->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Issue #17's Monte Carlo: the listing car (its listing numerics) on fra_psd
+// (class 4, the generator's defaults: a 10 km period), 50 seeds x 17 speeds
+// (4 to 12 m/s by 0.5) x 5 s = 850 cases, on 2 jobs: the target is under 30 s
+// on the 2-core machine. One iteration per repetition (each is ~half a minute).
+void BM_MonteCarlo(benchmark::State& st) {
+  const std::string cmd = std::string(RAILCAR_EXE) + " sweep " + RAILCAR_ASSEMBLIES_DIR +
+                          "/listing_car.toml --track fra_psd --seeds 1:50 --speeds 4:12:0.5 --duration 5"
+                          " --quiet --jobs 2 > /dev/null";
+  for (auto _ : st)
+    if (std::system(cmd.c_str()) != 0) st.SkipWithError("railcar sweep failed");
+  st.counters["cases"] = 850;
+  st.counters["sim_s_per_s"] = benchmark::Counter(850 * 5.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MonteCarlo)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -29,7 +29,7 @@ add_library(railcar_core STATIC
   run/run.cpp
   run/run_metrics.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
+target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
 file(GLOB RAILCAR_LAW_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/components/connectors/*.hpp)
 add_custom_command(
@@ -76,6 +76,7 @@ add_executable(railcar
   app/railcar_main.cpp
   app/run_command.cpp
   app/sweep_command.cpp
+  app/rerun_command.cpp
   app/sweep_grid.cpp
   app/describe_command.cpp
   app/plot_command.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/analysis/force_evaluation.hpp"
 #include "core/assembler/total_weight.hpp"
@@ -127,9 +128,13 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
   Eigen::VectorXd qi = Eigen::VectorXd::Zero(m.ni);
   Solve s;
   std::string failure;
+  if (!o.rail_z.empty() && static_cast<int>(o.rail_z.size()) != m.rail_channels)
+    throw std::invalid_argument("static_equilibrium: " + std::to_string(o.rail_z.size()) + " rail heights for " +
+                                std::to_string(m.rail_channels) + " rail channels");
   ForceEvaluation ev(m);
   for (int round = 0;; ++round) {
     ev = ForceEvaluation(m);
+    if (!o.rail_z.empty()) ev.data.rail_z = o.rail_z;  // the kernel adds them to the wheels' d (rates stay 0)
     for (const Pin& p : pins) {
       ev.switch_off(p.type, p.index);  // at its edge: open, as the gate d > edge says
       ev.hold(friction[p.holder]);
@@ -240,6 +245,8 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
         c.row = info.row_names[r];
         const int coord = b.coord[i * b.rows_per + r];
         c.deflection = ev.data.coord_x[coord];
+        // A wheel's compression is the rail height plus its relative coordinate (force_kernel.cpp).
+        if (info.uses_rail && r == 0 && !o.rail_z.empty()) c.deflection += o.rail_z[static_cast<size_t>(b.rail[i])];
         c.force = ev.data.force[t][i * b.rows_per + r];
         bool pinned = false;
         for (const Pin& p : pins) pinned |= p.type == type && p.index == i;

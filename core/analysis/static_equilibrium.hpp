@@ -1,4 +1,5 @@
-// Static equilibrium of an assembled car on level track, from the assembly
+// Static equilibrium of an assembled car on level track (or on given rail
+// heights under the wheels, EquilibriumOptions::rail_z), from the assembly
 // alone (docs/model.md, "Static equilibrium and modes"): Newton on the
 // generalised forces Q_i(q_i) of the independent DOFs, with a finite-difference
 // Jacobian and a mass-proportional (pseudo-transient) regularisation that lets
@@ -42,6 +43,11 @@ struct EquilibriumOptions {
   /// kernel's gate d > clearance then sees it open whatever the last bits of d
   /// (a run from the rest uses 1e-12 m, core/analysis/rest_start.cpp).
   double pin_inside = 0.0;
+  /// The rail heights under the wheels [m], one per rail channel (Model::rail
+  /// order: axle i right 2i, left 2i + 1); empty: level track. The rest on the
+  /// track as it is at t = 0 (core/analysis/rest_start.hpp). The rails' rates
+  /// are 0 here: a static equilibrium.
+  std::vector<double> rail_z;
 };
 
 /// One connector row at rest: its relative coordinate d (docs/assembly-format.md

@@ -103,6 +103,7 @@ LoadedCase load_case(const CaseOptions& o) {
   if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
   LoadedCase c;
   c.spec = std::move(loaded.spec);
+  c.source_files = std::move(loaded.source_files);
   // The explicit options win over the file and over --set.
   if (o.speed) c.spec.solver.speed = *o.speed;
   if (o.duration) c.spec.solver.duration = *o.duration;
@@ -136,11 +137,7 @@ LoadedCase load_case(const CaseOptions& o) {
     if (!why.empty()) throw BadInput(why + " (--allow-unstable-step runs it anyway)");
   }
   // [solver] start: the file's [initial_state] (TERM's Y0) or the rest position.
-  try {
-    *model = model_at_start(*model, c.spec.solver.start);
-  } catch (const std::exception& e) {
-    throw BadInput(o.file + ": [solver] start = \"" + c.spec.solver.start + "\": " + e.what());
-  }
+  *model = case_model_at_start(c.spec, *model, o.ramp_in);
   c.model = std::make_unique<Model>(std::move(*model));
   c.kernel = "generic";
   if (o.kernel == "compiled" && attach_compiled_kernel(*c.model)) c.kernel = "compiled";  // warns on fallback
@@ -152,6 +149,33 @@ std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model&
     return make_rail_input(spec, m, ramp_in);
   } catch (const std::exception& e) {
     throw BadInput(std::string(e.what()) + "\n");
+  }
+}
+
+bool rests_on_track(const AssemblySpec& spec, std::optional<double> ramp_in) {
+  const bool flat = spec.rail.generator.empty() && spec.rail.type == "flat";
+  return spec.solver.start == "rest" && ramp_in_distance(spec, ramp_in) == 0.0 && !flat;
+}
+
+Model case_model_at_start(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in) {
+  std::vector<double> rail_z;
+  if (rests_on_track(spec, ramp_in)) {
+    // A rail input of its own: sampling one changes its state (the listing's
+    // shape filters advance), and the run's must start untouched.
+    const std::unique_ptr<RailInput> rail = make_case_rail(spec, m, ramp_in);
+    rail_z.assign(static_cast<size_t>(m.rail_channels), 0.0);
+    std::vector<double> rate(rail_z.size(), 0.0);
+    try {
+      rail->update(0.0, true, rail_z.data(), rate.data());
+    } catch (const std::exception& e) {
+      throw BadInput(spec.file + ": the rail heights at t = 0 (for the rest on the track): " + e.what());
+    }
+  }
+  try {
+    return model_at_start(m, spec.solver.start, rail_z);
+  } catch (const std::exception& e) {
+    throw BadInput(spec.file + ": [solver] start = \"" + spec.solver.start + "\"" +
+                   (rail_z.empty() ? "" : " (on the rail heights at t = 0, --ramp-in 0)") + ": " + e.what());
   }
 }
 

@@ -68,6 +68,7 @@ struct LoadedCase {
   AssemblySpec spec;
   std::unique_ptr<Model> model;
   std::string kernel;  // the kernel in use: "compiled", or "generic" (asked for, or the fallback)
+  std::vector<std::string> source_files;  // LoadResult::source_files
 };
 
 /// Loads, applies the overrides, assembles and attaches the kernel. Throws
@@ -77,6 +78,18 @@ LoadedCase load_case(const CaseOptions& o);
 /// The rail input of `spec` on `m`; throws BadInput (messages start with the
 /// generator key's file:line:col).
 std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in);
+
+/// Whether a case starting at rest rests on the rail heights under its wheels
+/// at t = 0 (issue #17): [solver] start = "rest", no ramp-in
+/// (ramp_in_distance(spec, ramp_in) == 0) and a track that is not flat. With a
+/// ramp-in every rail is 0 at t = 0 and the rest is the level-track one.
+bool rests_on_track(const AssemblySpec& spec, std::optional<double> ramp_in);
+
+/// The case's starting model: model_at_start(m, spec.solver.start), on the rail
+/// heights that a fresh rail input of `spec` (its speed) gives each wheel at
+/// t = 0 when rests_on_track, else on level track. Throws BadInput naming the
+/// file when there is no rest or the rail cannot be made.
+Model case_model_at_start(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in);
 
 /// "listing_random", "harmonic", "flat" or "generator NAME".
 std::string rail_name(const AssemblySpec& spec);

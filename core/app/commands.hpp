@@ -13,6 +13,8 @@ using CommandAction = std::function<int()>;
 
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_sweep_command(CLI::App& app, CommandAction& action);
+/// `rerun DIR`: a run or sweep redone from its summary.json (core/app/rerun_command.cpp).
+void add_rerun_command(CLI::App& app, CommandAction& action);
 void add_describe_command(CLI::App& app, CommandAction& action);
 void add_plot_command(CLI::App& app, CommandAction& action);
 /// `modes` and `equilibrium`, wrapping core/app/modes_command.hpp.

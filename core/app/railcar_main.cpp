@@ -1,5 +1,5 @@
 // The railcar command (docs/cli.md): a CLI11 app with one subcommand per file
-// in core/app (run, sweep, describe, plot, equilibrium, modes). Parsing only
+// in core/app (run, sweep, rerun, describe, plot, equilibrium, modes). Parsing only
 // records the chosen command's work; it runs after parsing, and every error
 // becomes one documented exit status (core/app/exit_codes.hpp).
 #include <CLI/CLI.hpp>
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   railcar::CommandAction action;
   railcar::add_run_command(app, action);
   railcar::add_sweep_command(app, action);
+  railcar::add_rerun_command(app, action);
   railcar::add_describe_command(app, action);
   railcar::add_plot_command(app, action);
   railcar::add_analysis_commands(app, action);

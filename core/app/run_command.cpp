@@ -114,7 +114,9 @@ int run_main(const RunOptions& o) {
     history.close();
     if (!history) throw BadInput("cannot write '" + out->path("history.csv").string() + "' (disk full or not writable?)");
     out->write("ymax.csv", ymax_csv(m, c.output));
-    out->write("summary.json", summary_json(lc.spec, lc.kernel, c, reproduce_json(o.c, lc.spec, lc.kernel)));
+    RerunCommand command{"run", {"--every", std::to_string(o.every)}};
+    for (const auto& p : o.channels) command.arguments.insert(command.arguments.end(), {"--channels", p});
+    out->write("summary.json", summary_json(lc.spec, lc.kernel, c, reproduce_json(o.c, lc.spec, lc.kernel, command, lc.source_files)));
     clean = out->commit();
   }
   print_summary(o.c.file, lc.spec, m, c, o.c);

@@ -87,6 +87,18 @@ std::string csv_text(const std::string& s) {
   return q + "\"";
 }
 
+/// The sweep's own options, for summary.json's record (core/app/run_record.hpp).
+RerunCommand sweep_rerun(const SweepOptions& o) {
+  RerunCommand c{"sweep", {"--speeds", o.speeds}};
+  for (const auto& v : o.grid.vary) c.arguments.insert(c.arguments.end(), {"--vary", v});
+  for (const auto& v : o.grid.vary_track) c.arguments.insert(c.arguments.end(), {"--vary-track", v});
+  if (!o.grid.seeds.empty()) c.arguments.insert(c.arguments.end(), {"--seeds", o.grid.seeds});
+  for (const auto& v : o.grid.load_cases) c.arguments.insert(c.arguments.end(), {"--load-case", v});
+  if (o.jobs) c.arguments.insert(c.arguments.end(), {"--jobs", std::to_string(o.jobs)});
+  if (o.case_outputs) c.arguments.emplace_back("--case-outputs");
+  return c;
+}
+
 /// One grid point (with its seed): its options, loaded case and what its cases share.
 struct Variant {
   GridPoint point;
@@ -206,7 +218,13 @@ int sweep_main(const SweepOptions& o) {
     const Variant& var = variants[slot.variant];
     AssemblySpec spec = var.lc.spec;
     spec.solver.speed = slot.speed;
-    const Model m = *var.lc.model;
+    // A rest on the track at t = 0 depends on the speed (the listing's lags): at this case's speed.
+    const bool restart = rests_on_track(spec, var.options.ramp_in) && spec.solver.speed != var.lc.spec.solver.speed;
+    Model m = *var.lc.model;
+    if (restart) {
+      std::lock_guard<std::mutex> lock(mutex);  // it makes a rail input (plugin code)
+      m = case_model_at_start(spec, m, var.options.ramp_in);
+    }
     char folder[64];
     std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
     std::ofstream history;
@@ -234,8 +252,10 @@ int sweep_main(const SweepOptions& o) {
       history.close();  // a full disk: this case fails, saying so (the worker's catch)
       if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, slot.run.output));
+      CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able)
+      as_run.speed = slot.speed;
       out->write(std::string(folder) + "/summary.json",
-                 summary_json(spec, var.lc.kernel, slot.run, reproduce_json(var.options, spec, var.lc.kernel)));
+                 summary_json(spec, var.lc.kernel, slot.run, reproduce_json(as_run, spec, var.lc.kernel, {}, var.lc.source_files)));
     }
   };
   auto worker = [&] {
@@ -284,7 +304,7 @@ int sweep_main(const SweepOptions& o) {
     if (!grid.seeds.empty()) out->write("sweep-stats.csv", stats_csv(grid, variants, slots));
     std::ostringstream j;
     j << "{\n  \"file\": " << json_string(head.lc.spec.file) << ",\n  \"reproduce\": "
-      << reproduce_json(o.c, head.lc.spec, head.lc.kernel) << ",\n  \"speeds\": " << json_string(o.speeds);
+      << reproduce_json(o.c, head.lc.spec, head.lc.kernel, sweep_rerun(o), head.lc.source_files) << ",\n  \"speeds\": " << json_string(o.speeds);
     if (!grid.empty()) j << ",\n  \"grid\": " << grid_json(grid, speeds);
     j << ",\n  \"cases\": " << slots.size() << ",\n  \"jobs\": " << jobs
       << ",\n  \"completed\": " << slots.size() - static_cast<size_t>(failed + interrupted) << ",\n  \"failed\": " << failed

@@ -7,6 +7,13 @@
 namespace railcar {
 namespace loader_detail {
 
+namespace {
+thread_local ReadFiles* g_read_files = nullptr;
+}  // namespace
+
+ReadFiles::ReadFiles() : outer_(g_read_files) { g_read_files = this; }
+ReadFiles::~ReadFiles() { g_read_files = outer_; }
+
 std::optional<toml::table> parse(const fs::path& path, const std::string& shown, Diagnostics& diag,
                                  const SourcePos& referenced_at) {
   const SourcePos where = referenced_at.file.empty() ? SourcePos{shown, 1, 1} : referenced_at;
@@ -29,7 +36,9 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
     return std::nullopt;
   }
   try {
-    return toml::parse_file(path.string());
+    toml::table t = toml::parse_file(path.string());
+    if (g_read_files) g_read_files->files.push_back(path.string());
+    return t;
   } catch (const toml::parse_error& e) {
     diag.error(pos_of(e.source(), shown), "", std::string("TOML syntax: ") + std::string(e.description()));
     return std::nullopt;

@@ -101,6 +101,19 @@ struct FileReader {
 std::optional<toml::table> parse(const fs::path& path, const std::string& shown, Diagnostics& diag,
                                  const SourcePos& referenced_at);
 
+/// While one is alive, parse() appends every file it reads on this thread to
+/// `files` (LoadResult::source_files: what the assembly is made from).
+struct ReadFiles {
+  ReadFiles();
+  ~ReadFiles();
+  ReadFiles(const ReadFiles&) = delete;
+  ReadFiles& operator=(const ReadFiles&) = delete;
+  std::vector<std::string> files;
+
+ private:
+  ReadFiles* outer_;
+};
+
 /// The file's identity for cycle checks: the same file by any path.
 fs::path identity(const fs::path& p);
 

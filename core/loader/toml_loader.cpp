@@ -101,8 +101,10 @@ LoadResult load_assembly(const fs::path& car_file, const LoadOptions& options) {
   out.spec.file = car_file.string();
   std::vector<fs::path> chain;  // the car file and its bases: no truck file may be one of them
   const Origin origin;
+  ReadFiles read;
   auto root = parse_with_extends(car_file, out.diagnostics, {}, chain);
   read_assembly(std::move(root), chain, origin, options, out);
+  out.source_files = std::move(read.files);
   return out;
 }
 
@@ -112,8 +114,10 @@ LoadResult load_assembly_text(std::string_view text, std::string shown_name, con
   out.spec.file = shown_name;
   std::vector<fs::path> chain;  // the text's bases
   const Origin origin{std::move(shown_name), base_dir};
+  ReadFiles read;  // the text's bases and truck files (the text itself is no file)
   auto root = parse_text_with_extends(text, origin, out.diagnostics, chain);
   read_assembly(std::move(root), chain, origin, options, out);
+  out.source_files = std::move(read.files);
   return out;
 }
 

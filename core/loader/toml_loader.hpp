@@ -15,6 +15,8 @@ namespace railcar {
 struct LoadResult {
   AssemblySpec spec;
   Diagnostics diagnostics;
+  /// Every TOML file read: the car file, its extends chain, truck files (summary.json's record).
+  std::vector<std::string> source_files;
   bool ok() const { return diagnostics.ok(); }
 };
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <list>
+#include <mutex>
 #include <stdexcept>
 
 #include "components/schema/number_format.hpp"
@@ -12,6 +14,47 @@ namespace railcar {
 namespace {
 // Where a profile ends and what a run needs may differ in the last digit: every digit.
 std::string num(double v) { return exact(v); }
+
+/// The profiles made last, by generator, parameter values and run context: a
+/// run checks its rail at load (core/rail/rail_check.hpp), a sweep once more
+/// per grid point, and then each case makes it; with the same inputs a
+/// generator makes the same profile (a RailProfile is immutable and sampled
+/// through const calls, so threads may share one), and a large one (fra_psd's
+/// default 10 km period is a 2^18-cell, 16 MB table) costs more to make than a
+/// short run to integrate. Kept: the last kProfileCacheSize, least recently used first out.
+constexpr std::size_t kProfileCacheSize = 4;
+
+struct ProfileKey {
+  const PluginTrackGenerator* generator;
+  ParameterValues values;
+  double speed, step, duration, start_distance;
+  std::vector<double> axle_x;
+  bool operator==(const ProfileKey& o) const {
+    return generator == o.generator && values.numbers == o.values.numbers && values.words == o.values.words &&
+           speed == o.speed && step == o.step && duration == o.duration && start_distance == o.start_distance &&
+           axle_x == o.axle_x;
+  }
+};
+
+std::shared_ptr<const RailProfile> made_profile(const PluginTrackGenerator& g, const ParameterValues& values,
+                                                const plugin::RunContext& ctx) {
+  static std::mutex mutex;
+  static std::list<std::pair<ProfileKey, std::shared_ptr<const RailProfile>>> cache;  // most recent first
+  const ProfileKey key{&g, values, ctx.speed, ctx.step, ctx.duration, ctx.start_distance, ctx.axle_x};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = cache.begin(); it != cache.end(); ++it)
+      if (it->first == key) {
+        cache.splice(cache.begin(), cache, it);
+        return cache.front().second;
+      }
+  }
+  std::shared_ptr<const RailProfile> p = g.make(values, ctx);  // outside the lock: it may take a while
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.emplace_front(key, p);
+  if (cache.size() > kProfileCacheSize) cache.pop_back();
+  return p;
+}
 }  // namespace
 
 ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector<double> axle_x, double speed,
@@ -92,7 +135,7 @@ std::unique_ptr<RailInput> make_generator_rail(const RailSpec& rail, const Solve
     ctx.duration = solver.duration;
     ctx.start_distance = start_distance(rail, axle_x);
     ctx.axle_x = axle_x;
-    auto profile = g.make(rail.generator_values, ctx);
+    auto profile = made_profile(g, rail.generator_values, ctx);
     auto input = std::make_unique<ProfileRail>(profile, axle_x, ctx.speed, ctx.step, ctx.start_distance,
                                                solver.numerics == "listing", g.label());
     if (input->listing_indices()) {

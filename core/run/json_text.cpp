@@ -1,34 +1,15 @@
 #include "core/run/json_text.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 namespace railcar {
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\', out += ch;
-    } else if (ch == '\n') {
-      out += "\\n";
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
+std::string json_text(const Json& v) { return v.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // %g never prints a bare "." or a leading "+"
-  return buf;
-}
+std::string json_string(const std::string& s) { return json_text(Json(s)); }
+
+std::string json_number(double v) { return json_text(json_value(v)); }
+
+Json json_value(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 }  // namespace railcar

@@ -1,10 +1,55 @@
 // fra_psd as a plugin: FRA classes 1-6 from the Hamid and Yang PSDs.
+#include <list>
+#include <memory>
+#include <mutex>
+
 #include "fra_psd/fra_psd.hpp"
 #include "railcar/plugin.hpp"
 
 namespace {
 
 using namespace railcar;
+
+bool same(const fra_psd::FraPsdOptions& a, const fra_psd::FraPsdOptions& b) {
+  return a.track_class == b.track_class && a.seed == b.seed && a.min_wavelength == b.min_wavelength &&
+         a.max_wavelength == b.max_wavelength && a.safety_factor == b.safety_factor && a.grid_step == b.grid_step &&
+         a.repeat_length == b.repeat_length && a.vertical == b.vertical && a.crosslevel == b.crosslevel;
+}
+
+/// A profile sharing one immutable FraPsdTrack: its table depends on the
+/// options alone, not on the run (speed, duration: it is periodic and defined
+/// everywhere), and at the default 10 km period it is 2^18 cells (16 MB, two
+/// FFTs), which takes longer to make than a 5 s run takes to integrate. A
+/// sweep over speeds on one seed then makes it once (issue #17's Monte Carlo).
+class SharedTrack : public RailProfile {
+ public:
+  explicit SharedTrack(std::shared_ptr<const fra_psd::FraPsdTrack> t) : t_(std::move(t)) {}
+  RailPoint at(double s) const override { return t_->FraPsdTrack::at(s); }
+  void sample(const double* s, int n, RailPoint* out) const override { t_->FraPsdTrack::sample(s, n, out); }
+
+ private:
+  std::shared_ptr<const fra_psd::FraPsdTrack> t_;
+};
+
+/// The tracks made last (at most 4, the least recently used dropped): a
+/// sweep's two jobs work on neighbouring cases, which share a seed.
+std::shared_ptr<const fra_psd::FraPsdTrack> track_for(const fra_psd::FraPsdOptions& o) {
+  static std::mutex mutex;
+  static std::list<std::shared_ptr<const fra_psd::FraPsdTrack>> made;  // most recent first
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = made.begin(); it != made.end(); ++it)
+      if (same((*it)->options(), o)) {
+        made.splice(made.begin(), made, it);
+        return made.front();
+      }
+  }
+  auto t = std::make_shared<const fra_psd::FraPsdTrack>(o);  // outside the lock; throws for bad options
+  std::lock_guard<std::mutex> lock(mutex);
+  made.push_front(t);
+  if (made.size() > 4) made.pop_back();
+  return t;
+}
 
 std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunContext&) {
   fra_psd::FraPsdOptions o;
@@ -17,7 +62,7 @@ std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunCon
   o.repeat_length = v.at("repeat_length");
   o.vertical = v.word("vertical") == "true";
   o.crosslevel = v.word("crosslevel") == "true";
-  return std::make_unique<fra_psd::FraPsdTrack>(o);  // periodic: defined for every s
+  return std::make_unique<SharedTrack>(track_for(o));  // periodic: defined for every s
 }
 
 plugin::Manifest manifest() {

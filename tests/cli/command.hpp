@@ -10,11 +10,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 extern char** environ;
 
@@ -26,6 +30,24 @@ struct Result {
   int status = -1;  // exit status, or -1 if killed by a signal
   std::string out, err;
 };
+
+/// JSON as railcar writes it (core/run/json_text.hpp): keys in file order.
+using Json = nlohmann::ordered_json;
+
+/// The JSON file at `p`; throws if it is not JSON.
+inline Json json_file(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return Json::parse(f);
+}
+
+/// A CSV cell (%.17g, "nan"/"inf") and a JSON number (null for a non-finite
+/// one) that hold the same double, bit for bit (for -0.0 too).
+inline bool same_number(const std::string& cell, const Json& v) {
+  if (v.is_null()) return cell == "nan" || cell == "inf" || cell == "-inf";
+  if (!v.is_number()) return false;
+  const double a = std::strtod(cell.c_str(), nullptr), b = v.get<double>();
+  return a == b && std::signbit(a) == std::signbit(b);
+}
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);

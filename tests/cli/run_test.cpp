@@ -2,8 +2,7 @@
 // progress, the staged output folder and SIGTERM.
 #include <gtest/gtest.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -15,13 +14,7 @@
 namespace railcar::cli_test {
 namespace {
 
-namespace pt = boost::property_tree;
-
-pt::ptree json(const fs::path& file) {
-  pt::ptree t;
-  pt::read_json(file.string(), t);
-  return t;
-}
+Json json(const fs::path& file) { return json_file(file); }
 
 // 0.3 s (3000 steps) keeps each run to a few tens of milliseconds; the generic
 // kernel avoids compiling one per test (it gives the same bits, docs/model.md).
@@ -53,13 +46,14 @@ TEST(CliRun, WritesYmaxHistoryAndSummary) {
   EXPECT_EQ(header.size(), 1u + 56 + 8 + 4);
   EXPECT_EQ(header.back(), "force.sidebearer_left_trailing");
   for (size_t i = 1; i < hist.size(); ++i) EXPECT_EQ(fields(hist[i]).size(), header.size()) << i;
-  const pt::ptree s = json(d / "out/summary.json");
-  EXPECT_EQ(s.get<std::string>("status"), "completed");
-  EXPECT_EQ(s.get<std::string>("conditions.speed"), "7");
-  EXPECT_EQ(s.get<std::string>("conditions.duration"), "0.29999999999999999");
-  EXPECT_EQ(s.get<std::string>("conditions.kernel"), "generic");
-  EXPECT_EQ(s.get<std::string>("conditions.numerics"), "listing");
-  EXPECT_EQ(s.get<long>("steps"), 3000);
+  const Json s = json(d / "out/summary.json");
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["conditions"]["speed"], 7.0);
+  EXPECT_EQ(s["conditions"]["duration"], 0.3);  // the shortest text that reads back as the same double
+  EXPECT_NE(slurp(d / "out/summary.json").find("\"duration\": 0.3,"), std::string::npos);
+  EXPECT_EQ(s["conditions"]["kernel"], "generic");
+  EXPECT_EQ(s["conditions"]["numerics"], "listing");
+  EXPECT_EQ(s["steps"], 3000);
   for (const auto& e : fs::directory_iterator(d)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
@@ -271,13 +265,13 @@ TEST(CliRun, EveryBodyWithRoleCarbodyIsMeasuredWhateverItsName) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("  carbody hull\n"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
-  const pt::ptree s = json(d / "out/summary.json");
-  const pt::ptree& m = s.get_child("metrics");
-  const double p2p = m.get<double>(pt::ptree::path_type("carbody.hull.roll_p2p_deg", '/'));
+  const Json s = json(d / "out/summary.json");
+  const Json& m = s["metrics"];
+  const double p2p = m["carbody.hull.roll_p2p_deg"].get<double>();
   EXPECT_GT(p2p, 0.0);
-  EXPECT_EQ(m.get<double>("roll_p2p_deg"), p2p);  // the only carbody is the headline
-  EXPECT_EQ(m.get<std::string>("roll_p2p_at"), "hull");
-  EXPECT_EQ(s.get_child("aar_carbodies").front().second.get<std::string>("body"), "hull");
+  EXPECT_EQ(m["roll_p2p_deg"].get<double>(), p2p);  // the only carbody is the headline
+  EXPECT_EQ(m["roll_p2p_at"], "hull");
+  EXPECT_EQ(s["aar_carbodies"].front()["body"], "hull");
 
   // role = "other" on it: nothing is measured as a carbody, and the summary says so.
   const Result none = railcar({"run", car.string(), "--duration", "0.3", "--settle-time", "0.1", "--kernel", "generic",
@@ -303,16 +297,27 @@ TEST(CliRun, SummaryRecordsWhatRedoesTheRun) {
                                                  "--aar", "twist-and-roll"}),
                            d);
   ASSERT_EQ(r.status, 0) << r.err;
-  const pt::ptree s = json(d / "out/summary.json");
-  const pt::ptree& rep = s.get_child("reproduce");
-  EXPECT_EQ(rep.get_child("options.set").front().second.get_value<std::string>(), "parameters.MC=80000");
-  EXPECT_EQ(rep.get<std::string>("options.ramp_in"), "4");
-  EXPECT_EQ(rep.get<std::string>("options.settle_time"), "0.10000000000000001");
-  EXPECT_EQ(rep.get<std::string>("options.aar"), "twist-and-roll");
-  EXPECT_EQ(rep.get<std::string>("resolved.ramp_in_m"), "4");
-  EXPECT_EQ(rep.get<std::string>("resolved.start"), "initial_state");
-  EXPECT_EQ(rep.get<std::string>("resolved.kernel"), "generic");
-  EXPECT_FALSE(rep.get<std::string>("git_revision").empty());
+  const Json s = json(d / "out/summary.json");
+  const Json& rep = s["reproduce"];
+  EXPECT_EQ(rep["options"]["set"].front(), "parameters.MC=80000");
+  EXPECT_EQ(rep["options"]["ramp_in"], 4.0);
+  EXPECT_EQ(rep["options"]["settle_time"], 0.1);
+  EXPECT_EQ(rep["options"]["aar"], "twist-and-roll");
+  EXPECT_EQ(rep["resolved"]["ramp_in_m"], 4.0);
+  EXPECT_EQ(rep["resolved"]["start"], "initial_state");
+  EXPECT_EQ(rep["resolved"]["kernel"], "generic");
+  EXPECT_FALSE(rep["git_revision"].get<std::string>().empty());
+  EXPECT_FALSE(rep["railcar_version"].get<std::string>().empty());
+  EXPECT_EQ(rep["command"], "run");
+  // The arguments that redo it: the case options as given, then run's own.
+  const std::vector<std::string> args = rep["arguments"];
+  EXPECT_EQ(args.front(), kCar);
+  EXPECT_NE(std::find(args.begin(), args.end(), "parameters.MC=80000"), args.end());
+  EXPECT_NE(std::find(args.begin(), args.end(), "--every"), args.end());
+  // Every file the car is made from: the car file and its truck file, each hashed.
+  std::vector<std::string> files;
+  for (const auto& f : rep["files"]) files.push_back(fs::path(f["path"].get<std::string>()).filename().string());
+  EXPECT_EQ(files, (std::vector<std::string>{"listing_car.toml", "three_piece_truck.toml"}));
   // The hash by hand: FNV-1a 64 over the file's bytes.
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : slurp(kCar)) h = (h ^ ch) * 1099511628211ull;

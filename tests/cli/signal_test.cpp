@@ -5,8 +5,6 @@
 // short run of the generic kernel (about 0.1-0.3 s).
 #include <gtest/gtest.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 #include <csignal>
 #include <functional>
 #include <thread>
@@ -16,7 +14,6 @@
 namespace railcar::cli_test {
 namespace {
 
-namespace pt = boost::property_tree;
 
 enum class When { start, mid_run, swap };
 
@@ -42,9 +39,7 @@ std::string complete_status(const fs::path& dir) {
   if (!fs::exists(dir / ".railcar-output") || !fs::exists(dir / "ymax.csv") || !fs::exists(dir / "history.csv"))
     return "";
   try {
-    pt::ptree t;
-    pt::read_json((dir / "summary.json").string(), t);
-    return t.get<std::string>("status");
+    return json_file(dir / "summary.json")["status"].get<std::string>();
   } catch (const std::exception&) {
     return "";
   }

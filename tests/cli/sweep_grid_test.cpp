@@ -2,8 +2,6 @@
 // its statistics over seeds, end to end (docs/cli.md, "railcar sweep").
 #include <gtest/gtest.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +12,6 @@
 namespace railcar::cli_test {
 namespace {
 
-namespace pt = boost::property_tree;
 
 std::map<std::string, std::string> row_map(const std::vector<std::string>& header, const std::string& line) {
   const auto row = fields(line);
@@ -27,24 +24,20 @@ std::map<std::string, std::string> row_map(const std::vector<std::string>& heade
 /// summary.json, as %.17g text: equal text is equal bits.
 void expect_row_is_run(const std::vector<std::string>& header, const std::map<std::string, std::string>& row,
                        const fs::path& run_dir, const std::string& what) {
-  pt::ptree sum;
-  pt::read_json((run_dir / "summary.json").string(), sum);
+  const Json sum = json_file(run_dir / "summary.json");
   EXPECT_EQ(row.at("status"), "completed") << what;
-  EXPECT_EQ(row.at("steps"), sum.get<std::string>("steps")) << what;
-  EXPECT_EQ(row.at("t_end_s"), sum.get<std::string>("t_end")) << what;
+  EXPECT_TRUE(same_number(row.at("steps"), sum["steps"])) << what;
+  EXPECT_TRUE(same_number(row.at("t_end_s"), sum["t_end"])) << what;
   const size_t first = static_cast<size_t>(std::find(header.begin(), header.end(), "t_end_s") - header.begin()) + 1;
   size_t compared = 0;
   for (size_t c = first; c + 1 < header.size(); ++c) {
     const std::string& name = header[c];
-    std::string single;
     if (name.rfind("metrics.", 0) == 0)
-      single = sum.get_child("metrics").get<std::string>(pt::ptree::path_type(name.substr(8), '/'));
+      EXPECT_TRUE(same_number(row.at(name), sum["metrics"].at(name.substr(8)))) << name << " at " << what;
     else if (name == "aar_pass")
-      single = sum.get<std::string>("aar.pass") == "true" ? "1" : "0";
+      EXPECT_EQ(row.at(name), sum["aar"]["pass"].get<bool>() ? "1" : "0") << what;
     else
-      single = sum.get<std::string>("results." + name);
-    if (single == "null") EXPECT_TRUE(row.at(name) == "nan" || row.at(name) == "inf" || row.at(name) == "-inf") << name;
-    else EXPECT_EQ(row.at(name), single) << name << " at " << what;
+      EXPECT_TRUE(same_number(row.at(name), sum["results"].at(name))) << name << " at " << what;
     ++compared;
   }
   EXPECT_GT(compared, 20u);
@@ -91,19 +84,18 @@ TEST(CliSweepGrid, EveryAxisRowEqualsASingleRunWithTheSameOverridesBitForBit) {
     }
   }
   // The grid in summary.json; a case's own reproduce record has its overrides.
-  pt::ptree sum;
-  pt::read_json((d / "sweep/summary.json").string(), sum);
-  const pt::ptree& grid = sum.get_child("grid");
-  EXPECT_EQ(grid.get_child("vary").front().second.get<std::string>("key"), "truck.lead.parameters.FRICTV");
+  const Json sum = json_file(d / "sweep/summary.json");
+  const Json& grid = sum["grid"];
+  EXPECT_EQ(grid["vary"].front()["key"], "truck.lead.parameters.FRICTV");
   std::vector<std::string> values, seeds;
-  for (const auto& [k, v] : grid.get_child("vary").front().second.get_child("values")) values.push_back(v.data());
-  for (const auto& [k, v] : grid.get_child("seeds")) seeds.push_back(v.data());
+  for (const auto& v : grid["vary"].front()["values"]) values.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+  for (const auto& v : grid["seeds"]) seeds.push_back(v.is_string() ? v.get<std::string>() : v.dump());
   EXPECT_EQ(values, (std::vector<std::string>{"20000", "60000"}));
   EXPECT_EQ(seeds, (std::vector<std::string>{"1", "2"}));
-  EXPECT_EQ(grid.get_child("vary_track").front().second.get<std::string>("key"), "track_class");
-  EXPECT_EQ(grid.get_child("load_cases").front().second.get<std::string>("name"), "light");
-  EXPECT_EQ(grid.get_child("load_cases").front().second.get_child("set").front().second.data(), "parameters.MC=60000");
-  EXPECT_EQ(sum.get<int>("cases"), 4);
+  EXPECT_EQ(grid["vary_track"].front()["key"], "track_class");
+  EXPECT_EQ(grid["load_cases"].front()["name"], "light");
+  EXPECT_EQ(grid["load_cases"].front()["set"].front(), "parameters.MC=60000");
+  EXPECT_EQ(sum["cases"], 4);
   const std::string case4 = slurp(d / "sweep/cases/004-speed-7/summary.json");
   EXPECT_NE(case4.find("truck.lead.parameters.FRICTV=60000"), std::string::npos) << case4;
   EXPECT_NE(case4.find("seed=2"), std::string::npos) << case4;
@@ -157,9 +149,7 @@ TEST(CliSweepGrid, StatsOverThreeSeedsAreTheHandComputedOnes) {
     }
   }
   EXPECT_EQ(checked, 6u);
-  pt::ptree sum;
-  pt::read_json((d / "sweep/summary.json").string(), sum);
-  EXPECT_EQ(sum.get_child("grid").get_child("seeds").size(), 3u);
+  EXPECT_EQ(json_file(d / "sweep/summary.json")["grid"]["seeds"].size(), 3u);
 }
 
 TEST(CliSweepGrid, WithoutGridOptionsThereIsNoStatsFileNorGridRecord) {

@@ -1,8 +1,6 @@
 // railcar sweep, describe and plot end to end (docs/cli.md).
 #include <gtest/gtest.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include <csignal>
 #include <thread>
@@ -12,7 +10,6 @@
 namespace railcar::cli_test {
 namespace {
 
-namespace pt = boost::property_tree;
 
 TEST(CliSweep, RowsEqualSingleRunsBitForBit) {
   const fs::path d = scratch("sweep_bits");
@@ -36,33 +33,28 @@ TEST(CliSweep, RowsEqualSingleRunsBitForBit) {
     const auto row = fields(rows[static_cast<size_t>(i) + 1]);
     EXPECT_EQ(row[0], speed);
     EXPECT_EQ(row[1], "completed");
-    pt::ptree sum;
-    pt::read_json((one / "summary.json").string(), sum);
-    EXPECT_EQ(row[2], sum.get<std::string>("steps"));
-    EXPECT_EQ(row[3], sum.get<std::string>("t_end"));
-    // Every result and metric column, as %.17g text: equal text is equal bits.
-    // Metric names hold dots, so they are looked up with '/' as the path separator.
+    const Json sum = json_file(one / "summary.json");
+    EXPECT_TRUE(same_number(row[2], sum["steps"])) << row[2];
+    EXPECT_TRUE(same_number(row[3], sum["t_end"])) << row[3];
+    // Every result and metric column: the CSV's %.17g and the JSON's shortest
+    // text read back as the same double (equal bits).
     size_t metrics = 0;
     for (size_t c = 4; c + 1 < header.size(); ++c) {
       const std::string& name = header[c];
-      std::string single;
       if (name.rfind("metrics.", 0) == 0) {
-        single = sum.get_child("metrics").get<std::string>(pt::ptree::path_type(name.substr(8), '/'));
+        EXPECT_TRUE(same_number(row[c], sum["metrics"].at(name.substr(8)))) << name << " at " << speed << ": " << row[c];
         ++metrics;
       } else if (name == "aar_pass") {
-        single = sum.get<std::string>("aar.pass") == "true" ? "1" : "0";
+        EXPECT_EQ(row[c], sum["aar"]["pass"].get<bool>() ? "1" : "0");
       } else {
-        single = sum.get<std::string>("results." + name);
+        EXPECT_TRUE(same_number(row[c], sum["results"].at(name))) << name << " at " << speed << ": " << row[c];
       }
-      // JSON writes a non-finite number as null, the CSV as nan or inf.
-      if (single == "null") EXPECT_TRUE(row[c] == "nan" || row[c] == "inf" || row[c] == "-inf") << name << ": " << row[c];
-      else EXPECT_EQ(row[c], single) << name << " at " << speed;
     }
     EXPECT_GT(metrics, 20u);  // the metrics branch's flat_metrics are all there
     // Static wheel loads from the equilibrium solver, also with the compiled
     // kernel attached: the listing car's W / 8 = 124 589.9 N (docs/metrics.md).
-    EXPECT_NEAR(sum.get_child("metrics").get<double>(pt::ptree::path_type("wheel.wheel_front_right_lead.static_load_N", '/')),
-                124589.9, 0.1);  // 0.1 N: the digits docs/metrics.md quotes
+    EXPECT_NEAR(sum["metrics"]["wheel.wheel_front_right_lead.static_load_N"].get<double>(), 124589.9,
+                0.1);  // 0.1 N: the digits docs/metrics.md quotes
     EXPECT_EQ(slurp(d / "sweep" / cases[i] / "ymax.csv"), slurp(one / "ymax.csv"));
     EXPECT_EQ(slurp(d / "sweep" / cases[i] / "history.csv"), slurp(one / "history.csv"));
   }

@@ -1,7 +1,13 @@
-// JSON literals of the output files (core/run/json_text.hpp), by hand.
+// JSON literals of the output files (core/run/json_text.hpp, nlohmann-json), by
+// hand, and the round trip the bit-for-bit comparisons rely on: every double
+// written reads back as the same double.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <random>
 
 #include "core/run/json_text.hpp"
 
@@ -12,16 +18,50 @@ TEST(JsonText, StringsEscapeQuotesBackslashesNewlinesAndControlCharacters) {
   EXPECT_EQ(json_string("wheel_front_right_lead"), "\"wheel_front_right_lead\"");
   EXPECT_EQ(json_string("a \"b\" \\c"), "\"a \\\"b\\\" \\\\c\"");
   EXPECT_EQ(json_string("line 1\nline 2"), "\"line 1\\nline 2\"");
-  EXPECT_EQ(json_string(std::string("tab\there\x01\0", 10)), "\"tab\\u0009here\\u0001\\u0000\"");  // a NUL too
+  EXPECT_EQ(json_string(std::string("tab\there\x01\0", 10)), "\"tab\\there\\u0001\\u0000\"");  // a NUL too
   EXPECT_EQ(json_string("0.636 \xc2\xb0"), "\"0.636 \xc2\xb0\"");  // UTF-8 passes through
+  EXPECT_EQ(json_string("bad \xff byte"), "\"bad \xef\xbf\xbd byte\"");  // not UTF-8: U+FFFD, still valid JSON
 }
 
-TEST(JsonText, NumbersRoundTripAndNonFiniteValuesAreNull) {
-  EXPECT_EQ(json_number(7.0), "7");
-  EXPECT_EQ(json_number(0.1), "0.10000000000000001");  // %.17g: the double's exact reading
-  EXPECT_EQ(json_number(-1.25e-5), "-1.2500000000000001e-05");
+TEST(JsonText, NumbersAreTheShortestTextThatReadsBackAndNonFiniteValuesAreNull) {
+  EXPECT_EQ(json_number(7.0), "7.0");
+  EXPECT_EQ(json_number(0.1), "0.1");
+  EXPECT_EQ(json_number(-1.25e-5), "-1.25e-05");
+  EXPECT_EQ(json_number(0.1 + 0.2), "0.30000000000000004");  // not 0.3: another double
   EXPECT_EQ(json_number(std::numeric_limits<double>::quiet_NaN()), "null");
   EXPECT_EQ(json_number(-std::numeric_limits<double>::infinity()), "null");
+  EXPECT_TRUE(json_value(std::numeric_limits<double>::infinity()).is_null());
+}
+
+/// The bits of a double (equal bits: equal doubles, -0.0 told from 0.0).
+std::uint64_t bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+TEST(JsonText, EveryFiniteDoubleReadsBackBitForBit) {
+  // Random bit patterns cover every exponent (subnormals too), plus the edges.
+  std::mt19937_64 gen(17);
+  std::vector<double> values = {0.0, -0.0, std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::max(),
+                                124589.9, 1e-4, 5.0, 0.29999999999999999};
+  for (int i = 0; i < 100000; ++i) {
+    const std::uint64_t b = gen();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  for (double v : values) {
+    const Json back = Json::parse(json_number(v));
+    ASSERT_TRUE(back.is_number_float()) << json_number(v);
+    ASSERT_EQ(bits(back.get<double>()), bits(v)) << json_number(v);
+  }
+  // Inside an object written whole, too.
+  const Json o = Json{{"b", 0.1}, {"a", 1.0 / 3.0}};
+  const std::string text = json_text(o);
+  EXPECT_EQ(text.substr(0, 10), "{\"b\":0.1,\"");  // insertion order kept (ordered_json)
+  EXPECT_EQ(bits(Json::parse(text)["a"].get<double>()), bits(1.0 / 3.0));
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+// railcar rerun DIR (docs/cli.md): a run and a sweep redone from their
+// summary.json alone reproduce every output byte for byte, except summary.json's
+// "wall_seconds" (the run's own wall time); a file the assembly is made from
+// that changed since is refused (exit 2, naming it) unless --force.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "command.hpp"
+
+namespace railcar::cli_test {
+namespace {
+
+/// The text of summary.json without its wall-time line (the only field a rerun may change).
+std::string without_wall_time(const fs::path& summary) {
+  std::string out;
+  for (const std::string& line : lines(slurp(summary)))
+    if (line.find("\"wall_seconds\":") == std::string::npos) out += line + "\n";
+  return out;
+}
+
+void expect_same_run(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"ymax.csv", "history.csv"}) {
+    ASSERT_TRUE(fs::exists(a / f)) << a / f;
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+  const std::string sa = without_wall_time(a / "summary.json");
+  EXPECT_EQ(sa, without_wall_time(b / "summary.json"));
+  EXPECT_GT(slurp(a / "summary.json").size(), sa.size());  // there was a wall-time line to leave out
+}
+
+TEST(CliRerun, ARunRedoneFromItsSummaryIsTheSameRunByteForByte) {
+  const fs::path d = scratch("rerun_run");
+  // Options of every kind: a --set, numbers that need all their digits, run's own history options.
+  const Result r = railcar({"run", kCar, "--duration", "0.2", "--kernel", "generic", "--set", "parameters.MC=80000",
+                            "--speed", "7.3", "--settle-time", "0.05", "--ramp-in", "2.5", "--every", "7", "--channels",
+                            "carbody.*", "--quiet", "--out", (d / "a").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Result again = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(again.err, "");
+  expect_same_run(d / "a", d / "b");
+  // And a run without the overrides differs (the comparison can fail).
+  ASSERT_EQ(railcar({"run", kCar, "--duration", "0.2", "--kernel", "generic", "--speed", "7.3", "--settle-time", "0.05",
+                     "--ramp-in", "2.5", "--every", "7", "--channels", "carbody.*", "--quiet", "--out", (d / "c").string()},
+                    d)
+                .status,
+            0);
+  EXPECT_NE(slurp(d / "a/history.csv"), slurp(d / "c/history.csv"));
+}
+
+TEST(CliRerun, ASweepRedoneFromItsSummaryIsTheSameSweepByteForByte) {
+  const fs::path d = scratch("rerun_sweep");
+  const Result s = railcar({"sweep", kCar, "--speeds", "6,8", "--duration", "0.1", "--kernel", "generic", "--track",
+                            "fra_psd", "--seeds", "1:2", "--jobs", "2", "--case-outputs", "--quiet", "--out",
+                            (d / "a").string()},
+                           d);
+  ASSERT_EQ(s.status, 0) << s.err;
+  const Result again = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  ASSERT_EQ(again.status, 0) << again.err;
+  for (const char* f : {"sweep.csv", "sweep-stats.csv", "summary.json"}) EXPECT_EQ(slurp(d / "a" / f), slurp(d / "b" / f)) << f;
+  int cases = 0;
+  for (const auto& e : fs::directory_iterator(d / "a/cases")) {
+    expect_same_run(e.path(), d / "b/cases" / e.path().filename());
+    ++cases;
+  }
+  EXPECT_EQ(cases, 4);
+  // A case's own record redoes it as a single run.
+  const fs::path one = d / "a/cases/004-speed-8";
+  ASSERT_EQ(railcar({"rerun", one.string(), "--out", (d / "one").string(), "--quiet"}, d).status, 0);
+  expect_same_run(one, d / "one");
+}
+
+TEST(CliRerun, AChangedFileOfTheAssemblyIsRefusedNamingItUnlessForced) {
+  const fs::path d = scratch("rerun_changed");
+  fs::copy(kCar, d / "car.toml");
+  fs::copy(fs::path(kCar).parent_path() / "trucks", d / "trucks", fs::copy_options::recursive);
+  ASSERT_EQ(railcar({"run", (d / "car.toml").string(), "--duration", "0.05", "--kernel", "generic", "--quiet", "--out",
+                     (d / "a").string()},
+                    d)
+                .status,
+            0);
+  // The truck file, not the car file: every file the assembly is made from counts.
+  std::ofstream(d / "trucks/three_piece_truck.toml", std::ios::app) << "# edited\n";
+  const Result refused = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("trucks/three_piece_truck.toml: changed since the run"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(d / "b"));
+  const Result forced = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet", "--force"}, d);
+  EXPECT_EQ(forced.status, 0) << forced.err;
+  EXPECT_NE(forced.err.find("rerunning anyway (--force)"), std::string::npos) << forced.err;
+  // A folder without a record is bad input too.
+  fs::create_directories(d / "empty");
+  const Result none = railcar({"rerun", (d / "empty").string(), "--out", (d / "c").string()}, d);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("summary.json"), std::string::npos) << none.err;
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
