@@ -252,10 +252,10 @@ int sweep_main(const SweepOptions& o) {
       history.close();  // a full disk: this case fails, saying so (the worker's catch)
       if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, slot.run.output));
-      CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able)
+      CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able; CaseIo's history period)
       as_run.speed = slot.speed;
       out->write(std::string(folder) + "/summary.json",
-                 summary_json(spec, var.lc.kernel, slot.run, reproduce_json(as_run, spec, var.lc.kernel, {}, var.lc.source_files)));
+                 summary_json(spec, var.lc.kernel, slot.run, reproduce_json(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files)));
     }
   };
   auto worker = [&] {

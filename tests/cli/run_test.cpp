@@ -65,7 +65,7 @@ TEST(CliRun, SetSolverSpeedIsTheSpeedOption) {
   EXPECT_EQ(slurp(d / "a/ymax.csv"), slurp(d / "b/ymax.csv"));
   EXPECT_EQ(slurp(d / "a/history.csv"), slurp(d / "b/history.csv"));
   EXPECT_NE(slurp(d / "a/ymax.csv"), slurp(d / "c/ymax.csv"));  // the speed does change the run
-  EXPECT_EQ(json(d / "b/summary.json").get<std::string>("conditions.speed"), "9.5");
+  EXPECT_EQ(json(d / "b/summary.json")["conditions"]["speed"], 9.5);
 }
 
 TEST(CliRun, AListOptionTakesOneValuePerOccurrence) {
@@ -147,8 +147,8 @@ TEST(CliRun, ANumericallyFailedRunExitsWithThreeAndSaysWhy) {
   const fs::path d = scratch("run_failed");
   const Result r = railcar(short_run(d / "out", {"--dt", "0.01", "--duration", "3", "--allow-unstable-step"}), d);
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_EQ(json(d / "out/summary.json").get<std::string>("status"), "failed");
-  EXPECT_FALSE(json(d / "out/summary.json").get<std::string>("reason").empty());
+  EXPECT_EQ(json(d / "out/summary.json")["status"], "failed");
+  EXPECT_FALSE(json(d / "out/summary.json")["reason"].get<std::string>().empty());
   EXPECT_TRUE(fs::exists(d / "out/history.csv"));
 }
 
@@ -205,8 +205,8 @@ TEST(CliRun, SigtermStopsCleanlyWithStatus143AndPartialOutputs) {
   kill(pid, SIGTERM);
   EXPECT_EQ(wait_status(pid), 143) << slurp(d / "stderr.txt");
   const auto s = json(d / "out/summary.json");
-  EXPECT_EQ(s.get<std::string>("status"), "interrupted");
-  EXPECT_LT(s.get<double>("t_end"), 1000.0);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_LT(s["t_end"].get<double>(), 1000.0);
   const auto hist = lines(slurp(d / "out/history.csv"));
   EXPECT_GT(hist.size(), 2u);
   // Every row is complete: the history was flushed at a row boundary.
@@ -323,7 +323,7 @@ TEST(CliRun, SummaryRecordsWhatRedoesTheRun) {
   for (unsigned char ch : slurp(kCar)) h = (h ^ ch) * 1099511628211ull;
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  EXPECT_EQ(rep.get<std::string>("assembly_fnv1a64"), hex);
+  EXPECT_EQ(rep["assembly_fnv1a64"], hex);
 }
 
 }  // namespace
