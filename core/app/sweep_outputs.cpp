@@ -36,6 +36,18 @@ Counts counts(const std::vector<SweepRow>& rows) {
   return c;
 }
 
+/// The sweep's own options, for summary.json's record (core/app/run_record.hpp).
+RerunCommand sweep_rerun(const SweepOptions& o) {
+  RerunCommand c{"sweep", {"--speeds", o.speeds}};
+  for (const auto& v : o.grid.vary) c.arguments.insert(c.arguments.end(), {"--vary", v});
+  for (const auto& v : o.grid.vary_track) c.arguments.insert(c.arguments.end(), {"--vary-track", v});
+  if (!o.grid.seeds.empty()) c.arguments.insert(c.arguments.end(), {"--seeds", o.grid.seeds});
+  for (const auto& v : o.grid.load_cases) c.arguments.insert(c.arguments.end(), {"--load-case", v});
+  if (o.jobs) c.arguments.insert(c.arguments.end(), {"--jobs", std::to_string(o.jobs)});
+  if (o.case_outputs) c.arguments.emplace_back("--case-outputs");
+  return c;
+}
+
 /// A value column's index by name (the printed table's few).
 size_t column(const SweepPlan& plan, const std::string& name) {
   const auto& c = plan.value_columns();
@@ -103,7 +115,8 @@ std::string sweep_summary_json(const SweepPlan& plan, const std::vector<SweepRow
   const Counts n = counts(rows);
   std::ostringstream j;
   j << "{\n  \"file\": " << json_string(head.lc.spec.file) << ",\n  \"reproduce\": "
-    << reproduce_json(plan.options().c, head.lc.spec, head.lc.kernel) << ",\n  \"speeds\": "
+    << reproduce_json(plan.options().c, head.lc.spec, head.lc.kernel, sweep_rerun(plan.options()), head.lc.source_files)
+    << ",\n  \"speeds\": "
     << json_string(plan.options().speeds);
   if (!plan.grid().empty()) j << ",\n  \"grid\": " << grid_json(plan.grid(), plan.speeds());
   j << ",\n  \"cases\": " << rows.size() << ",\n  \"jobs\": " << how.jobs;

@@ -166,7 +166,13 @@ SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOut
   try {
     AssemblySpec spec = var.lc.spec;
     spec.solver.speed = slot.speed;
-    const Model m = *var.lc.model;
+    // A rest on the track at t = 0 depends on the speed (the listing's lags): at this case's speed.
+    const bool restart = rests_on_track(spec, var.options.ramp_in) && spec.solver.speed != var.lc.spec.solver.speed;
+    Model m = *var.lc.model;
+    if (restart) {
+      std::lock_guard<std::mutex> lock(*mutex_);  // it makes a rail input (plugin code)
+      m = case_model_at_start(spec, m, var.options.ramp_in);
+    }
     char folder[64];
     std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
     std::ofstream history;
@@ -195,8 +201,11 @@ SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOut
       history.close();  // a full disk: this case fails, saying so (the catch below)
       if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
       out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, result.output));
+      CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able; CaseIo's history period)
+      as_run.speed = slot.speed;
       out->write(std::string(folder) + "/summary.json",
-                 summary_json(spec, var.lc.kernel, result, reproduce_json(var.options, spec, var.lc.kernel)));
+                 summary_json(spec, var.lc.kernel, result,
+                              reproduce_json(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files)));
     }
     return make_row(slot, result);
   } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
