@@ -27,14 +27,13 @@ target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_m
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)
 
-<<<<<<< HEAD
 # The sweep library in process (core/app/sweep_runner.hpp): the rows' bytes,
 # cases run alone against the threaded sweep, the files from rows in case order.
 add_executable(railcar_sweep_runner_tests sweep_runner_test.cpp)
 target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_app GTest::gtest_main)
 target_compile_definitions(railcar_sweep_runner_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 gtest_discover_tests(railcar_sweep_runner_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
-=======
+
 # scripts/make_figures.sh --quick: the figure script's every railcar command
 # (the seed studies' sweeps and `railcar plot` of each docs figure), on a
 # reduced grid into the build tree (issue #14: every figure by a script, in a test).
@@ -46,4 +45,3 @@ if(RAILCAR_GNUPLOT AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(make_figures_quick PROPERTIES ENVIRONMENT
     "RAILCAR=$<TARGET_FILE:railcar>;FIGURES_WORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/figures-quick;RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
 endif()
->>>>>>> figures
