@@ -18,6 +18,7 @@ add_library(railcar_core STATIC
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
   assembler/total_weight.cpp
+  assembler/metric_sources.cpp
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
@@ -42,9 +43,17 @@ add_custom_command(
 # with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
 target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
-# The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
+# The listing's track inputs (MAIN and FUNCT's four RAIL generators with their
+# lags, the Section 5.1 harmonic input), shared by the built-in rails and the
+# reference port in tests/reference, which links this library.
+add_library(railcar_listing_track STATIC rail/listing/term_track.cpp rail/listing/term_random.cpp)
+target_include_directories(railcar_listing_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rail/listing)
+# The RAIL shape filter is the term_random plugin's (one transcription of RAILF1).
+target_link_libraries(railcar_listing_track PUBLIC railcar_term_random)
+
+# The built-in rails `listing_random` and `harmonic` (see rail/reference_tracks.hpp).
 add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
-target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
+target_link_libraries(railcar_reference_rail PUBLIC railcar_core railcar_listing_track)
 
 # Static equilibrium, linearisation and modes, and their commands (docs/model.md).
 add_library(railcar_analysis STATIC
@@ -70,7 +79,8 @@ add_library(railcar_app_io STATIC
   app/child_process.cpp
   app/plot_data.cpp
   app/history_channels.cpp
-  app/seed_statistics.cpp)
+  app/seed_statistics.cpp
+  app/progress.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
 add_executable(railcar
   app/railcar_main.cpp
@@ -83,7 +93,6 @@ add_executable(railcar
   app/case_options.cpp
   app/case_run.cpp
   app/run_record.cpp
-  app/progress.cpp
   app/stop_signals.cpp)
 target_link_libraries(railcar PRIVATE railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11 Threads::Threads)
 # summary.json's "reproduce" record (app/run_record.cpp): the version and the git

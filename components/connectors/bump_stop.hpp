@@ -17,6 +17,7 @@ namespace railcar {
 
 struct BumpStop : ConnectorLawBase<1> {
   static constexpr const char* name = "bump_stop";
+  static constexpr MetricRole metric_role = MetricRole::bottoming;
   static constexpr const char* keys[] = {"stiffness", "gap", "knee", "hardening", "design_travel"};
   static constexpr int stored = 5;
   static constexpr bool gated = true;

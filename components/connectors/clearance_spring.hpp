@@ -10,6 +10,7 @@ namespace railcar {
 
 struct ClearanceSpring : ConnectorLawBase<1> {
   static constexpr const char* name = "clearance_spring";
+  static constexpr MetricRole metric_role = MetricRole::bottoming;
   static constexpr const char* keys[] = {"stiffness", "tension_clearance", "compression_clearance"};
   static constexpr int stored = 3;
   static constexpr bool gated = true;

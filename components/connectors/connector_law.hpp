@@ -17,7 +17,7 @@
 // and, where the base's default does not fit: mode(words) (a choice such as
 // law = listing|continuous as a small int), derive(p), gated / rest_gap /
 // pin_edge (static equilibrium), open(p) (linearisation with the element open),
-// the friction-memory hooks, linearisation_note and default_channel.
+// the friction-memory hooks, linearisation_note, metric_role and default_channel.
 //
 // This header and the law headers are also compiled into every generated
 // kernel (core/kernel/kernel_codegen.cpp), where RAILCAR_GENERATED_KERNEL is
@@ -72,6 +72,26 @@ enum class ClearanceLaw : int { listing = 0, continuous = 1 };
 /// integrated with the state by the integrator (corrected physics, docs/model.md).
 enum class SliderMemory : int { numerics = 0, integrated = 1 };
 
+/// How the linearisation (core/analysis/modes.cpp) is asked to treat friction and
+/// damping, so that a law can say in `railcar modes` what it became.
+struct LinearisationChoice {
+  bool friction_sliding = true;  // false: --friction locked
+  bool damping = true;           // false: --undamped
+};
+
+/// What the run metrics (core/run/run_metrics.cpp, docs/cli.md "metrics") read
+/// from a law's row 0, one role per law:
+/// - wheel_load: the wheel/rail force, its extremes over the wheel's static
+///   load, lift while it is not compressive (eq. 3.4.25);
+/// - contact_time: a contact whose time in contact (F > 0) and peak force count
+///   (the sidebearers, eq. 3.4.19);
+/// - plate_lift: a plate whose edge, unloaded (F = 0 exactly), opens by -d
+///   (the centreplate's edges, eqs. 3.4.13-3.4.18);
+/// - suspension_travel: a spring whose vertical travel from rest is the
+///   suspension travel (the nests);
+/// - bottoming: a stop that, acting vertically (F != 0), is bottoming.
+enum class MetricRole : int { none, wheel_load, contact_time, plate_lift, suspension_travel, bottoming };
+
 /// Defaults of every hook; a law overrides what applies to it.
 template <int Rows>
 struct ConnectorLawBase {
@@ -85,8 +105,11 @@ struct ConnectorLawBase {
   /// A gap element or contact: static equilibrium watches its gate (row 0's
   /// force != 0) and the linearisation leaves it out where it is open at rest.
   static constexpr bool gated = false;
-  /// How the linearisation treats the law, said in `railcar modes` (nullptr: nothing to say).
-  static constexpr const char* linearisation_note = nullptr;
+  /// What the run metrics read from the law (none: nothing).
+  static constexpr MetricRole metric_role = MetricRole::none;
+  /// How the linearisation treats the law, said in `railcar modes` and
+  /// `frequency-response` (nullptr: nothing to say).
+  static const char* linearisation_note(const LinearisationChoice&) { return nullptr; }
 
   static void derive(double*) {}
   static LawGap rest_gap(const double*, int, int, double, double) { return {}; }
@@ -106,9 +129,13 @@ struct ConnectorLawBase {
 struct FrictionLawBase : ConnectorLawBase<1> {
   static constexpr int memory_slots = 1;
   static constexpr bool reads_rate = true;
-  static constexpr const char* linearisation_note =
-      "friction: locked = the friction spring K_F about the rest memory; sliding = the rest friction force held "
-      "constant";
+  static const char* linearisation_note(const LinearisationChoice& c) {
+    return c.friction_sliding
+               ? "friction sliding (the default): each wedge carries its rest force as a constant, no stiffness and no "
+                 "damping, so the spring nests act; --friction locked freezes the wedges on their K_F springs instead"
+               : "friction locked: each wedge stays stuck, its slider spring K_F in parallel with the nest, which it "
+                 "hides; the default --friction sliding lets the nests act";
+  }
   /// The memory s that gives force F at d: K_F (d + s) = F (s = -d exactly for F = 0).
   static double memory_for_force(const double* p, double d, double F) { return F == 0.0 ? -d : F / p[0] - d; }
   /// The force of memory s at d (0 exactly where s = -d).

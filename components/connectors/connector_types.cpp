@@ -23,7 +23,8 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
   } else {
     i.row_names.assign(Law::rows, "");
   }
-  i.linearisation_note = Law::linearisation_note;
+  i.metric_role = Law::metric_role;
+  i.linearisation_note = &Law::linearisation_note;
   if constexpr (requires(const std::map<std::string, std::string>& w) { Law::mode(w); }) i.mode = &Law::mode;
   else i.mode = [](const std::map<std::string, std::string>&) { return 0; };
   i.derive = &Law::derive;

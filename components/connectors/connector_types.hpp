@@ -31,7 +31,8 @@ struct ConnectorTypeInfo {
   std::vector<std::string> keys = {};       // schema keys in the order the law reads p[]
   int stored = 0;                           // doubles per instance (keys, then derived)
   std::vector<std::string> row_names = {};  // "" for a one-row law
-  const char* linearisation_note = nullptr;
+  MetricRole metric_role = MetricRole::none;
+  const char* (*linearisation_note)(const LinearisationChoice&) = nullptr;
   int (*mode)(const std::map<std::string, std::string>& words) = nullptr;
   void (*derive)(double* p) = nullptr;
   LawTangent (*tangent)(const double* p, int mode, int row) = nullptr;

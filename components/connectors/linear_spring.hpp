@@ -10,6 +10,7 @@ namespace railcar {
 
 struct LinearSpring : ConnectorLawBase<1> {
   static constexpr const char* name = "linear_spring";
+  static constexpr MetricRole metric_role = MetricRole::suspension_travel;
   static constexpr const char* keys[] = {"stiffness"};
   static constexpr int stored = 1;
   static LawOutput<1> evaluate(const double* p, int, const LawInput<1>& in) { return {{p[0] * in.x[0]}}; }

@@ -15,8 +15,11 @@ struct StuckiDamper : ConnectorLawBase<1> {
   static constexpr bool reads_rate = true;
   static constexpr const char* keys[] = {"c1", "c2", "c0", "breakpoint_velocity"};
   static constexpr int stored = 4;
-  static constexpr const char* linearisation_note =
-      "Stucki dampers (compression only) at v = 0: the central difference gives C1/2";
+  static const char* linearisation_note(const LinearisationChoice& c) {
+    return c.damping ? "Stucki dampers (compression only) about v = 0: C1 one way and 0 the other, so the central "
+                       "difference gives C1/2"
+                     : nullptr;  // undamped: said once for all dampers
+  }
 
   static LawOutput<1> evaluate(const double* p, int, const LawInput<1>& in) {
     const double v = in.v[0];

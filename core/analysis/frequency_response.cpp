@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/analysis/force_evaluation.hpp"
+#include "core/assembler/metric_sources.hpp"
 
 namespace railcar {
 
@@ -157,9 +158,9 @@ std::string frequency_response_report(const Model& m, const FrequencyResponseTab
   // The first contact's coordinate d = z_rail - u_wheel carries -dy on its
   // wheelset's roll (u = z + dy roll): |dy| is half the spacing.
   double spacing = 0.0;
-  const ConnectorBatch& w = m.batch(ConnectorType::wheel_rail_contact);
-  if (w.count > 0) {
-    const int c = w.coord[0];
+  const std::vector<MetricSource> w = metric_sources(m, MetricRole::wheel_load);
+  if (!w.empty()) {
+    const int c = w[0].coord;
     for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
       if (m.dof_names[m.coords.dof[k]].ends_with(".roll")) spacing = 2.0 * std::abs(m.coords.coeff[k]);
   }

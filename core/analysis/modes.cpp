@@ -35,7 +35,6 @@ LinearModel linearise(const Model& m, const EquilibriumResult& r, const ModalOpt
   // Contacts as at rest: what is open stays open (switched off in the copy).
   size_t row = 0;
   int off = 0;
-  std::set<std::string> notes;  // the laws' own words on their linearisation, once per type
   for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
     const ConnectorType type = static_cast<ConnectorType>(t);
     const ConnectorBatch& b = m.batch(type);
@@ -85,12 +84,6 @@ LinearModel linearise(const Model& m, const EquilibriumResult& r, const ModalOpt
   if (!ev.friction.empty())
     lin.notes.push_back(std::to_string(locked) + " of " + std::to_string(ev.friction.size()) +
                         " friction elements locked");
-  for (const ConnectorBatch& b : m.batches) {
-    const ConnectorTypeInfo& info = connector_info(b.type);
-    if (b.count == 0 || !info.linearisation_note) continue;
-    if (info.memory_slots == 0 && !o.damping) continue;  // a damper's note concerns C only
-    if (notes.insert(info.linearisation_note).second) lin.notes.push_back(info.linearisation_note);
-  }
 
   lin.M = ev.mass();
   lin.K.resize(ni, ni);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "components/schema/number_format.hpp"
 #include "core/analysis/force_evaluation.hpp"
 #include "core/assembler/total_weight.hpp"
 
@@ -46,12 +47,6 @@ std::pair<ConnectorType, int> gate_element(const Model& m, int k) {
     k -= b.count;
   }
   return {ConnectorType::count, -1};
-}
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
 }
 
 struct Solve {
@@ -168,8 +163,8 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
         if (friction[j].coord == c) p.sliders.push_back(static_cast<int>(j));
       const double jump = std::abs(b.p(i)[0] * p.edge);
       if (p.sliders.empty() || !o.friction_may_hold) {
-        why += "; " + name + " (K*delta law) needs a load inside its jump of " + fmt("%.4g", jump) +
-               " N at contact (d = " + fmt("%.4g", p.edge) + " m), and " +
+        why += "; " + name + " (K*delta law) needs a load inside its jump of " + significant(jump, 4) +
+               " N at contact (d = " + significant(p.edge, 4) + " m), and " +
                (p.sliders.empty() ? "no friction acts on its coordinate" : "friction may not hold it");
         continue;
       }
@@ -178,7 +173,7 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     }
     if (!why.empty() || added.empty()) {
       failure = "no equilibrium without friction" + (why.empty() ? std::string(": Newton did not converge") : why);
-      if (why.empty()) failure += " (residual " + fmt("%.3g", s.residual) + ")";
+      if (why.empty()) failure += " (residual " + significant(s.residual, 3) + ")";
       break;
     }
     for (const Pin& p : added) pins.push_back(p);
@@ -210,10 +205,10 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
     h.edge = p.edge;
     if (std::abs(h.friction_force) > h.capacity && held_failure.empty())
       held_failure = "no equilibrium: friction cannot hold '" + h.clearance_element + "' at its clearance edge (d = " +
-                     fmt("%.4g", h.edge) + " m): it would carry " + fmt("%.4g", std::abs(h.friction_force)) +
-                     " N, its breakaway force is " + fmt("%.4g", h.capacity) +
+                     significant(h.edge, 4) + " m): it would carry " + significant(std::abs(h.friction_force), 4) +
+                     " N, its breakaway force is " + significant(h.capacity, 4) +
                      " N; with the friction unloaded the load lies inside the K*delta jump of " +
-                     fmt("%.4g", std::abs(m.batch(p.type).p(p.index)[0] * p.edge)) + " N";
+                     significant(std::abs(m.batch(p.type).p(p.index)[0] * p.edge), 4) + " N";
     res.held.push_back(h);
   }
   if (!failure.empty()) {

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <optional>
+#include <set>
+#include <string>
 #include <stdexcept>
 
 #include "core/analysis/modes.hpp"
@@ -123,24 +125,20 @@ int run_command(const std::vector<std::string>& args, bool modes) {
 }  // namespace
 
 std::string linearisation_header(const Model& m, const ModalOptions& o) {
+  // Each law says what it became (its linearisation_note); said once per type.
+  const LinearisationChoice choice{o.friction == FrictionLinearisation::sliding, o.damping};
   std::string h;
-  if (m.batch(ConnectorType::slider_friction).count > 0) {
-    if (o.friction == FrictionLinearisation::sliding)
-      h = "linearisation: friction sliding (the default): each wedge carries its rest force as a constant, no "
-          "stiffness and no damping, so the spring nests act; --friction locked freezes the wedges on their "
-          "K_F springs instead\n";
-    else
-      h = "linearisation: friction locked: each wedge stays stuck, its slider spring K_F (1e9 N/m) in parallel "
-          "with the nest, which it hides; the default --friction sliding lets the nests act\n";
-  } else {
-    h = "linearisation: no friction elements\n";
+  std::set<std::string> said;
+  bool friction = false;
+  for (const ConnectorBatch& b : m.batches) {
+    if (b.count == 0) continue;
+    const ConnectorTypeInfo& info = connector_info(b.type);
+    friction = friction || info.memory_slots > 0;
+    if (const char* note = info.linearisation_note(choice); note && said.insert(note).second)
+      h += "linearisation: " + std::string(note) + "\n";
   }
-  if (m.batch(ConnectorType::stucki_damper).count > 0)
-    h += o.damping ? "linearisation: Stucki dampers (compression only) about v = 0: C1 one way and 0 the other, so "
-                     "the central difference gives C1/2\n"
-                   : "linearisation: undamped (C = 0): Stucki and all other dampers left out\n";
-  else if (!o.damping)
-    h += "linearisation: undamped (C = 0)\n";
+  if (!friction) h = "linearisation: no friction elements\n" + h;
+  if (!o.damping) h += "linearisation: undamped (C = 0): every damper left out\n";
   return h;
 }
 

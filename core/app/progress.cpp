@@ -22,12 +22,15 @@ Progress::Progress(std::string label, bool quiet)
     : Progress(std::move(label), quiet ? Mode::none : isatty(STDERR_FILENO) ? Mode::bar : Mode::lines) {}
 
 Progress::Progress(std::string label, Mode mode)
-    : label_(std::move(label)), mode_(mode), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : Progress(std::move(label), mode, [] { return std::chrono::steady_clock::now(); }, stderr) {}
+
+Progress::Progress(std::string label, Mode mode, Clock clock, std::FILE* out)
+    : label_(std::move(label)), mode_(mode), clock_(std::move(clock)), out_(out), start_(clock_()), last_draw_(start_) {}
 
 void Progress::update(double fraction) {
   if (mode_ == Mode::none) return;
   fraction = std::fmin(std::fmax(fraction, 0.0), 1.0);
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = clock_();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : NAN;
   if (mode_ == Mode::lines) {
@@ -40,7 +43,7 @@ void Progress::update(double fraction) {
       while (next_tenth_ <= fraction * 10 + 1e-9) ++next_tenth_;
       percent = 10 * (next_tenth_ - 1);  // the 10 % step reached, not the exact fraction: 10 %, 20 %, ...
     }
-    std::fprintf(stderr, "railcar %s: %3d%% done%s, %.1f s elapsed, ETA %s\n", label_.c_str(), percent,
+    std::fprintf(out_, "railcar %s: %3d%% done%s, %.1f s elapsed, ETA %s\n", label_.c_str(), percent,
                  sim_text(fraction).c_str(), elapsed, eta_text(eta).c_str());
     return;
   }
@@ -52,9 +55,9 @@ void Progress::update(double fraction) {
   const int filled = static_cast<int>(fraction * width);
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(width - filled), '.');
-  std::fprintf(stderr, "\rrailcar %s [%s] %3.0f%%%s  ETA %-8s", label_.c_str(), bar.c_str(), 100 * fraction,
+  std::fprintf(out_, "\rrailcar %s [%s] %3.0f%%%s  ETA %-8s", label_.c_str(), bar.c_str(), 100 * fraction,
                sim_text(fraction).c_str(), eta_text(eta).c_str());
-  std::fflush(stderr);
+  std::fflush(out_);
 }
 
 std::string Progress::sim_text(double fraction) const {
@@ -65,7 +68,7 @@ std::string Progress::sim_text(double fraction) const {
 }
 
 void Progress::finish() {
-  if (mode_ == Mode::bar && drawn_) std::fputc('\n', stderr);
+  if (mode_ == Mode::bar && drawn_) std::fputc('\n', out_);
   drawn_ = false;
 }
 

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstdio>
+#include <functional>
 #include <string>
 
 namespace railcar {
@@ -17,6 +19,9 @@ class Progress {
   /// stderr is a terminal, else lines.
   Progress(std::string label, bool quiet);
   Progress(std::string label, Mode mode);
+  /// For tests: the clock read at each update and the stream written (stderr above).
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+  Progress(std::string label, Mode mode, Clock clock, std::FILE* out);
   /// fraction of the work done, in [0, 1]; cheap when nothing is to be shown.
   void update(double fraction);
   /// A run's simulated duration [s]: the lines then also say "t = X of Y s".
@@ -29,6 +34,8 @@ class Progress {
   std::string sim_text(double fraction) const;
   std::string label_;
   Mode mode_;
+  Clock clock_;
+  std::FILE* out_;
   std::chrono::steady_clock::time_point start_, last_draw_;
   int next_tenth_ = 1;  // lines: the next 10 % step to report
   double sim_duration_ = 0;  // 0: not a single run (no simulated time shown)

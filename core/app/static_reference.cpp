@@ -1,6 +1,8 @@
 #include "core/app/static_reference.hpp"
 
 #include <map>
+
+#include "core/assembler/metric_sources.hpp"
 #include <stdexcept>
 
 namespace railcar {
@@ -13,13 +15,10 @@ StaticReference static_reference(const Model& m, const EquilibriumResult& r) {
     return ref;
   }
   std::map<std::string, double> force;
-  for (const ConnectorRest& c : r.connectors)
-    if (c.type == "wheel_rail_contact") force[c.name] = c.force;
-  const ConnectorBatch& w = m.batch(ConnectorType::wheel_rail_contact);
-  for (int i = 0; i < w.count; ++i) {
-    const auto f = force.find(w.names[i]);
-    if (f == force.end())
-      throw std::logic_error("static reference: no rest force for wheel '" + w.names[i] + "'");
+  for (const ConnectorRest& c : r.connectors) force[c.name] = c.force;  // connector names are unique
+  for (const MetricSource& w : metric_sources(m, MetricRole::wheel_load)) {
+    const auto f = force.find(w.name);
+    if (f == force.end()) throw std::logic_error("static reference: no rest force for wheel '" + w.name + "'");
     ref.wheel_load.push_back(f->second);
   }
   ref.q = r.q;

@@ -105,6 +105,7 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
       if (const auto* n = need("direction"))
         if (auto w = word(*n, subject, "direction")) {
           c.direction = *w;
+          c.direction_pos = at(*n);
           if (c.direction != "vertical" && c.direction != "lateral")
             diag.error(at(*n), subject, "key 'direction': expected \"vertical\" or \"lateral\"");
         }

@@ -36,7 +36,7 @@ void check_connectivity(const AssemblySpec& spec, Diagnostics& diag) {
     connected.insert(c.b);
     const bool known = bodies.count(c.a) && (c.b.empty() || c.b == "ground" || bodies.count(c.b));
     if (known && c.direction == "lateral" && !lateral_ok(c))
-      diag.error(c.pos, "connector '" + c.name + "'",
+      diag.error(c.direction_pos, "connector '" + c.name + "'",
                  "key 'direction': lateral, but neither '" + c.a + "' nor '" + c.b +
                      "' has a lateral freedom (a lateral connector between them would act on nothing)");
   };

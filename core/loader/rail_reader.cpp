@@ -42,6 +42,7 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   r.check_keys(*t, "rail", {"type", "generator", "track_class", "seed", "amplitude", "period"});
   if (const auto* n = t->get("type"))
     if (auto w = r.word(*n, "rail", "type")) {
+      spec.rail.type_pos = r.at(*n);
       if (*w != "listing_random" && *w != "harmonic" && *w != "flat")
         r.diag.error(r.at(*n), "rail", "key 'type': '" + *w + "' is not one of listing_random, harmonic, flat "
                                        "(plugin track generators: generator = \"NAME\")");

@@ -10,7 +10,16 @@ namespace railcar {
 // The generator's message already starts with the generator key's position
 // (make_generator_rail); it is kept whole, without repeating the position.
 void check_generator_rail(const AssemblySpec& spec, const Model& m, Diagnostics& diag) {
-  if (spec.rail.generator.empty() || m.axle_x.empty()) return;
+  // A track needs something on it: blamed on the key that asked for it.
+  if (m.axle_x.empty() && (!spec.rail.generator.empty() || spec.rail.type != "flat")) {
+    const bool generator = !spec.rail.generator.empty();
+    diag.error(generator ? spec.rail.generator_pos : spec.rail.type_pos, "rail",
+               std::string("key '") + (generator ? "generator" : "type") + "': '" +
+                   (generator ? spec.rail.generator : spec.rail.type) +
+                   "' needs at least one axle on the rails, and the car has none (no wheel_rail_contact)");
+    return;
+  }
+  if (spec.rail.generator.empty()) return;
   try {
     (void)make_generator_rail(spec.rail, spec.solver, m.axle_x);
   } catch (const std::exception& e) {

@@ -6,7 +6,7 @@
 
 #include "core/rail/ramp_in_rail.hpp"
 #include "core/rail/profile_rail.hpp"
-#include "term_track.hpp"
+#include "core/rail/listing/term_track.hpp"
 
 namespace railcar {
 
@@ -67,7 +67,8 @@ class AxleRandomTrack : public RailInput {
 class AxleHarmonicTrack : public RailInput {
  public:
   AxleHarmonicTrack(const std::vector<double>& axle_x, double VEL, term::HarmonicTrackOptions o)
-      : VEL_(VEL), track_(term::listing_parameters(), VEL, o), stagger_(o.stagger < 0 ? o.period / 4.0 : o.stagger) {
+      // Only profile() is used, which does not read the axle spacing.
+      : VEL_(VEL), track_(term::AxleSpacing{}, VEL, o), stagger_(o.stagger < 0 ? o.period / 4.0 : o.stagger) {
     for (double x : axle_x) behind_.push_back(axle_x.front() - x);
   }
   void update(double t, bool, double* z, double* zd) override {
@@ -109,9 +110,7 @@ std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m,
   }
   // Four axles, the listing's layout: its four generators with its lags, LS =
   // axle spacing in the lead truck, LCEN = truck centre spacing (bit for bit).
-  term::Parameters p = term::listing_parameters();
-  p.LS = m.axle_x[0] - m.axle_x[1];
-  p.LCEN = m.axle_x[0] - m.axle_x[2];
+  const term::AxleSpacing p{m.axle_x[0] - m.axle_x[1], m.axle_x[0] - m.axle_x[2]};
   if (rail.type == "listing_random") {
     term::RandomTrackOptions o;
     o.track_class = rail.track_class;

@@ -1,11 +1,10 @@
 // The listing's random track (RAILF1..RAILR2) and the Section 5.1 harmonic
-// input, taken from the reference port (tests/reference/term_track) through an
-// adapter so that the assembled car sees exactly the reference's rail inputs.
-// With four axles (the listing's two two-axle trucks) they are the listing's
-// four generators with its transport lags (the axle spacings), bit for bit;
-// any other number of axles samples the same track at each axle's own distance
-// (issue 13). Moving the RAIL port into core/rail is left to a later
-// change (tests/reference is not ours to edit).
+// input, from core/rail/listing (the track inputs the reference port in
+// tests/reference also uses) through an adapter, so that the assembled car
+// sees exactly the reference's rail inputs. With four axles (the listing's two
+// two-axle trucks) they are the listing's four generators with its transport
+// lags (the axle spacings), bit for bit; any other number of axles samples the
+// same track at each axle's own distance (issue 13).
 #pragma once
 
 #include <memory>

@@ -11,6 +11,7 @@
 
 #include "components/schema/number_format.hpp"
 #include "core/analysis/step_stability.hpp"
+#include "core/assembler/metric_sources.hpp"
 #include "core/integrator/rk4.hpp"
 #include "core/integrator/wide_loop.hpp"
 
@@ -151,7 +152,9 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
   Rk4 rk4(n);
   const std::vector<double> y0 = initial_state(m);
   std::vector<double> y = y0;
-  const std::vector<double>& wheel = d.force[static_cast<int>(ConnectorType::wheel_rail_contact)];
+  // The wheels: the laws with the wheel_load metric role, row 0's force of each.
+  std::vector<const double*> wheel;
+  for (const MetricSource& w : metric_sources(m, MetricRole::wheel_load)) wheel.push_back(w.force(d));
   out.wheel_force_max.assign(wheel.size(), -std::numeric_limits<double>::infinity());
   out.wheel_force_min.assign(wheel.size(), std::numeric_limits<double>::infinity());
   // Per-state bound on |y - y0| (rates start at 0): one branch-free pass over
@@ -188,8 +191,8 @@ RunOutput run(const Model& m, RailInput& rail, const RunSettings& s, const StepO
     ++out.steps;
     if (check.new_ymax) update_ymax(y.data(), y0.data(), t_new, n, out.ymax.data(), ymax_abs.data(), out.tmax.data());
     for (size_t w = 0; w < wheel.size(); ++w) {
-      out.wheel_force_max[w] = std::max(out.wheel_force_max[w], wheel[w]);
-      out.wheel_force_min[w] = std::min(out.wheel_force_min[w], wheel[w]);
+      out.wheel_force_max[w] = std::max(out.wheel_force_max[w], *wheel[w]);
+      out.wheel_force_min[w] = std::min(out.wheel_force_min[w], *wheel[w]);
     }
     if (s.on_step) s.on_step(t_new, y, d);
     if (observer && out.steps % s.every == 0) observer(t_new, y, d);

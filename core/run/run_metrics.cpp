@@ -8,6 +8,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "components/schema/number_format.hpp"
 #include "core/run/json_text.hpp"
 #include "core/run/run.hpp"
 
@@ -18,8 +19,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-const std::vector<double>& forces(const Data& d, ConnectorType t) { return d.force[static_cast<int>(t)]; }
-
 /// A coordinate is vertical when one of its terms is a `.vertical` DOF: u_z
 /// always carries the bodies' vertical DOF, u_y never does (docs/assembly-format.md,
 /// point kinematics). The Model keeps no connector direction, so this is how we tell.
@@ -29,12 +28,13 @@ bool is_vertical(const Model& m, int c) {
   return false;
 }
 
-std::string name_or_empty(const std::vector<std::string>& names, int i) { return i >= 0 ? names[i] : std::string(); }
+std::string name_or_empty(const std::vector<MetricSource>& sources, int i) {
+  return i >= 0 ? sources[i].name : std::string();
+}
 
-std::string format(const char* fmt, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, a);
-  return buf;
+std::vector<MetricSource> vertical_only(const Model& m, std::vector<MetricSource> v) {
+  std::erase_if(v, [&](const MetricSource& c) { return !is_vertical(m, c.coord); });
+  return v;
 }
 
 }  // namespace
@@ -50,10 +50,15 @@ const char* to_string(AarCase c) {
 
 RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(o)) {
   const StaticReference& st = o_.statics;
-  const ConnectorBatch& wheels = m.batch(ConnectorType::wheel_rail_contact);
-  if (!st.wheel_load.empty() && static_cast<int>(st.wheel_load.size()) != wheels.count)
+  wheels_ = metric_sources(m, MetricRole::wheel_load);
+  contacts_ = metric_sources(m, MetricRole::contact_time);
+  plates_ = metric_sources(m, MetricRole::plate_lift);
+  nests_ = vertical_only(m, metric_sources(m, MetricRole::suspension_travel));
+  stops_ = vertical_only(m, metric_sources(m, MetricRole::bottoming));
+  const int wheel_count = static_cast<int>(wheels_.size());
+  if (!st.wheel_load.empty() && static_cast<int>(st.wheel_load.size()) != wheel_count)
     throw std::invalid_argument("run metrics: " + std::to_string(st.wheel_load.size()) + " static wheel loads for " +
-                                std::to_string(wheels.count) + " wheel/rail contacts");
+                                std::to_string(wheel_count) + " wheel/rail contacts");
   if (!st.q.empty() && static_cast<int>(st.q.size()) != m.nq)
     throw std::invalid_argument("run metrics: a static position of " + std::to_string(st.q.size()) + " DOFs for " +
                                 std::to_string(m.nq));
@@ -79,12 +84,12 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
   }
 
   // Static wheel loads: the caller's (static equilibrium), else the weight shared equally.
-  const double share = wheels.count > 0 ? total_weight(m) / wheels.count : 0.0;
-  std::vector<double> static_load(wheels.count, share);
+  const double share = wheel_count > 0 ? total_weight(m) / wheel_count : 0.0;
+  std::vector<double> static_load(wheel_count, share);
   if (!st.wheel_load.empty()) static_load = st.wheel_load;
   std::string source;
   if (st.wheel_load.empty())
-    source = "total weight / " + std::to_string(wheels.count) + " wheels (" + format("%.1f", share) + " N each)" +
+    source = "total weight / " + std::to_string(wheel_count) + " wheels (" + significant(share, 7) + " N each)" +
              (st.source.empty() ? "" : "; " + st.source);
   else
     source = st.source.empty() ? "the caller's static wheel loads" : st.source;
@@ -92,32 +97,22 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
   s_.static_load_source = source;
   s_.settle_time_s = o_.settle_time_s;
 
-  s_.wheels.resize(wheels.count);
-  for (int w = 0; w < wheels.count; ++w) {
+  s_.wheels.resize(wheel_count);
+  for (int w = 0; w < wheel_count; ++w) {
     WheelMetrics& wm = s_.wheels[w];
-    wm.name = wheels.names[w];
+    wm.name = wheels_[w].name;
     wm.static_load_N = static_load[w];
     wm.force_min_N = std::numeric_limits<double>::infinity();
     wm.force_max_N = -std::numeric_limits<double>::infinity();
   }
-  const ConnectorBatch& sb = m.batch(ConnectorType::sidebearer);
-  for (int i = 0; i < sb.count; ++i) s_.sidebearers.push_back({sb.names[i], 0.0});
+  for (const MetricSource& c : contacts_) s_.sidebearers.push_back({c.name, 0.0});
 
   auto coordinate = [&](int c, const Eigen::VectorXd& q) {
     return Coordinate{m.coords.start[c], m.coords.start[c + 1], m.coords.value(c, q.data())};
   };
   const Eigen::VectorXd rest_q = st.q.empty() ? m.q0 : Eigen::Map<const Eigen::VectorXd>(st.q.data(), m.nq).eval();
-  const ConnectorBatch& cp = m.batch(ConnectorType::centreplate);
-  for (int i = 0; i < cp.count; ++i) centreplate_.push_back(coordinate(cp.coord[2 * i], rest_q));
-  const ConnectorBatch& ls = m.batch(ConnectorType::linear_spring);
-  for (int i = 0; i < ls.count; ++i)
-    if (is_vertical(m, ls.coord[i])) {
-      nest_.push_back(coordinate(ls.coord[i], rest_q));
-      nest_index_.push_back(i);
-    }
-  const ConnectorBatch& cs = m.batch(ConnectorType::clearance_spring);
-  for (int i = 0; i < cs.count; ++i)
-    if (is_vertical(m, cs.coord[i])) clearance_vertical_.push_back(i);
+  for (const MetricSource& c : plates_) centreplate_.push_back(coordinate(c.coord, rest_q));
+  for (const MetricSource& c : nests_) nest_.push_back(coordinate(c.coord, rest_q));
 }
 
 double RunMetrics::value(const Coordinate& c, const double* q) const {
@@ -170,12 +165,11 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
     }
   }
   {  // Wheels: forces only here; the ratios are formed in summary().
-    const double* f = forces(d, ConnectorType::wheel_rail_contact).data();
     bool lifted = false;
     const int n = static_cast<int>(s_.wheels.size());
     for (int w = 0; w < n; ++w) {
       WheelMetrics& wm = s_.wheels[w];
-      const double F = f[w];
+      const double F = *wheels_[w].force(d);
       if (F <= wm.force_min_N) {
         wm.force_min_N = F;
         wm.force_min_time_s = t;
@@ -189,15 +183,15 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
     if (lifted) s_.wheel_lift_time_s += dt;
   }
   {  // Sidebearers: in contact while F > 0 (eq. 3.4.19).
-    const double* f = forces(d, ConnectorType::sidebearer).data();
     bool contact = false;
     const int n = static_cast<int>(s_.sidebearers.size());
     for (int i = 0; i < n; ++i) {
-      if (f[i] > s_.sidebearer_force_max_N) {
-        s_.sidebearer_force_max_N = f[i];
+      const double F = *contacts_[i].force(d);
+      if (F > s_.sidebearer_force_max_N) {
+        s_.sidebearer_force_max_N = F;
         sidebearer_at_ = i;
       }
-      if (f[i] > 0.0) {
+      if (F > 0.0) {
         s_.sidebearers[i].time_s += dt;
         contact = true;
       }
@@ -206,11 +200,10 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
   }
   {  // Centreplate edges (eqs. 3.4.13-3.4.18): once an edge is unloaded (FCER1V = 0), its
      // gap -d from y; only then, so that a loaded plate costs no coordinate evaluation.
-    const double* f = forces(d, ConnectorType::centreplate).data();
     bool lifted = false;
     const int n = static_cast<int>(centreplate_.size());
     for (int i = 0; i < n; ++i) {
-      if (f[2 * i] != 0.0) continue;
+      if (*plates_[i].force(d) != 0.0) continue;
       lifted = true;
       const double gap = -value(centreplate_[i], q);
       if (gap > s_.centreplate_separation_max_m) {
@@ -229,9 +222,8 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
         travel_at_ = i;
       }
     }
-    const double* f = forces(d, ConnectorType::clearance_spring).data();
-    for (int i : clearance_vertical_)
-      if (f[i] != 0.0) {
+    for (const MetricSource& c : stops_)
+      if (*c.force(d) != 0.0) {
         s_.bottoming_time_s += dt;
         break;
       }
@@ -240,11 +232,9 @@ void RunMetrics::record(double t, const std::vector<double>& y, const Data& d) {
 
 MetricsSummary RunMetrics::summary() const {
   MetricsSummary s = s_;
-  const Model& m = *m_;
-  s.sidebearer_force_max_at = name_or_empty(m.batch(ConnectorType::sidebearer).names, sidebearer_at_);
-  s.centreplate_separation_max_at = name_or_empty(m.batch(ConnectorType::centreplate).names, separation_at_);
-  s.suspension_travel_max_at =
-      travel_at_ >= 0 ? m.batch(ConnectorType::linear_spring).names[nest_index_[travel_at_]] : std::string();
+  s.sidebearer_force_max_at = name_or_empty(contacts_, sidebearer_at_);
+  s.centreplate_separation_max_at = name_or_empty(plates_, separation_at_);
+  s.suspension_travel_max_at = name_or_empty(nests_, travel_at_);
   // Ratios by division, so that ratio_max is RunOutput::wheel_force_max / static
   // bit for bit; dividing by a positive load keeps the order, so the extremes
   // of the ratios are the ratios of the extremes.

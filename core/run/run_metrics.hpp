@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/assembler/metric_sources.hpp"
 #include "core/assembler/model.hpp"
 
 namespace railcar {
@@ -29,7 +30,7 @@ namespace railcar {
 /// the spring nests' static coordinates are those of the model's q0.
 /// core/app/static_reference.hpp fills it from the static-equilibrium solver.
 struct StaticReference {
-  std::vector<double> wheel_load;  // [N] per wheel_rail_contact, in the batch's order
+  std::vector<double> wheel_load;  // [N] per wheel (metric_sources(m, MetricRole::wheel_load) order)
   std::vector<double> q;           // full DOFs at rest [m, rad] (nq)
   std::string source;              // how the loads were found; with empty loads, why the fallback is used
 };
@@ -157,9 +158,9 @@ class RunMetrics {
   std::vector<CarbodyDofs> carbody_;  // parallel to s_.carbodies
   double t_prev_ = 0;
   int sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
-  std::vector<int> clearance_vertical_;     // indices into the clearance_spring batch
-  std::vector<Coordinate> centreplate_, nest_;
-  std::vector<int> nest_index_;             // linear_spring batch index of each nest_
+  // The connectors measured, by their laws' metric roles (core/assembler/metric_sources.hpp).
+  std::vector<MetricSource> wheels_, contacts_, plates_, nests_, stops_;  // nests_, stops_: vertical ones only
+  std::vector<Coordinate> centreplate_, nest_;  // parallel to plates_, nests_
 };
 
 /// Named scalars in a stable order, units in the names ("roll_max_deg",

@@ -24,7 +24,7 @@ struct ComponentSpec {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // bodies: position; connectors: point [m]
   // Connectors: bodies a and b ("ground" for a fixed point), axis, rail side.
   std::string a, b, direction, rail;
-  SourcePos a_pos, b_pos;
+  SourcePos a_pos, b_pos, direction_pos;
   // Constraints (sideframe_on_wheelsets).
   std::string sideframe;
   std::vector<std::string> wheelsets;
@@ -56,6 +56,7 @@ struct SolverSpec {
 
 struct RailSpec {
   std::string type = "flat";  // "listing_random" | "harmonic" | "flat" (the reference port's inputs)
+  SourcePos type_pos;         // of the `type` key (file empty: not given)
   int track_class = 4;
   double seed = .08786786;
   double amplitude = 0.0127, period = 23.7744;  // harmonic [m]

@@ -17,4 +17,6 @@ gtest_discover_tests(railcar_bad_inputs_tests PROPERTIES ENVIRONMENT "RAILCAR_CA
 add_executable(railcar_mutation_tests mutation_test.cpp)
 target_link_libraries(railcar_mutation_tests PRIVATE railcar_core GTest::gtest_main)
 target_compile_definitions(railcar_mutation_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
-gtest_discover_tests(railcar_mutation_tests)
+# One ctest test for the whole corpus: 1 341 cases as separate processes cost
+# minutes under the sanitizers for nothing (a failure still names its case).
+add_test(NAME bad_input_mutations COMMAND railcar_mutation_tests)

@@ -22,7 +22,7 @@ gtest_discover_tests(railcar_cli_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR
 # The staged output folder in process (core/app/staged_output.hpp): the
 # failures that cannot be arranged from outside (a rename that fails); the
 # sweep's statistics over seeds against hand-computed values.
-add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp)
+add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp progress_test.cpp)
 target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_main)
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)

@@ -6,11 +6,9 @@ cmake_minimum_required(VERSION 3.20)
 # Layers, bottom up: components; core/spec, core/plugins; core/loader,
 # core/assembler, core/kernel, core/integrator, core/rail; core/analysis;
 # core/run; core/app. Production code (components, core, plugins) includes
-# nothing from tests/ (the reference port: term_*.hpp), with one known
-# exception left to move: core/rail/reference_tracks.cpp still adapts the
-# reference port's ListingRandomTrack and HarmonicTrack (its library,
-# railcar_reference_rail, links term_reference_lib; issue #16 item 5).
-set(known_exceptions "core/rail/reference_tracks.cpp")
+# nothing from tests/ (the reference port: term_*.hpp); the listing's track
+# inputs, which the built-in rails and the reference port share, live in
+# core/rail/listing.
 set(forbidden_components "core/|plugins/")
 set(forbidden_core_spec "core/(loader|assembler|kernel|integrator|rail|analysis|run|app)/")
 set(forbidden_core_plugins "${forbidden_core_spec}")
@@ -40,22 +38,17 @@ foreach(dir components core/spec core/plugins core/loader core/assembler core/ke
       if(EXISTS "${ROOT}/tests/reference/${header}" AND NOT EXISTS "${here}/${header}")
         set(from_tests TRUE)
       endif()
-      if(from_tests AND rel IN_LIST known_exceptions)
-        continue()
-      endif()
       if(header MATCHES "${${var}}" OR from_tests)
         string(APPEND problems "\n  ${rel}: #include \"${header}\" (not allowed in ${dir})")
       endif()
     endforeach()
   endforeach()
 endforeach()
-# Production link lines: no library from tests/ (term_reference_lib), but the known exception.
+# Production link lines: no library from tests/ (term_reference_lib).
 foreach(list core/CMakeLists.txt core/plugins/CMakeLists.txt components/CMakeLists.txt plugins/CMakeLists.txt)
   file(STRINGS "${ROOT}/${list}" lines REGEX "term_reference_lib")
   foreach(line ${lines})
-    if(NOT line MATCHES "^target_link_libraries\\(railcar_reference_rail ")
-      string(APPEND problems "\n  ${list}: ${line} (a production target linking the reference port)")
-    endif()
+    string(APPEND problems "\n  ${list}: ${line} (a production target linking the reference port)")
   endforeach()
 endforeach()
 file(GLOB plugin_lists "${ROOT}/plugins/*/CMakeLists.txt")

@@ -2,13 +2,11 @@
 # and the term_reference driver.
 add_library(term_reference_lib STATIC
   term_parameters.cpp
-  term_random.cpp
-  term_track.cpp
   term_funct.cpp
   term_run.cpp)
 target_include_directories(term_reference_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The RAIL shape filter is the term_random plugin's (one transcription of RAILF1).
-target_link_libraries(term_reference_lib PUBLIC railcar_term_random)
+# The listing's track inputs live in core/rail/listing (the built-in rails use them too).
+target_link_libraries(term_reference_lib PUBLIC railcar_listing_track)
 
 add_executable(term_reference term_reference_main.cpp)
 target_link_libraries(term_reference PRIVATE term_reference_lib)

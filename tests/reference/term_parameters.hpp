@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "term_track.hpp"  // core/rail/listing: AxleSpacing
+
 namespace term {
 
 struct Parameters {
@@ -33,6 +35,9 @@ struct Parameters {
   // Literals of FUNCT: carbody bending damping (V(10), 125000.D0) and torsion
   // damping (V(12), 250000.D0 in the listing; 300 000 in eq. 3.5.4 / 3.7.6).
   double CBEND = 125000.0, CTORS = 250000.0;
+
+  /// The geometry the track inputs (core/rail/listing/term_track.hpp) lag the axles by.
+  operator AxleSpacing() const { return {LS, LCEN}; }
 };
 
 /// The values coded in PROGRAM MAIN (what TERM ran).

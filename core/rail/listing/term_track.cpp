@@ -6,7 +6,7 @@
 
 namespace term {
 
-ListingRandomTrack::ListingRandomTrack(const Parameters& p, double VEL, double H, RandomTrackOptions o)
+ListingRandomTrack::ListingRandomTrack(const AxleSpacing& p, double VEL, double H, RandomTrackOptions o)
     : VEL_(VEL), DT_(H / 2.0), o_(o) {
   // MAIN: DT = H / 2.D0; TLAG1 = (LS + LCEN) / VEL; NUM1 = TLAG1 / DT (truncation).
   const double TLAG1 = (p.LS + p.LCEN) / VEL;
@@ -48,7 +48,7 @@ void ListingRandomTrack::update(double, bool first_call, RailInputs& r) {
   call(RAILR2, SEEDR2, r.ZRRL2, r.ZRRR2, r.ZRRL2D, r.ZRRR2D);
 }
 
-HarmonicTrack::HarmonicTrack(const Parameters& p, double VEL, HarmonicTrackOptions o) : VEL_(VEL), o_(o) {
+HarmonicTrack::HarmonicTrack(const AxleSpacing& p, double VEL, HarmonicTrackOptions o) : VEL_(VEL), o_(o) {
   if (o_.stagger < 0) o_.stagger = o_.period / 4.0;
   x_[0] = 0.0;             // F1: lead truck, front wheelset
   x_[1] = p.LS;            // R1

@@ -8,10 +8,16 @@
 #include <array>
 #include <memory>
 
-#include "term_parameters.hpp"
 #include "term_random.hpp"
 
 namespace term {
+
+/// The car geometry the listing's track inputs need (MAIN's transport lags):
+/// LS, the axle spacing in a truck, and LCEN, the truck centre spacing [m].
+/// term::Parameters (tests/reference) converts to it.
+struct AxleSpacing {
+  double LS = 0, LCEN = 0;
+};
 
 /// Rail displacements [m] and velocities [m/s] at the eight wheels, listing names.
 /// Wheelsets: F1 lead truck front, R1 lead truck rear, F2 trailing truck front,
@@ -47,7 +53,7 @@ struct RandomTrackOptions {
 
 class ListingRandomTrack : public TrackInput {
  public:
-  ListingRandomTrack(const Parameters& p, double VEL, double H, RandomTrackOptions o = {});
+  ListingRandomTrack(const AxleSpacing& p, double VEL, double H, RandomTrackOptions o = {});
   void update(double X, bool first_call, RailInputs& r) override;
   int NUM1() const { return NUM1_; }
   int NUM2() const { return NUM2_; }
@@ -79,7 +85,7 @@ struct HarmonicTrackOptions {
 
 class HarmonicTrack : public TrackInput {
  public:
-  HarmonicTrack(const Parameters& p, double VEL, HarmonicTrackOptions o);
+  HarmonicTrack(const AxleSpacing& p, double VEL, HarmonicTrackOptions o);
   void update(double X, bool first_call, RailInputs& r) override;
   /// Profile and its slope at distance s (left rail).
   void profile(double s, double& z, double& dzds) const;
