@@ -18,6 +18,7 @@ add_library(railcar_core STATIC
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
   assembler/total_weight.cpp
+  assembler/metric_sources.cpp
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
@@ -43,9 +44,17 @@ add_custom_command(
 # with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
 target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
-# The listing's rail generators, adapted from the reference port (see rail/reference_tracks.hpp).
+# The listing's track inputs (MAIN and FUNCT's four RAIL generators with their
+# lags, the Section 5.1 harmonic input), shared by the built-in rails and the
+# reference port in tests/reference, which links this library.
+add_library(railcar_listing_track STATIC rail/listing/term_track.cpp rail/listing/term_random.cpp)
+target_include_directories(railcar_listing_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rail/listing)
+# The RAIL shape filter is the term_random plugin's (one transcription of RAILF1).
+target_link_libraries(railcar_listing_track PUBLIC railcar_term_random)
+
+# The built-in rails `listing_random` and `harmonic` (see rail/reference_tracks.hpp).
 add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
-target_link_libraries(railcar_reference_rail PUBLIC railcar_core term_reference_lib)
+target_link_libraries(railcar_reference_rail PUBLIC railcar_core railcar_listing_track)
 
 # Static equilibrium, linearisation and modes, and their commands (docs/model.md).
 add_library(railcar_analysis STATIC
@@ -72,7 +81,8 @@ add_library(railcar_app_io STATIC
   app/child_process.cpp
   app/plot_data.cpp
   app/history_channels.cpp
-  app/seed_statistics.cpp)
+  app/seed_statistics.cpp
+  app/progress.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
 # A case and a sweep as a library (app/case_run.hpp, app/sweep_runner.hpp):
 # what the commands, MPI ranks and the Python module run.
@@ -80,7 +90,6 @@ add_library(railcar_app STATIC
   app/case_options.cpp
   app/case_run.cpp
   app/run_record.cpp
-  app/progress.cpp
   app/stop_signals.cpp
   app/sweep_grid.cpp
   app/sweep_row.cpp
