@@ -4,6 +4,9 @@
 //
 //   name              the TOML type, e.g. "linear_spring"
 //   rows              coordinates per instance (1; the centreplate: vertical, lateral)
+//   row_axes          (optional, a law with several rows) each row's axis at the
+//                     point: RowAxis::vertical, lateral or roll (the coupler:
+//                     vertical, roll); default vertical then lateral
 //   reads_rate        the law reads the coordinates' rates (the assembler evaluates them)
 //   reads_position    the law reads the coordinates themselves (default true)
 //   uses_rail         row 0 is measured against the rail input (d = z_rail + x)
@@ -28,6 +31,11 @@
 #include <cmath>
 
 namespace railcar {
+
+/// The axis of one row of a several-row law at its point: displacement along
+/// +z or +y [m], or the relative roll about +x [rad] (d = roll_b - roll_a; its
+/// force is a moment [N m]). A one-row law's axis is its `direction`.
+enum class RowAxis : int { vertical = 0, lateral = 1, roll = 2 };
 
 /// A law's inputs for one instance: each row's coordinate d and rate (0 for a
 /// law that reads no rate), and the committed memory (0 without one).

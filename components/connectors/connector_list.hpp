@@ -9,10 +9,12 @@
 // (append new types at the end).
 #pragma once
 
+#include "components/connectors/articulation.hpp"
 #include "components/connectors/bump_stop.hpp"
 #include "components/connectors/centreplate.hpp"
 #include "components/connectors/clearance_spring.hpp"
 #include "components/connectors/constant_contact_sidebearer.hpp"
+#include "components/connectors/coupler.hpp"
 #include "components/connectors/linear_spring.hpp"
 #include "components/connectors/sidebearer.hpp"
 #include "components/connectors/slider_friction.hpp"
@@ -33,7 +35,9 @@
   X(sidebearer, Sidebearer)                                    \
   X(constant_contact_sidebearer, ConstantContactSidebearer)    \
   X(variable_friction_wedge, VariableFrictionWedge)            \
-  X(bump_stop, BumpStop)
+  X(bump_stop, BumpStop)                                       \
+  X(articulation, Articulation)                                 \
+  X(coupler, Coupler)
 
 namespace railcar {
 #define RAILCAR_COUNT_ONE(name, Law) +1

@@ -23,6 +23,12 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
   } else {
     i.row_names.assign(Law::rows, "");
   }
+  if constexpr (requires { Law::row_axes; }) {
+    for (RowAxis a : Law::row_axes) i.row_axes.push_back(a);
+    static_assert(sizeof(Law::row_axes) / sizeof(Law::row_axes[0]) == static_cast<size_t>(Law::rows));
+  } else if constexpr (Law::rows == 2) {
+    i.row_axes = {RowAxis::vertical, RowAxis::lateral};
+  }
   i.linearisation_note = Law::linearisation_note;
   if constexpr (requires(const std::map<std::string, std::string>& w) { Law::mode(w); }) i.mode = &Law::mode;
   else i.mode = [](const std::map<std::string, std::string>&) { return 0; };

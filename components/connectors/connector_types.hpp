@@ -31,6 +31,7 @@ struct ConnectorTypeInfo {
   std::vector<std::string> keys = {};       // schema keys in the order the law reads p[]
   int stored = 0;                           // doubles per instance (keys, then derived)
   std::vector<std::string> row_names = {};  // "" for a one-row law
+  std::vector<RowAxis> row_axes = {};       // a several-row law's axes; empty for a one-row law (its direction)
   const char* linearisation_note = nullptr;
   int (*mode)(const std::map<std::string, std::string>& words) = nullptr;
   void (*derive)(double* p) = nullptr;

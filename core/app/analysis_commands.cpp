@@ -17,7 +17,7 @@ namespace {
 
 struct AnalysisOptions {
   std::string file, numerics, friction;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, unsets;
   bool undamped = false;
 };
 
@@ -26,13 +26,14 @@ std::vector<std::string> words(const AnalysisOptions& o) {
   if (!o.numerics.empty()) w.insert(w.end(), {"--numerics", o.numerics});
   if (!o.friction.empty()) w.insert(w.end(), {"--friction", o.friction});
   if (o.undamped) w.push_back("--undamped");
+  for (const auto& x : o.unsets) w.insert(w.end(), {"--unset", x});
   for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
 
 struct ResponseOptions {
   std::string file, numerics, friction, input;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, unsets;
   double from = 0, to = 0, speed = 0;
   int points = 0;
 };
@@ -47,6 +48,7 @@ std::vector<std::string> words(const ResponseOptions& o) {
   if (o.points > 0) w.insert(w.end(), {"--points", std::to_string(o.points)});
   if (o.speed > 0) w.insert(w.end(), {"--speed", exact(o.speed)});
   if (!o.input.empty()) w.insert(w.end(), {"--input", o.input});
+  for (const auto& x : o.unsets) w.insert(w.end(), {"--unset", x});
   for (const auto& x : o.sets) w.insert(w.end(), {"--set", x});
   return w;
 }
@@ -67,6 +69,7 @@ void add_frequency_response_command(CLI::App& app, CommandAction& action) {
                   "locked (the wedges stuck on their 1e9 N/m springs)")
       ->check(CLI::IsMember({"locked", "sliding"}));
   cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
+  cmd->add_option("--unset", o->unsets, "remove a key by dotted path, as for run (repeatable)")->type_name("PATH");
   cmd->add_option("--speed", o->speed, "forward speed [m/s] of the travelling input (default: [solver] speed)")
       ->check(solver_bounds("speed"))
       ->type_name("M/S");
@@ -96,6 +99,7 @@ void add_analysis_commands(CLI::App& app, CommandAction& action) {
     cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
         ->check(CLI::IsMember({"listing", "exact"}));
     cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
+    cmd->add_option("--unset", o->unsets, "remove a key by dotted path, as for run (repeatable)")->type_name("PATH");
     if (modes) {
       cmd->add_option("--friction", o->friction,
                       "friction linearised as sliding (default: the wedges carry their rest force, the nests act) "

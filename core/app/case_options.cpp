@@ -73,6 +73,9 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->multi_option_policy(last);
   cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  cmd.add_option("--unset", o.load.unsets, "remove a key, table or named entry by dotted path, before any --set (repeatable; docs/assembly-format.md)")
+      ->type_name("PATH")
+      ->allow_extra_args(false);
   cmd.add_option("--set", o.load.sets,
                  "override any key of the assembly by dotted path, validated like the file (repeatable; docs/assembly-format.md)")
       ->type_name("PATH=VALUE")

@@ -122,6 +122,8 @@ void add_describe_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("assembly", o->c.file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
   cmd->add_option("--set", o->c.load.sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE")
       ->allow_extra_args(false);
+  cmd->add_option("--unset", o->c.load.unsets, "remove a key, table or named entry by dotted path, before any --set (repeatable; docs/assembly-format.md)")->type_name("PATH")
+      ->allow_extra_args(false);
   cmd->add_option("--numerics", o->c.numerics, "listing or exact")->check(CLI::IsMember({"listing", "exact"}));
   cmd->add_flag("--no-equilibrium", o->no_equilibrium, "skip the static equilibrium (axle loads at rest)");
   cmd->footer("Examples:\n  railcar describe assemblies/listing_car.toml\n"

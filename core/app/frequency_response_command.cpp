@@ -42,6 +42,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
   try {
     std::string file, numerics;
     std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
+    std::vector<std::string> unsets;  // --unset dotted.path
     // Default band: 0.2-10 Hz holds the carbody's rigid modes (roll ~1-3 Hz,
     // bounce ~2-4 Hz on freight trucks); log-spaced, 60 points.
     double from = 0.2, to = 10.0;
@@ -56,6 +57,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
         return args[++i];
       };
       if (a == "--set") sets.push_back(next());
+      else if (a == "--unset") unsets.push_back(next());
       else if (a == "--from") from = positive_number(a, next());
       else if (a == "--to") to = positive_number(a, next());
       else if (a == "--points") {
@@ -89,6 +91,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
 
     LoadOptions lo;
     lo.sets = sets;
+    lo.unsets = unsets;
     LoadResult loaded = load_assembly(file, lo);
     if (!loaded.ok()) {
       std::fputs(loaded.diagnostics.text().c_str(), stderr);

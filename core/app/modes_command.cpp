@@ -16,6 +16,7 @@ namespace {
 struct Parsed {
   std::string file, numerics;
   std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
+  std::vector<std::string> unsets;  // --unset dotted.path
   FrictionLinearisation friction = ModalOptions{}.friction;  // sliding (core/analysis/modes.hpp says why)
   bool damping = true;
 };
@@ -32,7 +33,9 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
       if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
       return args[++i];
     };
-    if (a == "--set") {
+    if (a == "--unset") {
+      p.unsets.push_back(next());
+    } else if (a == "--set") {
       p.sets.push_back(next());
     } else if (a == "--numerics") {
       p.numerics = next();
@@ -59,6 +62,7 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
 std::optional<Model> load(const Parsed& p) {
   LoadOptions lo;
   lo.sets = p.sets;
+  lo.unsets = p.unsets;
   LoadResult loaded = load_assembly(p.file, lo);
   if (!loaded.ok()) {
     std::fputs(loaded.diagnostics.text().c_str(), stderr);

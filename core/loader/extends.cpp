@@ -43,7 +43,7 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
 /// base's whole (a new rail input; the base's keys belong to the old one).
 void merge_into(toml::table& base, toml::table& over, bool top = true) {
   for (auto&& [k, v] : over) {
-    if (k.str() == "extends") continue;
+    if (k.str() == "extends" || k.str() == "remove") continue;
     auto* bt = base.get_as<toml::table>(k.str());
     const bool new_rail = top && k.str() == "rail" && v.is_table() &&
                           (v.as_table()->contains("type") || v.as_table()->contains("generator"));
@@ -70,6 +70,99 @@ std::string chain_text(const std::vector<fs::path>& chain, const fs::path& last)
 
 namespace {
 
+/// Splits a key path at the dots outside double quotes (the --set syntax,
+/// `initial_state."carbody.bending"`); empty on a malformed path.
+std::vector<std::string> split_key_path(const std::string& text) {
+  std::vector<std::string> path;
+  std::string seg;
+  bool quoted = false;
+  for (char ch : text) {
+    if (ch == '"') {
+      quoted = !quoted;
+    } else if (!quoted && ch == '.') {
+      if (seg.empty()) return {};
+      path.push_back(seg);
+      seg.clear();
+    } else {
+      seg += ch;
+    }
+  }
+  if (quoted || seg.empty()) return {};
+  path.push_back(seg);
+  return path;
+}
+
+/// The names of the entries of an array of tables, for messages.
+std::string entry_list(const toml::array& arr) {
+  std::string s;
+  for (const auto& el : arr)
+    if (const auto* t = el.as_table())
+      if (const auto* n = t->get_as<std::string>("name")) s += (s.empty() ? "" : ", ") + n->get();
+  return s;
+}
+
+/// An overlay's `remove = ["PATH", ...]`: each key (or table, or named entry of
+/// an array of tables: `connector.sidebearer_left_lead`) is erased from the
+/// base before the overlay's own tables are merged over it. A path the base
+/// does not have is an error at the path's position in the overlay.
+void remove_keys(toml::table& base, const toml::node& list, const std::string& shown, Diagnostics& diag) {
+  const auto* arr = list.as_array();
+  if (!arr) {
+    diag.error(pos_of(list.source(), shown), "", "key 'remove': expected an array of key paths, e.g. remove = "
+                                                 "['initial_state.\"carbody.bending\"', 'body.carbody.torsion_damping']");
+    return;
+  }
+  for (const auto& el : *arr) {
+    const SourcePos at = pos_of(el.source(), shown);
+    const auto* str = el.as_string();
+    const std::vector<std::string> path = str ? split_key_path(str->get()) : std::vector<std::string>{};
+    if (path.empty()) {
+      diag.error(at, "", "key 'remove': expected a dotted key path (section.key, body.<name>.<key>)");
+      continue;
+    }
+    const std::string shown_path = "'" + str->get() + "'";
+    toml::table* t = &base;
+    std::string missing;
+    for (size_t i = 0; i + 1 < path.size() && missing.empty(); ++i) {
+      toml::node* child = t->get(path[i]);
+      if (!child) {
+        missing = "the base has no '" + path[i] + "'";
+      } else if (auto* entries = child->as_array(); entries && entries->is_array_of_tables()) {
+        toml::table* entry = nullptr;
+        for (auto& e : *entries)
+          if (auto* et = e.as_table())
+            if (const auto* n = et->get_as<std::string>("name"); n && n->get() == path[i + 1]) entry = et;
+        if (!entry) {
+          missing = "the base's [[" + path[i] + "]] has no entry named '" + path[i + 1] + "' (it has: " +
+                    entry_list(*entries) + "; a truck's components are in its own file)";
+        } else if (i + 2 == path.size()) {  // the entry itself
+          for (auto it = entries->begin(); it != entries->end(); ++it)
+            if (it->as_table() == entry) {
+              entries->erase(it);
+              break;
+            }
+          t = nullptr;
+          break;
+        } else {
+          t = entry;
+          ++i;
+        }
+      } else if (child->is_table()) {
+        t = child->as_table();
+      } else {
+        missing = "'" + path[i] + "' is a value, not a table";
+      }
+    }
+    if (!missing.empty()) {
+      diag.error(at, "", "key 'remove': cannot remove " + shown_path + ": " + missing);
+      continue;
+    }
+    if (!t) continue;  // a whole entry, removed above
+    if (!t->erase(path.back()))
+      diag.error(at, "", "key 'remove': cannot remove " + shown_path + ": the base has no key '" + path.back() + "' there");
+  }
+}
+
 /// Follows `root`'s chain of `extends` (each relative to the folder of the file
 /// holding it; `dir` for root's), iteratively, and merges every overlay over its
 /// base. `chain` holds the files already on the chain (identities): a file that
@@ -79,6 +172,7 @@ std::optional<toml::table> follow_extends(toml::table root, const std::string& s
                                           Diagnostics& diag, std::vector<fs::path>& chain) {
   std::set<fs::path> seen(chain.begin(), chain.end());
   std::vector<toml::table> overlays;  // root first, then each file's base
+  std::vector<std::string> overlay_shown;
   toml::table current = std::move(root);
   std::string current_shown = shown;
   fs::path current_dir = dir;
@@ -104,12 +198,24 @@ std::optional<toml::table> follow_extends(toml::table root, const std::string& s
     auto base = parse(next, next.string(), diag, ext_pos);
     if (!base) return std::nullopt;
     overlays.push_back(std::move(current));
+    overlay_shown.push_back(current_shown);
     current = std::move(*base);
     current_shown = next.string();
     current_dir = next.parent_path();
   }
   // `current` is the deepest base: each overlay goes over it, nearest first.
-  for (auto it = overlays.rbegin(); it != overlays.rend(); ++it) merge_into(current, *it);
+  // An overlay's `remove` applies to the base as merged so far, before its own tables.
+  if (const auto* r = current.get("remove")) {
+    diag.error(pos_of(r->source(), current_shown), "",
+               "key 'remove': only an overlay (a file with `extends`) removes keys, from its base");
+    return std::nullopt;
+  }
+  const size_t errors = diag.list().size();
+  for (size_t k = overlays.size(); k-- > 0;) {
+    if (const auto* r = overlays[k].get("remove")) remove_keys(current, *r, overlay_shown[k], diag);
+    merge_into(current, overlays[k]);
+  }
+  if (diag.list().size() != errors) return std::nullopt;
   return current;
 }
 

@@ -10,6 +10,7 @@ namespace railcar {
 namespace {
 
 const char* const kSource = "--set";
+const char* const kUnsetSource = "--unset";
 // Arrays of tables entered by an entry's `name`; the first three may also be
 // reached in a truck file (as `<name>_<truck>`).
 const std::vector<std::string> kNamedSections = {"body", "connector", "constraint", "truck"};
@@ -67,7 +68,44 @@ toml::table* entry_named(toml::array& arr, const std::string& name) {
 
 }  // namespace
 
-SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag) : diag_(diag) {
+SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag,
+                           const std::vector<std::string>& unsets)
+    : diag_(diag) {
+  // --unset PATH: the same path syntax, no value; the key, table or named entry is erased.
+  for (size_t i = 0; i < unsets.size(); ++i) {
+    Override o;
+    o.line = static_cast<int>(i) + 1;
+    o.text = unsets[i];
+    o.source = kUnsetSource;
+    o.remove = true;
+    bool quoted = false, ok = !o.text.empty();
+    std::string seg;
+    int seg_col = 1;
+    for (size_t k = 0; k <= o.text.size(); ++k) {
+      const char ch = k < o.text.size() ? o.text[k] : '.';
+      if (ch == '"') {
+        quoted = !quoted;
+      } else if (!quoted && ch == '.') {
+        ok = ok && !seg.empty();
+        o.path.push_back(seg);
+        o.column.push_back(seg_col);
+        seg.clear();
+        seg_col = static_cast<int>(k) + 2;
+      } else if (!quoted && ch == '=') {
+        ok = false;
+        break;
+      } else {
+        seg += ch;
+      }
+    }
+    if (!ok || quoted) {
+      diag_.error({kUnsetSource, o.line, 1}, "",
+                  "expected a dotted.path (e.g. initial_state.\"carbody.bending\" or body.carbody.torsion_damping), got '" +
+                      o.text + "'");
+      continue;
+    }
+    overrides_.push_back(std::move(o));
+  }
   for (size_t i = 0; i < texts.size(); ++i) {
     Override o;
     o.line = static_cast<int>(i) + 1;
@@ -121,14 +159,14 @@ SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& d
 
 SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const std::vector<std::string>& path) {
   auto fail = [&](size_t seg, const std::string& message) {
-    diag_.error({kSource, o.line, o.column[seg]}, "", message);
+    diag_.error({o.source, o.line, o.column[seg]}, "", message);
     return Outcome::error;
   };
   // A whole section or the overlay chain is not one key (docs/assembly-format.md).
-  if (path.size() == 1 && path[0] == "extends")
+  if (!o.remove && path.size() == 1 && path[0] == "extends")
     return fail(0, "'extends' cannot be set: the base file is read before any --set applies (write an overlay "
                    "file that extends this one instead)");
-  if (path.size() == 1 && std::find(kSections.begin(), kSections.end(), path[0]) != kSections.end())
+  if (!o.remove && path.size() == 1 && std::find(kSections.begin(), kSections.end(), path[0]) != kSections.end())
     return fail(0, joined(path, 1) + " is a whole table: give a key inside it (" + path[0] + ".<key>=value)");
   toml::table* t = &root;
   bool in_entry = false;  // t is an entry of an array of tables, addressed by its name
@@ -142,6 +180,7 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
       o.section = seg, o.missing_name = path[i + 1];
       return Outcome::missing_entry;
     }
+    if (!child && o.remove) return fail(i, "cannot unset " + joined(path, path.size()) + ": the file has no " + joined(path, i + 1));
     if (!child) {
       // A table the file does not have (e.g. [solver]); the loader checks its name.
       t->insert(toml::key(seg, region(o.line, o.column[i], seg.size())), toml::table{});
@@ -155,6 +194,14 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
         o.section = seg, o.missing_name = path[i + 1];
         return Outcome::missing_entry;
       }
+      if (o.remove && i + 2 == path.size()) {  // --unset connector.<name>: the whole entry
+        for (auto it = arr->begin(); it != arr->end(); ++it)
+          if (it->as_table() == entry) {
+            arr->erase(it);
+            break;
+          }
+        return Outcome::applied;
+      }
       t = entry;
       in_entry = true;
       ++i;
@@ -166,6 +213,13 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
   }
   const std::string& key = path.back();
   const size_t last = path.size() - 1;
+  if (o.remove) {
+    if (path.size() == 1 && path[0] == "extends")
+      return fail(0, "'extends' cannot be unset: the base file is read before any --unset applies");
+    if (in_entry && key == "name") return fail(last, joined(path, path.size()) + ": an entry's name cannot be unset (unset the entry)");
+    if (!t->erase(key)) return fail(last, "cannot unset " + joined(path, path.size()) + ": the file has no key '" + key + "' there");
+    return Outcome::applied;
+  }
   if (path.size() == 2 && path[0] == "parameters" && !t->get(key)) {
     std::vector<std::string> names;
     for (auto&& [k, v] : *t) names.emplace_back(k.str());
@@ -214,7 +268,7 @@ void SetOverrides::report_unapplied() {
     if (o.applied) continue;
     const auto at = std::find(o.path.begin(), o.path.end(), o.section);
     const int column = o.column[static_cast<size_t>(at - o.path.begin()) + 1];
-    diag_.error({kSource, o.line, column}, "",
+    diag_.error({o.source, o.line, column}, "",
                 "no [[" + o.section + "]] named '" + o.missing_name + "'" + did_you_mean(o.missing_name, names_[o.section]));
     o.applied = true;
   }

@@ -18,7 +18,9 @@ namespace railcar {
 class SetOverrides {
  public:
   /// Parses every `path=value`; malformed ones are reported and dropped.
-  SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag);
+  /// `unsets`: the `--unset PATH` options (the same paths, no value): each
+  /// key, table or named entry is erased, before the --set ones apply.
+  SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag, const std::vector<std::string>& unsets = {});
 
   /// Applies them to the (merged) car file tree. One that enters [[body]],
   /// [[connector]] or [[constraint]] by a name the car file lacks is kept for
@@ -32,6 +34,8 @@ class SetOverrides {
  private:
   struct Override {
     int line = 0;                    // the option's number, 1-based
+    const char* source = "--set";    // or "--unset": the option, as messages name it
+    bool remove = false;             // --unset: erase the key
     std::string text;                // as given
     std::vector<std::string> path;   // segments, quotes removed
     std::vector<int> column;         // 1-based column of each segment in `text`

@@ -21,7 +21,7 @@ void read_assembly(std::optional<toml::table> root, const std::vector<fs::path>&
   AssemblySpec& spec = out.spec;
   if (!root) return;
   apply_track_options(*root, options, diag);
-  SetOverrides sets(options.sets, diag);
+  SetOverrides sets(options.sets, diag, options.unsets);
   sets.apply_to_car(*root);
 
   FileReader car{spec.file, {}, diag, origin};

@@ -37,6 +37,9 @@ struct LoadOptions {
   std::string track;
   std::vector<std::string> track_params;
   std::vector<std::string> sets;
+  /// `--unset PATH`: the same paths; the key (or a named entry) is removed
+  /// before the --set ones apply (docs/assembly-format.md).
+  std::vector<std::string> unsets;
 };
 
 LoadResult load_assembly(const std::filesystem::path& car_file, const LoadOptions& options = {});

@@ -4,7 +4,8 @@
 # the stable-step estimate against hand calculations.
 add_executable(railcar_analysis_tests equilibrium_test.cpp modes_test.cpp frequency_response_test.cpp
                rest_start_test.cpp ramp_in_test.cpp corrected_physics_test.cpp layouts_test.cpp
-               step_stability_test.cpp axle_layouts_test.cpp variable_wedge_car_test.cpp)
+               step_stability_test.cpp axle_layouts_test.cpp variable_wedge_car_test.cpp
+               articulated_and_consist_test.cpp)
 target_link_libraries(railcar_analysis_tests PRIVATE railcar_analysis railcar_reference_rail GTest::gtest_main)
 target_compile_definitions(railcar_analysis_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 include(GoogleTest)

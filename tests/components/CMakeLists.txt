@@ -7,6 +7,8 @@ add_executable(railcar_component_tests
   slider_friction_test.cpp
   stucki_damper_test.cpp
   variable_friction_wedge_test.cpp
+  articulation_test.cpp
+  coupler_test.cpp
   bump_stop_test.cpp
   contact_test.cpp
   bodies_test.cpp

@@ -240,3 +240,89 @@ TEST(LoaderErrorsText, RangeErrorFromASetParameterNamesTheOption) {
 
 }  // namespace
 }  // namespace railcar
+
+namespace railcar {
+namespace {
+
+// Removing keys (docs/assembly-format.md, "Removing a key"): an overlay's
+// `remove` and the --unset option erase a key, a table or a named entry; a
+// path that is not there is an error at its position.
+const std::string kTwoWheels = kCar + R"(
+[[connector]]
+name = "wheel_l"
+type = "wheel_rail_contact"
+a = "ws"
+rail = "left"
+point = [0.0, 0.715, 0.0]
+stiffness = 1.75e7
+damping = 22500.0
+
+[solver]
+numerics = "listing"
+)";
+
+TEST_F(LoaderErrors, OverlayRemovesAKeyAndANamedEntry) {
+  write("base.toml", kTwoWheels);
+  const LoadResult r = load_assembly(
+      write("over.toml", "extends = \"base.toml\"\nremove = [\"solver.numerics\", \"connector.wheel_l\"]\n"));
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  EXPECT_EQ(r.spec.solver.numerics, "exact");  // the schema default, once the base's is gone
+  ASSERT_EQ(r.spec.connectors.size(), 1u);
+  EXPECT_EQ(r.spec.connectors[0].name, "wheel_r");
+}
+
+TEST_F(LoaderErrors, OverlayRemoveThenSetsTheKeyAgain) {
+  write("base.toml", kTwoWheels);
+  // remove applies to the base before the overlay's own tables: the overlay's [solver] wins.
+  const LoadResult r = load_assembly(write("over.toml", "extends = \"base.toml\"\nremove = ['solver']\n"
+                                                        "[solver]\nstep = 2e-4\n"));
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  EXPECT_EQ(r.spec.solver.numerics, "exact");
+  EXPECT_EQ(r.spec.solver.step, 2e-4);
+}
+
+TEST_F(LoaderErrors, OverlayRemoveOfAMissingKeyIsAnErrorAtThePath) {
+  write("base.toml", kTwoWheels);
+  const std::string over = write("over.toml", "extends = \"base.toml\"\nremove = [\"solver.numerix\", \"body.wz.mass\", 3]\n");
+  const std::string t = load_assembly(over).diagnostics.text();
+  EXPECT_NE(t.find(over + ":2:11: error: key 'remove': cannot remove 'solver.numerix': the base has no key 'numerix' there"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find(over + ":2:29: error: key 'remove': cannot remove 'body.wz.mass': the base's [[body]] has no entry "
+                          "named 'wz' (it has: ws"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find(over + ":2:45: error: key 'remove': expected a dotted key path"), std::string::npos) << t;
+}
+
+TEST(LoaderErrorsText, RemoveOutsideAnOverlayIsAnError) {
+  const std::string t = load_assembly_text(kTwoWheels + "\n", "car.toml").diagnostics.text();
+  EXPECT_EQ(t, "");
+  const std::string u = load_assembly_text("remove = [\"solver.step\"]\n" + kTwoWheels, "car.toml").diagnostics.text();
+  EXPECT_EQ(u, "car.toml:1:10: error: key 'remove': only an overlay (a file with `extends`) removes keys, from its base\n");
+}
+
+TEST(LoaderErrorsText, UnsetRemovesAKeyBeforeTheSets) {
+  auto load = [&](std::vector<std::string> unsets, std::vector<std::string> sets = {}) {
+    LoadOptions o;
+    o.unsets = std::move(unsets);
+    o.sets = std::move(sets);
+    return load_assembly_text(kTwoWheels, "car.toml", o);
+  };
+  const LoadResult r = load({"solver.numerics", "connector.wheel_l"});
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  EXPECT_EQ(r.spec.solver.numerics, "exact");
+  EXPECT_EQ(r.spec.connectors.size(), 1u);
+  const LoadResult s = load({"solver"}, {"solver.step=2e-4"});  // the whole table, then one key in a new one
+  ASSERT_TRUE(s.ok()) << s.diagnostics.text();
+  EXPECT_EQ(s.spec.solver.numerics, "exact");
+  EXPECT_EQ(s.spec.solver.step, 2e-4);
+  EXPECT_EQ(load({"solver.numerix"}).diagnostics.text(),
+            "--unset:1:8: error: cannot unset 'solver.numerix': the file has no key 'numerix' there\n");
+  EXPECT_EQ(load({"rail.seed"}).diagnostics.text(), "--unset:1:1: error: cannot unset 'rail.seed': the file has no 'rail'\n");
+  EXPECT_EQ(load({"body.wz.mass"}).diagnostics.text(), "--unset:1:6: error: no [[body]] named 'wz' (did you mean 'ws'?)\n");
+  EXPECT_EQ(load({"solver.step=1"}).diagnostics.text().rfind("--unset:1:1: error: expected a dotted.path", 0), 0u);
+}
+
+}  // namespace
+}  // namespace railcar

@@ -336,9 +336,11 @@ TEST(PluginRun, ShippedGeneratorsRunTheListingCar) {
 }
 
 TEST(PluginRun, ShippedAxleLayoutsRunFiveSecondsAndDescribe) {
-  // Issue 13's acceptance for the six-axle car and the rigid-carbody listing car
+  // Issue 13's acceptance for the six-axle car, the rigid-carbody listing car, the
+  // articulated two-unit car and the two-car consist
   // (docs/layouts.md): 5 s on listing_random (their own rail) and on fra_psd, and describe.
-  for (const std::string car : {"six_axle_car.toml", "listing_car_rigid.toml"}) {
+  for (const std::string car : {"six_axle_car.toml", "listing_car_rigid.toml", "articulated_two_unit_car.toml",
+                                "two_car_consist.toml"}) {
     for (const std::string args : {"run --duration 5", "run --duration 5 --track fra_psd", "describe"}) {
       const Command c = railcar(args + " " RAILCAR_ASSEMBLIES_DIR "/" + car);
       EXPECT_TRUE(c.exited) << car << " " << args;
