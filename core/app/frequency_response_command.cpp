@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/app/case_run.hpp"
 #include "core/app/modes_command.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
@@ -110,7 +111,16 @@ int frequency_response_command(const std::vector<std::string>& args) {
     TrackInput in;
     in.travelling = travelling;
     in.speed = speed > 0.0 ? speed : loaded.spec.solver.speed;
-    const FrequencyResponseTable t = frequency_response_table(*model, f, o, "carbody.roll", "carbody.vertical", in);
+    // The first body with role "carbody" (a body named otherwise, or a consist's first car).
+    const std::vector<std::string> carbodies = carbody_names(loaded.spec);
+    if (carbodies.empty()) {
+      std::fprintf(stderr, "railcar: error: %s: no body with role \"carbody\" to measure (docs/assembly-format.md)\n",
+                   file.c_str());
+      return 2;
+    }
+    const std::string& carbody = carbodies.front();
+    const FrequencyResponseTable t =
+        frequency_response_table(*model, f, o, carbody + ".roll", carbody + ".vertical", in);
     std::printf("railcar frequency-response: %s, friction %s, V = %.4g m/s%s\n", file.c_str(),
                 o.friction == FrictionLinearisation::locked ? "locked" : "sliding", in.speed,
                 speed > 0.0 ? "" : " (the file's [solver] speed)");
@@ -120,6 +130,8 @@ int frequency_response_command(const std::vector<std::string>& args) {
                              "for the running car)\n");
     std::printf("input: staggered joints: each rail amplitude u, the right rail's joints %.4g m (half a rail) "
                 "behind the left's\n", 0.5 * t.input.rail_length);
+    if (carbodies.size() > 1)
+      std::printf("carbody: %s (the first of %zu with role \"carbody\")\n", carbody.c_str(), carbodies.size());
     std::fputs(linearisation_header(*model, o).c_str(), stdout);
     std::printf("static equilibrium: %s\n", t.modal.equilibrium.status.c_str());
     if (!t.modal.equilibrium.found) return 3;  // as modes: no static equilibrium

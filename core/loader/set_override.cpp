@@ -175,8 +175,10 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
     const bool named_section =
         t == &root && std::find(kNamedSections.begin(), kNamedSections.end(), seg) != kNamedSections.end();
     toml::node* child = t->get(seg);
+    // --unset may name a whole entry (connector.<name>); --set names a key inside one.
+    const size_t least = o.remove ? i + 2 : i + 3;
     if (!child && named_section) {
-      if (i + 2 >= path.size()) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
+      if (path.size() < least) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
       o.section = seg, o.missing_name = path[i + 1];
       return Outcome::missing_entry;
     }
@@ -188,7 +190,7 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
     }
     if (auto* arr = child->as_array()) {
       if (!arr->is_array_of_tables()) return fail(i, joined(path, i + 1) + " is an array of values, not of tables");
-      if (i + 2 >= path.size()) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
+      if (path.size() < least) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
       toml::table* entry = entry_named(*arr, path[i + 1]);
       if (!entry) {
         o.section = seg, o.missing_name = path[i + 1];

@@ -71,9 +71,9 @@ void expect_roll_mode_and_a_run(const Model& m, const AssemblySpec& spec) {
 TEST(ArticulatedTwoUnitCar, MiddleTruckCarriesTheTwoHalfUnits) {
   const LoadResult lr = shipped_spec("articulated_two_unit_car.toml");
   const Model m = test::assembled(lr);
-  // Two rigid units 2 x 4 + three trucks 3 x (bolster 3 + sideframes 2 x 2 + wheelsets 2 x 3);
+  // Two rigid units 2 x 4 + three trucks 3 x (bolster 3 + sideframes 2 x 2 + wheelsets 2 x 2);
   // the six sideframes' 2 DOFs each are tied.
-  EXPECT_EQ(m.nq, 2 * 4 + 3 * 13);
+  EXPECT_EQ(m.nq, 2 * 4 + 3 * 11);
   EXPECT_EQ(m.ni, m.nq - 12);
   EXPECT_EQ(m.axle_x.size(), 6u);
   // By hand (file values, g = 9.80665): each unit (62 000 kg) stands on its outer
