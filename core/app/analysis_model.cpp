@@ -10,9 +10,10 @@
 namespace railcar {
 
 AnalysisModel load_analysis_model(const std::string& file, const std::vector<std::string>& sets,
-                                  const std::string& numerics) {
+                                  const std::string& numerics, const std::vector<std::string>& unsets) {
   LoadOptions lo;
   lo.sets = sets;
+  lo.unsets = unsets;
   LoadResult loaded = load_assembly(file, lo);
   if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
   if (!numerics.empty()) loaded.spec.solver.numerics = numerics;

@@ -21,7 +21,7 @@ struct AnalysisModel {
 /// Throws BadInput (core/app/exit_codes.hpp) with the loader's or assembler's
 /// diagnostics (`file:line:col: error:` lines). `numerics` "" keeps the file's.
 AnalysisModel load_analysis_model(const std::string& file, const std::vector<std::string>& sets,
-                                  const std::string& numerics);
+                                  const std::string& numerics, const std::vector<std::string>& unsets);
 
 /// The log-spaced frequencies of a response table [Hz]: `points` (>= 2) from `from` to `to`.
 std::vector<double> log_spaced_frequencies(double from, double to, int points);

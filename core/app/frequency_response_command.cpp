@@ -6,6 +6,7 @@
 
 #include "core/analysis/frequency_response.hpp"
 #include "core/app/analysis_model.hpp"
+#include "core/app/case_run.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/modes_command.hpp"
 
@@ -41,6 +42,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
   try {
     std::string file, numerics;
     std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
+    std::vector<std::string> unsets;  // --unset dotted.path
     // Default band: 0.2-10 Hz holds the carbody's rigid modes (roll ~1-3 Hz,
     // bounce ~2-4 Hz on freight trucks); log-spaced, 60 points.
     double from = 0.2, to = 10.0;
@@ -55,6 +57,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
         return args[++i];
       };
       if (a == "--set") sets.push_back(next());
+      else if (a == "--unset") unsets.push_back(next());
       else if (a == "--from") from = positive_number(a, next());
       else if (a == "--to") to = positive_number(a, next());
       else if (a == "--points") {
@@ -88,7 +91,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
 
     AnalysisModel am;
     try {
-      am = load_analysis_model(file, sets, numerics);
+      am = load_analysis_model(file, sets, numerics, unsets);
     } catch (const BadInput& e) {
       std::fputs(e.what(), stderr);
       return 2;  // bad input (core/app/exit_codes.hpp)
@@ -98,7 +101,16 @@ int frequency_response_command(const std::vector<std::string>& args) {
     TrackInput in;
     in.travelling = travelling;
     in.speed = speed > 0.0 ? speed : am.spec.solver.speed;
-    const FrequencyResponseTable t = frequency_response_table(*model, f, o, "carbody.roll", "carbody.vertical", in);
+    // The first body with role "carbody" (a body named otherwise, or a consist's first car).
+    const std::vector<std::string> carbodies = carbody_names(am.spec);
+    if (carbodies.empty()) {
+      std::fprintf(stderr, "railcar: error: %s: no body with role \"carbody\" to measure (docs/assembly-format.md)\n",
+                   file.c_str());
+      return 2;
+    }
+    const std::string& carbody = carbodies.front();
+    const FrequencyResponseTable t =
+        frequency_response_table(*model, f, o, carbody + ".roll", carbody + ".vertical", in);
     std::printf("railcar frequency-response: %s, friction %s, V = %.4g m/s%s\n", file.c_str(),
                 o.friction == FrictionLinearisation::locked ? "locked" : "sliding", in.speed,
                 speed > 0.0 ? "" : " (the file's [solver] speed)");
@@ -108,6 +120,8 @@ int frequency_response_command(const std::vector<std::string>& args) {
                              "for the running car)\n");
     std::printf("input: staggered joints: each rail amplitude u, the right rail's joints %.4g m (half a rail) "
                 "behind the left's\n", 0.5 * t.input.rail_length);
+    if (carbodies.size() > 1)
+      std::printf("carbody: %s (the first of %zu with role \"carbody\")\n", carbody.c_str(), carbodies.size());
     std::fputs(linearisation_header(*model, o).c_str(), stdout);
     std::printf("static equilibrium: %s\n", t.modal.equilibrium.status.c_str());
     if (!t.modal.equilibrium.found) return 3;  // as modes: no static equilibrium

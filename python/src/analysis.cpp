@@ -37,7 +37,7 @@ FrictionLinearisation friction_word(const std::string& f) {
 
 AnalysisModel analysis_model(const PyModel& self, const std::string& numerics) {
   std::lock_guard<std::mutex> lock(load_mutex());
-  return load_analysis_model(self.file(), self.sets(), numerics);
+  return load_analysis_model(self.file(), self.sets(), numerics, {});
 }
 
 py::dict equilibrium_dict(const Model& m, const EquilibriumResult& r) {

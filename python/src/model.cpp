@@ -19,7 +19,7 @@ std::mutex& load_mutex() {
 PyModel::PyModel(std::string file, std::vector<std::string> sets) : file_(std::move(file)), sets_(std::move(sets)) {
   py::gil_scoped_release release;  // loading may run plugin code and the equilibrium's nothing: still, no GIL needed
   std::lock_guard<std::mutex> lock(load_mutex());
-  loaded_ = std::make_shared<const AnalysisModel>(load_analysis_model(file_, sets_, ""));
+  loaded_ = std::make_shared<const AnalysisModel>(load_analysis_model(file_, sets_, "", {}));
 }
 
 void PyModel::set(const std::vector<std::string>& more) {
