@@ -28,15 +28,6 @@ std::string number_text(double v) {
   return buf;
 }
 
-std::vector<std::string> carbody_names(const AssemblySpec& spec) {
-  std::vector<std::string> names;
-  for (const ComponentSpec& b : spec.bodies) {
-    const auto role = b.values.words.find("role");
-    if (role != b.values.words.end() && role->second == "carbody") names.push_back(b.name);
-  }
-  return names;
-}
-
 MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s) {
   MetricsOptions o;
   o.carbodies = carbody_names(spec);

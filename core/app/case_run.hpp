@@ -45,8 +45,6 @@ struct CaseIo {
   const MetricsOptions* metrics = nullptr;  // required: case_metrics_options()
 };
 
-/// The bodies with role "carbody" (components/bodies/body_role.hpp), in file order.
-std::vector<std::string> carbody_names(const AssemblySpec& spec);
 
 /// The metrics' options of a case: the carbodies of `spec`, the static wheel
 /// loads and rest position from the static-equilibrium solver

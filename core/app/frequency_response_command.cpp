@@ -6,7 +6,6 @@
 
 #include "core/analysis/frequency_response.hpp"
 #include "core/app/analysis_model.hpp"
-#include "core/app/case_run.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/modes_command.hpp"
 

@@ -83,4 +83,15 @@ struct AssemblySpec {
   std::map<std::string, SourcePos> initial_state_pos;
 };
 
+/// The bodies with role "carbody" (components/bodies/body_role.hpp), in file
+/// order: what the metrics and frequency-response measure.
+inline std::vector<std::string> carbody_names(const AssemblySpec& spec) {
+  std::vector<std::string> names;
+  for (const ComponentSpec& b : spec.bodies) {
+    const auto role = b.values.words.find("role");
+    if (role != b.values.words.end() && role->second == "carbody") names.push_back(b.name);
+  }
+  return names;
+}
+
 }  // namespace railcar
