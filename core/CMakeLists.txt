@@ -27,7 +27,10 @@ add_library(railcar_core STATIC
   analysis/step_stability.cpp
   run/json_text.cpp
   run/run.cpp
-  run/run_metrics.cpp)
+  run/run_metrics.cpp
+  run/acceleration.cpp
+  run/ride_quality.cpp
+  run/welch_psd.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
@@ -79,6 +82,7 @@ add_executable(railcar
   app/sweep_grid.cpp
   app/describe_command.cpp
   app/plot_command.cpp
+  app/psd_command.cpp
   app/analysis_commands.cpp
   app/case_options.cpp
   app/case_run.cpp

@@ -2,6 +2,7 @@
 # plugins (issue 4). For now each is a static library with its unit tests in
 # tests/plugins/; the Boost.DLL wrapping comes with the plugin mechanism.
 add_subdirectory(fra_psd)
+add_subdirectory(defect)
 add_subdirectory(harmonic)
 add_subdirectory(measured)
 add_subdirectory(term_random)

@@ -156,7 +156,12 @@ std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model&
 }
 
 std::string rail_name(const AssemblySpec& spec) {
-  return spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+  std::string name = spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+  for (const RailOverlaySpec& o : spec.rail.overlays) {
+    const auto shape = o.values.words.find("shape");  // the defect plugin's
+    name += " + " + o.generator + (shape != o.values.words.end() ? " " + shape->second : "");
+  }
+  return name;
 }
 
 }  // namespace railcar

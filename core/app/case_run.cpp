@@ -1,5 +1,6 @@
 #include "core/app/case_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "core/app/exit_codes.hpp"
 #include "core/app/static_reference.hpp"
 #include "core/kernel/compiled_kernel.hpp"
+#include "core/run/acceleration.hpp"
 #include "core/run/json_text.hpp"
 
 namespace railcar {
@@ -49,6 +51,50 @@ MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, Aa
   return o;
 }
 
+int ride_sample_every(double step) {
+  // The small margin keeps 0.0025 / 1e-4 at 25 despite its rounding.
+  return std::max(1, static_cast<int>(std::floor(1.0 / (400.0 * step) * (1.0 + 1e-9))));
+}
+
+namespace {
+
+/// The carbody points' accelerations over t > settle, every `every` steps.
+struct RideRecorder {
+  const Model& m;
+  int every;
+  double settle;
+  std::vector<int> points;  // indices into m.points
+  std::vector<std::vector<double>> vertical, lateral;
+  AccelerationProbe probe;
+  RideRecorder(const Model& model, double step, double settle_time) : m(model), every(ride_sample_every(step)), settle(settle_time) {
+    for (size_t p = 0; p < m.points.size(); ++p)
+      if (m.points[p].carbody) points.push_back(static_cast<int>(p));
+    vertical.resize(points.size());
+    lateral.resize(points.size());
+  }
+  void record(long step, double t, const std::vector<double>& y, const Data& d) {
+    if (points.empty() || t <= settle || step % every != 0) return;
+    const std::vector<double>& ydot = probe(m, d, y);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const BodyPoint& p = m.points[static_cast<size_t>(points[i])];
+      vertical[i].push_back(p.along(false, ydot.data(), m.nq));
+      lateral[i].push_back(p.along(true, ydot.data(), m.nq));
+    }
+  }
+  std::vector<PointRide> result(double step) const {
+    std::vector<PointRide> out;
+    const double dt = every * step;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const BodyPoint& p = m.points[static_cast<size_t>(points[i])];
+      out.push_back({p.body, p.name, p.position.x(), ride_indices(vertical[i], dt, RideAxis::vertical),
+                     ride_indices(lateral[i], dt, RideAxis::lateral), dt});
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
 CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, const std::string& reason) {
   CaseRun c;
   c.output.status = status;
@@ -57,6 +103,7 @@ CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, co
   c.results = case_results(m, c.output, c.metrics);
   c.aar = aar_verdict(c.metrics, o);
   c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, o);
+  c.ride = RideRecorder(m, 1.0, 0.0).result(1.0);  // nothing recorded: NaN
   return c;
 }
 
@@ -71,9 +118,11 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   // The progress is looked at every 256 steps: a clock read per step would cost ~1 %.
   const double expected_steps = std::floor(s.duration / s.step);
   RunMetrics metrics(m, *io.metrics);
+  RideRecorder ride(m, s.step, io.metrics->settle_time_s);
   s.on_step = [&](double t, const std::vector<double>& y, const Data& d) {
     metrics.record(t, y, d);
     ++steps;
+    ride.record(steps, t, y, d);
     t_last = t;
     if (io.progress && (steps & 255) == 0) io.progress->update(static_cast<double>(steps) / expected_steps);
   };
@@ -83,9 +132,12 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
     h << "t";
     for (const auto& c : *io.channels) h << ',' << c.name;
     h << '\n';
-    observer = [&](double t, const std::vector<double>& y, const Data& d) {
+    const bool accelerations = needs_acceleration(*io.channels);
+    observer = [&h, &io, &m, accelerations, probe = AccelerationProbe()](double t, const std::vector<double>& y,
+                                                                         const Data& d) mutable {
+      const double* ydot = accelerations ? probe(m, d, y).data() : nullptr;
       h << number_text(t);
-      for (const auto& c : *io.channels) h << ',' << number_text(c.value(y, d));
+      for (const auto& c : *io.channels) h << ',' << number_text(c.value(y, d, ydot));
       h << '\n';
     };
   }
@@ -119,6 +171,7 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   c.results = case_results(m, c.output, c.metrics);
   c.aar = aar_verdict(c.metrics, *io.metrics);
   c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, *io.metrics);
+  c.ride = ride.result(s.step);
   return c;
 }
 
@@ -203,7 +256,17 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
     k << (i ? ", " : "") << "{\"body\": " << json_string(v.body) << ", \"pass\": " << (v.pass ? "true" : "false")
       << ", \"roll_p2p_deg\": " << json_number(v.roll_p2p_deg) << ", \"text\": " << json_string(v.text) << "}";
   }
-  k << "]\n}\n";
+  k << "],\n  \"ride\": [";
+  for (size_t i = 0; i < c.ride.size(); ++i) {
+    const PointRide& p = c.ride[i];
+    k << (i ? ",\n    " : "\n    ") << "{\"body\": " << json_string(p.body) << ", \"point\": " << json_string(p.point)
+      << ", \"x_m\": " << json_number(p.x_m) << ", \"sperling_wz_vertical\": " << json_number(p.vertical.sperling_wz)
+      << ", \"sperling_wz_lateral\": " << json_number(p.lateral.sperling_wz)
+      << ", \"iso2631_aw_vertical_m_s2\": " << json_number(p.vertical.iso_aw)
+      << ", \"iso2631_aw_lateral_m_s2\": " << json_number(p.lateral.iso_aw)
+      << ", \"samples\": " << p.vertical.samples << ", \"sample_dt_s\": " << json_number(p.sample_dt_s) << "}";
+  }
+  k << (c.ride.empty() ? "]\n}\n" : "\n  ]\n}\n");
   return k.str();
 }
 

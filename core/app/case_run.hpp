@@ -14,6 +14,7 @@
 #include "core/app/history_channels.hpp"
 #include "core/app/progress.hpp"
 #include "core/run/run.hpp"
+#include "core/run/ride_quality.hpp"
 #include "core/run/run_metrics.hpp"
 #include "core/spec/assembly_spec.hpp"
 
@@ -22,12 +23,27 @@ namespace railcar {
 /// Named scalars of a finished case, in output order.
 using Scalars = std::vector<std::pair<std::string, double>>;
 
+/// Ride quality at one carbody point (core/run/ride_quality.hpp), from its
+/// accelerations sampled every sample_dt_s over t > the settle time.
+struct PointRide {
+  std::string body, point;
+  double x_m = 0;  // car-frame position along the car
+  RideIndices vertical, lateral;
+  double sample_dt_s = 0;
+};
+
+/// The sample interval of the ride records: every k-th step, k the most steps
+/// whose span is at most 1/400 s (ISO 2631-1's weightings reach 100 Hz:
+/// sampling at >= 400 Hz keeps W_k's band well inside the Nyquist frequency).
+int ride_sample_every(double step);
+
 struct CaseRun {
   RunOutput output;     // ymax/tmax empty if the run threw
   Scalars results;      // case_results()
   MetricsSummary metrics;  // core/run/run_metrics.hpp, of the steps done
   AarVerdict aar{};                     // the car: the largest carbody roll
   std::vector<AarVerdict> aar_carbodies;  // one per carbody (aar_verdicts_per_carbody)
+  std::vector<PointRide> ride;            // one per carbody point (Model::points), in their order
 };
 
 struct CaseIo {

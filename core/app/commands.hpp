@@ -15,6 +15,8 @@ void add_run_command(CLI::App& app, CommandAction& action);
 void add_sweep_command(CLI::App& app, CommandAction& action);
 void add_describe_command(CLI::App& app, CommandAction& action);
 void add_plot_command(CLI::App& app, CommandAction& action);
+/// `psd`: Welch PSD of history.csv channels (core/app/psd_command.cpp).
+void add_psd_command(CLI::App& app, CommandAction& action);
 /// `modes` and `equilibrium`, wrapping core/app/modes_command.hpp.
 void add_analysis_commands(CLI::App& app, CommandAction& action);
 

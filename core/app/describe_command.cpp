@@ -72,6 +72,13 @@ int describe_main(const DescribeOptions& o) {
     std::printf("  %-30s %-18s %s\n      %s\n      (%s)\n", b.name.c_str(), b.type().c_str(), point_text(b.position).c_str(),
                 parameters_text(b.values).c_str(), where(b.pos).c_str());
 
+  if (!m.points.empty()) {
+    std::printf("\nPoints (channels point.<body>.<point>.*; a carbody's are its ride-quality points, docs/assembly-format.md):\n");
+    for (const BodyPoint& p : m.points)
+      std::printf("  %-30s %s%s\n", (p.body + "." + p.name).c_str(), point_text(p.position).c_str(),
+                  p.carbody ? "  (carbody: ride indices)" : "");
+  }
+
   std::printf("\nConnectors (name, type, a -> b, point [m] and direction, parameters, source):\n");
   for (const auto& k : spec.connectors) print_connector(k, k.type(), k.values);
   for (const auto& pc : spec.plugin_connectors) {

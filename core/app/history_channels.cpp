@@ -14,9 +14,19 @@ std::string dof_unit(const std::string& dof) {
   return "m";
 }
 
-double HistoryChannel::value(const std::vector<double>& y, const Data& d) const {
+bool needs_acceleration(const std::vector<HistoryChannel>& channels) {
+  for (const auto& c : channels)
+    if (c.needs_acceleration()) return true;
+  return false;
+}
+
+double HistoryChannel::value(const std::vector<double>& y, const Data& d, const double* ydot) const {
+  const int nq = static_cast<int>(y.size() / 2);
   switch (source) {
     case Source::state: return y[static_cast<size_t>(index)];
+    case Source::acceleration: return ydot[nq + index];
+    case Source::point:
+      return order == 2 ? point.along(type == 1, ydot, nq) : point.along(type == 1, y.data(), order == 1 ? nq : 0);
     case Source::rail: return d.rail_z[static_cast<size_t>(index)];
     case Source::force: return d.force[static_cast<size_t>(type)][static_cast<size_t>(index)];
     case Source::plugin_force: return d.plugin_force[static_cast<size_t>(index)];
@@ -33,6 +43,22 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
     // The unit its body declares; a Model made without the assembler has none.
     const std::string u = k < m.dof_units.size() ? m.dof_units[k] : dof_unit(m.dof_names[k]);
     out.push_back({names[i], rate ? u + "/s" : u, HistoryChannel::Source::state, 0, static_cast<int>(i)});
+  }
+  for (int k = 0; k < m.nq; ++k) {
+    const std::string u = k < static_cast<int>(m.dof_units.size()) ? m.dof_units[k] : dof_unit(m.dof_names[k]);
+    out.push_back({m.dof_names[k] + ".acc", u + "/s^2", HistoryChannel::Source::acceleration, 0, k});
+  }
+  for (size_t p = 0; p < m.points.size(); ++p) {
+    const BodyPoint& bp = m.points[p];
+    for (int axis = 0; axis < 2; ++axis) {
+      if ((axis == 0 ? bp.vertical_dof : bp.lateral_dof).empty()) continue;  // the body cannot move it that way
+      const std::string base = "point." + bp.body + "." + bp.name + (axis == 0 ? ".vertical" : ".lateral");
+      const char* units[] = {"m", "m/s", "m/s^2"};
+      const char* suffix[] = {"", ".rate", ".acc"};
+      for (int order = 0; order < 3; ++order)
+        out.push_back({base + suffix[order], units[order], HistoryChannel::Source::point, axis, static_cast<int>(p),
+                       order, bp});
+    }
   }
   for (int c = 0; c < m.rail_channels; ++c)
     out.push_back({"rail." + std::to_string(c / 2 + 1) + (c % 2 == 0 ? ".right" : ".left"), "m",
@@ -74,8 +100,8 @@ std::vector<HistoryChannel> select_history_channels(const Model& m, const std::v
     for (size_t i = 0; i < all.size(); ++i)
       if (fnmatch(p.c_str(), all[i].name.c_str(), 0) == 0) chosen[i] = 1, any = true;
     if (!any)
-      throw BadInput("--channels: '" + p + "' matches no channel (names: '<dof>', '<dof>.rate', "
-                     "'rail.<axle>.<right|left>', 'force.<connector>'; `railcar describe` lists the DOFs and connectors)");
+      throw BadInput("--channels: '" + p + "' matches no channel (names: '<dof>', '<dof>.rate', '<dof>.acc', "
+                     "'point.<body>.<point>.<vertical|lateral>[.rate|.acc]', 'rail.<axle>.<right|left>', 'force.<connector>'; `railcar describe` lists the DOFs and connectors)");
   }
   std::vector<HistoryChannel> out;
   for (size_t i = 0; i < all.size(); ++i)

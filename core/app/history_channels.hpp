@@ -1,9 +1,14 @@
 // The columns history.csv can hold (docs/cli.md): every state (DOF positions
-// `<dof>` and rates `<dof>.rate`), the rail inputs `rail.<axle>.<right|left>`
+// `<dof>` and rates `<dof>.rate`), every acceleration `<dof>.acc`, the response
+// of every body point `point.<body>.<point>.<vertical|lateral>[.rate|.acc]`
+// (Model::points), the rail inputs `rail.<axle>.<right|left>`
 // (axles numbered from the front, 1-based), and every connector force
 // `force.<connector>` (a centreplate has `.vertical` and `.lateral` rows; plugin
 // connectors too). Forces are the step's last evaluation, as the listing printed
 // them, with the sign rule of docs/assembly-format.md (+F on body a).
+// Accelerations are the state derivative at the output step's state
+// (core/run/acceleration.hpp: the k1 of the next RK4 step), computed only when
+// a chosen channel needs them.
 #pragma once
 
 #include <string>
@@ -14,13 +19,21 @@
 namespace railcar {
 
 struct HistoryChannel {
-  enum class Source { state, rail, force, plugin_force };
+  enum class Source { state, acceleration, point, rail, force, plugin_force };
   std::string name, unit;
   Source source = Source::state;
-  int type = 0;   // force: the ConnectorType batch
-  int index = 0;  // into y, Data::rail_z, Data::force[type] or Data::plugin_force
-  double value(const std::vector<double>& y, const Data& d) const;
+  int type = 0;   // force: the ConnectorType batch; point: 0 vertical, 1 lateral
+  int index = 0;  // into y, the DOFs (acceleration), Model::points, Data::rail_z, Data::force[type] or Data::plugin_force
+  int order = 0;  // point: 0 displacement, 1 velocity, 2 acceleration
+  BodyPoint point{};  // point: a copy of the Model's (a channel may outlive a Model copy)
+  /// ydot: the state derivative at y (AccelerationProbe), needed by
+  /// acceleration and point-acceleration channels only (else may be null).
+  double value(const std::vector<double>& y, const Data& d, const double* ydot = nullptr) const;
+  bool needs_acceleration() const { return source == Source::acceleration || (source == Source::point && order == 2); }
 };
+
+/// True if some channel needs the state derivative.
+bool needs_acceleration(const std::vector<HistoryChannel>& channels);
 
 /// The unit of a DOF by its name: "rad" for pitch, roll and torsion, else "m"
 /// (history columns and `plot`'s axis labels).

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   railcar::add_sweep_command(app, action);
   railcar::add_describe_command(app, action);
   railcar::add_plot_command(app, action);
+  railcar::add_psd_command(app, action);
   railcar::add_analysis_commands(app, action);
   try {
     app.parse(argc, argv);

@@ -59,6 +59,17 @@ void print_summary(const std::string& file, const AssemblySpec& spec, const Mode
     std::printf("    pitch                 |max| %.4f deg, peak-to-peak %.4f deg\n", b.pitch_abs_max_rad * kDeg,
                 b.pitch_p2p_rad * kDeg);
   }
+  if (!c.ride.empty()) {
+    std::printf("  ride quality            at the carbody points, t > %g s, sampled every %g s (docs/metrics.md)\n",
+                s.settle_time_s, c.ride.front().sample_dt_s);
+    std::printf("    %-38s %9s %9s %11s %11s\n", "point (x [m])", "Wz vert", "Wz lat", "a_w Wk", "a_w Wd");
+    for (const PointRide& p : c.ride) {
+      char label[160];
+      std::snprintf(label, sizeof label, "%s.%s (%+.2f)", p.body.c_str(), p.point.c_str(), p.x_m);
+      std::printf("    %-38s %9.3f %9.3f %7.4f m/s2 %7.4f m/s2\n", label, p.vertical.sperling_wz,
+                  p.lateral.sperling_wz, p.vertical.iso_aw, p.lateral.iso_aw);
+    }
+  }
   if (!s.wheels.empty() && s.steps > 0) {
     const WheelMetrics* lo = &s.wheels.front();
     const WheelMetrics* hi = &s.wheels.front();

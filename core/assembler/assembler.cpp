@@ -58,6 +58,48 @@ void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
                "rail type '" + spec.rail.type + "' needs at least one axle (a wheel_rail_contact), the car has none");
 }
 
+bool has_role(const ComponentSpec& b, const std::string& role) {
+  const auto it = b.values.words.find("role");
+  return it != b.values.words.end() && it->second == role;
+}
+
+/// The points of a carbody that declares none (docs/assembly-format.md): its
+/// ends (x = +-length / 2 from its position, where the body has a `length`)
+/// and the point over each bolster (x of each body with role "bolster"), on
+/// its centre line at the height of its position (the centreplate plane in
+/// the shipped cars).
+std::vector<std::pair<std::string, Eigen::Vector3d>> default_points(const ComponentSpec& carbody,
+                                                                   const AssemblySpec& spec) {
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  const Eigen::Vector3d p = carbody.position;
+  const auto length = carbody.values.numbers.find("length");
+  if (length != carbody.values.numbers.end())
+    out.emplace_back("front_end", Eigen::Vector3d(p.x() + length->second / 2.0, p.y(), p.z()));
+  for (const ComponentSpec& b : spec.bodies)
+    if (has_role(b, "bolster")) out.emplace_back("over_" + b.name, Eigen::Vector3d(b.position.x(), p.y(), p.z()));
+  if (length != carbody.values.numbers.end())
+    out.emplace_back("rear_end", Eigen::Vector3d(p.x() - length->second / 2.0, p.y(), p.z()));
+  return out;
+}
+
+/// Each body's points as coefficients on the full DOFs.
+void add_points(const AssemblySpec& spec, const std::vector<BuiltBody>& bodies, Model& m) {
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const ComponentSpec& b = *bodies[i].spec;
+    const bool carbody = has_role(b, "carbody");
+    const auto points = !b.points.empty() || !carbody ? b.points : default_points(b, spec);
+    for (const auto& [name, position] : points) {
+      const PointKinematics k = bodies[i].model.point(position);
+      BodyPoint p{b.name, name, position, carbody, {}, {}, {}, {}};
+      for (size_t j = 0; j < k.vertical.dof.size(); ++j)
+        p.vertical_dof.push_back(bodies[i].start + k.vertical.dof[j]), p.vertical_coeff.push_back(k.vertical.coeff[j]);
+      for (size_t j = 0; j < k.lateral.dof.size(); ++j)
+        p.lateral_dof.push_back(bodies[i].start + k.lateral.dof[j]), p.lateral_coeff.push_back(k.lateral.coeff[j]);
+      m.points.push_back(std::move(p));
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
@@ -311,6 +353,7 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     ++pb.count;
   }
   m.coords.rated = rated;
+  add_points(spec, bodies, m);
 
   // ---- Initial state.
   m.q0 = Eigen::VectorXd::Zero(nq);

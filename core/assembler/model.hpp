@@ -127,6 +127,27 @@ struct PluginConnectorBatch {
   std::vector<std::string> names;
 };
 
+/// A named point of a body (docs/assembly-format.md: a body's `points`, or a
+/// carbody's default points): its displacement along +z and +y as coefficients
+/// on the full DOFs, u = sum coeff * q[dof] (BodyModel::point: the sum over the
+/// body's declared mode shapes, so a flexible body's bending moves it). Its
+/// velocity and acceleration are the same sums over qd and qdd. Not read by the kernel.
+struct BodyPoint {
+  std::string body, name;         // channel `point.<body>.<name>.<vertical|lateral>`
+  Eigen::Vector3d position;       // car frame [m]
+  bool carbody = false;           // on a body with role "carbody": ride indices are computed there
+  std::vector<int> vertical_dof, lateral_dof;
+  std::vector<double> vertical_coeff, lateral_coeff;
+  /// sum coeff * v[dof + offset] along one axis (offset 0: positions in y, nq: rates in y or accelerations in ydot).
+  double along(bool lateral, const double* v, int offset) const {
+    const std::vector<int>& d = lateral ? lateral_dof : vertical_dof;
+    const std::vector<double>& c = lateral ? lateral_coeff : vertical_coeff;
+    double s = 0.0;
+    for (size_t k = 0; k < d.size(); ++k) s += c[k] * v[d[k] + offset];
+    return s;
+  }
+};
+
 struct Model {
   Numerics numerics = Numerics::exact;
   int nq = 0;  // full DOFs
@@ -173,6 +194,7 @@ struct Model {
   std::vector<double> axle_x;  // car-frame x of each axle [m]
 
   // For tests, diagnostics and output (not used by the kernel).
+  std::vector<BodyPoint> points;  // declared points, then carbodies' defaults (assembler.cpp)
   Eigen::MatrixXd mass;          // full consistent mass matrix (nq x nq)
   Eigen::MatrixXd T;             // constraint transformation (nq x ni)
   Eigen::MatrixXd reduced_mass;  // what is factorised (ni x ni)

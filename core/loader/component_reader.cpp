@@ -1,6 +1,7 @@
 #include "core/loader/loader_detail.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "core/plugins/plugin_registry.hpp"
 
@@ -57,7 +58,7 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
 
   // Structural keys of this kind, then the schema's parameters and choices.
   std::vector<std::string> allowed = {"name", "type"};
-  if (kind == ComponentKind::body) allowed.push_back("position");
+  if (kind == ComponentKind::body) allowed.insert(allowed.end(), {"position", "points"});
   if (kind == ComponentKind::connector) {
     allowed.insert(allowed.end(), {"a", "point"});
     if (schema.axes == ConnectorAxes::vertical_to_rail) allowed.push_back("rail");
@@ -84,6 +85,23 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
   if (kind == ComponentKind::body) {
     if (const auto* n = need("position"))
       if (auto v = vector3(*n, subject, "position")) c.position = *v + offset;
+    // Named points (docs/assembly-format.md): car-frame positions, moved with a truck like `position`.
+    if (const auto* n = t.get("points")) {
+      const auto* pts = n->as_table();
+      if (!pts) diag.error(at(*n), subject, "key 'points': expected a table of name = [x, y, z] (car frame, m)");
+      for (const auto& [key, node] : pts ? *pts : toml::table{}) {
+        const std::string pname(key.str());
+        const bool fine = !pname.empty() && std::all_of(pname.begin(), pname.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+        });
+        if (!fine) {
+          diag.error(at(node), subject, "key 'points': '" + pname + "' is not a point name: expected letters, digits, "
+                                        "'_', '-' only (it names the channels point.<body>.<point>.*)");
+          continue;
+        }
+        if (auto v = vector3(node, subject, "points." + pname)) c.points.emplace_back(pname, *v + offset);
+      }
+    }
   }
   if (kind == ComponentKind::connector) {
     if (const auto* n = need("point"))

@@ -6,9 +6,62 @@
 namespace railcar {
 namespace loader_detail {
 
+namespace {
+
+/// The plugin track generator named by `g`, or null (reported).
+const PluginTrackGenerator* find_generator(FileReader& r, const toml::node& g, const std::string& subject,
+                                           std::string& name_out) {
+  const auto name = r.word(g, subject, "generator");
+  if (!name) return nullptr;
+  name_out = *name;
+  try {
+    if (const PluginTrackGenerator* gen = plugin_registry().generator(*name)) return gen;
+  } catch (const PluginError& e) {
+    r.diag.error(r.at(g), subject, e.what());
+    return nullptr;
+  }
+  r.diag.error(r.at(g), subject, "unknown track generator '" + *name + "': no loaded plugin provides it and no " +
+                                     *name + ".so is on the plugin search path" +
+                                     suggestion(*name, plugin_registry().generator_names()));
+  return nullptr;
+}
+
+/// `[[rail.overlay]]`: each a generator and its parameters, added on top of the track.
+void read_overlays(FileReader& r, const toml::table& t, AssemblySpec& spec) {
+  const auto* node = t.get("overlay");
+  if (!node) return;
+  const auto* arr = node->as_array();
+  if (!arr || !arr->is_array_of_tables()) {
+    r.diag.error(r.at(*node), "rail", "key 'overlay': expected an array of tables [[rail.overlay]], each with a "
+                                      "`generator` and its parameters");
+    return;
+  }
+  for (size_t i = 0; i < arr->size(); ++i) {
+    const toml::table& e = *arr->get(i)->as_table();
+    const std::string subject = "rail.overlay[" + std::to_string(i + 1) + "]";
+    const auto* g = e.get("generator");
+    if (!g) {
+      r.diag.error(pos_of(e.source(), r.file), subject, "missing key 'generator' (a track generator, e.g. \"defect\")");
+      continue;
+    }
+    RailOverlaySpec o;
+    o.entry = find_generator(r, *g, subject, o.generator);
+    if (!o.entry) continue;
+    o.pos = r.at(*g);
+    std::vector<std::string> allowed = {"generator"};
+    FileReader::add_schema_keys(o.entry->schema, allowed);
+    r.check_keys(e, subject, allowed);
+    r.schema_values(e, o.entry->schema, subject, o.pos, o.values);
+    spec.rail.overlays.push_back(std::move(o));
+  }
+}
+
+}  // namespace
+
 void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   const auto* t = root.get_as<toml::table>("rail");
   if (!t) return;
+  read_overlays(r, *t, spec);
   if (const auto* g = t->get("generator")) {
     // A plugin track generator: the table's other keys are its parameters.
     const auto name = r.word(*g, "rail", "generator");
@@ -31,7 +84,7 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
       return;
     }
     spec.rail.generator_entry = gen;
-    std::vector<std::string> allowed = {"generator", "start_distance"};
+    std::vector<std::string> allowed = {"generator", "start_distance", "overlay"};
     FileReader::add_schema_keys(gen->schema, allowed);
     r.check_keys(*t, "rail", allowed);
     if (const auto* n = t->get("start_distance"))
@@ -39,7 +92,7 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
     r.schema_values(*t, gen->schema, "rail", r.at(*g), spec.rail.generator_values);
     return;
   }
-  r.check_keys(*t, "rail", {"type", "generator", "track_class", "seed", "amplitude", "period"});
+  r.check_keys(*t, "rail", {"type", "generator", "track_class", "seed", "amplitude", "period", "overlay"});
   if (const auto* n = t->get("type"))
     if (auto w = r.word(*n, "rail", "type")) {
       if (*w != "listing_random" && *w != "harmonic" && *w != "flat")

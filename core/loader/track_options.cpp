@@ -18,6 +18,9 @@ void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& d
       diag.error({"--track", 1, 1}, "", "bad generator name '" + o.track + "'");
       return;
     }
+    // The file's [[rail.overlay]] (defects) stay on top of the new track.
+    if (const auto* old = root.get_as<toml::table>("rail"))
+      if (const auto* overlay = old->get("overlay")) rail.insert_or_assign("overlay", *overlay);
     root.insert_or_assign("rail", std::move(rail));
   }
   if (o.track_params.empty()) return;

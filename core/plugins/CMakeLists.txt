@@ -5,7 +5,8 @@
 # (BOOST_DLL_USE_STD_FS comes with railcar_plugin_api).
 add_library(railcar_plugin_host STATIC
   plugin_registry.cpp
-  ${PROJECT_SOURCE_DIR}/core/rail/profile_rail.cpp)
+  ${PROJECT_SOURCE_DIR}/core/rail/profile_rail.cpp
+  ${PROJECT_SOURCE_DIR}/core/rail/overlaid_rail.cpp)
 target_include_directories(railcar_plugin_host PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_plugin_host PUBLIC railcar_plugin_api railcar_components Eigen3::Eigen ${CMAKE_DL_LIBS})
 target_compile_definitions(railcar_plugin_host PRIVATE

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/rail/overlaid_rail.hpp"
 #include "core/rail/ramp_in_rail.hpp"
 #include "core/rail/profile_rail.hpp"
 #include "term_track.hpp"
@@ -133,6 +134,7 @@ std::unique_ptr<RailInput> make_rail_input(const AssemblySpec& spec, const Model
   std::unique_ptr<RailInput> rail = spec.rail.generator.empty()
                                         ? make_rail_input(spec.rail, m, spec.solver.speed, spec.solver.step)
                                         : make_generator_rail(spec.rail, spec.solver, m.axle_x);
+  rail = with_overlays(std::move(rail), spec.rail, spec.solver, m.axle_x);
   return with_ramp_in(std::move(rail), m.rail_channels, spec.solver.speed, ramp_in_distance(spec, ramp_in));
 }
 

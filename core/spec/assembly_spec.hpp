@@ -29,6 +29,8 @@ struct ComponentSpec {
   std::string sideframe;
   std::vector<std::string> wheelsets;
   SourcePos refs_pos;
+  // Bodies: named points (`points = { name = [x, y, z] }`), car frame [m], in name order.
+  std::vector<std::pair<std::string, Eigen::Vector3d>> points;
   const std::string& type() const { return entry->schema->type; }
 };
 
@@ -54,6 +56,15 @@ struct SolverSpec {
   std::string start;
 };
 
+/// A `[[rail.overlay]]` entry: a plugin track generator whose profile is added
+/// to the run's track, whatever that is (docs/track-inputs.md, "Discrete defects").
+struct RailOverlaySpec {
+  std::string generator;
+  const PluginTrackGenerator* entry = nullptr;
+  ParameterValues values;  // validated by its schema, defaults filled in
+  SourcePos pos;           // of its `generator` key
+};
+
 struct RailSpec {
   std::string type = "flat";  // "listing_random" | "harmonic" | "flat" (the reference port's inputs)
   int track_class = 4;
@@ -68,6 +79,8 @@ struct RailSpec {
   // s_0 [m]: the lead axle's distance along the profile at t = 0; default
   // x_lead - x_rear, so that the rear axle starts at s = 0.
   std::optional<double> start_distance;
+  /// Profiles added on top of the track above (the `defect` plugin's defects, or any generator).
+  std::vector<RailOverlaySpec> overlays;
 };
 
 struct AssemblySpec {

@@ -1,7 +1,8 @@
 // Every shipped car file (every .toml in assemblies/, found at run time, so a
 // new one is covered without touching this file) through every command:
-// run (0.5 s), sweep (two speeds), describe, equilibrium, modes and
-// frequency-response. Each exits 0, or 2 with an error line, or 3 with its
+// run (0.5 s, every history channel: states, accelerations, points, rails,
+// forces; then psd of its history), sweep (two speeds), describe, equilibrium,
+// modes and frequency-response. Each exits 0, or 2 with an error line, or 3 with its
 // reason (the Table 3 and 4 cars have no rest: "no equilibrium ..."), and never by
 // a signal (issue 16: listing_car_ccsb.toml crashed run and describe with
 // SIGSEGV when one table lacked an entry for its connector type).
@@ -11,6 +12,7 @@
 #include <cctype>
 
 #include "command.hpp"
+#include "core/app/plot_data.hpp"
 
 namespace railcar::cli_test {
 namespace {
@@ -38,7 +40,8 @@ std::vector<Case> every_case() {
 
 std::vector<std::string> arguments(const Case& c, const fs::path& dir) {
   const std::string car = std::string(RAILCAR_ASSEMBLIES_DIR) + "/" + c.car;
-  if (c.command == "run") return {"run", car, "--duration", "0.5", "--quiet", "--out", (dir / "out").string()};
+  if (c.command == "run")
+    return {"run", car, "--duration", "0.5", "--quiet", "--channels", "*", "--every", "10", "--out", (dir / "out").string()};
   if (c.command == "sweep")
     return {"sweep", car, "--speeds", "6:8:2", "--duration", "0.5", "--jobs", "1", "--kernel", "generic", "--quiet",
             "--out", (dir / "out").string()};
@@ -66,6 +69,19 @@ TEST_P(EveryAssembly, ExitsWithAStatusAndAMessageNeverASignal) {
         << "status 3 without a reason: " << all;
   } else if (c.command == "run" || c.command == "sweep") {
     EXPECT_TRUE(fs::exists(d / "out" / "summary.json")) << "no summary.json written";
+    if (c.command == "run") {  // psd of the history's first channel and of a carbody point's acceleration
+      const CsvTable h = parse_csv(slurp(d / "out" / "history.csv"));
+      ASSERT_GT(h.header.size(), 1u);
+      std::vector<std::string> args = {"psd", (d / "out").string(), "--channel", h.header[1]};
+      for (const auto& col : h.header)
+        if (col.starts_with("point.") && col.ends_with(".vertical.acc")) {
+          args.insert(args.end(), {"--channel", col});
+          break;
+        }
+      const Result p = railcar(args, d);
+      EXPECT_EQ(p.status, 0) << p.err;
+      EXPECT_TRUE(fs::exists(d / "out" / "psd.csv"));
+    }
   } else {
     EXPECT_FALSE(r.out.empty()) << "nothing printed";
   }

@@ -28,7 +28,7 @@ target_link_libraries(railcar_plugin_loading_tests PRIVATE railcar_core railcar_
 # The plugins and the command under test are built first.
 add_dependencies(railcar_plugin_loading_tests railcar
   railcar_plugin_term_random railcar_plugin_fra_psd railcar_plugin_harmonic railcar_plugin_measured
-  railcar_plugin_hydraulic_damper
+  railcar_plugin_defect railcar_plugin_hydraulic_damper
   test_plugin_bad_abi test_plugin_no_alias test_plugin_throwing_manifest test_plugin_throwing_generator
   test_plugin_clash_builtin test_plugin_dup_a test_plugin_dup_b ${BAD_SCHEMA_PLUGINS})
 target_compile_definitions(railcar_plugin_loading_tests PRIVATE

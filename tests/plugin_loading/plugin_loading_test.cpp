@@ -157,7 +157,7 @@ TEST(PluginLoading, ExceptionsFromPluginCodeAreReportedNamingThePlugin) {
 
 TEST(PluginLoading, ShippedPluginsProvideTheirGeneratorsAndLaw) {
   auto r = registry({kShipped});
-  for (const std::string name : {"term_random", "fra_psd", "harmonic", "measured"}) {
+  for (const std::string name : {"term_random", "fra_psd", "harmonic", "measured", "defect"}) {
     const PluginTrackGenerator* g = r.generator(name);  // loaded by name on demand
     ASSERT_NE(g, nullptr) << name;
     EXPECT_EQ(g->library, kShipped + "/" + name + ".so");
@@ -328,7 +328,8 @@ TEST(PluginRun, APluginConnectorRunsFromTheCommandLine) {
 
 TEST(PluginRun, ShippedGeneratorsRunTheListingCar) {
   for (const std::string args : {"--track fra_psd --track-param track_class=6", "--track harmonic",
-                                 "--track term_random --numerics exact", "--track term_random --numerics listing"}) {
+                                 "--track term_random --numerics exact", "--track term_random --numerics listing",
+                                 "--track defect --track-param at=14 --track-param shape=dip"}) {
     const Command c = railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.05 " + args);
     EXPECT_TRUE(c.exited);
     EXPECT_EQ(c.status, 0) << args << ": " << c.err;

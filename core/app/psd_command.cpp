@@ -1,0 +1,141 @@
+// railcar psd DIR --channel NAME: the power spectral density of history.csv
+// channels (docs/cli.md), Welch's estimate (core/run/welch_psd.hpp), written
+// to DIR/psd.csv: a column f [Hz], then one column per channel [unit^2/Hz].
+// The file is written beside and renamed into place, so an interrupted psd
+// leaves the previous psd.csv, if any, whole.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "core/app/case_run.hpp"
+#include "core/app/commands.hpp"
+#include "core/app/exit_codes.hpp"
+#include "core/app/plot_data.hpp"
+#include "core/run/ride_quality.hpp"
+#include "core/run/welch_psd.hpp"
+
+namespace railcar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PsdOptions {
+  std::string dir;
+  std::vector<std::string> channels;
+  double segment_s = 0, from_s = 0;
+};
+
+/// A header cell names `name` plainly or with a unit after it ("carbody.vertical [m]").
+bool names(const std::string& cell, const std::string& name) {
+  return cell == name || (cell.size() > name.size() + 1 && cell.compare(0, name.size() + 2, name + " [") == 0);
+}
+
+size_t column(const CsvTable& t, const std::string& name, const fs::path& file) {
+  for (size_t i = 0; i < t.header.size(); ++i)
+    if (names(t.header[i], name)) return i;
+  std::string have;
+  for (size_t i = 1; i < t.header.size() && i < 12; ++i) have += (i > 1 ? ", " : "") + t.header[i];
+  throw BadInput(file.string() + ": no channel '" + name + "' (it has " + have +
+                 (t.header.size() > 12 ? ", ...)" : ")") + "; `railcar run --channels` chooses what history.csv holds");
+}
+
+double cell_number(const std::string& s, const fs::path& file, size_t row) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !std::isfinite(v))
+    throw BadInput(file.string() + ":" + std::to_string(row + 2) + ": '" + s + "' is not a finite number");
+  return v;
+}
+
+int psd_main(const PsdOptions& o) {
+  const fs::path file = fs::path(o.dir) / "history.csv";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw BadInput("cannot read " + file.string() + " (a folder written by `railcar run --out`)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const CsvTable t = parse_csv(text.str());
+  if (t.header.empty() || !names(t.header[0], "t")) throw BadInput(file.string() + ": expected a first column 't'");
+  std::vector<size_t> cols;
+  for (const auto& c : o.channels) cols.push_back(column(t, c, file));
+  // The rows at t >= --from; their times must be evenly spaced (history.csv's --every).
+  std::vector<double> time;
+  std::vector<std::vector<double>> x(cols.size());
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const double tr = cell_number(t.rows[r][0], file, r);
+    if (tr < o.from_s) continue;
+    time.push_back(tr);
+    for (size_t c = 0; c < cols.size(); ++c) x[c].push_back(cell_number(t.rows[r][cols[c]], file, r));
+  }
+  if (time.size() < 8)
+    throw BadInput(file.string() + ": " + std::to_string(time.size()) + " rows at t >= " + std::to_string(o.from_s) +
+                   " s; a PSD needs at least 8");
+  const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
+  for (size_t i = 1; i < time.size(); ++i)
+    if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt + 1e-12)
+      throw BadInput(file.string() + ": the rows are not evenly spaced in t (at t = " + std::to_string(time[i]) + " s)");
+  // Default segment: a quarter of the record (7 segments at 50 % overlap), at
+  // a length of small prime factors (a fast transform).
+  const int n = static_cast<int>(time.size());
+  const int want = o.segment_s > 0 ? static_cast<int>(std::lround(o.segment_s / dt)) : n / 4;
+  if (want > n)
+    throw BadInput("--segment " + std::to_string(o.segment_s) + " s is longer than the record (" +
+                   std::to_string(n * dt) + " s at t >= --from)");
+  const int segment = ride_record_length(std::max(want, 8));
+  std::vector<WelchPsd> psd;
+  for (const auto& series : x) psd.push_back(welch_psd(series, dt, segment));
+  std::ostringstream out;
+  out << "f";
+  for (const auto& c : o.channels) out << ',' << c;
+  out << '\n';
+  for (size_t k = 0; k < psd.front().f.size(); ++k) {
+    out << number_text(psd.front().f[k]);
+    for (const auto& p : psd) out << ',' << number_text(p.psd[k]);
+    out << '\n';
+  }
+  const fs::path target = fs::path(o.dir) / "psd.csv", part = fs::path(o.dir) / ".psd.csv.part";
+  {
+    std::ofstream f(part, std::ios::binary | std::ios::trunc);
+    f << out.str();
+    f.close();
+    if (!f) throw BadInput("cannot write " + part.string());
+  }
+  fs::rename(part, target);
+  std::printf("railcar psd: %s, %zu channel%s, %d rows from t = %g s every %g s, %d segments of %d samples (%g s, "
+              "df = %g Hz), Hann window, 50 %% overlap\n  wrote %s [unit^2/Hz]\n",
+              file.string().c_str(), cols.size(), cols.size() == 1 ? "" : "s", n, time.front(), dt,
+              psd.front().segments, segment, segment * dt, psd.front().df, target.string().c_str());
+  return kExitCompleted;
+}
+
+}  // namespace
+
+void add_psd_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<PsdOptions>();
+  CLI::App* cmd = app.add_subcommand("psd", "power spectral density of history.csv channels (Welch), into DIR/psd.csv");
+  cmd->add_option("dir", o->dir, "a folder written by `railcar run --out`")->required()->type_name("DIR");
+  cmd->add_option("--channel", o->channels, "a history.csv column (repeatable)")
+      ->required()
+      ->type_name("NAME")
+      ->allow_extra_args(false);
+  cmd->add_option("--segment", o->segment_s,
+                  "Welch segment length [s] (default: a quarter of the record; the frequency resolution is 1/segment)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("SECONDS");
+  cmd->add_option("--from", o->from_s, "use the rows at t >= this [s] (default 0; e.g. the settling time)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("SECONDS");
+  cmd->footer(
+      "Examples:\n"
+      "  railcar run assemblies/listing_car.toml --channels 'point.carbody.*.acc' --every 10 --out ride\n"
+      "  railcar psd ride --channel point.carbody.front_end.vertical.acc --from 1 --segment 2\n"
+      "psd.csv: f [Hz], then each channel's one-sided density [unit^2/Hz]; its sum times df is the variance.\n");
+  cmd->callback([o, &action] { action = [o] { return psd_main(*o); }; });
+}
+
+}  // namespace railcar

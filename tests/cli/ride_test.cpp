@@ -1,0 +1,196 @@
+// Ride quality and points on bodies, end to end (docs/cli.md, docs/metrics.md):
+// acceleration and point channels in history.csv, the ride indices in
+// summary.json and the printed summary, `railcar psd` on a known sine, and the
+// discrete defects of assemblies/listing_car_defects.toml added on top of the
+// listing car's random track.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "command.hpp"
+#include "core/app/plot_data.hpp"
+
+namespace railcar::cli_test {
+namespace {
+
+const std::string kCars = RAILCAR_ASSEMBLIES_DIR;
+
+/// Column `name` of a CSV table as numbers.
+std::vector<double> column(const CsvTable& t, const std::string& name) {
+  size_t c = 0;
+  while (c < t.header.size() && t.header[c] != name) ++c;
+  EXPECT_LT(c, t.header.size()) << "no column " << name;
+  std::vector<double> v;
+  if (c == t.header.size()) return v;
+  for (const auto& r : t.rows) v.push_back(std::stod(r[c]));
+  return v;
+}
+
+TEST(CliRide, PointAndAccelerationChannelsAreConsistentWithTheStates) {
+  const fs::path d = scratch("ride_channels");
+  const Result r = railcar({"run", kCars + "/listing_car.toml", "--duration", "0.6", "--every", "1", "--quiet",
+                            "--channels", "carbody.vertical*", "--channels", "carbody.pitch*",
+                            "--channels", "point.carbody.over_bolster_lead.vertical*", "--out", (d / "o").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CsvTable t = parse_csv(slurp(d / "o" / "history.csv"));
+  const std::vector<double> v = column(t, "carbody.vertical.rate"), a = column(t, "carbody.vertical.acc");
+  const std::vector<double> pv = column(t, "point.carbody.over_bolster_lead.vertical.rate");
+  const std::vector<double> pa = column(t, "point.carbody.over_bolster_lead.vertical.acc");
+  ASSERT_GT(v.size(), 5000u);
+  // The acceleration is the derivative of the rate: integrated by the trapezoid
+  // rule over the last 0.5 s (every step, h = 1e-4 s) it gives the change of the
+  // rate to O(h^2 |a''| T) plus h |jump| / 2 per friction stick-slip jump of a,
+  // both far below 1e-3 of max|a| T, which a wrong sign or scale would exceed.
+  double range = 0;
+  for (double x : pa) range = std::max(range, std::abs(x));
+  ASSERT_GT(range, 0.0);
+  const size_t from = 1000;
+  double dv = 0, dpv = 0;
+  for (size_t n = from; n + 1 < v.size(); ++n) {
+    dv += 1e-4 * (a[n] + a[n + 1]) / 2.0;
+    dpv += 1e-4 * (pa[n] + pa[n + 1]) / 2.0;
+  }
+  const double span = 1e-4 * static_cast<double>(v.size() - 1 - from);
+  EXPECT_NEAR(dv, v.back() - v[from], 1e-3 * range * span);
+  EXPECT_NEAR(dpv, pv.back() - pv[from], 1e-3 * range * span);
+  // Over the lead bolster (x = L_cen / 2 = 5.945 m from the carbody origin, y = 0)
+  // the bending mode cos(pi x / L_cen) has its node and the torsion y x / L_cen
+  // is 0, so the point moves as z - x theta (pitch positive lowers the front):
+  // its rate is carbody.vertical.rate - 5.945 carbody.pitch.rate to round-off.
+  // Its acceleration likewise from the DOFs' accelerations.
+  const std::vector<double> pitch_rate = column(t, "carbody.pitch.rate"), pitch_acc = column(t, "carbody.pitch.acc");
+  for (size_t n = 0; n < v.size(); n += 50) {
+    EXPECT_NEAR(pv[n], v[n] - 5.945 * pitch_rate[n], 1e-12 * (std::abs(v[n]) + 6 * std::abs(pitch_rate[n])) + 1e-18)
+        << "row " << n;
+    EXPECT_NEAR(pa[n], a[n] - 5.945 * pitch_acc[n], 1e-12 * (std::abs(a[n]) + 6 * std::abs(pitch_acc[n])) + 1e-18)
+        << "row " << n;
+  }
+}
+
+TEST(CliRide, SummaryHasTheRideIndicesOfTheDefaultCarbodyPoints) {
+  const fs::path d = scratch("ride_summary");
+  const Result r = railcar({"run", kCars + "/listing_car.toml", "--duration", "2", "--settle-time", "0.5", "--out",
+                            (d / "o").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string json = slurp(d / "o" / "summary.json");
+  for (const char* p : {"front_end", "over_bolster_lead", "over_bolster_trailing", "rear_end"}) {
+    EXPECT_NE(json.find(std::string("\"point\": \"") + p + "\""), std::string::npos) << p << "\n" << json;
+    EXPECT_NE(r.out.find(std::string("carbody.") + p), std::string::npos) << r.out;
+  }
+  // The ends at +-length / 2 = +-14.75 / 2 m.
+  EXPECT_NE(json.find("\"point\": \"front_end\", \"x_m\": 7.375,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"point\": \"rear_end\", \"x_m\": -7.375,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"sperling_wz_vertical\""), std::string::npos);
+  EXPECT_NE(json.find("\"iso2631_aw_lateral_m_s2\""), std::string::npos);
+  EXPECT_NE(r.out.find("ride quality"), std::string::npos) << r.out;
+  // A 1.5 s record at 400 Hz: 600 samples (2^3 3 5^2).
+  EXPECT_NE(json.find("\"samples\": 600"), std::string::npos) << json;
+  EXPECT_EQ(json.find("nan"), std::string::npos) << json;
+}
+
+/// listing_car.toml with `extra` after the carbody's type line, its trucks by absolute path.
+fs::path car_with(const fs::path& dir, const std::string& extra) {
+  std::string text = slurp(kCars + "/listing_car.toml");
+  const std::string type = "type = \"flexible_carbody\"\n";
+  text.insert(text.find(type) + type.size(), extra + "\n");
+  for (size_t at = 0; (at = text.find("file = \"trucks/", at)) != std::string::npos; at += 8)
+    text.replace(at, 8, "file = \"" + kCars + "/");
+  const fs::path f = dir / "car.toml";
+  std::ofstream(f) << text;
+  return f;
+}
+
+TEST(CliRide, DeclaredPointsReplaceTheDefaultsAndABadNameIsRefused) {
+  const fs::path d = scratch("ride_points");
+  const fs::path car = car_with(d, "points = { seat = [3.0, 0.5, 2.0], b_end = [-7.0, 0.0, 1.2] }");
+  const Result r = railcar({"run", car.string(), "--duration", "0.3", "--quiet", "--channels", "point.*", "--out",
+                            (d / "o").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CsvTable t = parse_csv(slurp(d / "o" / "history.csv"));
+  std::vector<std::string> want = {"t"};
+  for (const char* p : {"b_end", "seat"})  // name order
+    for (const char* axis : {".vertical", ".lateral"})
+      for (const char* order : {"", ".rate", ".acc"}) want.push_back(std::string("point.carbody.") + p + axis + order);
+  EXPECT_EQ(t.header, want);
+  const std::string json = slurp(d / "o" / "summary.json");
+  EXPECT_NE(json.find("\"point\": \"seat\""), std::string::npos) << json;
+  EXPECT_EQ(json.find("front_end"), std::string::npos) << json;
+
+  const fs::path bad = car_with(d, "points = { \"a.b\" = [3.0, 0.0, 1.0] }");
+  const Result b = railcar({"run", bad.string(), "--duration", "0.1", "--quiet"}, d);
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("'a.b' is not a point name"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("car.toml:"), std::string::npos) << b.err;
+}
+
+TEST(CliPsd, SineHasItsPeakAtItsFrequencyAndItsVarianceUnderTheCurve) {
+  const fs::path d = scratch("psd_sine");
+  // A history.csv by hand: 0.02 m at 2 Hz on 1 m, every 0.01 s for 16 s.
+  std::ofstream f(d / "history.csv");
+  f << "t,carbody.vertical\n";
+  char line[80];
+  for (int n = 0; n < 1600; ++n) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g\n", n * 0.01, 1.0 + 0.02 * std::sin(2 * std::numbers::pi * 2.0 * n * 0.01));
+    f << line;
+  }
+  f.close();
+  const Result r = railcar({"psd", d.string(), "--channel", "carbody.vertical", "--segment", "4"}, d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CsvTable t = parse_csv(slurp(d / "psd.csv"));
+  ASSERT_EQ(t.header, (std::vector<std::string>{"f", "carbody.vertical"}));
+  const std::vector<double> fr = column(t, "f"), p = column(t, "carbody.vertical");
+  ASSERT_EQ(fr.size(), 201u);  // 400-sample segments: bins 0 .. 200, df = 0.25 Hz
+  size_t peak = 0;
+  double area = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    if (p[k] > p[peak]) peak = k;
+    area += p[k] * 0.25;
+  }
+  EXPECT_DOUBLE_EQ(fr[peak], 2.0);
+  // Parseval: the variance 0.02^2 / 2 = 2e-4 m^2 (8 whole cycles per segment: exact to round-off).
+  EXPECT_NEAR(area, 2e-4, 1e-12);
+  // A channel that is not there: exit 2 naming it.
+  const Result bad = railcar({"psd", d.string(), "--channel", "carbody.roll"}, d);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("carbody.roll"), std::string::npos) << bad.err;
+}
+
+TEST(CliDefects, TheDefectsAreAddedOnTopOfTheRandomTrackAtTheirDistances) {
+  const fs::path d = scratch("defects");
+  const std::vector<std::string> common = {"--duration", "1", "--every", "1", "--quiet", "--channels", "rail.*"};
+  auto run = [&](const std::string& car, const std::string& out) {
+    std::vector<std::string> a = {"run", kCars + "/" + car};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), {"--out", (d / out).string()});
+    const Result r = railcar(a, d);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return parse_csv(slurp(d / out / "history.csv"));
+  };
+  const CsvTable base = run("listing_car.toml", "base"), with = run("listing_car_defects.toml", "with");
+  const std::vector<double> t = column(with, "t");
+  const std::vector<double> b1 = column(base, "rail.1.right"), w1 = column(with, "rail.1.right");
+  const std::vector<double> b4 = column(base, "rail.4.right"), w4 = column(with, "rail.4.right");
+  ASSERT_EQ(t.size(), b1.size());
+  // The lead axle (x = 5.945 + 0.89 m) is at s = 13.67 + 7 t (s_0 = x_lead - x_rear);
+  // within t <= 1 s it meets only the cusp at 17 m: z = -0.005 (1 - sin(pi |s - 17| / 1))
+  // for |s - 17| <= 0.5. The rear axle (s = 7 t <= 7 m) meets none.
+  double deepest = 0;
+  for (size_t n = 0; n < t.size(); ++n) {
+    const double s = 13.67 + 7.0 * t[n], dd = std::abs(s - 17.0);
+    const double cusp = dd <= 0.5 ? -0.005 * (1.0 - std::sin(std::numbers::pi * dd)) : 0.0;
+    EXPECT_NEAR(w1[n] - b1[n], cusp, 1e-15) << "t = " << t[n];  // one addition's round-off
+    EXPECT_EQ(w4[n], b4[n]) << "t = " << t[n];
+    deepest = std::min(deepest, w1[n] - b1[n]);
+  }
+  EXPECT_LT(deepest, -0.0049);  // a row within 7e-4 s of the joint: within 1e-4 m of the 5 mm
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
