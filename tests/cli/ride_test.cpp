@@ -32,7 +32,10 @@ std::vector<double> column(const CsvTable& t, const std::string& name) {
 
 TEST(CliRide, PointAndAccelerationChannelsAreConsistentWithTheStates) {
   const fs::path d = scratch("ride_channels");
-  const Result r = railcar({"run", kCars + "/listing_car.toml", "--duration", "0.6", "--every", "1", "--quiet",
+  // The corrected car: its clearance laws are continuous. The listing car's K delta
+  // laws jump by MN at first contact, so its accelerations have spikes of ~170 m/s^2
+  // whose step-to-step chatter no difference of rates follows.
+  const Result r = railcar({"run", kCars + "/listing_car_corrected.toml", "--duration", "0.6", "--every", "1", "--quiet",
                             "--channels", "carbody.vertical*", "--channels", "carbody.pitch*",
                             "--channels", "point.carbody.over_bolster_lead.vertical*", "--out", (d / "o").string()},
                            d);
@@ -44,8 +47,9 @@ TEST(CliRide, PointAndAccelerationChannelsAreConsistentWithTheStates) {
   ASSERT_GT(v.size(), 5000u);
   // The acceleration is the derivative of the rate: integrated by the trapezoid
   // rule over the last 0.5 s (every step, h = 1e-4 s) it gives the change of the
-  // rate to O(h^2 |a''| T) plus h |jump| / 2 per friction stick-slip jump of a,
-  // both far below 1e-3 of max|a| T, which a wrong sign or scale would exceed.
+  // rate to O(h^2 |a''| T) plus h |jump| / 2 per friction stick-slip jump of a
+  // (2e-6 m/s of 8e-4 m/s here), both far below 1e-3 of max|a| T (3e-4 m/s),
+  // which a wrong sign or scale would exceed.
   double range = 0;
   for (double x : pa) range = std::max(range, std::abs(x));
   ASSERT_GT(range, 0.0);
