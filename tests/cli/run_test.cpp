@@ -166,7 +166,7 @@ TEST(CliRun, ChannelsSelectHistoryColumnsByGlob) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto hist = lines(slurp(d / "out/history.csv"));
   ASSERT_EQ(hist.size(), 4u);  // 3000 steps, every 1000: 3 rows
-  EXPECT_EQ(hist[0], "t,carbody.roll,carbody.roll.rate,rail.1.right,rail.1.left,"
+  EXPECT_EQ(hist[0], "t,carbody.roll,carbody.roll.rate,carbody.roll.acc,rail.1.right,rail.1.left,"
                      "force.centreplate_right_lead.vertical,force.centreplate_right_lead.lateral,"
                      "force.centreplate_left_lead.vertical,force.centreplate_left_lead.lateral");
   EXPECT_EQ(fields(hist[1])[0], "0.10000000000000184");  // t after 1000 additions of 1e-4
