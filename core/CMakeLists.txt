@@ -29,7 +29,10 @@ add_library(railcar_core STATIC
   run/json_text.cpp
   run/run.cpp
   run/run_metrics.cpp
-  run/csv_header.cpp)
+  run/csv_header.cpp
+  run/acceleration.cpp
+  run/ride_quality.cpp
+  run/welch_psd.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
@@ -119,6 +122,7 @@ add_executable(railcar
   app/rerun_command.cpp
   app/describe_command.cpp
   app/plot_command.cpp
+  app/psd_command.cpp
   app/analysis_commands.cpp)
 target_link_libraries(railcar PRIVATE railcar_app)
 # summary.json's "reproduce" record (app/run_record.cpp): the version and the git

@@ -183,7 +183,12 @@ Model case_model_at_start(const AssemblySpec& spec, const Model& m, std::optiona
 }
 
 std::string rail_name(const AssemblySpec& spec) {
-  return spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+  std::string name = spec.rail.generator.empty() ? spec.rail.type : "generator " + spec.rail.generator;
+  for (const RailOverlaySpec& o : spec.rail.overlays) {
+    const auto shape = o.values.words.find("shape");  // the defect plugin's
+    name += " + " + o.generator + (shape != o.values.words.end() ? " " + shape->second : "");
+  }
+  return name;
 }
 
 }  // namespace railcar

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   railcar::add_rerun_command(app, action);
   railcar::add_describe_command(app, action);
   railcar::add_plot_command(app, action);
+  railcar::add_psd_command(app, action);
   railcar::add_analysis_commands(app, action);
   try {
     app.parse(argc, argv);

@@ -167,8 +167,8 @@ TEST(CliRun, ChannelsSelectHistoryColumnsByGlob) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto hist = lines(slurp(d / "out/history.csv"));
   ASSERT_EQ(hist.size(), 4u);  // 3000 steps, every 1000: 3 rows
-  EXPECT_EQ(hist[0], "t [s],carbody.roll [rad],carbody.roll.rate [rad/s],rail.1.right [m],rail.1.left [m],"
-                     "force.centreplate_right_lead.vertical [N],force.centreplate_right_lead.lateral [N],"
+  EXPECT_EQ(hist[0], "t [s],carbody.roll [rad],carbody.roll.rate [rad/s],carbody.roll.acc [rad/s^2],rail.1.right [m],"
+                     "rail.1.left [m],force.centreplate_right_lead.vertical [N],force.centreplate_right_lead.lateral [N],"
                      "force.centreplate_left_lead.vertical [N],force.centreplate_left_lead.lateral [N]");
   EXPECT_EQ(fields(hist[1])[0], "0.10000000000000184");  // t after 1000 additions of 1e-4
 }
