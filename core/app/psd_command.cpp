@@ -16,6 +16,7 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/plot_data.hpp"
+#include "core/run/csv_header.hpp"
 #include "core/run/ride_quality.hpp"
 #include "core/run/welch_psd.hpp"
 
@@ -31,9 +32,13 @@ struct PsdOptions {
   double segment_s = 0, from_s = 0;
 };
 
-/// A header cell names `name` plainly or with a unit after it ("carbody.vertical [m]").
-bool names(const std::string& cell, const std::string& name) {
-  return cell == name || (cell.size() > name.size() + 1 && cell.compare(0, name.size() + 2, name + " [") == 0);
+/// A header cell names `name`, with its unit after it ("carbody.vertical [m]", core/run/csv_header.hpp).
+bool names(const std::string& cell, const std::string& name) { return split_csv_header(cell).name == name; }
+
+/// The unit of a PSD of a quantity in `unit`: its square per hertz ("m^2/Hz", "(m/s^2)^2/Hz").
+std::string psd_unit(const std::string& unit) {
+  if (unit.empty() || unit == "1") return "1/Hz";
+  return (unit.find_first_of("/^") == std::string::npos ? unit : "(" + unit + ")") + "^2/Hz";
 }
 
 size_t column(const CsvTable& t, const std::string& name, const fs::path& file) {
@@ -90,8 +95,9 @@ int psd_main(const PsdOptions& o) {
   std::vector<WelchPsd> psd;
   for (const auto& series : x) psd.push_back(welch_psd(series, dt, segment));
   std::ostringstream out;
-  out << "f";
-  for (const auto& c : o.channels) out << ',' << c;
+  out << csv_header("f", "Hz");
+  for (size_t c = 0; c < cols.size(); ++c)
+    out << ',' << csv_header(o.channels[c], psd_unit(split_csv_header(t.header[cols[c]]).unit));
   out << '\n';
   for (size_t k = 0; k < psd.front().f.size(); ++k) {
     out << number_text(psd.front().f[k]);

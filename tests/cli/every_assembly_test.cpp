@@ -72,8 +72,9 @@ TEST_P(EveryAssembly, ExitsWithAStatusAndAMessageNeverASignal) {
     if (c.command == "run") {  // psd of the history's first channel and of a carbody point's acceleration
       const CsvTable h = parse_csv(slurp(d / "out" / "history.csv"));
       ASSERT_GT(h.header.size(), 1u);
-      std::vector<std::string> args = {"psd", (d / "out").string(), "--channel", h.header[1]};
-      for (const auto& col : h.header)
+      const std::vector<std::string> columns = names(h.header);  // without their units
+      std::vector<std::string> args = {"psd", (d / "out").string(), "--channel", columns[1]};
+      for (const auto& col : columns)
         if (col.starts_with("point.") && col.ends_with(".vertical.acc")) {
           args.insert(args.end(), {"--channel", col});
           break;

@@ -22,7 +22,7 @@ const std::string kCars = RAILCAR_ASSEMBLIES_DIR;
 /// Column `name` of a CSV table as numbers.
 std::vector<double> column(const CsvTable& t, const std::string& name) {
   size_t c = 0;
-  while (c < t.header.size() && t.header[c] != name) ++c;
+  while (c < t.header.size() && split_csv_header(t.header[c]).name != name) ++c;
   EXPECT_LT(c, t.header.size()) << "no column " << name;
   std::vector<double> v;
   if (c == t.header.size()) return v;
@@ -122,7 +122,7 @@ TEST(CliRide, DeclaredPointsReplaceTheDefaultsAndABadNameIsRefused) {
   for (const char* p : {"b_end", "seat"})  // name order
     for (const char* axis : {".vertical", ".lateral"})
       for (const char* order : {"", ".rate", ".acc"}) want.push_back(std::string("point.carbody.") + p + axis + order);
-  EXPECT_EQ(t.header, want);
+  EXPECT_EQ(names(t.header), want);
   const std::string json = slurp(d / "o" / "summary.json");
   EXPECT_NE(json.find("\"point\": \"seat\""), std::string::npos) << json;
   EXPECT_EQ(json.find("front_end"), std::string::npos) << json;
@@ -138,7 +138,7 @@ TEST(CliPsd, SineHasItsPeakAtItsFrequencyAndItsVarianceUnderTheCurve) {
   const fs::path d = scratch("psd_sine");
   // A history.csv by hand: 0.02 m at 2 Hz on 1 m, every 0.01 s for 16 s.
   std::ofstream f(d / "history.csv");
-  f << "t,carbody.vertical\n";
+  f << "t [s],carbody.vertical [m]\n";
   char line[80];
   for (int n = 0; n < 1600; ++n) {
     std::snprintf(line, sizeof line, "%.17g,%.17g\n", n * 0.01, 1.0 + 0.02 * std::sin(2 * std::numbers::pi * 2.0 * n * 0.01));
@@ -148,7 +148,7 @@ TEST(CliPsd, SineHasItsPeakAtItsFrequencyAndItsVarianceUnderTheCurve) {
   const Result r = railcar({"psd", d.string(), "--channel", "carbody.vertical", "--segment", "4"}, d);
   ASSERT_EQ(r.status, 0) << r.err;
   const CsvTable t = parse_csv(slurp(d / "psd.csv"));
-  ASSERT_EQ(t.header, (std::vector<std::string>{"f", "carbody.vertical"}));
+  ASSERT_EQ(t.header, (std::vector<std::string>{"f [Hz]", "carbody.vertical [m^2/Hz]"}));
   const std::vector<double> fr = column(t, "f"), p = column(t, "carbody.vertical");
   ASSERT_EQ(fr.size(), 201u);  // 400-sample segments: bins 0 .. 200, df = 0.25 Hz
   size_t peak = 0;
