@@ -83,6 +83,7 @@ std::vector<std::string> case_arguments(const CaseOptions& o) {
   a.insert(a.end(), {"--kernel", o.kernel});
   if (!o.load.track.empty()) a.insert(a.end(), {"--track", o.load.track});
   for (const auto& p : o.load.track_params) a.insert(a.end(), {"--track-param", p});
+  for (const auto& u : o.load.unsets) a.insert(a.end(), {"--unset", u});
   for (const auto& s : o.load.sets) a.insert(a.end(), {"--set", s});
   a.insert(a.end(), {"--aar", aar_word(o.aar)});
   if (o.unstable_step) a.emplace_back("--allow-unstable-step");
@@ -145,7 +146,8 @@ Json reproduce_record(const CaseOptions& o, const AssemblySpec& spec, const std:
   r["files"] = files;
   r["plugins"] = plugins;
   r["plugin_libraries"] = loaded;
-  r["options"] = Json{{"set", o.load.sets},
+  r["options"] = Json{{"unset", o.load.unsets},
+                      {"set", o.load.sets},
                       {"track", o.load.track},
                       {"track_param", o.load.track_params},
                       {"speed", optional_value(o.speed)},
