@@ -33,7 +33,7 @@ TEST(CliRerun, ARunRedoneFromItsSummaryIsTheSameRunByteForByte) {
   const fs::path d = scratch("rerun_run");
   // Options of every kind: an --unset, a --set, numbers that need all their digits, run's own history options.
   const Result r = railcar({"run", kCar, "--duration", "0.2", "--kernel", "generic", "--unset",
-                            "initial_state.\"carbody.roll\"", "--set", "parameters.MC=80000",
+                            "initial_state.\"carbody.bending\"", "--set", "parameters.MC=80000",
                             "--speed", "7.3", "--settle-time", "0.05", "--ramp-in", "2.5", "--every", "7", "--channels",
                             "carbody.*", "--quiet", "--out", (d / "a").string()},
                            d);
