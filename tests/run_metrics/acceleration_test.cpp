@@ -33,8 +33,9 @@ void check(const std::string& car) {
     if (step > 0 && step % 7 == 0) ydot = probe(m, da, ya);
     a.step(m, da, *rail_a, ta, ya.data(), 1e-4, step == 0);
     b.step(m, db, *rail_b, tb, yb.data(), 1e-4, step == 0);
-    if (!ydot.empty())
+    if (!ydot.empty()) {
       for (int i = 0; i < n; ++i) ASSERT_EQ(ydot[i], a.k1[i]) << "state " << i << " at step " << step;
+    }
   }
   for (int i = 0; i < n; ++i) EXPECT_EQ(ya[i], yb[i]) << "probing changed state " << i;
 }
