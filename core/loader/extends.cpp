@@ -8,6 +8,21 @@ namespace railcar {
 namespace loader_detail {
 
 namespace {
+
+/// TOML++'s description of a syntax error, in the words of our other messages:
+/// "Error while parsing table header: expected ']', saw '\n'" becomes
+/// "table header: expected ']', saw the end of the line". The position is the
+/// diagnostic's own.
+std::string syntax_message(std::string_view description) {
+  std::string d(description);
+  const std::string lead = "Error while parsing ";
+  if (d.rfind(lead, 0) == 0) d.erase(0, lead.size());
+  for (const auto& [raw, words] : {std::pair<std::string, std::string>{"'\\n'", "the end of the line"},
+                                   {"'\\r'", "a carriage return"},
+                                   {"'\\t'", "a tab"}})
+    for (size_t at; (at = d.find(raw)) != std::string::npos;) d.replace(at, raw.size(), words);
+  return "TOML syntax: " + d;
+}
 thread_local ReadFiles* g_read_files = nullptr;
 }  // namespace
 
@@ -40,7 +55,7 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
     if (g_read_files) g_read_files->files.push_back(path.string());
     return t;
   } catch (const toml::parse_error& e) {
-    diag.error(pos_of(e.source(), shown), "", std::string("TOML syntax: ") + std::string(e.description()));
+    diag.error(pos_of(e.source(), shown), "", syntax_message(e.description()));
     return std::nullopt;
   }
 }
@@ -244,7 +259,7 @@ std::optional<toml::table> parse_text_with_extends(std::string_view text, const 
   try {
     root = toml::parse(text, std::string_view(origin.text_name));
   } catch (const toml::parse_error& e) {
-    diag.error(pos_of(e.source(), origin.text_name), "", std::string("TOML syntax: ") + std::string(e.description()));
+    diag.error(pos_of(e.source(), origin.text_name), "", syntax_message(e.description()));
     return std::nullopt;
   }
   return follow_extends(std::move(root), origin.text_name, origin.text_dir, diag, chain);

@@ -57,6 +57,10 @@ TEST(LoaderErrorsText, SyntaxErrorHasFileLineAndColumn) {
   EXPECT_EQ(r.diagnostics.list()[0].pos.line, 2);
   EXPECT_NE(r.diagnostics.text().find(f + ":2:"), std::string::npos) << r.diagnostics.text();
   EXPECT_NE(r.diagnostics.text().find("error: TOML syntax"), std::string::npos);
+  // In our words, not TOML++'s raw "Error while parsing ...: saw '\n'".
+  EXPECT_NE(r.diagnostics.text().find("error: TOML syntax: key-value pair: expected value, saw the end of the line"),
+            std::string::npos)
+      << r.diagnostics.text();
 }
 
 TEST(LoaderErrorsText, CollectsEveryProblemWithPositionComponentAndKey) {
