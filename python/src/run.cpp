@@ -8,6 +8,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include "core/run/acceleration.hpp"
 #include "core/app/exit_codes.hpp"
 #include "components/schema/solver_schema.hpp"
 #include "core/app/history_channels.hpp"
@@ -157,9 +158,13 @@ void bind_run(py::class_<PyModel>& c) {
           io.metrics = &metrics;
           io.every = every;
           io.stop = &stop;
+          // As run_case's history rows: accelerations from the state derivative at the row's state.
+          const bool accelerations = needs_acceleration(chosen);
+          AccelerationProbe probe;
           io.sample = [&](double t, const std::vector<double>& y, const Data& d) {
+            const double* ydot = accelerations ? probe(*lc.model, d, y).data() : nullptr;
             time.push_back(t);
-            for (size_t k = 0; k < chosen.size(); ++k) values[k].push_back(chosen[k].value(y, d));
+            for (size_t k = 0; k < chosen.size(); ++k) values[k].push_back(chosen[k].value(y, d, ydot));
           };
           double next = 0.0;  // the callback at every percent (the GIL is taken for it)
           io.report = [&](double fraction) {
