@@ -16,6 +16,7 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/plot_data.hpp"
+#include "core/app/staged_output.hpp"
 #include "core/run/csv_header.hpp"
 #include "core/run/ride_quality.hpp"
 #include "core/run/welch_psd.hpp"
@@ -105,6 +106,11 @@ int psd_main(const PsdOptions& o) {
     out << '\n';
   }
   const fs::path target = fs::path(o.dir) / "psd.csv", part = fs::path(o.dir) / ".psd.csv.part";
+  // Never replace a psd.csv railcar did not write: in a folder without the
+  // marker (core/app/staged_output.hpp), an existing one is the user's.
+  if (fs::exists(target) && !is_railcar_output(o.dir))
+    throw BadInput(target.string() + " exists and " + o.dir +
+                   " is not a railcar output (no .railcar-output marker): refusing to replace it");
   {
     std::ofstream f(part, std::ios::binary | std::ios::trunc);
     f << out.str();

@@ -164,6 +164,12 @@ TEST(CliPsd, SineHasItsPeakAtItsFrequencyAndItsVarianceUnderTheCurve) {
   const Result bad = railcar({"psd", d.string(), "--channel", "carbody.roll"}, d);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("carbody.roll"), std::string::npos) << bad.err;
+  // This folder has no .railcar-output marker: a psd.csv in it is not replaced.
+  std::ofstream(d / "psd.csv") << "mine\n";
+  const Result again = railcar({"psd", d.string(), "--channel", "carbody.vertical", "--segment", "4"}, d);
+  EXPECT_EQ(again.status, 2) << again.err;
+  EXPECT_NE(again.err.find("refusing to replace it"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(d / "psd.csv"), "mine\n");
 }
 
 TEST(CliDefects, TheDefectsAreAddedOnTopOfTheRandomTrackAtTheirDistances) {
