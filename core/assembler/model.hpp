@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "components/registry.hpp"
+#include "core/kernel/generated_data.hpp"
 
 namespace railcar {
 
@@ -240,6 +241,7 @@ struct Data {
   std::vector<double> plugin_memory;               // plugin connector laws' memory (zero at the start)
   std::vector<double> plugin_force;                // per plugin connector, last evaluation
   std::array<std::vector<double>, static_cast<int>(ConnectorType::count)> force;  // per row, last evaluation
+  GeneratedBinding kernel_binding;  // the compiled kernel's view of a Model and this Data (compiled_kernel.hpp)
 
   explicit Data(const Model& m);
   Data() = default;

@@ -51,29 +51,32 @@ int compiled_kernel_compilations();
 /// Back to the generic kernel.
 inline void detach_compiled_kernel(Model& m) { m.compiled_kernel.reset(); }
 
-/// The pointers the generated functions read, into m and d.
-inline RailcarGeneratedData bind_generated_data(const Model& m, Data& d) {
-  RailcarGeneratedData g{};
+/// d's binding to m's compiled kernel: the pointers the generated functions
+/// read, into m and d, and the packed constants. Made when d first meets m
+/// (or m's kernel, or a copy of d), then reused: the run holds m const, and
+/// binding per call cost an eighth of the derivative.
+inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
+  GeneratedBinding& b = d.kernel_binding;
+  if (b.model == &m && b.kernel == m.compiled_kernel.get() && b.slip == d.slip.data()) return b.data;
+  b.constants = pack_kernel_constants(m);
+  RailcarGeneratedData& g = b.data;
+  g = RailcarGeneratedData{};
+  g.constants = b.constants.data();
   g.slip = d.slip.data();
   g.slip_trial = d.slip_trial.data();
   g.slip_rate = d.slip_rate.data();
   g.qdd_prev = d.qdd_prev.data();
   g.rail_z = d.rail_z.data();
   g.rail_zd = d.rail_zd.data();
-  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
-    g.force[t] = d.force[t].data();
-    g.params[t] = m.batches[t].params.data();
-  }
-  g.gravity = m.kernel.gravity.data();
-  g.body_coef = m.kernel.body_coef.data();
-  g.lag_coef = m.kernel.lag_coef.data();
-  g.diag_inv = m.kernel.diag_inv.data();
-  g.dense_inv = m.kernel.dense_inv.data();
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) g.force[t] = d.force[t].data();
   g.plugin_memory = d.plugin_memory.data();
   g.plugin_force = d.plugin_force.data();
   g.plugin_params = m.plugin_connectors.params.data();
   g.plugin_law = m.plugin_connectors.force.data();
   g.plugin_failed = -1;
+  b.model = &m;
+  b.kernel = m.compiled_kernel.get();
+  b.slip = d.slip.data();
   return g;
 }
 
@@ -84,17 +87,18 @@ inline RailcarGeneratedData bind_generated_data(const Model& m, Data& d) {
 /// The compiled kernel's derivative and commit (force_kernel.cpp dispatches
 /// here when m.compiled_kernel is set).
 inline void compiled_derivative(const Model& m, Data& d, const double* y, double* ydot) {
-  RailcarGeneratedData g = bind_generated_data(m, d);
+  RailcarGeneratedData& g = bind_generated_data(m, d);
   try {
     m.compiled_kernel->derivative(y, ydot, &g);
   } catch (...) {
-    if (g.plugin_failed >= 0) rethrow_plugin_failure(m, g.plugin_failed);
+    const int failed = g.plugin_failed;
+    g.plugin_failed = -1;
+    if (failed >= 0) rethrow_plugin_failure(m, failed);
     throw;
   }
 }
 inline void compiled_commit_step(const Model& m, Data& d, const double* y) {
-  RailcarGeneratedData g = bind_generated_data(m, d);
-  m.compiled_kernel->commit(y, &g);
+  m.compiled_kernel->commit(y, &bind_generated_data(m, d));
 }
 
 }  // namespace railcar

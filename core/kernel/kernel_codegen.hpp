@@ -4,13 +4,18 @@
 // Model, as straight-line code keyed by the layout only: every index a
 // constant and every geometric coefficient (the coordinates' and the
 // constraints' terms) a literal that round-trips exactly, while the connector
-// parameters, masses, stiffnesses and gravity are read from the Model's arrays
-// (so a new parameter value needs no new kernel); the connector laws are the
+// parameters, masses, stiffnesses and gravity are read from a packed copy of
+// the Model's arrays (KernelConstants; so a new parameter value needs no new
+// kernel); the connector laws are the
 // very functions of components/connectors/*.hpp, which the unit includes; and the floating-point
 // operations in the generic kernel's order (coordinate sums term by term, the
 // per-coordinate force sums in connector order, the Qi sums, the mass solve),
 // so that, compiled without reassociation (-O2 -ffp-contract=off, no
-// -ffast-math), its results are bit-identical. core/kernel/compiled_kernel.cpp
+// -ffast-math), its results are bit-identical. The statements are emitted in
+// an order of their data dependencies that keeps values short-lived (each
+// coordinate just before its first connector, each force sum consumed as soon
+// as it is complete): every value is computed by the same operations on the
+// same operands as in the generic kernel, only the interleaving differs. core/kernel/compiled_kernel.cpp
 // compiles and loads it.
 //
 // The unit exports (extern "C"):
@@ -19,45 +24,27 @@
 //   void railcar_generated_commit(const double* y, RailcarGeneratedData* d);  // commit_step's sliders
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "core/assembler/model.hpp"
+#include "core/kernel/generated_data.hpp"
 
 namespace railcar {
 
-/// Version of the interface below; part of the generated source, so a change
-/// also changes every cache key.
-/// 2: slip_rate (integrated slider memories). 3: parameters and body terms read from arrays.
-inline constexpr int kGeneratedKernelAbi = 3;
-
-// What the generated functions read and write beyond y and ydot: pointers into
-// the Model and Data arrays, bound per call (core/kernel/compiled_kernel.cpp).
-// One definition, pasted as text into the generated unit. `force` is indexed by
-// ConnectorType (Data::force), and so is params (ConnectorBatch::params); plugin_failed is set to the plugin connector
-// index whose law threw, before the exception is rethrown.
-#define RAILCAR_GENERATED_DATA_STRUCT                                     \
-  struct RailcarGeneratedData {                                           \
-    double* slip;                                                         \
-    double* slip_trial;                                                   \
-    double* slip_rate;                                                    \
-    double* qdd_prev;                                                     \
-    const double* rail_z;                                                 \
-    const double* rail_zd;                                                \
-    double* force[::railcar::kConnectorTypeCount];                        \
-    const double* params[::railcar::kConnectorTypeCount];                 \
-    const double* gravity;                                                \
-    const double* body_coef;                                              \
-    const double* lag_coef;                                               \
-    const double* diag_inv;                                               \
-    const double* dense_inv;                                              \
-    double* plugin_memory;                                                \
-    double* plugin_force;                                                 \
-    const double* plugin_params;                                          \
-    double (*const* plugin_law)(const double*, double, double, double*); \
-    int plugin_failed;                                                    \
-  };
-
-RAILCAR_GENERATED_DATA_STRUCT
+/// Where each Model array sits in RailcarGeneratedData::constants: the
+/// connector parameters type by type (ConnectorBatch::params), then the body
+/// terms (KernelLayout::gravity, body_coef, lag_coef, diag_inv, dense_inv). One
+/// definition for the generator, which bakes these offsets into the unit, and
+/// for the binding, which packs the values (pack_kernel_constants).
+struct KernelConstants {
+  std::array<int, kConnectorTypeCount> params{};
+  int gravity = 0, body_coef = 0, lag_coef = 0, diag_inv = 0, dense_inv = 0, size = 0;
+};
+KernelConstants kernel_constants(const Model& m);
+/// m's values in KernelConstants order.
+std::vector<double> pack_kernel_constants(const Model& m);
 
 /// The generated translation unit for `m` (its numerics decide the slider
 /// commit rule and the lag terms). Deterministic: the same Model gives the same text.

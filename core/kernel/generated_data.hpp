@@ -1,0 +1,60 @@
+// What the generated kernel (core/kernel/kernel_codegen.hpp) reads and writes
+// beyond y and ydot, and how a Data binds it to a Model once per run rather than
+// once per call (docs/model.md, "The compiled kernel").
+//
+// The generated functions address every value the Model supplies (connector
+// parameters, gravity, body terms, lag terms, mass inverses) as one packed
+// array, `constants`, at offsets fixed by the layout (KernelConstants): one
+// base register instead of one pointer per array, so the straight-line code
+// keeps its registers for the coordinates and forces. The pack is a copy,
+// made when a Data first meets a Model with a compiled kernel; the run holds
+// the Model const, and the analyses that edit parameters use the generic kernel
+// (core/analysis/force_evaluation.cpp).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "components/connectors/connector_list.hpp"
+
+namespace railcar {
+
+/// Version of the interface below; part of the generated source, so a change
+/// also changes every cache key.
+/// 2: slip_rate (integrated slider memories). 3: parameters and body terms read
+/// from arrays. 4: one packed constants array (KernelConstants), bound per run.
+inline constexpr int kGeneratedKernelAbi = 4;
+
+// One definition, pasted as text into the generated unit. `force` is indexed by
+// ConnectorType (Data::force); plugin_failed is set to the plugin connector
+// index whose law threw, before the exception is rethrown.
+#define RAILCAR_GENERATED_DATA_STRUCT                                     \
+  struct RailcarGeneratedData {                                           \
+    const double* constants;                                              \
+    double* slip;                                                         \
+    double* slip_trial;                                                   \
+    double* slip_rate;                                                    \
+    double* qdd_prev;                                                     \
+    const double* rail_z;                                                 \
+    const double* rail_zd;                                                \
+    double* force[::railcar::kConnectorTypeCount];                        \
+    double* plugin_memory;                                                \
+    double* plugin_force;                                                 \
+    const double* plugin_params;                                          \
+    double (*const* plugin_law)(const double*, double, double, double*); \
+    int plugin_failed;                                                    \
+  };
+
+RAILCAR_GENERATED_DATA_STRUCT
+
+/// A Data's binding to the Model whose compiled kernel last ran on it
+/// (core/kernel/compiled_kernel.hpp binds and checks it).
+struct GeneratedBinding {
+  const void* model = nullptr;   // the Model bound
+  const void* kernel = nullptr;  // its CompiledKernel
+  const double* slip = nullptr;  // Data::slip's buffer when bound (a copied Data rebinds)
+  std::vector<double> constants;  // the pack (KernelConstants order)
+  RailcarGeneratedData data{};
+};
+
+}  // namespace railcar
