@@ -96,6 +96,7 @@ add_library(railcar_app STATIC
   app/stop_signals.cpp
   app/sweep_grid.cpp
   app/sweep_row.cpp
+  app/case_files.cpp
   app/sweep_runner.cpp
   app/sweep_outputs.cpp
   app/mpi_launch.cpp)

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstddef>
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -117,9 +119,6 @@ int mpi_sweep_main(const SweepOptions& given) {
     }
   };
   auto plan_here = [&] {
-    if (o.case_outputs)
-      throw BadInput("--case-outputs: not under mpirun (each case's files would be on its rank's node); run the "
-                     "cases of interest with `railcar run`, or the sweep without mpirun");
     plan = std::make_unique<SweepPlan>(o, false);  // only the first grid point: the others as this rank needs them
     if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
   };
@@ -149,20 +148,62 @@ int mpi_sweep_main(const SweepOptions& given) {
                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(node_ranks()));
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));
   Progress progress("sweep (rank 0's cases)", o.quiet);
-  const std::vector<SweepRow> rows = run_sweep_cases(*plan, mine, jobs, &stop, &progress);
-  progress.finish();
 
-  // 3. The rows, as bytes, to rank 0, which writes and prints as one process would.
-  std::string bytes;
-  for (const SweepRow& r : rows) append_row_bytes(bytes, r);
-  const int signal = max_over_ranks(stop_signal());
-  const std::string all = gather_bytes(bytes, root);
-  if (root) {
-    const std::vector<SweepRow> ordered = rows_in_case_order(*plan, rows_from_bytes(all));
-    code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
-    if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+  // 3. The cases in rounds, each round's rows (and with --case-outputs its cases'
+  // files, core/app/case_files.hpp) then gathered as bytes on rank 0, which
+  // writes the files as one process does (write_case_files) and prints: no
+  // shared file system. Without --case-outputs one round (a row is about 1 kB);
+  // with it, `jobs` cases per rank and round, so that a rank holds no more
+  // than its threads' cases' files, and rank 0 at most R x jobs cases' files.
+  const size_t chunk = o.case_outputs ? jobs : std::max<size_t>(1, mine.size());
+  const int rounds = max_over_ranks(static_cast<int>((mine.size() + chunk - 1) / chunk));
+  std::vector<SweepRow> gathered;    // rank 0: every rank's rows so far
+  std::exception_ptr root_failure;  // rank 0: bytes that are not rows (raised once every rank is done)
+  int signal = 0;
+  for (int round = 0; round < rounds && signal == 0; ++round) {
+    const size_t from = std::min(mine.size(), static_cast<size_t>(round) * chunk), to = std::min(mine.size(), from + chunk);
+    const std::vector<size_t> block(mine.begin() + static_cast<std::ptrdiff_t>(from), mine.begin() + static_cast<std::ptrdiff_t>(to));
+    std::string files;
+    std::mutex files_mutex;
+    CaseFilesSink sink;
+    if (o.case_outputs)
+      sink = [&](SweepRow&, CaseFiles&& f) {
+        std::lock_guard<std::mutex> lock(files_mutex);
+        append_case_files_bytes(files, f);
+      };
+    std::string rows;
+    for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop, &progress, sink, from, mine.size()))
+      append_row_bytes(rows, r);
+    signal = max_over_ranks(stop_signal());  // a stopped rank stops every rank after this round
+    const std::string all_rows = gather_bytes(rows, root);
+    const std::string all_files = o.case_outputs ? gather_bytes(files, root) : std::string();
+    if (!root || root_failure) continue;
+    try {
+      const size_t first = gathered.size();
+      for (SweepRow& r : rows_from_bytes(all_rows)) gathered.push_back(std::move(r));
+      for (const CaseFiles& f : case_files_from_bytes(all_files)) {
+        auto row = std::find_if(gathered.begin() + static_cast<std::ptrdiff_t>(first), gathered.end(),
+                                [&](const SweepRow& r) { return r.index == f.index; });
+        if (row == gathered.end()) throw std::runtime_error("case files without their row (case " + std::to_string(f.index) + ")");
+        if (out) write_case_files(*plan, *row, f, *out);
+      }
+    } catch (...) {
+      root_failure = std::current_exception();
+    }
   }
-  return from_root(code);
+  progress.finish();
+  if (root && !root_failure) {
+    try {
+      const std::vector<SweepRow> ordered = rows_in_case_order(*plan, std::move(gathered));
+      code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
+      if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+    } catch (...) {
+      root_failure = std::current_exception();
+    }
+  }
+  code = from_root(root_failure ? kExitInternal : code);
+  if (root_failure) std::rethrow_exception(root_failure);  // printed by railcar_main
+  return code;
 }
 
 }  // namespace railcar

@@ -29,8 +29,9 @@ int sweep_main(const SweepOptions& o) {
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = std::min<unsigned>(jobs, static_cast<unsigned>(plan.size()));
   Progress progress("sweep", o.quiet);
-  const std::vector<SweepRow> rows =
-      run_sweep_cases(plan, all, jobs, &stop, &progress, o.case_outputs ? out.get() : nullptr);
+  CaseFilesSink files;
+  if (o.case_outputs) files = [&](SweepRow& row, CaseFiles&& f) { write_case_files(plan, row, f, *out); };
+  const std::vector<SweepRow> rows = run_sweep_cases(plan, all, jobs, &stop, &progress, files);
   progress.finish();
   return finish_sweep(plan, rows, out.get(), stop.load(), {jobs, 0});
 }

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -159,7 +160,7 @@ SweepRow SweepPlan::unrun_row(size_t i, RunStatus status, const std::string& rea
   return make_row(c, unrun_case(*var.lc.model, var.metrics, status, reason));
 }
 
-SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOutput* out) const {
+SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, CaseFiles* files) const {
   const SweepCase& slot = cases_.at(i);
   const SweepVariant& var = variants_[slot.variant];
   if (!var.lc.model) throw std::logic_error("sweep case " + std::to_string(i) + ": its grid point is not loaded (load_cases)");
@@ -173,61 +174,86 @@ SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, const StagedOut
       std::lock_guard<std::mutex> lock(*mutex_);  // it makes a rail input (plugin code)
       m = case_model_at_start(spec, m, var.options.ramp_in);
     }
-    char folder[64];
-    std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
-    std::ofstream history;
+    if (files) {
+      char folder[64];
+      std::snprintf(folder, sizeof folder, "cases/%03zu-speed-%g", i + 1, slot.speed);
+      *files = CaseFiles{i, folder, {}};
+    }
     std::unique_ptr<RailInput> rail;
     CaseRun result;
     try {
       std::lock_guard<std::mutex> lock(*mutex_);
       rail = make_rail_input(spec, m, var.options.ramp_in);
-      if (out) {
-        fs::create_directories(out->path(folder));
-        history.open(out->path(std::string(folder) + "/history.csv"), std::ios::binary | std::ios::trunc);
-      }
     } catch (const std::exception& e) {
-      result = unrun_case(m, var.metrics, RunStatus::failed, e.what());
+      result = unrun_case(m, var.metrics, RunStatus::failed, e.what());  // no case folder
     }
     if (rail) {
+      // The history in memory (a case's, about 1 MB for 10 s: docs/scaling.md), to be
+      // written by write_case_files() here or on MPI rank 0.
+      std::ostringstream history;
       CaseIo io;
       io.metrics = &var.metrics;
-      io.history = history.is_open() ? &history : nullptr;
+      io.history = files ? &history : nullptr;
       io.channels = &var.channels;
       io.stop = stop;
       result = run_case(spec, m, *rail, io);
-    }
-    if (out && rail) {
-      std::lock_guard<std::mutex> lock(*mutex_);
-      history.close();  // a full disk: this case fails, saying so (the catch below)
-      if (!history) throw BadInput("cannot write '" + out->path(std::string(folder) + "/history.csv").string() + "'");
-      out->write(std::string(folder) + "/ymax.csv", ymax_csv(m, result.output));
-      CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able; CaseIo's history period)
-      as_run.speed = slot.speed;
-      out->write(std::string(folder) + "/summary.json",
-                 summary_json(spec, var.lc.kernel, result,
-                              reproduce_json(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files)));
+      if (files) {
+        CaseOptions as_run = var.options;  // the case as a single `run` (rerun-able; CaseIo's history period)
+        as_run.speed = slot.speed;
+        files->files.emplace_back("history.csv", std::move(history).str());
+        files->files.emplace_back("ymax.csv", ymax_csv(m, result.output));
+        files->files.emplace_back(
+            "summary.json",
+            summary_json(spec, var.lc.kernel, result,
+                         reproduce_json(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files)));
+      }
     }
     return make_row(slot, result);
-  } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
+  } catch (const std::exception& e) {
+    if (files) files->files.clear();
     return unrun_row(i, RunStatus::failed, e.what());
   }
 }
 
+void write_case_files(const SweepPlan& plan, SweepRow& row, const CaseFiles& files, const StagedOutput& out) {
+  if (files.files.empty()) return;
+  try {
+    if (files.index != row.index) throw std::logic_error("case files " + std::to_string(files.index) + " with row " +
+                                                         std::to_string(row.index));
+    {
+      static std::mutex folders;  // cases/ itself, made by whichever case is first
+      std::lock_guard<std::mutex> lock(folders);
+      fs::create_directories(out.path(files.folder));
+    }
+    for (const auto& [name, content] : files.files) out.write(files.folder + "/" + name, content);
+  } catch (const std::exception& e) {  // e.g. a case folder that cannot be written: this case fails
+    row = plan.unrun_row(row.index, RunStatus::failed, e.what());
+  }
+}
+
 std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<size_t>& indices, unsigned jobs,
-                                      const std::atomic<bool>* stop, Progress* progress, const StagedOutput* case_out) {
+                                      const std::atomic<bool>* stop, Progress* progress, const CaseFilesSink& files,
+                                      size_t progress_before, size_t progress_total) {
   std::vector<SweepRow> rows(indices.size());
   std::vector<char> started(indices.size(), 0);
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, indices.size()))));
+  if (progress_total == 0) progress_total = indices.size();
   std::mutex mutex;  // progress
   std::atomic<size_t> next{0};
-  size_t done = 0;
+  size_t done = progress_before;
   auto worker = [&] {
     for (size_t k; (k = next++) < indices.size();) {
       if (stop && stop->load()) return;
       started[k] = 1;
-      rows[k] = plan.run(indices[k], stop, case_out);
+      if (files) {
+        CaseFiles made;
+        rows[k] = plan.run(indices[k], stop, &made);
+        files(rows[k], std::move(made));
+      } else {
+        rows[k] = plan.run(indices[k], stop);
+      }
       std::lock_guard<std::mutex> lock(mutex);
-      if (progress) progress->update(static_cast<double>(++done) / static_cast<double>(indices.size()));
+      if (progress) progress->update(static_cast<double>(++done) / static_cast<double>(progress_total));
     }
   };
   std::vector<std::thread> threads;

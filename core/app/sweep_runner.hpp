@@ -17,11 +17,13 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "core/app/case_files.hpp"
 #include "core/app/case_options.hpp"
 #include "core/app/case_run.hpp"
 #include "core/app/exit_codes.hpp"
@@ -93,11 +95,12 @@ class SweepPlan {
 
   /// Runs case `i` (deterministic: the same row whoever runs it, whenever).
   /// Safe to call from several threads at once. `stop` (may be null) stops the
-  /// run (status interrupted). With `case_out` (non-null), writes the case's
-  /// folder cases/NNN-speed-V/{history.csv,ymax.csv,summary.json} into it.
-  /// A failure of the case (plugin error, non-finite state, a rail that cannot
-  /// be made, an unwritable case folder) is the row's status and reason, not an exception.
-  SweepRow run(size_t i, const std::atomic<bool>* stop = nullptr, const StagedOutput* case_out = nullptr) const;
+  /// run (status interrupted). With `files` (non-null), also makes the bytes of
+  /// the case's folder cases/NNN-speed-V/{history.csv,ymax.csv,summary.json}
+  /// (--case-outputs; written by write_case_files()). A failure of the case
+  /// (plugin error, non-finite state, a rail that cannot be made) is the row's
+  /// status and reason, not an exception.
+  SweepRow run(size_t i, const std::atomic<bool>* stop = nullptr, CaseFiles* files = nullptr) const;
 
   /// The row of a case that did not run (NaN values), e.g. one a sweep stopped before.
   SweepRow unrun_row(size_t i, RunStatus status, const std::string& reason) const;
@@ -112,13 +115,26 @@ class SweepPlan {
   std::unique_ptr<std::mutex> mutex_;  // rail creation (plugin code) and the case folders
 };
 
+/// Writes a case's files (SweepPlan::run()) into `out`: the one writer of
+/// case folders, for this process's cases and, on MPI rank 0, for every rank's.
+/// A folder that cannot be written fails the case: `row` becomes its failed
+/// row, the reason naming the file.
+void write_case_files(const SweepPlan& plan, SweepRow& row, const CaseFiles& files, const StagedOutput& out);
+
+/// What becomes of a case's files (SweepPlan::run()) once it ran, on the thread
+/// that ran it (several at once): written (write_case_files()), or sent away.
+using CaseFilesSink = std::function<void(SweepRow& row, CaseFiles&& files)>;
+
 /// Runs cases `indices` of the plan on `jobs` threads, each taking the next
 /// case when free; returns their rows in the order of `indices`. Once `stop`
 /// is set, cases not yet started get the row "interrupted", "not started (the
-/// sweep was interrupted)". `progress` (may be null) counts cases done.
+/// sweep was interrupted)". `progress` (may be null) counts cases done, as
+/// `progress_before` + done of `progress_total` (0: indices.size()). With
+/// `files` (--case-outputs), each case's files go to it.
 std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<size_t>& indices, unsigned jobs,
                                       const std::atomic<bool>* stop, Progress* progress,
-                                      const StagedOutput* case_out = nullptr);
+                                      const CaseFilesSink& files = {}, size_t progress_before = 0,
+                                      size_t progress_total = 0);
 
 /// All the plan's rows in case order from `rows` (any order, each case at most
 /// once): a case without a row gets the "not started" interrupted row.

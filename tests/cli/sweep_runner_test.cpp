@@ -1,10 +1,16 @@
 // The sweep library (core/app/sweep_runner.hpp) in process: a row's bytes
 // come back bit for bit; a case run alone, in any order, gives the row the
-// threaded sweep gives; the files depend only on the rows in case order.
+// threaded sweep gives; the files depend only on the rows in case order; a
+// case's files (--case-outputs) come back from their bytes and are written by
+// one function, whoever ran the case.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 #include <limits>
 
 #include "core/app/sweep_runner.hpp"
@@ -150,6 +156,72 @@ TEST(SweepPlan, BadInputFailsThePlan) {
   o = listing_sweep();
   o.grid.vary = {"truck.lead.parameters.NOSUCH=1,2"};
   EXPECT_THROW(SweepPlan{o}, BadInput);
+}
+
+TEST(CaseFilesBytes, RoundTripAndTruncationThrows) {
+  CaseFiles a{3, "cases/004-speed-7.5", {{"history.csv", std::string("t [s]\n0\0x\n", 12)}, {"ymax.csv", ""}}};
+  const CaseFiles none{9, "cases/010-speed-6", {}};  // a case whose rail could not be made
+  std::string bytes;
+  append_case_files_bytes(bytes, a);
+  // 20 bytes and the folder, then 12 bytes and the name per file, and the contents.
+  EXPECT_EQ(bytes.size(), 20 + a.folder.size() + 2 * 12 + 11 + 8 + 12);
+  append_case_files_bytes(bytes, none);
+  const std::vector<CaseFiles> back = case_files_from_bytes(bytes);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0], a);
+  EXPECT_EQ(back[1], none);
+  for (size_t n : {size_t{1}, size_t{19}, size_t{40}, bytes.size() - 1})
+    EXPECT_THROW(case_files_from_bytes(std::string_view(bytes).substr(0, n)), std::runtime_error) << n;
+  std::string rows = row_bytes(SweepRow{});  // a row is not case files
+  EXPECT_THROW(case_files_from_bytes(rows), std::runtime_error);
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(CaseFiles, ACaseMakesItsFilesAndOneFunctionWritesThemOrFailsTheCase) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("railcar_case_files_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  const SweepPlan plan(listing_sweep());
+  CaseFiles files;
+  SweepRow row = plan.run(4, nullptr, &files);
+  ASSERT_EQ(row.status, RunStatus::completed) << row.reason;
+  EXPECT_EQ(row_bytes(row), row_bytes(plan.run(4)));  // the files do not change the row
+  EXPECT_EQ(files.index, 4u);
+  EXPECT_EQ(files.folder, "cases/005-speed-7");
+  ASSERT_EQ(files.files.size(), 3u);
+  EXPECT_EQ(files.files[0].first, "history.csv");
+  EXPECT_EQ(files.files[1].first, "ymax.csv");
+  EXPECT_EQ(files.files[2].first, "summary.json");
+  EXPECT_EQ(files.files[0].second.rfind("t [s],", 0), 0u) << files.files[0].second.substr(0, 80);
+  {
+    StagedOutput out(d / "out");
+    const SweepRow before = row;
+    write_case_files(plan, row, case_files_from_bytes([&] {
+                       std::string b;  // through the bytes, as from another MPI rank
+                       append_case_files_bytes(b, files);
+                       return b;
+                     }()).front(),
+                     out);
+    EXPECT_EQ(row, before);
+    for (const auto& [name, content] : files.files) EXPECT_EQ(slurp(out.path("cases/005-speed-7/" + name)), content) << name;
+    // A case folder that cannot be made (a file in the way): the case fails, naming it.
+    std::ofstream(out.path("cases/006-speed-8")) << "in the way";
+    CaseFiles blocked = files;
+    blocked.index = 5;
+    blocked.folder = "cases/006-speed-8";
+    SweepRow other = plan.run(5);
+    write_case_files(plan, other, blocked, out);
+    EXPECT_EQ(other.status, RunStatus::failed);
+    EXPECT_NE(other.reason.find("006-speed-8"), std::string::npos) << other.reason;
+    EXPECT_TRUE(std::isnan(other.values[2]));
+  }
+  fs::remove_all(d);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 # `mpirun -n 2 railcar sweep` against a one-process sweep of the same grid
 # (core/app/mpi_sweep.hpp, docs/cli.md). Run by ctest as
-#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad -P mpi_sweep_test.cmake
+#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad
+#         [-DCASE_OUTPUTS=ON] -P mpi_sweep_test.cmake
 # CASE=same: a 2 x 3 grid (six cases, three per rank); sweep.csv equal byte
 # for byte; summary.json equal but for the line "ranks" (only an MPI job has
 # it; with --jobs 1 on both sides "jobs" is equal); the table on stdout once,
@@ -9,6 +10,11 @@
 # CASE=failed: a track parameter that makes two of the four cases fail
 # mid-run (tests/cli/cli_faults_plugin.cpp's bad_rail, throws=1): exit 3 from
 # both, the failed rows reported, the others completed, the files equal as above.
+# CASE_OUTPUTS=ON (same and failed): both sweeps with --case-outputs, the
+# ranks' case files gathered to rank 0 (no shared file system): the whole
+# folder trees equal, every file byte for byte (the top summary.json as above;
+# a case's summary.json but for its "wall_seconds"), each case's folder there
+# with its three files.
 cmake_minimum_required(VERSION 3.20)
 
 # The flags a root user in a container with two cores needs: root allowed,
@@ -50,6 +56,9 @@ elseif(CASE STREQUAL "failed")
   set(expect_status 3)
 else()
   message(FATAL_ERROR "CASE must be same or failed, got '${CASE}'")
+endif()
+if(CASE_OUTPUTS)
+  list(APPEND args --case-outputs)
 endif()
 
 execute_process(COMMAND ${RAILCAR} ${args} --out ${WORK}/one RESULT_VARIABLE one_rc OUTPUT_VARIABLE one_out ERROR_VARIABLE one_err)
@@ -104,6 +113,55 @@ endif()
 if(expect_status EQUAL 0 AND NOT two_err STREQUAL "")
   string(APPEND problems "\n  stderr under mpirun is not empty:\n${two_err}")
 endif()
+if(CASE_OUTPUTS)
+  # Every file and folder of one in two and back, byte for byte but the top summary.json (compared above).
+  file(GLOB_RECURSE one_tree RELATIVE ${WORK}/one LIST_DIRECTORIES true ${WORK}/one/*)
+  file(GLOB_RECURSE two_tree RELATIVE ${WORK}/two LIST_DIRECTORIES true ${WORK}/two/*)
+  list(SORT one_tree)
+  list(SORT two_tree)
+  if(NOT one_tree STREQUAL two_tree)
+    string(APPEND problems "\n  the folder trees differ:\n--- one\n${one_tree}\n--- two\n${two_tree}")
+  endif()
+  foreach(f IN LISTS one_tree)
+    if(f MATCHES "^cases/[^/]+/summary.json$")
+      # A case's summary.json records its own wall time (docs/cli.md "railcar rerun"),
+      # which no two runs share; everything else in it byte for byte.
+      file(READ ${WORK}/one/${f} one_case)
+      file(READ ${WORK}/two/${f} two_case)
+      string(REGEX REPLACE "\n  \"wall_seconds\": [0-9.e+-]+,\n" "\n" one_case_less "${one_case}")
+      string(REGEX REPLACE "\n  \"wall_seconds\": [0-9.e+-]+,\n" "\n" two_case_less "${two_case}")
+      if(one_case_less STREQUAL one_case OR NOT one_case_less STREQUAL two_case_less)
+        string(APPEND problems "\n  ${f} differs beyond its wall_seconds:\n--- one\n${one_case}--- two\n${two_case}")
+      endif()
+    elseif(NOT IS_DIRECTORY ${WORK}/one/${f} AND NOT f STREQUAL "summary.json")
+      execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/one/${f} ${WORK}/two/${f} RESULT_VARIABLE same)
+      if(NOT same EQUAL 0)
+        string(APPEND problems "\n  ${f} differs (or is missing under mpirun)")
+      endif()
+    endif()
+  endforeach()
+  # Not two empty trees: every case's folder with its files (4 cases for failed, 6 for same).
+  file(GLOB case_dirs LIST_DIRECTORIES true ${WORK}/two/cases/*)
+  list(LENGTH case_dirs n_cases)
+  if(CASE STREQUAL "failed")
+    set(expect_cases 4)
+  else()
+    set(expect_cases 6)
+  endif()
+  if(NOT n_cases EQUAL expect_cases)
+    string(APPEND problems "\n  ${n_cases} case folders under mpirun, expected ${expect_cases}: ${case_dirs}")
+  endif()
+  foreach(d IN LISTS case_dirs)
+    foreach(name history.csv ymax.csv summary.json)
+      if(NOT EXISTS ${d}/${name})
+        string(APPEND problems "\n  no ${d}/${name}")
+      endif()
+    endforeach()
+  endforeach()
+  if(NOT EXISTS ${WORK}/two/.railcar-output OR NOT EXISTS ${WORK}/two/cases/001-speed-6/history.csv)
+    string(APPEND problems "\n  the listing has not got the marker or the first case's history: ${two_tree}")
+  endif()
+endif()
 if(CASE STREQUAL "failed")
   string(REGEX MATCHALL "\n[67],0,completed," completed "${two_csv}")
   string(REGEX MATCHALL "\n[67],1,failed,[^\n]*rail profile exploded on purpose" failed "${two_csv}")
@@ -119,4 +177,4 @@ endif()
 if(problems)
   message(FATAL_ERROR "mpi sweep (${CASE}):${problems}")
 endif()
-message(STATUS "mpi sweep (${CASE}): mpirun -n 2 wrote the one process's files")
+message(STATUS "mpi sweep (${CASE}, case outputs ${CASE_OUTPUTS}): mpirun -n 2 wrote the one process's files")
