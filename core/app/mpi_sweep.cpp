@@ -8,10 +8,13 @@
 #include <climits>
 #include <cstddef>
 #include <cstdio>
+#include <cstdint>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "core/app/exit_codes.hpp"
@@ -88,6 +91,32 @@ std::string gather_bytes(const std::string& mine, bool root) {
   return all;
 }
 
+/// Every rank's bytes to rank 0 one rank at a time (rank order), each handed
+/// to `take` there before the next is received, so that rank 0 holds one
+/// rank's bytes at a time, not all of them; in pieces of 1 GB (MPI counts are int).
+void to_root_in_turn(const std::string& mine, bool root, const std::function<void(std::string_view)>& take) {
+  constexpr size_t kPiece = size_t{1} << 30;
+  constexpr int kTag = 15;
+  if (!root) {
+    const uint64_t n = mine.size();
+    MPI_Send(&n, 1, MPI_UINT64_T, 0, kTag, MPI_COMM_WORLD);
+    for (size_t at = 0; at < mine.size(); at += kPiece)
+      MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)), MPI_BYTE, 0, kTag, MPI_COMM_WORLD);
+    return;
+  }
+  take(mine);
+  std::string theirs;
+  for (int r = 1; r < world_size(); ++r) {
+    uint64_t n = 0;
+    MPI_Recv(&n, 1, MPI_UINT64_T, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    theirs.resize(static_cast<size_t>(n));
+    for (size_t at = 0; at < theirs.size(); at += kPiece)
+      MPI_Recv(theirs.data() + at, static_cast<int>(std::min(kPiece, theirs.size() - at)), MPI_BYTE, r, kTag,
+               MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    take(theirs);
+  }
+}
+
 }  // namespace
 
 bool mpi_launched() { return mpi_launch_size() > 0; }
@@ -149,19 +178,23 @@ int mpi_sweep_main(const SweepOptions& given) {
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));
   Progress progress("sweep (rank 0's cases)", o.quiet);
 
-  // 3. The cases in rounds, each round's rows (and with --case-outputs its cases'
-  // files, core/app/case_files.hpp) then gathered as bytes on rank 0, which
-  // writes the files as one process does (write_case_files) and prints: no
-  // shared file system. Without --case-outputs one round (a row is about 1 kB);
-  // with it, `jobs` cases per rank and round, so that a rank holds no more
-  // than its threads' cases' files, and rank 0 at most R x jobs cases' files.
-  const size_t chunk = o.case_outputs ? jobs : std::max<size_t>(1, mine.size());
-  const int rounds = max_over_ranks(static_cast<int>((mine.size() + chunk - 1) / chunk));
-  std::vector<SweepRow> gathered;    // rank 0: every rank's rows so far
-  std::exception_ptr root_failure;  // rank 0: bytes that are not rows (raised once every rank is done)
+  // 3. The cases in rounds. After each, its rows are gathered as bytes on rank
+  // 0, and with --case-outputs its cases' files (core/app/case_files.hpp) come
+  // to rank 0 one rank at a time, which writes them as one process does
+  // (write_case_files): no shared file system. Without --case-outputs one
+  // round (a row is about 1 kB). With it, the first round is `jobs` cases per
+  // rank, the next as many as make about kRoundBytes of files at the rank's
+  // bytes per case so far (at least `jobs`), so that a rank holds about
+  // kRoundBytes (or its threads' cases, if more) and rank 0 twice that.
+  constexpr size_t kRoundBytes = size_t{64} << 20;
+  size_t chunk = o.case_outputs ? jobs : std::max<size_t>(1, mine.size());
+  std::vector<SweepRow> gathered;          // rank 0: every rank's rows so far
+  std::vector<size_t> where;               // rank 0: case index -> its row in `gathered`
+  std::exception_ptr root_failure;         // rank 0: bytes that are not rows (raised once every rank is done)
+  if (root) where.assign(plan->size(), SIZE_MAX);
   int signal = 0;
-  for (int round = 0; round < rounds && signal == 0; ++round) {
-    const size_t from = std::min(mine.size(), static_cast<size_t>(round) * chunk), to = std::min(mine.size(), from + chunk);
+  for (size_t from = 0, more = 1; more && signal == 0;) {
+    const size_t to = std::min(mine.size(), from + chunk);
     const std::vector<size_t> block(mine.begin() + static_cast<std::ptrdiff_t>(from), mine.begin() + static_cast<std::ptrdiff_t>(to));
     std::string files;
     std::mutex files_mutex;
@@ -174,22 +207,36 @@ int mpi_sweep_main(const SweepOptions& given) {
     std::string rows;
     for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop, &progress, sink, from, mine.size()))
       append_row_bytes(rows, r);
+    if (!block.empty() && !files.empty())
+      chunk = std::max<size_t>(jobs, kRoundBytes / std::max<size_t>(1, files.size() / block.size()) / jobs * jobs);
+    from = to;
     signal = max_over_ranks(stop_signal());  // a stopped rank stops every rank after this round
+    more = static_cast<size_t>(max_over_ranks(from < mine.size()));
     const std::string all_rows = gather_bytes(rows, root);
-    const std::string all_files = o.case_outputs ? gather_bytes(files, root) : std::string();
-    if (!root || root_failure) continue;
-    try {
-      const size_t first = gathered.size();
-      for (SweepRow& r : rows_from_bytes(all_rows)) gathered.push_back(std::move(r));
-      for (const CaseFiles& f : case_files_from_bytes(all_files)) {
-        auto row = std::find_if(gathered.begin() + static_cast<std::ptrdiff_t>(first), gathered.end(),
-                                [&](const SweepRow& r) { return r.index == f.index; });
-        if (row == gathered.end()) throw std::runtime_error("case files without their row (case " + std::to_string(f.index) + ")");
-        if (out) write_case_files(*plan, *row, f, *out);
+    if (root && !root_failure) {
+      try {
+        for (SweepRow& r : rows_from_bytes(all_rows)) {
+          if (r.index >= where.size()) throw std::runtime_error("sweep row " + std::to_string(r.index) + " is not one of the plan's cases");
+          where[r.index] = gathered.size();
+          gathered.push_back(std::move(r));
+        }
+      } catch (...) {
+        root_failure = std::current_exception();
       }
-    } catch (...) {
-      root_failure = std::current_exception();
     }
+    if (!o.case_outputs) continue;
+    to_root_in_turn(files, root, [&](std::string_view bytes) {
+      if (root_failure) return;
+      try {
+        for (const CaseFiles& f : case_files_from_bytes(bytes)) {
+          if (f.index >= where.size() || where[f.index] == SIZE_MAX)
+            throw std::runtime_error("case files without their row (case " + std::to_string(f.index) + ")");
+          if (out) write_case_files(*plan, gathered[where[f.index]], f, *out);
+        }
+      } catch (...) {
+        root_failure = std::current_exception();
+      }
+    });
   }
   progress.finish();
   if (root && !root_failure) {
