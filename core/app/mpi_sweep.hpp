@@ -1,8 +1,10 @@
 // `mpirun -n N railcar sweep ...` (docs/cli.md "railcar sweep", docs/scaling.md):
 // the plan on every rank, the cases dealt in contiguous blocks over the ranks
 // (each rank loading only its block's grid points and running its cases on
-// its threads), the rows gathered as bytes (core/app/sweep_row.hpp) on rank 0, which alone writes the files and prints: the same sweep.csv, bit
-// for bit, as one process. Only core/app/mpi_sweep.cpp includes mpi.h; without
+// its threads), the rows gathered as bytes (core/app/sweep_row.hpp) on rank 0,
+// with --case-outputs each case's files too (core/app/case_files.hpp, in rounds
+// of bounded size), which alone writes the files and prints: the same sweep.csv
+// and case folders, bit for bit, as one process, with no shared file system. Only core/app/mpi_sweep.cpp includes mpi.h; without
 // RAILCAR_MPI, core/app/mpi_sweep_none.cpp stands in.
 #pragma once
 
