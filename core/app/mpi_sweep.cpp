@@ -6,10 +6,15 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstddef>
 #include <cstdio>
+#include <cstdint>
 #include <exception>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "core/app/exit_codes.hpp"
@@ -86,6 +91,32 @@ std::string gather_bytes(const std::string& mine, bool root) {
   return all;
 }
 
+/// Every rank's bytes to rank 0 one rank at a time (rank order), each handed
+/// to `take` there before the next is received, so that rank 0 holds one
+/// rank's bytes at a time, not all of them; in pieces of 1 GB (MPI counts are int).
+void to_root_in_turn(const std::string& mine, bool root, const std::function<void(std::string_view)>& take) {
+  constexpr size_t kPiece = size_t{1} << 30;
+  constexpr int kTag = 15;
+  if (!root) {
+    const uint64_t n = mine.size();
+    MPI_Send(&n, 1, MPI_UINT64_T, 0, kTag, MPI_COMM_WORLD);
+    for (size_t at = 0; at < mine.size(); at += kPiece)
+      MPI_Send(mine.data() + at, static_cast<int>(std::min(kPiece, mine.size() - at)), MPI_BYTE, 0, kTag, MPI_COMM_WORLD);
+    return;
+  }
+  take(mine);
+  std::string theirs;
+  for (int r = 1; r < world_size(); ++r) {
+    uint64_t n = 0;
+    MPI_Recv(&n, 1, MPI_UINT64_T, r, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    theirs.resize(static_cast<size_t>(n));
+    for (size_t at = 0; at < theirs.size(); at += kPiece)
+      MPI_Recv(theirs.data() + at, static_cast<int>(std::min(kPiece, theirs.size() - at)), MPI_BYTE, r, kTag,
+               MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    take(theirs);
+  }
+}
+
 }  // namespace
 
 bool mpi_launched() { return mpi_launch_size() > 0; }
@@ -117,9 +148,6 @@ int mpi_sweep_main(const SweepOptions& given) {
     }
   };
   auto plan_here = [&] {
-    if (o.case_outputs)
-      throw BadInput("--case-outputs: not under mpirun (each case's files would be on its rank's node); run the "
-                     "cases of interest with `railcar run`, or the sweep without mpirun");
     plan = std::make_unique<SweepPlan>(o, false);  // only the first grid point: the others as this rank needs them
     if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
   };
@@ -149,20 +177,80 @@ int mpi_sweep_main(const SweepOptions& given) {
                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(node_ranks()));
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));
   Progress progress("sweep (rank 0's cases)", o.quiet);
-  const std::vector<SweepRow> rows = run_sweep_cases(*plan, mine, jobs, &stop, &progress);
-  progress.finish();
 
-  // 3. The rows, as bytes, to rank 0, which writes and prints as one process would.
-  std::string bytes;
-  for (const SweepRow& r : rows) append_row_bytes(bytes, r);
-  const int signal = max_over_ranks(stop_signal());
-  const std::string all = gather_bytes(bytes, root);
-  if (root) {
-    const std::vector<SweepRow> ordered = rows_in_case_order(*plan, rows_from_bytes(all));
-    code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
-    if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+  // 3. The cases in rounds. After each, its rows are gathered as bytes on rank
+  // 0, and with --case-outputs its cases' files (core/app/case_files.hpp) come
+  // to rank 0 one rank at a time, which writes them as one process does
+  // (write_case_files): no shared file system. Without --case-outputs one
+  // round (a row is about 1 kB). With it, the first round is `jobs` cases per
+  // rank, the next as many as make about kRoundBytes of files at the rank's
+  // bytes per case so far (at least `jobs`), so that a rank holds about
+  // kRoundBytes (or its threads' cases, if more) and rank 0 twice that.
+  constexpr size_t kRoundBytes = size_t{64} << 20;
+  size_t chunk = o.case_outputs ? jobs : std::max<size_t>(1, mine.size());
+  std::vector<SweepRow> gathered;          // rank 0: every rank's rows so far
+  std::vector<size_t> where;               // rank 0: case index -> its row in `gathered`
+  std::exception_ptr root_failure;         // rank 0: bytes that are not rows (raised once every rank is done)
+  if (root) where.assign(plan->size(), SIZE_MAX);
+  int signal = 0;
+  for (size_t from = 0, more = 1; more && signal == 0;) {
+    const size_t to = std::min(mine.size(), from + chunk);
+    const std::vector<size_t> block(mine.begin() + static_cast<std::ptrdiff_t>(from), mine.begin() + static_cast<std::ptrdiff_t>(to));
+    std::string files;
+    std::mutex files_mutex;
+    CaseFilesSink sink;
+    if (o.case_outputs)
+      sink = [&](SweepRow&, CaseFiles&& f) {
+        std::lock_guard<std::mutex> lock(files_mutex);
+        append_case_files_bytes(files, f);
+      };
+    std::string rows;
+    for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop, &progress, sink, from, mine.size()))
+      append_row_bytes(rows, r);
+    if (!block.empty() && !files.empty())
+      chunk = std::max<size_t>(jobs, kRoundBytes / std::max<size_t>(1, files.size() / block.size()) / jobs * jobs);
+    from = to;
+    signal = max_over_ranks(stop_signal());  // a stopped rank stops every rank after this round
+    more = static_cast<size_t>(max_over_ranks(from < mine.size()));
+    const std::string all_rows = gather_bytes(rows, root);
+    if (root && !root_failure) {
+      try {
+        for (SweepRow& r : rows_from_bytes(all_rows)) {
+          if (r.index >= where.size()) throw std::runtime_error("sweep row " + std::to_string(r.index) + " is not one of the plan's cases");
+          where[r.index] = gathered.size();
+          gathered.push_back(std::move(r));
+        }
+      } catch (...) {
+        root_failure = std::current_exception();
+      }
+    }
+    if (!o.case_outputs) continue;
+    to_root_in_turn(files, root, [&](std::string_view bytes) {
+      if (root_failure) return;
+      try {
+        for (const CaseFiles& f : case_files_from_bytes(bytes)) {
+          if (f.index >= where.size() || where[f.index] == SIZE_MAX)
+            throw std::runtime_error("case files without their row (case " + std::to_string(f.index) + ")");
+          if (out) write_case_files(*plan, gathered[where[f.index]], f, *out);
+        }
+      } catch (...) {
+        root_failure = std::current_exception();
+      }
+    });
   }
-  return from_root(code);
+  progress.finish();
+  if (root && !root_failure) {
+    try {
+      const std::vector<SweepRow> ordered = rows_in_case_order(*plan, std::move(gathered));
+      code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
+      if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+    } catch (...) {
+      root_failure = std::current_exception();
+    }
+  }
+  code = from_root(root_failure ? kExitInternal : code);
+  if (root_failure) std::rethrow_exception(root_failure);  // printed by railcar_main
+  return code;
 }
 
 }  // namespace railcar
