@@ -280,8 +280,9 @@ class Generator {
                     bool producer = false, bool tail = false) {
       u.push_back({std::move(text), std::move(reads), std::move(writes), producer, tail});
     };
-    for (int k = 0; k < nq; ++k)
-      add("  ydot[" + std::to_string(k) + "] = y[" + std::to_string(nq + k) + "];\n", {}, {});
+    // qdot = the rates, as the generic kernel's memcpy (a copy: the same bits, in a few vector moves).
+    add("  __builtin_memcpy(ydot, y + " + std::to_string(nq) + ", " + std::to_string(nq) + " * sizeof(double));\n", {},
+        {});
     for (Unit& c : coordinates(need_x_, need_v_)) u.push_back(std::move(c));
     for (int c = 0; c < m.coords.count; ++c) add("  double " + f(c) + " = 0.0;\n", {}, {f(c)}, true);
 
