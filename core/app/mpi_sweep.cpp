@@ -158,13 +158,18 @@ int mpi_sweep_main(const SweepOptions& given) {
   }
   if (!root) guarded(plan_here);
 
-  // 2. This rank's cases, a contiguous block (rank r: cases [r N / R, (r + 1) N / R)),
-  // so that it loads about P / R of the P grid points, not all of them; its
-  // grid points loaded (each checked as one process checks them all).
+  // 2. This rank's cases, a contiguous block of the grid-point-major order
+  // (SweepPlan::track_major; rank r: its places [r N / R, (r + 1) N / R)), so
+  // that it loads about P / R of the P grid points (seeds included), and makes
+  // about that share of the tracks, not all of them; its grid points loaded
+  // (each checked as one process checks them all).
   std::vector<size_t> mine;
   if (!failure) {
     const size_t n = plan->size(), r = static_cast<size_t>(rank), nr = static_cast<size_t>(ranks);
-    for (size_t i = r * n / nr; i < (r + 1) * n / nr; ++i) mine.push_back(i);
+    std::vector<size_t> all(n);
+    for (size_t i = 0; i < n; ++i) all[i] = i;
+    const std::vector<size_t> order = plan->track_major(all);
+    for (size_t i = r * n / nr; i < (r + 1) * n / nr; ++i) mine.push_back(order[i]);
     guarded([&] { plan->load_cases(mine); });
   }
   // A rank whose plan failed says so itself (its share of the grid has the bad point).

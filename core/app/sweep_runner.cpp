@@ -142,6 +142,14 @@ void SweepPlan::load_cases(const std::vector<size_t>& indices) {
   }
 }
 
+std::vector<size_t> SweepPlan::track_major(const std::vector<size_t>& indices) const {
+  std::vector<size_t> order(indices.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return cases_.at(indices[a]).variant < cases_.at(indices[b]).variant; });
+  return order;
+}
+
 bool SweepPlan::loaded(size_t i) const { return variants_[cases_.at(i).variant].lc.model != nullptr; }
 
 std::vector<std::string> SweepPlan::csv_columns() const {
@@ -239,10 +247,16 @@ std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<s
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, indices.size()))));
   if (progress_total == 0) progress_total = indices.size();
   std::mutex mutex;  // progress
+  // Run the cases that differ only in speed one after another: they share one
+  // track (same generator, parameters and seed), which a generator may keep
+  // (fra_psd keeps its last 4: making its 10 km table costs more than a 5 s
+  // run). The rows do not depend on the order.
+  const std::vector<size_t> order = plan.track_major(indices);
   std::atomic<size_t> next{0};
   size_t done = progress_before;
   auto worker = [&] {
-    for (size_t k; (k = next++) < indices.size();) {
+    for (size_t n; (n = next++) < order.size();) {
+      const size_t k = order[n];
       if (stop && stop->load()) return;
       started[k] = 1;
       if (files) {

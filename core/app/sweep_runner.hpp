@@ -76,6 +76,10 @@ class SweepPlan {
 
   /// Loads the grid points of cases `indices` not loaded yet; throws BadInput as the constructor.
   void load_cases(const std::vector<size_t>& indices);
+  /// The positions of `indices` (case indices) in the order to run them:
+  /// grid point (with the seed) outermost, so that the cases sharing a track
+  /// follow each other; stable, so by speed within a grid point.
+  std::vector<size_t> track_major(const std::vector<size_t>& indices) const;
   /// Whether case i's grid point is loaded (run(i) needs it; a logic_error otherwise).
   bool loaded(size_t i) const;
 

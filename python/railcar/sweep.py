@@ -180,14 +180,16 @@ def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, lo
     if client is not None:
         from distributed import as_completed
         jobs = sum(client.nthreads().values())
+        # In the command's run order (the cases on one track together), so that a
+        # worker's track generator can reuse the track it made.
         futures = [client.submit(_run_case, spec, i, key="railcar-sweep-%s-%06d" % (spec["token"][:12], i), pure=False)
-                   for i in range(n)]
+                   for i in plan.run_order]
         for f in as_completed(futures):
             done(*f.result())
     else:
         jobs = jobs or os.cpu_count() or 1
         with ThreadPoolExecutor(max_workers=jobs) as pool:  # the GIL is released in the runs
-            for index, row in pool.map(lambda i: (i, plan.run(i)), range(n)):
+            for index, row in pool.map(lambda i: (i, plan.run(i)), plan.run_order):
                 done(index, row)
     missing = [i for i, r in enumerate(rows) if r is None]
     if missing:

@@ -66,6 +66,14 @@ void bind_sweep_plan(py::module_& m) {
       .def_property_readonly("value_columns", &SweepPlan::value_columns)
       .def_property_readonly("grid_columns", [](const SweepPlan& p) { return grid_columns(p.grid(), true); })
       .def_property_readonly("seeds", [](const SweepPlan& p) { return p.grid().seeds.size(); })
+      .def_property_readonly(
+          "run_order",
+          [](const SweepPlan& p) {
+            std::vector<size_t> all(p.size());
+            for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+            return p.track_major(all);  // positions of `all`: case indices
+          },
+          "the case indices in the order to run them: grid point with its seed outermost (SweepPlan::track_major)")
       .def(
           "case",
           [](const SweepPlan& p, size_t i) {

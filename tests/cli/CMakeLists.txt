@@ -31,7 +31,9 @@ gtest_discover_tests(railcar_app_io_tests)
 # cases run alone against the threaded sweep, the files from rows in case order.
 add_executable(railcar_sweep_runner_tests sweep_runner_test.cpp)
 target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_app GTest::gtest_main)
-target_compile_definitions(railcar_sweep_runner_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+target_compile_definitions(railcar_sweep_runner_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
+  RAILCAR_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:railcar_plugin_fra_psd>")
+add_dependencies(railcar_sweep_runner_tests railcar_plugin_fra_psd)  # --seeds needs a generator
 gtest_discover_tests(railcar_sweep_runner_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
 
 # scripts/make_figures.sh --quick: the figure script's every railcar command

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -147,6 +148,24 @@ TEST(SweepPlan, AShareLoadsOnlyItsGridPointsAndRunsAsTheWholePlan) {
     EXPECT_NE(std::string(e.what()).find("(in the sweep's grid point truck.lead.parameters.FRICTV=-5)"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(SweepPlan, CasesSharingATrackRunOneAfterAnother) {
+  // With seeds innermost in the case order, the cases of one seed (one track)
+  // are a stride apart; the run order takes them together (a generator's
+  // track cache then makes each track once), by speed within the point.
+  ::setenv("RAILCAR_PLUGIN_PATH", RAILCAR_PLUGIN_BUILD_DIR, 1);  // fra_psd
+  SweepOptions o = listing_sweep();
+  o.grid.vary.clear();
+  o.c.load.track = "fra_psd";
+  o.grid.seeds = "1:2";
+  const SweepPlan plan(o);
+  ASSERT_EQ(plan.size(), 6u);  // 3 speeds x 2 seeds
+  ASSERT_EQ(plan.cases()[1].variant, 1u);  // the seed innermost
+  std::vector<size_t> all{0, 1, 2, 3, 4, 5};
+  EXPECT_EQ(plan.track_major(all), (std::vector<size_t>{0, 2, 4, 1, 3, 5}));
+  // Positions of a share, not case numbers: the share {5, 0, 3} runs 0 (seed 1), then 5, 3 (seed 2).
+  EXPECT_EQ(plan.track_major({5, 0, 3}), (std::vector<size_t>{1, 0, 2}));
 }
 
 TEST(SweepPlan, BadInputFailsThePlan) {
