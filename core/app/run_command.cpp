@@ -1,6 +1,7 @@
 // railcar run ASSEMBLY.toml [options]: one simulation (docs/cli.md). Writes
 // DIR/ymax.csv, DIR/history.csv and DIR/summary.json through a staging folder
 // (core/app/staged_output.hpp) and prints the short human summary.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -69,6 +70,15 @@ void print_summary(const std::string& file, const AssemblySpec& spec, const Mode
       std::printf("    %-38s %9.3f %9.3f %7.4f m/s2 %7.4f m/s2\n", label, p.vertical.sperling_wz,
                   p.lateral.sperling_wz, p.vertical.iso_aw, p.lateral.iso_aw);
     }
+    // Laws that jump on contact (F = K delta: the listing's clearance law, which
+    // static equilibrium pins at its edge) put spikes into the accelerations.
+    int jumps = 0;
+    for (const ConnectorBatch& b : m.batches)
+      for (int i = 0; i < b.count; ++i) jumps += !std::isnan(connector_info(b.type).pin_edge(b.p(i), b.law[i], 1.0));
+    if (jumps > 0)
+      std::printf("    note: %d connector(s) use law = listing (F = K delta, a jump at contact): their force jumps\n"
+                  "    put spikes into the accelerations and can dominate these indices; judge ride on law = continuous\n    (listing_car_corrected.toml)\n",
+                  jumps);
   }
   if (!s.wheels.empty() && s.steps > 0) {
     const WheelMetrics* lo = &s.wheels.front();

@@ -40,6 +40,8 @@ TEST(CliRide, PointAndAccelerationChannelsAreConsistentWithTheStates) {
                             "--channels", "point.carbody.over_bolster_lead.vertical*", "--out", (d / "o").string()},
                            d);
   ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("ride quality"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("use law = listing"), std::string::npos) << r.out;  // no K*delta element
   const CsvTable t = parse_csv(slurp(d / "o" / "history.csv"));
   const std::vector<double> v = column(t, "carbody.vertical.rate"), a = column(t, "carbody.vertical.acc");
   const std::vector<double> pv = column(t, "point.carbody.over_bolster_lead.vertical.rate");
@@ -93,6 +95,9 @@ TEST(CliRide, SummaryHasTheRideIndicesOfTheDefaultCarbodyPoints) {
   EXPECT_NE(json.find("\"sperling_wz_vertical\""), std::string::npos);
   EXPECT_NE(json.find("\"iso2631_aw_lateral_m_s2\""), std::string::npos);
   EXPECT_NE(r.out.find("ride quality"), std::string::npos) << r.out;
+  // The listing car's K*delta elements, said under the table: the 4 bottoming
+  // stops, the 4 lateral stops and the 4 sidebearers.
+  EXPECT_NE(r.out.find("note: 12 connector(s) use law = listing (F = K delta"), std::string::npos) << r.out;
   // A 1.5 s record at 400 Hz: 600 samples (2^3 3 5^2).
   EXPECT_NE(json.find("\"samples\": 600"), std::string::npos) << json;
   EXPECT_EQ(json.find("nan"), std::string::npos) << json;
