@@ -13,9 +13,10 @@ add_executable(railcar_run_metrics_bench run_metrics_bench.cpp)
 target_link_libraries(railcar_run_metrics_bench PRIVATE railcar_core benchmark::benchmark)
 target_compile_definitions(railcar_run_metrics_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 
-# `railcar sweep` on 1 and 2 jobs, the real executable (sweep_bench.cpp).
+# `railcar sweep` on 1 and 2 jobs, the real executable (sweep_bench.cpp),
+# started without a shell (railcar_app_io: run_child).
 add_executable(railcar_sweep_bench sweep_bench.cpp)
-target_link_libraries(railcar_sweep_bench PRIVATE benchmark::benchmark)
+target_link_libraries(railcar_sweep_bench PRIVATE railcar_app_io benchmark::benchmark)
 target_compile_definitions(railcar_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                                                        RAILCAR_EXE="$<TARGET_FILE:railcar>")
 add_dependencies(railcar_sweep_bench railcar)
@@ -29,7 +30,7 @@ add_dependencies(railcar_sweep_serial_bench railcar_plugin_fra_psd)
 # `mpirun -n 1|2 railcar sweep`, the real executables (mpi_sweep_bench.cpp, docs/scaling.md).
 if(RAILCAR_MPI)
   add_executable(railcar_mpi_sweep_bench mpi_sweep_bench.cpp)
-  target_link_libraries(railcar_mpi_sweep_bench PRIVATE benchmark::benchmark)
+  target_link_libraries(railcar_mpi_sweep_bench PRIVATE railcar_app_io benchmark::benchmark)  # run_child
   target_compile_definitions(railcar_mpi_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                              RAILCAR_EXE="$<TARGET_FILE:railcar>" RAILCAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(railcar_mpi_sweep_bench railcar)

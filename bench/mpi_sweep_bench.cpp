@@ -9,9 +9,6 @@
 // them is what MPI's start and finish cost against no MPI at all.
 #include <benchmark/benchmark.h>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -20,31 +17,15 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "core/app/child_process.hpp"
 
 namespace {
 
 constexpr int kCases = 16;
 
 /// Runs argv (argv[0] looked up on PATH, no shell), stdout and stderr to
-/// /dev/null; returns its exit status (-1 if it did not exit).
-int run(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  std::vector<std::string> words = args;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+/// /dev/null; returns its exit status (railcar::run_child's).
+int run(const std::vector<std::string>& args) { return railcar::run_child(args, {}, "/dev/null", "/dev/null"); }
 
 std::vector<std::string> sweep_args() {
   const std::string out = (std::filesystem::temp_directory_path() / ("railcar-mpi-bench-" + std::to_string(getpid()))).string();
