@@ -70,12 +70,19 @@ inline fs::path scratch(const std::string& test) {
 struct Command {
   std::vector<std::string> words, env_words;
   std::vector<char*> argv, envp;
-  /// `path`, if not empty, replaces PATH; `env` adds NAME=VALUE entries.
+  /// `path`, if not empty, replaces PATH; each NAME=VALUE of `env` replaces NAME
+  /// or adds it. An inherited NAME is left out, not merely followed: getenv
+  /// returns the first entry of a name.
   Command(const std::vector<std::string>& args, const std::string& path, const std::vector<std::string>& env = {}) {
-    for (char** e = environ; *e; ++e)
-      if (path.empty() || std::string(*e).rfind("PATH=", 0) != 0) env_words.emplace_back(*e);
-    if (!path.empty()) env_words.push_back("PATH=" + path);
-    env_words.insert(env_words.end(), env.begin(), env.end());
+    std::vector<std::string> set = env;
+    if (!path.empty()) set.push_back("PATH=" + path);
+    for (char** e = environ; *e; ++e) {
+      const std::string entry = *e;
+      bool replaced = false;
+      for (const auto& s : set) replaced = replaced || entry.rfind(s.substr(0, s.find('=') + 1), 0) == 0;
+      if (!replaced) env_words.push_back(entry);
+    }
+    env_words.insert(env_words.end(), set.begin(), set.end());
     words = {RAILCAR_EXE};
     words.insert(words.end(), args.begin(), args.end());
     for (auto& w : env_words) envp.push_back(w.data());
@@ -86,10 +93,11 @@ struct Command {
 };
 
 /// Starts railcar with `args`, stdout and stderr to the given files; returns its
-/// pid. `path`, if given, replaces the PATH it sees.
+/// pid (-1 if it could not be started). `path`, if given, replaces the PATH it
+/// sees; `env` sets NAME=VALUE entries for it only.
 inline pid_t start(const std::vector<std::string>& args, const fs::path& out, const fs::path& err,
-                   const std::string& path = "") {
-  Command c(args, path);
+                   const std::string& path = "", const std::vector<std::string>& env = {}) {
+  Command c(args, path, env);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -100,17 +108,21 @@ inline pid_t start(const std::vector<std::string>& args, const fs::path& out, co
   return pid;
 }
 
+/// The exit status of `pid`; -1 if a signal ended it or it was never started
+/// (pid -1: waitpid(-1) would wait for any child, or report none as status 0).
 inline int wait_status(pid_t pid) {
+  if (pid < 0) return -1;
   int raw = 0;
-  waitpid(pid, &raw, 0);
+  if (waitpid(pid, &raw, 0) != pid) return -1;
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-/// Runs railcar to the end; `dir` holds the captured streams.
-inline Result railcar(const std::vector<std::string>& args, const fs::path& dir, const std::string& path = "") {
+/// Runs railcar to the end; `dir` holds the captured streams. `path` and `env` as for start().
+inline Result railcar(const std::vector<std::string>& args, const fs::path& dir, const std::string& path = "",
+                      const std::vector<std::string>& env = {}) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   Result r;
-  r.status = wait_status(start(args, out, err, path));
+  r.status = wait_status(start(args, out, err, path, env));
   r.out = slurp(out);
   r.err = slurp(err);
   return r;

@@ -3,19 +3,18 @@
 // message and exit status 2 (a load error), never a crash; the shipped plugins load and
 // provide what they say; a plugin connector law is validated like a built-in.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/loader/toml_loader.hpp"
 #include "core/plugins/plugin_connectors.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "hydraulic_damper/hydraulic_damper.hpp"
+#include "tests/cli/command.hpp"
 
 namespace railcar {
 namespace {
@@ -24,6 +23,7 @@ namespace fs = std::filesystem;
 
 const std::string kBad = RAILCAR_BAD_PLUGIN_DIR;
 const std::string kShipped = RAILCAR_TEST_PLUGIN_DIR;
+const std::string kListingCar = RAILCAR_ASSEMBLIES_DIR "/listing_car.toml";
 
 /// A registry that sees only the given folders (not the user's RAILCAR_PLUGIN_PATH).
 PluginRegistry registry(std::vector<fs::path> dirs = {kShipped, kBad}) { return PluginRegistry(std::move(dirs)); }
@@ -43,23 +43,25 @@ struct Command {
   std::string err;
 };
 
-/// Runs the railcar command with RAILCAR_PLUGIN_PATH = `plugin_path`.
-Command railcar(const std::string& args, const std::string& plugin_path = kBad) {
-  fs::create_directories(RAILCAR_TEST_TMP);
-  // One file per test process: ctest -j runs the tests of this executable in parallel.
-  const std::string err_file = std::string(RAILCAR_TEST_TMP) + "/stderr." + std::to_string(getpid()) + ".txt";
-  const std::string cmd = "RAILCAR_PLUGIN_PATH='" + plugin_path + "' '" RAILCAR_EXE "' " + args + " > /dev/null 2> '" +
-                          err_file + "'";
-  const int raw = std::system(cmd.c_str());
+/// Runs the railcar command with `args` (an argument vector, no shell) and,
+/// for it only, RAILCAR_PLUGIN_PATH = `plugin_path`.
+Command railcar(const std::vector<std::string>& args, const std::string& plugin_path = kBad) {
+  // One folder per test process: ctest -j runs the tests of this executable in parallel.
+  const fs::path dir = fs::path(RAILCAR_TEST_TMP) / ("command." + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const cli_test::Result r = cli_test::railcar(args, dir, "", {"RAILCAR_PLUGIN_PATH=" + plugin_path});
   Command c;
-  // sh reports a child killed by signal N as exit status 128 + N.
-  c.exited = WIFEXITED(raw) && WEXITSTATUS(raw) < 128;
-  c.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream f(err_file);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  c.err = ss.str();
+  c.exited = r.status >= 0;  // -1: a signal ended it (or it never started)
+  c.status = r.status;
+  c.err = r.err;
   return c;
+}
+
+/// The words of `args` joined by spaces (for a failure message).
+std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += (s.empty() ? "" : " ") + a;
+  return s;
 }
 
 /// A car file: the listing car for 0.01 s plus `extra` TOML.
@@ -285,54 +287,60 @@ void expect_failure(const Command& c, const std::string& message) {
 }
 
 TEST(PluginRun, EveryLoadingFailureExitsWithStatusTwoAndAMessage) {
-  expect_failure(railcar("run " + car_file("load_missing", "[plugins]\nload = [\"no_such_plugin\"]\n")),
+  expect_failure(railcar({"run", car_file("load_missing", "[plugins]\nload = [\"no_such_plugin\"]\n")}),
                  "load_missing.toml:5:9: error: plugins: plugin library 'no_such_plugin' not found");
-  expect_failure(railcar("run " + car_file("load_path", "[plugins]\nload = [\"../nowhere/libx.so\"]\n")),
+  expect_failure(railcar({"run", car_file("load_path", "[plugins]\nload = [\"../nowhere/libx.so\"]\n")}),
                  "load_path.toml:5:9: error: plugins: plugin library '" + std::string(RAILCAR_TEST_TMP) +
                      "/../nowhere/libx.so': no such file");
-  expect_failure(railcar("run " + car_file("load_no_alias", "[plugins]\nload = [\"no_alias\"]\n")),
+  expect_failure(railcar({"run", car_file("load_no_alias", "[plugins]\nload = [\"no_alias\"]\n")}),
                  "not a railcar plugin");
-  expect_failure(railcar("run " + car_file("load_abi", "[plugins]\nload = [\"bad_abi\"]\n")),
+  expect_failure(railcar({"run", car_file("load_abi", "[plugins]\nload = [\"bad_abi\"]\n")}),
                  "plugin ABI version 999, but this railcar needs ABI version " +
                      std::to_string(railcar::plugin::kAbiVersion));
-  expect_failure(railcar("run " + car_file("load_dup", "[plugins]\nload = [\"dup_a\", \"dup_b\"]\n")),
+  expect_failure(railcar({"run", car_file("load_dup", "[plugins]\nload = [\"dup_a\", \"dup_b\"]\n")}),
                  "load_dup.toml:5:18: error: plugins: plugin 'dup_b' 0.1 (" + kBad +
                      "/dup_b.so): track generator 'dup' collides with track generator 'dup' (plugin 'dup_a' 0.1, " +
                      kBad + "/dup_a.so)");
-  expect_failure(railcar("run " + car_file("load_clash", "[plugins]\nload = [\"clash_builtin\"]\n")),
+  expect_failure(railcar({"run", car_file("load_clash", "[plugins]\nload = [\"clash_builtin\"]\n")}),
                  "collides with the built-in component type 'linear_spring'");
-  expect_failure(railcar("run " + car_file("load_throw", "[plugins]\nload = [\"throwing_manifest\"]\n")),
+  expect_failure(railcar({"run", car_file("load_throw", "[plugins]\nload = [\"throwing_manifest\"]\n")}),
                  "manifest: manifest exploded on purpose");
-  expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.01 --track throwing_generator"),
+  expect_failure(railcar({"run", kListingCar, "--duration", "0.01", "--track", "throwing_generator"}),
                  "--track:1:13: error: rail: track generator 'throwing_generator' (plugin 'throwing_generator' 0.1, " +
                      kBad + "/throwing_generator.so): generator exploded on purpose");
-  expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR
-                         "/listing_car.toml --duration 0.01 --track throwing_generator --track-param kind=1"),
+  expect_failure(railcar({"run", kListingCar, "--duration", "0.01", "--track", "throwing_generator", "--track-param",
+                          "kind=1"}),
                  "threw an exception that is not a std::exception");
 }
 
 TEST(PluginRun, GeneratorErrorsBeforeTheRunExitWithStatusTwo) {
-  expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.01 --track nope"),
+  expect_failure(railcar({"run", kListingCar, "--duration", "0.01", "--track", "nope"}),
                  "--track:1:13: error: rail: unknown track generator 'nope'");
-  expect_failure(railcar("run " RAILCAR_ASSEMBLIES_DIR
-                         "/listing_car.toml --duration 0.01 --track measured --track-param file=/no/such.csv"),
+  expect_failure(railcar({"run", kListingCar, "--duration", "0.01", "--track", "measured", "--track-param",
+                          "file=/no/such.csv"}),
                  "/no/such.csv: error: cannot open file (option 'file')");
 }
 
 TEST(PluginRun, APluginConnectorRunsFromTheCommandLine) {
-  const Command c = railcar("run " + car_file("damper_run", std::string(kDamper) + "c2_compression = 2.0e3\n") +
-                            " --duration 0.05");
+  const Command c =
+      railcar({"run", car_file("damper_run", std::string(kDamper) + "c2_compression = 2.0e3\n"), "--duration", "0.05"});
   EXPECT_TRUE(c.exited);
   EXPECT_EQ(c.status, 0) << c.err;
 }
 
 TEST(PluginRun, ShippedGeneratorsRunTheListingCar) {
-  for (const std::string args : {"--track fra_psd --track-param track_class=6", "--track harmonic",
-                                 "--track term_random --numerics exact", "--track term_random --numerics listing",
-                                 "--track defect --track-param at=14 --track-param shape=dip"}) {
-    const Command c = railcar("run " RAILCAR_ASSEMBLIES_DIR "/listing_car.toml --duration 0.05 " + args);
-    EXPECT_TRUE(c.exited);
-    EXPECT_EQ(c.status, 0) << args << ": " << c.err;
+  const std::vector<std::vector<std::string>> tracks = {
+      {"--track", "fra_psd", "--track-param", "track_class=6"},
+      {"--track", "harmonic"},
+      {"--track", "term_random", "--numerics", "exact"},
+      {"--track", "term_random", "--numerics", "listing"},
+      {"--track", "defect", "--track-param", "at=14", "--track-param", "shape=dip"}};
+  for (const auto& track : tracks) {
+    std::vector<std::string> args = {"run", kListingCar, "--duration", "0.05"};
+    args.insert(args.end(), track.begin(), track.end());
+    const Command c = railcar(args);
+    EXPECT_TRUE(c.exited) << joined(track);
+    EXPECT_EQ(c.status, 0) << joined(track) << ": " << c.err;
   }
 }
 
@@ -342,10 +350,13 @@ TEST(PluginRun, ShippedAxleLayoutsRunFiveSecondsAndDescribe) {
   // (docs/layouts.md): 5 s on listing_random (their own rail) and on fra_psd, and describe.
   for (const std::string car : {"six_axle_car.toml", "listing_car_rigid.toml", "articulated_two_unit_car.toml",
                                 "two_car_consist.toml"}) {
-    for (const std::string args : {"run --duration 5", "run --duration 5 --track fra_psd", "describe"}) {
-      const Command c = railcar(args + " " RAILCAR_ASSEMBLIES_DIR "/" + car);
-      EXPECT_TRUE(c.exited) << car << " " << args;
-      EXPECT_EQ(c.status, 0) << car << " " << args << ": " << c.err;
+    const std::vector<std::vector<std::string>> commands = {
+        {"run", "--duration", "5"}, {"run", "--duration", "5", "--track", "fra_psd"}, {"describe"}};
+    for (std::vector<std::string> args : commands) {
+      args.push_back(RAILCAR_ASSEMBLIES_DIR "/" + car);
+      const Command c = railcar(args);
+      EXPECT_TRUE(c.exited) << joined(args);
+      EXPECT_EQ(c.status, 0) << joined(args) << ": " << c.err;
     }
   }
 }
