@@ -4,8 +4,14 @@
 // a double exactly).
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,7 +22,32 @@
 
 namespace fs = std::filesystem;
 
+extern char** environ;
+
 namespace {
+
+/// Runs term_fortran in `dir` (its YMAX.txt and HIST.txt land there) with
+/// stdin from `input` and stdout and stderr to `log`: posix_spawn with an
+/// argument vector, no shell. Returns a message, empty if it exited with 0.
+std::string run_fortran(const fs::path& dir, const fs::path& input, const fs::path& log) {
+  char* argv[] = {const_cast<char*>(TERM_FORTRAN_EXE), nullptr};
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+  posix_spawn_file_actions_addopen(&fa, 0, input.c_str(), O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return std::string("cannot start " TERM_FORTRAN_EXE ": ") + std::strerror(rc);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return "waitpid failed";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
+  return TERM_FORTRAN_EXE " " + (WIFEXITED(status) ? "exited with " + std::to_string(WEXITSTATUS(status))
+                                                   : "killed by signal " + std::to_string(WTERMSIG(status)));
+}
 
 struct Case {
   const char* name;
@@ -50,9 +81,9 @@ TEST_P(FortranCrossCheck, PortReproducesTheFortranTranscriptionBitForBit) {
   fs::remove(dir / "HIST.txt");
   char input[200];
   std::snprintf(input, sizeof input, "%.17g %.17g %.17g %d %d", c.VEL, c.H, c.XT, c.NFACT, c.stucki ? 1 : 0);
-  const std::string cmd = "cd '" + dir.string() + "' && printf '%s\\n' '" + input + "' | '" TERM_FORTRAN_EXE
-                          "' > fortran.log 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ofstream(dir / "input.txt") << input << "\n";
+  const std::string failed = run_fortran(dir, dir / "input.txt", dir / "fortran.log");
+  ASSERT_EQ(failed, "") << "input \"" << input << "\", see " << (dir / "fortran.log").string();
 
   term::Parameters p = term::listing_parameters();
   if (!c.stucki) term::remove_stucki_dampers(p);
