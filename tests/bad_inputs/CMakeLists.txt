@@ -3,7 +3,7 @@
 # command (exit status 2, no output directory). The fuzzers' crash inputs are
 # kept in tests/fuzz/regressions and run by railcar_fuzz_regression_tests.
 add_executable(railcar_bad_inputs_tests bad_inputs_test.cpp)
-target_link_libraries(railcar_bad_inputs_tests PRIVATE railcar_core GTest::gtest_main)
+target_link_libraries(railcar_bad_inputs_tests PRIVATE railcar_app_io GTest::gtest_main)  # run_child
 # The measured track generator is loaded on demand from the build tree's plugin folder.
 add_dependencies(railcar_bad_inputs_tests railcar railcar_plugin_measured)
 target_compile_definitions(railcar_bad_inputs_tests PRIVATE

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/app/child_process.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_check.hpp"
@@ -87,7 +88,7 @@ bool has_error_line(const std::string& text, const std::string& pattern) {
 /// has become user nobody, and the executable is run as nobody (setpriv, util-linux).
 bool unreadable_entry(const Entry& e) { return e.file == "truck_unreadable.toml"; }
 bool skip_for_root(const Entry& e) { return unreadable_entry(e) && ::geteuid() == 0; }
-bool have_setpriv() { return std::system("command -v setpriv >/dev/null 2>&1") == 0; }
+bool have_setpriv() { return run_child({"setpriv", "--version"}, {}, "/dev/null", "/dev/null") == 0; }
 
 class LoadAssembly : public ::testing::TestWithParam<Entry> {};
 
@@ -139,13 +140,14 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run_railcar(const fs::path& file, const fs::path& out_dir, const std::string& as = "") {
+/// `railcar run FILE --out OUT_DIR` (an argument vector, no shell), after the
+/// words of `as` (a command that runs it as another user), stdout discarded.
+Outcome run_railcar(const fs::path& file, const fs::path& out_dir, const std::vector<std::string>& as = {}) {
   const fs::path err = out_dir.string() + ".stderr";
-  const std::string cmd = as + "'" + RAILCAR_EXE + "' run '" + file.string() + "' --out '" + out_dir.string() +
-                          "' --kernel generic >/dev/null 2>'" + err.string() + "'";
-  const int rc = std::system(cmd.c_str());
+  std::vector<std::string> argv = as;
+  argv.insert(argv.end(), {RAILCAR_EXE, "run", file.string(), "--out", out_dir.string(), "--kernel", "generic"});
   Outcome o;
-  o.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
+  o.status = run_child(argv, {}, "/dev/null", err);  // 128 + N for signal N
   std::ifstream in(err);
   std::stringstream s;
   s << in.rdbuf();
@@ -158,10 +160,10 @@ class RailcarRun : public ::testing::TestWithParam<Entry> {};
 
 TEST_P(RailcarRun, ExitsWith2PrintsTheErrorAndWritesNothing) {
   const Entry& e = GetParam();
-  std::string as;
+  std::vector<std::string> as;
   if (skip_for_root(e)) {
     if (!have_setpriv()) GTEST_SKIP() << "running as root without setpriv: a chmod-000 file stays readable";
-    as = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    as = {"setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"};
   }
   const fs::path out = corpus_copy() / ("out_" + name_of({e, 0}));
   const Outcome o = run_railcar(corpus_copy() / e.file, out, as);

@@ -4,7 +4,6 @@
 // real executable (docs/cli.md, docs/model.md).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <string>
@@ -110,7 +109,7 @@ namespace {
 // every speed) reached the terminal. plot sets the range itself where gnuplot
 // would warn, and captures gnuplot's stderr, showing it only when gnuplot fails.
 TEST(CliPlot, GnuplotWarningsDoNotReachTheTerminal) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_quiet");
   fs::create_directories(d / "sweep");
   {
@@ -129,7 +128,7 @@ TEST(CliPlot, GnuplotWarningsDoNotReachTheTerminal) {
 // grid sweep (--load-case) draws, with one line per load case; several sweeps
 // overlay with their labels, written where --out says.
 TEST(CliPlot, ASweepIsOneFigureAndSweepsOverlay) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_sweeps");
   const std::vector<std::string> common = {"--speeds", "6,7", "--duration", "0.2", "--settle-time", "0.05",
                                            "--kernel", "generic", "--jobs", "2", "--quiet"};

@@ -165,7 +165,7 @@ TEST(CliDescribe, ListsDofsBodiesConnectorsAndLoads) {
 }
 
 TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot");
   ASSERT_EQ(railcar({"run", kCar, "--duration", "0.3", "--kernel", "generic", "--quiet", "--out", (d / "run").string()}, d).status, 0);
   const Result p = railcar({"plot", (d / "run").string()}, d);
@@ -186,7 +186,7 @@ TEST(CliPlot, WritesOnePngPerPlotAndListsThem) {
 
 // --channels picks a sweep figure's panels; it is still one figure (issue #14: it was one PNG per column).
 TEST(CliPlot, SweepChannelsChooseThePanelsOfOneFigure) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path d = scratch("plot_sweep");
   ASSERT_EQ(railcar({"sweep", kCar, "--speeds", "6,7", "--duration", "0.05", "--settle-time", "0", "--kernel", "generic",
                      "--quiet", "--out", (d / "sweep").string()},
