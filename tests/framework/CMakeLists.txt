@@ -26,3 +26,8 @@ gtest_discover_tests(railcar_framework_tests PROPERTIES ENVIRONMENT "RAILCAR_CAC
 
 # The include layers (layering_check.cmake): no cycle between directories returns.
 add_test(NAME source_layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
+# No source calls std::system or popen (no_shell_check.cmake), and that check fails on a planted call.
+add_test(NAME source_no_shell COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/no_shell_check.cmake)
+add_test(NAME source_no_shell_selftest
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/no_shell_check.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/no_shell_selftest -P ${CMAKE_CURRENT_SOURCE_DIR}/no_shell_check_selftest.cmake)
