@@ -34,11 +34,12 @@ std::vector<std::string> sweep_args() {
 }
 
 std::vector<std::string> mpirun(int ranks) {
-  // As tests/mpi: root allowed, oversubscription allowed and unbound, shared memory only.
+  // As tests/mpi: root allowed, oversubscription allowed and unbound, shared memory only (pml ob1).
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
   std::vector<std::string> a{RAILCAR_MPIEXEC, "-n", std::to_string(ranks), "--oversubscribe", "--bind-to", "none",
-                             "--mca", "btl", "self,vader", "--mca", "btl_vader_single_copy_mechanism", "none"};
+                             "--mca", "btl", "self,vader", "--mca", "btl_vader_single_copy_mechanism", "none",
+                             "--mca", "pml", "ob1"};
   for (const auto& w : sweep_args()) a.push_back(w);
   return a;
 }

@@ -18,9 +18,11 @@
 cmake_minimum_required(VERSION 3.20)
 
 # The flags a root user in a container with two cores needs: root allowed,
-# more ranks than cores allowed and unbound, shared memory only.
+# more ranks than cores allowed and unbound, shared memory only (the ob1
+# messaging layer over it: Open MPI would otherwise probe UCX first, 0.2 s of
+# every start here).
 set(mpirun ${MPIEXEC} -n 2 --allow-run-as-root --oversubscribe --bind-to none --mca btl self,vader
-           --mca btl_vader_single_copy_mechanism none)
+           --mca btl_vader_single_copy_mechanism none --mca pml ob1)
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
