@@ -1,7 +1,8 @@
 #include "core/app/case_files.hpp"
 
-#include <cstring>
 #include <stdexcept>
+
+#include "core/app/byte_coding.hpp"
 
 namespace railcar {
 
@@ -10,12 +11,7 @@ namespace {
 // "RCF1": case files of this layout; the host's byte order, as sweep rows (core/app/sweep_row.cpp).
 constexpr uint32_t kMagic = 0x31464352;
 
-template <class T>
-void put(std::string& b, const T& v) {
-  char raw[sizeof(T)];
-  std::memcpy(raw, &v, sizeof(T));
-  b.append(raw, sizeof(T));
-}
+using byte_coding::put;
 
 void put_text(std::string& b, const std::string& s, bool wide) {
   if (wide)
@@ -25,25 +21,8 @@ void put_text(std::string& b, const std::string& s, bool wide) {
   b.append(s);
 }
 
-struct Reader {
-  std::string_view b;
-  size_t at = 0;
-  template <class T>
-  T get() {
-    if (b.size() - at < sizeof(T)) throw std::runtime_error("case file bytes: truncated");
-    T v;
-    std::memcpy(&v, b.data() + at, sizeof(T));
-    at += sizeof(T);
-    return v;
-  }
-  std::string text(bool wide) {
-    const uint64_t n = wide ? get<uint64_t>() : get<uint32_t>();
-    if (b.size() - at < n) throw std::runtime_error("case file bytes: truncated");
-    std::string s(b.data() + at, static_cast<size_t>(n));
-    at += static_cast<size_t>(n);
-    return s;
-  }
-};
+/// A length (4 bytes, or 8 if wide) and that many bytes of text.
+std::string get_text(byte_coding::Reader& r, bool wide) { return r.text(wide ? r.get<uint64_t>() : r.get<uint32_t>()); }
 
 }  // namespace
 
@@ -60,16 +39,16 @@ void append_case_files_bytes(std::string& b, const CaseFiles& f) {
 
 std::vector<CaseFiles> case_files_from_bytes(std::string_view bytes) {
   std::vector<CaseFiles> all;
-  Reader r{bytes};
+  byte_coding::Reader r{bytes, "case file"};
   while (r.at < bytes.size()) {
     if (r.get<uint32_t>() != kMagic) throw std::runtime_error("case file bytes: not case files (bad magic)");
     CaseFiles f;
     f.index = r.get<uint64_t>();
-    f.folder = r.text(false);
+    f.folder = get_text(r, false);
     const uint32_t n = r.get<uint32_t>();
     for (uint32_t k = 0; k < n; ++k) {
-      std::string name = r.text(false);
-      f.files.emplace_back(std::move(name), r.text(true));
+      std::string name = get_text(r, false);
+      f.files.emplace_back(std::move(name), get_text(r, true));
     }
     all.push_back(std::move(f));
   }

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/app/byte_coding.hpp"
+
 namespace railcar {
 
 namespace {
@@ -11,25 +13,7 @@ namespace {
 // share an architecture (a heterogeneous job would need MPI's own types).
 constexpr uint32_t kMagic = 0x31524352;
 
-template <class T>
-void put(std::string& b, const T& v) {
-  char raw[sizeof(T)];
-  std::memcpy(raw, &v, sizeof(T));
-  b.append(raw, sizeof(T));
-}
-
-struct Reader {
-  std::string_view b;
-  size_t at = 0;
-  template <class T>
-  T get() {
-    if (b.size() - at < sizeof(T)) throw std::runtime_error("sweep row bytes: truncated");
-    T v;
-    std::memcpy(&v, b.data() + at, sizeof(T));
-    at += sizeof(T);
-    return v;
-  }
-};
+using byte_coding::put;
 
 }  // namespace
 
@@ -59,7 +43,7 @@ std::string row_bytes(const SweepRow& row) {
 
 std::vector<SweepRow> rows_from_bytes(std::string_view bytes) {
   std::vector<SweepRow> rows;
-  Reader r{bytes};
+  byte_coding::Reader r{bytes, "sweep row"};
   while (r.at < bytes.size()) {
     if (r.get<uint32_t>() != kMagic) throw std::runtime_error("sweep row bytes: not a row (bad magic)");
     SweepRow row;
