@@ -166,7 +166,7 @@ EOF
 ###############################################################################
 CARS="table4_car table4_car_no_stucki listing_car listing_car_no_stucki table3_car"
 SWEEPS="$OUT/sweeps.csv"
-echo "car,numerics,speed_m_s,status,roll_ymax_rad,roll_tmax_s,roll_abs_max_deg,bounce_ymax_m,bounce_tmax_s,bounce_abs_max_m,wheel_max_over_w8,wheel_min_over_w8,wheel_lift_time_s,rel_bounce_max_m" > "$SWEEPS"
+echo "car,numerics,speed_m_s,status,roll_ymax_rad,roll_tmax_s,roll_abs_max_deg,bounce_ymax_m,bounce_tmax_s,bounce_abs_from_nominal_m,wheel_max_over_w8,wheel_min_over_w8,wheel_lift_time_s,rel_bounce_max_m" > "$SWEEPS"
 # rel_bounce FILE: the carbody's bounce over its wheelsets, rel = zc - mean of
 # the four wheelset z (the suspension and centreplate deflection, without the
 # track's vertical profile that the whole car follows), as its largest
@@ -188,16 +188,23 @@ for car in $CARS; do
     # the relative bounce of each case, in speed order (cases are NNN-speed-V)
     for c in "$d"/cases/*/; do rel_bounce "$c/history.csv"; done > "$d.rel"
     rm -rf "$d/cases"
+    # max |carbody.vertical| from the nominal position: z = z_rest + the bounce
+    # about rest, so the larger of |z_rest + max| and |z_rest + min| (metrics.*
+    # bounce_abs_max_m is about the rest position, docs/metrics.md).
+    B="metrics.carbody.carbody.bounce_rest_m metrics.carbody.carbody.bounce_max_m metrics.carbody.carbody.bounce_min_m"
     csvcols "$d/sweep.csv" speed status carbody_roll_max_rad carbody_roll_time_s metrics.roll_abs_max_deg \
-        carbody_bounce_max_m carbody_bounce_time_s metrics.bounce_abs_max_m \
+        carbody_bounce_max_m carbody_bounce_time_s $B \
         wheel_force_max_over_static wheel_force_min_over_static metrics.wheel_lift_time_s |
       awk -F, -v car="$car" -v num="$num" 'NR == FNR { rel[FNR + 1] = $1; next }
-                                           FNR > 1 { print car "," num "," $0 "," rel[FNR] }' "$d.rel" - >> "$SWEEPS"
+        FNR > 1 { hi = $8 + $9; lo = $8 + $10; hi = hi < 0 ? -hi : hi; lo = lo < 0 ? -lo : lo
+                  printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%.17g,%s,%s,%s,%s\n", car, num, $1, $2, $3, $4, $5, $6, $7,
+                         (hi > lo ? hi : lo), $11, $12, $13, rel[FNR] }' "$d.rel" - >> "$SWEEPS"
     # gnuplot input: speed, |roll YMAX| [deg], |bounce YMAX| [mm], max |z| [mm], relative bounce [mm]
-    csvcols "$d/sweep.csv" speed carbody_roll_max_rad carbody_bounce_max_m metrics.bounce_abs_max_m |
+    csvcols "$d/sweep.csv" speed carbody_roll_max_rad carbody_bounce_max_m $B |
       awk -F, 'NR == FNR { rel[FNR + 1] = $1; next }
                FNR > 1 { r = $2 < 0 ? -$2 : $2; b = $3 < 0 ? -$3 : $3;
-                         printf "%s,%.6g,%.6g,%.6g,%.6g\n", $1, r * 180 / 3.141592653589793, b * 1000, $4 * 1000, rel[FNR] * 1000 }' "$d.rel" - > "$d.dat"
+                         hi = $4 + $5; lo = $4 + $6; hi = hi < 0 ? -hi : hi; lo = lo < 0 ? -lo : lo; z = hi > lo ? hi : lo
+                         printf "%s,%.6g,%.6g,%.6g,%.6g\n", $1, r * 180 / 3.141592653589793, b * 1000, z * 1000, rel[FNR] * 1000 }' "$d.rel" - > "$d.dat"
   done
 done
 # Summary: the speed of the largest roll and bounce of each sweep, and the
