@@ -142,6 +142,9 @@ int mpi_sweep_main(const SweepOptions& given) {
     } catch (const BadInput&) {
       failure = std::current_exception();
       code = kExitBadInput;
+    } catch (const Interrupted&) {  // a stop signal while planning (mpirun forwards it to every rank)
+      failure = std::current_exception();
+      code = interrupted_exit_code();
     } catch (...) {
       failure = std::current_exception();
       code = kExitInternal;

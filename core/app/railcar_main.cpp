@@ -32,6 +32,9 @@ int run_action(const railcar::CommandAction& action) {
     if (what.find(": error: ") != std::string::npos) std::fputs(what.c_str(), stderr);
     else std::fprintf(stderr, "railcar: error: %s\n", what.c_str());
     return railcar::kExitBadInput;
+  } catch (const railcar::Interrupted& e) {
+    std::fprintf(stderr, "railcar: %s\n", e.what());
+    return railcar::interrupted_exit_code();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "railcar: internal error: %s\n", e.what());
     return railcar::kExitInternal;

@@ -1,5 +1,7 @@
 #include "core/app/stop_signals.hpp"
 
+#include <string>
+
 #include <csignal>
 
 namespace railcar {
@@ -37,5 +39,10 @@ void ignore_sigpipe() { std::signal(SIGPIPE, SIG_IGN); }
 int stop_signal() { return g_signal.load(); }
 
 int interrupted_exit_code() { return 128 + (stop_signal() ? stop_signal() : SIGINT); }
+
+void throw_if_stopped(const char* what) {
+  if (const int sig = stop_signal())
+    throw Interrupted(std::string(what) + ": interrupted by signal " + std::to_string(sig) + "; nothing written");
+}
 
 }  // namespace railcar

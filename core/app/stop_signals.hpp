@@ -10,8 +10,19 @@
 #pragma once
 
 #include <atomic>
+#include <stdexcept>
 
 namespace railcar {
+
+/// Thrown where a stop signal ends work that has nothing to save yet (a
+/// sweep's planning); railcar_main says so and exits 128 + the signal.
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws Interrupted("<what>: interrupted by signal N; nothing written") if a
+/// stop signal has come.
+void throw_if_stopped(const char* what);
 
 /// Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>& install_stop_handlers();

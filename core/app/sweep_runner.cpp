@@ -13,6 +13,7 @@
 #include "core/run/csv_header.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/run_record.hpp"
+#include "core/app/stop_signals.hpp"
 #include "core/rail/reference_tracks.hpp"
 
 namespace railcar {
@@ -124,8 +125,12 @@ SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(s
   variants_ = grid_variants(o_, grid_);
   // Bad input anywhere in the grid fails the whole sweep (exit 2) before any case runs.
   load_variant(variants_.front(), speeds_.front(), nullptr);
+  // A stop signal during a long plan (fra_psd: 0.4 s a seed) ends it between grid points.
   if (load_all)
-    for (size_t v = 1; v < variants_.size(); ++v) load_variant(variants_[v], speeds_.front(), &variants_.front());
+    for (size_t v = 1; v < variants_.size(); ++v) {
+      throw_if_stopped("sweep: planning");
+      load_variant(variants_[v], speeds_.front(), &variants_.front());
+    }
   const SweepVariant& head = variants_.front();
   const CaseRun unrun = unrun_case(*head.lc.model, head.metrics, RunStatus::interrupted, "");
   columns_ = column_names(unrun);
@@ -138,7 +143,9 @@ SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(s
 void SweepPlan::load_cases(const std::vector<size_t>& indices) {
   for (size_t i : indices) {
     SweepVariant& v = variants_[cases_.at(i).variant];
-    if (!v.lc.model) load_variant(v, speeds_.front(), &variants_.front());
+    if (v.lc.model) continue;
+    throw_if_stopped("sweep: planning");
+    load_variant(v, speeds_.front(), &variants_.front());
   }
 }
 

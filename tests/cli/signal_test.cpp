@@ -5,6 +5,7 @@
 // short run of the generic kernel (about 0.1-0.3 s).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
 #include <functional>
 #include <thread>
@@ -154,6 +155,25 @@ TEST(CliSignals, AClosedProgressPipeDoesNotKillTheRun) {
   close(fds[1]);
   EXPECT_EQ(wait_status(pid2), 2);
   EXPECT_EQ(complete_status(d / "out2"), "completed");
+}
+
+TEST(CliSignals, ATermWhilePlanningEndsTheSweepWithNothingWritten) {
+  // 40 fra_psd seeds: each grid point's check makes its 10 km table (0.4 s
+  // here, longer under the sanitizers), so the plan alone takes many seconds;
+  // the signal, 1 s in, falls inside it. Before, the plan went on to the end
+  // and the sweep then wrote a folder of not-started cases.
+  const fs::path d = scratch("signal_planning");
+  const pid_t pid = start({"sweep", kCar, "--track", "fra_psd", "--seeds", "1:40", "--speeds", "7", "--duration", "0.01",
+                           "--quiet", "--out", (d / "out").string()},
+                          d / "stdout.txt", d / "stderr.txt");
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_status(pid), 128 + SIGTERM);
+  EXPECT_NE(slurp(d / "stderr.txt").find("railcar: sweep: planning: interrupted by signal 15; nothing written"),
+            std::string::npos)
+      << slurp(d / "stderr.txt");
+  EXPECT_FALSE(fs::exists(d / "out"));
 }
 
 }  // namespace
