@@ -178,12 +178,15 @@ TEST(SweepPlan, BadInputFailsThePlan) {
 }
 
 TEST(CaseFilesBytes, RoundTripAndTruncationThrows) {
-  CaseFiles a{3, "cases/004-speed-7.5", {{"history.csv", std::string("t [s]\n0\0x\n", 12)}, {"ymax.csv", ""}}};
+  const char history[] = "t [s]\n0\0x\n";  // with a NUL inside: the bytes, not a C string
+  const std::string content(history, sizeof history - 1);
+  CaseFiles a{3, "cases/004-speed-7.5", {{"history.csv", content}, {"ymax.csv", ""}}};
   const CaseFiles none{9, "cases/010-speed-6", {}};  // a case whose rail could not be made
   std::string bytes;
   append_case_files_bytes(bytes, a);
   // 20 bytes and the folder, then 12 bytes and the name per file, and the contents.
-  EXPECT_EQ(bytes.size(), 20 + a.folder.size() + 2 * 12 + 11 + 8 + 12);
+  ASSERT_EQ(content.size(), 10u);
+  EXPECT_EQ(bytes.size(), 20 + a.folder.size() + 2 * 12 + 11 + 8 + content.size());
   append_case_files_bytes(bytes, none);
   const std::vector<CaseFiles> back = case_files_from_bytes(bytes);
   ASSERT_EQ(back.size(), 2u);
