@@ -169,9 +169,7 @@ int mpi_sweep_main(const SweepOptions& given) {
   std::vector<size_t> mine;
   if (!failure) {
     const size_t n = plan->size(), r = static_cast<size_t>(rank), nr = static_cast<size_t>(ranks);
-    std::vector<size_t> all(n);
-    for (size_t i = 0; i < n; ++i) all[i] = i;
-    const std::vector<size_t> order = plan->track_major(all);
+    const std::vector<size_t> order = plan->run_order();
     for (size_t i = r * n / nr; i < (r + 1) * n / nr; ++i) mine.push_back(order[i]);
     guarded([&] { plan->load_cases(mine); });
   }

@@ -157,6 +157,12 @@ std::vector<size_t> SweepPlan::track_major(const std::vector<size_t>& indices) c
   return order;
 }
 
+std::vector<size_t> SweepPlan::run_order() const {
+  std::vector<size_t> all(cases_.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return track_major(all);  // positions of `all`: the case indices themselves
+}
+
 bool SweepPlan::loaded(size_t i) const { return variants_[cases_.at(i).variant].lc.model != nullptr; }
 
 std::vector<std::string> SweepPlan::csv_columns() const {

@@ -80,6 +80,8 @@ class SweepPlan {
   /// grid point (with the seed) outermost, so that the cases sharing a track
   /// follow each other; stable, so by speed within a grid point.
   std::vector<size_t> track_major(const std::vector<size_t>& indices) const;
+  /// Every case index in that order (track_major of all the cases).
+  std::vector<size_t> run_order() const;
   /// Whether case i's grid point is loaded (run(i) needs it; a logic_error otherwise).
   bool loaded(size_t i) const;
 

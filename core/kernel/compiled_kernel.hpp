@@ -53,11 +53,11 @@ inline void detach_compiled_kernel(Model& m) { m.compiled_kernel.reset(); }
 
 /// d's binding to m's compiled kernel: the pointers the generated functions
 /// read, into m and d, and the packed constants. Made when d first meets m
-/// (or m's kernel, or a copy of d), then reused: the run holds m const, and
+/// (or m's kernel; a copy of d is unbound), then reused: the run holds m const, and
 /// binding per call cost an eighth of the derivative.
 inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
   GeneratedBinding& b = d.kernel_binding;
-  if (b.model == &m && b.kernel == m.compiled_kernel.get() && b.slip == d.slip.data()) return b.data;
+  if (b.model == &m && b.kernel == m.compiled_kernel.get()) return b.data;
   b.constants = pack_kernel_constants(m);
   RailcarGeneratedData& g = b.data;
   g = RailcarGeneratedData{};
@@ -76,7 +76,6 @@ inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
   g.plugin_failed = -1;
   b.model = &m;
   b.kernel = m.compiled_kernel.get();
-  b.slip = d.slip.data();
   return g;
 }
 

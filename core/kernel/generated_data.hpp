@@ -52,9 +52,17 @@ RAILCAR_GENERATED_DATA_STRUCT
 struct GeneratedBinding {
   const void* model = nullptr;   // the Model bound
   const void* kernel = nullptr;  // its CompiledKernel
-  const double* slip = nullptr;  // Data::slip's buffer when bound (a copied Data rebinds)
   std::vector<double> constants;  // the pack (KernelConstants order)
   RailcarGeneratedData data{};
+
+  GeneratedBinding() = default;
+  // A copy (of a Data) is unbound: its pointers would be into the original.
+  // (A move keeps nothing either: it copies, and a moved Data binds again.)
+  GeneratedBinding(const GeneratedBinding&) {}
+  GeneratedBinding& operator=(const GeneratedBinding&) {
+    model = kernel = nullptr;
+    return *this;
+  }
 };
 
 }  // namespace railcar

@@ -68,11 +68,7 @@ void bind_sweep_plan(py::module_& m) {
       .def_property_readonly("seeds", [](const SweepPlan& p) { return p.grid().seeds.size(); })
       .def_property_readonly(
           "run_order",
-          [](const SweepPlan& p) {
-            std::vector<size_t> all(p.size());
-            for (size_t i = 0; i < all.size(); ++i) all[i] = i;
-            return p.track_major(all);  // positions of `all`: case indices
-          },
+          &SweepPlan::run_order,
           "the case indices in the order to run them: grid point with its seed outermost (SweepPlan::track_major)")
       .def(
           "case",

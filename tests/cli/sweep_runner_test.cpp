@@ -164,6 +164,7 @@ TEST(SweepPlan, CasesSharingATrackRunOneAfterAnother) {
   ASSERT_EQ(plan.cases()[1].variant, 1u);  // the seed innermost
   std::vector<size_t> all{0, 1, 2, 3, 4, 5};
   EXPECT_EQ(plan.track_major(all), (std::vector<size_t>{0, 2, 4, 1, 3, 5}));
+  EXPECT_EQ(plan.run_order(), plan.track_major(all));
   // Positions of a share, not case numbers: the share {5, 0, 3} runs 0 (seed 1), then 5, 3 (seed 2).
   EXPECT_EQ(plan.track_major({5, 0, 3}), (std::vector<size_t>{1, 0, 2}));
 }
