@@ -45,6 +45,12 @@ std::vector<FrictionElement> friction_elements(const Model& m) {
   return out;
 }
 
+std::array<size_t, ConnectorForces::kTypes> force_rows(const Model& m) {
+  std::array<size_t, ConnectorForces::kTypes> rows{};
+  for (size_t t = 0; t < rows.size(); ++t) rows[t] = static_cast<size_t>(m.batches[t].count * m.batches[t].rows_per);
+  return rows;
+}
+
 Data::Data(const Model& m)
     : slip(m.slider_count, 0.0),
       slip_trial(m.slider_count, 0.0),
@@ -58,8 +64,8 @@ Data::Data(const Model& m)
       coord_v(m.coords.count, 0.0),
       coord_f(m.coords.count, 0.0),
       plugin_memory(m.plugin_connectors.memory_start.back(), 0.0),
-      plugin_force(m.plugin_connectors.count, 0.0) {
-  for (size_t t = 0; t < force.size(); ++t) force[t].assign(m.batches[t].count * m.batches[t].rows_per, 0.0);
+      plugin_force(m.plugin_connectors.count, 0.0),
+      force(force_rows(m)) {
   if (static_cast<int>(m.slip0.size()) == m.slider_count) slip = slip_trial = m.slip0;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "components/registry.hpp"
+#include "core/assembler/connector_forces.hpp"
 #include "core/kernel/generated_data.hpp"
 
 namespace railcar {
@@ -229,6 +230,10 @@ struct FrictionElement {
 /// Every friction element of m, in memory-slot order.
 std::vector<FrictionElement> friction_elements(const Model& m);
 
+/// The number of force rows of each connector type (count * rows_per): the
+/// layout of Data::force, which the compiled kernel bakes in.
+std::array<size_t, ConnectorForces::kTypes> force_rows(const Model& m);
+
 /// Mutable evaluation data.
 struct Data {
   std::vector<double> slip;        // slider memories (committed)
@@ -240,7 +245,7 @@ struct Data {
   std::vector<double> coord_x, coord_v, coord_f;  // per coordinate: value, rate, summed force
   std::vector<double> plugin_memory;               // plugin connector laws' memory (zero at the start)
   std::vector<double> plugin_force;                // per plugin connector, last evaluation
-  std::array<std::vector<double>, static_cast<int>(ConnectorType::count)> force;  // per row, last evaluation
+  ConnectorForces force;  // per type and row, last evaluation (connector_forces.hpp)
   GeneratedBinding kernel_binding;  // the compiled kernel's view of a Model and this Data (compiled_kernel.hpp)
 
   explicit Data(const Model& m);

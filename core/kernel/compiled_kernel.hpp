@@ -68,7 +68,7 @@ inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
   g.qdd_prev = d.qdd_prev.data();
   g.rail_z = d.rail_z.data();
   g.rail_zd = d.rail_zd.data();
-  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) g.force[t] = d.force[t].data();
+  g.force = d.force.all().data();
   g.plugin_memory = d.plugin_memory.data();
   g.plugin_force = d.plugin_force.data();
   g.plugin_params = m.plugin_connectors.params.data();

@@ -28,7 +28,7 @@ void gather_any(const KernelLayout::Group& g, const int* dof, const double* coef
   dof += g.term;
   coeff += g.term;
   for (int c = g.begin; c < g.end; ++c, dof += g.width, coeff += g.width) {
-    double s = 0.0;
+    double s = -0.0;  // -0.0 + a is a: the compiled kernel starts at the first term (kernel_codegen.cpp)
     for (int j = 0; j < g.width; ++j) s += coeff[j] * q[dof[j]];
     x[c] = s;
   }
@@ -71,7 +71,7 @@ void scatter_any(const KernelLayout::Group& g, const int* row_dof, const int* co
   coord += g.term;
   coeff += g.term;
   for (int r = g.begin; r < g.end; ++r, coord += g.width, coeff += g.width) {
-    double s = 0.0;
+    double s = -0.0;
     for (int j = 0; j < g.width; ++j) s += coeff[j] * f[coord[j]];
     Qi[row_dof[r]] -= s;
   }
@@ -172,7 +172,7 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
   evaluate_coordinates(m, q, qd, d.coord_x.data(), d.coord_v.data());
   const double *x = d.coord_x.data(), *v = d.coord_v.data();
   double* f = d.coord_f.data();
-  for (int c = 0; c < m.coords.count; ++c) f[c] = 0.0;
+  for (int c = 0; c < m.coords.count; ++c) f[c] = -0.0;  // sums from -0.0: see gather_any
 
   evaluate_connectors(m, d, m.numerics == Numerics::listing, true);
 
@@ -215,7 +215,7 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
     const int s = L.dense_start[bk], n = L.dense_start[bk + 1] - s;
     const double* inv = L.dense_inv.data() + L.dense_inv_start[bk];
     for (int r = 0; r < n; ++r) {
-      double acc = 0.0;
+      double acc = -0.0;
       for (int c = 0; c < n; ++c) acc += inv[r * n + c] * Qi[L.dense_dof[s + c]];
       qddi[L.dense_dof[s + r]] = acc;
       qdd[m.indep_full[L.dense_dof[s + r]]] = acc;
@@ -227,7 +227,7 @@ void derivative(const Model& m, Data& d, const double* y, double* ydot) {
     const int *ds = m.dep_start.data(), *dc = m.dep_col.data(), *df = m.dep_full.data();
     const double* dcoef = m.dep_coef.data();
     for (int i = 0; i < ndep; ++i) {
-      double acc = 0.0;
+      double acc = -0.0;
       for (int e = ds[i]; e < ds[i + 1]; ++e) acc += dcoef[e] * qddi[dc[e]];
       qdd[df[i]] = acc;
     }

@@ -23,11 +23,13 @@ namespace railcar {
 /// also changes every cache key.
 /// 2: slip_rate (integrated slider memories). 3: parameters and body terms read
 /// from arrays. 4: one packed constants array (KernelConstants), bound per run.
-inline constexpr int kGeneratedKernelAbi = 4;
+/// 5: one force buffer (Data::force, connector_forces.hpp) instead of one per type.
+inline constexpr int kGeneratedKernelAbi = 5;
 
-// One definition, pasted as text into the generated unit. `force` is indexed by
-// ConnectorType (Data::force); plugin_failed is set to the plugin connector
-// index whose law threw, before the exception is rethrown.
+// One definition, pasted as text into the generated unit. `force` is every
+// type's rows, type by type (Data::force, whose offsets the kernel bakes in);
+// plugin_failed is set to the plugin connector index whose law threw, before
+// the exception is rethrown.
 #define RAILCAR_GENERATED_DATA_STRUCT                                     \
   struct RailcarGeneratedData {                                           \
     const double* constants;                                              \
@@ -37,7 +39,7 @@ inline constexpr int kGeneratedKernelAbi = 4;
     double* qdd_prev;                                                     \
     const double* rail_z;                                                 \
     const double* rail_zd;                                                \
-    double* force[::railcar::kConnectorTypeCount];                        \
+    double* force;                                                        \
     double* plugin_memory;                                                \
     double* plugin_force;                                                 \
     const double* plugin_params;                                          \

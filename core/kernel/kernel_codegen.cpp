@@ -1,5 +1,6 @@
 #include "core/kernel/kernel_codegen.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -14,11 +15,11 @@
 
 // The generated code mirrors core/kernel/force_kernel.cpp statement for
 // statement, and calls the same law functions (components/connectors/*.hpp,
-// compiled into the unit) on the same inputs; where the generic kernel starts a sum at 0.0 (gather_any,
-// scatter_any, the dense mass solve, the dependent DOFs, the per-coordinate
-// force sums), so does the generated one ("0.0 + a*b": not folded by the
-// compiler, as 0.0 + -0.0 is +0.0), and where it starts at the first product
-// (the fixed-width groups), so does this.
+// compiled into the unit) on the same inputs. Where the generic kernel starts a
+// sum at -0.0 (gather_any, scatter_any, the dense mass solve, the dependent
+// DOFs, the per-coordinate force sums), the generated one starts at the first
+// term: -0.0 + a is a for every a, so the bits are the same and no add is
+// spent (a start at +0.0 would need one, as 0.0 + -0.0 is +0.0).
 
 namespace railcar {
 
@@ -56,21 +57,17 @@ std::string idx(const char* prefix, int i) {
   return s;
 }
 
-/// Sum of coeff[k] * operand(k) over k in [begin, begin + n), left to right;
-/// from_zero: starting at 0.0 (the generic kernel's variable-width loops).
+/// Sum of coeff[k] * operand(k) over k in [0, n), left to right, from the
+/// first product: the generic kernel's fixed-width loops start there and its
+/// other loops at -0.0, which gives the same bits; no terms: that -0.0.
 template <class Operand>
-std::string sum(const double* coeff, int n, bool from_zero, Operand operand) {
-  std::string s = from_zero ? "0.0" : "";
+std::string sum(const double* coeff, int n, Operand operand) {
+  std::string s;
   for (int k = 0; k < n; ++k) {
     if (!s.empty()) s += " + ";
     s += lit(coeff[k]) + " * " + operand(k);
   }
-  return s.empty() ? "0.0" : s;
-}
-
-bool gather_is_fixed(int width) { return width >= 1 && width <= 8; }  // force_kernel.cpp gather()
-bool scatter_is_fixed(int width) {                                     // force_kernel.cpp scatter()
-  return (width >= 1 && width <= 8) || width == 10 || width == 12;
+  return s.empty() ? "(-0.0)" : s;
 }
 
 /// One statement (or block) of the generated derivative, with the names it
@@ -135,6 +132,8 @@ class Generator {
  public:
   explicit Generator(const Model& m)
       : m_(m), k_(kernel_constants(m)), need_x_(m.coords.count, 0), need_v_(m.coords.count, 0) {
+    const auto rows = force_rows(m);
+    for (size_t t = 0; t < rows.size(); ++t) force_start_[t + 1] = force_start_[t] + rows[t];
     for (const ConnectorBatch& b : m.batches) {
       const ConnectorTypeInfo& info = connector_info(b.type);
       for (int c : b.coord) {
@@ -167,6 +166,7 @@ class Generator {
   const KernelConstants k_;
   std::ostringstream o_;
   std::vector<char> need_x_, need_v_;
+  std::array<size_t, ConnectorForces::kTypes + 1> force_start_{};  // Data::force's layout
 
   std::string x(int c) const { return idx("x", c); }
   /// The rate the generic kernel reads: coord_v, written for rated coordinates only (else its initial 0).
@@ -187,7 +187,7 @@ class Generator {
         const int off = pass == 0 ? 0 : nq;
         const std::string name = pass == 0 ? x(c) : idx("v", c);
         units.push_back({"  const double " + name + " = " +
-                             sum(ct.coeff.data() + s, w, !gather_is_fixed(w),
+                             sum(ct.coeff.data() + s, w,
                                  [&](int k) { return "y[" + std::to_string(off + ct.dof[s + k]) + "]"; }) +
                              ";\n",
                          {}, {name}, true});
@@ -240,7 +240,7 @@ class Generator {
       u.writes.push_back(std::string(memory_target) + "[" + std::to_string(b.memory[i]) + "]");
     }
     for (int r = 0; r < R; ++r) {
-      o << "    out" << t << "[" << i * R + r << "] = o.f[" << r << "];\n";
+      o << "    out[" << force_start_[t] + static_cast<size_t>(i * R + r) << "] = o.f[" << r << "];\n";
       if (accumulate) {
         const std::string fc = f(b.coord[i * R + r]);
         o << "    " << fc << " += o.f[" << r << "];\n";
@@ -253,13 +253,11 @@ class Generator {
     return u;
   }
 
-  /// The pointers a function body starts with: the packed constants, and the
-  /// force rows of each type present (those with memory only, for commit).
-  void pointers(bool memory_types_only) {
-    o_ << "  const double* __restrict const K = d->constants;\n";
-    for (const ConnectorBatch& b : m_.batches)
-      if (b.count > 0 && (!memory_types_only || connector_info(b.type).memory_slots > 0))
-        o_ << "  double* __restrict const out" << type(b.type) << " = d->force[" << type(b.type) << "];\n";
+  /// The pointers a function body starts with: the packed constants and the force rows.
+  void pointers() {
+    o_ << "  const double* __restrict const K = d->constants;\n"
+       << "  double* __restrict const out = d->force;\n"
+       << "  (void)out;\n";
   }
 
   void derivative() {
@@ -274,7 +272,7 @@ class Generator {
        << "  const double* __restrict const rail_z = d->rail_z;\n"
        << "  const double* __restrict const rail_zd = d->rail_zd;\n"
        << "  (void)slip; (void)slip_trial; (void)slip_rate; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n";
-    pointers(false);
+    pointers();
     std::vector<Unit> u;
     auto add = [&u](std::string text, std::vector<std::string> reads, std::vector<std::string> writes,
                     bool producer = false, bool tail = false) {
@@ -284,7 +282,8 @@ class Generator {
     add("  __builtin_memcpy(ydot, y + " + std::to_string(nq) + ", " + std::to_string(nq) + " * sizeof(double));\n", {},
         {});
     for (Unit& c : coordinates(need_x_, need_v_)) u.push_back(std::move(c));
-    for (int c = 0; c < m.coords.count; ++c) add("  double " + f(c) + " = 0.0;\n", {}, {f(c)}, true);
+    // -0.0, as the generic kernel: the compiler folds -0.0 + F to F.
+    for (int c = 0; c < m.coords.count; ++c) add("  double " + f(c) + " = -0.0;\n", {}, {f(c)}, true);
 
     for (const ConnectorBatch& b : m.batches)
       for (int i = 0; i < b.count; ++i)
@@ -337,7 +336,7 @@ class Generator {
         std::vector<std::string> reads{q};
         for (int k = 0; k < g.width; ++k) reads.push_back(f(L.force_coord[t0 + k]));
         add("  " + q + " -= " +
-                sum(L.force_coeff.data() + t0, g.width, !scatter_is_fixed(g.width),
+                sum(L.force_coeff.data() + t0, g.width,
                     [&](int k) { return f(L.force_coord[t0 + k]); }) +
                 ";\n",
             reads, {q}, false, true);
@@ -358,10 +357,10 @@ class Generator {
       const int inv = L.dense_inv_start[bk];
       for (int r = 0; r < n; ++r) {
         const int j = L.dense_dof[s + r];
-        std::string e = "0.0";
+        std::string e;  // from the first product (the generic kernel: from -0.0)
         std::vector<std::string> reads;
         for (int c = 0; c < n; ++c) {
-          e += " + " + K(k_.dense_inv, inv + r * n + c) + " * " + qi_name("Qi", L.dense_dof[s + c]);
+          e += (c ? " + " : "") + K(k_.dense_inv, inv + r * n + c) + " * " + qi_name("Qi", L.dense_dof[s + c]);
           reads.push_back(qi_name("Qi", L.dense_dof[s + c]));
         }
         add("  const double " + qi_name("qi", j) + " = " + e + ";\n", reads, {qi_name("qi", j)}, false, true);
@@ -378,7 +377,7 @@ class Generator {
       }
       const std::string qd = qi_name("qd", static_cast<int>(i));
       add("  const double " + qd + " = " +
-              sum(m.dep_coef.data() + s, n, true, [&](int k) { return qi_name("qi", m.dep_col[s + k]); }) + ";\n",
+              sum(m.dep_coef.data() + s, n, [&](int k) { return qi_name("qi", m.dep_col[s + k]); }) + ";\n",
           reads, {qd}, false, true);
       qdd[m.dep_full[i]] = qd;
     }
@@ -411,7 +410,7 @@ class Generator {
       return;
     }
     o_ << "  double* __restrict const slip = d->slip;\n";
-    pointers(true);
+    pointers();
     for (const Unit& c : coordinates(nx, nv)) o_ << c.text;
     for (const ConnectorBatch& b : m.batches)
       if (connector_info(b.type).memory_slots > 0)

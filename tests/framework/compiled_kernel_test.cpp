@@ -21,6 +21,7 @@
 #include <fstream>
 #include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 
 #include "core/assembler/assembler.hpp"
@@ -41,14 +42,14 @@ namespace fs = std::filesystem;
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// The first index where two arrays differ in their bits, or -1.
-int first_difference(const std::vector<double>& a, const std::vector<double>& b) {
+int first_difference(std::span<const double> a, std::span<const double> b) {
   if (a.size() != b.size()) return 0;
   for (size_t i = 0; i < a.size(); ++i)
     if (!same(a[i], b[i])) return static_cast<int>(i);
   return -1;
 }
 
-double at(const std::vector<double>& a, int i) { return i >= 0 && i < static_cast<int>(a.size()) ? a[i] : 0.0; }
+double at(std::span<const double> a, int i) { return i >= 0 && i < static_cast<int>(a.size()) ? a[i] : 0.0; }
 
 #define EXPECT_SAME_ARRAY(a, b, what)                                                                    \
   do {                                                                                                   \

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -54,11 +55,11 @@ struct History {
   double h, t = 0.0;
 
   History(const Model& model, double step) : m(model), d(model), y(initial_state(model)), h(step) {
-    for (auto& f : d.force) std::fill(f.begin(), f.end(), 0.0);
+    std::fill(d.force.all().begin(), d.force.all().end(), 0.0);
     std::fill(wheel().begin(), wheel().end(), total_weight(m) / 8.0);
   }
-  std::vector<double>& force(ConnectorType type) { return d.force[static_cast<int>(type)]; }
-  std::vector<double>& wheel() { return force(ConnectorType::wheel_rail_contact); }
+  std::span<double> force(ConnectorType type) { return d.force[static_cast<int>(type)]; }
+  std::span<double> wheel() { return force(ConnectorType::wheel_rail_contact); }
   double& q(const std::string& dof) { return y[m.dof(dof)]; }
   /// Advance one step and record it.
   void step(RunMetrics& metrics) {

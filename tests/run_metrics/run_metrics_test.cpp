@@ -183,7 +183,7 @@ TEST(RunMetrics, WheelLiftTimesAndLoadRatios) {
   const int front_right_lead = index_of(m, "wheel_front_right_lead");
   const int rear_left_trailing = index_of(m, "wheel_rear_left_trailing");
   for (int k = 1; k <= 1000; ++k) {
-    auto& f = h.wheel();
+    auto f = h.wheel();
     std::fill(f.begin(), f.end(), P);
     if (k >= 101 && k <= 300) f[rear_right_lead] = 0.0;      // 200 steps lifted
     if (k >= 251 && k <= 400) f[front_left_trailing] = 0.0;  // 150 steps, 50 of them with the other
@@ -260,7 +260,7 @@ TEST(RunMetrics, SidebearerForceAndContactTime) {
   const int right_lead = index_of(m, "sidebearer_right_lead");
   const int left_trailing = index_of(m, "sidebearer_left_trailing");
   for (int k = 1; k <= 200; ++k) {
-    auto& f = h.force(ConnectorType::sidebearer);
+    auto f = h.force(ConnectorType::sidebearer);
     std::fill(f.begin(), f.end(), 0.0);
     if (k <= 50) f[right_lead] = 5.0e4;                   // 50 steps
     if (k >= 40 && k <= 60) f[left_trailing] = 8.0e4;     // 21 steps, 11 of them with the other
@@ -287,7 +287,7 @@ TEST(RunMetrics, CentreplateSeparationFollowsTheRollSign) {
   // 3.56 mm harder, those at y = +0.178 rise 3.56 mm: d = 0.001 - 0.00356, a
   // gap of 2.56 mm at the left edges (lead first in batch order wins the tie).
   h.q("carbody.roll") = 0.02;
-  auto& f = h.force(ConnectorType::centreplate);
+  auto f = h.force(ConnectorType::centreplate);
   f[2 * index_of(m, "centreplate_left_lead")] = 0.0;  // its vertical row unloaded
   f[2 * index_of(m, "centreplate_right_lead")] = 1.0e5;
   for (int k = 0; k < 30; ++k) h.step(metrics);
@@ -304,7 +304,7 @@ TEST(RunMetrics, CentreplateLiftTimeNeedsAnUnloadedEdge) {
   const Model m = test::listing_car();
   RunMetrics metrics(m, test::carbody_options());
   History h(m, 1e-4);
-  auto& f = h.force(ConnectorType::centreplate);
+  auto f = h.force(ConnectorType::centreplate);
   for (int i = 0; i < m.batch(ConnectorType::centreplate).count; ++i) f[2 * i] = 1.2e5;  // all edges loaded
   for (int k = 1; k <= 100; ++k) {
     f[2 * index_of(m, "centreplate_right_trailing")] = (k > 80) ? 0.0 : 1.2e5;  // the last 20 steps unloaded
@@ -366,7 +366,7 @@ TEST(RunMetrics, BottomingTimeCountsOnlyVerticalClearanceSprings) {
   const int bottoming = index_of(m, "bottoming_left_trailing");
   const int bottoming2 = index_of(m, "bottoming_right_lead");
   for (int k = 1; k <= 400; ++k) {
-    auto& f = h.force(ConnectorType::clearance_spring);
+    auto f = h.force(ConnectorType::clearance_spring);
     std::fill(f.begin(), f.end(), 0.0);
     if (k <= 100) f[stop] = 8.0e4;                          // a lateral stop: not bottoming
     if (k >= 201 && k <= 250) f[bottoming] = 3.0e6;         // 50 steps
