@@ -35,3 +35,10 @@ if(RAILCAR_MPI)
                              RAILCAR_EXE="$<TARGET_FILE:railcar>" RAILCAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(railcar_mpi_sweep_bench railcar)
 endif()
+
+# The derivative bench runs to the end and reports its paired ratios (a smoke
+# test of the program, not a timing: every benchmark for about a millisecond).
+add_test(NAME bench_derivative_runs
+         COMMAND railcar_derivative_bench --benchmark_min_time=0.001)
+set_tests_properties(bench_derivative_runs PROPERTIES PASS_REGULAR_EXPRESSION "ratio_median=.*ratio_median="
+                     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")

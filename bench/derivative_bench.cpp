@@ -5,7 +5,10 @@
 // and the reference.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <stdexcept>
+#include <vector>
 
 #include "core/assembler/assembler.hpp"
 #include "core/integrator/rk4.hpp"
@@ -122,6 +125,93 @@ void BM_Rk4Step_Reference(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_Rk4Step_Reference);
+
+/// The compiled kernel against FUNCT in short alternating blocks within one
+/// benchmark: each iteration times `calls` of one and then of the other (the
+/// order swapped every iteration), and the counters are the per-block time
+/// ratios' median, 90th percentile and maximum. A block is about 0.1 ms, so a
+/// change in the machine's state (this virtual CPU sharing its core, or the
+/// process moving to the other CPU: either can double FUNCT's time for
+/// seconds) falls on both halves of a block, which ten 0.5 s repetitions
+/// cannot promise. `compiled` and `reference` each run `calls` steps.
+template <class Compiled, class Reference>
+void paired_ratio(benchmark::State& st, Compiled compiled, Reference reference) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int calls = 1000;
+  auto block = [](auto& run) {
+    const Clock::time_point t0 = Clock::now();
+    for (int i = 0; i < calls; ++i) run();
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  std::vector<double> ratio;
+  bool compiled_first = true;
+  for (auto _ : st) {
+    double tc, tr;
+    if (compiled_first) {
+      tc = block(compiled);
+      tr = block(reference);
+    } else {
+      tr = block(reference);
+      tc = block(compiled);
+    }
+    compiled_first = !compiled_first;
+    ratio.push_back(tc / tr);
+  }
+  if (ratio.empty()) return;
+  std::sort(ratio.begin(), ratio.end());
+  auto at = [&](double q) { return ratio[static_cast<size_t>(q * static_cast<double>(ratio.size() - 1))]; };
+  st.counters["ratio_median"] = at(0.5);
+  st.counters["ratio_p90"] = at(0.9);
+  st.counters["ratio_max"] = ratio.back();
+  st.counters["blocks"] = static_cast<double>(ratio.size());
+}
+
+void BM_DerivativeRatio_CompiledOverReference(benchmark::State& st) {
+  const railcar::Model* m = compiled_model();
+  if (!m) return st.SkipWithError("the compiled kernel is unavailable");
+  railcar::Data d(*m);
+  std::vector<double> y = assembled_state(*m), ydot(y.size());
+  term::FlatTrack flat;
+  term::Funct f(term::listing_parameters(), flat);
+  term::State Y = term::listing_Y0(), V{};
+  auto compiled = [&] {
+    railcar::derivative(*m, d, y.data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+    benchmark::ClobberMemory();
+  };
+  auto reference = [&] {
+    f.evaluate(Y.data(), V.data());
+    benchmark::DoNotOptimize(V.data());
+    benchmark::ClobberMemory();
+  };
+  paired_ratio(st, compiled, reference);
+}
+BENCHMARK(BM_DerivativeRatio_CompiledOverReference);
+
+void BM_Rk4StepRatio_CompiledOverReference(benchmark::State& st) {
+  const railcar::Model* m = compiled_model();
+  if (!m) return st.SkipWithError("the compiled kernel is unavailable");
+  railcar::Data d(*m);
+  railcar::FlatRail rail(m->rail_channels);
+  railcar::Rk4 rk4(2 * m->nq);
+  std::vector<double> y = assembled_state(*m);
+  double t = 0.0;
+  term::FlatTrack flat;
+  term::Funct f(term::listing_parameters(), flat);
+  term::State Y = term::listing_Y0();
+  double X = 1.0;  // away from X0: no initialisation block
+  auto compiled = [&] {
+    rk4.step(*m, d, rail, t, y.data(), 1e-4, false);
+    benchmark::DoNotOptimize(y.data());
+  };
+  auto reference = [&] {
+    double H = 1e-4;
+    term::rk4sys(f, X, Y, X + H, H);
+    benchmark::DoNotOptimize(Y.data());
+  };
+  paired_ratio(st, compiled, reference);
+}
+BENCHMARK(BM_Rk4StepRatio_CompiledOverReference);
 
 }  // namespace
 

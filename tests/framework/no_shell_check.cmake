@@ -13,11 +13,13 @@ cmake_minimum_required(VERSION 3.20)
 # posix_spawn are not calls of system or popen), then blanks and '('. Character
 # and string literals and // and one-line /* */ comments are blanked first, so
 # that naming the calls (no_shell_test's list, a comment on what system() would
-# do) is not one. A call split over lines (the name, then '(' on the next) is not seen.
+# do) is not one. A call split over lines (the name ending a line, '(' first on
+# a later line) is one too. (A comment between the name and '(' still hides it.)
 if(NOT DEFINED MIN_FILES)
   set(MIN_FILES 100)
 endif()
 set(call_re "(^|[^A-Za-z0-9_])(system|popen)[ \t]*\\(")
+set(split_re "(^|[^A-Za-z0-9_])(system|popen)[ \t\r]*$")
 
 set(problems "")
 set(scanned 0)
@@ -56,6 +58,14 @@ foreach(dir bench tests core components plugins include python/src)
       if(code MATCHES "${call_re}")
         string(STRIP "${line}" shown)
         string(APPEND problems "\n  ${rel}:${lineno}: ${CMAKE_MATCH_2}(): ${shown}")
+      elseif(code MATCHES "${split_re}")
+        # The name ends the line: a call if what follows, past blanks and line ends, is '('.
+        set(name "${CMAKE_MATCH_2}")
+        string(REGEX MATCH "^[ \t\r\n]*\\(" opens "${rest}")
+        if(opens)
+          string(STRIP "${line}" shown)
+          string(APPEND problems "\n  ${rel}:${lineno}: ${name}(): ${shown} (split over lines)")
+        endif()
       endif()
     endforeach()
   endforeach()

@@ -24,6 +24,10 @@ std::filesystem::path p = std::filesystem::path("x");
 int b = my_system(1) + popen_count(2) + filesystem(3);
 char q = '"'; int c = ecosystem (4);
 const char* url = "http://x"; // std::system("y");
+int d = my_system
+    (5);
+// the last word is system
+int e = (6);
 ]=])
 run_check(rc err)
 if(NOT rc EQUAL 0)
@@ -67,5 +71,17 @@ expect_caught(components/f.hpp "components/f.hpp:3: system()" [=[
 int g() { return std::system("a"); }
 int g2();
 int g() { return std::system("a"); }
+]=])
+# Split over lines: the name ends one line and '(' opens a later one.
+expect_caught(core/g.cpp "core/g.cpp:2: system()" [=[
+int h() {
+  return std::system
+      ("a");
+}
+]=])
+expect_caught(tests/h.cpp "tests/h.cpp:1: popen()" [=[
+FILE* f = popen
+
+    (cmd, "r");
 ]=])
 message(STATUS "no_shell_check: the names pass, each planted call fails")
