@@ -47,82 +47,99 @@ std::vector<double> assembled_state(const railcar::Model& m) {
   return y;
 }
 
-void BM_Derivative_Assembled(benchmark::State& st) {
-  const railcar::Model& m = listing_model();
-  railcar::Data d(m);
-  std::vector<double> y = assembled_state(m), ydot(y.size());
-  for (auto _ : st) {
+/// One derivative of m (generic or compiled, as m has a kernel) per call.
+struct RailcarDerivative {
+  const railcar::Model& m;
+  railcar::Data d{m};
+  std::vector<double> y = assembled_state(m), ydot = std::vector<double>(y.size());
+  void operator()() {
     railcar::derivative(m, d, y.data(), ydot.data());
     benchmark::DoNotOptimize(ydot.data());
     benchmark::ClobberMemory();
   }
+};
+
+/// One RK4 step of m, H = 1e-4, level rails, per call.
+struct RailcarRk4Step {
+  const railcar::Model& m;
+  railcar::Data d{m};
+  railcar::FlatRail rail{m.rail_channels};
+  railcar::Rk4 rk4{2 * m.nq};
+  std::vector<double> y = assembled_state(m);
+  double t = 0.0;
+  void operator()() {
+    rk4.step(m, d, rail, t, y.data(), 1e-4, false);
+    benchmark::DoNotOptimize(y.data());
+  }
+};
+
+/// One call of the reference FUNCT on the listing's Y0.
+struct ReferenceDerivative {
+  term::FlatTrack flat;
+  term::Funct f{term::listing_parameters(), flat};
+  term::State Y = term::listing_Y0(), V{};
+  void operator()() {
+    f.evaluate(Y.data(), V.data());
+    benchmark::DoNotOptimize(V.data());
+    benchmark::ClobberMemory();
+  }
+};
+
+/// One RK4SYS step (4 FUNCT calls), H = 1e-4.
+struct ReferenceRk4Step {
+  term::FlatTrack flat;
+  term::Funct f{term::listing_parameters(), flat};
+  term::State Y = term::listing_Y0();
+  double X = 1.0;  // away from X0: no initialisation block
+  void operator()() {
+    double H = 1e-4;
+    term::rk4sys(f, X, Y, X + H, H);
+    benchmark::DoNotOptimize(Y.data());
+  }
+};
+
+template <class Run>
+void repeat(benchmark::State& st, Run& run) {
+  for (auto _ : st) run();
+}
+
+void BM_Derivative_Assembled(benchmark::State& st) {
+  RailcarDerivative run{listing_model()};
+  repeat(st, run);
 }
 BENCHMARK(BM_Derivative_Assembled);
 
 void BM_Derivative_Compiled(benchmark::State& st) {
   const railcar::Model* m = compiled_model();
   if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  railcar::Data d(*m);
-  std::vector<double> y = assembled_state(*m), ydot(y.size());
-  for (auto _ : st) {
-    railcar::derivative(*m, d, y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
+  RailcarDerivative run{*m};
+  repeat(st, run);
 }
 BENCHMARK(BM_Derivative_Compiled);
 
 void BM_Derivative_Reference(benchmark::State& st) {
-  term::FlatTrack flat;
-  term::Funct f(term::listing_parameters(), flat);
-  term::State Y = term::listing_Y0(), V{};
-  for (auto _ : st) {
-    f.evaluate(Y.data(), V.data());
-    benchmark::DoNotOptimize(V.data());
-    benchmark::ClobberMemory();
-  }
+  ReferenceDerivative run;
+  repeat(st, run);
 }
 BENCHMARK(BM_Derivative_Reference);
 
 void BM_Rk4Step_Assembled(benchmark::State& st) {
-  const railcar::Model& m = listing_model();
-  railcar::Data d(m);
-  railcar::FlatRail rail(m.rail_channels);
-  railcar::Rk4 rk4(2 * m.nq);
-  std::vector<double> y = assembled_state(m);
-  double t = 0.0;
-  for (auto _ : st) {
-    rk4.step(m, d, rail, t, y.data(), 1e-4, false);
-    benchmark::DoNotOptimize(y.data());
-  }
+  RailcarRk4Step run{listing_model()};
+  repeat(st, run);
 }
 BENCHMARK(BM_Rk4Step_Assembled);
 
 void BM_Rk4Step_Compiled(benchmark::State& st) {
   const railcar::Model* m = compiled_model();
   if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  railcar::Data d(*m);
-  railcar::FlatRail rail(m->rail_channels);
-  railcar::Rk4 rk4(2 * m->nq);
-  std::vector<double> y = assembled_state(*m);
-  double t = 0.0;
-  for (auto _ : st) {
-    rk4.step(*m, d, rail, t, y.data(), 1e-4, false);
-    benchmark::DoNotOptimize(y.data());
-  }
+  RailcarRk4Step run{*m};
+  repeat(st, run);
 }
 BENCHMARK(BM_Rk4Step_Compiled);
 
 void BM_Rk4Step_Reference(benchmark::State& st) {
-  term::FlatTrack flat;
-  term::Funct f(term::listing_parameters(), flat);
-  term::State Y = term::listing_Y0();
-  double X = 1.0;  // away from X0: no initialisation block
-  for (auto _ : st) {
-    double H = 1e-4;
-    term::rk4sys(f, X, Y, X + H, H);
-    benchmark::DoNotOptimize(Y.data());
-  }
+  ReferenceRk4Step run;
+  repeat(st, run);
 }
 BENCHMARK(BM_Rk4Step_Reference);
 
@@ -133,9 +150,9 @@ BENCHMARK(BM_Rk4Step_Reference);
 /// change in the machine's state (this virtual CPU sharing its core, or the
 /// process moving to the other CPU: either can double FUNCT's time for
 /// seconds) falls on both halves of a block, which ten 0.5 s repetitions
-/// cannot promise. `compiled` and `reference` each run `calls` steps.
+/// cannot promise.
 template <class Compiled, class Reference>
-void paired_ratio(benchmark::State& st, Compiled compiled, Reference reference) {
+void paired_ratio(benchmark::State& st, Compiled& compiled, Reference& reference) {
   using Clock = std::chrono::steady_clock;
   constexpr int calls = 1000;
   auto block = [](auto& run) {
@@ -169,21 +186,8 @@ void paired_ratio(benchmark::State& st, Compiled compiled, Reference reference) 
 void BM_DerivativeRatio_CompiledOverReference(benchmark::State& st) {
   const railcar::Model* m = compiled_model();
   if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  railcar::Data d(*m);
-  std::vector<double> y = assembled_state(*m), ydot(y.size());
-  term::FlatTrack flat;
-  term::Funct f(term::listing_parameters(), flat);
-  term::State Y = term::listing_Y0(), V{};
-  auto compiled = [&] {
-    railcar::derivative(*m, d, y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  };
-  auto reference = [&] {
-    f.evaluate(Y.data(), V.data());
-    benchmark::DoNotOptimize(V.data());
-    benchmark::ClobberMemory();
-  };
+  RailcarDerivative compiled{*m};
+  ReferenceDerivative reference;
   paired_ratio(st, compiled, reference);
 }
 BENCHMARK(BM_DerivativeRatio_CompiledOverReference);
@@ -191,24 +195,8 @@ BENCHMARK(BM_DerivativeRatio_CompiledOverReference);
 void BM_Rk4StepRatio_CompiledOverReference(benchmark::State& st) {
   const railcar::Model* m = compiled_model();
   if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  railcar::Data d(*m);
-  railcar::FlatRail rail(m->rail_channels);
-  railcar::Rk4 rk4(2 * m->nq);
-  std::vector<double> y = assembled_state(*m);
-  double t = 0.0;
-  term::FlatTrack flat;
-  term::Funct f(term::listing_parameters(), flat);
-  term::State Y = term::listing_Y0();
-  double X = 1.0;  // away from X0: no initialisation block
-  auto compiled = [&] {
-    rk4.step(*m, d, rail, t, y.data(), 1e-4, false);
-    benchmark::DoNotOptimize(y.data());
-  };
-  auto reference = [&] {
-    double H = 1e-4;
-    term::rk4sys(f, X, Y, X + H, H);
-    benchmark::DoNotOptimize(Y.data());
-  };
+  RailcarRk4Step compiled{*m};
+  ReferenceRk4Step reference;
   paired_ratio(st, compiled, reference);
 }
 BENCHMARK(BM_Rk4StepRatio_CompiledOverReference);
