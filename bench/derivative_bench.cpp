@@ -183,23 +183,19 @@ void paired_ratio(benchmark::State& st, Compiled& compiled, Reference& reference
   st.counters["blocks"] = static_cast<double>(ratio.size());
 }
 
-void BM_DerivativeRatio_CompiledOverReference(benchmark::State& st) {
+/// Railcar's step (RailcarDerivative, RailcarRk4Step) with the compiled kernel
+/// paired with the reference's.
+template <class Railcar, class Reference>
+void compiled_over_reference(benchmark::State& st) {
   const railcar::Model* m = compiled_model();
   if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  RailcarDerivative compiled{*m};
-  ReferenceDerivative reference;
+  Railcar compiled{*m};
+  Reference reference;
   paired_ratio(st, compiled, reference);
 }
-BENCHMARK(BM_DerivativeRatio_CompiledOverReference);
-
-void BM_Rk4StepRatio_CompiledOverReference(benchmark::State& st) {
-  const railcar::Model* m = compiled_model();
-  if (!m) return st.SkipWithError("the compiled kernel is unavailable");
-  RailcarRk4Step compiled{*m};
-  ReferenceRk4Step reference;
-  paired_ratio(st, compiled, reference);
-}
-BENCHMARK(BM_Rk4StepRatio_CompiledOverReference);
+BENCHMARK(compiled_over_reference<RailcarDerivative, ReferenceDerivative>)
+    ->Name("BM_DerivativeRatio_CompiledOverReference");
+BENCHMARK(compiled_over_reference<RailcarRk4Step, ReferenceRk4Step>)->Name("BM_Rk4StepRatio_CompiledOverReference");
 
 }  // namespace
 

@@ -21,10 +21,20 @@ class ConnectorForces {
  public:
   static constexpr size_t kTypes = static_cast<size_t>(kConnectorTypeCount);
 
+  using Starts = std::array<size_t, kTypes + 1>;
+
+  /// Where each type's rows start in the buffer (the last entry: the total),
+  /// given rows[t], the number of force rows of type t (count * rows_per).
+  /// The compiled kernel bakes these offsets in (kernel_codegen.cpp).
+  static Starts starts(const std::array<size_t, kTypes>& rows) {
+    Starts s{};
+    for (size_t t = 0; t < kTypes; ++t) s[t + 1] = s[t] + rows[t];
+    return s;
+  }
+
   ConnectorForces() = default;
-  /// rows[t]: the number of force rows of type t (count * rows_per), all zero at first.
-  explicit ConnectorForces(const std::array<size_t, kTypes>& rows) {
-    for (size_t t = 0; t < kTypes; ++t) start_[t + 1] = start_[t] + rows[t];
+  /// All zero at first; rows as for starts().
+  explicit ConnectorForces(const std::array<size_t, kTypes>& rows) : start_(starts(rows)) {
     all_.assign(start_[kTypes], 0.0);
   }
 
@@ -35,14 +45,13 @@ class ConnectorForces {
   }
   static constexpr size_t size() { return kTypes; }  // the number of types
 
-  /// Every row of every type, type t's from start(t).
+  /// Every row of every type, in the order of starts().
   std::span<double> all() { return all_; }
   std::span<const double> all() const { return all_; }
-  size_t start(size_t t) const { return start_[t]; }
 
  private:
+  Starts start_{};
   std::vector<double> all_;
-  std::array<size_t, kTypes + 1> start_{};
 };
 
 }  // namespace railcar

@@ -1,6 +1,5 @@
 #include "core/kernel/kernel_codegen.hpp"
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -131,9 +130,11 @@ std::string schedule(const std::vector<Unit>& units) {
 class Generator {
  public:
   explicit Generator(const Model& m)
-      : m_(m), k_(kernel_constants(m)), need_x_(m.coords.count, 0), need_v_(m.coords.count, 0) {
-    const auto rows = force_rows(m);
-    for (size_t t = 0; t < rows.size(); ++t) force_start_[t + 1] = force_start_[t] + rows[t];
+      : m_(m),
+        k_(kernel_constants(m)),
+        force_start_(ConnectorForces::starts(force_rows(m))),
+        need_x_(m.coords.count, 0),
+        need_v_(m.coords.count, 0) {
     for (const ConnectorBatch& b : m.batches) {
       const ConnectorTypeInfo& info = connector_info(b.type);
       for (int c : b.coord) {
@@ -164,9 +165,9 @@ class Generator {
  private:
   const Model& m_;
   const KernelConstants k_;
+  const ConnectorForces::Starts force_start_;  // Data::force's layout
   std::ostringstream o_;
   std::vector<char> need_x_, need_v_;
-  std::array<size_t, ConnectorForces::kTypes + 1> force_start_{};  // Data::force's layout
 
   std::string x(int c) const { return idx("x", c); }
   /// The rate the generic kernel reads: coord_v, written for rated coordinates only (else its initial 0).
