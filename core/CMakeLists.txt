@@ -76,16 +76,17 @@ target_link_libraries(railcar_analysis PUBLIC railcar_core)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)  # sweep workers
 # The command line's file and process handling, also linked by the fuzz targets
-# (tests/fuzz: out_folder, plot_inputs): the staged output folder, child
-# processes without a shell, plot's CSV reading and gnuplot input, and the
-# sweep's statistics over seeds.
+# (tests/fuzz: out_folder, plot_inputs, rerun_record): the staged output
+# folder, child processes without a shell, plot's CSV reading and gnuplot
+# input, the sweep's statistics over seeds, and what rerun takes from a record.
 add_library(railcar_app_io STATIC
   app/staged_output.cpp
   app/child_process.cpp
   app/plot_data.cpp
   app/history_channels.cpp
   app/seed_statistics.cpp
-  app/progress.cpp)
+  app/progress.cpp
+  app/rerun_record.cpp)
 target_link_libraries(railcar_app_io PUBLIC railcar_core)
 # A case and a sweep as a library (app/case_run.hpp, app/sweep_runner.hpp):
 # what the commands, MPI ranks and the Python module run.

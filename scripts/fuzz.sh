@@ -14,7 +14,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DRAILCAR_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 fi
-targets=(assembly_text measured_csv track_params set_overrides out_folder plot_inputs)
+targets=(assembly_text measured_csv track_params set_overrides out_folder plot_inputs rerun_record)
 cmake --build "$build" -j2 --target "${targets[@]/#/railcar_fuzz_}"
 
 status=0
@@ -36,7 +36,7 @@ for t in "${targets[@]}"; do
       printf 'body.ws.mass=1500\nparameters.KR=2e7\n' >"$build/seeds_sets/one" &&
       printf 'connector.w.damping=1e4\nsolver.speed=9\ninitial_state."ws.vertical"=-0.001\n' >"$build/seeds_sets/two" &&
       seeds+=("$build/seeds_sets") ;;
-    # out_folder and plot_inputs: their kept inputs (tests/fuzz/regressions/<target>) are the seeds.
+    # out_folder, plot_inputs and rerun_record: their kept inputs (tests/fuzz/regressions/<target>) are the seeds.
   esac
   echo "fuzz: $t for ${seconds}s" >&2
   # -rss_limit_mb: a fra_psd profile of 2^20 points is ~50 MB; 2 GB means a real leak or blow-up.

@@ -4,14 +4,18 @@
 // when typed, in the recorded working directory (relative paths resolve as
 // they did). Every file the assembly was made from must still hash as
 // recorded; one that changed (or is gone) is bad input naming it, unless
-// --force. Another railcar version or git revision is said on stderr.
+// --force. Another railcar version or git revision is said on stderr. The
+// record is untrusted (core/app/rerun_record.hpp): only recorded options of the
+// recorded car pass, so where and whether to write is rerun's own --out and --replace.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/app/rerun_record.hpp"
 #include "core/app/run_record.hpp"
 
 namespace railcar {
@@ -25,35 +29,21 @@ struct RerunOptions {
   bool force = false, replace = false, quiet = false;
 };
 
-Json read_record(const fs::path& summary) {
+/// The record in DIR/summary.json (core/app/rerun_record.hpp: bounded, and only recorded options).
+RerunRecord read_record(const fs::path& summary) {
   std::ifstream f(summary, std::ios::binary);
   if (!f) throw BadInput("cannot read '" + summary.string() + "' (is it the output folder of railcar run or sweep?)");
-  Json j;
-  try {
-    j = Json::parse(f);
-  } catch (const std::exception& e) {
-    throw BadInput(summary.string() + ": not JSON (" + e.what() + ")");
-  }
-  const auto rec = j.find("reproduce");
-  if (rec == j.end() || !rec->is_object() || !rec->contains("command") || !rec->contains("arguments") ||
-      !(*rec)["arguments"].is_array())
-    throw BadInput(summary.string() + ": no \"reproduce\" record with a command and its arguments (written by an "
-                   "older railcar?)");
-  return *rec;
+  const std::string text{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  return parse_rerun_record(text, summary.string());
 }
 
 int rerun_main(const RerunOptions& o) {
+  if (o.out.empty()) throw BadInput("--out: expected the folder to write the rerun into, got ''");
   const fs::path summary = fs::path(o.dir) / "summary.json";
-  const Json rec = read_record(summary);
-  const std::string command = rec.value("command", "");
-  if (command != "run" && command != "sweep")
-    throw BadInput(summary.string() + ": reproduce.command: expected run or sweep, got '" + command + "'");
-  std::vector<std::string> args = {command};
-  try {
-    for (const auto& a : rec["arguments"]) args.push_back(a.get<std::string>());
-  } catch (const std::exception&) {
-    throw BadInput(summary.string() + ": reproduce.arguments: expected an array of strings");
-  }
+  const RerunRecord record = read_record(summary);
+  const Json& rec = record.reproduce;
+  std::vector<std::string> args = {record.command};
+  args.insert(args.end(), record.arguments.begin(), record.arguments.end());
   const fs::path out = fs::absolute(o.out);  // before moving to the run's folder
   const std::string cwd = rec.value("cwd", "");
   std::error_code ec;
@@ -63,19 +53,18 @@ int rerun_main(const RerunOptions& o) {
                  cwd.c_str());
 
   // Every file the assembly was made from, as it was.
-  if (rec.contains("files") && rec["files"].is_array())
-    for (const auto& f : rec["files"]) {
-      const std::string path = f.value("path", ""), recorded = f.value("fnv1a64", "");
-      const fs::path p = fs::path(path).is_relative() ? where / path : fs::path(path);
-      const std::string now = file_fnv1a64(p.string());
-      if (now == recorded) continue;
-      const std::string why = now.empty() ? "it cannot be read now" : "fnv1a64 " + now + ", recorded " + recorded;
-      if (!o.force)
-        throw BadInput(path + ": changed since the run recorded in " + summary.string() + " (" + why +
-                       "): the rerun would not reproduce it (--force reruns it anyway)");
-      std::fprintf(stderr, "railcar: warning: %s changed since the run (%s); rerunning anyway (--force)\n", path.c_str(),
-                   why.c_str());
-    }
+  for (const auto& f : rec.at("files")) {
+    const std::string path = f.value("path", ""), recorded = f.value("fnv1a64", "");
+    const fs::path p = fs::path(path).is_relative() ? where / path : fs::path(path);
+    const std::string now = file_fnv1a64(p.string());
+    if (now == recorded) continue;
+    const std::string why = now.empty() ? "it cannot be read now" : "fnv1a64 " + now + ", recorded " + recorded;
+    if (!o.force)
+      throw BadInput(path + ": changed since the run recorded in " + summary.string() + " (" + why +
+                     "): the rerun would not reproduce it (--force reruns it anyway)");
+    std::fprintf(stderr, "railcar: warning: %s changed since the run (%s); rerunning anyway (--force)\n", path.c_str(),
+                 why.c_str());
+  }
   for (const auto& [key, now] : {std::pair<std::string, std::string>{"railcar_version", railcar_version()},
                                  {"git_revision", railcar_git_revision()}}) {
     const std::string then = rec.value(key, "");
@@ -117,8 +106,9 @@ void add_rerun_command(CLI::App& app, CommandAction& action) {
       "Examples:\n"
       "  railcar run assemblies/listing_car.toml --speed 8 --out a && railcar rerun a --out b\n"
       "  railcar rerun sweep --out sweep-again\n"
-      "Exit status: that of the run or sweep redone; 2 if DIR has no record, or a file the assembly is made from\n"
-      "changed since (unless --force).\n");
+      "Exit status: that of the run or sweep redone; 2 if DIR has no record, a record with an option railcar does\n"
+      "not record (such as --out or --force) or for another car, or a file the assembly is made from changed\n"
+      "since (unless --force).\n");
   cmd->callback([o, &action] { action = [o] { return rerun_main(*o); }; });
 }
 

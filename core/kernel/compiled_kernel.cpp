@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,24 +63,46 @@ std::vector<std::string> compiler_command() {
   return words;
 }
 
-bool usable_dir(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  return fs::is_directory(dir, ec) && ::access(dir.c_str(), W_OK | X_OK) == 0;
+/// Why `st` (of `what`) is not this user's alone, or "": a folder or library
+/// another user can write lets them plant code that railcar loads and runs.
+std::string not_private(const struct stat& st, const std::string& what) {
+  char buf[160];
+  if (st.st_uid != ::geteuid())
+    std::snprintf(buf, sizeof buf, "%s is owned by uid %ld, not by this user (uid %ld)", what.c_str(),
+                  static_cast<long>(st.st_uid), static_cast<long>(::geteuid()));
+  else if (st.st_mode & (S_IWGRP | S_IWOTH))
+    std::snprintf(buf, sizeof buf, "%s is writable by its group or by others (mode %04o)", what.c_str(),
+                  static_cast<unsigned>(st.st_mode & 07777));
+  else
+    return "";
+  return buf;
 }
 
-/// RAILCAR_CACHE_DIR, else $XDG_CACHE_HOME/railcar, else ~/.cache/railcar;
-/// if that cannot be created or written, railcar-cache-UID in the temp folder.
+/// RAILCAR_CACHE_DIR, else $XDG_CACHE_HOME/railcar, else ~/.cache/railcar,
+/// created with mode 0700. Nothing else: a fixed folder in the temp folder is
+/// one another local user can create first. The folder must be this user's
+/// and writable by no one else (docs/robustness.md); otherwise no kernel is
+/// compiled or loaded (attach falls back to the generic kernel, saying why).
 fs::path cache_dir() {
   fs::path dir;
   if (!env("RAILCAR_CACHE_DIR").empty()) dir = env("RAILCAR_CACHE_DIR");
   else if (!env("XDG_CACHE_HOME").empty()) dir = fs::path(env("XDG_CACHE_HOME")) / "railcar";
   else if (!env("HOME").empty()) dir = fs::path(env("HOME")) / ".cache" / "railcar";
-  if (!dir.empty() && usable_dir(dir)) return dir;
+  else throw Failure("no cache folder: RAILCAR_CACHE_DIR, XDG_CACHE_HOME and HOME are all unset (set RAILCAR_CACHE_DIR "
+                     "to a folder of your own)");
+  dir = dir.lexically_normal();
+  if (dir.filename().empty() && dir.has_parent_path()) dir = dir.parent_path();  // "cache/": its parent is not it
   std::error_code ec;
-  const fs::path tmp = fs::temp_directory_path(ec) / ("railcar-cache-" + std::to_string(::getuid()));
-  if (!ec && usable_dir(tmp)) return tmp;
-  throw Failure("no writable cache folder (tried '" + dir.string() + "' and '" + tmp.string() + "')");
+  fs::create_directories(dir.parent_path(), ec);
+  if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
+    throw Failure("cannot create the cache folder '" + dir.string() + "': " + std::strerror(errno) +
+                  " (RAILCAR_CACHE_DIR chooses another)");
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || ::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw Failure("the cache folder '" + dir.string() + "' is not a folder this user can write (RAILCAR_CACHE_DIR chooses another)");
+  if (const std::string why = not_private(st, "the cache folder '" + dir.string() + "'"); !why.empty())
+    throw Failure(why + ": no kernel is loaded from it (RAILCAR_CACHE_DIR names a folder of your own)");
+  return dir;
 }
 
 std::optional<std::string> read_text(const fs::path& p) {
@@ -218,7 +241,13 @@ void prune_cache(const fs::path& dir, const fs::path& keep) {
   }
 }
 
+/// The library `so` of the cache, if it is a regular file (not a link) that
+/// only this user can write; throws Failure otherwise, before anything of it runs.
 std::shared_ptr<const CompiledKernel> load(const fs::path& so) {
+  struct stat st {};
+  if (::lstat(so.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    throw Failure("'" + so.string() + "' is not a regular file: not loaded");
+  if (const std::string why = not_private(st, "'" + so.string() + "'"); !why.empty()) throw Failure(why + ": not loaded");
   auto lib = std::make_shared<boost::dll::shared_library>(
       so, boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
   auto k = std::make_shared<CompiledKernel>();
@@ -288,7 +317,7 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
     auto cached = [&](std::shared_ptr<const CompiledKernel>& k) {
       const std::optional<std::string> text = read_text(src);
       if (text && *text != content) return false;
-      if (text && fs::exists(so, ec)) {
+      if (text && fs::exists(fs::symlink_status(so, ec))) {  // load() refuses a link or another's file
         try {
           k = load(so);
           fs::last_write_time(so, fs::file_time_type::clock::now(), ec);  // recently used
@@ -323,7 +352,9 @@ std::shared_ptr<const CompiledKernel> build(const Model& m, const std::string& l
       argv.insert(argv.end(), {"-o", tmp_so.string(), tmp_src.string()});
       run_compiler(argv, log);
       ++g_compilations;
-      // The library first, then its source: a matching source always has its library.
+      // Only this user may write it (the compiler's mode follows the umask); the
+      // library first, then its source: a matching source always has its library.
+      fs::permissions(tmp_so, fs::perms::owner_all, fs::perm_options::replace);
       fs::rename(tmp_so, so);
       fs::rename(tmp_src, src);
     } catch (...) {

@@ -1,7 +1,10 @@
 // railcar rerun DIR (docs/cli.md): a run and a sweep redone from their
 // summary.json alone reproduce every output byte for byte, except summary.json's
 // "wall_seconds" (the run's own wall time); a file the assembly is made from
-// that changed since is refused (exit 2, naming it) unless --force.
+// that changed since is refused (exit 2, naming it) unless --force. A record is
+// untrusted input (core/app/rerun_record.hpp): an argument that decides where or
+// whether to write, arguments naming another car, a text too deep, and an empty
+// --out are refused (exit 2) before anything is written or removed.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -96,6 +99,91 @@ TEST(CliRerun, AChangedFileOfTheAssemblyIsRefusedNamingItUnlessForced) {
   const Result none = railcar({"rerun", (d / "empty").string(), "--out", (d / "c").string()}, d);
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("summary.json"), std::string::npos) << none.err;
+}
+
+/// A run's output folder `d/a` (a short generic-kernel run of kCar) and its summary.json's record.
+Json recorded_run(const fs::path& d) {
+  const Result r = railcar({"run", kCar, "--duration", "0.05", "--kernel", "generic", "--quiet", "--out", (d / "a").string()}, d);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return json_file(d / "a/summary.json");
+}
+
+void write_json(const fs::path& p, const Json& j) { std::ofstream(p, std::ios::binary | std::ios::trunc) << j.dump(1); }
+
+TEST(CliRerun, ARecordedArgumentThatDecidesWhereOrWhetherToWriteIsRefusedAndNothingIsRemoved) {
+  const fs::path d = scratch("rerun_hostile_arguments");
+  const Json record = recorded_run(d);
+  const fs::path victim = d / "victim";
+  // Each appended to the recorded arguments; rerun --out victim without --replace must leave victim/ alone.
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--force"}, {"--out", (d / "elsewhere").string()}, {"--out=" + (d / "elsewhere").string()},
+        {"--replace"}, {"--quiet"}, {"-q"}, {"--case-outputs"}, {"--set", "--force"}, {"--every"}, {"--", "--force"},
+        {"run"}}) {
+    SCOPED_TRACE(extra[0] + " " + extra.back());
+    Json edited = record;
+    for (const auto& a : extra) edited["reproduce"]["arguments"].push_back(a);
+    write_json(d / "a/summary.json", edited);
+    fs::create_directories(victim);
+    std::ofstream(victim / "thesis.tex") << "a user's file\n";
+    const Result r = railcar({"rerun", (d / "a").string(), "--out", victim.string(), "--quiet"}, d);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("railcar: error: " + (d / "a/summary.json").string() + ": reproduce.arguments", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("'" + extra[0] + "'"), std::string::npos) << r.err;  // the argument refused
+    EXPECT_EQ(slurp(victim / "thesis.tex"), "a user's file\n");
+    EXPECT_FALSE(fs::exists(d / "elsewhere"));
+  }
+  // The record as written still reruns (the refusals above are the edits').
+  write_json(d / "a/summary.json", record);
+  const Result ok = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  // And --replace, rerun's own, still replaces a user's folder (run --force).
+  const Result replaced = railcar({"rerun", (d / "a").string(), "--out", victim.string(), "--replace", "--quiet"}, d);
+  EXPECT_EQ(replaced.status, 0) << replaced.err;
+  EXPECT_FALSE(fs::exists(victim / "thesis.tex"));
+}
+
+TEST(CliRerun, ArgumentsNamingAnotherCarThanTheRecordedFilesAreRefused) {
+  const fs::path d = scratch("rerun_other_car");
+  const Json record = recorded_run(d);
+  const std::string other = RAILCAR_ASSEMBLIES_DIR "/table4_car.toml";
+  Json edited = record;
+  edited["reproduce"]["arguments"][0] = other;
+  write_json(d / "a/summary.json", edited);
+  Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("reproduce.arguments run the assembly '" + other + "' but reproduce.assembly is '" + kCar + "'"),
+            std::string::npos)
+      << r.err;
+  // Both naming the other car, whose files the record does not list (so does not hash): refused too.
+  edited["reproduce"]["assembly"] = other;
+  write_json(d / "a/summary.json", edited);
+  r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("reproduce.files does not list the assembly '" + other + "'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "b"));
+}
+
+TEST(CliRerun, ARecordNestedTooDeepIsRefusedBeforeParsing) {
+  const fs::path d = scratch("rerun_deep");
+  fs::create_directories(d / "a");
+  const int n = 200000;  // a recursive copy of this many levels overflowed the stack
+  std::ofstream(d / "a/summary.json") << "{\"reproduce\": " << std::string(n, '[') << std::string(n, ']') << "}";
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("summary.json: arrays and objects nested more than 64 deep"), std::string::npos) << r.err;
+  // 64 levels are still read (and refused for what they hold, not their depth).
+  std::ofstream(d / "a/summary.json", std::ios::trunc) << "{\"x\": " << std::string(63, '[') << std::string(63, ']') << "}";
+  const Result shallow = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(shallow.status, 2);
+  EXPECT_NE(shallow.err.find("no \"reproduce\" record"), std::string::npos) << shallow.err;
+}
+
+TEST(CliRerun, AnEmptyOutIsBadInput) {
+  const fs::path d = scratch("rerun_empty_out");
+  recorded_run(d);
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", ""}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err, "railcar: error: --out: expected the folder to write the rerun into, got ''\n");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The command line's fuzz targets (fuzz_entries.hpp): the --out folder handling
-// (core/app/staged_output.hpp) and plot's inputs (core/app/plot_data.hpp). A
+// (core/app/staged_output.hpp), plot's inputs (core/app/plot_data.hpp) and
+// rerun's record (core/app/rerun_record.hpp). A
 // broken invariant aborts (the fuzzer's crash), as a crash would.
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 
 #include "core/app/exit_codes.hpp"
 #include "core/app/plot_data.hpp"
+#include "core/app/rerun_record.hpp"
 #include "core/app/staged_output.hpp"
 #include "fuzz_entries.hpp"
 
@@ -153,6 +155,23 @@ void plot_inputs(const std::uint8_t* data, std::size_t size) {
       require(f.file.find('/') == std::string::npos && f.file.find("..") != 0, "a PNG name outside the folder");
     }
   }
+}
+
+void rerun_record(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  RerunRecord r;
+  try {
+    r = parse_rerun_record(text, "summary.json");
+  } catch (const BadInput&) {
+    return;  // the documented refusal
+  }
+  require(r.command == "run" || r.command == "sweep", "a record accepted for another command");
+  require(!r.arguments.empty() && r.arguments[0] == r.reproduce.value("assembly", ""),
+          "a record accepted whose arguments run another car");
+  // No word rerun passes on may choose where or whether to write: those are rerun's own options.
+  for (const std::string& a : r.arguments)
+    require(a != "--out" && a != "--force" && a != "--replace" && a != "--quiet" && a.rfind("--out=", 0) != 0 && a != "--",
+            "a record accepted with an argument that decides where or whether to write");
 }
 
 }  // namespace railcar::fuzz

@@ -40,4 +40,10 @@ void out_folder(const std::uint8_t* data, std::size_t size);
 /// every data line a row of numbers or NaN of the plot's width.
 void plot_inputs(const std::uint8_t* data, std::size_t size);
 
+/// The bytes as the summary.json `railcar rerun` reads (fuzz_app_entries.cpp):
+/// parse_rerun_record must refuse them as bad input or return a run or sweep
+/// of the recorded car whose arguments hold no option that decides where or
+/// whether to write (--out, --force, --replace, --quiet are rerun's own).
+void rerun_record(const std::uint8_t* data, std::size_t size);
+
 }  // namespace railcar::fuzz

@@ -81,5 +81,18 @@ TEST(FuzzRegressions, OutFolderInputs) {
 
 TEST(FuzzRegressions, PlotInputs) { replay(inputs(kRegressions / "plot_inputs"), &fuzz::plot_inputs); }
 
+TEST(FuzzRegressions, RerunRecordInputs) {
+  replay(inputs(kRegressions / "rerun_record"), &fuzz::rerun_record);
+  // Deep nesting (a recursive copy of 200 000 levels overflowed the stack), brackets inside strings,
+  // and unbalanced text, made here rather than kept as files of their size.
+  for (const std::string& in :
+       {"{\"reproduce\":" + std::string(200000, '[') + std::string(200000, ']') + "}", std::string(300000, '{'),
+        "{\"reproduce\":{\"command\":\"run\",\"arguments\":[\"" + std::string(100, '[') + "\"]}}",
+        std::string(100000, ']') + "[", std::string("{\"reproduce\":{\"command\":\"\xff\xfe\"}}")}) {
+    SCOPED_TRACE(in.substr(0, 40));
+    fuzz::rerun_record(reinterpret_cast<const std::uint8_t*>(in.data()), in.size());
+  }
+}
+
 }  // namespace
 }  // namespace railcar
