@@ -11,7 +11,8 @@
 //   RAILCAR_CXX                the compiler command (default: the one railcar was
 //                              built with); words split at spaces
 //   RAILCAR_CACHE_DIR          the cache folder (default $XDG_CACHE_HOME/railcar,
-//                              else ~/.cache/railcar, else railcar-cache in the temp folder)
+//                              else ~/.cache/railcar; none: no cache), used only if
+//                              this user's and writable by no one else
 //   RAILCAR_CACHE_MAX_KERNELS  how many kernels the folder keeps (default 64); past
 //                              that, the least recently used are removed
 #pragma once
