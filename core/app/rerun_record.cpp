@@ -48,6 +48,21 @@ bool plain_value(const std::string& v) {
   return *end == '\0';
 }
 
+/// The first segment of a --set or --unset path as the loader splits it
+/// (core/loader/set_override.cpp: at a '.' or '=' outside double quotes, the
+/// quotes removed), without surrounding blanks.
+std::string first_segment(const std::string& text) {
+  std::string seg;
+  bool quoted = false;
+  for (const char ch : text) {
+    if (ch == '"') quoted = !quoted;
+    else if (!quoted && (ch == '.' || ch == '=')) break;
+    else seg += ch;
+  }
+  const auto b = seg.find_first_not_of(" \t"), e = seg.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : seg.substr(b, e - b + 1);
+}
+
 std::string normal(const std::string& path) { return std::filesystem::path(path).lexically_normal().string(); }
 
 /// Refuses any argument a record is not written with (so none that writes elsewhere or replaces).
@@ -66,6 +81,10 @@ void check_arguments(const std::string& command, const std::vector<std::string>&
     if (i + 1 == args.size() || !plain_value(args[i + 1]))
       throw BadInput(where + "'" + args[i] + "' needs its value next, got " +
                      (i + 1 == args.size() ? std::string("the end") : "'" + args[i + 1] + "'"));
+    // [plugins] load names libraries that run as the user: from the car file (hashed), never from a record.
+    if ((args[i] == "--set" || args[i] == "--unset") && first_segment(args[i + 1]) == "plugins")
+      throw BadInput(where + "'" + args[i] + " " + args[i + 1] +
+                     "': a record may not change [plugins] (it would load a library the car file does not name)");
     ++i;
   }
   // The car the arguments run is the one whose files the hash check covers.

@@ -4,8 +4,9 @@
 // over. So its text is bounded before it is parsed (size, nesting depth), and
 // its argument vector may hold only the options a record is written with
 // (case_arguments, run's history options, sweep_rerun): nothing that decides
-// where or whether to write (--out, --force, --quiet are rerun's own), and it
-// must name the car its "assembly" and "files" name.
+// where or whether to write (--out, --force, --quiet are rerun's own), no
+// --set or --unset of [plugins] (a library to load), and it must name the car
+// its "assembly" and "files" name.
 #pragma once
 
 #include <cstddef>

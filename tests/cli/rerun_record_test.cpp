@@ -55,6 +55,14 @@ TEST(RerunRecord, OnlyRecordedOptionsOfItsCommandPass) {
   EXPECT_NE(message(record("plot", R"("car.toml")")).find("reproduce.command: expected run or sweep, got 'plot'"),
             std::string::npos);
   EXPECT_NE(message(record("run", R"("car.toml", 7)")).find("expected an array of strings"), std::string::npos);
+  // No library loaded on a record's say: [plugins] is the car file's (hashed), however the path is quoted.
+  for (const char* set : {R"("--set","plugins.load=[\"/tmp/x.so\"]")", R"("--set","\"plugins\".load=[]")",
+                          R"("--set"," plugins .load=[]")", R"("--unset","plugins")", R"("--set","plu\"gins\".load=[]")"}) {
+    SCOPED_TRACE(set);
+    EXPECT_NE(message(record("run", std::string(R"("car.toml",)") + set)).find("a record may not change [plugins]"),
+              std::string::npos);
+  }
+  EXPECT_EQ(message(record("run", R"("car.toml","--set","parameters.plugins=1","--set","\"plugins.x\"=1")")), "");
 }
 
 }  // namespace
