@@ -34,7 +34,7 @@ add_library(railcar_core STATIC
   run/ride_quality.cpp
   run/welch_psd.cpp)
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(railcar_core PUBLIC railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(railcar_core PUBLIC railcar_util railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
 file(GLOB RAILCAR_LAW_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/components/connectors/*.hpp)
 add_custom_command(

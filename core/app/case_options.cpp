@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/app/exit_codes.hpp"
+#include "core/app/staged_output.hpp"
 #include "core/analysis/rest_start.hpp"
 #include "core/analysis/step_stability.hpp"
 #include "core/assembler/assembler.hpp"
@@ -43,6 +44,10 @@ CLI::Validator count_in(long lo, long hi) {
         return "";
       },
       "COUNT");
+}
+
+CLI::Validator output_folder() {
+  return CLI::Validator([](std::string& s) { return output_folder_problem(s); }, "DIR");
 }
 
 CLI::Validator solver_bounds(const std::string& key) {

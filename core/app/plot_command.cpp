@@ -13,15 +13,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "core/app/child_process.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/plot_data.hpp"
 #include "core/app/staged_output.hpp"
+#include "core/util/file_text.hpp"
 
 namespace railcar {
 
@@ -36,19 +35,27 @@ struct PlotOptions {
   bool force = false;
 };
 
+/// The one bounded reader (core/util/file_text.hpp): a CSV that is a FIFO or
+/// a link to /dev/zero is refused, not waited on or read without end.
 std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw BadInput("cannot read " + file.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_file_text(file);
+  } catch (const UnreadableFile& e) {
+    throw BadInput(e.what());
+  }
 }
 
+/// A file of gnuplot's input in the work folder, made anew (each figure's
+/// files have the same names): created exclusively, never through a link.
 bool write_text(const fs::path& file, const std::string& text) {
-  std::ofstream f(file, std::ios::binary | std::ios::trunc);
-  f << text;
-  f.close();
-  return static_cast<bool>(f);
+  std::error_code ec;
+  fs::remove(file, ec);
+  try {
+    write_new_file(file, text);
+    return true;
+  } catch (const UnwritableFile&) {
+    return false;
+  }
 }
 
 /// gnuplot's work folder inside DIR, removed at the end whatever happens.

@@ -3,12 +3,13 @@
 // to DIR/psd.csv: a column f [Hz], then one column per channel [unit^2/Hz].
 // The file is written beside and renamed into place, so an interrupted psd
 // leaves the previous psd.csv, if any, whole.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -20,6 +21,7 @@
 #include "core/run/csv_header.hpp"
 #include "core/run/ride_quality.hpp"
 #include "core/run/welch_psd.hpp"
+#include "core/util/file_text.hpp"
 
 namespace railcar {
 
@@ -61,11 +63,14 @@ double cell_number(const std::string& s, const fs::path& file, size_t row) {
 
 int psd_main(const PsdOptions& o) {
   const fs::path file = fs::path(o.dir) / "history.csv";
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw BadInput("cannot read " + file.string() + " (a folder written by `railcar run --out`)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const CsvTable t = parse_csv(text.str());
+  // The one bounded reader (core/util/file_text.hpp): a FIFO or /dev/zero is refused, not waited on.
+  std::string text;
+  try {
+    text = read_file_text(file);
+  } catch (const UnreadableFile& e) {
+    throw BadInput(std::string(e.what()) + " (expected the history.csv of a folder written by `railcar run --out`)");
+  }
+  const CsvTable t = parse_csv(text);
   if (t.header.empty() || !names(t.header[0], "t")) throw BadInput(file.string() + ": expected a first column 't'");
   std::vector<size_t> cols;
   for (const auto& c : o.channels) cols.push_back(column(t, c, file));
@@ -82,6 +87,10 @@ int psd_main(const PsdOptions& o) {
     throw BadInput(file.string() + ": " + std::to_string(time.size()) + " rows at t >= " + std::to_string(o.from_s) +
                    " s; a PSD needs at least 8");
   const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
+  if (!(dt > 0))
+    throw BadInput(file.string() + ": the t column does not advance (" + std::to_string(time.size()) +
+                   " rows from t = " + number_text(time.front()) + " s to " + number_text(time.back()) +
+                   " s); expected rows evenly spaced in increasing t");
   for (size_t i = 1; i < time.size(); ++i)
     if (std::abs(time[i] - time[i - 1] - dt) > 1e-6 * dt + 1e-12)
       throw BadInput(file.string() + ": the rows are not evenly spaced in t (at t = " + std::to_string(time[i]) + " s)");
@@ -105,19 +114,30 @@ int psd_main(const PsdOptions& o) {
     for (const auto& p : psd) out << ',' << number_text(p.psd[k]);
     out << '\n';
   }
-  const fs::path target = fs::path(o.dir) / "psd.csv", part = fs::path(o.dir) / ".psd.csv.part";
+  const fs::path target = fs::path(o.dir) / "psd.csv";
   // Never replace a psd.csv railcar did not write: in a folder without the
   // marker (core/app/staged_output.hpp), an existing one is the user's.
-  if (fs::exists(target) && !is_railcar_output(o.dir))
+  std::error_code ec;
+  const fs::file_status was = fs::symlink_status(target, ec);
+  if (fs::exists(was) && !fs::is_regular_file(was))
+    throw BadInput(target.string() + " exists and is not a regular file: refusing to replace it");
+  if (fs::exists(was) && !is_railcar_output(o.dir))
     throw BadInput(target.string() + " exists and " + o.dir +
                    " is not a railcar output (no .railcar-output marker): refusing to replace it");
-  {
-    std::ofstream f(part, std::ios::binary | std::ios::trunc);
-    f << out.str();
-    f.close();
-    if (!f) throw BadInput("cannot write " + part.string());
+  // Written beside, as a new file of this process's own name (created
+  // exclusively: a planted link is refused, never followed), then renamed in.
+  const fs::path part = fs::path(o.dir) / (".psd.csv.part-" + std::to_string(getpid()));
+  try {
+    write_new_file(part, out.str());
+  } catch (const UnwritableFile& e) {
+    throw BadInput(e.what());
   }
-  fs::rename(part, target);
+  fs::rename(part, target, ec);
+  if (ec) {
+    std::error_code e;
+    fs::remove(part, e);  // ours: created above
+    throw BadInput("cannot replace " + target.string() + ": " + ec.message());
+  }
   std::printf("railcar psd: %s, %zu channel%s, %d rows from t = %g s every %g s, %d segments of %d samples (%g s, "
               "df = %g Hz), Hann window, 50 %% overlap\n  wrote %s [unit^2/Hz]\n",
               file.string().c_str(), cols.size(), cols.size() == 1 ? "" : "s", n, time.front(), dt,

@@ -11,11 +11,12 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/stop_signals.hpp"
+#include "core/util/file_text.hpp"
 
 namespace {
 
 /// stdout's buffered lines go out now; a write error (a full disk, a closed
-/// pipe: SIGPIPE is ignored) is reported and turns `status` into bad output.
+/// pipe: SIGPIPE is ignored, a file size limit: SIGXFSZ is) is reported and turns `status` into bad output.
 int finish_stdout(int status) {
   if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return status;
   std::fprintf(stderr, "railcar: error: cannot write to standard output (%s)\n",
@@ -32,6 +33,12 @@ int run_action(const railcar::CommandAction& action) {
     if (what.find(": error: ") != std::string::npos) std::fputs(what.c_str(), stderr);
     else std::fprintf(stderr, "railcar: error: %s\n", what.c_str());
     return railcar::kExitBadInput;
+  } catch (const railcar::UnreadableFile& e) {  // an input file of the wrong kind (core/util/file_text.hpp)
+    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    return railcar::kExitBadInput;
+  } catch (const railcar::UnwritableFile& e) {  // an output that cannot be written
+    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    return railcar::kExitBadInput;
   } catch (const railcar::Interrupted& e) {
     std::fprintf(stderr, "railcar: %s\n", e.what());
     return railcar::interrupted_exit_code();
@@ -46,7 +53,7 @@ int run_action(const railcar::CommandAction& action) {
 int main(int argc, char** argv) {
   // Progress and summary lines appear as they are printed, also into a pipe or a log file.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  railcar::ignore_sigpipe();
+  railcar::ignore_write_signals();
   CLI::App app("railcar: vertical and roll dynamics of railway freight cars (a reimplementation of TERM)", "railcar");
   app.require_subcommand(1);
   app.footer(

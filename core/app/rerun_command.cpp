@@ -7,12 +7,13 @@
 // --force. Another railcar version or git revision is said on stderr.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
+#include "core/app/case_options.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/run_record.hpp"
+#include "core/util/file_text.hpp"
 
 namespace railcar {
 
@@ -26,11 +27,16 @@ struct RerunOptions {
 };
 
 Json read_record(const fs::path& summary) {
-  std::ifstream f(summary, std::ios::binary);
-  if (!f) throw BadInput("cannot read '" + summary.string() + "' (is it the output folder of railcar run or sweep?)");
+  // The one bounded reader (core/util/file_text.hpp): a FIFO or a device is refused, not waited on.
+  std::string text;
+  try {
+    text = read_file_text(summary, kMaxInputFileBytes);
+  } catch (const UnreadableFile& e) {
+    throw BadInput(std::string(e.what()) + " (is it the output folder of railcar run or sweep?)");
+  }
   Json j;
   try {
-    j = Json::parse(f);
+    j = Json::parse(text);
   } catch (const std::exception& e) {
     throw BadInput(summary.string() + ": not JSON (" + e.what() + ")");
   }
@@ -67,9 +73,10 @@ int rerun_main(const RerunOptions& o) {
     for (const auto& f : rec["files"]) {
       const std::string path = f.value("path", ""), recorded = f.value("fnv1a64", "");
       const fs::path p = fs::path(path).is_relative() ? where / path : fs::path(path);
-      const std::string now = file_fnv1a64(p.string());
+      std::string unreadable;
+      const std::string now = file_fnv1a64(p.string(), &unreadable);
       if (now == recorded) continue;
-      const std::string why = now.empty() ? "it cannot be read now" : "fnv1a64 " + now + ", recorded " + recorded;
+      const std::string why = now.empty() ? "it cannot be read now: " + unreadable : "fnv1a64 " + now + ", recorded " + recorded;
       if (!o.force)
         throw BadInput(path + ": changed since the run recorded in " + summary.string() + " (" + why +
                        "): the rerun would not reproduce it (--force reruns it anyway)");
@@ -108,7 +115,7 @@ void add_rerun_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RerunOptions>();
   CLI::App* cmd = app.add_subcommand("rerun", "redo a run or sweep from its summary.json, bit for bit");
   cmd->add_option("dir", o->dir, "the output folder of railcar run or sweep (its summary.json)")->required()->type_name("DIR");
-  cmd->add_option("--out", o->out, "write the rerun's outputs into this folder (as run --out)")->required()->type_name("NEW");
+  cmd->add_option("--out", o->out, "write the rerun's outputs into this folder (as run --out)")->required()->check(output_folder())->type_name("NEW");
   cmd->add_flag("--force", o->force,
                 "rerun even if a file the assembly is made from changed since (the results may then differ)");
   cmd->add_flag("--replace", o->replace, "replace --out NEW even if it is not a railcar output (run --force)");

@@ -116,6 +116,7 @@ int run_main(const RunOptions& o) {
   std::ofstream history;
   if (!o.out.empty()) {
     out = std::make_unique<StagedOutput>(o.out, o.force);
+    out->write("history.csv", "");  // created exclusively in the fresh staging folder, then streamed into
     history.open(out->path("history.csv"), std::ios::binary | std::ios::trunc);
     if (!history) throw BadInput("cannot write '" + out->path("history.csv").string() + "'");
   }
@@ -168,6 +169,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--out", o->out,
                   "write ymax.csv, history.csv and summary.json into DIR (replaced whole; an existing DIR only if it "
                   "is a railcar output)")
+      ->check(output_folder())
       ->type_name("DIR");
   cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output (all it holds is lost)");
   cmd->add_option("--every", o->every, "history.csv period [steps] (default 100)")

@@ -5,12 +5,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 
 #include "core/plugins/plugin_registry.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "core/util/file_text.hpp"
 
 #ifndef RAILCAR_GIT_REVISION
 #define RAILCAR_GIT_REVISION "unknown"
@@ -63,11 +62,16 @@ Json plugin_entry(const std::string& provides, const std::string& library, const
 std::string railcar_version() { return RAILCAR_VERSION; }
 std::string railcar_git_revision() { return RAILCAR_GIT_REVISION; }
 
-std::string file_fnv1a64(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return "";
+std::string file_fnv1a64(const std::string& path, std::string* why_not) {
   std::uint64_t h = kFnvBasis;
-  for (std::istreambuf_iterator<char> it(f), end; it != end; ++it) h = fnv1a64(h, static_cast<unsigned char>(*it));
+  try {
+    read_file_chunks(path, kMaxTextFileBytes, [&](const char* p, std::size_t n) {
+      for (std::size_t i = 0; i < n; ++i) h = fnv1a64(h, static_cast<unsigned char>(p[i]));
+    });
+  } catch (const UnreadableFile& e) {
+    if (why_not) *why_not = e.reason();
+    return "";
+  }
   return hex(h);
 }
 

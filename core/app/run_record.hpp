@@ -22,8 +22,9 @@ namespace railcar {
 std::string railcar_version();
 std::string railcar_git_revision();
 
-/// FNV-1a 64-bit of a file's bytes, as 16 hex digits; "" if it cannot be read.
-std::string file_fnv1a64(const std::string& path);
+/// FNV-1a 64-bit of a file's bytes, as 16 hex digits; "" if it cannot be read
+/// (core/util/file_text.hpp: a regular file only), and then why in `why_not`.
+std::string file_fnv1a64(const std::string& path, std::string* why_not = nullptr);
 
 /// The command a record redoes: "run" or "sweep", and its own options (after
 /// the case options of case_arguments), e.g. {"--every", "10"}.

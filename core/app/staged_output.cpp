@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cerrno>
-#include <fstream>
 #include <sstream>
 #include <chrono>
 #include <system_error>
@@ -14,6 +13,7 @@
 #include <unistd.h>
 
 #include "core/app/exit_codes.hpp"
+#include "core/util/file_text.hpp"
 
 namespace railcar {
 
@@ -48,12 +48,25 @@ void note(std::string& log, const std::string& line) {
 bool is_railcar_output(const fs::path& dir) {
   std::error_code ec;
   const fs::path m = dir / kOutputMarker;
-  if (!fs::is_regular_file(fs::symlink_status(m, ec))) return false;
-  std::ifstream f(m, std::ios::binary);
-  std::string text(256, '\0');
-  f.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(f.gcount()));
-  return text == kOutputMarkerText;
+  if (!fs::is_regular_file(fs::symlink_status(m, ec))) return false;  // a link is not railcar's marker
+  try {
+    return read_file_text(m, 256) == kOutputMarkerText;
+  } catch (const UnreadableFile&) {
+    return false;  // replaced by a FIFO since, unreadable, or too large: not the marker
+  }
+}
+
+std::string output_folder_problem(const std::string& out) {
+  if (out.empty()) return "expected a folder name, got an empty one";
+  // The last part as written ("a/b/.." is "..", not "a"; "a/" is "a").
+  fs::path n(out);
+  while (!n.has_filename() && n.has_relative_path()) n = n.parent_path();
+  const fs::path name = n.filename();
+  if (name.empty() || name == "." || name == "..")
+    return "'" + out + "' is " + (name.empty() ? "the root folder" : name == "." ? "the current folder" : "a parent folder") +
+           ": railcar writes its output as a folder of its own, which replaces DIR whole; name one, e.g. '" +
+           (fs::path(out) / "railcar-out").lexically_normal().string() + "'";
+  return "";
 }
 
 void check_replaceable(const fs::path& dir_in, bool force, const std::string& option) {
@@ -115,24 +128,34 @@ std::string clean_stale_staging(const fs::path& dir_in) {
 }
 
 StagedOutput::StagedOutput(const fs::path& dir, bool force) : dir_(folder(dir)), force_(force) {
+  if (const std::string problem = output_folder_problem(dir.string()); !problem.empty())
+    throw BadInput("--out: " + problem);
   check_replaceable(dir_, force);
   clean_stale_staging(dir_);
   staging_ = sibling(dir_, "tmp", getpid());
   std::error_code ec;
   if (fs::exists(staging_, ec) && !is_railcar_output(staging_))
     throw BadInput("--out: '" + staging_.string() + "' exists and is not railcar's staging folder: refusing to use it");
-  fs::remove_all(staging_, ec);
+  fs::remove_all(staging_, ec);  // railcar's own (its marker, above); a link is removed, not followed
   ec.clear();
-  fs::create_directories(staging_, ec);
+  if (!dir_.parent_path().empty()) fs::create_directories(dir_.parent_path(), ec);
+  // A fresh folder, made here (an existing one, even a planted link, fails):
+  // nothing in it can point elsewhere. Its files are created exclusively too.
+  bool created = false;
+  if (!ec) created = fs::create_directory(staging_, ec);
+  if (!ec && !created) ec = std::make_error_code(std::errc::file_exists);
   // The marker first: from here on the folder is provably railcar's.
-  std::ofstream marker(staging_ / kOutputMarker, std::ios::binary | std::ios::trunc);
-  marker << kOutputMarkerText;
-  marker.close();
-  if (ec || !marker) {
+  std::string marker_error;
+  if (!ec) try {
+      write_new_file(staging_ / kOutputMarker, kOutputMarkerText);
+    } catch (const UnwritableFile& e) {
+      marker_error = e.what();
+    }
+  if (ec || !marker_error.empty()) {
     std::error_code e;
-    if (fs::exists(staging_ / kOutputMarker, e)) fs::remove_all(staging_, e);
+    if (created) fs::remove_all(staging_, e);
     throw BadInput("output directory '" + dir_.string() + "' cannot be written (could not create '" +
-                   staging_.string() + "'" + (ec ? ": " + ec.message() : std::string()) + ")");
+                   staging_.string() + "'" + (ec ? ": " + ec.message() : ": " + marker_error) + ")");
   }
 }
 
@@ -143,10 +166,11 @@ StagedOutput::~StagedOutput() {
 }
 
 void StagedOutput::write(const std::string& name, const std::string& text) const {
-  std::ofstream f(path(name), std::ios::binary | std::ios::trunc);
-  f << text;
-  f.close();
-  if (!f) throw BadInput("cannot write '" + path(name).string() + "' (disk full or not writable?)");
+  try {
+    write_new_file(path(name), text);
+  } catch (const UnwritableFile& e) {
+    throw BadInput(e.what());
+  }
 }
 
 bool StagedOutput::commit() {
@@ -154,7 +178,10 @@ bool StagedOutput::commit() {
   std::error_code ec;
   if (fs::exists(old, ec) && is_railcar_output(old)) fs::remove_all(old, ec);
   // The marker may have been lost with a full disk: without it the folder could not be replaced next time.
-  if (!is_railcar_output(staging_)) write(kOutputMarker, kOutputMarkerText);
+  if (!is_railcar_output(staging_)) {
+    fs::remove(staging_ / kOutputMarker, ec);  // a marker cut short: ours, made in our fresh folder
+    write(kOutputMarker, kOutputMarkerText);
+  }
   // Checked again: DIR may have appeared (or changed) while the command computed.
   // From here on a failure keeps the staging folder: it holds the computed output.
   try {

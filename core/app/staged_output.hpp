@@ -28,6 +28,11 @@ inline constexpr const char* kOutputMarkerText = "railcar output folder: railcar
 /// Does `dir` hold railcar's marker (a regular file whose content is kOutputMarkerText)?
 bool is_railcar_output(const std::filesystem::path& dir);
 
+/// Why `out` cannot be an output folder ("" if it can): empty, or a name
+/// whose last part is the root, "." or ".." (a folder that cannot be swapped
+/// out whole). Checked before anything is computed.
+std::string output_folder_problem(const std::string& out);
+
 /// Throws BadInput unless `dir` may receive railcar's files: it does not
 /// exist, is empty, holds the marker, or `force`.
 void check_replaceable(const std::filesystem::path& dir, bool force, const std::string& option = "--out");
@@ -48,7 +53,8 @@ class StagedOutput {
 
   /// Where to write `name` now (inside the staging folder).
   std::filesystem::path path(const std::string& name) const { return staging_ / name; }
-  /// Writes a whole file; throws BadInput (an unwritable output) if it cannot.
+  /// Writes a whole new file (core/util/file_text.hpp: created exclusively,
+  /// following no link); throws BadInput (an unwritable output) if it cannot.
   void write(const std::string& name, const std::string& text) const;
   /// Swaps the staging folder in as DIR. Throws BadInput if DIR cannot be
   /// replaced (the previous DIR put back; the message names any folder left).

@@ -34,7 +34,10 @@ const std::atomic<bool>& install_stop_handlers() {
   return g_stop;
 }
 
-void ignore_sigpipe() { std::signal(SIGPIPE, SIG_IGN); }
+void ignore_write_signals() {
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
 
 int stop_signal() { return g_signal.load(); }
 

@@ -27,9 +27,12 @@ void throw_if_stopped(const char* what);
 /// Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>& install_stop_handlers();
 
-/// Ignores SIGPIPE (every command, from main()). Child processes get the
-/// default action back (core/app/child_process.hpp).
-void ignore_sigpipe();
+/// Ignores SIGPIPE and SIGXFSZ (every command, from main()): a closed pipe or
+/// a file beyond `ulimit -f` is then a write error (EPIPE, EFBIG), reported
+/// as an output that cannot be written and the staging folder cleaned up,
+/// instead of a silent death that leaves it behind. Child processes get the
+/// default actions back (core/app/child_process.hpp).
+void ignore_write_signals();
 
 /// The first stop signal received, 0 if none.
 int stop_signal();

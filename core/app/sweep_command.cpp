@@ -9,6 +9,7 @@
 #include <memory>
 #include <thread>
 
+#include "core/app/case_options.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/mpi_sweep.hpp"
 #include "core/app/stop_signals.hpp"
@@ -65,7 +66,8 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
   CLI::Option* out = cmd->add_option("--out", o->out,
                                      "write sweep.csv and summary.json into DIR (replaced whole; an existing DIR only "
                                      "if it is a railcar output)")
-                         ->type_name("DIR");
+                         ->check(output_folder())
+      ->type_name("DIR");
   cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output (all it holds is lost)");
   cmd->add_flag("--case-outputs", o->case_outputs, "also DIR/cases/NNN-speed-V/{ymax.csv,history.csv,summary.json}")
       ->needs(out);

@@ -1,6 +1,7 @@
 #include "core/kernel/compiled_kernel.hpp"
 
 #include "core/kernel/law_headers.hpp"
+#include "core/util/file_text.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -16,7 +17,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -82,19 +82,24 @@ fs::path cache_dir() {
   throw Failure("no writable cache folder (tried '" + dir.string() + "' and '" + tmp.string() + "')");
 }
 
+/// A cached source or a compiler log, through the one bounded reader
+/// (core/util/file_text.hpp); nothing if it is missing or not a regular file.
 std::optional<std::string> read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  try {
+    return read_file_text(p);
+  } catch (const UnreadableFile&) {
+    return std::nullopt;
+  }
 }
 
+/// A temporary file of this process's own name, created exclusively: a name
+/// planted in the cache folder (a link) is refused, never followed.
 void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw Failure("cannot write '" + p.string() + "'");
+  try {
+    write_new_file(p, text);
+  } catch (const UnwritableFile& e) {
+    throw Failure(e.what());
+  }
 }
 
 std::string first_lines(const std::string& text, int n) {
@@ -115,7 +120,7 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   pid_t pid = 0;
   const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
@@ -186,7 +191,9 @@ std::pair<fs::path, std::string> law_include_dir(const fs::path& dir) {
     if (read_text(file) == std::optional<std::string>(h.text)) continue;
     std::error_code ec;
     fs::create_directories(file.parent_path(), ec);
-    const fs::path tmp = file.string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid());
+    static std::atomic<int> counter{0};  // sweep workers may write the same header at once
+    const fs::path tmp = file.string() + ".tmp-" + host_name() + "-" + std::to_string(::getpid()) + "-" +
+                         std::to_string(counter++);
     write_text(tmp, h.text);
     fs::rename(tmp, file);
   }

@@ -1,7 +1,8 @@
 #include "core/loader/loader_detail.hpp"
 
+#include "core/util/file_text.hpp"
+
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 namespace railcar {
@@ -38,20 +39,17 @@ std::optional<toml::table> parse(const fs::path& path, const std::string& shown,
     diag.error(where, "", "cannot open assembly file '" + shown + "'" + (ec ? ": " + ec.message() : ""));
     return std::nullopt;
   }
-  if (fs::is_directory(path, ec)) {
-    diag.error(where, "", "cannot read assembly file '" + shown + "': it is a directory");
-    return std::nullopt;
-  }
-  if (!fs::is_regular_file(path, ec)) {  // a pipe or a device: reading could block for ever
-    diag.error(where, "", "cannot read assembly file '" + shown + "': not a regular file");
-    return std::nullopt;
-  }
-  if (!std::ifstream(path)) {  // TOML++ would call this a syntax error
-    diag.error(where, "", "cannot read assembly file '" + shown + "' (no read permission?)");
+  // The one bounded reader (core/util/file_text.hpp): a directory, a pipe or a
+  // device is refused (reading one could block or never end), as is a huge file.
+  std::string text;
+  try {
+    text = read_file_text(path, kMaxAssemblyFileBytes);
+  } catch (const UnreadableFile& e) {
+    diag.error(where, "", "cannot read assembly file '" + shown + "': " + e.reason());
     return std::nullopt;
   }
   try {
-    toml::table t = toml::parse_file(path.string());
+    toml::table t = toml::parse(text, path.string());
     if (g_read_files) g_read_files->files.push_back(path.string());
     return t;
   } catch (const toml::parse_error& e) {

@@ -1,5 +1,7 @@
 #include "core/plugins/plugin_registry.hpp"
 
+#include "core/util/file_text.hpp"
+
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <algorithm>
@@ -143,8 +145,12 @@ std::string PluginRegistry::load(const std::string& name_or_path, const fs::path
   if (looks_like_path(name_or_path)) {
     file = fs::path(name_or_path);
     if (file.is_relative() && !base_dir.empty()) file = base_dir / file;
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw PluginError("plugin library '" + file.string() + "': no such file");
+    // A FIFO or a device is named for what it is (dlopen of a FIFO would block).
+    try {
+      require_regular_file(file);
+    } catch (const UnreadableFile& e) {
+      throw PluginError("plugin library '" + file.string() + "': " + e.reason());
+    }
   } else {
     file = locate(name_or_path);
     if (file.empty()) {

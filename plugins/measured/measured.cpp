@@ -1,10 +1,10 @@
 #include "measured.hpp"
 
+#include "core/util/file_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -47,20 +47,17 @@ MeasuredProfile::MeasuredProfile(const MeasuredOptions& o) : file_(o.file) {
   if (o.file.empty()) throw std::invalid_argument("measured: option 'file' is required");
   for (const auto* name : {&o.s_column, &o.left_column, &o.right_column})
     if (name->empty()) throw std::invalid_argument("measured: column-name options must not be empty");
-  // Only a regular file: a FIFO would block for ever, a device (/dev/zero) never end.
-  std::error_code ec;
-  const auto status = std::filesystem::status(o.file, ec);
-  if (ec || !std::filesystem::exists(status))
-    throw std::invalid_argument(o.file + ": error: cannot open file (option 'file')");
-  if (!std::filesystem::is_regular_file(status))
-    throw std::invalid_argument(o.file + ": error: not a regular file (option 'file'; a pipe, device or folder "
-                                         "cannot be read as a track)");
-  const auto size = std::filesystem::file_size(o.file, ec);
-  if (!ec && size > kMaxFileBytes)
-    throw std::invalid_argument(o.file + ": error: the file has " + std::to_string(size) + " bytes, more than the " +
-                                std::to_string(kMaxFileBytes) + " a measured track may have (option 'file')");
-  std::ifstream in(o.file);
-  if (!in) throw std::invalid_argument(o.file + ": error: cannot open file (option 'file')");
+  // The one bounded reader (core/util/file_text.hpp): a regular file only (a
+  // FIFO would block for ever, a device such as /dev/zero never end), of at
+  // most kMaxFileBytes.
+  std::istringstream in;
+  try {
+    in.str(read_file_text(o.file, kMaxFileBytes));
+  } catch (const UnreadableFile& e) {
+    throw std::invalid_argument(o.file + ": error: " +
+                                (e.reason() == kNoSuchFile ? std::string("cannot open file") : e.reason()) +
+                                " (option 'file')");
+  }
 
   auto fail = [&](std::size_t line, std::size_t col, const std::string& what) {
     throw std::invalid_argument(o.file + ":" + std::to_string(line) + ":" + std::to_string(col) +
@@ -129,7 +126,6 @@ MeasuredProfile::MeasuredProfile(const MeasuredOptions& o) : file_(o.file) {
     right_.push_back(v[2]);
     prev_line = lineno;
   }
-  if (in.bad()) throw std::invalid_argument(o.file + ": error: read failed");
   if (header_line == 0) throw std::invalid_argument(o.file + ": error: no header line (the file is empty)");
   if (s_.size() < 2)
     fail(lineno, 1, "need at least two records, found " + std::to_string(s_.size()));

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -135,6 +136,12 @@ struct Launch {
   std::string path;               // replaces PATH if not empty
   std::vector<std::string> env;   // extra NAME=VALUE
   long file_size_limit = -1;      // RLIMIT_FSIZE [bytes] (a full disk), SIGXFSZ ignored; -1: none
+  bool sigxfsz_default = false;   // with file_size_limit: leave SIGXFSZ's default action (railcar must ignore it)
+  unsigned timeout_s = 0;         // SIGALRM kills it after this long (a hang fails the test, never blocks it); 0: none
+  std::string cwd;                // its working directory ("" : this one)
+  // Called with its pid while it is stopped just before execve (to plant files
+  // named after its pid); it continues when this returns.
+  std::function<void(pid_t)> while_stopped;
 };
 
 /// fork + execve (no shell): for what posix_spawn cannot set (a file size limit).
@@ -147,11 +154,16 @@ inline pid_t spawn(const std::vector<std::string>& args, const Launch& l) {
   const int err = l.err_fd >= 0 ? l.err_fd : open(l.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   dup2(out, 1);
   dup2(err, 2);
+  if (!l.cwd.empty() && chdir(l.cwd.c_str()) != 0) _exit(126);
+  if (l.timeout_s > 0) alarm(l.timeout_s);  // a pending alarm survives execve
   if (l.file_size_limit >= 0) {
-    signal(SIGXFSZ, SIG_IGN);  // writes beyond the limit fail with EFBIG, as on a full disk
+    // Writes beyond the limit fail with EFBIG, as on a full disk (or, at the
+    // default action, SIGXFSZ kills the process unless it ignores it itself).
+    signal(SIGXFSZ, l.sigxfsz_default ? SIG_DFL : SIG_IGN);
     const rlimit r{static_cast<rlim_t>(l.file_size_limit), static_cast<rlim_t>(l.file_size_limit)};
     setrlimit(RLIMIT_FSIZE, &r);
   }
+  if (l.while_stopped) raise(SIGSTOP);
   execve(c.argv[0], c.argv.data(), c.envp.data());
   _exit(126);
 }
@@ -161,7 +173,13 @@ inline Result railcar_with(const std::vector<std::string>& args, const fs::path&
   l.out = dir / "stdout.txt";
   l.err = dir / "stderr.txt";
   Result r;
-  r.status = wait_status(spawn(args, l));
+  const pid_t pid = spawn(args, l);
+  if (l.while_stopped && pid > 0) {
+    int raw = 0;
+    if (waitpid(pid, &raw, WUNTRACED) == pid && WIFSTOPPED(raw)) l.while_stopped(pid);
+    kill(pid, SIGCONT);
+  }
+  r.status = wait_status(pid);
   r.out = slurp(l.out);
   r.err = slurp(l.err);
   return r;
