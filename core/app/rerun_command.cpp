@@ -9,14 +9,14 @@
 // recorded car pass, so where and whether to write is rerun's own --out and --replace.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <memory>
 
+#include "core/app/case_options.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/rerun_record.hpp"
 #include "core/app/run_record.hpp"
+#include "core/util/file_text.hpp"
 
 namespace railcar {
 
@@ -29,11 +29,16 @@ struct RerunOptions {
   bool force = false, replace = false, quiet = false;
 };
 
-/// The record in DIR/summary.json (core/app/rerun_record.hpp: bounded, and only recorded options).
+/// The record in DIR/summary.json, read by the one bounded reader
+/// (core/util/file_text.hpp: a FIFO or a device is refused, not waited on) and
+/// parsed as untrusted input (core/app/rerun_record.hpp: bounded, and only recorded options).
 RerunRecord read_record(const fs::path& summary) {
-  std::ifstream f(summary, std::ios::binary);
-  if (!f) throw BadInput("cannot read '" + summary.string() + "' (is it the output folder of railcar run or sweep?)");
-  const std::string text{std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+  std::string text;
+  try {
+    text = read_file_text(summary, kMaxInputFileBytes);
+  } catch (const UnreadableFile& e) {
+    throw BadInput(std::string(e.what()) + " (is it the output folder of railcar run or sweep?)");
+  }
   return parse_rerun_record(text, summary.string());
 }
 
@@ -56,9 +61,10 @@ int rerun_main(const RerunOptions& o) {
   for (const auto& f : rec.at("files")) {
     const std::string path = f.value("path", ""), recorded = f.value("fnv1a64", "");
     const fs::path p = fs::path(path).is_relative() ? where / path : fs::path(path);
-    const std::string now = file_fnv1a64(p.string());
+    std::string unreadable;
+    const std::string now = file_fnv1a64(p.string(), &unreadable);
     if (now == recorded) continue;
-    const std::string why = now.empty() ? "it cannot be read now" : "fnv1a64 " + now + ", recorded " + recorded;
+    const std::string why = now.empty() ? "it cannot be read now: " + unreadable : "fnv1a64 " + now + ", recorded " + recorded;
     if (!o.force)
       throw BadInput(path + ": changed since the run recorded in " + summary.string() + " (" + why +
                      "): the rerun would not reproduce it (--force reruns it anyway)");
@@ -97,7 +103,7 @@ void add_rerun_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RerunOptions>();
   CLI::App* cmd = app.add_subcommand("rerun", "redo a run or sweep from its summary.json, bit for bit");
   cmd->add_option("dir", o->dir, "the output folder of railcar run or sweep (its summary.json)")->required()->type_name("DIR");
-  cmd->add_option("--out", o->out, "write the rerun's outputs into this folder (as run --out)")->required()->type_name("NEW");
+  cmd->add_option("--out", o->out, "write the rerun's outputs into this folder (as run --out)")->required()->check(output_folder())->type_name("NEW");
   cmd->add_flag("--force", o->force,
                 "rerun even if a file the assembly is made from changed since (the results may then differ)");
   cmd->add_flag("--replace", o->replace, "replace --out NEW even if it is not a railcar output (run --force)");
