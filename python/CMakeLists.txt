@@ -7,6 +7,7 @@ set(RAILCAR_PYTHON_DIR ${PROJECT_BINARY_DIR}/python)
 pybind11_add_module(railcar_python MODULE NO_EXTRAS  # no LTO: a faster link, the core is not LTO anyway
   src/module.cpp
   src/errors.cpp
+  src/arguments.cpp
   src/model.cpp
   src/inspect.cpp
   src/run.cpp

@@ -21,7 +21,7 @@ AnalysisModel load_analysis_model(const std::string& file, const std::vector<std
   auto model = assemble(loaded.spec, diag);
   if (model) check_generator_rail(loaded.spec, *model, diag);
   if (!diag.ok()) throw BadInput(diag.text());
-  return AnalysisModel{std::move(loaded.spec), std::move(*model)};
+  return AnalysisModel{std::move(loaded.spec), std::move(*model), std::move(loaded.source_files)};
 }
 
 std::vector<double> log_spaced_frequencies(double from, double to, int points) {

@@ -16,6 +16,7 @@ namespace railcar {
 struct AnalysisModel {
   AssemblySpec spec;
   Model model;
+  std::vector<std::string> source_files;  // LoadResult::source_files: the TOML files read
 };
 
 /// Throws BadInput (core/app/exit_codes.hpp) with the loader's or assembler's

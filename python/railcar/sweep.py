@@ -15,10 +15,18 @@ whose worker is lost is run again by the scheduler on another worker
 (distributed.scheduler.allowed-failures); the rows are put together by index,
 and each index is checked to come back exactly once, so a lost worker neither
 loses nor duplicates a case.
+
+Ctrl-C (KeyboardInterrupt in the thread waiting for the cases) or an exception
+from progress ends the sweep as a signal ends `railcar sweep`: the cases not
+begun are dropped, the running ones stop at their next step (a SweepStop,
+SweepPlan::run's stop flag), and the exception comes out of sweep().
 """
+import numbers
+import operator
 import os
+import threading
 import uuid
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, as_completed
 
 from . import _railcar
 
@@ -31,14 +39,31 @@ def _value_text(v):
     return str(v)
 
 
+def _type_error(keyword, expected, value):
+    return TypeError("%s: expected %s, got %s %r" % (keyword, expected, type(value).__name__, value))
+
+
+def _number(v, keyword):
+    """A real number, not a bool (True is no speed) nor a str."""
+    if isinstance(v, (bool, str, bytes)) or not isinstance(v, numbers.Real) or type(v).__name__ in ("bool_", "bool"):
+        raise _type_error(keyword, "a number (int or float)", v)
+    return float(v)
+
+
+def _whole(v, keyword):
+    """A whole number: an int or a NumPy integer, not a bool, not a float (1.9 is no seed, nor is 2.0 meant as one)."""
+    if isinstance(v, bool) or type(v).__name__ in ("bool_", "bool") or not hasattr(type(v), "__index__"):
+        raise _type_error(keyword, "a whole number (int)", v)
+    return operator.index(v)
+
+
 def _speeds_text(speeds):
     """--speeds: "FIRST:LAST:STEP", "A,B,C", or numbers."""
     if isinstance(speeds, str):
         return speeds
-    try:
-        return ",".join(_value_text(float(v)) for v in speeds)
-    except TypeError:
-        return _value_text(float(speeds))
+    if not hasattr(speeds, "__iter__"):
+        speeds = [speeds]
+    return ",".join(_value_text(_number(v, "speeds")) for v in speeds)
 
 
 def _axis_texts(axes):
@@ -63,11 +88,36 @@ def _load_case_texts(cases):
 
 
 def _seeds_text(seeds):
+    """--seeds: "FIRST:LAST[:STEP]", "A,B,C", or whole numbers (each exactly, however large)."""
     if seeds is None:
         return ""
     if isinstance(seeds, str):
         return seeds
-    return ",".join(str(int(s)) for s in seeds)
+    if not hasattr(seeds, "__iter__"):
+        seeds = [seeds]
+    return ",".join(str(_whole(s, "seeds")) for s in seeds)
+
+
+def _jobs(jobs):
+    """--jobs: 1 to 1024 threads, the machine's by default."""
+    if jobs is None:
+        return os.cpu_count() or 1
+    n = _whole(jobs, "jobs")
+    if not 1 <= n <= 1024:
+        raise _railcar.BadInput("jobs: expected a whole number in [1, 1024], got %d" % n)
+    return n
+
+
+def _running_client(client):
+    """client=: a dask.distributed.Client that is running (a closed one has no scheduler to ask)."""
+    if not hasattr(client, "submit") or not hasattr(client, "status"):
+        raise _type_error("client", "a dask.distributed.Client", client)
+    if client.status != "running":
+        raise _railcar.BadInput("client: the Dask client is %s (status %r), it cannot run cases: pass a running "
+                                "dask.distributed.Client, or no client to run on threads" % (
+                                    "closed" if client.status in ("closing", "closed") else "not running",
+                                    client.status))
+    return client
 
 
 def sweep_values(values):
@@ -76,21 +126,41 @@ def sweep_values(values):
 
 
 _plans = {}  # a worker process's plans, by sweep: made once, then every case of it
+_plans_lock = threading.Lock()  # a worker with several threads makes each plan once
 
 
 def _plan(spec):
-    plan = _plans.get(spec["token"])
-    if plan is None:
-        model = _railcar.load(spec["file"], set=spec["sets"])
-        plan = _railcar.SweepPlan(model, spec["speeds"], spec["vary"], spec["vary_track"], spec["seeds"],
-                                  spec["load_cases"], spec["run_options"])
-        _plans[spec["token"]] = plan
+    with _plans_lock:
+        plan = _plans.get(spec["token"])
+        if plan is None:
+            model = _railcar.load(spec["file"], set=spec["sets"])
+            if list(model.files.values()) != spec["hashes"]:
+                raise _railcar.BadInput("%s: this worker's files are not those railcar.sweep loaded (another copy, "
+                                        "or changed since): the workers must see the same files" % spec["file"])
+            plan = _railcar.SweepPlan(model, spec["speeds"], spec["vary"], spec["vary_track"], spec["seeds"],
+                                      spec["load_cases"], spec["run_options"])
+            _plans[spec["token"]] = plan
     return plan
 
 
 def _run_case(spec, index):
     """Case `index` of the sweep `spec` (plain values, so that Dask ships them): (index, row bytes)."""
     return index, _plan(spec).run(index)
+
+
+def _run_on_threads(plan, jobs, done):
+    """Every case of `plan` on `jobs` threads, done(index, row) in this thread as each ends."""
+    stop = _railcar.SweepStop()
+    pool = ThreadPoolExecutor(max_workers=jobs)  # the GIL is released in the runs
+    try:
+        futures = {pool.submit(plan.run, i, stop): i for i in plan.run_order}
+        for f in as_completed(futures):  # Ctrl-C comes out of its wait
+            done(futures[f], f.result())
+    except BaseException:
+        stop.set()  # the running cases end at their next step
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)  # the cases not begun never begin
 
 
 class SweepResult:
@@ -158,12 +228,19 @@ def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, lo
     finish. Returns a SweepResult.
     """
     if not isinstance(model, _railcar.Model):
-        model = _railcar.load(os.fspath(model), set=set)
+        if not isinstance(model, (str, os.PathLike)):
+            raise _type_error("model", "a railcar.Model or a car file path (str or os.PathLike)", model)
+        model = _railcar.load(model, set=set)
     elif set is not None:
         model = model.with_set(set)
     spec = {"token": uuid.uuid4().hex, "file": os.path.abspath(model.file), "sets": list(model.sets),
-            "speeds": _speeds_text(speeds), "vary": _axis_texts(vary), "vary_track": _axis_texts(vary_track),
-            "seeds": _seeds_text(seeds), "load_cases": _load_case_texts(load_case), "run_options": dict(run_options)}
+            "hashes": list(model.files.values()), "speeds": _speeds_text(speeds), "vary": _axis_texts(vary),
+            "vary_track": _axis_texts(vary_track), "seeds": _seeds_text(seeds),
+            "load_cases": _load_case_texts(load_case), "run_options": dict(run_options)}
+    if client is not None:
+        _running_client(client)
+    else:
+        jobs = _jobs(jobs)
     # Here, as the command does before any case runs: bad input anywhere in the grid fails the sweep.
     plan = _railcar.SweepPlan(model, spec["speeds"], spec["vary"], spec["vary_track"], spec["seeds"],
                               spec["load_cases"], spec["run_options"])
@@ -178,19 +255,20 @@ def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, lo
             progress(sum(r is not None for r in rows) / n)
 
     if client is not None:
-        from distributed import as_completed
+        import distributed
         jobs = sum(client.nthreads().values())
         # In the command's run order (the cases on one track together), so that a
         # worker's track generator can reuse the track it made.
         futures = [client.submit(_run_case, spec, i, key="railcar-sweep-%s-%06d" % (spec["token"][:12], i), pure=False)
                    for i in plan.run_order]
-        for f in as_completed(futures):
-            done(*f.result())
+        try:
+            for f in distributed.as_completed(futures):
+                done(*f.result())
+        except BaseException:
+            client.cancel(futures)  # the cases not begun never begin
+            raise
     else:
-        jobs = jobs or os.cpu_count() or 1
-        with ThreadPoolExecutor(max_workers=jobs) as pool:  # the GIL is released in the runs
-            for index, row in pool.map(lambda i: (i, plan.run(i)), plan.run_order):
-                done(index, row)
+        _run_on_threads(plan, jobs, done)
     missing = [i for i, r in enumerate(rows) if r is None]
     if missing:
         raise RuntimeError("sweep: cases %s never came back" % missing)

@@ -13,6 +13,7 @@
 #include "core/app/analysis_model.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/modes_command.hpp"
+#include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/model.hpp"
 
@@ -24,12 +25,13 @@ namespace {
 
 std::string numerics_word(const py::object& v) {
   if (v.is_none()) return "";
-  const std::string w = py::str(v).cast<std::string>();
+  const std::string w = text_argument(v, "numerics");
   if (w != "listing" && w != "exact") throw BadInput("numerics: expected listing or exact, got '" + w + "'");
   return w;
 }
 
-FrictionLinearisation friction_word(const std::string& f) {
+FrictionLinearisation friction_word(const py::object& v) {
+  const std::string f = text_argument(v, "friction");
   if (f == "locked") return FrictionLinearisation::locked;
   if (f == "sliding") return FrictionLinearisation::sliding;
   throw BadInput("friction: expected locked or sliding, got '" + f + "'");
@@ -37,6 +39,7 @@ FrictionLinearisation friction_word(const std::string& f) {
 
 AnalysisModel analysis_model(const PyModel& self, const std::string& numerics) {
   std::lock_guard<std::mutex> lock(load_mutex());
+  self.check_unchanged();
   return load_analysis_model(self.file(), self.sets(), numerics, {});
 }
 
@@ -123,10 +126,10 @@ void bind_analysis(py::class_<PyModel>& c) {
        "iterations, residual, total_weight, connectors, held, report (the command's text).")
       .def(
           "modes",
-          [](const PyModel& self, const std::string& friction, bool damping, const py::object& numerics) {
+          [](const PyModel& self, const py::object& friction, const py::object& damping, const py::object& numerics) {
             ModalOptions o;
             o.friction = friction_word(friction);
-            o.damping = damping;
+            o.damping = flag_argument(damping, "damping");
             const std::string n = numerics_word(numerics);
             AnalysisModel am;
             ModalResult r;
@@ -153,24 +156,27 @@ void bind_analysis(py::class_<PyModel>& c) {
           "M, C, K, notes, linearisation and report (the command's text).")
       .def(
           "frequency_response",
-          [](const PyModel& self, const py::object& frequencies, double from_hz, double to_hz, int points,
-             const py::object& speed, const std::string& input, const std::string& friction, const py::object& numerics) {
+          [](const PyModel& self, const py::object& frequencies, const py::object& from_arg, const py::object& to_arg,
+             const py::object& points_arg, const py::object& speed, const py::object& input_arg, const py::object& friction,
+             const py::object& numerics) {
             ModalOptions o;
             o.friction = friction_word(friction);
             const std::string n = numerics_word(numerics);
+            const std::string input = text_argument(input_arg, "input");
             if (input != "travelling" && input != "common")
               throw BadInput("input: expected travelling or common, got '" + input + "'");
             std::vector<double> f;
             if (!frequencies.is_none()) {
-              f = frequencies.cast<std::vector<double>>();
+              f = numbers_argument(frequencies, "frequencies");
             } else {
+              const double from_hz = number_argument(from_arg, "from_hz"), to_hz = number_argument(to_arg, "to_hz");
+              const long long points = whole_argument(points_arg, "points", 2, 100000);  // as --points
               if (!(from_hz > 0) || !(to_hz > from_hz)) throw BadInput("to_hz must be above from_hz, both positive");
-              if (points < 2) throw BadInput("points: expected a whole number >= 2");
-              f = log_spaced_frequencies(from_hz, to_hz, points);
+              f = log_spaced_frequencies(from_hz, to_hz, static_cast<int>(points));
             }
             double v = 0.0;
             if (!speed.is_none()) {
-              v = speed.cast<double>();
+              v = number_argument(speed, "speed");
               if (!(v >= 1e-6 && v <= 200.0))
                 throw BadInput("speed: expected a number in [1e-06, 200] m/s (the bounds of [solver] speed)");
             }

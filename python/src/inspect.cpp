@@ -152,6 +152,15 @@ void bind_inspect(py::class_<PyModel>& c) {
           "every history channel the run can record, name -> unit (docs/cli.md, history.csv)")
       .def_property_readonly(
           "total_weight", [](const PyModel& s) { return total_weight(s.model()); }, "the car's weight [N]")
+      .def_property_readonly(
+          "files",
+          [](const PyModel& s) {
+            py::dict d;
+            for (const auto& [path, hash] : s.files()) d[py::str(path)] = hash;
+            return d;
+          },
+          "the files the load read, path -> FNV-1a hash of their bytes then (summary.json's reproduce.files); "
+          "a use that finds one changed raises BadInput")
       .def_property_readonly("description", [](const PyModel& s) { return s.spec().description; });
 }
 

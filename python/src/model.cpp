@@ -5,6 +5,8 @@
 #include <pybind11/stl.h>
 
 #include "core/app/exit_codes.hpp"
+#include "core/app/run_record.hpp"
+#include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 
 namespace py = pybind11;
@@ -20,14 +22,24 @@ PyModel::PyModel(std::string file, std::vector<std::string> sets) : file_(std::m
   py::gil_scoped_release release;  // loading may run plugin code and the equilibrium's nothing: still, no GIL needed
   std::lock_guard<std::mutex> lock(load_mutex());
   loaded_ = std::make_shared<const AnalysisModel>(load_analysis_model(file_, sets_, "", {}));
+  for (const std::string& f : assembly_files(loaded_->spec, loaded_->source_files)) files_.emplace_back(f, file_fnv1a64(f));
+}
+
+void PyModel::check_unchanged() const {
+  for (const auto& [path, hash] : files_)
+    if (file_fnv1a64(path) != hash)
+      throw BadInput(path + ": changed on disk since railcar.load read it (this Model's dofs, bodies and parameters "
+                     "are the file as it was then): load it again (railcar.load) to use the file as it is now");
 }
 
 void PyModel::set(const std::vector<std::string>& more) {
+  check_unchanged();  // else the Model would change file under its old overrides without a word
   std::vector<std::string> all = sets_;
   all.insert(all.end(), more.begin(), more.end());
   PyModel checked(file_, all);  // throws before anything changes
   sets_ = std::move(all);
   loaded_ = checked.loaded_;
+  files_ = checked.files_;
 }
 
 std::string value_text(const py::handle& v) {
@@ -50,15 +62,16 @@ std::vector<std::string> key_value_texts(const py::handle& values, const char* w
   std::vector<std::string> texts;
   if (values.is_none()) return texts;
   if (py::isinstance<py::dict>(values)) {
-    for (const auto& [k, v] : values.cast<py::dict>()) texts.push_back(py::str(k).cast<std::string>() + "=" + value_text(v));
+    for (const auto& [k, v] : values.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(k)) throw py::type_error(std::string(what) + ": expected str keys (dotted paths), got " + described(k));
+      texts.push_back(without_nul(text_argument(k, what) + "=" + value_text(v), what));
+    }
     return texts;
   }
-  if (py::isinstance<py::str>(values)) return {values.cast<std::string>()};
-  try {
-    return values.cast<std::vector<std::string>>();
-  } catch (const py::cast_error&) {
-    throw py::type_error(std::string(what) + ": expected a dict {key: value} or a list of \"KEY=VALUE\" strings");
-  }
+  if (!py::isinstance<py::str>(values) && !py::isinstance<py::list>(values) && !py::isinstance<py::tuple>(values))
+    throw py::type_error(std::string(what) + ": expected a dict {key: value} or a list of \"KEY=VALUE\" strings, got " +
+                         described(values));
+  return texts_argument(values, what);
 }
 
 std::vector<std::string> set_texts(const py::handle& set) { return key_value_texts(set, "set"); }
@@ -101,7 +114,8 @@ void bind_model(py::module_& m) {
           }));
   m.def(
       "load",
-      [](const std::string& path, const py::object& set) { return PyModel(path, set_texts(set)); }, py::arg("path"),
+      [](const py::object& path, const py::object& set) { return PyModel(path_argument(path, "path"), set_texts(set)); },
+      py::arg("path"),
       py::arg("set") = py::none(),
       "Loads a car file (TOML) with overrides set={dotted.path: value} validated like --set; raises BadInput "
       "with the `file:line:col: error:` lines.");

@@ -2,7 +2,10 @@
 // the command line loads it (core/loader, core/app/analysis_model.hpp). It holds
 // the overrides as `--set` texts, so that every use (a run, the modes) loads the
 // file exactly as `railcar run FILE --set ...` would, and its messages are
-// the command's (`--set:N:col: error: ...`).
+// the command's (`--set:N:col: error: ...`). Every use reads the files again,
+// so a Model also holds a hash of each file its load read (summary.json's
+// reproduce.files): a use finding one changed refuses, rather than run a car
+// other than the one its dofs, bodies and parameters describe.
 #pragma once
 
 #include <memory>
@@ -30,10 +33,20 @@ class PyModel {
   /// Appends overrides; on bad input throws and the model is unchanged.
   void set(const std::vector<std::string>& more);
 
+  /// The files the load read (the car file, its extends chain, truck files,
+  /// a generator's data files), each with its FNV-1a hash as it was read.
+  const std::vector<std::pair<std::string, std::string>>& files() const { return files_; }
+
+  /// Throws BadInput naming the first of files() whose bytes are not those
+  /// loaded (changed, replaced or gone). Every use that reads the files again
+  /// calls it first.
+  void check_unchanged() const;
+
  private:
   std::string file_;
   std::vector<std::string> sets_;
   std::shared_ptr<const AnalysisModel> loaded_;
+  std::vector<std::pair<std::string, std::string>> files_;
 };
 
 /// `set=` of load/run/with_set as --set texts: a dict {path: value} (a bool as

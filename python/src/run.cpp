@@ -13,6 +13,7 @@
 #include "components/schema/solver_schema.hpp"
 #include "core/app/history_channels.hpp"
 #include "core/rail/reference_tracks.hpp"
+#include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 
 namespace py = pybind11;
@@ -31,8 +32,15 @@ void check(const CLI::Validator& v, const char* keyword, const py::handle& value
   if (!why.empty()) throw BadInput(std::string(keyword) + ": " + why);
 }
 
+/// kw[keyword] as a number (arguments.hpp), then within the command line's bounds.
+double bounded_number(const py::dict& kw, const char* keyword, const CLI::Validator& bounds) {
+  const double x = number_argument(kw[keyword], keyword);
+  check(bounds, keyword, py::float_(x));
+  return x;
+}
+
 std::string word(const py::handle& value, const char* keyword, const std::vector<std::string>& allowed) {
-  const std::string w = py::str(value).cast<std::string>();
+  const std::string w = text_argument(value, keyword);
   std::string list;
   for (const auto& a : allowed) {
     if (w == a) return w;
@@ -61,25 +69,23 @@ CaseOptions case_options(const PyModel& m, const py::dict& kw) {
   o.load.sets = m.sets();
   if (given("set"))
     for (auto& s : set_texts(kw["set"])) o.load.sets.push_back(s);
-  if (given("speed")) check(solver_bounds("speed"), "speed", kw["speed"]), o.speed = kw["speed"].cast<double>();
-  if (given("duration")) check(solver_bounds("duration"), "duration", kw["duration"]), o.duration = kw["duration"].cast<double>();
-  if (given("dt")) check(solver_bounds("step"), "dt", kw["dt"]), o.dt = kw["dt"].cast<double>();
+  if (given("speed")) o.speed = bounded_number(kw, "speed", solver_bounds("speed"));
+  if (given("duration")) o.duration = bounded_number(kw, "duration", solver_bounds("duration"));
+  if (given("dt")) o.dt = bounded_number(kw, "dt", solver_bounds("step"));
   if (given("numerics")) o.numerics = word(kw["numerics"], "numerics", {"listing", "exact"});
   if (given("kernel")) o.kernel = word(kw["kernel"], "kernel", {"compiled", "generic"});
-  if (given("track")) o.load.track = py::str(kw["track"]).cast<std::string>();
+  if (given("track")) o.load.track = text_argument(kw["track"], "track");
   if (given("track_params")) o.load.track_params = key_value_texts(kw["track_params"], "track_params");
   if (given("aar")) {
     const std::string a = word(kw["aar"], "aar", {"none", "twist-and-roll", "pitch-and-bounce"});
     o.aar = a == "none" ? AarCase::none : a == "twist-and-roll" ? AarCase::twist_and_roll : AarCase::pitch_and_bounce;
   }
-  if (given("settle_time")) {
-    check(number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"), "settle_time",
-          kw["settle_time"]);
-    o.settle_time_s = kw["settle_time"].cast<double>();
-  }
-  if (given("ramp_in")) check(number_in(0, 1e5, "m", "a ramp-in distance"), "ramp_in", kw["ramp_in"]), o.ramp_in = kw["ramp_in"].cast<double>();
-  if (given("allow_unstable_step")) o.unstable_step = kw["allow_unstable_step"].cast<bool>();
-  if (given("allow_long")) o.allow_long = kw["allow_long"].cast<bool>();
+  if (given("settle_time"))
+    o.settle_time_s = bounded_number(
+        kw, "settle_time", number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"));
+  if (given("ramp_in")) o.ramp_in = bounded_number(kw, "ramp_in", number_in(0, 1e5, "m", "a ramp-in distance"));
+  if (given("allow_unstable_step")) o.unstable_step = flag_argument(kw["allow_unstable_step"], "allow_unstable_step");
+  if (given("allow_long")) o.allow_long = flag_argument(kw["allow_long"], "allow_long");
   return o;
 }
 
@@ -117,6 +123,31 @@ py::dict case_dict(const LoadedCase& lc, const CaseRun& c) {
   aar["min_wheel_limit"] = c.aar.min_wheel_limit;
   aar["text"] = c.aar.text;
   r["aar"] = aar;
+  // summary.json's aar_carbodies and ride, under the same keys.
+  py::list per_carbody, ride;
+  for (const AarVerdict& v : c.aar_carbodies) {
+    py::dict d;
+    d["body"] = v.body;
+    d["pass"] = v.pass;
+    d["roll_p2p_deg"] = v.roll_p2p_deg;
+    d["text"] = v.text;
+    per_carbody.append(d);
+  }
+  for (const PointRide& p : c.ride) {
+    py::dict d;
+    d["body"] = p.body;
+    d["point"] = p.point;
+    d["x_m"] = p.x_m;
+    d["sperling_wz_vertical"] = p.vertical.sperling_wz;
+    d["sperling_wz_lateral"] = p.lateral.sperling_wz;
+    d["iso2631_aw_vertical_m_s2"] = p.vertical.iso_aw;
+    d["iso2631_aw_lateral_m_s2"] = p.lateral.iso_aw;
+    d["samples"] = p.vertical.samples;
+    d["sample_dt_s"] = p.sample_dt_s;
+    ride.append(d);
+  }
+  r["aar_carbodies"] = per_carbody;
+  r["ride"] = ride;
   // The listing's YMAX table (ymax.csv): empty if the run threw before it finished.
   py::dict ymax;
   const bool have = out.ymax.size() == static_cast<size_t>(2 * lc.model->nq);
@@ -130,12 +161,12 @@ py::dict case_dict(const LoadedCase& lc, const CaseRun& c) {
 void bind_run(py::class_<PyModel>& c) {
   c.def(
       "run",
-      [](const PyModel& self, int every, const py::object& channels, const py::object& progress, const py::kwargs& kw) {
-        check(count_in(1, std::numeric_limits<int>::max()), "every", py::int_(every));
+      [](const PyModel& self, const py::object& every_arg, const py::object& channels, const py::object& progress,
+         const py::kwargs& kw) {
+        const auto every = static_cast<int>(whole_argument(every_arg, "every", 1, std::numeric_limits<int>::max()));
         const CaseOptions o = case_options(self, kw);
         std::vector<std::string> patterns;
-        if (!channels.is_none()) patterns = py::isinstance<py::str>(channels) ? std::vector<std::string>{channels.cast<std::string>()}
-                                                                               : channels.cast<std::vector<std::string>>();
+        if (!channels.is_none()) patterns = texts_argument(channels, "channels");
         LoadedCase lc;
         CaseRun run;
         std::vector<HistoryChannel> chosen;
@@ -148,6 +179,7 @@ void bind_run(py::class_<PyModel>& c) {
           std::unique_ptr<RailInput> rail;
           {
             std::lock_guard<std::mutex> lock(load_mutex());
+            self.check_unchanged();
             lc = load_case(o);
             chosen = select_history_channels(*lc.model, patterns);
             rail = make_case_rail(lc.spec, *lc.model, o.ramp_in);
@@ -198,7 +230,7 @@ void bind_run(py::class_<PyModel>& c) {
       "numerics, set, kernel, aar, settle_time, ramp_in, allow_unstable_step, allow_long; every and channels "
       "as --every and --channels), the GIL released. progress(fraction) is called at every percent. Returns a "
       "dict: time and history (NumPy arrays, the rows history.csv would hold), units, ymax (the YMAX table), "
-      "results, metrics, columns, aar, status, reason, steps, t_end, wall_seconds, kernel, conditions.");
+      "results, metrics, columns, aar, aar_carbodies, ride, status, reason, steps, t_end, wall_seconds, kernel, conditions.");
 }
 
 }  // namespace railcar::python

@@ -22,7 +22,8 @@ CaseOptions case_options(const PyModel& m, const pybind11::dict& kw);
 
 /// A finished case as Python values: status, reason, steps, t_end,
 /// wall_seconds, kernel, conditions, results, metrics, columns (the case's
-/// sweep.csv scalars), aar, ymax (name, ymax, tmax). Needs the GIL.
+/// sweep.csv scalars), aar, aar_carbodies and ride (summary.json's), ymax
+/// (name, ymax, tmax). Needs the GIL.
 pybind11::dict case_dict(const LoadedCase& lc, const CaseRun& c);
 
 }  // namespace railcar::python

@@ -5,6 +5,8 @@
 // released and its row handed back as bytes (core/app/sweep_row.hpp: the
 // doubles' own 8 bytes, so a row from a Dask worker writes the same text), and
 // the command's sweep.csv, sweep-stats.csv and summary.json from the rows.
+#include <atomic>
+
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -19,6 +21,13 @@ namespace py = pybind11;
 namespace railcar::python {
 
 namespace {
+
+/// railcar.sweep's stop (SweepStop): set when the sweep is given up (Ctrl-C in
+/// the thread waiting for the cases, an exception from progress), it stops
+/// every running case at its next step, as the command's signal handler does.
+struct SweepStop {
+  std::atomic<bool> flag{false};
+};
 
 std::vector<SweepRow> rows_of(const SweepPlan& plan, const std::vector<py::bytes>& rows) {
   std::vector<SweepRow> all;
@@ -40,6 +49,12 @@ void bind_sweep_plan(py::module_& m) {
         return parse_sweep_grid(go).vary.front().values;
       },
       py::arg("values"), "The values of a --vary axis, FIRST:LAST:STEP or A,B,C, as the command reads them (texts).");
+  py::class_<SweepStop, std::shared_ptr<SweepStop>>(m, "SweepStop",
+                                                     "Set, it stops the running cases of a sweep at their next step "
+                                                     "(internal: railcar.sweep uses it).")
+      .def(py::init<>())
+      .def("set", [](SweepStop& s) { s.flag = true; })
+      .def("__bool__", [](const SweepStop& s) { return s.flag.load(); });
   py::class_<SweepPlan, std::shared_ptr<SweepPlan>>(m, "SweepPlan",
                                                      "The cases of a sweep, planned as `railcar sweep` plans them "
                                                      "(internal: railcar.sweep uses it).")
@@ -57,6 +72,7 @@ void bind_sweep_plan(py::module_& m) {
              o.quiet = true;
              py::gil_scoped_release release;  // it loads every grid point and compiles their kernels
              std::lock_guard<std::mutex> lock(load_mutex());
+             model.check_unchanged();
              return std::make_shared<SweepPlan>(std::move(o));
            }),
            py::arg("model"), py::arg("speeds"), py::arg("vary"), py::arg("vary_track"), py::arg("seeds"),
@@ -79,16 +95,18 @@ void bind_sweep_plan(py::module_& m) {
           "(speed, grid values) of case i")
       .def(
           "run",
-          [](const SweepPlan& p, size_t i) {
+          [](const SweepPlan& p, size_t i, const std::shared_ptr<SweepStop>& stop) {
             if (i >= p.size()) throw py::index_error("case " + std::to_string(i) + " of " + std::to_string(p.size()));
             std::string bytes;
             {
               py::gil_scoped_release release;
-              bytes = row_bytes(p.run(i));
+              bytes = row_bytes(p.run(i, stop ? &stop->flag : nullptr));
             }
             return py::bytes(bytes);
           },
-          py::arg("i"), "Runs case i alone (the GIL released); its row as bytes (core/app/sweep_row.hpp).")
+          py::arg("i"), py::arg("stop") = nullptr,
+          "Runs case i alone (the GIL released); its row as bytes (core/app/sweep_row.hpp). A SweepStop, once set, "
+          "ends the case at its next step (status interrupted).")
       .def(
           "row",
           [](const SweepPlan&, const py::bytes& b) {

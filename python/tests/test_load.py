@@ -70,3 +70,23 @@ def test_model_pickles_as_file_and_overrides():
     car = railcar.load(CAR, set={"solver.speed": 9.0})
     back = pickle.loads(pickle.dumps(car))
     assert back.sets == car.sets and back.dofs == car.dofs
+
+
+def test_a_changed_file_is_refused_not_run_under_the_old_dofs(tmp_path):
+    import os
+    import shutil
+    car_file, truck_file = tmp_path / "car.toml", tmp_path / "trucks" / "three_piece_truck.toml"
+    shutil.copy(CAR, car_file)
+    shutil.copytree(os.path.join(os.path.dirname(CAR), "trucks"), tmp_path / "trucks")
+    car = railcar.load(str(car_file))
+    assert str(car_file) in car.files and str(truck_file) in car.files  # every file it read, with a hash
+    truck_file.write_text(truck_file.read_text() + "\n# edited\n")
+    with pytest.raises(railcar.BadInput, match="three_piece_truck.toml: changed on disk since railcar.load read it"):
+        car.run(duration=0.01)
+    car = railcar.load(str(car_file))
+    car_file.write_text(car_file.read_text() + "\n# edited\n")
+    for use in (lambda: car.run(duration=0.01), lambda: car.equilibrium(), lambda: car.with_set({"parameters.MC": 9e4}),
+                lambda: railcar.sweep(car, [7.0], duration=0.01)):
+        with pytest.raises(railcar.BadInput, match="car.toml: changed on disk since railcar.load read it"):
+            use()
+    assert railcar.load(str(car_file)).run(duration=0.01)["status"] == "completed"  # loaded again, it runs

@@ -96,3 +96,16 @@ def test_progress_callback_and_its_exception():
 
     with pytest.raises(Enough):  # the run stops at the next step and the exception comes through
         car.run(duration=0.3, progress=stop)
+
+
+def test_ride_and_aar_carbodies_as_summary_json(tmp_path):
+    out = tmp_path / "cli"
+    railcar_cli("run", CAR, "--duration", "0.3", "--out", out, "-q")
+    summary = read_json(out / "summary.json")
+    r = railcar.load(CAR).run(duration=0.3)
+    for key in ("ride", "aar_carbodies"):
+        assert len(r[key]) == len(summary[key]) > 0, key
+        for mine, cli in zip(r[key], summary[key]):
+            assert set(mine) == set(cli), key
+            for k, v in cli.items():
+                assert same(math.nan if v is None else v, mine[k]) if isinstance(v, float) or v is None else mine[k] == v, (key, k)
