@@ -42,3 +42,12 @@ def test_dask_sweep_equals_serial_despite_a_lost_worker(cluster):
         assert killed
         assert sorted(r["index"] for r in result.rows) == list(range(len(serial)))  # each case once
         assert result.to_csv() == serial.to_csv()
+
+
+def test_a_closed_client_is_named(cluster):
+    client = distributed.Client(cluster)
+    client.close()
+    with pytest.raises(railcar.BadInput, match=r"client: the Dask client is closed \(status 'closed'\)"):
+        railcar.sweep(CAR, SPEEDS, client=client, **GRID)
+    with pytest.raises(TypeError, match="client: expected a dask.distributed.Client, got str"):
+        railcar.sweep(CAR, SPEEDS, client="tcp://localhost:8786", **GRID)

@@ -1,0 +1,43 @@
+"""Ctrl-C stops railcar.sweep on threads within about a step, as it stops a
+single run: the running cases end at their next step (SweepStop), the cases
+not begun never begin, and KeyboardInterrupt comes out. Before, the sweep
+waited for its running cases to finish (here some 15 s each)."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+from conftest import CAR
+
+CHILD = r"""
+import sys
+import railcar
+from railcar import _railcar
+
+run = _railcar.SweepPlan.run
+def announced(plan, i, stop=None):
+    print("running", i, flush=True)  # the parent interrupts once a case has begun
+    return run(plan, i, stop)
+_railcar.SweepPlan.run = announced
+railcar.sweep(sys.argv[1], [6.0, 7.0, 8.0, 9.0], duration=100.0, jobs=2)
+print("finished", flush=True)
+"""
+
+
+def test_ctrl_c_stops_a_threaded_sweep_at_once():
+    p = subprocess.Popen([sys.executable, "-c", CHILD, CAR], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().startswith("running"), p.stderr.read()
+        time.sleep(0.2)  # the case is in its steps
+        sent = time.monotonic()
+        os.kill(p.pid, signal.SIGINT)  # this test's own child
+        out, err = p.communicate(timeout=30)
+        took = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert "KeyboardInterrupt" in err and "finished" not in out, err
+    assert p.returncode == -signal.SIGINT
+    assert took < 2.0, took  # a case alone is some 15 s
