@@ -38,3 +38,24 @@ def test_two_threads_run_in_parallel_with_the_serial_results():
     # the two runs' callbacks interleave.
     switches = sum(1 for a, b in zip(log, log[1:]) if a[0] != b[0])
     assert switches >= 6, log
+
+
+FIRST_RUNS_ON_THREADS = r"""
+import sys
+from concurrent.futures import ThreadPoolExecutor
+import railcar
+car = railcar.load(sys.argv[1])
+with ThreadPoolExecutor(2) as pool:
+    print([r["status"] for r in pool.map(lambda v: car.run(speed=v, duration=0.3), [6.0, 9.0])])
+"""
+
+
+def test_first_runs_of_a_fresh_process_on_two_threads_do_not_deadlock():
+    # Before railcar imported NumPy on import, the two threads' first results deadlocked
+    # (one holding the GIL in pybind11's NumPy table's static guard, the other in numpy's
+    # import waiting for the GIL): six fresh processes out of six, with these runs.
+    import subprocess
+    import sys
+    for _ in range(2):
+        p = subprocess.run([sys.executable, "-c", FIRST_RUNS_ON_THREADS, CAR], capture_output=True, text=True, timeout=30)
+        assert p.returncode == 0 and p.stdout.strip() == "['completed', 'completed']", p.stderr
