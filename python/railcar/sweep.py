@@ -66,25 +66,42 @@ def _speeds_text(speeds):
     return ",".join(_value_text(_number(v, "speeds")) for v in speeds)
 
 
-def _axis_texts(axes):
+def _texts(values, keyword, expected):
+    """A list or tuple of str, each as given (the command's parser reads and names them)."""
+    if not isinstance(values, (list, tuple)) or not all(isinstance(v, str) for v in values):
+        raise _type_error(keyword, expected, values)
+    return list(values)
+
+
+def _axis_texts(axes, keyword):
     """--vary / --vary-track texts from a list of "KEY=VALUES" or a dict {key: "A:B:S" | [values]}."""
+    expected = 'a dict {key: "A:B:S" or [values]} or a list of "KEY=VALUES" str'
     if axes is None:
         return []
     if isinstance(axes, str):
         return [axes]
     if isinstance(axes, dict):
-        return ["%s=%s" % (k, v if isinstance(v, str) else ",".join(_value_text(x) for x in v))
-                for k, v in axes.items()]
-    return [str(a) for a in axes]
+        texts = []
+        for k, v in axes.items():
+            if not isinstance(k, str) or not isinstance(v, (str, list, tuple)):
+                raise _type_error(keyword, expected, {k: v})
+            texts.append("%s=%s" % (k, v if isinstance(v, str) else ",".join(_value_text(x) for x in v)))
+        return texts
+    return _texts(axes, keyword, expected)
 
 
 def _load_case_texts(cases):
     """--load-case texts from a list of "NAME=PATH=VALUE" or a dict {name: {path: value}}."""
+    expected = 'a dict {name: {path: value}} or a list of "NAME=PATH=VALUE" str'
     if cases is None:
         return []
+    if isinstance(cases, str):
+        return [cases]
     if isinstance(cases, dict):
+        if not all(isinstance(n, str) and isinstance(sets, dict) for n, sets in cases.items()):
+            raise _type_error("load_case", expected, cases)
         return ["%s=%s=%s" % (name, path, _value_text(v)) for name, sets in cases.items() for path, v in sets.items()]
-    return [str(c) for c in cases]
+    return _texts(cases, "load_case", expected)
 
 
 def _seeds_text(seeds):
@@ -234,8 +251,8 @@ def sweep(model, speeds, *, set=None, vary=None, vary_track=None, seeds=None, lo
     elif set is not None:
         model = model.with_set(set)
     spec = {"token": uuid.uuid4().hex, "file": os.path.abspath(model.file), "sets": list(model.sets),
-            "hashes": list(model.files.values()), "speeds": _speeds_text(speeds), "vary": _axis_texts(vary),
-            "vary_track": _axis_texts(vary_track), "seeds": _seeds_text(seeds),
+            "hashes": list(model.files.values()), "speeds": _speeds_text(speeds), "vary": _axis_texts(vary, "vary"),
+            "vary_track": _axis_texts(vary_track, "vary_track"), "seeds": _seeds_text(seeds),
             "load_cases": _load_case_texts(load_case), "run_options": dict(run_options)}
     if client is not None:
         _running_client(client)

@@ -60,7 +60,10 @@ def test_every_wrong_type_names_its_keyword(car):
                           (lambda: car.run(numerics=3), "numerics"), (lambda: car.run(channels=3), "channels"),
                           (lambda: car.run(set=3), "set"), (lambda: car.frequency_response(frequencies=["1"]), "frequencies"),
                           (lambda: car.frequency_response(speed=True), "speed"), (lambda: railcar.load(3), "path"),
-                          (lambda: railcar.sweep(3, [7.0]), "model"), (lambda: railcar.sweep(CAR, [True]), "speeds")]:
+                          (lambda: railcar.sweep(3, [7.0]), "model"), (lambda: railcar.sweep(CAR, [True]), "speeds"),
+                          (lambda: railcar.sweep(CAR, [7.0], vary=3), "vary"),
+                          (lambda: railcar.sweep(CAR, [7.0], vary_track={"track_class": 4}), "vary_track"),
+                          (lambda: railcar.sweep(CAR, [7.0], load_case=["a", 3]), "load_case")]:
         with pytest.raises(TypeError) as e:
             call()
         assert str(e.value).startswith(keyword + ": expected "), str(e.value)
