@@ -40,7 +40,10 @@ double number_argument(const py::handle& v, const char* keyword) {
     if (PyFloat_Check(v.ptr())) return PyFloat_AsDouble(v.ptr());
     if (PyIndex_Check(v.ptr()) || py::isinstance(v, py::module_::import("numbers").attr("Real"))) {
       const double x = PyFloat_AsDouble(v.ptr());
-      if (x == -1.0 && PyErr_Occurred()) throw py::error_already_set();  // an int beyond the doubles (OverflowError)
+      if (x == -1.0 && PyErr_Occurred()) {  // an int beyond the doubles (OverflowError)
+        PyErr_Clear();
+        throw BadInput(std::string(keyword) + ": " + described(v) + " is beyond the range of a double");
+      }
       return x;
     }
   }

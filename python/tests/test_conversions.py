@@ -70,6 +70,11 @@ def test_every_wrong_type_names_its_keyword(car):
         assert "Unable to cast" not in str(e.value)
 
 
+def test_a_number_beyond_the_doubles_is_named(car):
+    with pytest.raises(railcar.BadInput, match="speed: int 1000000000.* is beyond the range of a double"):
+        car.run(speed=10 ** 400)
+
+
 def test_a_path_like_is_a_path(tmp_path):
     import pathlib
     assert railcar.load(pathlib.Path(CAR)).dofs == railcar.load(CAR).dofs
