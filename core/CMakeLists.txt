@@ -99,6 +99,7 @@ add_library(railcar_app STATIC
   app/case_files.cpp
   app/sweep_runner.cpp
   app/sweep_outputs.cpp
+  app/sweep_inputs.cpp
   app/mpi_launch.cpp)
 target_link_libraries(railcar_app PUBLIC railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11
                                          Threads::Threads)

@@ -5,10 +5,13 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cstddef>
 #include <cstdio>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <memory>
@@ -19,6 +22,7 @@
 
 #include "core/app/exit_codes.hpp"
 #include "core/app/stop_signals.hpp"
+#include "core/app/sweep_inputs.hpp"
 
 namespace railcar {
 
@@ -31,9 +35,32 @@ struct MpiSession {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   }
-  ~MpiSession() { MPI_Finalize(); }
+  ~MpiSession() {
+    if (!finalized_) MPI_Finalize();
+  }
+  /// MPI_Finalize, and then the process exits with `code`. After a stop (a
+  /// signal), Finalize may never return: an mpirun that was signalled itself
+  /// (Open MPI's, Ctrl-C or SIGTERM) forwards SIGTERM to the ranks and no
+  /// longer completes their Finalize, killing them a second later. The rank
+  /// has written and said what it must by then; it gives Finalize kFinalizeGrace
+  /// and then exits 128 + N of its own accord, rather than by SIGKILL.
+  void finalize_then_exit(int code, bool stopped) {
+    static constexpr auto kFinalizeGrace = std::chrono::milliseconds(250);
+    if (stopped)
+      std::thread([code] {
+        std::this_thread::sleep_for(kFinalizeGrace);
+        std::fflush(stdout);
+        std::fflush(stderr);
+        std::_Exit(code);
+      }).detach();
+    MPI_Finalize();
+    finalized_ = true;
+  }
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
+
+ private:
+  bool finalized_ = false;
 };
 
 int world_rank() {
@@ -117,6 +144,150 @@ void to_root_in_turn(const std::string& mine, bool root, const std::function<voi
   }
 }
 
+
+/// `items` as bytes: for each, its two strings, each as an 8-byte length and its bytes.
+std::string inputs_to_bytes(const std::vector<SweepInput>& items) {
+  std::string b;
+  auto put = [&](const std::string& s) {
+    const uint64_t n = s.size();
+    b.append(reinterpret_cast<const char*>(&n), sizeof n);
+    b += s;
+  };
+  for (const SweepInput& i : items) {
+    put(i.what);
+    put(i.bytes);
+  }
+  return b;
+}
+
+std::vector<SweepInput> inputs_from_bytes(const std::string& b) {
+  std::vector<SweepInput> items;
+  size_t at = 0;
+  auto get = [&] {
+    uint64_t n = 0;
+    if (b.size() - at < sizeof n) throw std::runtime_error("rank 0's sweep inputs are cut short");
+    std::memcpy(&n, b.data() + at, sizeof n);
+    at += sizeof n;
+    if (b.size() - at < n) throw std::runtime_error("rank 0's sweep inputs are cut short");
+    std::string s = b.substr(at, static_cast<size_t>(n));
+    at += static_cast<size_t>(n);
+    return s;
+  };
+  while (at < b.size()) {
+    SweepInput i;
+    i.what = get();
+    i.bytes = get();
+    items.push_back(std::move(i));
+  }
+  return items;
+}
+
+/// What of `mine` differs from rank 0's `theirs`, as this rank says it (""
+/// if nothing): the first differing argument of the options, or the file and
+/// both hashes.
+std::string input_difference(int rank, const std::vector<SweepInput>& mine, const std::vector<SweepInput>& theirs,
+                             size_t& which) {
+  const std::string r = "MPI rank " + std::to_string(rank);
+  for (which = 0; which < std::min(mine.size(), theirs.size()); ++which) {
+    const SweepInput &m = mine[which], &t = theirs[which];
+    if (m.what == t.what && m.bytes == t.bytes) continue;
+    if (m.what != t.what) return r + " reads " + m.what + " where rank 0 reads " + t.what;
+    if (which > 0) return r + " has another copy of " + m.what + " than rank 0 (its bytes' FNV-1a 64 hash " + m.bytes +
+                          ", rank 0's " + t.bytes + ")";
+    // The options: the first argument that differs (NUL-separated, as sweep_inputs_given joins them).
+    auto split = [](const std::string& joined) {
+      std::vector<std::string> v;
+      for (size_t a = 0, z; (z = joined.find('\0', a)) != std::string::npos; a = z + 1) v.push_back(joined.substr(a, z - a));
+      return v;
+    };
+    const std::vector<std::string> ma = split(m.bytes), ta = split(t.bytes);
+    size_t k = 0;
+    while (k < ma.size() && k < ta.size() && ma[k] == ta[k]) ++k;
+    auto word = [&](const std::vector<std::string>& v) { return k < v.size() ? "'" + v[k] + "'" : std::string("nothing"); };
+    return r + " was given other options than rank 0: its option " + std::to_string(k + 1) + " (as parsed: the assembly, "
+           "then the case options, then the sweep's) is " + word(ma) + ", rank 0's " + word(ta);
+  }
+  if (mine.size() == theirs.size()) return "";
+  return r + (mine.size() > theirs.size() ? " reads more files than rank 0 (" + mine[which].what + ")"
+                                          : " reads fewer files than rank 0 (not " + theirs[which].what + ")");
+}
+
+/// The ranks compare `mine` with rank 0's (one broadcast of rank 0's, one
+/// gather of the verdicts, one broadcast of the outcome: every rank takes the
+/// same collectives, so none waits for ever). A differing rank says what
+/// differs; rank 0 then throws BadInput naming every differing rank, the
+/// others return kExitBadInput. kExitCompleted if all agree.
+int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root) {
+  std::string blob = root ? inputs_to_bytes(mine) : std::string();
+  uint64_t size = blob.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  if (size > static_cast<uint64_t>(INT_MAX)) throw std::runtime_error("rank 0's sweep inputs exceed 2 GB");
+  blob.resize(static_cast<size_t>(size));
+  MPI_Bcast(blob.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  const std::vector<SweepInput> theirs = root ? mine : inputs_from_bytes(blob);
+  size_t which = 0;
+  const std::string said = root ? "" : input_difference(rank, mine, theirs, which);
+  if (!said.empty())
+    std::fprintf(stderr, "railcar: error: %s; every rank must be given the same command line and files\n", said.c_str());
+  const int verdict = said.empty() ? 0 : static_cast<int>(std::min<size_t>(which, INT_MAX - 1)) + 1;
+  std::vector<int> verdicts(root ? static_cast<size_t>(world_size()) : 0);
+  MPI_Gather(&verdict, 1, MPI_INT, verdicts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string differing;
+  size_t n = 0;
+  for (size_t r = 0; r < verdicts.size(); ++r) {
+    if (verdicts[r] == 0) continue;
+    const size_t k = static_cast<size_t>(verdicts[r] - 1);
+    if (++n <= 8)
+      differing += std::string(n > 1 ? ", " : "") + "rank " + std::to_string(r) + " in " +
+                   (k < mine.size() ? mine[k].what : std::string("the number of files it reads"));
+  }
+  if (n > 8) differing += " and " + std::to_string(n - 8) + " more ranks";
+  if (from_root(n > 0 ? 1 : 0) == 0) return kExitCompleted;
+  if (root)
+    throw BadInput("the MPI ranks were not given the same sweep (" + differing + " from rank 0); nothing was run: " +
+                   "every rank must be given the same command line and files (an MPMD launch too)");
+  return kExitBadInput;
+}
+
+/// Runs `round` (this rank's cases of a round, on their threads) while the
+/// main thread, every kPoll, sets `stop_all` if this rank got a stop signal
+/// and joins the ranks' vote (a non-blocking MPI_Iallreduce of "stop" and
+/// "still running"): a stop on any rank reaches every rank within a few
+/// polls, and stops its cases within a step, as a single run stops; the vote
+/// ends once no rank is running its round. A poll costs the main thread one
+/// MPI_Test; the case threads do not call MPI.
+void run_round_voting(const std::function<void()>& round, const std::atomic<bool>& signalled,
+                      std::atomic<bool>& stop_all) {
+  constexpr auto kPoll = std::chrono::milliseconds(5);
+  std::atomic<bool> done{false};
+  std::exception_ptr failure;
+  std::thread runner([&] {
+    try {
+      round();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    done = true;
+  });
+  for (;;) {
+    if (signalled.load()) stop_all = true;
+    int mine[2] = {stop_all.load() ? 1 : 0, done.load() ? 0 : 1}, all[2] = {0, 0};
+    MPI_Request vote = MPI_REQUEST_NULL;
+    MPI_Iallreduce(mine, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &vote);
+    for (int finished = 0;;) {
+      MPI_Test(&vote, &finished, MPI_STATUS_IGNORE);
+      if (finished) break;
+      if (signalled.load()) stop_all = true;  // this rank's own cases stop at once
+      std::this_thread::sleep_for(kPoll);
+    }
+    if (all[0]) stop_all = true;
+    if (!all[1]) break;
+    std::this_thread::sleep_for(kPoll);
+  }
+  runner.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 bool mpi_launched() { return mpi_launch_size() > 0; }
@@ -128,6 +299,11 @@ int mpi_sweep_main(const SweepOptions& given) {
   SweepOptions o = given;
   if (!root) o.quiet = true;  // only rank 0 prints
   const std::atomic<bool>& stop = install_stop_handlers();
+  std::atomic<bool> stop_all{false};  // the cases' flag: a stop on this rank or on another (run_round_voting)
+
+  // 0. Every rank the same options and command-line file, before any plans
+  // (ranks given other options would run another sweep, or rounds out of step).
+  if (const int c = refuse_other_inputs(sweep_inputs_given(o), rank, root); c != kExitCompleted) return c;
 
   // 1. The plan, on rank 0 first: it compiles the first grid point's kernel
   // into the cache (core/kernel/compiled_kernel.cpp) and the other ranks then
@@ -160,6 +336,17 @@ int mpi_sweep_main(const SweepOptions& given) {
     return root_code;
   }
   if (!root) guarded(plan_here);
+  // A rank whose plan failed says so itself (its share of the grid has the bad point).
+  auto refuse_failed_plan = [&]() -> int {
+    const int worst = max_over_ranks(code);
+    if (worst == kExitCompleted) return worst;
+    if (failure) std::rethrow_exception(failure);
+    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan its share of the sweep (its message above)\n");
+    return worst;
+  };
+  if (const int worst = refuse_failed_plan(); worst != kExitCompleted) return worst;
+  // Every file the plan read the same on every rank (the extends chain, a track's data, the plugins).
+  if (const int c = refuse_other_inputs(sweep_inputs_read(*plan), rank, root); c != kExitCompleted) return c;
 
   // 2. This rank's cases, a contiguous block of the grid-point-major order
   // (SweepPlan::track_major; rank r: its places [r N / R, (r + 1) N / R)), so
@@ -167,18 +354,13 @@ int mpi_sweep_main(const SweepOptions& given) {
   // about that share of the tracks, not all of them; its grid points loaded
   // (each checked as one process checks them all).
   std::vector<size_t> mine;
-  if (!failure) {
+  {
     const size_t n = plan->size(), r = static_cast<size_t>(rank), nr = static_cast<size_t>(ranks);
     const std::vector<size_t> order = plan->run_order();
     for (size_t i = r * n / nr; i < (r + 1) * n / nr; ++i) mine.push_back(order[i]);
     guarded([&] { plan->load_cases(mine); });
   }
-  // A rank whose plan failed says so itself (its share of the grid has the bad point).
-  if (const int worst = max_over_ranks(code); worst != kExitCompleted) {
-    if (failure) std::rethrow_exception(failure);
-    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan its share of the sweep (its message above)\n");
-    return worst;
-  }
+  if (const int worst = refuse_failed_plan(); worst != kExitCompleted) return worst;
   unsigned jobs = o.jobs ? o.jobs
                          : std::max(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(node_ranks()));
   jobs = std::max(1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<size_t>(1, mine.size()))));
@@ -211,8 +393,12 @@ int mpi_sweep_main(const SweepOptions& given) {
         append_case_files_bytes(files, f);
       };
     std::string rows;
-    for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop, &progress, sink, from, mine.size()))
-      append_row_bytes(rows, r);
+    run_round_voting(
+        [&] {
+          for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop_all, &progress, sink, from, mine.size()))
+            append_row_bytes(rows, r);
+        },
+        stop, stop_all);
     if (!block.empty() && !files.empty())
       chunk = std::max<size_t>(jobs, kRoundBytes / std::max<size_t>(1, files.size() / block.size()) / jobs * jobs);
     from = to;
@@ -250,12 +436,19 @@ int mpi_sweep_main(const SweepOptions& given) {
       const std::vector<SweepRow> ordered = rows_in_case_order(*plan, std::move(gathered));
       code = finish_sweep(*plan, ordered, out.get(), signal != 0, {jobs, ranks});
       if (signal != 0 && stop_signal() == 0) code = 128 + signal;  // another rank was stopped
+      // mpirun returns its own status, not the ranks' (Open MPI: 1 when it was
+      // signalled itself, docs/cli.md), so the stop is also said here.
+      if (signal != 0)
+        std::fprintf(stderr, "railcar: sweep: interrupted by signal %d on an MPI rank; the rows so far are %s (exit %d)\n",
+                     signal, out ? ("written to " + out->dir().string() + "/sweep.csv").c_str() : "printed above", code);
     } catch (...) {
       root_failure = std::current_exception();
     }
   }
   code = from_root(root_failure ? kExitInternal : code);
   if (root_failure) std::rethrow_exception(root_failure);  // printed by railcar_main
+  std::fflush(stdout);  // what a rank said is out before any _Exit
+  session.finalize_then_exit(code, signal != 0);
   return code;
 }
 

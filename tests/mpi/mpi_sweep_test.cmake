@@ -1,6 +1,6 @@
 # `mpirun -n 2 railcar sweep` against a one-process sweep of the same grid
 # (core/app/mpi_sweep.hpp, docs/cli.md). Run by ctest as
-#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad
+#   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad|differ
 #         [-DCASE_OUTPUTS=ON] -P mpi_sweep_test.cmake
 # CASE=same: a 2 x 3 grid (six cases, three per rank); sweep.csv equal byte
 # for byte; summary.json equal but for the line "ranks" (only an MPI job has
@@ -21,8 +21,9 @@ cmake_minimum_required(VERSION 3.20)
 # more ranks than cores allowed and unbound, shared memory only (the ob1
 # messaging layer over it: Open MPI would otherwise probe UCX first, 0.2 s of
 # every start here).
-set(mpirun ${MPIEXEC} -n 2 --allow-run-as-root --oversubscribe --bind-to none --mca btl self,vader
-           --mca btl_vader_single_copy_mechanism none --mca pml ob1)
+set(mpi_flags --allow-run-as-root --oversubscribe --bind-to none --mca btl self,vader
+              --mca btl_vader_single_copy_mechanism none --mca pml ob1)
+set(mpirun ${MPIEXEC} -n 2 ${mpi_flags})
 
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -48,6 +49,62 @@ if(CASE STREQUAL "bad")
   endif()
   message(STATUS "mpi sweep (bad): said once, exit 2")
   return()
+elseif(CASE STREQUAL "differ")
+  # MPMD launches (`mpirun A : B`) whose ranks were given other sweeps: each
+  # refused before any case runs, exit 2, nothing written, every differing rank
+  # saying what differs and rank 0 naming them all; no rank waits for ever
+  # (before, --case-outputs on one rank hung the job, --set on one rank wrote
+  # its rows under rank 0's record, --speeds on one gave an internal error).
+  # The file car.toml, relative, read in each rank's own folder (-wdir): the
+  # same in a/ and b/, another copy in c/; b/base.toml, which car.toml extends,
+  # another copy than a/'s.
+  foreach(d a b c)
+    file(MAKE_DIRECTORY ${WORK}/${d})
+    file(WRITE ${WORK}/${d}/car.toml "extends = \"base.toml\"\n")
+    file(WRITE ${WORK}/${d}/base.toml "extends = \"${ASSEMBLY}\"\n")
+  endforeach()
+  file(APPEND ${WORK}/c/car.toml "# another copy\n")
+  file(APPEND ${WORK}/b/base.toml "# another copy\n")
+  set(args sweep car.toml --speeds 6,7 --duration 0.05 --jobs 1 --quiet --out ${WORK}/out)
+  execute_process(COMMAND ${MPIEXEC} ${mpi_flags} -n 1 -wdir ${WORK}/a ${RAILCAR} ${args}
+                          : -n 1 -wdir ${WORK}/a ${RAILCAR} ${args} --case-outputs
+                          : -n 1 -wdir ${WORK}/a ${RAILCAR} ${args} --set parameters.MC=60000
+                          : -n 1 -wdir ${WORK}/a ${RAILCAR} sweep car.toml --speeds 6,8 --duration 0.05 --jobs 1 --quiet --out ${WORK}/out
+                          : -n 1 -wdir ${WORK}/c ${RAILCAR} ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  set(problems "")
+  foreach(said
+      "railcar: error: the MPI ranks were not given the same sweep \\(rank 1 in the options, rank 2 in the options, rank 3 in the options, rank 4 in the file car.toml from rank 0\\); nothing was run"
+      "railcar: error: MPI rank 1 was given other options than rank 0: its option [0-9]+ [^\n]* is '--case-outputs', rank 0's nothing"
+      "railcar: error: MPI rank 2 was given other options than rank 0: its option [0-9]+ [^\n]* is '--set', rank 0's '--aar'"
+      "railcar: error: MPI rank 3 was given other options than rank 0: its option [0-9]+ [^\n]* is '6,8', rank 0's '6,7'"
+      "railcar: error: MPI rank 4 has another copy of the file car.toml than rank 0 \\(its bytes' FNV-1a 64 hash [0-9a-f]+, rank 0's [0-9a-f]+\\); every rank must")
+    if(NOT err MATCHES "${said}")
+      string(APPEND problems "\n  not said: ${said}")
+    endif()
+  endforeach()
+  if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR EXISTS ${WORK}/out)
+    string(APPEND problems "\n  exit ${rc} (expected 2), stdout '${out}', folder written: ${WORK}/out")
+  endif()
+  # A file the car file reads (its base) another copy on rank 1: found once both ranks have read it.
+  execute_process(COMMAND ${MPIEXEC} ${mpi_flags} -n 1 -wdir ${WORK}/a ${RAILCAR} ${args}
+                          : -n 1 -wdir ${WORK}/b ${RAILCAR} ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err2 TIMEOUT 60)
+  string(APPEND err "${err2}")
+  foreach(said "railcar: error: the MPI ranks were not given the same sweep \\(rank 1 in the file [^\n]*base.toml from rank 0\\)"
+               "railcar: error: MPI rank 1 has another copy of the file [^\n]*base.toml than rank 0")
+    if(NOT err2 MATCHES "${said}")
+      string(APPEND problems "\n  not said: ${said}")
+    endif()
+  endforeach()
+  if(NOT rc EQUAL 2 OR NOT out STREQUAL "" OR EXISTS ${WORK}/out)
+    string(APPEND problems "\n  base.toml: exit ${rc} (expected 2), stdout '${out}', folder written: ${WORK}/out")
+  endif()
+  if(problems)
+    message(FATAL_ERROR "mpi sweep (differ):${problems}\n${err}")
+  endif()
+  message(STATUS "mpi sweep (differ): refused, exit 2, each difference said")
+  return()
 elseif(CASE STREQUAL "same")
   set(args sweep ${ASSEMBLY} --speeds 6,7,8 --duration 0.2 --vary truck.lead.parameters.FRICTV=20e3,40e3 --jobs 1 --quiet)
   set(expect_status 0)
@@ -57,7 +114,7 @@ elseif(CASE STREQUAL "failed")
            --track-param height=0 --vary-track throws=0,1 --kernel generic --jobs 1 --quiet)
   set(expect_status 3)
 else()
-  message(FATAL_ERROR "CASE must be same or failed, got '${CASE}'")
+  message(FATAL_ERROR "CASE must be same, failed, bad or differ, got '${CASE}'")
 endif()
 if(CASE_OUTPUTS)
   list(APPEND args --case-outputs)

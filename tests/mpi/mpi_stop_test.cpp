@@ -1,0 +1,196 @@
+// Stopping an MPI sweep (core/app/mpi_sweep.cpp, docs/cli.md "Over MPI
+// ranks"): a stop signal to one rank stops every rank within a fraction of a
+// second (the ranks' vote), not after rank 0's whole share; mpirun itself
+// signalled (SIGTERM, or Ctrl-C's SIGINT to the foreground group) forwards a
+// SIGTERM to the ranks, which stop, write what was computed, say so and exit
+// 143, while mpirun returns its own status (1); a rank killed outright ends
+// the job, no rank waiting for it. Each case here would run for minutes: a
+// test that does not stop them promptly fails on its time limit.
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <thread>
+
+#include "command.hpp"
+
+namespace railcar::cli_test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// mpirun -n 2 with the single-node flags of tests/mpi (docs/scaling.md), then railcar and `args`.
+/// `flags`: more of mpirun's own.
+std::vector<std::string> mpirun(const std::vector<std::string>& args, const std::vector<std::string>& flags = {}) {
+  std::vector<std::string> a = {MPIEXEC, "-n", "2", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "--mca", "btl",
+                                "self,vader", "--mca", "btl_vader_single_copy_mechanism", "none", "--mca", "pml", "ob1"};
+  a.insert(a.end(), flags.begin(), flags.end());
+  a.push_back(RAILCAR_EXE);
+  a.insert(a.end(), args.begin(), args.end());
+  return a;
+}
+
+/// Starts `argv` (no shell) in a process group of its own, as a shell starts a
+/// foreground job, stdout and stderr to the files.
+pid_t start_job(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err) {
+  std::vector<std::string> words = argv;
+  std::vector<char*> v;
+  for (auto& w : words) v.push_back(w.data());
+  v.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  setpgid(0, 0);
+  const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  dup2(o, 1);
+  dup2(e, 2);
+  execv(v[0], v.data());
+  _exit(126);
+}
+
+/// The pid of `parent`'s child that is MPI rank `rank` (OMPI_COMM_WORLD_RANK in its environment), or 0.
+pid_t rank_pid(pid_t parent, int rank) {
+  DIR* proc = opendir("/proc");
+  pid_t found = 0;
+  for (dirent* e; proc && (e = readdir(proc)) && !found;) {
+    const pid_t pid = std::atoi(e->d_name);
+    if (pid <= 0) continue;
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    std::string line;
+    std::getline(stat, line);
+    const size_t close = line.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state = 0;
+    pid_t ppid = 0;
+    rest >> state >> ppid;
+    if (ppid != parent) continue;
+    const std::string env = slurp("/proc/" + std::to_string(pid) + "/environ");
+    if (env.find(std::string("OMPI_COMM_WORLD_RANK=") + std::to_string(rank) + '\0') != std::string::npos) found = pid;
+  }
+  if (proc) closedir(proc);
+  return found;
+}
+
+/// /proc/PID/stat's fields after the command's name: [0] the state (field 3),
+/// [49] the exit code as waitpid reports it (field 52), readable while a zombie.
+std::vector<std::string> proc_stat(pid_t pid) {
+  const std::string line = slurp("/proc/" + std::to_string(pid) + "/stat");
+  const size_t close = line.rfind(')');
+  std::vector<std::string> v;
+  if (close == std::string::npos) return v;
+  std::istringstream rest(line.substr(close + 2));
+  for (std::string f; rest >> f;) v.push_back(f);
+  return v;
+}
+
+/// Waits (at most `limit`) for `pid` to end; its exit status, -1 if killed, -2 if still running (then killed).
+int wait_within(pid_t pid, std::chrono::milliseconds limit) {
+  const auto until = Clock::now() + limit;
+  for (int raw = 0;;) {
+    const pid_t r = waitpid(pid, &raw, WNOHANG);
+    if (r == pid) return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    if (Clock::now() > until) {
+      kill(-pid, SIGKILL);  // the whole job, so that no rank outlives the test
+      waitpid(pid, &raw, 0);
+      return -2;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+struct Job {
+  pid_t mpirun = -1, rank0 = 0, rank1 = 0;
+  fs::path dir, out;
+};
+
+/// A sweep of four cases of 200 s each (minutes of work per rank), started
+/// and waited for until both ranks run their cases (rank 0's staging folder
+/// exists once its plan is made; then the other rank's plan, a few tens of ms).
+Job start_long_sweep(const std::string& test, const std::vector<std::string>& flags = {}) {
+  Job j;
+  j.dir = scratch(test);
+  j.out = j.dir / "out";
+  j.mpirun = start_job(mpirun({"sweep", RAILCAR_ASSEMBLIES_DIR "/listing_car.toml", "--speeds", "6,7,8,9", "--duration",
+                               "200", "--jobs", "1", "--quiet", "--out", j.out.string()},
+                              flags),
+                       j.dir / "stdout.txt", j.dir / "stderr.txt");
+  for (int i = 0; i < 1000 && !(j.rank0 && j.rank1 && fs::exists(j.dir / ("out.tmp-" + std::to_string(j.rank0)))); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!j.rank0) j.rank0 = rank_pid(j.mpirun, 0);
+    if (!j.rank1) j.rank1 = rank_pid(j.mpirun, 1);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // both ranks into their first case
+  return j;
+}
+
+/// The sweep's files, written whole, say interrupted: four rows, none completed.
+void expect_interrupted_output(const Job& j) {
+  const std::string summary = slurp(j.out / "summary.json"), csv = slurp(j.out / "sweep.csv");
+  EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"completed\": 0,"), std::string::npos) << summary;
+  EXPECT_EQ(lines(csv).size(), 5u) << csv;
+  const std::string err = slurp(j.dir / "stderr.txt");
+  EXPECT_NE(err.find("railcar: sweep: interrupted by signal 15 on an MPI rank; the rows so far are written to " +
+                     j.out.string() + "/sweep.csv (exit 143)"),
+            std::string::npos)
+      << err;
+}
+
+TEST(MpiStop, ATermToOneRankStopsEveryRankWithinASecond) {
+  const Job j = start_long_sweep("mpi_stop_one_rank");
+  ASSERT_GT(j.rank1, 0) << slurp(j.dir / "stderr.txt");
+  const auto sent = Clock::now();
+  kill(j.rank1, SIGTERM);
+  const int status = wait_within(j.mpirun, std::chrono::seconds(20));
+  const double took = std::chrono::duration<double>(Clock::now() - sent).count();
+  // Every rank exits 143 of its own accord; mpirun passes a rank's non-zero status on.
+  EXPECT_EQ(status, 143) << slurp(j.dir / "stderr.txt");
+  EXPECT_LT(took, 1.5) << "rank 0 went on with its share after rank 1 was stopped";
+  expect_interrupted_output(j);
+}
+
+TEST(MpiStop, MpirunSignalledStopsTheRanksWhichWriteAndSaySo) {
+  // mpirun's own SIGTERM, and Ctrl-C (SIGINT to the terminal's foreground group: mpirun alone, each rank
+  // having a group of its own). Open MPI's mpirun sends the ranks SIGCONT, a second later SIGTERM, a
+  // second after that SIGKILL to what is left, and returns 1 (its own status, not a rank's).
+  for (const bool ctrl_c : {false, true}) {
+    // With TERM, mpirun's steps 2 s apart (odls_base_sigkill_timeout), so that the ranks' own exit
+    // is seen, not raced: each a zombie with status 143 before mpirun's SIGKILL (which mpirun reaps
+    // only at its end), not one that Open MPI's MPI_Finalize holds until it is killed.
+    const Job j = ctrl_c ? start_long_sweep("mpi_stop_ctrl_c")
+                         : start_long_sweep("mpi_stop_mpirun_term", {"--mca", "odls_base_sigkill_timeout", "2"});
+    ASSERT_GT(j.rank1, 0) << slurp(j.dir / "stderr.txt");
+    if (ctrl_c) kill(-j.mpirun, SIGINT);
+    else kill(j.mpirun, SIGTERM);
+    std::string rank_exit[2];
+    for (const auto until = Clock::now() + std::chrono::seconds(20); !ctrl_c && Clock::now() < until;) {
+      for (int r = 0; r < 2; ++r)
+        if (const auto f = proc_stat(r ? j.rank1 : j.rank0); f.size() > 49 && f[0] == "Z" && rank_exit[r].empty())
+          rank_exit[r] = f[49];
+      if (!rank_exit[0].empty() && !rank_exit[1].empty()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!ctrl_c)
+      for (int r = 0; r < 2; ++r) EXPECT_EQ(rank_exit[r], std::to_string(143 << 8)) << "rank " << r << "'s exit";
+    const int status = wait_within(j.mpirun, std::chrono::seconds(20));
+    EXPECT_EQ(status, 1) << (ctrl_c ? "Ctrl-C" : "TERM") << ": " << slurp(j.dir / "stderr.txt");
+    expect_interrupted_output(j);
+    EXPECT_FALSE(fs::exists(j.dir / ("out.tmp-" + std::to_string(j.rank0)))) << "staging left behind";
+  }
+}
+
+TEST(MpiStop, AKilledRankEndsTheJobAtOnce) {
+  const Job j = start_long_sweep("mpi_stop_killed_rank");
+  ASSERT_GT(j.rank1, 0) << slurp(j.dir / "stderr.txt");
+  kill(j.rank1, SIGKILL);
+  const int status = wait_within(j.mpirun, std::chrono::seconds(10));
+  EXPECT_NE(status, 0);
+  EXPECT_NE(status, -2) << "the job hung after a rank was killed";
+  EXPECT_FALSE(fs::exists(j.out)) << "a sweep with a killed rank wrote an output";
+}
+
+}  // namespace
+}  // namespace railcar::cli_test
