@@ -238,13 +238,13 @@ int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root
     if (verdicts[r] == 0) continue;
     const size_t k = static_cast<size_t>(verdicts[r] - 1);
     if (++n <= 8)
-      differing += std::string(n > 1 ? ", " : "") + "rank " + std::to_string(r) + " in " +
+      differing += std::string(n > 1 ? ", rank " : "rank ") + std::to_string(r) + (n > 1 ? " in " : " differs in ") +
                    (k < mine.size() ? mine[k].what : std::string("the number of files it reads"));
   }
   if (n > 8) differing += " and " + std::to_string(n - 8) + " more ranks";
   if (from_root(n > 0 ? 1 : 0) == 0) return kExitCompleted;
   if (root)
-    throw BadInput("the MPI ranks were not given the same sweep (" + differing + " from rank 0); nothing was run: " +
+    throw BadInput("the MPI ranks were not given the same sweep as rank 0 (" + differing + "); nothing was run: " +
                    "every rank must be given the same command line and files (an MPMD launch too)");
   return kExitBadInput;
 }
@@ -258,7 +258,7 @@ int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root
 /// MPI_Test; the case threads do not call MPI.
 void run_round_voting(const std::function<void()>& round, const std::atomic<bool>& signalled,
                       std::atomic<bool>& stop_all) {
-  constexpr auto kPoll = std::chrono::milliseconds(5);
+  constexpr auto kPoll = std::chrono::milliseconds(10);  // the stop within tens of ms; the main thread ~0.15 % of a core
   std::atomic<bool> done{false};
   std::exception_ptr failure;
   std::thread runner([&] {

@@ -139,7 +139,7 @@ void expect_interrupted_output(const Job& j) {
       << err;
 }
 
-TEST(MpiStop, ATermToOneRankStopsEveryRankWithinASecond) {
+TEST(MpiStop, ATermToOneRankStopsEveryRankAtOnce) {
   const Job j = start_long_sweep("mpi_stop_one_rank");
   ASSERT_GT(j.rank1, 0) << slurp(j.dir / "stderr.txt");
   const auto sent = Clock::now();
@@ -148,7 +148,9 @@ TEST(MpiStop, ATermToOneRankStopsEveryRankWithinASecond) {
   const double took = std::chrono::duration<double>(Clock::now() - sent).count();
   // Every rank exits 143 of its own accord; mpirun passes a rank's non-zero status on.
   EXPECT_EQ(status, 143) << slurp(j.dir / "stderr.txt");
-  EXPECT_LT(took, 1.5) << "rank 0 went on with its share after rank 1 was stopped";
+  // Rank 0's share is two cases of 200 s (over 10 s of a core); the stop, the gather, the files and
+  // mpirun's end take a fraction of a second (4 s: a machine loaded with other builds).
+  EXPECT_LT(took, 4.0) << "rank 0 went on with its share after rank 1 was stopped";
   expect_interrupted_output(j);
 }
 

@@ -7,6 +7,8 @@
 # it; with --jobs 1 on both sides "jobs" is equal); the table on stdout once,
 # row for row the one process's; nothing on stderr.
 # CASE=bad: bad input said once (by rank 0, or by the rank whose block has the bad grid point), exit 2.
+# CASE=differ: MPMD launches whose ranks were given other options or another
+# copy of a file: refused, exit 2, every difference said, nothing written.
 # CASE=failed: a track parameter that makes two of the four cases fail
 # mid-run (tests/cli/cli_faults_plugin.cpp's bad_rail, throws=1): exit 3 from
 # both, the failed rows reported, the others completed, the files equal as above.
@@ -74,7 +76,7 @@ elseif(CASE STREQUAL "differ")
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
   set(problems "")
   foreach(said
-      "railcar: error: the MPI ranks were not given the same sweep \\(rank 1 in the options, rank 2 in the options, rank 3 in the options, rank 4 in the file car.toml from rank 0\\); nothing was run"
+      "railcar: error: the MPI ranks were not given the same sweep as rank 0 \\(rank 1 differs in the options, rank 2 in the options, rank 3 in the options, rank 4 in the file car.toml\\); nothing was run"
       "railcar: error: MPI rank 1 was given other options than rank 0: its option [0-9]+ [^\n]* is '--case-outputs', rank 0's nothing"
       "railcar: error: MPI rank 2 was given other options than rank 0: its option [0-9]+ [^\n]* is '--set', rank 0's '--aar'"
       "railcar: error: MPI rank 3 was given other options than rank 0: its option [0-9]+ [^\n]* is '6,8', rank 0's '6,7'"
@@ -91,7 +93,7 @@ elseif(CASE STREQUAL "differ")
                           : -n 1 -wdir ${WORK}/b ${RAILCAR} ${args}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err2 TIMEOUT 60)
   string(APPEND err "${err2}")
-  foreach(said "railcar: error: the MPI ranks were not given the same sweep \\(rank 1 in the file [^\n]*base.toml from rank 0\\)"
+  foreach(said "railcar: error: the MPI ranks were not given the same sweep as rank 0 \\(rank 1 differs in the file [^\n]*base.toml\\)"
                "railcar: error: MPI rank 1 has another copy of the file [^\n]*base.toml than rank 0")
     if(NOT err2 MATCHES "${said}")
       string(APPEND problems "\n  not said: ${said}")
