@@ -7,6 +7,7 @@ add_library(railcar_components STATIC
   bodies/rigid_carbody.cpp
   bodies/rigid_bodies.cpp
   connectors/connector_types.cpp
+  connectors/row_kinematics.cpp
   constraints/sideframe_on_wheelsets.cpp
   registry.cpp
   schema/components_doc.cpp

@@ -19,7 +19,7 @@ const std::vector<RegistryEntry>& component_registry() {
     };
     for (const ConnectorTypeInfo& c : connector_types()) t.push_back({&c.schema(), nullptr, c.type});
     t.push_back({&sideframe_on_wheelsets_schema(), nullptr, ConnectorType::count, ConstraintType::sideframe_on_wheelsets,
-                 &sideframe_on_wheelsets});
+                 &sideframe_on_wheelsets, "sideframe", "wheelset"});
     return t;
   }();
   return table;

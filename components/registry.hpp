@@ -27,6 +27,10 @@ struct RegistryEntry {
   ConnectorType connector = ConnectorType::count;      // connectors
   ConstraintType constraint = ConstraintType::sideframe_on_wheelsets;  // constraints
   ConstraintBuilder build_constraint = nullptr;                        // constraints
+  // Constraints: the body role (components/bodies/body_role.hpp) its subject and
+  // each body it is tied to must have; the loader refuses any other body.
+  const char* subject_role = nullptr;
+  const char* on_role = nullptr;
 };
 
 /// All registered types, bodies first, then connectors, then constraints.

@@ -95,6 +95,7 @@ add_library(railcar_app STATIC
   app/run_record.cpp
   app/stop_signals.cpp
   app/sweep_grid.cpp
+  app/usage_errors.cpp
   app/sweep_row.cpp
   app/case_files.cpp
   app/sweep_runner.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace railcar {
 
@@ -26,6 +27,17 @@ std::string significant(double v, int digits) {
   char b[48];  // %.17g of any double fits
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
+}
+
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+std::string range_text(double lo, double hi, const std::string& unit) {
+  std::string s = "[";
+  s += exact(lo);
+  s += ", ";
+  s += exact(hi);
+  s += "]";
+  if (!unit.empty() && unit != "1") s += " " + unit;
+  return s;
 }
 
 }  // namespace railcar

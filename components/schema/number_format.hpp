@@ -15,5 +15,8 @@ namespace railcar {
 
 std::string exact(double v);
 std::string significant(double v, int digits);
+/// A valid range in messages: "[lo, hi] unit", both bounds exact(); no unit
+/// for a dimensionless one (a schema's unit "1" or ""), "[0, 2]", not "[0, 2] 1".
+std::string range_text(double lo, double hi, const std::string& unit);
 
 }  // namespace railcar

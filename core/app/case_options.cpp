@@ -1,5 +1,6 @@
 #include "core/app/case_options.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -19,8 +20,7 @@
 namespace railcar {
 
 CLI::Validator number_in(double lo, double hi, const std::string& unit, const std::string& what) {
-  const std::string expected = "expected a number in [" + exact(lo) + ", " + exact(hi) + "]" +
-                               (unit.empty() ? "" : " " + unit) + (what.empty() ? "" : " (" + what + ")");
+  const std::string expected = "expected a number in " + range_text(lo, hi, unit) + (what.empty() ? "" : " (" + what + ")");
   return CLI::Validator(
       [lo, hi, expected](std::string& s) -> std::string {
         char* end = nullptr;
@@ -45,32 +45,53 @@ CLI::Validator count_in(long lo, long hi) {
       "COUNT");
 }
 
+std::string aar_word(AarCase c) {
+  std::string w = to_string(c);
+  std::replace(w.begin(), w.end(), ' ', '-');
+  return w;
+}
+
+namespace {
+
+/// --aar: one of the regimes' words, passed on as the enum's number (CLI11
+/// converts enums from numbers); a number itself is not a documented value.
+CLI::Validator aar_regime() {
+  static const AarCase regimes[] = {AarCase::none, AarCase::twist_and_roll, AarCase::pitch_and_bounce};
+  std::string expected;
+  for (AarCase c : regimes) expected += (expected.empty() ? "" : ", ") + aar_word(c);
+  return CLI::Validator(
+      [expected](std::string& s) -> std::string {
+        for (AarCase c : regimes)
+          if (s == aar_word(c)) {
+            s = std::to_string(static_cast<int>(c));
+            return "";
+          }
+        return "expected one of " + expected + ", got '" + s + "'";
+      },
+      "REGIME");
+}
+
+}  // namespace
+
 CLI::Validator solver_bounds(const std::string& key) {
   const ParameterSpec* p = solver_schema().find(key);
   return number_in(p->min, p->max, p->unit, "the bounds of [solver] " + key);
 }
 
 void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
-  // A scalar option given twice: the last one wins (as in most tools; scripts append overrides).
+  // A scalar option given twice: the last one wins (use_railcar_option_defaults, for every command).
   // A list option takes one value per occurrence (repeat it): `--set a=1 car.toml`
   // must not read car.toml as a second override.
-  constexpr auto last = CLI::MultiOptionPolicy::TakeLast;
   cmd.add_option("assembly", o.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
   if (with_speed)
-    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(solver_bounds("speed"))->type_name("M/S")
-        ->multi_option_policy(last);
-  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(solver_bounds("duration"))->type_name("S")
-      ->multi_option_policy(last);
-  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S")
-      ->multi_option_policy(last);
+    cmd.add_option("--speed", o.speed, "forward speed [m/s] (default: [solver] speed)")->check(solver_bounds("speed"))->type_name("M/S");
+  cmd.add_option("--duration", o.duration, "simulated time [s] (default: [solver] duration)")->check(solver_bounds("duration"))->type_name("S");
+  cmd.add_option("--dt", o.dt, "integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S");
   cmd.add_option("--numerics", o.numerics, "listing (the TERM listing's) or exact (default: [solver] numerics)")
-      ->check(CLI::IsMember({"listing", "exact"}))
-      ->multi_option_policy(last);
+      ->check(CLI::IsMember({"listing", "exact"}));
   cmd.add_option("--kernel", o.kernel, "compiled (generated and cached, the default) or generic; same results")
-      ->check(CLI::IsMember({"compiled", "generic"}))
-      ->multi_option_policy(last);
-  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME")
-      ->multi_option_policy(last);
+      ->check(CLI::IsMember({"compiled", "generic"}));
+  cmd.add_option("--track", o.load.track, "a plugin track generator replacing [rail] (docs/plugins.md)")->type_name("NAME");
   cmd.add_option("--track-param", o.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   cmd.add_option("--unset", o.load.unsets, "remove a key, table or named entry by dotted path, before any --set (repeatable; docs/assembly-format.md)")
@@ -81,11 +102,8 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
       ->type_name("PATH=VALUE")
       ->allow_extra_args(false);
   cmd.add_option("--aar", o.aar, "the AAR Chapter XI regime the verdict in summary.json is for (docs/metrics.md)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, AarCase>{{"none", AarCase::none},
-                                                                         {"twist-and-roll", AarCase::twist_and_roll},
-                                                                         {"pitch-and-bounce", AarCase::pitch_and_bounce}}))
-      ->type_name("none|twist-and-roll|pitch-and-bounce")
-      ->multi_option_policy(last);
+      ->transform(aar_regime())
+      ->type_name("none|twist-and-roll|pitch-and-bounce");
   cmd.add_flag("--allow-unstable-step", o.unstable_step,
                "run with a --dt above the RK4 stability estimate of the stiffest element (to study the failure)");
   cmd.add_flag("--allow-long", o.allow_long, "run more than 1e8 steps (duration / step; refused by default as a likely typo)");
@@ -93,12 +111,10 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
                  "fade the track in over this distance travelled [m] (0: none; default 10 for a start at rest, "
                  "0 from the file's initial state; docs/track-inputs.md)")
       ->check(number_in(0, 1e5, "m", "a ramp-in distance"))
-      ->type_name("M")
-      ->multi_option_policy(last);
+      ->type_name("M");
   cmd.add_option("--settle-time", o.settle_time_s, "the metrics skip t <= this [s] (the start-up transient; default 0.5)")
       ->check(number_in(0, solver_schema().find("duration")->max, "s", "at most the longest [solver] duration"))
-      ->type_name("S")
-      ->multi_option_policy(last);
+      ->type_name("S");
 }
 
 LoadedCase load_case(const CaseOptions& o) {

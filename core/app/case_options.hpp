@@ -57,6 +57,9 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, const st
 /// (so that an overflow is this message, not CLI11's "Could not convert").
 CLI::Validator count_in(long lo, long hi);
 
+/// The --aar word of a regime: to_string's words hyphenated ("twist and roll" -> "twist-and-roll").
+std::string aar_word(AarCase c);
+
 /// number_in with the bounds of the [solver] key `key` (components/schema/solver_schema.cpp):
 /// a command-line value is held to the bounds of the file's key it overrides.
 CLI::Validator solver_bounds(const std::string& key);

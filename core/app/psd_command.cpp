@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/app/case_options.hpp"
 #include "core/app/case_run.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
@@ -20,12 +21,19 @@
 #include "core/run/csv_header.hpp"
 #include "core/run/ride_quality.hpp"
 #include "core/run/welch_psd.hpp"
+#include "components/schema/number_format.hpp"
+#include "components/schema/solver_schema.hpp"
 
 namespace railcar {
 
 namespace {
 
 namespace fs = std::filesystem;
+
+/// --segment's shortest: the shortest [solver] step (a segment is at least 8 rows anyway).
+double shortest_segment_s() { return solver_schema().find("step")->min; }
+/// --segment's and --from's longest: a history is at most the longest [solver] duration.
+double longest_record_s() { return solver_schema().find("duration")->max; }
 
 struct PsdOptions {
   std::string dir;
@@ -79,7 +87,7 @@ int psd_main(const PsdOptions& o) {
     for (size_t c = 0; c < cols.size(); ++c) x[c].push_back(cell_number(t.rows[r][cols[c]], file, r));
   }
   if (time.size() < 8)
-    throw BadInput(file.string() + ": " + std::to_string(time.size()) + " rows at t >= " + std::to_string(o.from_s) +
+    throw BadInput(file.string() + ": " + std::to_string(time.size()) + " rows at t >= " + exact(o.from_s) +
                    " s; a PSD needs at least 8");
   const double dt = (time.back() - time.front()) / static_cast<double>(time.size() - 1);
   for (size_t i = 1; i < time.size(); ++i)
@@ -88,10 +96,11 @@ int psd_main(const PsdOptions& o) {
   // Default segment: a quarter of the record (7 segments at 50 % overlap), at
   // a length of small prime factors (a fast transform).
   const int n = static_cast<int>(time.size());
+  // Compared as a double first: --segment / dt may be beyond any int.
+  if (o.segment_s > 0 && std::lround(o.segment_s / dt) > n)
+    throw BadInput("--segment " + exact(o.segment_s) + " s is longer than the record (" + exact(n * dt) +
+                   " s at t >= --from)");
   const int want = o.segment_s > 0 ? static_cast<int>(std::lround(o.segment_s / dt)) : n / 4;
-  if (want > n)
-    throw BadInput("--segment " + std::to_string(o.segment_s) + " s is longer than the record (" +
-                   std::to_string(n * dt) + " s at t >= --from)");
   const int segment = ride_record_length(std::max(want, 8));
   std::vector<WelchPsd> psd;
   for (const auto& series : x) psd.push_back(welch_psd(series, dt, segment));
@@ -137,10 +146,10 @@ void add_psd_command(CLI::App& app, CommandAction& action) {
       ->allow_extra_args(false);
   cmd->add_option("--segment", o->segment_s,
                   "Welch segment length [s] (default: a quarter of the record; the frequency resolution is 1/segment)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_in(shortest_segment_s(), longest_record_s(), "s", "a Welch segment, at most the longest [solver] duration"))
       ->type_name("SECONDS");
   cmd->add_option("--from", o->from_s, "use the rows at t >= this [s] (default 0; e.g. the settling time)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(number_in(0, longest_record_s(), "s", "a time, at most the longest [solver] duration"))
       ->type_name("SECONDS");
   cmd->footer(
       "Examples:\n"

@@ -11,6 +11,7 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/stop_signals.hpp"
+#include "core/app/usage_errors.hpp"
 
 namespace {
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
   railcar::ignore_sigpipe();
   CLI::App app("railcar: vertical and roll dynamics of railway freight cars (a reimplementation of TERM)", "railcar");
   app.require_subcommand(1);
+  railcar::use_railcar_option_defaults(app);
   app.footer(
       "Examples:\n"
       "  railcar run assemblies/listing_car.toml --out run-default\n"
@@ -68,8 +70,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version are "errors" with status 0; every other one is a usage error.
-    return finish_stdout(app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput);
+    // --help and --version are "errors" with status 0 (CLI11 prints the text); every other one is a usage error.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return finish_stdout(app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput);
+    std::fprintf(stderr, "railcar: error: %s (`railcar --help` and `railcar COMMAND --help` list the options)\n",
+                 railcar::usage_message(e).c_str());
+    return finish_stdout(railcar::kExitBadInput);
   }
   return finish_stdout(run_action(action));
 }

@@ -13,6 +13,7 @@
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/run_record.hpp"
+#include "core/app/usage_errors.hpp"
 
 namespace railcar {
 
@@ -90,6 +91,7 @@ int rerun_main(const RerunOptions& o) {
   fs::current_path(where);
   CLI::App app("railcar rerun", "railcar");
   app.require_subcommand(1);
+  use_railcar_option_defaults(app);
   CommandAction action;
   add_run_command(app, action);
   add_sweep_command(app, action);
@@ -97,7 +99,7 @@ int rerun_main(const RerunOptions& o) {
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {
-    throw BadInput(summary.string() + ": the recorded arguments do not parse: " + e.what());
+    throw BadInput(summary.string() + ": the recorded arguments do not parse: " + usage_message(e));
   }
   return action();
 }

@@ -25,13 +25,6 @@ namespace {
 
 Json optional_value(const std::optional<double>& v) { return v ? json_value(*v) : Json(nullptr); }
 
-/// The --aar word: to_string's words hyphenated ("twist and roll" -> "twist-and-roll").
-std::string aar_word(AarCase c) {
-  std::string w = to_string(c);
-  std::replace(w.begin(), w.end(), ' ', '-');
-  return w;
-}
-
 /// The shortest text that reads back as `v` (what the options parse with strtod).
 std::string shortest(double v) {
   char buf[40];

@@ -54,8 +54,7 @@ void add_sweep_command(CLI::App& app, CommandAction& action) {
   cmd->add_option("--seeds", o->grid.seeds,
                   "the track generator's seed parameter, FIRST:LAST[:STEP] (whole numbers) or A,B,C; statistics over them "
                   "in sweep-stats.csv")
-      ->type_name("SEEDS")
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+      ->type_name("SEEDS");
   cmd->add_option("--load-case", o->grid.load_cases,
                   "a named load case, NAME=PATH=VALUE, one --set override of it per occurrence (repeat NAME for more); "
                   "the cases are a grid axis")

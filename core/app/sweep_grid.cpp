@@ -2,29 +2,41 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
 #include "components/schema/number_format.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/loader/set_override.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "core/run/json_text.hpp"
 
 namespace railcar {
 
+std::vector<std::string> split_list(const std::string& s, char sep) {
+  std::vector<std::string> parts(1);
+  char quote = 0;  // inside "..." or '...' (TOML strings): a separator there is text
+  for (size_t k = 0; k < s.size(); ++k) {
+    const char ch = s[k];
+    if (quote == '"' && ch == '\\' && k + 1 < s.size()) {
+      parts.back() += ch;
+      parts.back() += s[++k];
+      continue;
+    }
+    if (quote ? ch == quote : (ch == '"' || ch == '\'')) quote = quote ? 0 : ch;
+    if (!quote && ch == sep) parts.emplace_back();
+    else parts.back() += ch;
+  }
+  if (s.empty()) parts.clear();
+  return parts;
+}
+
 namespace {
 
 /// The most cases one axis may give (as --speeds).
 constexpr double kMaxAxisValues = 100000;
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream ss(s);
-  for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
-  if (!s.empty() && s.back() == sep) parts.emplace_back();
-  return parts;
-}
 
 double range_number(const std::string& s, const std::string& what) {
   char* end = nullptr;
@@ -33,16 +45,32 @@ double range_number(const std::string& s, const std::string& what) {
   return v;
 }
 
+/// A seed: a whole number within +-2^53, read exactly (a double would round
+/// 9007199254740993 to ...992 and run another seed than the one asked for).
+long long whole_number(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0')
+    throw BadInput(what + ": expected whole numbers, got '" + s + "'");
+  if (errno == ERANGE || v > 9007199254740992LL || v < -9007199254740992LL)
+    throw BadInput(what + ": " + s + " is beyond +-2^53 = 9007199254740992 (the largest exact whole number)");
+  return v;
+}
+
 /// FIRST:LAST:STEP as FIRST + i STEP up to LAST inclusive (by multiplication,
 /// as --speeds; the 1e-9 keeps a LAST a whole number of steps away despite
 /// rounding), each value as the shortest text that reads back to it.
 std::vector<std::string> range_values(const std::string& text, const std::string& what, bool whole) {
-  const auto parts = split(text, ':');
+  const auto parts = split_list(text, ':');
   if (parts.size() != 3 && !(whole && parts.size() == 2))
     throw BadInput(what + ": expected FIRST:LAST:STEP" + std::string(whole ? " or FIRST:LAST" : "") + " or a list A,B,C, got '" +
                    text + "'");
-  const double a = range_number(parts[0], what), b = range_number(parts[1], what);
-  const double step = parts.size() == 3 ? range_number(parts[2], what) : 1.0;
+  auto number = [&](const std::string& t) {
+    return whole ? static_cast<double>(whole_number(t, what)) : range_number(t, what);
+  };
+  const double a = number(parts[0]), b = number(parts[1]);
+  const double step = parts.size() == 3 ? number(parts[2]) : 1.0;
   if (!(step > 0)) throw BadInput(what + ": STEP must be above 0, got '" + parts[2] + "'");
   if (b < a) throw BadInput(what + ": LAST (" + parts[1] + ") is below FIRST (" + parts[0] + ")");
   const double n = std::floor((b - a) / step + 1e-9);
@@ -63,22 +91,39 @@ std::vector<std::string> range_values(const std::string& text, const std::string
 
 /// A range (with ':') or a comma list of texts passed on as given.
 std::vector<std::string> axis_values(const std::string& text, const std::string& what, bool whole) {
-  if (text.find(':') != std::string::npos) return range_values(text, what, whole);
-  std::vector<std::string> v = split(text, ',');
-  for (const auto& x : v)
+  if (split_list(text, ':').size() > 1) return range_values(text, what, whole);
+  std::vector<std::string> v = split_list(text, ',');
+  for (const auto& x : v) {
     if (x.empty()) throw BadInput(what + ": an empty value in '" + text + "'");
+    if (whole) whole_number(x, what);
+  }
   if (v.empty()) throw BadInput(what + ": no value given");
   return v;
 }
 
-GridAxis parse_axis(const std::string& kv, const std::string& option) {
-  const size_t eq = kv.find('=');
+/// KEY=VALUES. --vary's KEY is an assembly path, read by the loader's own
+/// parser and kept in its one spelling, so that parameters."MC" and
+/// parameters.MC are one axis; --vary-track's is a generator parameter's name.
+GridAxis parse_axis(const std::string& kv, const std::string& option, bool path) {
+  GridAxis a;
+  size_t eq = kv.find('=');
+  if (path) {
+    const DottedPath p = parse_dotted_path(kv, true);
+    eq = p.ok ? p.end : std::string::npos;
+    if (p.ok) a.key = dotted_path_text(p.segments);
+  } else if (eq != std::string::npos) {
+    a.key = kv.substr(0, eq);
+  }
   if (eq == std::string::npos || eq == 0)
     throw BadInput(option + ": expected KEY=FIRST:LAST:STEP or KEY=A,B,C, got '" + kv + "'");
-  GridAxis a;
-  a.key = kv.substr(0, eq);
   a.values = axis_values(kv.substr(eq + 1), option + " " + a.key, false);
   return a;
+}
+
+/// The speed of a sweep's case is its --speeds value: a grid key that sets it would be overridden in silence.
+void refuse_speed_key(const std::string& key, const std::string& where) {
+  if (key == "solver.speed")
+    throw BadInput(where + " solver.speed: the sweep's speeds are --speeds (each case runs at its --speeds value)");
 }
 
 bool is_name(const std::string& s) {
@@ -90,17 +135,24 @@ bool is_name(const std::string& s) {
 
 }  // namespace
 
+void refuse_speed_sets(const std::vector<std::string>& sets) {
+  for (const auto& text : sets) {
+    const DottedPath p = parse_dotted_path(text, true);
+    if (p.ok) refuse_speed_key(dotted_path_text(p.segments), "--set");
+  }
+}
+
 SweepGrid parse_sweep_grid(const SweepGridOptions& o) {
   SweepGrid g;
   for (const auto& kv : o.vary) {
-    GridAxis a = parse_axis(kv, "--vary");
-    if (a.key == "solver.speed") throw BadInput("--vary solver.speed: the sweep's speeds are --speeds");  // each case sets its speed
+    GridAxis a = parse_axis(kv, "--vary", true);
+    refuse_speed_key(a.key, "--vary");
     for (const auto& b : g.vary)
       if (b.key == a.key) throw BadInput("--vary: '" + a.key + "' is varied twice");
     g.vary.push_back(std::move(a));
   }
   for (const auto& kv : o.vary_track) {
-    GridAxis a = parse_axis(kv, "--vary-track");
+    GridAxis a = parse_axis(kv, "--vary-track", false);
     for (const auto& b : g.vary_track)
       if (b.key == a.key) throw BadInput("--vary-track: '" + a.key + "' is varied twice");
     if (a.key == "seed" && !o.seeds.empty()) throw BadInput("--vary-track seed and --seeds: give the seeds once");
@@ -114,6 +166,10 @@ SweepGrid parse_sweep_grid(const SweepGridOptions& o) {
     LoadCaseSpec* c = nullptr;
     for (auto& l : g.load_cases)
       if (l.name == name) c = &l;
+    const DottedPath path = parse_dotted_path(text.substr(eq + 1), true);
+    if (!path.ok)
+      throw BadInput("--load-case " + name + ": expected PATH=VALUE after the name, got '" + text.substr(eq + 1) + "'");
+    refuse_speed_key(dotted_path_text(path.segments), "--load-case " + name + ":");
     if (!c) c = &g.load_cases.emplace_back(LoadCaseSpec{name, {}});
     c->sets.push_back(text.substr(eq + 1));  // repeated NAME: one more override of that case
   }

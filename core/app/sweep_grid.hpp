@@ -38,6 +38,13 @@ struct SweepGrid {
   bool empty() const { return vary.empty() && vary_track.empty() && load_cases.empty() && seeds.empty(); }
 };
 
+/// `s` split at each `sep` outside TOML quotes ("a,b" or 'a,b' is one part);
+/// a leading or trailing separator gives an empty part (the caller refuses it).
+std::vector<std::string> split_list(const std::string& s, char sep);
+
+/// Refuses (BadInput) a --set of the sweep that sets solver.speed, which each case's --speeds value overrides.
+void refuse_speed_sets(const std::vector<std::string>& sets);
+
 /// Parses the options; throws BadInput naming the option and what was expected.
 SweepGrid parse_sweep_grid(const SweepGridOptions& o);
 

@@ -95,10 +95,10 @@ SweepRow make_row(const SweepCase& c, const CaseRun& run) {
 }  // namespace
 
 std::vector<double> parse_speeds(const std::string& text) {
-  std::vector<std::string> parts;
   const char sep = text.find(':') != std::string::npos ? ':' : ',';
-  std::stringstream ss(text);
-  for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
+  const std::vector<std::string> parts = split_list(text, sep);
+  for (const auto& p : parts)  // "6," or "6:8:1:" is a typo, not a list of one
+    if (p.empty()) throw BadInput("--speeds: an empty value in '" + text + "' (a separator too many?)");
   std::vector<double> v;
   if (sep == ',') {
     for (const auto& p : parts) v.push_back(parse_speed(p));
@@ -118,6 +118,7 @@ std::vector<double> parse_speeds(const std::string& text) {
 SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
   speeds_ = parse_speeds(o_.speeds);
   grid_ = parse_sweep_grid(o_.grid);
+  refuse_speed_sets(o_.c.load.sets);
   const size_t seeds = std::max<size_t>(1, grid_.seeds.size());
   if (grid_point_count(grid_) * static_cast<double>(speeds_.size()) > 100000)
     throw BadInput("sweep: more than 100000 cases (grid points x speeds)");

@@ -2,6 +2,7 @@
 
 #include "core/assembler/kernel_layout.hpp"
 #include "core/plugins/plugin_connectors.hpp"
+#include "components/connectors/row_kinematics.hpp"
 
 #include <algorithm>
 #include <map>
@@ -41,23 +42,6 @@ int add_coordinate(CoordinateTable& table, std::map<std::vector<std::pair<int, d
   return table.count++;
 }
 
-const AxisCoefficients& axis(const PointKinematics& k, bool lateral) { return lateral ? k.lateral : k.vertical; }
-
-/// A body's roll about +x at point p, as coefficients on its DOFs: the
-/// difference of the vertical motions of the points 0.5 m either side of p
-/// across the car, (u_z(p + 0.5 e_y) - u_z(p - 0.5 e_y)) / 1 m. Exact for the
-/// built-in bodies, whose vertical shapes are linear in y (roll, torsion).
-AxisCoefficients roll_at(const BodyModel& body, const Eigen::Vector3d& p) {
-  const PointKinematics left = body.point(p + Eigen::Vector3d(0.0, 0.5, 0.0));
-  const PointKinematics right = body.point(p - Eigen::Vector3d(0.0, 0.5, 0.0));
-  std::map<int, double> sum;
-  for (size_t k = 0; k < left.vertical.dof.size(); ++k) sum[left.vertical.dof[k]] += left.vertical.coeff[k];
-  for (size_t k = 0; k < right.vertical.dof.size(); ++k) sum[right.vertical.dof[k]] -= right.vertical.coeff[k];
-  AxisCoefficients c;
-  for (const auto& [dof, v] : sum)
-    if (v != 0.0) c.add(dof, v);
-  return c;
-}
 
 /// Something must carry the car (a wheel on a rail or a connector to the
 /// ground), else it falls for ever; and the built-in rail inputs need an axle
@@ -314,22 +298,13 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     if (!a || (!to_rail && c.b != "ground" && !b)) continue;
     ConnectorBatch& batch = m.batches[static_cast<int>(c.entry->connector)];
     const ConnectorTypeInfo& info = connector_info(batch.type);
-    const PointKinematics ka = a->model.point(c.position);
-    const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
     const int bs = b ? b->start : 0;
     // Rows: one axis chosen by `direction`, or the law's row_axes (vertical, lateral; vertical, roll).
-    const bool lateral = c.direction == "lateral";
     for (int r = 0; r < info.rows; ++r) {
-      const RowAxis ax = info.rows == 1 ? (lateral ? RowAxis::lateral : RowAxis::vertical) : info.row_axes[r];
-      if (ax == RowAxis::roll) {
-        const AxisCoefficients ra = roll_at(a->model, c.position);
-        const AxisCoefficients rb = b ? roll_at(b->model, c.position) : AxisCoefficients{};
-        batch.coord.push_back(coordinate(&ra, a->start, b ? &rb : nullptr, bs, info.reads_rate));
-        continue;
-      }
-      const bool row_lateral = ax == RowAxis::lateral;
-      batch.coord.push_back(
-          coordinate(&axis(ka, row_lateral), a->start, b ? &axis(kb, row_lateral) : nullptr, bs, info.reads_rate));
+      const RowAxis ax = row_axis(info, r, c.direction);
+      const AxisCoefficients ra = along_row(a->model, c.position, ax);
+      const AxisCoefficients rb = b ? along_row(b->model, c.position, ax) : AxisCoefficients{};
+      batch.coord.push_back(coordinate(&ra, a->start, b ? &rb : nullptr, bs, info.reads_rate));
     }
     int rail = -1;
     if (info.uses_rail) {
@@ -358,13 +333,12 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     const BuiltBody* a = find_body(c.a, c.a_pos, subject);
     const BuiltBody* b = c.b != "ground" ? find_body(c.b, c.b_pos, subject) : nullptr;
     if (!a || (c.b != "ground" && !b)) continue;
-    const PointKinematics ka = a->model.point(c.position);
-    const PointKinematics kb = b ? b->model.point(c.position) : PointKinematics{};
-    const bool lateral = c.direction == "lateral";
+    const RowAxis ax = direction_axis(c.direction);
+    const AxisCoefficients ra = along_row(a->model, c.position, ax);
+    const AxisCoefficients rb = b ? along_row(b->model, c.position, ax) : AxisCoefficients{};
     PluginConnectorBatch& pb = m.plugin_connectors;
     // A plugin law may read the rate.
-    pb.coord.push_back(coordinate(&axis(ka, lateral), a->start, b ? &axis(kb, lateral) : nullptr,
-                                  b ? b->start : 0, true));
+    pb.coord.push_back(coordinate(&ra, a->start, b ? &rb : nullptr, b ? b->start : 0, true));
     pb.params.insert(pb.params.end(), pc.params.begin(), pc.params.end());
     pb.param_start.push_back(static_cast<int>(pb.params.size()));
     pb.memory_start.push_back(pb.memory_start.back() + pc.law->law->memory_slots);

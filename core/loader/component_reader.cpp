@@ -107,6 +107,11 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
     if (const auto* n = need("point"))
       if (auto v = vector3(*n, subject, "point")) c.position = *v + offset;
     body_ref("a", c.a, c.a_pos);
+    // The ground is only ever b: laws with a sign (d = u_b - u_a: a stop's
+    // compression side, a sidebearer's gap) are written for a body at a.
+    if (c.a == "ground")
+      diag.error(c.a_pos, subject, "key 'a': 'ground' cannot be a: a is the body the connector acts on (d = u_b - u_a); "
+                                   "name the body in a and \"ground\" in b");
     if (schema.axes == ConnectorAxes::vertical_to_rail) {
       if (const auto* n = need("rail"))
         if (auto w = word(*n, subject, "rail")) {
@@ -139,7 +144,10 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
         diag.error(at(*n), subject,
                    "key 'wheelsets': expected [\"front\", \"rear\"] or [\"front\", \"middle\", \"rear\"] body names");
       else
-        for (size_t i = 0; i < arr->size(); ++i) c.wheelsets.push_back(arr->get(i)->as_string()->get() + suffix);
+        for (size_t i = 0; i < arr->size(); ++i) {
+          c.wheelsets.push_back(arr->get(i)->as_string()->get() + suffix);
+          c.wheelsets_pos.push_back(at(*arr->get(i)));
+        }
     }
   }
 

@@ -78,6 +78,7 @@ std::optional<double> FileReader::number(const toml::node& n, const std::string&
                               std::to_string(p->second.line) + ":" + std::to_string(p->second.column) + ")";
         return negate ? -it->second : it->second;
       }
+      if (refused_params.count(name)) return std::nullopt;  // its value's error is the root one
       std::vector<std::string> names;
       for (const auto& [k, v] : params) names.push_back(k);
       diag.error(at(n), subject, "key '" + key + "': unknown parameter '" + name + "'" + suggestion(name, names));
@@ -125,15 +126,20 @@ void FileReader::read_parameters(const toml::table& root) {
     if (params.count(key)) continue;
     if (!v.is_number()) {
       diag.error(at(v), "parameters", "key '" + key + "': expected a number");
+      refused_params.insert(key);
       continue;
     }
     const auto read = toml_number(v, "parameters", key);
-    if (!read) continue;
+    if (!read) {
+      refused_params.insert(key);
+      continue;
+    }
     const double x = *read;
-    if (std::abs(x) > bounds::kMaxParameter)
+    if (std::abs(x) > bounds::kMaxParameter) {
       diag.error(at(v), "parameters", "key '" + key + "': value " + exact(x) + " is beyond the bound |x| <= " +
                                           exact(bounds::kMaxParameter) + " of any parameter (SI units)");
-    else
+      refused_params.insert(key);
+    } else
       params[key] = x, param_pos[key] = at(v);
   }
 }
@@ -167,7 +173,7 @@ bool FileReader::check_name(const toml::node& n, const std::string& name, const 
     return false;
   }
   if (kind_word == "body" && name == "ground") {
-    diag.error(at(n), kind_word, "key 'name': 'ground' is reserved for the fixed ground that a connector's a or b "
+    diag.error(at(n), kind_word, "key 'name': 'ground' is reserved for the fixed ground that a connector's b "
                                  "may name; call the body something else");
     return false;
   }
@@ -191,8 +197,8 @@ void FileReader::schema_values(const toml::table& t, const ComponentSchema& sche
     const auto v = number(*n, subject, p.key);
     if (!v) continue;
     if (!p.in_range(*v)) {
-      diag.error(at(*n), subject, "key '" + p.key + "': value " + exact(*v) + " out of range [" + exact(p.min) + ", " +
-                                      exact(p.max) + "] " + p.unit + command_line_note);
+      diag.error(at(*n), subject, "key '" + p.key + "': value " + exact(*v) + " out of range " +
+                                      range_text(p.min, p.max, p.unit) + command_line_note);
       continue;
     }
     if (p.integer && std::floor(*v) != *v) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,9 @@ struct FileReader {
   /// Where each parameter was given (its value's position): a value that
   /// came from the command line is named in a range error at its use.
   std::map<std::string, SourcePos> param_pos = {};
+  /// Parameters whose value was refused (reported once, at the value): a use
+  /// of one is no second error (not a false "unknown parameter").
+  std::set<std::string> refused_params = {};
   /// Set by number() when the value came from a `--set` parameter, else empty:
   /// " (MC = -5 from --set:1:15)".
   std::string command_line_note = {};

@@ -1,6 +1,7 @@
 #include "core/loader/set_override.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <memory>
 
 #include "core/loader/toml_loader.hpp"
@@ -68,6 +69,51 @@ toml::table* entry_named(toml::array& arr, const std::string& name) {
 
 }  // namespace
 
+DottedPath parse_dotted_path(const std::string& text, bool until_equals) {
+  DottedPath p;
+  bool quoted = false, ok = true;
+  std::string seg;
+  int seg_col = 1;
+  for (size_t k = 0; k <= text.size(); ++k) {
+    const bool at_end = k == text.size();
+    const char ch = at_end ? '.' : text[k];
+    if (!at_end && ch == '"') {
+      quoted = !quoted;
+      continue;
+    }
+    const bool equals = !at_end && !quoted && ch == '=';
+    if (at_end || (!quoted && (ch == '.' || equals))) {
+      if ((at_end && until_equals) || (equals && !until_equals)) return p;  // no '=', or one in a lone path
+      ok = ok && !seg.empty();
+      p.segments.push_back(seg);
+      p.columns.push_back(seg_col);
+      seg.clear();
+      seg_col = static_cast<int>(k) + 2;
+      if (equals) {
+        p.end = k;
+        break;
+      }
+      continue;
+    }
+    seg += ch;
+  }
+  p.ok = ok && !quoted;
+  return p;
+}
+
+std::string dotted_path_text(const std::vector<std::string>& segments) {
+  std::string s;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    const bool bare = !seg.empty() && std::all_of(seg.begin(), seg.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+    });
+    if (i) s += '.';
+    s += bare ? seg : "\"" + seg + "\"";
+  }
+  return s;
+}
+
 SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& diag,
                            const std::vector<std::string>& unsets)
     : diag_(diag) {
@@ -78,65 +124,29 @@ SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& d
     o.text = unsets[i];
     o.source = kUnsetSource;
     o.remove = true;
-    bool quoted = false, ok = !o.text.empty();
-    std::string seg;
-    int seg_col = 1;
-    for (size_t k = 0; k <= o.text.size(); ++k) {
-      const char ch = k < o.text.size() ? o.text[k] : '.';
-      if (ch == '"') {
-        quoted = !quoted;
-      } else if (!quoted && ch == '.') {
-        ok = ok && !seg.empty();
-        o.path.push_back(seg);
-        o.column.push_back(seg_col);
-        seg.clear();
-        seg_col = static_cast<int>(k) + 2;
-      } else if (!quoted && ch == '=') {
-        ok = false;
-        break;
-      } else {
-        seg += ch;
-      }
-    }
-    if (!ok || quoted) {
+    DottedPath p = parse_dotted_path(o.text, false);
+    if (!p.ok) {
       diag_.error({kUnsetSource, o.line, 1}, "",
                   "expected a dotted.path (e.g. initial_state.\"carbody.bending\" or body.carbody.torsion_damping), got '" +
                       o.text + "'");
       continue;
     }
+    o.path = std::move(p.segments);
+    o.column = std::move(p.columns);
     overrides_.push_back(std::move(o));
   }
   for (size_t i = 0; i < texts.size(); ++i) {
     Override o;
     o.line = static_cast<int>(i) + 1;
     o.text = texts[i];
-    // Split the path at dots outside double quotes; find the '=' after it.
-    size_t eq = std::string::npos;
-    bool quoted = false, ok = true;
-    std::string seg;
-    int seg_col = 1;
-    for (size_t k = 0; k < o.text.size(); ++k) {
-      const char ch = o.text[k];
-      if (ch == '"') {
-        quoted = !quoted;
-      } else if (!quoted && (ch == '.' || ch == '=')) {
-        ok = ok && !seg.empty();
-        o.path.push_back(seg);
-        o.column.push_back(seg_col);
-        seg.clear();
-        seg_col = static_cast<int>(k) + 2;
-        if (ch == '=') {
-          eq = k;
-          break;
-        }
-      } else {
-        seg += ch;
-      }
-    }
-    if (eq == std::string::npos || !ok || quoted) {
+    DottedPath p = parse_dotted_path(o.text, true);
+    if (!p.ok) {
       diag_.error({kSource, o.line, 1}, "", "expected dotted.path=value (e.g. solver.speed=12 or body.carbody.mass=9e4), got '" + o.text + "'");
       continue;
     }
+    const size_t eq = p.end;
+    o.path = std::move(p.segments);
+    o.column = std::move(p.columns);
     // The value as TOML, under a stand-in key as long as the path, on line N, so
     // that the value node's position is the option's number and the value's column.
     const std::string pad(i, '\n'), stand_in(eq, 'x');

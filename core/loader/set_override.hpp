@@ -15,6 +15,26 @@
 
 namespace railcar {
 
+/// A dotted path as --set, --unset and the sweep's --vary and --load-case name
+/// a key (initial_state."carbody.bending", body.carbody.mass): segments split at
+/// dots outside double quotes, the quotes removed. The one parser of these
+/// paths, so that a sweep compares keys as the loader resolves them.
+struct DottedPath {
+  std::vector<std::string> segments;
+  std::vector<int> columns;      // 1-based column of each segment in the text
+  size_t end = std::string::npos;  // the index of the '=' that ends it (until_equals)
+  bool ok = false;               // no empty segment, quotes closed, '=' found iff until_equals
+};
+
+/// Parses `text` up to its first '=' outside quotes (`until_equals`: PATH=VALUE)
+/// or whole (a PATH alone, in which an '=' outside quotes is an error).
+DottedPath parse_dotted_path(const std::string& text, bool until_equals);
+
+/// The path's one spelling: segments joined by '.', each in double quotes only
+/// if it is not a bare TOML key (letters, digits, '_', '-'). parameters."MC"
+/// and parameters.MC are both parameters.MC.
+std::string dotted_path_text(const std::vector<std::string>& segments);
+
 class SetOverrides {
  public:
   /// Parses every `path=value`; malformed ones are reported and dropped.

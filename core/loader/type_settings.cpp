@@ -27,8 +27,8 @@ void apply_type_settings(FileReader& r, const toml::table& set, AssemblySpec& sp
     if (const ParameterSpec* p = schema.find(key)) {
       number = r.number(v, "options", full);
       if (number && !p->in_range(*number)) {
-        r.diag.error(r.at(v), "options", "key '" + full + "': value " + exact(*number) + " out of range [" +
-                                             exact(p->min) + ", " + exact(p->max) + "] " + p->unit);
+        r.diag.error(r.at(v), "options", "key '" + full + "': value " + exact(*number) + " out of range " +
+                                             range_text(p->min, p->max, p->unit));
         number.reset();
       }
       if (!number) continue;

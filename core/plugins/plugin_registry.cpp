@@ -2,6 +2,7 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <fstream>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -138,6 +139,28 @@ fs::path PluginRegistry::locate(const std::string& name) const {
   return {};
 }
 
+namespace {
+
+/// Why the dynamic loader refused `file`, in railcar's words: boost::dll's
+/// text ends in an errno string ("Bad file descriptor") that is not the reason.
+std::string load_failure(const std::string& file, const std::exception& e) {
+  char magic[4] = {};
+  std::ifstream in(file, std::ios::binary);
+  if (!in.read(magic, sizeof magic) || std::string(magic, 4) != "\x7f" "ELF")
+    return "not a shared library (no ELF header; a plugin is a .so built with RAILCAR_PLUGIN, docs/plugins.md)";
+  // The loader's own reason (an undefined symbol, a wrong architecture), without the file name it repeats.
+  std::string why = e.what();
+  const std::string tag = "dlerror system message: ";
+  const size_t at = why.find(tag);
+  if (at == std::string::npos) return "the dynamic loader refused it";
+  why = why.substr(at + tag.size());
+  if (!why.empty() && why.back() == ')') why.pop_back();
+  if (why.rfind(file + ": ", 0) == 0) why = why.substr(file.size() + 2);
+  return "the dynamic loader refused it (" + why + ")";
+}
+
+}  // namespace
+
 std::string PluginRegistry::load(const std::string& name_or_path, const fs::path& base_dir) {
   fs::path file;
   if (looks_like_path(name_or_path)) {
@@ -168,7 +191,7 @@ std::string PluginRegistry::load(const std::string& name_or_path, const fs::path
     // references; now: unresolved symbols fail here, not in the middle of a run.
     lp->library.load(fs::path(shown), boost::dll::load_mode::rtld_local | boost::dll::load_mode::rtld_now);
   } catch (const std::exception& e) {
-    throw PluginError("plugin library '" + shown + "': cannot load: " + e.what());
+    throw PluginError("plugin library '" + shown + "': cannot load: " + load_failure(shown, e));
   }
   // The ABI version first, before any plugin code runs.
   if (!lp->library.has(plugin::kAbiVersionAlias))

@@ -28,7 +28,8 @@ struct ComponentSpec {
   // Constraints (sideframe_on_wheelsets).
   std::string sideframe;
   std::vector<std::string> wheelsets;
-  SourcePos refs_pos;
+  SourcePos refs_pos;                    // the sideframe's name
+  std::vector<SourcePos> wheelsets_pos;  // each wheelset's name
   // Bodies: named points (`points = { name = [x, y, z] }`), car frame [m], in name order.
   std::vector<std::pair<std::string, Eigen::Vector3d>> points;
   const std::string& type() const { return entry->schema->type; }

@@ -1,5 +1,6 @@
 #include "defect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -10,6 +11,16 @@ namespace railcar::defect {
 namespace {
 constexpr double kPi = std::numbers::pi;
 }  // namespace
+
+double reach(const DefectOptions& o) {
+  return o.shape == Shape::washout || o.shape == Shape::twist ? o.hold / 2 + o.length : o.length / 2;
+}
+
+void extent(const DefectOptions& o, double& first, double& last) {
+  const double r = reach(o), right = o.at, left = o.at + o.stagger;
+  first = o.rails == Rails::left ? left - r : o.rails == Rails::right ? right - r : std::min(right, left) - r;
+  last = o.rails == Rails::left ? left + r : o.rails == Rails::right ? right + r : std::max(right, left) + r;
+}
 
 void shape_at(const DefectOptions& o, double d, double& z, double& slope) {
   z = 0, slope = 0;

@@ -37,6 +37,11 @@ struct DefectOptions {
   double stagger = 0;    // the left rail's defect is centred at at + stagger [m]
 };
 
+/// How far the shape reaches from its centre [m]: L/2 (bump, dip, cusp), H/2 + L (washout, twist).
+double reach(const DefectOptions& o);
+/// The distances [first, last] the defect covers on the rails that have it [m].
+void extent(const DefectOptions& o, double& first, double& last);
+
 /// One rail's height and slope at distance d from the centre (the shape above, with A as given).
 void shape_at(const DefectOptions& o, double d, double& z, double& slope);
 

@@ -1,4 +1,7 @@
 // defect as a plugin: one discrete defect (bump, dip, cusp, washout, twist) at a distance.
+#include <cstdio>
+#include <stdexcept>
+
 #include "defect/defect.hpp"
 #include "railcar/plugin.hpp"
 
@@ -6,7 +9,31 @@ namespace {
 
 using namespace railcar;
 
-std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunContext&) {
+/// The run samples the rails at every RK4 stage, every V H / 2 of travel: a
+/// defect shorter than 4 such samples (L < 2 V H) reaches the wheels as
+/// whatever the samples happen to catch (a 50 mm bump as 17 mm), so it is
+/// refused with the step that resolves it. One outside the distances the run
+/// covers is never met: a warning (a short trial run is no error), on stderr.
+void check_run_sees_it(const defect::DefectOptions& o, const plugin::RunContext& run) {
+  char buf[400];
+  const double travel = run.speed * run.step;
+  if (travel > 0 && o.length < 2 * travel) {
+    std::snprintf(buf, sizeof buf,
+                  "defect: 'length' %g m is shorter than 4 rail samples at %g m/s and step %g s (the run samples the "
+                  "rails every V H / 2 = %g m): give a length of at least 2 V H = %g m, or a step of at most %g s",
+                  o.length, run.speed, run.step, travel / 2, 2 * travel, o.length / (2 * run.speed));
+    throw std::invalid_argument(buf);
+  }
+  double first = 0, last = 0;
+  defect::extent(o, first, last);
+  if (run.speed > 0 && run.duration > 0 && (last < run.first_s() || first > run.last_s()))
+    std::fprintf(stderr,
+                 "railcar: warning: defect at %g m (covering s = %g to %g m) is beyond the distances the run covers "
+                 "(s = %g to %g m): the run never meets it\n",
+                 o.at, first, last, run.first_s(), run.last_s());
+}
+
+std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunContext& run) {
   defect::DefectOptions o;
   const std::string& shape = v.word("shape");
   o.shape = shape == "dip"       ? defect::Shape::dip
@@ -21,6 +48,7 @@ std::unique_ptr<RailProfile> make(const ParameterValues& v, const plugin::RunCon
   o.amplitude = v.at("amplitude");
   o.hold = v.at("hold");
   o.stagger = v.at("stagger");
+  check_run_sees_it(o, run);
   return std::make_unique<defect::DefectTrack>(o);
 }
 

@@ -91,6 +91,19 @@ TEST(PluginLoading, LibraryWithoutTheAliasIsNotAPlugin) {
                                            "'railcar_plugin_abi_version'; build it with RAILCAR_PLUGIN, docs/plugins.md)");
 }
 
+TEST(PluginLoading, AFileThatIsNoLibraryIsRailcarsMessageNotTheLoadersErrno) {
+  // Issue 23: boost::dll's "Bad file descriptor" reached the user for a text file named as a plugin.
+  fs::create_directories(RAILCAR_TEST_TMP);
+  const std::string text = std::string(RAILCAR_TEST_TMP) + "/not_a_library." + std::to_string(getpid()) + ".so";
+  std::ofstream(text) << "not a shared library\n";
+  auto r = registry();
+  const std::string err = load_error(r, text), shown = fs::weakly_canonical(text).string();
+  fs::remove(text);
+  EXPECT_EQ(err, "plugin library '" + shown +
+                     "': cannot load: not a shared library (no ELF header; a plugin is a .so built with RAILCAR_PLUGIN, "
+                     "docs/plugins.md)");
+}
+
 TEST(PluginLoading, AbiMismatchNamesTheFileAndBothVersionsBeforeCallingAnything) {
   // bad_abi's manifest aborts the process if called: passing means it was not.
   auto r = registry();

@@ -1,0 +1,33 @@
+// What one connector row measures on one body: the body's motion along the
+// row's axis (vertical, lateral, or roll about +x) at the connector point, as
+// coefficients on the body's DOFs. The assembler builds each row's coordinate
+// d = u_b - u_a from it; the loader refuses a row that is empty on both ends
+// (a row acting on nothing, docs/assembly-format.md).
+#pragma once
+
+#include <string>
+
+#include "components/bodies/body_model.hpp"
+#include "components/connectors/connector_types.hpp"
+
+namespace railcar {
+
+/// The axis of row `row` of a connector of type `info`: a one-row law's is its
+/// `direction`, a several-row law's its declared row_axes.
+RowAxis row_axis(const ConnectorTypeInfo& info, int row, const std::string& direction);
+
+/// The axis of a one-row connector (a plugin law's, or a built-in one-row law's) from its `direction`.
+inline RowAxis direction_axis(const std::string& direction) {
+  return direction == "lateral" ? RowAxis::lateral : RowAxis::vertical;
+}
+
+/// `body`'s motion along `axis` at the point p (car frame). Roll: the difference
+/// of the vertical motions of the points 0.5 m either side of p across the car,
+/// (u_z(p + 0.5 e_y) - u_z(p - 0.5 e_y)) / 1 m, exact for the built-in bodies,
+/// whose vertical shapes are linear in y (roll, torsion).
+AxisCoefficients along_row(const BodyModel& body, const Eigen::Vector3d& p, RowAxis axis);
+
+/// The word for an axis in messages: "vertical", "lateral", "roll".
+const char* axis_word(RowAxis axis);
+
+}  // namespace railcar
