@@ -61,6 +61,9 @@ CLI::Validator count_in(long lo, long hi);
 /// not empty, not the root, "." or "..": refused before anything is computed.
 CLI::Validator output_folder();
 
+/// The --aar word of a regime: to_string's words hyphenated ("twist and roll" -> "twist-and-roll").
+std::string aar_word(AarCase c);
+
 /// number_in with the bounds of the [solver] key `key` (components/schema/solver_schema.cpp):
 /// a command-line value is held to the bounds of the file's key it overrides.
 CLI::Validator solver_bounds(const std::string& key);
