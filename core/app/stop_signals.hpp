@@ -30,8 +30,10 @@ const std::atomic<bool>& install_stop_handlers();
 /// Ignores SIGPIPE and SIGXFSZ (every command, from main()): a closed pipe or
 /// a file beyond `ulimit -f` is then a write error (EPIPE, EFBIG), reported
 /// as an output that cannot be written and the staging folder cleaned up,
-/// instead of a silent death that leaves it behind. Child processes get the
-/// default actions back (core/app/child_process.hpp).
+/// instead of a silent death that leaves it behind. Child processes get
+/// SIGPIPE's default action back (core/app/child_process.hpp) but keep SIGXFSZ
+/// ignored: gnuplot's PNG beyond the limit is then an incomplete file, which
+/// plot reports as unwritten, not a gnuplot crash.
 void ignore_write_signals();
 
 /// The first stop signal received, 0 if none.
