@@ -215,8 +215,8 @@ std::string input_difference(int rank, const std::vector<SweepInput>& mine, cons
 /// The ranks compare `mine` with rank 0's (one broadcast of rank 0's, one
 /// gather of the verdicts, one broadcast of the outcome: every rank takes the
 /// same collectives, so none waits for ever). A differing rank says what
-/// differs; rank 0 then throws BadInput naming every differing rank, the
-/// others return kExitBadInput. kExitCompleted if all agree.
+/// differs, rank 0 names every differing rank, and every rank returns
+/// kExitBadInput; kExitCompleted if all agree.
 int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root) {
   std::string blob = root ? inputs_to_bytes(mine) : std::string();
   uint64_t size = blob.size();
@@ -242,11 +242,14 @@ int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root
                    (k < mine.size() ? mine[k].what : std::string("the number of files it reads"));
   }
   if (n > 8) differing += " and " + std::to_string(n - 8) + " more ranks";
-  if (from_root(n > 0 ? 1 : 0) == 0) return kExitCompleted;
-  if (root)
-    throw BadInput("the MPI ranks were not given the same sweep as rank 0 (" + differing + "); nothing was run: " +
-                   "every rank must be given the same command line and files (an MPMD launch too)");
-  return kExitBadInput;
+  // Said before the outcome is broadcast: a rank that exits 2 makes mpirun
+  // end the job, which could kill rank 0 before railcar_main printed a BadInput.
+  if (root && n > 0)
+    std::fprintf(stderr,
+                 "railcar: error: the MPI ranks were not given the same sweep as rank 0 (%s); nothing was run: every "
+                 "rank must be given the same command line and files (an MPMD launch too)\n",
+                 differing.c_str());
+  return from_root(n > 0 ? 1 : 0) == 0 ? kExitCompleted : kExitBadInput;
 }
 
 /// Runs `round` (this rank's cases of a round, on their threads) while the
