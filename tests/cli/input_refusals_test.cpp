@@ -35,7 +35,7 @@ TEST(CliInput, AScalarOptionGivenTwiceTakesItsLastValue) {
                            d);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(d / "first"));
-  EXPECT_EQ(lines(slurp(d / "last/history.csv")).size(), 1u + 201u);  // --every 1: every step of 0.02 s at 1e-4 s
+  EXPECT_EQ(lines(slurp(d / "last/history.csv")).size(), 1u + 200u);  // --every 1: each of the 200 steps (--every 7: 29)
   const Result s = railcar(with({"sweep", kCar, "--speeds", "5", "--speeds", "6", "--jobs", "9", "--jobs", "1", "--out",
                                  (d / "s").string()},
                                 kShort),

@@ -270,7 +270,7 @@ TEST(PluginLoader, GeneratorParametersAreValidatedWithPositions) {
   const LoadResult r = load_assembly(f);
   EXPECT_EQ(r.diagnostics.text(),
             f + ":7:1: error: rail: unknown key 'sed' (did you mean 'seed'?)\n" + f +
-                ":6:15: error: rail: key 'track_class': value 7 out of range [1, 6] 1\n" + f +
+                ":6:15: error: rail: key 'track_class': value 7 out of range [1, 6]\n" + f +
                 ":8:12: error: rail: key 'vertical': 'maybe' is not one of true, false\n");
 }
 
