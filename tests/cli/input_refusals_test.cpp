@@ -64,6 +64,18 @@ TEST(CliInput, UsageErrorsAreRailcarsOwnLines) {
   EXPECT_EQ(unknown.err.rfind("railcar: error: ", 0), 0u) << unknown.err;
 }
 
+TEST(CliInput, ARecordAskingForHelpIsRailcarsMessageNotCli11s) {
+  const fs::path d = scratch("input_rerun_help");
+  ASSERT_EQ(railcar(with({"run", kCar, "--out", (d / "a").string()}, kShort), d).status, 0);
+  Json j = json_file(d / "a/summary.json");
+  j["reproduce"]["arguments"].push_back("--help");
+  std::ofstream(d / "a/summary.json") << j.dump(1);
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.find("This should be caught"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("railcar: error: ", 0), 0u) << r.err;
+}
+
 TEST(CliInput, PsdNumbersOutOfRangeAreRefusedNamingTheOption) {
   const fs::path d = scratch("input_psd");
   const Result r = railcar(with({"run", kCar, "--every", "1", "--out", (d / "h").string()}, kShort), d);
