@@ -35,7 +35,7 @@ TEST(CliInput, AScalarOptionGivenTwiceTakesItsLastValue) {
                            d);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_FALSE(fs::exists(d / "first"));
-  EXPECT_EQ(lines(slurp(d / "last/history.csv")).size(), 1u + 201u);  // --every 1: every step of 0.02 s at 1e-4 s
+  EXPECT_EQ(lines(slurp(d / "last/history.csv")).size(), 1u + 200u);  // --every 1: each of the 200 steps (--every 7: 29)
   const Result s = railcar(with({"sweep", kCar, "--speeds", "5", "--speeds", "6", "--jobs", "9", "--jobs", "1", "--out",
                                  (d / "s").string()},
                                 kShort),
@@ -62,6 +62,18 @@ TEST(CliInput, UsageErrorsAreRailcarsOwnLines) {
   const Result unknown = railcar({"run", kCar, "--no-such-option"}, d);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_EQ(unknown.err.rfind("railcar: error: ", 0), 0u) << unknown.err;
+}
+
+TEST(CliInput, ARecordAskingForHelpIsRailcarsMessageNotCli11s) {
+  const fs::path d = scratch("input_rerun_help");
+  ASSERT_EQ(railcar(with({"run", kCar, "--out", (d / "a").string()}, kShort), d).status, 0);
+  Json j = json_file(d / "a/summary.json");
+  j["reproduce"]["arguments"].push_back("--help");
+  std::ofstream(d / "a/summary.json") << j.dump(1);
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.find("This should be caught"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("railcar: error: ", 0), 0u) << r.err;
 }
 
 TEST(CliInput, PsdNumbersOutOfRangeAreRefusedNamingTheOption) {
