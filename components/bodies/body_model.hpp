@@ -3,7 +3,9 @@
 // kinematics of any point on it. Built once at assembly from ParameterValues;
 // the force kernel never sees this type (it reads the compiled flat arrays).
 //
-// A body declares its freedoms (BodyDof): a name, a unit and a mode shape, i.e.
+// A body declares its freedoms (BodyDof): a name, a kind (dof_kind.hpp: a
+// translation along an axis, a rotation about one, or a modal coordinate with
+// its shape reference; the unit follows from it) and a mode shape, i.e.
 // how a unit value of the DOF moves a point along +z and +y as a function of the
 // point's offset from the body origin. BodyModel::point only sums those shapes,
 // so a body with new mode shapes is a new component (components/bodies/), with
@@ -21,6 +23,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "components/bodies/dof_kind.hpp"
 
 namespace railcar {
 
@@ -47,10 +51,11 @@ using ModeShape = std::function<double(const Eigen::Vector3d& offset)>;
 
 /// One freedom of a body, as the body component declares it.
 struct BodyDof {
-  std::string name;   // "vertical", "roll", "bending_2": the DOF is `<body>.<name>`
-  std::string unit;   // of the coordinate: "m", "rad", or "m" for a modal amplitude
+  std::string name;   // "vertical", "roll", "bending_2": the DOF is `<body>.<name>` (a label only)
+  DofKind kind;       // what the DOF is; every meaning is read from here, not from the name
   ModeShape vertical; // u_z per unit DOF; empty: none
   ModeShape lateral;  // u_y per unit DOF; empty: none
+  const char* unit() const { return kind.unit(); }
 };
 
 struct BodyModel {

@@ -1,9 +1,9 @@
 // The rigid-body freedoms every built-in body declares (small angles about the
 // body origin, offsets (dx, dy, dz) = p - origin, car frame and signs of
 // body_model.hpp):
-//   vertical: u_z = z           lateral: u_y = y
-//   pitch:    u_z = -dx theta   (about +y, positive lowers the front)
-//   roll:     u_z = dy phi, u_y = -dz phi   (about +x, positive lowers the right side)
+//   vertical: u_z = z           lateral: u_y = y     (translations along z and y)
+//   pitch:    u_z = -dx theta   (rotation about +y, positive lowers the front)
+//   roll:     u_z = dy phi, u_y = -dz phi   (rotation about +x, positive lowers the right side)
 // A body component lists the ones it has, in its DOF order, with its own modes.
 #pragma once
 
@@ -12,16 +12,16 @@
 namespace railcar::dof_shapes {
 
 inline BodyDof vertical() {
-  return {"vertical", "m", [](const Eigen::Vector3d&) { return 1.0; }, {}};
+  return {"vertical", DofKind::translation(Axis::z), [](const Eigen::Vector3d&) { return 1.0; }, {}};
 }
 inline BodyDof lateral() {
-  return {"lateral", "m", {}, [](const Eigen::Vector3d&) { return 1.0; }};
+  return {"lateral", DofKind::translation(Axis::y), {}, [](const Eigen::Vector3d&) { return 1.0; }};
 }
 inline BodyDof pitch() {
-  return {"pitch", "rad", [](const Eigen::Vector3d& r) { return -r.x(); }, {}};
+  return {"pitch", DofKind::rotation(Axis::y), [](const Eigen::Vector3d& r) { return -r.x(); }, {}};
 }
 inline BodyDof roll() {
-  return {"roll", "rad", [](const Eigen::Vector3d& r) { return r.y(); },
+  return {"roll", DofKind::rotation(Axis::x), [](const Eigen::Vector3d& r) { return r.y(); },
           [](const Eigen::Vector3d& r) { return -r.z(); }};
 }
 

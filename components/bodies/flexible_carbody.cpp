@@ -17,7 +17,8 @@ namespace {
 /// not 0: a point over a centreplate (the mode's node) is given an exact zero,
 /// as the listing's equations have.
 BodyDof bending(double L) {
-  return {"bending", "m", [L](const Eigen::Vector3d& r) {
+  return {"bending", DofKind::modal_translation(Axis::z, "cos(pi x / L_cen), 1 at the car centre (eq. 3.3.1)"),
+          [L](const Eigen::Vector3d& r) {
             const double shape = std::cos(std::numbers::pi * r.x() / L);
             return std::abs(shape) > 1e-12 ? shape : 0.0;
           }, {}};
@@ -26,7 +27,8 @@ BodyDof bending(double L) {
 /// First torsion r: the roll angle at dx is r dx / L_cen (eq. 3.3.4), so
 /// u_z = dy (dx / L_cen) r and u_y = -dz (dx / L_cen) r.
 BodyDof torsion(double L) {
-  return {"torsion", "rad", [L](const Eigen::Vector3d& r) { return r.y() * (r.x() / L); },
+  return {"torsion", DofKind::modal_rotation(Axis::x, "roll angle r x / L_cen, r at x = L_cen (eq. 3.3.4)"),
+          [L](const Eigen::Vector3d& r) { return r.y() * (r.x() / L); },
           [L](const Eigen::Vector3d& r) { return -r.z() * (r.x() / L); }};
 }
 

@@ -18,7 +18,9 @@ double second_bending_shape(double dx, double length) {
 
 namespace {
 BodyDof second_bending(double length) {
-  return {"bending_2", "m", [length](const Eigen::Vector3d& r) {
+  return {"bending_2",
+          DofKind::modal_translation(Axis::z, "phi2(x), free-free beam mode 2, 1 at the front end"),
+          [length](const Eigen::Vector3d& r) {
             // The centre is a node: exact zero there, no term.
             return r.x() == 0.0 ? 0.0 : carbody::second_bending_shape(r.x(), length);
           }, {}};

@@ -10,10 +10,10 @@ using namespace bounds;
 
 namespace {
 // A rigid body whose first DOF is "vertical" (mass m, pulled down by gravity)
-// and whose other DOFs are translations (unit m: mass m) or rotations (unit rad: inertia).
+// and whose other DOFs are translations (mass m) or rotations (inertia), as their kinds declare.
 BodyModel rigid(std::vector<BodyDof> dofs, const Eigen::Vector3d& position, double mass, double inertia) {
   BodyModel b = make_body(std::move(dofs), position);
-  for (int i = 0; i < b.size(); ++i) b.mass(i, i) = b.dofs[i].unit == "rad" ? inertia : mass;
+  for (int i = 0; i < b.size(); ++i) b.mass(i, i) = b.dofs[i].kind.motion == DofKind::Motion::rotation ? inertia : mass;
   b.gravity_mass(0) = mass;
   return b;
 }

@@ -162,7 +162,8 @@ std::string frequency_response_report(const Model& m, const FrequencyResponseTab
   if (!w.empty()) {
     const int c = w[0].coord;
     for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
-      if (m.dof_names[m.coords.dof[k]].ends_with(".roll")) spacing = 2.0 * std::abs(m.coords.coeff[k]);
+      if (m.dof_kinds[static_cast<size_t>(m.coords.dof[k])].is_rotation(Axis::x))
+        spacing = 2.0 * std::abs(m.coords.coeff[k]);
   }
   const bool staggered = !t.roll_per_staggered.empty();
   o << "  f [Hz]   |roll/crosslevel| [rad/m]  roll/crosslevel angle  phase [deg]   |bounce/vertical|  phase [deg]";

@@ -15,11 +15,22 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-std::string body_of(const std::string& dof) { return dof.substr(0, dof.rfind('.')); }
-std::string kind_of(const std::string& dof) { return dof.substr(dof.rfind('.') + 1); }
 std::string stem_of(const std::string& body) { return body.substr(0, body.find('_')); }
 
-std::string word(const std::string& kind) { return kind == "vertical" ? "bounce" : kind; }
+const std::string& body_of(const Model& m, int dof) { return m.body_names[static_cast<size_t>(m.body_of(dof))]; }
+
+/// What a mode name calls motion in full DOF k, from its declared kind: bounce,
+/// lateral, roll, pitch...; a modal coordinate by its own name (bending, torsion).
+std::string word(const Model& m, int k) {
+  const DofKind& d = m.dof_kinds[static_cast<size_t>(k)];
+  if (d.modal()) return m.dof_names[static_cast<size_t>(k)].substr(body_of(m, k).size() + 1);
+  static const char* const along[] = {"longitudinal", "lateral", "bounce"};  // x, y, z
+  static const char* const about[] = {"roll", "pitch", "yaw"};
+  return (d.motion == DofKind::Motion::rotation ? about : along)[static_cast<int>(d.axis)];
+}
+
+/// The freedoms a carbody sways in: lateral translation and roll (its rigid ones).
+bool sway(const DofKind& d) { return d.is_translation(Axis::y) || d.is_rotation(Axis::x); }
 
 }  // namespace
 
@@ -112,13 +123,14 @@ std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
   A.bottomLeftCorner(n, n) = -Minv * lin.K;
   A.bottomRightCorner(n, n) = -Minv * lin.C;
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-  // Carbodies, by their declared DOFs: modal DOFs (bending, torsion) or both
-  // pitch and roll (a rigid carbody; a bolster has no pitch, a sideframe no roll).
+  // Carbodies, by their declared DOF kinds: modal DOFs (bending, torsion) or both
+  // a rigid pitch and roll (a rigid carbody; a bolster has no pitch, a sideframe no roll).
   std::set<std::string> flexible, pitches, rolls;
-  for (const auto& d : m.dof_names) {
-    if (kind_of(d) == "bending" || kind_of(d) == "torsion") flexible.insert(body_of(d));
-    if (kind_of(d) == "pitch") pitches.insert(body_of(d));
-    if (kind_of(d) == "roll") rolls.insert(body_of(d));
+  for (int k = 0; k < m.nq; ++k) {
+    const DofKind& d = m.dof_kinds[k];
+    if (d.modal()) flexible.insert(body_of(m, k));
+    if (d.is_rotation(Axis::y)) pitches.insert(body_of(m, k));
+    if (d.is_rotation(Axis::x)) rolls.insert(body_of(m, k));
   }
   for (const auto& b : pitches)
     if (rolls.count(b)) flexible.insert(b);
@@ -153,12 +165,13 @@ std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
     std::map<std::string, double> category;
     std::map<std::string, std::vector<int>> members;
     for (int j = 0; j < n; ++j) {
-      const std::string body = body_of(lin.dof_names[j]), kind = kind_of(lin.dof_names[j]);
+      const int k = m.indep_full[j];
+      const std::string& body = body_of(m, k);
       std::string key;
       if (flexible.count(body))
-        key = (kind == "lateral" || kind == "roll") ? body + " sway" : body + " " + word(kind);
+        key = sway(m.dof_kinds[k]) ? body + " sway" : body + " " + word(m, k);
       else
-        key = stem_of(body) + " " + word(kind);
+        key = stem_of(body) + " " + word(m, k);
       category[key] += e[j];
       members[key].push_back(j);
     }
@@ -169,7 +182,7 @@ std::vector<Mode> modes_of(const LinearModel& lin, const Model& m) {
     if (name.size() > 5 && name.ends_with(" sway")) {
       const std::string body = name.substr(0, name.size() - 5);
       int y = -1, r = -1;
-      for (int j : mem) (kind_of(lin.dof_names[j]) == "lateral" ? y : r) = j;
+      for (int j : mem) (m.dof_kinds[m.indep_full[j]].is_translation(Axis::y) ? y : r) = j;
       if (r < 0 || e[r] < 0.1 * top->second) {
         name = body + " lateral";
       } else {

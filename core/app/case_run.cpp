@@ -209,8 +209,8 @@ std::vector<std::string> case_column_headers(const CaseRun& c) {
 Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics) {
   const bool have = !out.ymax.empty();
   const std::string carbody = metrics.carbodies.empty() ? std::string() : metrics.carbodies.front().name;
-  auto extreme = [&](const char* dof, bool time) {
-    const int k = carbody.empty() ? -1 : m.dof(carbody + "." + dof);
+  auto extreme = [&](const DofKind& kind, bool time) {
+    const int k = carbody.empty() ? -1 : m.body_dof(carbody, kind);
     if (!have || k < 0) return kNaN;
     return time ? out.tmax[static_cast<size_t>(k)] : out.ymax[static_cast<size_t>(k)];
   };
@@ -223,8 +223,9 @@ Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary&
     rmax = w == 0 ? out.wheel_force_max[w] / load : std::fmax(rmax, out.wheel_force_max[w] / load);
     rmin = w == 0 ? out.wheel_force_min[w] / load : std::fmin(rmin, out.wheel_force_min[w] / load);
   }
-  const double values[] = {extreme("roll", false),     extreme("roll", true), extreme("vertical", false),
-                           extreme("vertical", true), fmax, rmax, fmin, rmin};
+  const DofKind roll = DofKind::rotation(Axis::x), bounce = DofKind::translation(Axis::z);
+  const double values[] = {extreme(roll, false), extreme(roll, true), extreme(bounce, false), extreme(bounce, true),
+                           fmax, rmax, fmin, rmin};
   static_assert(std::size(values) == std::size(kResults));
   Scalars r;
   for (size_t i = 0; i < std::size(kResults); ++i) r.emplace_back(kResults[i].first, values[i]);

@@ -108,8 +108,14 @@ int frequency_response_command(const std::vector<std::string>& args) {
       return 2;
     }
     const std::string& carbody = carbodies.front();
+    // Its roll and bounce by their declared kinds (a body without one: the table names what is missing).
+    const auto dof_name = [&](const DofKind& kind, const char* missing) {
+      const int k = model->body_dof(carbody, kind);
+      return k >= 0 ? model->dof_names[static_cast<size_t>(k)] : carbody + "." + missing;
+    };
     const FrequencyResponseTable t =
-        frequency_response_table(*model, f, o, carbody + ".roll", carbody + ".vertical", in);
+        frequency_response_table(*model, f, o, dof_name(DofKind::rotation(Axis::x), "roll"),
+                                 dof_name(DofKind::translation(Axis::z), "vertical"), in);
     std::printf("railcar frequency-response: %s, friction %s, V = %.4g m/s%s\n", file.c_str(),
                 o.friction == FrictionLinearisation::locked ? "locked" : "sliding", in.speed,
                 speed > 0.0 ? "" : " (the file's [solver] speed)");

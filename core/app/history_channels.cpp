@@ -7,13 +7,6 @@
 
 namespace railcar {
 
-// Translations are along z or y [m]; pitch, roll and the torsion twist are angles [rad].
-std::string dof_unit(const std::string& dof) {
-  for (const char* angle : {".pitch", ".roll", ".torsion"})
-    if (dof.ends_with(angle)) return "rad";
-  return "m";
-}
-
 bool needs_acceleration(const std::vector<HistoryChannel>& channels) {
   for (const auto& c : channels)
     if (c.needs_acceleration()) return true;
@@ -40,13 +33,12 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
   for (size_t i = 0; i < names.size(); ++i) {
     const bool rate = static_cast<int>(i) >= m.nq;
     const size_t k = i % static_cast<size_t>(m.nq);
-    // The unit its body declares; a Model made without the assembler has none.
-    const std::string u = k < m.dof_units.size() ? m.dof_units[k] : dof_unit(m.dof_names[k]);
+    const std::string u = m.dof_unit(static_cast<int>(k));  // from the kind its body declares
     out.push_back({names[i], rate ? u + "/s" : u, HistoryChannel::Source::state, 0, static_cast<int>(i)});
   }
   for (int k = 0; k < m.nq; ++k) {
-    const std::string u = k < static_cast<int>(m.dof_units.size()) ? m.dof_units[k] : dof_unit(m.dof_names[k]);
-    out.push_back({m.dof_names[k] + ".acc", u + "/s^2", HistoryChannel::Source::acceleration, 0, k});
+    out.push_back(
+        {m.dof_names[k] + ".acc", std::string(m.dof_unit(k)) + "/s^2", HistoryChannel::Source::acceleration, 0, k});
   }
   for (size_t p = 0; p < m.points.size(); ++p) {
     const BodyPoint& bp = m.points[p];

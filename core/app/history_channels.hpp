@@ -35,10 +35,6 @@ struct HistoryChannel {
 /// True if some channel needs the state derivative.
 bool needs_acceleration(const std::vector<HistoryChannel>& channels);
 
-/// The unit of a DOF by its name: "rad" for pitch, roll and torsion, else "m"
-/// (history columns and `plot`'s axis labels).
-std::string dof_unit(const std::string& dof);
-
 /// Every channel of the model, in the order above.
 std::vector<HistoryChannel> all_history_channels(const Model& m);
 

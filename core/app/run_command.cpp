@@ -95,13 +95,14 @@ void print_summary(const std::string& file, const AssemblySpec& spec, const Mode
   }
   if (!s.carbodies.empty()) {  // the listing's YMAX (signed, from the initial state, every step)
     const std::string& name = s.carbodies.front().name;
-    const int roll = m.dof(name + ".roll"), bounce = m.dof(name + ".vertical");
+    const int roll = m.body_dof(name, DofKind::rotation(Axis::x));
+    const int bounce = m.body_dof(name, DofKind::translation(Axis::z));
     if (roll >= 0)
-      std::printf("  max carbody roll        %+.5f rad (%+.3f deg) at t = %.4f s (YMAX of %s.roll: signed, every step)\n",
-                  res.ymax[roll], res.ymax[roll] * kDeg, res.tmax[roll], name.c_str());
+      std::printf("  max carbody roll        %+.5f rad (%+.3f deg) at t = %.4f s (YMAX of %s: signed, every step)\n",
+                  res.ymax[roll], res.ymax[roll] * kDeg, res.tmax[roll], m.dof_names[roll].c_str());
     if (bounce >= 0)
-      std::printf("  max carbody bounce      %+.5f m from the initial state at t = %.4f s (YMAX of %s.vertical)\n",
-                  res.ymax[bounce], res.tmax[bounce], name.c_str());
+      std::printf("  max carbody bounce      %+.5f m from the initial state at t = %.4f s (YMAX of %s)\n",
+                  res.ymax[bounce], res.tmax[bounce], m.dof_names[bounce].c_str());
   }
   std::printf("  wall time               %.3f s\n", res.wall_seconds);
 }

@@ -134,7 +134,7 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     m.body_dof_count.push_back(bb.model.size());
     for (const auto& d : bb.model.dofs) {
       m.dof_names.push_back(b.name + "." + d.name);
-      m.dof_units.push_back(d.unit);
+      m.dof_kinds.push_back(d.kind);
     }
     m.nq += bb.model.size();
     bodies.push_back(std::move(bb));

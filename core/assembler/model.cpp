@@ -11,6 +11,20 @@ int Model::dof(const std::string& name) const {
   return -1;
 }
 
+int Model::body_dof(const std::string& body, const DofKind& kind) const {
+  for (size_t b = 0; b < body_names.size(); ++b)
+    if (body_names[b] == body)
+      for (int k = body_dof_start[b]; k < body_dof_start[b] + body_dof_count[b]; ++k)
+        if (dof_kinds[static_cast<size_t>(k)] == kind) return k;
+  return -1;
+}
+
+int Model::body_of(int dof) const {
+  for (size_t b = 0; b < body_names.size(); ++b)
+    if (dof >= body_dof_start[b] && dof < body_dof_start[b] + body_dof_count[b]) return static_cast<int>(b);
+  return -1;
+}
+
 std::pair<ConnectorType, int> Model::connector(const std::string& name) const {
   for (const auto& b : batches)
     for (int i = 0; i < b.count; ++i)

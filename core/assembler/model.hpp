@@ -154,7 +154,9 @@ struct Model {
   Numerics numerics = Numerics::exact;
   int nq = 0;  // full DOFs
   std::vector<std::string> dof_names;
-  std::vector<std::string> dof_units;  // per full DOF, as its body declares it ("m", "rad")
+  /// Per full DOF, as its body declares it (components/bodies/dof_kind.hpp):
+  /// what the DOF is, and so its unit. Read these, never the names, for meaning.
+  std::vector<DofKind> dof_kinds;
   std::vector<std::string> body_names;
   std::vector<int> body_dof_start, body_dof_count;
 
@@ -214,6 +216,13 @@ struct Model {
   std::shared_ptr<const CompiledKernel> compiled_kernel;
 
   int dof(const std::string& name) const;  // -1 if absent
+  /// The full DOF of `body` with the declared `kind` (the first, in the body's
+  /// order), -1 if the body has none: `body_dof("carbody", DofKind::rotation(Axis::x))`
+  /// is the carbody's roll whatever its name.
+  int body_dof(const std::string& body, const DofKind& kind) const;
+  /// The body a full DOF belongs to (index into body_names).
+  int body_of(int dof) const;
+  const char* dof_unit(int dof) const { return dof_kinds[static_cast<size_t>(dof)].unit(); }
   const ConnectorBatch& batch(ConnectorType t) const { return batches[static_cast<int>(t)]; }
   /// (type, index in batch) of a named connector; type count if absent.
   std::pair<ConnectorType, int> connector(const std::string& name) const;

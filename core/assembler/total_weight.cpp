@@ -5,7 +5,7 @@ namespace railcar {
 double total_weight(const Model& m) {
   double w = 0.0;
   for (int k = 0; k < m.nq; ++k)
-    if (m.dof_names[k].ends_with(".vertical")) w -= m.gravity_force[k];
+    if (m.dof_kinds[static_cast<size_t>(k)].is_translation(Axis::z)) w -= m.gravity_force[k];
   return w;
 }
 

@@ -7,7 +7,9 @@
 
 namespace railcar {
 
-/// Minus the sum of the gravity forces on the vertical DOFs (`*.vertical`) [N].
+/// Minus the sum of the gravity forces on the rigid vertical translations, by their
+/// declared kind [N]. A mode's gravity term (weight_on_bending) is the same weight's
+/// generalised force on the mode, not more weight, so it is left out.
 double total_weight(const Model& m);
 
 }  // namespace railcar

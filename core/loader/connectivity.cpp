@@ -1,5 +1,5 @@
-// Whole-assembly checks the loader can make from the names alone, before any
-// model is built: a body that nothing connects would fall freely (the run
+// Whole-assembly checks the loader can make from the names and the bodies'
+// declared DOFs alone, before any model is assembled: a body that nothing connects would fall freely (the run
 // fails at ~0.45 s, docs/robustness.md), a lateral connector between bodies
 // that have no lateral freedom acts on nothing.
 #include <algorithm>
@@ -15,7 +15,7 @@ namespace {
 
 bool has_lateral(const ComponentSpec& body) {
   const BodyModel m = body.entry->build_body(body.values, body.position);
-  return std::find(m.dof_names.begin(), m.dof_names.end(), "lateral") != m.dof_names.end();
+  return std::any_of(m.dofs.begin(), m.dofs.end(), [](const BodyDof& d) { return d.kind.is_translation(Axis::y); });
 }
 
 }  // namespace

@@ -104,11 +104,7 @@ std::string failure_reason(const Model& m, double t, double step, int state, dou
   if (!std::isfinite(value))
     what += "became " + fmt(value);
   else if (rate)
-    what += "reached " + fmt(value) + (m.dof_names[dof].find("pitch") != std::string::npos ||
-                                               m.dof_names[dof].find("roll") != std::string::npos
-                                           ? " rad/s"
-                                           : " m/s") +
-            " (bound |rate| <= " + fmt(bound) + ")";
+    what += "reached " + fmt(value) + " " + m.dof_unit(dof) + "/s (bound |rate| <= " + fmt(bound) + ")";
   else
     what += "moved " + fmt(value - initial) + " from its initial value (bound " + fmt(bound) + " m or rad)";
   std::string cause;

@@ -19,12 +19,13 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-/// A coordinate is vertical when one of its terms is a `.vertical` DOF: u_z
-/// always carries the bodies' vertical DOF, u_y never does (docs/assembly-format.md,
-/// point kinematics). The Model keeps no connector direction, so this is how we tell.
+/// A coordinate is vertical when one of its terms is a rigid vertical translation
+/// (declared kind): u_z always carries the bodies' vertical DOF, u_y never does
+/// (docs/assembly-format.md, point kinematics). The Model keeps no connector
+/// direction, so this is how we tell.
 bool is_vertical(const Model& m, int c) {
   for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k)
-    if (m.dof_names[m.coords.dof[k]].ends_with(".vertical")) return true;
+    if (m.dof_kinds[static_cast<size_t>(m.coords.dof[k])].is_translation(Axis::z)) return true;
   return false;
 }
 
@@ -65,9 +66,9 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
 
   for (const std::string& name : o_.carbodies) {
     CarbodyDofs c;
-    c.roll = m.dof(name + ".roll");
-    c.bounce = m.dof(name + ".vertical");
-    c.pitch = m.dof(name + ".pitch");
+    c.roll = m.body_dof(name, DofKind::rotation(Axis::x));
+    c.bounce = m.body_dof(name, DofKind::translation(Axis::z));
+    c.pitch = m.body_dof(name, DofKind::rotation(Axis::y));
     if (c.roll < 0 && c.bounce < 0 && c.pitch < 0)
       throw std::invalid_argument("run metrics: carbody '" + name + "' has no roll, vertical or pitch DOF");
     if (c.bounce >= 0) {

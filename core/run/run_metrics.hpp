@@ -70,7 +70,8 @@ struct ContactTime {
 };
 
 /// One body with role "carbody" (components/bodies/body_role.hpp), from its
-/// DOFs NAME.roll, NAME.vertical, NAME.pitch; NaN where the body has no such DOF.
+/// DOFs of the declared kinds roll (rotation about x), bounce (translation along z)
+/// and pitch (rotation about y), whatever their names; NaN where the body has no such DOF.
 /// Roll positive lowers the right side, pitch lowers the front. Bounce is
 /// measured about the rest position z_rest (StaticReference::q, else q0).
 struct CarbodyMetrics {

@@ -3,13 +3,16 @@
 // and mode shapes, the rigid and the two-bending carbodies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "components/bodies/dof_shapes.hpp"
 #include "components/bodies/flexible_carbody.hpp"
 #include "components/bodies/flexible_carbody_2b.hpp"
 #include "components/bodies/rigid_carbody.hpp"
 #include "components/bodies/rigid_bodies.hpp"
+#include "components/registry.hpp"
 
 namespace railcar {
 namespace {
@@ -140,7 +143,8 @@ ParameterValues carbody_values(const ComponentSchema& schema) {
 
 TEST(BodyDofs, ANewModeShapeMovesPointsAsDeclared) {
   // A test-local body: vertical plus a made-up "warp" mode, u_z = dx^2 dy, u_y = dz^3.
-  BodyDof warp{"warp", "m", [](const Eigen::Vector3d& r) { return r.x() * r.x() * r.y(); },
+  BodyDof warp{"warp", DofKind::modal_translation(Axis::z, "dx^2 dy"),
+               [](const Eigen::Vector3d& r) { return r.x() * r.x() * r.y(); },
                [](const Eigen::Vector3d& r) { return r.z() * r.z() * r.z(); }};
   const BodyModel b = make_body({dof_shapes::vertical(), warp}, {1.0, 0.0, 0.5});
   EXPECT_EQ(b.size(), 2);
@@ -206,6 +210,73 @@ TEST(FlexibleCarbody2b, SecondBendingIsTheFreeFreeBeamMode) {
   const PointKinematics k = b.point({5.945, 0.0, 0.72});
   EXPECT_EQ(coeff(k.vertical, q2), carbody::second_bending_shape(5.945, L));
   EXPECT_EQ(b.point({0.0, 0.0, 0.72}).vertical.dof.size(), 2u);  // vertical and bending only
+}
+
+// What each shipped body type declares its DOFs to be (docs/model.md, "What
+// each DOF is"): the units, the weight, the metrics and the modes' names read
+// these kinds, so they are the bodies' contract. A body type registered
+// without a line here fails.
+TEST(DofKinds, EveryShippedBodyDeclaresTheKindOfEachDof) {
+  using M = DofKind::Motion;
+  struct Expected {
+    const char* name;
+    M motion;
+    Axis axis;
+    bool modal;
+    const char* unit;
+  };
+  const Expected vertical{"vertical", M::translation, Axis::z, false, "m"};
+  const Expected lateral{"lateral", M::translation, Axis::y, false, "m"};
+  const Expected pitch{"pitch", M::rotation, Axis::y, false, "rad"};
+  const Expected roll{"roll", M::rotation, Axis::x, false, "rad"};
+  const Expected bending{"bending", M::translation, Axis::z, true, "m"};
+  const Expected torsion{"torsion", M::rotation, Axis::x, true, "rad"};
+  const Expected bending_2{"bending_2", M::translation, Axis::z, true, "m"};
+  const std::map<std::string, std::vector<Expected>> expected = {
+      {"bolster", {vertical, lateral, roll}},
+      {"sideframe", {vertical, pitch}},
+      {"wheelset", {vertical, roll}},
+      {"rigid_carbody", {vertical, lateral, pitch, roll}},
+      {"flexible_carbody", {vertical, lateral, pitch, roll, bending, torsion}},
+      {"flexible_carbody_2b", {vertical, lateral, pitch, roll, bending, torsion, bending_2}},
+  };
+  int bodies = 0;
+  for (const RegistryEntry& e : component_registry()) {
+    if (!e.build_body) continue;
+    ++bodies;
+    const std::string& type = e.schema->type;
+    ASSERT_TRUE(expected.count(type)) << "body type '" << type << "' has no expected DOF kinds here";
+    ParameterValues v;
+    for (const ParameterSpec& p : e.schema->parameters)
+      if (p.required()) v.numbers[p.key] = std::clamp(1.0, p.min, p.max);
+    fill_defaults(*e.schema, v);
+    const BodyModel b = e.build_body(v, {0.0, 0.0, 0.72});
+    const std::vector<Expected>& want = expected.at(type);
+    ASSERT_EQ(b.size(), static_cast<int>(want.size())) << type;
+    for (int i = 0; i < b.size(); ++i) {
+      const BodyDof& d = b.dofs[static_cast<size_t>(i)];
+      const Expected& w = want[static_cast<size_t>(i)];
+      EXPECT_EQ(d.name, w.name) << type;
+      EXPECT_EQ(d.kind.motion, w.motion) << type << "." << d.name;
+      EXPECT_EQ(d.kind.axis, w.axis) << type << "." << d.name;
+      EXPECT_EQ(d.kind.modal(), w.modal) << type << "." << d.name;  // a mode names its shape
+      EXPECT_STREQ(d.unit(), w.unit) << type << "." << d.name;
+    }
+  }
+  EXPECT_EQ(bodies, static_cast<int>(expected.size()));
+}
+
+TEST(DofKinds, TheUnitFollowsFromTheKindAndARigidFreedomIsNotAMode) {
+  EXPECT_STREQ(DofKind::translation(Axis::x).unit(), "m");
+  EXPECT_STREQ(DofKind::rotation(Axis::z).unit(), "rad");
+  EXPECT_STREQ(DofKind::modal_translation(Axis::z, "shape").unit(), "m");
+  EXPECT_STREQ(DofKind::modal_rotation(Axis::x, "shape").unit(), "rad");
+  // A bending mode is measured along z but is not the vertical translation; a twist is not the roll.
+  EXPECT_TRUE(DofKind::translation(Axis::z).is_translation(Axis::z));
+  EXPECT_FALSE(DofKind::modal_translation(Axis::z, "shape").is_translation(Axis::z));
+  EXPECT_FALSE(DofKind::modal_rotation(Axis::x, "shape").is_rotation(Axis::x));
+  EXPECT_FALSE(DofKind::rotation(Axis::x).is_rotation(Axis::y));
+  EXPECT_FALSE(DofKind::rotation(Axis::x).is_translation(Axis::x));
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ namespace {
 /// A made-up carbody mode: a vertical "warp" u_z = (dx / 5.945)^3 dy, 1 kg modal mass, 1e6 N/m.
 double warp_shape(const Eigen::Vector3d& r) { return std::pow(r.x() / 5.945, 3) * r.y(); }
 BodyModel build_warped_carbody(const ParameterValues& v, const Eigen::Vector3d& position) {
-  BodyModel b = carbody::flexible_part(v, position, {{"warp", "m", &warp_shape, {}}});
+  BodyModel b =
+      carbody::flexible_part(v, position, {{"warp", DofKind::modal_translation(Axis::z, "(dx / 5.945)^3 dy"), &warp_shape, {}}});
   b.mass(6, 6) = 1.0;
   b.stiffness(6) = 1e6;
   return b;
