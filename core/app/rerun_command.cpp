@@ -44,7 +44,6 @@ RerunRecord read_record(const fs::path& summary) {
 }
 
 int rerun_main(const RerunOptions& o) {
-  if (o.out.empty()) throw BadInput("--out: expected the folder to write the rerun into, got ''");
   const fs::path summary = fs::path(o.dir) / "summary.json";
   const RerunRecord record = read_record(summary);
   const Json& rec = record.reproduce;

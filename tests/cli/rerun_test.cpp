@@ -183,7 +183,8 @@ TEST(CliRerun, AnEmptyOutIsBadInput) {
   recorded_run(d);
   const Result r = railcar({"rerun", (d / "a").string(), "--out", ""}, d);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err, "railcar: error: --out: expected the folder to write the rerun into, got ''\n");
+  // The one --out check of run, sweep and rerun (output_folder, core/app/case_options.hpp), before anything is read.
+  EXPECT_EQ(r.err.rfind("railcar: error: --out: expected a folder name, got an empty one", 0), 0u) << r.err;
 }
 
 }  // namespace
