@@ -95,6 +95,7 @@ add_library(railcar_app STATIC
   app/case_run.cpp
   app/run_record.cpp
   app/stop_signals.cpp
+  app/failure_report.cpp
   app/sweep_grid.cpp
   app/usage_errors.cpp
   app/sweep_row.cpp

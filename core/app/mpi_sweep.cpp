@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/app/exit_codes.hpp"
+#include "core/app/failure_report.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/app/sweep_inputs.hpp"
 
@@ -252,43 +253,68 @@ int refuse_other_inputs(const std::vector<SweepInput>& mine, int rank, bool root
   return from_root(n > 0 ? 1 : 0) == 0 ? kExitCompleted : kExitBadInput;
 }
 
+/// What the ranks' vote (run_round_voting) decided, the same on every rank.
+struct RoundVote {
+  int failed_rank = 0;  // the failed rank + 1 (the highest, if several), or 0
+  int stop = 0;         // the highest stop signal a rank got (1: a stop without one), or 0
+};
+
 /// Runs `round` (this rank's cases of a round, on their threads) while the
 /// main thread, every kPoll, sets `stop_all` if this rank got a stop signal
-/// and joins the ranks' vote (a non-blocking MPI_Iallreduce of "stop" and
-/// "still running"): a stop on any rank reaches every rank within a few
+/// and joins the ranks' vote (a non-blocking MPI_Iallreduce of "stop", "still
+/// running" and "failed"): a stop on any rank reaches every rank within a few
 /// polls, and stops its cases within a step, as a single run stops; the vote
 /// ends once no rank is running its round. A poll costs the main thread one
-/// MPI_Test; the case threads do not call MPI.
-void run_round_voting(const std::function<void()>& round, const std::atomic<bool>& signalled,
-                      std::atomic<bool>& stop_all) {
+/// MPI_Test; the case threads do not call MPI. A round that throws (an
+/// internal error: std::bad_alloc, plugin code throwing what is not a
+/// std::exception) is said at once by its rank and stops every rank like a
+/// stop signal, so that no rank waits for it in a collective.
+/// With `leave_on_stop` (rank 0's planning, which cannot be stopped mid-way:
+/// a kernel's compilation) every rank leaves the vote at the first stop, the
+/// round possibly still running on its thread (detached): the caller then
+/// ends the process.
+RoundVote run_round_voting(const std::function<void()>& round, const std::atomic<bool>& signalled,
+                           std::atomic<bool>& stop_all, int rank, bool leave_on_stop = false) {
   constexpr auto kPoll = std::chrono::milliseconds(10);  // the stop within tens of ms; the main thread ~0.15 % of a core
-  std::atomic<bool> done{false};
-  std::exception_ptr failure;
-  std::thread runner([&] {
+  struct State {
+    std::atomic<bool> done{false}, failed{false};
+  };
+  const auto state = std::make_shared<State>();  // shared with a detached runner
+  std::thread runner([state, round] {
     try {
       round();
     } catch (...) {
-      failure = std::current_exception();
+      report_failure(std::current_exception());
+      std::fflush(stderr);
+      state->failed = true;  // before `done`, which the vote reads first
     }
-    done = true;
+    state->done = true;
   });
+  RoundVote vote;
   for (;;) {
     if (signalled.load()) stop_all = true;
-    int mine[2] = {stop_all.load() ? 1 : 0, done.load() ? 0 : 1}, all[2] = {0, 0};
-    MPI_Request vote = MPI_REQUEST_NULL;
-    MPI_Iallreduce(mine, all, 2, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &vote);
+    const bool finished_round = state->done.load();
+    int mine[3] = {stop_all.load() ? std::max(1, stop_signal()) : 0, finished_round ? 0 : 1,
+                   state->failed.load() ? rank + 1 : 0};
+    int all[3] = {0, 0, 0};
+    if (mine[2]) mine[0] = std::max(mine[0], 1);
+    MPI_Request request = MPI_REQUEST_NULL;
+    MPI_Iallreduce(mine, all, 3, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &request);
     for (int finished = 0;;) {
-      MPI_Test(&vote, &finished, MPI_STATUS_IGNORE);
+      MPI_Test(&request, &finished, MPI_STATUS_IGNORE);
       if (finished) break;
-      if (signalled.load()) stop_all = true;  // this rank's own cases stop at once
+      if (signalled.load() || state->failed.load()) stop_all = true;  // this rank's own cases stop at once
       std::this_thread::sleep_for(kPoll);
     }
     if (all[0]) stop_all = true;
-    if (!all[1]) break;
+    vote.stop = std::max(vote.stop, all[0]);
+    vote.failed_rank = std::max(vote.failed_rank, all[2]);
+    if (!all[1] || (leave_on_stop && all[0])) break;
     std::this_thread::sleep_for(kPoll);
   }
-  runner.join();
-  if (failure) std::rethrow_exception(failure);
+  if (state->done.load()) runner.join();
+  else runner.detach();  // only with leave_on_stop
+  return vote;
 }
 
 }  // namespace
@@ -311,8 +337,12 @@ int mpi_sweep_main(const SweepOptions& given) {
   // 1. The plan, on rank 0 first: it compiles the first grid point's kernel
   // into the cache (core/kernel/compiled_kernel.cpp) and the other ranks then
   // find it there. Bad input fails rank 0, which says so; every rank then exits alike.
+  // Rank 0 plans on a thread while every rank votes (run_round_voting): a stop
+  // on any rank meanwhile ends every rank at once, not once the plan is made.
   std::unique_ptr<SweepPlan> plan;
   std::unique_ptr<StagedOutput> out;
+  std::mutex out_mutex;   // `out` made by rank 0's planning thread, unless abandoned
+  bool abandoned = false;
   std::exception_ptr failure;
   int code = kExitCompleted;
   auto guarded = [&](const auto& step) {
@@ -331,20 +361,45 @@ int mpi_sweep_main(const SweepOptions& given) {
   };
   auto plan_here = [&] {
     plan = std::make_unique<SweepPlan>(o, false);  // only the first grid point: the others as this rank needs them
-    if (root && !o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
+    if (root && !o.out.empty()) {
+      std::lock_guard<std::mutex> lock(out_mutex);
+      if (!abandoned) out = std::make_unique<StagedOutput>(o.out, o.force);
+    }
   };
-  if (root) guarded(plan_here);
-  if (const int root_code = from_root(code); root_code != kExitCompleted) {
-    if (failure) std::rethrow_exception(failure);  // rank 0: printed by railcar_main as for one process
-    return root_code;
+  // A failure is said before the collective that tells the other ranks: one
+  // that then exits 2 makes mpirun end the job, which could kill this rank
+  // before railcar_main printed it.
+  auto say_failure = [&] {
+    if (failure) code = report_failure(failure);
+    std::fflush(stderr);
+  };
+  if (const RoundVote planning = run_round_voting([&] { if (root) guarded(plan_here); }, stop, stop_all, rank, true);
+      planning.stop) {
+    // Nothing is written: rank 0's staging folder (if its plan got that far) is removed.
+    const int sig = stop_signal() ? stop_signal() : planning.stop;
+    code = sig > 1 ? 128 + sig : kExitSigterm;
+    if (root) {
+      std::lock_guard<std::mutex> lock(out_mutex);
+      abandoned = true;
+      out.reset();
+      std::fprintf(stderr, "railcar: sweep: planning: interrupted by signal %d on an MPI rank; nothing written (exit %d)\n",
+                   sig, code);
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    session.finalize_then_exit(code, true);
+    std::_Exit(code);  // rank 0's plan may still be running on its thread
   }
+  if (root) say_failure();
+  if (const int root_code = from_root(code); root_code != kExitCompleted) return root_code;
   if (!root) guarded(plan_here);
   // A rank whose plan failed says so itself (its share of the grid has the bad point).
   auto refuse_failed_plan = [&]() -> int {
+    if (failure) say_failure();
     const int worst = max_over_ranks(code);
     if (worst == kExitCompleted) return worst;
-    if (failure) std::rethrow_exception(failure);
-    if (root) std::fprintf(stderr, "railcar: error: another MPI rank could not plan its share of the sweep (its message above)\n");
+    if (root && !failure)
+      std::fprintf(stderr, "railcar: error: another MPI rank could not plan its share of the sweep (its message above)\n");
     return worst;
   };
   if (const int worst = refuse_failed_plan(); worst != kExitCompleted) return worst;
@@ -396,12 +451,26 @@ int mpi_sweep_main(const SweepOptions& given) {
         append_case_files_bytes(files, f);
       };
     std::string rows;
-    run_round_voting(
-        [&] {
-          for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop_all, &progress, sink, from, mine.size()))
-            append_row_bytes(rows, r);
-        },
-        stop, stop_all);
+    if (const int failed = run_round_voting(
+                               [&] {
+                                 for (const SweepRow& r : run_sweep_cases(*plan, block, jobs, &stop_all, &progress,
+                                                                          sink, from, mine.size()))
+                                   append_row_bytes(rows, r);
+                               },
+                               stop, stop_all, rank)
+                               .failed_rank) {
+      // Every rank knows (the vote): none enters the gathers; rank 0 names the
+      // failed rank, the staging folder is removed, nothing written; exit 1.
+      progress.finish();
+      if (root)
+        std::fprintf(stderr, "railcar: internal error: MPI rank %d failed while running its cases (its message above); "
+                             "the sweep was abandoned, nothing written\n", failed - 1);
+      out.reset();
+      std::fflush(stdout);
+      std::fflush(stderr);
+      session.finalize_then_exit(kExitInternal, true);
+      return kExitInternal;
+    }
     if (!block.empty() && !files.empty())
       chunk = std::max<size_t>(jobs, kRoundBytes / std::max<size_t>(1, files.size() / block.size()) / jobs * jobs);
     from = to;

@@ -10,6 +10,7 @@
 
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
+#include "core/app/failure_report.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/util/file_text.hpp"
 #include "core/app/usage_errors.hpp"
@@ -28,24 +29,8 @@ int finish_stdout(int status) {
 int run_action(const railcar::CommandAction& action) {
   try {
     return action();
-  } catch (const railcar::BadInput& e) {
-    const std::string what = e.what();
-    // Loader diagnostics are complete lines already (`file:line:col: error: ...`).
-    if (what.find(": error: ") != std::string::npos) std::fputs(what.c_str(), stderr);
-    else std::fprintf(stderr, "railcar: error: %s\n", what.c_str());
-    return railcar::kExitBadInput;
-  } catch (const railcar::UnreadableFile& e) {  // an input file of the wrong kind (core/util/file_text.hpp)
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
-    return railcar::kExitBadInput;
-  } catch (const railcar::UnwritableFile& e) {  // an output that cannot be written
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
-    return railcar::kExitBadInput;
-  } catch (const railcar::Interrupted& e) {
-    std::fprintf(stderr, "railcar: %s\n", e.what());
-    return railcar::interrupted_exit_code();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "railcar: internal error: %s\n", e.what());
-    return railcar::kExitInternal;
+  } catch (...) {
+    return railcar::report_failure(std::current_exception());
   }
 }
 

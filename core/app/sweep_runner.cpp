@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -115,7 +117,18 @@ std::vector<double> parse_speeds(const std::string& text) {
   return v;
 }
 
-SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
+namespace {
+
+/// Between grid points of a plan: a stop signal, or the plan's own stop.
+void check_planning_stop(const std::atomic<bool>* stop) {
+  throw_if_stopped("sweep: planning");
+  if (stop && stop->load()) throw Interrupted("sweep: planning: interrupted; nothing written");
+}
+
+}  // namespace
+
+SweepPlan::SweepPlan(SweepOptions o, bool load_all, const std::atomic<bool>* stop)
+    : o_(std::move(o)), mutex_(std::make_unique<std::mutex>()) {
   speeds_ = parse_speeds(o_.speeds);
   grid_ = parse_sweep_grid(o_.grid);
   refuse_speed_sets(o_.c.load.sets);
@@ -125,11 +138,12 @@ SweepPlan::SweepPlan(SweepOptions o, bool load_all) : o_(std::move(o)), mutex_(s
   if (!grid_.seeds.empty()) check_seeds_apply(grid_, load_case(o_.c).spec);
   variants_ = grid_variants(o_, grid_);
   // Bad input anywhere in the grid fails the whole sweep (exit 2) before any case runs.
+  check_planning_stop(stop);
   load_variant(variants_.front(), speeds_.front(), nullptr);
   // A stop signal during a long plan (fra_psd: 0.4 s a seed) ends it between grid points.
   if (load_all)
     for (size_t v = 1; v < variants_.size(); ++v) {
-      throw_if_stopped("sweep: planning");
+      check_planning_stop(stop);
       load_variant(variants_[v], speeds_.front(), &variants_.front());
     }
   const SweepVariant& head = variants_.front();
@@ -268,10 +282,15 @@ std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<s
   const std::vector<size_t> order = plan.track_major(indices);
   std::atomic<size_t> next{0};
   size_t done = progress_before;
-  auto worker = [&] {
+  // An exception that escapes a case (not a failed case: an internal error,
+  // e.g. std::bad_alloc or plugin code throwing what is not a std::exception)
+  // ends the cases not begun and is rethrown here, not std::terminate in its thread.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  auto run_cases = [&] {
     for (size_t n; (n = next++) < order.size();) {
       const size_t k = order[n];
-      if (stop && stop->load()) return;
+      if ((stop && stop->load()) || failed.load()) return;
       started[k] = 1;
       if (files) {
         CaseFiles made;
@@ -284,9 +303,19 @@ std::vector<SweepRow> run_sweep_cases(const SweepPlan& plan, const std::vector<s
       if (progress) progress->update(static_cast<double>(++done) / static_cast<double>(progress_total));
     }
   };
+  auto worker = [&] {
+    try {
+      run_cases();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
+    }
+  };
   std::vector<std::thread> threads;
   for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
   for (size_t k = 0; k < indices.size(); ++k)
     if (!started[k]) rows[k] = plan.unrun_row(indices[k], RunStatus::interrupted, "not started (the sweep was interrupted)");
   return rows;

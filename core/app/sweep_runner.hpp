@@ -72,7 +72,9 @@ class SweepPlan {
   /// only the first grid point is loaded (it gives the columns): a process
   /// that runs a share of the cases (an MPI rank) then loads its own with
   /// load_cases(), so that the plan's cost does not grow with the whole grid.
-  explicit SweepPlan(SweepOptions o, bool load_all = true);
+  /// `stop` (as well as a stop signal, throw_if_stopped) ends the planning
+  /// between grid points with Interrupted: Python's Ctrl-C (python/src/sweep_plan.cpp).
+  explicit SweepPlan(SweepOptions o, bool load_all = true, const std::atomic<bool>* stop = nullptr);
 
   /// Loads the grid points of cases `indices` not loaded yet; throws BadInput as the constructor.
   void load_cases(const std::vector<size_t>& indices);

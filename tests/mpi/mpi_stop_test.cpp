@@ -184,6 +184,40 @@ TEST(MpiStop, MpirunSignalledStopsTheRanksWhichWriteAndSaySo) {
   }
 }
 
+TEST(MpiStop, ATermWhileRankZeroPlansStopsEveryRankAtOnce) {
+  // A kernel cache of its own (mpirun -x): rank 0's plan compiles the kernel,
+  // seconds, while rank 1 waits for it; a TERM to rank 1 then ends every rank
+  // within a fraction of a second (the ranks vote while rank 0 plans), exit
+  // 143, nothing written. Before, rank 1 waited for rank 0's plan.
+  const fs::path dir = scratch("mpi_stop_planning"), cache = dir / "cache", out = dir / "out";
+  fs::create_directories(cache);
+  fs::permissions(cache, fs::perms::owner_all, fs::perm_options::replace);
+  const pid_t job = start_job(mpirun({"sweep", RAILCAR_ASSEMBLIES_DIR "/listing_car.toml", "--speeds", "6,7", "--duration",
+                                      "200", "--jobs", "1", "--quiet", "--out", out.string()},
+                                     {"-x", "RAILCAR_CACHE_DIR=" + cache.string()}),
+                              dir / "stdout.txt", dir / "stderr.txt");
+  pid_t rank0 = 0, rank1 = 0;
+  for (int i = 0; i < 1000 && !(rank0 && rank1); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!rank0) rank0 = rank_pid(job, 0);
+    if (!rank1) rank1 = rank_pid(job, 1);
+  }
+  ASSERT_GT(rank1, 0) << slurp(dir / "stderr.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into rank 0's compilation
+  const auto sent = Clock::now();
+  kill(rank1, SIGTERM);
+  const int status = wait_within(job, std::chrono::seconds(30));
+  const double took = std::chrono::duration<double>(Clock::now() - sent).count();
+  const std::string err = slurp(dir / "stderr.txt");
+  EXPECT_EQ(status, 143) << err;
+  EXPECT_LT(took, 2.5) << "the stop waited for rank 0's plan\n" << err;
+  EXPECT_NE(err.find("railcar: sweep: planning: interrupted by signal 15 on an MPI rank; nothing written (exit 143)"),
+            std::string::npos)
+      << err;
+  EXPECT_FALSE(fs::exists(out)) << "a sweep stopped while planning wrote an output";
+  EXPECT_FALSE(fs::exists(dir / ("out.tmp-" + std::to_string(rank0)))) << "staging left behind";
+}
+
 TEST(MpiStop, AKilledRankEndsTheJobAtOnce) {
   const Job j = start_long_sweep("mpi_stop_killed_rank");
   ASSERT_GT(j.rank1, 0) << slurp(j.dir / "stderr.txt");

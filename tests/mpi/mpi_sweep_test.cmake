@@ -51,6 +51,27 @@ if(CASE STREQUAL "bad")
   endif()
   message(STATUS "mpi sweep (bad): said once, exit 2")
   return()
+elseif(CASE STREQUAL "internal")
+  # An internal error on one rank mid-run (bad_rail throws=2, rank 1's block:
+  # what is not a std::exception): that rank says it, every rank stops at once
+  # (the vote; rank 0's cases would run for minutes), rank 0 names the failed
+  # rank, exit 1, nothing written. Before, rank 0 waited for it for ever.
+  file(WRITE ${WORK}/faulty.toml "extends = \"${ASSEMBLY}\"\n[plugins]\nload = [\"${FAULTS_PLUGIN}\"]\n")
+  string(TIMESTAMP t0 "%s")
+  execute_process(COMMAND ${mpirun} ${RAILCAR} sweep ${WORK}/faulty.toml --speeds 6,7 --duration 300 --track bad_rail
+                          --track-param from=1 --track-param height=0 --vary-track throws=0,2 --kernel generic --jobs 1
+                          --quiet --out ${WORK}/two
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  string(TIMESTAMP t1 "%s")
+  math(EXPR took "${t1} - ${t0}")
+  if(NOT rc EQUAL 1 OR NOT out STREQUAL "" OR EXISTS ${WORK}/two OR took GREATER 30
+     OR NOT err MATCHES "railcar: internal error: an exception that is not a std::exception"
+     OR NOT err MATCHES "railcar: internal error: MPI rank 1 failed while running its cases")
+    message(FATAL_ERROR "mpi sweep (internal): exit ${rc} (expected 1) after ${took} s, stdout '${out}', "
+                        "folder written: ${WORK}/two\n${err}")
+  endif()
+  message(STATUS "mpi sweep (internal): every rank ended, exit 1, the failed rank named")
+  return()
 elseif(CASE STREQUAL "differ")
   # MPMD launches (`mpirun A : B`) whose ranks were given other sweeps: each
   # refused before any case runs, exit 2, nothing written, every differing rank
