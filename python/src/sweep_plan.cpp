@@ -6,6 +6,12 @@
 // doubles' own 8 bytes, so a row from a Dask worker writes the same text), and
 // the command's sweep.csv, sweep-stats.csv and summary.json from the rows.
 #include <atomic>
+#include <chrono>
+#include <exception>
+#include <future>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -28,6 +34,46 @@ namespace {
 struct SweepStop {
   std::atomic<bool> flag{false};
 };
+
+/// The plan, made on a thread of its own without the GIL (it loads every grid
+/// point and compiles their kernels) while this thread checks Python's
+/// signals every kPoll: Ctrl-C then stops the planning at its next grid point
+/// (SweepPlan's stop) and comes out as KeyboardInterrupt, not once every
+/// grid point is loaded.
+std::shared_ptr<SweepPlan> plan_checking_signals(const PyModel& model, SweepOptions o) {
+  constexpr auto kPoll = std::chrono::milliseconds(50);
+  std::atomic<bool> stop{false};
+  std::optional<py::error_already_set> error;
+  std::shared_ptr<SweepPlan> plan;
+  std::exception_ptr failure;
+  {
+    py::gil_scoped_release release;
+    std::promise<void> made;
+    std::future<void> ready = made.get_future();
+    std::thread planner([&] {
+      try {
+        std::lock_guard<std::mutex> lock(load_mutex());
+        model.check_unchanged();
+        plan = std::make_shared<SweepPlan>(std::move(o), true, &stop);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      made.set_value();
+    });
+    while (ready.wait_for(kPoll) != std::future_status::ready) {
+      if (stop.load()) continue;
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        error.emplace();  // the pending exception (KeyboardInterrupt)
+        stop = true;
+      }
+    }
+    planner.join();
+  }
+  if (error) throw *error;
+  if (failure) std::rethrow_exception(failure);
+  return plan;
+}
 
 std::vector<SweepRow> rows_of(const SweepPlan& plan, const std::vector<py::bytes>& rows) {
   std::vector<SweepRow> all;
@@ -70,10 +116,7 @@ void bind_sweep_plan(py::module_& m) {
              o.grid.seeds = seeds;
              o.grid.load_cases = load_cases;
              o.quiet = true;
-             py::gil_scoped_release release;  // it loads every grid point and compiles their kernels
-             std::lock_guard<std::mutex> lock(load_mutex());
-             model.check_unchanged();
-             return std::make_shared<SweepPlan>(std::move(o));
+             return plan_checking_signals(model, std::move(o));
            }),
            py::arg("model"), py::arg("speeds"), py::arg("vary"), py::arg("vary_track"), py::arg("seeds"),
            py::arg("load_cases"), py::arg("run_options"))

@@ -41,3 +41,33 @@ def test_ctrl_c_stops_a_threaded_sweep_at_once():
     assert "KeyboardInterrupt" in err and "finished" not in out, err
     assert p.returncode == -signal.SIGINT
     assert took < 2.0, took  # a case alone is some 15 s
+
+
+PLANNING = r"""
+import sys
+import railcar
+print("planning", flush=True)  # the parent interrupts while the grid points load
+railcar.sweep(sys.argv[1], [6.0], vary={"truck.lead.parameters.FRICTV": "10e3:40e3:10"}, duration=0.1, jobs=1)
+print("finished", flush=True)
+"""
+
+
+def test_ctrl_c_stops_a_sweep_while_it_plans():
+    """Ctrl-C while railcar.sweep loads its 3001 grid points (the GIL released):
+    KeyboardInterrupt at the next grid point, not once all are loaded."""
+    p = subprocess.Popen([sys.executable, "-c", PLANNING, CAR], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    try:
+        assert p.stdout.readline().startswith("planning"), p.stderr.read()
+        time.sleep(0.5)  # the import is done and the plan under way
+        sent = time.monotonic()
+        os.kill(p.pid, signal.SIGINT)  # this test's own child
+        out, err = p.communicate(timeout=60)
+        took = time.monotonic() - sent
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert "KeyboardInterrupt" in err and "finished" not in out, err
+    assert p.returncode == -signal.SIGINT
+    assert took < 1.5, took  # the whole plan is tens of seconds
