@@ -175,8 +175,9 @@ TEST(MpiStop, MpirunSignalledStopsTheRanksWhichWriteAndSaySo) {
       if (!rank_exit[0].empty() && !rank_exit[1].empty()) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    if (!ctrl_c)
+    if (!ctrl_c) {
       for (int r = 0; r < 2; ++r) EXPECT_EQ(rank_exit[r], std::to_string(143 << 8)) << "rank " << r << "'s exit";
+    }
     const int status = wait_within(j.mpirun, std::chrono::seconds(20));
     EXPECT_EQ(status, 1) << (ctrl_c ? "Ctrl-C" : "TERM") << ": " << slurp(j.dir / "stderr.txt");
     expect_interrupted_output(j);
