@@ -69,7 +69,8 @@ add_library(railcar_analysis STATIC
   app/static_reference.cpp
   app/analysis_model.cpp
   app/modes_command.cpp
-  app/frequency_response_command.cpp)
+  app/frequency_response_command.cpp
+  app/bad_input_report.cpp)  # how a refusal is printed: these commands and railcar_main
 target_link_libraries(railcar_analysis PUBLIC railcar_core)
 
 # The command line (docs/cli.md): CLI11 (Debian libcli11-dev, header-only, with a CMake config).

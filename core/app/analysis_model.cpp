@@ -15,12 +15,12 @@ AnalysisModel load_analysis_model(const std::string& file, const std::vector<std
   lo.sets = sets;
   lo.unsets = unsets;
   LoadResult loaded = load_assembly(file, lo);
-  if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
+  if (!loaded.ok()) throw DiagnosedInput(loaded.diagnostics.text());
   if (!numerics.empty()) loaded.spec.solver.numerics = numerics;
   Diagnostics diag;
   auto model = assemble(loaded.spec, diag);
   if (model) check_generator_rail(loaded.spec, *model, diag);
-  if (!diag.ok()) throw BadInput(diag.text());
+  if (!diag.ok()) throw DiagnosedInput(diag.text());
   return AnalysisModel{std::move(loaded.spec), std::move(*model), std::move(loaded.source_files)};
 }
 

@@ -125,7 +125,7 @@ void add_case_options(CLI::App& cmd, CaseOptions& o, bool with_speed) {
 
 LoadedCase load_case(const CaseOptions& o) {
   LoadResult loaded = load_assembly(o.file, o.load);
-  if (!loaded.ok()) throw BadInput(loaded.diagnostics.text());
+  if (!loaded.ok()) throw DiagnosedInput(loaded.diagnostics.text());
   LoadedCase c;
   c.spec = std::move(loaded.spec);
   c.source_files = std::move(loaded.source_files);
@@ -148,7 +148,7 @@ LoadedCase load_case(const CaseOptions& o) {
   Diagnostics diag;
   auto model = assemble(c.spec, diag);
   if (model) check_generator_rail(c.spec, *model, diag);  // with the speed and duration of this run
-  if (!diag.ok()) throw BadInput(diag.text());
+  if (!diag.ok()) throw DiagnosedInput(diag.text());
   // A step RK4 cannot take on this model is bad input (exit 2), named by the
   // element that limits it (core/analysis/step_stability.hpp), unless asked for.
   if (!o.unstable_step) {
@@ -173,7 +173,10 @@ std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model&
   try {
     return make_rail_input(spec, m, ramp_in);
   } catch (const std::exception& e) {
-    throw BadInput(std::string(e.what()) + "\n");
+    // A generator's refusal is a diagnostic at its [rail] key (make_generator_rail); any other is a message.
+    const std::string what = e.what(), at = spec.rail.generator_pos.file;
+    if (!at.empty() && what.rfind(at + ":", 0) == 0) throw DiagnosedInput(what + "\n");
+    throw BadInput(what);
   }
 }
 

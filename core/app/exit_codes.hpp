@@ -17,11 +17,19 @@ enum ExitCode : int {
   kExitSigterm = 143,   // 128 + SIGTERM
 };
 
-/// Bad input found after the command line was parsed: the message is printed
-/// as is (diagnostics already in `file:line:col: error:` form) and the command
-/// exits with kExitBadInput.
+/// Bad input found after the command line was parsed: printed after
+/// `railcar: error: ` (core/app/bad_input_report.hpp) and the command exits
+/// with kExitBadInput.
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// Bad input that railcar's own diagnostics already describe: whole lines in
+/// `file:line:col: error: ...` form (core/spec/diagnostics.hpp), each ending in
+/// a newline, printed as they are. Only a throw site holding such lines uses it
+/// (a message that merely contains ": error: " is no diagnostic).
+struct DiagnosedInput : BadInput {
+  using BadInput::BadInput;
 };
 
 }  // namespace railcar

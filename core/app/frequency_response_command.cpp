@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/app/bad_input_report.hpp"
 #include "core/app/analysis_model.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/modes_command.hpp"
@@ -92,7 +93,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
     try {
       am = load_analysis_model(file, sets, numerics, unsets);
     } catch (const BadInput& e) {
-      std::fputs(e.what(), stderr);
+      std::fputs(bad_input_report(e).c_str(), stderr);
       return 2;  // bad input (core/app/exit_codes.hpp)
     }
     const Model* model = &am.model;

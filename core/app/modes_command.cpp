@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/analysis/modes.hpp"
+#include "core/app/bad_input_report.hpp"
 #include "core/app/analysis_model.hpp"
 #include "core/app/exit_codes.hpp"
 
@@ -64,7 +65,7 @@ std::optional<Model> load(const Parsed& p) {
   try {
     return load_analysis_model(p.file, p.sets, p.numerics, p.unsets).model;
   } catch (const BadInput& e) {
-    std::fputs(e.what(), stderr);
+    std::fputs(bad_input_report(e).c_str(), stderr);
     return std::nullopt;
   }
 }

@@ -135,6 +135,7 @@ int psd_main(const PsdOptions& o) {
                    " is not a railcar output (no .railcar-output marker): refusing to replace it");
   // Written beside, as a new file of this process's own name (created
   // exclusively: a planted link is refused, never followed), then renamed in.
+  clean_stale_parts(o.dir, ".psd.csv");  // of a psd killed before its rename
   const fs::path part = fs::path(o.dir) / (".psd.csv.part-" + std::to_string(getpid()));
   try {
     write_new_file(part, out.str());

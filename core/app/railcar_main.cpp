@@ -8,10 +8,12 @@
 #include <cstring>
 #include <exception>
 
+#include "core/app/bad_input_report.hpp"
 #include "core/app/commands.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/util/file_text.hpp"
+#include "core/util/shown_text.hpp"
 #include "core/app/usage_errors.hpp"
 
 namespace {
@@ -28,20 +30,17 @@ int finish_stdout(int status) {
 int run_action(const railcar::CommandAction& action) {
   try {
     return action();
-  } catch (const railcar::BadInput& e) {
-    const std::string what = e.what();
-    // Loader diagnostics are complete lines already (`file:line:col: error: ...`).
-    if (what.find(": error: ") != std::string::npos) std::fputs(what.c_str(), stderr);
-    else std::fprintf(stderr, "railcar: error: %s\n", what.c_str());
+  } catch (const railcar::BadInput& e) {  // railcar's diagnostics as they are, other messages prefixed
+    std::fputs(railcar::bad_input_report(e).c_str(), stderr);
     return railcar::kExitBadInput;
   } catch (const railcar::UnreadableFile& e) {  // an input file of the wrong kind (core/util/file_text.hpp)
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    std::fputs(railcar::bad_input_report(e).c_str(), stderr);
     return railcar::kExitBadInput;
   } catch (const railcar::UnwritableFile& e) {  // an output that cannot be written
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    std::fputs(railcar::bad_input_report(e).c_str(), stderr);
     return railcar::kExitBadInput;
   } catch (const railcar::Interrupted& e) {
-    std::fprintf(stderr, "railcar: %s\n", e.what());
+    std::fprintf(stderr, "railcar: %s\n", railcar::shown_text(e.what()).c_str());
     return railcar::interrupted_exit_code();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "railcar: internal error: %s\n", e.what());
@@ -80,7 +79,7 @@ int main(int argc, char** argv) {
     // --help and --version are "errors" with status 0 (CLI11 prints the text); every other one is a usage error.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return finish_stdout(app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput);
     std::fprintf(stderr, "railcar: error: %s (`railcar --help` and `railcar COMMAND --help` list the options)\n",
-                 railcar::usage_message(e).c_str());
+                 railcar::usage_message(e, railcar::parsed_command(app)).c_str());
     return finish_stdout(railcar::kExitBadInput);
   }
   return finish_stdout(run_action(action));

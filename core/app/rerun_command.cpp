@@ -94,7 +94,7 @@ int rerun_main(const RerunOptions& o) {
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& e) {
-    throw BadInput(summary.string() + ": the recorded arguments do not parse: " + usage_message(e));
+    throw BadInput(summary.string() + ": the recorded arguments do not parse: " + usage_message(e, parsed_command(app)));
   }
   return action();
 }

@@ -120,6 +120,34 @@ int json_nesting_depth(const std::string& text, int limit) {
   return deepest;
 }
 
+namespace {
+
+/// `file:line:col: error: not JSON: WHAT (in CONTEXT)`, from nlohmann's parse error
+/// ("[json.exception.parse_error.101] parse error at line 3, column 14: syntax error while
+/// parsing object - unexpected '}'; expected string literal") and its byte offset: its
+/// position as the loader's diagnostics give one, its detail without the library's framing.
+std::string not_json_diagnostic(const std::string& text, const std::string& file, size_t byte, const std::string& what) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i + 1 < byte && i < text.size(); ++i) {  // `byte` counts from 1: the character read last
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  std::string detail = "not railcar's summary.json";
+  const std::string syntax = "syntax error while parsing ";
+  const size_t at = what.find(syntax), dash = what.find(" - ", at == std::string::npos ? 0 : at);
+  if (at != std::string::npos && dash != std::string::npos) {
+    const std::string context = what.substr(at + syntax.size(), dash - at - syntax.size());
+    detail = what.substr(dash + 3) + (context.empty() ? "" : " (in " + context + ")");
+  }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: not JSON: " + detail;
+}
+
+}  // namespace
+
 RerunRecord parse_rerun_record(const std::string& text, const std::string& file) {
   if (text.size() > kMaxRecordBytes)
     throw BadInput(file + ": " + std::to_string(text.size()) + " bytes, more than a record's limit of " +
@@ -130,8 +158,8 @@ RerunRecord parse_rerun_record(const std::string& text, const std::string& file)
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const std::exception& e) {
-    throw BadInput(file + ": not JSON (" + e.what() + ")");
+  } catch (const nlohmann::json::parse_error& e) {
+    throw DiagnosedInput(not_json_diagnostic(text, file, e.byte, e.what()) + "\n");
   }
   const auto rec = j.is_object() ? j.find("reproduce") : j.end();
   if (rec == j.end() || !rec->is_object() || !rec->contains("command") || !rec->contains("arguments") ||

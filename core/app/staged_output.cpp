@@ -127,6 +127,20 @@ std::string clean_stale_staging(const fs::path& dir_in) {
   return log;
 }
 
+std::string clean_stale_parts(const fs::path& folder, const std::string& name) {
+  std::string log;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const long pid = staging_pid(it->path().filename().string(), name, "part");
+    std::error_code e;
+    if (!dead(pid) || !fs::is_regular_file(fs::symlink_status(it->path(), e))) continue;
+    fs::remove(it->path(), e);
+    note(log, (e ? "cannot remove stale '" : "removed stale '") + it->path().string() + "' (left by process " +
+                  std::to_string(pid) + ")" + (e ? ": " + e.message() : std::string()));
+  }
+  return log;
+}
+
 StagedOutput::StagedOutput(const fs::path& dir, bool force) : dir_(folder(dir)), force_(force) {
   if (const std::string problem = output_folder_problem(dir.string()); !problem.empty())
     throw BadInput("--out: " + problem);

@@ -41,6 +41,12 @@ void check_replaceable(const std::filesystem::path& dir, bool force, const std::
 /// `dir`; returns one line per folder acted on (each also printed on stderr).
 std::string clean_stale_staging(const std::filesystem::path& dir);
 
+/// Removes the part files `folder/<name>.part-<pid>` (a file being written as
+/// `name`, then renamed in: psd's `.psd.csv.part-PID`) whose process is dead:
+/// regular files only (a link or a folder so named is left alone); returns one
+/// line per file acted on (each also printed on stderr).
+std::string clean_stale_parts(const std::filesystem::path& folder, const std::string& name);
+
 class StagedOutput {
  public:
   /// Checks DIR (check_replaceable), cleans stale staging folders, creates the

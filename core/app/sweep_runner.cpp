@@ -68,11 +68,12 @@ void load_variant(SweepVariant& v, double first_speed, const SweepVariant* head)
     AssemblySpec first = v.lc.spec;  // bad rail input: bad input, before any case runs
     first.solver.speed = first_speed;
     make_case_rail(first, *v.lc.model, v.options.ramp_in);
-  } catch (const BadInput& e) {
+  } catch (const DiagnosedInput& e) {  // whole lines, and the point's name on one of its own
     if (v.label.empty()) throw;
-    std::string what = e.what();  // loader diagnostics are whole lines; other messages get railcar's prefix
-    const bool lines = !what.empty() && what.back() == '\n';
-    throw BadInput(what + (lines ? "" : " ") + "(in the sweep's grid point " + v.label + ")" + (lines ? "\n" : ""));
+    throw DiagnosedInput(std::string(e.what()) + "(in the sweep's grid point " + v.label + ")\n");
+  } catch (const BadInput& e) {  // a message: it gets railcar's prefix
+    if (v.label.empty()) throw;
+    throw BadInput(std::string(e.what()) + " (in the sweep's grid point " + v.label + ")");
   }
   v.metrics = case_metrics_options(v.lc.spec, *v.lc.model, v.options.aar, settle_time(v.options));
   v.channels = default_history_channels(*v.lc.model);

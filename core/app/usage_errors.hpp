@@ -13,7 +13,11 @@ namespace railcar {
 /// Sets the option defaults of `app`; call before adding its subcommands (they copy them).
 void use_railcar_option_defaults(CLI::App& app);
 
-/// The message for a usage error, naming the option and what was expected.
-std::string usage_message(const CLI::ParseError& e);
+/// The message for a usage error, naming the option and what was expected; `command` is the
+/// (sub)command being parsed when `e` was thrown (its options name what they expect).
+std::string usage_message(const CLI::ParseError& e, const CLI::App& command);
+
+/// The (sub)command `app`'s parse reached: the deepest one selected, else `app` itself.
+const CLI::App& parsed_command(const CLI::App& app);
 
 }  // namespace railcar

@@ -6,6 +6,7 @@
 
 #include "components/schema/number_format.hpp"
 #include "components/schema/physical_bounds.hpp"
+#include "core/util/shown_text.hpp"
 
 namespace railcar {
 
@@ -160,13 +161,7 @@ bool FileReader::check_name(const toml::node& n, const std::string& name, const 
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || (dot_ok && ch == '.');
   });
   if (!fine) {
-    std::string shown;  // control characters visible, so that the message stays one line
-    for (const char ch : name) {
-      if (ch == '\n') shown += "\\n";
-      else if (std::iscntrl(static_cast<unsigned char>(ch)))
-        shown += std::string("\\x") + "0123456789abcdef"[(ch >> 4) & 15] + "0123456789abcdef"[ch & 15];
-      else shown += ch;
-    }
+    const std::string shown = shown_text(name);  // control characters visible: the message stays one line
     diag.error(at(n), kind_word, "key 'name': '" + shown + "' is not a name: expected letters, digits, '_', '-'" +
                                      (dot_ok ? ", '.'" : "") + " only, not empty (names head the CSV columns" +
                                      (dot_ok ? ")" : "; a dot would split the DOF names <body>.<dof>)"));

@@ -2,6 +2,8 @@
 #include <cctype>
 
 #include "core/loader/loader_detail.hpp"
+#include "core/plugins/plugin_registry.hpp"
+#include "core/util/shown_text.hpp"
 
 namespace railcar {
 namespace loader_detail {
@@ -11,6 +13,13 @@ namespace loader_detail {
 /// "--track-param:N:C" (N = which --track-param, C = the column in its text).
 void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& diag) {
   if (!o.track.empty()) {
+    // Checked before it is written into TOML text: a quote could add keys, a path would name a file.
+    if (!plain_plugin_name(o.track)) {
+      diag.error({"--track", 1, 1}, "", "'" + shown_text(o.track) +
+                                            "' is not a track generator's name: expected the name a plugin registers "
+                                            "(letters, digits, '_', '-'), not a path");
+      return;
+    }
     toml::table rail;
     try {
       rail = toml::parse("generator = \"" + o.track + "\"", std::string_view("--track"));

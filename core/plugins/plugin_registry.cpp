@@ -1,11 +1,13 @@
 #include "core/plugins/plugin_registry.hpp"
 
 #include "core/util/file_text.hpp"
+#include "core/util/shown_text.hpp"
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <fstream>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -80,6 +82,10 @@ auto guarded(const std::string& who, F&& f) -> decltype(f()) {
   } catch (...) {
     throw PluginError(who + ": threw an exception that is not a std::exception");
   }
+}
+
+std::string not_plain(const std::string& name) {
+  return "track generator '" + shown_text(name) + "' is not a plain name: expected the name a plugin registers (letters, digits, '_', '-'), not a path";
 }
 
 bool looks_like_path(const std::string& s) {
@@ -275,7 +281,14 @@ const PluginConnectorLaw* PluginRegistry::find_connector_law(const std::string& 
   return nullptr;
 }
 
+bool plain_plugin_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+}
+
 const PluginTrackGenerator* PluginRegistry::generator(const std::string& name) {
+  if (!plain_plugin_name(name)) throw PluginError(not_plain(name));
   if (const auto* g = find_generator(name)) return g;
   if (name.empty() || looks_like_path(name) || locate(name).empty()) return nullptr;
   load(name);
@@ -283,6 +296,7 @@ const PluginTrackGenerator* PluginRegistry::generator(const std::string& name) {
 }
 
 const PluginConnectorLaw* PluginRegistry::connector_law(const std::string& type) {
+  if (!plain_plugin_name(type)) return nullptr;  // the loader's "unknown connector type", with its suggestions
   if (const auto* l = find_connector_law(type)) return l;
   if (type.empty() || looks_like_path(type) || locate(type).empty()) return nullptr;
   load(type);

@@ -102,6 +102,8 @@ class PluginRegistry {
   /// `name` is on the search path, loads it first (so `--track fra_psd` needs
   /// no explicit load). nullptr if there is no such library or it does not
   /// provide `name`; throws PluginError if the library fails to load.
+  /// A name never resolves to a path ("../x", "a/b"): a generator's name that is
+  /// not plain (plain_plugin_name) throws PluginError, a law's type gives nullptr.
   const PluginTrackGenerator* generator(const std::string& name);
   const PluginConnectorLaw* connector_law(const std::string& type);
 
@@ -115,6 +117,12 @@ class PluginRegistry {
   std::deque<PluginTrackGenerator> generators_;  // deque: stable addresses
   std::deque<PluginConnectorLaw> laws_;
 };
+
+/// A name a plugin may register and a file or option may give: letters, digits,
+/// '_' and '-' only, not empty. Anything else ('/', "..", a NUL) names no
+/// generator or law, and is refused before it can be read as a path.
+bool plain_plugin_name(const std::string& name);
+
 
 /// The process-wide registry, with the default search path; never destroyed
 /// (libraries stay loaded for the process lifetime).

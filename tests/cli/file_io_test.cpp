@@ -270,5 +270,26 @@ TEST(CliPsd, AFolderForPsdCsvAndATimeThatDoesNotAdvanceAreBadInput) {
   EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
 }
 
+TEST(CliPsd, AKilledPsdsPartFileIsRemovedOnlyIfItsProcessIsDeadAndItIsAFile) {
+  const fs::path d = scratch("psd_stale_parts");
+  const fs::path src = d / "src";
+  ASSERT_EQ(bounded(short_run(src), d).status, 0);
+  const std::string dead = std::to_string(dead_pid());
+  std::ofstream(src / (".psd.csv.part-" + dead)) << "half a psd\n";       // a killed psd's: removed
+  std::ofstream(src / (".psd.csv.part-" + std::to_string(getpid()))) << "live\n";  // a running process's: kept
+  std::ofstream(src / ".psd.csv.part-x1") << "not a pid\n";                       // not railcar's name: kept
+  std::ofstream(src / ("mine.part-" + dead)) << "the user's\n";                    // another name: kept
+  fs::create_directories(src / (".psd.csv.part-" + std::to_string(dead_pid())));  // a folder: kept
+  const Result r = bounded({"psd", src.string(), "--channel", "carbody.roll"}, d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "removed stale '" + (src / (".psd.csv.part-" + dead)).string() + "' (left by process " + dead + ")"))
+      << r.err;
+  EXPECT_FALSE(fs::exists(src / (".psd.csv.part-" + dead)));
+  EXPECT_EQ(slurp(src / (".psd.csv.part-" + std::to_string(getpid()))), "live\n");
+  EXPECT_EQ(slurp(src / ".psd.csv.part-x1"), "not a pid\n");
+  EXPECT_EQ(slurp(src / ("mine.part-" + dead)), "the user's\n");
+  EXPECT_EQ(debris(src).size(), 4u);  // the three files kept and the folder
+}
+
 }  // namespace
 }  // namespace railcar::cli_test

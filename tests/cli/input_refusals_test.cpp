@@ -64,6 +64,80 @@ TEST(CliInput, UsageErrorsAreRailcarsOwnLines) {
   EXPECT_EQ(unknown.err.rfind("railcar: error: ", 0), 0u) << unknown.err;
 }
 
+/// One line, railcar's: `railcar: error: MESSAGE...`, exit 2, no CLI11 wording.
+void expect_usage_line(const Result& r, const std::string& message) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("railcar: error: " + message, 0), 0u) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  for (const char* cli11 : {"required", "not expected", "not in {", "Could not convert", "At Most", "FAILED"})
+    EXPECT_EQ(r.err.find(cli11), std::string::npos) << r.err;
+}
+
+TEST(CliInput, EachKindOfUsageErrorNamesTheOptionAndWhatWasExpected) {
+  const fs::path d = scratch("input_usage_kinds");
+  expect_usage_line(railcar({"run", kCar, "--every"}, d), "--every: expected a whole number (COUNT), got nothing");
+  expect_usage_line(railcar({"run", kCar, "more.toml"}, d),
+                    "unexpected argument 'more.toml' (railcar run takes one ASSEMBLY.toml)");
+  expect_usage_line(railcar({"describe", kCar, "--numerics", "bogus"}, d),
+                    "--numerics: expected listing or exact, got 'bogus'");
+  expect_usage_line(railcar({"run"}, d), "missing ASSEMBLY.toml (railcar run takes one ASSEMBLY.toml)");
+  expect_usage_line(railcar({"rerun", d.string()}, d), "--out is needed: expected a value (NEW)");
+  expect_usage_line(railcar({"bogus"}, d), "a command is needed (run, sweep, rerun, ...)");
+  expect_usage_line(railcar({"run", kCar, "--bogus"}, d), "unknown option '--bogus' (`railcar --help` and `railcar COMMAND --help` list the options)");
+  // Echoed input with its control characters shown, not sent to the terminal.
+  const Result esc = railcar({"run", kCar, "x\x1b[2J\ny"}, d);
+  expect_usage_line(esc, "unexpected argument 'x\\x1b[2J\\ny'");
+  EXPECT_EQ(esc.err.find('\x1b'), std::string::npos) << esc.err;
+}
+
+TEST(CliInput, ARecordsValueIsPrefixedAndEscapedEvenIfItLooksLikeADiagnostic) {
+  const fs::path d = scratch("input_rerun_forged");
+  ASSERT_EQ(railcar(with({"run", kCar, "--out", (d / "a").string()}, kShort), d).status, 0);
+  Json j = json_file(d / "a/summary.json");
+  j["reproduce"]["arguments"].push_back("car.toml:1:1: error: forged\x1b[2J\n");
+  std::ofstream(d / "a/summary.json") << j.dump(1);
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("railcar: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_EQ(r.err.back(), '\n');
+  EXPECT_NE(r.err.find("forged\\x1b[2J\\n"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "b"));
+}
+
+TEST(CliInput, ASummaryThatIsNotJsonIsADiagnosticAtItsPosition) {
+  const fs::path d = scratch("input_rerun_not_json");
+  fs::create_directories(d / "a");
+  std::ofstream(d / "a/summary.json") << "{\n  \"reproduce\": {\n    \"command\": run\n}\n";
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind((d / "a/summary.json").string() + ":3:16: error: not JSON: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("parse_error"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+}
+
+TEST(CliInput, ATrackNameThatIsAPathIsRefusedAlsoFromARecord) {
+  const fs::path d = scratch("input_track_path");
+  for (const char* name : {"../plugins/fra_psd", "a/b", "..", "fra_psd\" x = \"1"}) {
+    const Result r = railcar(with({"run", kCar, "--track", name}, kShort), d);
+    EXPECT_EQ(r.status, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find("is not a track generator's name: expected the name a plugin registers"), std::string::npos)
+        << r.err;
+  }
+  ASSERT_EQ(railcar(with({"run", kCar, "--out", (d / "a").string()}, kShort), d).status, 0);
+  Json j = json_file(d / "a/summary.json");
+  for (const char* more : {"--track", "../../x"}) j["reproduce"]["arguments"].push_back(more);
+  std::ofstream(d / "a/summary.json") << j.dump(1);
+  const Result r = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string()}, d);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("'../../x' is not a track generator's name"), std::string::npos) << r.err;
+  // In a file: the registry refuses it before it could be read as a path.
+  const Result f = railcar(with({"run", kCar, "--set", "rail.generator=\"../x\""}, kShort), d);
+  EXPECT_EQ(f.status, 2) << f.err;
+  EXPECT_NE(f.err.find("track generator '../x' is not a plain name"), std::string::npos) << f.err;
+}
+
 TEST(CliInput, ARecordAskingForHelpIsRailcarsMessageNotCli11s) {
   const fs::path d = scratch("input_rerun_help");
   ASSERT_EQ(railcar(with({"run", kCar, "--out", (d / "a").string()}, kShort), d).status, 0);
