@@ -183,7 +183,8 @@ TEST(CliRerun, AnEmptyOutIsBadInput) {
   recorded_run(d);
   const Result r = railcar({"rerun", (d / "a").string(), "--out", ""}, d);
   EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_EQ(r.err, "railcar: error: --out: expected the folder to write the rerun into, got ''\n");
+  // Refused while parsing, by --out's check (core/app/case_options.cpp, output_folder), as for run.
+  EXPECT_EQ(r.err.rfind("railcar: error: --out: expected a folder name, got an empty one", 0), 0u) << r.err;
 }
 
 }  // namespace
