@@ -3,29 +3,28 @@
 #include <cstdio>
 #include <string>
 
+#include "core/app/bad_input_report.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/app/stop_signals.hpp"
 #include "core/util/file_text.hpp"
+#include "core/util/shown_text.hpp"
 
 namespace railcar {
 
 int report_failure(const std::exception_ptr& failure) {
   try {
     std::rethrow_exception(failure);
-  } catch (const BadInput& e) {
-    const std::string what = e.what();
-    // Loader diagnostics are complete lines already (`file:line:col: error: ...`).
-    if (what.find(": error: ") != std::string::npos) std::fputs(what.c_str(), stderr);
-    else std::fprintf(stderr, "railcar: error: %s\n", what.c_str());
+  } catch (const BadInput& e) {  // railcar's diagnostics as they are, other messages prefixed (bad_input_report.hpp)
+    std::fputs(bad_input_report(e).c_str(), stderr);
     return kExitBadInput;
   } catch (const UnreadableFile& e) {  // an input file of the wrong kind (core/util/file_text.hpp)
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    std::fputs(bad_input_report(e).c_str(), stderr);
     return kExitBadInput;
   } catch (const UnwritableFile& e) {  // an output that cannot be written
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
+    std::fputs(bad_input_report(e).c_str(), stderr);
     return kExitBadInput;
   } catch (const Interrupted& e) {
-    std::fprintf(stderr, "railcar: %s\n", e.what());
+    std::fprintf(stderr, "railcar: %s\n", shown_text(e.what()).c_str());
     return interrupted_exit_code();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "railcar: internal error: %s\n", e.what());

@@ -12,7 +12,6 @@
 #include "core/app/exit_codes.hpp"
 #include "core/app/failure_report.hpp"
 #include "core/app/stop_signals.hpp"
-#include "core/util/file_text.hpp"
 #include "core/app/usage_errors.hpp"
 
 namespace {
@@ -65,7 +64,7 @@ int main(int argc, char** argv) {
     // --help and --version are "errors" with status 0 (CLI11 prints the text); every other one is a usage error.
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return finish_stdout(app.exit(e) == 0 ? railcar::kExitCompleted : railcar::kExitBadInput);
     std::fprintf(stderr, "railcar: error: %s (`railcar --help` and `railcar COMMAND --help` list the options)\n",
-                 railcar::usage_message(e).c_str());
+                 railcar::usage_message(e, railcar::parsed_command(app)).c_str());
     return finish_stdout(railcar::kExitBadInput);
   }
   return finish_stdout(run_action(action));
