@@ -15,9 +15,11 @@ void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& d
   if (!o.track.empty()) {
     // Checked before it is written into TOML text: a quote could add keys, a path would name a file.
     if (!plain_plugin_name(o.track)) {
-      diag.error({"--track", 1, 1}, "", "'" + shown_text(o.track) +
-                                            "' is not a track generator's name: expected the name a plugin registers "
-                                            "(letters, digits, '_', '-'), not a path");
+      // Appended, not "'" + shown_text(...): GCC 12 warns falsely (-Wrestrict) on a literal plus a temporary string.
+      std::string why = "'";
+      why += shown_text(o.track);
+      why += "' is not a track generator's name: expected the name a plugin registers (letters, digits, '_', '-'), not a path";
+      diag.error({"--track", 1, 1}, "", why);
       return;
     }
     toml::table rail;
