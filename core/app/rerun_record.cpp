@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/app/exit_codes.hpp"
+#include "core/loader/set_override.hpp"
 
 namespace railcar {
 
@@ -48,17 +49,13 @@ bool plain_value(const std::string& v) {
   return *end == '\0';
 }
 
-/// The first segment of a --set or --unset path as the loader splits it
-/// (core/loader/set_override.cpp: at a '.' or '=' outside double quotes, the
-/// quotes removed), without surrounding blanks.
-std::string first_segment(const std::string& text) {
-  std::string seg;
-  bool quoted = false;
-  for (const char ch : text) {
-    if (ch == '"') quoted = !quoted;
-    else if (!quoted && (ch == '.' || ch == '=')) break;
-    else seg += ch;
-  }
+/// The first segment of a --set (PATH=VALUE) or --unset (PATH) text, split
+/// by the loader's own parser (parse_dotted_path: at dots outside double
+/// quotes, the quotes removed), without surrounding blanks.
+std::string first_segment(const std::string& text, bool until_equals) {
+  const DottedPath p = parse_dotted_path(text, until_equals);
+  if (p.segments.empty()) return "";
+  const std::string& seg = p.segments.front();
   const auto b = seg.find_first_not_of(" \t"), e = seg.find_last_not_of(" \t");
   return b == std::string::npos ? "" : seg.substr(b, e - b + 1);
 }
@@ -82,7 +79,7 @@ void check_arguments(const std::string& command, const std::vector<std::string>&
       throw BadInput(where + "'" + args[i] + "' needs its value next, got " +
                      (i + 1 == args.size() ? std::string("the end") : "'" + args[i + 1] + "'"));
     // [plugins] load names libraries that run as the user: from the car file (hashed), never from a record.
-    if ((args[i] == "--set" || args[i] == "--unset") && first_segment(args[i + 1]) == "plugins")
+    if ((args[i] == "--set" || args[i] == "--unset") && first_segment(args[i + 1], args[i] == "--set") == "plugins")
       throw BadInput(where + "'" + args[i] + " " + args[i + 1] +
                      "': a record may not change [plugins] (it would load a library the car file does not name)");
     ++i;

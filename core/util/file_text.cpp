@@ -13,9 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// What a file that is not a regular one is, in words.
+/// What a file that is neither regular nor a directory is, in words.
 std::string kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
   if (S_ISFIFO(mode)) return "a FIFO, a named pipe";
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
