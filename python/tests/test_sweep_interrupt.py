@@ -25,21 +25,30 @@ print("finished", flush=True)
 """
 
 
-def test_ctrl_c_stops_a_threaded_sweep_at_once():
-    p = subprocess.Popen([sys.executable, "-c", CHILD, CAR], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+def interrupted(script, first_line, settle, timeout):
+    """Runs `script` in a child; once it prints `first_line`, waits `settle`
+    seconds and sends it SIGINT. Returns (stdout, stderr, exit status, seconds
+    from the signal to its end)."""
+    p = subprocess.Popen([sys.executable, "-c", script, CAR], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
     try:
-        assert p.stdout.readline().startswith("running"), p.stderr.read()
-        time.sleep(0.2)  # the case is in its steps
+        assert p.stdout.readline().startswith(first_line), p.stderr.read()
+        time.sleep(settle)
         sent = time.monotonic()
         os.kill(p.pid, signal.SIGINT)  # this test's own child
-        out, err = p.communicate(timeout=30)
+        out, err = p.communicate(timeout=timeout)
         took = time.monotonic() - sent
     finally:
         if p.poll() is None:
             p.kill()
             p.wait()
+    return out, err, p.returncode, took
+
+
+def test_ctrl_c_stops_a_threaded_sweep_at_once():
+    out, err, status, took = interrupted(CHILD, "running", 0.2, 30)  # 0.2 s: the case is in its steps
     assert "KeyboardInterrupt" in err and "finished" not in out, err
-    assert p.returncode == -signal.SIGINT
+    assert status == -signal.SIGINT
     assert took < 2.0, took  # a case alone is some 15 s
 
 
@@ -55,19 +64,7 @@ print("finished", flush=True)
 def test_ctrl_c_stops_a_sweep_while_it_plans():
     """Ctrl-C while railcar.sweep loads its 3001 grid points (the GIL released):
     KeyboardInterrupt at the next grid point, not once all are loaded."""
-    p = subprocess.Popen([sys.executable, "-c", PLANNING, CAR], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
-    try:
-        assert p.stdout.readline().startswith("planning"), p.stderr.read()
-        time.sleep(0.5)  # the import is done and the plan under way
-        sent = time.monotonic()
-        os.kill(p.pid, signal.SIGINT)  # this test's own child
-        out, err = p.communicate(timeout=60)
-        took = time.monotonic() - sent
-    finally:
-        if p.poll() is None:
-            p.kill()
-            p.wait()
+    out, err, status, took = interrupted(PLANNING, "planning", 0.5, 60)  # 0.5 s: the import done, the plan under way
     assert "KeyboardInterrupt" in err and "finished" not in out, err
-    assert p.returncode == -signal.SIGINT
+    assert status == -signal.SIGINT
     assert took < 1.5, took  # the whole plan is tens of seconds
