@@ -61,9 +61,10 @@ target_include_directories(railcar_listing_track PUBLIC ${CMAKE_CURRENT_SOURCE_D
 set_target_properties(railcar_listing_track PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-# The built-in rails `listing_random` and `harmonic` (see rail/reference_tracks.hpp).
+# The run's rail input from the rail registry, overlays and ramp-in (see
+# rail/reference_tracks.hpp; the built-in rails are in railcar_plugin_host).
 add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
-target_link_libraries(railcar_reference_rail PUBLIC railcar_core railcar_listing_track)
+target_link_libraries(railcar_reference_rail PUBLIC railcar_core)
 
 # Static equilibrium, linearisation and modes, and their commands (docs/model.md).
 add_library(railcar_analysis STATIC

@@ -19,6 +19,7 @@
 #include "components/schema/solver_schema.hpp"
 #include "core/rail/rail_check.hpp"
 #include "core/util/exact_number.hpp"
+#include "core/plugins/builtin_rail.hpp"
 
 namespace railcar {
 
@@ -182,8 +183,7 @@ std::unique_ptr<RailInput> make_case_rail(const AssemblySpec& spec, const Model&
 }
 
 bool rests_on_track(const AssemblySpec& spec, std::optional<double> ramp_in) {
-  const bool flat = spec.rail.generator.empty() && spec.rail.type == "flat";
-  return spec.solver.start == "rest" && ramp_in_distance(spec, ramp_in) == 0.0 && !flat;
+  return spec.solver.start == "rest" && ramp_in_distance(spec, ramp_in) == 0.0 && !rail_is_level(spec.rail);
 }
 
 Model case_model_at_start(const AssemblySpec& spec, const Model& m, std::optional<double> ramp_in) {

@@ -2,6 +2,7 @@
 
 #include "core/assembler/kernel_layout.hpp"
 #include "core/plugins/plugin_connectors.hpp"
+#include "core/plugins/builtin_rail.hpp"
 #include "components/bodies/rigid_carbody.hpp"
 #include "components/connectors/row_kinematics.hpp"
 
@@ -54,7 +55,7 @@ void check_support(const AssemblySpec& spec, size_t axles, Diagnostics& diag) {
   if (!spec.bodies.empty() && !grounded)
     diag.error({spec.file, 1, 1}, "car",
                "nothing carries the car: no wheelset on a rail (wheel_rail_contact) and no connector to \"ground\"");
-  if (spec.rail.generator.empty() && spec.rail.type != "flat" && axles == 0 && grounded)
+  if (spec.rail.generator.empty() && rail_needs_axles(spec.rail) && axles == 0 && grounded)
     diag.error({spec.file, 1, 1}, "rail",
                "rail type '" + spec.rail.type + "' needs at least one axle (a wheel_rail_contact), the car has none");
 }

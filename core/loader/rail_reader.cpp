@@ -2,6 +2,7 @@
 #include "components/schema/physical_bounds.hpp"
 #include "core/loader/loader_detail.hpp"
 #include "core/plugins/plugin_registry.hpp"
+#include "core/util/comma_list.hpp"
 
 namespace railcar {
 namespace loader_detail {
@@ -24,6 +25,16 @@ const PluginTrackGenerator* find_generator(FileReader& r, const toml::node& g, c
                                      *name + ".so is on the plugin search path" +
                                      suggestion(*name, plugin_registry().generator_names()));
   return nullptr;
+}
+
+/// The error for `[rail] type = "NAME"` that the rail registry does not have:
+/// its built-in rails, and the generators of the plugins loaded so far, which
+/// the other key selects.
+std::string unknown_rail_type(const std::string& name) {
+  const std::vector<std::string> generators = plugin_registry().generator_names();
+  return "key 'type': '" + name + "' is not one of " + comma_list(plugin_registry().rail_names()) +
+         " (plugin track generators: generator = \"NAME\"" +
+         (generators.empty() ? std::string() : "; loaded: " + comma_list(generators)) + ")";
 }
 
 /// `[[rail.overlay]]`: each a generator and its parameters, added on top of the track.
@@ -96,9 +107,8 @@ void read_rail(FileReader& r, const toml::table& root, AssemblySpec& spec) {
   if (const auto* n = t->get("type"))
     if (auto w = r.word(*n, "rail", "type")) {
       spec.rail.type_pos = r.at(*n);
-      if (*w != "listing_random" && *w != "harmonic" && *w != "flat")
-        r.diag.error(r.at(*n), "rail", "key 'type': '" + *w + "' is not one of listing_random, harmonic, flat "
-                                       "(plugin track generators: generator = \"NAME\")");
+      if (!plugin_registry().find_rail(*w))
+        r.diag.error(r.at(*n), "rail", unknown_rail_type(*w));
       else
         spec.rail.type = *w;
     }

@@ -116,7 +116,9 @@ std::string PluginConnectorLaw::check(const std::vector<double>& params) const {
   return guarded(label(), [&] { return law->check(params.data()); });
 }
 
-PluginRegistry::PluginRegistry(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {}
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path) : search_path_(std::move(search_path)) {
+  register_builtin_rails(*this);
+}
 PluginRegistry::~PluginRegistry() = default;
 
 std::vector<fs::path> PluginRegistry::default_search_path() {
@@ -306,6 +308,25 @@ const PluginConnectorLaw* PluginRegistry::connector_law(const std::string& type)
 std::vector<std::string> PluginRegistry::generator_names() const {
   std::vector<std::string> v;
   for (const auto& g : generators_) v.push_back(g.name);
+  return v;
+}
+
+void PluginRegistry::add_rail(BuiltinRail rail) {
+  if (rail.name.empty()) throw PluginError("a built-in rail without a name");
+  if (!rail.make) throw PluginError("built-in rail '" + rail.name + "' has no factory (make)");
+  if (find_rail(rail.name)) throw PluginError("built-in rail '" + rail.name + "' is registered twice");
+  rails_.push_back(std::move(rail));
+}
+
+const BuiltinRail* PluginRegistry::find_rail(const std::string& type) const {
+  for (const auto& r : rails_)
+    if (r.name == type) return &r;
+  return nullptr;
+}
+
+std::vector<std::string> PluginRegistry::rail_names() const {
+  std::vector<std::string> v;
+  for (const auto& r : rails_) v.push_back(r.name);
   return v;
 }
 

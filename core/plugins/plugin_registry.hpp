@@ -4,6 +4,13 @@
 // registers the track generators and connector laws they provide, refusing a
 // name that a built-in component or another plugin already has.
 //
+// It is also the one registry of rail inputs: the built-in rails (`[rail]
+// type`, core/plugins/builtin_rail.hpp) are registered in every registry when
+// it is made, beside the generators of the plugins it loads (`[rail]
+// generator`). The two keys name two sets, so `type = "harmonic"` (the
+// built-in Section 5.1 input) and `generator = "harmonic"` (the plugin) stay
+// what they were.
+//
 // Lifetime: a registry keeps every library it loaded until it is destroyed,
 // and the process-wide registry (plugin_registry()) is never destroyed, so a
 // library stays loaded for the life of the process: schemas, law function
@@ -23,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "core/plugins/builtin_rail.hpp"
 #include "railcar/plugin.hpp"
 
 namespace railcar {
@@ -110,12 +118,22 @@ class PluginRegistry {
   std::vector<std::string> generator_names() const;
   std::vector<std::string> connector_law_names() const;
 
+  /// Registers a rail input railcar provides in-process (`[rail] type = NAME`);
+  /// throws PluginError for an empty name, no factory or a name registered
+  /// already. The registry's constructor registers the built-in rails.
+  void add_rail(BuiltinRail rail);
+  /// The rail `[rail] type = NAME` names; nullptr if none (loads nothing).
+  const BuiltinRail* find_rail(const std::string& type) const;
+  /// Their names, in registration order (for messages).
+  std::vector<std::string> rail_names() const;
+
  private:
   std::filesystem::path locate(const std::string& name) const;  // empty if not found
   std::vector<std::filesystem::path> search_path_;
   std::vector<std::shared_ptr<const LoadedPlugin>> plugins_;
   std::deque<PluginTrackGenerator> generators_;  // deque: stable addresses
   std::deque<PluginConnectorLaw> laws_;
+  std::deque<BuiltinRail> rails_;
 };
 
 /// A name a plugin may register and a file or option may give: letters, digits,

@@ -3,6 +3,7 @@
 #include <exception>
 #include <string>
 
+#include "core/plugins/builtin_rail.hpp"
 #include "core/rail/profile_rail.hpp"
 
 namespace railcar {
@@ -11,7 +12,7 @@ namespace railcar {
 // (make_generator_rail); it is kept whole, without repeating the position.
 void check_generator_rail(const AssemblySpec& spec, const Model& m, Diagnostics& diag) {
   // A track needs something on it: blamed on the key that asked for it.
-  if (m.axle_x.empty() && (!spec.rail.generator.empty() || spec.rail.type != "flat")) {
+  if (m.axle_x.empty() && rail_needs_axles(spec.rail)) {
     const bool generator = !spec.rail.generator.empty();
     diag.error(generator ? spec.rail.generator_pos : spec.rail.type_pos, "rail",
                std::string("key '") + (generator ? "generator" : "type") + "': '" +

@@ -1,11 +1,9 @@
-// The listing's random track (RAILF1..RAILR2) and the Section 5.1 harmonic
-// input, from core/rail/listing (the track inputs the reference port in
-// tests/reference also uses) through an adapter, so that the assembled car
-// sees exactly the reference's rail inputs. With four axles spaced as the
-// listing's (two trucks of one wheelbase) they are the listing's four
-// generators with its transport lags (the axle spacings), bit for bit; any
-// other axles (another number, or trucks of two wheelbases) sample the same
-// track at each axle's own distance (issue 13).
+// The run's rail input: the built-in rail `[rail] type` names or the plugin
+// generator `[rail] generator` names, both found in the one rail registry
+// (core/plugins/plugin_registry.hpp; the built-in rails themselves are in
+// core/rail/builtin_rails.cpp: level rails, and the listing's random track and
+// Section 5.1 harmonic input, bit for bit the reference port's on the
+// listing's four axles), with the overlays and the ramp-in on top.
 #pragma once
 
 #include <memory>
@@ -18,8 +16,10 @@
 
 namespace railcar {
 
-/// The rail input named by spec.rail for this model; throws std::invalid_argument
-/// (naming the problem) if the layout cannot carry it.
+/// The built-in rail input named by rail.type for this model, at this speed and
+/// step (a generator's rail needs the whole solver: the overload below); throws
+/// std::invalid_argument (naming the problem) for a type the registry does not
+/// have or a layout that cannot carry it.
 std::unique_ptr<RailInput> make_rail_input(const RailSpec& rail, const Model& m, double speed, double step);
 
 /// The track ramp-in [m]: `ramp_in` if given (`--ramp-in`), else 0 for a run
