@@ -61,6 +61,44 @@ foreach(list ${plugin_lists})
   endforeach()
 endforeach()
 
+# The plugins are plugins (issue 24, item 4): no production code outside
+# plugins/ includes a plugin's header ("<name>/..." with plugins/ as the
+# include root) and no production link line outside plugins/ links a plugin's
+# library (railcar_<name>, railcar_plugin_<name>). The built-in rails use
+# core/rail/listing, which the plugins link, never the other way round.
+file(GLOB plugin_dirs LIST_DIRECTORIES true "${ROOT}/plugins/*")
+set(plugin_names "")
+foreach(d ${plugin_dirs})
+  if(IS_DIRECTORY "${d}")
+    get_filename_component(n "${d}" NAME)
+    list(APPEND plugin_names "${n}")
+  endif()
+endforeach()
+list(JOIN plugin_names "|" plugin_alternatives)
+if(plugin_alternatives)
+  foreach(dir components core python/src)  # the Python module is railcar's too
+    file(GLOB_RECURSE sources "${ROOT}/${dir}/*.cpp" "${ROOT}/${dir}/*.hpp")
+    foreach(f ${sources})
+      file(STRINGS "${f}" includes REGEX "^#include \"(${plugin_alternatives})/")
+      file(RELATIVE_PATH rel "${ROOT}" "${f}")
+      foreach(line ${includes})
+        string(APPEND problems "\n  ${rel}: ${line} (a plugin's header outside plugins/)")
+      endforeach()
+    endforeach()
+  endforeach()
+  # (A build-order dependency elsewhere, the Python module's on the shipped
+  # plugins for its tests, links nothing.)
+  file(GLOB_RECURSE core_lists "${ROOT}/core/CMakeLists.txt" "${ROOT}/core/*/CMakeLists.txt"
+       "${ROOT}/components/CMakeLists.txt" "${ROOT}/components/*/CMakeLists.txt")
+  foreach(list ${core_lists})
+    file(STRINGS "${list}" lines REGEX "railcar_(plugin_)?(${plugin_alternatives})([^A-Za-z0-9_]|$)")
+    file(RELATIVE_PATH rel "${ROOT}" "${list}")
+    foreach(line ${lines})
+      string(APPEND problems "\n  ${rel}: ${line} (core linking a plugin's library)")
+    endforeach()
+  endforeach()
+endif()
+
 if(problems)
   message(FATAL_ERROR "layering: an include or a link crosses a layer:${problems}")
 endif()
