@@ -131,6 +131,11 @@ TEST(CliRun, BadOptionValuesAreBadInput) {
                    "bad_value_speed");
   expect_bad_input({"--numerics", "fast"}, "--numerics", "bad_value_numerics");
   expect_bad_input({"--track", "nope"}, "--track:1:13: error: rail: unknown track generator 'nope'", "bad_value_track");
+  // A [rail] type the rail registry does not have: the key and the built-in rails (core/plugins/builtin_rail.hpp).
+  expect_bad_input({"--set", "rail.type=listng_random"},
+                   "--set:1:11: error: rail: key 'type': 'listng_random' is not one of listing_random, harmonic, flat "
+                   "(plugin track generators: generator = \"NAME\")",
+                   "bad_value_rail_type");
   expect_bad_input({"--channels", "carbdy.*"}, "--channels: 'carbdy.*' matches no channel", "bad_value_channels");
   expect_bad_input({"--dt", "0.5"}, "is shorter than one step", "bad_value_dt_duration");
   // Above the stable-step estimate of the stiffest element (core/analysis/step_stability.hpp).
