@@ -67,7 +67,7 @@ struct RailOverlaySpec {
 };
 
 struct RailSpec {
-  std::string type = "flat";  // "listing_random" | "harmonic" | "flat" (the reference port's inputs)
+  std::string type = "flat";  // a built-in rail of the rail registry (core/plugins/builtin_rail.hpp)
   SourcePos type_pos;         // of the `type` key (file empty: not given)
   int track_class = 4;
   double seed = .08786786;
