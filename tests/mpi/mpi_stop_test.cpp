@@ -50,6 +50,31 @@ pid_t start_job(const std::vector<std::string>& argv, const fs::path& out, const
   _exit(126);
 }
 
+/// Whether `pid` has its stop handlers (core/util/stop_signals: INT, TERM and HUP)
+/// installed, read from the SigCgt mask of /proc/PID/status: the test's handshake,
+/// so that a signal is sent only once the rank can catch it (a fixed wait lost the
+/// race on a loaded machine, where the rank died of the default action).
+bool catches_stop_signals(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("SigCgt:", 0) != 0) continue;
+    const unsigned long long caught = std::stoull(line.substr(7), nullptr, 16);
+    const auto bit = [](int sig) { return 1ULL << (sig - 1); };
+    const unsigned long long wanted = bit(SIGINT) | bit(SIGTERM) | bit(SIGHUP);
+    return (caught & wanted) == wanted;
+  }
+  return false;
+}
+
+/// Waits up to 30 s for catches_stop_signals(pid).
+bool wait_for_stop_handlers(pid_t pid) {
+  for (int i = 0; i < 3000; ++i) {
+    if (catches_stop_signals(pid)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
 /// The pid of `parent`'s child that is MPI rank `rank` (OMPI_COMM_WORLD_RANK in its environment), or 0.
 pid_t rank_pid(pid_t parent, int rank) {
   DIR* proc = opendir("/proc");
@@ -204,6 +229,8 @@ TEST(MpiStop, ATermWhileRankZeroPlansStopsEveryRankAtOnce) {
     if (!rank1) rank1 = rank_pid(job, 1);
   }
   ASSERT_GT(rank1, 0) << slurp(dir / "stderr.txt");
+  // Rank 0 compiles the kernel for seconds; rank 1 is signalled once it catches TERM.
+  ASSERT_TRUE(wait_for_stop_handlers(rank1)) << slurp(dir / "stderr.txt");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into rank 0's compilation
   const auto sent = Clock::now();
   kill(rank1, SIGTERM);
