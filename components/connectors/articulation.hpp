@@ -25,6 +25,8 @@ struct Articulation : ConnectorLawBase<2> {
   static constexpr const char* name = "articulation";
   // Its vertical row is a bowl an end can lift out of, as a centreplate edge.
   static constexpr MetricRole metric_role = MetricRole::plate_lift;
+  // Its report group is none: the equilibrium lists it with every connector, not
+  // among the trucks' plates (the listing's report has no articulations).
   static constexpr const char* keys[] = {"vertical_stiffness", "lateral_stiffness", "lateral_clearance"};
   static constexpr int stored = 3;
   static constexpr bool gated = true;

@@ -10,6 +10,7 @@ namespace railcar {
 
 struct Centreplate : ConnectorLawBase<2> {
   static constexpr const char* name = "centreplate";
+  static constexpr ReportGroup report_group = ReportGroup::centreplate;
   static constexpr MetricRole metric_role = MetricRole::plate_lift;
   static constexpr const char* keys[] = {"vertical_stiffness", "lateral_stiffness"};
   static constexpr int stored = 2;

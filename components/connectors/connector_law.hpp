@@ -28,7 +28,8 @@
 // and, where the base's default does not fit: mode(words) (a choice such as
 // law = listing|continuous as a small int), derive(p), gated / rest_gap /
 // pin_edge (static equilibrium), open(p) (linearisation with the element open),
-// the friction-memory hooks, linearisation_note, metric_role and default_channel.
+// the friction-memory hooks, linearisation_note, metric_role, report_group and
+// default_channel.
 //
 // This header and the law headers are also compiled into every generated
 // kernel (core/kernel/kernel_codegen.cpp), where RAILCAR_GENERATED_KERNEL is
@@ -110,6 +111,18 @@ struct LinearisationChoice {
 /// - bottoming: a stop that, acting vertically (F != 0), is bottoming.
 enum class MetricRole : int { none, wheel_load, contact_time, plate_lift, suspension_travel, bottoming };
 
+/// The group a law's rows are reported under by the static equilibrium and
+/// `railcar describe` (and the words of docs/metrics.md), one per law:
+/// - wheel_rail_contact: a wheel on its rail, whose loads are the wheel and
+///   axle loads at rest;
+/// - centreplate: a bolster's plate, its load, d and clearance listed with the
+///   sidebearers; a row that is not a gap element (the plate's lateral row) is
+///   in contact while it carries force;
+/// - sidebearer: a contact between carbody and bolster off the centre line
+///   (a roller sidebearer, a constant-contact one, a pad), listed with the plates.
+/// none: reported only in the list of every connector.
+enum class ReportGroup : int { none, wheel_rail_contact, centreplate, sidebearer };
+
 /// Defaults of every hook; a law overrides what applies to it.
 template <int Rows>
 struct ConnectorLawBase {
@@ -128,6 +141,8 @@ struct ConnectorLawBase {
   static constexpr bool gated = false;
   /// What the run metrics read from the law (none: nothing).
   static constexpr MetricRole metric_role = MetricRole::none;
+  /// How the reports group the law's rows (none: only in the list of every connector).
+  static constexpr ReportGroup report_group = ReportGroup::none;
   /// How the linearisation treats the law, said in `railcar modes` and
   /// `frequency-response` (nullptr: nothing to say).
   static const char* linearisation_note(const LinearisationChoice&) { return nullptr; }

@@ -32,6 +32,7 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
     i.row_axes = {RowAxis::vertical, RowAxis::lateral};
   }
   i.metric_role = Law::metric_role;
+  i.report_group = Law::report_group;
   i.linearisation_note = &Law::linearisation_note;
   if constexpr (requires(const std::map<std::string, std::string>& w) { Law::mode(w); }) i.mode = &Law::mode;
   else i.mode = [](const std::map<std::string, std::string>&) { return 0; };

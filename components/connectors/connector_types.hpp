@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/connectors/connector_list.hpp"
+#include "components/connectors/declared_meaning.hpp"
 
 namespace railcar {
 
@@ -34,6 +35,7 @@ struct ConnectorTypeInfo {
   std::vector<std::string> row_names = {};  // "" for a one-row law
   std::vector<RowAxis> row_axes = {};       // a several-row law's axes; empty for a one-row law (its direction)
   MetricRole metric_role = MetricRole::none;
+  ReportGroup report_group = ReportGroup::none;
   const char* (*linearisation_note)(const LinearisationChoice&) = nullptr;
   int (*mode)(const std::map<std::string, std::string>& words) = nullptr;
   void (*derive)(double* p) = nullptr;

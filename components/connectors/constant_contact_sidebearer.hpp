@@ -14,6 +14,7 @@ namespace railcar {
 
 struct ConstantContactSidebearer : ConnectorLawBase<1> {
   static constexpr const char* name = "constant_contact_sidebearer";
+  static constexpr ReportGroup report_group = ReportGroup::sidebearer;
   static constexpr bool reads_rate = true;
   static constexpr const char* keys[] = {"stiffness", "preload", "damping"};
   static constexpr int stored = 3;

@@ -9,6 +9,7 @@ namespace railcar {
 
 struct Sidebearer : ConnectorLawBase<1> {
   static constexpr const char* name = "sidebearer";
+  static constexpr ReportGroup report_group = ReportGroup::sidebearer;
   static constexpr MetricRole metric_role = MetricRole::contact_time;
   static constexpr const char* keys[] = {"stiffness", "gap"};
   static constexpr int stored = 2;

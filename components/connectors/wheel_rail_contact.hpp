@@ -10,6 +10,7 @@ namespace railcar {
 
 struct WheelRailContact : ConnectorLawBase<1> {
   static constexpr const char* name = "wheel_rail_contact";
+  static constexpr ReportGroup report_group = ReportGroup::wheel_rail_contact;
   static constexpr MetricRole metric_role = MetricRole::wheel_load;
   static constexpr bool reads_rate = true;
   static constexpr bool uses_rail = true;

@@ -53,3 +53,30 @@ std::string components_markdown() {
 }
 
 }  // namespace railcar
+
+namespace railcar {
+
+std::string metric_roles_markdown() {
+  // The laws of each declaration, in the connector list's order.
+  auto laws_of = [](auto declares) {
+    std::string s;
+    for (const ConnectorTypeInfo& t : connector_types())
+      if (declares(t)) s += (s.empty() ? "" : ", ") + std::string(t.name);
+    return s.empty() ? std::string("(none)") : s;
+  };
+  auto cell = [](std::string s) {  // a '|' inside a table cell
+    for (size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.insert(i, "\\");
+    return s;
+  };
+  std::string md = "| role | metric names | laws | what is read |\n|---|---|---|---|\n";
+  for (const MetricRoleWords& r : kMetricRoleWords)
+    md += "| `" + std::string(r.name) + "` | `" + r.part + "_*` | " +
+          laws_of([&](const ConnectorTypeInfo& t) { return t.metric_role == r.role; }) + " | " + cell(r.reads) + " |\n";
+  md += "\n| report group | laws |\n|---|---|\n";
+  for (const ReportGroupWords& g : kReportGroupWords)
+    md += "| `" + std::string(g.name) + "` | " +
+          laws_of([&](const ConnectorTypeInfo& t) { return t.report_group == g.group; }) + " |\n";
+  return md;
+}
+
+}  // namespace railcar

@@ -8,4 +8,9 @@ namespace railcar {
 
 std::string components_markdown();
 
+/// docs/metrics.md's tables of the metric roles and report groups and the laws
+/// that declare each (connector_law.hpp, declared_meaning.hpp): the text between
+/// the page's two `metric roles` markers (railcar_components_doc --metric-roles).
+std::string metric_roles_markdown();
+
 }  // namespace railcar

@@ -392,11 +392,10 @@ std::string linearised_about(const Model& /*m*/, const ModalResult& r) {
   // The sidebearers: the contacts whose time in contact the run metrics count.
   int total = 0, open = 0;
   for (const ConnectorRest& c : r.equilibrium.connectors)
-    for (const ConnectorTypeInfo& info : connector_types())
-      if (info.metric_role == MetricRole::contact_time && c.type == info.name && c.gap_element) {
-        ++total;
-        open += c.in_contact ? 0 : 1;
-      }
+    if (c.role == MetricRole::contact_time && c.gap_element) {
+      ++total;
+      open += c.in_contact ? 0 : 1;
+    }
   if (total == 0) return "linear about rest";
   std::snprintf(buf, sizeof buf, "linear about rest, the sidebearers %s (%d of %d open)",
                 open == total ? "open" : (open == 0 ? "closed" : "partly open"), open, total);

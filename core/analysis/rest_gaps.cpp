@@ -10,7 +10,7 @@ namespace railcar {
 std::vector<std::string> rest_gap_sidebearers(const AssemblySpec& spec) {
   std::vector<std::string> names;
   for (const ComponentSpec& c : spec.connectors) {
-    if (!c.entry || c.type() != "sidebearer") continue;
+    if (!c.entry) continue;  // the laws whose schema has the gap_at choice (the sidebearer's) carry the word
     const auto it = c.values.words.find("gap_at");
     if (it != c.values.words.end() && it->second == "rest") names.push_back(c.name);
   }

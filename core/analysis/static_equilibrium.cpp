@@ -237,6 +237,8 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
         const ConnectorTypeInfo& info = connector_info(type);
         c.name = b.names[i];
         c.type = info.name;
+        c.group = info.report_group;
+        c.role = info.metric_role;
         c.row = info.row_names[r];
         const int coord = b.coord[i * b.rows_per + r];
         c.deflection = ev.data.coord_x[coord];
@@ -301,7 +303,7 @@ std::string equilibrium_report(const Model& m, const EquilibriumResult& r) {
   double wheels = 0.0;
   o << "  wheel loads [N]:\n";
   for (const auto& c : r.connectors)
-    if (c.type == "wheel_rail_contact") {
+    if (c.group == ReportGroup::wheel_rail_contact) {
       std::snprintf(line, sizeof line, "    %-36s %12.2f  (compression %.6f m)\n", c.name.c_str(), c.force, c.deflection);
       o << line;
       wheels += c.force;
@@ -311,10 +313,11 @@ std::string equilibrium_report(const Model& m, const EquilibriumResult& r) {
   o << line;
   o << "  centreplates and sidebearers: load [N], d [m], clearance [m]:\n";
   for (const auto& c : r.connectors)
-    if (c.type == "centreplate" || c.type == "sidebearer" || c.type == "constant_contact_sidebearer") {
+    if (c.group == ReportGroup::centreplate || c.group == ReportGroup::sidebearer) {
+      // A row that is no gap element (a plate's lateral row) is in contact while it carries force.
       std::snprintf(line, sizeof line, "    %-32s %-9s %12.2f  d %+.6f  clearance %+.6f  %s\n", c.name.c_str(),
                     c.row.c_str(), c.force, c.deflection, c.clearance,
-                    c.in_contact || (c.type == "centreplate" && c.row == "lateral" && c.force != 0) ? "contact" : "open");
+                    c.in_contact || (!c.gap_element && c.force != 0) ? "contact" : "open");
       o << line;
     }
   o << "  every connector at rest: d [m], F [N]:\n";

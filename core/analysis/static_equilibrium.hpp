@@ -54,6 +54,8 @@ struct EquilibriumOptions {
 /// sign rule) and force; for gap elements the clearance left.
 struct ConnectorRest {
   std::string name, type;
+  ReportGroup group = ReportGroup::none;  // its law's declarations (plugin laws: none)
+  MetricRole role = MetricRole::none;
   std::string row;            // "vertical" or "lateral" (centreplate rows), else ""
   double deflection = 0.0;    // d [m]
   double force = 0.0;         // F [N] (+F on body a)

@@ -105,13 +105,12 @@ int describe_main(const DescribeOptions& o) {
   const EquilibriumResult eq = static_equilibrium(m);
   std::printf("Static equilibrium: %s\n", eq.status.c_str());
   if (!eq.found) return kExitCompleted;  // describing still worked; `railcar equilibrium` says more
-  std::map<std::string, std::string> axle_of;  // wheel/rail contact -> its wheelset
-  for (const auto& k : spec.connectors)
-    if (k.type() == "wheel_rail_contact") axle_of[k.name] = k.a;
+  std::map<std::string, std::string> axle_of;  // connector -> its body a (a wheel/rail contact's wheelset)
+  for (const auto& k : spec.connectors) axle_of[k.name] = k.a;
   std::map<std::string, double> load;
   std::vector<std::string> order;
   for (const auto& r : eq.connectors)
-    if (r.type == "wheel_rail_contact") {
+    if (r.group == ReportGroup::wheel_rail_contact) {  // the wheels, by their law's declared group
       const std::string& axle = axle_of[r.name];
       if (!load.count(axle)) order.push_back(axle);
       load[axle] += r.force;

@@ -39,16 +39,16 @@ const std::map<std::string, std::string>& quantity_words() {
       {"pitch_min", "carbody pitch, smallest"},
       {"pitch_abs_max", "carbody pitch, largest |pitch|"},
       {"pitch_p2p", "carbody pitch, peak to peak"},
-      {"wheel_load_ratio_min", "lowest wheel load / static"},
-      {"wheel_load_ratio_min_time_s", "time of the lowest wheel load"},
-      {"wheel_load_ratio_max", "highest wheel load / static"},
-      {"wheel_lift_time_s", "time with a wheel lifted"},
-      {"sidebearer_force_max_N", "largest sidebearer force"},
-      {"sidebearer_contact_time_s", "time with a sidebearer in contact"},
-      {"centreplate_separation_max_m", "largest centreplate separation"},
-      {"centreplate_lift_time_s", "time with a centreplate lifted"},
-      {"suspension_travel_max_m", "largest suspension travel"},
-      {"bottoming_time_s", "time with the suspension bottomed"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_min"), "lowest wheel load / static"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_min_time_s"), "time of the lowest wheel load"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_max"), "highest wheel load / static"},
+      {metric_name(MetricRole::wheel_load, "_lift_time_s"), "time with a wheel lifted"},
+      {metric_name(MetricRole::contact_time, "_force_max_N"), "largest sidebearer force"},
+      {metric_name(MetricRole::contact_time, "_contact_time_s"), "time with a sidebearer in contact"},
+      {metric_name(MetricRole::plate_lift, "_separation_max_m"), "largest centreplate separation"},
+      {metric_name(MetricRole::plate_lift, "_lift_time_s"), "time with a centreplate lifted"},
+      {metric_name(MetricRole::suspension_travel, "_travel_max_m"), "largest suspension travel"},
+      {metric_name(MetricRole::bottoming, "_time_s"), "time with the suspension bottomed"},
   };
   return w;
 }
@@ -78,17 +78,18 @@ std::string metric_words(const std::string& name) {
   if (!starts_with(name, "metrics.")) return name;
   const std::string rest = name.substr(8);
   // metrics.<carbody|wheel|sidebearer>.NAME.QUANTITY: the part's name in brackets.
-  for (const char* part : {"carbody.", "wheel.", "sidebearer."}) {
+  for (const std::string& part : {std::string("carbody."), metric_name(MetricRole::wheel_load, "."),
+                                  metric_name(MetricRole::contact_time, ".")}) {
     if (!starts_with(rest, part)) continue;
-    const std::string tail = rest.substr(std::string(part).size());
+    const std::string tail = rest.substr(part.size());
     const size_t dot = tail.rfind('.');
     if (dot == std::string::npos) break;
     const std::string body = tail.substr(0, dot), q = tail.substr(dot + 1);
     std::string words;
-    if (std::string(part) == "carbody.") {
+    if (part == "carbody.") {
       words = quantity(q);
     } else if (const auto it = part_words().find(q); it != part_words().end()) {
-      words = std::string(part).substr(0, std::string(part).size() - 1) + " " + it->second;
+      words = part.substr(0, part.size() - 1) + " " + it->second;
     }
     return words.empty() ? name : words + " (" + body + ")";
   }

@@ -73,9 +73,9 @@ Parsed parse(const std::vector<std::string>& args, bool modes) {
   return p;
 }
 
-std::optional<Model> load(const Parsed& p) {
+std::optional<AnalysisModel> load(const Parsed& p) {
   try {
-    return load_analysis_model(p.file, p.sets, p.numerics, p.unsets).model;
+    return load_analysis_model(p.file, p.sets, p.numerics, p.unsets);
   } catch (const BadInput& e) {
     std::fputs(bad_input_report(e).c_str(), stderr);
     return std::nullopt;
@@ -90,7 +90,7 @@ int run_command(const std::vector<std::string>& args, bool modes) {
     const Parsed p = parse(args, modes);
     const auto model = load(p);
     if (!model) return 2;  // bad input (docs/cli.md exit statuses)
-    const Model& m = *model;
+    const Model& m = model->model;
     std::printf("railcar %s: %s, %d DOFs (%d independent), %s numerics\n", modes ? "modes" : "equilibrium",
                 p.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact");
     if (!modes) {
@@ -107,9 +107,11 @@ int run_command(const std::vector<std::string>& args, bool modes) {
     std::printf("static equilibrium: %s (%d iterations, residual %.3g)\n", eq.status.c_str(), eq.iterations,
                 eq.residual);
     if (!eq.found) return 3;
-    for (const char* dof : {"carbody.vertical", "bolster_lead.vertical", "wheelset_front_lead.vertical"}) {
-      const int k = m.dof(dof);
-      if (k >= 0) std::printf("  %-30s %+.6f m\n", dof, eq.q[k]);
+    // The rest height of the first body of each role down to the rail, by its declared vertical translation.
+    for (const char* role : {"carbody", "bolster", "wheelset"}) {
+      const std::vector<std::string> bodies = body_names_with_role(model->spec, role);
+      const int k = bodies.empty() ? -1 : m.body_dof(bodies.front(), DofKind::translation(Axis::z));
+      if (k >= 0) std::printf("  %-30s %+.6f m\n", m.dof_names[k].c_str(), eq.q[k]);
     }
     for (const auto& h : eq.held)
       std::printf("  %s held at its clearance edge by %.0f N of friction (breakaway %.0f N)\n",

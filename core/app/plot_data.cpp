@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "components/connectors/declared_meaning.hpp"
 #include "core/app/exit_codes.hpp"
 #include "core/run/csv_header.hpp"
 #include "core/util/exact_number.hpp"
@@ -137,7 +138,8 @@ std::vector<std::pair<std::string, std::string>> sweep_panels(const std::vector<
       const std::string& n = a.first;
       const bool bookkeeping = n == "steps" || n == "t_end_s" || n == "aar_pass" || n == "metrics.steps" ||
                                n == "metrics.time_s" || n == "metrics.settle_time_s" || n.ends_with("time_s");
-      const bool per_connector = n.rfind("metrics.wheel.", 0) == 0 || n.rfind("metrics.sidebearer.", 0) == 0 ||
+      const bool per_connector = n.rfind("metrics." + metric_name(MetricRole::wheel_load, "."), 0) == 0 ||
+                                 n.rfind("metrics." + metric_name(MetricRole::contact_time, "."), 0) == 0 ||
                                  n.rfind("metrics.carbody.", 0) == 0;
       if (!bookkeeping && !per_connector) out.push_back(a);
     }

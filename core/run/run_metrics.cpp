@@ -346,16 +346,16 @@ std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s) {
       {"pitch_abs_max_deg", s.pitch_abs_max_rad * kDegPerRad, "deg"},
       {"pitch_p2p_rad", s.pitch_p2p_rad, "rad"},
       {"pitch_p2p_deg", s.pitch_p2p_rad * kDegPerRad, "deg"},
-      {"wheel_load_ratio_min", s.wheel_load_ratio_min, "1"},
-      {"wheel_load_ratio_min_time_s", s.wheel_load_ratio_min_time_s, "s"},
-      {"wheel_load_ratio_max", s.wheel_load_ratio_max, "1"},
-      {"wheel_lift_time_s", s.wheel_lift_time_s, "s"},
-      {"sidebearer_force_max_N", s.sidebearer_force_max_N, "N"},
-      {"sidebearer_contact_time_s", s.sidebearer_contact_time_s, "s"},
-      {"centreplate_separation_max_m", s.centreplate_separation_max_m, "m"},
-      {"centreplate_lift_time_s", s.centreplate_lift_time_s, "s"},
-      {"suspension_travel_max_m", s.suspension_travel_max_m, "m"},
-      {"bottoming_time_s", s.bottoming_time_s, "s"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_min"), s.wheel_load_ratio_min, "1"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_min_time_s"), s.wheel_load_ratio_min_time_s, "s"},
+      {metric_name(MetricRole::wheel_load, "_load_ratio_max"), s.wheel_load_ratio_max, "1"},
+      {metric_name(MetricRole::wheel_load, "_lift_time_s"), s.wheel_lift_time_s, "s"},
+      {metric_name(MetricRole::contact_time, "_force_max_N"), s.sidebearer_force_max_N, "N"},
+      {metric_name(MetricRole::contact_time, "_contact_time_s"), s.sidebearer_contact_time_s, "s"},
+      {metric_name(MetricRole::plate_lift, "_separation_max_m"), s.centreplate_separation_max_m, "m"},
+      {metric_name(MetricRole::plate_lift, "_lift_time_s"), s.centreplate_lift_time_s, "s"},
+      {metric_name(MetricRole::suspension_travel, "_travel_max_m"), s.suspension_travel_max_m, "m"},
+      {metric_name(MetricRole::bottoming, "_time_s"), s.bottoming_time_s, "s"},
   };
   for (const CarbodyMetrics& c : s.carbodies) {
     const std::string p = "carbody." + c.name + ".";
@@ -378,7 +378,7 @@ std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s) {
     for (const FlatMetric& m : other) v.push_back({p + m.name, m.value, m.unit});
   }
   for (const WheelMetrics& w : s.wheels) {
-    const std::string p = "wheel." + w.name + ".";
+    const std::string p = metric_name(MetricRole::wheel_load, ".") + w.name + ".";
     v.push_back({p + "static_load_N", w.static_load_N, "N"});
     v.push_back({p + "force_min_N", w.force_min_N, "N"});
     v.push_back({p + "force_min_time_s", w.force_min_time_s, "s"});
@@ -387,7 +387,8 @@ std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s) {
     v.push_back({p + "ratio_max", w.ratio_max, "1"});
     v.push_back({p + "lift_time_s", w.lift_time_s, "s"});
   }
-  for (const ContactTime& c : s.sidebearers) v.push_back({"sidebearer." + c.name + ".contact_time_s", c.time_s, "s"});
+  for (const ContactTime& c : s.sidebearers)
+    v.push_back({metric_name(MetricRole::contact_time, ".") + c.name + ".contact_time_s", c.time_s, "s"});
   for (FlatMetric& m : added_metrics_with_units(s)) v.push_back(std::move(m));
   return v;
 }
@@ -414,11 +415,11 @@ std::vector<std::pair<std::string, double>> flat_metrics(const MetricsSummary& s
 std::vector<std::pair<std::string, std::string>> metrics_texts(const MetricsSummary& s) {
   return {{"static_load_source", s.static_load_source},
           {"roll_p2p_at", s.roll_p2p_at},
-          {"wheel_load_ratio_min_at", s.wheel_load_ratio_min_at},
-          {"wheel_load_ratio_max_at", s.wheel_load_ratio_max_at},
-          {"sidebearer_force_max_at", s.sidebearer_force_max_at},
-          {"centreplate_separation_max_at", s.centreplate_separation_max_at},
-          {"suspension_travel_max_at", s.suspension_travel_max_at}};
+          {metric_name(MetricRole::wheel_load, "_load_ratio_min_at"), s.wheel_load_ratio_min_at},
+          {metric_name(MetricRole::wheel_load, "_load_ratio_max_at"), s.wheel_load_ratio_max_at},
+          {metric_name(MetricRole::contact_time, "_force_max_at"), s.sidebearer_force_max_at},
+          {metric_name(MetricRole::plate_lift, "_separation_max_at"), s.centreplate_separation_max_at},
+          {metric_name(MetricRole::suspension_travel, "_travel_max_at"), s.suspension_travel_max_at}};
 }
 
 Json metrics_document(const MetricsSummary& s) {

@@ -97,15 +97,17 @@ struct AssemblySpec {
   std::map<std::string, SourcePos> initial_state_pos;
 };
 
-/// The bodies with role "carbody" (components/bodies/body_role.hpp), in file
-/// order: what the metrics and frequency-response measure.
-inline std::vector<std::string> carbody_names(const AssemblySpec& spec) {
+/// The bodies with the given role (components/bodies/body_role.hpp), in file order.
+inline std::vector<std::string> body_names_with_role(const AssemblySpec& spec, const std::string& role) {
   std::vector<std::string> names;
   for (const ComponentSpec& b : spec.bodies) {
-    const auto role = b.values.words.find("role");
-    if (role != b.values.words.end() && role->second == "carbody") names.push_back(b.name);
+    const auto r = b.values.words.find("role");
+    if (r != b.values.words.end() && r->second == role) names.push_back(b.name);
   }
   return names;
 }
+
+/// The bodies with role "carbody", in file order: what the metrics and frequency-response measure.
+inline std::vector<std::string> carbody_names(const AssemblySpec& spec) { return body_names_with_role(spec, "carbody"); }
 
 }  // namespace railcar
