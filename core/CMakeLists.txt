@@ -13,6 +13,8 @@ add_library(railcar_core STATIC
   loader/track_options.cpp
   loader/type_settings.cpp
   loader/truck_reader.cpp
+  loader/car_reader.cpp
+  loader/decimal_sum.cpp
   loader/connectivity.cpp
   loader/set_override.cpp
   assembler/model.cpp

@@ -3,10 +3,19 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/loader/decimal_sum.hpp"
 #include "core/plugins/plugin_registry.hpp"
 
 namespace railcar {
 namespace loader_detail {
+
+double FileReader::along(double x) const { return car_shift == 0.0 ? x : decimal_sum(x, car_shift); }
+
+Eigen::Vector3d FileReader::placed(const Eigen::Vector3d& v, const Eigen::Vector3d& offset) const {
+  Eigen::Vector3d p = v + offset;
+  p.x() = along(p.x());
+  return p;
+}
 
 /// Reads one [[body]], [[connector]] or [[constraint]] table. `offset` moves
 /// positions from the truck frame to the car frame; `suffix` renames.
@@ -84,7 +93,7 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
   };
   if (kind == ComponentKind::body) {
     if (const auto* n = need("position"))
-      if (auto v = vector3(*n, subject, "position")) c.position = *v + offset;
+      if (auto v = vector3(*n, subject, "position")) c.position = placed(*v, offset);
     // Named points (docs/assembly-format.md): car-frame positions, moved with a truck like `position`.
     if (const auto* n = t.get("points")) {
       const auto* pts = n->as_table();
@@ -99,13 +108,13 @@ std::optional<ComponentSpec> FileReader::component(const toml::table& t, Compone
                                         "'_', '-' only (it names the channels point.<body>.<point>.*)");
           continue;
         }
-        if (auto v = vector3(node, subject, "points." + pname)) c.points.emplace_back(pname, *v + offset);
+        if (auto v = vector3(node, subject, "points." + pname)) c.points.emplace_back(pname, placed(*v, offset));
       }
     }
   }
   if (kind == ComponentKind::connector) {
     if (const auto* n = need("point"))
-      if (auto v = vector3(*n, subject, "point")) c.position = *v + offset;
+      if (auto v = vector3(*n, subject, "point")) c.position = placed(*v, offset);
     body_ref("a", c.a, c.a_pos);
     // The ground is only ever b: laws with a sign (d = u_b - u_a: a stop's
     // compression side, a sidebearer's gap) are written for a body at a.

@@ -3,7 +3,7 @@
 // (extends.cpp), [solver], [rail] and [plugins] (solver_reader.cpp,
 // rail_reader.cpp, plugins_reader.cpp), the --track options (track_options.cpp),
 // [options] set (type_settings.cpp), [[truck]] expansion (truck_reader.cpp) and
-// [[repeat]] blocks (repeat_blocks.cpp);
+// [[repeat]] blocks (repeat_blocks.cpp), a consist's [[car]] files (car_reader.cpp);
 // toml_loader.cpp puts them together.
 #pragma once
 
@@ -67,6 +67,14 @@ struct FileReader {
   /// Set by number() when the value came from a `--set` parameter, else empty:
   /// " (MC = -5 from --set:1:15)".
   std::string command_line_note = {};
+
+  /// The car's place along its consist (a [[car]]'s `position`, 0 for a car on its own): added
+  /// to every x of the file as written, in decimal (decimal_sum.hpp).
+  double car_shift = 0.0;
+  /// x moved along the consist by car_shift.
+  double along(double x) const;
+  /// A position of this file in the car frame: moved by a truck's `offset`, then along the consist.
+  Eigen::Vector3d placed(const Eigen::Vector3d& v, const Eigen::Vector3d& offset) const;
 
   /// Where each node made by a [[repeat]] block was written (a TOML++ copy loses it).
   std::unordered_map<const toml::node*, toml::source_region> written_at = {};
@@ -134,6 +142,9 @@ struct ReadFiles {
 /// The file's identity for cycle checks: the same file by any path.
 fs::path identity(const fs::path& p);
 
+/// " -> " joined file names of a chain ending in `last`, for cycle messages.
+std::string chain_text(const std::vector<fs::path>& chain, const fs::path& last);
+
 /// The most files an `extends` chain may hold, the car file included
 /// (docs/assembly-format.md): a longer chain is a mistake, not a design.
 inline constexpr std::size_t kMaxExtendsChain = 100;
@@ -163,6 +174,48 @@ void read_trucks(FileReader& car, const toml::table& root, const std::vector<fs:
                  AssemblySpec& spec);
 
 void check_unique_names(AssemblySpec& spec, Diagnostics& diag);
+
+/// A consist: a file whose `car` is an array of tables [[car]] (included car files), not the [car] table.
+bool is_consist(const toml::table& root);
+
+/// The [parameters] names of a file, for suggestions.
+std::vector<std::string> declared_parameters(const toml::table& root);
+
+/// Every component name of `spec` (bodies, connectors, constraints, plugin connectors).
+std::set<std::string> all_names(const AssemblySpec& spec);
+
+/// A car file read for a consist's [[car]] entry (car_reader.cpp): what the
+/// entry gives it, and what its reading leaves for the renaming.
+struct IncludedCar {
+  std::string subject;                       // "car 'front'", for messages
+  double shift = 0.0;                        // its place along the consist (FileReader::car_shift)
+  Params params;                             // the entry's `parameters` (they win over the file's)
+  std::map<std::string, SourcePos> param_pos;
+  std::set<std::string> own;                 // names of the file's own entries (and its cars'), before its trucks'
+  std::vector<std::string> truck_names;      // its trucks' names (and its cars' trucks', renamed)
+};
+
+/// The included cars' truck-level entries, appended after the consist's own
+/// entries, and their trucks' (renamed) names.
+struct IncludedTrucks {
+  AssemblySpec level;
+  std::vector<std::string> truck_names;
+};
+
+/// Every [[car]] of a consist `root`: each file read as a standalone car (its
+/// `extends`, [[repeat]], [truck_parameters], trucks, [options]), its names
+/// given the car's name and its positions moved by the car's position. Its
+/// own entries are appended to `spec`; its trucks' are returned.
+IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std::vector<fs::path>& chain,
+                         const Origin& origin, AssemblySpec& spec);
+
+/// Appends every component list of `from` to `to`.
+void append_level(AssemblySpec& from, AssemblySpec& to);
+
+/// Reads a parsed car file (after its `extends`) into `spec`: the --track and
+/// --set overrides, then every table. `as`: the file is a consist's car.
+void read_assembly(std::optional<toml::table> root, const std::vector<fs::path>& chain, const Origin& origin,
+                   const LoadOptions& options, AssemblySpec& spec, Diagnostics& diag, IncludedCar* as = nullptr);
 
 /// A body nothing connects; a lateral connector on bodies without a lateral freedom (connectivity.cpp).
 void check_connectivity(const AssemblySpec& spec, Diagnostics& diag);

@@ -21,7 +21,8 @@ const std::vector<std::string> kSections = {"car",       "parameters", "truck_pa
                                             "rail",      "options",    "initial_state",    "body",
                                             "truck",     "connector",  "constraint",       "plugins"};
 
-bool in_trucks_too(const std::string& section) { return section != "truck"; }
+// A consist's [[car]] entries are the consist's own (`car.<name>.parameters.<NAME>`), never a truck's.
+bool in_trucks_too(const std::string& section) { return section != "truck" && section != "car"; }
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
@@ -257,6 +258,7 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
 void SetOverrides::apply_to_car(toml::table& root) {
   for (const auto& s : kNamedSections)
     for (auto& n : entry_names(root, s, "")) names_[s].push_back(n);
+  for (auto& n : entry_names(root, "car", "")) names_["car"].push_back(n);  // a consist's [[car]] (else none)
   for (auto& o : overrides_) o.applied = apply(root, o, o.path) != Outcome::missing_entry;
 }
 

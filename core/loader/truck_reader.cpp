@@ -49,7 +49,7 @@ void read_trucks(FileReader& car, const toml::table& root, const std::vector<fs:
       // of place would silently sit at the car centre).
       Eigen::Vector3d offset = Eigen::Vector3d::Zero();
       if (const auto* p = t->get("position")) {
-        if (auto v = car.vector3(*p, subject, "position")) offset = *v;
+        if (auto v = car.vector3(*p, subject, "position")) offset = *v, offset.x() = car.along(offset.x());
       } else {
         diag.error(pos_of(t->source(), spec.file), subject,
                    "missing required key 'position' ([x, y, z] in metres: the truck centre in the car frame)");
