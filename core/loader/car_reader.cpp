@@ -109,7 +109,12 @@ IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std
   std::map<std::string, SourcePos> seen;  // car name -> its name key
   for (const auto& el : *root.get_as<toml::array>("car")) {
     const auto& t = *el.as_table();
-    consist.check_keys(t, "car", {"name", "file", "position", "parameters"});
+    if (const auto* n = t.get("prefix"))  // the key an earlier page of docs/assembly-format.md proposed
+      diag.error(consist.at(*n), "car", "key 'prefix': a car is named by `name` (its names take it where they say the "
+                                        "place: carbody_<name>, bolster_<name>_<truck>); write name = \"...\" instead");
+    std::vector<std::string> keys = {"name", "file", "position", "parameters"};
+    if (t.get("prefix")) keys.push_back("prefix");  // reported above, once
+    consist.check_keys(t, "car", keys);
     const auto* name = t.get_as<std::string>("name");
     const std::string subject = "car '" + (name ? name->get() : std::string("?")) + "'";
     IncludedCar as;

@@ -22,6 +22,9 @@ std::string syntax_message(std::string_view description) {
                                    {"'\\r'", "a carriage return"},
                                    {"'\\t'", "a tab"}})
     for (size_t at; (at = d.find(raw)) != std::string::npos;) d.replace(at, raw.size(), words);
+  // A consist that kept its [car] description beside its [[car]] entries (TOML allows one of the two).
+  if (d.find("existing table 'car' as array-of-tables") != std::string::npos)
+    d += "; a consist's description is [consist] description = \"...\" ([car] is then the list of [[car]] entries)";
   return "TOML syntax: " + d;
 }
 thread_local ReadFiles* g_read_files = nullptr;

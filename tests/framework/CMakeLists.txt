@@ -14,7 +14,8 @@ add_executable(railcar_framework_tests
   run_failure_test.cpp
   run_step_checks_test.cpp
   file_text_test.cpp
-  repeat_blocks_test.cpp)
+  repeat_blocks_test.cpp
+  consist_test.cpp)
 target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
                       GTest::gtest_main)
 target_compile_definitions(railcar_framework_tests PRIVATE
