@@ -101,6 +101,27 @@ TEST(CliRerun, AChangedFileOfTheAssemblyIsRefusedNamingItUnlessForced) {
   EXPECT_NE(none.err.find("summary.json"), std::string::npos) << none.err;
 }
 
+TEST(CliRerun, AConsistRunIsRedoneAndItsIncludedCarFileCounts) {
+  // A consist (docs/assembly-format.md, "Several cars in one file"): its --set of one car's
+  // parameter is redone, and the car file it includes is one of the files a rerun checks.
+  const fs::path d = scratch("rerun_consist");
+  const fs::path cars = fs::path(kCar).parent_path();
+  for (const char* f : {"two_car_consist.toml", "listing_car.toml"}) fs::copy(cars / f, d / f);
+  fs::copy(cars / "trucks", d / "trucks", fs::copy_options::recursive);
+  const Result r = railcar({"run", (d / "two_car_consist.toml").string(), "--duration", "0.05", "--kernel", "generic",
+                            "--set", "car.rear.parameters.MC=90000", "--quiet", "--out", (d / "a").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Result again = railcar({"rerun", (d / "a").string(), "--out", (d / "b").string(), "--quiet"}, d);
+  ASSERT_EQ(again.status, 0) << again.err;
+  expect_same_run(d / "a", d / "b");
+  std::ofstream(d / "listing_car.toml", std::ios::app) << "# edited\n";
+  const Result refused = railcar({"rerun", (d / "a").string(), "--out", (d / "c").string(), "--quiet"}, d);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("listing_car.toml: changed since the run"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(d / "c"));
+}
+
 /// A run's output folder `d/a` (a short generic-kernel run of kCar) and its summary.json's record.
 Json recorded_run(const fs::path& d) {
   const Result r = railcar({"run", kCar, "--duration", "0.05", "--kernel", "generic", "--quiet", "--out", (d / "a").string()}, d);
