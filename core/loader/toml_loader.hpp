@@ -15,7 +15,7 @@ namespace railcar {
 struct LoadResult {
   AssemblySpec spec;
   Diagnostics diagnostics;
-  /// Every TOML file read: the car file, its extends chain, truck files (summary.json's record).
+  /// Every TOML file read: the car file, its extends chain, a consist's car files, truck files (summary.json's record).
   std::vector<std::string> source_files;
   bool ok() const { return diagnostics.ok(); }
 };
@@ -30,7 +30,8 @@ struct LoadResult {
 /// written into the parsed TOML tree before anything is validated, so that it
 /// is checked exactly as the file would be (positions `--set:N:col`). Paths:
 /// `solver.speed`, `parameters.MC`, `rail.seed`, `body.<name>.<key>`,
-/// `connector.<name>.<key>`, `truck.<name>.parameters.<NAME>`, ...: an array of
+/// `connector.<name>.<key>`, `truck.<name>.parameters.<NAME>`, a consist's
+/// `car.<name>.parameters.<NAME>` (docs/assembly-format.md), ...: an array of
 /// tables ([[body]], [[truck]]) is entered by an entry's `name`; a body or
 /// connector of a truck by its suffixed name (`bolster_lead`), which edits that
 /// truck's copy of its file. A segment may be quoted (`initial_state."carbody.roll"`).
