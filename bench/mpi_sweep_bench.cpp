@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/app/child_process.hpp"
+#include "core/util/child_process.hpp"
 
 namespace {
 

@@ -21,7 +21,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "core/app/child_process.hpp"
+#include "core/util/child_process.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/app/sweep_runner.hpp"
+#include "core/studies/sweep_runner.hpp"
 
 namespace {
 

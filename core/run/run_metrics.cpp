@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "components/schema/number_format.hpp"
-#include "core/run/json_text.hpp"
+#include "core/output/json_text.hpp"
 #include "core/run/run.hpp"
 
 namespace railcar {

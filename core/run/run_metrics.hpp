@@ -22,7 +22,7 @@
 
 #include "core/assembler/metric_sources.hpp"
 #include "core/assembler/model.hpp"
-#include "core/run/json_text.hpp"
+#include "core/output/json_text.hpp"
 
 namespace railcar {
 

@@ -10,9 +10,9 @@
 #include <pybind11/stl.h>
 
 #include "core/analysis/frequency_response.hpp"
-#include "core/app/analysis_model.hpp"
-#include "core/app/exit_codes.hpp"
-#include "core/app/modes_command.hpp"
+#include "core/case/analysis_model.hpp"
+#include "core/util/exit_codes.hpp"
+#include "cli/modes_command.hpp"
 #include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/model.hpp"

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "core/app/exit_codes.hpp"
+#include "core/util/exit_codes.hpp"
 
 namespace py = pybind11;
 

@@ -4,7 +4,7 @@
 // the standard library raise for a bad argument value.
 #include <pybind11/pybind11.h>
 
-#include "core/app/exit_codes.hpp"
+#include "core/util/exit_codes.hpp"
 #include "python/src/bindings.hpp"
 
 namespace railcar::python {

@@ -5,7 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "core/app/history_channels.hpp"
+#include "core/plotting/history_channels.hpp"
 #include "core/assembler/total_weight.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "core/run/run.hpp"

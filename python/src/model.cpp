@@ -4,8 +4,8 @@
 
 #include <pybind11/stl.h>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/run_record.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/case/run_record.hpp"
 #include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 

@@ -15,7 +15,7 @@
 
 #include <pybind11/pybind11.h>
 
-#include "core/app/analysis_model.hpp"
+#include "core/case/analysis_model.hpp"
 
 namespace railcar::python {
 

@@ -9,7 +9,7 @@
 
 #include "components/schema/solver_schema.hpp"
 #include "core/studies/periodic/speed_response.hpp"
-#include "core/app/exit_codes.hpp"
+#include "core/util/exit_codes.hpp"
 #include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/run.hpp"

@@ -9,10 +9,10 @@
 #include <pybind11/stl.h>
 
 #include "core/run/acceleration.hpp"
-#include "core/app/case_result.hpp"
-#include "core/app/exit_codes.hpp"
+#include "core/case/case_result.hpp"
+#include "core/util/exit_codes.hpp"
 #include "components/schema/solver_schema.hpp"
-#include "core/app/history_channels.hpp"
+#include "core/plotting/history_channels.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"

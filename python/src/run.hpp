@@ -8,8 +8,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "core/app/case_options.hpp"
-#include "core/app/case_run.hpp"
+#include "core/case/case_options.hpp"
+#include "core/case/case_run.hpp"
 #include "python/src/model.hpp"
 
 namespace railcar::python {

@@ -16,8 +16,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/sweep_runner.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/studies/sweep_runner.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/model.hpp"
 #include "python/src/run.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/analysis/frequency_response.hpp"
-#include "core/app/frequency_response_command.hpp"
+#include "cli/frequency_response_command.hpp"
 #include "test_util.hpp"
 
 namespace railcar {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/analysis/modes.hpp"
-#include "core/app/modes_command.hpp"
+#include "cli/modes_command.hpp"
 #include "test_util.hpp"
 
 namespace railcar {

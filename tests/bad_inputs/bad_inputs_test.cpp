@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "core/app/child_process.hpp"
+#include "core/util/child_process.hpp"
 #include "core/assembler/assembler.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_check.hpp"

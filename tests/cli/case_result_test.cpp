@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/app/case_result.hpp"
-#include "core/app/sweep_runner.hpp"
+#include "core/case/case_result.hpp"
+#include "core/studies/sweep_runner.hpp"
 #include "core/util/exact_number.hpp"
 
 namespace railcar {

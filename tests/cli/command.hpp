@@ -21,7 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/run/csv_header.hpp"
+#include "core/output/csv_header.hpp"
 
 extern char** environ;
 

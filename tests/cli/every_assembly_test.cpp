@@ -12,7 +12,7 @@
 #include <cctype>
 
 #include "command.hpp"
-#include "core/app/plot_data.hpp"
+#include "core/plotting/plot_data.hpp"
 
 namespace railcar::cli_test {
 namespace {

@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 
 #include "command.hpp"
-#include "core/app/child_process.hpp"
+#include "core/util/child_process.hpp"
 
 namespace railcar::cli_test {
 namespace {

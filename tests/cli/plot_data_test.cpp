@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/plot_data.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/plotting/plot_data.hpp"
 #include "core/run/run_metrics.hpp"
 
 namespace railcar {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/app/progress.hpp"
+#include "core/output/progress.hpp"
 
 namespace railcar {
 namespace {

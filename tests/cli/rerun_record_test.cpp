@@ -4,8 +4,8 @@
 // recorded options on a record made by hand.
 #include <gtest/gtest.h>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/rerun_record.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/case/rerun_record.hpp"
 
 namespace railcar {
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "core/app/plot_data.hpp"
+#include "core/plotting/plot_data.hpp"
 
 namespace railcar::cli_test {
 namespace {

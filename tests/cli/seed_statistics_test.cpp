@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/app/seed_statistics.hpp"
+#include "core/studies/seed_statistics.hpp"
 
 namespace railcar {
 namespace {

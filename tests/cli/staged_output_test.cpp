@@ -7,8 +7,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/staged_output.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/output/staged_output.hpp"
 
 namespace railcar {
 namespace {

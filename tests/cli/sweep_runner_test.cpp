@@ -14,7 +14,7 @@
 #include <unistd.h>
 #include <limits>
 
-#include "core/app/sweep_runner.hpp"
+#include "core/studies/sweep_runner.hpp"
 
 namespace railcar {
 namespace {

@@ -13,10 +13,10 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "core/app/exit_codes.hpp"
-#include "core/app/plot_data.hpp"
-#include "core/app/rerun_record.hpp"
-#include "core/app/staged_output.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/plotting/plot_data.hpp"
+#include "core/case/rerun_record.hpp"
+#include "core/output/staged_output.hpp"
 #include "fuzz_entries.hpp"
 
 namespace railcar::fuzz {

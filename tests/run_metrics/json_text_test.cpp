@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "core/run/json_text.hpp"
+#include "core/output/json_text.hpp"
 #include "core/util/exact_number.hpp"
 
 namespace railcar {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "core/app/static_reference.hpp"
+#include "core/case/static_reference.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "tests/run_metrics/metrics_test_util.hpp"
 

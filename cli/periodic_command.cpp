@@ -1,0 +1,172 @@
+// railcar periodic ASSEMBLY.toml --track harmonic [--track-param ...] --speeds A:B:
+// the car's steady periodic responses on periodic track, continued in speed
+// (core/studies/periodic/speed_response.hpp, docs/periodic.md): per branch
+// point its speed, stability (Floquet multipliers), roll peak to peak, lowest
+// wheel load ratio and sidebearer contact fraction; the speed of the peak and
+// of every jump. --out DIR writes DIR/periodic.csv (through a staging folder,
+// core/app/staged_output.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "components/schema/solver_schema.hpp"
+#include "core/util/exact_number.hpp"
+#include "core/studies/periodic/speed_response.hpp"
+#include "core/case/case_options.hpp"
+#include "core/case/case_run.hpp"
+#include "cli/commands.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/output/staged_output.hpp"
+#include "core/output/csv_header.hpp"
+
+namespace railcar {
+
+namespace {
+
+struct PeriodicOptions {
+  CaseOptions c;
+  std::string speeds, out;
+  int points = 60, periods = 1, settle = 30;
+  bool force = false, quiet = false;
+};
+
+/// --speeds A:B, both within [solver] speed's bounds, A != B.
+std::pair<double, double> speed_range(const std::string& text) {
+  const size_t colon = text.find(':');
+  auto number = [&](const std::string& t) {
+    size_t used = 0;
+    double v = NAN;
+    try {
+      v = std::stod(t, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (t.empty() || used != t.size() || !std::isfinite(v)) throw BadInput("--speeds: expected FIRST:LAST [m/s], got '" + text + "'");
+    const auto* key = solver_schema().find("speed");
+    if (v < key->min || v > key->max)
+      throw BadInput("--speeds: " + t + " m/s is outside [" + exact(key->min) + ", " + exact(key->max) +
+                     "] m/s (the bounds of [solver] speed)");
+    return v;
+  };
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw BadInput("--speeds: expected FIRST:LAST [m/s] (two speeds, the range the response is continued over), got '" +
+                   text + "'");
+  const double a = number(text.substr(0, colon)), b = number(text.substr(colon + 1));
+  if (a == b) throw BadInput("--speeds: FIRST and LAST are the same speed (" + exact(a) + " m/s): nothing to continue over");
+  return {a, b};
+}
+
+std::string periodic_csv(const periodic::SpeedResponse& r) {
+  std::ostringstream os;
+  os << "point,branch,speed [m/s],stable,roll_p2p [deg],wheel_load_ratio_min [1],sidebearer_contact_fraction [1],"
+        "max_multiplier [1],event,event_speed [m/s]\n";
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const periodic::ResponsePoint& p = r.points[i];
+    os << i << ',' << p.branch << ',' << exact_number(p.speed) << ',' << (p.stable ? 1 : 0) << ','
+       << exact_number(p.measures.roll_p2p_deg) << ',' << exact_number(p.measures.wheel_load_ratio_min) << ','
+       << exact_number(p.measures.sidebearer_contact_fraction) << ',' << exact_number(p.max_multiplier) << ','
+       << p.event << ',' << (p.event.empty() ? std::string() : exact_number(p.event_speed)) << '\n';
+  }
+  return os.str();
+}
+
+int periodic_main(const PeriodicOptions& o) {
+  const auto [first, last] = speed_range(o.speeds);
+  LoadedCase lc = load_case(o.c);
+  const Model& m = *lc.model;
+  double wavelength = 0;
+  try {
+    wavelength = periodic::track_wavelength(lc.spec);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(o.c.file + ": " + e.what());
+  }
+  std::unique_ptr<StagedOutput> out;
+  if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
+  periodic::CarPeriodMap map(lc.spec, m, case_metrics_options(lc.spec, m, AarCase::none, 0.0));
+  periodic::SpeedResponseOptions so;
+  so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
+  std::printf("railcar periodic: %s, %d DOFs, %s numerics, track %s, wavelength %.4g m, speeds %g to %g m/s\n",
+              o.c.file.c_str(), m.nq, lc.spec.solver.numerics.c_str(), rail_name(lc.spec).c_str(), wavelength, first,
+              last);
+  // Said on every run: the car's continuation is not yet checked against sweeps (docs/periodic.md, "Not yet done").
+  std::printf("  experimental: on the cars these responses are not yet checked against time-domain sweeps "
+              "(docs/periodic.md)\n");
+  std::printf("  state: %d components; shooting on %d period(s) of the input, step at most %g s\n", map.dimension(),
+              o.periods, lc.spec.solver.step);
+  const periodic::SpeedResponse r = periodic::speed_response(map, so);
+  if (!r.converged) {
+    std::printf("  %s\n", r.reason.c_str());
+    if (out) {
+      out->write("periodic.csv", periodic_csv(r));
+      out->commit();
+    }
+    return kExitRunFailed;
+  }
+  std::printf("  %-6s %-6s %10s %-9s %12s %12s %12s %10s  %s\n", "point", "branch", "speed m/s", "stability",
+              "roll p-p deg", "wheel min/st", "sb contact", "max |mu|", "event");
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const periodic::ResponsePoint& p = r.points[i];
+    std::printf("  %-6zu %-6d %10.4f %-9s %12.4f %12.4f %12.3f %10.4f  %s", i, p.branch, p.speed,
+                p.stable ? "stable" : "unstable", p.measures.roll_p2p_deg, p.measures.wheel_load_ratio_min,
+                p.measures.sidebearer_contact_fraction, p.max_multiplier, p.event.c_str());
+    if (!p.event.empty()) std::printf(" at %.4f m/s", p.event_speed);
+    std::printf("\n");
+  }
+  std::printf("  continuation: %s; %zu points, %ld period integrations (%ld RK4 steps)\n", r.stop.c_str(),
+              r.points.size(), r.integrations, r.steps);
+  if (r.peak_roll_p2p_deg > 0)
+    std::printf("  peak of the stable response: roll p-p %.4f deg at %.4f m/s\n", r.peak_roll_p2p_deg, r.peak_speed);
+  const bool any_stable = std::any_of(r.points.begin(), r.points.end(), [](const auto& p) { return p.stable; });
+  if (!any_stable) std::printf("  no stable point in this range: no peak, no jump (a sweep would not settle on these)\n");
+  else if (r.jumps.empty()) std::printf("  jumps: none in this range (one stable branch)\n");
+  for (const periodic::Jump& j : r.jumps)
+    std::printf("  jump: at %.4f m/s (%s), sweeping %s in speed\n", j.speed, j.kind.c_str(), j.sweep.c_str());
+  if (out) {
+    out->write("periodic.csv", periodic_csv(r));
+    if (!out->commit()) return kExitBadInput;
+    std::printf("  wrote %s/periodic.csv\n", out->dir().string().c_str());
+  }
+  return kExitCompleted;
+}
+
+}  // namespace
+
+void add_periodic_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<PeriodicOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "periodic",
+      "steady periodic responses on periodic track (--track harmonic), by shooting, continued in speed, with their "
+      "stability (docs/periodic.md)");
+  CaseOptions& c = o->c;
+  cmd->add_option("assembly", c.file, "the car file (TOML, docs/assembly-format.md)")->required()->type_name("ASSEMBLY.toml");
+  cmd->add_option("--speeds", o->speeds, "FIRST:LAST [m/s]: the range the response is continued over, from FIRST")
+      ->required()
+      ->type_name("A:B");
+  cmd->add_option("--points", o->points, "the resolution: speed steps of at most |B - A| / (N - 1) (default 60)")
+      ->check(count_in(2, 10000));
+  cmd->add_option("--periods", o->periods, "responses of this many input periods (subharmonics; default 1)")
+      ->check(count_in(1, 16));
+  cmd->add_option("--settle-periods", o->settle, "time integration from rest before the first shooting (default 30)")
+      ->check(count_in(0, 100000));
+  cmd->add_option("--dt", c.dt, "the largest integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S");
+  cmd->add_option("--numerics", c.numerics, "listing or exact (default: [solver] numerics)")->check(CLI::IsMember({"listing", "exact"}));
+  cmd->add_option("--kernel", c.kernel, "compiled (the default) or generic; same results")->check(CLI::IsMember({"compiled", "generic"}));
+  cmd->add_option("--track", c.load.track, "the track generator: harmonic (docs/track-inputs.md)")->type_name("NAME");
+  cmd->add_option("--track-param", c.load.track_params, "one of its parameters (repeatable)")->type_name("KEY=VALUE")->allow_extra_args(false);
+  cmd->add_option("--unset", c.load.unsets, "remove a key by dotted path, before any --set (repeatable)")->type_name("PATH")->allow_extra_args(false);
+  cmd->add_option("--set", c.load.sets, "override a key by dotted path (repeatable)")->type_name("PATH=VALUE")->allow_extra_args(false);
+  cmd->add_option("--out", o->out, "write periodic.csv into DIR (replaced whole; an existing DIR only if it is a railcar output)")
+      ->check(output_folder())
+      ->type_name("DIR");
+  cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output");
+  cmd->footer(
+      "Examples:\n"
+      "  railcar periodic assemblies/listing_car_corrected.toml --track harmonic --track-param amplitude=0.006 --speeds 8:20\n"
+      "  railcar periodic assemblies/listing_car.toml --track harmonic --speeds 20:4 --points 40 --out periodic\n"
+      "Exit status: 0 done, 2 bad input, 3 no periodic response found at the first speed.\n");
+  cmd->callback([o, &action] { action = [o] { return periodic_main(*o); }; });
+}
+
+}  // namespace railcar

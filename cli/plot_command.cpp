@@ -1,0 +1,140 @@
+// railcar plot DIR [DIR ...]: PNG figures through gnuplot from the CSV files
+// of `run` (history.csv: one figure per --channels pattern, its matching
+// columns against time) and `sweep` (sweep.csv and sweep-stats.csv: one
+// multi-panel figure of the key metrics against the swept variable, with the
+// seed bands), several folders overlaid with a legend. What is drawn and
+// gnuplot's input come from core/app/plot_data.hpp; gnuplot runs in
+// core/app/figure_drawing.cpp. One PNG per figure, each listed on stdout.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "core/util/child_process.hpp"
+#include "cli/commands.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/plotting/figure_drawing.hpp"
+#include "core/plotting/plot_data.hpp"
+#include "core/output/staged_output.hpp"
+#include "core/util/file_text.hpp"
+
+namespace railcar {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotOptions {
+  std::vector<std::string> dirs, labels;
+  std::string what = "all", out, name;
+  std::vector<std::string> channels;
+  bool force = false;
+};
+
+/// The one bounded reader (core/util/file_text.hpp): a CSV that is a FIFO or
+/// a link to /dev/zero is refused, not waited on or read without end.
+std::string read_text(const fs::path& file) {
+  try {
+    return read_file_text(file);
+  } catch (const UnreadableFile& e) {
+    throw BadInput(e.what());
+  }
+}
+
+/// The label of a folder: its name ("runs/damped/" -> "damped").
+std::string folder_label(const std::string& dir) {
+  fs::path p(dir);
+  while (!p.empty() && p.filename().empty()) p = p.parent_path();
+  const std::string l = p.filename().string();
+  return l.empty() || l == "." ? dir : l;
+}
+
+int plot_main(const PlotOptions& o) {
+  if (!o.labels.empty() && o.labels.size() != o.dirs.size())
+    throw BadInput("--label: " + std::to_string(o.labels.size()) + " labels for " + std::to_string(o.dirs.size()) +
+                   " folders (give one per folder, in the same order, or none)");
+  const bool want_history = o.what == "history" || o.what == "all";
+  const bool want_sweep = o.what == "sweep" || o.what == "all";
+  std::vector<PlotInput> inputs;
+  bool any_history = false, any_sweep = false;
+  for (size_t i = 0; i < o.dirs.size(); ++i) {
+    const fs::path dir(o.dirs[i]);
+    if (!fs::is_directory(dir))
+      throw BadInput("'" + o.dirs[i] + "' is not a folder (expected the --out folder of run or sweep)");
+    PlotInput in;
+    in.label = o.labels.empty() ? folder_label(o.dirs[i]) : o.labels[i];
+    const bool history = want_history && fs::exists(dir / "history.csv");
+    const bool sweep = want_sweep && fs::exists(dir / "sweep.csv");
+    if (!history && !sweep)
+      throw BadInput("nothing to plot in '" + o.dirs[i] + "': no " +
+                     (o.what == "history" ? "history.csv" : o.what == "sweep" ? "sweep.csv" : "history.csv or sweep.csv"));
+    // An empty file is a table with no header: keep one so that it is reported as having no rows.
+    auto table = [](const fs::path& f) {
+      CsvTable t = parse_csv(read_text(f));
+      if (t.header.empty()) t.header = {""};
+      return t;
+    };
+    if (history) in.history = table(dir / "history.csv");
+    if (sweep) {
+      in.sweep = table(dir / "sweep.csv");
+      if (fs::exists(dir / "sweep-stats.csv")) in.stats = parse_csv(read_text(dir / "sweep-stats.csv"));
+    }
+    any_history |= history;
+    any_sweep |= sweep;
+    inputs.push_back(std::move(in));
+  }
+  // Everything is checked before any PNG is written.
+  std::vector<Figure> figures;
+  if (any_history) figures = history_figures(inputs, o.channels, o.name.empty() ? "history" : o.name);
+  if (any_sweep) figures.push_back(sweep_figure(inputs, o.channels, o.name.empty() ? "sweep" : o.name));
+  const fs::path dir(o.out.empty() ? o.dirs.front() : o.out);
+  if (!o.out.empty() && !fs::is_directory(dir)) throw BadInput("--out: '" + o.out + "' is not a folder");
+  if (!o.force && !is_railcar_output(dir))
+    throw BadInput("'" + dir.string() + "' is not a railcar output (it has no " + kOutputMarker +
+                   " file): refusing to write PNGs into it; pass --force to write them anyway");
+  return draw_figures(figures, dir);
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "PNG figures (gnuplot) of runs' history.csv and sweeps' sweep.csv, several folders overlaid");
+  cmd->add_option("dir", o->dirs, "the --out folders of run or sweep (several: overlaid, with a legend)")
+      ->required()
+      ->type_name("DIR ...");
+  cmd->add_option("--label", o->labels, "the legend's name of each DIR, in order (default: the folder names)")
+      ->type_name("TEXT")
+      ->allow_extra_args(false);
+  cmd->add_option("--what", o->what, "history, sweep or all (default: all that the folders have)")
+      ->check(CLI::IsMember({"history", "sweep", "all"}));
+  cmd->add_option("--channels", o->channels,
+                  "history: one figure per glob pattern, with every matching column (default carbody.roll, "
+                  "carbody.vertical, force.wheel*, force.sidebearer*); sweep: one panel per matching column (default: "
+                  "the key metrics) (repeatable; a pattern matching nothing is an error)")
+      ->type_name("PATTERN")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", o->out, "write the PNGs into this existing folder (default: the first DIR)")->type_name("FOLDER");
+  cmd->add_option("--name", o->name, "the PNGs' name stem (default: sweep, history)")
+      ->type_name("STEM")
+      ->check([](const std::string& s) {
+        const bool ok = !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                                          std::string::npos && s[0] != '.';
+        return ok ? std::string() : std::string("expected letters, digits, '_', '-', '.' (not first), got '" + s + "'");
+      });
+  cmd->add_flag("--force", o->force, "write the PNGs even into a folder that is not a railcar output");
+  cmd->footer("Examples:\n  railcar plot run-default\n"
+              "  railcar plot run-default --channels 'carbody.*' --channels 'force.centreplate*'\n"
+              "  railcar plot sweep --what sweep\n"
+              "  railcar plot damped undamped --label 'with dampers' --label 'without' --out damped\n"
+              "Writes OUT/history-<pattern>.png and OUT/sweep.png and lists them on stdout.\n"
+              "Exit status: 0 done, 2 bad input (no data rows, a pattern matching nothing, not a railcar output),\n"
+              "gnuplot missing or a PNG that cannot be written (disk full), 1 gnuplot failed.\n");
+  cmd->callback([o, &action] { action = [o] { return plot_main(*o); }; });
+}
+
+}  // namespace railcar

@@ -1,0 +1,216 @@
+// railcar stability ASSEMBLY.toml --speeds A:B:S [--out DIR]: linear hunting
+// stability on tangent track against speed (core/analysis/stability.hpp,
+// docs/lateral.md "Stability analysis", docs/cli.md): the least-damped mode per
+// speed, the linear critical speed where its damping ratio crosses zero, and
+// the mode there (frequency, kinematic wavelength, shape). --out DIR receives
+// stability.csv (per speed), eigenvalues.csv (every mode at every speed) and
+// critical.csv, staged like every output (core/app/staged_output.hpp).
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/analysis/stability.hpp"
+#include "core/case/analysis_model.hpp"
+#include "core/case/case_options.hpp"
+#include "cli/commands.hpp"
+#include "core/util/exit_codes.hpp"
+#include "cli/modes_command.hpp"
+#include "core/output/staged_output.hpp"
+#include "core/studies/sweep_runner.hpp"
+#include "core/output/csv_header.hpp"
+
+namespace railcar {
+
+namespace {
+
+constexpr double kRadToDeg = 57.295779513082320876798154814105;
+
+struct StabilityCommandOptions {
+  std::string file, numerics, friction, speeds, out;
+  std::vector<std::string> sets, unsets;
+  bool force = false;
+};
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "nan";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+/// A text field of a CSV row (mode names hold commas: "wheelset lateral, in phase").
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+const Mode* least(const StabilityPoint& p) {
+  return p.least_damped < 0 ? nullptr : &p.modes[static_cast<size_t>(p.least_damped)];
+}
+
+std::string stability_csv(const StabilityResult& r) {
+  std::ostringstream o;
+  o << csv_header("speed", "m/s") << "," << csv_header("least_damped.damping_ratio", "1") << ","
+    << csv_header("least_damped.frequency", "Hz") << "," << csv_header("least_damped.real", "1/s") << ","
+    << csv_header("least_damped.wavelength", "m") << ",least_damped.name\n";
+  for (const StabilityPoint& p : r.points) {
+    const Mode* m = least(p);
+    o << number(p.speed) << "," << number(m ? m->damping_ratio : NAN) << "," << number(m ? m->damped_frequency : NAN)
+      << "," << number(m ? m->eigenvalue.real() : NAN) << ","
+      << number(m && m->damped_frequency > 0 ? p.speed / m->damped_frequency : NAN) << "," << quoted(m ? m->name : "")
+      << "\n";
+  }
+  return o.str();
+}
+
+std::string eigenvalues_csv(const StabilityResult& r) {
+  std::ostringstream o;
+  o << csv_header("speed", "m/s") << "," << csv_header("mode", "1") << "," << csv_header("real", "1/s") << ","
+    << csv_header("imag", "1/s") << "," << csv_header("frequency", "Hz") << "," << csv_header("damping_ratio", "1")
+    << ",name\n";
+  for (const StabilityPoint& p : r.points)
+    for (size_t k = 0; k < p.modes.size(); ++k) {
+      const Mode& m = p.modes[k];
+      o << number(p.speed) << "," << k + 1 << "," << number(m.eigenvalue.real()) << "," << number(m.eigenvalue.imag())
+        << "," << number(m.damped_frequency) << "," << number(m.damping_ratio) << "," << quoted(m.name) << "\n";
+    }
+  return o.str();
+}
+
+/// The critical speed (a row of NaN if there is none) and the mode's shape, one row per DOF.
+std::string critical_csv(const StabilityResult& r) {
+  const CriticalSpeed& c = r.critical;
+  const bool found = c.kind == CriticalSpeed::Kind::found;
+  std::ostringstream o;
+  o << csv_header("critical_speed", "m/s") << "," << csv_header("frequency", "Hz") << ","
+    << csv_header("wavelength", "m") << ",dof," << csv_header("amplitude", "1") << ","
+    << csv_header("phase", "deg") << "\n";
+  for (size_t j = 0; j < r.dof_names.size(); ++j) {
+    const std::complex<double> a = found ? c.mode.shape[static_cast<Eigen::Index>(j)] : std::complex<double>(NAN, NAN);
+    o << number(found ? c.speed : NAN) << "," << number(found ? c.mode.damped_frequency : NAN) << ","
+      << number(found ? c.wavelength : NAN) << "," << quoted(r.dof_names[j]) << "," << number(std::abs(a)) << ","
+      << number(std::abs(a) > 0 ? std::arg(a) * kRadToDeg : NAN) << "\n";
+  }
+  return o.str();
+}
+
+std::string report(const StabilityResult& r) {
+  std::ostringstream o;
+  char line[512];
+  o << "  speed [m/s]  least-damped mode: zeta   f [Hz]   V/f [m]  name\n";
+  for (const StabilityPoint& p : r.points) {
+    const Mode* m = least(p);
+    if (m)
+      std::snprintf(line, sizeof line, "  %11.4g  %24.5f  %7.4f  %8.3f  %s\n", p.speed, m->damping_ratio,
+                    m->damped_frequency, m->damped_frequency > 0 ? p.speed / m->damped_frequency : NAN, m->name.c_str());
+    else
+      std::snprintf(line, sizeof line, "  %11.4g  no oscillatory mode\n", p.speed);
+    o << line;
+  }
+  const CriticalSpeed& c = r.critical;
+  switch (c.kind) {
+    case CriticalSpeed::Kind::found: {
+      std::snprintf(line, sizeof line,
+                    "linear critical speed: %.6g m/s (%.5g km/h): the least-damped mode's damping ratio crosses zero "
+                    "between %.6g and %.6g m/s (bisected %d times)\n",
+                    c.speed, 3.6 * c.speed, c.below, c.above, c.bisections);
+      o << line;
+      std::snprintf(line, sizeof line, "  mode: %s, f = %.5g Hz, kinematic wavelength V / f = %.5g m\n",
+                    c.mode.name.c_str(), c.mode.damped_frequency, c.wavelength);
+      o << line << "  shape (largest entry 1):\n";
+      for (size_t j = 0; j < r.dof_names.size(); ++j) {
+        const std::complex<double> a = c.mode.shape[static_cast<Eigen::Index>(j)];
+        if (std::abs(a) < 1e-6) continue;
+        std::snprintf(line, sizeof line, "    %-32s %10.4g  %+8.2f deg\n", r.dof_names[j].c_str(), std::abs(a),
+                      std::arg(a) * kRadToDeg);
+        o << line;
+      }
+      break;
+    }
+    case CriticalSpeed::Kind::stable_throughout:
+      o << "linear critical speed: above the scan (every oscillatory mode damped at every speed)\n";
+      break;
+    case CriticalSpeed::Kind::unstable_throughout:
+      std::snprintf(line, sizeof line,
+                    "linear critical speed: below the scan (the least-damped mode, %s, is unstable at %.6g m/s)\n",
+                    c.mode.name.c_str(), r.points.front().speed);
+      o << line;
+      break;
+    case CriticalSpeed::Kind::no_oscillatory_mode:
+      o << "linear critical speed: none (no oscillatory mode)\n";
+      break;
+  }
+  return o.str();
+}
+
+int stability_main(const StabilityCommandOptions& o) {
+  const std::vector<double> speeds = parse_speeds(o.speeds);  // BadInput: exit 2
+  for (size_t k = 1; k < speeds.size(); ++k)
+    if (!(speeds[k] > speeds[k - 1]))
+      throw BadInput("--speeds: expected ascending speeds (the critical speed is the first crossing), got '" +
+                     o.speeds + "'");
+  std::unique_ptr<StagedOutput> out;
+  AnalysisModel am = load_analysis_model(o.file, o.sets, o.numerics, o.unsets);  // BadInput: exit 2
+  if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);  // refused before computing
+  StabilityOptions so;
+  if (o.friction == "locked") so.modal.friction = FrictionLinearisation::locked;
+  const Model& m = am.model;
+  std::printf("railcar stability: %s, %d DOFs (%d independent), %s numerics, %zu speeds %g to %g m/s\n",
+              o.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact", speeds.size(),
+              speeds.front(), speeds.back());
+  const StabilityResult r = stability_scan(m, speeds, so);
+  std::printf("static equilibrium (the centred run): %s\n", r.equilibrium.status.c_str());
+  if (!r.equilibrium.found) return kExitRunFailed;
+  std::fputs(linearisation_header(m, so.modal).c_str(), stdout);
+  for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
+  std::fputs(report(r).c_str(), stdout);
+  if (out) {
+    out->write("stability.csv", stability_csv(r));
+    out->write("eigenvalues.csv", eigenvalues_csv(r));
+    out->write("critical.csv", critical_csv(r));
+    if (!out->commit()) return kExitInternal;
+    std::printf("wrote %s/{stability,eigenvalues,critical}.csv\n", o.out.c_str());
+  }
+  return kExitCompleted;
+}
+
+}  // namespace
+
+void add_stability_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<StabilityCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "stability",
+      "linear hunting stability on tangent track: eigenvalues against speed and the linear critical speed "
+      "(docs/lateral.md)");
+  cmd->add_option("assembly", o->file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
+  cmd->add_option("--speeds", o->speeds, "FIRST:LAST:STEP [m/s] (inclusive) or a list A,B,C, ascending")
+      ->required()
+      ->type_name("SPEEDS");
+  cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
+      ->check(CLI::IsMember({"listing", "exact"}));
+  cmd->add_option("--friction", o->friction,
+                  "friction linearised as sliding (default) or locked, as for modes")
+      ->check(CLI::IsMember({"locked", "sliding"}));
+  cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
+  cmd->add_option("--unset", o->unsets, "remove a key by dotted path, as for run (repeatable)")->type_name("PATH");
+  cmd->add_option("--out", o->out,
+                  "write stability.csv, eigenvalues.csv and critical.csv into DIR (replaced whole; an existing DIR "
+                  "only if it is a railcar output)")
+      ->check(output_folder())
+      ->type_name("DIR");
+  cmd->add_flag("--force", o->force, "replace --out DIR even if it is not a railcar output (all it holds is lost)");
+  cmd->footer(
+      "Examples:\n"
+      "  railcar stability assemblies/wheelset_sprung.toml --speeds 5:80:2.5\n"
+      "  railcar stability assemblies/wheelset_sprung.toml --speeds 10,20,40 --set "
+      "connector.creep.conicity=0.2 --out hunt\n"
+      "  railcar plot hunt\n"
+      "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
+  cmd->callback([o, &action] { action = [o] { return stability_main(*o); }; });
+}
+
+}  // namespace railcar

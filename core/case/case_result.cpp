@@ -1,0 +1,142 @@
+#include "core/case/case_result.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "core/case/case_options.hpp"
+#include "core/output/csv_header.hpp"
+
+namespace railcar {
+
+namespace {
+
+Json verdict_document(const AarVerdict& v) {
+  return Json{{"applies", v.applies},           {"pass", v.pass},
+              {"roll_p2p_deg", v.roll_p2p_deg}, {"roll_limit_deg", v.roll_limit_deg},
+              {"min_wheel_ratio", v.min_wheel_ratio}, {"min_wheel_limit", v.min_wheel_limit},
+              {"text", v.text}};
+}
+
+Json carbody_verdict_document(const AarVerdict& v) {
+  return Json{{"body", v.body}, {"pass", v.pass}, {"roll_p2p_deg", v.roll_p2p_deg}, {"text", v.text}};
+}
+
+Json ride_document(const PointRide& p) {
+  return Json{{"body", p.body},
+              {"point", p.point},
+              {"x_m", p.x_m},
+              {"sperling_wz_vertical", p.vertical.sperling_wz},
+              {"sperling_wz_lateral", p.lateral.sperling_wz},
+              {"iso2631_aw_vertical_m_s2", p.vertical.iso_aw},
+              {"iso2631_aw_lateral_m_s2", p.lateral.iso_aw},
+              {"samples", p.vertical.samples},
+              {"sample_dt_s", p.sample_dt_s}};
+}
+
+/// The ride indices a sweep row carries of each point, with their units.
+constexpr std::pair<const char*, const char*> kRideColumns[] = {{"sperling_wz_vertical", "1"},
+                                                                 {"sperling_wz_lateral", "1"},
+                                                                 {"iso2631_aw_vertical_m_s2", "m/s^2"},
+                                                                 {"iso2631_aw_lateral_m_s2", "m/s^2"}};
+
+double number(const Json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(); }
+
+std::vector<FlatMetric> columns_with_units(const CaseRun& c) {
+  const Json& r = c.result;
+  std::vector<FlatMetric> v = {{"steps", number(r.at("steps")), "1"}, {"t_end_s", number(r.at("t_end")), "s"}};
+  size_t i = 0;
+  for (const auto& [name, value] : r.at("results").items()) v.push_back({name, number(value), result_unit(i++)});
+  // The metrics' values from the document, their units from their definitions
+  // (the same list, in the same order: a mismatch is a bug here).
+  const std::vector<FlatMetric> defined = flat_metrics_with_units(c.metrics);
+  const size_t first_added = defined.size() - added_metrics_with_units(c.metrics).size();
+  std::vector<FlatMetric> metrics;
+  for (const auto& [name, value] : r.at("metrics").items()) {
+    if (value.is_string()) continue;  // metrics_texts: not columns
+    const size_t k = metrics.size();
+    if (k >= defined.size() || defined[k].name != name) throw std::logic_error("case columns: metrics out of order at " + name);
+    metrics.push_back({"metrics." + name, number(value), defined[k].unit});
+  }
+  if (metrics.size() != defined.size()) throw std::logic_error("case columns: metrics missing from the document");
+  v.insert(v.end(), metrics.begin(), metrics.begin() + static_cast<std::ptrdiff_t>(first_added));
+  v.push_back({"aar_pass", r.at("aar").at("pass").get<bool>() ? 1.0 : 0.0, "1"});
+  // Appended (after the columns sweep.csv had before): existing columns keep their places.
+  v.insert(v.end(), metrics.begin() + static_cast<std::ptrdiff_t>(first_added), metrics.end());
+  for (const Json& a : r.at("aar_carbodies"))
+    v.push_back({"aar_carbodies." + a.at("body").get<std::string>() + ".pass", a.at("pass").get<bool>() ? 1.0 : 0.0, "1"});
+  for (const Json& p : r.at("ride")) {
+    const std::string prefix = "ride." + p.at("body").get<std::string>() + "." + p.at("point").get<std::string>() + ".";
+    for (const auto& [key, unit] : kRideColumns) v.push_back({prefix + key, number(p.at(key)), unit});
+  }
+  return v;
+}
+
+}  // namespace
+
+Json case_result(const CaseRun& c) {
+  const RunOutput& o = c.output;
+  Json results = Json::object();
+  for (const auto& [name, value] : c.results) results[name] = value;
+  Json per_carbody = Json::array(), ride = Json::array();
+  for (const AarVerdict& v : c.aar_carbodies) per_carbody.push_back(carbody_verdict_document(v));
+  for (const PointRide& p : c.ride) ride.push_back(ride_document(p));
+  return Json{{"status", to_string(o.status)},
+              {"reason", o.reason},
+              {"steps", o.steps},
+              {"t_end", o.t_end},
+              {"wall_seconds", o.wall_seconds},
+              {"results", std::move(results)},
+              {"metrics", metrics_document(c.metrics)},
+              {"aar", verdict_document(c.aar)},
+              {"aar_carbodies", std::move(per_carbody)},
+              {"ride", std::move(ride)}};
+}
+
+Json summary_document(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c, const Json& reproduce) {
+  Json j = Json::object();
+  j["file"] = spec.file;
+  if (!reproduce.is_null()) j["reproduce"] = reproduce;
+  j["conditions"] = Json{{"speed", spec.solver.speed},         {"dt", spec.solver.step},
+                         {"duration", spec.solver.duration},   {"numerics", spec.solver.numerics},
+                         {"track", rail_name(spec)},           {"kernel", kernel}};
+  for (const auto& [key, value] : c.result.items()) j[key] = value;
+  return j;
+}
+
+std::string summary_json(const Json& summary) {
+  std::string s = "{";
+  bool first = true;
+  for (const auto& [key, value] : summary.items()) {
+    s += (first ? "\n  " : ",\n  ") + json_string(key) + ": ";
+    first = false;
+    if (key == "reproduce") {
+      s += json_text(value);  // the record as rerun reads it, compact
+    } else if (key == "metrics") {
+      s += json_lines(value);
+    } else if (key == "ride" && !value.empty()) {
+      for (size_t i = 0; i < value.size(); ++i) s += (i ? ",\n    " : "[\n    ") + json_inline(value[i]);
+      s += "\n  ]";
+    } else {
+      s += json_inline(value);
+    }
+  }
+  return s + "\n}\n";
+}
+
+std::string summary_json(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c, const Json& reproduce) {
+  return summary_json(summary_document(spec, kernel, c, reproduce));
+}
+
+Scalars case_columns(const CaseRun& c) {
+  Scalars v;
+  for (FlatMetric& m : columns_with_units(c)) v.emplace_back(std::move(m.name), m.value);
+  return v;
+}
+
+std::vector<std::string> case_column_headers(const CaseRun& c) {
+  std::vector<std::string> h;
+  for (const FlatMetric& m : columns_with_units(c)) h.push_back(csv_header(m.name, m.unit));
+  return h;
+}
+
+}  // namespace railcar

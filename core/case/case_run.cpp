@@ -1,0 +1,225 @@
+#include "core/case/case_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <sstream>
+
+#include "core/case/case_options.hpp"
+#include "core/case/case_result.hpp"
+#include "core/util/exit_codes.hpp"
+#include "core/case/static_reference.hpp"
+#include "core/kernel/compiled_kernel.hpp"
+#include "core/run/acceleration.hpp"
+#include "core/output/csv_header.hpp"
+#include "core/util/exact_number.hpp"
+
+namespace railcar {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s) {
+  MetricsOptions o;
+  o.carbodies = carbody_names(spec);
+  o.aar_case = aar;
+  o.settle_time_s = settle_time_s;
+  // The equilibrium solver evaluates on its own generic-kernel copy (force_evaluation.hpp).
+  try {
+    o.statics = static_reference(m);
+  } catch (const std::exception& e) {  // plugin code that throws (named by the force kernel)
+    throw BadInput(std::string("the static equilibrium (before the run): ") + e.what());
+  }
+  return o;
+}
+
+int ride_sample_every(double step) {
+  // The small margin keeps 0.0025 / 1e-4 at 25 despite its rounding.
+  return std::max(1, static_cast<int>(std::floor(1.0 / (400.0 * step) * (1.0 + 1e-9))));
+}
+
+namespace {
+
+/// The carbody points' accelerations over t > settle, every `every` steps.
+struct RideRecorder {
+  const Model& m;
+  int every;
+  double settle;
+  std::vector<int> points;  // indices into m.points
+  std::vector<std::vector<double>> vertical, lateral;
+  AccelerationProbe probe;
+  RideRecorder(const Model& model, double step, double settle_time) : m(model), every(ride_sample_every(step)), settle(settle_time) {
+    for (size_t p = 0; p < m.points.size(); ++p)
+      if (m.points[p].carbody) points.push_back(static_cast<int>(p));
+    vertical.resize(points.size());
+    lateral.resize(points.size());
+  }
+  void record(long step, double t, const std::vector<double>& y, const Data& d) {
+    if (points.empty() || t <= settle || step % every != 0) return;
+    const std::vector<double>& ydot = probe(m, d, y);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const BodyPoint& p = m.points[static_cast<size_t>(points[i])];
+      vertical[i].push_back(p.along(false, ydot.data(), m.nq));
+      lateral[i].push_back(p.along(true, ydot.data(), m.nq));
+    }
+  }
+  std::vector<PointRide> result(double step) const {
+    std::vector<PointRide> out;
+    const double dt = every * step;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const BodyPoint& p = m.points[static_cast<size_t>(points[i])];
+      out.push_back({p.body, p.name, p.position.x(), ride_indices(vertical[i], dt, RideAxis::vertical),
+                     ride_indices(lateral[i], dt, RideAxis::lateral), dt});
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, const std::string& reason) {
+  CaseRun c;
+  c.output.status = status;
+  c.output.reason = reason;
+  c.metrics = RunMetrics(m, o).summary();  // nothing recorded: NaN
+  c.results = case_results(m, c.output, c.metrics);
+  c.aar = aar_verdict(c.metrics, o);
+  c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, o);
+  c.ride = RideRecorder(m, 1.0, 0.0).result(1.0);  // nothing recorded: NaN
+  c.result = case_result(c);
+  return c;
+}
+
+CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io) {
+  RunSettings s;
+  s.step = spec.solver.step;
+  s.duration = spec.solver.duration;
+  s.every = io.every;
+  s.stop = io.stop;
+  long steps = 0;
+  double t_last = 0.0;
+  // The progress is looked at every 256 steps: a clock read per step would cost ~1 %.
+  const double expected_steps = std::floor(s.duration / s.step);
+  RunMetrics metrics(m, *io.metrics);
+  RideRecorder ride(m, s.step, io.metrics->settle_time_s);
+  s.on_step = [&](double t, const std::vector<double>& y, const Data& d) {
+    metrics.record(t, y, d);
+    ++steps;
+    ride.record(steps, t, y, d);
+    t_last = t;
+    if ((steps & 255) == 0) {
+      if (io.progress) io.progress->update(static_cast<double>(steps) / expected_steps);
+      if (io.report) io.report(static_cast<double>(steps) / expected_steps);
+    }
+  };
+  StepObserver observer;
+  if (io.history) {
+    std::ostream& h = *io.history;
+    h << csv_header("t", "s");
+    for (const auto& c : *io.channels) h << ',' << csv_header(c.name, c.unit);
+    h << '\n';
+    const bool accelerations = needs_acceleration(*io.channels);
+    observer = [&h, &io, &m, accelerations, probe = AccelerationProbe()](double t, const std::vector<double>& y,
+                                                                         const Data& d) mutable {
+      const double* ydot = accelerations ? probe(m, d, y).data() : nullptr;
+      h << exact_number(t);
+      for (const auto& c : *io.channels) h << ',' << exact_number(c.value(y, d, ydot));
+      h << '\n';
+      if (io.sample) io.sample(t, y, d);
+    };
+  } else if (io.sample) {
+    observer = io.sample;
+  }
+  CaseRun c;
+  try {
+    c.output = run(m, rail, s, observer);
+  } catch (const std::exception& e) {
+    // A plugin connector law or track profile that throws mid-run (its message names it).
+    c.output = RunOutput{};
+    c.output.status = RunStatus::failed;
+    c.output.reason = e.what();
+    c.output.steps = steps;
+    c.output.t_end = t_last;
+  }
+  // Until the run loop detects it itself (the robust branch): a non-finite end state is a failure.
+  if (c.output.status == RunStatus::completed)
+    for (size_t i = 0; i < c.output.y.size(); ++i)
+      if (!std::isfinite(c.output.y[i])) {
+        c.output.status = RunStatus::failed;
+        c.output.failed_state = static_cast<int>(i);
+        c.output.reason = "the state became non-finite (NaN or Inf; " + state_names(m)[i] +
+                          " at the end); the step may be too large for the stiffest connector";
+        break;
+      }
+  if (io.progress) {
+    if (c.output.status == RunStatus::completed) io.progress->update(1.0);
+    io.progress->finish();
+  }
+  if (io.report && c.output.status == RunStatus::completed) io.report(1.0);
+  if (io.history) io.history->flush();
+  c.metrics = metrics.summary();
+  c.results = case_results(m, c.output, c.metrics);
+  c.aar = aar_verdict(c.metrics, *io.metrics);
+  c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, *io.metrics);
+  c.ride = ride.result(s.step);
+  c.result = case_result(c);  // the document every view reads (core/app/case_result.hpp)
+  return c;
+}
+
+namespace {
+
+// The results' names and units, in case_results() order: one definition.
+constexpr std::pair<const char*, const char*> kResults[] = {
+    {"carbody_roll_max_rad", "rad"},       {"carbody_roll_time_s", "s"},     {"carbody_bounce_max_m", "m"},
+    {"carbody_bounce_time_s", "s"},        {"wheel_force_max_N", "N"},       {"wheel_force_max_over_static", "1"},
+    {"wheel_force_min_N", "N"},            {"wheel_force_min_over_static", "1"}};
+
+}  // namespace
+
+const char* result_unit(size_t i) { return i < std::size(kResults) ? kResults[i].second : ""; }
+
+Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics) {
+  const bool have = !out.ymax.empty();
+  const std::string carbody = metrics.carbodies.empty() ? std::string() : metrics.carbodies.front().name;
+  auto extreme = [&](const DofKind& kind, bool time) {
+    const int k = carbody.empty() ? -1 : m.body_dof(carbody, kind);
+    if (!have || k < 0) return kNaN;
+    return time ? out.tmax[static_cast<size_t>(k)] : out.ymax[static_cast<size_t>(k)];
+  };
+  // Each wheel over its own static load (the metrics': from the equilibrium).
+  double fmax = kNaN, fmin = kNaN, rmax = kNaN, rmin = kNaN;
+  for (size_t w = 0; w < out.wheel_force_max.size() && w < metrics.wheels.size(); ++w) {
+    const double load = metrics.wheels[w].static_load_N;
+    fmax = w == 0 ? out.wheel_force_max[w] : std::fmax(fmax, out.wheel_force_max[w]);
+    fmin = w == 0 ? out.wheel_force_min[w] : std::fmin(fmin, out.wheel_force_min[w]);
+    rmax = w == 0 ? out.wheel_force_max[w] / load : std::fmax(rmax, out.wheel_force_max[w] / load);
+    rmin = w == 0 ? out.wheel_force_min[w] / load : std::fmin(rmin, out.wheel_force_min[w] / load);
+  }
+  const DofKind roll = DofKind::rotation(Axis::x), bounce = DofKind::translation(Axis::z);
+  const double values[] = {extreme(roll, false), extreme(roll, true), extreme(bounce, false), extreme(bounce, true),
+                           fmax, rmax, fmin, rmin};
+  static_assert(std::size(values) == std::size(kResults));
+  Scalars r;
+  for (size_t i = 0; i < std::size(kResults); ++i) r.emplace_back(kResults[i].first, values[i]);
+  return r;
+}
+
+std::string ymax_csv(const Model& m, const RunOutput& out) {
+  std::ostringstream s;
+  // ymax is in each row's own unit (its state's, from the channel definitions).
+  s << "index,name,unit,ymax," << csv_header("tmax", "s") << "\n";
+  const std::vector<HistoryChannel> states = all_history_channels(m);  // the 2 nq states come first
+  const std::vector<std::string> names = state_names(m);
+  if (out.ymax.size() != names.size()) return s.str();  // the run threw before it finished
+  for (size_t i = 0; i < names.size(); ++i)
+    s << (i + 1) << ',' << names[i] << ',' << states[i].unit << ',' << exact_number(out.ymax[i]) << ','
+      << exact_number(out.tmax[i]) << '\n';
+  return s.str();
+}
+
+}  // namespace railcar

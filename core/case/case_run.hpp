@@ -1,0 +1,95 @@
+// One simulation case, as `run` does it and as each `sweep` case does it (the
+// same code, so a sweep row equals a single run bit for bit): the run loop with
+// the history written as it goes, the status (a thrown plugin error or a
+// non-finite end state becomes `failed`), the summary scalars, the result
+// document (core/app/case_result.hpp) and the output file ymax.csv (docs/cli.md).
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/plotting/history_channels.hpp"
+#include "core/output/progress.hpp"
+#include "core/run/run.hpp"
+#include "core/run/ride_quality.hpp"
+#include "core/output/json_text.hpp"
+#include "core/run/run_metrics.hpp"
+#include "core/spec/assembly_spec.hpp"
+
+namespace railcar {
+
+/// Named scalars of a finished case, in output order.
+using Scalars = std::vector<std::pair<std::string, double>>;
+
+/// Ride quality at one carbody point (core/run/ride_quality.hpp), from its
+/// accelerations sampled every sample_dt_s over t > the settle time.
+struct PointRide {
+  std::string body, point;
+  double x_m = 0;  // car-frame position along the car
+  RideIndices vertical, lateral;
+  double sample_dt_s = 0;
+};
+
+/// The sample interval of the ride records: every k-th step, k the most steps
+/// whose span is at most 1/400 s (ISO 2631-1's weightings reach 100 Hz:
+/// sampling at >= 400 Hz keeps W_k's band well inside the Nyquist frequency).
+int ride_sample_every(double step);
+
+struct CaseRun {
+  RunOutput output;     // ymax/tmax empty if the run threw
+  Scalars results;      // case_results()
+  MetricsSummary metrics;  // core/run/run_metrics.hpp, of the steps done
+  AarVerdict aar{};                     // the car: the largest carbody roll
+  std::vector<AarVerdict> aar_carbodies;  // one per carbody (aar_verdicts_per_carbody)
+  std::vector<PointRide> ride;            // one per carbody point (Model::points), in their order
+  /// All of the above as one document (core/app/case_result.hpp), made once
+  /// when the case ends; summary.json, the Python result, the sweep row and
+  /// the printed report are views of it.
+  Json result;
+};
+
+struct CaseIo {
+  std::ostream* history = nullptr;  // header and rows of the channels below; none if null
+  const std::vector<HistoryChannel>* channels = nullptr;
+  int every = 100;                  // history period [steps]
+  Progress* progress = nullptr;
+  // In-process callers (the Python module, python/): the history rows as
+  // values, at the steps history.csv gets its lines (the same observer), and
+  // the fraction done where `progress` gets it.
+  StepObserver sample;
+  std::function<void(double fraction)> report;
+  const std::atomic<bool>* stop = nullptr;
+  const MetricsOptions* metrics = nullptr;  // required: case_metrics_options()
+};
+
+
+/// The metrics' options of a case: the carbodies of `spec`, the static wheel
+/// loads and rest position from the static-equilibrium solver
+/// (core/app/static_reference.hpp; its fallback when there is no rest),
+/// the AAR regime and the settling time. Deterministic, so a sweep computes it
+/// once for all its cases.
+MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s);
+
+/// A case that did not run (its rail could not be made, or a sweep stopped
+/// before it): its status and reason, NaN results and metrics.
+CaseRun unrun_case(const Model& m, const MetricsOptions& o, RunStatus status, const std::string& reason);
+
+CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, const CaseIo& io);
+
+/// The summary scalars of docs/cli.md ("results"): the first carbody's roll and
+/// bounce extremes with their times (the listing's YMAX, signed, from the
+/// initial state), wheel/rail force extremes absolute and over that wheel's
+/// own static load (metrics.wheels: from the equilibrium). NaN where the run gave none.
+Scalars case_results(const Model& m, const RunOutput& out, const MetricsSummary& metrics);
+
+/// The unit of case_results()' i-th scalar ("rad", "s", "m", "N", "1").
+const char* result_unit(size_t i);
+
+/// ymax.csv: index,name,unit,ymax,tmax [s] (the listing's YMAX: max |y - y0| with sign, and its time).
+std::string ymax_csv(const Model& m, const RunOutput& out);
+
+}  // namespace railcar

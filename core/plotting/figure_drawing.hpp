@@ -1,0 +1,22 @@
+// Drawing figures (core/app/plot_data.hpp) into PNGs with gnuplot, for
+// `railcar plot` and `railcar psd --plot`: gnuplot runs from an argument
+// vector (never a shell), in a work folder DIR/.plot-tmp-<pid> with fixed file
+// names, and each PNG is moved into DIR only once it is complete. One PNG per
+// figure, each listed on stdout.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "core/plotting/plot_data.hpp"
+
+namespace railcar {
+
+/// Draws every figure that has a point into `dir` (an existing folder whose
+/// PNGs the caller has decided may be replaced). Throws BadInput before
+/// anything is written if gnuplot is missing, or if no figure has a point.
+/// Returns the exit status: 0, 2 if a PNG could not be written (disk full),
+/// 1 if gnuplot failed.
+int draw_figures(const std::vector<Figure>& figures, const std::filesystem::path& dir);
+
+}  // namespace railcar

@@ -1,0 +1,104 @@
+#include "core/plotting/history_channels.hpp"
+
+#include <fnmatch.h>
+
+#include "core/util/exit_codes.hpp"
+#include "core/run/run.hpp"
+
+namespace railcar {
+
+bool needs_acceleration(const std::vector<HistoryChannel>& channels) {
+  for (const auto& c : channels)
+    if (c.needs_acceleration()) return true;
+  return false;
+}
+
+double HistoryChannel::value(const std::vector<double>& y, const Data& d, const double* ydot) const {
+  const int nq = static_cast<int>(y.size() / 2);
+  switch (source) {
+    case Source::state: return y[static_cast<size_t>(index)];
+    case Source::acceleration: return ydot[nq + index];
+    case Source::point:
+      return order == 2 ? point.along(type == 1, ydot, nq) : point.along(type == 1, y.data(), order == 1 ? nq : 0);
+    case Source::rail: return d.rail_z[static_cast<size_t>(index)];
+    case Source::force: return d.force[static_cast<size_t>(type)][static_cast<size_t>(index)];
+    case Source::plugin_force: return d.plugin_force[static_cast<size_t>(index)];
+  }
+  return 0.0;
+}
+
+std::vector<HistoryChannel> all_history_channels(const Model& m) {
+  std::vector<HistoryChannel> out;
+  const std::vector<std::string> names = state_names(m);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const bool rate = static_cast<int>(i) >= m.nq;
+    const size_t k = i % static_cast<size_t>(m.nq);
+    const std::string u = m.dof_unit(static_cast<int>(k));  // from the kind its body declares
+    out.push_back({names[i], rate ? u + "/s" : u, HistoryChannel::Source::state, 0, static_cast<int>(i)});
+  }
+  for (int k = 0; k < m.nq; ++k) {
+    out.push_back(
+        {m.dof_names[k] + ".acc", std::string(m.dof_unit(k)) + "/s^2", HistoryChannel::Source::acceleration, 0, k});
+  }
+  for (size_t p = 0; p < m.points.size(); ++p) {
+    const BodyPoint& bp = m.points[p];
+    for (int axis = 0; axis < 2; ++axis) {
+      if ((axis == 0 ? bp.vertical_dof : bp.lateral_dof).empty()) continue;  // the body cannot move it that way
+      const std::string base = "point." + bp.body + "." + bp.name + (axis == 0 ? ".vertical" : ".lateral");
+      const char* units[] = {"m", "m/s", "m/s^2"};
+      const char* suffix[] = {"", ".rate", ".acc"};
+      for (int order = 0; order < 3; ++order)
+        out.push_back({base + suffix[order], units[order], HistoryChannel::Source::point, axis, static_cast<int>(p),
+                       order, bp});
+    }
+  }
+  for (int c = 0; c < m.rail_channels; ++c)
+    out.push_back({"rail." + std::to_string(c / 2 + 1) + (c % 2 == 0 ? ".right" : ".left"), "m",
+                   HistoryChannel::Source::rail, 0, c});
+  for (int t = 0; t < static_cast<int>(ConnectorType::count); ++t) {
+    const ConnectorBatch& b = m.batches[static_cast<size_t>(t)];
+    for (int i = 0; i < b.count; ++i)
+      for (int r = 0; r < b.rows_per; ++r) {
+        // A law with several rows names them (the centreplate: vertical, lateral).
+        const std::string& rn = connector_info(b.type).row_names[static_cast<size_t>(r)];
+        const std::string row = rn.empty() ? "" : "." + rn;
+        out.push_back({"force." + b.names[static_cast<size_t>(i)] + row, "N", HistoryChannel::Source::force, t,
+                       i * b.rows_per + r});
+      }
+  }
+  for (int i = 0; i < m.plugin_connectors.count; ++i)
+    out.push_back({"force." + m.plugin_connectors.names[static_cast<size_t>(i)], "N",
+                   HistoryChannel::Source::plugin_force, 0, i});
+  return out;
+}
+
+std::vector<HistoryChannel> default_history_channels(const Model& m) {
+  std::vector<HistoryChannel> out;
+  for (const auto& c : all_history_channels(m)) {
+    const bool wanted = c.source == HistoryChannel::Source::state ||
+                        (c.source == HistoryChannel::Source::force &&
+                         connector_info(static_cast<ConnectorType>(c.type)).default_channel);
+    if (wanted) out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<HistoryChannel> select_history_channels(const Model& m, const std::vector<std::string>& patterns) {
+  if (patterns.empty()) return default_history_channels(m);
+  const std::vector<HistoryChannel> all = all_history_channels(m);
+  std::vector<char> chosen(all.size(), 0);
+  for (const auto& p : patterns) {
+    bool any = false;
+    for (size_t i = 0; i < all.size(); ++i)
+      if (fnmatch(p.c_str(), all[i].name.c_str(), 0) == 0) chosen[i] = 1, any = true;
+    if (!any)
+      throw BadInput("--channels: '" + p + "' matches no channel (names: '<dof>', '<dof>.rate', '<dof>.acc', "
+                     "'point.<body>.<point>.<vertical|lateral>[.rate|.acc]', 'rail.<axle>.<right|left>', 'force.<connector>'; `railcar describe` lists the DOFs and connectors)");
+  }
+  std::vector<HistoryChannel> out;
+  for (size_t i = 0; i < all.size(); ++i)
+    if (chosen[i]) out.push_back(all[i]);
+  return out;
+}
+
+}  // namespace railcar
