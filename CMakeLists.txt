@@ -22,6 +22,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # summary.json and every JSON read or written (core/run/json_text.hpp)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# The command line and the case options (core/case/case_options.hpp): CLI11 (Debian libcli11-dev, header-only).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)  # sweep workers
 
 enable_testing()
 
@@ -67,9 +70,9 @@ add_subdirectory(core/util)
 add_subdirectory(core/contact)  # wheel/rail contact (docs/lateral.md); railcar_util only
 add_subdirectory(core)
 add_subdirectory(components)
-# The host side of plugins (and the track as a function of distance); links
-# itself into railcar_core.
+# The host side of plugins (docs/plugins.md).
 add_subdirectory(core/plugins)
+add_subdirectory(cli)  # the command line, above all of core (docs/architecture.md)
 add_subdirectory(plugins)
 if(RAILCAR_PYTHON)
   add_subdirectory(python)

@@ -1,43 +1,43 @@
 # Google Benchmark programs (see docs/performance.md).
 add_executable(railcar_derivative_bench derivative_bench.cpp)
-target_link_libraries(railcar_derivative_bench PRIVATE railcar_core term_reference_lib benchmark::benchmark)
+target_link_libraries(railcar_derivative_bench PRIVATE railcar_loader railcar_run term_reference_lib benchmark::benchmark)
 target_compile_definitions(railcar_derivative_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 
 add_executable(railcar_run_bench run_bench.cpp)
-target_link_libraries(railcar_run_bench PRIVATE railcar_core railcar_reference_rail term_reference_lib benchmark::benchmark)
+target_link_libraries(railcar_run_bench PRIVATE railcar_loader railcar_run term_reference_lib benchmark::benchmark)
 target_compile_definitions(railcar_run_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 # The track plugins are loaded from the build tree at run time.
 add_dependencies(railcar_run_bench railcar_plugin_term_random railcar_plugin_fra_psd)
 
 add_executable(railcar_run_metrics_bench run_metrics_bench.cpp)
-target_link_libraries(railcar_run_metrics_bench PRIVATE railcar_core benchmark::benchmark)
+target_link_libraries(railcar_run_metrics_bench PRIVATE railcar_loader railcar_run benchmark::benchmark)
 target_compile_definitions(railcar_run_metrics_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 
 # `railcar sweep` on 1 and 2 jobs, the real executable (sweep_bench.cpp),
-# started without a shell (railcar_app_io: run_child).
+# started without a shell (core/util/child_process.hpp: run_child).
 add_executable(railcar_sweep_bench sweep_bench.cpp)
-target_link_libraries(railcar_sweep_bench PRIVATE railcar_app_io benchmark::benchmark)
+target_link_libraries(railcar_sweep_bench PRIVATE railcar_util benchmark::benchmark)
 target_compile_definitions(railcar_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                                                        RAILCAR_EXE="$<TARGET_FILE:railcar>")
 add_dependencies(railcar_sweep_bench railcar)
 
 # A single `railcar run`'s whole cost, the real executable (single_run_bench.cpp, docs/performance.md).
 add_executable(railcar_single_run_bench single_run_bench.cpp)
-target_link_libraries(railcar_single_run_bench PRIVATE railcar_app_io benchmark::benchmark)
+target_link_libraries(railcar_single_run_bench PRIVATE railcar_loader railcar_run railcar_util benchmark::benchmark)
 target_compile_definitions(railcar_single_run_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                                                             RAILCAR_EXE="$<TARGET_FILE:railcar>")
 add_dependencies(railcar_single_run_bench railcar railcar_plugin_fra_psd)
 
 # The parts of a sweep that do not scale with ranks, in process (sweep_serial_bench.cpp, docs/scaling.md).
 add_executable(railcar_sweep_serial_bench sweep_serial_bench.cpp)
-target_link_libraries(railcar_sweep_serial_bench PRIVATE railcar_app benchmark::benchmark)
+target_link_libraries(railcar_sweep_serial_bench PRIVATE railcar_studies benchmark::benchmark)
 target_compile_definitions(railcar_sweep_serial_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
 add_dependencies(railcar_sweep_serial_bench railcar_plugin_fra_psd)
 
 # `mpirun -n 1|2 railcar sweep`, the real executables (mpi_sweep_bench.cpp, docs/scaling.md).
 if(RAILCAR_MPI)
   add_executable(railcar_mpi_sweep_bench mpi_sweep_bench.cpp)
-  target_link_libraries(railcar_mpi_sweep_bench PRIVATE railcar_app_io benchmark::benchmark)  # run_child
+  target_link_libraries(railcar_mpi_sweep_bench PRIVATE railcar_util benchmark::benchmark)  # run_child
   target_compile_definitions(railcar_mpi_sweep_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
                              RAILCAR_EXE="$<TARGET_FILE:railcar>" RAILCAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(railcar_mpi_sweep_bench railcar)
@@ -52,5 +52,5 @@ set_tests_properties(bench_derivative_runs PROPERTIES PASS_REGULAR_EXPRESSION "r
 
 # `railcar stability`'s 40-speed scan in process (stability_bench.cpp, docs/performance.md).
 add_executable(railcar_stability_bench stability_bench.cpp)
-target_link_libraries(railcar_stability_bench PRIVATE railcar_analysis benchmark::benchmark)
+target_link_libraries(railcar_stability_bench PRIVATE railcar_analysis railcar_loader benchmark::benchmark)
 target_compile_definitions(railcar_stability_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")

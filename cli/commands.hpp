@@ -21,8 +21,11 @@ void add_plot_command(CLI::App& app, CommandAction& action);
 void add_psd_command(CLI::App& app, CommandAction& action);
 /// `periodic`: periodic responses continued in speed (core/app/periodic_command.cpp).
 void add_periodic_command(CLI::App& app, CommandAction& action);
-/// `modes` and `equilibrium`, wrapping core/app/modes_command.hpp.
-void add_analysis_commands(CLI::App& app, CommandAction& action);
+/// `equilibrium`, `modes` and `frequency-response` (cli/*_subcommand.cpp), wrapping
+/// cli/modes_command.hpp and cli/frequency_response_command.hpp.
+void add_equilibrium_command(CLI::App& app, CommandAction& action);
+void add_modes_command(CLI::App& app, CommandAction& action);
+void add_frequency_response_command(CLI::App& app, CommandAction& action);
 /// `contact WHEEL RAIL`: profile contact geometry and equivalent conicity (core/app/contact_command.cpp).
 void add_contact_command(CLI::App& app, CommandAction& action);
 /// `stepped-sweep`: the time-domain stepped speed sweep (core/app/stepped_sweep_command.cpp).

@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
   railcar::add_describe_command(app, action);
   railcar::add_plot_command(app, action);
   railcar::add_psd_command(app, action);
-  railcar::add_analysis_commands(app, action);
+  railcar::add_equilibrium_command(app, action);
+  railcar::add_modes_command(app, action);
+  railcar::add_frequency_response_command(app, action);
   railcar::add_contact_command(app, action);
   railcar::add_stepped_sweep_command(app, action);
   railcar::add_periodic_command(app, action);

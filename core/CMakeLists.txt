@@ -1,7 +1,28 @@
-# railcar core: assembly spec and TOML loader, assembler, force kernel,
-# integrator, run loop and the `railcar` command (docs/assembly-format.md, docs/model.md).
-add_library(railcar_core STATIC
-  spec/diagnostics.cpp
+# railcar core: one static library per folder, each linking only the layers
+# below it (docs/architecture.md draws them; tests/framework/layering_check.cmake
+# enforces their includes). core/util, core/contact and core/plugins have their
+# own CMakeLists.txt; the command line is cli/.
+
+# ---- core/output: how bytes reach files and stderr: the staged output folder,
+# case files, byte coding, JSON and CSV headers, progress and failure reports.
+add_library(railcar_output STATIC
+  output/staged_output.cpp
+  output/case_files.cpp
+  output/json_text.cpp
+  output/csv_header.cpp
+  output/bad_input_report.cpp  # how a refusal is printed
+  output/failure_report.cpp
+  output/progress.cpp)
+target_include_directories(railcar_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(railcar_output PUBLIC railcar_util nlohmann_json::nlohmann_json)
+
+# ---- core/spec: the assembly as read, before it is a model.
+add_library(railcar_spec STATIC spec/diagnostics.cpp)
+target_include_directories(railcar_spec PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(railcar_spec PUBLIC railcar_components railcar_util Eigen3::Eigen)
+
+# ---- core/loader: TOML files to an AssemblySpec (docs/assembly-format.md).
+add_library(railcar_loader STATIC
   loader/toml_loader.cpp
   loader/file_reader.cpp
   loader/component_reader.cpp
@@ -14,7 +35,14 @@ add_library(railcar_core STATIC
   loader/type_settings.cpp
   loader/truck_reader.cpp
   loader/connectivity.cpp
-  loader/set_override.cpp
+  loader/set_override.cpp)
+target_link_libraries(railcar_loader PUBLIC railcar_spec railcar_plugin_host railcar_util tomlplusplus::tomlplusplus)
+
+# ---- core/assembler and core/kernel: the Model and its force kernel (generic
+# and compiled). One target while model.hpp includes kernel/generated_data.hpp
+# (the Model <-> kernel cycle, issue #24 item 5, removed on its own branch);
+# then railcar_assembler and railcar_kernel.
+add_library(railcar_model STATIC
   assembler/model.cpp
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
@@ -23,19 +51,9 @@ add_library(railcar_core STATIC
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp
-  integrator/rk4.cpp
-  rail/rail_check.cpp
-  analysis/step_stability.cpp
-  run/json_text.cpp
-  run/run.cpp
-  run/run_metrics.cpp
-  run/csv_header.cpp
-  run/acceleration.cpp
-  run/ride_quality.cpp
-  run/welch_psd.cpp)
-target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(railcar_core PUBLIC railcar_util railcar_components Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp)
+target_link_libraries(railcar_model PUBLIC railcar_spec railcar_plugin_host railcar_components railcar_util
+                                           Eigen3::Eigen nlohmann_json::nlohmann_json)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
 file(GLOB RAILCAR_LAW_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/components/connectors/*.hpp)
 add_custom_command(
@@ -46,121 +64,85 @@ add_custom_command(
   COMMENT "Embedding the connector law headers for the compiled kernel")
 # The compiled kernel (kernel/compiled_kernel.cpp) compiles its generated source
 # with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
-target_compile_definitions(railcar_core PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+target_compile_definitions(railcar_model PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
-# The listing's track routines, each written once: RAN, GAUSS and the RAILF1
-# shape filter, the Section 5.1 harmonic profile, and MAIN and FUNCT's four RAIL
-# generators with their lags. Shared by the built-in rails, the reference port
-# in tests/reference and the term_random and harmonic plugins, which link it
-# (plugins may use core's listing routines; core includes no plugin). It uses
-# the C++ library only. PIC with hidden visibility: linked into plugin
-# libraries, which must export only their two aliases.
+# ---- core/rail/listing: the listing's track routines, each written once: RAN,
+# GAUSS and the RAILF1 shape filter, the Section 5.1 harmonic profile, and MAIN
+# and FUNCT's four RAIL generators with their lags. Shared by the built-in
+# rails, the reference port in tests/reference and the term_random and harmonic
+# plugins, which link it (plugins may use core's listing routines; core
+# includes no plugin). It uses the C++ library only. PIC with hidden
+# visibility: linked into plugin libraries, which must export only their two aliases.
 add_library(railcar_listing_track STATIC
   rail/listing/term_track.cpp rail/listing/term_random.cpp rail/listing/section_5_1.cpp)
 target_include_directories(railcar_listing_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rail/listing ${PROJECT_SOURCE_DIR})
 set_target_properties(railcar_listing_track PROPERTIES POSITION_INDEPENDENT_CODE ON
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-# The built-in rails `listing_random` and `harmonic` (see rail/reference_tracks.hpp).
-add_library(railcar_reference_rail STATIC rail/reference_tracks.cpp rail/ramp_in_rail.cpp)
-target_link_libraries(railcar_reference_rail PUBLIC railcar_core railcar_listing_track)
+# ---- core/rail: the track as a function of distance (profiles, overlays,
+# periodic profiles), the generator check, and the built-in rails
+# `listing_random` and `harmonic` (rail/reference_tracks.hpp).
+add_library(railcar_rail STATIC
+  rail/rail_check.cpp
+  rail/profile_rail.cpp
+  rail/overlaid_rail.cpp
+  rail/periodic_profile.cpp
+  rail/reference_tracks.cpp
+  rail/ramp_in_rail.cpp)
+target_link_libraries(railcar_rail PUBLIC railcar_model railcar_plugin_host railcar_spec railcar_listing_track)
 
-# Static equilibrium, linearisation and modes, and their commands (docs/model.md).
+# ---- core/integrator: the RK4 step over the kernel.
+add_library(railcar_integrator STATIC integrator/rk4.cpp)
+target_link_libraries(railcar_integrator PUBLIC railcar_model railcar_rail)
+
+# ---- core/analysis: static equilibrium, linearisation, modes, frequency
+# response, linear stability, the step-size stability bound (docs/model.md).
 add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
   analysis/rest_start.cpp
   analysis/frequency_response.cpp
-  studies/stepped_sweep.cpp
   analysis/rest_gaps.cpp
   analysis/stability.cpp
-  app/static_reference.cpp
-  app/analysis_model.cpp
-  app/modes_command.cpp
-  app/frequency_response_command.cpp
-  app/bad_input_report.cpp)  # how a refusal is printed: these commands and railcar_main
-target_link_libraries(railcar_analysis PUBLIC railcar_core)
+  analysis/step_stability.cpp)
+target_link_libraries(railcar_analysis PUBLIC railcar_model railcar_rail railcar_integrator)
 
-# Periodic responses on periodic track and their continuation in speed
-# (studies/periodic/, docs/periodic.md): shooting, Floquet multipliers,
-# pseudo-arclength continuation, generic over a period map; the car's period map.
-add_library(railcar_periodic STATIC
-  studies/periodic/shooting.cpp
-  studies/periodic/floquet.cpp
-  studies/periodic/continuation.cpp
-  studies/periodic/car_period_map.cpp
-  studies/periodic/speed_response.cpp)
-target_link_libraries(railcar_periodic PUBLIC railcar_core railcar_reference_rail railcar_analysis)
+# ---- core/run: the run loop, its metrics, accelerations, ride and PSDs.
+add_library(railcar_run STATIC
+  run/run.cpp
+  run/run_metrics.cpp
+  run/acceleration.cpp
+  run/ride_quality.cpp
+  run/welch_psd.cpp)
+target_link_libraries(railcar_run PUBLIC railcar_analysis railcar_integrator railcar_rail railcar_model railcar_output)
 
-# The command line (docs/cli.md): CLI11 (Debian libcli11-dev, header-only, with a CMake config).
-find_package(CLI11 CONFIG REQUIRED)
-find_package(Threads REQUIRED)  # sweep workers
-# The command line's file and process handling, also linked by the fuzz targets
-# (tests/fuzz: out_folder, plot_inputs, rerun_record): the staged output
-# folder, child processes without a shell, plot's CSV reading and gnuplot
-# input, the sweep's statistics over seeds, and what rerun takes from a record.
-add_library(railcar_app_io STATIC
-  app/staged_output.cpp
-  app/child_process.cpp
-  app/plot_data.cpp
-  app/figure_words.cpp
-  app/history_channels.cpp
-  app/seed_statistics.cpp
-  app/progress.cpp
-  app/rerun_record.cpp)
-target_link_libraries(railcar_app_io PUBLIC railcar_core)
-# A case and a sweep as a library (app/case_run.hpp, app/sweep_runner.hpp):
-# what the commands, MPI ranks and the Python module run.
-add_library(railcar_app STATIC
-  app/case_options.cpp
-  app/case_run.cpp
-  app/case_result.cpp
-  app/periodic_track.cpp
-  app/run_record.cpp
-  app/recorded_defaults.cpp
-  app/stop_signals.cpp
-  app/failure_report.cpp
-  app/sweep_grid.cpp
-  app/usage_errors.cpp
-  app/sweep_row.cpp
-  app/case_files.cpp
-  app/sweep_runner.cpp
-  app/sweep_outputs.cpp
-  app/sweep_inputs.cpp
-  app/mpi_launch.cpp
-  app/stability_command.cpp)
-target_link_libraries(railcar_app PUBLIC railcar_app_io railcar_core railcar_reference_rail railcar_analysis CLI11::CLI11
-                                         Threads::Threads)
-# MPI sweeps (app/mpi_sweep.hpp, docs/scaling.md): Debian's Open MPI. ON when
-# found; the sanitizer preset turns it off (CMakePresets.json).
-find_package(MPI COMPONENTS CXX QUIET)
-option(RAILCAR_MPI "mpirun -n N railcar sweep over MPI ranks (needs MPI)" ${MPI_CXX_FOUND})
-if(RAILCAR_MPI)
-  if(NOT MPI_CXX_FOUND)
-    message(FATAL_ERROR "RAILCAR_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
-  endif()
-  # Only this file includes mpi.h.
-  target_sources(railcar_app PRIVATE app/mpi_sweep.cpp)
-  target_link_libraries(railcar_app PRIVATE MPI::MPI_CXX)
-else()
-  target_sources(railcar_app PRIVATE app/mpi_sweep_none.cpp)
-endif()
-add_executable(railcar
-  app/railcar_main.cpp
-  app/run_command.cpp
-  app/sweep_command.cpp
-  app/rerun_command.cpp
-  app/describe_command.cpp
-  app/plot_command.cpp
-  app/figure_drawing.cpp
-  app/psd_command.cpp
-  app/analysis_commands.cpp
-  app/contact_command.cpp
-  app/stepped_sweep_command.cpp
-  app/periodic_command.cpp)
-target_link_libraries(railcar PRIVATE railcar_app railcar_contact railcar_periodic)
-# summary.json's "reproduce" record (app/run_record.cpp): the version and the git
+# ---- core/plotting: plot's CSV reading, its figures' words and gnuplot
+# input, and the history channels a run records.
+add_library(railcar_plotting STATIC
+  plotting/plot_data.cpp
+  plotting/figure_words.cpp
+  plotting/figure_drawing.cpp
+  plotting/history_channels.cpp)
+target_link_libraries(railcar_plotting PUBLIC railcar_run railcar_output railcar_util)
+
+# ---- core/case: one case (a run of a car file with its options) as a
+# library, what the commands, sweep workers, MPI ranks and the Python module
+# run, and the record that redoes it (summary.json "reproduce", rerun).
+# CLI11: the case options are command-line options, shared by every command
+# that runs a case.
+add_library(railcar_case STATIC
+  case/case_options.cpp
+  case/case_run.cpp
+  case/case_result.cpp
+  case/analysis_model.cpp
+  case/static_reference.cpp
+  case/run_record.cpp
+  case/rerun_record.cpp
+  case/recorded_defaults.cpp)
+target_link_libraries(railcar_case PUBLIC railcar_plotting railcar_run railcar_analysis railcar_loader railcar_output
+                                          CLI11::CLI11)
+# summary.json's "reproduce" record (case/run_record.cpp): the version and the git
 # revision at configure time (a commit after configuring is not seen until the
 # next configure; "unknown" outside a git checkout). On that one file only, so
 # that a new revision recompiles nothing else.
@@ -173,6 +155,41 @@ if(GIT_FOUND)
     set(RAILCAR_GIT_REVISION "${_railcar_rev}")
   endif()
 endif()
-set_source_files_properties(app/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(case/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
                             "RAILCAR_GIT_REVISION=\"${RAILCAR_GIT_REVISION}\";RAILCAR_VERSION=\"${PROJECT_VERSION}\"")
-set_target_properties(railcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# ---- core/studies: many cases: the sweep (grid, plan, runner, rows, outputs,
+# statistics over seeds, MPI transport), the stepped speed sweep, and the
+# periodic responses on periodic track with their continuation in speed
+# (studies/periodic/, docs/periodic.md).
+add_library(railcar_studies STATIC
+  studies/sweep_grid.cpp
+  studies/sweep_row.cpp
+  studies/sweep_runner.cpp
+  studies/sweep_inputs.cpp
+  studies/sweep_outputs.cpp
+  studies/seed_statistics.cpp
+  studies/mpi_launch.cpp
+  studies/periodic_track.cpp
+  studies/stepped_sweep.cpp
+  studies/periodic/shooting.cpp
+  studies/periodic/floquet.cpp
+  studies/periodic/continuation.cpp
+  studies/periodic/car_period_map.cpp
+  studies/periodic/speed_response.cpp)
+target_link_libraries(railcar_studies PUBLIC railcar_case railcar_run railcar_rail railcar_analysis railcar_output
+                                             Threads::Threads)
+# MPI sweeps (studies/mpi_sweep.hpp, docs/scaling.md): Debian's Open MPI. ON when
+# found; the sanitizer preset turns it off (CMakePresets.json).
+find_package(MPI COMPONENTS CXX QUIET)
+option(RAILCAR_MPI "mpirun -n N railcar sweep over MPI ranks (needs MPI)" ${MPI_CXX_FOUND})
+if(RAILCAR_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "RAILCAR_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+  # Only this file includes mpi.h.
+  target_sources(railcar_studies PRIVATE studies/mpi_sweep.cpp)
+  target_link_libraries(railcar_studies PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(railcar_studies PRIVATE studies/mpi_sweep_none.cpp)
+endif()

@@ -1,16 +1,10 @@
 # The host side of plugins (plugin_registry: search path, loading, ABI check,
-# manifests, collisions) and the track as a function of distance
-# (core/rail/profile_rail). Linked into railcar_core, whose loader resolves
-# plugin generators and connector laws. Boost.DLL is header-only here
+# manifests, collisions). Linked by the loader, which resolves plugin
+# generators and connector laws, and by the assembler and rails, which use them. Boost.DLL is header-only here
 # (BOOST_DLL_USE_STD_FS comes with railcar_plugin_api).
-add_library(railcar_plugin_host STATIC
-  plugin_registry.cpp
-  ${PROJECT_SOURCE_DIR}/core/rail/profile_rail.cpp
-  ${PROJECT_SOURCE_DIR}/core/rail/overlaid_rail.cpp
-  ${PROJECT_SOURCE_DIR}/core/rail/periodic_profile.cpp)
+add_library(railcar_plugin_host STATIC plugin_registry.cpp)
 target_include_directories(railcar_plugin_host PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(railcar_plugin_host PUBLIC railcar_util railcar_plugin_api railcar_components Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_link_libraries(railcar_plugin_host PUBLIC railcar_spec railcar_util railcar_plugin_api railcar_components Eigen3::Eigen ${CMAKE_DL_LIBS})
 target_compile_definitions(railcar_plugin_host PRIVATE
   RAILCAR_PLUGIN_INSTALL_DIR="${RAILCAR_PLUGIN_INSTALL_DIR}"
   RAILCAR_PLUGIN_BUILD_DIR="${RAILCAR_PLUGIN_BUILD_DIR}")
-target_link_libraries(railcar_core PUBLIC railcar_plugin_host)

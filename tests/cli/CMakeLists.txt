@@ -3,7 +3,7 @@
 add_executable(railcar_cli_tests run_test.cpp rerun_test.cpp sweep_test.cpp sweep_grid_test.cpp safety_test.cpp signal_test.cpp
                no_shell_test.cpp every_assembly_test.cpp docs_and_analysis_test.cpp ride_test.cpp kernel_cache_test.cpp
                file_io_test.cpp input_refusals_test.cpp contact_test.cpp console_views_test.cpp periodic_test.cpp)
-target_link_libraries(railcar_cli_tests PRIVATE railcar_app_io GTest::gtest_main Boost::headers)  # run_child: nm
+target_link_libraries(railcar_cli_tests PRIVATE railcar_studies GTest::gtest_main Boost::headers)  # run_child: nm
 # A plugin failing on purpose mid-run (a throwing or NaN law, an impossible rail).
 railcar_add_plugin(test_plugin_cli_faults cli_faults_plugin.cpp)
 set_target_properties(test_plugin_cli_faults PROPERTIES OUTPUT_NAME cli_faults
@@ -31,14 +31,14 @@ gtest_discover_tests(railcar_cli_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR
 # bounds and allowed options (core/app/rerun_record.hpp).
 add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp plot_data_test.cpp progress_test.cpp
                rerun_record_test.cpp)
-target_link_libraries(railcar_app_io_tests PRIVATE railcar_app_io GTest::gtest_main)
+target_link_libraries(railcar_app_io_tests PRIVATE railcar_studies GTest::gtest_main)
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)
 
 # The sweep library in process (core/app/sweep_runner.hpp): the rows' bytes,
 # cases run alone against the threaded sweep, the files from rows in case order.
 add_executable(railcar_sweep_runner_tests sweep_runner_test.cpp case_result_test.cpp)
-target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_app GTest::gtest_main)
+target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_studies GTest::gtest_main)
 target_compile_definitions(railcar_sweep_runner_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
   RAILCAR_PLUGIN_BUILD_DIR="$<TARGET_FILE_DIR:railcar_plugin_fra_psd>")
 add_dependencies(railcar_sweep_runner_tests railcar_plugin_fra_psd)  # --seeds needs a generator

@@ -1,34 +1,57 @@
 cmake_minimum_required(VERSION 3.20)
-# The source layers (docs/model.md, issue #16 item 5): a directory includes only
-# from the layers below it, so that no include cycle returns. Run as
+# The source layers (docs/architecture.md, issue #24 item 2): each folder
+# includes from its own folder and from the folders its one rule names below,
+# all lower layers, so that no include cycle returns. Run as
 #   cmake -DROOT=<source dir> -P layering_check.cmake
-# and fails naming the file and the include that crosses a layer.
-# Layers, bottom up: components; core/spec, core/plugins; core/loader,
-# core/assembler, core/kernel, core/integrator, core/rail; core/analysis;
-# core/run; core/studies (analyses that run the car: the stepped sweep, the
-# periodic responses); core/app. Production code (components, core, plugins) includes
+# and fails naming the file and the include that crosses a layer. An include
+# is railcar's when it starts with one of railcar's top folders (components/,
+# core/, cli/, plugins/, python/, tests/, bench/) or with railcar/ (the plugin
+# API, include/railcar/); any other quoted include is the folder's own or a
+# third party's. Production code (components, core, cli, plugins) includes
 # nothing from tests/ (the reference port: term_*.hpp); the listing's track
 # inputs, which the built-in rails and the reference port share, live in
 # core/rail/listing.
-set(forbidden_components "core/|plugins/")
-set(forbidden_core_spec "core/(loader|assembler|kernel|integrator|rail|analysis|run|studies|app)/")
-set(forbidden_core_plugins "${forbidden_core_spec}")
-set(forbidden_core_loader "core/(assembler|kernel|integrator|rail|analysis|run|studies|app)/")
-set(forbidden_core_assembler "core/(loader|analysis|run|studies|app)/")
-set(forbidden_core_kernel "core/(loader|analysis|run|studies|app)/")
-set(forbidden_core_integrator "core/(loader|analysis|run|studies|app)/")
-set(forbidden_core_rail "core/(loader|analysis|run|studies|app)/")
-set(forbidden_core_analysis "core/(loader|run|studies|app)/")
-set(forbidden_core_run "core/(loader|studies|app)/")
-set(forbidden_core_studies "core/(loader|app)/")
-set(forbidden_core_app "^$")
-set(forbidden_plugins "core/(loader|assembler|kernel|integrator|analysis|run|studies|app)/")
+#
+# The rules, bottom up: allowed_<folder> is a regex over the included path.
+set(model_below "components/|railcar/|core/(util|spec|plugins)/")
+set(allowed_core_util "^$")
+set(allowed_components "components/|railcar/")
+set(allowed_core_output "core/util/")
+set(allowed_core_contact "core/util/")
+set(allowed_core_spec "components/|core/util/")
+set(allowed_core_plugins "components/|railcar/|core/(util|spec)/")
+set(allowed_core_loader "${model_below}")
+# core/assembler <-> core/kernel: model.hpp includes kernel/generated_data.hpp,
+# a cycle removed on its own branch (issue #24 item 5); until then one target
+# (railcar_model) and one layer.
+set(allowed_core_assembler "${model_below}|core/kernel/")
+set(allowed_core_kernel "${model_below}|core/assembler/")
+set(allowed_core_rail "${model_below}|core/(assembler|kernel)/")
+set(allowed_core_integrator "${model_below}|core/(assembler|kernel|rail)/")
+set(allowed_core_analysis "${model_below}|core/(assembler|kernel|rail|integrator|contact)/")
+set(allowed_core_run "${allowed_core_analysis}|core/(analysis|output)/")
+set(allowed_core_plotting "${allowed_core_run}|core/run/")
+set(allowed_core_case "${allowed_core_plotting}|core/(plotting|loader)/")
+set(allowed_core_studies "${allowed_core_case}|core/case/")
+set(allowed_cli "components/|railcar/|core/")
+set(allowed_plugins "railcar/|core/util/|core/rail/listing/")
+# The Python module wraps core; of the command line only modes' report text
+# (linearisation_header), until it moves below cli/.
+set(allowed_python "components/|railcar/|core/|cli/modes_command\\.hpp")
 
+set(layered_folders components core/util core/output core/contact core/spec core/plugins core/loader core/assembler
+    core/kernel core/rail core/integrator core/analysis core/run core/plotting core/case core/studies cli plugins python)
 set(problems "")
-foreach(dir components core/spec core/plugins core/loader core/assembler core/kernel core/integrator core/rail
-            core/analysis core/run core/studies core/app plugins)
-  string(REPLACE "/" "_" var "forbidden_${dir}")
-  file(GLOB_RECURSE sources "${ROOT}/${dir}/*.cpp" "${ROOT}/${dir}/*.hpp")
+# Every folder of core/ has a rule (a new folder needs one).
+file(GLOB core_entries RELATIVE "${ROOT}" "${ROOT}/core/*")
+foreach(entry ${core_entries})
+  if(IS_DIRECTORY "${ROOT}/${entry}" AND NOT entry IN_LIST layered_folders)
+    string(APPEND problems "\n  ${entry}: a folder with no layer rule (tests/framework/layering_check.cmake, docs/architecture.md)")
+  endif()
+endforeach()
+foreach(dir ${layered_folders})
+  string(REPLACE "/" "_" var "allowed_${dir}")
+  file(GLOB_RECURSE sources "${ROOT}/${dir}/*.cpp" "${ROOT}/${dir}/*.hpp" "${ROOT}/${dir}/*.h")
   foreach(f ${sources})
     file(STRINGS "${f}" includes REGEX "^#include \"")
     foreach(line ${includes})
@@ -40,14 +63,23 @@ foreach(dir components core/spec core/plugins core/loader core/assembler core/ke
       if(EXISTS "${ROOT}/tests/reference/${header}" AND NOT EXISTS "${here}/${header}")
         set(from_tests TRUE)
       endif()
-      if(header MATCHES "${${var}}" OR from_tests)
+      set(crosses FALSE)
+      if(header MATCHES "^(components|core|cli|plugins|python|tests|bench|railcar)/")
+        string(LENGTH "${dir}/" own_length)
+        string(SUBSTRING "${header}" 0 ${own_length} head)
+        if(NOT head STREQUAL "${dir}/" AND NOT header MATCHES "^(${${var}})")
+          set(crosses TRUE)
+        endif()
+      endif()
+      if(crosses OR from_tests)
         string(APPEND problems "\n  ${rel}: #include \"${header}\" (not allowed in ${dir})")
       endif()
     endforeach()
   endforeach()
 endforeach()
 # Production link lines: no library from tests/ (term_reference_lib).
-foreach(list core/CMakeLists.txt core/plugins/CMakeLists.txt components/CMakeLists.txt plugins/CMakeLists.txt)
+foreach(list core/CMakeLists.txt core/util/CMakeLists.txt core/contact/CMakeLists.txt core/plugins/CMakeLists.txt
+            cli/CMakeLists.txt components/CMakeLists.txt plugins/CMakeLists.txt)
   file(STRINGS "${ROOT}/${list}" lines REGEX "term_reference_lib")
   foreach(line ${lines})
     string(APPEND problems "\n  ${list}: ${line} (a production target linking the reference port)")

@@ -23,7 +23,7 @@ set(split_re "(^|[^A-Za-z0-9_])(system|popen)[ \t\r]*$")
 
 set(problems "")
 set(scanned 0)
-foreach(dir bench tests core components plugins include python/src)
+foreach(dir bench tests core cli components plugins include python/src)
   if(NOT IS_DIRECTORY "${ROOT}/${dir}")
     string(APPEND problems "\n  ${dir}/: no such folder under ${ROOT} (update no_shell_check.cmake)")
     continue()

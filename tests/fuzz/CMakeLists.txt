@@ -7,7 +7,7 @@
 option(RAILCAR_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 add_library(railcar_fuzz_entries STATIC fuzz_entries.cpp fuzz_app_entries.cpp)
-target_link_libraries(railcar_fuzz_entries PUBLIC railcar_core railcar_measured railcar_app_io)
+target_link_libraries(railcar_fuzz_entries PUBLIC railcar_loader railcar_run railcar_measured railcar_case)
 
 add_executable(railcar_fuzz_regression_tests fuzz_regression_test.cpp)
 target_link_libraries(railcar_fuzz_regression_tests PRIVATE railcar_fuzz_entries GTest::gtest_main)

@@ -32,7 +32,7 @@ set_tests_properties(mpi_sweep_differ PROPERTIES LABELS "mpi" TIMEOUT 120
 # mpirun (TERM, Ctrl-C), a killed rank.
 add_executable(railcar_mpi_stop_tests mpi_stop_test.cpp)
 target_include_directories(railcar_mpi_stop_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-target_link_libraries(railcar_mpi_stop_tests PRIVATE railcar_app_io GTest::gtest_main)
+target_link_libraries(railcar_mpi_stop_tests PRIVATE railcar_output railcar_util GTest::gtest_main)
 add_dependencies(railcar_mpi_stop_tests railcar)
 target_compile_definitions(railcar_mpi_stop_tests PRIVATE
   RAILCAR_EXE="$<TARGET_FILE:railcar>" MPIEXEC="${MPIEXEC_EXECUTABLE}"

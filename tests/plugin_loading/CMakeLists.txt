@@ -23,7 +23,7 @@ target_compile_definitions(test_plugin_dup_a PRIVATE DUP_HEIGHT=0.001)
 target_compile_definitions(test_plugin_dup_b PRIVATE DUP_HEIGHT=0.002)
 
 add_executable(railcar_plugin_loading_tests plugin_loading_test.cpp track_distance_test.cpp)
-target_link_libraries(railcar_plugin_loading_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
+target_link_libraries(railcar_plugin_loading_tests PRIVATE railcar_loader railcar_run term_reference_lib
                       railcar_hydraulic_damper GTest::gtest_main)
 # The plugins and the command under test are built first.
 add_dependencies(railcar_plugin_loading_tests railcar
