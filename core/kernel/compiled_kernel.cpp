@@ -1,13 +1,12 @@
 #include "core/kernel/compiled_kernel.hpp"
 
 #include "core/kernel/law_headers.hpp"
+#include "core/util/child_process.hpp"
 #include "core/util/file_text.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/file.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,7 +29,6 @@
 #define RAILCAR_CXX_COMPILER "c++"
 #endif
 
-extern char** environ;
 
 namespace railcar {
 
@@ -136,29 +134,23 @@ std::string first_lines(const std::string& text, int n) {
   return out;
 }
 
-/// Runs `argv` with stdout and stderr to `log`; throws Failure unless it exits with 0.
+/// Runs `argv` with stdout and stderr to `log` (created exclusively), through
+/// the one spawner (core/util/child_process.hpp: SIGPIPE back to its default);
+/// throws Failure unless it exits with 0.
 void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw Failure("cannot run the compiler '" + argv[0] + "': " + std::strerror(err));
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw Failure("lost the compiler process: " + std::string(std::strerror(errno)));
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  ChildStreams streams;
+  streams.out = log;
+  streams.err_to_out = true;
+  streams.out_exclusive = true;
+  const ChildEnd end = spawn_child(argv, streams);
+  if (end.start_error != 0) throw Failure("cannot run the compiler '" + argv[0] + "': " + std::strerror(end.start_error));
+  if (end.wait_error != 0) throw Failure("lost the compiler process: " + std::string(std::strerror(end.wait_error)));
+  if (end.exited && end.status == 0) return;
   const std::string out = first_lines(read_text(log).value_or(""), 2);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+  if (end.exited && end.status == 127)
     throw Failure("cannot run the compiler '" + argv[0] + "'" + (out.empty() ? "" : ": " + out));
   throw Failure("the compiler '" + argv[0] + "' failed (" +
-                (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                   : "signal " + std::to_string(WTERMSIG(status))) +
+                (end.exited ? "exit status " + std::to_string(end.status) : "signal " + std::to_string(end.signal)) +
                 ")" + (out.empty() ? "" : ": " + out));
 }
 

@@ -1,9 +1,11 @@
 #include "core/loader/loader_detail.hpp"
+#include "core/loader/set_override.hpp"
 
 #include "core/util/file_text.hpp"
 
 #include <algorithm>
 #include <set>
+#include <utility>
 
 namespace railcar {
 namespace loader_detail {
@@ -92,26 +94,11 @@ std::string chain_text(const std::vector<fs::path>& chain, const fs::path& last)
 
 namespace {
 
-/// Splits a key path at the dots outside double quotes (the --set syntax,
-/// `initial_state."carbody.bending"`); empty on a malformed path.
+/// A key path in the --set syntax (`initial_state."carbody.bending"`), by the
+/// one parser of dotted paths (core/loader/set_override.hpp); empty on a malformed path.
 std::vector<std::string> split_key_path(const std::string& text) {
-  std::vector<std::string> path;
-  std::string seg;
-  bool quoted = false;
-  for (char ch : text) {
-    if (ch == '"') {
-      quoted = !quoted;
-    } else if (!quoted && ch == '.') {
-      if (seg.empty()) return {};
-      path.push_back(seg);
-      seg.clear();
-    } else {
-      seg += ch;
-    }
-  }
-  if (quoted || seg.empty()) return {};
-  path.push_back(seg);
-  return path;
+  DottedPath p = parse_dotted_path(text, false);
+  return p.ok ? std::move(p.segments) : std::vector<std::string>{};
 }
 
 /// The names of the entries of an array of tables, for messages.

@@ -102,6 +102,12 @@ DottedPath parse_dotted_path(const std::string& text, bool until_equals) {
   return p;
 }
 
+std::string toml_string_body(const std::string& text) {
+  std::string body;
+  for (char ch : text) body += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+  return body;
+}
+
 std::string dotted_path_text(const std::vector<std::string>& segments) {
   std::string s;
   for (size_t i = 0; i < segments.size(); ++i) {
@@ -155,8 +161,7 @@ SetOverrides::SetOverrides(const std::vector<std::string>& texts, Diagnostics& d
       o.holder = toml::parse(pad + stand_in + o.text.substr(eq), std::string_view(kSource));
     } catch (const toml::parse_error&) {
       // Not a TOML value (a bare word or file name): the text itself, as a string.
-      std::string escaped;
-      for (char ch : o.text.substr(eq + 1)) escaped += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+      const std::string escaped = toml_string_body(o.text.substr(eq + 1));
       try {
         o.holder = toml::parse(pad + stand_in + "=\"" + escaped + "\"", std::string_view(kSource));
       } catch (const toml::parse_error&) {

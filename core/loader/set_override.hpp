@@ -35,6 +35,11 @@ DottedPath parse_dotted_path(const std::string& text, bool until_equals);
 /// and parameters.MC are both parameters.MC.
 std::string dotted_path_text(const std::vector<std::string>& segments);
 
+/// `text` as the body of a TOML basic string ('"' and '\\' escaped): how a
+/// command-line value that is not a TOML value (a bare word, a file name) is
+/// read as a string, by --set and --track-param alike.
+std::string toml_string_body(const std::string& text);
+
 class SetOverrides {
  public:
   /// Parses every `path=value`; malformed ones are reported and dropped.

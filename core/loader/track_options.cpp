@@ -2,6 +2,7 @@
 #include <cctype>
 
 #include "core/loader/loader_detail.hpp"
+#include "core/loader/set_override.hpp"
 #include "core/plugins/plugin_registry.hpp"
 #include "core/util/shown_text.hpp"
 
@@ -56,8 +57,7 @@ void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& d
       one = toml::parse(pad + kv, std::string_view("--track-param"));
     } catch (const toml::parse_error&) {
       // Not a TOML value (a bare file name): the text itself, as a string.
-      std::string quoted;
-      for (char ch : kv.substr(eq + 1)) quoted += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+      const std::string quoted = toml_string_body(kv.substr(eq + 1));
       try {
         one = toml::parse(pad + key + "=\"" + quoted + "\"", std::string_view("--track-param"));
       } catch (const toml::parse_error&) {
