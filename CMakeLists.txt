@@ -19,7 +19,7 @@ add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)  # summary.json and every JSON read or written (core/run/json_text.hpp)
+find_package(nlohmann_json 3 REQUIRED)  # summary.json and every JSON read or written (core/output/json_text.hpp)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 # The command line and the case options (core/case/case_options.hpp): CLI11 (Debian libcli11-dev, header-only).

@@ -1,6 +1,6 @@
 """railcar.sweep: `railcar sweep` from Python, on threads or a Dask cluster.
 
-The plan is the command's (core/app/sweep_runner.hpp, through
+The plan is the command's (core/studies/sweep_runner.hpp, through
 railcar._railcar.SweepPlan): the same speeds, --vary, --vary-track, --seeds
 and --load-case texts, the same messages, every grid point loaded before a
 case runs, and the same case order (grid point outermost, then speed, the

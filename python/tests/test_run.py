@@ -112,7 +112,7 @@ def test_ride_and_aar_carbodies_as_summary_json(tmp_path):
 
 
 def test_result_is_summary_json_and_columns_come_from_it(tmp_path):
-    """One result document (core/app/case_result.hpp): the dict is summary.json's
+    """One result document (core/case/case_result.hpp): the dict is summary.json's
     document less `reproduce`, field by field; its columns (a sweep row) carry
     the ride indices, the per-carbody verdicts and the bounce to the rail."""
     out = tmp_path / "cli"

@@ -25,17 +25,17 @@ include(GoogleTest)
 # The compiled kernel's cache in the build tree, not ~/.cache.
 gtest_discover_tests(railcar_cli_tests PROPERTIES ENVIRONMENT "RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
 
-# The staged output folder in process (core/app/staged_output.hpp): the
+# The staged output folder in process (core/output/staged_output.hpp): the
 # failures that cannot be arranged from outside (a rename that fails); the
 # sweep's statistics over seeds against hand-computed values; rerun's record
-# bounds and allowed options (core/app/rerun_record.hpp).
+# bounds and allowed options (core/case/rerun_record.hpp).
 add_executable(railcar_app_io_tests staged_output_test.cpp seed_statistics_test.cpp plot_data_test.cpp progress_test.cpp
                rerun_record_test.cpp)
 target_link_libraries(railcar_app_io_tests PRIVATE railcar_studies GTest::gtest_main)
 target_compile_definitions(railcar_app_io_tests PRIVATE RAILCAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 gtest_discover_tests(railcar_app_io_tests)
 
-# The sweep library in process (core/app/sweep_runner.hpp): the rows' bytes,
+# The sweep library in process (core/studies/sweep_runner.hpp): the rows' bytes,
 # cases run alone against the threaded sweep, the files from rows in case order.
 add_executable(railcar_sweep_runner_tests sweep_runner_test.cpp case_result_test.cpp)
 target_link_libraries(railcar_sweep_runner_tests PRIVATE railcar_studies GTest::gtest_main)

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 # Never run a shell (docs/robustness.md): no C++ source of ours calls
 # std::system, system or popen, which hand one command line to /bin/sh -c.
-# Child processes are started from an argument vector (core/app/child_process.hpp
+# Child processes are started from an argument vector (core/util/child_process.hpp
 # run_child, or posix_spawn in a test). tests/cli/no_shell_test.cpp checks what
 # the railcar binary imports; this covers every source, tests and benches too.
 # Run as

@@ -1,5 +1,5 @@
 # `mpirun -n 2 railcar sweep` against a one-process sweep of the same grid
-# (core/app/mpi_sweep.hpp, docs/cli.md). Run by ctest as
+# (core/studies/mpi_sweep.hpp, docs/cli.md). Run by ctest as
 #   cmake -DRAILCAR=... -DMPIEXEC=... -DASSEMBLY=... -DFAULTS_PLUGIN=... -DWORK=... -DCASE=same|failed|bad|differ
 #         [-DCASE_OUTPUTS=ON] -P mpi_sweep_test.cmake
 # CASE=same: a 2 x 3 grid (six cases, three per rank); sweep.csv equal byte
