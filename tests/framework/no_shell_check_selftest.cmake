@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.20)
 # file, the line and the call. Run as
 #   cmake -DCHECK=<no_shell_check.cmake> -DWORK=<scratch dir> -P no_shell_check_selftest.cmake
 file(REMOVE_RECURSE "${WORK}")
-foreach(dir bench tests core components plugins include python/src)
+foreach(dir bench tests core cli components plugins include python/src)
   file(MAKE_DIRECTORY "${WORK}/${dir}")
 endforeach()
 
