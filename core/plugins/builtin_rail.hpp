@@ -56,7 +56,7 @@ struct BuiltinRail {
 
 class PluginRegistry;
 /// Registers the built-in rails in `registry`, in the order messages list them
-/// (core/rail/builtin_rails.cpp); every PluginRegistry calls it when it is made.
+/// (core/plugins/builtin_rails.cpp); every PluginRegistry calls it when it is made.
 void register_builtin_rails(PluginRegistry& registry);
 
 /// What the process-wide registry's entry for `rail` declares (plugin

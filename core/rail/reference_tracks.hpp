@@ -1,7 +1,7 @@
 // The run's rail input: the built-in rail `[rail] type` names or the plugin
 // generator `[rail] generator` names, both found in the one rail registry
 // (core/plugins/plugin_registry.hpp; the built-in rails themselves are in
-// core/rail/builtin_rails.cpp: level rails, and the listing's random track and
+// core/plugins/builtin_rails.cpp: level rails, and the listing's random track and
 // Section 5.1 harmonic input, bit for bit the reference port's on the
 // listing's four axles), with the overlays and the ramp-in on top.
 #pragma once

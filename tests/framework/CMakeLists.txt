@@ -16,7 +16,7 @@ add_executable(railcar_framework_tests
   file_text_test.cpp
   repeat_blocks_test.cpp
   consist_test.cpp)
-target_link_libraries(railcar_framework_tests PRIVATE railcar_core railcar_reference_rail term_reference_lib
+target_link_libraries(railcar_framework_tests PRIVATE railcar_loader railcar_run term_reference_lib
                       GTest::gtest_main)
 target_compile_definitions(railcar_framework_tests PRIVATE
   RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies"
