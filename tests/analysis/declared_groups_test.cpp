@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "core/analysis/static_equilibrium.hpp"
-#include "core/app/history_channels.hpp"
+#include "core/plotting/history_channels.hpp"
 #include "core/run/run_metrics.hpp"
 #include "test_util.hpp"
 
