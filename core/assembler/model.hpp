@@ -14,7 +14,8 @@
 
 #include "components/registry.hpp"
 #include "core/assembler/connector_forces.hpp"
-#include "core/kernel/generated_data.hpp"
+#include "core/assembler/kernel_binding.hpp"
+#include "core/assembler/kernel_program.hpp"
 
 namespace railcar {
 
@@ -47,43 +48,21 @@ struct CoordinateTable {
 
 /// What the force kernel reads beyond the connector batches, compiled once by
 /// lay_out_kernel (core/assembler/kernel_layout.cpp) from the coordinate table,
-/// T, the mass blocks and the body terms, so that an evaluation is a few flat
-/// loops in the reduced (independent) coordinates.
+/// T, the mass blocks and the body terms: the kernel's statements
+/// (core/assembler/kernel_program.hpp), which both kernels follow, and the
+/// values they read at run time.
 struct KernelLayout {
-  /// Coordinates [begin, end) with `width` terms each, their terms from offset
-  /// `term` of CoordinateTable::dof/coeff. Coordinates are ordered rated first,
-  /// then by width, so that each run is one loop of known width.
-  struct Group {
-    int begin, end, width, term;
-  };
-  std::vector<Group> position_groups;  // every coordinate
-  std::vector<Group> rate_groups;      // the rated ones
+  /// railcar::derivative's steps, and commit_step's (exact numerics: the
+  /// coordinates and the laws with a memory; no steps if none has one).
+  KernelProgram derivative, commit;
 
-  /// Generalised connector forces on the independent DOFs, (J T)^T with the
-  /// bodies' load scales folded in: for force row r, Qi[force_dof[r]] -=
-  /// sum of coeff * f[coord] over its terms. Rows are ordered by number of
-  /// terms; each run of equal width is one group (begin, end: rows; term: offset).
-  std::vector<int> force_dof, force_coord;
-  std::vector<double> force_coeff;
-  std::vector<Group> force_groups;
-
-  /// Body terms, reduced: Qi[j] = gravity[j] + sum of body_coef * y[body_state]
-  /// over the entries with body_row j (modal stiffness on q, damping on qd, through T^T).
-  std::vector<double> gravity;
-  std::vector<int> body_row, body_state;
-  std::vector<double> body_coef;
-
-  /// `listing` numerics, reduced: Qi[lag_row] -= lag_coef * qdd_prev[lag_col];
-  /// lag_cols lists the full DOFs whose accelerations must be kept.
-  std::vector<int> lag_row, lag_col, lag_cols;
-  std::vector<double> lag_coef;
-
-  /// Reduced mass solve: 1x1 blocks as a diagonal (independent DOF, its full
-  /// DOF, 1/m), larger blocks as dense inverses (row-major, from dense_inv_start).
-  std::vector<int> diag_dof, diag_full;
-  std::vector<double> diag_inv;
-  std::vector<int> dense_start{0}, dense_dof, dense_inv_start;
-  std::vector<double> dense_inv;
+  /// The values (KernelValues), reduced to the independent DOFs: gravity per
+  /// independent DOF; the body terms' coefficients (modal stiffness on q,
+  /// damping on qd, through T^T); the `listing` lag's; the mass solve's 1x1
+  /// blocks (1/m) and larger blocks (dense inverses, row-major, block after block).
+  std::vector<double> gravity, body_coef, lag_coef, diag_inv, dense_inv;
+  /// The full DOFs whose accelerations the `listing` lag reads (kept in Data::qdd_prev).
+  std::vector<int> lag_cols;
 };
 
 /// One batch per connector type (components/connectors/connector_list.hpp).
@@ -262,7 +241,7 @@ struct Data {
   std::vector<double> plugin_memory;               // plugin connector laws' memory (zero at the start)
   std::vector<double> plugin_force;                // per plugin connector, last evaluation
   ConnectorForces force;  // per type and row, last evaluation (connector_forces.hpp)
-  GeneratedBinding kernel_binding;  // the compiled kernel's view of a Model and this Data (compiled_kernel.hpp)
+  GeneratedBinding kernel_binding;  // the compiled kernel's view of a Model and this Data (kernel_binding.hpp)
 
   explicit Data(const Model& m);
   Data() = default;

@@ -7,101 +7,134 @@
 #include "components/connectors/connector_list.hpp"
 #include "core/kernel/compiled_kernel.hpp"
 
+// The generic kernel interprets the Model's kernel programs
+// (core/assembler/kernel_program.hpp) step by step; the generated kernel
+// (kernel_codegen.cpp) is the same programs written out. Each KernelSum runs
+// as one loop, unrolled for its width where the width is common.
+
 namespace railcar {
 
 namespace {
 
-/// Coordinates of one group: `width` terms each, unrolled at compile time.
-template <int W>
-void gather_fixed(const KernelLayout::Group& g, const int* dof, const double* coeff, const double* q, double* x) {
-  dof += g.term;
-  coeff += g.term;
-  for (int c = g.begin; c < g.end; ++c, dof += W, coeff += W) {
-    double s = coeff[0] * q[dof[0]];
-#pragma GCC unroll 16
-    for (int j = 1; j < W; ++j) s += coeff[j] * q[dof[j]];
-    x[c] = s;
-  }
-}
+/// The arrays the KernelSpaces name, for one evaluation (kernel_program.hpp).
+struct Spaces {
+  const double* y;
+  double *x, *v, *f, *Qi, *qddi, *qdd, *qdd_prev;
+  const int* indep_full;
 
-void gather_any(const KernelLayout::Group& g, const int* dof, const double* coeff, const double* q, double* x) {
-  dof += g.term;
-  coeff += g.term;
-  for (int c = g.begin; c < g.end; ++c, dof += g.width, coeff += g.width) {
-    double s = -0.0;  // -0.0 + a is a: the compiled kernel starts at the first term (kernel_codegen.cpp)
-    for (int j = 0; j < g.width; ++j) s += coeff[j] * q[dof[j]];
-    x[c] = s;
-  }
-}
-
-void gather(const std::vector<KernelLayout::Group>& groups, const CoordinateTable& ct, const double* q, double* x) {
-  const int* dof = ct.dof.data();
-  const double* coeff = ct.coeff.data();
-  for (const auto& g : groups) {
-    switch (g.width) {
-      case 1: gather_fixed<1>(g, dof, coeff, q, x); break;
-      case 2: gather_fixed<2>(g, dof, coeff, q, x); break;
-      case 3: gather_fixed<3>(g, dof, coeff, q, x); break;
-      case 4: gather_fixed<4>(g, dof, coeff, q, x); break;
-      case 5: gather_fixed<5>(g, dof, coeff, q, x); break;
-      case 6: gather_fixed<6>(g, dof, coeff, q, x); break;
-      case 7: gather_fixed<7>(g, dof, coeff, q, x); break;
-      case 8: gather_fixed<8>(g, dof, coeff, q, x); break;
-      default: gather_any(g, dof, coeff, q, x); break;
+  const double* in(KernelSpace s) const { return s == KernelSpace::state ? y : out(s); }
+  double* out(KernelSpace s) const {
+    switch (s) {
+      case KernelSpace::coordinate: return x;
+      case KernelSpace::coordinate_rate: return v;
+      case KernelSpace::coordinate_force: return f;
+      case KernelSpace::generalised_force: return Qi;
+      case KernelSpace::reduced_acceleration: return qddi;
+      case KernelSpace::acceleration: return qdd;
+      case KernelSpace::lagged_acceleration: return qdd_prev;
+      case KernelSpace::state:
+      case KernelSpace::one: break;
     }
+    throw std::logic_error("a kernel statement writes to a space that cannot be written");
   }
-}
+};
 
-/// Force rows of one group: Qi[dof[r]] -= sum of `W` coeff * f[coord] terms.
-template <int W>
-void scatter_fixed(const KernelLayout::Group& g, const int* row_dof, const int* coord, const double* coeff,
-                   const double* f, double* Qi) {
-  coord += g.term;
-  coeff += g.term;
-  for (int r = g.begin; r < g.end; ++r, coord += W, coeff += W) {
-    double s = coeff[0] * f[coord[0]];
+/// How a KernelSum row's value reaches its target.
+struct Assign {
+  double* t;
+  void operator()(int i, double a) const { t[i] = a; }
+};
+struct Add {
+  double* t;
+  void operator()(int i, double a) const { t[i] += a; }
+};
+struct Subtract {
+  double* t;
+  void operator()(int i, double a) const { t[i] -= a; }
+};
+/// An independent DOF's acceleration is also its full DOF's.
+struct ReducedAcceleration {
+  double *qddi, *qdd;
+  const int* indep_full;
+  void operator()(int j, double a) const {
+    qddi[j] = a;
+    qdd[indep_full[j]] = a;
+  }
+};
+
+/// The rows of a sum of `W` terms, unrolled at compile time: from the first product, left to right.
+template <int W, class Store>
+void sum_fixed(int rows, const int* target, const int* operand, const double* c, const double* in, Store store) {
+  for (int r = 0; r < rows; ++r, operand += W, c += W) {
+    double s = c[0] * in[operand[0]];
 #pragma GCC unroll 16
-    for (int j = 1; j < W; ++j) s += coeff[j] * f[coord[j]];
-    Qi[row_dof[r]] -= s;
+    for (int j = 1; j < W; ++j) s += c[j] * in[operand[j]];
+    store(target[r], s);
   }
 }
 
-void scatter_any(const KernelLayout::Group& g, const int* row_dof, const int* coord, const double* coeff,
-                 const double* f, double* Qi) {
-  coord += g.term;
-  coeff += g.term;
-  for (int r = g.begin; r < g.end; ++r, coord += g.width, coeff += g.width) {
+/// Any width: from -0.0, which adds nothing (-0.0 + a is a), so the bits are
+/// those of a sum from the first product, as the generated code writes it.
+template <class Store>
+void sum_any(int rows, int width, const int* target, const int* operand, const double* c, const double* in,
+             Store store) {
+  for (int r = 0; r < rows; ++r, operand += width, c += width) {
     double s = -0.0;
-    for (int j = 0; j < g.width; ++j) s += coeff[j] * f[coord[j]];
-    Qi[row_dof[r]] -= s;
+    for (int j = 0; j < width; ++j) s += c[j] * in[operand[j]];
+    store(target[r], s);
   }
 }
 
-void scatter(const KernelLayout& L, const double* f, double* Qi) {
-  const int* row_dof = L.force_dof.data();
-  const int* coord = L.force_coord.data();
-  const double* coeff = L.force_coeff.data();
-  for (const auto& g : L.force_groups) {
-    switch (g.width) {
-      case 1: scatter_fixed<1>(g, row_dof, coord, coeff, f, Qi); break;
-      case 2: scatter_fixed<2>(g, row_dof, coord, coeff, f, Qi); break;
-      case 3: scatter_fixed<3>(g, row_dof, coord, coeff, f, Qi); break;
-      case 4: scatter_fixed<4>(g, row_dof, coord, coeff, f, Qi); break;
-      case 5: scatter_fixed<5>(g, row_dof, coord, coeff, f, Qi); break;
-      case 6: scatter_fixed<6>(g, row_dof, coord, coeff, f, Qi); break;
-      case 7: scatter_fixed<7>(g, row_dof, coord, coeff, f, Qi); break;
-      case 8: scatter_fixed<8>(g, row_dof, coord, coeff, f, Qi); break;
-      case 10: scatter_fixed<10>(g, row_dof, coord, coeff, f, Qi); break;
-      case 12: scatter_fixed<12>(g, row_dof, coord, coeff, f, Qi); break;
-      default: scatter_any(g, row_dof, coord, coeff, f, Qi); break;
-    }
+template <class Store>
+void sum_rows(const KernelSum& s, const int* target, const int* operand, const double* c, const double* in,
+              Store store) {
+  if (s.operand == KernelSpace::one) {  // terms without operands: width 1, the coefficient; width 0, -0.0
+    for (int r = 0; r < s.rows; ++r) store(target[r], s.width == 0 ? -0.0 : c[r]);
+    return;
+  }
+  switch (s.width) {
+    case 1: return sum_fixed<1>(s.rows, target, operand, c, in, store);
+    case 2: return sum_fixed<2>(s.rows, target, operand, c, in, store);
+    case 3: return sum_fixed<3>(s.rows, target, operand, c, in, store);
+    case 4: return sum_fixed<4>(s.rows, target, operand, c, in, store);
+    case 5: return sum_fixed<5>(s.rows, target, operand, c, in, store);
+    case 6: return sum_fixed<6>(s.rows, target, operand, c, in, store);
+    case 7: return sum_fixed<7>(s.rows, target, operand, c, in, store);
+    case 8: return sum_fixed<8>(s.rows, target, operand, c, in, store);
+    case 10: return sum_fixed<10>(s.rows, target, operand, c, in, store);
+    case 12: return sum_fixed<12>(s.rows, target, operand, c, in, store);
+    default: return sum_any(s.rows, s.width, target, operand, c, in, store);
   }
 }
 
-/// d_c for every coordinate and, where a connector reads it, its rate.
-void evaluate_coordinates(const Model& m, const double* q, const double* qd, double* x, double* v) {
-  gather(m.kernel.position_groups, m.coords, q, x);
-  gather(m.kernel.rate_groups, m.coords, qd, v);
+/// The coefficients a sum reads (KernelValues).
+const double* values(const KernelProgram& p, const KernelLayout& L, KernelValues v) {
+  switch (v) {
+    case KernelValues::literal: return p.literal.data();
+    case KernelValues::gravity: return L.gravity.data();
+    case KernelValues::body_coef: return L.body_coef.data();
+    case KernelValues::lag_coef: return L.lag_coef.data();
+    case KernelValues::diag_inv: return L.diag_inv.data();
+    case KernelValues::dense_inv: return L.dense_inv.data();
+  }
+  return nullptr;
+}
+
+void run_sum(const KernelProgram& p, const KernelLayout& L, const KernelSum& s, const Spaces& sp) {
+  const int* target = p.target.data() + s.target_at;
+  const int* operand = p.operand.data() + s.operand_at;
+  const double* c = values(p, L, s.values) + s.value_at;
+  const double* in = s.operand == KernelSpace::one ? nullptr : sp.in(s.operand);
+  if (s.target == KernelSpace::reduced_acceleration) {
+    if (s.op != KernelSum::Op::assign) throw std::logic_error("a reduced acceleration is only assigned");
+    return sum_rows(s, target, operand, c, in, ReducedAcceleration{sp.qddi, sp.qdd, sp.indep_full});
+  }
+  double* t = sp.out(s.target);
+  switch (s.op) {
+    case KernelSum::Op::assign: return sum_rows(s, target, operand, c, in, Assign{t});
+    case KernelSum::Op::add: return sum_rows(s, target, operand, c, in, Add{t});
+    case KernelSum::Op::subtract: return sum_rows(s, target, operand, c, in, Subtract{t});
+  }
 }
 
 /// One batch of one law (connector_law.hpp), in connector order: each
@@ -161,85 +194,72 @@ void evaluate_connectors(const Model& m, Data& d, bool commit, bool accumulate) 
     if (m.batches[t].count > 0) kEvaluate[t](m.batches[t], d, commit, accumulate);
 }
 
+
+/// Plugin connector laws, once per instance through the law's pointer.
+void evaluate_plugin_connectors(const Model& m, Data& d) {
+  const PluginConnectorBatch& pb = m.plugin_connectors;
+  const double *x = d.coord_x.data(), *v = d.coord_v.data();
+  double* f = d.coord_f.data();
+  double* mem = d.plugin_memory.data();
+  for (int i = 0; i < pb.count; ++i) {
+    const int c = pb.coord[i];
+    double F;
+    try {
+      F = pb.force[i](pb.params.data() + pb.param_start[i], x[c], v[c], mem + pb.memory_start[i]);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + e.what());
+    } catch (...) {
+      throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): unknown exception");
+    }
+    d.plugin_force[i] = F;
+    f[c] += F;
+  }
+}
+
+/// Interprets one of the Model's kernel programs (KernelLayout::derivative or
+/// commit); `commit` and `accumulate` are what its connectors step does with
+/// the friction memories and the forces (evaluate_batch).
+void run(const Model& m, const KernelProgram& p, Data& d, const double* y, double* ydot, bool commit,
+         bool accumulate) {
+  const KernelLayout& L = m.kernel;
+  const Spaces sp{y,
+                  d.coord_x.data(),
+                  d.coord_v.data(),
+                  d.coord_f.data(),
+                  d.Qi.data(),
+                  d.qddi.data(),
+                  ydot ? ydot + m.nq : nullptr,
+                  d.qdd_prev.data(),
+                  m.indep_full.data()};
+  for (const KernelStep& step : p.steps) {
+    switch (step.kind) {
+      case KernelStep::Kind::rates: std::memcpy(ydot, y + m.nq, sizeof(double) * m.nq); break;
+      case KernelStep::Kind::sum: run_sum(p, L, p.sums[step.index], sp); break;
+      case KernelStep::Kind::connectors: evaluate_connectors(m, d, commit, accumulate); break;
+      case KernelStep::Kind::plugin_connectors: evaluate_plugin_connectors(m, d); break;
+      case KernelStep::Kind::copy: {
+        const KernelCopy& c = p.copies[step.index];
+        const double* in = sp.in(c.operand);
+        double* out = sp.out(c.target);
+        const int *t = p.target.data() + c.target_at, *a = p.operand.data() + c.operand_at;
+        for (int r = 0; r < c.rows; ++r) out[t[r]] = in[a[r]];
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void derivative(const Model& m, Data& d, const double* y, double* ydot) {
   if (m.compiled_kernel) return compiled_derivative(m, d, y, ydot);
-  const int nq = m.nq;
-  const double* q = y;
-  const double* qd = y + nq;
-  std::memcpy(ydot, qd, sizeof(double) * nq);
-  evaluate_coordinates(m, q, qd, d.coord_x.data(), d.coord_v.data());
-  const double *x = d.coord_x.data(), *v = d.coord_v.data();
-  double* f = d.coord_f.data();
-  for (int c = 0; c < m.coords.count; ++c) f[c] = -0.0;  // sums from -0.0: see gather_any
-
-  evaluate_connectors(m, d, m.numerics == Numerics::listing, true);
-
-  {  // Plugin connector laws, once per instance through the law's pointer.
-    const PluginConnectorBatch& pb = m.plugin_connectors;
-    double* mem = d.plugin_memory.data();
-    for (int i = 0; i < pb.count; ++i) {
-      const int c = pb.coord[i];
-      double F;
-      try {
-        F = pb.force[i](pb.params.data() + pb.param_start[i], x[c], v[c], mem + pb.memory_start[i]);
-      } catch (const std::exception& e) {
-        throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): " + e.what());
-      } catch (...) {
-        throw std::runtime_error("connector '" + pb.names[i] + "' (" + pb.label[i] + "): unknown exception");
-      }
-      d.plugin_force[i] = F;
-      f[c] += F;
-    }
-  }
-
-  // Generalised forces on the independent DOFs: gravity, modal stiffness and
-  // damping, the listing lag, and every coordinate's summed force through (J T)^T.
-  const KernelLayout& L = m.kernel;
-  double* Qi = d.Qi.data();
-  std::memcpy(Qi, L.gravity.data(), sizeof(double) * m.ni);
-  for (size_t e = 0; e < L.body_coef.size(); ++e) Qi[L.body_row[e]] += L.body_coef[e] * y[L.body_state[e]];
-  for (size_t e = 0; e < L.lag_coef.size(); ++e) Qi[L.lag_row[e]] -= L.lag_coef[e] * d.qdd_prev[L.lag_col[e]];
-  scatter(L, f, Qi);
-
-  // Mass solve, writing the reduced and the full accelerations.
-  double* qddi = d.qddi.data();
-  double* qdd = ydot + nq;
-  for (size_t i = 0; i < L.diag_dof.size(); ++i) {
-    const double a = L.diag_inv[i] * Qi[L.diag_dof[i]];
-    qddi[L.diag_dof[i]] = a;
-    qdd[L.diag_full[i]] = a;
-  }
-  for (size_t bk = 0; bk + 1 < L.dense_start.size(); ++bk) {
-    const int s = L.dense_start[bk], n = L.dense_start[bk + 1] - s;
-    const double* inv = L.dense_inv.data() + L.dense_inv_start[bk];
-    for (int r = 0; r < n; ++r) {
-      double acc = -0.0;
-      for (int c = 0; c < n; ++c) acc += inv[r * n + c] * Qi[L.dense_dof[s + c]];
-      qddi[L.dense_dof[s + r]] = acc;
-      qdd[m.indep_full[L.dense_dof[s + r]]] = acc;
-    }
-  }
-  // Constrained DOFs: qdd_dep = T_dep qdd_i.
-  {
-    const int ndep = static_cast<int>(m.dep_full.size());
-    const int *ds = m.dep_start.data(), *dc = m.dep_col.data(), *df = m.dep_full.data();
-    const double* dcoef = m.dep_coef.data();
-    for (int i = 0; i < ndep; ++i) {
-      double acc = -0.0;
-      for (int e = ds[i]; e < ds[i + 1]; ++e) acc += dcoef[e] * qddi[dc[e]];
-      qdd[df[i]] = acc;
-    }
-  }
-  for (int c : L.lag_cols) d.qdd_prev[c] = qdd[c];
+  run(m, m.kernel.derivative, d, y, ydot, m.numerics == Numerics::listing, true);
 }
 
 void commit_step(const Model& m, Data& d, const double* y) {
-  if (m.numerics == Numerics::listing) return;
+  if (m.kernel.commit.steps.empty()) return;  // listing numerics, or no memory to commit
   if (m.compiled_kernel) return compiled_commit_step(m, d, y);
-  evaluate_coordinates(m, y, y + m.nq, d.coord_x.data(), d.coord_v.data());
-  evaluate_connectors(m, d, true, false);
+  run(m, m.kernel.commit, d, y, nullptr, true, false);
 }
 
 }  // namespace railcar

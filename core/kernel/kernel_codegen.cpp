@@ -13,9 +13,11 @@
 #include "components/connectors/connector_types.hpp"
 #include "core/util/exact_number.hpp"
 
-// The generated code mirrors core/kernel/force_kernel.cpp statement for
-// statement, and calls the same law functions (components/connectors/*.hpp,
-// compiled into the unit) on the same inputs. Where the generic kernel starts a
+// The generated code is the Model's kernel programs (KernelLayout::derivative
+// and commit, core/assembler/kernel_program.hpp) written out, the very
+// programs the generic kernel (core/kernel/force_kernel.cpp) interprets, and
+// calls the same law functions (components/connectors/*.hpp, compiled into the
+// unit) on the same inputs. Where the generic kernel starts a
 // sum at -0.0 (gather_any, scatter_any, the dense mass solve, the dependent
 // DOFs, the per-coordinate force sums), the generated one starts at the first
 // term: -0.0 + a is a for every a, so the bits are the same and no add is
@@ -53,19 +55,6 @@ std::string idx(const char* prefix, int i) {
   std::string s = prefix;  // (not prefix + std::to_string(i): a false -Wrestrict in GCC 12)
   s += std::to_string(i);
   return s;
-}
-
-/// Sum of coeff[k] * operand(k) over k in [0, n), left to right, from the
-/// first product: the generic kernel's fixed-width loops start there and its
-/// other loops at -0.0, which gives the same bits; no terms: that -0.0.
-template <class Operand>
-std::string sum(const double* coeff, int n, Operand operand) {
-  std::string s;
-  for (int k = 0; k < n; ++k) {
-    if (!s.empty()) s += " + ";
-    s += lit(coeff[k]) + " * " + operand(k);
-  }
-  return s.empty() ? "(-0.0)" : s;
 }
 
 /// One statement (or block) of the generated derivative, with the names it
@@ -129,20 +118,7 @@ std::string schedule(const std::vector<Unit>& units) {
 class Generator {
  public:
   explicit Generator(const Model& m)
-      : m_(m),
-        k_(kernel_constants(m)),
-        force_start_(ConnectorForces::starts(force_rows(m))),
-        need_x_(m.coords.count, 0),
-        need_v_(m.coords.count, 0) {
-    for (const ConnectorBatch& b : m.batches) {
-      const ConnectorTypeInfo& info = connector_info(b.type);
-      for (int c : b.coord) {
-        if (info.reads_position || info.uses_rail) need_x_[c] = 1;
-        if (info.reads_rate) need_v_[c] = 1;
-      }
-    }
-    for (int c : m.plugin_connectors.coord) need_x_[c] = need_v_[c] = 1;
-  }
+      : m_(m), k_(kernel_constants(m)), force_start_(ConnectorForces::starts(force_rows(m))) {}
 
   std::string run() {
     const Model& m = m_;
@@ -166,7 +142,9 @@ class Generator {
   const KernelConstants k_;
   const ConnectorForces::Starts force_start_;  // Data::force's layout
   std::ostringstream o_;
-  std::vector<char> need_x_, need_v_;
+  /// The local holding each full DOF's acceleration so far (the last write wins, as in the generic kernel).
+  std::map<int, std::string> qdd_;
+  int dependent_ = 0;  // constrained-DOF accelerations named so far
 
   std::string x(int c) const { return idx("x", c); }
   /// The rate the generic kernel reads: coord_v, written for rated coordinates only (else its initial 0).
@@ -174,26 +152,6 @@ class Generator {
   std::string f(int c) const { return idx("f", c); }
   /// Element i of the packed constants from `base` (KernelConstants).
   static std::string K(int base, size_t i) { return "K[" + std::to_string(base + static_cast<int>(i)) + "]"; }
-
-  /// The coordinates (values and rates) flagged in nx / nv, as force_kernel.cpp's gather.
-  std::vector<Unit> coordinates(const std::vector<char>& nx, const std::vector<char>& nv) const {
-    const CoordinateTable& ct = m_.coords;
-    const int nq = m_.nq;
-    std::vector<Unit> units;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int c = 0; c < ct.count; ++c) {
-        if (!(pass == 0 ? nx[c] : nv[c] && ct.rated[c])) continue;
-        const int s = ct.start[c], w = ct.start[c + 1] - s;
-        const int off = pass == 0 ? 0 : nq;
-        const std::string name = pass == 0 ? x(c) : idx("v", c);
-        units.push_back({"  const double " + name + " = " +
-                             sum(ct.coeff.data() + s, w,
-                                 [&](int k) { return "y[" + std::to_string(off + ct.dof[s + k]) + "]"; }) +
-                             ";\n",
-                         {}, {name}, true});
-      }
-    return units;
-  }
 
   static int type(ConnectorType t) { return static_cast<int>(t); }
 
@@ -260,9 +218,177 @@ class Generator {
        << "  (void)out;\n";
   }
 
+  /// Where each KernelValues array sits in the packed constants.
+  int base(KernelValues v) const {
+    switch (v) {
+      case KernelValues::gravity: return k_.gravity;
+      case KernelValues::body_coef: return k_.body_coef;
+      case KernelValues::lag_coef: return k_.lag_coef;
+      case KernelValues::diag_inv: return k_.diag_inv;
+      case KernelValues::dense_inv: return k_.dense_inv;
+      case KernelValues::literal: break;
+    }
+    throw std::logic_error("literal coefficients have no place in the constants");
+  }
+
+  /// Element i of a space as the generated code reads it: y and the arrays as
+  /// elements, the rest as locals.
+  std::string element(KernelSpace s, int i) const {
+    switch (s) {
+      case KernelSpace::state: return "y[" + std::to_string(i) + "]";
+      case KernelSpace::coordinate: return x(i);
+      case KernelSpace::coordinate_rate: return idx("v", i);
+      case KernelSpace::coordinate_force: return f(i);
+      case KernelSpace::generalised_force: return idx("Qi", i);
+      case KernelSpace::reduced_acceleration: return idx("qi", i);
+      case KernelSpace::acceleration: return qdd_.at(i);
+      case KernelSpace::lagged_acceleration: return "qdd_prev[" + std::to_string(i) + "]";
+      case KernelSpace::one: break;
+    }
+    throw std::logic_error("a kernel statement reads no element");
+  }
+
+  /// Row r of sum s of program p, as one statement (kernel_program.hpp's form):
+  /// its terms from the first product, left to right, the geometry as
+  /// literals and the values from the packed constants.
+  Unit sum_row(const KernelProgram& p, const KernelSum& s, int r) {
+    const int t = p.target[s.target_at + r];
+    const int* operand = p.operand.data() + s.operand_at + r * s.width;
+    Unit u;
+    std::string e;
+    for (int k = 0; k < s.width; ++k) {
+      const int at = s.value_at + r * s.width + k;
+      std::string term = s.values == KernelValues::literal ? lit(p.literal[at]) : K(base(s.values), at);
+      if (s.operand != KernelSpace::one) {
+        const std::string a = element(s.operand, operand[k]);
+        term += " * " + a;
+        if (s.operand != KernelSpace::state) u.reads.push_back(a);
+      }
+      e += (k ? " + " : "") + term;
+    }
+    if (e.empty()) e = "-0.0";  // the sum of no terms
+    std::string name;
+    if (s.target == KernelSpace::acceleration) name = idx("qd", dependent_++);
+    else name = element(s.target, t);
+    if (s.op != KernelSum::Op::assign) {
+      u.reads.insert(u.reads.begin(), name);
+      u.text = "  " + name + (s.op == KernelSum::Op::add ? " += " : " -= ") + e + ";\n";
+    } else {
+      // The force sums are added to later; every other value is written once.
+      const bool sum = s.target == KernelSpace::coordinate_force || s.target == KernelSpace::generalised_force;
+      u.text = std::string(sum ? "  double " : "  const double ") + name + " = " + e + ";\n";
+    }
+    u.writes.push_back(name);
+    if (s.target == KernelSpace::reduced_acceleration) qdd_[m_.indep_full[t]] = name;
+    if (s.target == KernelSpace::acceleration) qdd_[t] = name;
+    return u;
+  }
+
+  /// The units of the connectors step (force_kernel.cpp's evaluate_connectors).
+  void connectors(std::vector<Unit>& u, const char* memory_target, bool accumulate) const {
+    for (const ConnectorBatch& b : m_.batches)
+      for (int i = 0; i < b.count; ++i) {
+        Unit c = instance(b, i, memory_target, accumulate);
+        if (!c.text.empty()) u.push_back(std::move(c));
+      }
+  }
+
+  /// The plugin laws, once per instance through their pointers.
+  void plugin_connectors(std::vector<Unit>& u) const {
+    const PluginConnectorBatch& pb = m_.plugin_connectors;
+    for (int i = 0; i < pb.count; ++i) {
+      const int c = pb.coord[i];
+      std::ostringstream o;
+      o << "  {  // " << comment(pb.names[i]) << " (plugin law)\n"
+        << "    double F;\n"
+        << "    try {\n"
+        << "      F = d->plugin_law[" << i << "](d->plugin_params + " << pb.param_start[i] << ", " << x(c) << ", "
+        << v(c) << ", d->plugin_memory + " << pb.memory_start[i] << ");\n"
+        << "    } catch (...) {\n"
+        << "      d->plugin_failed = " << i << ";\n"
+        << "      throw;\n"
+        << "    }\n"
+        << "    d->plugin_force[" << i << "] = F;\n"
+        << "    " << f(c) << " += F;\n"
+        << "  }\n";
+      // "plugin": plugin laws keep their relative order (a law may keep state of its own).
+      std::vector<std::string> reads{x(c), f(c), "plugin"};
+      if (m_.coords.rated[c]) reads.push_back(v(c));
+      u.push_back({o.str(), reads, {f(c), "plugin"}, false, false});
+    }
+  }
+
+  /// The stores of every full DOF's acceleration into ydot, once the program
+  /// has computed them all (the generic kernel stores each as it computes it).
+  void store_accelerations(std::vector<Unit>& u) const {
+    if (static_cast<int>(qdd_.size()) != m_.nq) throw std::logic_error("a DOF's acceleration is never written");
+    for (const auto& [k, name] : qdd_)
+      u.push_back({"  ydot[" + std::to_string(m_.nq + k) + "] = " + name + ";\n", {name}, {}, false, true});
+  }
+
+  /// Program p as units: the statements before the connectors are producers
+  /// (emitted where first needed, and not at all if nothing reads them; the
+  /// rates' copy excepted), those after them the tail. `memory_target`,
+  /// `accumulate`: what the connectors step does (derivative: the numerics'
+  /// rule and the force sums; commit: slip, no sums).
+  std::vector<Unit> units(const KernelProgram& p, const char* memory_target, bool accumulate) {
+    const int nq = m_.nq;
+    std::vector<Unit> u;
+    bool tail = false, stored = false;
+    for (const KernelStep& step : p.steps) {
+      switch (step.kind) {
+        case KernelStep::Kind::rates:
+          // As the generic kernel's memcpy (a copy: the same bits, in a few vector moves).
+          u.push_back({"  __builtin_memcpy(ydot, y + " + std::to_string(nq) + ", " + std::to_string(nq) +
+                           " * sizeof(double));\n",
+                       {}, {}, false, false});
+          break;
+        case KernelStep::Kind::sum: {
+          const KernelSum& s = p.sums[step.index];
+          for (int r = 0; r < s.rows; ++r) {
+            Unit row = sum_row(p, s, r);
+            row.producer = !tail;
+            row.tail = tail;
+            u.push_back(std::move(row));
+          }
+          break;
+        }
+        case KernelStep::Kind::connectors:
+          connectors(u, memory_target, accumulate);
+          tail = true;
+          break;
+        case KernelStep::Kind::plugin_connectors:
+          plugin_connectors(u);
+          tail = true;
+          break;
+        case KernelStep::Kind::copy: {
+          if (!stored) store_accelerations(u);
+          stored = true;
+          const KernelCopy& c = p.copies[step.index];
+          for (int r = 0; r < c.rows; ++r) {
+            const std::string to = element(c.target, p.target[c.target_at + r]);
+            const std::string from = element(c.operand, p.operand[c.operand_at + r]);
+            u.push_back({"  " + to + " = " + from + ";\n", {from}, {to}, false, true});
+          }
+          break;
+        }
+      }
+    }
+    if (!stored && !qdd_.empty()) store_accelerations(u);
+    // Producers that nothing reads (a coordinate only a rate-reading law uses) are not written.
+    std::set<std::string> read;
+    for (const Unit& x : u) read.insert(x.reads.begin(), x.reads.end());
+    std::vector<Unit> kept;
+    for (Unit& x : u) {
+      bool used = !x.producer;
+      for (const std::string& w : x.writes) used = used || read.count(w) > 0;
+      if (used) kept.push_back(std::move(x));
+    }
+    return kept;
+  }
+
   void derivative() {
     const Model& m = m_;
-    const int nq = m.nq;
     o_ << "RAILCAR_EXPORT void railcar_generated_derivative(const double* __restrict y, double* __restrict ydot,\n"
        << "                                                RailcarGeneratedData* __restrict d) {\n"
        << "  double* __restrict const slip = d->slip;\n"
@@ -273,148 +399,27 @@ class Generator {
        << "  const double* __restrict const rail_zd = d->rail_zd;\n"
        << "  (void)slip; (void)slip_trial; (void)slip_rate; (void)qdd_prev; (void)rail_z; (void)rail_zd;\n";
     pointers();
-    std::vector<Unit> u;
-    auto add = [&u](std::string text, std::vector<std::string> reads, std::vector<std::string> writes,
-                    bool producer = false, bool tail = false) {
-      u.push_back({std::move(text), std::move(reads), std::move(writes), producer, tail});
-    };
-    // qdot = the rates, as the generic kernel's memcpy (a copy: the same bits, in a few vector moves).
-    add("  __builtin_memcpy(ydot, y + " + std::to_string(nq) + ", " + std::to_string(nq) + " * sizeof(double));\n", {},
-        {});
-    for (Unit& c : coordinates(need_x_, need_v_)) u.push_back(std::move(c));
-    // -0.0, as the generic kernel: the compiler folds -0.0 + F to F.
-    for (int c = 0; c < m.coords.count; ++c) add("  double " + f(c) + " = -0.0;\n", {}, {f(c)}, true);
-
-    for (const ConnectorBatch& b : m.batches)
-      for (int i = 0; i < b.count; ++i)
-        u.push_back(instance(b, i, m.numerics == Numerics::listing ? "slip" : "slip_trial", true));
-    {
-      const PluginConnectorBatch& pb = m.plugin_connectors;
-      for (int i = 0; i < pb.count; ++i) {
-        const int c = pb.coord[i];
-        std::ostringstream o;
-        o << "  {  // " << comment(pb.names[i]) << " (plugin law)\n"
-          << "    double F;\n"
-          << "    try {\n"
-          << "      F = d->plugin_law[" << i << "](d->plugin_params + " << pb.param_start[i] << ", " << x(c) << ", "
-          << v(c) << ", d->plugin_memory + " << pb.memory_start[i] << ");\n"
-          << "    } catch (...) {\n"
-          << "      d->plugin_failed = " << i << ";\n"
-          << "      throw;\n"
-          << "    }\n"
-          << "    d->plugin_force[" << i << "] = F;\n"
-          << "    " << f(c) << " += F;\n"
-          << "  }\n";
-        // "plugin": plugin laws keep their relative order (a law may keep state of its own).
-        std::vector<std::string> reads{x(c), f(c), "plugin"};
-        if (m.coords.rated[c]) reads.push_back(v(c));
-        add(o.str(), reads, {f(c), "plugin"});
-      }
-    }
-
-    // Generalised forces on the independent DOFs, in force_kernel.cpp's order.
-    const KernelLayout& L = m.kernel;
-    // Masses, inertias, modal stiffness and damping and gravity are data (the
-    // packed constants): only their places are baked in.
-    auto qi_name = [](const char* p, int j) { return idx(p, j); };
-    for (int j = 0; j < m.ni; ++j)
-      add("  double " + qi_name("Qi", j) + " = " + K(k_.gravity, j) + ";\n", {}, {qi_name("Qi", j)}, false, true);
-    for (size_t e = 0; e < L.body_coef.size(); ++e) {
-      const std::string q = qi_name("Qi", L.body_row[e]);
-      add("  " + q + " += " + K(k_.body_coef, e) + " * y[" + std::to_string(L.body_state[e]) + "];\n", {q}, {q}, false,
-          true);
-    }
-    for (size_t e = 0; e < L.lag_coef.size(); ++e) {
-      const std::string q = qi_name("Qi", L.lag_row[e]);
-      const std::string prev = "qdd_prev[" + std::to_string(L.lag_col[e]) + "]";
-      add("  " + q + " -= " + K(k_.lag_coef, e) + " * " + prev + ";\n", {q, prev}, {q}, false, true);
-    }
-    for (const auto& g : L.force_groups)
-      for (int r = g.begin; r < g.end; ++r) {
-        const int t0 = g.term + (r - g.begin) * g.width;
-        const std::string q = qi_name("Qi", L.force_dof[r]);
-        std::vector<std::string> reads{q};
-        for (int k = 0; k < g.width; ++k) reads.push_back(f(L.force_coord[t0 + k]));
-        add("  " + q + " -= " +
-                sum(L.force_coeff.data() + t0, g.width,
-                    [&](int k) { return f(L.force_coord[t0 + k]); }) +
-                ";\n",
-            reads, {q}, false, true);
-      }
-
-    // Mass solve; qdd of each full DOF by name, the last write winning as in the generic kernel.
-    std::vector<char> have_qi(m.ni, 0);
-    std::map<int, std::string> qdd;
-    for (size_t i = 0; i < L.diag_dof.size(); ++i) {
-      const int j = L.diag_dof[i];
-      add("  const double " + qi_name("qi", j) + " = " + K(k_.diag_inv, i) + " * " + qi_name("Qi", j) + ";\n",
-          {qi_name("Qi", j)}, {qi_name("qi", j)}, false, true);
-      have_qi[j] = 1;
-      qdd[L.diag_full[i]] = qi_name("qi", j);
-    }
-    for (size_t bk = 0; bk + 1 < L.dense_start.size(); ++bk) {
-      const int s = L.dense_start[bk], n = L.dense_start[bk + 1] - s;
-      const int inv = L.dense_inv_start[bk];
-      for (int r = 0; r < n; ++r) {
-        const int j = L.dense_dof[s + r];
-        std::string e;  // from the first product (the generic kernel: from -0.0)
-        std::vector<std::string> reads;
-        for (int c = 0; c < n; ++c) {
-          e += (c ? " + " : "") + K(k_.dense_inv, inv + r * n + c) + " * " + qi_name("Qi", L.dense_dof[s + c]);
-          reads.push_back(qi_name("Qi", L.dense_dof[s + c]));
-        }
-        add("  const double " + qi_name("qi", j) + " = " + e + ";\n", reads, {qi_name("qi", j)}, false, true);
-        have_qi[j] = 1;
-        qdd[m.indep_full[j]] = qi_name("qi", j);
-      }
-    }
-    for (size_t i = 0; i < m.dep_full.size(); ++i) {
-      const int s = m.dep_start[i], n = m.dep_start[i + 1] - s;
-      std::vector<std::string> reads;
-      for (int e = s; e < s + n; ++e) {
-        if (!have_qi[m.dep_col[e]]) throw std::logic_error("independent DOF outside every mass block");
-        reads.push_back(qi_name("qi", m.dep_col[e]));
-      }
-      const std::string qd = qi_name("qd", static_cast<int>(i));
-      add("  const double " + qd + " = " +
-              sum(m.dep_coef.data() + s, n, [&](int k) { return qi_name("qi", m.dep_col[s + k]); }) + ";\n",
-          reads, {qd}, false, true);
-      qdd[m.dep_full[i]] = qd;
-    }
-    if (static_cast<int>(qdd.size()) != nq) throw std::logic_error("a DOF's acceleration is never written");
-    for (const auto& [k, name] : qdd) add("  ydot[" + std::to_string(nq + k) + "] = " + name + ";\n", {name}, {}, false, true);
-    for (int c : L.lag_cols) {
-      const std::string prev = "qdd_prev[" + std::to_string(c) + "]";
-      add("  " + prev + " = " + qdd.at(c) + ";\n", {qdd.at(c)}, {prev}, false, true);
-    }
-    o_ << schedule(u) << "}\n\n";
+    qdd_.clear();
+    dependent_ = 0;
+    o_ << schedule(units(m.kernel.derivative, m.numerics == Numerics::listing ? "slip" : "slip_trial", true))
+       << "}\n\n";
   }
 
-  /// commit_step's slider evaluation (exact numerics; empty for listing, where commit_step returns at once).
+  /// commit_step's program: the committing laws' coordinates and the laws
+  /// (exact numerics; for listing numerics, or no memory to commit, the
+  /// program is empty and commit_step returns at once).
   void commit() {
-    const Model& m = m_;
+    const KernelProgram& p = m_.kernel.commit;
     o_ << "RAILCAR_EXPORT void railcar_generated_commit(const double* __restrict y, RailcarGeneratedData* __restrict d) {\n";
-    std::vector<char> nx(m.coords.count, 0), nv(m.coords.count, 0);
-    bool any = false;
-    for (const ConnectorBatch& b : m.batches) {
-      const ConnectorTypeInfo& info = connector_info(b.type);
-      if (info.memory_slots == 0) continue;
-      for (int i = 0; i < b.count; ++i) {
-        if (info.integrated(b.law[i])) continue;
-        any = true;
-        for (int r = 0; r < b.rows_per; ++r) nx[b.coord[i * b.rows_per + r]] = nv[b.coord[i * b.rows_per + r]] = 1;
-      }
-    }
-    if (m.numerics == Numerics::listing || !any) {
+    if (p.steps.empty()) {
       o_ << "  (void)y;\n  (void)d;\n}\n";
       return;
     }
     o_ << "  double* __restrict const slip = d->slip;\n";
     pointers();
-    for (const Unit& c : coordinates(nx, nv)) o_ << c.text;
-    for (const ConnectorBatch& b : m.batches)
-      if (connector_info(b.type).memory_slots > 0)
-        for (int i = 0; i < b.count; ++i) o_ << instance(b, i, "slip", false).text;
+    qdd_.clear();
+    // In program order: the producers have no dependencies but y.
+    for (const Unit& c : units(p, "slip", false)) o_ << c.text;
     o_ << "}\n";
   }
 };

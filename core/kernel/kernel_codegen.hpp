@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "core/assembler/model.hpp"
-#include "core/kernel/generated_data.hpp"
+#include "core/assembler/kernel_binding.hpp"
 
 namespace railcar {
 

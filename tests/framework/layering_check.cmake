@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.20)
 #   cmake -DROOT=<source dir> -P layering_check.cmake
 # and fails naming the file and the include that crosses a layer.
 # Layers, bottom up: components; core/spec, core/plugins; core/loader,
-# core/assembler, core/kernel, core/integrator, core/rail; core/analysis;
+# core/assembler; core/kernel, core/integrator, core/rail; core/analysis;
 # core/run; core/studies (analyses that run the car: the stepped sweep, the
 # periodic responses); core/app. Production code (components, core, plugins) includes
 # nothing from tests/ (the reference port: term_*.hpp); the listing's track
@@ -14,7 +14,10 @@ set(forbidden_components "core/|plugins/")
 set(forbidden_core_spec "core/(loader|assembler|kernel|integrator|rail|analysis|run|studies|app)/")
 set(forbidden_core_plugins "${forbidden_core_spec}")
 set(forbidden_core_loader "core/(assembler|kernel|integrator|rail|analysis|run|studies|app)/")
-set(forbidden_core_assembler "core/(loader|analysis|run|studies|app)/")
+# The assembler builds the Model the kernel reads, and includes nothing of the
+# kernel (the generated kernel's binding, which a Data holds, is
+# core/assembler/kernel_binding.hpp): the kernel depends on the Model, never the reverse.
+set(forbidden_core_assembler "core/(loader|kernel|analysis|run|studies|app)/")
 set(forbidden_core_kernel "core/(loader|analysis|run|studies|app)/")
 set(forbidden_core_integrator "core/(loader|analysis|run|studies|app)/")
 set(forbidden_core_rail "core/(loader|analysis|run|studies|app)/")

@@ -1,21 +1,22 @@
 // What the generated kernel (core/kernel/kernel_codegen.hpp) reads and writes
 // beyond y and ydot, and how a Data binds it to a Model once per run rather than
-// once per call (docs/model.md, "The compiled kernel").
+// once per call (docs/model.md, "The compiled kernel"). Here, in the assembler
+// layer, because a Data holds it: the kernel layer includes the Model, never
+// the reverse (tests/framework/layering_check.cmake).
 //
 // The generated functions address every value the Model supplies (connector
 // parameters, gravity, body terms, lag terms, mass inverses) as one packed
 // array, `constants`, at offsets fixed by the layout (KernelConstants): one
 // base register instead of one pointer per array, so the straight-line code
 // keeps its registers for the coordinates and forces. The pack is a copy,
-// made when a Data first meets a Model with a compiled kernel; the run holds
-// the Model const, and the analyses that edit parameters use the generic kernel
+// made when a Data first meets a Model with a compiled kernel
+// (core/kernel/compiled_kernel.hpp binds it); the run holds the Model const, and
+// the analyses that edit parameters use the generic kernel
 // (core/analysis/force_evaluation.cpp).
 #pragma once
 
 #include <cstddef>
 #include <vector>
-
-#include "components/connectors/connector_list.hpp"
 
 namespace railcar {
 
