@@ -80,13 +80,22 @@ class ProgramWriter {
     ++s.rows;
     p_.target.push_back(target);
     p_.operand.insert(p_.operand.end(), operand, operand + s.width);
-    if (s.values == KernelValues::literal) p_.literal.insert(p_.literal.end(), literal, literal + s.width);
+    if (s.values == KernelValues::literal && literal) p_.literal.insert(p_.literal.end(), literal, literal + s.width);
   }
 
   /// One row of the current sum of no terms (width 0): target = -0.0.
   void empty_row(int target) {
     ++p_.sums.back().rows;
     p_.target.push_back(target);
+  }
+
+  /// Marks the sums whose targets are consecutive (KernelSum::consecutive).
+  void finish() {
+    for (KernelSum& s : p_.sums) {
+      s.consecutive = s.rows > 0;
+      for (int r = 1; r < s.rows && s.consecutive; ++r)
+        s.consecutive = p_.target[s.target_at + r] == p_.target[s.target_at] + r;
+    }
   }
 
   void copy(KernelSpace target, KernelSpace operand, const std::vector<int>& index) {
@@ -242,6 +251,7 @@ void lay_out_kernel(Model& m, const Eigen::MatrixXd& lag) {
   // What the next evaluation's lag reads.
   if (!k.lag_cols.empty())
     w.copy(KernelSpace::lagged_acceleration, KernelSpace::acceleration, k.lag_cols);
+  w.finish();
 
   // commit_step (exact numerics): the coordinates at the new state and the
   // laws with a memory, which commit it.
@@ -254,6 +264,7 @@ void lay_out_kernel(Model& m, const Eigen::MatrixXd& lag) {
     ProgramWriter c(k.commit);
     gather(m, c);
     c.step(KernelStep::Kind::connectors);
+    c.finish();
   }
 }
 

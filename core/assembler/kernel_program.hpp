@@ -50,6 +50,9 @@ struct KernelSum {
   Op op;
   int rows, width;
   int target_at, operand_at, value_at;
+  /// The rows' targets are consecutive, target[target_at] + r (the coordinates,
+  /// their force sums, gravity): a fact of the indices, for the interpreter's speed.
+  bool consecutive = false;
 };
 
 struct KernelStep {

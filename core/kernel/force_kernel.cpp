@@ -16,27 +16,15 @@ namespace railcar {
 
 namespace {
 
-/// The arrays the KernelSpaces name, for one evaluation (kernel_program.hpp).
+/// The arrays the KernelSpaces name, for one evaluation (kernel_program.hpp),
+/// indexed by the space: a load per step, not a branch (the steps are many and short).
 struct Spaces {
+  double* at[static_cast<int>(KernelSpace::one) + 1];
   const double* y;
-  double *x, *v, *f, *Qi, *qddi, *qdd, *qdd_prev;
   const int* indep_full;
 
-  const double* in(KernelSpace s) const { return s == KernelSpace::state ? y : out(s); }
-  double* out(KernelSpace s) const {
-    switch (s) {
-      case KernelSpace::coordinate: return x;
-      case KernelSpace::coordinate_rate: return v;
-      case KernelSpace::coordinate_force: return f;
-      case KernelSpace::generalised_force: return Qi;
-      case KernelSpace::reduced_acceleration: return qddi;
-      case KernelSpace::acceleration: return qdd;
-      case KernelSpace::lagged_acceleration: return qdd_prev;
-      case KernelSpace::state:
-      case KernelSpace::one: break;
-    }
-    throw std::logic_error("a kernel statement writes to a space that cannot be written");
-  }
+  const double* in(KernelSpace s) const { return s == KernelSpace::state ? y : at[static_cast<int>(s)]; }
+  double* out(KernelSpace s) const { return at[static_cast<int>(s)]; }
 };
 
 /// How a KernelSum row's value reaches its target.
@@ -62,9 +50,19 @@ struct ReducedAcceleration {
   }
 };
 
+/// A sum's targets: listed, or consecutive from the first (KernelSum::consecutive).
+struct Listed {
+  const int* t;
+  int operator[](int r) const { return t[r]; }
+};
+struct Consecutive {
+  int first;
+  int operator[](int r) const { return first + r; }
+};
+
 /// The rows of a sum of `W` terms, unrolled at compile time: from the first product, left to right.
-template <int W, class Store>
-void sum_fixed(int rows, const int* target, const int* operand, const double* c, const double* in, Store store) {
+template <int W, class Targets, class Store>
+void sum_fixed(int rows, Targets target, const int* operand, const double* c, const double* in, Store store) {
   for (int r = 0; r < rows; ++r, operand += W, c += W) {
     double s = c[0] * in[operand[0]];
 #pragma GCC unroll 16
@@ -75,8 +73,8 @@ void sum_fixed(int rows, const int* target, const int* operand, const double* c,
 
 /// Any width: from -0.0, which adds nothing (-0.0 + a is a), so the bits are
 /// those of a sum from the first product, as the generated code writes it.
-template <class Store>
-void sum_any(int rows, int width, const int* target, const int* operand, const double* c, const double* in,
+template <class Targets, class Store>
+void sum_any(int rows, int width, Targets target, const int* operand, const double* c, const double* in,
              Store store) {
   for (int r = 0; r < rows; ++r, operand += width, c += width) {
     double s = -0.0;
@@ -85,11 +83,14 @@ void sum_any(int rows, int width, const int* target, const int* operand, const d
   }
 }
 
-template <class Store>
-void sum_rows(const KernelSum& s, const int* target, const int* operand, const double* c, const double* in,
+template <class Targets, class Store>
+void sum_rows(const KernelSum& s, Targets target, const int* operand, const double* c, const double* in,
               Store store) {
   if (s.operand == KernelSpace::one) {  // terms without operands: width 1, the coefficient; width 0, -0.0
-    for (int r = 0; r < s.rows; ++r) store(target[r], s.width == 0 ? -0.0 : c[r]);
+    if (s.width == 0)
+      for (int r = 0; r < s.rows; ++r) store(target[r], -0.0);
+    else
+      for (int r = 0; r < s.rows; ++r) store(target[r], c[r]);
     return;
   }
   switch (s.width) {
@@ -107,28 +108,25 @@ void sum_rows(const KernelSum& s, const int* target, const int* operand, const d
   }
 }
 
-/// The coefficients a sum reads (KernelValues).
-const double* values(const KernelProgram& p, const KernelLayout& L, KernelValues v) {
-  switch (v) {
-    case KernelValues::literal: return p.literal.data();
-    case KernelValues::gravity: return L.gravity.data();
-    case KernelValues::body_coef: return L.body_coef.data();
-    case KernelValues::lag_coef: return L.lag_coef.data();
-    case KernelValues::diag_inv: return L.diag_inv.data();
-    case KernelValues::dense_inv: return L.dense_inv.data();
-  }
-  return nullptr;
+template <class Store>
+void sum_rows(const KernelSum& s, const int* target, const int* operand, const double* c, const double* in,
+              Store store) {
+  if (s.consecutive) return sum_rows(s, Consecutive{target[0]}, operand, c, in, store);
+  sum_rows(s, Listed{target}, operand, c, in, store);
 }
 
-void run_sum(const KernelProgram& p, const KernelLayout& L, const KernelSum& s, const Spaces& sp) {
+/// The coefficients each KernelValues names, indexed by it.
+struct Values {
+  const double* at[static_cast<int>(KernelValues::dense_inv) + 1];
+};
+
+void run_sum(const KernelProgram& p, const KernelSum& s, const Spaces& sp, const Values& values) {
   const int* target = p.target.data() + s.target_at;
   const int* operand = p.operand.data() + s.operand_at;
-  const double* c = values(p, L, s.values) + s.value_at;
-  const double* in = s.operand == KernelSpace::one ? nullptr : sp.in(s.operand);
-  if (s.target == KernelSpace::reduced_acceleration) {
-    if (s.op != KernelSum::Op::assign) throw std::logic_error("a reduced acceleration is only assigned");
-    return sum_rows(s, target, operand, c, in, ReducedAcceleration{sp.qddi, sp.qdd, sp.indep_full});
-  }
+  const double* c = values.at[static_cast<int>(s.values)] + s.value_at;
+  const double* in = sp.in(s.operand);
+  if (s.target == KernelSpace::reduced_acceleration)  // only assigned (kernel_layout.cpp)
+    return sum_rows(s, target, operand, c, in, ReducedAcceleration{sp.out(s.target), sp.out(KernelSpace::acceleration), sp.indep_full});
   double* t = sp.out(s.target);
   switch (s.op) {
     case KernelSum::Op::assign: return sum_rows(s, target, operand, c, in, Assign{t});
@@ -222,19 +220,22 @@ void evaluate_plugin_connectors(const Model& m, Data& d) {
 void run(const Model& m, const KernelProgram& p, Data& d, const double* y, double* ydot, bool commit,
          bool accumulate) {
   const KernelLayout& L = m.kernel;
-  const Spaces sp{y,
-                  d.coord_x.data(),
-                  d.coord_v.data(),
-                  d.coord_f.data(),
-                  d.Qi.data(),
-                  d.qddi.data(),
-                  ydot ? ydot + m.nq : nullptr,
-                  d.qdd_prev.data(),
-                  m.indep_full.data()};
+  Spaces sp{};
+  sp.y = y;
+  sp.indep_full = m.indep_full.data();
+  sp.at[static_cast<int>(KernelSpace::coordinate)] = d.coord_x.data();
+  sp.at[static_cast<int>(KernelSpace::coordinate_rate)] = d.coord_v.data();
+  sp.at[static_cast<int>(KernelSpace::coordinate_force)] = d.coord_f.data();
+  sp.at[static_cast<int>(KernelSpace::generalised_force)] = d.Qi.data();
+  sp.at[static_cast<int>(KernelSpace::reduced_acceleration)] = d.qddi.data();
+  sp.at[static_cast<int>(KernelSpace::acceleration)] = ydot ? ydot + m.nq : nullptr;
+  sp.at[static_cast<int>(KernelSpace::lagged_acceleration)] = d.qdd_prev.data();
+  const Values values{{p.literal.data(), L.gravity.data(), L.body_coef.data(), L.lag_coef.data(), L.diag_inv.data(),
+                       L.dense_inv.data()}};
   for (const KernelStep& step : p.steps) {
     switch (step.kind) {
       case KernelStep::Kind::rates: std::memcpy(ydot, y + m.nq, sizeof(double) * m.nq); break;
-      case KernelStep::Kind::sum: run_sum(p, L, p.sums[step.index], sp); break;
+      case KernelStep::Kind::sum: run_sum(p, p.sums[step.index], sp, values); break;
       case KernelStep::Kind::connectors: evaluate_connectors(m, d, commit, accumulate); break;
       case KernelStep::Kind::plugin_connectors: evaluate_plugin_connectors(m, d); break;
       case KernelStep::Kind::copy: {

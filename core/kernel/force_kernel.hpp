@@ -1,7 +1,9 @@
-// The state derivative of an assembled car: one tight loop per connector type
-// over flat arrays (no virtual call, allocation, string or map look-up per
-// connector), then internal and gravity forces, the constraint projection
-// T^T Q, the block-diagonal mass solve and qdd_full = T qdd. A Model with a
+// The state derivative of an assembled car: the Model's kernel program
+// (core/assembler/kernel_program.hpp) interpreted, one tight loop per connector
+// type over flat arrays (no virtual call, allocation, string or map look-up per
+// connector) and one per sum: the coordinates, internal and gravity forces,
+// the constraint projection T^T Q, the block-diagonal mass solve and
+// qdd_full = T qdd. A Model with a
 // compiled kernel attached (core/kernel/compiled_kernel.hpp) runs that instead:
 // the same operations, generated for its layout, with the same bits.
 #pragma once
