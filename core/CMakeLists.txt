@@ -40,22 +40,25 @@ add_library(railcar_loader STATIC
   loader/set_override.cpp)
 target_link_libraries(railcar_loader PUBLIC railcar_spec railcar_plugin_host railcar_util tomlplusplus::tomlplusplus)
 
-# ---- core/assembler and core/kernel: the Model and its force kernel (generic
-# and compiled). One target while model.hpp includes kernel/generated_data.hpp
-# (the Model <-> kernel cycle, issue #24 item 5, removed on its own branch);
-# then railcar_assembler and railcar_kernel.
-add_library(railcar_model STATIC
+# ---- core/assembler: the Model (flat per-type arrays, the kernel's one
+# description, core/assembler/kernel_program.hpp) built from the spec.
+add_library(railcar_assembler STATIC
   assembler/model.cpp
   assembler/kernel_layout.cpp
   assembler/assembler.cpp
   assembler/total_weight.cpp
-  assembler/metric_sources.cpp
+  assembler/metric_sources.cpp)
+target_link_libraries(railcar_assembler PUBLIC railcar_spec railcar_plugin_host railcar_components railcar_util
+                                               Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+# ---- core/kernel: the force kernel, generic (interpreting the Model's kernel
+# description) and compiled (the generator writing it out), over the assembler.
+add_library(railcar_kernel STATIC
   kernel/force_kernel.cpp
   kernel/kernel_codegen.cpp
   kernel/compiled_kernel.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/law_headers.cpp)
-target_link_libraries(railcar_model PUBLIC railcar_spec railcar_plugin_host railcar_components railcar_util
-                                           Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(railcar_kernel PUBLIC railcar_assembler)
 # The connector law headers, embedded for the compiled kernel (core/kernel/law_headers.hpp).
 file(GLOB RAILCAR_LAW_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/components/connectors/*.hpp)
 add_custom_command(
@@ -66,7 +69,7 @@ add_custom_command(
   COMMENT "Embedding the connector law headers for the compiled kernel")
 # The compiled kernel (kernel/compiled_kernel.cpp) compiles its generated source
 # with the compiler railcar is built with, unless RAILCAR_CXX says otherwise.
-target_compile_definitions(railcar_model PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
+target_compile_definitions(railcar_kernel PRIVATE RAILCAR_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 
 # ---- core/rail/listing: the listing's track routines, each written once: RAN,
 # GAUSS and the RAILF1 shape filter, the Section 5.1 harmonic profile, and MAIN
@@ -92,11 +95,11 @@ add_library(railcar_rail STATIC
   rail/periodic_profile.cpp
   rail/reference_tracks.cpp
   rail/ramp_in_rail.cpp)
-target_link_libraries(railcar_rail PUBLIC railcar_model railcar_plugin_host railcar_spec railcar_listing_track)
+target_link_libraries(railcar_rail PUBLIC railcar_kernel railcar_plugin_host railcar_spec railcar_listing_track)
 
 # ---- core/integrator: the RK4 step over the kernel.
 add_library(railcar_integrator STATIC integrator/rk4.cpp)
-target_link_libraries(railcar_integrator PUBLIC railcar_model railcar_rail)
+target_link_libraries(railcar_integrator PUBLIC railcar_kernel railcar_rail)
 
 # ---- core/analysis: static equilibrium, linearisation, modes, frequency
 # response, linear stability, the step-size stability bound (docs/model.md).
@@ -109,7 +112,7 @@ add_library(railcar_analysis STATIC
   analysis/rest_gaps.cpp
   analysis/stability.cpp
   analysis/step_stability.cpp)
-target_link_libraries(railcar_analysis PUBLIC railcar_model railcar_rail railcar_integrator)
+target_link_libraries(railcar_analysis PUBLIC railcar_kernel railcar_rail railcar_integrator)
 
 # ---- core/run: the run loop, its metrics, accelerations, ride and PSDs.
 add_library(railcar_run STATIC
@@ -118,7 +121,7 @@ add_library(railcar_run STATIC
   run/acceleration.cpp
   run/ride_quality.cpp
   run/welch_psd.cpp)
-target_link_libraries(railcar_run PUBLIC railcar_analysis railcar_integrator railcar_rail railcar_model railcar_output)
+target_link_libraries(railcar_run PUBLIC railcar_analysis railcar_integrator railcar_rail railcar_kernel railcar_output)
 
 # ---- core/plotting: plot's CSV reading, its figures' words and gnuplot
 # input, and the history channels a run records.

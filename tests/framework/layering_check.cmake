@@ -25,10 +25,10 @@ set(allowed_core_spec "components/|core/util/")
 # interface (core/rail/rail_input.hpp, a header of no includes).
 set(allowed_core_plugins "components/|railcar/|core/(util|spec)/|core/rail/listing/|core/rail/rail_input.hpp")
 set(allowed_core_loader "${model_below}")
-# core/assembler <-> core/kernel: model.hpp includes kernel/generated_data.hpp,
-# a cycle removed on its own branch (issue #24 item 5); until then one target
-# (railcar_model) and one layer.
-set(allowed_core_assembler "${model_below}|core/kernel/")
+# The assembler builds the Model the kernel reads, and includes nothing of the
+# kernel (the generated kernel's binding, which a Data holds, is
+# core/assembler/kernel_binding.hpp): the kernel depends on the Model, never the reverse.
+set(allowed_core_assembler "${model_below}")
 set(allowed_core_kernel "${model_below}|core/assembler/")
 set(allowed_core_rail "${model_below}|core/(assembler|kernel)/")
 set(allowed_core_integrator "${model_below}|core/(assembler|kernel|rail)/")
