@@ -1,11 +1,13 @@
 // A consist's [[car]] entries (docs/assembly-format.md, "Several cars in one
 // file"): each names a whole car file, read as if it stood alone, then placed
-// along the consist and given the car's name.
+// along the consist and given the car's name (or prefix).
 #include <algorithm>
+#include <cctype>
 
 #include "components/schema/number_format.hpp"
 #include "components/schema/physical_bounds.hpp"
 #include "core/loader/loader_detail.hpp"
+#include "core/util/shown_text.hpp"
 
 namespace railcar {
 namespace loader_detail {
@@ -56,14 +58,21 @@ std::string renamed(const std::string& n, const std::string& car, const std::vec
   return n.substr(0, n.size() - best) + car + "_" + n.substr(n.size() - best);
 }
 
-/// Gives every name and body reference of `spec` the car's name (its positions
-/// were moved along the consist as they were read: FileReader::car_shift).
-void rename(AssemblySpec& spec, const std::string& car, const std::vector<std::string>& trucks) {
+/// How a [[car]] renames its file's names: by `name` (renamed above) or by `prefix` (put in front).
+struct CarNaming {
+  std::string name, prefix;
+  const std::vector<std::string>& trucks;
+  std::string operator()(const std::string& n) const { return name.empty() ? prefix + n : renamed(n, name, trucks); }
+};
+
+/// Gives every name and body reference of `spec` the car's name or prefix (its
+/// positions were moved along the consist as they were read: FileReader::car_shift).
+void rename(AssemblySpec& spec, const CarNaming& naming) {
   auto ref = [&](std::string& s) {
-    if (!s.empty() && s != "ground") s = renamed(s, car, trucks);
+    if (!s.empty() && s != "ground") s = naming(s);
   };
   auto one = [&](ComponentSpec& c) {
-    c.name = renamed(c.name, car, trucks);
+    c.name = naming(c.name);
     ref(c.a), ref(c.b), ref(c.sideframe);
     for (auto& w : c.wheelsets) ref(w);
   };
@@ -76,7 +85,7 @@ void rename(AssemblySpec& spec, const std::string& car, const std::vector<std::s
   for (const auto& [dof, x] : spec.initial_state) {
     const size_t dot = dof.find('.');
     const std::string body = dof.substr(0, dot);
-    const std::string key = renamed(body, car, trucks) + (dot == std::string::npos ? "" : dof.substr(dot));
+    const std::string key = naming(body) + (dot == std::string::npos ? "" : dof.substr(dot));
     state[key] = x;
     if (const auto p = spec.initial_state_pos.find(dof); p != spec.initial_state_pos.end()) state_pos[key] = p->second;
   }
@@ -101,6 +110,16 @@ void take_own(AssemblySpec& from, const std::set<std::string>& own, AssemblySpec
 
 }  // namespace
 
+std::optional<std::string> car_address(const toml::table& car) {
+  if (const auto* n = car.get_as<std::string>("name")) return n->get();
+  if (const auto* p = car.get_as<std::string>("prefix")) {
+    std::string a = p->get();
+    while (!a.empty() && a.back() == '_') a.pop_back();  // prefix = "front_" is the car "front"
+    return a;
+  }
+  return std::nullopt;
+}
+
 IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std::vector<fs::path>& chain,
                          const Origin& origin, AssemblySpec& spec) {
   IncludedTrucks out;
@@ -109,29 +128,54 @@ IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std
   std::map<std::string, SourcePos> seen;  // car name -> its name key
   for (const auto& el : *root.get_as<toml::array>("car")) {
     const auto& t = *el.as_table();
-    if (const auto* n = t.get("prefix"))  // the key an earlier page of docs/assembly-format.md proposed
-      diag.error(consist.at(*n), "car", "key 'prefix': a car is named by `name` (its names take it where they say the "
-                                        "place: carbody_<name>, bolster_<name>_<truck>); write name = \"...\" instead");
-    std::vector<std::string> keys = {"name", "file", "position", "parameters"};
-    if (t.get("prefix")) keys.push_back("prefix");  // reported above, once
-    consist.check_keys(t, "car", keys);
+    consist.check_keys(t, "car", {"name", "prefix", "file", "position", "parameters"});
+    // A car takes its names one of two ways: `name` puts it where the project's names say the
+    // place (carbody_front), `prefix` puts it before every name (front_carbody).
+    const toml::node* name_node = t.get("name");
+    const toml::node* prefix_node = t.get("prefix");
     const auto* name = t.get_as<std::string>("name");
-    const std::string subject = "car '" + (name ? name->get() : std::string("?")) + "'";
+    const auto* prefix = t.get_as<std::string>("prefix");
+    const std::optional<std::string> address = car_address(t);
+    const std::string subject = "car '" + (address && !address->empty() ? *address : std::string("?")) + "'";
     IncludedCar as;
     as.subject = subject;
     const SourcePos table_pos = consist.at(t);
-    if (const auto* n = t.get("name"); !n) {
-      diag.error(table_pos, subject, "missing required key 'name' (a string: the car's name, which its names take: "
-                                     "carbody_<name>, bolster_<name>_<truck>)");
-      continue;
-    } else if (!name) {
-      diag.error(consist.at(*n), subject, "key 'name': expected a string (the car's name in the consist)");
+    if (name_node && prefix_node) {
+      diag.error(consist.at(*prefix_node), subject, "keys 'name' and 'prefix': give one of them, not both (name: "
+                                                    "carbody_<name>, bolster_<name>_<truck>; prefix: <prefix>carbody)");
       continue;
     }
-    if (!consist.check_name(*t.get("name"), name->get(), "car")) continue;
-    if (const auto [it, fresh] = seen.emplace(name->get(), consist.at(*name)); !fresh) {
-      diag.error(consist.at(*name), subject, "key 'name': duplicate car name (first at " + it->second.file + ":" +
-                                                 std::to_string(it->second.line) + "); each car's names take its name");
+    if (!name_node && !prefix_node) {
+      diag.error(table_pos, subject, "missing required key 'name' or 'prefix' (a string: the car's name, which its "
+                                     "names take as carbody_<name>, or a prefix put before every name: <prefix>carbody)");
+      continue;
+    }
+    if (name_node && !name) {
+      diag.error(consist.at(*name_node), subject, "key 'name': expected a string (the car's name in the consist)");
+      continue;
+    }
+    if (prefix_node && !prefix) {
+      diag.error(consist.at(*prefix_node), subject, "key 'prefix': expected a string (put before every name of the car)");
+      continue;
+    }
+    if (name && !consist.check_name(*name_node, name->get(), "car")) continue;
+    // A prefix heads every name (and so every DOF and CSV column): a name's characters, some other than '_'.
+    if (prefix && (address->empty() || !std::all_of(prefix->get().begin(), prefix->get().end(), [](char ch) {
+                     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+                   }))) {
+      diag.error(consist.at(*prefix_node), subject, "key 'prefix': '" + shown_text(prefix->get()) + "' is not a prefix: "
+                 "expected letters, digits, '_', '-' only, not empty and not only '_' (e.g. \"front_\"; it heads "
+                 "every name of the car)");
+      continue;
+    }
+    const toml::node& address_node = name ? *name_node : *prefix_node;
+    if (const auto [it, fresh] = seen.emplace(*address, consist.at(address_node)); !fresh) {
+      const std::string first = " (first at " + it->second.file + ":" + std::to_string(it->second.line) + ")";
+      if (name)
+        diag.error(consist.at(address_node), subject, "key 'name': duplicate car name" + first + "; each car's names take its name");
+      else
+        diag.error(consist.at(address_node), subject, "key 'prefix': a second car '" + *address + "'" + first +
+                   "; --set addresses a prefixed car by its prefix without the trailing '_' (car." + *address + ".<key>)");
       continue;
     }
     // The car centre (the car file's origin) along the consist: a car stands on the rails, so
@@ -185,9 +229,10 @@ IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std
     AssemblySpec car;
     car.file = car_path.string();
     read_assembly(std::move(car_root), car_chain, origin, LoadOptions{}, car, diag, &as);
-    rename(car, name->get(), as.truck_names);
+    const CarNaming naming{name ? name->get() : std::string(), prefix ? prefix->get() : std::string(), as.truck_names};
+    rename(car, naming);
     std::set<std::string> own;
-    for (const auto& n : as.own) own.insert(renamed(n, name->get(), as.truck_names));
+    for (const auto& n : as.own) own.insert(naming(n));
     take_own(car, own, spec);
     append_level(car, out.level);
     for (const auto& lib : car.plugin_libraries)
@@ -197,7 +242,7 @@ IncludedTrucks read_cars(FileReader& consist, const toml::table& root, const std
       spec.initial_state[dof] = x;
       spec.initial_state_pos[dof] = car.initial_state_pos[dof];
     }
-    for (const auto& tn : as.truck_names) out.truck_names.push_back(name->get() + "_" + tn);
+    for (const auto& tn : as.truck_names) out.truck_names.push_back(name ? name->get() + "_" + tn : prefix->get() + tn);
   }
   return out;
 }

@@ -202,6 +202,11 @@ struct IncludedTrucks {
   std::vector<std::string> truck_names;
 };
 
+/// How --set and messages address a consist's [[car]]: its `name`, or its
+/// `prefix` without the trailing '_' (prefix = "front_" is `car.front`); none
+/// if it has neither as a string.
+std::optional<std::string> car_address(const toml::table& car);
+
 /// Every [[car]] of a consist `root`: each file read as a standalone car (its
 /// `extends`, [[repeat]], [truck_parameters], trucks, [options]), its names
 /// given the car's name and its positions moved by the car's position. Its

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <memory>
 
+#include "core/loader/loader_detail.hpp"
 #include "core/loader/toml_loader.hpp"
 
 namespace railcar {
@@ -53,19 +54,26 @@ std::string joined(const std::vector<std::string>& path, size_t count) {
   return s += "'";
 }
 
+/// The name --set enters an entry by: its `name`; a consist's [[car]] also by its prefix (car_address).
+std::optional<std::string> entry_key(const toml::table& entry, const std::string& section) {
+  if (section == "car") return loader_detail::car_address(entry);
+  if (const auto* n = entry.get_as<std::string>("name")) return n->get();
+  return std::nullopt;
+}
+
 std::vector<std::string> entry_names(const toml::table& root, const std::string& section, const std::string& suffix) {
   std::vector<std::string> names;
   if (const auto* arr = root.get_as<toml::array>(section))
     for (const auto& el : *arr)
       if (const auto* t = el.as_table())
-        if (const auto* n = t->get_as<std::string>("name")) names.push_back(n->get() + suffix);
+        if (const auto n = entry_key(*t, section)) names.push_back(*n + suffix);
   return names;
 }
 
-toml::table* entry_named(toml::array& arr, const std::string& name) {
+toml::table* entry_named(toml::array& arr, const std::string& section, const std::string& name) {
   for (auto& el : arr)
     if (auto* t = el.as_table())
-      if (const auto* n = t->get_as<std::string>("name"); n && n->get() == name) return t;
+      if (const auto n = entry_key(*t, section); n && *n == name) return t;
   return nullptr;
 }
 
@@ -208,7 +216,7 @@ SetOverrides::Outcome SetOverrides::apply(toml::table& root, Override& o, const 
     if (auto* arr = child->as_array()) {
       if (!arr->is_array_of_tables()) return fail(i, joined(path, i + 1) + " is an array of values, not of tables");
       if (path.size() < least) return fail(i, joined(path, i + 1) + " entries are addressed by name: " + seg + ".<name>.<key>");
-      toml::table* entry = entry_named(*arr, path[i + 1]);
+      toml::table* entry = entry_named(*arr, seg, path[i + 1]);
       if (!entry) {
         o.section = seg, o.missing_name = path[i + 1];
         return Outcome::missing_entry;

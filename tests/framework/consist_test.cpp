@@ -1,17 +1,21 @@
 // A consist's [[car]] entries (core/loader/car_reader.cpp, docs/assembly-format.md,
 // "Several cars in one file"): whole car files placed along the consist, their
-// names given the car's name at their place, positions added as written, --set
+// names given the car's name at their place (or its prefix in front), positions added as written, --set
 // reaching a car's parameters, the files read recorded, errors in the file at fault.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "core/assembler/assembler.hpp"
 #include "core/loader/decimal_sum.hpp"
 #include "core/loader/toml_loader.hpp"
+#include "core/rail/reference_tracks.hpp"
+#include "core/run/run.hpp"
 #include "core/util/file_text.hpp"
 
 namespace railcar {
@@ -137,6 +141,64 @@ TEST(Consist, SetReachesOneCarsParametersAndPlace) {
   o.sets = {"car.middle.parameters.MC=90000"};
   const LoadResult none = load_assembly(kCars / "two_car_consist.toml", o);
   EXPECT_NE(none.diagnostics.text().find("no [[car]] named 'middle'"), std::string::npos) << none.diagnostics.text();
+}
+
+/// The shipped consist written with `prefix` (docs/layouts.md): each name of a car takes the prefix in front.
+std::string prefixed_consist() {
+  std::string text = read_file_text(kCars / "two_car_consist.toml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  };
+  replace("name = \"front\"", "prefix = \"front_\"");
+  replace("name = \"rear\"", "prefix = \"rear_\"");
+  replace("a = \"carbody_front\"", "a = \"front_carbody\"");
+  replace("b = \"carbody_rear\"", "b = \"rear_carbody\"");
+  const std::string car = (kCars / "listing_car.toml").string();
+  const std::string file = "file = \"listing_car.toml\"";
+  for (size_t at; (at = text.find(file)) != std::string::npos;) text.replace(at, file.size(), "file = \"" + car + "\"");
+  return text;
+}
+
+TEST(Consist, APrefixedConsistLoadsAndRunsUnderThePrefixedNames) {
+  const Scratch s({{"prefixed.toml", prefixed_consist()}});
+  LoadOptions o;
+  o.sets = {"car.rear.parameters.MC=90000"};  // a prefixed car is addressed by its prefix without the '_'
+  const LoadResult r = load_assembly(s.dir / "prefixed.toml", o);
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  const LoadResult named = load_assembly(kCars / "two_car_consist.toml");
+  ASSERT_TRUE(named.ok()) << named.diagnostics.text();
+  ASSERT_EQ(r.spec.bodies.size(), named.spec.bodies.size());
+  EXPECT_EQ(r.spec.bodies[0].name, "front_carbody");
+  EXPECT_EQ(r.spec.bodies[1].name, "rear_carbody");
+  EXPECT_EQ(r.spec.bodies[2].name, "front_bolster_lead");
+  ASSERT_NE(find(r.spec.bodies, "rear_wheelset_front_trailing"), nullptr);
+  EXPECT_EQ(find(r.spec.bodies, "rear_carbody")->values.numbers.at("mass"), 90000.0);
+  EXPECT_EQ(find(r.spec.bodies, "front_carbody")->values.numbers.at("mass"), 92915.0);
+  // References and [initial_state] keys follow; the places are those of the named consist.
+  const ComponentSpec* cp = find(r.spec.connectors, "front_centreplate_right_lead");
+  ASSERT_NE(cp, nullptr);
+  EXPECT_EQ(cp->a, "front_carbody");
+  EXPECT_EQ(cp->b, "front_bolster_lead");
+  EXPECT_EQ(cp->position.x(), find(named.spec.connectors, "centreplate_right_front_lead")->position.x());
+  const ComponentSpec* tie = find(r.spec.constraints, "rear_sideframe_right_on_wheelsets_trailing");
+  ASSERT_NE(tie, nullptr);
+  EXPECT_EQ(tie->wheelsets, (std::vector<std::string>{"rear_wheelset_front_trailing", "rear_wheelset_rear_trailing"}));
+  EXPECT_EQ(r.spec.initial_state.count("front_carbody.vertical"), 1u);
+  EXPECT_EQ(r.spec.initial_state.count("rear_bolster_lead.vertical"), 1u);
+  // It assembles and runs, its DOFs under the prefixed names.
+  Diagnostics diag;
+  const auto m = assemble(r.spec, diag);
+  ASSERT_TRUE(m) << diag.text();
+  EXPECT_NE(std::find(m->dof_names.begin(), m->dof_names.end(), "front_carbody.vertical"), m->dof_names.end());
+  auto rail = make_rail_input(r.spec.rail, *m, r.spec.solver.speed, r.spec.solver.step);
+  RunSettings settings;
+  settings.step = r.spec.solver.step;
+  settings.duration = 0.01;
+  const RunOutput out = run(*m, *rail, settings);
+  EXPECT_EQ(out.steps, 100);
+  for (const double y : out.y) ASSERT_TRUE(std::isfinite(y));
 }
 
 TEST(Consist, ConsistsNestAndTheirPlacesAdd) {
