@@ -1,6 +1,6 @@
 # The command line (docs/cli.md): one file per command (each registers its
 # CLI11 subcommand, cli/commands.hpp), and the main. railcar_cli holds the
-# commands, which tests call in process (modes_command, frequency_response_command);
+# commands, which tests call in process (modes_command, equilibrium_command, frequency_response_command);
 # the executable `railcar` is the main over them.
 add_library(railcar_cli STATIC
   usage_errors.cpp
@@ -14,7 +14,9 @@ add_library(railcar_cli STATIC
   stepped_sweep_command.cpp
   periodic_command.cpp
   stability_command.cpp
+  car_arguments.cpp
   modes_command.cpp
+  equilibrium_command.cpp
   frequency_response_command.cpp
   analysis_options.cpp
   equilibrium_subcommand.cpp

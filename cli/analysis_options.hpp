@@ -1,7 +1,7 @@
 // What the linear-analysis subcommands (equilibrium, modes, frequency-response)
 // share: the car and its overrides, the numerics and friction choices, and
 // --amplitude. Each subcommand's callback turns its options back into the
-// argument list of its *_command function (cli/modes_command.hpp,
+// argument list of its *_command function (cli/equilibrium_command.hpp, cli/modes_command.hpp,
 // cli/frequency_response_command.hpp), which tests call directly.
 #pragma once
 

@@ -22,7 +22,7 @@ void add_psd_command(CLI::App& app, CommandAction& action);
 /// `periodic`: periodic responses continued in speed (core/app/periodic_command.cpp).
 void add_periodic_command(CLI::App& app, CommandAction& action);
 /// `equilibrium`, `modes` and `frequency-response` (cli/*_subcommand.cpp), wrapping
-/// cli/modes_command.hpp and cli/frequency_response_command.hpp.
+/// cli/equilibrium_command.hpp, cli/modes_command.hpp and cli/frequency_response_command.hpp.
 void add_equilibrium_command(CLI::App& app, CommandAction& action);
 void add_modes_command(CLI::App& app, CommandAction& action);
 void add_frequency_response_command(CLI::App& app, CommandAction& action);

@@ -1,11 +1,11 @@
 // railcar equilibrium: the CLI11 subcommand (options, help, example) around
-// equilibrium_command (cli/modes_command.hpp), which keeps its own argument
+// equilibrium_command (cli/equilibrium_command.hpp), which keeps its own argument
 // list so that tests can call it directly.
 #include <memory>
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/modes_command.hpp"
+#include "cli/equilibrium_command.hpp"
 
 namespace railcar {
 

@@ -9,6 +9,7 @@
 #include "core/case/analysis_model.hpp"
 #include "core/util/exit_codes.hpp"
 #include "cli/modes_command.hpp"
+#include "core/analysis/linearisation_report.hpp"
 
 namespace railcar {
 

@@ -4,100 +4,70 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
-#include <set>
 #include <string>
-#include <stdexcept>
 
+#include "cli/car_arguments.hpp"
+#include "core/analysis/linearisation_report.hpp"
 #include "core/analysis/modes.hpp"
-#include "core/output/bad_input_report.hpp"
-#include "core/case/analysis_model.hpp"
-#include "core/util/exit_codes.hpp"
 
 namespace railcar {
 
 namespace {
 
 struct Parsed {
-  std::string file, numerics;
-  std::vector<std::string> sets;  // --set dotted.path=value, validated by the loader
-  std::vector<std::string> unsets;  // --unset dotted.path
+  CarArguments car;
   FrictionLinearisation friction = ModalOptions{}.friction;  // sliding (core/analysis/modes.hpp says why)
   bool friction_given = false;
   double amplitude = 0.0;  // 0: about rest
   bool damping = true;
 };
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-Parsed parse(const std::vector<std::string>& args, bool modes) {
+Parsed parse(const std::vector<std::string>& args) {
   Parsed p;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() {
-      if (i + 1 >= args.size()) throw UsageError(a + ": missing value");
-      return args[++i];
-    };
-    if (a == "--unset") {
-      p.unsets.push_back(next());
-    } else if (a == "--set") {
-      p.sets.push_back(next());
-    } else if (a == "--numerics") {
-      p.numerics = next();
-      if (p.numerics != "listing" && p.numerics != "exact") throw UsageError("--numerics: expected listing or exact");
-    } else if (modes && a == "--friction") {
+  p.car = read_car_arguments(args, [&](const std::string& a, const std::function<std::string()>& next) {
+    if (a == "--friction") {
       const std::string f = next();
       if (f == "locked") p.friction = FrictionLinearisation::locked;
       else if (f == "sliding") p.friction = FrictionLinearisation::sliding;
-      else throw UsageError("--friction: expected locked or sliding, got '" + f + "'");
+      else throw ArgumentError("--friction: expected locked or sliding, got '" + f + "'");
       p.friction_given = true;
-    } else if (modes && a == "--amplitude") {
-      p.amplitude = amplitude_value(next());
-      if (std::isnan(p.amplitude)) throw UsageError(std::string(kAmplitudeExpected) + ", got '" + args[i] + "'");
-    } else if (modes && a == "--undamped") {
+    } else if (a == "--amplitude") {
+      const std::string x = next();
+      p.amplitude = amplitude_value(x);
+      if (std::isnan(p.amplitude)) throw ArgumentError(std::string(kAmplitudeExpected) + ", got '" + x + "'");
+    } else if (a == "--undamped") {
       p.damping = false;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (p.file.empty()) {
-      p.file = a;
     } else {
-      throw UsageError("unexpected argument '" + a + "'");
+      return false;
     }
-  }
-  if (p.file.empty()) throw UsageError("expected ASSEMBLY.toml");
+    return true;
+  });
   if (p.friction_given && p.amplitude > 0.0)
-    throw UsageError("--friction and --amplitude exclude each other: at an amplitude each wedge sticks or slips as "
-                     "its describing function says");
+    throw ArgumentError("--friction and --amplitude exclude each other: at an amplitude each wedge sticks or slips as "
+                        "its describing function says");
   return p;
 }
 
-std::optional<AnalysisModel> load(const Parsed& p) {
-  try {
-    return load_analysis_model(p.file, p.sets, p.numerics, p.unsets);
-  } catch (const BadInput& e) {
-    std::fputs(bad_input_report(e).c_str(), stderr);
-    return std::nullopt;
-  }
+}  // namespace
+
+double amplitude_value(const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < kMinAmplitude || x > kMaxAmplitude) return NAN;
+  return x;
 }
 
-int run_command(const std::vector<std::string>& args, bool modes) {
-  const char* usage = modes ? "usage: railcar modes ASSEMBLY.toml [--friction sliding|locked | --amplitude X] [--numerics listing|exact] [--set PATH=VALUE]... "
-                              "[--undamped]\n"
-                            : "usage: railcar equilibrium ASSEMBLY.toml [--numerics listing|exact] [--set PATH=VALUE]...\n";
-  try {
-    const Parsed p = parse(args, modes);
-    const auto model = load(p);
+int modes_command(const std::vector<std::string>& args) {
+  const char* usage = "usage: railcar modes ASSEMBLY.toml [--friction sliding|locked | --amplitude X] [--numerics listing|exact] [--set PATH=VALUE]... "
+                      "[--undamped]\n";
+  return car_command(usage, [&] {
+    const Parsed p = parse(args);
+    const auto model = load_car(p.car);
     if (!model) return 2;  // bad input (docs/cli.md exit statuses)
     const Model& m = model->model;
-    std::printf("railcar %s: %s, %d DOFs (%d independent), %s numerics\n", modes ? "modes" : "equilibrium",
-                p.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact");
-    if (!modes) {
-      const EquilibriumResult r = static_equilibrium(m);
-      std::fputs(equilibrium_report(m, r).c_str(), stdout);
-      return r.found ? 0 : 3;  // no rest: a computation that failed, like a failed run
-    }
+    std::printf("railcar modes: %s, %d DOFs (%d independent), %s numerics\n", p.car.file.c_str(), m.nq, m.ni,
+                m.numerics == Numerics::listing ? "listing" : "exact");
     ModalOptions o;
     o.friction = p.friction;
     o.damping = p.damping;
@@ -125,61 +95,7 @@ int run_command(const std::vector<std::string>& args, bool modes) {
                   p.damping ? "" : ", undamped");
     std::fputs(modes_report(r).c_str(), stdout);
     return 0;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "railcar: error: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "railcar: error: %s\n", e.what());
-    return 1;
-  }
+  });
 }
-
-}  // namespace
-
-std::string linearisation_header(const Model& m, const ModalOptions& o) {
-  // Each law says what it became (its linearisation_note); said once per type.
-  const LinearisationChoice choice{o.friction == FrictionLinearisation::sliding, o.damping, o.amplitude};
-  std::string h;
-  std::set<std::string> said;
-  bool friction = false;
-  for (const ConnectorBatch& b : m.batches) {
-    if (b.count == 0) continue;
-    const ConnectorTypeInfo& info = connector_info(b.type);
-    friction = friction || info.memory_slots > 0;
-    if (const char* note = info.linearisation_note(choice); note && said.insert(note).second)
-      h += "linearisation: " + std::string(note) + "\n";
-  }
-  if (!friction) h = "linearisation: no friction elements\n" + h;
-  if (!o.damping) h += "linearisation: undamped (C = 0): every damper left out\n";
-  return h;
-}
-
-std::string linearisation_point(const Model& m, const ModalResult& r) {
-  std::string h = "linearisation: " + linearised_about(m, r);
-  if (r.linear.amplitude > 0.0) return h + "\n";
-  // About rest a wedge either slides at a constant force or is locked, and a
-  // Stucki damper is C1/2 about v = 0: what --amplitude replaces (docs/model.md).
-  bool friction = false;
-  for (const ConnectorBatch& b : m.batches) friction = friction || (b.count > 0 && connector_info(b.type).memory_slots > 0);
-  if (friction)
-    h += ": a wedge sliding there carries a constant force, so the modes its friction damps report damping near zero, "
-         "and with the wedges free a Stucki truck's nests show a 4-7 Hz \"bounce\"; --amplitude X linearises friction "
-         "and gaps by their describing functions at a relative amplitude X instead (docs/model.md)";
-  else
-    h += "; --amplitude X linearises the gaps by their describing functions at a relative amplitude X instead "
-         "(docs/model.md)";
-  return h + "\n";
-}
-
-double amplitude_value(const std::string& text) {
-  char* end = nullptr;
-  errno = 0;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(x) || x < kMinAmplitude || x > kMaxAmplitude) return NAN;
-  return x;
-}
-
-int modes_command(const std::vector<std::string>& args) { return run_command(args, true); }
-int equilibrium_command(const std::vector<std::string>& args) { return run_command(args, false); }
 
 }  // namespace railcar

@@ -17,7 +17,7 @@
 #include "core/case/case_options.hpp"
 #include "cli/commands.hpp"
 #include "core/util/exit_codes.hpp"
-#include "cli/modes_command.hpp"
+#include "core/analysis/linearisation_report.hpp"
 #include "core/output/staged_output.hpp"
 #include "core/studies/sweep_runner.hpp"
 #include "core/output/csv_header.hpp"

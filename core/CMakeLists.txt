@@ -107,6 +107,7 @@ add_library(railcar_analysis STATIC
   analysis/force_evaluation.cpp
   analysis/static_equilibrium.cpp
   analysis/modes.cpp
+  analysis/linearisation_report.cpp
   analysis/rest_start.cpp
   analysis/frequency_response.cpp
   analysis/rest_gaps.cpp

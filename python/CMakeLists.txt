@@ -14,7 +14,7 @@ pybind11_add_module(railcar_python MODULE NO_EXTRAS  # no LTO: a faster link, th
   src/analysis.cpp
   src/periodic.cpp
   src/sweep_plan.cpp)
-target_link_libraries(railcar_python PRIVATE railcar_studies railcar_cli)  # cli: modes' linearisation_header
+target_link_libraries(railcar_python PRIVATE railcar_studies)
 set_target_properties(railcar_python PROPERTIES OUTPUT_NAME _railcar
                       LIBRARY_OUTPUT_DIRECTORY ${RAILCAR_PYTHON_DIR}/railcar)
 # The tests compare with the command and use the harmonic and fra_psd track

@@ -10,9 +10,9 @@
 #include <pybind11/stl.h>
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/analysis/linearisation_report.hpp"
 #include "core/case/analysis_model.hpp"
 #include "core/util/exit_codes.hpp"
-#include "cli/modes_command.hpp"
 #include "python/src/arguments.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/model.hpp"

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/analysis/modes.hpp"
+#include "cli/equilibrium_command.hpp"
 #include "cli/modes_command.hpp"
 #include "test_util.hpp"
 

@@ -39,9 +39,8 @@ set(allowed_core_case "${allowed_core_plotting}|core/(plotting|loader)/")
 set(allowed_core_studies "${allowed_core_case}|core/case/")
 set(allowed_cli "components/|railcar/|core/")
 set(allowed_plugins "railcar/|core/util/|core/rail/listing/")
-# The Python module wraps core; of the command line only modes' report text
-# (linearisation_header), until it moves below cli/.
-set(allowed_python "components/|railcar/|core/|cli/modes_command\\.hpp")
+# The Python module wraps core, never the command line.
+set(allowed_python "components/|railcar/|core/")
 
 set(layered_folders components core/util core/output core/contact core/spec core/plugins core/loader core/assembler
     core/kernel core/rail core/integrator core/analysis core/run core/plotting core/case core/studies cli plugins python)
