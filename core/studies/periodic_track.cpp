@@ -4,6 +4,7 @@
 #include <string>
 
 #include "components/schema/number_format.hpp"
+#include "core/plugins/periodic_generators.hpp"
 #include "core/util/exit_codes.hpp"
 #include "core/rail/periodic_profile.hpp"
 #include "core/rail/profile_rail.hpp"
@@ -12,8 +13,9 @@ namespace railcar {
 
 PeriodicTrack periodic_track(const AssemblySpec& spec, const Model& m) {
   const RailSpec& rail = spec.rail;
-  if (rail.generator != "harmonic")
-    throw BadInput("a periodic track needs the harmonic track generator (--track harmonic), not " +
+  if (!periodic_generator(rail.generator))
+    throw BadInput("a periodic track needs the " + periodic_generator_names().front() + " track generator (" +
+                   periodic_track_options() + "), not " +
                    (rail.generator.empty() ? "the built-in '" + rail.type + "' track" : "'" + rail.generator + "'"));
   if (!rail.overlays.empty())
     throw BadInput("a periodic track cannot have [[rail.overlay]] profiles: they are not repeated with the joints");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/analysis/rest_start.hpp"
+#include "core/plugins/periodic_generators.hpp"
 #include "core/rail/reference_tracks.hpp"
 
 namespace railcar::periodic {
@@ -23,9 +24,9 @@ double number(const ParameterValues& v, const std::string& key) {
 
 double track_wavelength(const AssemblySpec& spec) {
   const RailSpec& r = spec.rail;
-  if (r.generator != "harmonic")
+  if (!periodic_generator(r.generator))
     throw std::invalid_argument("the track is " + (r.generator.empty() ? "the built-in '" + r.type + "'" : "'" + r.generator + "'") +
-                                ": periodic responses need the periodic track --track harmonic");
+                                ": periodic responses need the periodic track " + periodic_track_options());
   if (!r.overlays.empty())
     throw std::invalid_argument("the track has [[rail.overlay]] defects on top of it, so it does not repeat");
   const std::string input = r.generator_values.words.count("input") ? r.generator_values.words.at("input") : "twist_roll";
