@@ -78,6 +78,11 @@ int plot_main(const PlotOptions& o) {
       return t;
     };
     if (history) in.history = table(dir / "history.csv");
+    // The default figures' declared columns, if the run wrote them (a folder of an older run has none).
+    if (history && fs::exists(dir / "summary.json")) {
+      const Json summary = Json::parse(read_text(dir / "summary.json"), nullptr, false);
+      if (summary.is_object() && summary.contains("plot_channels")) in.plot_channels = summary["plot_channels"];
+    }
     if (sweep) {
       in.sweep = table(dir / "sweep.csv");
       if (fs::exists(dir / "sweep-stats.csv")) in.stats = parse_csv(read_text(dir / "sweep-stats.csv"));

@@ -169,7 +169,9 @@ int run_main(const RunOptions& o) {
     out->write("ymax.csv", ymax_csv(m, c.output));
     RerunCommand command{"run", {"--every", std::to_string(o.every)}};
     for (const auto& p : o.channels) command.arguments.insert(command.arguments.end(), {"--channels", p});
-    out->write("summary.json", summary_json(lc.spec, lc.kernel, c, reproduce_record(o.c, lc.spec, lc.kernel, command, lc.source_files)));
+    Json summary = summary_document(lc.spec, lc.kernel, c, reproduce_record(o.c, lc.spec, lc.kernel, command, lc.source_files));
+    summary["plot_channels"] = plot_channels(m, channels);  // what `railcar plot` draws by default
+    out->write("summary.json", summary_json(summary));
     clean = out->commit();
   }
   print_summary(o.c.file, m, summary_document(lc.spec, lc.kernel, c), o.c);

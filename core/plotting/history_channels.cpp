@@ -2,6 +2,8 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
+
 #include "core/util/exit_codes.hpp"
 #include "core/run/run.hpp"
 
@@ -98,6 +100,41 @@ std::vector<HistoryChannel> select_history_channels(const Model& m, const std::v
   std::vector<HistoryChannel> out;
   for (size_t i = 0; i < all.size(); ++i)
     if (chosen[i]) out.push_back(all[i]);
+  return out;
+}
+
+std::string truck_suffix(const std::string& rest_of_name) {
+  std::string rest = rest_of_name;
+  for (const char* word : {"_front", "_rear", "_middle", "_right", "_left"})
+    if (rest.rfind(word, 0) == 0) rest = rest.substr(std::string(word).size());
+  for (const char* word : {"_right", "_left"})
+    if (rest.rfind(word, 0) == 0) rest = rest.substr(std::string(word).size());
+  return rest.empty() || rest[0] != '_' ? std::string() : rest.substr(1);
+}
+
+Json plot_channels(const Model& m, const std::vector<HistoryChannel>& written) {
+  auto state = [&](const DofKind& kind) {
+    Json names = Json::array();
+    const int k = m.body_dof("carbody", kind);
+    for (const auto& c : written)
+      if (k >= 0 && c.source == HistoryChannel::Source::state && c.index == k) names.push_back(c.name);
+    return names;
+  };
+  Json wheels = Json::object(), sidebearers = Json::array();
+  for (const auto& c : written) {
+    if (c.source != HistoryChannel::Source::force) continue;
+    const ConnectorType t = static_cast<ConnectorType>(c.type);
+    const ConnectorBatch& b = m.batch(t);
+    const std::string& connector = b.names[static_cast<size_t>(c.index / b.rows_per)];
+    const ReportGroup g = connector_info(t).report_group;
+    if (g == ReportGroup::wheel_rail_contact) wheels[truck_suffix(connector.substr(std::min(connector.find('_'), connector.size())))].push_back(c.name);
+    if (g == ReportGroup::sidebearer) sidebearers.push_back(c.name);
+  }
+  Json out = Json::object();
+  out["carbody_roll"] = state(DofKind::rotation(Axis::x));
+  out["carbody_vertical"] = state(DofKind::translation(Axis::z));
+  out["wheel_rail_contact"] = wheels;
+  out["sidebearer"] = sidebearers;
   return out;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/assembler/model.hpp"
+#include "core/output/json_text.hpp"
 
 namespace railcar {
 
@@ -46,5 +47,22 @@ std::vector<HistoryChannel> default_history_channels(const Model& m);
 /// order; empty `patterns` gives the defaults. Throws BadInput naming a pattern
 /// that matches nothing (a typo would otherwise drop a column silently).
 std::vector<HistoryChannel> select_history_channels(const Model& m, const std::vector<std::string>& patterns);
+
+/// summary.json's `plot_channels` (docs/cli.md): which of the written channels
+/// each default figure of `railcar plot` draws, from the Model's declarations,
+/// not the channels' names: "carbody_roll" and "carbody_vertical" (the state of
+/// body `carbody` declared a rotation about x, a translation along z),
+/// "wheel_rail_contact" (the forces of the laws declaring that report group,
+/// by truck: {"lead": [...], ...}, "" for a wheel of no truck) and "sidebearer"
+/// (the forces of the laws declaring that group). Made once, where the
+/// channels are chosen, so a plot needs only the output folder.
+Json plot_channels(const Model& m, const std::vector<HistoryChannel>& written);
+
+/// The truck of a connector from the rest of its name after its own word: the
+/// `_<truck>` suffix the truck expansion appends after the position words
+/// (docs/assembly-format.md): "_front_right_lead" -> "lead"; "" if none. The
+/// Model keeps no truck of its own, so this one rule names it (plot_channels,
+/// and plot's fallback for folders without plot_channels).
+std::string truck_suffix(const std::string& rest_of_name);
 
 }  // namespace railcar

@@ -16,6 +16,7 @@
 #include "core/util/exit_codes.hpp"
 #include "core/output/csv_header.hpp"
 #include "core/util/exact_number.hpp"
+#include "core/plotting/history_channels.hpp"
 
 namespace railcar {
 
@@ -193,14 +194,43 @@ std::string history_words(const std::string& pattern) {
 }
 
 /// The truck of a wheel/rail contact from its name: "force.wheel_front_right_lead"
-/// -> "lead" (the suffix after the position words, docs/assembly-format.md); "" if none.
-std::string wheel_truck(const std::string& column) {
-  std::string rest = column.substr(std::string("force.wheel").size());
-  for (const char* word : {"_front", "_rear", "_middle", "_right", "_left"})
-    if (rest.rfind(word, 0) == 0) rest = rest.substr(std::string(word).size());
-  for (const char* word : {"_right", "_left"})
-    if (rest.rfind(word, 0) == 0) rest = rest.substr(std::string(word).size());
-  return rest.empty() || rest[0] != '_' ? std::string() : rest.substr(1);
+/// -> "lead" (folders without plot_channels).
+std::string wheel_truck(const std::string& column) { return truck_suffix(column.substr(std::string("force.wheel").size())); }
+
+/// plot_channels' group drawn by a default pattern (history_channels.hpp).
+const char* declared_group(const std::string& pattern) {
+  static const std::map<std::string, const char*> g = {{"carbody.roll", "carbody_roll"},
+                                                       {"carbody.vertical", "carbody_vertical"},
+                                                       {"force.wheel*", "wheel_rail_contact"},
+                                                       {"force.sidebearer*", "sidebearer"}};
+  const auto it = g.find(pattern);
+  return it == g.end() ? nullptr : it->second;
+}
+
+/// The columns of a default pattern's declared group, with each one's truck
+/// (wheels only), in the table's order. Throws BadInput on a plot_channels
+/// that is not as run writes it.
+std::vector<std::pair<size_t, std::string>> declared_columns(const PlotInput& i, const char* group) {
+  std::map<std::string, std::string> truck_of;  // column name -> truck
+  try {
+    const Json& g = i.plot_channels.at(group);
+    if (g.is_object()) {
+      for (const auto& [truck, names] : g.items())
+        for (const Json& n : names) truck_of[n.get<std::string>()] = truck;
+    } else {
+      for (const Json& n : g) truck_of[n.get<std::string>()] = "";
+    }
+  } catch (const Json::exception&) {
+    throw BadInput("summary.json of '" + i.label + "': plot_channels." + group +
+                   " is not a list of history.csv's columns (expected as `railcar run` writes it)");
+  }
+  std::vector<std::pair<size_t, std::string>> cols;
+  const CsvTable& t = i.history;
+  for (size_t c = 1; c < t.header.size(); ++c) {
+    const auto it = truck_of.find(split_csv_header(t.header[c]).name);
+    if (it != truck_of.end()) cols.emplace_back(c, it->second);
+  }
+  return cols;
 }
 
 }  // namespace
@@ -224,17 +254,25 @@ std::vector<Figure> history_figures(const std::vector<PlotInput>& in, const std:
       if (!has_history(i)) continue;
       const CsvTable& t = i.history;
       if (panel.xlabel.empty()) panel.xlabel = "time " + t.header[0];
-      std::vector<size_t> cols;
-      for (size_t c = 1; c < t.header.size(); ++c)
-        if (matches(p, split_csv_header(t.header[c]).name)) cols.push_back(c);
+      // The declared group of a default figure (summary.json's plot_channels), else the names matching it.
+      const char* group = defaults && !i.plot_channels.is_null() ? declared_group(p) : nullptr;
+      std::vector<std::pair<size_t, std::string>> cols;  // column, its truck (wheels)
+      if (group) {
+        cols = declared_columns(i, group);
+      } else {
+        for (size_t c = 1; c < t.header.size(); ++c) {
+          const std::string name = split_csv_header(t.header[c]).name;
+          if (matches(p, name)) cols.emplace_back(c, name.rfind("force.wheel", 0) == 0 ? wheel_truck(name) : "");
+        }
+      }
       // Many wheel forces: an envelope per truck, not a line per wheel.
-      const bool wheels = cols.size() > 2 && std::all_of(cols.begin(), cols.end(), [&](size_t c) {
-        return split_csv_header(t.header[c]).name.rfind("force.wheel", 0) == 0;
-      });
+      const bool wheels = cols.size() > 2 && (group ? std::string(group) == "wheel_rail_contact"
+                                                    : std::all_of(cols.begin(), cols.end(), [&](const auto& c) {
+                                                        return split_csv_header(t.header[c.first]).name.rfind("force.wheel", 0) == 0;
+                                                      }));
       std::vector<std::pair<std::string, std::vector<size_t>>> groups;  // title, columns
-      for (size_t c : cols) {
+      for (const auto& [c, truck] : cols) {
         const CsvHeaderField f = split_csv_header(t.header[c]);
-        const std::string truck = wheel_truck(f.name);
         const std::string g = wheels ? (truck.empty() ? "wheels" : truck + " truck") : f.name;
         auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == g; });
         if (it == groups.end() || !wheels) it = groups.insert(groups.end(), {g, {}});

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <string>
 
+#include "core/output/json_text.hpp"
 #include "core/plotting/figure_words.hpp"
 #include <utility>
 #include <vector>
@@ -62,6 +63,10 @@ struct Figure {
 struct PlotInput {
   std::string label;
   CsvTable history, sweep, stats;  // empty tables: the folder has none
+  /// summary.json's plot_channels (core/plotting/history_channels.hpp): the
+  /// default figures' columns as the Model declared them; null for a folder
+  /// written before it (the default figures then match the names, as before).
+  Json plot_channels;
 };
 
 /// The figures of the inputs' histories: one per pattern (default:
@@ -69,8 +74,11 @@ struct PlotInput {
 /// `<stem>-<pattern>.png`. Patterns match the column names without their unit.
 /// Angles (unit rad) are drawn in degrees, forces (N) in kN. Wheel/rail forces (force.wheel*),
 /// more than two of an input, are drawn as one envelope per truck (the lowest
-/// and highest of its wheels at each time), the truck read from the wheel's
-/// name (wheel_<front|rear>_<right|left>_<truck>, docs/assembly-format.md).
+/// and highest of its wheels at each time). With an input's plot_channels the
+/// default figures draw its declared groups (whatever the connectors' names),
+/// the wheels by its trucks; without, the columns matching the patterns, the
+/// truck read from the wheel's name (wheel_<front|rear>_<right|left>_<truck>,
+/// docs/assembly-format.md).
 /// Throws BadInput if a history has no rows, or an explicit pattern matches no
 /// column of any input (a default pattern that matches nothing is skipped).
 std::vector<Figure> history_figures(const std::vector<PlotInput>& in, const std::vector<std::string>& patterns,

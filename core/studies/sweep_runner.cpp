@@ -241,10 +241,11 @@ SweepRow SweepPlan::run(size_t i, const std::atomic<bool>* stop, CaseFiles* file
         as_run.speed = slot.speed;
         files->files.emplace_back("history.csv", std::move(history).str());
         files->files.emplace_back("ymax.csv", ymax_csv(m, result.output));
-        files->files.emplace_back(
-            "summary.json",
-            summary_json(spec, var.lc.kernel, result,
-                         reproduce_record(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files)));
+        Json summary = summary_document(
+            spec, var.lc.kernel, result,
+            reproduce_record(as_run, spec, var.lc.kernel, {"run", {"--every", "100"}}, var.lc.source_files));
+        summary["plot_channels"] = plot_channels(m, var.channels);  // what `railcar plot` draws by default
+        files->files.emplace_back("summary.json", summary_json(summary));
       }
     }
     return make_row(slot, result);
