@@ -3,7 +3,8 @@
 // metric role, never by a connector's or a type's name. The listing car with
 // its sidebearers named as ordinary pads lists them among the plates and
 // sidebearers at rest, measures them as sidebearers in the run metrics and
-// writes their forces to history.csv by default.
+// writes their forces to history.csv by default, and `railcar plot` draws them
+// in its default sidebearer figure (summary.json's plot_channels).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "core/analysis/static_equilibrium.hpp"
 #include "core/plotting/history_channels.hpp"
+#include "core/plotting/plot_data.hpp"
 #include "core/run/run_metrics.hpp"
 #include "test_util.hpp"
 
@@ -63,6 +65,39 @@ TEST(DeclaredGroups, PadsWithOrdinaryNamesAreReportedAsSidebearers) {
   bool channel = false;
   for (const HistoryChannel& c : default_history_channels(m)) channel |= c.name == "force.pad_right_trailing";
   EXPECT_TRUE(channel);
+}
+
+TEST(DeclaredGroups, DefaultPlotDrawsThePadsByTheirGroup) {
+  const Model m = listing_car_with_pads();
+  const std::vector<HistoryChannel> written = default_history_channels(m);
+  // history.csv as run writes it (two rows), with summary.json's plot_channels.
+  std::string csv = "t [s]", row0 = "0", row1 = "0.01";
+  for (const HistoryChannel& c : written) csv += "," + c.name + " [" + c.unit + "]", row0 += ",1", row1 += ",2";
+  PlotInput in;
+  in.label = "pads";
+  in.history = parse_csv(csv + "\n" + row0 + "\n" + row1 + "\n");
+  in.plot_channels = plot_channels(m, written);
+  ASSERT_EQ(in.plot_channels.at("sidebearer").size(), 4u) << in.plot_channels.dump();
+  auto sidebearer_figure = [](const std::vector<Figure>& figures) -> const Figure* {
+    for (const Figure& f : figures)
+      if (f.file == "history-force.sidebearer_.png") return &f;
+    return nullptr;
+  };
+  const std::vector<Figure> figures = history_figures({in}, {});
+  ASSERT_EQ(figures.size(), 4u);  // roll, bounce, wheels, sidebearers: as the listing car's
+  const Figure* f = sidebearer_figure(figures);
+  ASSERT_NE(f, nullptr);
+  std::vector<std::string> titles;
+  for (const Curve& c : f->panels.at(0).curves) titles.push_back(c.title);
+  EXPECT_EQ(titles, (std::vector<std::string>{"force.pad_right_lead", "force.pad_left_lead", "force.pad_right_trailing",
+                                              "force.pad_left_trailing"}));
+  // The wheels are still enveloped per truck, from the declared groups.
+  EXPECT_EQ(figures[2].panels.at(0).curves.size(), 2u);
+  EXPECT_TRUE(figures[2].panels.at(0).curves.at(0).envelope);
+
+  // A folder written before plot_channels: the names decide, and pads are no sidebearers.
+  in.plot_channels = nullptr;
+  EXPECT_EQ(sidebearer_figure(history_figures({in}, {})), nullptr);
 }
 
 }  // namespace
