@@ -134,8 +134,10 @@ def test_result_is_summary_json_and_columns_come_from_it(tmp_path):
         else:
             assert cli == mine and type(cli) is type(mine), where
 
+    # reproduce and plot_channels are about the output folder (how to redo it,
+    # what `railcar plot` draws from its history.csv), not the result.
     for key, value in summary.items():
-        if key not in ("reproduce", "wall_seconds"):
+        if key not in ("reproduce", "wall_seconds", "plot_channels"):
             agree(value, r[key], key)
     columns = r["columns"]
     assert "metrics.bounce_to_rail_p2p_m" in columns
