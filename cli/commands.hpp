@@ -1,7 +1,7 @@
 // The railcar subcommands (docs/cli.md). Each add_*_command registers its
 // CLI11 subcommand, options and help; when the command line selects it, its
 // callback stores in `action` the work to do, which railcar_main runs after
-// parsing and whose return value is the exit status (core/app/exit_codes.hpp).
+// parsing and whose return value is the exit status (core/util/exit_codes.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,24 +13,24 @@ using CommandAction = std::function<int()>;
 
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_sweep_command(CLI::App& app, CommandAction& action);
-/// `rerun DIR`: a run or sweep redone from its summary.json (core/app/rerun_command.cpp).
+/// `rerun DIR`: a run or sweep redone from its summary.json (cli/rerun_command.cpp).
 void add_rerun_command(CLI::App& app, CommandAction& action);
 void add_describe_command(CLI::App& app, CommandAction& action);
 void add_plot_command(CLI::App& app, CommandAction& action);
-/// `psd`: Welch PSD of history.csv channels (core/app/psd_command.cpp).
+/// `psd`: Welch PSD of history.csv channels (cli/psd_command.cpp).
 void add_psd_command(CLI::App& app, CommandAction& action);
-/// `periodic`: periodic responses continued in speed (core/app/periodic_command.cpp).
+/// `periodic`: periodic responses continued in speed (cli/periodic_command.cpp).
 void add_periodic_command(CLI::App& app, CommandAction& action);
 /// `equilibrium`, `modes` and `frequency-response` (cli/*_subcommand.cpp), wrapping
 /// cli/equilibrium_command.hpp, cli/modes_command.hpp and cli/frequency_response_command.hpp.
 void add_equilibrium_command(CLI::App& app, CommandAction& action);
 void add_modes_command(CLI::App& app, CommandAction& action);
 void add_frequency_response_command(CLI::App& app, CommandAction& action);
-/// `contact WHEEL RAIL`: profile contact geometry and equivalent conicity (core/app/contact_command.cpp).
+/// `contact WHEEL RAIL`: profile contact geometry and equivalent conicity (cli/contact_command.cpp).
 void add_contact_command(CLI::App& app, CommandAction& action);
-/// `stepped-sweep`: the time-domain stepped speed sweep (core/app/stepped_sweep_command.cpp).
+/// `stepped-sweep`: the time-domain stepped speed sweep (cli/stepped_sweep_command.cpp).
 void add_stepped_sweep_command(CLI::App& app, CommandAction& action);
-/// `stability`: linear hunting stability against speed (core/app/stability_command.cpp).
+/// `stability`: linear hunting stability against speed (cli/stability_command.cpp).
 void add_stability_command(CLI::App& app, CommandAction& action);
 
 }  // namespace railcar

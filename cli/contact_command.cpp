@@ -3,7 +3,7 @@
 // against amplitude. Prints the conicity table; with --out, writes
 // DIR/contact.csv (the contact functions against y) and DIR/conicity.csv, and
 // with --plot DIR/conicity.png through gnuplot, all staged and swapped in at
-// the end (core/app/staged_output.hpp) as run's outputs are.
+// the end (core/output/staged_output.hpp) as run's outputs are.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

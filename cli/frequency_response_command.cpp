@@ -103,7 +103,7 @@ int frequency_response_command(const std::vector<std::string>& args) {
       am = load_analysis_model(file, sets, numerics, unsets);
     } catch (const BadInput& e) {
       std::fputs(bad_input_report(e).c_str(), stderr);
-      return 2;  // bad input (core/app/exit_codes.hpp)
+      return 2;  // bad input (core/util/exit_codes.hpp)
     }
     const Model* model = &am.model;
     const std::vector<double> f = log_spaced_frequencies(from, to, points);

@@ -4,7 +4,7 @@
 // point its speed, stability (Floquet multipliers), roll peak to peak, lowest
 // wheel load ratio and sidebearer contact fraction; the speed of the peak and
 // of every jump. --out DIR writes DIR/periodic.csv (through a staging folder,
-// core/app/staged_output.hpp).
+// core/output/staged_output.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -3,8 +3,8 @@
 // columns against time) and `sweep` (sweep.csv and sweep-stats.csv: one
 // multi-panel figure of the key metrics against the swept variable, with the
 // seed bands), several folders overlaid with a legend. What is drawn and
-// gnuplot's input come from core/app/plot_data.hpp; gnuplot runs in
-// core/app/figure_drawing.cpp. One PNG per figure, each listed on stdout.
+// gnuplot's input come from core/plotting/plot_data.hpp; gnuplot runs in
+// core/plotting/figure_drawing.cpp. One PNG per figure, each listed on stdout.
 #include <unistd.h>
 
 #include <cmath>

@@ -46,7 +46,7 @@ struct PsdOptions {
   bool plot = false;
 };
 
-/// A header cell names `name`, with its unit after it ("carbody.vertical [m]", core/run/csv_header.hpp).
+/// A header cell names `name`, with its unit after it ("carbody.vertical [m]", core/output/csv_header.hpp).
 bool names(const std::string& cell, const std::string& name) { return split_csv_header(cell).name == name; }
 
 /// The unit of a PSD of a quantity in `unit`: its square per hertz ("m^2/Hz", "(m/s^2)^2/Hz").
@@ -127,7 +127,7 @@ int psd_main(const PsdOptions& o) {
   }
   const fs::path target = fs::path(o.dir) / "psd.csv";
   // Never replace a psd.csv (or psd.png) railcar did not write: in a folder without
-  // the marker (core/app/staged_output.hpp), an existing one is the user's.
+  // the marker (core/output/staged_output.hpp), an existing one is the user's.
   std::error_code ec;
   for (const fs::path& mine : {target, fs::path(o.dir) / "psd.png"}) {
     if (mine != target && !o.plot) continue;

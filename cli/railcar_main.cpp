@@ -1,7 +1,7 @@
 // The railcar command (docs/cli.md): a CLI11 app with one subcommand per file
-// in core/app (run, sweep, rerun, describe, plot, equilibrium, modes). Parsing only
+// in cli/ (run, sweep, rerun, describe, plot, equilibrium, modes). Parsing only
 // records the chosen command's work; it runs after parsing, and every error
-// becomes one documented exit status (core/app/exit_codes.hpp).
+// becomes one documented exit status (core/util/exit_codes.hpp).
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>

@@ -1,11 +1,11 @@
 // railcar rerun DIR --out NEW: redoes the run or sweep whose summary.json is in
-// DIR from that file's "reproduce" record (core/app/run_record.hpp), bit for bit:
+// DIR from that file's "reproduce" record (core/case/run_record.hpp), bit for bit:
 // the recorded command and argument vector, parsed and run by the same code as
 // when typed, in the recorded working directory (relative paths resolve as
 // they did). Every file the assembly was made from must still hash as
 // recorded; one that changed (or is gone) is bad input naming it, unless
 // --force. Another railcar version or git revision is said on stderr. The
-// record is untrusted (core/app/rerun_record.hpp): only recorded options of the
+// record is untrusted (core/case/rerun_record.hpp): only recorded options of the
 // recorded car pass, so where and whether to write is rerun's own --out and --replace.
 #include <cstdio>
 #include <filesystem>
@@ -33,7 +33,7 @@ struct RerunOptions {
 
 /// The record in DIR/summary.json, read by the one bounded reader
 /// (core/util/file_text.hpp: a FIFO or a device is refused, not waited on) and
-/// parsed as untrusted input (core/app/rerun_record.hpp: bounded, and only recorded options).
+/// parsed as untrusted input (core/case/rerun_record.hpp: bounded, and only recorded options).
 RerunRecord read_record(const fs::path& summary) {
   std::string text;
   try {

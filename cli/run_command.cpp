@@ -1,6 +1,6 @@
 // railcar run ASSEMBLY.toml [options]: one simulation (docs/cli.md). Writes
 // DIR/ymax.csv, DIR/history.csv and DIR/summary.json through a staging folder
-// (core/app/staged_output.hpp) and prints the short human summary.
+// (core/output/staged_output.hpp) and prints the short human summary.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -41,7 +41,7 @@ std::string text(const Json& object, const std::string& key) {
 }
 
 /// The short human summary (docs/cli.md), a view of the summary document
-/// (core/app/case_result.hpp): run conditions; the metrics over t > settle
+/// (core/case/case_result.hpp): run conditions; the metrics over t > settle
 /// time (each carbody's roll, bounce about rest and relative to the rail, and
 /// pitch; the ride indices; the wheel loads over each wheel's own static load),
 /// the listing's signed YMAX of the first carbody over every step, wall time,

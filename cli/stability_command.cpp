@@ -4,7 +4,7 @@
 // speed, the linear critical speed where its damping ratio crosses zero, and
 // the mode there (frequency, kinematic wavelength, shape). --out DIR receives
 // stability.csv (per speed), eigenvalues.csv (every mode at every speed) and
-// critical.csv, staged like every output (core/app/staged_output.hpp).
+// critical.csv, staged like every output (core/output/staged_output.hpp).
 #include <cmath>
 #include <cstdio>
 #include <memory>

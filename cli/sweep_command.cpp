@@ -1,10 +1,10 @@
 // railcar sweep ASSEMBLY.toml --speeds A:B:STEP [options]: the same car at many
 // speeds, and over a grid of overrides (--vary, --vary-track, --seeds,
-// --load-case: core/app/sweep_grid.hpp), cases in parallel on std::thread
-// workers, or over MPI ranks under mpirun (core/app/mpi_sweep.hpp), the
-// plan, the cases and the files being core/app/sweep_runner.hpp's (docs/cli.md).
+// --load-case: core/studies/sweep_grid.hpp), cases in parallel on std::thread
+// workers, or over MPI ranks under mpirun (core/studies/mpi_sweep.hpp), the
+// plan, the cases and the files being core/studies/sweep_runner.hpp's (docs/cli.md).
 // A failed case does not stop the others. With --seeds, sweep-stats.csv holds
-// each metric's statistics over the seeds (core/app/seed_statistics.hpp).
+// each metric's statistics over the seeds (core/studies/seed_statistics.hpp).
 #include <algorithm>
 #include <memory>
 #include <thread>

@@ -6,7 +6,7 @@
 // "Rest" is the rest on the track as it is under the axles at t = 0 (issue
 // #17): on level track when the track is faded in from 0 (a ramp-in, the
 // default for a rest start, core/rail/ramp_in_rail.hpp), on the rail heights
-// each wheel sees at t = 0 otherwise (`--ramp-in 0`: core/app/case_options.hpp
+// each wheel sees at t = 0 otherwise (`--ramp-in 0`: core/case/case_options.hpp
 // samples the run's rail input at t = 0). The rails' rates at t = 0 (V dz/ds)
 // are not part of a static rest: through the wheel dampers they act from the
 // first step, as on any track entered at speed.

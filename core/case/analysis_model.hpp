@@ -19,7 +19,7 @@ struct AnalysisModel {
   std::vector<std::string> source_files;  // LoadResult::source_files: the TOML files read
 };
 
-/// Throws BadInput (core/app/exit_codes.hpp) with the loader's or assembler's
+/// Throws BadInput (core/util/exit_codes.hpp) with the loader's or assembler's
 /// diagnostics (`file:line:col: error:` lines). `numerics` "" keeps the file's.
 AnalysisModel load_analysis_model(const std::string& file, const std::vector<std::string>& sets,
                                   const std::string& numerics, const std::vector<std::string>& unsets);

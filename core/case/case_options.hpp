@@ -57,7 +57,7 @@ CLI::Validator number_in(double lo, double hi, const std::string& unit, const st
 /// (so that an overflow is this message, not CLI11's "Could not convert").
 CLI::Validator count_in(long lo, long hi);
 
-/// A CLI11 check of `--out DIR` (output_folder_problem, core/app/staged_output.hpp):
+/// A CLI11 check of `--out DIR` (output_folder_problem, core/output/staged_output.hpp):
 /// not empty, not the root, "." or "..": refused before anything is computed.
 CLI::Validator output_folder();
 

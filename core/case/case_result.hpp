@@ -4,7 +4,7 @@
 //   - summary.json (summary_document laid out by summary_json);
 //   - the Python run result (python/src/run.cpp: summary_document as a dict);
 //   - the value columns of a sweep row, sweep.csv and sweep-stats.csv (case_columns);
-//   - the printed report of `railcar run` (core/app/run_command.cpp).
+//   - the printed report of `railcar run` (cli/run_command.cpp).
 // A field added here reaches all of them; docs/cli.md ("summary.json") lists them.
 #pragma once
 
@@ -22,7 +22,7 @@ namespace railcar {
 /// the JSON text writes a non-finite one as null, the Python view keeps nan.
 Json case_result(const CaseRun& c);
 
-/// summary.json's document: file, reproduce (if not null; core/app/run_record.hpp),
+/// summary.json's document: file, reproduce (if not null; core/case/run_record.hpp),
 /// conditions (speed, dt, duration, numerics, track, kernel), then c.result's members.
 Json summary_document(const AssemblySpec& spec, const std::string& kernel, const CaseRun& c,
                       const Json& reproduce = nullptr);
@@ -45,7 +45,7 @@ std::string summary_json(const AssemblySpec& spec, const std::string& kernel, co
 /// "iso2631_aw_vertical_m_s2", ..._lateral_m_s2).
 Scalars case_columns(const CaseRun& c);
 
-/// sweep.csv's headers of case_columns(c), "NAME [UNIT]" (core/run/csv_header.hpp),
+/// sweep.csv's headers of case_columns(c), "NAME [UNIT]" (core/output/csv_header.hpp),
 /// the units from the results' and metrics' definitions.
 std::vector<std::string> case_column_headers(const CaseRun& c);
 

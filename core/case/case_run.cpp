@@ -167,7 +167,7 @@ CaseRun run_case(const AssemblySpec& spec, const Model& m, RailInput& rail, cons
   c.aar = aar_verdict(c.metrics, *io.metrics);
   c.aar_carbodies = aar_verdicts_per_carbody(c.metrics, *io.metrics);
   c.ride = ride.result(s.step);
-  c.result = case_result(c);  // the document every view reads (core/app/case_result.hpp)
+  c.result = case_result(c);  // the document every view reads (core/case/case_result.hpp)
   return c;
 }
 

@@ -2,7 +2,7 @@
 // same code, so a sweep row equals a single run bit for bit): the run loop with
 // the history written as it goes, the status (a thrown plugin error or a
 // non-finite end state becomes `failed`), the summary scalars, the result
-// document (core/app/case_result.hpp) and the output file ymax.csv (docs/cli.md).
+// document (core/case/case_result.hpp) and the output file ymax.csv (docs/cli.md).
 #pragma once
 
 #include <atomic>
@@ -46,7 +46,7 @@ struct CaseRun {
   AarVerdict aar{};                     // the car: the largest carbody roll
   std::vector<AarVerdict> aar_carbodies;  // one per carbody (aar_verdicts_per_carbody)
   std::vector<PointRide> ride;            // one per carbody point (Model::points), in their order
-  /// All of the above as one document (core/app/case_result.hpp), made once
+  /// All of the above as one document (core/case/case_result.hpp), made once
   /// when the case ends; summary.json, the Python result, the sweep row and
   /// the printed report are views of it.
   Json result;
@@ -69,7 +69,7 @@ struct CaseIo {
 
 /// The metrics' options of a case: the carbodies of `spec`, the static wheel
 /// loads and rest position from the static-equilibrium solver
-/// (core/app/static_reference.hpp; its fallback when there is no rest),
+/// (core/case/static_reference.hpp; its fallback when there is no rest),
 /// the AAR regime and the settling time. Deterministic, so a sweep computes it
 /// once for all its cases.
 MetricsOptions case_metrics_options(const AssemblySpec& spec, const Model& m, AarCase aar, double settle_time_s);

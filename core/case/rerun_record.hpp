@@ -1,5 +1,5 @@
 // What `railcar rerun` takes from a summary.json's "reproduce" record
-// (core/app/run_record.hpp writes it; docs/cli.md "rerun"). A record is
+// (core/case/run_record.hpp writes it; docs/cli.md "rerun"). A record is
 // untrusted input, like a car file: anyone may have edited it or handed it
 // over. So its text is bounded before it is parsed (size, nesting depth), and
 // its argument vector may hold only the options a record is written with

@@ -152,7 +152,7 @@ Json reproduce_record(const CaseOptions& o, const AssemblySpec& spec, const std:
                       {"aar", aar_word(o.aar)},
                       {"allow_unstable_step", o.unstable_step},
                       {"allow_long", o.allow_long}};
-  // This build's values of the defaults that change results (core/app/recorded_defaults.hpp):
+  // This build's values of the defaults that change results (core/case/recorded_defaults.hpp):
   // a later rerun says which of them changed since.
   r["defaults"] = defaults_record();
   r["resolved"] = Json{{"speed", json_value(spec.solver.speed)},

@@ -2,7 +2,7 @@
 // static-equilibrium solver: each wheel's share of the weight at rest and the
 // rest position. It joins the two layers, above both: core/run does not know
 // the analysis (which uses the run's total_weight), so the join lives with the
-// commands (core/app), built into railcar_analysis with them.
+// commands (cli/) and the case (core/case).
 #pragma once
 
 #include "core/analysis/static_equilibrium.hpp"

@@ -20,7 +20,7 @@ struct LoadResult {
   bool ok() const { return diagnostics.ok(); }
 };
 
-/// Command-line overrides of the file (core/app): `--track NAME` replaces the
+/// Command-line overrides of the file (cli/): `--track NAME` replaces the
 /// [rail] table by `generator = NAME`; each `--track-param key=value` sets one
 /// key of [rail] (a TOML value, or else the text as a string). Both are
 /// validated with the file, their positions given as `--track:1:col` and

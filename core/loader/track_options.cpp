@@ -9,7 +9,7 @@
 namespace railcar {
 namespace loader_detail {
 
-/// --track NAME and --track-param key=value (core/app): written into the [rail]
+/// --track NAME and --track-param key=value (cli/): written into the [rail]
 /// table as if the file had them, with source positions "--track:1:C" and
 /// "--track-param:N:C" (N = which --track-param, C = the column in its text).
 void apply_track_options(toml::table& root, const LoadOptions& o, Diagnostics& diag) {

@@ -8,7 +8,7 @@ namespace railcar {
 
 namespace {
 
-// "RCF1": case files of this layout; the host's byte order, as sweep rows (core/app/sweep_row.cpp).
+// "RCF1": case files of this layout; the host's byte order, as sweep rows (core/studies/sweep_row.cpp).
 constexpr uint32_t kMagic = 0x31464352;
 
 using byte_coding::put;

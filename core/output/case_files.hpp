@@ -1,8 +1,8 @@
 // A sweep case's own files (`--case-outputs`: DIR/cases/NNN-speed-V/
 // {history.csv,ymax.csv,summary.json}) as bytes: SweepPlan::run() makes them,
-// write_case_files() (core/app/sweep_runner.hpp) alone writes them, whether
+// write_case_files() (core/studies/sweep_runner.hpp) alone writes them, whether
 // the case ran on one of this process's threads or on another MPI rank, whose
-// bytes came to rank 0 in the byte form below (core/app/mpi_sweep.cpp): no
+// bytes came to rank 0 in the byte form below (core/studies/mpi_sweep.cpp): no
 // shared file system is needed, and the files are the same bit for bit.
 #pragma once
 

@@ -2,7 +2,7 @@
 // terminal a bar with percentage, simulated time and ETA redrawn in place;
 // otherwise (a log file, a pipe, CI) one plain line at every 10 % and at least
 // one a minute; nothing when quiet. A closed stderr (EPIPE: SIGPIPE is
-// ignored, core/app/stop_signals.hpp) only loses the lines.
+// ignored, core/util/stop_signals.hpp) only loses the lines.
 #pragma once
 
 #include <chrono>

@@ -1,4 +1,4 @@
-// Drawing figures (core/app/plot_data.hpp) into PNGs with gnuplot, for
+// Drawing figures (core/plotting/plot_data.hpp) into PNGs with gnuplot, for
 // `railcar plot` and `railcar psd --plot`: gnuplot runs from an argument
 // vector (never a shell), in a work folder DIR/.plot-tmp-<pid> with fixed file
 // names, and each PNG is moved into DIR only once it is complete. One PNG per

@@ -1,5 +1,5 @@
 // What `railcar plot` makes of the CSV files of runs and sweeps (docs/cli.md),
-// apart from running gnuplot (core/app/plot_command.cpp): the CSV read, the
+// apart from running gnuplot (cli/plot_command.cpp): the CSV read, the
 // figures chosen by --channels, and each figure's gnuplot script and data.
 //  - history.csv: one figure per --channels pattern, every matching column
 //    against time, of every input (overlaid, the input's label in the legend);
@@ -8,7 +8,7 @@
 //    one line per other grid value and per input; with sweep-stats.csv (a
 //    --seeds sweep) the median over the seeds, their mean (dashed) and the
 //    5-95 % band.
-// Units on the axes come from the CSV headers (`NAME [UNIT]`, core/run/csv_header.hpp).
+// Units on the axes come from the CSV headers (`NAME [UNIT]`, core/output/csv_header.hpp).
 // The script uses fixed file names (c<k>.dat, plot.png, in gnuplot's working
 // folder), data reach gnuplot as numbers or NaN only, and every user text
 // (folder name, label, column name, grid value) is in a single-quoted gnuplot

@@ -36,7 +36,7 @@
 //  - Keep `law` (a pointer into the process-wide registry) in the Model: the
 //    registry never unloads libraries, so the pointer stays valid for the
 //    process lifetime; law->owner also keeps the library loaded.
-//  - Until that lands, core/app/railcar_main.cpp refuses an assembly with
+//  - Until that lands, cli/railcar_main.cpp refuses an assembly with
 //    plugin connectors ("the force kernel does not evaluate plugin connectors
 //    yet") rather than silently dropping them; remove that check with it.
 #pragma once

@@ -4,7 +4,7 @@
 //   origin + ((s - origin) mod period)   in [origin, origin + period),
 //
 // so a profile that is periodic over one window (the harmonic generator's
-// joints between its lead-in and its last rail, core/app/periodic_track.hpp)
+// joints between its lead-in and its last rail, core/studies/periodic_track.hpp)
 // is defined for every s, and a stepped speed sweep or a shooting method can
 // run as long as it needs on exactly the same input period after period.
 #pragma once

@@ -73,7 +73,7 @@ std::unique_ptr<RailInput> make_generator_rail(const RailSpec& rail, const Solve
 
 /// The profile of a `[rail] generator` alone, made through the plugin with the
 /// run's context as make_generator_rail makes it, without the coverage check
-/// (a caller that repeats one period of it: core/app/periodic_track.hpp).
+/// (a caller that repeats one period of it: core/studies/periodic_track.hpp).
 /// Throws as make_generator_rail.
 std::shared_ptr<const RailProfile> make_generator_profile(const RailSpec& rail, const SolverSpec& solver,
                                                           const std::vector<double>& axle_x);

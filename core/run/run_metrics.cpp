@@ -324,7 +324,7 @@ MetricsSummary RunMetrics::summary() const {
 
 std::vector<FlatMetric> flat_metrics_with_units(const MetricsSummary& s) {
   // Each metric's unit is declared here, with its name, once: the CSV headers
-  // (core/run/csv_header.hpp) and the figures' axes take it from here.
+  // (core/output/csv_header.hpp) and the figures' axes take it from here.
   std::vector<FlatMetric> v = {
       {"steps", static_cast<double>(s.steps), "1"},
       {"time_s", s.time_s, "s"},

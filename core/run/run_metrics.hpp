@@ -29,7 +29,7 @@ namespace railcar {
 /// The static reference the ratios and travels are measured from. Empty
 /// vectors mean the fallback: each wheel carries total_weight(m) / wheels and
 /// the spring nests' static coordinates are those of the model's q0.
-/// core/app/static_reference.hpp fills it from the static-equilibrium solver.
+/// core/case/static_reference.hpp fills it from the static-equilibrium solver.
 struct StaticReference {
   std::vector<double> wheel_load;  // [N] per wheel (metric_sources(m, MetricRole::wheel_load) order)
   std::vector<double> q;           // full DOFs at rest [m, rad] (nq)

@@ -1,4 +1,4 @@
-// The MPI path of `railcar sweep` (core/app/mpi_sweep.hpp). Only the main
+// The MPI path of `railcar sweep` (core/studies/mpi_sweep.hpp). Only the main
 // thread of a rank calls MPI (MPI_THREAD_FUNNELED); the case threads do not.
 #include "core/studies/mpi_sweep.hpp"
 
@@ -425,7 +425,7 @@ int mpi_sweep_main(const SweepOptions& given) {
   Progress progress("sweep (rank 0's cases)", o.quiet);
 
   // 3. The cases in rounds. After each, its rows are gathered as bytes on rank
-  // 0, and with --case-outputs its cases' files (core/app/case_files.hpp) come
+  // 0, and with --case-outputs its cases' files (core/output/case_files.hpp) come
   // to rank 0 one rank at a time, which writes them as one process does
   // (write_case_files): no shared file system. Without --case-outputs one
   // round (a row is about 1 kB). With it, the first round is `jobs` cases per

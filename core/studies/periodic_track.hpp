@@ -15,7 +15,7 @@
 
 namespace railcar {
 
-/// Throws BadInput (core/app/exit_codes.hpp) naming the problem: a track that
+/// Throws BadInput (core/util/exit_codes.hpp) naming the problem: a track that
 /// is not the `harmonic` generator, one with [[rail.overlay]] profiles (not
 /// periodic), or too few `cycles` to hold one full period past the ramp.
 PeriodicTrack periodic_track(const AssemblySpec& spec, const Model& m);

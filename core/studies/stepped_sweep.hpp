@@ -30,7 +30,7 @@
 namespace railcar {
 
 /// A track input that repeats every period_m metres for every s (a
-/// PeriodicProfile, core/rail/periodic_profile.hpp; core/app/periodic_track.hpp
+/// PeriodicProfile, core/rail/periodic_profile.hpp; core/studies/periodic_track.hpp
 /// makes one from a `--track harmonic` spec). Each axle samples it at its own
 /// distance s_i = s + (its offset behind the lead axle), as ProfileRail does.
 struct PeriodicTrack {
@@ -39,7 +39,7 @@ struct PeriodicTrack {
 };
 
 struct SteppedSweepSettings {
-  std::vector<double> speeds;  // [m/s] > 0, run in this order (parse_speeds, core/app/sweep_runner.hpp, reversed: down)
+  std::vector<double> speeds;  // [m/s] > 0, run in this order (parse_speeds, core/studies/sweep_runner.hpp, reversed: down)
   double settle_s = 10.0;      // per speed, before the window; rounded up to whole periods (>= 0)
   double measure_s = 5.0;      // the measure window per speed; rounded up to whole periods (> 0, >= 1 period)
   double step = 1e-4;          // RK4 step [s]
@@ -70,7 +70,7 @@ struct SpeedResponse {
 /// start, RunState(m), if null; a shooting solution, or the end of another
 /// sweep, otherwise), which holds the end state afterwards. `metrics` gives
 /// the carbodies and the static wheel loads (case_metrics_options,
-/// core/app/case_run.hpp); its settle time is replaced by each speed's.
+/// core/case/case_run.hpp); its settle time is replaced by each speed's.
 /// After a speed that fails or is interrupted, the later ones are returned
 /// with that status and NaN metrics, unrun. Throws std::invalid_argument for
 /// settings out of their ranges or a track without a period.

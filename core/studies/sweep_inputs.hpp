@@ -1,4 +1,4 @@
-// What every MPI rank of a sweep must share (core/app/mpi_sweep.cpp): its
+// What every MPI rank of a sweep must share (core/studies/mpi_sweep.cpp): its
 // options and the bytes of every file it reads. Each rank plans the sweep from
 // its own command line and files (nothing of the plan is sent), so an MPMD
 // launch whose ranks got other options (--set, --speeds, --case-outputs), or a

@@ -1,6 +1,6 @@
 // The files and the printed table of `railcar sweep` from its rows in case
-// order (core/app/sweep_runner.hpp): sweep.csv, sweep-stats.csv (with
-// --seeds, core/app/seed_statistics.hpp) and summary.json (docs/cli.md).
+// order (core/studies/sweep_runner.hpp): sweep.csv, sweep-stats.csv (with
+// --seeds, core/studies/seed_statistics.hpp) and summary.json (docs/cli.md).
 #include <cstdio>
 #include <sstream>
 
@@ -38,7 +38,7 @@ Counts counts(const std::vector<SweepRow>& rows) {
   return c;
 }
 
-/// The sweep's own options, for summary.json's record (core/app/run_record.hpp).
+/// The sweep's own options, for summary.json's record (core/case/run_record.hpp).
 RerunCommand sweep_rerun(const SweepOptions& o) {
   RerunCommand c{"sweep", {"--speeds", o.speeds}};
   for (const auto& v : o.grid.vary) c.arguments.insert(c.arguments.end(), {"--vary", v});

@@ -1,5 +1,5 @@
-// One case's row of `railcar sweep` (core/app/sweep_runner.hpp) and its
-// compact byte form, in which MPI ranks (core/app/mpi_sweep.cpp) and Dask
+// One case's row of `railcar sweep` (core/studies/sweep_runner.hpp) and its
+// compact byte form, in which MPI ranks (core/studies/mpi_sweep.cpp) and Dask
 // workers hand rows back: the doubles travel as their 8 bytes, so a gathered
 // row writes the same %.17g text, bit for bit, as the row it was made from.
 #pragma once

@@ -1,7 +1,7 @@
 // `railcar sweep` as a library (docs/cli.md "railcar sweep"): plan the cases
 // from the options, run any case on its own, and write the sweep's files from
-// the rows. The command (core/app/sweep_command.cpp) runs the cases on
-// threads; an MPI job (core/app/mpi_sweep.cpp) on ranks; the Python module on
+// the rows. The command (cli/sweep_command.cpp) runs the cases on
+// threads; an MPI job (core/studies/mpi_sweep.cpp) on ranks; the Python module on
 // Dask workers. Whoever runs them, a case's row depends only on the plan and
 // its index, and the files only on the rows in case order, so every way of
 // running a sweep writes the same sweep.csv bit for bit.

@@ -18,7 +18,7 @@ enum ExitCode : int {
 };
 
 /// Bad input found after the command line was parsed: printed after
-/// `railcar: error: ` (core/app/bad_input_report.hpp) and the command exits
+/// `railcar: error: ` (core/output/bad_input_report.hpp) and the command exits
 /// with kExitBadInput.
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;

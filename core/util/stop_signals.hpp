@@ -4,7 +4,7 @@
 // and exits with 128 + the first signal's number. Further stop signals are
 // noted and change nothing: they must not abandon the staging of what the
 // first one asked to save (SIGKILL still ends a stuck process; the next run
-// into the same folder cleans up after it, core/app/staged_output.hpp).
+// into the same folder cleans up after it, core/output/staged_output.hpp).
 // SIGPIPE is ignored (a closed progress pipe must not kill a run): writes to
 // the closed pipe fail with EPIPE instead, and stdout's are reported at exit.
 #pragma once
@@ -31,7 +31,7 @@ const std::atomic<bool>& install_stop_handlers();
 /// a file beyond `ulimit -f` is then a write error (EPIPE, EFBIG), reported
 /// as an output that cannot be written and the staging folder cleaned up,
 /// instead of a silent death that leaves it behind. Child processes get
-/// SIGPIPE's default action back (core/app/child_process.hpp) but keep SIGXFSZ
+/// SIGPIPE's default action back (core/util/child_process.hpp) but keep SIGXFSZ
 /// ignored: gnuplot's PNG beyond the limit is then an incomplete file, which
 /// plot reports as unwritten, not a gnuplot crash.
 void ignore_write_signals();

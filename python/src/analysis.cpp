@@ -1,6 +1,6 @@
 // Model.equilibrium, Model.modes and Model.frequency_response: the analyses
 // of `railcar equilibrium`, `modes` and `frequency-response` on the model
-// those commands load (core/app/analysis_model.hpp), as Python values, with
+// those commands load (core/case/analysis_model.hpp), as Python values, with
 // the commands' printed reports alongside. The GIL is released while they compute.
 #include <complex>
 

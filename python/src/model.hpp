@@ -1,5 +1,5 @@
 // railcar.Model: a car file with its --set overrides, loaded and validated as
-// the command line loads it (core/loader, core/app/analysis_model.hpp). It holds
+// the command line loads it (core/loader, core/case/analysis_model.hpp). It holds
 // the overrides as `--set` texts, so that every use (a run, the modes) loads the
 // file exactly as `railcar run FILE --set ...` would, and its messages are
 // the command's (`--set:N:col: error: ...`). Every use reads the files again,

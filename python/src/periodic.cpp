@@ -1,4 +1,4 @@
-// Model.periodic: `railcar periodic` (core/app/periodic_command.cpp) as Python
+// Model.periodic: `railcar periodic` (cli/periodic_command.cpp) as Python
 // values: the car's periodic responses on periodic track, continued in speed
 // (core/studies/periodic/speed_response.hpp, docs/periodic.md). The GIL is
 // released while it computes.

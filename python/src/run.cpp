@@ -25,7 +25,7 @@ namespace {
 
 py::array_t<double> array(const std::vector<double>& v) { return py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data()); }
 
-/// A CLI11 check of core/app/case_options.hpp on the value's text, the message
+/// A CLI11 check of core/case/case_options.hpp on the value's text, the message
 /// naming the keyword as the command line names its option.
 void check(const CLI::Validator& v, const char* keyword, const py::handle& value) {
   std::string text = value_text(value);
@@ -119,7 +119,7 @@ py::object python_value(const Json& v) {
 
 py::dict case_dict(const LoadedCase& lc, const CaseRun& c) {
   const RunOutput& out = c.output;
-  // summary.json's document (core/app/case_result.hpp) without its reproduce
+  // summary.json's document (core/case/case_result.hpp) without its reproduce
   // record: file, conditions, status, reason, steps, t_end, wall_seconds,
   // results, metrics, aar, aar_carbodies, ride; then what only Python has.
   py::dict r = python_value(summary_document(lc.spec, lc.kernel, c)).cast<py::dict>();

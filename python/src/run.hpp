@@ -1,5 +1,5 @@
-// Model.run: one case exactly as `railcar run` runs it (core/app/case_options.hpp
-// load_case, core/app/case_run.hpp run_case: the same calls, so the same
+// Model.run: one case exactly as `railcar run` runs it (core/case/case_options.hpp
+// load_case, core/case/case_run.hpp run_case: the same calls, so the same
 // doubles), the history as NumPy arrays instead of history.csv.
 #pragma once
 

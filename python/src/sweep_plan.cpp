@@ -1,8 +1,8 @@
 // railcar._railcar.SweepPlan: `railcar sweep` as a library
-// (core/app/sweep_runner.hpp) for railcar.sweep (python/railcar/sweep.py):
+// (core/studies/sweep_runner.hpp) for railcar.sweep (python/railcar/sweep.py):
 // the command's plan (speeds, --vary, --vary-track, --seeds, --load-case: the
 // same parsing, messages and case order), any case run alone with the GIL
-// released and its row handed back as bytes (core/app/sweep_row.hpp: the
+// released and its row handed back as bytes (core/studies/sweep_row.hpp: the
 // doubles' own 8 bytes, so a row from a Dask worker writes the same text), and
 // the command's sweep.csv, sweep-stats.csv and summary.json from the rows.
 #include <atomic>
@@ -148,7 +148,7 @@ void bind_sweep_plan(py::module_& m) {
             return py::bytes(bytes);
           },
           py::arg("i"), py::arg("stop") = nullptr,
-          "Runs case i alone (the GIL released); its row as bytes (core/app/sweep_row.hpp). A SweepStop, once set, "
+          "Runs case i alone (the GIL released); its row as bytes (core/studies/sweep_row.hpp). A SweepStop, once set, "
           "ends the case at its next step (status interrupted).")
       .def(
           "row",

@@ -1,4 +1,4 @@
-// One result document per case (core/app/case_result.hpp), in process: every
+// One result document per case (core/case/case_result.hpp), in process: every
 // view reads it. summary.json is its text, laid out as before (one member per
 // line, metrics one per line, the ride one point per line); a sweep row's
 // value columns are its values, the columns that were there first in their

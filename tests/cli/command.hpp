@@ -34,7 +34,7 @@ struct Result {
   std::string out, err;
 };
 
-/// JSON as railcar writes it (core/run/json_text.hpp): keys in file order.
+/// JSON as railcar writes it (core/output/json_text.hpp): keys in file order.
 using Json = nlohmann::ordered_json;
 
 /// The JSON file at `p`; throws if it is not JSON.

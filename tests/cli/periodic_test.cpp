@@ -1,4 +1,4 @@
-// railcar periodic (core/app/periodic_command.cpp, docs/cli.md): bad input is
+// railcar periodic (cli/periodic_command.cpp, docs/cli.md): bad input is
 // exit status 2 with railcar's message naming what was wrong, before anything
 // is computed. (A run on a shipped car takes over a minute: not in ctest yet.)
 #include <gtest/gtest.h>

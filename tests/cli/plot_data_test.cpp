@@ -1,4 +1,4 @@
-// railcar plot's figures from CSV tables (core/app/plot_data.hpp), in process:
+// railcar plot's figures from CSV tables (core/plotting/plot_data.hpp), in process:
 // units from the headers, one multi-panel sweep figure, the seed bands from
 // sweep-stats.csv, one line per other grid value, the x axis of a one-speed
 // --vary sweep, overlays with labels, explicit ranges where gnuplot would warn.

@@ -1,4 +1,4 @@
-// Progress lines when stderr is not a terminal (core/app/progress.hpp): one at
+// Progress lines when stderr is not a terminal (core/output/progress.hpp): one at
 // every 10 % and at least one a minute, so that a log of a long run shows it
 // is alive. The clock is the test's, so no test waits a minute.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// What rerun takes from a record (core/app/rerun_record.hpp), in process: the
+// What rerun takes from a record (core/case/rerun_record.hpp), in process: the
 // bounds checked before parsing (the size limit, which a CLI test would need a
 // 64 MB file for, and the nesting depth outside strings), and the allow-list of
 // recorded options on a record made by hand.

@@ -2,7 +2,7 @@
 // summary.json alone reproduce every output byte for byte, except summary.json's
 // "wall_seconds" (the run's own wall time); a file the assembly is made from
 // that changed since is refused (exit 2, naming it) unless --force. A record is
-// untrusted input (core/app/rerun_record.hpp): an argument that decides where or
+// untrusted input (core/case/rerun_record.hpp): an argument that decides where or
 // whether to write, arguments naming another car, a text too deep, and an empty
 // --out are refused (exit 2) before anything is written or removed.
 #include <gtest/gtest.h>
@@ -256,7 +256,7 @@ TEST(CliRerun, AnEmptyOutIsBadInput) {
   recorded_run(d);
   const Result r = railcar({"rerun", (d / "a").string(), "--out", ""}, d);
   EXPECT_EQ(r.status, 2) << r.err;
-  // The one --out check of run, sweep and rerun (output_folder, core/app/case_options.hpp), before anything is read.
+  // The one --out check of run, sweep and rerun (output_folder, core/case/case_options.hpp), before anything is read.
   EXPECT_EQ(r.err.rfind("railcar: error: --out: expected a folder name, got an empty one", 0), 0u) << r.err;
 }
 

@@ -1,4 +1,4 @@
-// core/app/seed_statistics: against values worked by hand.
+// core/studies/seed_statistics: against values worked by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>

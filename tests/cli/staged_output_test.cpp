@@ -1,4 +1,4 @@
-// StagedOutput in process (core/app/staged_output.hpp): the swap's failures
+// StagedOutput in process (core/output/staged_output.hpp): the swap's failures
 // that the command line cannot arrange (as root, permissions do not stop a
 // rename), each leaving the previous output whole and naming what is left.
 #include <gtest/gtest.h>

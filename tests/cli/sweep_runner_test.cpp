@@ -1,4 +1,4 @@
-// The sweep library (core/app/sweep_runner.hpp) in process: a row's bytes
+// The sweep library (core/studies/sweep_runner.hpp) in process: a row's bytes
 // come back bit for bit; a case run alone, in any order, gives the row the
 // threaded sweep gives; the files depend only on the rows in case order; a
 // case's files (--case-outputs) come back from their bytes and are written by

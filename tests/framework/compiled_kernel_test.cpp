@@ -506,7 +506,7 @@ TEST(CompiledKernelCache, AFiftyValueSweepOfAStiffnessCompilesOnceAndReadsEachVa
 }
 
 TEST(CompiledKernelCache, TwoProcessesAtOnceCompileOnce) {
-  // Two processes (the MPI ranks of a node, core/app/mpi_sweep.hpp) wanting
+  // Two processes (the MPI ranks of a node, core/studies/mpi_sweep.hpp) wanting
   // the same kernel from an empty cache at the same moment: one compiles (a
   // few seconds), the other waits on the cache's lock and loads its library.
   const fs::path dir = empty_cache("two_processes");

@@ -1,6 +1,6 @@
 // The command line's fuzz targets (fuzz_entries.hpp): the --out folder handling
-// (core/app/staged_output.hpp), plot's inputs (core/app/plot_data.hpp) and
-// rerun's record (core/app/rerun_record.hpp). A
+// (core/output/staged_output.hpp), plot's inputs (core/plotting/plot_data.hpp) and
+// rerun's record (core/case/rerun_record.hpp). A
 // broken invariant aborts (the fuzzer's crash), as a crash would.
 #include <unistd.h>
 

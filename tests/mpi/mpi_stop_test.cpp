@@ -1,4 +1,4 @@
-// Stopping an MPI sweep (core/app/mpi_sweep.cpp, docs/cli.md "Over MPI
+// Stopping an MPI sweep (core/studies/mpi_sweep.cpp, docs/cli.md "Over MPI
 // ranks"): a stop signal to one rank stops every rank within a fraction of a
 // second (the ranks' vote), not after rank 0's whole share; mpirun itself
 // signalled (SIGTERM, or Ctrl-C's SIGINT to the foreground group) forwards a

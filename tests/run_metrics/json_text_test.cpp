@@ -1,4 +1,4 @@
-// JSON literals of the output files (core/run/json_text.hpp, nlohmann-json), by
+// JSON literals of the output files (core/output/json_text.hpp, nlohmann-json), by
 // hand, and the round trip the bit-for-bit comparisons rely on: every double
 // written reads back as the same double.
 #include <gtest/gtest.h>
