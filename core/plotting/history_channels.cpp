@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <set>
 
 #include "core/util/exit_codes.hpp"
 #include "core/run/run.hpp"
@@ -113,9 +114,17 @@ std::string truck_suffix(const std::string& rest_of_name) {
 }
 
 Json plot_channels(const Model& m, const std::vector<HistoryChannel>& written) {
+  // The carbody of the roll and bounce figures: the one body with role
+  // "carbody" (its default points say so, BodyPoint::carbody), whatever its
+  // name; a car of several carbodies (a consist, an articulated car) has
+  // none, as before: one figure per carbody is `--channels`' job.
+  std::set<std::string> carbodies;
+  for (const BodyPoint& p : m.points)
+    if (p.carbody) carbodies.insert(p.body);
+  const std::string carbody = carbodies.size() == 1 ? *carbodies.begin() : std::string();
   auto state = [&](const DofKind& kind) {
     Json names = Json::array();
-    const int k = m.body_dof("carbody", kind);
+    const int k = carbody.empty() ? -1 : m.body_dof(carbody, kind);
     for (const auto& c : written)
       if (k >= 0 && c.source == HistoryChannel::Source::state && c.index == k) names.push_back(c.name);
     return names;

@@ -50,8 +50,8 @@ std::vector<HistoryChannel> select_history_channels(const Model& m, const std::v
 
 /// summary.json's `plot_channels` (docs/cli.md): which of the written channels
 /// each default figure of `railcar plot` draws, from the Model's declarations,
-/// not the channels' names: "carbody_roll" and "carbody_vertical" (the state of
-/// body `carbody` declared a rotation about x, a translation along z),
+/// not the channels' names: "carbody_roll" and "carbody_vertical" (the state of the
+/// car's one body of role "carbody" declared a rotation about x, a translation along z),
 /// "wheel_rail_contact" (the forces of the laws declaring that report group,
 /// by truck: {"lead": [...], ...}, "" for a wheel of no truck) and "sidebearer"
 /// (the forces of the laws declaring that group). Made once, where the
