@@ -65,7 +65,85 @@ struct KeyWriter {
   }
 };
 
+/// Reads what KeyWriter wrote, in the same order; any read beyond the end
+/// leaves `ok` false (and the values read after it zero).
+struct KeyReader {
+  const std::string& in;
+  size_t at;
+  bool ok = true;
+
+  void bytes(void* p, size_t n) {
+    if (!ok || n > in.size() - at) {
+      ok = false;
+      std::memset(p, 0, n);
+      return;
+    }
+    std::memcpy(p, in.data() + at, n);
+    at += n;
+  }
+  template <class T>
+  void value(T& v) {
+    static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>);
+    bytes(&v, sizeof v);
+  }
+  size_t length(size_t each) {  // a sequence's length, no longer than the bytes left could hold
+    size_t n = 0;
+    value(n);
+    if (ok && n > (in.size() - at) / each) ok = false;
+    return ok ? n : 0;
+  }
+  void value(std::string& s) {
+    s.resize(length(1));
+    bytes(s.data(), s.size());
+  }
+  template <class T>
+  void value(std::vector<T>& v) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      v.resize(length(sizeof(T)));
+      bytes(v.data(), v.size() * sizeof(T));
+    } else {
+      v.resize(length(sizeof(size_t)));  // every element holds a length at least
+      for (auto& x : v) value(x);
+    }
+  }
+  void value(ConnectorRest& c) {
+    value(c.name), value(c.type), value(c.group), value(c.role), value(c.row);
+    value(c.deflection), value(c.force), value(c.clearance), value(c.gap_element), value(c.in_contact);
+  }
+  void value(HeldElement& h) {
+    value(h.clearance_element), value(h.sliders), value(h.edge), value(h.friction_force), value(h.capacity);
+  }
+};
+
+void write_connector(KeyWriter& k, const ConnectorRest& c) {
+  k.value(c.name), k.value(c.type), k.value(c.group), k.value(c.role), k.value(c.row);
+  k.value(c.deflection), k.value(c.force), k.value(c.clearance), k.value(c.gap_element), k.value(c.in_contact);
+}
+
 }  // namespace
+
+std::string equilibrium_result_bytes(const EquilibriumResult& r) {
+  KeyWriter k;
+  k.value(r.found), k.value(r.status), k.value(r.q), k.value(r.slip), k.value(r.iterations);
+  k.value(r.residual), k.value(r.total_weight);
+  k.value(r.connectors.size());
+  for (const ConnectorRest& c : r.connectors) write_connector(k, c);
+  k.value(r.held.size());
+  for (const HeldElement& h : r.held) {
+    k.value(h.clearance_element), k.value(h.sliders), k.value(h.edge), k.value(h.friction_force), k.value(h.capacity);
+  }
+  k.value(r.friction_sliding);
+  return std::move(k.out);
+}
+
+bool equilibrium_result_from_bytes(const std::string& bytes, size_t at, EquilibriumResult& r) {
+  if (at > bytes.size()) return false;
+  KeyReader k{bytes, at};
+  k.value(r.found), k.value(r.status), k.value(r.q), k.value(r.slip), k.value(r.iterations);
+  k.value(r.residual), k.value(r.total_weight);
+  k.value(r.connectors), k.value(r.held), k.value(r.friction_sliding);
+  return k.ok && k.at == bytes.size();
+}
 
 std::string equilibrium_key(const Model& m, const EquilibriumOptions& o) {
   KeyWriter k;

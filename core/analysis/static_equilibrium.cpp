@@ -1,7 +1,10 @@
 #include "core/analysis/static_equilibrium.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
+#include <optional>
 #include <cstdio>
 #include <deque>
 #include <limits>
@@ -13,6 +16,7 @@
 #include "core/analysis/equilibrium_key.hpp"
 #include "core/analysis/force_evaluation.hpp"
 #include "core/assembler/total_weight.hpp"
+#include "core/util/private_cache.hpp"
 
 namespace railcar {
 
@@ -393,6 +397,21 @@ EquilibriumCache& equilibrium_cache() {
   return cache;
 }
 
+/// The rests kept across processes (equilibrium_key.hpp; core/util/private_cache.hpp's
+/// read_kept and write_kept: rest-HASH.bin, the 256 most recently used).
+constexpr size_t kMaxRests = 256;
+constexpr std::uintmax_t kMaxRestFileBytes = std::uintmax_t{1} << 26;  // 64 MiB: far beyond any car's key
+
+std::atomic<long> g_rest_file_hits{0};
+
+std::optional<EquilibriumResult> read_rest(const std::string& key) {
+  const std::optional<std::string> bytes = read_kept("rest", key, kMaxRestFileBytes);
+  EquilibriumResult r;
+  if (!bytes || !equilibrium_result_from_bytes(*bytes, 0, r)) return std::nullopt;
+  ++g_rest_file_hits;
+  return r;
+}
+
 }  // namespace
 
 EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o) {
@@ -411,11 +430,21 @@ EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& o
         return r;
       }
   }
-  EquilibriumResult r = solve_equilibrium(m, o);  // outside the lock: two threads may both solve, alike
+  std::optional<EquilibriumResult> kept = read_rest(key);
+  EquilibriumResult r = kept ? std::move(*kept) : solve_equilibrium(m, o);  // outside the lock: two threads may both solve, alike
+  if (!kept) write_kept("rest", key, equilibrium_result_bytes(r), kMaxRests);
   std::lock_guard<std::mutex> lock(cache.mutex);
   if (cache.entries.size() >= EquilibriumCache::kEntries) cache.entries.pop_front();
   cache.entries.emplace_back(std::move(key), r);
   return r;
+}
+
+long equilibrium_file_hits() { return g_rest_file_hits.load(); }
+
+void forget_equilibria_in_memory() {
+  EquilibriumCache& cache = equilibrium_cache();
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  cache.entries.clear();
 }
 
 long equilibrium_cache_hits() {

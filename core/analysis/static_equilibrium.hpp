@@ -126,11 +126,11 @@ struct EquilibriumResult {
   std::vector<int> friction_sliding;
 };
 
-/// Solved once per process for equal inputs: the last 32 rests are kept by
-/// their key (core/analysis/equilibrium_key.hpp: every field of m and of the
-/// options, bit for bit), and an equal key returns the kept result, which is
-/// the solve's own (the solve reads nothing else). A car with plugin connector
-/// laws is solved every time. Thread-safe.
+/// Solved once for equal inputs: the last 32 rests are kept in memory by their key (equilibrium_key.hpp:
+/// every field of m and of the options, bit for bit), and across processes in the user's private cache
+/// folder by that key and the code's identity (equilibrium_key.hpp, docs/robustness.md "The cache of rests");
+/// an equal key returns the kept result, which is the solve's own (the solve reads nothing else). A car with
+/// plugin connector laws or on track geometry is solved every time. Thread-safe.
 EquilibriumResult static_equilibrium(const Model& m, const EquilibriumOptions& options = {});
 
 /// How many static_equilibrium calls this process answered from its cache (tests).

@@ -3,6 +3,7 @@
 #include "core/kernel/law_headers.hpp"
 #include "core/util/child_process.hpp"
 #include "core/util/file_text.hpp"
+#include "core/util/private_cache.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -61,46 +62,14 @@ std::vector<std::string> compiler_command() {
   return words;
 }
 
-/// Why `st` (of `what`) is not this user's alone, or "": a folder or library
-/// another user can write lets them plant code that railcar loads and runs.
-std::string not_private(const struct stat& st, const std::string& what) {
-  char buf[160];
-  if (st.st_uid != ::geteuid())
-    std::snprintf(buf, sizeof buf, "%s is owned by uid %ld, not by this user (uid %ld)", what.c_str(),
-                  static_cast<long>(st.st_uid), static_cast<long>(::geteuid()));
-  else if (st.st_mode & (S_IWGRP | S_IWOTH))
-    std::snprintf(buf, sizeof buf, "%s is writable by its group or by others (mode %04o)", what.c_str(),
-                  static_cast<unsigned>(st.st_mode & 07777));
-  else
-    return "";
-  return buf;
-}
-
-/// RAILCAR_CACHE_DIR, else $XDG_CACHE_HOME/railcar, else ~/.cache/railcar,
-/// created with mode 0700. Nothing else: a fixed folder in the temp folder is
-/// one another local user can create first. The folder must be this user's
-/// and writable by no one else (docs/robustness.md); otherwise no kernel is
+/// The private cache folder (core/util/private_cache.hpp); otherwise no kernel is
 /// compiled or loaded (attach falls back to the generic kernel, saying why).
 fs::path cache_dir() {
-  fs::path dir;
-  if (!env("RAILCAR_CACHE_DIR").empty()) dir = env("RAILCAR_CACHE_DIR");
-  else if (!env("XDG_CACHE_HOME").empty()) dir = fs::path(env("XDG_CACHE_HOME")) / "railcar";
-  else if (!env("HOME").empty()) dir = fs::path(env("HOME")) / ".cache" / "railcar";
-  else throw Failure("no cache folder: RAILCAR_CACHE_DIR, XDG_CACHE_HOME and HOME are all unset (set RAILCAR_CACHE_DIR "
-                     "to a folder of your own)");
-  dir = dir.lexically_normal();
-  if (dir.filename().empty() && dir.has_parent_path()) dir = dir.parent_path();  // "cache/": its parent is not it
-  std::error_code ec;
-  fs::create_directories(dir.parent_path(), ec);
-  if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
-    throw Failure("cannot create the cache folder '" + dir.string() + "': " + std::strerror(errno) +
-                  " (RAILCAR_CACHE_DIR chooses another)");
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || ::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw Failure("the cache folder '" + dir.string() + "' is not a folder this user can write (RAILCAR_CACHE_DIR chooses another)");
-  if (const std::string why = not_private(st, "the cache folder '" + dir.string() + "'"); !why.empty())
-    throw Failure(why + ": no kernel is loaded from it (RAILCAR_CACHE_DIR names a folder of your own)");
-  return dir;
+  try {
+    return private_cache_dir();
+  } catch (const NoPrivateCache& e) {
+    throw Failure(e.what());
+  }
 }
 
 /// A cached source or a compiler log, through the one bounded reader

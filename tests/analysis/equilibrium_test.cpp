@@ -368,7 +368,8 @@ TEST(EquilibriumCache, ACarOnTrackGeometryIsSolvedEveryTime) {
 }
 
 TEST(EquilibriumCache, TheKeyNamesEveryFieldOfTheModelAndTheOptions) {
-  // equilibrium_key.cpp writes every field of Model and EquilibriumOptions. A
+  // equilibrium_key.cpp writes every field of Model and EquilibriumOptions (and,
+  // for the rests kept across processes, of EquilibriumResult). A
   // field added to either changes its size: add it to the key (a field the rest
   // does not depend on too: leaving one out needs a reason there), then this size.
   // The sizes are those of x86-64 with libstdc++ (CI's); elsewhere the check is skipped.
@@ -382,6 +383,12 @@ TEST(EquilibriumCache, TheKeyNamesEveryFieldOfTheModelAndTheOptions) {
       << "Model has changed: add its new field to equilibrium_key (core/analysis/equilibrium_key.cpp)";
   EXPECT_EQ(sizeof(EquilibriumOptions), 120u)
       << "EquilibriumOptions has changed: add its new field to equilibrium_key (core/analysis/equilibrium_key.cpp)";
+  // The rests kept across processes (RestCache.*) are every field of the result.
+  EXPECT_EQ(sizeof(EquilibriumResult), 184u)
+      << "EquilibriumResult has changed: add its new field to equilibrium_result_bytes and its reader "
+         "(core/analysis/equilibrium_key.cpp)";
+  EXPECT_EQ(sizeof(ConnectorRest), 136u) << "ConnectorRest has changed: add its new field to equilibrium_result_bytes";
+  EXPECT_EQ(sizeof(HeldElement), 80u) << "HeldElement has changed: add its new field to equilibrium_result_bytes";
 }
 
 }  // namespace
