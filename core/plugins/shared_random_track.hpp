@@ -11,6 +11,17 @@
 // that spans the lags. Every value is the copy's own bit for bit (the same
 // filter, the same seed, the same number of calls); the reference port
 // (tests/reference) keeps the listing's four copies (term::ListingRandomTrack).
+//
+// The first update's samples (the transport lags' pre-run: 35 000 for the
+// listing car at 7 m/s and H = 1e-4) are one chain of 24 RAN each, whose every
+// step waits for the one before: the Gaussian numbers of that chain depend on
+// the seed alone (not on the speed, the step or the filter), so they are kept
+// across processes (core/util/private_cache.hpp's read_kept, write_kept:
+// gauss-HASH.bin, keyed by the code's identity and the seed's bits; the 64
+// most recently used seeds, each up to kMaxKeptSamples samples), with the seed
+// after each pair. A sample made from kept numbers is the filter's call_with
+// on the numbers gauss would draw, bit for bit: the same numbers, the same
+// filter step (docs/robustness.md, "Results kept across processes").
 #pragma once
 
 #include <vector>
@@ -29,8 +40,17 @@ class SharedRandomTrack : public RailInput {
   /// z[2 i] = YR, z[2 i + 1] = YL of axle i, and their rates in zd.
   void update(double t, bool first_call, double* z, double* zd) override;
 
+  /// Samples of the first update made from Gaussian numbers read back from the
+  /// cache folder, in this process (tests).
+  static long kept_samples_used();
+  /// The most samples a seed's kept numbers hold (24 bytes each: 24 MiB).
+  static constexpr long kMaxKeptSamples = 1L << 20;
+
  private:
   const term::RailSample& sample(long k);  // the sequence's k-th output, k >= 1
+  /// The first update's samples 1..n: numbers kept for this seed read back,
+  /// the others drawn (and kept for the next process when more were drawn).
+  void first_samples(long n);
   double VEL_, DT_;
   term::RandomTrackOptions o_;
   std::vector<int> first_calls_;
@@ -39,6 +59,7 @@ class SharedRandomTrack : public RailInput {
   double seed_;
   long made_ = 0;                     // samples made
   std::vector<term::RailSample> ring_;  // sample k at (k - 1) % ring_.size()
+  void make_sample(const double* RN);   // sample made_ + 1 from its numbers
 };
 
 }  // namespace railcar

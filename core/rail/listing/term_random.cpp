@@ -95,9 +95,13 @@ ShapeFilter::ShapeFilter(double V, int ITRACK, double DT, double A, double AMP, 
 }
 
 RailSample ShapeFilter::call(double& SEED) {
-  NCALL_ = NCALL_ + 1;
   double RN[2];
   gauss(SEED, 2, RN);
+  return call_with(RN);
+}
+
+RailSample ShapeFilter::call_with(const double* RN) {
+  NCALL_ = NCALL_ + 1;
   X1 = P11 * X1 + P12 * X2 + Q11 * RN[0];
   X2 = P22 * X2 + Q21 * RN[0];
   X3 = P33 * X3 + P34 * X4 + P35 * X5 + Q32 * RN[1];
@@ -132,6 +136,16 @@ RailSample ShapeFilter::call(double& SEED) {
 
 RailSample RailShapeFilter::call(double V, int ITRACK, double DT, double A, double AMP, double WLENG,
                                  double& SEED) {
+  // The first call checks ITRACK before it draws: the listing STOPs, SEED untouched.
+  if (!filter_ && ITRACK != 4 && ITRACK != 5 && ITRACK != 6)
+    throw std::invalid_argument("ITRACK = " + std::to_string(ITRACK) + " NOT ALLOWED (track class 4, 5 or 6)");
+  double RN[2];
+  gauss(SEED, 2, RN);
+  return call_with(V, ITRACK, DT, A, AMP, WLENG, RN);
+}
+
+RailSample RailShapeFilter::call_with(double V, int ITRACK, double DT, double A, double AMP, double WLENG,
+                                      const double* RN) {
   if (!filter_) {
     // The initialisation block, entered on the first call only (the listing STOPs on another ITRACK).
     if (ITRACK != 4 && ITRACK != 5 && ITRACK != 6)
@@ -140,7 +154,7 @@ RailSample RailShapeFilter::call(double V, int ITRACK, double DT, double A, doub
     P11 = filter_->P11, P12 = filter_->P12, P22 = filter_->P22, Q11 = filter_->Q11, Q21 = filter_->Q21;
   }
   ++calls_;
-  return filter_->call(SEED);
+  return filter_->call_with(RN);
 }
 
 double RailShapeFilter::vertical_variance() const {

@@ -34,6 +34,9 @@ class ShapeFilter {
   ShapeFilter(double V, int ITRACK, double DT, double A, double AMP, double WLENG);
   /// One call: advances the state with two Gaussian numbers drawn from SEED.
   RailSample call(double& SEED);
+  /// The same call with its two Gaussian numbers RN given (call draws them
+  /// with gauss(SEED, 2, RN), then does exactly this): for numbers drawn before.
+  RailSample call_with(const double* RN);
   double P11 = 0, P12 = 0, P22 = 0, Q11 = 0, Q21 = 0;  // vertical-profile filter (X1, X2)
 
  private:
@@ -58,6 +61,8 @@ class RailShapeFilter {
   /// WLENG; later calls must pass the same values (the listing ignores them).
   /// Throws std::invalid_argument for ITRACK other than 4, 5, 6 (the listing STOPs).
   RailSample call(double V, int ITRACK, double DT, double A, double AMP, double WLENG, double& SEED);
+  /// The same call with its two Gaussian numbers RN given (ShapeFilter::call_with).
+  RailSample call_with(double V, int ITRACK, double DT, double A, double AMP, double WLENG, const double* RN);
 
   int calls() const { return calls_; }
 
