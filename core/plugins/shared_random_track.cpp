@@ -47,7 +47,7 @@ void SharedRandomTrack::first_samples(long n) {
   }
   g_kept_samples_used += kept;
   const long drawn_to = std::min(n, kMaxKeptSamples);  // kept for the next process: the first kMaxKeptSamples
-  const bool more = drawn_to > static_cast<long>(table.size() / kEach);
+  const bool more = results_kept() && drawn_to > static_cast<long>(table.size() / kEach);
   if (more) table.resize(static_cast<size_t>(kept) * kEach);
   for (long k = kept; k < n; ++k) {
     double v[3];

@@ -43,8 +43,10 @@ class SharedRandomTrack : public RailInput {
   /// Samples of the first update made from Gaussian numbers read back from the
   /// cache folder, in this process (tests).
   static long kept_samples_used();
-  /// The most samples a seed's kept numbers hold (24 bytes each: 24 MiB).
-  static constexpr long kMaxKeptSamples = 1L << 20;
+  /// The most samples a seed's kept numbers hold (24 bytes each: 6 MiB, a
+  /// pre-run down to 0.92 m/s for the listing car at H = 1e-4); with 64 seeds
+  /// kept, at most 384 MiB of the cache folder (0.94 MB a seed at 7 m/s).
+  static constexpr long kMaxKeptSamples = 1L << 18;
 
  private:
   const term::RailSample& sample(long k);  // the sequence's k-th output, k >= 1

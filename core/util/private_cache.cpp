@@ -190,7 +190,7 @@ namespace {
 
 /// The file of `kind` and `key` and its whole key, or nothing (turned off, no identity, no folder).
 std::optional<std::pair<fs::path, std::string>> kept_file(const std::string& kind, const std::string& key) {
-  if (env("RAILCAR_RESULT_CACHE") == "0" || code_identity().empty()) return std::nullopt;
+  if (!results_kept()) return std::nullopt;
   try {
     std::string full = "railcar " + kind + " 1\n";
     const size_t n = code_identity().size();
@@ -219,6 +219,8 @@ void prune_kept(const fs::path& dir, const std::string& kind, std::size_t keep) 
 }
 
 }  // namespace
+
+bool results_kept() { return env("RAILCAR_RESULT_CACHE") != "0" && !code_identity().empty(); }
 
 std::optional<std::string> read_kept(const std::string& kind, const std::string& key, std::uintmax_t max_bytes) {
   const auto file = kept_file(kind, key);

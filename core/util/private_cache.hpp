@@ -66,6 +66,9 @@ const std::string& code_identity();
 /// recently used files of its kind. Both are silent: a result not kept is
 /// computed again.
 std::optional<std::string> read_kept(const std::string& kind, const std::string& key, std::uintmax_t max_bytes);
+/// Whether results may be kept at all (an identity, RAILCAR_RESULT_CACHE is not
+/// 0): a caller need not gather what write_kept would drop.
+bool results_kept();
 void write_kept(const std::string& kind, const std::string& key, const std::string& payload, std::size_t keep);
 
 /// std::hash of `bytes` as 16 hex digits (a file name; a hit is confirmed by
