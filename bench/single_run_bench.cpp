@@ -8,13 +8,17 @@
 //  - BM_FraPsdRun: the listing car for 5 s on fra_psd with its defaults
 //    (its tables in blocks); BM_FraPsdRunPeriodTables: the same with
 //    `table=period`, the whole 10 km period's FFT (fra_psd 1.1's tables).
-//  - BM_Paired: every program above once an iteration, in turn (the order
+//  - BM_Paired: every program above, and the one-step and fra_psd runs with
+//    RAILCAR_RESULT_CACHE=0 (each process solving its rest and drawing the
+//    listing track's pre-run, as before results were kept across processes),
+//    once an iteration, in turn (the order
 //    rotated each iteration), and, where gfortran built them, the listing's
 //    FORTRAN transcription (tests/reference/fortran/term.f) for run (a) at -O2
 //    and at -O3 -march=native: the medians of each program's CPU time and
 //    their ratios, all from one run of this program, so that the load of a
 //    shared machine falls on all of them alike.
-// Reported: the wall time and, as child_cpu_ms, the process's CPU time.
+// Reported: the wall time and, as child_cpu_ms, the process's CPU time
+// (BM_Paired: the medians of both, NAME_cpu_ms and NAME_wall_ms).
 // Each iteration writes into a new folder under the system's temporary
 // folder, which this program made and removes. docs/performance.md gives the
 // command and the figures. The children are started from an argument vector
@@ -22,6 +26,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -64,6 +70,18 @@ bool railcar_run(Scratch& dir, const std::vector<std::string>& extra) {
   return railcar::run_child(cmd, {}, "/dev/null") == 0;
 }
 
+/// railcar_run with RAILCAR_RESULT_CACHE=0: the process solves its rest and
+/// draws the listing track's pre-run instead of reading them from the cache
+/// folder (docs/robustness.md, "Results kept across processes"), as every
+/// process did before. The child inherits the variable, set only around its
+/// start (this program starts one child at a time).
+bool railcar_run_uncached(Scratch& dir, const std::vector<std::string>& extra) {
+  ::setenv("RAILCAR_RESULT_CACHE", "0", 1);
+  const bool ok = railcar_run(dir, extra);
+  ::unsetenv("RAILCAR_RESULT_CACHE");
+  return ok;
+}
+
 const std::vector<std::string> kOneStep = {"--duration", "1e-4", "--dt", "1e-4"};
 const std::vector<std::string> kFraPsd = {"--track", "fra_psd", "--duration", "5"};
 const std::vector<std::string> kFraPsdPeriod = {"--track", "fra_psd", "--duration", "5", "--track-param", "table=period"};
@@ -104,6 +122,8 @@ void BM_Paired(benchmark::State& st) {
       {"listing_run", [&] { return railcar_run(dir, {}); }},
       {"fra_psd", [&] { return railcar_run(dir, kFraPsd); }},
       {"fra_psd_period", [&] { return railcar_run(dir, kFraPsdPeriod); }},
+      {"one_step_uncached", [&] { return railcar_run_uncached(dir, kOneStep); }},
+      {"fra_psd_uncached", [&] { return railcar_run_uncached(dir, kFraPsd); }},
   };
 #ifdef TERM_FORTRAN_O2
   programs.push_back({"gfortran_O2", [&] { return fortran_run(dir, TERM_FORTRAN_O2); }});
@@ -111,13 +131,15 @@ void BM_Paired(benchmark::State& st) {
 #endif
   for (auto& [name, run] : programs)  // warm the kernel cache and the page cache
     if (!run()) throw std::runtime_error("failed: " + name);
-  std::map<std::string, std::vector<double>> cpu_ms;
+  std::map<std::string, std::vector<double>> cpu_ms, wall_ms;
   size_t turn = 0;
   for (auto _ : st) {
     for (size_t k = 0; k < programs.size(); ++k) {
       auto& [name, run] = programs[(k + turn) % programs.size()];
       const double before = children_cpu_s();
+      const auto start = std::chrono::steady_clock::now();
       if (!run()) st.SkipWithError(("failed: " + name).c_str());
+      wall_ms[name].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       cpu_ms[name].push_back(1e3 * (children_cpu_s() - before));
     }
     ++turn;
@@ -128,8 +150,14 @@ void BM_Paired(benchmark::State& st) {
     median[name] = v[v.size() / 2];
     st.counters[name + "_cpu_ms"] = median[name];
   }
+  for (auto& [name, v] : wall_ms) {  // the process as a user waits for it (start, run, exit)
+    std::sort(v.begin(), v.end());
+    st.counters[name + "_wall_ms"] = v[v.size() / 2];
+  }
   st.counters["fra_psd_over_period_tables"] = median["fra_psd"] / median["fra_psd_period"];
   st.counters["one_step_over_listing_run"] = median["one_step"] / median["listing_run"];
+  st.counters["one_step_over_uncached"] = median["one_step"] / median["one_step_uncached"];
+  st.counters["fra_psd_over_uncached"] = median["fra_psd"] / median["fra_psd_uncached"];
   if (median.count("gfortran_O3_native")) {
     st.counters["listing_run_over_gfortran_O2"] = median["listing_run"] / median["gfortran_O2"];
     st.counters["listing_run_over_gfortran_O3_native"] = median["listing_run"] / median["gfortran_O3_native"];
