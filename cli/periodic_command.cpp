@@ -42,6 +42,7 @@ struct PeriodicOptions {
   std::string speeds, out;
   int points = 60, periods = 1, settle = 30, stability_every = 1;
   std::string shooting = "newton";
+  std::string arclength_scale = "step", tangent = "null-vector", differences = "forward";
   bool force = false, quiet = false, check = false, plot = false;
   double check_settle = 20.0, check_measure = 5.0;  // [s] per speed of the --check sweep
 };
@@ -123,6 +124,9 @@ int periodic_main(const PeriodicOptions& o) {
   so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
   so.stability_every = o.stability_every;
   periodic::shooting_method_named(o.shooting, so.shooting);  // --shooting is checked to be one of the names
+  so.scale_from_slope = o.arclength_scale == "slope";     // each of these three is checked to be one of its two names
+  so.secant_tangent = o.tangent == "secant";
+  so.central_differences = o.differences == "central";
   std::printf("railcar periodic: %s, %d DOFs, %s numerics, track %s, wavelength %.4g m, speeds %g to %g m/s\n",
               o.c.file.c_str(), m.nq, lc.spec.solver.numerics.c_str(), rail_name(lc.spec).c_str(), wavelength, first,
               last);
@@ -133,6 +137,9 @@ int periodic_main(const PeriodicOptions& o) {
               "joints); listing_car has no periodic response to find (docs/periodic.md)\n");
   std::printf("  state: %d components; shooting on %d period(s) of the input, step at most %g s; sequential shooting by %s\n",
               map.dimension(), o.periods, lc.spec.solver.step, o.shooting.c_str());
+  std::printf("  arclength: speed scale %s, tangent %s, %s differences\n",
+              o.arclength_scale == "slope" ? "from the branch's slope" : "one speed step", o.tangent.c_str(),
+              o.differences.c_str());
   if (o.plot) require_gnuplot("--plot");  // before the long computation, not after it
   const periodic::SpeedResponse r = periodic::speed_response(map, so);
   // --check: the time-domain sweep up and down over the same speeds, from the model's own start.
@@ -229,6 +236,20 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(periodic::kShootingMethodNames),
                                                      std::end(periodic::kShootingMethodNames))))
       ->type_name("METHOD");
+  cmd->add_option("--arclength-scale", o->arclength_scale,
+                  "the speed's weight in the arclength: step (one speed step, the default) or slope (from the first "
+                  "tangent, so that its speed and state parts are equal; docs/periodic.md)")
+      ->check(CLI::IsMember({"step", "slope"}))
+      ->type_name("WEIGHT");
+  cmd->add_option("--tangent", o->tangent,
+                  "the arclength predictor's direction: null-vector (of the point's Jacobian, the default) or secant "
+                  "(through the last two points, from the second on)")
+      ->check(CLI::IsMember({"null-vector", "secant"}))
+      ->type_name("KIND");
+  cmd->add_option("--differences", o->differences,
+                  "every monodromy by forward (the default) or central differences (twice the integrations)")
+      ->check(CLI::IsMember({"forward", "central"}))
+      ->type_name("KIND");
   cmd->add_option("--dt", c.dt, "the largest integration step [s] (default: [solver] step)")->check(solver_bounds("step"))->type_name("S");
   cmd->add_option("--numerics", c.numerics, "listing or exact (default: [solver] numerics)")->check(CLI::IsMember({"listing", "exact"}));
   cmd->add_option("--kernel", c.kernel, "compiled (the default) or generic; same results")->check(CLI::IsMember({"compiled", "generic"}));

@@ -32,7 +32,8 @@ Eigen::MatrixXd holding(Eigen::MatrixXd A, const std::vector<int>& held) {
 }
 
 Linearisation linearise(PeriodicSystem& sys, double p, const std::vector<double>& x, const std::vector<double>& phi,
-                        const ContinuationOptions& o, const Eigen::MatrixXd* known_monodromy = nullptr) {
+                        const ContinuationOptions& o, double parameter_scale,
+                        const Eigen::MatrixXd* known_monodromy = nullptr) {
   const int n = sys.dimension();
   const std::vector<double> s = sys.scale();
   Linearisation l;
@@ -47,7 +48,15 @@ Linearisation linearise(PeriodicSystem& sys, double p, const std::vector<double>
   std::vector<double> xp = x;
   if (!integrate_periods(sys, p + dp, o.shooting.periods, xp))
     throw std::runtime_error("the integration failed on the finite-difference step of the parameter");
-  for (int i = 0; i < n; ++i) l.A(i, n) = (xp[i] - phi[i]) / dp * o.parameter_scale / s[i];
+  std::vector<double> xm = phi;
+  double width = dp;
+  if (o.shooting.central_differences) {
+    xm = x;
+    if (!integrate_periods(sys, p - dp, o.shooting.periods, xm))
+      throw std::runtime_error("the integration failed on the finite-difference step of the parameter");
+    width = 2 * dp;
+  }
+  for (int i = 0; i < n; ++i) l.A(i, n) = (xp[i] - xm[i]) / width * parameter_scale / s[i];
   return l;
 }
 
@@ -100,13 +109,25 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
   if (!integrate_periods(sys, p, o.shooting.periods, phi)) return finish("the first point's integration failed");
   Linearisation lin;
   try {
-    lin = linearise(sys, p, x, phi, o, start.monodromy.size() ? &start.monodromy : nullptr);
+    lin = linearise(sys, p, x, phi, o, o.parameter_scale, start.monodromy.size() ? &start.monodromy : nullptr);
   } catch (const std::runtime_error& e) {
     return finish(e.what());
   }
   Eigen::VectorXd t_prev = Eigen::VectorXd::Zero(n + 1);
   t_prev(n) = direction;
   Eigen::VectorXd t = tangent(holding(lin.A, lin.held), t_prev);
+  // The parameter's weight in the arclength (ps): as given, or from the first
+  // tangent's slope, balancing its parts (ContinuationOptions::scale_from_slope).
+  double ps = o.parameter_scale;
+  if (o.scale_from_slope && std::abs(t(n)) > 0) {
+    const double ratio = t.head(n).norm() / std::abs(t(n));  // |dx/dp| * ps
+    if (std::isfinite(ratio) && ratio > 0) {
+      ps /= ratio;
+      lin.A.col(n) /= ratio;
+      t(n) *= ratio;
+      t /= t.norm();
+    }
+  }
   BranchPoint first;
   try {
     first.floquet = judged_floquet(sys, p, o.shooting.periods, x, lin.M, lin.held, o.growth);
@@ -118,23 +139,23 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
 
   Eigen::VectorXd u(n + 1);
   for (int i = 0; i < n; ++i) u(i) = x[i] / s[i];
-  u(n) = p / o.parameter_scale;
+  u(n) = p / ps;
   double ds = o.step;
   bool last = false;
   while (static_cast<int>(out.points.size()) < o.max_points && !last) {
     // Predictor, its parameter step capped, and landing on p_last at the end.
     double h = ds;
-    if (std::abs(t(n)) * h * o.parameter_scale > o.max_parameter_step)
-      h = o.max_parameter_step / (std::abs(t(n)) * o.parameter_scale);
-    const double p_pred = (u(n) + h * t(n)) * o.parameter_scale;
+    if (std::abs(t(n)) * h * ps > o.max_parameter_step)
+      h = o.max_parameter_step / (std::abs(t(n)) * ps);
+    const double p_pred = (u(n) + h * t(n)) * ps;
     bool lands_on_end = false;
     if (p_pred > hi || p_pred < lo) {
       const double end = p_pred > hi ? hi : lo;
-      if (std::abs(end - u(n) * o.parameter_scale) < 1e-9 * o.parameter_scale) {
+      if (std::abs(end - u(n) * ps) < 1e-9 * ps) {
         out.reached_end = true;
         return finish("left the range at p = " + std::to_string(end));
       }
-      h = (end / o.parameter_scale - u(n)) / t(n);
+      h = (end / ps - u(n)) / t(n);
       lands_on_end = true;
     }
     const Eigen::VectorXd u_pred = u + h * t;
@@ -145,10 +166,16 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
     int iterations = 0;
     std::vector<double> xz, pz;
     Eigen::VectorXd step_prev;
+    // The corrector's bordering row: the arclength constraint t . (z - z_pred)
+    // = 0; with the secant predictor, the first step (no secant yet) is taken
+    // at the predicted parameter instead (natural-parameter shooting), so that
+    // the second point does not depend on the first point's Jacobian either.
+    Eigen::VectorXd row = t;
+    if (o.secant_tangent && out.points.size() == 1) row = Eigen::VectorXd::Unit(n + 1, n);
     for (; iterations <= o.max_corrector; ++iterations) {
       xz = unscale(z.head(n), s);
       pz = xz;
-      const double pz_p = z(n) * o.parameter_scale;
+      const double pz_p = z(n) * ps;
       if (!integrate_periods(sys, pz_p, o.shooting.periods, pz)) {
         failed = true;
         break;
@@ -162,7 +189,7 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
       if (iterations == o.chord_iterations) {
         // The chord has not converged: a Jacobian at the current point (Newton from here on).
         try {
-          A = linearise(sys, z(n) * o.parameter_scale, xz, pz, o).A;
+          A = linearise(sys, z(n) * ps, xz, pz, o, ps).A;
         } catch (const std::runtime_error&) {
           failed = true;
           break;
@@ -172,10 +199,10 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
       const std::vector<int> held = held_memories(sys, xz, pz);
       Eigen::MatrixXd B(n + 1, n + 1);
       B.topRows(n) = holding(A, held);
-      B.row(n) = t.transpose();
+      B.row(n) = row.transpose();
       Eigen::VectorXd rhs(n + 1);
       rhs.head(n) = -G;
-      rhs(n) = -t.dot(z - u_pred);
+      rhs(n) = -row.dot(z - u_pred);
       // Minimum-norm (complete orthogonal decomposition), for any singularity the held rows leave.
       step_prev = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(B).solve(rhs);
       if (!step_prev.allFinite()) {
@@ -187,18 +214,25 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
     if (!converged || failed) {
       ds = 0.5 * h;
       if (ds < o.min_step) return finish("the corrector did not converge at the smallest step (near p = " +
-                                         std::to_string(u(n) * o.parameter_scale) + ")");
+                                         std::to_string(u(n) * ps) + ")");
       continue;
     }
     // Accept: linearise at the new point (Floquet multipliers, the next tangent).
     const std::vector<double> xn = xz, phin = pz;
-    const double pn = z(n) * o.parameter_scale;
+    const double pn = z(n) * ps;
     try {
-      lin = linearise(sys, pn, xn, phin, o);
+      lin = linearise(sys, pn, xn, phin, o, ps);
     } catch (const std::runtime_error& e) {
       return finish(e.what());
     }
-    const Eigen::VectorXd t_new = tangent(holding(lin.A, lin.held), t);
+    const Eigen::VectorXd t_null = tangent(holding(lin.A, lin.held), t);
+    Eigen::VectorXd t_new = t_null;
+    if (o.secant_tangent && (z - u).norm() > 0) {
+      // The predictor's direction: the secant through this point and the last
+      // (oriented along the branch by construction). The fold test below stays
+      // on the null vector's dp/ds, which changes sign at the fold itself.
+      t_new = (z - u) / (z - u).norm();
+    }
     sys.fix_discretisation(pn);  // for the next step (the point and its Jacobian are the previous discretisation's)
     BranchPoint bp;
     try {
@@ -206,12 +240,12 @@ ContinuationResult continue_branch(PeriodicSystem& sys, const Orbit& start, cons
     } catch (const std::runtime_error& e) {
       return finish(e.what());
     }
-    bp.p = pn, bp.x = xn, bp.dp_ds = t_new(n), bp.corrector = iterations;
+    bp.p = pn, bp.x = xn, bp.dp_ds = t_null(n), bp.corrector = iterations;
     const BranchPoint& prev = out.points.back();
     if ((prev.dp_ds > 0) != (bp.dp_ds > 0)) {
       bp.event = Event::fold;
       // p(sigma) with p' linear from dp_ds(prev) to dp_ds(this) over the step: its vertex.
-      const double t1 = prev.dp_ds * o.parameter_scale, t2 = bp.dp_ds * o.parameter_scale;
+      const double t1 = prev.dp_ds * ps, t2 = bp.dp_ds * ps;
       const double sigma = t1 * h / (t1 - t2);
       bp.event_p = prev.p + 0.5 * t1 * sigma;
     } else if (prev.floquet.stable != bp.floquet.stable && prev.floquet.sign_plus_one != bp.floquet.sign_plus_one) {

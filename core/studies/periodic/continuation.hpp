@@ -45,7 +45,25 @@ struct ContinuationOptions {
   int max_points = 200;
   int max_corrector = 8;
   int chord_iterations = 3;        // then a fresh Jacobian
-  ShootingOptions shooting;        // periods, tolerance, fd_step (and the first point's settle)
+  /// Keller's weighted pseudo-arclength with the parameter's weight taken
+  /// from the branch's own slope: at the first point, parameter_scale is
+  /// replaced by 1 / |dx/dp| (dx in the state's scales, from the first
+  /// tangent), so that the tangent's state and parameter parts are equal
+  /// (|t_p| = 1/sqrt(2)) and a step of arclength moves the state and the
+  /// parameter alike. Held for the rest of the branch (re-taken at every point
+  /// it would go to zero at a fold, where dx/dp is infinite, and the arclength
+  /// would become the parameter alone). The parameter's finite-difference step
+  /// stays fd_step * parameter_scale. Off: parameter_scale as given.
+  bool scale_from_slope = false;
+  /// The predictor's direction from the second point on: the secant through
+  /// the last two accepted points (Allgower and Georg 1990, ch. 2) instead of
+  /// the null vector of the point's Jacobian. The secant needs no derivative,
+  /// so a Jacobian that is wrong along the branch (a kinked map) does not tilt
+  /// it; the corrector and the stability still use the Jacobian. The first
+  /// step (no secant yet) is corrected at its predicted parameter (a
+  /// natural-parameter step), so it must not start at a fold.
+  bool secant_tangent = false;
+  ShootingOptions shooting;        // periods, tolerance, fd_step, central_differences (and the first point's settle)
   GrowthOptions growth;            // an "unstable" from the differences checked by perturbations (perturbation_growth.hpp)
 };
 

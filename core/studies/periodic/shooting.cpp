@@ -47,14 +47,22 @@ Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<doubl
   const int n = sys.dimension();
   const std::vector<double> s = sys.scale();
   Eigen::MatrixXd M(n, n);
-  std::vector<double> xp;
+  std::vector<double> xp, xm;
   for (int j = 0; j < n; ++j) {
     xp = x;
     const double h = o.fd_step * s[j];
     xp[j] += h;
     if (!integrate_periods(sys, p, o.periods, xp))
       throw std::runtime_error("the integration failed on a finite-difference step of state " + std::to_string(j));
-    for (int i = 0; i < n; ++i) M(i, j) = (xp[i] - phi_x[i]) / h;
+    if (o.central_differences) {
+      xm = x;
+      xm[j] -= h;
+      if (!integrate_periods(sys, p, o.periods, xm))
+        throw std::runtime_error("the integration failed on a finite-difference step of state " + std::to_string(j));
+      for (int i = 0; i < n; ++i) M(i, j) = (xp[i] - xm[i]) / (2 * h);
+    } else {
+      for (int i = 0; i < n; ++i) M(i, j) = (xp[i] - phi_x[i]) / h;
+    }
   }
   return M;
 }

@@ -64,6 +64,12 @@ struct ShootingOptions {
   int max_iterations = 25;     // Newton steps
   double tolerance = 1e-8;     // converged: max_i |phi(x)_i - x_i| / scale_i below this
   double fd_step = 1e-6;       // finite-difference step, relative to scale()
+  /// The monodromy's columns (and the continuation's parameter column) by
+  /// central differences, (phi(x + h e_j) - phi(x - h e_j)) / 2h, instead of
+  /// forward ones: twice the integrations, and across a kink of phi at x (a
+  /// stick-slip or contact switch that the step moves one way and not the
+  /// other) the mean of the two one-sided slopes instead of one of them.
+  bool central_differences = false;
   int settle_periods = 0;      // time integration before Newton
   int fallback_periods = 4;    // time integration when a damped step does not reduce the residual
   /// A monodromy to start Newton with (a neighbouring orbit's, in sequential
@@ -136,7 +142,7 @@ std::vector<int> held_memories(const PeriodicSystem& sys, const std::vector<doub
 /// its value; its residual phi_k - x_k is exactly 0).
 void hold_rows(Eigen::MatrixXd& J, const std::vector<int>& held);
 
-/// The monodromy by forward differences about x, whose image phi_x = phi_kT(x) is given.
+/// The monodromy by forward differences (central with o.central_differences) about x, whose image phi_x = phi_kT(x) is given.
 /// Throws std::runtime_error if a perturbed integration fails.
 Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<double>& x,
                           const std::vector<double>& phi_x, const ShootingOptions& o);

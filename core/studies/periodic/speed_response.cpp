@@ -13,6 +13,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   so.tolerance = o.tolerance;
   so.fd_step = o.fd_step;
   so.settle_periods = o.settle_periods;
+  so.central_differences = o.central_differences;
   const Orbit start = shoot(map, o.first, map.rest_state(), so);
   if (!start.converged) {
     out.reason = "no periodic response found at " + std::to_string(o.first) + " m/s: " + start.reason;
@@ -38,6 +39,8 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   // m/s in 30 points at 6 mm) cost a Jacobian and a stability check each.
   co.step = 1.0, co.max_step = 1.0, co.min_step = 0.25;
   co.max_points = o.max_points;
+  co.scale_from_slope = o.scale_from_slope;
+  co.secant_tangent = o.secant_tangent;
   co.shooting = so;
   co.shooting.settle_periods = 0;
   ContinuationResult c = continue_branch(map, start, co);

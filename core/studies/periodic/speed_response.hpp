@@ -43,6 +43,13 @@ struct SpeedResponseOptions {
   /// (newton_picard.hpp). The first shooting from rest and the arclength
   /// corrector are Newton either way.
   ShootingMethod shooting = ShootingMethod::newton;
+  /// The arclength continuation's options (continuation.hpp; docs/periodic.md,
+  /// "Passing the fold on the car"): the speed's weight from the branch's own
+  /// slope instead of one speed step, the secant predictor instead of the null
+  /// vector, and central differences for every monodromy (the shooting's too).
+  bool scale_from_slope = false;
+  bool secant_tangent = false;
+  bool central_differences = false;
 };
 
 struct ResponsePoint {
