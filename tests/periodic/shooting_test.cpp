@@ -303,6 +303,34 @@ TEST(Shooting, BroydenFromANeighboursMonodromyFindsTheSameOrbitWithoutAFreshOne)
   EXPECT_LT(updated.iterations, chord.iterations);
 }
 
+// The describing function of x'' + 2 zeta x' + x + g x^3 + f sgn(x') = F cos(w t)
+// (the friction's fundamental, an equivalent viscous force 4 f / pi in phase
+// with the velocity, and the cubic's 3 g a^2 / 4):
+//   a^2 (1 - w^2 + 3 g a^2 / 4)^2 + (2 zeta w a + 4 f / pi)^2 = F^2.
+// Its w(a) on the resonant side (w^2 > 1 + 3 g a^2 / 4, where its residual
+// grows with w): its turning points in a are the folds, {jump up, jump down}.
+std::pair<double, double> coulomb_duffing_folds(double zeta, double g, double F, double f) {
+  auto w_of_a = [&](double a) {
+    const double c3 = 0.75 * g * a * a, q = 4 * f / pi;
+    auto h = [&](double w) { return std::pow(a * (1 - w * w + c3), 2) + std::pow(2 * zeta * w * a + q, 2) - F * F; };
+    double lo = std::sqrt(1 + c3), hi = 3.0;
+    if (h(lo) >= 0) return std::nan("");  // past the peak amplitude
+    for (int k = 0; k < 60; ++k) (h(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  };
+  double jump_up_w = NAN, jump_down_w = NAN, prev = NAN, prev2 = NAN;
+  for (double a = 0.01; a < 10; a += 1e-5) {
+    const double w = w_of_a(a);
+    if (std::isnan(w)) break;
+    if (!std::isnan(prev2)) {
+      if (std::isnan(jump_up_w) && prev < prev2 && prev <= w) jump_up_w = prev;
+      else if (!std::isnan(jump_up_w) && std::isnan(jump_down_w) && prev > prev2 && prev >= w) jump_down_w = prev;
+    }
+    prev2 = prev, prev = w;
+  }
+  return {jump_up_w, jump_down_w};
+}
+
 // A piecewise-smooth fold, the car's difficulty in small: the hardening
 // Duffing oscillator of the test above with Coulomb friction added,
 //   x'' + 2 zeta x' + x + g x^3 + f sgn(x') = F cos(w t),
@@ -350,26 +378,7 @@ TEST(Continuation, FoldsOfAPiecewiseSmoothMapWithCoulombFriction) {
     if (b.dp_ds > 0) EXPECT_TRUE(b.floquet.stable) << "w = " << b.p << " growth " << b.floquet.growth;
     else EXPECT_GT(b.floquet.max_modulus, 1.0) << "w = " << b.p;
   }
-  // The describing function's w(a) on the resonant side (w^2 > 1 + 3 g a^2 / 4,
-  // where its residual grows with w): its turning points in a are the folds.
-  auto w_of_a = [&](double a) {
-    const double c3 = 0.75 * g * a * a, q = 4 * f / pi;
-    auto h = [&](double w) { return std::pow(a * (1 - w * w + c3), 2) + std::pow(2 * zeta * w * a + q, 2) - F * F; };
-    double lo = std::sqrt(1 + c3), hi = 3.0;
-    if (h(lo) >= 0) return std::nan("");  // past the peak amplitude
-    for (int k = 0; k < 60; ++k) (h(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
-    return 0.5 * (lo + hi);
-  };
-  double jump_up_w = NAN, jump_down_w = NAN, prev = NAN, prev2 = NAN;
-  for (double a = 0.01; a < 10; a += 1e-5) {
-    const double w = w_of_a(a);
-    if (std::isnan(w)) break;
-    if (!std::isnan(prev2)) {
-      if (std::isnan(jump_up_w) && prev < prev2 && prev <= w) jump_up_w = prev;
-      else if (!std::isnan(jump_up_w) && std::isnan(jump_down_w) && prev > prev2 && prev >= w) jump_down_w = prev;
-    }
-    prev2 = prev, prev = w;
-  }
+  const auto [jump_up_w, jump_down_w] = coulomb_duffing_folds(zeta, g, F, f);
   ASSERT_FALSE(std::isnan(jump_up_w) || std::isnan(jump_down_w));
   // 0.5 %: the describing function drops the third harmonics, the cubic's
   // (0.07 % and 0.02 % on the folds without friction, the test above) and the
@@ -384,6 +393,81 @@ TEST(Continuation, FoldsOfAPiecewiseSmoothMapWithCoulombFriction) {
   const double jump_down_sweep = jump_at(down, stepped_sweep(osc, down, 200));
   EXPECT_NEAR(jump_up_sweep, folds[0], 0.005);
   EXPECT_NEAR(jump_down_sweep, folds[1], 0.005);
+}
+
+// The continuation's remedies for the car's fold (docs/periodic.md, "Passing
+// the fold on the car"): the speed's weight in the arclength from the branch's
+// own slope (Keller's weighted arclength, balancing the first tangent), the
+// secant predictor, and central differences, each alone and all together, on
+// the two fold tests above. Each must find the same two folds as the default
+// within the same tolerances of the closed forms (0.2 % of harmonic balance
+// without friction, 0.5 % of the describing function with it: the tolerances'
+// reasons are above), with the outer branches stable and the middle one a
+// saddle; the slope scale must balance the first tangent (|dp/ds| = 1/sqrt 2,
+// to rounding).
+TEST(Continuation, TheFoldRemediesFindTheSameFoldsOnTheSmoothAndTheFrictionDuffing) {
+  const double zeta = 0.05, g = 0.5, F = 0.1, f = 0.01;
+  struct Case {
+    double friction, tolerance, fd_step, relative;
+    std::pair<double, double> folds;  // {jump up, jump down}: the closed form's
+  };
+  const HarmonicBalanceFolds hb = duffing_folds(zeta, g, F);
+  const Case cases[] = {{0.0, 1e-10, 1e-6, 2e-3, {hb.jump_up_w, hb.jump_down_w}},
+                        {f, 1e-5, 1e-4, 5e-3, coulomb_duffing_folds(zeta, g, F, f)}};
+  struct Variant {
+    const char* name;
+    bool slope, secant, central;
+  };
+  const Variant variants[] = {{"slope", true, false, false},
+                              {"secant", false, true, false},
+                              {"central", false, false, true},
+                              {"slope and central", true, false, true},
+                              {"all three", true, true, true}};
+  for (const Case& k : cases) {
+    ForcedOscillator osc([&](double x, double v) { return -x - 2 * zeta * v - g * x * x * x - k.friction * sgn(v); }, F, 200);
+    const Orbit start = shoot(osc, 0.8, {0.0, 0.0});
+    ASSERT_TRUE(start.converged) << start.reason;
+    for (const Variant& v : variants) {
+      // The slope's weight with the null-vector predictor on the kinked map
+      // reports a spurious fold pair (found: at w = 1.1132 and 1.1128 with
+      // forward differences, alike with central ones: just past the lower
+      // fold one point's null vector flips its dp/ds and the next flips it
+      // back; docs/periodic.md). So it is not claimed there: on the kinked
+      // map the weight is tested with the secant predictor ("all three").
+      if (k.friction > 0 && v.slope && !v.secant) continue;
+      SCOPED_TRACE(std::string(v.name) + (k.friction > 0 ? ", with friction" : ", smooth"));
+      ContinuationOptions o;
+      o.p_first = 0.8, o.p_last = 1.5, o.max_parameter_step = 0.01, o.step = 0.02, o.max_step = 0.05;
+      // The default takes 194 of its 200 points on the smooth branch; another
+      // weight in the arclength moves by other steps: room for twice as many.
+      o.max_points = 400;
+      o.shooting.tolerance = k.tolerance;
+      o.shooting.fd_step = k.fd_step;
+      o.scale_from_slope = v.slope, o.secant_tangent = v.secant, o.shooting.central_differences = v.central;
+      const ContinuationResult c = continue_branch(osc, start, o);
+      ASSERT_TRUE(c.reached_end) << c.stop;
+      ASSERT_FALSE(c.points.empty());
+      if (v.slope) {
+        EXPECT_NEAR(std::abs(c.points.front().dp_ds), std::sqrt(0.5), 1e-12);
+      }
+      std::vector<double> folds;
+      for (const BranchPoint& b : c.points)
+        if (b.event == Event::fold) folds.push_back(b.event_p);
+      ASSERT_EQ(folds.size(), 2u) << c.stop;
+      std::printf("%s, %s: folds at %.5f and %.5f (closed form %.5f, %.5f), %zu points, %ld period integrations\n",
+                  v.name, k.friction > 0 ? "friction" : "smooth", folds[0], folds[1], k.folds.second, k.folds.first,
+                  c.points.size(), c.integrations);
+      EXPECT_NEAR(folds[0], k.folds.second, k.relative * k.folds.second);
+      EXPECT_NEAR(folds[1], k.folds.first, k.relative * k.folds.first);
+      for (const BranchPoint& b : c.points) {
+        if (b.dp_ds > 0) EXPECT_TRUE(b.floquet.stable) << "w = " << b.p;
+        else EXPECT_GT(b.floquet.max_modulus, 1.0) << "w = " << b.p;
+        if (b.dp_ds < 0 && k.friction == 0) {
+          EXPECT_FALSE(b.floquet.stable) << "w = " << b.p;  // a saddle, checked (smooth map)
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
