@@ -50,9 +50,9 @@ struct ContinuationOptions {
   /// replaced by 1 / |dx/dp| (dx in the state's scales, from the first
   /// tangent), so that the tangent's state and parameter parts are equal
   /// (|t_p| = 1/sqrt(2)) and a step of arclength moves the state and the
-  /// parameter alike. Held for the rest of the branch (re-taken at every point
-  /// it would go to zero at a fold, where dx/dp is infinite, and the arclength
-  /// would become the parameter alone). The parameter's finite-difference step
+  /// parameter alike. Held for the rest of the branch (re-taken at every
+  /// point, it would go to zero at a fold, where dx/dp is infinite, and the
+  /// arclength would become the parameter alone). The parameter's finite-difference step
   /// stays fd_step * parameter_scale. Off: parameter_scale as given.
   bool scale_from_slope = false;
   /// The predictor's direction from the second point on: the secant through
