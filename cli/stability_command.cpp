@@ -5,6 +5,9 @@
 // the mode there (frequency, kinematic wavelength, shape). --out DIR receives
 // stability.csv (per speed), eigenvalues.csv (every mode at every speed) and
 // critical.csv, staged like every output (core/output/staged_output.hpp).
+// --friction and --amplitude are modes' (cli/analysis_options.hpp): about the
+// centred run's rest by default, or every friction and gap connector by its
+// describing function at X (docs/model.md, "Amplitude-dependent linearisation").
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/analysis_options.hpp"
 #include "core/analysis/rest_start.hpp"
 #include "core/analysis/stability.hpp"
 #include "core/run/nonlinear_critical_speed.hpp"
@@ -38,6 +42,7 @@ struct StabilityCommandOptions {
   std::string dof;         // the disturbed DOF (default: the first lateral translation)
   double run_duration = 8.0;
   double ramp_down = 0.0;  // > 0: the ramp-down method at this deceleration [m/s per s]
+  double amplitude = 0.0;  // > 0: --amplitude X, the describing functions at X; 0: linear about rest
 };
 
 std::string number(double v) {
@@ -277,6 +282,7 @@ int stability_main(const StabilityCommandOptions& o) {
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);  // refused before computing
   StabilityOptions so;
   if (o.friction == "locked") so.modal.friction = FrictionLinearisation::locked;
+  so.modal.amplitude = o.amplitude;  // 0 (the default): linear about the centred run's rest
   const Model& m = am.model;
   std::printf("railcar stability: %s, %d DOFs (%d independent), %s numerics, %zu speeds %g to %g m/s\n",
               o.file.c_str(), m.nq, m.ni, m.numerics == Numerics::listing ? "listing" : "exact", speeds.size(),
@@ -285,7 +291,16 @@ int stability_main(const StabilityCommandOptions& o) {
   std::printf("static equilibrium (the centred run): %s\n", r.equilibrium.status.c_str());
   if (!r.equilibrium.found) return kExitRunFailed;
   std::fputs(linearisation_header(m, so.modal).c_str(), stdout);
+  // What the figures are linear about, named as modes names it (linearised_about).
+  ModalResult about;
+  about.equilibrium = r.equilibrium;
+  about.linear.amplitude = so.modal.amplitude;
+  std::fputs(linearisation_point(m, about).c_str(), stdout);
   for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
+  if (so.modal.amplitude > 0.0)
+    std::printf("stability (describing functions at X = %.4g m):\n", so.modal.amplitude);
+  else
+    std::printf("stability (friction %s):\n", so.modal.friction == FrictionLinearisation::locked ? "locked" : "sliding");
   std::fputs(report(r).c_str(), stdout);
   std::vector<DisturbedRun> diagram, bisection;
   RampDown ramp;
@@ -332,17 +347,14 @@ void add_stability_command(CLI::App& app, CommandAction& action) {
       "stability",
       "linear hunting stability on tangent track: eigenvalues against speed and the linear critical speed "
       "(docs/lateral.md)");
-  cmd->add_option("assembly", o->file, "the car file (TOML)")->required()->type_name("ASSEMBLY.toml");
+  // The car, its overrides, --friction and --amplitude: the linear-analysis
+  // subcommands' one option table (cli/analysis_options.hpp), as for modes.
+  add_car_options(cmd, o->file, o->numerics, o->sets, o->unsets);
   cmd->add_option("--speeds", o->speeds, "FIRST:LAST:STEP [m/s] (inclusive) or a list A,B,C, ascending")
       ->required()
       ->type_name("SPEEDS");
-  cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
-      ->check(CLI::IsMember({"listing", "exact"}));
-  cmd->add_option("--friction", o->friction,
-                  "friction linearised as sliding (default) or locked, as for modes")
-      ->check(CLI::IsMember({"locked", "sliding"}));
-  cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");
-  cmd->add_option("--unset", o->unsets, "remove a key by dotted path, as for run (repeatable)")->type_name("PATH");
+  CLI::Option* friction = add_friction_option(cmd, o->friction);
+  add_amplitude_option(cmd, o->amplitude, friction);
   cmd->add_option("--out", o->out,
                   "write stability.csv, eigenvalues.csv and critical.csv into DIR (replaced whole; an existing DIR "
                   "only if it is a railcar output)")
@@ -371,6 +383,7 @@ void add_stability_command(CLI::App& app, CommandAction& action) {
       "  railcar stability assemblies/wheelset_sprung.toml --speeds 10,20,40 --set "
       "connector.creep.conicity=0.2 --out hunt\n"
       "  railcar plot hunt\n"
+      "  railcar stability assemblies/hopper_3d_empty_worn.toml --speeds 5:80:5 --amplitude 0.003\n"
       "Exit status: 0 done, 2 bad input, 3 no static equilibrium (the status line says why).\n");
   cmd->callback([o, &action] { action = [o] { return stability_main(*o); }; });
 }

@@ -92,6 +92,46 @@ TEST(Wickens, GravitationalStiffnessAddsToTheLateralSpring) {
   expect_critical(sprung(true), wickens(ky + W * lambda / b));
 }
 
+// `stability --amplitude X` (ModalOptions::amplitude, docs/lateral.md
+// "Stability at an amplitude") on the hand-checkable case: wheelset_flange.toml
+// is the sprung wheelset plus a flange, a lateral clearance spring K = 2e6 N/m
+// free within c = 8 mm each side. About rest the flange is open and left out
+// (Wickens' k_y); at X > c its describing function is the dead-zone spring's,
+//   k_eq = K [1 - (2/pi)(asin(c/X) + (c/X) sqrt(1 - (c/X)^2))]
+// (Gelb & Vander Velde 1968; docs/model.md), frequency-independent, so the
+// wheelset at X is Wickens' with k_y + k_eq. Saturation (Shen-Hedrick-Elkins)
+// has slope 1 at the centred run's zero creep force, so the linear creep stands.
+TEST(Wickens, AtAnAmplitudeTheFlangeAddsItsDeadZoneStiffness) {
+  LoadOptions o;
+  o.sets = {"connector.creep.gravitational_stiffness=false"};
+  const Model flange =
+      test::assembled(load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "wheelset_flange.toml", o));
+  ASSERT_EQ(flange.batch(ConnectorType::clearance_spring).param(0, "stiffness"), 2e6);
+  ASSERT_EQ(flange.batch(ConnectorType::clearance_spring).param(0, "tension_clearance"), 0.008);
+  std::vector<double> speeds;
+  for (double v = 10.0; v <= 150.0; v += 10.0) speeds.push_back(v);
+  const StabilityResult rest = stability_scan(flange, speeds);
+  ASSERT_EQ(rest.critical.kind, CriticalSpeed::Kind::found);
+  EXPECT_NEAR(rest.critical.speed / wickens(ky).speed, 1.0, 0.01);  // the flange open: Wickens' k_y
+  for (const double X : {0.012, 0.03}) {
+    const double r = 0.008 / X;
+    const double k_eq = 2e6 * (1.0 - (2.0 / kPi) * (std::asin(r) + r * std::sqrt(1.0 - r * r)));
+    StabilityOptions so;
+    so.modal.amplitude = X;
+    const StabilityResult at = stability_scan(flange, speeds, so);
+    ASSERT_EQ(at.critical.kind, CriticalSpeed::Kind::found) << X;
+    const ClosedForm want = wickens(ky + k_eq);
+    // 1 %: the Wickens tests' tolerance (the model's vertical and roll DOFs and
+    // its contacts are not in the two-DOF closed form); the flange raises the
+    // critical speed by 14 % (63.68 m/s) and 38 % (77.25 m/s), so a wrong k_eq is seen.
+    EXPECT_NEAR(at.critical.speed / want.speed, 1.0, 0.01) << X << ": " << at.critical.speed << " m/s, closed form "
+                                                           << want.speed << " (k_eq " << k_eq << " N/m)";
+    EXPECT_NEAR(at.critical.mode.damped_frequency * 2.0 * kPi / want.omega, 1.0, 0.01) << X;
+    ::testing::Test::RecordProperty(X < 0.02 ? "critical_speed_12mm" : "critical_speed_30mm",
+                                    std::to_string(at.critical.speed));
+  }
+}
+
 // The anchors' free wheelset (no springs, no gravitational stiffness) hunts at
 // every speed. (With the gravitational stiffness W lambda / b it is stable
 // below a low speed, about 1.4 m/s for the shipped numbers: the lateral

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -309,6 +311,47 @@ TEST(CliAnalysis, StabilityRampDownWritesItsStepsAndPlotDrawsTheBifurcationDiagr
   ASSERT_EQ(p.status, 0) << p.err;
   EXPECT_EQ(p.out, (d / "out" / "bifurcation.png").string() + "\n");
   EXPECT_TRUE(fs::file_size(d / "out" / "bifurcation.png") > 1000);
+}
+
+/// The number after `prefix` in `out` (NaN if absent).
+double number_after(const std::string& out, const std::string& prefix) {
+  const size_t at = out.find(prefix);
+  return at == std::string::npos ? NAN : std::strtod(out.c_str() + at + prefix.size(), nullptr);
+}
+
+// `stability --amplitude X` is modes' option (issue #25): about rest by
+// default, named so; at X the flange of wheelset_flange.toml (open at rest)
+// enters by its describing function and the critical speed moves (its value
+// against the closed form: tests/analysis/wickens_test.cpp); bad values exit 2
+// as for modes and frequency-response.
+TEST(CliAnalysis, StabilityAtAnAmplitude) {
+  const fs::path d = scratch("stability_amplitude");
+  const std::string car = std::string(RAILCAR_ASSEMBLIES_DIR) + "/wheelset_flange.toml";
+  const Result rest = railcar({"stability", car, "--speeds", "40,80"}, d);
+  ASSERT_EQ(rest.status, 0) << rest.err;
+  EXPECT_NE(rest.out.find("linearisation: linear about rest; --amplitude X linearises the gaps"), std::string::npos)
+      << rest.out;
+  EXPECT_NE(rest.out.find("stability (friction sliding):"), std::string::npos) << rest.out;
+  const Result at = railcar({"stability", car, "--speeds", "40,80", "--amplitude", "0.012"}, d);
+  ASSERT_EQ(at.status, 0) << at.err;
+  EXPECT_NE(at.out.find("linearisation: describing functions at X = 0.012 m"), std::string::npos) << at.out;
+  EXPECT_NE(at.out.find("stability (describing functions at X = 0.012 m):"), std::string::npos) << at.out;
+  EXPECT_NE(at.out.find("clearance_spring: 1 rows by describing function"), std::string::npos) << at.out;
+  const double v_rest = number_after(rest.out, "linear critical speed: ");
+  const double v_at = number_after(at.out, "linear critical speed: ");
+  EXPECT_TRUE(std::isfinite(v_rest) && std::isfinite(v_at)) << rest.out << at.out;
+  EXPECT_GT(v_at, 1.05 * v_rest);  // the flange's k_eq at 12 mm raises it by 14 % (the closed form)
+  for (const char* bad : {"0", "-0.001", "0.5", "abc", "nan", ""}) {
+    const Result b = railcar({"stability", car, "--speeds", "40,80", "--amplitude", bad}, d);
+    EXPECT_EQ(b.status, 2) << "--amplitude '" << bad << "'";
+    EXPECT_NE(b.err.find("--amplitude"), std::string::npos) << b.err;
+    EXPECT_EQ(b.out, "");
+  }
+  const Result both = railcar({"stability", car, "--speeds", "40,80", "--amplitude", "0.012", "--friction", "locked"}, d);
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("--amplitude"), std::string::npos) << both.err;
+  const Result missing = railcar({"stability", car, "--speeds", "40,80", "--amplitude"}, d);
+  EXPECT_EQ(missing.status, 2);
 }
 
 TEST(CliAnalysis, StabilityRefusesBadInputWithExitTwo) {
