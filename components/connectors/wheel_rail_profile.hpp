@@ -245,8 +245,10 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     }
   }
   static const char* linearisation_note(const LinearisationChoice&) {
-    return "wheel_rail_profile: Kalker's linear creep and the profiles' contact functions about the centred run "
-           "(saturation, if chosen, is 1 there); the tables are linear between rows 0.2 mm apart at the default "
+    return "wheel_rail_profile: Kalker's linear creep and the profiles' contact functions about the centred run; "
+           "saturation, if chosen, acts there already: each wheel's contact-angle spin sin(delta)/r0 gives it a "
+           "lateral creep force f23 sin(delta)/r0 (the two wheels' cancel), so its creep slopes are the saturated "
+           "ones, below Kalker's (docs/lateral.md); the tables are linear between rows 0.2 mm apart at the default "
            "width, so the linearisation is the slope across the centre row; the creep damping falls as 1/V";
   }
 #ifndef RAILCAR_GENERATED_KERNEL

@@ -133,6 +133,81 @@ TEST(Hopper3dCreep, CoefficientsFollowTheLoadAsHertzAndKalkerSay) {
   RecordProperty("f22_empty", std::to_string(e.f22));
 }
 
+// Saturation is not 1 at the centred run (docs/lateral.md, "The profile
+// contact law"): centred, each wheel's spin is its contact angle's part,
+// sin(delta)/r0 (the axle turns at V/r0; the two wheels' are equal and
+// opposite), so each wheel carries a lateral creep force f23 sin(delta)/r0
+// (the two cancel in the sum) and Shen-Hedrick-Elkins scales it by
+// e(beta) = 1 - beta/3 + beta^2/27, beta = f23 sin(delta) / (r0 mu N),
+// N = (W/2)/cos(delta), mu = 0.3. Its slope, what the linearisation sees of
+// the wheel's lateral creep, is d(e beta)/d beta = 1 - 2 beta/3 + beta^2/9.
+// By hand from the centred contacts `railcar contact` prints (the new AAR-1B
+// wheel above; the hollow-worn wheel on 136 RE: r = 0.458886252 m, delta =
+// 0.1639867804 rad, wheel lateral curvature -17.94663412 1/m, rail 78.01990207
+// 1/m). beta does not depend on the load (f23 and N both go as W).
+struct CentredContact {
+  double delta, r, wheel_curvature, rail_curvature;
+};
+
+double centred_f23(const CentredContact& c, double W) {
+  const double E = 2.1e11, nu = 0.3, G = E / (2.0 * (1.0 + nu));
+  const contact::ContactEllipse e = contact::hertz_ellipse(
+      0.5 * std::cos(c.delta) / c.r, 0.5 * (c.wheel_curvature + c.rail_curvature), 0.5 * W / std::cos(c.delta), E, nu);
+  return G * std::pow(e.a * e.b, 1.5) * contact::kalker_coefficients(e.a / e.b, nu).c23;
+}
+
+TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
+  using P = WheelRailProfile;
+  const CentredContact aar1b{0.04995839572, 0.4575247816, 0.0, 3.937007695},
+      worn{0.1639867804, 0.458886252, -17.94663412, 78.01990207};
+  struct Car {
+    const char* file;
+    CentredContact c;
+    const char* name;
+  };
+  double beta_new = 0.0;
+  for (const Car& car : {Car{"hopper_3d.toml", aar1b, "loaded_new"}, Car{"hopper_3d_empty.toml", aar1b, "empty_new"},
+                         Car{"hopper_3d_empty_worn.toml", worn, "empty_worn"}}) {
+    const Model m = test::shipped(car.file);
+    const ConnectorBatch& b = m.batch(ConnectorType::wheel_rail_profile);
+    const double* p = b.p(0);
+    ASSERT_EQ(b.law[0], P::kSaturation) << car.file;  // Shen-Hedrick-Elkins, the law's default
+    const double W = b.param(0, "axle_load"), mu = b.param(0, "friction_coefficient");
+    ASSERT_EQ(mu, 0.3);
+    const double spin = std::sin(car.c.delta) / car.c.r, f23 = centred_f23(car.c, W);
+    const double beta = f23 * spin / (mu * 0.5 * W / std::cos(car.c.delta));
+    const double factor = 1.0 - beta / 3.0 + beta * beta / 27.0, slope = 1.0 - 2.0 * beta / 3.0 + beta * beta / 9.0;
+    // The centred run: zero displacements and rates.
+    const LawInput<2> centred{{0.0, 0.0}, {0.0, 0.0}, 0.0};
+    const P::Creep lin = P::creep(p, 0, centred), sat = P::creep(p, P::kSaturation, centred);
+    // 1e-8: the hand inputs are the geometry's ten printed digits.
+    EXPECT_NEAR(lin.fyl / (f23 * spin), 1.0, 1e-8) << car.file;
+    EXPECT_NEAR(lin.fyr / (-f23 * spin), 1.0, 1e-8) << car.file;
+    EXPECT_NEAR(sat.fyl / lin.fyl, factor, 1e-8) << car.file;
+    EXPECT_NEAR(sat.fyr / lin.fyr, factor, 1e-8) << car.file;
+    EXPECT_LT(factor, 1.0);
+    // The slope about it: a yaw of +-h (xi_y = -+h) by central differences.
+    // 1e-6: the difference's error is of order (f22 h / mu N)^2 ~ 1e-7 at h = 1e-6.
+    const double h = 1e-6, f22 = P::at(p, P::kRows / 2, 0.0, P::kF22L);
+    const LawInput<2> plus{{0.0, -h}, {0.0, 0.0}, 0.0}, minus{{0.0, h}, {0.0, 0.0}, 0.0};
+    const double dfyl = (P::creep(p, P::kSaturation, plus).fyl - P::creep(p, P::kSaturation, minus).fyl) / (2.0 * h);
+    const double dfyr = (P::creep(p, P::kSaturation, plus).fyr - P::creep(p, P::kSaturation, minus).fyr) / (2.0 * h);
+    EXPECT_NEAR(dfyl / f22, slope, 1e-6) << car.file;
+    EXPECT_NEAR(dfyr / f22, slope, 1e-6) << car.file;
+    // FASTSIM at the same creepages (its own saturation of the spin): recorded, and below 1 too.
+    const P::Creep fs = P::creep(p, P::kFastsim, centred);
+    EXPECT_LT(fs.fyl / lin.fyl, 1.0) << car.file;
+    EXPECT_GT(fs.fyl / lin.fyl, 0.0) << car.file;
+    if (car.c.delta == aar1b.delta && beta_new == 0.0) beta_new = beta;
+    if (car.c.delta == aar1b.delta) EXPECT_NEAR(beta / beta_new, 1.0, 1e-12);  // the same at both loads
+    RecordProperty(std::string(car.name) + "_beta", std::to_string(beta));
+    RecordProperty(std::string(car.name) + "_she_factor", std::to_string(factor));
+    RecordProperty(std::string(car.name) + "_she_slope", std::to_string(slope));
+    RecordProperty(std::string(car.name) + "_fastsim_factor", std::to_string(fs.fyl / lin.fyl));
+    RecordProperty(std::string(car.name) + "_spin_force", std::to_string(lin.fyl));
+  }
+}
+
 // The linear analysis with the friction locked (the wedges, adapters,
 // centreplate and sidebearers stuck on their friction springs: the
 // small-amplitude car), creep coefficients from each car's load: new AAR-1B
