@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RAILCAR=${RAILCAR:-build/railcar}
-SPEEDS=${SPEEDS:-5:120:5}
+SPEEDS=${SPEEDS:-10:100:10}  # the grid of docs/lateral.md's table
 W='options.set."wheel_rail_profile.wheel_profile"=assemblies/profiles/hollow_worn_wheel.csv'
 scan() {  # name, then the file and its options
   local name=$1
