@@ -1,5 +1,6 @@
 #include "core/case/case_options.hpp"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cerrno>
 #include <charconv>

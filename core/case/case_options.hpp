@@ -5,7 +5,6 @@
 
 #include "components/schema/number_format.hpp"
 
-#include <CLI/CLI.hpp>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +13,17 @@
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_input.hpp"
 #include "core/run/run_metrics.hpp"
+
+// CLI11's types by declaration only: <CLI/CLI.hpp> costs 9 s of CPU per
+// translation unit at -O3 and 48 s under the sanitizer preset's old -O2 -g
+// (its namespace-scope validators are compiled in every file that includes it;
+// docs/performance.md, "CI time"), and most files that include this header
+// never touch the command line. The files that add or check options include
+// <CLI/CLI.hpp> themselves.
+namespace CLI {
+class App;
+class Validator;
+}  // namespace CLI
 
 namespace railcar {
 

@@ -8,6 +8,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <CLI/CLI.hpp>  // CLI::Validator (core/case/case_options.hpp declares it only)
+
 #include "core/run/acceleration.hpp"
 #include "core/case/case_result.hpp"
 #include "core/util/exit_codes.hpp"
