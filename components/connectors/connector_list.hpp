@@ -28,6 +28,7 @@
 #include "components/connectors/stucki_damper.hpp"
 #include "components/connectors/variable_friction_wedge.hpp"
 #include "components/connectors/viscous_damper.hpp"
+#include "components/connectors/warp_stop.hpp"
 #include "components/connectors/wedge_warp.hpp"
 #include "components/connectors/wheel_rail_contact.hpp"
 #include "components/connectors/wheel_rail_creep.hpp"
@@ -59,7 +60,8 @@
   X(frame_brace, FrameBrace)                                   \
   X(control_spring_wedge, ControlSpringWedgeVertical)          \
   X(control_spring_wedge_lateral, ControlSpringWedgeLateral)   \
-  X(control_spring_wedge_warp, ControlSpringWedgeWarp)
+  X(control_spring_wedge_warp, ControlSpringWedgeWarp)     \
+  X(warp_stop, WarpStop)
 
 namespace railcar {
 #define RAILCAR_COUNT_ONE(name, Law) +1

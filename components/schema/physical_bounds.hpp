@@ -19,6 +19,7 @@ inline constexpr double kMaxDamping = 1e10;      // [N s/m] the listing's larges
 inline constexpr double kMaxForce = 1e9;         // [N] 100x the weight of a 100 t car
 inline constexpr double kMaxLength = 1e3;        // [m] lengths, positions, heights: a car is < 100 m
 inline constexpr double kMaxClearance = 1.0;     // [m] clearances and gaps: real ones are mm to cm
+inline constexpr double kMaxAngleClearance = 0.5;  // [rad] angular clearances (a warp stop's): real ones are tens of mrad
 inline constexpr double kMaxVelocity = 100.0;    // [m/s] velocity breakpoints
 inline constexpr double kMaxRigidity = 1e13;     // [N m^2] EI, GJ of a carbody (listing 3e8, 2e8)
 inline constexpr double kMaxModalDamping = 1e10; // [N s/m, N m s/rad] modal dampings

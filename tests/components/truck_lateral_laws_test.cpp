@@ -1,10 +1,13 @@
 // The three-piece truck's lateral-plane laws (issue 25, docs/lateral.md "The
 // three-piece truck in 3-D") against hand values: the pedestal adapter's pad
 // and stops, the nest's shear rows, the Heller slider in yaw with the wedges'
-// breakout moment, the centreplate's (2/3) mu N R, the sidebearer's mu N, the
-// frame brace's 2 k_a a^2/(a^2 + b^2); the longitudinal row of the new bodies
-// (x - dy psi + dz theta) and a rigid yaw of a braced truck that loads nothing.
+// breakout moment, the warp stop's dead zone in yaw, the centreplate's
+// (2/3) mu N R, the sidebearer's mu N, the frame brace's 2 k_a a^2/(a^2 + b^2);
+// the longitudinal row of the new bodies (x - dy psi + dz theta) and a rigid
+// yaw of a braced truck that loads nothing.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "components/bodies/dof_shapes.hpp"
 #include "components/bodies/lateral_truck_bodies.hpp"
@@ -55,6 +58,54 @@ TEST(WedgeWarp, SticksBelowBreakoutAndSlipsAtIt) {
   EXPECT_NEAR(back.f[0], -2e4, 1e-9);
   EXPECT_EQ(connector_info(ConnectorType::wedge_warp).row_axes, std::vector<RowAxis>{RowAxis::yaw});
   EXPECT_EQ(connector_info(ConnectorType::wedge_warp).memory_slots, 1);
+}
+
+TEST(WarpStop, FreeWithinTheClearanceAndStiffBeyondOnBothSides) {
+  // K = 2e7 N m/rad, psi_c = 35 mrad: M = 0 for |d| <= psi_c, K (d -+ psi_c) beyond.
+  // Tolerance 1e-9 N m: one subtraction and one product, each rounded once
+  // (3e5 N m x 2e-16), where a wrong edge or factor is off by 1e4 N m or more.
+  auto m = [](double d) { return call_law<WarpStop>({2e7, 0.035}, 0, {{d}, {0.0}, 0.0}).f[0]; };
+  EXPECT_EQ(m(0.0), 0.0);
+  EXPECT_EQ(m(0.02), 0.0);
+  EXPECT_EQ(m(-0.02), 0.0);
+  EXPECT_EQ(m(0.035), 0.0);   // continuous at each edge: no jump on touching
+  EXPECT_EQ(m(-0.035), 0.0);
+  EXPECT_NEAR(m(0.05), 2e7 * 0.015, 1e-9);    // +3e5 N m
+  EXPECT_NEAR(m(-0.06), -2e7 * 0.025, 1e-9);  // -5e5 N m
+  EXPECT_NEAR(m(0.045) + m(-0.045), 0.0, 1e-9);  // the two senses alike
+  // The clearance spring's `law = listing` (K d, a jump) is not the stop's: any
+  // mode gives the continuous law, and the words give no other mode.
+  EXPECT_EQ(call_law<WarpStop>({2e7, 0.035}, static_cast<int>(ClearanceLaw::listing), {{0.05}, {0.0}, 0.0}).f[0],
+            m(0.05));
+  EXPECT_EQ(WarpStop::mode({{"law", "listing"}}), static_cast<int>(ClearanceLaw::continuous));
+  double p[3] = {2e7, 0.035, 0.0};
+  WarpStop::derive(p);
+  EXPECT_EQ(p[2], 0.035);                            // both edges at psi_c
+  EXPECT_EQ(WarpStop::tangent(p, 0, 0).stiffness, 2e7);  // the stable step's: the closed stop
+  EXPECT_TRUE(std::isnan(WarpStop::pin_edge(p, 0, 0.05)));
+  const LawGap g = WarpStop::rest_gap(p, 0, 0, -0.01, 0.0);
+  EXPECT_TRUE(g.gap_element);
+  EXPECT_NEAR(g.clearance, 0.025, 1e-17);  // open by psi_c - |d| at rest
+  EXPECT_FALSE(g.in_contact);
+  const ConnectorTypeInfo& info = connector_info(ConnectorType::warp_stop);
+  EXPECT_EQ(info.row_axes, std::vector<RowAxis>{RowAxis::yaw});
+  EXPECT_EQ(info.memory_slots, 0);
+  EXPECT_TRUE(info.gated);
+  EXPECT_FALSE(info.truck_warp);  // the warp is wedge_warp's row; the stop only limits it
+  EXPECT_EQ(info.metric_role, MetricRole::none);
+}
+
+TEST(WarpStop, DescribingFunctionIsTheDeadZoneSpring) {
+  // About rest 0 at amplitude X = 2 psi_c: the dead-zone spring's closed form
+  // K [1 - (2/pi)(asin(c) + c sqrt(1 - c^2))], c = psi_c / X = 1/2, = 0.39100 K;
+  // written out here, not with describing_function.hpp. 1e-12 relative: a few
+  // roundings of asin and sqrt.
+  const double pi = 3.14159265358979323846, c = 0.5;
+  const double p[3] = {2e7, 0.035, 0.035}, rest[1] = {0.0};
+  const LawDescribing d = WarpStop::describe(p, 0, 0, rest, 0.07, 10.0);
+  const double k = 2e7 * (1.0 - (2.0 / pi) * (std::asin(c) + c * std::sqrt(1.0 - c * c)));
+  EXPECT_NEAR(d.stiffness / k, 1.0, 1e-12);
+  EXPECT_NEAR(k / 2e7, 0.39100, 1e-5);
 }
 
 TEST(CentreplateYawFriction, TurningMomentIsTwoThirdsMuNR) {
