@@ -572,5 +572,31 @@ TEST(Curving, HoppersConvergeWithFrictionHoldingOnASixDegreeCurve) {
   expect_true_equilibrium(empty, curving_at(empty, 15.0, k, theta, holding), 15.0, k, theta);
 }
 
+// The warp stop on a 10 degree curve (R = 174.6 m, 50 mm cant, 10 m/s;
+// docs/curving.md "The warp stop on 6 and 10 degrees"). Without it the loaded
+// hopper's trucks lozenge to -106 and -134 mrad once the wedges' warp breaks
+// out; with the stops (hopper_3d_warp_stop.toml, psi_c = 2 deg) each truck's
+// warp is held just past psi_c: beyond it by at most 0.5 mrad, because the
+// largest warp moment the two wheelsets' creep can put on a bolster end is
+// about mu x axle load x a / 2 = 0.3 x 249 kN x 0.89 m = 6.6e4 N m, which
+// closes the 1.68e8 N m/rad stop by 0.4 mrad. Every axle's angle of attack is
+// then within the warp plus the truck's chord a / R (5.1 mrad) plus its play
+// across the flangeways (2 x 10.6 mm over 1.78 m, 11.9 mrad): 52 mrad.
+TEST(Curving, WarpStopHoldsTheLoadedHoppersWarpOnATenDegreeCurve) {
+  const double k = 1.0 / 174.6, theta = std::asin(0.05 / 1.5), psi_c = 2.0 * 3.14159265358979323846 / 180.0;
+  CurvingOptions holding;
+  holding.friction_holds = true;
+  const Model m = test::shipped("hopper_3d_warp_stop.toml");
+  const CurvingPoint p = curving_at(m, 10.0, k, theta, holding);
+  ASSERT_TRUE(p.equilibrium.found) << p.equilibrium.status;
+  ASSERT_EQ(p.trucks.size(), 2u);
+  for (const TruckCurving& t : p.trucks) {
+    EXPECT_GT(std::fabs(t.warp), psi_c) << t.bolster;  // the stop is closed: the wedges alone let it lozenge
+    EXPECT_LT(std::fabs(t.warp), psi_c + 0.5e-3) << t.bolster;
+  }
+  ASSERT_EQ(p.wheelsets.size(), 4u);
+  for (const WheelsetCurving& w : p.wheelsets) EXPECT_LT(std::fabs(w.angle_of_attack), 52e-3) << w.law;
+}
+
 }  // namespace
 }  // namespace railcar
