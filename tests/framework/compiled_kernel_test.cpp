@@ -101,6 +101,7 @@ double exercising_value(const ParameterSpec& p) {
   else if (p.unit == "m/s") v = 0.03;
   else if (p.unit == "1") v = 0.3;
   else if (p.unit == "N/m^2") v = 1e9;
+  else if (p.unit == "rad" && p.max <= 0.5) v = 2e-4;  // an angular clearance (warp_stop) inside the states' yaw spread
   v = std::min(std::max(v, p.min), p.max);
   return v;
 }
