@@ -125,16 +125,6 @@ void run_compiler(const std::vector<std::string>& argv, const fs::path& log) {
 
 std::atomic<int> g_compilations{0};
 
-/// This machine's name, in temporary file names: in a cache folder shared by
-/// machines (a network file system), two processes may have the same pid.
-std::string host_name() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
-  for (char* c = name; *c; ++c)
-    if (*c == '/') *c = '_';
-  return name;
-}
-
 /// An exclusive flock(2) on `path` (created) for the object's life; nothing if
 /// the file cannot be opened or locked. The file is removed before the lock is
 /// released, so the cache folder holds no lock files: a process already

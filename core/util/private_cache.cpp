@@ -27,16 +27,6 @@ std::string env(const char* name) {
   return v ? v : "";
 }
 
-/// This machine's name, in temporary file names: in a cache folder shared by
-/// machines (a network file system), two processes may have the same pid.
-std::string host_name() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
-  for (char* c = name; *c; ++c)
-    if (*c == '/') *c = '_';
-  return name;
-}
-
 struct Fd {
   int fd;
   ~Fd() {
@@ -107,6 +97,14 @@ std::string startup_identity() {
 const std::string g_startup_identity = startup_identity();
 
 }  // namespace
+
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "host";
+  for (char* c = name; *c; ++c)
+    if (*c == '/') *c = '_';
+  return name;
+}
 
 std::string not_private(const struct stat& st, const std::string& what) {
   char buf[160];

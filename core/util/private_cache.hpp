@@ -71,6 +71,11 @@ std::optional<std::string> read_kept(const std::string& kind, const std::string&
 bool results_kept();
 void write_kept(const std::string& kind, const std::string& key, const std::string& payload, std::size_t keep);
 
+/// This machine's name ('/' made '_'), in temporary file names: in a cache
+/// folder shared by machines (a network file system), two processes may have
+/// the same pid.
+std::string host_name();
+
 /// std::hash of `bytes` as 16 hex digits (a file name; a hit is confirmed by
 /// comparing the whole key, never by the hash alone).
 std::string hex_hash(const std::string& bytes);

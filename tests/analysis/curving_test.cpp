@@ -460,8 +460,11 @@ TEST(Curving, FrictionHoldsBelowItsBreakawayAndSlidesAtItAbove) {
   EXPECT_NEAR(block_y(slides), -(P - 300.0) / k, 1e-12);
   ASSERT_EQ(slides.equilibrium.friction_sliding.size(), 1u);
   EXPECT_NE(slides.equilibrium.friction_sliding[0], 0);
-  for (const ConnectorRest& c : slides.equilibrium.connectors)
-    if (c.name == "wedge") EXPECT_NEAR(std::fabs(c.force), 300.0, 1e-9);
+  for (const ConnectorRest& c : slides.equilibrium.connectors) {
+    if (c.name == "wedge") {
+      EXPECT_NEAR(std::fabs(c.force), 300.0, 1e-9);
+    }
+  }
   EXPECT_NEAR(block_y(steady(block_with_friction(1000.0), V, kc, 0.0)), -P / k, 1e-12);  // the default: unloaded
 }
 

@@ -134,6 +134,20 @@ int wait_within(pid_t pid, std::chrono::milliseconds limit) {
   }
 }
 
+/// Whether `pid` has a compiled kernel (core/kernel/compiled_kernel.cpp's
+/// kernel-HASH.so) mapped: a rank that plans after rank 0 (mpi_sweep.cpp, step
+/// 1) loads its first grid point's kernel in its plan, so once it is mapped the
+/// rank is past the part of its plan that takes long on a loaded machine.
+bool has_kernel_mapped(pid_t pid) {
+  const std::string maps = slurp("/proc/" + std::to_string(pid) + "/maps");
+  for (size_t at = maps.find("/kernel-"); at != std::string::npos; at = maps.find("/kernel-", at + 1)) {
+    const size_t end = maps.find('\n', at);
+    const std::string name = maps.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, ".so") == 0) return true;
+  }
+  return false;
+}
+
 struct Job {
   pid_t mpirun = -1, rank0 = 0, rank1 = 0;
   fs::path dir, out;
@@ -156,6 +170,12 @@ Job start_long_job(const std::string& test, std::vector<std::string> args, const
     if (!j.rank0) j.rank0 = rank_pid(j.mpirun, 0);
     if (!j.rank1) j.rank1 = rank_pid(j.mpirun, 1);
   }
+  // Rank 1 plans after rank 0 has made its staging folder: a stop meanwhile ends the job in its
+  // planning, with nothing written, which is not what these tests check. So wait (30 s at most) until
+  // rank 1 has its kernel, the slow part of its plan under load (a fixed 300 ms alone lost that race
+  // at load 10), then give both ranks 300 ms into their first case.
+  for (int i = 0; i < 3000 && j.rank1 && !has_kernel_mapped(j.rank1); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // both ranks into their first case
   return j;
 }
