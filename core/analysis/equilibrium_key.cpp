@@ -73,6 +73,7 @@ struct KeyReader {
   bool ok = true;
 
   void bytes(void* p, size_t n) {
+    if (n == 0) return;  // an empty sequence's data() may be null: memcpy and memset take no null pointer
     if (!ok || n > in.size() - at) {
       ok = false;
       std::memset(p, 0, n);
