@@ -45,18 +45,9 @@ Linearisation linearise(PeriodicSystem& sys, double p, const std::vector<double>
     l.A(i, i) -= 1.0;
   }
   const double dp = o.shooting.fd_step * o.parameter_scale;
-  std::vector<double> xp = x;
-  if (!integrate_periods(sys, p + dp, o.shooting.periods, xp))
-    throw std::runtime_error("the integration failed on the finite-difference step of the parameter");
-  std::vector<double> xm = phi;
-  double width = dp;
-  if (o.shooting.central_differences) {
-    xm = x;
-    if (!integrate_periods(sys, p - dp, o.shooting.periods, xm))
-      throw std::runtime_error("the integration failed on the finite-difference step of the parameter");
-    width = 2 * dp;
-  }
-  for (int i = 0; i < n; ++i) l.A(i, n) = (xp[i] - xm[i]) / width * parameter_scale / s[i];
+  const std::vector<double> c =
+      difference_column(sys, p, x, phi, n, dp, o.shooting, "the finite-difference step of the parameter");
+  for (int i = 0; i < n; ++i) l.A(i, n) = c[i] * parameter_scale / s[i];
   return l;
 }
 

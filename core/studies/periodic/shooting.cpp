@@ -42,27 +42,37 @@ void hold_rows(Eigen::MatrixXd& J, const std::vector<int>& held) {
   }
 }
 
+std::vector<double> difference_column(PeriodicSystem& sys, double p, const std::vector<double>& x,
+                                      const std::vector<double>& phi_x, int j, double h, const ShootingOptions& o,
+                                      const std::string& what) {
+  const int n = sys.dimension();
+  // The point stepped by sign h along j: state component j, or the parameter (j == n).
+  auto stepped = [&](double sign, std::vector<double>& xs) {
+    xs = x;
+    double ps = p;
+    if (j == n) ps = p + sign * h;
+    else xs[j] += sign * h;
+    if (!integrate_periods(sys, ps, o.periods, xs)) throw std::runtime_error("the integration failed on " + what);
+  };
+  std::vector<double> xp, xm;
+  stepped(1.0, xp);
+  if (o.central_differences) stepped(-1.0, xm);
+  const std::vector<double>& base = o.central_differences ? xm : phi_x;
+  const double width = o.central_differences ? 2 * h : h;
+  std::vector<double> column(n);
+  for (int i = 0; i < n; ++i) column[i] = (xp[i] - base[i]) / width;
+  return column;
+}
+
 Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<double>& x,
                           const std::vector<double>& phi_x, const ShootingOptions& o) {
   const int n = sys.dimension();
   const std::vector<double> s = sys.scale();
   Eigen::MatrixXd M(n, n);
-  std::vector<double> xp, xm;
   for (int j = 0; j < n; ++j) {
-    xp = x;
-    const double h = o.fd_step * s[j];
-    xp[j] += h;
-    if (!integrate_periods(sys, p, o.periods, xp))
-      throw std::runtime_error("the integration failed on a finite-difference step of state " + std::to_string(j));
-    if (o.central_differences) {
-      xm = x;
-      xm[j] -= h;
-      if (!integrate_periods(sys, p, o.periods, xm))
-        throw std::runtime_error("the integration failed on a finite-difference step of state " + std::to_string(j));
-      for (int i = 0; i < n; ++i) M(i, j) = (xp[i] - xm[i]) / (2 * h);
-    } else {
-      for (int i = 0; i < n; ++i) M(i, j) = (xp[i] - phi_x[i]) / h;
-    }
+    const std::vector<double> c =
+        difference_column(sys, p, x, phi_x, j, o.fd_step * s[j], o, "a finite-difference step of state " + std::to_string(j));
+    for (int i = 0; i < n; ++i) M(i, j) = c[i];
   }
   return M;
 }

@@ -142,6 +142,16 @@ std::vector<int> held_memories(const PeriodicSystem& sys, const std::vector<doub
 /// its value; its residual phi_k - x_k is exactly 0).
 void hold_rows(Eigen::MatrixXd& J, const std::vector<int>& held);
 
+/// One column of a difference Jacobian of the period map phi(x, p) over
+/// o.periods periods, along state component j (j < n) or the parameter
+/// (j == n, p stepped) by h: (phi(x + h e_j) - phi_x) / h, or with
+/// o.central_differences (phi(x + h e_j) - phi(x - h e_j)) / 2h. The one place
+/// both the monodromy's columns and the continuation's parameter column are
+/// made. Throws std::runtime_error("the integration failed on " + what).
+std::vector<double> difference_column(PeriodicSystem& sys, double p, const std::vector<double>& x,
+                                      const std::vector<double>& phi_x, int j, double h, const ShootingOptions& o,
+                                      const std::string& what);
+
 /// The monodromy by forward differences (central with o.central_differences) about x, whose image phi_x = phi_kT(x) is given.
 /// Throws std::runtime_error if a perturbed integration fails.
 Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<double>& x,
