@@ -201,6 +201,7 @@ add_library(railcar_studies STATIC
   studies/periodic/newton_picard.cpp
   studies/periodic/floquet.cpp
   studies/periodic/perturbation_growth.cpp
+  studies/periodic/poincare_section.cpp
   studies/periodic/continuation.cpp
   studies/periodic/car_period_map.cpp
   studies/periodic/speed_response.cpp

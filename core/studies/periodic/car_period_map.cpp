@@ -1,5 +1,6 @@
 #include "core/studies/periodic/car_period_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -59,6 +60,27 @@ CarPeriodMap::CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOpti
 std::vector<int> CarPeriodMap::memory_components() const {
   std::vector<int> k(d_.slip.size());
   for (size_t i = 0; i < k.size(); ++i) k[i] = 2 * m_.ni + static_cast<int>(i);
+  return k;
+}
+
+std::string CarPeriodMap::component_name(int i) const {
+  const int ni = m_.ni, ns = static_cast<int>(d_.slip.size()), nl = static_cast<int>(m_.kernel.lag_cols.size());
+  if (i < ni) return m_.dof_names[m_.indep_full[i]];
+  if (i < 2 * ni) return m_.dof_names[m_.indep_full[i - ni]] + " rate";
+  if (i < 2 * ni + ns) return "slider " + std::to_string(i - 2 * ni) + " memory";
+  if (i < 2 * ni + ns + nl) return "lagged acceleration " + std::to_string(i - 2 * ni - ns);
+  return "plugin memory " + std::to_string(i - 2 * ni - ns - nl);
+}
+
+std::vector<int> CarPeriodMap::lateral_components() const {
+  std::vector<int> k;
+  for (int j = 0; j < m_.ni; ++j) {
+    const DofKind& d = m_.dof_kinds[m_.indep_full[j]];
+    if ((d.motion == DofKind::Motion::translation && d.axis == Axis::y) ||
+        (d.motion == DofKind::Motion::rotation && d.axis == Axis::z))
+      k.push_back(j), k.push_back(m_.ni + j);
+  }
+  std::sort(k.begin(), k.end());
   return k;
 }
 

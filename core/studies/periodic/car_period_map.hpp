@@ -58,6 +58,10 @@ class CarPeriodMap : public PeriodicSystem {
   std::vector<double> scale() const override { return scale_; }
   /// The friction sliders' memories (Data::slip): a stuck wedge's comes back bit for bit.
   std::vector<int> memory_components() const override;
+  /// "carbody.lateral", "bolster_lead.yaw rate", "slider 3 memory", "lagged acceleration 2", "plugin memory 0".
+  std::string component_name(int i) const override;
+  /// The independent DOFs whose DofKind is a lateral translation or a yaw (rigid or modal), and their rates.
+  std::vector<int> lateral_components() const override;
   /// Holds N = steps_per_period(p) steps per period (step T(p') / N at p').
   void fix_discretisation(double p) override { held_steps_ = steps_per_period(p); }
 

@@ -6,6 +6,7 @@
 // own few lines. The engine never sees time, only this map.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace railcar::periodic {
@@ -42,6 +43,12 @@ class PeriodicSystem {
   /// such a component where a period leaves it unchanged (held_memories,
   /// shooting.hpp) instead of solving for it.
   virtual std::vector<int> memory_components() const { return {}; }
+  /// The components of the lateral plane (the car's lateral translations and
+  /// yaws, and their rates), which a section may find wandering while the rest
+  /// (vertical, roll, pitch, memories) repeats (poincare_section.hpp). None by default.
+  virtual std::vector<int> lateral_components() const { return {}; }
+  /// A name for state component i (consoles: which components do not repeat).
+  virtual std::string component_name(int i) const { return "x[" + std::to_string(i) + "]"; }
 };
 
 }  // namespace railcar::periodic
