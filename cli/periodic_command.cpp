@@ -17,6 +17,7 @@
 
 #include "components/schema/solver_schema.hpp"
 #include "core/util/exact_number.hpp"
+#include "core/studies/periodic/poincare_section.hpp"
 #include "core/studies/periodic/speed_response.hpp"
 #include "core/studies/periodic/sweep_check.hpp"
 #include "core/case/case_options.hpp"
@@ -42,8 +43,10 @@ struct PeriodicOptions {
   std::string speeds, out;
   int points = 60, periods = 1, settle = 30, stability_every = 1;
   std::string shooting = "newton";
+  std::string classify_start = "rest";  // --classify-start: rest at every speed, or carried from the previous speed
   std::string arclength_scale = "step", tangent = "null-vector", differences = "forward";
-  bool force = false, quiet = false, check = false, plot = false;
+  bool force = false, quiet = false, check = false, plot = false, classify = false;
+  bool settle_given = false;  // --settle-periods on the command line (--classify's default is 200, not 30)
   double check_settle = 20.0, check_measure = 5.0;  // [s] per speed of the --check sweep
 };
 
@@ -107,6 +110,88 @@ void print_check(const periodic::SpeedResponse& r, const std::vector<SteppedSwee
                   p.direction.c_str(), r.peak_speed, p.speed, std::fabs(r.peak_speed - p.speed));
 }
 
+/// The section's settle: --settle-periods if given, else 200 (docs/periodic.md:
+/// from rest the corrected car's transients at 9-15 m/s die within 200 periods
+/// where it is period one; 30 is the shooting's, which Newton finishes).
+periodic::SectionOptions section_options(const PeriodicOptions& o) {
+  periodic::SectionOptions so;
+  if (o.settle_given) so.settle_periods = o.settle;
+  return so;
+}
+
+std::string motion_csv(const std::vector<std::pair<double, periodic::MotionClass>>& rows, int max_order) {
+  std::ostringstream os;
+  os << "speed [m/s],kind,order [periods]";
+  for (int k = 1; k <= max_order; ++k) os << ",d_" << k << " [1]";
+  os << ",lyapunov [1/period],lyapunov_bound [1/period],spread [1],carrier,carrier_change [1],d_1_lateral [1],"
+        "d_1_rest [1],rest_order [periods]\n";
+  for (const auto& [v, c] : rows) {
+    os << exact_number(v) << ',' << c.kind << ',' << c.order;
+    for (int k = 0; k < max_order; ++k) os << ',' << (k < static_cast<int>(c.distance.size()) ? exact_number(c.distance[k]) : "");
+    os << ',' << (std::isfinite(c.lyapunov) ? exact_number(c.lyapunov) : "") << ','
+       << (std::isfinite(c.lyapunov) ? exact_number(c.lyapunov_bound) : "") << ',' << exact_number(c.spread) << ','
+       << (c.carriers.empty() ? "" : c.carriers[0].name) << ','
+       << (c.carriers.empty() ? "" : exact_number(c.carriers[0].change)) << ','
+       << (c.distance_lateral.empty() ? "" : exact_number(c.distance_lateral[0])) << ','
+       << (c.distance_rest.empty() ? "" : exact_number(c.distance_rest[0])) << ',' << c.rest_order << '\n';
+  }
+  return os.str();
+}
+
+/// --classify: no shooting; at each speed of the grid, from rest, the motion's
+/// Poincare section classified (poincare_section.hpp), and the speed bands
+/// where it is not periodic (of period <= 8) reported.
+int classify_main(const PeriodicOptions& o, double first, double last, periodic::CarPeriodMap& map,
+                  StagedOutput* out) {
+  const periodic::SectionOptions so = section_options(o);
+  std::printf("  classify: at each of %d speeds, %d periods from rest, then %d section points (d_k = max |x_{n+k} - "
+              "x_n| / scale over the last %d, k = 1..%d; period k where d_k < %g), the largest Lyapunov exponent "
+              "from two starts %g apart over %d periods where none is\n",
+              o.points, so.settle_periods, so.window + so.max_order, so.window, so.max_order, so.tolerance,
+              so.lyapunov_size, so.lyapunov_periods);
+  const bool carried = o.classify_start == "carried";
+  if (carried)
+    std::printf("  classify: each speed from the previous speed's last section point (from rest at the first): a stepped "
+                "sweep seen once a period\n");
+  std::vector<std::pair<double, periodic::MotionClass>> rows;
+  std::vector<double> x = map.rest_state();
+  for (int i = 0; i < o.points; ++i) {
+    const double v = i == o.points - 1 ? last : first + (last - first) * i / (o.points - 1);
+    periodic::MotionClass c = periodic::classify_motion(map, v, carried ? x : map.rest_state(), so);
+    if (carried && !c.integrated) {
+      std::printf("  %10.4f m/s  %s: the carried sweep ends here\n", v, periodic::describe(c).c_str());
+      rows.emplace_back(v, std::move(c));
+      break;
+    }
+    if (carried) x = c.last;
+    std::printf("  %10.4f m/s  %s\n", v, periodic::describe(c).c_str());
+    std::fflush(stdout);
+    c.last.clear();
+    rows.emplace_back(v, std::move(c));
+  }
+  // Bands of consecutive grid speeds with no periodic response.
+  bool any = false;
+  for (size_t i = 0; i < rows.size();) {
+    if (rows[i].second.order > 0 || !rows[i].second.integrated) {
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j + 1 < rows.size() && rows[j + 1].second.order == 0 && rows[j + 1].second.integrated) ++j;
+    std::printf("  no periodic response of period <= %d input periods at %.4f to %.4f m/s (%zu of the speeds)\n",
+                so.max_order, rows[i].first, rows[j].first, j - i + 1);
+    any = true;
+    i = j + 1;
+  }
+  if (!any) std::printf("  every speed's motion is periodic (period <= %d input periods)\n", so.max_order);
+  if (out) {
+    out->write("motion.csv", motion_csv(rows, so.max_order));
+    if (!out->commit()) return kExitBadInput;
+    std::printf("  wrote %s/motion.csv\n", out->dir().string().c_str());
+  }
+  return kExitCompleted;
+}
+
 int periodic_main(const PeriodicOptions& o) {
   const auto [first, last] = speed_range(o.speeds);
   LoadedCase lc = load_case(o.c);
@@ -141,6 +226,7 @@ int periodic_main(const PeriodicOptions& o) {
               o.arclength_scale == "slope" ? "from the branch's slope" : "one speed step", o.tangent.c_str(),
               o.differences.c_str());
   if (o.plot) require_gnuplot("--plot");  // before the long computation, not after it
+  if (o.classify) return classify_main(o, first, last, map, out.get());
   const periodic::SpeedResponse r = periodic::speed_response(map, so);
   // --check: the time-domain sweep up and down over the same speeds, from the model's own start.
   std::vector<SteppedSweepLeg> legs;
@@ -173,8 +259,27 @@ int periodic_main(const PeriodicOptions& o) {
     }
     return true;
   };
+  // Where the shooting stopped short of the last speed: what the motion is
+  // there (a speed with no periodic response says so, not only Newton's failure).
+  auto classify_stop = [&] {
+    if (!std::isfinite(r.failed_speed)) return;
+    const periodic::SectionOptions so = section_options(o);
+    const periodic::MotionClass c = periodic::classify_motion(map, r.failed_speed, r.failed_from, so);
+    std::printf("  motion at %.4f m/s, where the shooting stopped (%d periods from %s, then its section): %s\n",
+                r.failed_speed, so.settle_periods, r.converged ? "the last orbit" : "rest",
+                periodic::describe(c).c_str());
+    if (c.order > 1 && c.order % o.periods != 0)
+      std::printf("  the motion there repeats every %d input periods: --periods %d shoots for it\n", c.order, c.order);
+    else if (c.order == 0 && c.integrated)
+      std::printf("  no periodic response of period <= %zu input periods at %.4f m/s: the motion is %s\n",
+                  c.distance.size(), r.failed_speed, c.kind.c_str());
+    else if (c.order > 0)
+      std::printf("  the motion there repeats every %d input period(s) to the tolerance: a response the time domain "
+                  "reaches and the shooting did not\n", c.order);
+  };
   if (!r.converged) {
     std::printf("  %s\n", r.reason.c_str());
+    classify_stop();
     write_out();
     return kExitRunFailed;
   }
@@ -193,6 +298,7 @@ int periodic_main(const PeriodicOptions& o) {
   }
   std::printf("  continuation: %s; %zu points, %ld period integrations (%ld RK4 steps)\n", r.stop.c_str(),
               r.points.size(), r.integrations, r.steps);
+  classify_stop();
   if (r.peak_roll_p2p_deg > 0)
     std::printf("  peak of the stable response: roll p-p %.4f deg at %.4f m/s\n", r.peak_roll_p2p_deg, r.peak_speed);
   const bool any_stable = std::any_of(r.points.begin(), r.points.end(), [](const auto& p) { return p.stable; });
@@ -222,8 +328,19 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
       ->check(count_in(2, 10000));
   cmd->add_option("--periods", o->periods, "responses of this many input periods (subharmonics; default 1)")
       ->check(count_in(1, 16));
-  cmd->add_option("--settle-periods", o->settle, "time integration from rest before the first shooting (default 30)")
+  cmd->add_option("--settle-periods", o->settle,
+                  "time integration from rest before the first shooting (default 30; with --classify, and where the "
+                  "shooting stops, before the section: default 200)")
       ->check(count_in(0, 100000));
+  cmd->add_flag("--classify", o->classify,
+                "no shooting: at each speed of the grid classify the motion from rest by its Poincare section (period "
+                "k = 1..8, quasi-periodic or chaotic by a Lyapunov estimate; docs/periodic.md), report the bands with "
+                "no periodic response and write motion.csv with --out");
+  cmd->add_option("--classify-start", o->classify_start,
+                  "--classify: each speed from rest (the default) or carried from the previous speed's last section "
+                  "point (a stepped sweep from A towards B)")
+      ->check(CLI::IsMember({"rest", "carried"}))
+      ->type_name("START");
   cmd->add_option("--stability-every", o->stability_every,
                   "judge stability (monodromy and perturbation check) at every K-th point and at B; the points "
                   "between carry the last verdict (default 1: every point)")
@@ -283,6 +400,9 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
       "Exit status: 0 done, 2 bad input, 3 no periodic response found at the first speed.\n");
   cmd->callback([o, cmd, &action] {
     if (o->plot && o->out.empty()) throw CLI::ValidationError("--plot", "needs --out (the folder for periodic.png)");
+    o->settle_given = cmd->count("--settle-periods") > 0;
+    if (!o->classify && cmd->count("--classify-start")) throw CLI::ValidationError("--classify-start", "only with --classify");
+    if (o->classify && (o->check || o->plot)) throw CLI::ValidationError("--classify", "not with --check or --plot (no branch to check or draw)");
     if (!o->check && (cmd->count("--check-settle") || cmd->count("--check-measure")))
       throw CLI::ValidationError("--check-settle/--check-measure", "only with --check");
     action = [o] { return periodic_main(*o); };

@@ -37,6 +37,9 @@ TEST(CliPeriodic, BadInputIsExitTwoNamingTheProblem) {
       {{"--track", "harmonic", "--speeds", "4:12", "--plot"}, "--plot: needs --out"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check-settle", "5"}, "only with --check"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check", "--check-measure", "0"}, "--check-measure"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--classify-start", "carried"}, "only with --classify"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--classify", "--classify-start", "sideways"}, "--classify-start"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--classify", "--check"}, "not with --check or --plot"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"periodic", kCorrected};

@@ -16,6 +16,8 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   so.central_differences = o.central_differences;
   const Orbit start = shoot(map, o.first, map.rest_state(), so);
   if (!start.converged) {
+    out.failed_speed = o.first;
+    out.failed_from = map.rest_state();
     out.reason = "no periodic response found at " + std::to_string(o.first) + " m/s: " + start.reason;
     out.integrations = period_integrations() - before;
     out.steps = map.steps_taken() - steps_before;
@@ -106,6 +108,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
           continue;
         }
         out.stop += "; stopped at " + std::to_string(p) + " m/s: " + orbit.reason;
+        out.failed_speed = p, out.failed_from = x;
         break;
       }
 

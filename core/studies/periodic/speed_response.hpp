@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -88,6 +89,12 @@ struct SpeedResponse {
   long integrations = 0, steps = 0;  // period integrations, and RK4 steps, spent
   bool converged = false;  // the first shooting converged
   std::string reason;      // why not
+  /// Where the shooting stopped short of `last` (the first speed if the first
+  /// shooting failed; NaN if the branch reached the end), and the state it
+  /// was tried from there (the last orbit, or the settled start): where the
+  /// caller may classify the motion (poincare_section.hpp).
+  double failed_speed = NAN;
+  std::vector<double> failed_from;
 };
 
 SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o);
