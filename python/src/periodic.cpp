@@ -101,6 +101,7 @@ void bind_periodic(py::class_<PyModel>& c) {
       "periodic",
       [](const PyModel& self, const py::object& speeds, const py::object& points, const py::object& periods,
          const py::object& settle_periods, const py::object& stability_every, const std::string& shooting,
+         const std::string& arclength_scale, const std::string& tangent, const std::string& differences,
          const py::object& check_flag,
          const py::object& check_settle,
          const py::object& check_measure, const py::kwargs& kw) {
@@ -121,6 +122,19 @@ void bind_periodic(py::class_<PyModel>& c) {
         if (!periodic::shooting_method_named(shooting, so.shooting))
           throw BadInput("shooting: expected newton or newton-picard (the sequential shooting's method), got '" + shooting +
                          "'");
+        // As --arclength-scale, --tangent and --differences: one of two names each.
+        if (arclength_scale != "step" && arclength_scale != "slope")
+          throw BadInput("arclength_scale: expected step or slope (the speed's weight in the arclength), got '" +
+                         arclength_scale + "'");
+        if (tangent != "null-vector" && tangent != "secant")
+          throw BadInput("tangent: expected null-vector or secant (the arclength predictor's direction), got '" + tangent +
+                         "'");
+        if (differences != "forward" && differences != "central")
+          throw BadInput("differences: expected forward or central (every monodromy's differences), got '" + differences +
+                         "'");
+        so.scale_from_slope = arclength_scale == "slope";
+        so.secant_tangent = tangent == "secant";
+        so.central_differences = differences == "central";
         // As --check, --check-settle and --check-measure (cli/periodic_command.cpp).
         const bool check = flag_argument(check_flag, "check");
         if (!check && (!check_settle.is_none() || !check_measure.is_none()))
@@ -157,11 +171,15 @@ void bind_periodic(py::class_<PyModel>& c) {
         return d;
       },
       py::arg("speeds"), py::arg("points") = 60, py::arg("periods") = 1, py::arg("settle_periods") = 30,
-      py::arg("stability_every") = 1, py::arg("shooting") = "newton", py::arg("check") = false, py::arg("check_settle") = py::none(),
+      py::arg("stability_every") = 1, py::arg("shooting") = "newton",
+      py::arg("arclength_scale") = "step", py::arg("tangent") = "null-vector", py::arg("differences") = "forward",
+      py::arg("check") = false, py::arg("check_settle") = py::none(),
       py::arg("check_measure") = py::none(),
       "The car's periodic responses on periodic track (track='harmonic'), by shooting, continued in speed over "
       "speeds=(FIRST, LAST), as `railcar periodic` (docs/periodic.md): per branch point speed, branch, stable, "
       "roll_p2p_deg, wheel_load_ratio_min, sidebearer_contact_fraction, max_multiplier, perturbation_growth (NaN: not checked), held_memories, stability_speed (where the verdict was judged: stability_every) (arrays) and events; shooting='newton' or 'newton-picard' as --shooting; "
+      "periods (k: responses of k input periods), arclength_scale ('step' or 'slope'), tangent ('null-vector' or "
+      "'secant') and differences ('forward' or 'central') as --periods, --arclength-scale, --tangent and --differences; "
       "jumps, peak_speed, peak_roll_p2p_deg. check=True (as --check; check_settle 20 s and check_measure 5 s per speed by "
       "default) adds 'check': the stepped sweep up and down over the same speeds (sweep: direction, speed, roll_p2p_deg, "
       "wheel_load_ratio_min, sidebearer_contact_fraction, status) and the comparison (peaks, compared, "

@@ -37,3 +37,45 @@ def test_periodic_check_arguments_are_checked_as_the_command_line_checks_them():
         car.periodic(speeds=(12, 13), track="harmonic", stability_every=0)
     with pytest.raises(railcar.BadInput, match="shooting: expected newton or newton-picard"):
         car.periodic(speeds=(12, 13), track="harmonic", shooting="picard")
+
+
+def test_periodic_arclength_options_are_checked_as_the_command_line_checks_them():
+    car = railcar.load(CORRECTED)
+    with pytest.raises(railcar.BadInput, match="arclength_scale: expected step or slope"):
+        car.periodic(speeds=(12, 13), track="harmonic", arclength_scale="balanced")
+    with pytest.raises(railcar.BadInput, match="tangent: expected null-vector or secant"):
+        car.periodic(speeds=(12, 13), track="harmonic", tangent="chord")
+    with pytest.raises(railcar.BadInput, match="differences: expected forward or central"):
+        car.periodic(speeds=(12, 13), track="harmonic", differences="backward")
+    with pytest.raises(railcar.BadInput, match="periods"):
+        car.periodic(speeds=(12, 13), track="harmonic", periods=0)
+    with pytest.raises(railcar.BadInput, match="periods"):
+        car.periodic(speeds=(12, 13), track="harmonic", periods=17)  # the command's bound, 16
+
+
+PARITY = dict(speeds=(13, 13.01), points=2, settle_periods=5, periods=1, arclength_scale="slope", tangent="secant",
+              differences="forward", stability_every=1)
+
+
+def test_periodic_gives_the_commands_numbers_with_its_arclength_options(tmp_path):
+    """One short case both ways (the options not the defaults, the numbers
+    compared exactly: the same code from the same inputs gives the same doubles)."""
+    from conftest import railcar_cli, read_csv
+    car = railcar.load(CORRECTED)
+    r = car.periodic(track="harmonic", track_params={"amplitude": 0.0127}, **PARITY)
+    out = tmp_path / "p"
+    railcar_cli("periodic", CORRECTED, "--track", "harmonic", "--track-param", "amplitude=0.0127",
+                "--speeds", "13:13.01", "--points", "2", "--settle-periods", "5", "--periods", "1",
+                "--arclength-scale", "slope", "--tangent", "secant", "--differences", "forward",
+                "--stability-every", "1", "--out", out)
+    header, rows = read_csv(out / "periodic.csv")
+    col = {h.split(" [")[0]: i for i, h in enumerate(header)}
+    assert len(rows) == len(r["speed"]) >= 1
+    for i, row in enumerate(rows):
+        assert float(row[col["speed"]]) == r["speed"][i]
+        assert float(row[col["roll_p2p"]]) == r["roll_p2p_deg"][i]
+        assert float(row[col["wheel_load_ratio_min"]]) == r["wheel_load_ratio_min"][i]
+        assert float(row[col["sidebearer_contact_fraction"]]) == r["sidebearer_contact_fraction"][i]
+        assert float(row[col["max_multiplier"]]) == r["max_multiplier"][i]
+        assert int(row[col["held_memories"]]) == r["held_memories"][i]
+        assert (row[col["stable"]] == "1") == bool(r["stable"][i])
