@@ -11,6 +11,11 @@
 // integration from rest, the residual |phi(x) - x| / scale of each of the
 // next 8 periods, its largest components and their kind (DOF, rate, slider
 // memory, lagged acceleration, plugin memory): why a first shooting fails.
+// With RAILCAR_PROBE_PERIODS=K, the orbit of K input periods by shooting after
+// RAILCAR_PROBE_SETTLE (200) periods from rest, measured over its K periods,
+// then followed in time from it: the Poincare section's classification
+// (poincare_section.hpp) at once and after 200 more periods, whether the time
+// domain stays on the orbit the shooting found (docs/periodic.md).
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -23,6 +28,7 @@
 #include "core/case/case_run.hpp"
 #include "core/studies/periodic/car_period_map.hpp"
 #include "core/studies/periodic/floquet.hpp"
+#include "core/studies/periodic/poincare_section.hpp"
 #include "core/studies/periodic/shooting.hpp"
 
 using namespace railcar;
@@ -63,6 +69,27 @@ int main(int argc, char** argv) {
       for (int i = 0; i < ni; ++i) dof = std::max(dof, std::abs(y[i] - x[i]) / sc[i]);
       std::printf("; positions %.3g\n", dof);
       x = y;
+    }
+    return 0;
+  }
+  if (const char* kp = std::getenv("RAILCAR_PROBE_PERIODS")) {
+    ShootingOptions ko;
+    ko.tolerance = 2e-3, ko.fd_step = 1e-2, ko.periods = std::atoi(kp);
+    const char* st = std::getenv("RAILCAR_PROBE_SETTLE");
+    ko.settle_periods = st ? std::atoi(st) : 200;
+    const Orbit o = shoot(map, v, map.rest_state(), ko);
+    std::printf("speed %g, %d periods: converged %d residual %.3g held %zu iterations %d %s\n", v, ko.periods,
+                o.converged, o.residual, o.held.size(), o.iterations, o.reason.c_str());
+    if (!o.converged) return 1;
+    const Floquet f = floquet(o.monodromy, o.held);
+    const PeriodMeasures pm = map.measure(v, o.x, ko.periods);
+    std::printf("max |mu| (differences) %.4f; over its %d periods roll p-p %.4f deg, wheel min/st %.4f, sb contact %.3f\n",
+                f.max_modulus, ko.periods, pm.roll_p2p_deg, pm.wheel_load_ratio_min, pm.sidebearer_contact_fraction);
+    for (int settle : {0, 200}) {
+      SectionOptions sec;
+      sec.settle_periods = settle;
+      const MotionClass c = classify_motion(map, v, o.x, sec);
+      std::printf("from the orbit, %d periods, then the section: %s\n", settle, describe(c).c_str());
     }
     return 0;
   }

@@ -177,7 +177,7 @@ std::vector<double> CarPeriodMap::rest_state() const {
   return x;
 }
 
-PeriodMeasures CarPeriodMap::measure(double speed, const std::vector<double>& x) {
+PeriodMeasures CarPeriodMap::measure(double speed, const std::vector<double>& x, int periods) {
   const long held = held_steps_;
   held_steps_ = steps_per_period(speed);
   use_speed(speed);
@@ -185,14 +185,23 @@ PeriodMeasures CarPeriodMap::measure(double speed, const std::vector<double>& x)
   unpack(x);
   RunMetrics metrics(m_, metrics_);
   PeriodMeasures out;
-  if (!one_period([&](double t, const std::vector<double>& y, const Data& d) { metrics.record(t, y, d); })) {
-    out.roll_p2p_deg = out.wheel_load_ratio_min = out.sidebearer_contact_fraction = NAN;
-    return out;
+  const double T = period(speed);
+  for (int p = 0; p < periods; ++p) {
+    // Each period is integrated from t0 (the track repeats); the metrics see one time line.
+    if (p > 0) {
+      std::vector<double> xp;
+      pack(xp);
+      unpack(xp);
+    }
+    if (!one_period([&](double t, const std::vector<double>& y, const Data& d) { metrics.record(p * T + t, y, d); })) {
+      out.roll_p2p_deg = out.wheel_load_ratio_min = out.sidebearer_contact_fraction = NAN;
+      return out;
+    }
   }
   const MetricsSummary s = metrics.summary();
   out.roll_p2p_deg = s.roll_p2p_rad * 180.0 / std::numbers::pi;
   out.wheel_load_ratio_min = s.wheel_load_ratio_min;
-  out.sidebearer_contact_fraction = s.sidebearer_contact_time_s / period(speed);
+  out.sidebearer_contact_fraction = s.sidebearer_contact_time_s / (periods * T);
   return out;
 }
 

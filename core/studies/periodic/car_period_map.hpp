@@ -67,8 +67,8 @@ class CarPeriodMap : public PeriodicSystem {
 
   /// The car at rest (static equilibrium on level track, its slider memories), as a state.
   std::vector<double> rest_state() const;
-  /// One period from x at `speed`, measured.
-  PeriodMeasures measure(double speed, const std::vector<double>& x);
+  /// `periods` periods from x at `speed` (the response's k), measured over all of them.
+  PeriodMeasures measure(double speed, const std::vector<double>& x, int periods = 1);
   /// The RK4 steps per period chosen at `speed`: ceil(1.02 T / step), so
   /// that the step T(p') / N stays within the file's step for speeds p' down
   /// to 2 % below (a continuation step's corrector moves p by less).

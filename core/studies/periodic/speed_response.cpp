@@ -159,7 +159,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     r.perturbation_growth = b.floquet.growth;
     r.stability_speed = i < stability_speed.size() && stability_speed[i] != 0.0 ? stability_speed[i] : b.p;
     r.held_memories = b.floquet.excluded;
-    r.measures = map.measure(b.p, b.x);
+    r.measures = map.measure(b.p, b.x, o.periods);
     r.event = to_string(b.event);
     r.event_speed = b.event_p;
     if (i > 0 && (r.stable != out.points.back().stable)) ++branch;
@@ -189,7 +189,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       out.peak_roll_p2p_deg = r.measures.roll_p2p_deg, out.peak_speed = r.speed;
     out.points.push_back(r);
   }
-  out.integrations = period_integrations() - before + static_cast<long>(c.points.size());  // + the measures
+  out.integrations = period_integrations() - before + static_cast<long>(c.points.size()) * o.periods;  // + the measures
   out.steps = map.steps_taken() - steps_before;
   return out;
 }
