@@ -270,9 +270,18 @@ int periodic_main(const PeriodicOptions& o) {
                 periodic::describe(c).c_str());
     if (c.order > 1 && c.order % o.periods != 0)
       std::printf("  the motion there repeats every %d input periods: --periods %d shoots for it\n", c.order, c.order);
-    else if (c.order == 0 && c.integrated)
+    else if (c.order == 0 && c.integrated) {
       std::printf("  no periodic response of period <= %zu input periods at %.4f m/s: the motion is %s\n",
                   c.distance.size(), r.failed_speed, c.kind.c_str());
+      // A stable k-period orbit with a multiplier near 1 is approached too slowly for the section to repeat
+      // (found at 13 m/s: period 2, |mu| 0.96; docs/periodic.md), and looks quasi-periodic: name the nearest return.
+      const auto nearest = std::min_element(c.distance.begin(), c.distance.end());
+      const int k = static_cast<int>(nearest - c.distance.begin()) + 1;
+      if (c.kind != "chaotic" && k > 1)
+        std::printf("  its nearest return is after %d input periods (d_%d %.3g): a slowly attracting orbit of %d "
+                    "periods, if there is one, is what --periods %d --settle-periods N shoots for\n",
+                    k, k, *nearest, k, k);
+    }
     else if (c.order > 0)
       std::printf("  the motion there repeats every %d input period(s) to the tolerance: a response the time domain "
                   "reaches and the shooting did not\n", c.order);
