@@ -14,6 +14,10 @@ MotionClass classify_motion(PeriodicSystem& sys, double p, std::vector<double> x
   c.lyapunov = NAN;
   const std::vector<double> s = sys.scale();
   const int n = sys.dimension();
+  if (o.window < 2 || o.max_order < 1) {
+    c.reason = "the section needs a window of at least 2 points and a largest period of at least 1";
+    return c;
+  }
   sys.fix_discretisation(p);
   if (o.settle_periods > 0 && !integrate_periods(sys, p, o.settle_periods, x)) {
     c.reason = "the time integration before the section failed";
