@@ -140,7 +140,8 @@ std::string describe(const MotionClass& c) {
     out += "; not repeating:";
     for (size_t i = 0; i < c.carriers.size() && i < 3; ++i) {
       std::snprintf(buf, sizeof buf, " %s %.3g", c.carriers[i].name.c_str(), c.carriers[i].change);
-      out += (i ? "," : "") + std::string(buf);
+      if (i) out += ",";
+      out += buf;
     }
   }
   return out;
