@@ -262,6 +262,10 @@ struct WheelPairForces {
   double contact_angle[2];  // [rad] each contact's angle from the track vertical, flange-ward positive; NaN if unknown
   double flange_angle;      // [rad] the wheel's flange angle (Nadal's delta); NaN where the law has no flange
   double friction;          // mu, the law's wheel/rail friction coefficient
+  /// The wheel stands past the law's contact table (the profile law beyond
+  /// +-table_half_width, where its columns are end values: docs/lateral.md):
+  /// its flange has climbed past what the table covers, a wheel climb.
+  bool beyond_table[2] = {false, false};
 };
 
 /// The `law` choice of the clearance elements (first word: the default).

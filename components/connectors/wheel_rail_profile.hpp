@@ -136,6 +136,13 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     return {static_cast<int>(fi), t_out < 0.0 ? 0.0 : (t_out > 1.0 ? 1.0 : t_out), t_out};
   }
 
+  /// Whether a wheel stands past the table on its flange's side: the left
+  /// wheel's place beyond +half width, the right's beyond -half width (the
+  /// table's rows are of the wheelset, so the other wheel is past it too, on
+  /// its tread's field side). There every column is its end value and the push
+  /// its end slope's continuation: the flange has climbed past the table.
+  static bool beyond(const Place& q, int side) { return side == 0 ? q.t_out > 1.0 : q.t_out < 0.0; }
+
   /// Each wheel's creep forces at one state (saturated if chosen) and where
   /// each wheel falls in the table (its place against its own rail).
   struct Creep {
@@ -218,7 +225,7 @@ struct WheelRailProfile : ConnectorLawBase<2> {
       angle[side] = std::atan(a + at_rail.t * (b - a));
     }
     return {{c.fyl - half * lateral_tan[0], c.fyr + half * lateral_tan[1]}, {half, half}, {angle[0], angle[1]},
-            std::atan(p[kFlangeTan]), p[0]};
+            std::atan(p[kFlangeTan]), p[0], {beyond(c.L, 0), beyond(c.R, 1)}};
   }
 #endif
   /// Steepest stiffness and damping of each row (stable step): the normal

@@ -126,6 +126,7 @@ CurvingPoint curving_at(const Model& m, double speed, double curvature, double c
       w.wheel_lateral[side] = f.lateral[side];
       w.wheel_vertical[side] = f.vertical[side];
       w.contact_angle[side] = f.contact_angle[side];
+      w.beyond_table[side] = f.beyond_table[side];
       // A law that knows its contact angles (the profile law) says where the contact is.
       w.flange[side] = !std::isnan(f.contact_angle[side]) && !std::isnan(f.flange_angle) &&
                        f.contact_angle[side] >= o.flange_contact_angle;

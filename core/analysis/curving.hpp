@@ -71,6 +71,11 @@ struct WheelsetCurving {
   double wheel_lateral[2] = {0.0, 0.0}, wheel_vertical[2] = {0.0, 0.0};
   double contact_angle[2] = {0.0, 0.0};
   bool flange[2] = {false, false};
+  /// The wheel stands past its law's contact table on its flange's side
+  /// (the profile law beyond +-table_half_width): a wheel climb, the model's
+  /// derailment; its contact angle, L and Nadal's limit are the table's end
+  /// values there (docs/curving.md, "The contact table past the flange").
+  bool beyond_table[2] = {false, false};
   bool profile = false;  // the law has a flange (its flange angle is known): flange contact is judged
   double friction = 0.0;  // the law's wheel/rail mu (Nadal's limit, core/run/curving_report.hpp)
 };

@@ -54,6 +54,7 @@ WheelsetForces wheelset_forces(const Model& m, const WheelsetSource& w, const st
     out.lateral[s] = f.lateral[s];
     out.contact_angle[s] = f.contact_angle[s];
     out.from_contact[s] = w.contact[s] >= 0;
+    out.beyond_table[s] = f.beyond_table[s];
     out.vertical[s] = out.from_contact[s] ? *contacts[static_cast<size_t>(w.contact[s])].force(d) : f.vertical[s];
   }
   out.flange_angle = f.flange_angle;

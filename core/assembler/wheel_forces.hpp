@@ -31,6 +31,7 @@ struct WheelsetForces {
   bool from_contact[2];     // V is the wheel_rail_contact's
   double flange_angle;      // [rad] NaN where the law has no flange
   double friction;          // the law's mu
+  bool beyond_table[2];     // the wheel past its law's contact table on its flange's side (WheelPairForces)
 };
 
 /// The forces of w at state y = [q, qd] (the law's coordinates from y, as the

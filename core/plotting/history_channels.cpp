@@ -51,6 +51,7 @@ double WheelChannel::value(const std::vector<double>& y, const Data& d) const {
   }
   const WheelPairForces f = connector_info(static_cast<ConnectorType>(law_type)).wheels(params.data(), mode, in);
   if (quantity == Quantity::contact_angle) return f.contact_angle[side];
+  if (quantity == Quantity::wheel_climb) return f.beyond_table[side] ? 1.0 : 0.0;
   return vertical ? f.vertical[side] : f.lateral[side];
 }
 
@@ -131,6 +132,13 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
                           HistoryChannel::Source::wheel};
         ha.wheel = std::move(a);
         out.push_back(std::move(ha));
+        // Whether it stands past its law's contact table on its flange's side (1, else 0): a wheel climb.
+        auto wc = std::make_shared<WheelChannel>(*c);
+        wc->quantity = WheelChannel::Quantity::wheel_climb;
+        HistoryChannel hw{"wheel." + w.law.name + (side == 0 ? ".left" : ".right") + ".wheel_climb", "1",
+                          HistoryChannel::Source::wheel};
+        hw.wheel = std::move(wc);
+        out.push_back(std::move(hw));
         if (side != 0) continue;
         // The wheelset's place against the track, once per law.
         const std::pair<WheelChannel::Quantity, const char*> places[] = {
@@ -171,7 +179,7 @@ std::vector<HistoryChannel> select_history_channels(const Model& m, const std::v
       if (fnmatch(p.c_str(), all[i].name.c_str(), 0) == 0) chosen[i] = 1, any = true;
     if (!any)
       throw BadInput("--channels: '" + p + "' matches no channel (names: '<dof>', '<dof>.rate', '<dof>.acc', "
-                     "'point.<body>.<point>.<vertical|lateral>[.rate|.acc]', 'rail.<axle>.<right|left>', 'force.<connector>', 'wheel.<law>.<left|right>.<lateral|vertical|contact_angle>', 'wheelset.<law>.<lateral|yaw|angle_of_attack>'; `railcar describe` lists the DOFs and connectors)");
+                     "'point.<body>.<point>.<vertical|lateral>[.rate|.acc]', 'rail.<axle>.<right|left>', 'force.<connector>', 'wheel.<law>.<left|right>.<lateral|vertical|contact_angle|wheel_climb>', 'wheelset.<law>.<lateral|yaw|angle_of_attack>'; `railcar describe` lists the DOFs and connectors)");
   }
   std::vector<HistoryChannel> out;
   for (size_t i = 0; i < all.size(); ++i)

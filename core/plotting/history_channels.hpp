@@ -41,7 +41,7 @@ struct WheelChannel {
   /// its lateral position [m, + left], its yaw [rad, + about +z] and its
   /// angle of attack [rad]: the yaw, positive when the front points to the
   /// outside of the curve the car is on (to the right on tangent track).
-  enum class Quantity { force, contact_angle, position, yaw, angle_of_attack } quantity = Quantity::force;
+  enum class Quantity { force, contact_angle, wheel_climb, position, yaw, angle_of_attack } quantity = Quantity::force;
   double value(const std::vector<double>& y, const Data& d) const;
 };
 

@@ -68,6 +68,14 @@ std::string flange_word(const WheelsetCurving& w) {
   return "none";
 }
 
+std::string wheel_climb_word(const WheelsetCurving& w) {
+  if (!w.profile) return "n/a";
+  if (w.beyond_table[0] && w.beyond_table[1]) return "both";
+  if (w.beyond_table[0]) return "left";
+  if (w.beyond_table[1]) return "right";
+  return "none";
+}
+
 std::string curving_csv(const std::vector<CurvingPoint>& points, const CurveStatement& c, double g) {
   std::ostringstream o;
   o << csv_header("speed", "m/s") << "," << csv_header("cant_deficiency", "m") << ","
@@ -78,7 +86,7 @@ std::string curving_csv(const std::vector<CurvingPoint>& points, const CurveStat
     << csv_header("contact_angle_right", "rad") << "," << csv_header("L_left", "N") << "," << csv_header("V_left", "N")
     << "," << csv_header("L_right", "N") << "," << csv_header("V_right", "N") << "," << csv_header("L/V_left", "1")
     << "," << csv_header("L/V_right", "1") << "," << csv_header("Nadal_left", "1") << ","
-    << csv_header("Nadal_right", "1") << ",flange_contact,status\n";
+    << csv_header("Nadal_right", "1") << ",flange_contact,wheel_climb,status\n";
   for (const CurvingPoint& p : points) {
     const bool ok = p.equilibrium.found;
     auto v = [ok](double x) { return number(ok ? x : NAN); };
@@ -90,7 +98,7 @@ std::string curving_csv(const std::vector<CurvingPoint>& points, const CurveStat
         << v(w.wheel_vertical[0]) << "," << v(w.wheel_lateral[1]) << "," << v(w.wheel_vertical[1]) << ","
         << v(wheel_l_over_v(w, 0)) << "," << v(wheel_l_over_v(w, 1)) << "," << v(wheel_nadal_limit(w, 0)) << ","
         << v(wheel_nadal_limit(w, 1)) << "," << (ok ? flange_word(w) : "") << ","
-        << (ok ? "found" : "no equilibrium") << "\n";
+        << (ok ? wheel_climb_word(w) : "") << "," << (ok ? "found" : "no equilibrium") << "\n";
   }
   return o.str();
 }
@@ -123,6 +131,14 @@ std::string curving_lines(const CurvingPoint& p, const CurveStatement& c, double
                   flange_word(w).c_str());
     o << line;
   }
+  for (const WheelsetCurving& w : p.wheelsets)
+    if (w.beyond_table[0] || w.beyond_table[1]) {
+      std::snprintf(line, sizeof line,
+                    "  wheel climb: %s, %s wheel past its contact table (a derailment in the model; its L/V "
+                    "and Nadal are the table's end values)\n",
+                    w.law.c_str(), wheel_climb_word(w).c_str());
+      o << line;
+    }
   for (const TruckCurving& t : p.trucks) {
     std::snprintf(line, sizeof line, "  truck %-22s warp %+.4f mrad (%d of %d warp rows sliding)\n",
                   t.bolster.c_str(), 1e3 * t.warp, t.warp_sliding, t.warp_rows);

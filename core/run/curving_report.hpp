@@ -38,6 +38,9 @@ double wheel_nadal_limit(const WheelsetCurving& w, int side);
 
 /// none, left, right or both (a law with a flange), n/a (the cone law).
 std::string flange_word(const WheelsetCurving& w);
+/// none, left, right or both: the wheels past their law's contact table on
+/// their flange's side (WheelsetCurving::beyond_table), a wheel climb; n/a (the cone law).
+std::string wheel_climb_word(const WheelsetCurving& w);
 
 std::string curving_csv(const std::vector<CurvingPoint>& points, const CurveStatement& c, double g);
 std::string warp_csv(const std::vector<CurvingPoint>& points);

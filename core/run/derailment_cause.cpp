@@ -21,7 +21,7 @@ std::string derailment_cause(const Model& m, int state) {
     return "likely cause: a derailment in the model: the wheelset is off its rails, far beyond its flangeway, where its "
            "wheel/rail law '" + w.law.name + "' is not valid (the run stops there); its place against the track and its "
            "wheels' contact angles (history channels wheelset." + w.law.name + ".lateral, wheel." + w.law.name +
-           ".<left|right>.contact_angle) show how it climbed (docs/chapter11.md, \"The empty hopper's yaw-and-sway runaway\")";
+           ".<left|right>.contact_angle; .wheel_climb is 1 once the wheel is past its contact table) show how it climbed (docs/chapter11.md, \"The empty hopper's yaw-and-sway runaway\")";
   }
   return "";
 }

@@ -152,6 +152,7 @@ py::dict curving_dict(const CurvingPoint& p, const CurveStatement& c, double g) 
     e["L/V"] = pair(wheel_l_over_v(w, 0), wheel_l_over_v(w, 1));
     e["nadal"] = pair(wheel_nadal_limit(w, 0), wheel_nadal_limit(w, 1));
     e["flange_contact"] = flange_word(w);
+    e["wheel_climb"] = wheel_climb_word(w);
     wheelsets.append(e);
   }
   d["wheelsets"] = wheelsets;

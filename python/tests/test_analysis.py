@@ -89,6 +89,7 @@ def test_curving_is_the_commands_and_balances_the_curve():
         assert w["lateral_force"] == pytest.approx(1427.0 * p["speed"] ** 2 / 500, rel=1e-8)
         assert len(w["L/V"]) == 2 and len(w["nadal"]) == 2
         assert w["flange_contact"] == "n/a"  # the cone law: no flange
+        assert w["wheel_climb"] == "n/a"  # no contact table
     with pytest.raises(railcar.BadInput, match="friction"):
         car.curving(radius=500, speeds=[10], friction="glued")
     with pytest.raises(railcar.BadInput, match="radius"):

@@ -599,6 +599,14 @@ TEST(Curving, WarpStopHoldsTheLoadedHoppersWarpOnATenDegreeCurve) {
   }
   ASSERT_EQ(p.wheelsets.size(), 4u);
   for (const WheelsetCurving& w : p.wheelsets) EXPECT_LT(std::fabs(w.angle_of_attack), 52e-3) << w.law;
+  // Every axle flanges on the outer (right) rail 16 to 18.4 mm out, past the contact table's
+  // 12 mm (docs/curving.md "The contact table past the flange"): the right wheel is said to be
+  // past it (a wheel climb), the left is not.
+  for (const WheelsetCurving& w : p.wheelsets) {
+    ASSERT_LT(w.lateral, -0.012) << w.law;
+    EXPECT_TRUE(w.beyond_table[1]) << w.law;
+    EXPECT_FALSE(w.beyond_table[0]) << w.law;
+  }
 }
 
 }  // namespace

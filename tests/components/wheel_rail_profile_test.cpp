@@ -162,6 +162,75 @@ TEST(WheelRailProfile, SaturatesEachWheelOnMuN) {
   EXPECT_LE(std::fabs(sat.f[0]), 2.0 * kMu * N * (1.0 + 1e-12));
 }
 
+/// The law's parameters for the new AAR-1B wheel on 136 RE rail (the hoppers'
+/// pair: the schema's defaults, 1:40 cant) with the table's half width `half`.
+std::vector<double> aar1b_parameters(double half) {
+  std::vector<double> p(P::stored, 0.0);
+  const double keys[] = {kMu, kE, kNu, kW, 1.4351, 1.3462, kR0, 40.0, half, kCrown};
+  std::copy(std::begin(keys), std::end(keys), p.begin());
+  ParameterValues v;
+  v.words = {{"wheel_profile", profile("aar_1b_wheel.csv")}, {"rail_profile", profile("136re_rail.csv")}};
+  EXPECT_EQ(P::tabulate(p.data(), v), "");
+  p[P::kSpeed] = kV;
+  return p;
+}
+
+// The table past the flange (issue 28, docs/curving.md "The contact table past
+// the flange"): the AAR-1B on 136 RE flanges from 10.7 mm, where the contact
+// lands on the flange at its steepest angle and then climbs the flange tip's
+// radius, the angle falling, until the tip is over the crown near 24 mm. A
+// wheelset pushed to 14 mm (past the default 12 mm table) on a 25 mm table
+// has the normal forces' push and the contact angle that core/contact finds
+// at 14 mm; on the 12 mm table it has the end row's values and the push's
+// end-slope continuation, and the law says its wheel is past the table.
+TEST(WheelRailProfile, AWideTableFollowsTheFlangeClimbThatTheContactGeometryFinds) {
+  const std::vector<double> wide = aar1b_parameters(0.025), narrow = aar1b_parameters(0.012);
+  ASSERT_DOUBLE_EQ(wide[P::kHalfWidth], 0.025);  // not cut short: the search finds contact out to 25 mm
+  // A row of the wide table near 14 mm (its rows 0.417 mm apart): the push and angle there are the
+  // geometry's, not an interpolation.
+  const int k = 94;
+  const double y = -wide[P::kHalfWidth] + k * wide[P::kStep];
+  ASSERT_GT(y, 0.014);
+  const contact::Profile wheel = contact::read_profile(profile("aar_1b_wheel.csv"));
+  const contact::Profile rail = contact::read_profile(profile("136re_rail.csv"));
+  const contact::ContactSetup setup =
+      contact::placement_from_gauge(wheel, rail, 1.4351, 1.3462, 0.0159, kR0, std::atan(1.0 / 40.0));
+  const contact::ContactState s = contact::solve_contact(contact::ProfileCurve(wheel), contact::ProfileCurve(rail), setup, y);
+  const contact::ContactState s12 =
+      contact::solve_contact(contact::ProfileCurve(wheel), contact::ProfileCurve(rail), setup, 0.012);
+  // On the flange (above 20 degrees, curving's threshold), climbing: the angle has fallen from 12 mm's.
+  ASSERT_GT(s.left.contact.contact_angle, 0.35);
+  ASSERT_LT(s.left.contact.contact_angle, s12.left.contact.contact_angle - 0.1);
+  const double push = 0.5 * kW * (std::tan(s.right.contact.contact_angle) - std::tan(s.left.contact.contact_angle));
+  // The table's rows come from core/contact's bracketed search (the full search's contacts to the
+  // roll's tolerance, 1e-12 rad; the contact angle on the 9.5 mm tip radius moves 1e-9 rad with
+  // it) and the law's y of the row is rounded: 1e-6 of the push (~ 5e4 N here) is far above both
+  // and far below the 12 mm table's error, which is of order 1.
+  EXPECT_NEAR(P::row_value(wide.data(), k, P::kPush), push, 1e-6 * std::fabs(push));
+  EXPECT_NEAR(P::contact_angle(wide.data(), y, true), s.left.contact.contact_angle, 1e-6);
+  // The law's own push (psi, y', psi' = 0: the creep forces are the contact angles' spin) and the
+  // wheels' normal-force parts: -(W/2) tan(delta_L) on the left wheel.
+  const LawInput<2> at_y{{-y, 0.0}, {0.0, 0.0}, 0.0};
+  const WheelPairForces w = P::wheels(wide.data(), 0, at_y);
+  const P::Creep c = P::creep(wide.data(), 0, at_y);
+  EXPECT_NEAR(w.lateral[0] - c.fyl, -0.5 * kW * std::tan(s.left.contact.contact_angle), 1e-6 * std::fabs(push));
+  EXPECT_FALSE(w.beyond_table[0] || w.beyond_table[1]);
+  // The 12 mm table at 14 mm: past it, said so for the flanging (left) wheel only, and its push is
+  // not the geometry's (the end slope's continuation: off by more than a quarter here).
+  const WheelPairForces wn = P::wheels(narrow.data(), 0, at_y);
+  EXPECT_TRUE(wn.beyond_table[0]);
+  EXPECT_FALSE(wn.beyond_table[1]);
+  const P::Creep cn = P::creep(narrow.data(), 0, at_y);
+  const double narrow_push = P::evaluate(narrow.data(), 0, at_y).f[0] - cn.fyl - cn.fyr;
+  EXPECT_GT(std::fabs(narrow_push - push), 0.25 * std::fabs(push));
+  // The right wheel on its flange, the wheelset at -14 mm, and both tables' far ends.
+  const WheelPairForces wr = P::wheels(narrow.data(), 0, {{y, 0.0}, {0.0, 0.0}, 0.0});
+  EXPECT_FALSE(wr.beyond_table[0]);
+  EXPECT_TRUE(wr.beyond_table[1]);
+  EXPECT_FALSE(P::wheels(wide.data(), 0, {{-0.025, 0.0}, {0.0, 0.0}, 0.0}).beyond_table[0]);  // on its last row
+  EXPECT_TRUE(P::wheels(wide.data(), 0, {{-0.0251, 0.0}, {0.0, 0.0}, 0.0}).beyond_table[0]);
+}
+
 TEST(WheelRailProfile, RefusesABadProfileNamingTheFile) {
   std::vector<double> p(P::stored, 0.0);
   const double keys[] = {kMu, kE, kNu, kW, 2.0 * kB, 1.3462, kR0, 0.0, 0.012, kCrown};
