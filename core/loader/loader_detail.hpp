@@ -46,6 +46,14 @@ struct Origin {
   }
 };
 
+/// A path text given on the command line (an `options.set` value by `--set`:
+/// its holder starts with "--") is relative to the working directory, as every
+/// command-line path is (docs/lateral.md). One that names no file there is
+/// refused at the option: "" if it is there, else the message, which says
+/// where the car file's folder (`car_dir`) has the file if it does (the path
+/// as a car file would resolve it).
+std::string command_line_path_problem(const std::string& key, const std::string& path, const fs::path& car_dir);
+
 /// The node's own file when TOML++ knows it (nodes merged from an `extends` base).
 SourcePos pos_of(const toml::source_region& r, const std::string& file);
 

@@ -52,6 +52,13 @@ void apply_type_settings(FileReader& r, const toml::table& set, AssemblySpec& sp
       const std::string holder = r.at(v).file;
       if (t->is_path && fs::path(*word).is_relative() && holder.rfind("--", 0) != 0)
         word = (r.origin.dir_of(holder) / *word).string();
+      else if (t->is_path && holder.rfind("--", 0) == 0) {
+        const std::string problem = command_line_path_problem(full, *word, r.origin.dir_of(r.file));
+        if (!problem.empty()) {
+          r.diag.error(r.at(v), "options", problem);
+          continue;
+        }
+      }
     } else {
       r.diag.error(where, "options", "key 'set': '" + schema.type + "' has no parameter or choice '" + key + "'");
       continue;
@@ -64,5 +71,15 @@ void apply_type_settings(FileReader& r, const toml::table& set, AssemblySpec& sp
         }
   }
 }
+std::string command_line_path_problem(const std::string& key, const std::string& path, const fs::path& car_dir) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) return "";
+  std::string m = "key '" + key + "': no file '" + path + "': a path given on the command line is relative to the "
+                  "working directory (" + fs::current_path(ec).string() + "), not to the car file";
+  const fs::path beside = car_dir / path;
+  if (fs::path(path).is_relative() && fs::exists(beside, ec)) m += " (the car file's folder has it: " + beside.string() + ")";
+  return m;
+}
+
 }  // namespace loader_detail
 }  // namespace railcar

@@ -201,6 +201,33 @@ TEST(LoaderErrorsText, SetRefusesWholeTablesAndStructuralKeys) {
   EXPECT_EQ(r.spec.solver.numerics, "listing");
 }
 
+// A path set on the command line (issue 28: scripts/warp_stop_curving.sh gave
+// the worn wheel as an absolute path because `profiles/...`, relative to the
+// car file, was not found) is relative to the working directory, as every
+// command-line path (docs/lateral.md); one that is not there is refused at the
+// option, saying so, not later at the connector that reads it.
+TEST(LoaderErrorsText, ACommandLinePathIsRelativeToTheWorkingDirectoryAndRefusedAtTheOption) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "railcar_set_path_test";
+  std::filesystem::create_directories(dir / "profiles");
+  std::ofstream(dir / "profiles" / "w.csv") << "# kind: wheel\n";
+  std::ofstream(dir / "car.toml") << kCar;
+  LoadOptions o;
+  o.sets = {"options.set.\"wheel_rail_profile.wheel_profile\"=profiles/w.csv"};
+  const std::string t = load_assembly(dir / "car.toml", o).diagnostics.text();
+  EXPECT_EQ(t.rfind("--set:1:", 0), 0u) << t;  // at the option
+  EXPECT_NE(t.find("error: options: key 'wheel_rail_profile.wheel_profile': no file 'profiles/w.csv': a path given "
+                   "on the command line is relative to the working directory ("),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("not to the car file (the car file's folder has it: " + (dir / "profiles/w.csv").string() + ")"),
+            std::string::npos) << t;
+  EXPECT_EQ(t.find('\n'), t.size() - 1) << t;  // one message
+  // Given from the working directory (here absolute, as the test's working directory is not known) it is read.
+  o.sets = {"options.set.\"wheel_rail_profile.wheel_profile\"=" + (dir / "profiles/w.csv").string()};
+  const LoadResult fine = load_assembly(dir / "car.toml", o);
+  EXPECT_TRUE(fine.ok()) << fine.diagnostics.text();
+  std::filesystem::remove_all(dir);
+}
+
 // An `extends` chain is read in a loop (no recursion: 20 000 files overflowed
 // the stack) and is at most kMaxExtendsChain = 100 files long (docs/assembly-format.md).
 TEST_F(LoaderErrors, ExtendsChainHasADocumentedLimit) {
