@@ -3,7 +3,9 @@
 # of docs/curving.md): car label, R, V, the angle of attack [mrad] and lateral
 # position [mm] of axles 1-4, axle 1's right (outer) wheel L/V with its flange
 # contact, the trucks' warps [mrad], and how many friction elements slide
-# (from the console text, "(halved)" when continuation steps were halved).
+# (from the console text, "(halved)" when continuation steps were halved),
+# and, where curving.csv has it, each axle's wheel_climb (a wheel past the
+# contact table on its flange's side: none, left, right, both).
 # Usage: curving_table.py LABEL R DIR CONSOLE.txt
 import csv, sys, os
 def rows(label, R, d, stdout):
@@ -23,7 +25,7 @@ def rows(label, R, d, stdout):
         w = [r for r in cur if r['speed [m/s]'] == v]
         st = w[0]['status']
         if st != 'found':
-            out.append(f"| {label} | {R} | {v} | {status.get(v, st)} | | | | |")
+            out.append(f"| {label} | {R} | {v} | {status.get(v, st)} | | | | |" + (" |" if 'wheel_climb' in w[0] else ""))
             continue
         aoa = ', '.join(f"{float(r['angle_of_attack [rad]'])*1e3:+.3f}" for r in w)
         y = ', '.join(f"{float(r['lateral [m]'])*1e3:+.3f}" for r in w)
@@ -33,7 +35,8 @@ def rows(label, R, d, stdout):
         s = status.get(v, '')
         sl = s.split('friction holding: ')[-1].split(' of ')[0] if 'holding' in s else '-'
         halv = ' (halved)' if 'halved' in s else ''
-        out.append(f"| {label} | {R} | {v} | {aoa} | {y} | {lv} | {wp} | {sl}{halv} |")
+        climb = f" {', '.join(r['wheel_climb'] for r in w)} |" if 'wheel_climb' in w[0] else ""
+        out.append(f"| {label} | {R} | {v} | {aoa} | {y} | {lv} | {wp} | {sl}{halv} |{climb}")
     return out
 if __name__ == '__main__':
     for line in rows(*sys.argv[1:]): print(line)
