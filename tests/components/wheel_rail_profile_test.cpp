@@ -203,9 +203,9 @@ TEST(WheelRailProfile, AWideTableFollowsTheFlangeClimbThatTheContactGeometryFind
   ASSERT_LT(s.left.contact.contact_angle, s12.left.contact.contact_angle - 0.1);
   const double push = 0.5 * kW * (std::tan(s.right.contact.contact_angle) - std::tan(s.left.contact.contact_angle));
   // The table's rows come from core/contact's bracketed search (the full search's contacts to the
-  // roll's tolerance, 1e-12 rad; the contact angle on the 9.5 mm tip radius moves 1e-9 rad with
-  // it) and the law's y of the row is rounded: 1e-6 of the push (~ 5e4 N here) is far above both
-  // and far below the 12 mm table's error, which is of order 1.
+  // roll's tolerance: ContactSearch.BracketedIsTheFullSearchToTheRollsTolerance holds the gaps to
+  // 1e-12 m) and the law's y of the row is rounded in its last bits: 1e-6 of the push (~5e4 N
+  // here) and 1e-6 rad are far above both and far below the 12 mm table's error, a quarter or more.
   EXPECT_NEAR(P::row_value(wide.data(), k, P::kPush), push, 1e-6 * std::fabs(push));
   EXPECT_NEAR(P::contact_angle(wide.data(), y, true), s.left.contact.contact_angle, 1e-6);
   // The law's own push (psi, y', psi' = 0: the creep forces are the contact angles' spin) and the
