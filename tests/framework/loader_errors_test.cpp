@@ -207,7 +207,7 @@ TEST(LoaderErrorsText, SetRefusesWholeTablesAndStructuralKeys) {
 // command-line path (docs/lateral.md); one that is not there is refused at the
 // option, saying so, not later at the connector that reads it.
 TEST(LoaderErrorsText, ACommandLinePathIsRelativeToTheWorkingDirectoryAndRefusedAtTheOption) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "railcar_set_path_test";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("railcar_set_path_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "profiles");
   std::ofstream(dir / "profiles" / "w.csv") << "# kind: wheel\n";
   std::ofstream(dir / "car.toml") << kCar;
