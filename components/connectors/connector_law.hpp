@@ -25,6 +25,14 @@
 //   uses_rail         row 0 is measured against the rail input (d = z_rail + x)
 //   uses_lateral_rail the law reads its axle's lateral rail input (LawInput::
 //                     rail_y, rail_yd: the wheelset creep laws, track_relative.hpp)
+//   reads_wheel_loads(mode) (optional, default false) the instance of this mode
+//                     reads its wheels' vertical loads (LawInput::load): the
+//                     row-0 forces of the two connectors with metric_role
+//                     wheel_load on its body a, left and right rail (the
+//                     pairing of core/assembler/wheel_forces.cpp), whose type
+//                     must come before the law's in connector_list.hpp (the
+//                     kernels evaluate the types in that order); the
+//                     assembler refuses an instance without both
 //   memory_slots      0, or 1 for a friction memory (Data::slip)
 //   keys              the schema keys in the order the law reads them, p[0..]
 //   stored            doubles per instance: keys, then derived values (derive())
@@ -86,6 +94,11 @@ struct LawInput {
   T memory;
   T rail_y[2] = {};
   T rail_yd[2] = {};
+  /// A law that reads its wheels' loads (reads_wheel_loads(mode) below): the
+  /// vertical force [N] of each wheel's wheel_load contact on the law's own
+  /// body (its row 0, evaluated before it in the same step), left then right;
+  /// 0 for every other law.
+  T load[2] = {};
   /// A run on track geometry (core/run/curved_track.hpp, docs/curving.md
   /// "Dynamic curving"), the track under the axle in the frame that follows
   /// the car: the frame's curvature k_f [1/m] (its yaw rate over V), the track
@@ -213,6 +226,8 @@ struct ConnectorLawBase {
   static void open(double*) {}
   /// A memory that is integrated with the state (its rate in LawOutput::memory_rate).
   static bool integrated(int) { return false; }
+  /// The law reads its wheels' loads in this mode (LawInput::load; see the top).
+  static bool reads_wheel_loads(int) { return false; }
 };
 
 /// Hooks shared by the friction laws with a slip memory s: p[0] is the friction

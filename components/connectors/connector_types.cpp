@@ -53,6 +53,7 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
   if constexpr (requires { &Law::describe; }) i.describe = &Law::describe;
   else i.describe = nullptr;
   i.integrated = &Law::integrated;
+  i.reads_wheel_loads = &Law::reads_wheel_loads;
   if constexpr (requires { &Law::wheels; }) i.wheels = &Law::wheels;
   else i.wheels = nullptr;
   if constexpr (Law::memory_slots > 0) {

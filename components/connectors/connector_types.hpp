@@ -57,6 +57,8 @@ struct ConnectorTypeInfo {
   LawDescribing (*describe)(const double* p, int mode, int row, const double* rest, double amplitude,
                             double omega) = nullptr;
   bool (*integrated)(int mode) = nullptr;
+  /// The instance of this mode reads its wheels' loads (connector_law.hpp, LawInput::load).
+  bool (*reads_wheel_loads)(int mode) = nullptr;
   /// A lateral wheel/rail law's two wheels at one state (connector_law.hpp
   /// WheelPairForces; the derailment quotients); nullptr: the law declares none.
   WheelPairForces (*wheels)(const double* p, int mode, const LawInput<2>& in) = nullptr;

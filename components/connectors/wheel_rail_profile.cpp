@@ -135,7 +135,12 @@ const ComponentSchema& WheelRailProfile::schema() {
         "ellipse at each wheel's normal load) with longitudinal, lateral and spin creepages (the contact angle's "
         "part of spin included), the normal forces' lateral push (gravitational stiffness, flange contact) and "
         "saturation of each wheel's forces: Shen-Hedrick-Elkins (the default), none, or Kalker's FASTSIM on the "
-        "wheel's Hertz ellipse (\"fastsim\", spin saturated with the rest). Rows lateral, yaw at the wheelset "
+        "wheel's Hertz ellipse (\"fastsim\", spin saturated with the rest). Each wheel's normal force: "
+        "normal_load = \"axle_load\" (the default) takes it quasi-static, (axle_load/2)/cos(delta); "
+        "\"wheel_loads\" takes it from the wheel's vertical load Q of its wheel_rail_contact (the wheelset's "
+        "contact on that rail), N = Q/cos(delta), with the push Q tan(delta), f11, f22 ~ N^(2/3), f23 ~ N and the "
+        "ellipse's semi-axes ~ N^(1/3) from the table's Hertz and Kalker values at axle_load/2, and no force on a "
+        "lifted wheel (docs/lateral.md \"The wheels' own loads\"). Rows lateral, yaw at the wheelset "
         "centre; a = the wheelset (a body with lateral and yaw freedoms), b = \"ground\".",
         {with_default("friction_coefficient", "1", 0.3, kMinPositive, 10.0,
                       "mu, the adhesion limit mu N per wheel (saturation)"),
@@ -156,7 +161,8 @@ const ComponentSchema& WheelRailProfile::schema() {
          with_default("knife_edge_crown_radius", "m", 0.254, 1e-3, 10.0,
                       "on a knife-edge rail only: the rail's lateral radius for the Hertz ellipse (10 in)")},
         ConnectorAxes::vertical_and_lateral,
-        {{"saturation", {"shen_hedrick_elkins", "none", "fastsim"}}}};
+        {{"saturation", {"shen_hedrick_elkins", "none", "fastsim"}},
+         {"normal_load", {"axle_load", "wheel_loads"}}}};
     c.texts = {{"wheel_profile", std::nullopt, "the wheel profile file (docs/lateral.md, \"Profile files\")", true},
                {"rail_profile", std::nullopt, "the rail profile file", true}};
     return c;

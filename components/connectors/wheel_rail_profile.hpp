@@ -90,24 +90,45 @@ struct WheelRailProfile : ConnectorLawBase<2> {
   static constexpr MetricRole metric_role = MetricRole::axle_lateral;
   // The law's mode: the saturation chosen (none, Shen-Hedrick-Elkins or FASTSIM).
   static constexpr int kSaturation = 1, kFastsim = 2;
+  /// normal_load = "wheel_loads": each wheel's normal force from its vertical
+  /// load (LawInput::load), not from axle_load (load_scale).
+  static constexpr int kWheelLoads = 4;
   /// FASTSIM's strips (and elements per strip) per contact: docs/lateral.md
   /// "Tangential contact" gives the convergence behind the count.
   static constexpr int kFastsimStrips = 16;
 
-  /// One wheel's creep forces saturated by FASTSIM on its Hertz ellipse (row
-  /// i, fraction t; semi-axes column sa) from its creepages and linear forces
+  /// One wheel's creep forces saturated by FASTSIM on its Hertz ellipse
+  /// (semi-axes a, b) from its creep coefficients, creepages and linear forces
   /// (fx, fy), and its spin moment mz scaled as |F| / |F_lin| (FASTSIM's own
   /// moment is not Kalker's linear f23 eta at small creepage with three
   /// flexibilities, so the linear moment keeps its limit this way).
-  static void fastsim_wheel(const double* p, int i, double t, int sa, int f11, double xi, double eta, double phi,
+  static void fastsim_wheel(double a, double b, double f11, double f22, double f23, double xi, double eta, double phi,
                             double mu_n, double& fx, double& fy, double& mz) {
-    const FastsimForces f = fastsim(at(p, i, t, sa), at(p, i, t, sa + 1), at(p, i, t, f11), at(p, i, t, f11 + 1),
-                                    at(p, i, t, f11 + 2), xi, eta, phi, mu_n, kFastsimStrips);
+    const FastsimForces f = fastsim(a, b, f11, f22, f23, xi, eta, phi, mu_n, kFastsimStrips);
     const double lin = std::sqrt(fx * fx + fy * fy);
     if (lin > 0.0) mz *= std::sqrt(f.fx * f.fx + f.fy * f.fy) / lin;
     fx = f.fx;
     fy = f.fy;
   }
+
+  /// How one wheel's tabulated contact (at the reference load W/2) scales to
+  /// its load Q (normal_load = "wheel_loads"; docs/lateral.md "The wheels'
+  /// own loads"): with s = Q / (W/2) (0 for a lifted wheel, Q <= 0), the
+  /// normal force N = Q / cos(delta) and the push Q tan(delta) by s; Hertz's
+  /// semi-axes a, b ~ N^(1/3) (Johnson, Contact Mechanics, 1985, eq. 4.5
+  /// with the curvatures fixed by the place), so f11, f22 = G a b C ~ N^(2/3)
+  /// and f23 = G (a b)^(3/2) C23 ~ N (Kalker 1967; Garg & Dukkipati 1984,
+  /// the forms of core/contact/kalker_coefficients.cpp).
+  struct LoadScale {
+    double normal, f, f23, axis;
+  };
+  static LoadScale load_scale(const double* p, double q) {
+    const double s = q > 0.0 ? q / (0.5 * p[3]) : 0.0;
+    const double c = std::cbrt(s);
+    return {s, c * c, s, c};
+  }
+  /// The mode reads the wheels' loads (connector_law.hpp reads_wheel_loads).
+  static bool reads_wheel_loads(int mode) { return (mode & kWheelLoads) != 0; }
 
   /// Row i's value of column c (any row, the last included).
   static double row_value(const double* p, int i, int c) { return p[kTable + i * kColumns + c]; }
@@ -136,12 +157,14 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     return {static_cast<int>(fi), t_out < 0.0 ? 0.0 : (t_out > 1.0 ? 1.0 : t_out), t_out};
   }
 
-  /// Each wheel's creep forces at one state (saturated if chosen) and where
-  /// each wheel falls in the table (its place against its own rail).
+  /// Each wheel's creep forces at one state (saturated if chosen), where
+  /// each wheel falls in the table (its place against its own rail) and, with
+  /// the wheels' loads, each wheel's scale (load_scale; 1 without).
   struct Creep {
     Place L, R;
     double half_g;
     double fxl, fyl, mzl, fxr, fyr, mzr;
+    double sl, sr;  // each wheel's load over W/2 (normal_load = "wheel_loads"), else 1
   };
   static Creep creep(const double* p, int mode, const LawInput<2>& in) {
     const double V = p[kSpeed];
@@ -159,19 +182,32 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     const double xl = -at(p, L.i, L.t, kRadiusL) - (curve ? at(p, L.i, L.t, kArmL) * turn : at(p, L.i, L.t, kArmL) * psid / V);
     const double xr = -at(p, R.i, R.t, kRadiusR) + (curve ? at(p, R.i, R.t, kArmR) * turn : at(p, R.i, R.t, kArmR) * psid / V);
     const double sl = turn + at(p, L.i, L.t, kSpinL), sr = turn + at(p, R.i, R.t, kSpinR);
-    double fxl = -at(p, L.i, L.t, kF11L) * xl, fyl = -at(p, L.i, L.t, kF22L) * xi_y - at(p, L.i, L.t, kF23L) * sl;
-    double mzl = at(p, L.i, L.t, kF23L) * xi_y;
-    double fxr = -at(p, R.i, R.t, kF11R) * xr, fyr = -at(p, R.i, R.t, kF22R) * xi_y - at(p, R.i, R.t, kF23R) * sr;
-    double mzr = at(p, R.i, R.t, kF23R) * xi_y;
+    double f11l = at(p, L.i, L.t, kF11L), f22l = at(p, L.i, L.t, kF22L), f23l = at(p, L.i, L.t, kF23L);
+    double f11r = at(p, R.i, R.t, kF11R), f22r = at(p, R.i, R.t, kF22R), f23r = at(p, R.i, R.t, kF23R);
+    double nl = at(p, L.i, L.t, kNormalL), nr = at(p, R.i, R.t, kNormalR);
+    double axl = 1.0, axr = 1.0, scale_l = 1.0, scale_r = 1.0;
+    const bool loads = (mode & kWheelLoads) != 0;
+    if (loads) {
+      const LoadScale a = load_scale(p, in.load[0]), b = load_scale(p, in.load[1]);
+      f11l *= a.f, f22l *= a.f, f23l *= a.f23, nl *= a.normal, axl = a.axis, scale_l = a.normal;
+      f11r *= b.f, f22r *= b.f, f23r *= b.f23, nr *= b.normal, axr = b.axis, scale_r = b.normal;
+    }
+    double fxl = -f11l * xl, fyl = -f22l * xi_y - f23l * sl;
+    double mzl = f23l * xi_y;
+    double fxr = -f11r * xr, fyr = -f22r * xi_y - f23r * sr;
+    double mzr = f23r * xi_y;
     if (mode & kFastsim) {
-      fastsim_wheel(p, L.i, L.t, kSemiAL, kF11L, xl, xi_y, sl, p[0] * at(p, L.i, L.t, kNormalL), fxl, fyl, mzl);
-      fastsim_wheel(p, R.i, R.t, kSemiAR, kF11R, xr, xi_y, sr, p[0] * at(p, R.i, R.t, kNormalR), fxr, fyr, mzr);
+      // A lifted wheel (N = 0) has no ellipse and no force (its linear forces are 0 already).
+      if (!loads || nl > 0.0)
+        fastsim_wheel(at(p, L.i, L.t, kSemiAL) * axl, at(p, L.i, L.t, kSemiBL) * axl, f11l, f22l, f23l, xl, xi_y, sl,
+                      p[0] * nl, fxl, fyl, mzl);
+      if (!loads || nr > 0.0)
+        fastsim_wheel(at(p, R.i, R.t, kSemiAR) * axr, at(p, R.i, R.t, kSemiBR) * axr, f11r, f22r, f23r, xr, xi_y, sr,
+                      p[0] * nr, fxr, fyr, mzr);
     } else if (mode & kSaturation) {
       const double mu = p[0];
-      const double el =
-          WheelRailCreep::saturation_factor(std::sqrt(fxl * fxl + fyl * fyl), mu * at(p, L.i, L.t, kNormalL));
-      const double er =
-          WheelRailCreep::saturation_factor(std::sqrt(fxr * fxr + fyr * fyr), mu * at(p, R.i, R.t, kNormalR));
+      const double el = loads && !(nl > 0.0) ? 1.0 : WheelRailCreep::saturation_factor(std::sqrt(fxl * fxl + fyl * fyl), mu * nl);
+      const double er = loads && !(nr > 0.0) ? 1.0 : WheelRailCreep::saturation_factor(std::sqrt(fxr * fxr + fyr * fyr), mu * nr);
       fxl *= el;
       fyl *= el;
       mzl *= el;
@@ -179,16 +215,21 @@ struct WheelRailProfile : ConnectorLawBase<2> {
       fyr *= er;
       mzr *= er;
     }
-    return {L, R, rel.half_g, fxl, fyl, mzl, fxr, fyr, mzr};
+    return {L, R, rel.half_g, fxl, fyl, mzl, fxr, fyr, mzr, scale_l, scale_r};
+  }
+
+  /// The normal forces' push: the tabulated difference where both wheels
+  /// stand at one place (its bits as before lateral input), else each wheel's
+  /// half; with the wheels' loads, each wheel's half at its own load.
+  static double push(const double* p, int mode, const Creep& c) {
+    if (mode & kWheelLoads) return at(p, c.L.i, c.L.t_out, kPushL) * c.sl + at(p, c.R.i, c.R.t_out, kPushR) * c.sr;
+    return c.half_g == 0.0 ? at(p, c.L.i, c.L.t_out, kPush)
+                           : at(p, c.L.i, c.L.t_out, kPushL) + at(p, c.R.i, c.R.t_out, kPushR);
   }
 
   static LawOutput<2> evaluate(const double* p, int mode, const LawInput<2>& in) {
     const Creep c = creep(p, mode, in);
-    // The normal forces' push: the tabulated difference where both wheels
-    // stand at one place (its bits as before lateral input), else each wheel's half.
-    const double push = c.half_g == 0.0 ? at(p, c.L.i, c.L.t_out, kPush)
-                                        : at(p, c.L.i, c.L.t_out, kPushL) + at(p, c.R.i, c.R.t_out, kPushR);
-    const double f_lat = c.fyl + c.fyr + push;
+    const double f_lat = c.fyl + c.fyr + push(p, mode, c);
     const double m_yaw = -at(p, c.L.i, c.L.t, kArmL) * c.fxl + at(p, c.R.i, c.R.t, kArmR) * c.fxr + c.mzl + c.mzr;
     return {{f_lat, m_yaw}};
   }
@@ -206,10 +247,12 @@ struct WheelRailProfile : ConnectorLawBase<2> {
   /// quotients"): its creep force F_y plus its normal force's lateral part,
   /// -(W/2) tan(delta_L) on the left wheel and +(W/2) tan(delta_R) on the right,
   /// tan(delta) interpolated between the table's rows as the push is (so the
-  /// two sum to row 0's force, up to rounding); each wheel carries W/2 vertically.
+  /// two sum to row 0's force, up to rounding); each wheel carries W/2
+  /// vertically, or with the wheels' loads its load Q (Q tan(delta) laterally).
   static WheelPairForces wheels(const double* p, int mode, const LawInput<2>& in) {
     const Creep c = creep(p, mode, in);
     const double half = 0.5 * p[3];
+    const double vl = (mode & kWheelLoads) ? half * c.sl : half, vr = (mode & kWheelLoads) ? half * c.sr : half;
     double lateral_tan[2], angle[2];
     for (int side = 0; side < 2; ++side) {
       const Place& at_rail = side == 0 ? c.L : c.R;  // each wheel at its own place (gauge variation)
@@ -217,14 +260,17 @@ struct WheelRailProfile : ConnectorLawBase<2> {
       lateral_tan[side] = a + at_rail.t_out * (b - a);
       angle[side] = std::atan(a + at_rail.t * (b - a));
     }
-    return {{c.fyl - half * lateral_tan[0], c.fyr + half * lateral_tan[1]}, {half, half}, {angle[0], angle[1]},
+    return {{c.fyl - vl * lateral_tan[0], c.fyr + vr * lateral_tan[1]}, {vl, vr}, {angle[0], angle[1]},
             std::atan(p[kFlangeTan]), p[0]};
   }
 #endif
   /// Steepest stiffness and damping of each row (stable step): the normal
   /// forces' steepest lateral slope (the flange), the creep damping 2 f22 / V
   /// laterally and 2 f11 b^2 / V in yaw, at the table's largest coefficients.
-  static LawTangent tangent(const double* p, int, int row) {
+  /// With the wheels' loads, at the whole axle load on one wheel (s = 2, the
+  /// other wheel lifted: the largest quasi-static load transfer): the push
+  /// by 2, the creep damping by 2^(2/3) (load_scale).
+  static LawTangent tangent(const double* p, int mode, int row) {
     const double V = p[kSpeed];
     double k = 0.0, c = 0.0;
     for (int i = 0; i < kRows; ++i) {
@@ -235,6 +281,10 @@ struct WheelRailProfile : ConnectorLawBase<2> {
         const double bl = row_value(p, i, kArmL), br = row_value(p, i, kArmR);
         c = std::fmax(c, (row_value(p, i, kF11L) * bl * bl + row_value(p, i, kF11R) * br * br) / V);
       }
+    }
+    if (mode & kWheelLoads) {
+      const LoadScale s = load_scale(p, p[3]);
+      return {k * s.normal, c * s.f};
     }
     return {k, c};
   }
@@ -254,8 +304,10 @@ struct WheelRailProfile : ConnectorLawBase<2> {
 #ifndef RAILCAR_GENERATED_KERNEL
   static int mode(const std::map<std::string, std::string>& w) {
     const auto it = w.find("saturation");
-    if (it == w.end()) return 0;
-    return it->second == "shen_hedrick_elkins" ? kSaturation : (it->second == "fastsim" ? kFastsim : 0);
+    const auto n = w.find("normal_load");
+    const int loads = n != w.end() && n->second == "wheel_loads" ? kWheelLoads : 0;
+    if (it == w.end()) return loads;
+    return loads | (it->second == "shen_hedrick_elkins" ? kSaturation : (it->second == "fastsim" ? kFastsim : 0));
   }
   /// A wheel's contact angle [rad] from the track vertical at y (against the
   /// track): its size from the normal force, N = (W/2)/cos(delta), its sign

@@ -1,6 +1,7 @@
 #include "core/assembler/assembler.hpp"
 
 #include "core/assembler/kernel_layout.hpp"
+#include "core/assembler/wheel_forces.hpp"
 #include "core/plugins/plugin_connectors.hpp"
 #include "core/plugins/builtin_rail.hpp"
 #include "components/bodies/rigid_carbody.hpp"
@@ -384,6 +385,11 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   }
   m.coords.rated = rated;
   add_points(spec, bodies, m);
+  // Laws that read their wheels' loads (connector_law.hpp reads_wheel_loads): their sources.
+  for (const auto& [name, wrong] : resolve_wheel_loads(m)) {
+    for (const auto& c : spec.connectors)
+      if (c.name == name) diag.error(c.pos, "connector '" + c.name + "'", wrong);
+  }
 
   // ---- Initial state.
   m.q0 = Eigen::VectorXd::Zero(nq);

@@ -27,8 +27,11 @@ struct CoordinateTerms {
 /// CoordinateTable::value); and where d is given and has them, the axle's
 /// lateral rail channels (rail: its right channel, -1 off the rails) and its
 /// track curve on a run on track geometry (Data::track_curve).
+/// With loads (ConnectorBatch::loads: a law that reads its wheels' loads) and
+/// d, its wheels' loads from d's stored forces, which are those of the state
+/// the kernel last evaluated (as the wheels' vertical forces of wheel_forces.cpp).
 inline LawInput<2> lateral_law_input(const CoordinateTerms (&rows)[2], const double* y, size_t nq, const Data* d,
-                                     int rail) {
+                                     int rail, const int* loads = nullptr) {
   LawInput<2> in{};
   for (int r = 0; r < 2; ++r) {
     in.x[r] = in.v[r] = 0.0;
@@ -37,6 +40,9 @@ inline LawInput<2> lateral_law_input(const CoordinateTerms (&rows)[2], const dou
       in.v[r] += rows[r].coeff[k] * y[nq + static_cast<size_t>(rows[r].dof[k])];
     }
   }
+  if (d != nullptr && loads != nullptr)
+    for (int s = 0; s < 2; ++s)
+      in.load[s] = d->force[static_cast<size_t>(loads[2 * s])][static_cast<size_t>(loads[2 * s + 1])];
   if (d == nullptr || rail < 0 || d->rail_y.empty()) return in;
   const size_t a = static_cast<size_t>(rail);
   in.rail_y[0] = d->rail_y[a], in.rail_y[1] = d->rail_y[a + 1];

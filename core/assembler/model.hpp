@@ -83,6 +83,16 @@ struct ConnectorBatch {
   std::vector<double> params;      // per connector, `stride` each
   std::vector<int> law;            // the law's mode per connector (ClearanceLaw, SliderMemory, ...)
   std::vector<int> memory;         // friction laws: index into Data::slip; else -1
+  /// A law that reads its wheels' loads (connector_law.hpp reads_wheel_loads):
+  /// four per connector, the left wheel's contact's type and row-0 offset in
+  /// Data::force, then the right's; -1 for an instance that reads none.
+  /// Empty for a batch none of whose instances reads them.
+  std::vector<int> load_from;
+  /// Where connector i's loads come from, or nullptr if it reads none.
+  const int* loads(int i) const {
+    return load_from.empty() || load_from[static_cast<size_t>(i) * 4] < 0 ? nullptr
+                                                                             : load_from.data() + static_cast<size_t>(i) * 4;
+  }
   std::vector<std::string> names;  // for output and tests only
 
   double* p(int i) { return params.data() + static_cast<size_t>(i) * stride; }

@@ -12,6 +12,21 @@ int body_of_coordinate(const Model& m, int c) {
   return k < m.coords.start[c + 1] ? m.body_of(m.coords.dof[k]) : -1;
 }
 
+/// The vertical contacts (role wheel_load) of the wheels of `body`, left and
+/// right: the first on an odd rail channel, the first on an even one (index
+/// into contacts; -1 none). The one pairing of a wheelset's law with its wheels.
+void wheel_contacts(const Model& m, int body, const std::vector<MetricSource>& contacts, int (&out)[2]) {
+  out[0] = out[1] = -1;
+  for (size_t c = 0; c < contacts.size(); ++c) {
+    const MetricSource& k = contacts[c];
+    if (body < 0 || body_of_coordinate(m, k.coord) != body) continue;
+    const int rail = m.batches[static_cast<size_t>(k.type)].rail[static_cast<size_t>(k.index)];
+    if (rail < 0) continue;
+    const int side = rail % 2 == 0 ? 1 : 0;  // rail channels: even right, odd left (history's rail.N.right/left)
+    if (out[side] < 0) out[side] = static_cast<int>(c);
+  }
+}
+
 }  // namespace
 
 std::vector<WheelsetSource> wheelset_sources(const Model& m) {
@@ -23,17 +38,45 @@ std::vector<WheelsetSource> wheelset_sources(const Model& m) {
     w.law = law;
     const int body = body_of_coordinate(m, law.coord);
     if (body >= 0) w.body = m.body_names[static_cast<size_t>(body)];
-    for (size_t c = 0; c < contacts.size(); ++c) {
-      const MetricSource& k = contacts[c];
-      if (body < 0 || body_of_coordinate(m, k.coord) != body) continue;
-      const int rail = m.batches[static_cast<size_t>(k.type)].rail[static_cast<size_t>(k.index)];
-      if (rail < 0) continue;
-      const int side = rail % 2 == 0 ? 1 : 0;  // rail channels: even right, odd left (history's rail.N.right/left)
-      if (w.contact[side] < 0) w.contact[side] = static_cast<int>(c);
-    }
+    wheel_contacts(m, body, contacts, w.contact);
     out.push_back(w);
   }
   return out;
+}
+
+std::vector<std::pair<std::string, std::string>> resolve_wheel_loads(Model& m) {
+  std::vector<std::pair<std::string, std::string>> wrong;
+  const std::vector<MetricSource> contacts = metric_sources(m, MetricRole::wheel_load);
+  for (ConnectorBatch& b : m.batches) {
+    const ConnectorTypeInfo& info = connector_info(b.type);
+    b.load_from.clear();
+    if (b.count == 0 || info.reads_wheel_loads == nullptr) continue;
+    for (int i = 0; i < b.count; ++i) {
+      if (!info.reads_wheel_loads(b.law[static_cast<size_t>(i)])) continue;
+      if (b.load_from.empty()) b.load_from.assign(static_cast<size_t>(b.count) * 4, -1);
+      int side[2];
+      wheel_contacts(m, body_of_coordinate(m, b.coord[static_cast<size_t>(i * b.rows_per)]), contacts, side);
+      if (side[0] < 0 || side[1] < 0) {
+        wrong.emplace_back(b.names[static_cast<size_t>(i)],
+                           std::string("reads its wheels' loads, but its body (a) has no vertical wheel contact (") +
+                               "a wheel_rail_contact) on its " + (side[0] < 0 ? "left" : "right") + " rail");
+        continue;
+      }
+      for (int s = 0; s < 2; ++s) {
+        const MetricSource& k = contacts[static_cast<size_t>(side[s])];
+        // The kernels evaluate the types in list order: the load must be known first.
+        if (static_cast<int>(k.type) >= static_cast<int>(b.type)) {
+          wrong.emplace_back(b.names[static_cast<size_t>(i)], "reads the load of '" + k.name + "', whose type " +
+                                                                  connector_info(k.type).name +
+                                                                  " is evaluated after its own");
+          continue;
+        }
+        b.load_from[static_cast<size_t>(i) * 4 + 2 * s] = static_cast<int>(k.type);
+        b.load_from[static_cast<size_t>(i) * 4 + 2 * s + 1] = k.offset;
+      }
+    }
+  }
+  return wrong;
 }
 
 WheelPairForces law_wheels(const Model& m, const MetricSource& law, const double* y, const Data* d) {
@@ -42,7 +85,8 @@ WheelPairForces law_wheels(const Model& m, const MetricSource& law, const double
                                    coordinate_terms(m, b.coord[static_cast<size_t>(law.offset + 1)])};
   // The axle's rails and curve as the kernels give them (lateral_law_input), so
   // that the wheels' forces are the run's on alignment, gauge variation and curves.
-  const LawInput<2> in = lateral_law_input(rows, y, static_cast<size_t>(m.nq), d, b.rail[static_cast<size_t>(law.index)]);
+  const LawInput<2> in =
+      lateral_law_input(rows, y, static_cast<size_t>(m.nq), d, b.rail[static_cast<size_t>(law.index)], b.loads(law.index));
   return connector_info(law.type).wheels(b.p(law.index), b.law[static_cast<size_t>(law.index)], in);
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/assembler/metric_sources.hpp"
@@ -22,6 +23,13 @@ struct WheelsetSource {
 
 /// Every lateral wheel/rail law with a `wheels` hook, in metric_sources order.
 std::vector<WheelsetSource> wheelset_sources(const Model& m);
+
+/// Fills ConnectorBatch::load_from of every connector whose law reads its
+/// wheels' loads in its mode (connector_law.hpp reads_wheel_loads): the
+/// wheel_load contacts of its body's wheels as wheelset_sources pairs them.
+/// Returns each connector it cannot serve (no contact on a wheel, or a contact
+/// type evaluated after the law's) with what is wrong.
+std::vector<std::pair<std::string, std::string>> resolve_wheel_loads(Model& m);
 
 /// One wheelset's two wheels (0 left, 1 right) at the state of d's last evaluation.
 struct WheelsetForces {

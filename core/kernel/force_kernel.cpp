@@ -174,6 +174,10 @@ void evaluate_batch(const ConnectorBatch& b, Data& d, bool commit, bool accumula
           for (int k = 0; k < 4; ++k) in.curve[k] = d.track_curve[2 * a + k];
       }
     }
+    if (const int* lf = b.loads(i)) {  // its wheels' loads, evaluated earlier in this step (connector_law.hpp)
+      in.load[0] = d.force[lf[0]][lf[1]];
+      in.load[1] = d.force[lf[2]][lf[3]];
+    }
     in.memory = Law::memory_slots > 0 ? d.slip[b.memory[i]] : 0.0;
     if constexpr (Law::memory_slots > 0) {
       if (!accumulate && Law::integrated(b.law[i])) continue;  // its memory is the integrator's

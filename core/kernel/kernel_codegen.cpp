@@ -251,6 +251,14 @@ class Generator {
       lateral = ", {" + lane_element("rail_y", a) + ", " + lane_element("rail_y", a + 1) + "}, {" +
                 lane_element("rail_yd", a) + ", " + lane_element("rail_yd", a + 1) + "}";
     }
+    // A law that reads its wheels' loads: their contacts' stored forces, written earlier in the step.
+    if (const int* lf = b.loads(i)) {
+      if (lateral.empty()) lateral = ", {0.0, 0.0}, {0.0, 0.0}";
+      const int left = force_start_[lf[0]] + lf[1], right = force_start_[lf[2]] + lf[3];
+      lateral += ", {" + lane_element("out", left) + ", " + lane_element("out", right) + "}";
+      u.reads.push_back("out[" + std::to_string(left) + "]");
+      u.reads.push_back("out[" + std::to_string(right) + "]");
+    }
     o << in_loop << "    const railcar::LawInput<" << R << "> in{{" << xs << "}, {" << vs << "}, " << mem_in << lateral
       << "};\n"
       << in_loop << "    const railcar::LawOutput<" << R << "> o = " << info.law << "::evaluate(" << params
@@ -265,6 +273,7 @@ class Generator {
     for (int r = 0; r < R; ++r) {
       o << in_loop << "    " << lane_element("out", static_cast<int>(force_start_[t]) + i * R + r) << " = o.f[" << r
         << "];\n";
+      u.writes.push_back("out[" + std::to_string(static_cast<int>(force_start_[t]) + i * R + r) + "]");
       if (accumulate && lanes_) o << "      fo[" << r << "][l] = o.f[" << r << "];\n";
     }
     if (lanes_) o << "    }\n";
@@ -309,13 +318,21 @@ class Generator {
       vs += (r ? ", " : "") + vr;
     }
     if (with_memory) u.reads.push_back("slip[" + std::to_string(b.memory[i]) + "]");
+    // Its wheels' loads (connector_law.hpp), every lane's from the contacts' stored forces.
+    std::string loads;
+    if (const int* lf = b.loads(i)) {
+      const int left = force_start_[lf[0]] + lf[1], right = force_start_[lf[2]] + lf[3];
+      loads = ", {V{}, V{}}, {V{}, V{}}, {" + load("out", left) + ", " + load("out", right) + "}";
+      u.reads.push_back("out[" + std::to_string(left) + "]");
+      u.reads.push_back("out[" + std::to_string(right) + "]");
+    }
     std::ostringstream o;
     o << "  {  // " << comment(b.names[i]) << " (lanes)\n    const V pk[] = {";
     const int at = k_.params[t] + i * b.stride;
     for (int j = 0; j < b.stride; ++j) o << (j ? ", " : "") << constant(at + j);
     o << "};\n"
       << "    const railcar::LawInput<" << R << ", V> in{{" << xs << "}, {" << vs << "}, "
-      << (with_memory ? load("slip", b.memory[i]) : "V{}") << "};\n"
+      << (with_memory ? load("slip", b.memory[i]) : "V{}") << loads << "};\n"
       << "    const railcar::LawOutput<" << R << ", V> o = " << info.law << "::evaluate(pk, " << mode << ", in);\n";
     if (integrated) {
       o << "    S(slip_rate, " << b.memory[i] << ", o.memory_rate);\n";
@@ -324,8 +341,10 @@ class Generator {
       o << "    S(" << memory_target << ", " << b.memory[i] << ", o.memory);\n";
       u.writes.push_back(std::string(memory_target) + "[" + std::to_string(b.memory[i]) + "]");
     }
-    for (int r = 0; r < R; ++r)
+    for (int r = 0; r < R; ++r) {
       o << "    S(out, " << static_cast<int>(force_start_[t]) + i * R + r << ", o.f[" << r << "]);\n";
+      u.writes.push_back("out[" + std::to_string(static_cast<int>(force_start_[t]) + i * R + r) + "]");
+    }
     for (int r = 0; r < R && accumulate; ++r) {
       const std::string fc = f(b.coord[i * R + r]);
       o << "    " << fc << " += o.f[" << r << "];\n";

@@ -39,7 +39,7 @@ double WheelChannel::value(const std::vector<double>& y, const Data& d) const {
   const CoordinateTerms rows[2] = {{dof[0].data(), coeff[0].data(), dof[0].size()},
                                    {dof[1].data(), coeff[1].data(), dof[1].size()}};
   // As the kernels give the law its rails and curve (core/assembler/lateral_law_input.hpp).
-  const LawInput<2> in = lateral_law_input(rows, y.data(), y.size() / 2, &d, rail);
+  const LawInput<2> in = lateral_law_input(rows, y.data(), y.size() / 2, &d, rail, loads.empty() ? nullptr : loads.data());
   const ConnectorTypeInfo& info = connector_info(static_cast<ConnectorType>(law_type));
   if (quantity == Quantity::position || quantity == Quantity::yaw || quantity == Quantity::angle_of_attack) {
     // As the law reads its wheelset (track_relative.hpp): against the rails and the curve under the axle.
@@ -114,6 +114,7 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
         c->params.assign(b.p(w.law.index), b.p(w.law.index) + b.stride);
         c->side = side;
         c->rail = b.rail[static_cast<size_t>(w.law.index)];
+        if (const int* lf = b.loads(w.law.index)) c->loads.assign(lf, lf + 4);
         c->vertical = vertical;
         if (w.contact[side] >= 0) {
           const MetricSource& k = contacts[static_cast<size_t>(w.contact[side])];

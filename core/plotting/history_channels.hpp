@@ -35,6 +35,7 @@ struct WheelChannel {
   bool vertical = false;      // V rather than L
   int contact_type = -1, contact_offset = 0;  // the wheel's wheel_rail_contact force, -1: the law's own load
   int rail = -1;  // the axle's right lateral rail channel in Data::rail_y (the law's uses_lateral_rail), -1 none
+  std::vector<int> loads;  // the law's wheel-load sources (ConnectorBatch::loads), empty if it reads none
   /// What the channel gives: the wheel's L or V (by `vertical`), its contact
   /// angle [rad], or the wheelset's place against the track under its axle
   /// (after the rails' lateral channels and a run's curve, as the law reads it):

@@ -10,6 +10,7 @@
 #include "components/connectors/connector_list.hpp"
 #include "components/connectors/wheel_rail_profile.hpp"
 #include "core/analysis/rest_start.hpp"
+#include "core/assembler/assembler.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
 #include "core/analysis/stability.hpp"
@@ -298,7 +299,7 @@ TEST(Hopper3dOnAlignment, TheWheelsetsReadTheAlignmentUnderTheirAxlesAndMoveTowa
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Hopper3d,
                          ::testing::Values("hopper_3d.toml", "hopper_3d_empty.toml", "hopper_3d_empty_worn.toml",
-                                           "hopper_3d_braced.toml"),
+                                           "hopper_3d_braced.toml", "hopper_3d_empty_worn_wheel_loads.toml"),
                          [](const auto& info) {
                            std::string n = info.param;
                            return n.substr(0, n.find('.'));
@@ -337,6 +338,56 @@ TEST(Hopper3dControlWedge, EachCarsTravelSetsItsWedgeLoads) {
     // None of the constant wedges is left in these trucks.
     EXPECT_EQ(m.batch(ConnectorType::wedge_warp).count, 0) << file;
   }
+}
+
+}  // namespace
+}  // namespace railcar
+
+namespace railcar {
+namespace {
+
+// normal_load = "wheel_loads" (docs/lateral.md "The wheels' own loads"): each
+// wheelset's profile law reads the two wheel_rail_contacts of its own
+// wheelset, left and right rail; the quasi-static twin reads none; at rest
+// the two cars' lateral wheel forces agree to the rest's wheel loads' offset
+// from axle_load/2.
+TEST(Hopper3dWheelLoads, EachWheelsetReadsItsOwnWheelsAndTheTwinNone) {
+  const Model m = test::shipped("hopper_3d_empty_worn_wheel_loads.toml");
+  const Model twin = test::shipped("hopper_3d_empty_worn.toml");
+  const ConnectorBatch& b = m.batch(ConnectorType::wheel_rail_profile);
+  const ConnectorBatch& contacts = m.batch(ConnectorType::wheel_rail_contact);
+  ASSERT_EQ(b.count, 4);
+  for (int i = 0; i < b.count; ++i) {
+    EXPECT_EQ(b.law[static_cast<size_t>(i)], WheelRailProfile::kSaturation | WheelRailProfile::kWheelLoads);
+    const int* lf = b.loads(i);
+    ASSERT_NE(lf, nullptr) << b.names[static_cast<size_t>(i)];
+    // contact_front_lead reads wheel_front_left_lead and wheel_front_right_lead.
+    const std::string axle = b.names[static_cast<size_t>(i)].substr(std::string("contact_").size());
+    const std::string first = axle.substr(0, axle.find('_')), rest = axle.substr(axle.find('_'));
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(lf[2 * s], static_cast<int>(ConnectorType::wheel_rail_contact));
+      EXPECT_EQ(contacts.names[static_cast<size_t>(lf[2 * s + 1])], "wheel_" + first + (s == 0 ? "_left" : "_right") + rest);
+    }
+    EXPECT_EQ(twin.batch(ConnectorType::wheel_rail_profile).loads(i), nullptr);
+  }
+  EXPECT_TRUE(twin.batch(ConnectorType::wheel_rail_profile).load_from.empty());
+}
+
+TEST(Hopper3dWheelLoads, AWheelsetWithoutItsWheelContactsIsRefused) {
+  LoadResult lr = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "wheelset_aar1b.toml");
+  ASSERT_TRUE(lr.ok()) << lr.diagnostics.text();
+  AssemblySpec spec = lr.spec;
+  for (auto& c : spec.connectors)
+    if (c.type() == "wheel_rail_profile") c.values.words["normal_load"] = "wheel_loads";
+  // Its left wheel's contact taken away.
+  std::erase_if(spec.connectors, [](const ComponentSpec& c) { return c.type() == "wheel_rail_contact" && c.rail == "left"; });
+  Diagnostics diag;
+  EXPECT_FALSE(assemble(spec, diag));
+  EXPECT_NE(diag.text().find("wheelset_aar1b.toml:"), std::string::npos) << diag.text();
+  EXPECT_NE(diag.text().find("reads its wheels' loads, but its body (a) has no vertical wheel contact"),
+            std::string::npos)
+      << diag.text();
+  EXPECT_NE(diag.text().find("left rail"), std::string::npos) << diag.text();
 }
 
 }  // namespace
