@@ -62,6 +62,7 @@ std::vector<std::pair<std::string, std::string>> resolve_wheel_loads(Model& m) {
                                "a wheel_rail_contact) on its " + (side[0] < 0 ? "left" : "right") + " rail");
         continue;
       }
+      bool ordered = true;
       for (int s = 0; s < 2; ++s) {
         const MetricSource& k = contacts[static_cast<size_t>(side[s])];
         // The kernels evaluate the types in list order: the load must be known first.
@@ -69,8 +70,12 @@ std::vector<std::pair<std::string, std::string>> resolve_wheel_loads(Model& m) {
           wrong.emplace_back(b.names[static_cast<size_t>(i)], "reads the load of '" + k.name + "', whose type " +
                                                                   connector_info(k.type).name +
                                                                   " is evaluated after its own");
-          continue;
+          ordered = false;
         }
+      }
+      if (!ordered) continue;  // both sources or none (ConnectorBatch::loads reads the first)
+      for (int s = 0; s < 2; ++s) {
+        const MetricSource& k = contacts[static_cast<size_t>(side[s])];
         b.load_from[static_cast<size_t>(i) * 4 + 2 * s] = static_cast<int>(k.type);
         b.load_from[static_cast<size_t>(i) * 4 + 2 * s + 1] = k.offset;
       }
