@@ -1,6 +1,8 @@
 #include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
 
+#include <typeinfo>
+
 #include "core/integrator/wide_loop.hpp"
 
 namespace railcar {
@@ -79,8 +81,21 @@ void LaneRk4::step(LaneBatch& b, double* t, double* y, const double* h, const st
         b.active &= ~(1u << l);
       }
   };
-  // Each active lane's rail at its time (rails[l] into data[l], then the batch).
+  // Each active lane's rail at its time: every lane in one call where the
+  // inputs have a lane form (RailInput::update_lanes: straight into the batch),
+  // else rails[l] into data[l], then the batch.
+  RailInput* first = nullptr;
+  bool one_kind = true;
+  for (int l = 0; l < b.cases() && one_kind; ++l) {
+    if (!(b.active >> l & 1u)) continue;
+    if (!first) first = rails[l];
+    one_kind = typeid(*rails[l]) == typeid(*first) && data[l]->track_curve.empty();
+  }
+  const bool lateral = !b.rail_y.empty();
+  const LaneRails into{W, b.rail_z.data(), b.rail_zd.data(), lateral ? b.rail_y.data() : nullptr,
+                       lateral ? b.rail_yd.data() : nullptr};
   auto rails_at = [&](const double* time) {
+    if (first && one_kind && first->update_lanes(rails.data(), time, b.active, into, error.data())) return;
     for (int l = 0; l < b.cases(); ++l) {
       if (!(b.active >> l & 1u)) continue;
       try {

@@ -168,6 +168,12 @@ void LaneBatch::scatter(int l, Data& d) const {
   take(slip_rate, w_, l, d.slip_rate);
   take(qdd_prev, w_, l, d.qdd_prev);
   take(plugin_force, w_, l, d.plugin_force);
+  // The rails too: a lane-wide rail update (RailInput::update_lanes) writes
+  // them into the batch only.
+  take(rail_z, w_, l, d.rail_z);
+  take(rail_zd, w_, l, d.rail_zd);
+  take(rail_y, w_, l, d.rail_y);
+  take(rail_yd, w_, l, d.rail_yd);
   const std::span<double> f = d.force.all();
   for (size_t i = 0; i < f.size(); ++i) f[i] = force[i * w_ + l];
   d.plugin_memory = plugin_memory[l];

@@ -57,9 +57,9 @@ class LaneBatch {
   /// Element i of lane l of one of the arrays below.
   static double& at(std::vector<double>& a, int w, int i, int l) { return a[static_cast<size_t>(i) * w + l]; }
 
-  /// Lane l from d (memories, lag, rail inputs, plugin memories and forces), and back.
-  /// scatter leaves d's rail inputs as they are: the kernel only reads them, and
-  /// the batch's are d's (gather, gather_rails), so d has them already.
+  /// Lane l from d (memories, lag, rail inputs, plugin memories and forces), and back
+  /// (the rail inputs too: a lane-wide rail update, RailInput::update_lanes,
+  /// writes them into the batch alone).
   void gather(int l, const Data& d);
   void scatter(int l, Data& d) const;
   /// Lane l's rail inputs from d (after its rail input's update into d).

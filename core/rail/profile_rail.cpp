@@ -131,9 +131,57 @@ void ProfileRail::fill(double t, bool first_call, double* z, double* zd, double*
         y[2 * i + 1] = p.left_y, yd[2 * i + 1] = speed_ * p.left_y_slope;
       }
   } catch (const std::exception& e) {
-    // Profile code runs in the plugin (still loaded: profile_ holds it).
-    throw std::runtime_error(label_ + " at t = " + num(t) + " s: " + e.what());
+    throw failure(t, e);
   }
+}
+
+std::runtime_error ProfileRail::failure(double t, const std::exception& e) const {
+  // Profile code runs in the plugin (still loaded: profile_ holds it).
+  return std::runtime_error(label_ + " at t = " + num(t) + " s: " + e.what());
+}
+
+bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
+                               std::exception_ptr* error) {
+  const int W = out.lanes, n = static_cast<int>(axle_x_.size());
+  // Every active input is a ProfileRail (the caller's contract: this one's type).
+  auto rail = [&](int l) -> ProfileRail& { return *static_cast<ProfileRail*>(inputs[l]); };
+  for (int l = 0; l < W; ++l)
+    if ((active >> l & 1u) && (rail(l).listing_ || static_cast<int>(rail(l).axle_x_.size()) != n)) return false;
+  lane_s_.resize(static_cast<size_t>(W) * n);
+  lane_points_.resize(lane_s_.size());
+  // The positions of every lane's axles (fill's s_i(t), each lane its own s_0, V and t).
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const ProfileRail& r = rail(l);
+    for (int i = 0; i < n; ++i) lane_s_[static_cast<size_t>(l) * n + i] = r.s0_ + r.speed_ * t[l] - r.behind_[i];
+  }
+  // Each lane's profile once for all its axles (one virtual call a lane).
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const ProfileRail& r = rail(l);
+    try {
+      r.profile_->sample(&lane_s_[static_cast<size_t>(l) * n], n, &lane_points_[static_cast<size_t>(l) * n]);
+    } catch (const std::exception& e) {
+      error[l] = std::make_exception_ptr(r.failure(t[l], e));
+      active &= ~(1u << l);
+    }
+  }
+  // The rails into the batch, channel c of lane l at [c W + l]: fill()'s values.
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const double V = rail(l).speed_;
+    const RailPoint* p = &lane_points_[static_cast<size_t>(l) * n];
+    for (int i = 0; i < n; ++i) {
+      const size_t right = static_cast<size_t>(2 * i) * W + l, left = right + W;
+      out.z[right] = p[i].right_z, out.zd[right] = V * p[i].right_slope;
+      out.z[left] = p[i].left_z, out.zd[left] = V * p[i].left_slope;
+      if (out.y) {
+        out.y[right] = p[i].right_y, out.yd[right] = V * p[i].right_y_slope;
+        out.y[left] = p[i].left_y, out.yd[left] = V * p[i].left_y_slope;
+      }
+    }
+  }
+  return true;
 }
 
 double start_distance(const RailSpec& rail, const std::vector<double>& axle_x) {

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,13 @@ class ProfileRail : public RailInput {
   void update_with_lateral(double t, bool first_call, double* z, double* zd, double* y, double* yd,
                            int channels) override;
 
+  /// Every lane's axle positions in one pass, each lane's profile sampled
+  /// once (a plugin's profile keeps its per-lane call), and the rails written
+  /// straight into the lane batch: fill()'s arithmetic on each lane, so its
+  /// bits. Not for the listing pattern (false: each lane on its own).
+  bool update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
+                    std::exception_ptr* error) override;
+
   bool listing_indices() const { return listing_; }
   /// Listing pattern: each axle's current sample index.
   const std::vector<long>& indices() const { return k_; }
@@ -55,6 +63,8 @@ class ProfileRail : public RailInput {
 
  private:
   void fill(double t, bool first_call, double* z, double* zd, double* y, double* yd);  // y = nullptr: vertical only
+  /// What fill() throws when the profile throws at t: the label, t and the message.
+  std::runtime_error failure(double t, const std::exception& e) const;
 
   std::shared_ptr<const RailProfile> profile_;
   std::vector<double> axle_x_, behind_;  // behind_[i] = x_lead - axle_x[i]
@@ -64,6 +74,8 @@ class ProfileRail : public RailInput {
   std::vector<long> k_, k0_;
   std::vector<double> s_;         // update's scratch: each axle's distance s_i(t)
   std::vector<RailPoint> points_; // and its rails
+  std::vector<double> lane_s_;         // update_lanes' scratch: [lane][axle] distances
+  std::vector<RailPoint> lane_points_; // and rails
 };
 
 /// s_0 for a rail spec and axle layout: spec.start_distance or x_lead - x_rear.

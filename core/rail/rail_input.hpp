@@ -11,7 +11,18 @@
 // update_with_lateral; every other car calls update() and pays nothing for them.
 #pragma once
 
+#include <exception>
+
 namespace railcar {
+
+/// The rails of a lane run's W lanes (core/integrator/lane_rk4.cpp), written
+/// straight into the lane batch's arrays: channel c of lane l at [c * W + l].
+/// y and yd are null for a car without lateral channels (update(), not
+/// update_with_lateral).
+struct LaneRails {
+  int lanes = 0;  // W
+  double *z = nullptr, *zd = nullptr, *y = nullptr, *yd = nullptr;
+};
 
 class RailInput {
  public:
@@ -30,6 +41,20 @@ class RailInput {
   /// body forces at t (Data::track_curve, track_gravity), after update_with_lateral
   /// at the same t. Other inputs have no curve: nothing to write.
   virtual void update_curve(double /*t*/, double* /*axle_curve*/, double* /*gravity*/) {}
+  /// A later update (not a first call) of every lane l of a lane run with bit
+  /// l set in `active`, lane l's input being inputs[l] at time t[l], in one
+  /// call, into `out` (LaneRails). Called on one of the inputs only when every
+  /// active lane's input has its dynamic type (so an override may cast them to
+  /// its own) and no lane has a track curve (update_curve). Each lane must get
+  /// the bits its own update() or update_with_lateral() would give; a lane
+  /// whose input throws gets what that update would have thrown in error[l]
+  /// and its bit cleared, the other lanes go on. Returns false, having done
+  /// nothing, where this input has no lane form (the default): the lane run
+  /// then updates each lane on its own.
+  virtual bool update_lanes(RailInput* const* /*inputs*/, const double* /*t*/, unsigned& /*active*/,
+                            const LaneRails& /*out*/, std::exception_ptr* /*error*/) {
+    return false;
+  }
 };
 
 /// Level, fixed rails.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace railcar {
 
@@ -44,6 +45,42 @@ void RampInRail::update_with_lateral(double t, bool first_call, double* z, doubl
   if (!weights(t, w, wd)) return;
   fade(z, zd, channels_, w, wd);
   fade(y, yd, channels, w, wd);  // the lateral rate stays V d(w y)/ds, the faded heading's
+}
+
+bool RampInRail::update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
+                              std::exception_ptr* error) {
+  const int W = out.lanes;
+  // Every active input is a RampInRail (the caller's contract: this one's type).
+  auto rail = [&](int l) -> const RampInRail& { return *static_cast<const RampInRail*>(inputs[l]); };
+  lane_inner_.assign(static_cast<size_t>(W), nullptr);
+  RailInput* first = nullptr;
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    RailInput* inner = rail(l).inner_.get();
+    if (!first) first = inner;
+    else if (typeid(*inner) != typeid(*first)) return false;
+    lane_inner_[static_cast<size_t>(l)] = inner;
+  }
+  if (!first) return true;
+  if (!first->update_lanes(lane_inner_.data(), t, active, out, error)) return false;
+  // fade() on lane l's channels, c at [c W + l].
+  auto fade_lane = [W](double* x, double* xd, int l, int n, double w, double wd) {
+    for (int c = 0; c < n; ++c) {
+      double& v = x[static_cast<size_t>(c) * W + l];
+      double& vd = xd[static_cast<size_t>(c) * W + l];
+      vd = w * vd + wd * v;
+      v = w * v;
+    }
+  };
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const RampInRail& r = rail(l);
+    double w, wd;
+    if (!r.weights(t[l], w, wd)) continue;
+    fade_lane(out.z, out.zd, l, r.channels_, w, wd);
+    if (out.y) fade_lane(out.y, out.yd, l, r.channels_, w, wd);
+  }
+  return true;
 }
 
 std::unique_ptr<RailInput> with_ramp_in(std::unique_ptr<RailInput> inner, int channels, double speed, double ramp_in) {

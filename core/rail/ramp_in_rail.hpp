@@ -29,6 +29,10 @@ class RampInRail : public RailInput {
   /// The lateral channels faded alike (y' = w y, yd' = w yd + y dw/dt).
   void update_with_lateral(double t, bool first_call, double* z, double* zd, double* y, double* yd,
                            int channels) override;
+  /// The inner inputs' lane form (when they have one and are of one type),
+  /// then each lane faded at its own time, as update() and update_with_lateral() fade it.
+  bool update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
+                    std::exception_ptr* error) override;
 
  private:
   /// w and dw/dt at t; false past the ramp-in (w = 1).
@@ -37,6 +41,7 @@ class RampInRail : public RailInput {
   std::unique_ptr<RailInput> inner_;
   int channels_;
   double speed_, ramp_in_;
+  std::vector<RailInput*> lane_inner_;  // update_lanes' scratch: each lane's inner input
 };
 
 /// `inner` faded in over `ramp_in` metres at `speed`; `inner` itself when ramp_in == 0.

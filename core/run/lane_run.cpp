@@ -64,27 +64,32 @@ inline __attribute__((always_inline)) void check_lanes_of(const double* __restri
 /// update_ymax for the lanes whose `take[l]` is -1 (0: the lane is left as
 /// it is), each at its own time t[l]: e = |dy| as std::abs (the sign bit
 /// cleared), larger where e >= |YMAX| (an ordered compare: false on NaN, as
-/// __builtin_isgreaterequal), the three selects as bit masks.
+/// __builtin_isgreaterequal), the three selects as bit masks. Only the rows
+/// of 4 lanes q with bit q of `rows` set: a row none of whose lanes takes
+/// would be left as it is, so it is skipped (with 8 lanes, some lane reaches
+/// its YMAX on nearly every step, each row's lanes less often).
 template <int W>
 inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __restrict y,
                                                                 const double* __restrict y0,
                                                                 const double* __restrict t,
                                                                 const std::int64_t* __restrict take, int n,
-                                                                double* __restrict ymax, double* __restrict ymax_abs,
+                                                                unsigned rows, double* __restrict ymax,
+                                                                double* __restrict ymax_abs,
                                                                 double* __restrict tmax) {
-  I4 taken[W / 4], tv[W / 4];
-  for (int q = 0; q < W / 4; ++q) taken[q] = load4(take + 4 * q), tv[q] = (I4)load4(t + 4 * q);
-  for (int i = 0; i < n; ++i)
-    for (int q = 0; q < W / 4; ++q) {
+  for (int q = 0; q < W / 4; ++q) {
+    if (!(rows >> q & 1u)) continue;
+    const I4 taken = load4(take + 4 * q), tv = (I4)load4(t + 4 * q);
+    for (int i = 0; i < n; ++i) {
       const int j = i * W + 4 * q;
       const D4 dy = load4(y + j) - load4(y0 + j);
       const D4 e = (D4)((I4)dy & INT64_MAX);
       const D4 old = load4(ymax + j), old_abs = load4(ymax_abs + j), old_t = load4(tmax + j);
-      const I4 larger = taken[q] & (e >= old_abs);
+      const I4 larger = taken & (e >= old_abs);
       store4(ymax + j, (D4)(((I4)dy & larger) | ((I4)old & ~larger)));
       store4(ymax_abs + j, (D4)(((I4)e & larger) | ((I4)old_abs & ~larger)));
-      store4(tmax + j, (D4)((tv[q] & larger) | ((I4)old_t & ~larger)));
+      store4(tmax + j, (D4)((tv & larger) | ((I4)old_t & ~larger)));
     }
+  }
 }
 
 #define RAILCAR_LANE_PASSES(W)                                                                                     \
@@ -93,9 +98,9 @@ inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __
     check_lanes_of<W>(y, y0, bound, ymax_abs, n, oob, reach);                                                      \
   }                                                                                                                \
   RAILCAR_WIDE_LOOP void update_ymax_lanes##W(const double* y, const double* y0, const double* t,                  \
-                                              const std::int64_t* take, int n, double* ymax, double* ymax_abs,     \
-                                              double* tmax) {                                                      \
-    update_ymax_lanes_of<W>(y, y0, t, take, n, ymax, ymax_abs, tmax);                                              \
+                                              const std::int64_t* take, int n, unsigned rows, double* ymax,        \
+                                              double* ymax_abs, double* tmax) {                                    \
+    update_ymax_lanes_of<W>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                        \
   }
 RAILCAR_LANE_PASSES(4)
 RAILCAR_LANE_PASSES(8)
@@ -190,15 +195,15 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     for (int l = 0; l < C; ++l) t[l] = loop[l]->t();
     rk4.step(batch, t.data(), y.data(), h.data(), rails, data, error);
     check(y.data(), y0, bound, ymax_abs, n, out_of_bounds, reaches);
-    bool any = false;
+    unsigned rows = 0;  // bit q: some lane of the row 4q .. 4q + 3 takes a new YMAX
     for (int l = 0; l < W; ++l) {
       const bool active = l < C && (batch.active >> l & 1u);
       take[l] = active && out_of_bounds[l] >= 0 && reaches[l] < 0 ? -1 : 0;
       t_new[l] = active ? loop[l]->t_new() : 0.0;
-      any = any || take[l];
+      if (take[l]) rows |= 1u << (l / 4);
       fetched[l] = 0;
     }
-    if (any) update_ymax(y.data(), y0, t_new, take, n, ymax, ymax_abs, tmax);
+    if (rows) update_ymax(y.data(), y0, t_new, take, n, rows, ymax, ymax_abs, tmax);
     for (int l = 0; l < C; ++l) {
       if (!(batch.active >> l & 1u)) continue;
       try {

@@ -842,7 +842,9 @@ double throwing_damper(const double* p, double, double v, double*) {
 
 /// W lanes of `car` against their scalar runs; with `throwing`, lane 1's plugin law throws.
 /// shared: the lanes are copies of the car, on one constant pack.
-void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constants = LaneConstants::interleaved) {
+/// tracks: lane l's rail from the car loaded with tracks[l] (empty: the car's own).
+void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constants = LaneConstants::interleaved,
+                     const std::vector<LoadOptions>& tracks = {}) {
   Model base = assemble_car(car);
   if (throwing) {
     ASSERT_EQ(base.plugin_connectors.count, 1);
@@ -875,8 +877,11 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
   std::vector<Trace> trace_scalar(W), trace_lane(W);
   std::vector<LaneCase> cases;
   for (int l = 0; l < W; ++l) {
-    rails_scalar.push_back(make_rail_input(r.spec, models[l]));
-    rails_lane.push_back(make_rail_input(r.spec, models[l]));
+    LoadResult rl = tracks.empty() ? load(car) : load_assembly(path_of(car.file), tracks[l]);
+    ASSERT_TRUE(rl.ok()) << rl.diagnostics.text();
+    rl.spec.solver.numerics = car.numerics;
+    rails_scalar.push_back(make_rail_input(rl.spec, models[l]));
+    rails_lane.push_back(make_rail_input(rl.spec, models[l]));
     cases.push_back({&models[l], rails_lane[l].get(), settings[l], trace_lane[l].observer()});
   }
   const std::vector<LaneCaseEnd> ends = run_lanes(kernel, cases);
@@ -925,6 +930,90 @@ TEST(LaneRuns, EachCaseIsItsScalarRunOnSharedConstants) {
   check_lane_runs({kEveryTypeCar, "exact"}, 8, false, LaneConstants::shared);
 }
 TEST(LaneRuns, APluginLawThatThrowsEndsOnlyItsCase) { check_lane_runs({kPluginCar, "exact"}, 4, true); }
+
+/// fra_psd, seeds 1 .. W, a 1 km period (a cheap table; the lanes' rails all differ).
+std::vector<LoadOptions> fra_psd_seeds(int W) {
+  std::vector<LoadOptions> o(W);
+  for (int l = 0; l < W; ++l) {
+    o[l].track = "fra_psd";
+    o[l].track_params = {"seed=" + std::to_string(l + 1), "repeat_length=1000"};
+  }
+  return o;
+}
+
+// On a generator's track every lane's rails come from the lane-wide update
+// (ProfileRail::update_lanes, straight into the batch), each lane on its own seed.
+TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrack) {
+  check_lane_runs({"listing_car.toml", "listing"}, 4, false, LaneConstants::interleaved, fra_psd_seeds(4));
+}
+TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrackEightLanes) {
+  check_lane_runs({"listing_car.toml", "listing"}, 8, false, LaneConstants::shared, fra_psd_seeds(8));
+}
+
+/// ProfileRail::update_lanes against each lane's own update (heights, rates
+/// and, on a car with lateral channels, positions and their rates): the same
+/// bits, lanes left out of `active` untouched.
+void check_profile_rail_lanes(const std::string& file, std::vector<LoadOptions> tracks) {
+  const int W = static_cast<int>(tracks.size());
+  std::vector<std::unique_ptr<RailInput>> lane, own;
+  std::vector<Model> models;
+  for (int l = 0; l < W; ++l) {
+    LoadResult r = load_assembly(path_of(file), tracks[l]);
+    ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+    Diagnostics diag;
+    auto m = assemble(r.spec, diag);
+    ASSERT_TRUE(m) << diag.text();
+    models.push_back(std::move(*m));
+    lane.push_back(make_rail_input(r.spec, models.back()));
+    own.push_back(make_rail_input(r.spec, models.back()));
+  }
+  const int C = models[0].rail_channels;
+  const bool lateral = models[0].lateral_rail;
+  ASSERT_GT(C, 0);
+  std::vector<RailInput*> inputs;
+  for (auto& r : lane) inputs.push_back(r.get());
+  std::vector<double> z(static_cast<size_t>(C) * W, -7.0), zd = z, y = z, yd = z;
+  const LaneRails out{W, z.data(), zd.data(), lateral ? y.data() : nullptr, lateral ? yd.data() : nullptr};
+  std::vector<std::exception_ptr> error(W);
+  std::vector<double> oz(C), ozd(C), oy(C), oyd(C);
+  for (int step = 0; step < 5; ++step) {
+    std::vector<double> t(W);
+    for (int l = 0; l < W; ++l) t[l] = 0.0137 * (step + 1) * (l + 1);
+    unsigned active = (1u << W) - 1u;
+    if (step == 3) active &= ~2u;  // lane 1 sits this one out
+    const unsigned asked = active;
+    std::fill(z.begin(), z.end(), -7.0);
+    ASSERT_TRUE(inputs[0]->update_lanes(inputs.data(), t.data(), active, out, error.data()));
+    EXPECT_EQ(active, asked);
+    for (int l = 0; l < W; ++l) {
+      SCOPED_TRACE("step " + std::to_string(step) + ", lane " + std::to_string(l));
+      EXPECT_FALSE(error[l]);
+      if (!(asked >> l & 1u)) {
+        for (int c = 0; c < C; ++c) EXPECT_EQ(z[static_cast<size_t>(c) * W + l], -7.0);
+        continue;
+      }
+      if (lateral) own[l]->update_with_lateral(t[l], false, oz.data(), ozd.data(), oy.data(), oyd.data(), C);
+      else own[l]->update(t[l], false, oz.data(), ozd.data());
+      for (int c = 0; c < C; ++c) {
+        const size_t j = static_cast<size_t>(c) * W + l;
+        EXPECT_TRUE(same(z[j], oz[c]) && same(zd[j], ozd[c])) << "channel " << c;
+        if (lateral) EXPECT_TRUE(same(y[j], oy[c]) && same(yd[j], oyd[c])) << "lateral channel " << c;
+      }
+    }
+  }
+  if (lateral) {  // the lateral track is there: some lateral position is not zero
+    bool moved = false;
+    for (double v : y) moved = moved || (v != 0.0 && v != -7.0);
+    EXPECT_TRUE(moved);
+  }
+}
+
+TEST(LaneRails, ProfileRailLanesAreEachLanesUpdate) { check_profile_rail_lanes("listing_car.toml", fra_psd_seeds(4)); }
+TEST(LaneRails, ProfileRailLanesAreEachLanesUpdateWithLateralChannels) {
+  std::vector<LoadOptions> o(3);
+  for (int l = 0; l < 3; ++l) o[l].track_params = {"seed=" + std::to_string(l + 1), "repeat_length=1000"};
+  check_profile_rail_lanes("hopper_3d_fra4_alignment.toml", o);
+}
 
 }  // namespace
 }  // namespace railcar
