@@ -64,6 +64,21 @@ class FlatRail : public RailInput {
   void update(double, bool, double* z, double* zd) override {
     for (int c = 0; c < channels_; ++c) z[c] = zd[c] = 0.0;
   }
+  /// Every lane's channels 0 (the lateral ones too, as update_with_lateral's default).
+  bool update_lanes(RailInput* const* inputs, const double*, unsigned& active, const LaneRails& out,
+                    std::exception_ptr*) override {
+    const int W = out.lanes;
+    for (int l = 0; l < W; ++l) {
+      if (!(active >> l & 1u)) continue;
+      const int channels = static_cast<const FlatRail*>(inputs[l])->channels_;
+      for (int c = 0; c < channels; ++c) {
+        const int j = c * W + l;
+        out.z[j] = out.zd[j] = 0.0;
+        if (out.y) out.y[j] = out.yd[j] = 0.0;
+      }
+    }
+    return true;
+  }
 
  private:
   int channels_;

@@ -1009,6 +1009,33 @@ void check_profile_rail_lanes(const std::string& file, std::vector<LoadOptions> 
 }
 
 TEST(LaneRails, ProfileRailLanesAreEachLanesUpdate) { check_profile_rail_lanes("listing_car.toml", fra_psd_seeds(4)); }
+// Level rails (the per-lane-step benchmark's): every active lane's channels,
+// lateral ones too, 0 as update_with_lateral's; a lane left out untouched.
+TEST(LaneRails, FlatRailLanesAreEachLanesUpdate) {
+  const int W = 4, C = 8;
+  std::vector<FlatRail> flat(W, FlatRail(C));
+  std::vector<RailInput*> inputs;
+  for (FlatRail& f : flat) inputs.push_back(&f);
+  std::vector<double> z(C * W, -7.0), zd = z, y = z, yd = z;
+  std::vector<std::exception_ptr> error(W);
+  const double t[W] = {0.1, 0.2, 0.3, 0.4};
+  unsigned active = 0b1101u;
+  ASSERT_TRUE(inputs[0]->update_lanes(inputs.data(), t, active, {W, z.data(), zd.data(), y.data(), yd.data()},
+                                      error.data()));
+  EXPECT_EQ(active, 0b1101u);
+  std::vector<double> oz(C, -7.0), ozd = oz, oy = oz, oyd = oz;
+  flat[0].update_with_lateral(0.1, false, oz.data(), ozd.data(), oy.data(), oyd.data(), C);
+  for (int l = 0; l < W; ++l)
+    for (int c = 0; c < C; ++c) {
+      const int j = c * W + l;
+      if (l == 1) {
+        EXPECT_TRUE(z[j] == -7.0 && zd[j] == -7.0 && y[j] == -7.0 && yd[j] == -7.0) << "lane 1, channel " << c;
+      } else {
+        EXPECT_TRUE(same(z[j], oz[c]) && same(zd[j], ozd[c]) && same(y[j], oy[c]) && same(yd[j], oyd[c]))
+            << "lane " << l << ", channel " << c;
+      }
+    }
+}
 TEST(LaneRails, ProfileRailLanesAreEachLanesUpdateWithLateralChannels) {
   std::vector<LoadOptions> o(3);
   for (int l = 0; l < 3; ++l) o[l].track_params = {"seed=" + std::to_string(l + 1), "repeat_length=1000"};
