@@ -70,3 +70,8 @@ target_compile_definitions(railcar_stability_bench PRIVATE RAILCAR_ASSEMBLIES_DI
 # finite perturbations (periodic_stability_probe.cpp, docs/periodic.md).
 add_executable(railcar_periodic_stability_probe periodic_stability_probe.cpp)
 target_link_libraries(railcar_periodic_stability_probe PRIVATE railcar_studies)
+
+# The rigid contact's two-contact curve at flange contact, traced by roll with a
+# brute-force search, beside the table (flange_fold_probe.cpp, issue #25/#28).
+add_executable(railcar_flange_fold_probe flange_fold_probe.cpp)
+target_link_libraries(railcar_flange_fold_probe PRIVATE railcar_contact)
