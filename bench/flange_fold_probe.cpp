@@ -81,8 +81,20 @@ int main(int argc, char** argv) {
     Brute b{w, r, setup, {}, {}, {}};
     const double h0 = -b.gap(0.0, 0.0);  // the centred wheelset (roll 0 by symmetry)
     const ContactTable table = tabulate_contact(wp, rp, setup, {0.012, 1e-5});
-    const double from = std::atof(argv[3]) * 1e-3, to = std::atof(argv[4]) * 1e-3, step = std::atof(argv[5]) * 1e-3;
-    if (!(step > 0.0) || !(to >= from)) return 2;
+    double v[3];
+    for (int i = 0; i < 3; ++i) {
+      char* end = nullptr;
+      v[i] = std::strtod(argv[3 + i], &end);
+      if (end == argv[3 + i] || *end != '\0' || !std::isfinite(v[i])) {
+        std::fprintf(stderr, "argument %d: expected a number of mrad, got '%s'\n", 3 + i, argv[3 + i]);
+        return 2;
+      }
+    }
+    const double from = v[0] * 1e-3, to = v[1] * 1e-3, step = v[2] * 1e-3;
+    if (!(step > 0.0) || !(to >= from) || (to - from) / step > 1e4) {
+      std::fprintf(stderr, "need ROLL_FROM <= ROLL_TO, ROLL_STEP > 0 and at most 10000 steps\n");
+      return 2;
+    }
     std::printf("roll[mrad] y[mm] rise[mm] left_wheel_s[mm] left_angle_axle[deg] | table at y: roll[mrad] rise[mm]\n");
     for (int k = 0; from + k * step <= to + 1e-12; ++k) {
       const double roll = from + k * step;
