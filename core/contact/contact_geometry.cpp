@@ -247,9 +247,12 @@ double near_least_gap(const Side& c, const WheelPose& p, const std::vector<std::
   return least;
 }
 
-/// The roll at which `imbalance` (left least distance - right least distance,
-/// increasing with roll) vanishes: bracketed around the guess, then regula
-/// falsi (Illinois).
+/// The roll at which `imbalance` (left least distance - right least distance)
+/// vanishes: bracketed around the guess, then regula falsi (Illinois). The
+/// imbalance increases with roll except near a flange face steeper than about
+/// 72 degrees (AAR-1B's 75), where it has three roots in a band of y: this
+/// finds the one nearest the guess, so the table follows the lowest branch to
+/// its end and then jumps (docs/lateral.md "Contact geometry", the fold).
 template <class Imbalance>
 double balance_roll(const Imbalance& imbalance, double roll_guess) {
   double w = 2e-4, a = roll_guess - w, b = roll_guess + w;  // rows are close: a narrow first bracket
