@@ -17,6 +17,7 @@
 #include "components/connectors/connector_types.hpp"
 #include "components/connectors/track_relative.hpp"
 #include "tests/components/law_call.hpp"
+#include "tests/components/profile_law_parameters.hpp"
 
 namespace railcar {
 namespace {
@@ -37,19 +38,9 @@ LawOutput<2> creep(const LawInput<2>& in) {
                                   in);
 }
 
-std::string profile(const char* name) { return std::string(RAILCAR_ASSEMBLIES_DIR) + "/profiles/" + name; }
-
 /// wheel_rail_profile for new AAR-1B wheels on 136 RE rail at the schema's defaults, V = 20 m/s.
 std::vector<double> aar1b_parameters() {
-  using P = WheelRailProfile;
-  std::vector<double> p(P::stored, 0.0);
-  const double keys[] = {0.3, 2.1e11, 0.3, 1e5, 1.4351, 1.3462, 0.4572, 40.0, 0.012, 0.254};
-  std::copy(std::begin(keys), std::end(keys), p.begin());
-  ParameterValues v;
-  v.words = {{"wheel_profile", profile("aar_1b_wheel.csv")}, {"rail_profile", profile("136re_rail.csv")}};
-  EXPECT_EQ(P::tabulate(p.data(), v), "");
-  p[P::kSpeed] = kV;
-  return p;
+  return profile_law_parameters("aar_1b_wheel.csv", "136re_rail.csv", 1.4351, 40.0, 0.012, kV);
 }
 
 TEST(TrackRelative, IsTheWheelsetLessTheAlignmentAndTheHeadingWithTheAbsoluteYawRate) {

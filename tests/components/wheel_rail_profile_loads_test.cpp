@@ -22,6 +22,7 @@
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
 #include "core/contact/profile.hpp"
+#include "tests/components/profile_law_parameters.hpp"
 
 namespace railcar {
 namespace {
@@ -31,17 +32,8 @@ constexpr double kLambda = 0.05, kB = 0.715, kR0 = 0.4572, kW = 1e5, kV = 20.0, 
                  kCrown = 0.254;
 constexpr int kLoads = P::kWheelLoads;
 
-std::string profile(const char* name) { return std::string(RAILCAR_ASSEMBLIES_DIR) + "/profiles/" + name; }
-
 std::vector<double> cone_parameters() {
-  std::vector<double> p(P::stored, 0.0);
-  const double keys[] = {kMu, kE, kNu, kW, 2.0 * kB, 1.3462, kR0, 0.0, 0.012, kCrown};
-  std::copy(std::begin(keys), std::end(keys), p.begin());
-  ParameterValues v;
-  v.words = {{"wheel_profile", profile("conical_wheel.csv")}, {"rail_profile", profile("knife_edge_rail.csv")}};
-  EXPECT_EQ(P::tabulate(p.data(), v), "");
-  p[P::kSpeed] = kV;
-  return p;
+  return profile_law_parameters("conical_wheel.csv", "knife_edge_rail.csv", 2.0 * kB, 0.0, 0.012, kV);
 }
 
 LawInput<2> state(double y, double psi, double yd, double psid, double q_left, double q_right) {
@@ -129,8 +121,8 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
   setup.nominal_radius = kR0;
   setup.rail_half_distance = setup.tape_line_half_distance = kB;
   const contact::ContactState s =
-      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile("conical_wheel.csv"))),
-                             contact::ProfileCurve(contact::read_profile(profile("knife_edge_rail.csv"))), setup, y);
+      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile_file("conical_wheel.csv"))),
+                             contact::ProfileCurve(contact::read_profile(profile_file("knife_edge_rail.csv"))), setup, y);
   const double push = qr * std::tan(s.right.contact.contact_angle) - ql * std::tan(s.left.contact.contact_angle);
   const LawInput<2> off = state(y, 0.0, 0.0, 0.0, ql, qr);
   const P::Creep c = P::creep(p.data(), kLoads, off);

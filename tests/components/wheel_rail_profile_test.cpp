@@ -25,6 +25,7 @@
 #include "core/contact/kalker_coefficients.hpp"
 #include "core/contact/profile.hpp"
 #include "tests/components/law_call.hpp"
+#include "tests/components/profile_law_parameters.hpp"
 
 namespace railcar {
 namespace {
@@ -33,18 +34,9 @@ using P = WheelRailProfile;
 constexpr double kLambda = 0.05, kB = 0.715, kR0 = 0.4572, kW = 1e5, kV = 20.0, kMu = 0.3, kE = 2.1e11, kNu = 0.3,
                  kCrown = 0.254;
 
-std::string profile(const char* name) { return std::string(RAILCAR_ASSEMBLIES_DIR) + "/profiles/" + name; }
-
-/// The law's parameters for the cone on knife edges (keys as the schema orders them).
+/// The law's parameters for the cone on knife edges.
 std::vector<double> cone_parameters() {
-  std::vector<double> p(P::stored, 0.0);
-  const double keys[] = {kMu, kE, kNu, kW, 2.0 * kB, 1.3462, kR0, 0.0, 0.012, kCrown};
-  std::copy(std::begin(keys), std::end(keys), p.begin());
-  ParameterValues v;
-  v.words = {{"wheel_profile", profile("conical_wheel.csv")}, {"rail_profile", profile("knife_edge_rail.csv")}};
-  EXPECT_EQ(P::tabulate(p.data(), v), "");
-  p[P::kSpeed] = kV;
-  return p;
+  return profile_law_parameters("conical_wheel.csv", "knife_edge_rail.csv", 2.0 * kB, 0.0, 0.012, kV);
 }
 
 LawOutput<2> forces(const std::vector<double>& p, int mode, double y, double psi, double yd, double psid) {
@@ -123,8 +115,8 @@ TEST(WheelRailProfile, OffCentreTheRollingRadiiContactAnglesAndSpinFromTheGeomet
   setup.nominal_radius = kR0;
   setup.rail_half_distance = setup.tape_line_half_distance = kB;
   const contact::ContactState s =
-      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile("conical_wheel.csv"))),
-                             contact::ProfileCurve(contact::read_profile(profile("knife_edge_rail.csv"))), setup, y);
+      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile_file("conical_wheel.csv"))),
+                             contact::ProfileCurve(contact::read_profile(profile_file("knife_edge_rail.csv"))), setup, y);
   const contact::ContactPoint &L = s.left.contact, &R = s.right.contact;
   const contact::CreepCoefficients fl = point_coefficients(L), fr = point_coefficients(R);
   // Lateral: the normal forces' push and the spin creep of the contact angles (psi' = 0):
@@ -165,14 +157,7 @@ TEST(WheelRailProfile, SaturatesEachWheelOnMuN) {
 /// The law's parameters for the new AAR-1B wheel on 136 RE rail (the hoppers'
 /// pair: the schema's defaults, 1:40 cant) with the table's half width `half`.
 std::vector<double> aar1b_parameters(double half) {
-  std::vector<double> p(P::stored, 0.0);
-  const double keys[] = {kMu, kE, kNu, kW, 1.4351, 1.3462, kR0, 40.0, half, kCrown};
-  std::copy(std::begin(keys), std::end(keys), p.begin());
-  ParameterValues v;
-  v.words = {{"wheel_profile", profile("aar_1b_wheel.csv")}, {"rail_profile", profile("136re_rail.csv")}};
-  EXPECT_EQ(P::tabulate(p.data(), v), "");
-  p[P::kSpeed] = kV;
-  return p;
+  return profile_law_parameters("aar_1b_wheel.csv", "136re_rail.csv", 1.4351, 40.0, half, kV);
 }
 
 // The table past the flange (issue 28, docs/curving.md "The contact table past
@@ -191,8 +176,8 @@ TEST(WheelRailProfile, AWideTableFollowsTheFlangeClimbThatTheContactGeometryFind
   const int k = 94;
   const double y = -wide[P::kHalfWidth] + k * wide[P::kStep];
   ASSERT_GT(y, 0.014);
-  const contact::Profile wheel = contact::read_profile(profile("aar_1b_wheel.csv"));
-  const contact::Profile rail = contact::read_profile(profile("136re_rail.csv"));
+  const contact::Profile wheel = contact::read_profile(profile_file("aar_1b_wheel.csv"));
+  const contact::Profile rail = contact::read_profile(profile_file("136re_rail.csv"));
   const contact::ContactSetup setup =
       contact::placement_from_gauge(wheel, rail, 1.4351, 1.3462, 0.0159, kR0, std::atan(1.0 / 40.0));
   const contact::ContactState s = contact::solve_contact(contact::ProfileCurve(wheel), contact::ProfileCurve(rail), setup, y);
@@ -236,10 +221,10 @@ TEST(WheelRailProfile, RefusesABadProfileNamingTheFile) {
   const double keys[] = {kMu, kE, kNu, kW, 2.0 * kB, 1.3462, kR0, 0.0, 0.012, kCrown};
   std::copy(std::begin(keys), std::end(keys), p.begin());
   ParameterValues v;
-  v.words = {{"wheel_profile", profile("knife_edge_rail.csv")}, {"rail_profile", profile("knife_edge_rail.csv")}};
+  v.words = {{"wheel_profile", profile_file("knife_edge_rail.csv")}, {"rail_profile", profile_file("knife_edge_rail.csv")}};
   const std::string wrong = P::tabulate(p.data(), v);
   EXPECT_NE(wrong.find("is a rail profile"), std::string::npos) << wrong;
-  v.words["wheel_profile"] = profile("no_such_wheel.csv");
+  v.words["wheel_profile"] = profile_file("no_such_wheel.csv");
   EXPECT_NE(P::tabulate(p.data(), v).find("no_such_wheel.csv"), std::string::npos);
 }
 
