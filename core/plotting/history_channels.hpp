@@ -54,7 +54,7 @@ struct HistoryChannel {
   int index = 0;  // into y, the DOFs (acceleration), Model::points, Data::rail_z, Data::force[type] or Data::plugin_force
   int order = 0;  // point: 0 displacement, 1 velocity, 2 acceleration
   BodyPoint point{};  // point: a copy of the Model's (a channel may outlive a Model copy)
-  std::shared_ptr<const WheelChannel> wheel;  // wheel: its law and contact
+  std::shared_ptr<const WheelChannel> wheel{};  // wheel: its law and contact
   /// ydot: the state derivative at y (AccelerationProbe), needed by
   /// acceleration and point-acceleration channels only (else may be null).
   double value(const std::vector<double>& y, const Data& d, const double* ydot = nullptr) const;

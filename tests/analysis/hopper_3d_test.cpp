@@ -200,7 +200,9 @@ TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
     EXPECT_LT(fs.fyl / lin.fyl, 1.0) << car.file;
     EXPECT_GT(fs.fyl / lin.fyl, 0.0) << car.file;
     if (car.c.delta == aar1b.delta && beta_new == 0.0) beta_new = beta;
-    if (car.c.delta == aar1b.delta) EXPECT_NEAR(beta / beta_new, 1.0, 1e-12);  // the same at both loads
+    if (car.c.delta == aar1b.delta) {
+      EXPECT_NEAR(beta / beta_new, 1.0, 1e-12);  // the same at both loads
+    }
     RecordProperty(std::string(car.name) + "_beta", std::to_string(beta));
     RecordProperty(std::string(car.name) + "_she_factor", std::to_string(factor));
     RecordProperty(std::string(car.name) + "_she_slope", std::to_string(slope));

@@ -372,8 +372,9 @@ TEST(SweepLanes, AutoTakesTheCpusLanesOnlyWhereEveryLawIsLaneReady) {
   err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("railcar: note: sweep: the cases run one at a time (--lanes auto): "), std::string::npos) << err;
-  if (native_lanes() != 0)
+  if (native_lanes() != 0) {
     EXPECT_NE(err.find("wheel_rail_creep law"), std::string::npos) << err;
+  }
   // Lanes given are taken as given.
   o.lanes = 4;
   EXPECT_EQ(SweepPlan(o).lanes(), 4);

@@ -62,8 +62,9 @@ TEST(WheelRailProfileLoads, TheModeIsChosenByTheWordAndReadsTheLoads) {
   EXPECT_FALSE(info.reads_wheel_loads(P::kSaturation));
   // No other law reads wheel loads.
   for (const ConnectorTypeInfo& t : connector_types())
-    if (t.type != ConnectorType::wheel_rail_profile)
+    if (t.type != ConnectorType::wheel_rail_profile) {
       for (int mode = 0; mode < 8; ++mode) EXPECT_FALSE(t.reads_wheel_loads(mode)) << t.name;
+    }
 }
 
 TEST(WheelRailProfileLoads, AtTheReferenceLoadsItIsTheQuasiStaticLaw) {

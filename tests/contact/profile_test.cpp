@@ -113,7 +113,9 @@ TEST(ContactSearch, BracketedIsTheFullSearchToTheRollsTolerance) {
         EXPECT_NEAR(p->contact.rail_curvature, q->contact.rail_curvature, 1e-9) << w << " row " << k;
         EXPECT_NEAR(p->contact.wheel_curvature, q->contact.wheel_curvature, 1e-9) << w << " row " << k;
         EXPECT_EQ(p->has_second, q->has_second) << w << " row " << k;
-        if (p->has_second && q->has_second) EXPECT_NEAR(p->second.gap, q->second.gap, 1e-12) << w << " row " << k;
+        if (p->has_second && q->has_second) {
+          EXPECT_NEAR(p->second.gap, q->second.gap, 1e-12) << w << " row " << k;
+        }
       }
     }
   }

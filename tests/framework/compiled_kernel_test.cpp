@@ -997,7 +997,9 @@ void check_profile_rail_lanes(const std::string& file, std::vector<LoadOptions> 
       for (int c = 0; c < C; ++c) {
         const size_t j = static_cast<size_t>(c) * W + l;
         EXPECT_TRUE(same(z[j], oz[c]) && same(zd[j], ozd[c])) << "channel " << c;
-        if (lateral) EXPECT_TRUE(same(y[j], oy[c]) && same(yd[j], oyd[c])) << "lateral channel " << c;
+        if (lateral) {
+          EXPECT_TRUE(same(y[j], oy[c]) && same(yd[j], oyd[c])) << "lateral channel " << c;
+        }
       }
     }
   }
