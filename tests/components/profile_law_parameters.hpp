@@ -14,6 +14,9 @@
 #include <vector>
 
 #include "components/connectors/connector_types.hpp"
+#include "core/contact/contact_geometry.hpp"
+#include "core/contact/profile.hpp"
+#include "core/contact/profile_curve.hpp"
 
 namespace railcar {
 
@@ -35,6 +38,17 @@ inline std::vector<double> profile_law_parameters(const char* wheel, const char*
   EXPECT_EQ(P::tabulate(p.data(), v), "");
   p[P::kSpeed] = speed;
   return p;
+}
+
+/// The cone on knife edges at lateral displacement y, from core/contact itself
+/// (the hand values' source), at nominal radius r0 and rail half distance b.
+inline contact::ContactState cone_contact(double y, double r0, double b) {
+  contact::ContactSetup setup;
+  setup.nominal_radius = r0;
+  setup.rail_half_distance = setup.tape_line_half_distance = b;
+  return contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile_file("conical_wheel.csv"))),
+                                contact::ProfileCurve(contact::read_profile(profile_file("knife_edge_rail.csv"))),
+                                setup, y);
 }
 
 }  // namespace railcar

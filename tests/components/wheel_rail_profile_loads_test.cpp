@@ -118,12 +118,7 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
   const double ql = 0.3 * kW, qr = 0.7 * kW;
   // Off centre, on a table row: the push from the contact geometry's angles at each wheel's load.
   const double y = 0.001;
-  contact::ContactSetup setup;
-  setup.nominal_radius = kR0;
-  setup.rail_half_distance = setup.tape_line_half_distance = kB;
-  const contact::ContactState s =
-      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile_file("conical_wheel.csv"))),
-                             contact::ProfileCurve(contact::read_profile(profile_file("knife_edge_rail.csv"))), setup, y);
+  const contact::ContactState s = cone_contact(y, kR0, kB);
   const double push = qr * std::tan(s.right.contact.contact_angle) - ql * std::tan(s.left.contact.contact_angle);
   const LawInput<2> off = state(y, 0.0, 0.0, 0.0, ql, qr);
   const P::Creep c = P::creep(p.data(), kLoads, off);

@@ -111,12 +111,7 @@ TEST(WheelRailProfile, OffCentreTheRollingRadiiContactAnglesAndSpinFromTheGeomet
   const std::vector<double> p = cone_parameters();
   const double y = 0.001;  // on a table row (the rows are 0.2 mm apart)
   // The contact at y from the contact geometry itself, and each wheel's forces by hand.
-  contact::ContactSetup setup;
-  setup.nominal_radius = kR0;
-  setup.rail_half_distance = setup.tape_line_half_distance = kB;
-  const contact::ContactState s =
-      contact::solve_contact(contact::ProfileCurve(contact::read_profile(profile_file("conical_wheel.csv"))),
-                             contact::ProfileCurve(contact::read_profile(profile_file("knife_edge_rail.csv"))), setup, y);
+  const contact::ContactState s = cone_contact(y, kR0, kB);
   const contact::ContactPoint &L = s.left.contact, &R = s.right.contact;
   const contact::CreepCoefficients fl = point_coefficients(L), fr = point_coefficients(R);
   // Lateral: the normal forces' push and the spin creep of the contact angles (psi' = 0):
