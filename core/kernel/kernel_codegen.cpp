@@ -150,6 +150,15 @@ class Generator {
   const Model& m_;
   const KernelConstants k_;
   const ConnectorForces::Starts force_start_;  // Data::force's layout
+  /// A wheel-load reader's sources (ConnectorBatch::loads: type and row of
+  /// each wheel's contact): their slots in `out`, left and right, which the
+  /// unit reads (the contacts' units write them earlier in the step).
+  std::pair<int, int> wheel_load_slots(const int* lf, Unit& u) const {
+    const int left = force_start_[lf[0]] + lf[1], right = force_start_[lf[2]] + lf[3];
+    u.reads.push_back("out[" + std::to_string(left) + "]");
+    u.reads.push_back("out[" + std::to_string(right) + "]");
+    return {left, right};
+  }
   std::ostringstream o_;
   /// The local holding each full DOF's acceleration so far (the last write wins, as in the generic kernel).
   std::map<int, std::string> qdd_;
@@ -254,10 +263,8 @@ class Generator {
     // A law that reads its wheels' loads: their contacts' stored forces, written earlier in the step.
     if (const int* lf = b.loads(i)) {
       if (lateral.empty()) lateral = ", {0.0, 0.0}, {0.0, 0.0}";
-      const int left = force_start_[lf[0]] + lf[1], right = force_start_[lf[2]] + lf[3];
+      const auto [left, right] = wheel_load_slots(lf, u);
       lateral += ", {" + lane_element("out", left) + ", " + lane_element("out", right) + "}";
-      u.reads.push_back("out[" + std::to_string(left) + "]");
-      u.reads.push_back("out[" + std::to_string(right) + "]");
     }
     o << in_loop << "    const railcar::LawInput<" << R << "> in{{" << xs << "}, {" << vs << "}, " << mem_in << lateral
       << "};\n"
@@ -321,10 +328,8 @@ class Generator {
     // Its wheels' loads (connector_law.hpp), every lane's from the contacts' stored forces.
     std::string loads;
     if (const int* lf = b.loads(i)) {
-      const int left = force_start_[lf[0]] + lf[1], right = force_start_[lf[2]] + lf[3];
+      const auto [left, right] = wheel_load_slots(lf, u);
       loads = ", {V{}, V{}}, {V{}, V{}}, {" + load("out", left) + ", " + load("out", right) + "}";
-      u.reads.push_back("out[" + std::to_string(left) + "]");
-      u.reads.push_back("out[" + std::to_string(right) + "]");
     }
     std::ostringstream o;
     o << "  {  // " << comment(b.names[i]) << " (lanes)\n    const V pk[] = {";

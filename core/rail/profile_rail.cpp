@@ -98,6 +98,20 @@ void ProfileRail::update_with_lateral(double t, bool first_call, double* z, doub
   fill(t, first_call, z, zd, y, yd);
 }
 
+namespace {
+/// One axle's rails from its sample: channels `right` and `left` of z, zd
+/// (and y, yd where y is given), each rate V times its slope along s.
+inline void put_axle(const RailPoint& p, double V, size_t right, size_t left, double* z, double* zd, double* y,
+                     double* yd) {
+  z[right] = p.right_z, zd[right] = V * p.right_slope;
+  z[left] = p.left_z, zd[left] = V * p.left_slope;
+  if (y) {
+    y[right] = p.right_y, yd[right] = V * p.right_y_slope;
+    y[left] = p.left_y, yd[left] = V * p.left_y_slope;
+  }
+}
+}  // namespace
+
 void ProfileRail::fill(double t, bool first_call, double* z, double* zd, double* y, double* yd) {
   const int n = static_cast<int>(axle_x_.size());
   try {
@@ -117,19 +131,9 @@ void ProfileRail::fill(double t, bool first_call, double* z, double* zd, double*
       return;
     }
     // Every axle in one call (RailProfile::sample): one virtual call per update.
-    for (int i = 0; i < n; ++i) s_[i] = s0_ + speed_ * t - behind_[i];
+    for (int i = 0; i < n; ++i) s_[i] = axle_distance(t, i);
     profile_->sample(s_.data(), n, points_.data());
-    for (int i = 0; i < n; ++i) {
-      const RailPoint& p = points_[i];
-      z[2 * i] = p.right_z, zd[2 * i] = speed_ * p.right_slope;
-      z[2 * i + 1] = p.left_z, zd[2 * i + 1] = speed_ * p.left_slope;
-    }
-    if (y)
-      for (int i = 0; i < n; ++i) {
-        const RailPoint& p = points_[i];
-        y[2 * i] = p.right_y, yd[2 * i] = speed_ * p.right_y_slope;
-        y[2 * i + 1] = p.left_y, yd[2 * i + 1] = speed_ * p.left_y_slope;
-      }
+    for (int i = 0; i < n; ++i) put_axle(points_[i], speed_, 2 * i, 2 * i + 1, z, zd, y, yd);
   } catch (const std::exception& e) {
     throw failure(t, e);
   }
@@ -153,7 +157,7 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   for (int l = 0; l < W; ++l) {
     if (!(active >> l & 1u)) continue;
     const ProfileRail& r = rail(l);
-    for (int i = 0; i < n; ++i) lane_s_[static_cast<size_t>(l) * n + i] = r.s0_ + r.speed_ * t[l] - r.behind_[i];
+    for (int i = 0; i < n; ++i) lane_s_[static_cast<size_t>(l) * n + i] = r.axle_distance(t[l], i);
   }
   // Each lane's profile once for all its axles (one virtual call a lane).
   for (int l = 0; l < W; ++l) {
@@ -172,13 +176,8 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
     const double V = rail(l).speed_;
     const RailPoint* p = &lane_points_[static_cast<size_t>(l) * n];
     for (int i = 0; i < n; ++i) {
-      const size_t right = static_cast<size_t>(2 * i) * W + l, left = right + W;
-      out.z[right] = p[i].right_z, out.zd[right] = V * p[i].right_slope;
-      out.z[left] = p[i].left_z, out.zd[left] = V * p[i].left_slope;
-      if (out.y) {
-        out.y[right] = p[i].right_y, out.yd[right] = V * p[i].right_y_slope;
-        out.y[left] = p[i].left_y, out.yd[left] = V * p[i].left_y_slope;
-      }
+      const size_t right = static_cast<size_t>(2 * i) * W + l;
+      put_axle(p[i], V, right, right + W, out.z, out.zd, out.y, out.yd);
     }
   }
   return true;

@@ -63,6 +63,8 @@ class ProfileRail : public RailInput {
 
  private:
   void fill(double t, bool first_call, double* z, double* zd, double* y, double* yd);  // y = nullptr: vertical only
+  /// Axle i's distance along the track at t: s_i(t) = s_0 + V t - (x_lead - x_i).
+  double axle_distance(double t, int i) const { return s0_ + speed_ * t - behind_[static_cast<size_t>(i)]; }
   /// What fill() throws when the profile throws at t: the label, t and the message.
   std::runtime_error failure(double t, const std::exception& e) const;
 

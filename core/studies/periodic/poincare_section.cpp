@@ -38,8 +38,8 @@ MotionClass classify_motion(PeriodicSystem& sys, double p, std::vector<double> x
   // d_k over the last `window` pairs (n + k within the samples).
   c.distance.assign(o.max_order, 0.0);
   for (int k = 1; k <= o.max_order; ++k)
-    for (int m = count - 1 - o.window - k + 1; m + k < count; ++m)
-      if (m >= 0) c.distance[k - 1] = std::max(c.distance[k - 1], scaled_distance(section[m + k], section[m], s));
+    for (int m = count - o.window - k; m + k < count; ++m)  // m >= 0: count - window = max_order >= k
+      c.distance[k - 1] = std::max(c.distance[k - 1], scaled_distance(section[m + k], section[m], s));
   const std::vector<int> lateral = sys.lateral_components();
   if (!lateral.empty()) {
     std::vector<char> is_lateral(n, 0);
