@@ -48,7 +48,7 @@ class AlignmentStep : public RailInput {
 
 struct Sprung {
   Model m;
-  double f11, f22, b, lambda, r0, W, ky, kpsi;
+  double f11 = 0, f22 = 0, b = 0, lambda = 0, r0 = 0, W = 0, ky = 0, kpsi = 0;  // read from the batches below
 };
 
 Sprung sprung_wheelset(double speed) {
