@@ -67,9 +67,13 @@ std::string metric_roles_markdown() {
       if (declares(t)) s += (s.empty() ? "" : ", ") + std::string(t.name);
     return s.empty() ? std::string("(none)") : s;
   };
-  auto cell = [](std::string s) {  // a '|' inside a table cell
-    for (size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.insert(i, "\\");
-    return s;
+  auto cell = [](const std::string& s) {  // a '|' inside a table cell, escaped
+    std::string out;                       // (built anew: an in-place insert drew GCC 12's false -Wrestrict)
+    for (char c : s) {
+      if (c == '|') out += '\\';
+      out += c;
+    }
+    return out;
   };
   std::string md = "| role | metric names | laws | what is read |\n|---|---|---|---|\n";
   for (const MetricRoleWords& r : kMetricRoleWords)
