@@ -75,3 +75,7 @@ target_link_libraries(railcar_periodic_stability_probe PRIVATE railcar_studies)
 # brute-force search, beside the table (flange_fold_probe.cpp, issue #25/#28).
 add_executable(railcar_flange_fold_probe flange_fold_probe.cpp)
 target_link_libraries(railcar_flange_fold_probe PRIVATE railcar_contact)
+# Quasi-static flange climb with the elastic per-wheel contact against Nadal's
+# limit (elastic_flange_probe.cpp, issue #25/#28, docs/lateral.md).
+add_executable(railcar_elastic_flange_probe elastic_flange_probe.cpp)
+target_link_libraries(railcar_elastic_flange_probe PRIVATE railcar_contact)

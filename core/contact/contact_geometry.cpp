@@ -159,6 +159,9 @@ struct SideGaps {
   /// Each refined local minimum's bracket of rail samples: where the minima
   /// lie, for the roll iteration's cheaper search (near_least_gap).
   std::vector<std::pair<double, double>> brackets;
+  /// Every valid local minimum, least first (first, second, ...): the
+  /// per-wheel contact's points (wheel_gap).
+  std::vector<GapPoint> all;
 };
 
 SideGaps side_gaps(const Side& c, const WheelPose& p) {
@@ -195,6 +198,8 @@ SideGaps side_gaps(const Side& c, const WheelPose& p) {
   if (!minima[0].valid)
     throw std::domain_error("the contact would lie at the end of a profile (wheel off the rail, or a profile too short)");
   out.first = minima[0];
+  for (const GapPoint& m : minima)
+    if (m.valid) out.all.push_back(m);
   for (size_t k = 1; k < minima.size(); ++k)
     if (minima[k].valid) {
       out.second = minima[k];
@@ -439,6 +444,87 @@ std::vector<double> ContactTable::contact_jumps(double jump) const {
         std::fabs(a.right.contact.lateral - b.right.contact.lateral) > jump)
       out.push_back(0.5 * (a.y + b.y));
   }
+  return out;
+}
+
+namespace {
+
+/// The right wheel, solved mirrored, back to the track frame (as raw_solve does).
+void mirror_to_right(ContactPoint& q, double roll) {
+  q.lateral = -q.lateral;
+  q.contact_angle = q.axle_contact_angle - roll;
+}
+
+}  // namespace
+
+WheelGap wheel_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                   double roll, WheelSide side) {
+  const Side c{wheel, rail, setup};
+  const bool right = side == WheelSide::right;
+  const WheelPose p(right ? -y : y, right ? -roll : roll);
+  const SideGaps g = side_gaps(c, p);
+  WheelGap out;
+  out.contact = point_of(c, p, g.first, 0.0);
+  out.has_second = g.has_second;
+  if (g.has_second) out.second = point_of(c, p, g.second, 0.0);
+  for (const GapPoint& m : g.all) out.points.push_back(point_of(c, p, m, 0.0));
+  if (c.rail.knife_edge()) out.points.push_back(out.contact);
+  if (right) {
+    mirror_to_right(out.contact, roll);
+    if (out.has_second) mirror_to_right(out.second, roll);
+    for (ContactPoint& q : out.points) mirror_to_right(q, roll);
+  }
+  return out;
+}
+
+WheelGapTable::WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup,
+                             const WheelGapTableSpec& spec, double jump)
+    : spec_(spec), jump_(jump) {
+  if (!(spec.y_step > 0.0) || !(spec.y_max > 0.0) || !(spec.roll_step > 0.0) || !(spec.roll_max > 0.0) ||
+      spec.y_max / spec.y_step > 1e4 || spec.roll_max / spec.roll_step > 1e4)
+    throw std::invalid_argument("a per-wheel table needs positive steps and ranges, at most 10000 steps each way");
+  const int hy = static_cast<int>(std::floor(spec.y_max / spec.y_step + 1e-9));
+  const int hr = static_cast<int>(std::floor(spec.roll_max / spec.roll_step + 1e-9));
+  spec_.y_max = hy * spec.y_step;
+  spec_.roll_max = hr * spec.roll_step;
+  ny_ = 2 * hy + 1;
+  nr_ = 2 * hr + 1;
+  nodes_.resize(static_cast<size_t>(ny_) * nr_);
+  valid_.assign(nodes_.size(), 0);
+  for (int i = 0; i < ny_; ++i)
+    for (int j = 0; j < nr_; ++j) {
+      const size_t k = static_cast<size_t>(i) * nr_ + j;
+      try {
+        nodes_[k] = wheel_gap(wheel, rail, setup, (i - hy) * spec.y_step, (j - hr) * spec.roll_step);
+        valid_[k] = 1;
+      } catch (const std::domain_error&) {
+        valid_[k] = 0;  // off the rail: at() refuses the cells around it
+      }
+    }
+}
+
+WheelGapTable::Value WheelGapTable::at(double y, double roll, WheelSide side) const {
+  const bool right = side == WheelSide::right;
+  const double yl = right ? -y : y, rl = right ? -roll : roll;
+  const double u = (yl + spec_.y_max) / spec_.y_step, v = (rl + spec_.roll_max) / spec_.roll_step;
+  if (!(u >= -1e-9 && u <= ny_ - 1 + 1e-9 && v >= -1e-9 && v <= nr_ - 1 + 1e-9))
+    throw std::out_of_range("wheel displacement or roll beyond the per-wheel table's range");
+  const int i = static_cast<int>(std::clamp(std::floor(u), 0.0, static_cast<double>(ny_ - 2)));
+  const int j = static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(nr_ - 2)));
+  if (!(valid(i, j) && valid(i + 1, j) && valid(i, j + 1) && valid(i + 1, j + 1)))
+    throw std::out_of_range("the per-wheel table has no contact there (the wheel off its rail)");
+  const double s = u - i, t = v - j;
+  const ContactPoint &a = node(i, j).contact, &b = node(i + 1, j).contact, &c = node(i, j + 1).contact,
+                     &d = node(i + 1, j + 1).contact;
+  Value out;
+  // Bilinear as two linear steps in y, then one in roll (lerp keeps a knife edge's infinite curvature).
+  const double g0 = a.gap + s * (b.gap - a.gap), g1 = c.gap + s * (d.gap - c.gap);
+  out.contact = lerp(lerp(a, b, s), lerp(c, d, s), t);
+  out.contact.gap = g0 + t * (g1 - g0);
+  double lo = a.lateral, hi = a.lateral;
+  for (const ContactPoint* q : {&b, &c, &d}) lo = std::fmin(lo, q->lateral), hi = std::fmax(hi, q->lateral);
+  out.across_jump = hi - lo > jump_;
+  if (right) mirror_to_right(out.contact, roll);
   return out;
 }
 

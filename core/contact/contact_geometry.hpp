@@ -127,4 +127,79 @@ class ContactTable {
 ContactTable tabulate_contact(const Profile& wheel, const Profile& rail, const ContactSetup& setup,
                               const ContactTableSpec& spec = {});
 
+// ---- One wheel over its rail, the roll given (the elastic contact's geometry) ----
+// docs/lateral.md, "Per-wheel contact geometry". For an elastic (penetration)
+// contact the wheelset's roll is a coordinate of its own, not a result of
+// keeping both wheels on rigid rails, and each wheel's contact is found alone:
+// the least vertical distance g(y, roll) between its profile (the wheelset
+// shifted by y, rolled by roll, its axle centre at the height of the rail
+// crowns) and its rail. A least value over the rail's points, so one number
+// for each (y, roll) whatever the flange angle (the two-wheel fold of the
+// rigid table does not arise: the wheels are not tied to each other here).
+// Where two local minima are equal the contact point jumps (tread to flange):
+// the second is reported with its own g, and a table cell across such a jump
+// is marked. With the axle centre at height h (above the crowns) the wheel's
+// vertical clearance is g + h; its vertical penetration, -(g + h).
+// The same search as the rigid table's (side_gaps, refine), at one roll.
+
+enum class WheelSide { left, right };
+
+/// One wheel's least vertical distance and where it is. `contact.gap` is g
+/// [m] (axle centre at the crowns' height); `second.gap` the other local
+/// minimum's, if any. Track frame, as ContactPoint's: for the right wheel the
+/// lateral position and contact angle are mirrored as in ContactState.
+struct WheelGap {
+  ContactPoint contact;
+  bool has_second = false;
+  ContactPoint second;
+  /// Every local minimum, least first (points[0] is `contact`, points[1]
+  /// `second`): an elastic contact loads each one that penetrates (a
+  /// two-point contact, the throat and the face, may have the tread's as its
+  /// second and the face's as its third).
+  std::vector<ContactPoint> points;
+};
+
+/// The wheel's gap at wheelset lateral displacement y [m] and roll [rad] (left
+/// up). The right wheel is the left one mirrored: g_right(y, roll) =
+/// g_left(-y, -roll). Throws std::domain_error as solve_contact does (a wheel
+/// off its rail, a contact at the end of a profile).
+WheelGap wheel_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                   double roll, WheelSide side = WheelSide::left);
+
+/// The range and resolution of a per-wheel table (docs/lateral.md): y in
+/// -y_max..y_max by y_step, roll in -roll_max..roll_max by roll_step.
+struct WheelGapTableSpec {
+  double y_max = 0.025, y_step = 2e-4;      ///< [m]
+  double roll_max = 0.015, roll_step = 1e-3;  ///< [rad]
+};
+
+/// One wheel's g and contact against (y, roll), for the LEFT wheel (the right
+/// one by the mirror, `at(..., WheelSide::right)`). Nodes where the search
+/// fails (off the rail) are invalid; `at` refuses a cell that has one.
+class WheelGapTable {
+ public:
+  struct Value {
+    ContactPoint contact;      ///< bilinear in the cell; contact.gap = g
+    bool across_jump = false;  ///< the cell's corners have their contact points more than `jump` apart laterally
+  };
+  WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup,
+                const WheelGapTableSpec& spec = {}, double jump = 0.003);
+  /// Bilinear interpolation of every scalar of the contact (as ContactTable::at).
+  /// Throws std::out_of_range beyond the range or in a cell with an invalid node.
+  Value at(double y, double roll, WheelSide side = WheelSide::left) const;
+  int y_nodes() const { return ny_; }
+  int roll_nodes() const { return nr_; }
+  const WheelGapTableSpec& spec() const { return spec_; }
+  /// Node (i, j) at y = -y_max + i*y_step, roll = -roll_max + j*roll_step.
+  const WheelGap& node(int i, int j) const { return nodes_[static_cast<size_t>(i) * nr_ + j]; }
+  bool valid(int i, int j) const { return valid_[static_cast<size_t>(i) * nr_ + j] != 0; }
+
+ private:
+  WheelGapTableSpec spec_;
+  double jump_;
+  int ny_ = 0, nr_ = 0;
+  std::vector<WheelGap> nodes_;
+  std::vector<char> valid_;
+};
+
 }  // namespace railcar::contact
