@@ -61,7 +61,15 @@ struct Pair {
   double mu = 0;
   double linear = 0;  // > 0: linear normal stiffness [N/m]; 0: Hertz
   double hertz_approach = 0;  // > 0: one Hertz approach at 1 N for every point (the centred tread's) [m]
+  double strip_stiffness = 0;  // > 0: the overlap's strips (Winkler), per metre of surface per metre of overlap [N/m^2]
 };
+
+/// The overlap's strips: the rail sampled every kStrip, each point's normal
+/// overlap dn = -(gap + h) cos(angle) loading its strip of surface with
+/// k dn dl along the rail's normal there (a Winkler layer: the force is spread
+/// over the overlap, so where the least distance is flat along a conformal
+/// arc and its point jumps, the spread does not).
+constexpr double kStrip = 2e-5;  // [m]: 1/50 of a 1 mm overlap's width
 
 struct PointForce {
   double theta = 0, N = 0, Y = 0, Z = 0, wheel_s = 0, dv = 0;
@@ -84,7 +92,40 @@ double normal_force(const Pair& p, const ContactPoint& c, double dn) {
   return std::pow(dn / c1, 1.5);
 }
 
+Forces strip_forces(const Pair& p, double y, double h, double phi) {
+  Forces f;
+  for (WheelSide side : {WheelSide::left, WheelSide::right}) {
+    const bool left = side == WheelSide::left;
+    double N_sum = 0, fy_n = 0, fz_n = 0, y_sum = 0, z_sum = 0, d_max = 0;
+    const int n = static_cast<int>((p.rail.last() - p.rail.first()) / kStrip);
+    for (int i = 0; i <= n; ++i) {
+      const RailPointGap g = rail_point_gap(p.wheel, p.rail, p.setup, y, phi, p.rail.first() + i * kStrip, side);
+      if (!g.valid) continue;
+      const double dv = -(g.gap + h);
+      if (dv <= 0.0) continue;
+      const double th = g.angle, dN = p.strip_stiffness * dv * std::cos(th) * g.arc * kStrip;
+      double fy = (left ? -1.0 : 1.0) * dN * std::sin(th), fz = dN * std::cos(th);
+      fy_n += fy, fz_n += fz;
+      if (left) {
+        fy += p.mu * dN * std::cos(th);
+        fz += p.mu * dN * std::sin(th);
+        f.left_L += -fy, f.left_V += fz;
+      } else {
+        f.right_V += fz;
+      }
+      f.Fy += fy, f.Fz += fz;
+      f.Mx += (g.lateral - y) * fz - (g.height - h) * fy;
+      N_sum += dN, y_sum += dN * g.lateral, z_sum += dN * g.height, d_max = std::fmax(d_max, dv);
+    }
+    if (N_sum > 0.0)  // the spread contact as one point: its resultant's angle, the load's centre
+      (left ? f.left : f.right)
+          .push_back({std::atan2(left ? -fy_n : fy_n, fz_n), N_sum, y_sum / N_sum, z_sum / N_sum, std::nan(""), d_max});
+  }
+  return f;
+}
+
 Forces forces(const Pair& p, double y, double h, double phi) {
+  if (p.strip_stiffness > 0.0) return strip_forces(p, y, h, phi);
   Forces f;
   for (WheelSide side : {WheelSide::left, WheelSide::right}) {
     const WheelGap g = wheel_gap(p.wheel, p.rail, p.setup, y, phi, side);
@@ -212,7 +253,7 @@ bool equilibrium_at_roll(const Pair& p, double phi, double W, double& y, double&
 int main(int argc, char** argv) {
   if (argc != 10 || (std::strcmp(argv[6], "y") != 0 && std::strcmp(argv[6], "roll") != 0)) {
     std::fprintf(stderr,
-                 "usage: %s WHEEL.csv RAIL.csv AXLE_LOAD_kN MU hertz|hertz-tread|STIFFNESS_N_per_m y|roll FROM TO STEP\n"
+                 "usage: %s WHEEL.csv RAIL.csv AXLE_LOAD_kN MU hertz|hertz-tread|strips|STIFFNESS_N_per_m y|roll FROM TO STEP\n"
                  "  (y in mm, roll in mrad)\n",
                  argv[0]);
     return 2;
@@ -223,12 +264,13 @@ int main(int argc, char** argv) {
     const ProfileCurve w(wp), r(rp);
     const double W = number(argv[3], "AXLE_LOAD_kN") * 1e3, mu = number(argv[4], "MU");
     const bool own = std::strcmp(argv[5], "hertz") == 0, tread = std::strcmp(argv[5], "hertz-tread") == 0;
-    const double linear = own || tread ? 0.0 : number(argv[5], "NORMAL");
+    const bool strips = std::strcmp(argv[5], "strips") == 0;
+    const double linear = own || tread || strips ? 0.0 : number(argv[5], "NORMAL");
     const bool by_roll = std::strcmp(argv[6], "roll") == 0;
     const double from = number(argv[7], "FROM") * 1e-3, to = number(argv[8], "TO") * 1e-3,
                  step = number(argv[9], "STEP") * 1e-3;
     if (!(W > 0.0) || !(mu >= 0.0) || !(step > 0.0) || !(to >= from) || (to - from) / step > 1e5 ||
-        !(own || tread || linear > 0.0)) {
+        !(own || tread || strips || linear > 0.0)) {
       std::fprintf(stderr, "need W > 0, MU >= 0, FROM <= TO, STEP > 0 (at most 1e5 steps), STIFFNESS > 0\n");
       return 2;
     }
@@ -237,13 +279,29 @@ int main(int argc, char** argv) {
       const RelativeCurvatures k = relative_curvatures(wheel_gap(w, r, setup, 0.0, 0.0).contact);
       p.hertz_approach = hertz_ellipse(k.A, k.B, 1.0, kYoung, kPoisson).approach;
     }
+    if (strips) {
+      // Calibrated once: the centred tread under W/2 has Hertz's approach (its own curvatures), the
+      // strips' stiffness k so that their overlap there carries W/2. Not fitted to any flange result.
+      const ContactPoint c = wheel_gap(w, r, setup, 0.0, 0.0).contact;
+      const RelativeCurvatures k = relative_curvatures(c);
+      const double approach = hertz_ellipse(k.A, k.B, 0.5 * W, kYoung, kPoisson).approach;
+      const double h = -c.gap - approach / std::cos(c.contact_angle);
+      p.strip_stiffness = 1.0;
+      const Forces f = strip_forces(p, 0.0, h, 0.0);
+      p.strip_stiffness = 0.5 * W / (f.Fz - 0.0);
+      // (mu's vertical part at the tread is mu sin(2.86 deg): the stiffness carries W/2 with it, as the run does)
+      std::printf("# strips: Hertz approach %.1f um at the centred tread under W/2, k = %.4g N/m^2\n", approach * 1e6,
+                  p.strip_stiffness);
+    }
     const double delta = flange_angle(wp);
     const double nadal = (std::tan(delta) - mu) / (1.0 + mu * std::tan(delta));
     const ContactTable table = tabulate_contact(wp, rp, setup, {0.012, 1e-5});
     const double h0 = -wheel_gap(w, r, setup, 0.0, 0.0).contact.gap;  // the rigid centred height
     std::printf("# %s on %s, axle load %.1f kN, mu %.3f (left wheel, up the face), normal %s, traced by %s\n",
                 wp.name.c_str(), rp.name.c_str(), W * 1e-3, mu,
-                linear > 0 ? argv[5] : (tread ? "Hertz (the centred tread's curvatures)" : "Hertz (own curvatures)"),
+                linear > 0 ? argv[5]
+                : (tread ? "Hertz (the centred tread's curvatures)"
+                         : (strips ? "the overlap's strips (Winkler)" : "Hertz (own curvatures)")),
                 by_roll ? "roll" : "y");
     std::printf("# flange angle %.3f deg: Nadal's limit %.4f\n", delta * 57.29577951308232, nadal);
     std::printf("# y[mm] H[kN] h-h0[mm] roll[mrad] | left: loaded points (theta[deg] N[kN] wheel_s[mm] dv[um])... "

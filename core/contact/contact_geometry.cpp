@@ -477,6 +477,27 @@ WheelGap wheel_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const Co
   return out;
 }
 
+RailPointGap rail_point_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                            double roll, double sigma, WheelSide side) {
+  const Side c{wheel, rail, setup};
+  const bool right = side == WheelSide::right;
+  const WheelPose p(right ? -y : y, right ? -roll : roll);
+  RailPointGap out;
+  const GapPoint g = gap_at(c, p, sigma);
+  if (!g.valid) return out;
+  double Y, Z;
+  rail_point(c, sigma, Y, Z);
+  const double zr = rail.knife_edge() ? 0.0 : rail.slope(sigma);
+  const double cc = std::cos(setup.rail_cant), sc = std::sin(setup.rail_cant);
+  out.valid = true;
+  out.gap = g.gap;
+  out.lateral = right ? -Y : Y;
+  out.height = Z;
+  out.angle = std::atan2(sc + zr * cc, cc - zr * sc);  // dZ/dY of the rail in the left side's frame
+  out.arc = std::sqrt(1.0 + zr * zr);
+  return out;
+}
+
 WheelGapTable::WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup,
                              const WheelGapTableSpec& spec, double jump)
     : spec_(spec), jump_(jump) {

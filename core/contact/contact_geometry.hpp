@@ -166,6 +166,21 @@ struct WheelGap {
 WheelGap wheel_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
                    double roll, WheelSide side = WheelSide::left);
 
+/// The vertical distance at one point of the rail (its profile coordinate
+/// sigma, before cant) up to the wheel at (y, roll), the axle centre at the
+/// crowns' height: the overlap of the two profiles there is -(gap + h). For a
+/// contact spread over an overlap (a conformal arc, where the least distance
+/// is flat and its point jumps across it): docs/lateral.md. `angle` is the
+/// rail surface's inclination there in the track frame, signed as
+/// ContactPoint::contact_angle; `arc` = dl/dsigma, the surface's length per
+/// unit sigma. Not valid where the wheel is not above the point.
+struct RailPointGap {
+  bool valid = false;
+  double gap = 0, lateral = 0, height = 0, angle = 0, arc = 0;
+};
+RailPointGap rail_point_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                            double roll, double sigma, WheelSide side = WheelSide::left);
+
 /// The range and resolution of a per-wheel table (docs/lateral.md): y in
 /// -y_max..y_max by y_step, roll in -roll_max..roll_max by roll_step.
 struct WheelGapTableSpec {

@@ -87,6 +87,16 @@ TEST(WheelGap, CircularArcsAreTheClosedFormTo1e9) {
       EXPECT_NEAR(l.contact.gap, oZ + Rr + (Rw - Rr) * nZ, 1e-9) << y << " " << phi;
       EXPECT_NEAR(l.contact.lateral, br + Rr * nY, 1e-9) << y << " " << phi;
       EXPECT_NEAR(l.contact.contact_angle, std::atan2(-nY, nZ), 1e-9) << y << " " << phi;
+      // One rail point's distance (the overlap strips' input): at the contact it is g, and the rail's
+      // inclination there is the contact angle (the surfaces are parallel at the least distance).
+      const RailPointGap q = rail_point_gap(wheel, rail, setup, y, phi, l.contact.rail_s);
+      ASSERT_TRUE(q.valid);
+      EXPECT_NEAR(q.gap, l.contact.gap, 1e-12);
+      EXPECT_NEAR(q.angle, l.contact.contact_angle, 1e-9);
+      EXPECT_NEAR(q.lateral, l.contact.lateral, 1e-12);
+      // Beside it the distance is larger by about (1/Rr - 1/Rw) ds^2 / 2 / cos^3: the least, checked.
+      EXPECT_GT(rail_point_gap(wheel, rail, setup, y, phi, l.contact.rail_s + 1e-3).gap, q.gap);
+      EXPECT_GT(rail_point_gap(wheel, rail, setup, y, phi, l.contact.rail_s - 1e-3).gap, q.gap);
     }
 }
 
