@@ -539,12 +539,33 @@ WheelGapTable::Value WheelGapTable::at(double y, double roll, WheelSide side) co
                      &d = node(i + 1, j + 1).contact;
   Value out;
   // Bilinear as two linear steps in y, then one in roll (lerp keeps a knife edge's infinite curvature).
-  const double g0 = a.gap + s * (b.gap - a.gap), g1 = c.gap + s * (d.gap - c.gap);
   out.contact = lerp(lerp(a, b, s), lerp(c, d, s), t);
-  out.contact.gap = g0 + t * (g1 - g0);
   double lo = a.lateral, hi = a.lateral;
   for (const ContactPoint* q : {&b, &c, &d}) lo = std::fmin(lo, q->lateral), hi = std::fmax(hi, q->lateral);
   out.across_jump = hi - lo > jump_;
+  if (out.across_jump) {
+    // Two contact branches at the corners: g has a kink inside, bilinear (a cubic would overshoot it).
+    const double g0 = a.gap + s * (b.gap - a.gap), g1 = c.gap + s * (d.gap - c.gap);
+    out.contact.gap = g0 + t * (g1 - g0);
+  } else {
+    // g by cubic Hermite with its exact derivatives at the nodes (the envelope theorem at the least
+    // distance, the rail point held): g_y = -tan(theta), g_roll = (Y - y) + tan(theta) Z, Y, Z the
+    // contact's track position with the axle centre at the crowns' height. In y at both rolls, then
+    // in roll with g_roll linear in y.
+    const double hy = spec_.y_step, hr = spec_.roll_step;
+    const double y0 = -spec_.y_max + i * hy;
+    const auto gy = [](const ContactPoint& q) { return -std::tan(q.contact_angle); };
+    const auto gr = [](const ContactPoint& q, double yq) {
+      return (q.lateral - yq) + std::tan(q.contact_angle) * (q.height + q.gap);
+    };
+    const auto hermite = [](double x, double f0, double d0, double f1, double d1, double h) {
+      const double x2 = x * x, x3 = x2 * x;
+      return (2 * x3 - 3 * x2 + 1) * f0 + (x3 - 2 * x2 + x) * h * d0 + (-2 * x3 + 3 * x2) * f1 + (x3 - x2) * h * d1;
+    };
+    const double G0 = hermite(s, a.gap, gy(a), b.gap, gy(b), hy), G1 = hermite(s, c.gap, gy(c), d.gap, gy(d), hy);
+    const double D0 = gr(a, y0) + s * (gr(b, y0 + hy) - gr(a, y0)), D1 = gr(c, y0) + s * (gr(d, y0 + hy) - gr(c, y0));
+    out.contact.gap = hermite(t, G0, D0, G1, D1, hr);
+  }
   if (right) mirror_to_right(out.contact, roll);
   return out;
 }

@@ -54,6 +54,17 @@ TEST(WheelGap, ConeOnKnifeEdgeIsTheClosedFormTo1e9) {
       EXPECT_NEAR(r.contact.lateral, -br, 1e-12);
       EXPECT_NEAR(r.contact.contact_angle, std::atan(lambda) - phi, 1e-9);
     }
+  // The table at the default resolution, between its nodes: g is linear in y (Hermite is exact there)
+  // and smooth in roll (Hermite's remainder h^4 |d4g/droll4| / 384 with h = 1 mrad: far below 1e-9 m).
+  const WheelGapTable t(wheel, rail, setup);
+  for (double y : {-0.01937, -0.00411, 0.00023, 0.01359})
+    for (double phi : {-0.01234, -0.00051, 0.00777}) {
+      EXPECT_NEAR(t.at(y, phi).contact.gap, cone_gap(lambda, r0, b, br, y, phi).g, 1e-9) << y << " " << phi;
+      EXPECT_NEAR(t.at(y, phi, WheelSide::right).contact.gap, cone_gap(lambda, r0, b, br, -y, -phi).g, 1e-9);
+      EXPECT_FALSE(t.at(y, phi).across_jump);
+    }
+  EXPECT_THROW(t.at(0.0251, 0.0), std::out_of_range);
+  EXPECT_THROW(t.at(0.0, -0.0151), std::out_of_range);
 }
 
 // ---- Circular arcs ------------------------------------------------------------
@@ -135,20 +146,23 @@ TEST(WheelGap, IsOneValuePerRollAcrossTheRigidFoldOfAar1b) {
   WheelGapTableSpec spec;
   spec.y_max = 0.012, spec.roll_max = 0.01;  // the region of the fold only: a test's cost
   const WheelGapTable t(w, r, k.setup, spec);
-  double worst = 0;
+  // Off-grid points in the fold band, and a sweep over the table (off the marked jump cells). g is
+  // cubic Hermite in each cell with its exact node derivatives (measured 1.5e-6 m worst in the band,
+  // 4.2e-7 m over the sweep; bilinear with the same nodes: 2.8e-5 m in the band). Tolerance: 1% of a
+  // face contact's vertical penetration (3.4e-4 m empty, docs/lateral.md), i.e. 1.5% of its Hertz force.
+  const double tolerance = 3.4e-6;
+  int checked = 0;
+  const auto check = [&](double yq, double phi) {
+    const WheelGapTable::Value v = t.at(yq, phi);
+    if (v.across_jump) return;  // the contact point's jump is reported, not interpolated
+    ++checked;
+    EXPECT_NEAR(v.contact.gap, wheel_gap(w, r, k.setup, yq, phi).contact.gap, tolerance) << yq << " " << phi;
+  };
   for (double yq : {0.01049, 0.01058, 0.01067})
-    for (double phi : {0.00345, 0.0051, 0.00787}) {
-      const WheelGapTable::Value v = t.at(yq, phi);
-      if (v.across_jump) continue;  // the contact point's jump is reported, not interpolated
-      worst = std::fmax(worst, std::fabs(v.contact.gap - wheel_gap(w, r, k.setup, yq, phi).contact.gap));
-    }
-  // Bilinear interpolation's bound (hy^2 |g_yy| + hr^2 |g_rr|) / 8 with the largest second derivatives
-  // off the jumps near the flange tip (direct search, central differences: |g_yy| <= 1440 /m,
-  // |g_rr| <= 320 m/rad^2 at roll 5 mrad, docs/lateral.md): (0.2 mm)^2 1440 / 8 + (1 mrad)^2 320 / 8
-  // = 4.7e-5 m. That is coarse beside a face contact's penetration (about 3e-4 m vertically): the reason
-  // the docs ask for a finer table before the law uses it.
-  EXPECT_LT(worst, 4.7e-5);
-  EXPECT_GT(worst, 0.0);
+    for (double phi : {0.00345, 0.0051, 0.00787}) check(yq, phi);
+  for (int iy = 0; iy < 40; ++iy)
+    for (int ir = 0; ir < 10; ++ir) check(-0.0117 + iy * 0.000593, -0.0097 + ir * 0.00197);
+  EXPECT_GT(checked, 350);  // of 409: the marked cells are few
   // At roll 3.44 mrad the least distance jumps from the throat (45 degrees) to the face (75 degrees)
   // between y = 10.690 and 10.691 mm (the constructed throat arc and the rail's gauge corner have the
   // same 0.5 in radius, so the gap is flat along the arc): the cell across it is marked.
