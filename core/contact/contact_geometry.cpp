@@ -506,6 +506,7 @@ WheelGapTable::WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail
     throw std::invalid_argument("a per-wheel table needs positive steps and ranges, at most 10000 steps each way");
   const int hy = static_cast<int>(std::floor(spec.y_max / spec.y_step + 1e-9));
   const int hr = static_cast<int>(std::floor(spec.roll_max / spec.roll_step + 1e-9));
+  if (hy < 1 || hr < 1) throw std::invalid_argument("a per-wheel table needs at least one step each side of zero");
   spec_.y_max = hy * spec.y_step;
   spec_.roll_max = hr * spec.roll_step;
   ny_ = 2 * hy + 1;

@@ -65,6 +65,9 @@ TEST(WheelGap, ConeOnKnifeEdgeIsTheClosedFormTo1e9) {
     }
   EXPECT_THROW(t.at(0.0251, 0.0), std::out_of_range);
   EXPECT_THROW(t.at(0.0, -0.0151), std::out_of_range);
+  WheelGapTableSpec narrow;
+  narrow.y_max = 1e-4;  // under one 0.2 mm step: no cell
+  EXPECT_THROW((void)WheelGapTable(wheel, rail, setup, narrow), std::invalid_argument);
 }
 
 // ---- Circular arcs ------------------------------------------------------------
