@@ -194,13 +194,16 @@ struct WheelGapTableSpec {
 class WheelGapTable {
  public:
   struct Value {
-    ContactPoint contact;      ///< bilinear in the cell; contact.gap = g
+    ContactPoint contact;      ///< contact.gap = g (cubic Hermite), the rest bilinear in the cell
     bool across_jump = false;  ///< the cell's corners have their contact points more than `jump` apart laterally
   };
   WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup,
                 const WheelGapTableSpec& spec = {}, double jump = 0.003);
-  /// Bilinear interpolation of every scalar of the contact (as ContactTable::at).
-  /// Throws std::out_of_range beyond the range or in a cell with an invalid node.
+  /// g by cubic Hermite in y and roll with its exact derivatives at the nodes
+  /// (g_y = -tan(theta), g_roll = (Y - y) + tan(theta) Z: docs/lateral.md),
+  /// bilinear in a cell across a jump; the other scalars bilinear (as
+  /// ContactTable::at). Throws std::out_of_range beyond the range or in a
+  /// cell with an invalid node.
   Value at(double y, double roll, WheelSide side = WheelSide::left) const;
   int y_nodes() const { return ny_; }
   int roll_nodes() const { return nr_; }
