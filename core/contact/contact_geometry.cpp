@@ -159,6 +159,9 @@ struct SideGaps {
   /// Each refined local minimum's bracket of rail samples: where the minima
   /// lie, for the roll iteration's cheaper search (near_least_gap).
   std::vector<std::pair<double, double>> brackets;
+  /// Every valid local minimum, least first (first, second, ...): the
+  /// per-wheel contact's points (wheel_gap).
+  std::vector<GapPoint> all;
 };
 
 SideGaps side_gaps(const Side& c, const WheelPose& p) {
@@ -195,6 +198,8 @@ SideGaps side_gaps(const Side& c, const WheelPose& p) {
   if (!minima[0].valid)
     throw std::domain_error("the contact would lie at the end of a profile (wheel off the rail, or a profile too short)");
   out.first = minima[0];
+  for (const GapPoint& m : minima)
+    if (m.valid) out.all.push_back(m);
   for (size_t k = 1; k < minima.size(); ++k)
     if (minima[k].valid) {
       out.second = minima[k];
@@ -439,6 +444,130 @@ std::vector<double> ContactTable::contact_jumps(double jump) const {
         std::fabs(a.right.contact.lateral - b.right.contact.lateral) > jump)
       out.push_back(0.5 * (a.y + b.y));
   }
+  return out;
+}
+
+namespace {
+
+/// The right wheel, solved mirrored, back to the track frame (as raw_solve does).
+void mirror_to_right(ContactPoint& q, double roll) {
+  q.lateral = -q.lateral;
+  q.contact_angle = q.axle_contact_angle - roll;
+}
+
+}  // namespace
+
+WheelGap wheel_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                   double roll, WheelSide side) {
+  const Side c{wheel, rail, setup};
+  const bool right = side == WheelSide::right;
+  const WheelPose p(right ? -y : y, right ? -roll : roll);
+  const SideGaps g = side_gaps(c, p);
+  WheelGap out;
+  out.contact = point_of(c, p, g.first, 0.0);
+  out.has_second = g.has_second;
+  if (g.has_second) out.second = point_of(c, p, g.second, 0.0);
+  for (const GapPoint& m : g.all) out.points.push_back(point_of(c, p, m, 0.0));
+  if (c.rail.knife_edge()) out.points.push_back(out.contact);
+  if (right) {
+    mirror_to_right(out.contact, roll);
+    if (out.has_second) mirror_to_right(out.second, roll);
+    for (ContactPoint& q : out.points) mirror_to_right(q, roll);
+  }
+  return out;
+}
+
+RailPointGap rail_point_gap(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup, double y,
+                            double roll, double sigma, WheelSide side) {
+  const Side c{wheel, rail, setup};
+  const bool right = side == WheelSide::right;
+  const WheelPose p(right ? -y : y, right ? -roll : roll);
+  RailPointGap out;
+  const GapPoint g = gap_at(c, p, sigma);
+  if (!g.valid) return out;
+  double Y, Z;
+  rail_point(c, sigma, Y, Z);
+  const double zr = rail.knife_edge() ? 0.0 : rail.slope(sigma);
+  const double cc = std::cos(setup.rail_cant), sc = std::sin(setup.rail_cant);
+  out.valid = true;
+  out.gap = g.gap;
+  out.lateral = right ? -Y : Y;
+  out.height = Z;
+  out.angle = std::atan2(sc + zr * cc, cc - zr * sc);  // dZ/dY of the rail in the left side's frame
+  out.arc = std::sqrt(1.0 + zr * zr);
+  return out;
+}
+
+WheelGapTable::WheelGapTable(const ProfileCurve& wheel, const ProfileCurve& rail, const ContactSetup& setup,
+                             const WheelGapTableSpec& spec, double jump)
+    : spec_(spec), jump_(jump) {
+  if (!(spec.y_step > 0.0) || !(spec.y_max > 0.0) || !(spec.roll_step > 0.0) || !(spec.roll_max > 0.0) ||
+      spec.y_max / spec.y_step > 1e4 || spec.roll_max / spec.roll_step > 1e4)
+    throw std::invalid_argument("a per-wheel table needs positive steps and ranges, at most 10000 steps each way");
+  const int hy = static_cast<int>(std::floor(spec.y_max / spec.y_step + 1e-9));
+  const int hr = static_cast<int>(std::floor(spec.roll_max / spec.roll_step + 1e-9));
+  if (hy < 1 || hr < 1) throw std::invalid_argument("a per-wheel table needs at least one step each side of zero");
+  spec_.y_max = hy * spec.y_step;
+  spec_.roll_max = hr * spec.roll_step;
+  ny_ = 2 * hy + 1;
+  nr_ = 2 * hr + 1;
+  nodes_.resize(static_cast<size_t>(ny_) * nr_);
+  valid_.assign(nodes_.size(), 0);
+  for (int i = 0; i < ny_; ++i)
+    for (int j = 0; j < nr_; ++j) {
+      const size_t k = static_cast<size_t>(i) * nr_ + j;
+      try {
+        nodes_[k] = wheel_gap(wheel, rail, setup, (i - hy) * spec.y_step, (j - hr) * spec.roll_step);
+        valid_[k] = 1;
+      } catch (const std::domain_error&) {
+        valid_[k] = 0;  // off the rail: at() refuses the cells around it
+      }
+    }
+}
+
+WheelGapTable::Value WheelGapTable::at(double y, double roll, WheelSide side) const {
+  const bool right = side == WheelSide::right;
+  const double yl = right ? -y : y, rl = right ? -roll : roll;
+  const double u = (yl + spec_.y_max) / spec_.y_step, v = (rl + spec_.roll_max) / spec_.roll_step;
+  if (!(u >= -1e-9 && u <= ny_ - 1 + 1e-9 && v >= -1e-9 && v <= nr_ - 1 + 1e-9))
+    throw std::out_of_range("wheel displacement or roll beyond the per-wheel table's range");
+  const int i = static_cast<int>(std::clamp(std::floor(u), 0.0, static_cast<double>(ny_ - 2)));
+  const int j = static_cast<int>(std::clamp(std::floor(v), 0.0, static_cast<double>(nr_ - 2)));
+  if (!(valid(i, j) && valid(i + 1, j) && valid(i, j + 1) && valid(i + 1, j + 1)))
+    throw std::out_of_range("the per-wheel table has no contact there (the wheel off its rail)");
+  const double s = u - i, t = v - j;
+  const ContactPoint &a = node(i, j).contact, &b = node(i + 1, j).contact, &c = node(i, j + 1).contact,
+                     &d = node(i + 1, j + 1).contact;
+  Value out;
+  // Bilinear as two linear steps in y, then one in roll (lerp keeps a knife edge's infinite curvature).
+  out.contact = lerp(lerp(a, b, s), lerp(c, d, s), t);
+  double lo = a.lateral, hi = a.lateral;
+  for (const ContactPoint* q : {&b, &c, &d}) lo = std::fmin(lo, q->lateral), hi = std::fmax(hi, q->lateral);
+  out.across_jump = hi - lo > jump_;
+  if (out.across_jump) {
+    // Two contact branches at the corners: g has a kink inside, bilinear (a cubic would overshoot it).
+    const double g0 = a.gap + s * (b.gap - a.gap), g1 = c.gap + s * (d.gap - c.gap);
+    out.contact.gap = g0 + t * (g1 - g0);
+  } else {
+    // g by cubic Hermite with its exact derivatives at the nodes (the envelope theorem at the least
+    // distance, the rail point held): g_y = -tan(theta), g_roll = (Y - y) + tan(theta) Z, Y, Z the
+    // contact's track position with the axle centre at the crowns' height. In y at both rolls, then
+    // in roll with g_roll linear in y.
+    const double hy = spec_.y_step, hr = spec_.roll_step;
+    const double y0 = -spec_.y_max + i * hy;
+    const auto gy = [](const ContactPoint& q) { return -std::tan(q.contact_angle); };
+    const auto gr = [](const ContactPoint& q, double yq) {
+      return (q.lateral - yq) + std::tan(q.contact_angle) * (q.height + q.gap);
+    };
+    const auto hermite = [](double x, double f0, double d0, double f1, double d1, double h) {
+      const double x2 = x * x, x3 = x2 * x;
+      return (2 * x3 - 3 * x2 + 1) * f0 + (x3 - 2 * x2 + x) * h * d0 + (-2 * x3 + 3 * x2) * f1 + (x3 - x2) * h * d1;
+    };
+    const double G0 = hermite(s, a.gap, gy(a), b.gap, gy(b), hy), G1 = hermite(s, c.gap, gy(c), d.gap, gy(d), hy);
+    const double D0 = gr(a, y0) + s * (gr(b, y0 + hy) - gr(a, y0)), D1 = gr(c, y0) + s * (gr(d, y0 + hy) - gr(c, y0));
+    out.contact.gap = hermite(t, G0, D0, G1, D1, hr);
+  }
+  if (right) mirror_to_right(out.contact, roll);
   return out;
 }
 
