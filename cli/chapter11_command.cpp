@@ -33,7 +33,7 @@ int chapter11_main(const Chapter11Options& o) {
   CaseFilesSink files = [&](SweepRow& row, CaseFiles&& f) { study.write_case_files(row, f, out); };
   const std::vector<SweepRow> rows = study.run_cases(all, study.jobs(), &stop, &progress, files);
   progress.finish();
-  return study.finish(rows, out, stop.load(), study.jobs());
+  return study.finish(rows, out, stop.load(), {study.jobs(), 0});
 }
 
 }  // namespace

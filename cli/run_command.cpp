@@ -144,6 +144,17 @@ void print_summary(const std::string& file, const Model& m, const Json& doc, con
       std::printf("    %-52s %8.4f: %s\n", text(v, "rule").c_str(), number(v, "value"),
                   pass.is_boolean() ? (pass.get<bool>() ? "pass" : "FAIL") : "not judged");
     }
+    // Our own criterion beside Appendix C's: no wheel past its law's contact table.
+    const Json& d = doc.at("derailment");
+    const Json& climb = d.at("wheel_climb").at("pass");
+    if (!climb.is_boolean())
+      std::printf("  wheel climb             not judged (no law with a flange and a contact table)\n");
+    else if (climb.get<bool>())
+      std::printf("  wheel climb             no wheel past its contact table: pass\n");
+    else
+      std::printf("  wheel climb             past its contact table longest %s, %.4g m (%.4g s); the first climb at t = %.4f s: FAIL\n",
+                  text(d, "wheel_climb_at").c_str(), number(d, "wheel_climb_m"), number(d, "wheel_climb_s"),
+                  number(d, "wheel_climb_first_time_s"));
   }
   std::printf("  wall time               %.3f s\n", number(doc, "wall_seconds"));
   // Always: without --aar the line says the verdict does not apply, with the figures it would judge.

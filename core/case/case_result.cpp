@@ -48,7 +48,10 @@ Json lateral_document(const BodyLateral& b) {
               {"sample_dt_s", b.sample_dt_s}};
 }
 
-/// One Appendix C verdict: the held figure, its limit, pass (true, false, or null: not judged).
+/// The wheel-climb criterion's rule (ours, not Appendix C's: docs/metrics.md "Wheel climb").
+constexpr const char* kWheelClimbRule = "no wheel past its law's contact table (a wheel climb), for any distance";
+
+/// One verdict (Appendix C's, or the wheel climb's): the held figure, its limit, pass (true, false, or null: not judged).
 Json appendix_c_verdict(const DerailmentMetrics::Verdict& v, const char* rule) {
   return Json{{"value", v.value}, {"limit", v.limit}, {"pass", v.pass < 0 ? Json() : Json(v.pass == 1)}, {"rule", rule}};
 }
@@ -69,7 +72,10 @@ Json derailment_document(const DerailmentMetrics& d) {
                           {"contact_angle_max_rad", w.contact_angle_max_rad},
                           {"vertical_ratio_min", w.vertical_ratio_min},
                           {"vertical_ratio_min_time_s", w.vertical_ratio_min_time_s},
-                          {"vertical_ratio_5ft_min", w.vertical_ratio_5ft_min}});
+                          {"vertical_ratio_5ft_min", w.vertical_ratio_5ft_min},
+                          {"wheel_climb_m", w.wheel_climb_m},
+                          {"wheel_climb_s", w.wheel_climb_s},
+                          {"wheel_climb_first_time_s", w.wheel_climb_first_time_s}});
   for (const AxleQuotients& a : d.axles)
     axles.push_back(Json{{"axle", a.name},
                          {"static_load_N", a.static_load_N},
@@ -87,6 +93,11 @@ Json derailment_document(const DerailmentMetrics& d) {
                     {"net_axle_lateral", appendix_c_verdict(d.net_axle_lateral, "(a)(2) net axle lateral / static axle load <= 0.5")},
                     {"vertical_ratio", appendix_c_verdict(d.vertical_ratio, "(a)(3) vertical wheel force / static > 0.10")},
                     {"truck_side_l_v", appendix_c_verdict(d.truck_side_l_v, "(a)(5) truck side L/V <= 0.6")}}},
+              {"wheel_climb", appendix_c_verdict(d.wheel_climb, kWheelClimbRule)},
+              {"wheel_climb_m", d.wheel_climb_m},
+              {"wheel_climb_s", d.wheel_climb_s},
+              {"wheel_climb_at", d.wheel_climb_at},
+              {"wheel_climb_first_time_s", d.wheel_climb_first_time_s},
               {"over_nadal_longest_m", d.over_nadal_longest_m},
               {"contact_angle_max_rad", d.contact_angle_max_rad},
               {"truck_side_l_v_5ft_max", d.truck_side_l_v_5ft_max},
@@ -112,6 +123,8 @@ constexpr std::pair<const char*, const char*> kDerailmentColumns[] = {{"single_w
                                                                        {"vertical_ratio_5ft_min", "1"}};
 constexpr std::pair<const char*, const char*> kWheelColumns[] = {
     {"l_v_5ft_max", "1"}, {"over_nadal_m", "m"}, {"contact_angle_max_rad", "rad"}, {"vertical_ratio_5ft_min", "1"}};
+/// The wheel climb's, the car's and each wheel's, after all of those (the columns before keep their places).
+constexpr std::pair<const char*, const char*> kWheelClimbColumns[] = {{"wheel_climb_m", "m"}, {"wheel_climb_first_time_s", "s"}};
 
 /// The lateral figures a sweep row carries of each body, with their units.
 constexpr std::pair<const char*, const char*> kLateralColumns[] = {{"lateral_acceleration_abs_max_m_s2", "m/s^2"},
@@ -172,6 +185,10 @@ std::vector<FlatMetric> columns_with_units(const CaseRun& c) {
                    number(a.at("net_lateral_ratio_5ft_max")), "1"});
     for (const Json& t : d.at("truck_sides"))
       v.push_back({"derailment.truck_side." + t.at("side").get<std::string>() + ".l_v_5ft_max", number(t.at("l_v_5ft_max")), "1"});
+    for (const auto& [key, unit] : kWheelClimbColumns) v.push_back({std::string("derailment.") + key, number(d.at(key)), unit});
+    for (const Json& w : d.at("wheels"))
+      for (const auto& [key, unit] : kWheelClimbColumns)
+        v.push_back({"derailment." + w.at("wheel").get<std::string>() + "." + key, number(w.at(key)), unit});
   }
   return v;
 }

@@ -119,7 +119,9 @@ struct LateralRecorder {
 
 /// Each wheel's L and V (core/assembler/wheel_forces.hpp) on a car whose
 /// lateral wheel/rail laws declare their wheels, sampled like the ride records
-/// over t > the settle time, for the derailment quotients; nothing otherwise.
+/// over t > the settle time, for the derailment quotients; and whether each
+/// wheel is past its law's contact table, at the same steps from the run's
+/// start (a wheel climb in the settling time is one too); nothing otherwise.
 struct DerailmentRecorder {
   const Model& m;
   int every;
@@ -149,13 +151,17 @@ struct DerailmentRecorder {
       }
     }
   }
-  bool samples(long step, double t) const { return !sets.empty() && t > settle && step % every == 0; }
+  bool samples(long step, double) const { return !sets.empty() && step % every == 0; }
   void record(long step, double t, const std::vector<double>& y, const Data& d) {
     if (!samples(step, t)) return;
+    const bool forces = t > settle;
     for (size_t k = 0; k < sets.size(); ++k) {
       const WheelsetForces f = wheelset_forces(m, sets[k], contacts, y.data(), d);
       for (int side = 0; side < 2; ++side) {
         WheelRecord& r = wheels[2 * k + static_cast<size_t>(side)];
+        if (r.wheel_climb.empty()) r.wheel_climb_t0_s = t;
+        r.wheel_climb.push_back(f.beyond_table[side] ? 1 : 0);
+        if (!forces) continue;
         r.lateral.push_back(f.lateral[side]);
         r.vertical.push_back(f.vertical[side]);
         r.contact_angle.push_back(f.contact_angle[side]);

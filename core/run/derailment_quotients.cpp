@@ -83,6 +83,7 @@ DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, dou
   out.single_wheel_l_v_5ft_max = out.single_wheel_l_v_over_nadal_5ft = out.over_nadal_longest_m = kNaN;
   out.contact_angle_max_rad = out.truck_side_l_v_5ft_max = out.net_axle_lateral_ratio_5ft_max = kNaN;
   out.vertical_ratio_5ft_min = out.single_wheel_l_v_over_nadal_cfr238_5ft = kNaN;
+  out.wheel_climb_m = out.wheel_climb_s = out.wheel_climb_first_time_s = kNaN;
   for (size_t w = 0; w < wheels.size(); ++w) {
     const WheelRecord& r = wheels[w];
     WheelQuotients q;
@@ -117,6 +118,21 @@ DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, dou
     q.vertical_ratio_min = lo < 0 ? kNaN : ratio[static_cast<size_t>(lo)];
     q.vertical_ratio_min_time_s = lo < 0 ? kNaN : t0 + lo * dt;
     q.vertical_ratio_5ft_min = short_record ? kNaN : held_min(ratio, window);
+    // Past the contact table: the law's flag as sampled (not filtered, not windowed:
+    // one sample past the table is a climb), judged where the law has a flange.
+    q.wheel_climb_m = q.wheel_climb_s = q.wheel_climb_first_time_s = kNaN;
+    if (!std::isnan(r.flange_angle) && !r.wheel_climb.empty()) {
+      long past = 0;
+      long first = -1;
+      for (size_t i = 0; i < r.wheel_climb.size(); ++i)
+        if (r.wheel_climb[i]) {
+          if (first < 0) first = static_cast<long>(i);
+          ++past;
+        }
+      q.wheel_climb_s = static_cast<double>(past) * dt;
+      q.wheel_climb_m = static_cast<double>(past) * ds;
+      if (first >= 0) q.wheel_climb_first_time_s = r.wheel_climb_t0_s + static_cast<double>(first) * dt;
+    }
     out.wheels.push_back(q);
 
     if (!std::isnan(q.l_v_5ft_max) && (std::isnan(out.single_wheel_l_v_5ft_max) || q.l_v_5ft_max > out.single_wheel_l_v_5ft_max)) {
@@ -130,6 +146,15 @@ DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, dou
     out.over_nadal_longest_m = std::fmax(out.over_nadal_longest_m, q.over_nadal_longest_m);
     out.contact_angle_max_rad = std::fmax(out.contact_angle_max_rad, q.contact_angle_max_rad);
     out.vertical_ratio_5ft_min = std::fmin(out.vertical_ratio_5ft_min, q.vertical_ratio_5ft_min);
+    if (!std::isnan(q.wheel_climb_s)) {
+      if (std::isnan(out.wheel_climb_s)) out.wheel_climb_m = out.wheel_climb_s = 0.0;
+      if (q.wheel_climb_s > out.wheel_climb_s) {
+        out.wheel_climb_m = q.wheel_climb_m;
+        out.wheel_climb_s = q.wheel_climb_s;
+        out.wheel_climb_at = q.name;
+      }
+      out.wheel_climb_first_time_s = std::fmin(out.wheel_climb_first_time_s, q.wheel_climb_first_time_s);
+    }
   }
 
   // Axles: consecutive left and right wheels of one law.
@@ -185,6 +210,10 @@ DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, dou
   out.truck_side_l_v = upper(out.truck_side_l_v_5ft_max, kAppendixCTruckSideLV);
   out.vertical_ratio = {out.vertical_ratio_5ft_min, kAppendixCVerticalRatio,
                         std::isnan(out.vertical_ratio_5ft_min) ? -1 : out.vertical_ratio_5ft_min > kAppendixCVerticalRatio ? 1 : 0};
+  // Judged on the samples past the table (the time), so that a car at rest past
+  // its table fails too; the value shown is the distance.
+  out.wheel_climb = {out.wheel_climb_m, kWheelClimbLimitM,
+                     std::isnan(out.wheel_climb_s) ? -1 : out.wheel_climb_s <= 0.0 ? 1 : 0};
   return out;
 }
 

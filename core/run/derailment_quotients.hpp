@@ -2,7 +2,8 @@
 // from each wheel's lateral and vertical force records (L, V; core/assembler/
 // wheel_forces.hpp) sampled every dt: single-wheel L/V against Nadal's limit,
 // truck-side L/V, the net axle lateral force over the static axle load, wheel
-// unloading and a wheel-climb indicator. The forces are low-passed at 25 Hz
+// unloading and a wheel-climb indicator; and each wheel's climb past its law's
+// contact table (the law's flag, from the run's start). The forces are low-passed at 25 Hz
 // and each limit is judged over the distance the standard prescribes, five
 // feet (49 CFR 238 Appendix C (a) and (b), quoted in docs/metrics.md).
 //
@@ -30,6 +31,11 @@ inline constexpr double kAppendixCFriction = 0.5;
 inline constexpr double kAppendixCNetAxleLateral = 0.5;
 inline constexpr double kAppendixCVerticalRatio = 0.10;
 inline constexpr double kAppendixCTruckSideLV = 0.6;
+// Our own criterion (docs/metrics.md "Wheel climb"), not Appendix C's: no wheel
+// past its law's contact table on its flange's side, for any distance. Past the
+// table the law's contact angle, L and V are its end row's (a flange climb
+// beyond what the model covers), so no climb distance there can be judged safe.
+inline constexpr double kWheelClimbLimitM = 0.0;
 
 /// Nadal's limit (tan d - mu) / (1 + mu tan d) of flange angle d [rad] and friction mu.
 double nadal_limit(double flange_angle, double mu);
@@ -44,6 +50,13 @@ struct WheelRecord {
   double static_load_N = 0;  // its static vertical load
   double flange_angle = 0, friction = 0;  // Nadal's delta [rad] (NaN: no flange) and mu
   std::string vertical_source;            // where V comes from (said in the document)
+  /// 1 where the wheel stands past its law's contact table on its flange's side
+  /// (WheelPairForces::beyond_table: a wheel climb), 0 elsewhere, sampled every
+  /// dt from the run time wheel_climb_t0_s on (not only after the settling
+  /// time: a climb is one wherever it happens). Judged only where the law has a
+  /// flange (flange_angle not NaN), as the curving report judges it.
+  std::vector<unsigned char> wheel_climb;
+  double wheel_climb_t0_s = 0;
 };
 
 struct WheelQuotients {
@@ -56,6 +69,10 @@ struct WheelQuotients {
   double contact_angle_max_rad = 0;       // the largest contact angle reached (unfiltered); NaN where unknown
   double vertical_ratio_min = 0, vertical_ratio_min_time_s = 0;  // wheel unloading: min V / static
   double vertical_ratio_5ft_min = 0;     // the lowest V / static held over 5 ft
+  // Past the contact table (a wheel climb): the distance and time in all (samples x
+  // speed dt, x dt) and the run time of the first sample past it (NaN if none).
+  // All NaN where not judged (no flange, or no sample).
+  double wheel_climb_m = 0, wheel_climb_s = 0, wheel_climb_first_time_s = 0;
 };
 
 struct AxleQuotients {
@@ -80,19 +97,28 @@ struct DerailmentMetrics {
   double single_wheel_l_v_over_nadal_cfr238_5ft = 0;  // the largest (L/V held over 5 ft) / Nadal at mu = 0.5
   double over_nadal_longest_m = 0, contact_angle_max_rad = 0;
   double truck_side_l_v_5ft_max = 0, net_axle_lateral_ratio_5ft_max = 0, vertical_ratio_5ft_min = 0;
+  // The wheel longest past its contact table (its distance and time, its name in
+  // wheel_climb_at, "" if none) and the first time any wheel was; NaN where no
+  // wheel is judged, the first time NaN where none climbed.
+  double wheel_climb_m = 0, wheel_climb_s = 0, wheel_climb_first_time_s = 0;
+  std::string wheel_climb_at;
   /// Appendix C's verdict on each quotient held over 5 ft (AppendixCVerdicts).
   struct Verdict {
     double value = 0, limit = 0;  // the car's worst held figure and the limit it is judged against
     int pass = -1;                // 1 within the limit, 0 beyond it, -1 not judged (NaN: no record, no flange)
   };
   Verdict single_wheel_l_v, net_axle_lateral, vertical_ratio, truck_side_l_v;
+  /// The wheel-climb criterion, our own beside Appendix C's (docs/metrics.md
+  /// "Wheel climb"): wheel_climb_m <= 0, no wheel past its contact table.
+  Verdict wheel_climb;
   int samples = 0;         // filtered samples per record
   double sample_dt_s = 0, window_m = kFiveFeetM, window_samples = 0, low_pass_hz = kWheelForceLowPassHz;
 };
 
 /// The quotients of the wheels' records sampled every dt [s] at running speed
 /// `speed` [m/s]. Wheels of one axle are consecutive, left then right. Values
-/// are NaN where a record is shorter than the window or has fewer than 16 samples.
+/// are NaN where a record is shorter than the window or has fewer than 16 samples
+/// (the wheel-climb figures: where wheel_climb is empty, or the law has no flange).
 DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, double dt, double speed);
 
 /// The largest value held through every sample of some window of `window`

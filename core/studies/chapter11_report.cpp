@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
+#include "core/run/derailment_quotients.hpp"
 #include "core/util/exact_number.hpp"
 
 namespace railcar {
@@ -64,6 +66,50 @@ Chapter11Result judge(const Chapter11Case& c, const Chapter11Criterion& k) {
   return r;
 }
 
+/// The wheel-climb criterion (docs/chapter11.md "Wheel climb"), judged on every
+/// case whose car has a law with a contact table, whatever its regime's
+/// criteria: the worst wheel's distance past its law's contact table
+/// (summary.json derailment.wheels[].wheel_climb_m), and when it first was.
+Chapter11Criterion wheel_climb_criterion() {
+  Chapter11Criterion k;
+  k.name = "wheel climb: distance past the contact table";
+  k.column = "derailment.*.wheel_climb_m";
+  k.time_column = "derailment.*.wheel_climb_first_time_s";
+  k.unit = "m";
+  k.pass_if = "<=";
+  k.limit = {kWheelClimbLimitM,
+             "choice: railcar's own criterion, no wheel past its law's contact table for any distance (past it the "
+             "law's contact is its end row's, a flange climb beyond what the model covers; docs/metrics.md "
+             "\"Wheel climb\")"};
+  return k;
+}
+
+/// The wheel-climb line of a case: the worst of the wheels whose climb is judged
+/// (a NaN column is a wheel whose law has no flange: not judged, skipped); none
+/// where no wheel is judged (a car without a contact table).
+std::optional<Chapter11Result> judge_wheel_climb(const Chapter11Case& c) {
+  const Chapter11Criterion k = wheel_climb_criterion();
+  Chapter11Case judged = c;  // the judged wheels' columns only
+  judged.columns.clear();
+  judged.values.clear();
+  for (size_t i = 0; i < c.columns.size(); ++i) {
+    if (!std::isnan(c.values[i]) || !column_matches(k.column, c.columns[i])) {
+      judged.columns.push_back(c.columns[i]);
+      judged.values.push_back(c.values[i]);
+    }
+  }
+  bool any = false;
+  for (const std::string& name : judged.columns) any = any || column_matches(k.column, name);
+  if (!any) return std::nullopt;
+  return judge(judged, k);
+}
+
+/// "<law>.<side>" of a column derailment.<law>.<side>.wheel_climb_m.
+std::string wheel_of(const std::string& column) {
+  std::string wheel;
+  return column_matches(wheel_climb_criterion().column, column, &wheel) ? wheel : column;
+}
+
 std::string verdict(bool pass) { return pass ? "PASS" : "FAIL"; }
 
 }  // namespace
@@ -93,8 +139,19 @@ std::vector<Chapter11Row> judge_chapter11(const std::vector<Chapter11Case>& case
     } else if (c.status != RunStatus::completed) {
       row.reason = std::string("the case did not complete (") + to_string(c.status) + "): " + why;
     }
-    if (c.ran)
+    if (c.ran) {
       for (const Chapter11Criterion& k : c.regime->criteria) row.results.push_back(judge(c, k));
+      // A wheel climb fails the row whatever the regime judges ("never let a pass hide a case that failed").
+      if (std::optional<Chapter11Result> climb = judge_wheel_climb(c)) {
+        if (!climb->pass && climb->note.empty() && row.reason.empty()) {
+          char why[256];
+          std::snprintf(why, sizeof why, "wheel climb: %s past its law's contact table for %.4g m, first at t = %.4g s",
+                        wheel_of(climb->column).c_str(), climb->worst, climb->time_s);
+          row.reason = why;
+        }
+        row.results.push_back(std::move(*climb));
+      }
+    }
     bool pass = row.reason.empty();
     for (const Chapter11Result& r : row.results) {
       pass = pass && r.pass;

@@ -279,7 +279,8 @@ std::vector<SweepRow> Chapter11Study::in_case_order(std::vector<SweepRow> rows) 
   return all;
 }
 
-int Chapter11Study::finish(const std::vector<SweepRow>& all, StagedOutput& out, bool stopped, unsigned jobs) const {
+int Chapter11Study::finish(const std::vector<SweepRow>& all, StagedOutput& out, bool stopped,
+                           const SweepParallelism& how) const {
   if (all.size() != work_.size()) throw std::logic_error("chapter11: the rows are not the regimen's cases");
   // Each regime and load's rows, by its sweep's case index.
   std::vector<std::vector<SweepRow>> rows_of(runs_.size());
@@ -314,7 +315,7 @@ int Chapter11Study::finish(const std::vector<SweepRow>& all, StagedOutput& out, 
       continue;
     }
     out.write(x.folder + "/sweep.csv", sweep_csv(*x.plan, rows_of[k]));
-    out.write(x.folder + "/summary.json", sweep_summary_json(*x.plan, rows_of[k], stopped, {jobs, 0}));
+    out.write(x.folder + "/summary.json", sweep_summary_json(*x.plan, rows_of[k], stopped, how));
     out.write(x.folder + "/" + kOutputMarker, kOutputMarkerText);
     for (const SweepRow& row : rows_of[k]) {
       Chapter11Case c;
@@ -395,7 +396,7 @@ class Chapter11MpiStudy : public MpiStudy {
   }
   int finish(const std::vector<SweepRow>& rows, StagedOutput* out, bool stopped,
              const SweepParallelism& how) const override {
-    return study_->finish(rows, *out, stopped, how.jobs);
+    return study_->finish(rows, *out, stopped, how);
   }
   MpiStudySettings settings() const override { return {o_.out, o_.force, true, o_.quiet, o_.jobs}; }
 

@@ -74,7 +74,9 @@ class Chapter11Study {
   /// chapter11.json and the figures into `out` and commits it, prints the
   /// report on stdout; the exit status (0 pass, 3 fail, 128 + signal stopped,
   /// 2 the previous output could not be removed). `rows`: in case order.
-  int finish(const std::vector<SweepRow>& rows, StagedOutput& out, bool stopped, unsigned jobs) const;
+  /// `how`: the threads of a process and, under mpirun, the ranks (each regime
+  /// and load's summary.json says both, as a sweep's does).
+  int finish(const std::vector<SweepRow>& rows, StagedOutput& out, bool stopped, const SweepParallelism& how) const;
 
  private:
   struct Run;

@@ -108,7 +108,7 @@ void bind_chapter11(py::module_& m) {
             }
             py::gil_scoped_release release;
             s.finished = true;
-            return s.study->finish(s.study->in_case_order(std::move(all)), *s.out, false, jobs);
+            return s.study->finish(s.study->in_case_order(std::move(all)), *s.out, false, {jobs, 0});
           },
           py::arg("rows"), py::arg("files"), py::arg("jobs"),
           "Writes each case's files and the report into the output folder, prints the report; the exit status "

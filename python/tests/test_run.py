@@ -2,6 +2,7 @@
 the YMAX table and the summary's results and metrics the same doubles (the
 command writes %.17g, which reads back exactly)."""
 import math
+import os
 
 import numpy as np
 import pytest
@@ -151,3 +152,17 @@ def test_result_is_summary_json_and_columns_come_from_it(tmp_path):
     names = list(columns)
     assert names.index("aar_pass") < names.index("metrics.bounce_to_rail_abs_max_m") < names.index(
         f"ride.{r['ride'][0]['body']}.{r['ride'][0]['point']}.sperling_wz_vertical")
+
+
+def test_a_wheel_past_its_contact_table_is_a_wheel_climb_in_the_result():
+    """The run result's derailment.wheel_climb (docs/metrics.md "Wheel climb"), as summary.json's: the
+    sprung AAR-1B wheelset started 14 mm off centre, past its law's 12 mm contact table."""
+    wheelset = os.path.join(os.path.dirname(CAR), "wheelset_aar1b.toml")
+    r = railcar.load(wheelset, set={'initial_state."wheelset.lateral"': 0.014}).run(duration=0.05)
+    d = r["derailment"]
+    assert d["wheel_climb"]["pass"] is False and d["wheel_climb"]["limit"] == 0.0
+    assert d["wheel_climb_m"] > 0 and d["wheel_climb_at"] in ("contact.left", "contact.right")
+    w = {x["wheel"]: x for x in d["wheels"]}
+    assert w[d["wheel_climb_at"]]["wheel_climb_m"] == d["wheel_climb_m"]
+    assert d["wheel_climb_first_time_s"] == pytest.approx(0.0025, abs=1e-12)  # the first sampled step: past it from the start
+    assert r["columns"]["derailment.wheel_climb_m"] == d["wheel_climb_m"]

@@ -4,6 +4,7 @@
 // criterion without its column) a FAIL with its reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,62 @@ TEST(Chapter11Report, ACaseThatDidNotCompleteIsAFailWithItsReasonNeverAPass) {
   EXPECT_NE(rows[2].reason.find("no column load"), std::string::npos) << rows[2].reason;
   EXPECT_EQ(rows[3].reason, "not run: needs spirals");
   EXPECT_NE(chapter11_csv(rows).find("not run: needs spirals"), std::string::npos);
+}
+
+// A wheel past its law's contact table (summary.json derailment.wheels[].wheel_climb_m > 0: a wheel
+// climb, docs/metrics.md "Wheel climb") fails its row whatever the regime's criteria, here two that pass,
+// with the wheel, its distance and first time in the reason; a car whose wheels are all within their
+// tables passes with the line shown at 0 m; a wheel whose law has no flange (NaN) is not judged.
+TEST(Chapter11Report, AWheelClimbFailsItsRowWhateverTheRegimeJudges) {
+  const Chapter11Regime g = regime();
+  const auto with_climb = [&](double front_left, double rear_right) {
+    Chapter11Case c = completed(g, 0.2, 0.3, 0.9);
+    for (const auto& [name, value] :
+         std::vector<std::pair<std::string, double>>{{"derailment.wheel_climb_m", std::max(front_left, rear_right)},
+                                                     {"derailment.front.left.wheel_climb_m", front_left},
+                                                     {"derailment.front.left.wheel_climb_first_time_s", 3.25},
+                                                     {"derailment.rear.right.wheel_climb_m", rear_right},
+                                                     {"derailment.rear.right.wheel_climb_first_time_s", 4.5},
+                                                     {"derailment.cone.left.wheel_climb_m", std::nan("")}}) {
+      c.columns.push_back(name);
+      c.values.push_back(value);
+    }
+    return c;
+  };
+  const std::vector<Chapter11Case> cases{with_climb(0.0, 0.0), with_climb(0.05, 0.125)};
+  const std::vector<Chapter11Row> rows = judge_chapter11(cases);
+  ASSERT_EQ(rows[0].results.size(), 3u);  // the regime's two, then the wheel climb's
+  EXPECT_TRUE(rows[0].pass) << rows[0].reason;
+  const Chapter11Result& none = rows[0].results[2];
+  EXPECT_EQ(none.criterion, "wheel climb: distance past the contact table");
+  EXPECT_EQ(none.worst, 0.0);
+  EXPECT_TRUE(none.pass);
+  EXPECT_TRUE(none.note.empty()) << none.note;  // the cone wheel's NaN is not "not computed"
+  EXPECT_TRUE(rows[1].results[0].pass && rows[1].results[1].pass);
+  EXPECT_FALSE(rows[1].pass);
+  const Chapter11Result& climb = rows[1].results[2];
+  EXPECT_FALSE(climb.pass);
+  EXPECT_EQ(climb.worst, 0.125);
+  EXPECT_EQ(climb.column, "derailment.rear.right.wheel_climb_m");
+  EXPECT_EQ(climb.time_s, 4.5);      // that wheel's own first time
+  EXPECT_EQ(climb.distance_m, 22.5);  // 5 m/s x 4.5 s
+  EXPECT_EQ(climb.limit.value, 0.0);
+  EXPECT_TRUE(climb.limit.verified());  // our choice, said in its source
+  EXPECT_EQ(climb.limit.source.rfind("choice:", 0), 0u) << climb.limit.source;
+  EXPECT_EQ(rows[1].reason, "wheel climb: rear.right past its law's contact table for 0.125 m, first at t = 4.5 s");
+  const std::string csv = chapter11_csv(rows);
+  EXPECT_NE(csv.find("twist,loaded,5,wheel climb: distance past the contact table,m,0.125,derailment.rear.right.wheel_climb_m,"
+                     "4.5,22.5,<=,0,1,1,0,0,,\"wheel climb: rear.right"),
+            std::string::npos)
+      << csv;
+  const Chapter11Regimen regimen;
+  const Json j = chapter11_json(regimen, "car", {}, rows);
+  EXPECT_FALSE(j.at("pass").get<bool>());
+  EXPECT_EQ(j.at("rows")[1].at("reason").get<std::string>(), rows[1].reason);
+  EXPECT_EQ(j.at("rows")[1].at("criteria")[2].at("worst").get<double>(), 0.125);
+  // A car without any judged wheel (no such column, or only NaN ones): no line, the row as before.
+  const std::vector<Chapter11Case> plain{completed(g, 0.2, 0.3, 0.9)};
+  EXPECT_EQ(judge_chapter11(plain)[0].results.size(), 2u);
 }
 
 TEST(Chapter11Regimen, TheShippedFileReadsAndEveryNumberHasASource) {

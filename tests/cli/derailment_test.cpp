@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "command.hpp"
+#include "core/output/json_text.hpp"
 #include "core/plotting/plot_data.hpp"
 #include "csv_column.hpp"
 
@@ -65,6 +66,59 @@ TEST(CliDerailment, TheSweepRowHasTheDerailmentColumns) {
   for (const char* c : {"derailment.single_wheel_l_v_5ft_max", "derailment.contact.left.l_v_5ft_max",
                         "derailment.contact.net_lateral_ratio_5ft_max", "derailment.truck_side.right.l_v_5ft_max"})
     for (double x : column(t, c)) EXPECT_TRUE(std::isfinite(x)) << c;
+  // The wheel climb's columns: 3 mm off centre, no wheel leaves its 12 mm table (0 m, judged), so no first time.
+  for (const char* c : {"derailment.wheel_climb_m", "derailment.contact.left.wheel_climb_m", "derailment.contact.right.wheel_climb_m"})
+    for (double x : column(t, c)) EXPECT_EQ(x, 0.0) << c;
+  for (double x : column(t, "derailment.wheel_climb_first_time_s")) EXPECT_TRUE(std::isnan(x));
+}
+
+// A wheel climb in a run (docs/metrics.md "Wheel climb"): the sprung AAR-1B wheelset started 14 mm off
+// centre, past its law's 12 mm contact table (the flag's own test:
+// WheelRailProfile.AWideTableFollowsTheFlangeClimbThatTheContactGeometryFinds), which its flange and
+// guidance push back. The run's wheel-climb figures are the law's flag as the history channel
+// wheel.contact.<side>.wheel_climb shows it at the same steps (every 25th, the recorder's 400 Hz at
+// dt = 1e-4 s): its samples past the table x 2.5 ms and x 25 m/s x 2.5 ms, its first such time (three
+// samples from 2.5 ms, 0.1875 m, when this was written); all of it inside the 0.02 s settling time,
+// whose L/V records the quotients skip, so counted from the run's start. Appendix C's single-wheel L/V
+// (0.53 of Nadal) passes: the climb is its own verdict.
+TEST(CliDerailment, AWheelsetPushedPastItsContactTableIsAWheelClimb) {
+  const fs::path d = scratch("derailment_climb");
+  const Result r = railcar({"run", kCars + "/wheelset_aar1b.toml", "--set", "initial_state.\"wheelset.lateral\"=0.014",
+                            "--duration", "0.1", "--settle-time", "0.02", "--every", "25", "--channels", "wheel.*.wheel_climb", "--out",
+                            (d / "o").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CsvTable t = parse_csv(slurp(d / "o" / "history.csv"));
+  const std::vector<double> time = column(t, "t");
+  const std::vector<double> sides[2] = {column(t, "wheel.contact.left.wheel_climb"),
+                                        column(t, "wheel.contact.right.wheel_climb")};
+  int past[2] = {0, 0};
+  double first[2] = {std::nan(""), std::nan("")};
+  for (int s = 0; s < 2; ++s)
+    for (size_t i = 0; i < time.size(); ++i)
+      if (time[i] > 0.0 && sides[s][i] == 1.0) {  // the output steps after the start: the recorder's steps
+        if (past[s] == 0) first[s] = time[i];
+        ++past[s];
+      }
+  const int climbed = past[0] > 0 ? 0 : 1;
+  ASSERT_GT(past[climbed], 0) << "no wheel past the table: the set-up does not push it there";
+  EXPECT_EQ(past[1 - climbed], 0);
+  const Json doc = Json::parse(slurp(d / "o" / "summary.json"));
+  const Json& m = doc.at("derailment");
+  const Json& w = m.at("wheels")[static_cast<size_t>(climbed)];
+  EXPECT_EQ(w.at("wheel").get<std::string>(), climbed == 0 ? "contact.left" : "contact.right");
+  constexpr double dt = 25 * 1e-4, speed = 25.0;
+  EXPECT_NEAR(w.at("wheel_climb_s").get<double>(), past[climbed] * dt, 1e-12);
+  EXPECT_NEAR(w.at("wheel_climb_m").get<double>(), past[climbed] * dt * speed, 1e-12);
+  EXPECT_NEAR(w.at("wheel_climb_first_time_s").get<double>(), first[climbed], 1e-12);
+  EXPECT_EQ(m.at("wheels")[static_cast<size_t>(1 - climbed)].at("wheel_climb_m").get<double>(), 0.0);
+  EXPECT_EQ(m.at("wheel_climb_at").get<std::string>(), w.at("wheel").get<std::string>());
+  EXPECT_FALSE(m.at("wheel_climb").at("pass").get<bool>());
+  EXPECT_TRUE(m.at("cfr238_appendix_c").at("single_wheel_l_v").at("pass").get<bool>());
+  EXPECT_NE(r.out.find("wheel climb             past its contact table longest " + w.at("wheel").get<std::string>()),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(": FAIL"), std::string::npos) << r.out;
 }
 
 TEST(CliDerailment, AVerticalCarHasNone) {

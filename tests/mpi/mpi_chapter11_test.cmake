@@ -6,7 +6,8 @@
 # both sides: exit 3 from both (the regimen fails by design); the whole
 # folder trees equal, every file byte for byte (chapter11.csv, chapter11.json,
 # the figures, each regime and load's sweep.csv and summary.json, each case's
-# files), a case's summary.json but for its "wall_seconds"; stdout the same
+# files), a case's summary.json but for its "wall_seconds", each regime and
+# load's summary.json but for mpirun's "ranks": 2; stdout the same
 # but for the folder it names; railcar's lines on stderr the same, each once.
 # (Bad input under mpirun, said once by rank 0, is the engine's: mpi_sweep_bad.)
 # CASE=differ: an MPMD launch whose ranks were given other regimes: refused, exit 2, nothing written.
@@ -58,7 +59,7 @@ endforeach()
 if(NOT one_said_err STREQUAL two_said_err)
   string(APPEND problems "\n  railcar's stderr differs under mpirun:\n--- one\n${one_err}\n--- two\n${two_err}")
 endif()
-same_tree(${WORK}/one ${WORK}/two "" problems n_case_files)
+same_tree(${WORK}/one ${WORK}/two "" problems n_case_files 2)  # each regime and load's summary.json: "ranks": 2
 # Not two empty trees: the six cases' folders (easy 2 speeds + hard 1, two loads), the report, a row per kind.
 if(NOT n_case_files EQUAL 6 OR NOT EXISTS ${WORK}/two/chapter11.json OR NOT EXISTS ${WORK}/two/hard-empty/sweep.csv
    OR NOT EXISTS ${WORK}/two/easy-loaded/cases/002-speed-24/history.csv)

@@ -168,5 +168,55 @@ TEST(DerailmentQuotients, ARecordShorterThanTheWindowIsNaN) {
   EXPECT_EQ(d.vertical_ratio.pass, -1);
 }
 
+// The wheel climb (docs/metrics.md "Wheel climb"): a wheel past its law's
+// contact table for two stretches, of 7 and 5 samples from sample 300 and 900 of
+// a record whose first sample is at t = 0.0025 s (the run's first sampled step);
+// each sample stands for dt = 0.0025 s and speed x dt = 0.025 m: 12 samples are
+// 0.3 m and 0.03 s, the first at 0.0025 + 300 x 0.0025 = 0.7525 s, hand values
+// of the counts. The flag record is its own (from the run's start, longer than
+// the forces' record after the settling time).
+TEST(DerailmentQuotients, AWheelPastItsContactTableIsAWheelClimb) {
+  Wheelset w;
+  for (WheelRecord& r : w.wheels) {
+    r.wheel_climb.assign(Wheelset::n + 200, 0);
+    r.wheel_climb_t0_s = Wheelset::dt;
+  }
+  DerailmentMetrics d = derailment_metrics(w.wheels, Wheelset::dt, Wheelset::speed);
+  EXPECT_EQ(d.wheel_climb.pass, 1);  // judged (a flange), none past: a pass at 0 m
+  EXPECT_EQ(d.wheel_climb_m, 0.0);
+  EXPECT_TRUE(std::isnan(d.wheel_climb_first_time_s));
+  EXPECT_EQ(d.wheel_climb_at, "");
+  std::vector<unsigned char>& right = w.wheels[1].wheel_climb;
+  for (int i = 300; i < 307; ++i) right[static_cast<size_t>(i)] = 1;
+  for (int i = 900; i < 905; ++i) right[static_cast<size_t>(i)] = 1;
+  w.wheels[0].wheel_climb[1500] = 1;  // the left wheel: one sample, later
+  d = derailment_metrics(w.wheels, Wheelset::dt, Wheelset::speed);
+  const WheelQuotients& R = d.wheels[1];
+  EXPECT_NEAR(R.wheel_climb_m, 12 * 0.025, 1e-12);
+  EXPECT_NEAR(R.wheel_climb_s, 12 * 0.0025, 1e-12);
+  EXPECT_NEAR(R.wheel_climb_first_time_s, 0.0025 + 300 * 0.0025, 1e-12);
+  EXPECT_NEAR(d.wheels[0].wheel_climb_m, 0.025, 1e-12);
+  EXPECT_NEAR(d.wheels[0].wheel_climb_first_time_s, 0.0025 + 1500 * 0.0025, 1e-12);
+  // The car: the wheel longest past (the right), the first time of any wheel; a FAIL at any distance.
+  EXPECT_EQ(d.wheel_climb_at, "creep.right");
+  EXPECT_NEAR(d.wheel_climb_m, R.wheel_climb_m, 0.0);
+  EXPECT_NEAR(d.wheel_climb_first_time_s, R.wheel_climb_first_time_s, 0.0);
+  EXPECT_EQ(d.wheel_climb.pass, 0);
+  EXPECT_EQ(d.wheel_climb.limit, 0.0);
+  EXPECT_NEAR(d.wheel_climb.value, d.wheel_climb_m, 0.0);
+  // The climb is its own criterion: Appendix C's single-wheel verdict is the quotient's alone.
+  EXPECT_EQ(d.single_wheel_l_v.pass, 1);
+  // A car at rest past its table: 0 m, still a FAIL (judged on the samples past it).
+  EXPECT_EQ(derailment_metrics(w.wheels, Wheelset::dt, 0.0).wheel_climb.pass, 0);
+  // No flange (the cone law, whose flag is always false): not judged, NaN.
+  for (WheelRecord& r : w.wheels) r.flange_angle = std::nan("");
+  d = derailment_metrics(w.wheels, Wheelset::dt, Wheelset::speed);
+  EXPECT_EQ(d.wheel_climb.pass, -1);
+  EXPECT_TRUE(std::isnan(d.wheel_climb_m) && std::isnan(d.wheels[1].wheel_climb_m));
+  // No flag record (a case that did not run): not judged.
+  Wheelset none;
+  EXPECT_EQ(derailment_metrics(none.wheels, Wheelset::dt, Wheelset::speed).wheel_climb.pass, -1);
+}
+
 }  // namespace
 }  // namespace railcar
