@@ -73,6 +73,7 @@ Json derailment_document(const DerailmentMetrics& d) {
                           {"vertical_ratio_min", w.vertical_ratio_min},
                           {"vertical_ratio_min_time_s", w.vertical_ratio_min_time_s},
                           {"vertical_ratio_5ft_min", w.vertical_ratio_5ft_min},
+                          {"wheel_climb_judged", w.wheel_climb_judged},
                           {"wheel_climb_m", w.wheel_climb_m},
                           {"wheel_climb_s", w.wheel_climb_s},
                           {"wheel_climb_first_time_s", w.wheel_climb_first_time_s}});
@@ -186,9 +187,10 @@ std::vector<FlatMetric> columns_with_units(const CaseRun& c) {
     for (const Json& t : d.at("truck_sides"))
       v.push_back({"derailment.truck_side." + t.at("side").get<std::string>() + ".l_v_5ft_max", number(t.at("l_v_5ft_max")), "1"});
     for (const auto& [key, unit] : kWheelClimbColumns) v.push_back({std::string("derailment.") + key, number(d.at(key)), unit});
-    for (const Json& w : d.at("wheels"))
-      for (const auto& [key, unit] : kWheelClimbColumns)
-        v.push_back({"derailment." + w.at("wheel").get<std::string>() + "." + key, number(w.at(key)), unit});
+    for (const Json& w : d.at("wheels"))  // only the judged wheels': a cone has no table, so no column
+      if (w.at("wheel_climb_judged").get<bool>())
+        for (const auto& [key, unit] : kWheelClimbColumns)
+          v.push_back({"derailment." + w.at("wheel").get<std::string>() + "." + key, number(w.at(key)), unit});
   }
   return v;
 }

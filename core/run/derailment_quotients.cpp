@@ -121,7 +121,8 @@ DerailmentMetrics derailment_metrics(const std::vector<WheelRecord>& wheels, dou
     // Past the contact table: the law's flag as sampled (not filtered, not windowed:
     // one sample past the table is a climb), judged where the law has a flange.
     q.wheel_climb_m = q.wheel_climb_s = q.wheel_climb_first_time_s = kNaN;
-    if (!std::isnan(r.flange_angle) && !r.wheel_climb.empty()) {
+    q.wheel_climb_judged = !std::isnan(r.flange_angle);
+    if (q.wheel_climb_judged && !r.wheel_climb.empty()) {
       long past = 0;
       long first = -1;
       for (size_t i = 0; i < r.wheel_climb.size(); ++i)

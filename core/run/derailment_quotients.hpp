@@ -73,6 +73,7 @@ struct WheelQuotients {
   // speed dt, x dt) and the run time of the first sample past it (NaN if none).
   // All NaN where not judged (no flange, or no sample).
   double wheel_climb_m = 0, wheel_climb_s = 0, wheel_climb_first_time_s = 0;
+  bool wheel_climb_judged = false;  // the law has a flange (a contact table whose edge is a climb)
 };
 
 struct AxleQuotients {

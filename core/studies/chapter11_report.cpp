@@ -84,24 +84,14 @@ Chapter11Criterion wheel_climb_criterion() {
   return k;
 }
 
-/// The wheel-climb line of a case: the worst of the wheels whose climb is judged
-/// (a NaN column is a wheel whose law has no flange: not judged, skipped); none
-/// where no wheel is judged (a car without a contact table).
+/// The wheel-climb line of a case: the worst of its judged wheels (a car whose
+/// laws have a flange has their columns; NaN, a case that did not run, is "not
+/// computed", a FAIL); none where the car has no such wheel (the cone law).
 std::optional<Chapter11Result> judge_wheel_climb(const Chapter11Case& c) {
   const Chapter11Criterion k = wheel_climb_criterion();
-  Chapter11Case judged = c;  // the judged wheels' columns only
-  judged.columns.clear();
-  judged.values.clear();
-  for (size_t i = 0; i < c.columns.size(); ++i) {
-    if (!std::isnan(c.values[i]) || !column_matches(k.column, c.columns[i])) {
-      judged.columns.push_back(c.columns[i]);
-      judged.values.push_back(c.values[i]);
-    }
-  }
-  bool any = false;
-  for (const std::string& name : judged.columns) any = any || column_matches(k.column, name);
-  if (!any) return std::nullopt;
-  return judge(judged, k);
+  for (const std::string& name : c.columns)
+    if (column_matches(k.column, name)) return judge(c, k);
+  return std::nullopt;
 }
 
 /// "<law>.<side>" of a column derailment.<law>.<side>.wheel_climb_m.

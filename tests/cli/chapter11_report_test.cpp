@@ -95,7 +95,8 @@ TEST(Chapter11Report, ACaseThatDidNotCompleteIsAFailWithItsReasonNeverAPass) {
 // A wheel past its law's contact table (summary.json derailment.wheels[].wheel_climb_m > 0: a wheel
 // climb, docs/metrics.md "Wheel climb") fails its row whatever the regime's criteria, here two that pass,
 // with the wheel, its distance and first time in the reason; a car whose wheels are all within their
-// tables passes with the line shown at 0 m; a wheel whose law has no flange (NaN) is not judged.
+// tables passes with the line shown at 0 m; a car without a judged wheel (no column: the cone law) has
+// no line, and a NaN (a case that did not run) is "not computed", a FAIL.
 TEST(Chapter11Report, AWheelClimbFailsItsRowWhateverTheRegimeJudges) {
   const Chapter11Regime g = regime();
   const auto with_climb = [&](double front_left, double rear_right) {
@@ -105,8 +106,7 @@ TEST(Chapter11Report, AWheelClimbFailsItsRowWhateverTheRegimeJudges) {
                                                      {"derailment.front.left.wheel_climb_m", front_left},
                                                      {"derailment.front.left.wheel_climb_first_time_s", 3.25},
                                                      {"derailment.rear.right.wheel_climb_m", rear_right},
-                                                     {"derailment.rear.right.wheel_climb_first_time_s", 4.5},
-                                                     {"derailment.cone.left.wheel_climb_m", std::nan("")}}) {
+                                                     {"derailment.rear.right.wheel_climb_first_time_s", 4.5}}) {
       c.columns.push_back(name);
       c.values.push_back(value);
     }
@@ -120,7 +120,6 @@ TEST(Chapter11Report, AWheelClimbFailsItsRowWhateverTheRegimeJudges) {
   EXPECT_EQ(none.criterion, "wheel climb: distance past the contact table");
   EXPECT_EQ(none.worst, 0.0);
   EXPECT_TRUE(none.pass);
-  EXPECT_TRUE(none.note.empty()) << none.note;  // the cone wheel's NaN is not "not computed"
   EXPECT_TRUE(rows[1].results[0].pass && rows[1].results[1].pass);
   EXPECT_FALSE(rows[1].pass);
   const Chapter11Result& climb = rows[1].results[2];
@@ -143,9 +142,13 @@ TEST(Chapter11Report, AWheelClimbFailsItsRowWhateverTheRegimeJudges) {
   EXPECT_FALSE(j.at("pass").get<bool>());
   EXPECT_EQ(j.at("rows")[1].at("reason").get<std::string>(), rows[1].reason);
   EXPECT_EQ(j.at("rows")[1].at("criteria")[2].at("worst").get<double>(), 0.125);
-  // A car without any judged wheel (no such column, or only NaN ones): no line, the row as before.
+  // A car without any judged wheel (no such column): no line, the row as before. A NaN: not computed.
   const std::vector<Chapter11Case> plain{completed(g, 0.2, 0.3, 0.9)};
   EXPECT_EQ(judge_chapter11(plain)[0].results.size(), 2u);
+  const std::vector<Chapter11Case> unknown{with_climb(0.0, std::nan(""))};
+  const std::vector<Chapter11Row> u = judge_chapter11(unknown);
+  EXPECT_FALSE(u[0].pass);
+  EXPECT_NE(u[0].reason.find("wheel climb: distance past the contact table: not computed"), std::string::npos) << u[0].reason;
 }
 
 TEST(Chapter11Regimen, TheShippedFileReadsAndEveryNumberHasASource) {

@@ -76,7 +76,9 @@ TEST(CliChapter11, TheReportHasARowPerRegimeLoadAndSpeedAndEveryIncompleteCaseFa
                            d);
   ASSERT_EQ(r.status, 3) << r.err << r.out;  // the regimen fails
   const CsvTable t = parse_csv(slurp(d / "o" / "chapter11.csv"));
-  ASSERT_EQ(t.rows.size(), 4u) << slurp(d / "o" / "chapter11.csv");
+  // Each case that ran has its criterion's line and the wheel climb's (the profile law has a flange:
+  // docs/chapter11.md "Wheel climb"), here 0 m; a regime not built or not run one line.
+  ASSERT_EQ(t.rows.size(), 6u) << slurp(d / "o" / "chapter11.csv");
   auto cell = [&](size_t row, const std::string& col) {
     for (size_t i = 0; i < t.header.size(); ++i)
       if (t.header[i] == col) return t.rows[row][i];
@@ -85,13 +87,18 @@ TEST(CliChapter11, TheReportHasARowPerRegimeLoadAndSpeedAndEveryIncompleteCaseFa
   EXPECT_EQ(cell(0, "regime"), "easy");
   EXPECT_EQ(cell(0, "pass"), "1");
   EXPECT_EQ(cell(0, "limit_verified"), "1");
-  EXPECT_EQ(cell(1, "regime"), "hard");
-  EXPECT_EQ(cell(1, "pass"), "0");
-  EXPECT_EQ(cell(1, "limit_verified"), "0");
-  EXPECT_EQ(cell(2, "regime"), "broken");
+  EXPECT_EQ(cell(1, "regime"), "easy");
+  EXPECT_EQ(cell(1, "criterion"), "wheel climb: distance past the contact table");
+  EXPECT_EQ(cell(1, "worst"), "0");
+  EXPECT_EQ(cell(1, "pass"), "1");
+  EXPECT_EQ(cell(1, "row_pass"), "1");
+  EXPECT_EQ(cell(2, "regime"), "hard");
   EXPECT_EQ(cell(2, "pass"), "0");
-  EXPECT_NE(cell(2, "reason").find("not built"), std::string::npos) << cell(2, "reason");
-  EXPECT_EQ(cell(3, "reason"), "not run: needs spirals");
+  EXPECT_EQ(cell(2, "limit_verified"), "0");
+  EXPECT_EQ(cell(4, "regime"), "broken");
+  EXPECT_EQ(cell(4, "pass"), "0");
+  EXPECT_NE(cell(4, "reason").find("not built"), std::string::npos) << cell(4, "reason");
+  EXPECT_EQ(cell(5, "reason"), "not run: needs spirals");
   const Json j = json_file(d / "o" / "chapter11.json");
   EXPECT_FALSE(j["pass"].get<bool>());
   ASSERT_EQ(j["rows"].size(), 4u);

@@ -238,10 +238,11 @@ TEST(MpiStop, ATermToOneRankStopsAChapter11RegimenAtOnce) {
                      j.out.string() + " (exit 143)"),
             std::string::npos)
       << err;
-  // The report, written whole: one line per speed (one criterion each), every row failed as interrupted
-  // (never a silent pass); the regime and load's sweep record says interrupted, none completed.
+  // The report, written whole: two lines per speed (its one criterion and the wheel climb's, the lone
+  // wheelset's profile law having a flange: docs/chapter11.md "Wheel climb"), every row failed as
+  // interrupted (never a silent pass); the regime and load's sweep record says interrupted, none completed.
   const std::vector<std::string> csv = lines(slurp(j.out / "chapter11.csv"));
-  ASSERT_EQ(csv.size(), 5u) << slurp(j.out / "chapter11.csv");
+  ASSERT_EQ(csv.size(), 9u) << slurp(j.out / "chapter11.csv");
   for (size_t k = 1; k < csv.size(); ++k) EXPECT_NE(csv[k].find("interrupted"), std::string::npos) << csv[k];
   const std::string summary = slurp(j.out / "long-loaded" / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"interrupted\""), std::string::npos) << summary;
