@@ -254,14 +254,17 @@ std::string chapter11_text(const std::vector<Chapter11Row>& rows) {
     const Chapter11Case& c = *row.c;
     const char* pert = c.regime->perturbation_verified() ? "" : "  [perturbation UNVERIFIED]";
     if (!c.ran) {
-      std::snprintf(line, sizeof line, "%-34s %-6s %8s  FAIL  %s%s\n", c.regime->name.c_str(), c.load.c_str(), "-",
-                    row.reason.c_str(), pert);
-      s += line;
+      std::snprintf(line, sizeof line, "%-34s %-6s %8s  FAIL  ", c.regime->name.c_str(), c.load.c_str(), "-");
+      s += line + row.reason + pert + "\n";
       continue;
     }
-    std::snprintf(line, sizeof line, "%-34s %-6s %6.3g m/s  %s%s%s%s\n", c.regime->name.c_str(), c.load.c_str(), c.speed,
-                  verdict(row.pass).c_str(), row.reason.empty() ? "" : "  ", row.reason.c_str(), pert);
+    // The reason after the fixed head, whole (a run's reason can be longer than any buffer: it was cut,
+    // its newline with it, before 2026-12-25).
+    std::snprintf(line, sizeof line, "%-34s %-6s %6.3g m/s  %s", c.regime->name.c_str(), c.load.c_str(), c.speed,
+                  verdict(row.pass).c_str());
     s += line;
+    if (!row.reason.empty()) s += "  " + row.reason;
+    s += std::string(pert) + "\n";
     for (const Chapter11Result& r : row.results) {
       std::string where = "";
       if (std::isfinite(r.time_s)) {

@@ -90,6 +90,13 @@ TEST(Chapter11Report, ACaseThatDidNotCompleteIsAFailWithItsReasonNeverAPass) {
   EXPECT_NE(rows[2].reason.find("no column load"), std::string::npos) << rows[2].reason;
   EXPECT_EQ(rows[3].reason, "not run: needs spirals");
   EXPECT_NE(chapter11_csv(rows).find("not run: needs spirals"), std::string::npos);
+  // The console has a reason whole, however long (a run's can be 600 characters; the line was cut at
+  // 512 with its newline, so the next line ran on after it), then its criteria on lines of their own.
+  Chapter11Case wordy = failed;
+  wordy.reason = "failed at t = 1 s: " + std::string(700, 'x') + " the end";
+  const std::vector<Chapter11Case> long_reason{wordy};
+  const std::string text = chapter11_text(judge_chapter11(long_reason));
+  EXPECT_NE(text.find(std::string(700, 'x') + " the end\n    L/V"), std::string::npos) << text;
 }
 
 // A wheel past its law's contact table (summary.json derailment.wheels[].wheel_climb_m > 0: a wheel
