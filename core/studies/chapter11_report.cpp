@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
+#include "core/run/derailment_quotients.hpp"
 #include "core/util/exact_number.hpp"
 
 namespace railcar {
@@ -64,6 +66,40 @@ Chapter11Result judge(const Chapter11Case& c, const Chapter11Criterion& k) {
   return r;
 }
 
+/// The wheel-climb criterion (docs/chapter11.md "Wheel climb"), judged on every
+/// case whose car has a law with a contact table, whatever its regime's
+/// criteria: the worst wheel's distance past its law's contact table
+/// (summary.json derailment.wheels[].wheel_climb_m), and when it first was.
+Chapter11Criterion wheel_climb_criterion() {
+  Chapter11Criterion k;
+  k.name = "wheel climb: distance past the contact table";
+  k.column = "derailment.*.wheel_climb_m";
+  k.time_column = "derailment.*.wheel_climb_first_time_s";
+  k.unit = "m";
+  k.pass_if = "<=";
+  k.limit = {kWheelClimbLimitM,
+             "choice: railcar's own criterion, no wheel past its law's contact table for any distance (past it the "
+             "law's contact is its end row's, a flange climb beyond what the model covers; docs/metrics.md "
+             "\"Wheel climb\")"};
+  return k;
+}
+
+/// The wheel-climb line of a case: the worst of its judged wheels (a car whose
+/// laws have a flange has their columns; NaN, a case that did not run, is "not
+/// computed", a FAIL); none where the car has no such wheel (the cone law).
+std::optional<Chapter11Result> judge_wheel_climb(const Chapter11Case& c) {
+  const Chapter11Criterion k = wheel_climb_criterion();
+  for (const std::string& name : c.columns)
+    if (column_matches(k.column, name)) return judge(c, k);
+  return std::nullopt;
+}
+
+/// "<law>.<side>" of a column derailment.<law>.<side>.wheel_climb_m.
+std::string wheel_of(const std::string& column) {
+  std::string wheel;
+  return column_matches(wheel_climb_criterion().column, column, &wheel) ? wheel : column;
+}
+
 std::string verdict(bool pass) { return pass ? "PASS" : "FAIL"; }
 
 }  // namespace
@@ -93,8 +129,19 @@ std::vector<Chapter11Row> judge_chapter11(const std::vector<Chapter11Case>& case
     } else if (c.status != RunStatus::completed) {
       row.reason = std::string("the case did not complete (") + to_string(c.status) + "): " + why;
     }
-    if (c.ran)
+    if (c.ran) {
       for (const Chapter11Criterion& k : c.regime->criteria) row.results.push_back(judge(c, k));
+      // A wheel climb fails the row whatever the regime judges ("never let a pass hide a case that failed").
+      if (std::optional<Chapter11Result> climb = judge_wheel_climb(c)) {
+        if (!climb->pass && climb->note.empty() && row.reason.empty()) {
+          char why[256];
+          std::snprintf(why, sizeof why, "wheel climb: %s past its law's contact table for %.4g m, first at t = %.4g s",
+                        wheel_of(climb->column).c_str(), climb->worst, climb->time_s);
+          row.reason = why;
+        }
+        row.results.push_back(std::move(*climb));
+      }
+    }
     bool pass = row.reason.empty();
     for (const Chapter11Result& r : row.results) {
       pass = pass && r.pass;
@@ -207,14 +254,17 @@ std::string chapter11_text(const std::vector<Chapter11Row>& rows) {
     const Chapter11Case& c = *row.c;
     const char* pert = c.regime->perturbation_verified() ? "" : "  [perturbation UNVERIFIED]";
     if (!c.ran) {
-      std::snprintf(line, sizeof line, "%-34s %-6s %8s  FAIL  %s%s\n", c.regime->name.c_str(), c.load.c_str(), "-",
-                    row.reason.c_str(), pert);
-      s += line;
+      std::snprintf(line, sizeof line, "%-34s %-6s %8s  FAIL  ", c.regime->name.c_str(), c.load.c_str(), "-");
+      s += line + row.reason + pert + "\n";
       continue;
     }
-    std::snprintf(line, sizeof line, "%-34s %-6s %6.3g m/s  %s%s%s%s\n", c.regime->name.c_str(), c.load.c_str(), c.speed,
-                  verdict(row.pass).c_str(), row.reason.empty() ? "" : "  ", row.reason.c_str(), pert);
+    // The reason after the fixed head, whole (a run's reason can be longer than any buffer: it was cut,
+    // its newline with it, before 2026-12-25).
+    std::snprintf(line, sizeof line, "%-34s %-6s %6.3g m/s  %s", c.regime->name.c_str(), c.load.c_str(), c.speed,
+                  verdict(row.pass).c_str());
     s += line;
+    if (!row.reason.empty()) s += "  " + row.reason;
+    s += std::string(pert) + "\n";
     for (const Chapter11Result& r : row.results) {
       std::string where = "";
       if (std::isfinite(r.time_s)) {
