@@ -204,10 +204,11 @@ CaseRunner::CaseRunner(const AssemblySpec& spec, const Model& m, const CaseIo& i
   s.stop = io.stop;
   // The progress is looked at every 256 steps: a clock read per step would cost ~1 %.
   const double expected_steps = std::floor(s.duration / s.step);
-  // The metrics every step from the step's values; the recorders, which need
-  // the whole y and Data, at the steps they sample (RunSettings::on_values).
-  s.on_values = [this, expected_steps](double t, const StepValues& v) {
-    metrics_.record(t, v);
+  // The metrics every step from the step's values (RunSettings::metrics); the
+  // recorders, which need the whole y and Data, at the steps they sample
+  // (RunSettings::on_values).
+  s.metrics = &metrics_;
+  s.on_values = [this, expected_steps](double t, const StepValues&) {
     ++steps_;
     t_last_ = t;
     if ((steps_ & 255) == 0) {

@@ -16,6 +16,8 @@
 
 namespace railcar {
 
+class RunMetrics;  // core/run/run_metrics.hpp
+
 using StepObserver = std::function<void(double t, const std::vector<double>& y, const Data& d)>;
 
 struct RunSettings {
@@ -30,6 +32,10 @@ struct RunSettings {
   /// out of its batch only at those steps (core/run/lane_run.hpp).
   std::function<bool(double t, const StepValues& v)> on_values;
   StepObserver on_state;
+  /// The summary metrics, recorded after every step from its values, before
+  /// on_values (null: none). A lane run records every lane's at once
+  /// (LaneMetrics, core/run/run_metrics.hpp); the object outlives the run.
+  RunMetrics* metrics = nullptr;
   /// Polled after every step; when it reads true the run stops with status
   /// `interrupted` (the command line sets it from SIGINT/SIGTERM).
   const std::atomic<bool>* stop = nullptr;
@@ -139,8 +145,10 @@ class RunLoop {
   /// lanes at once on the batch's interleaved arrays: this step was within
   /// the bounds; `v` its values; fetch() puts the step's y and Data into the
   /// case's RunState and returns that y, called only for a consumer that reads
-  /// them (on_step, on_state, the observer).
-  bool after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch);
+  /// them (on_step, on_state, the observer). `metrics_recorded`: the lane
+  /// run has recorded this step into the settings' metrics already (LaneMetrics).
+  bool after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch,
+                       bool metrics_recorded);
   /// The reference state of the bounds and YMAX (initial_state) and the bound on each |y - y0|.
   const std::vector<double>& y0() const { return y0_; }
   const std::vector<double>& bounds() const { return bound_; }
@@ -149,7 +157,7 @@ class RunLoop {
 
  private:
   template <class Fetch>
-  bool after_checked(const StepValues& v, const Fetch& fetch);
+  bool after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded);
 
   const Model& m_;
   const RunSettings& s_;

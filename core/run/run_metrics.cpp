@@ -49,16 +49,183 @@ const char* to_string(AarCase c) {
   return "?";
 }
 
+namespace {
+
+// The slots of a run's block (RunMetrics::Layout): the globals first.
+enum Global {
+  kTPrev,       // the last record's t (every record stands for (t_prev, t])
+  kTimeS,       // MetricsSummary::time_s
+  kSteps,       // the records counted (a double: exact to 2^53)
+  kSettle,      // MetricsOptions::settle_time_s
+  kWheelLift,   // wheel_lift_time_s
+  kSbMax,       // sidebearer_force_max_N
+  kSbAt,        // its sidebearer (-1: none)
+  kSbContact,   // sidebearer_contact_time_s
+  kSepMax,      // centreplate_separation_max_m
+  kSepAt,       // its plate (-1: none)
+  kPlateLift,   // centreplate_lift_time_s
+  kTravelMax,   // suspension_travel_max_m
+  kTravelAt,    // its nest (-1: none)
+  kBottoming,   // bottoming_time_s
+  kGlobals
+};
+// Per carbody (CarbodyMetrics' extremes, and its z0 and z_rest).
+enum Carbody {
+  kRollMax, kRollMin, kRollAbs, kRollAbsT,
+  kBounceMax, kBounceMin, kBounceAbs, kBounceAbsT, kBounceInit, kBounceInitT,
+  kRailMax, kRailMin, kRailAbs,
+  kPitchMax, kPitchMin, kPitchAbs,
+  kZ0, kZRest,
+  kCarbodySlots
+};
+// Per wheel (WheelMetrics).
+enum Wheel { kForceMin, kForceMinT, kForceMax, kLift, kWheelSlots };
+// Per axle (AxleLateralMetrics).
+enum Axle { kAxleMax, kAxleMaxT, kAxleSlots };
+
+/// RunMetrics::record's law: one step of one run, its block `a`, from the
+/// step's values v. A lane run calls it for each lane on that lane's block
+/// and values (LaneMetrics), so each lane does its scalar run's operations.
+inline void record_run(const RunMetrics::Layout& L, double* __restrict a, double t, const StepValues& v) {
+  const double dt = t - a[kTPrev];  // this record stands for (t_prev, t]
+  a[kTPrev] = t;
+  a[kTimeS] = t;
+  if (t <= a[kSettle]) return;
+  a[kSteps] += 1.0;
+  double rail = 0.0;  // the mean rail height under the axles (bounce relative to the rail)
+  for (int c = 0; c < v.rail_channels; ++c) rail += v.rail(c);
+  if (v.rail_channels > 0) rail /= static_cast<double>(v.rail_channels);
+  const int* ix = L.index.data();
+  // A coordinate d_c = sum coeff q over its terms [e0, e1) (the compact copy of the Model's CoordinateTable).
+  auto value = [&](int e0, int e1) {
+    const double* coeff = a + L.coeff_slots;
+    const int* dof = ix + L.term_dof_at;
+    double x = 0.0;
+    for (int e = e0; e < e1; ++e) x += coeff[e] * v.state(dof[e]);
+    return x;
+  };
+
+  for (int b = 0; b < L.carbodies; ++b) {
+    double* c = a + L.carbody_slots + b * kCarbodySlots;
+    const int roll = ix[L.carbody_at + 3 * b], bounce = ix[L.carbody_at + 3 * b + 1], pitch = ix[L.carbody_at + 3 * b + 2];
+    if (roll >= 0) {
+      const double r = v.state(roll);
+      c[kRollMax] = std::max(c[kRollMax], r);
+      c[kRollMin] = std::min(c[kRollMin], r);
+      if (std::abs(r) >= c[kRollAbs]) {
+        c[kRollAbs] = std::abs(r);
+        c[kRollAbsT] = t;
+      }
+    }
+    if (bounce >= 0) {
+      const double z = v.state(bounce);
+      const double dz = z - c[kZRest];
+      c[kBounceMax] = std::max(c[kBounceMax], dz);
+      c[kBounceMin] = std::min(c[kBounceMin], dz);
+      if (std::abs(dz) >= c[kBounceAbs]) {
+        c[kBounceAbs] = std::abs(dz);
+        c[kBounceAbsT] = t;
+      }
+      if (std::abs(z - c[kZ0]) >= c[kBounceInit]) {
+        c[kBounceInit] = std::abs(z - c[kZ0]);
+        c[kBounceInitT] = t;
+      }
+      const double dr = dz - rail;
+      c[kRailMax] = std::max(c[kRailMax], dr);
+      c[kRailMin] = std::min(c[kRailMin], dr);
+      c[kRailAbs] = std::max(c[kRailAbs], std::abs(dr));
+    }
+    if (pitch >= 0) {
+      const double p = v.state(pitch);
+      c[kPitchMax] = std::max(c[kPitchMax], p);
+      c[kPitchMin] = std::min(c[kPitchMin], p);
+      c[kPitchAbs] = std::max(c[kPitchAbs], std::abs(p));
+    }
+  }
+  {  // Wheels: forces only here; the ratios are formed in summary().
+    bool lifted = false;
+    for (int w = 0; w < L.wheels; ++w) {
+      double* wm = a + L.wheel_slots + w * kWheelSlots;
+      const double F = v.force_row(ix[L.wheel_at + w]);
+      if (F <= wm[kForceMin]) {
+        wm[kForceMin] = F;
+        wm[kForceMinT] = t;
+      }
+      wm[kForceMax] = std::max(wm[kForceMax], F);
+      if (!(F > 0.0)) {  // no compressive load: open, or the contact damper pulls (eq. 3.4.25 as listed)
+        wm[kLift] += dt;
+        lifted = true;
+      }
+    }
+    if (lifted) a[kWheelLift] += dt;
+  }
+  {  // Sidebearers: in contact while F > 0 (eq. 3.4.19).
+    bool contact = false;
+    for (int i = 0; i < L.sidebearers; ++i) {
+      const double F = v.force_row(ix[L.sidebearer_at + i]);
+      if (F > a[kSbMax]) {
+        a[kSbMax] = F;
+        a[kSbAt] = i;
+      }
+      if (F > 0.0) {
+        a[L.sidebearer_slots + i] += dt;
+        contact = true;
+      }
+    }
+    if (contact) a[kSbContact] += dt;
+  }
+  const int* term_end = ix + L.term_end_at;  // plates' coordinates, then the nests'
+  {  // Centreplate edges (eqs. 3.4.13-3.4.18): once an edge is unloaded (FCER1V = 0), its
+     // gap -d from y; only then, so that a loaded plate costs no coordinate evaluation.
+    bool lifted = false;
+    for (int i = 0; i < L.plates; ++i) {
+      if (v.force_row(ix[L.plate_at + i]) != 0.0) continue;
+      lifted = true;
+      const double gap = -value(term_end[i], term_end[i + 1]);
+      if (gap > a[kSepMax]) {
+        a[kSepMax] = gap;
+        a[kSepAt] = i;
+      }
+    }
+    if (lifted) a[kPlateLift] += dt;
+  }
+  {  // Vertical suspension: nest travel from rest; bottoming while a clearance spring acts (CFSR1V != 0).
+    for (int i = 0; i < L.nests; ++i) {
+      const int k = L.plates + i;
+      const double travel = std::abs(value(term_end[k], term_end[k + 1]) - a[L.nest_rest_slots + i]);
+      if (travel > a[kTravelMax]) {
+        a[kTravelMax] = travel;
+        a[kTravelAt] = i;
+      }
+    }
+    for (int i = 0; i < L.stops; ++i)
+      if (v.force_row(ix[L.stop_at + i]) != 0.0) {
+        a[kBottoming] += dt;
+        break;
+      }
+  }
+  for (int i = 0; i < L.axles; ++i) {  // net axle lateral force, from the step's last evaluation
+    const double f = std::abs(v.force_row(ix[L.axle_at + i]));
+    double* x = a + L.axle_slots + i * kAxleSlots;
+    if (f >= x[kAxleMax]) {
+      x[kAxleMax] = f;
+      x[kAxleMaxT] = t;
+    }
+  }
+}
+
+}  // namespace
+
 RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(o)) {
   const StaticReference& st = o_.statics;
-  wheels_ = metric_sources(m, MetricRole::wheel_load);
+  const std::vector<MetricSource> wheels = metric_sources(m, MetricRole::wheel_load);
   contacts_ = metric_sources(m, MetricRole::contact_time);
   plates_ = metric_sources(m, MetricRole::plate_lift);
   nests_ = vertical_only(m, metric_sources(m, MetricRole::suspension_travel));
-  stops_ = vertical_only(m, metric_sources(m, MetricRole::bottoming));
-  axles_ = metric_sources(m, MetricRole::axle_lateral);
-  for (const MetricSource& a : axles_) s_.axles.push_back({a.name, 0.0, 0.0});
-  const int wheel_count = static_cast<int>(wheels_.size());
+  const std::vector<MetricSource> stops = vertical_only(m, metric_sources(m, MetricRole::bottoming));
+  const std::vector<MetricSource> axles = metric_sources(m, MetricRole::axle_lateral);
+  for (const MetricSource& a : axles) s_.axles.push_back({a.name, 0.0, 0.0});
+  const int wheel_count = static_cast<int>(wheels.size());
   if (!st.wheel_load.empty() && static_cast<int>(st.wheel_load.size()) != wheel_count)
     throw std::invalid_argument("run metrics: " + std::to_string(st.wheel_load.size()) + " static wheel loads for " +
                                 std::to_string(wheel_count) + " wheel/rail contacts");
@@ -66,25 +233,84 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
     throw std::invalid_argument("run metrics: a static position of " + std::to_string(st.q.size()) + " DOFs for " +
                                 std::to_string(m.nq));
 
+  Layout& L = layout_;
+  std::vector<int>& ix = L.index;
+  std::vector<double> z0, z_rest;  // per carbody
+  L.carbody_at = 0;
   for (const std::string& name : o_.carbodies) {
-    CarbodyDofs c;
-    c.roll = m.body_dof(name, DofKind::rotation(Axis::x));
-    c.bounce = m.body_dof(name, DofKind::translation(Axis::z));
-    c.pitch = m.body_dof(name, DofKind::rotation(Axis::y));
-    if (c.roll < 0 && c.bounce < 0 && c.pitch < 0)
+    const int roll = m.body_dof(name, DofKind::rotation(Axis::x));
+    const int bounce = m.body_dof(name, DofKind::translation(Axis::z));
+    const int pitch = m.body_dof(name, DofKind::rotation(Axis::y));
+    if (roll < 0 && bounce < 0 && pitch < 0)
       throw std::invalid_argument("run metrics: carbody '" + name + "' has no roll, vertical or pitch DOF");
-    if (c.bounce >= 0) {
-      c.z0 = m.q0(c.bounce);
-      c.z_rest = st.q.empty() ? c.z0 : st.q[c.bounce];
-    }
-    carbody_.push_back(c);
+    ix.insert(ix.end(), {roll, bounce, pitch});
+    z0.push_back(bounce >= 0 ? m.q0(bounce) : 0.0);
+    z_rest.push_back(bounce < 0 ? 0.0 : st.q.empty() ? z0.back() : st.q[bounce]);
     CarbodyMetrics cm;
     cm.name = name;
-    cm.bounce_rest_m = c.z_rest;
-    cm.roll_max_rad = cm.bounce_max_m = cm.pitch_max_rad = cm.bounce_to_rail_max_m = -std::numeric_limits<double>::infinity();
-    cm.roll_min_rad = cm.bounce_min_m = cm.pitch_min_rad = cm.bounce_to_rail_min_m = std::numeric_limits<double>::infinity();
+    cm.bounce_rest_m = z_rest.back();
     s_.carbodies.push_back(cm);
   }
+  L.carbodies = static_cast<int>(o_.carbodies.size());
+  auto rows = [&](const std::vector<MetricSource>& sources, int& at, int& count) {
+    at = static_cast<int>(ix.size());
+    count = static_cast<int>(sources.size());
+    for (const MetricSource& c : sources) ix.push_back(c.flat);
+  };
+  rows(wheels, L.wheel_at, L.wheels);
+  rows(contacts_, L.sidebearer_at, L.sidebearers);
+  rows(plates_, L.plate_at, L.plates);
+  rows(stops, L.stop_at, L.stops);
+  rows(axles, L.axle_at, L.axles);
+  // The coordinates' terms, plates then nests, copied out of the Model's table.
+  std::vector<int> term_dof;
+  std::vector<double> coeff, nest_rest;
+  L.term_end_at = static_cast<int>(ix.size());
+  ix.push_back(0);
+  const Eigen::VectorXd rest_q = st.q.empty() ? m.q0 : Eigen::Map<const Eigen::VectorXd>(st.q.data(), m.nq).eval();
+  auto terms = [&](int c) {
+    for (int k = m.coords.start[c]; k < m.coords.start[c + 1]; ++k) {
+      term_dof.push_back(m.coords.dof[k]);
+      coeff.push_back(m.coords.coeff[k]);
+    }
+    ix.push_back(static_cast<int>(term_dof.size()));
+  };
+  for (const MetricSource& c : plates_) terms(c.coord);
+  for (const MetricSource& c : nests_) {
+    terms(c.coord);
+    nest_rest.push_back(m.coords.value(c.coord, rest_q.data()));
+  }
+  L.nests = static_cast<int>(nests_.size());
+  L.term_dof_at = static_cast<int>(ix.size());
+  ix.insert(ix.end(), term_dof.begin(), term_dof.end());
+
+  L.carbody_slots = kGlobals;
+  L.wheel_slots = L.carbody_slots + L.carbodies * kCarbodySlots;
+  L.sidebearer_slots = L.wheel_slots + L.wheels * kWheelSlots;
+  L.nest_rest_slots = L.sidebearer_slots + L.sidebearers;
+  L.axle_slots = L.nest_rest_slots + L.nests;
+  L.coeff_slots = L.axle_slots + L.axles * kAxleSlots;
+  L.slots = L.coeff_slots + static_cast<int>(coeff.size());
+
+  // The block's start: every extreme at its identity, the times and counts 0, no "at" yet.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  block_.assign(static_cast<size_t>(L.slots), 0.0);
+  double* a = block_.data();
+  a[kSettle] = o_.settle_time_s;
+  a[kSbAt] = a[kSepAt] = a[kTravelAt] = -1.0;
+  for (int b = 0; b < L.carbodies; ++b) {
+    double* c = a + L.carbody_slots + b * kCarbodySlots;
+    c[kRollMax] = c[kBounceMax] = c[kPitchMax] = c[kRailMax] = -inf;
+    c[kRollMin] = c[kBounceMin] = c[kPitchMin] = c[kRailMin] = inf;
+    c[kZ0] = z0[static_cast<size_t>(b)];
+    c[kZRest] = z_rest[static_cast<size_t>(b)];
+  }
+  for (int w = 0; w < L.wheels; ++w) {
+    a[L.wheel_slots + w * kWheelSlots + kForceMin] = inf;
+    a[L.wheel_slots + w * kWheelSlots + kForceMax] = -inf;
+  }
+  std::copy(nest_rest.begin(), nest_rest.end(), a + L.nest_rest_slots);
+  std::copy(coeff.begin(), coeff.end(), a + L.coeff_slots);
 
   // Static wheel loads: the caller's (static equilibrium), else the weight shared equally.
   const double share = wheel_count > 0 ? total_weight(m) / wheel_count : 0.0;
@@ -102,156 +328,99 @@ RunMetrics::RunMetrics(const Model& m, MetricsOptions o) : m_(&m), o_(std::move(
 
   s_.wheels.resize(wheel_count);
   for (int w = 0; w < wheel_count; ++w) {
-    WheelMetrics& wm = s_.wheels[w];
-    wm.name = wheels_[w].name;
-    wm.static_load_N = static_load[w];
-    wm.force_min_N = std::numeric_limits<double>::infinity();
-    wm.force_max_N = -std::numeric_limits<double>::infinity();
+    s_.wheels[w].name = wheels[w].name;
+    s_.wheels[w].static_load_N = static_load[w];
   }
   for (const MetricSource& c : contacts_) s_.sidebearers.push_back({c.name, 0.0});
-
-  auto coordinate = [&](int c, const Eigen::VectorXd& q) {
-    return Coordinate{m.coords.start[c], m.coords.start[c + 1], m.coords.value(c, q.data())};
-  };
-  const Eigen::VectorXd rest_q = st.q.empty() ? m.q0 : Eigen::Map<const Eigen::VectorXd>(st.q.data(), m.nq).eval();
-  for (const MetricSource& c : plates_) centreplate_.push_back(coordinate(c.coord, rest_q));
-  for (const MetricSource& c : nests_) nest_.push_back(coordinate(c.coord, rest_q));
 }
 
-double RunMetrics::value(const Coordinate& c, const StepValues& v) const {
-  const int* dof = m_->coords.dof.data();
-  const double* coeff = m_->coords.coeff.data();
-  double x = 0.0;
-  for (int e = c.start; e < c.end; ++e) x += coeff[e] * v.state(dof[e]);
-  return x;
+void RunMetrics::record(double t, const StepValues& v) { record_run(layout_, block_.data(), t, v); }
+
+LaneMetrics::LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes) : runs_(runs), lanes_(lanes) {
+  runs_.resize(static_cast<size_t>(lanes), nullptr);
+  for (const RunMetrics* r : runs_)
+    if (r) {
+      layout_ = &r->layout_;
+      break;
+    }
+  if (!layout_) return;
+  for (const RunMetrics* r : runs_)
+    if (r && !(r->layout_ == *layout_)) return;  // not one layout: each run records itself
+  usable_ = true;
+  const size_t slots = static_cast<size_t>(layout_->slots);
+  block_.assign(slots * static_cast<size_t>(lanes), 0.0);
+  for (int l = 0; l < lanes; ++l)
+    if (const RunMetrics* r = runs_[static_cast<size_t>(l)])
+      std::copy(r->block_.begin(), r->block_.end(), block_.begin() + static_cast<std::ptrdiff_t>(l * slots));
 }
 
-void RunMetrics::record(double t, const StepValues& v) {
-  const double dt = t - t_prev_;  // this record stands for (t_prev, t]
-  t_prev_ = t;
-  s_.time_s = t;
-  if (t <= o_.settle_time_s) return;
-  ++s_.steps;
-  double rail = 0.0;  // the mean rail height under the axles (bounce relative to the rail)
-  for (int c = 0; c < v.rail_channels; ++c) rail += v.rail(c);
-  if (v.rail_channels > 0) rail /= static_cast<double>(v.rail_channels);
+void LaneMetrics::record(const double* t, unsigned on, const double* y, const double* force, const double* rail_z,
+                         int rail_channels) {
+  const size_t slots = static_cast<size_t>(layout_->slots);
+  for (int l = 0; l < lanes_; ++l) {
+    if (!(on >> l & 1u) || !runs_[static_cast<size_t>(l)]) continue;
+    record_run(*layout_, block_.data() + l * slots, t[l], StepValues{y + l, force + l, rail_z + l, rail_channels, lanes_});
+  }
+}
 
-  for (size_t b = 0; b < carbody_.size(); ++b) {
-    const CarbodyDofs& c = carbody_[b];
-    CarbodyMetrics& cm = s_.carbodies[b];
-    if (c.roll >= 0) {
-      const double r = v.state(c.roll);
-      cm.roll_max_rad = std::max(cm.roll_max_rad, r);
-      cm.roll_min_rad = std::min(cm.roll_min_rad, r);
-      if (std::abs(r) >= cm.roll_abs_max_rad) {
-        cm.roll_abs_max_rad = std::abs(r);
-        cm.roll_abs_max_time_s = t;
-      }
-    }
-    if (c.bounce >= 0) {
-      const double z = v.state(c.bounce);
-      const double dz = z - c.z_rest;
-      cm.bounce_max_m = std::max(cm.bounce_max_m, dz);
-      cm.bounce_min_m = std::min(cm.bounce_min_m, dz);
-      if (std::abs(dz) >= cm.bounce_abs_max_m) {
-        cm.bounce_abs_max_m = std::abs(dz);
-        cm.bounce_abs_max_time_s = t;
-      }
-      if (std::abs(z - c.z0) >= cm.bounce_from_initial_max_m) {
-        cm.bounce_from_initial_max_m = std::abs(z - c.z0);
-        cm.bounce_from_initial_time_s = t;
-      }
-      const double dr = dz - rail;
-      cm.bounce_to_rail_max_m = std::max(cm.bounce_to_rail_max_m, dr);
-      cm.bounce_to_rail_min_m = std::min(cm.bounce_to_rail_min_m, dr);
-      cm.bounce_to_rail_abs_max_m = std::max(cm.bounce_to_rail_abs_max_m, std::abs(dr));
-    }
-    if (c.pitch >= 0) {
-      const double p = v.state(c.pitch);
-      cm.pitch_max_rad = std::max(cm.pitch_max_rad, p);
-      cm.pitch_min_rad = std::min(cm.pitch_min_rad, p);
-      cm.pitch_abs_max_rad = std::max(cm.pitch_abs_max_rad, std::abs(p));
-    }
-  }
-  {  // Wheels: forces only here; the ratios are formed in summary().
-    bool lifted = false;
-    const int n = static_cast<int>(s_.wheels.size());
-    for (int w = 0; w < n; ++w) {
-      WheelMetrics& wm = s_.wheels[w];
-      const double F = v.force_row(wheels_[w].flat);
-      if (F <= wm.force_min_N) {
-        wm.force_min_N = F;
-        wm.force_min_time_s = t;
-      }
-      wm.force_max_N = std::max(wm.force_max_N, F);
-      if (!(F > 0.0)) {  // no compressive load: open, or the contact damper pulls (eq. 3.4.25 as listed)
-        wm.lift_time_s += dt;
-        lifted = true;
-      }
-    }
-    if (lifted) s_.wheel_lift_time_s += dt;
-  }
-  {  // Sidebearers: in contact while F > 0 (eq. 3.4.19).
-    bool contact = false;
-    const int n = static_cast<int>(s_.sidebearers.size());
-    for (int i = 0; i < n; ++i) {
-      const double F = v.force_row(contacts_[i].flat);
-      if (F > s_.sidebearer_force_max_N) {
-        s_.sidebearer_force_max_N = F;
-        sidebearer_at_ = i;
-      }
-      if (F > 0.0) {
-        s_.sidebearers[i].time_s += dt;
-        contact = true;
-      }
-    }
-    if (contact) s_.sidebearer_contact_time_s += dt;
-  }
-  {  // Centreplate edges (eqs. 3.4.13-3.4.18): once an edge is unloaded (FCER1V = 0), its
-     // gap -d from y; only then, so that a loaded plate costs no coordinate evaluation.
-    bool lifted = false;
-    const int n = static_cast<int>(centreplate_.size());
-    for (int i = 0; i < n; ++i) {
-      if (v.force_row(plates_[i].flat) != 0.0) continue;
-      lifted = true;
-      const double gap = -value(centreplate_[i], v);
-      if (gap > s_.centreplate_separation_max_m) {
-        s_.centreplate_separation_max_m = gap;
-        separation_at_ = i;
-      }
-    }
-    if (lifted) s_.centreplate_lift_time_s += dt;
-  }
-  {  // Vertical suspension: nest travel from rest; bottoming while a clearance spring acts (CFSR1V != 0).
-    const int n = static_cast<int>(nest_.size());
-    for (int i = 0; i < n; ++i) {
-      const double travel = std::abs(value(nest_[i], v) - nest_[i].rest);
-      if (travel > s_.suspension_travel_max_m) {
-        s_.suspension_travel_max_m = travel;
-        travel_at_ = i;
-      }
-    }
-    for (const MetricSource& c : stops_)
-      if (v.force_row(c.flat) != 0.0) {
-        s_.bottoming_time_s += dt;
-        break;
-      }
-  }
-  for (size_t i = 0; i < axles_.size(); ++i) {  // net axle lateral force, from the step's last evaluation
-    const double f = std::abs(v.force_row(axles_[i].flat));
-    AxleLateralMetrics& a = s_.axles[i];
-    if (f >= a.force_abs_max_N) {
-      a.force_abs_max_N = f;
-      a.force_abs_max_time_s = t;
-    }
-  }
+void LaneMetrics::store() const {
+  const size_t slots = static_cast<size_t>(layout_ ? layout_->slots : 0);
+  for (int l = 0; l < lanes_; ++l)
+    if (RunMetrics* r = runs_[static_cast<size_t>(l)]; r && usable_)
+      std::copy(block_.begin() + static_cast<std::ptrdiff_t>(l * slots),
+                block_.begin() + static_cast<std::ptrdiff_t>((l + 1) * slots), r->block_.begin());
 }
 
 MetricsSummary RunMetrics::summary() const {
   MetricsSummary s = s_;
-  s.sidebearer_force_max_at = name_or_empty(contacts_, sidebearer_at_);
-  s.centreplate_separation_max_at = name_or_empty(plates_, separation_at_);
-  s.suspension_travel_max_at = name_or_empty(nests_, travel_at_);
+  const Layout& L = layout_;
+  const double* a = block_.data();
+  // The block's accumulators into the summary.
+  s.steps = static_cast<long>(a[kSteps]);
+  s.time_s = a[kTimeS];
+  for (int b = 0; b < L.carbodies; ++b) {
+    const double* c = a + L.carbody_slots + b * kCarbodySlots;
+    CarbodyMetrics& cm = s.carbodies[static_cast<size_t>(b)];
+    cm.roll_max_rad = c[kRollMax];
+    cm.roll_min_rad = c[kRollMin];
+    cm.roll_abs_max_rad = c[kRollAbs];
+    cm.roll_abs_max_time_s = c[kRollAbsT];
+    cm.bounce_max_m = c[kBounceMax];
+    cm.bounce_min_m = c[kBounceMin];
+    cm.bounce_abs_max_m = c[kBounceAbs];
+    cm.bounce_abs_max_time_s = c[kBounceAbsT];
+    cm.bounce_from_initial_max_m = c[kBounceInit];
+    cm.bounce_from_initial_time_s = c[kBounceInitT];
+    cm.bounce_to_rail_max_m = c[kRailMax];
+    cm.bounce_to_rail_min_m = c[kRailMin];
+    cm.bounce_to_rail_abs_max_m = c[kRailAbs];
+    cm.pitch_max_rad = c[kPitchMax];
+    cm.pitch_min_rad = c[kPitchMin];
+    cm.pitch_abs_max_rad = c[kPitchAbs];
+  }
+  for (int w = 0; w < L.wheels; ++w) {
+    const double* x = a + L.wheel_slots + w * kWheelSlots;
+    WheelMetrics& wm = s.wheels[static_cast<size_t>(w)];
+    wm.force_min_N = x[kForceMin];
+    wm.force_min_time_s = x[kForceMinT];
+    wm.force_max_N = x[kForceMax];
+    wm.lift_time_s = x[kLift];
+  }
+  s.wheel_lift_time_s = a[kWheelLift];
+  s.sidebearer_force_max_N = a[kSbMax];
+  s.sidebearer_contact_time_s = a[kSbContact];
+  for (int i = 0; i < L.sidebearers; ++i) s.sidebearers[static_cast<size_t>(i)].time_s = a[L.sidebearer_slots + i];
+  s.centreplate_separation_max_m = a[kSepMax];
+  s.centreplate_lift_time_s = a[kPlateLift];
+  s.suspension_travel_max_m = a[kTravelMax];
+  s.bottoming_time_s = a[kBottoming];
+  for (int i = 0; i < L.axles; ++i) {
+    s.axles[static_cast<size_t>(i)].force_abs_max_N = a[L.axle_slots + i * kAxleSlots + kAxleMax];
+    s.axles[static_cast<size_t>(i)].force_abs_max_time_s = a[L.axle_slots + i * kAxleSlots + kAxleMaxT];
+  }
+  s.sidebearer_force_max_at = name_or_empty(contacts_, static_cast<int>(a[kSbAt]));
+  s.centreplate_separation_max_at = name_or_empty(plates_, static_cast<int>(a[kSepAt]));
+  s.suspension_travel_max_at = name_or_empty(nests_, static_cast<int>(a[kTravelAt]));
   // Ratios by division, so that ratio_max is RunOutput::wheel_force_max / static
   // bit for bit; dividing by a positive load keeps the order, so the extremes
   // of the ratios are the ratios of the extremes.
@@ -282,21 +451,21 @@ MetricsSummary RunMetrics::summary() const {
   }
   for (size_t b = 0; b < s.carbodies.size(); ++b) {
     CarbodyMetrics& c = s.carbodies[b];
-    const CarbodyDofs& k = carbody_[b];
-    if (none || k.roll < 0)
+    const int* k = L.index.data() + L.carbody_at + 3 * b;  // roll, bounce, pitch
+    if (none || k[0] < 0)
       c.roll_max_rad = c.roll_min_rad = c.roll_abs_max_rad = c.roll_abs_max_time_s = c.roll_p2p_rad = kNaN;
     else
       c.roll_p2p_rad = c.roll_max_rad - c.roll_min_rad;
-    if (none || k.bounce < 0) {
+    if (none || k[1] < 0) {
       c.bounce_max_m = c.bounce_min_m = c.bounce_abs_max_m = c.bounce_abs_max_time_s = c.bounce_p2p_m = kNaN;
       c.bounce_from_initial_max_m = c.bounce_from_initial_time_s = kNaN;
       c.bounce_to_rail_max_m = c.bounce_to_rail_min_m = c.bounce_to_rail_abs_max_m = c.bounce_to_rail_p2p_m = kNaN;
-      if (k.bounce < 0) c.bounce_rest_m = kNaN;
+      if (k[1] < 0) c.bounce_rest_m = kNaN;
     } else {
       c.bounce_p2p_m = c.bounce_max_m - c.bounce_min_m;
       c.bounce_to_rail_p2p_m = c.bounce_to_rail_max_m - c.bounce_to_rail_min_m;
     }
-    if (none || k.pitch < 0)
+    if (none || k[2] < 0)
       c.pitch_max_rad = c.pitch_min_rad = c.pitch_abs_max_rad = c.pitch_p2p_rad = kNaN;
     else
       c.pitch_p2p_rad = c.pitch_max_rad - c.pitch_min_rad;
@@ -334,8 +503,8 @@ MetricsSummary RunMetrics::summary() const {
     for (WheelMetrics& w : s.wheels) w.force_min_N = w.force_max_N = w.ratio_min = w.ratio_max = w.force_min_time_s = kNaN;
   }
   if (none || s.sidebearers.empty()) s.sidebearer_force_max_N = kNaN;
-  if (none || centreplate_.empty()) s.centreplate_separation_max_m = kNaN;
-  if (none || nest_.empty()) s.suspension_travel_max_m = kNaN;
+  if (none || L.plates == 0) s.centreplate_separation_max_m = kNaN;
+  if (none || L.nests == 0) s.suspension_travel_max_m = kNaN;
   return s;
 }
 

@@ -153,6 +153,8 @@ struct MetricsSummary {
   std::string axle_lateral_force_abs_max_at;
 };
 
+class LaneMetrics;
+
 class RunMetrics {
  public:
   /// Precomputes every index; throws std::invalid_argument if o.statics has
@@ -164,27 +166,64 @@ class RunMetrics {
   void record(double t, const StepValues& v);
   MetricsSummary summary() const;
 
- private:
-  struct Coordinate {  // one relative coordinate d_c, evaluated from y
-    int start, end;    // its terms in CoordinateTable::dof/coeff
-    double rest;       // its static value (suspension travel only)
-  };
-  double value(const Coordinate& c, const StepValues& v) const;
-  struct CarbodyDofs {
-    int roll = -1, bounce = -1, pitch = -1;
-    double z0 = 0, z_rest = 0;
+  /// What record() reads and where it keeps what it accumulates, the same
+  /// for every run of one layout: the state and force rows it reads (`index`,
+  /// at the offsets below) and the slots of its accumulators and per-run
+  /// constants in one block of doubles (`slots` of them: the globals, then
+  /// per carbody, per wheel, per sidebearer, the nests' rests, per axle, and
+  /// the coordinates' coefficients). One compact block, so that a lane run
+  /// keeps W runs' metrics in a few cache lines (LaneMetrics).
+  struct Layout {
+    int carbodies = 0, wheels = 0, sidebearers = 0, plates = 0, nests = 0, stops = 0, axles = 0;
+    // Offsets into `index`: per carbody its roll, bounce and pitch DOF (-1: none);
+    // the force rows of the wheels, sidebearers, plates, stops and axles; the
+    // coordinates' term boundaries (plates, then nests: plates + nests + 1 of
+    // them) and their terms' DOFs.
+    int carbody_at = 0, wheel_at = 0, sidebearer_at = 0, plate_at = 0, stop_at = 0, axle_at = 0, term_end_at = 0,
+        term_dof_at = 0;
+    std::vector<int> index;
+    // Offsets into a run's block.
+    int carbody_slots = 0, wheel_slots = 0, sidebearer_slots = 0, nest_rest_slots = 0, axle_slots = 0, coeff_slots = 0,
+        slots = 0;
+    bool operator==(const Layout&) const = default;
   };
 
+ private:
+  friend class LaneMetrics;
   const Model* m_;
   MetricsOptions o_;
-  MetricsSummary s_;  // names and static loads filled in the constructor, extremes in record()
-  std::vector<CarbodyDofs> carbody_;  // parallel to s_.carbodies
-  double t_prev_ = 0;
-  int sidebearer_at_ = -1, separation_at_ = -1, travel_at_ = -1;
-  // The connectors measured, by their laws' metric roles (core/assembler/metric_sources.hpp).
-  std::vector<MetricSource> wheels_, contacts_, plates_, nests_, stops_;  // nests_, stops_: vertical ones only
-  std::vector<MetricSource> axles_;  // role axle_lateral
-  std::vector<Coordinate> centreplate_, nest_;  // parallel to plates_, nests_
+  MetricsSummary s_;  // names and static loads filled in the constructor, the extremes from block_ in summary()
+  Layout layout_;
+  std::vector<double> block_;  // layout_.slots: this run's accumulators and constants
+  // The connectors measured, by their laws' metric roles (core/assembler/metric_sources.hpp): their names.
+  std::vector<MetricSource> contacts_, plates_, nests_;  // nests_: vertical ones only
+};
+
+/// The metrics of the W runs of a lane run (core/run/lane_run.hpp) as one
+/// object: one Layout for every lane and the runs' blocks side by side
+/// ([lane][slot]), recorded in one pass with RunMetrics::record's law, each
+/// lane from its lane of the batch's interleaved arrays. Each lane's block
+/// starts as its run's and goes back into it with store(), so each run's
+/// summary() is what recording it alone would give, bit for bit.
+class LaneMetrics {
+ public:
+  /// `runs[l]`: lane l's metrics (null: none; lanes beyond runs.size() are
+  /// never recorded). usable() is false unless every run has one layout.
+  LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes);
+  bool usable() const { return usable_; }
+  /// One step of the lanes whose bit l of `on` is set, lane l at time t[l],
+  /// from the batch's arrays (y[i * W + l], force[row * W + l], rail_z[c * W + l]).
+  void record(const double* t, unsigned on, const double* y, const double* force, const double* rail_z,
+              int rail_channels);
+  /// Each lane's block back into its run.
+  void store() const;
+
+ private:
+  std::vector<RunMetrics*> runs_;
+  int lanes_;
+  bool usable_ = false;
+  const RunMetrics::Layout* layout_ = nullptr;
+  std::vector<double> block_;  // lanes_ blocks of layout_->slots
 };
 
 /// One summary metric: its name (with its unit as a suffix where it has one:

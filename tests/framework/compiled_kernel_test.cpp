@@ -32,6 +32,7 @@
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/run.hpp"
+#include "core/run/run_metrics.hpp"
 #include "car_copy.hpp"
 #include "listing_map.hpp"
 
@@ -833,6 +834,17 @@ void expect_same_output(const RunOutput& a, const RunOutput& b) {
   EXPECT_SAME_ARRAY(a.wheel_force_min, b.wheel_force_min, "wheel force minima");
 }
 
+/// Every summary metric and named text the same (the numbers bit for bit).
+void expect_same_metrics(const MetricsSummary& a, const MetricsSummary& b) {
+  const auto fa = flat_metrics(a), fb = flat_metrics(b);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (size_t i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa[i].first, fb[i].first);
+    EXPECT_TRUE(same(fa[i].second, fb[i].second)) << fa[i].first << ": " << fa[i].second << " against " << fb[i].second;
+  }
+  EXPECT_EQ(metrics_texts(a), metrics_texts(b));
+}
+
 /// A plugin law standing in for the damper: F = -1000 v, throwing once
 /// |v| 1e5 exceeds its first parameter (so a lane with a small one throws).
 double throwing_damper(const double* p, double, double v, double*) {
@@ -843,8 +855,10 @@ double throwing_damper(const double* p, double, double v, double*) {
 /// W lanes of `car` against their scalar runs; with `throwing`, lane 1's plugin law throws.
 /// shared: the lanes are copies of the car, on one constant pack.
 /// tracks: lane l's rail from the car loaded with tracks[l] (empty: the car's own).
+/// one_bound: every lane within the same bounds (lane 3 does not fail), so
+/// that the state pass reads y0 and the bounds as one row for every lane.
 void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constants = LaneConstants::interleaved,
-                     const std::vector<LoadOptions>& tracks = {}) {
+                     const std::vector<LoadOptions>& tracks = {}, bool one_bound = false) {
   Model base = assemble_car(car);
   if (throwing) {
     ASSERT_EQ(base.plugin_connectors.count, 1);
@@ -866,13 +880,21 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
   }
   if (throwing) models[1].plugin_connectors.params[0] = 1.0;
   std::vector<RunSettings> settings(W);
+  // Each lane's summary metrics (RunSettings::metrics: in a lane run one
+  // LaneMetrics for the batch), each lane with its own settling time.
+  std::vector<RunMetrics> metrics_scalar, metrics_lane;
   for (int l = 0; l < W; ++l) {
     settings[l].step = r.spec.solver.step;
     settings[l].duration = 0.3;
     settings[l].every = 7;
+    MetricsOptions mo;
+    mo.carbodies = carbody_names(r.spec);
+    mo.settle_time_s = 0.01 * l;
+    metrics_scalar.emplace_back(models[l], mo);
+    metrics_lane.emplace_back(models[l], mo);
   }
   settings[2 % W].duration = 0.1;           // finishes first
-  settings[3 % W].max_displacement = 1e-4;  // fails on its bound
+  if (!one_bound) settings[3 % W].max_displacement = 1e-4;  // fails on its bound
   std::vector<std::unique_ptr<RailInput>> rails_scalar, rails_lane;
   std::vector<Trace> trace_scalar(W), trace_lane(W);
   std::vector<LaneCase> cases;
@@ -883,6 +905,7 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
     rails_scalar.push_back(make_rail_input(rl.spec, models[l]));
     rails_lane.push_back(make_rail_input(rl.spec, models[l]));
     cases.push_back({&models[l], rails_lane[l].get(), settings[l], trace_lane[l].observer()});
+    cases.back().settings.metrics = &metrics_lane[l];
   }
   const std::vector<LaneCaseEnd> ends = run_lanes(kernel, cases);
   ASSERT_EQ(ends.size(), static_cast<size_t>(W));
@@ -890,11 +913,15 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
     SCOPED_TRACE("lane " + std::to_string(l));
     std::string thrown;
     RunOutput scalar;
+    RunSettings scalar_settings = settings[l];
+    scalar_settings.metrics = &metrics_scalar[l];
     try {
-      scalar = run(models[l], *rails_scalar[l], settings[l], trace_scalar[l].observer());
+      scalar = run(models[l], *rails_scalar[l], scalar_settings, trace_scalar[l].observer());
     } catch (const std::exception& e) {
       thrown = e.what();
     }
+    expect_same_metrics(metrics_lane[l].summary(), metrics_scalar[l].summary());
+    if (l == 0) EXPECT_GT(metrics_lane[l].summary().steps, 0);
     if (!thrown.empty()) {
       ASSERT_TRUE(ends[l].error);
       try {
@@ -911,7 +938,7 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
       EXPECT_NE(thrown.find("too fast for this damper"), std::string::npos) << thrown;
     }
     if (l == 3) {
-      EXPECT_EQ(ends[l].output.status, RunStatus::failed);
+      EXPECT_EQ(ends[l].output.status, one_bound ? RunStatus::completed : RunStatus::failed);
     }
     if (l == 0) {
       EXPECT_EQ(ends[l].output.status, RunStatus::completed);
@@ -948,6 +975,12 @@ TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrack) {
 }
 TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrackEightLanes) {
   check_lane_runs({"listing_car.toml", "listing"}, 8, false, LaneConstants::shared, fra_psd_seeds(8));
+}
+// A Monte Carlo's lanes: one car, one start and one set of bounds, so the
+// bounds and YMAX pass reads y0 and the bounds as one row for every lane.
+TEST(LaneRuns, EachCaseIsItsScalarRunOnOneRowOfBounds) {
+  check_lane_runs({"listing_car.toml", "listing"}, 8, false, LaneConstants::shared, fra_psd_seeds(8), true);
+  check_lane_runs({"listing_car.toml", "listing"}, 4, false, LaneConstants::shared, fra_psd_seeds(4), true);
 }
 
 /// ProfileRail::update_lanes against each lane's own update (heights, rates
