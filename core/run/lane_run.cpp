@@ -44,19 +44,7 @@ inline __attribute__((always_inline)) I4 load4(const std::int64_t* a) {
 }
 inline __attribute__((always_inline)) void store4(double* a, D4 v) { std::memcpy(a, &v, sizeof v); }
 
-/// Row i of a [index][lane] array as lanes 4q .. 4q + 3, or, with Shared,
-/// the one value every lane has (a one-row array [index], broadcast).
-template <int W, bool Shared>
-inline __attribute__((always_inline)) D4 row4(const double* a, int i, int q) {
-  if constexpr (Shared) {
-    const double x = a[i];
-    return D4{x, x, x, x};
-  } else {
-    return load4(a + i * W + 4 * q);
-  }
-}
-
-template <int W, bool Shared>
+template <int W>
 inline __attribute__((always_inline)) void check_lanes_of(const double* __restrict y, const double* __restrict y0,
                                                           const double* __restrict bound,
                                                           const double* __restrict ymax_abs, int n,
@@ -66,8 +54,8 @@ inline __attribute__((always_inline)) void check_lanes_of(const double* __restri
   for (int i = 0; i < n; ++i)
     for (int q = 0; q < W / 4; ++q) {
       const int j = i * W + 4 * q;
-      const I4 magnitude = (I4)(load4(y + j) - row4<W, Shared>(y0, i, q)) & INT64_MAX;  // |dy|, bit for bit
-      oob[q] |= (I4)row4<W, Shared>(bound, i, q) - magnitude;
+      const I4 magnitude = (I4)(load4(y + j) - load4(y0 + j)) & INT64_MAX;  // |dy|, bit for bit
+      oob[q] |= (I4)load4(bound + j) - magnitude;
       reach[q] |= (I4)load4(ymax_abs + j) - magnitude - 1;
     }
   std::memcpy(out_of_bounds, oob, sizeof oob);
@@ -81,7 +69,7 @@ inline __attribute__((always_inline)) void check_lanes_of(const double* __restri
 /// of 4 lanes q with bit q of `rows` set: a row none of whose lanes takes
 /// would be left as it is, so it is skipped (with 8 lanes, some lane reaches
 /// its YMAX on nearly every step, each row's lanes less often).
-template <int W, bool Shared>
+template <int W>
 inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __restrict y,
                                                                 const double* __restrict y0,
                                                                 const double* __restrict t,
@@ -94,7 +82,7 @@ inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __
     const I4 taken = load4(take + 4 * q), tv = (I4)load4(t + 4 * q);
     for (int i = 0; i < n; ++i) {
       const int j = i * W + 4 * q;
-      const D4 dy = load4(y + j) - row4<W, Shared>(y0, i, q);
+      const D4 dy = load4(y + j) - load4(y0 + j);
       const D4 e = (D4)((I4)dy & INT64_MAX);
       const D4 old = load4(ymax + j), old_abs = load4(ymax_abs + j), old_t = load4(tmax + j);
       const I4 larger = taken & (e >= old_abs);
@@ -105,37 +93,19 @@ inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __
   }
 }
 
-// Each pass for 4 and 8 lanes, on the lanes' own y0 and bounds ([index][lane])
-// or on the one row every lane shares ([index]: a Monte Carlo's cases start
-// from one state within one set of bounds), an eighth of the reads with 8 lanes.
-#define RAILCAR_LANE_PASSES(W, Shared, suffix)                                                                     \
-  RAILCAR_WIDE_LOOP void check_lanes##W##suffix(const double* y, const double* y0, const double* bound,            \
-                                                const double* ymax_abs, int n, std::int64_t* oob,                  \
-                                                std::int64_t* reach) {                                             \
-    check_lanes_of<W, Shared>(y, y0, bound, ymax_abs, n, oob, reach);                                              \
+#define RAILCAR_LANE_PASSES(W)                                                                                     \
+  RAILCAR_WIDE_LOOP void check_lanes##W(const double* y, const double* y0, const double* bound,                    \
+                                        const double* ymax_abs, int n, std::int64_t* oob, std::int64_t* reach) {   \
+    check_lanes_of<W>(y, y0, bound, ymax_abs, n, oob, reach);                                                      \
   }                                                                                                                \
-  RAILCAR_WIDE_LOOP void update_ymax_lanes##W##suffix(const double* y, const double* y0, const double* t,          \
-                                                      const std::int64_t* take, int n, unsigned rows,              \
-                                                      double* ymax, double* ymax_abs, double* tmax) {              \
-    update_ymax_lanes_of<W, Shared>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                \
+  RAILCAR_WIDE_LOOP void update_ymax_lanes##W(const double* y, const double* y0, const double* t,                  \
+                                              const std::int64_t* take, int n, unsigned rows, double* ymax,        \
+                                              double* ymax_abs, double* tmax) {                                    \
+    update_ymax_lanes_of<W>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                        \
   }
-RAILCAR_LANE_PASSES(4, false, )
-RAILCAR_LANE_PASSES(8, false, )
-RAILCAR_LANE_PASSES(4, true, _shared)
-RAILCAR_LANE_PASSES(8, true, _shared)
+RAILCAR_LANE_PASSES(4)
+RAILCAR_LANE_PASSES(8)
 #undef RAILCAR_LANE_PASSES
-
-/// Every case's vector `of(l)` is the same bits as case 0's (memcmp: -0.0 and 0.0 differ here).
-template <class Of>
-bool same_in_every_case(int cases, const Of& of) {
-  const std::vector<double>& first = of(0);
-  for (int l = 1; l < cases; ++l) {
-    const std::vector<double>& v = of(l);
-    if (v.size() != first.size() || (!v.empty() && std::memcmp(v.data(), first.data(), v.size() * sizeof(double)) != 0))
-      return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -171,17 +141,13 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     batch.gather(l, st.data);
     batch.active |= 1u << l;
   }
-  // The state pass's arrays, [index][lane], as each case's RunLoop has them;
-  // y0 and the bounds one row [index] where every case's are the same bits.
+  // The state pass's arrays, [index][lane], as each case's RunLoop has them.
   // Lanes without a case (and cases that never step) carry lane 0's state:
   // finite values, never looked at.
-  const bool shared = same_in_every_case(C, [&](int l) -> const std::vector<double>& { return loop[l]->y0(); }) &&
-                      same_in_every_case(C, [&](int l) -> const std::vector<double>& { return loop[l]->bounds(); });
-  const size_t row = shared ? static_cast<size_t>(n) : y.size();
-  std::vector<double> pass(2 * row + 3 * y.size(), 0.0);
+  std::vector<double> pass(5 * y.size(), 0.0);
   double* const y0 = pass.data();
-  double* const bound = y0 + row;
-  double* const ymax = bound + row;
+  double* const bound = y0 + y.size();
+  double* const ymax = bound + y.size();
   double* const ymax_abs = ymax + y.size();
   double* const tmax = ymax_abs + y.size();
   for (int l = 0; l < W; ++l) {
@@ -190,14 +156,12 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     for (int i = 0; i < n; ++i) {
       const size_t j = static_cast<size_t>(i) * W + l;
       y[j] = yl[i];
-      const size_t k = shared ? static_cast<size_t>(i) : j;
-      y0[k] = loop[c]->y0()[i];
-      bound[k] = loop[c]->bounds()[i];
+      y0[j] = loop[c]->y0()[i];
+      bound[j] = loop[c]->bounds()[i];
     }
   }
-  auto check = W == 8 ? (shared ? &check_lanes8_shared : &check_lanes8) : (shared ? &check_lanes4_shared : &check_lanes4);
-  auto update_ymax = W == 8 ? (shared ? &update_ymax_lanes8_shared : &update_ymax_lanes8)
-                            : (shared ? &update_ymax_lanes4_shared : &update_ymax_lanes4);
+  auto check = W == 8 ? &check_lanes8 : &check_lanes4;
+  auto update_ymax = W == 8 ? &update_ymax_lanes8 : &update_ymax_lanes4;
   // A case's y and Data out of the batch, once a step, only when something
   // reads them (RunLoop::after_lane_step): the observer, on_state, a
   // failure's report, the end of its run.

@@ -855,10 +855,8 @@ double throwing_damper(const double* p, double, double v, double*) {
 /// W lanes of `car` against their scalar runs; with `throwing`, lane 1's plugin law throws.
 /// shared: the lanes are copies of the car, on one constant pack.
 /// tracks: lane l's rail from the car loaded with tracks[l] (empty: the car's own).
-/// one_bound: every lane within the same bounds (lane 3 does not fail), so
-/// that the state pass reads y0 and the bounds as one row for every lane.
 void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constants = LaneConstants::interleaved,
-                     const std::vector<LoadOptions>& tracks = {}, bool one_bound = false) {
+                     const std::vector<LoadOptions>& tracks = {}) {
   Model base = assemble_car(car);
   if (throwing) {
     ASSERT_EQ(base.plugin_connectors.count, 1);
@@ -894,7 +892,7 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
     metrics_lane.emplace_back(models[l], mo);
   }
   settings[2 % W].duration = 0.1;           // finishes first
-  if (!one_bound) settings[3 % W].max_displacement = 1e-4;  // fails on its bound
+  settings[3 % W].max_displacement = 1e-4;  // fails on its bound
   std::vector<std::unique_ptr<RailInput>> rails_scalar, rails_lane;
   std::vector<Trace> trace_scalar(W), trace_lane(W);
   std::vector<LaneCase> cases;
@@ -921,7 +919,9 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
       thrown = e.what();
     }
     expect_same_metrics(metrics_lane[l].summary(), metrics_scalar[l].summary());
-    if (l == 0) EXPECT_GT(metrics_lane[l].summary().steps, 0);
+    if (l == 0) {
+      EXPECT_GT(metrics_lane[l].summary().steps, 0);
+    }
     if (!thrown.empty()) {
       ASSERT_TRUE(ends[l].error);
       try {
@@ -938,7 +938,7 @@ void check_lane_runs(const Car& car, int W, bool throwing, LaneConstants constan
       EXPECT_NE(thrown.find("too fast for this damper"), std::string::npos) << thrown;
     }
     if (l == 3) {
-      EXPECT_EQ(ends[l].output.status, one_bound ? RunStatus::completed : RunStatus::failed);
+      EXPECT_EQ(ends[l].output.status, RunStatus::failed);
     }
     if (l == 0) {
       EXPECT_EQ(ends[l].output.status, RunStatus::completed);
@@ -975,12 +975,6 @@ TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrack) {
 }
 TEST(LaneRuns, EachCaseIsItsScalarRunOnAGeneratorTrackEightLanes) {
   check_lane_runs({"listing_car.toml", "listing"}, 8, false, LaneConstants::shared, fra_psd_seeds(8));
-}
-// A Monte Carlo's lanes: one car, one start and one set of bounds, so the
-// bounds and YMAX pass reads y0 and the bounds as one row for every lane.
-TEST(LaneRuns, EachCaseIsItsScalarRunOnOneRowOfBounds) {
-  check_lane_runs({"listing_car.toml", "listing"}, 8, false, LaneConstants::shared, fra_psd_seeds(8), true);
-  check_lane_runs({"listing_car.toml", "listing"}, 4, false, LaneConstants::shared, fra_psd_seeds(4), true);
 }
 
 /// ProfileRail::update_lanes against each lane's own update (heights, rates
