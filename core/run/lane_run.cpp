@@ -223,7 +223,8 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
         if (out_of_bounds[l] < 0) {
           more = loop[l]->after_step(fetch[l]());  // the scalar pass names the state that failed
         } else {
-          const StepValues v{y.data() + l, batch.force.data() + l, batch.rail_z.data() + l, rail_channels, W};
+          const StepValues v{y.data() + l, batch.force.data() + l,
+                             rail_channels > 0 ? batch.rail_z.data() + l : nullptr, rail_channels, W};
           more = loop[l]->after_lane_step(v, fetch[l], lane_metrics);
         }
         if (!more) leave(l);

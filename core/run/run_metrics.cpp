@@ -359,7 +359,9 @@ void LaneMetrics::record(const double* t, unsigned on, const double* y, const do
   const size_t slots = static_cast<size_t>(layout_->slots);
   for (int l = 0; l < lanes_; ++l) {
     if (!(on >> l & 1u) || !runs_[static_cast<size_t>(l)]) continue;
-    record_run(*layout_, block_.data() + l * slots, t[l], StepValues{y + l, force + l, rail_z + l, rail_channels, lanes_});
+    // No offset on an empty array's null data() (a car without rails or forces).
+    const StepValues v{y + l, force ? force + l : nullptr, rail_channels > 0 ? rail_z + l : nullptr, rail_channels, lanes_};
+    record_run(*layout_, block_.data() + l * slots, t[l], v);
   }
 }
 
