@@ -23,12 +23,12 @@ using StepObserver = std::function<void(double t, const std::vector<double>& y, 
 struct RunSettings {
   double step = 1e-4, duration = 5.0;
   int every = 100;  // observer period [steps]
-  /// Called after every step (summary metrics accumulate here); empty = none.
+  /// Called after every step; empty = none.
   StepObserver on_step;
   /// on_step in two halves (on_values set: on_step is not called). on_values
-  /// every step, with the values it reads (the metrics: core/run/step_values.hpp),
-  /// returning whether on_state must see this step's y and Data as well (the
-  /// ride records, every few steps). So a lane run copies a case's y and Data
+  /// every step, with the step's values (core/run/step_values.hpp; the case
+  /// runner counts its steps there), returning whether on_state must see
+  /// this step's y and Data as well (the ride records, every few steps). So a lane run copies a case's y and Data
   /// out of its batch only at those steps (core/run/lane_run.hpp).
   std::function<bool(double t, const StepValues& v)> on_values;
   StepObserver on_state;
