@@ -10,6 +10,7 @@
 #include "core/integrator/rk4.hpp"
 #include "core/integrator/wide_loop.hpp"
 #include "core/kernel/lane_batch.hpp"
+#include "core/run/run_metrics.hpp"
 
 namespace railcar {
 
@@ -188,6 +189,14 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     }
   };
   const int rail_channels = static_cast<int>(batch.rail_z.size()) / W;
+  // The cases' summary metrics as one lane-wide object (one layout, the
+  // lanes' accumulators side by side), recorded for every lane in one pass
+  // after each step; where the cases' metrics differ in layout, each case's
+  // RunLoop records its own, as before.
+  std::vector<RunMetrics*> run_metrics(W, nullptr);
+  for (int l = 0; l < C; ++l) run_metrics[l] = cases[l].settings.metrics;
+  LaneMetrics metrics(run_metrics, W);
+  const bool lane_metrics = metrics.usable();
   LaneRk4 rk4(batch);
   std::int64_t out_of_bounds[8], reaches[8], take[8];
   double t_new[8];
@@ -196,14 +205,17 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     rk4.step(batch, t.data(), y.data(), h.data(), rails, data, error);
     check(y.data(), y0, bound, ymax_abs, n, out_of_bounds, reaches);
     unsigned rows = 0;  // bit q: some lane of the row 4q .. 4q + 3 takes a new YMAX
+    unsigned within = 0;  // bit l: lane l stepped and stayed within its bounds (its RunLoop goes on to after_lane_step)
     for (int l = 0; l < W; ++l) {
       const bool active = l < C && (batch.active >> l & 1u);
       take[l] = active && out_of_bounds[l] >= 0 && reaches[l] < 0 ? -1 : 0;
       t_new[l] = active ? loop[l]->t_new() : 0.0;
       if (take[l]) rows |= 1u << (l / 4);
+      if (active && out_of_bounds[l] >= 0) within |= 1u << l;
       fetched[l] = 0;
     }
     if (rows) update_ymax(y.data(), y0, t_new, take, n, rows, ymax, ymax_abs, tmax);
+    if (lane_metrics) metrics.record(t_new, within, y.data(), batch.force.data(), batch.rail_z.data(), rail_channels);
     for (int l = 0; l < C; ++l) {
       if (!(batch.active >> l & 1u)) continue;
       try {
@@ -211,8 +223,9 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
         if (out_of_bounds[l] < 0) {
           more = loop[l]->after_step(fetch[l]());  // the scalar pass names the state that failed
         } else {
-          const StepValues v{y.data() + l, batch.force.data() + l, batch.rail_z.data() + l, rail_channels, W};
-          more = loop[l]->after_lane_step(v, fetch[l]);
+          const StepValues v{y.data() + l, batch.force.data() + l,
+                             rail_channels > 0 ? batch.rail_z.data() + l : nullptr, rail_channels, W};
+          more = loop[l]->after_lane_step(v, fetch[l], lane_metrics);
         }
         if (!more) leave(l);
       } catch (...) {  // an observer that throws ends its case, as it ends run()
@@ -221,6 +234,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       }
     }
   }
+  metrics.store();  // each lane's metrics into its case's RunMetrics
   for (int l = 0; l < C; ++l) {
     if (!end[l].error) end[l].error = error[l];
     if (!end[l].error) end[l].output = loop[l]->finish(state[l]->y);

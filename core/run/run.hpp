@@ -16,20 +16,26 @@
 
 namespace railcar {
 
+class RunMetrics;  // core/run/run_metrics.hpp
+
 using StepObserver = std::function<void(double t, const std::vector<double>& y, const Data& d)>;
 
 struct RunSettings {
   double step = 1e-4, duration = 5.0;
   int every = 100;  // observer period [steps]
-  /// Called after every step (summary metrics accumulate here); empty = none.
+  /// Called after every step; empty = none.
   StepObserver on_step;
   /// on_step in two halves (on_values set: on_step is not called). on_values
-  /// every step, with the values it reads (the metrics: core/run/step_values.hpp),
-  /// returning whether on_state must see this step's y and Data as well (the
-  /// ride records, every few steps). So a lane run copies a case's y and Data
+  /// every step, with the step's values (core/run/step_values.hpp; the case
+  /// runner counts its steps there), returning whether on_state must see
+  /// this step's y and Data as well (the ride records, every few steps). So a lane run copies a case's y and Data
   /// out of its batch only at those steps (core/run/lane_run.hpp).
   std::function<bool(double t, const StepValues& v)> on_values;
   StepObserver on_state;
+  /// The summary metrics, recorded after every step from its values, before
+  /// on_values (null: none). A lane run records every lane's at once
+  /// (LaneMetrics, core/run/run_metrics.hpp); the object outlives the run.
+  RunMetrics* metrics = nullptr;
   /// Polled after every step; when it reads true the run stops with status
   /// `interrupted` (the command line sets it from SIGINT/SIGTERM).
   const std::atomic<bool>* stop = nullptr;
@@ -139,8 +145,10 @@ class RunLoop {
   /// lanes at once on the batch's interleaved arrays: this step was within
   /// the bounds; `v` its values; fetch() puts the step's y and Data into the
   /// case's RunState and returns that y, called only for a consumer that reads
-  /// them (on_step, on_state, the observer).
-  bool after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch);
+  /// them (on_step, on_state, the observer). `metrics_recorded`: the lane
+  /// run has recorded this step into the settings' metrics already (LaneMetrics).
+  bool after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch,
+                       bool metrics_recorded);
   /// The reference state of the bounds and YMAX (initial_state) and the bound on each |y - y0|.
   const std::vector<double>& y0() const { return y0_; }
   const std::vector<double>& bounds() const { return bound_; }
@@ -149,7 +157,7 @@ class RunLoop {
 
  private:
   template <class Fetch>
-  bool after_checked(const StepValues& v, const Fetch& fetch);
+  bool after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded);
 
   const Model& m_;
   const RunSettings& s_;
