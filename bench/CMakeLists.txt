@@ -75,3 +75,8 @@ target_link_libraries(railcar_periodic_stability_probe PRIVATE railcar_studies)
 # brute-force search, beside the table (flange_fold_probe.cpp, issue #25/#28).
 add_executable(railcar_flange_fold_probe flange_fold_probe.cpp)
 target_link_libraries(railcar_flange_fold_probe PRIVATE railcar_contact)
+
+# The car's period map in lanes against one at a time (periodic_lanes_bench.cpp, docs/periodic.md "Lanes").
+add_executable(railcar_periodic_lanes_bench periodic_lanes_bench.cpp)
+target_link_libraries(railcar_periodic_lanes_bench PRIVATE railcar_studies benchmark::benchmark)
+target_compile_definitions(railcar_periodic_lanes_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")

@@ -13,10 +13,17 @@
 # continuation's cost over that of the cheapest sweep that accurate, in RK4
 # steps (machine-independent) and in wall time (this machine, as loaded).
 # Each continuation is run with each sequential-shooting method in SHOOTINGS
-# (default "newton newton-picard": railcar periodic --shooting).
+# (default "newton newton-picard": railcar periodic --shooting) and each
+# --lanes in LANES (default "1 auto": the batches of period integrations one
+# at a time, and in the lane kernel's lanes). Every run is timed by
+# /usr/bin/time: its CPU time (user + system, core-seconds) beside the wall
+# time. The ratio is then given three ways: in RK4 steps (the lanes do not
+# change them), in CPU time, and in scalar-step equivalents (a run's CPU time
+# over the CPU time per RK4 step of the same method's --lanes 1 run, in this
+# bench run).
 #   nice -n 10 bench/periodic_speed_bench.sh
 #   CAR=assemblies/listing_car_corrected.toml DEPTH=0.003 SPEEDS=14.5:16.5 POINTS=60 STABILITY="10 1" \
-#     SHOOTINGS="newton newton-picard" bench/periodic_speed_bench.sh
+#     SHOOTINGS="newton newton-picard" LANES="1 auto" bench/periodic_speed_bench.sh
 # Needs build/railcar and python3. OUT (default build/periodic-speed-bench) keeps the runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,61 +37,89 @@ SETTLES=${SETTLES:-"0.5 1 2 5 10 20"}
 STABILITY=${STABILITY:-"10 1"}
 SHOOTINGS=${SHOOTINGS:-"newton newton-picard"}
 ACCURACY_DEG=${ACCURACY_DEG:-2.3e-4}
+LANES=${LANES:-"1 auto"}
 mkdir -p "$OUT"
+# "wall W" and "cpu U S" (user and system seconds) of a command, appended to FILE.
+timed() {
+  local file=$1
+  shift
+  /usr/bin/time -o "$file.time" -f "wall %e
+cpu %U %S" "$@" || true
+  cat "$file.time" >> "$file"
+}
 track=(--track harmonic --track-param input=twist_roll --track-param amplitude="$DEPTH")
 a=${SPEEDS%:*}
 b=${SPEEDS#*:}
 step=$(python3 -c "print(repr(($b - $a) / ($POINTS - 1)))")
 for m in $SHOOTINGS; do
   for k in $STABILITY; do
-    run="periodic-$m-k$k"
-    if [ ! -e "$OUT/$run/periodic.csv" ]; then
-      start=$(date +%s.%N)
-      "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" --stability-every "$k" \
-        --shooting "$m" --force --out "$OUT/$run" > "$OUT/$run.txt" || true
-      echo "wall $(python3 -c "print($(date +%s.%N) - $start)")" >> "$OUT/$run.txt"
-    fi
+    for l in $LANES; do
+      run="periodic-$m-k$k-l$l"
+      if [ ! -e "$OUT/$run/periodic.csv" ]; then
+        timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
+          --stability-every "$k" --shooting "$m" --lanes "$l" --force --out "$OUT/$run" > "$OUT/$run.txt"
+      fi
+    done
   done
 done
 for s in $SETTLES; do
   if [ ! -e "$OUT/sweep-$s/stepped-sweep.csv" ]; then
-    start=$(date +%s.%N)
-    "$RAILCAR" stepped-sweep "$CAR" "${track[@]}" --speeds "$a:$b:$step" --direction up --settle "$s" --measure 1 \
-      --quiet --force --out "$OUT/sweep-$s" > "$OUT/sweep-$s.txt"
-    echo "wall $(python3 -c "print($(date +%s.%N) - $start)")" >> "$OUT/sweep-$s.txt"
+    timed "$OUT/sweep-$s.txt" "$RAILCAR" stepped-sweep "$CAR" "${track[@]}" --speeds "$a:$b:$step" --direction up \
+      --settle "$s" --measure 1 --quiet --force --out "$OUT/sweep-$s" > "$OUT/sweep-$s.txt"
   fi
 done
-OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" ACCURACY_DEG="$ACCURACY_DEG" STEP_S=0.0001 python3 - <<'EOF'
+OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" LANES="$LANES" ACCURACY_DEG="$ACCURACY_DEG" \
+  STEP_S=0.0001 python3 - <<'EOF2'
 import csv, math, os, re
 out, acc = os.environ["OUT"], float(os.environ["ACCURACY_DEG"])
-def wall(path):
-    return float(re.search(r"^wall (\S+)", open(path).read(), re.M).group(1))
+def times(path):
+    text = open(path).read()
+    w = float(re.search(r"^wall (\S+)", text, re.M).group(1))
+    u, s = re.search(r"^cpu (\S+) (\S+)", text, re.M).groups()
+    return w, float(u) + float(s)
 runs = {}
-keys = [(m, k) for m in os.environ["SHOOTINGS"].split() for k in os.environ["STABILITY"].split()]
+lanes = os.environ["LANES"].split()
+keys = [(m, k, l) for m in os.environ["SHOOTINGS"].split() for k in os.environ["STABILITY"].split() for l in lanes]
 for key in keys:
-    m_, k = key
-    name = f"--shooting {m_} --stability-every {k}"
-    txt = open(f"{out}/periodic-{m_}-k{k}.txt").read()
+    m_, k, l = key
+    name = f"--shooting {m_} --stability-every {k} --lanes {l}"
+    path = f"{out}/periodic-{m_}-k{k}-l{l}"
+    txt = open(f"{path}.txt").read()
     m = re.search(r"(\d+) points, (\d+) period integrations \((\d+) RK4 steps\)", txt)
     if not m:
-        print(f"periodic {name}: no result (see {out}/periodic-{m_}-k{k}.txt)")
+        print(f"periodic {name}: no result (see {path}.txt)")
         continue
     per = {round(float(r["speed [m/s]"]), 6): float(r["roll_p2p [deg]"])
-           for r in csv.DictReader(open(f"{out}/periodic-{m_}-k{k}/periodic.csv")) if r["stable"] == "1"}
+           for r in csv.DictReader(open(f"{path}/periodic.csv")) if r["stable"] == "1"}
     stop = re.search(r"continuation: (.*?); \d+ points", txt).group(1)
-    runs[key] = (int(m.group(1)), int(m.group(2)), int(m.group(3)), wall(f"{out}/periodic-{m_}-k{k}.txt"), per)
-    print(f"periodic {name}: {m.group(1)} points, {m.group(2)} period integrations, "
-          f"{m.group(3)} RK4 steps, {runs[key][3]:.1f} s wall ({stop})")
+    ln = re.search(r"lanes: (\d+) of the \d+ RK4 steps in lanes, by (\d+) lane-batch steps of up to (\d+)", txt)
+    wall, cpu = times(f"{path}.txt")
+    runs[key] = dict(points=int(m.group(1)), integrations=int(m.group(2)), steps=int(m.group(3)), wall=wall, cpu=cpu,
+                     per=per, csv=open(f"{path}/periodic.csv", "rb").read(),
+                     lane=(int(ln.group(1)), int(ln.group(2)), int(ln.group(3))) if ln else None)
+    r = runs[key]
+    lane_text = f", {r['lane'][0]} in {r['lane'][2]} lanes by {r['lane'][1]} batch steps" if r["lane"] else ", no lanes"
+    print(f"periodic {name}: {r['points']} points, {r['integrations']} period integrations, {r['steps']} RK4 steps"
+          f"{lane_text}, {cpu:.1f} s CPU, {wall:.1f} s wall ({stop})")
 if not runs:
     raise SystemExit("no continuation finished")
-# The sweep is scored against the first method's most often judged run.
-ref_k = sorted(runs, key=lambda key: (keys.index(key) // len(os.environ["STABILITY"].split()), int(key[1])))[0]
-per = runs[ref_k][4]
+# The lanes change no output: periodic.csv the same bytes as the first --lanes run's of the same method and K.
+for (m_, k, l), r in runs.items():
+    base = runs.get((m_, k, lanes[0]))
+    if base and l != lanes[0]:
+        same = base["csv"] == r["csv"] and base["steps"] == r["steps"] and base["integrations"] == r["integrations"]
+        print(f"  --shooting {m_} --stability-every {k}: --lanes {l} against --lanes {lanes[0]}: periodic.csv "
+              f"{'the same bytes' if base['csv'] == r['csv'] else 'DIFFERENT'}, RK4 steps and integrations "
+              f"{'the same' if same else 'DIFFERENT'}; CPU {r['cpu'] / base['cpu']:.3f} times, wall {r['wall'] / base['wall']:.3f} times")
+# The sweep is scored against the first method's most often judged run (its first --lanes).
+ref_k = sorted(runs, key=lambda key: (keys.index(key) // (len(os.environ["STABILITY"].split()) * len(lanes)),
+                                      int(key[1]), lanes.index(key[2])))[0]
+per = runs[ref_k]["per"]
 for k, r in runs.items():
-    common = [v for v in r[4] if v in per]
-    if common and k != ref_k:
+    common = [v for v in r["per"] if v in per]
+    if common and k[:2] != ref_k[:2] and k[2] == ref_k[2]:
         print(f"  --shooting {k[0]} --stability-every {k[1]} against {ref_k[0]}, {ref_k[1]}: roll p-p within "
-              f"{max(abs(r[4][v] - per[v]) for v in common):.2e} deg at {len(common)} speeds")
+              f"{max(abs(r['per'][v] - per[v]) for v in common):.2e} deg at {len(common)} speeds")
 best = None
 for s in os.environ["SETTLES"].split():
     rows = list(csv.DictReader(open(f"{out}/sweep-{s}/stepped-sweep.csv")))
@@ -97,15 +132,20 @@ for s in os.environ["SETTLES"].split():
         if ref:
             diffs.append(abs(float(r["roll_p2p [deg]"]) - ref[0]))
     worst = max(diffs) if diffs else math.nan
-    w = wall(f"{out}/sweep-{s}.txt")
-    print(f"sweep settle {s} s: {len(rows)} speeds, {steps:.0f} RK4 steps, {w:.1f} s wall, "
+    w, c = times(f"{out}/sweep-{s}.txt")
+    print(f"sweep settle {s} s: {len(rows)} speeds, {steps:.0f} RK4 steps, {c:.1f} s CPU, {w:.1f} s wall, "
           f"roll p-p within {worst:.2e} deg of the periodic at {len(diffs)} speeds")
     if worst <= acc and best is None:
-        best = (s, steps, w, len(rows))
+        best = dict(settle=s, steps=steps, wall=w, cpu=c, speeds=len(rows))
 if best:
     for k, r in runs.items():
-        print(f"cheapest sweep within {acc:g} deg: settle {best[0]} s; continuation (--shooting {k[0]} --stability-every {k[1]}) / sweep = "
-              f"{r[2] / best[1]:.2f} in RK4 steps, {r[3] / best[2]:.2f} in wall time ({r[0]} points, {best[3]} speeds)")
+        # Scalar-step equivalents: this run's CPU over the CPU per RK4 step of the same method and K one at a time.
+        base = runs.get((k[0], k[1], "1"))
+        equiv = r["cpu"] * base["steps"] / base["cpu"] if base else math.nan
+        print(f"cheapest sweep within {acc:g} deg: settle {best['settle']} s; continuation (--shooting {k[0]} "
+              f"--stability-every {k[1]} --lanes {k[2]}) / sweep = {r['steps'] / best['steps']:.2f} in RK4 steps, "
+              f"{r['cpu'] / best['cpu']:.2f} in CPU time, {equiv / best['steps']:.2f} in scalar-step equivalents "
+              f"({equiv / 1e6:.1f} M), {r['wall'] / best['wall']:.2f} in wall time ({r['points']} points, {best['speeds']} speeds)")
 else:
     print(f"no sweep within {acc:g} deg")
-EOF
+EOF2

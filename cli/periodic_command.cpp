@@ -43,6 +43,7 @@ struct PeriodicOptions {
   std::string speeds, out;
   int points = 60, periods = 1, settle = 30, stability_every = 1;
   std::string shooting = "newton";
+  std::string lanes = "auto";  // --lanes: auto, 1, 4 or 8
   std::string classify_start = "rest";  // --classify-start: rest at every speed, or carried from the previous speed
   std::string arclength_scale = "step", tangent = "null-vector", differences = "forward";
   bool force = false, quiet = false, check = false, plot = false, classify = false;
@@ -204,7 +205,8 @@ int periodic_main(const PeriodicOptions& o) {
   }
   std::unique_ptr<StagedOutput> out;
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
-  periodic::CarPeriodMap map(lc.spec, m, case_metrics_options(lc.spec, m, AarCase::none, 0.0));
+  periodic::CarPeriodMap map(lc.spec, m, case_metrics_options(lc.spec, m, AarCase::none, 0.0),
+                            o.lanes == "auto" ? 0 : std::stoi(o.lanes));  // one of auto, 1, 4, 8 (checked)
   periodic::SpeedResponseOptions so;
   so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
   so.stability_every = o.stability_every;
@@ -222,6 +224,13 @@ int periodic_main(const PeriodicOptions& o) {
               "joints); listing_car has no periodic response to find (docs/periodic.md)\n");
   std::printf("  state: %d components; shooting on %d period(s) of the input, step at most %g s; sequential shooting by %s\n",
               map.dimension(), o.periods, lc.spec.solver.step, o.shooting.c_str());
+  if (map.lanes() > 1)
+    std::printf("  lanes: %d (each batch of period integrations, the monodromy's columns and the perturbation check's "
+                "runs, %d at a time in the lane kernel; the same results as --lanes 1)\n",
+                map.lanes(), map.lanes());
+  else
+    std::printf("  lanes: 1 (one period integration at a time%s%s)\n", map.lanes_note().empty() ? "" : ": ",
+                map.lanes_note().c_str());
   std::printf("  arclength: speed scale %s, tangent %s, %s differences\n",
               o.arclength_scale == "slope" ? "from the branch's slope" : "one speed step", o.tangent.c_str(),
               o.differences.c_str());
@@ -307,6 +316,9 @@ int periodic_main(const PeriodicOptions& o) {
   }
   std::printf("  continuation: %s; %zu points, %ld period integrations (%ld RK4 steps)\n", r.stop.c_str(),
               r.points.size(), r.integrations, r.steps);
+  if (map.lanes() > 1)
+    std::printf("  lanes: %ld of the %ld RK4 steps in lanes, by %ld lane-batch steps of up to %d lanes\n", r.lane_steps,
+                r.steps, r.batch_steps, map.lanes());
   classify_stop();
   if (r.peak_roll_p2p_deg > 0)
     std::printf("  peak of the stable response: roll p-p %.4f deg at %.4f m/s\n", r.peak_roll_p2p_deg, r.peak_speed);
@@ -362,6 +374,13 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(periodic::kShootingMethodNames),
                                                      std::end(periodic::kShootingMethodNames))))
       ->type_name("METHOD");
+  cmd->add_option("--lanes", o->lanes,
+                  "period integrations of one batch (the monodromy's columns, the perturbation check's runs, "
+                  "Newton-Picard's directional derivatives) run together in one thread's SIMD lanes (the lane "
+                  "kernel): auto (the CPU's width where the car's laws are lane ready, the default), 1, 4 or 8; the "
+                  "same results bit for bit (docs/periodic.md)")
+      ->check(CLI::IsMember({"auto", "1", "4", "8"}))
+      ->type_name("auto|1|4|8");
   cmd->add_option("--arclength-scale", o->arclength_scale,
                   "the speed's weight in the arclength: step (one speed step, the default) or slope (from the first "
                   "tangent, so that its speed and state parts are equal; docs/periodic.md)")

@@ -26,6 +26,17 @@ std::string lanes_do_not_pay(const Model& m) {
   return "";
 }
 
+int auto_lanes(const Model& m, std::string* why) {
+  std::string reason;
+  int w = native_lanes();
+  if (!m.compiled_kernel) reason = "the generic kernel has no lanes";
+  else if (w == 0) reason = "this CPU has no AVX2 (or RAILCAR_KERNEL_PORTABLE is set), so lanes do not pay";
+  else reason = lanes_do_not_pay(m);
+  if (!reason.empty()) w = 1;
+  if (why) *why = reason;
+  return w;
+}
+
 LaneConstants lane_constants_of(const std::vector<const Model*>& models) {
   if (models.empty()) return LaneConstants::interleaved;
   const std::vector<double> first = pack_kernel_constants(*models[0]);

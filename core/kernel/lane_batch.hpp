@@ -27,6 +27,12 @@ std::string lane_mismatch(const Model& first, const Model& m);
 /// step costs more per case than the scalar step (docs/performance.md).
 std::string lanes_do_not_pay(const Model& m);
 
+/// `--lanes auto` (sweep, periodic): the CPU's register width (native_lanes)
+/// where the lanes pay for m's layout, else 1 and *why says why (no AVX2 or
+/// RAILCAR_KERNEL_PORTABLE; lanes_do_not_pay). m with the compiled kernel
+/// attached (the generic kernel has no lanes: 1, and *why says so).
+int auto_lanes(const Model& m, std::string* why = nullptr);
+
 /// How a batch of `models` may read its constants: shared where every model's
 /// packed constants (pack_kernel_constants) are the same bits, else
 /// interleaved (kernel_codegen.hpp's LaneConstants).

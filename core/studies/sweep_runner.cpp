@@ -328,13 +328,9 @@ int SweepPlan::lanes() const {
   if (!v) return 1;
   // The generic kernel (--kernel generic, or no compiler: said where the kernel is chosen) has no lanes.
   if (!v->lc.model->compiled_kernel) return 1;
-  const int w = native_lanes();
-  const std::string why = w == 0 ? "this CPU has no AVX2 (or RAILCAR_KERNEL_PORTABLE is set), so lanes do not pay"
-                                 : lanes_do_not_pay(*v->lc.model);
-  if (!why.empty()) {
-    say_once("sweep: the cases run one at a time (--lanes auto): " + why);
-    return 1;
-  }
+  std::string why;
+  const int w = auto_lanes(*v->lc.model, &why);
+  if (w == 1) say_once("sweep: the cases run one at a time (--lanes auto): " + why);
   return w;
 }
 

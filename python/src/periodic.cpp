@@ -63,6 +63,8 @@ py::dict response_dict(const periodic::SpeedResponse& r) {
   d["stop"] = r.stop;
   d["integrations"] = r.integrations;
   d["steps"] = r.steps;
+  d["lane_steps"] = r.lane_steps;
+  d["batch_steps"] = r.batch_steps;
   return d;
 }
 
@@ -102,7 +104,7 @@ void bind_periodic(py::class_<PyModel>& c) {
       [](const PyModel& self, const py::object& speeds, const py::object& points, const py::object& periods,
          const py::object& settle_periods, const py::object& stability_every, const std::string& shooting,
          const std::string& arclength_scale, const std::string& tangent, const std::string& differences,
-         const py::object& check_flag,
+         const py::object& lanes_arg, const py::object& check_flag,
          const py::object& check_settle,
          const py::object& check_measure, const py::kwargs& kw) {
         const std::vector<double> range = numbers_argument(speeds, "speeds");
@@ -135,6 +137,15 @@ void bind_periodic(py::class_<PyModel>& c) {
         so.scale_from_slope = arclength_scale == "slope";
         so.secant_tangent = tangent == "secant";
         so.central_differences = differences == "central";
+        // As --lanes: "auto" (0), 1, 4 or 8.
+        int lanes = 0;
+        if (!(py::isinstance<py::str>(lanes_arg) && lanes_arg.cast<std::string>() == "auto")) {
+          if (py::isinstance<py::str>(lanes_arg))
+            throw BadInput("lanes: expected \"auto\", 1, 4 or 8, got '" + lanes_arg.cast<std::string>() + "'");
+          lanes = static_cast<int>(whole_argument(lanes_arg, "lanes", 1, 8));
+          if (lanes != 1 && lanes != 4 && lanes != 8)
+            throw BadInput("lanes: expected \"auto\", 1, 4 or 8, got " + std::to_string(lanes));
+        }
         // As --check, --check-settle and --check-measure (cli/periodic_command.cpp).
         const bool check = flag_argument(check_flag, "check");
         if (!check && (!check_settle.is_none() || !check_measure.is_none()))
@@ -158,28 +169,33 @@ void bind_periodic(py::class_<PyModel>& c) {
           std::unique_ptr<periodic::CarPeriodMap> map;
           try {
             map = std::make_unique<periodic::CarPeriodMap>(
-                lc.spec, *lc.model, case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0));
+                lc.spec, *lc.model, case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes);
           } catch (const std::invalid_argument& e) {
             throw BadInput(o.file + ": " + e.what());
           }
           r = periodic::speed_response(*map, so);
+          lanes = map->lanes();
           if (check && r.converged)
             legs = periodic::check_sweep(lc.spec, *lc.model, so.first, so.last, so.points, settle_s, measure_s);
         }
         py::dict d = response_dict(r);
+        d["lanes"] = lanes;
         if (check) d["check"] = check_dict(r, legs);
         return d;
       },
       py::arg("speeds"), py::arg("points") = 60, py::arg("periods") = 1, py::arg("settle_periods") = 30,
       py::arg("stability_every") = 1, py::arg("shooting") = "newton",
       py::arg("arclength_scale") = "step", py::arg("tangent") = "null-vector", py::arg("differences") = "forward",
-      py::arg("check") = false, py::arg("check_settle") = py::none(),
+      py::arg("lanes") = "auto", py::arg("check") = false, py::arg("check_settle") = py::none(),
       py::arg("check_measure") = py::none(),
       "The car's periodic responses on periodic track (track='harmonic'), by shooting, continued in speed over "
       "speeds=(FIRST, LAST), as `railcar periodic` (docs/periodic.md): per branch point speed, branch, stable, "
       "roll_p2p_deg, wheel_load_ratio_min, sidebearer_contact_fraction, max_multiplier, perturbation_growth (NaN: not checked), held_memories, stability_speed (where the verdict was judged: stability_every) (arrays) and events; shooting='newton' or 'newton-picard' as --shooting; "
       "periods (k: responses of k input periods), arclength_scale ('step' or 'slope'), tangent ('null-vector' or "
       "'secant') and differences ('forward' or 'central') as --periods, --arclength-scale, --tangent and --differences; "
+      "lanes ('auto', 1, 4 or 8, as --lanes: the batches of period integrations in the lane kernel's SIMD lanes, the "
+      "same results bit for bit; the result's 'lanes' is the number used, 'lane_steps' and 'batch_steps' the RK4 steps "
+      "taken in lanes and the lane-batch steps that took them); "
       "jumps, peak_speed, peak_roll_p2p_deg. check=True (as --check; check_settle 20 s and check_measure 5 s per speed by "
       "default) adds 'check': the stepped sweep up and down over the same speeds (sweep: direction, speed, roll_p2p_deg, "
       "wheel_load_ratio_min, sidebearer_contact_fraction, status) and the comparison (peaks, compared, "

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "core/analysis/rest_start.hpp"
+#include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
+#include "core/kernel/lane_batch.hpp"
 #include "core/plugins/periodic_generators.hpp"
 #include "core/rail/reference_tracks.hpp"
 
@@ -36,8 +38,12 @@ double track_wavelength(const AssemblySpec& spec) {
   return number(r.generator_values, "rail_length");
 }
 
-CarPeriodMap::CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics)
+CarPeriodMap::CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes)
     : spec_(spec), m_(m), metrics_(std::move(metrics)), d_(m), rk4_(2 * m.nq), y_(2 * m.nq) {
+  if (lanes != 0 && lanes != 1 && lanes != 4 && lanes != 8)
+    throw std::invalid_argument("lanes: expected 0 (auto), 1, 4 or 8, not " + std::to_string(lanes));
+  lanes_ = lanes == 0 ? auto_lanes(m_, &lanes_note_) : lanes;
+  if (lanes_ > 1 && !lanes_of(lanes_)) lanes_ = 1;  // lanes_note_ says why
   wavelength_ = track_wavelength(spec_);
   const ParameterValues& v = spec_.rail.generator_values;
   const std::string input = v.words.count("input") ? v.words.at("input") : "twist_roll";
@@ -84,41 +90,43 @@ std::vector<int> CarPeriodMap::lateral_components() const {
   return k;
 }
 
+CarPeriodMap::~CarPeriodMap() = default;
+
 long CarPeriodMap::steps_per_period(double speed) const {
   return std::max(1L, static_cast<long>(std::ceil(1.02 * period(speed) / spec_.solver.step)));
 }
 
-void CarPeriodMap::use_speed(double speed) {
+void CarPeriodMap::use_speed(double speed, Leg& leg) {
   const double T = period(speed);
   // The held discretisation, unless the speed has moved so far that its step
   // would exceed the file's (then the one of this speed, held from now on).
   if (held_steps_ == 0 || T / static_cast<double>(held_steps_) > spec_.solver.step) held_steps_ = steps_per_period(speed);
-  steps_ = held_steps_;
-  h_ = T / static_cast<double>(steps_);
-  if (rail_ && speed == speed_) return;
-  speed_ = speed;
+  leg.steps = held_steps_;
+  leg.h = T / static_cast<double>(leg.steps);
+  if (leg.rail && speed == leg.speed) return;
+  leg.speed = speed;
   // The rear axle at s = (start distance - axle spread) + V t: t0 the first
   // whole period at which it is past lead_distance_.
   const double spread = m_.axle_x.front() - m_.axle_x.back();
   const double s0 = spec_.rail.start_distance ? *spec_.rail.start_distance : spread;
   const double rear0 = s0 - spread;
-  t0_ = std::max(0.0, std::ceil((lead_distance_ - rear0) / wavelength_)) * T;
+  leg.t0 = std::max(0.0, std::ceil((lead_distance_ - rear0) / wavelength_)) * T;
   AssemblySpec s = spec_;
   s.solver.speed = speed;
-  s.solver.step = h_;
-  s.solver.duration = t0_ + 2 * T;
+  s.solver.step = leg.h;
+  s.solver.duration = leg.t0 + 2 * T;
   // Enough rails for the lead axle at t0 + 2T.
   const double lead_end = s0 + speed * s.solver.duration;
   double& cycles = s.rail.generator_values.numbers["cycles"];
   cycles = std::max(cycles, std::ceil(lead_end / wavelength_) + 2);
-  rail_ = make_rail_input(s, m_, 0.0);
+  leg.rail = make_rail_input(s, m_, 0.0);
 }
 
-void CarPeriodMap::unpack(const std::vector<double>& x) {
+void CarPeriodMap::unpack(const std::vector<double>& x, std::vector<double>& y, Data& d) const {
   const int ni = m_.ni;
   for (int j = 0; j < ni; ++j) {
-    y_[m_.indep_full[j]] = x[j];
-    y_[m_.nq + m_.indep_full[j]] = x[ni + j];
+    y[m_.indep_full[j]] = x[j];
+    y[m_.nq + m_.indep_full[j]] = x[ni + j];
   }
   for (size_t i = 0; i < m_.dep_full.size(); ++i) {
     double q = 0, qd = 0;
@@ -126,47 +134,203 @@ void CarPeriodMap::unpack(const std::vector<double>& x) {
       q += m_.dep_coef[e] * x[m_.dep_col[e]];
       qd += m_.dep_coef[e] * x[ni + m_.dep_col[e]];
     }
-    y_[m_.dep_full[i]] = q, y_[m_.nq + m_.dep_full[i]] = qd;
+    y[m_.dep_full[i]] = q, y[m_.nq + m_.dep_full[i]] = qd;
   }
   size_t k = 2 * ni;
-  for (double& s : d_.slip) s = x[k++];
-  for (int c : m_.kernel.lag_cols) d_.qdd_prev[c] = x[k++];
-  for (double& s : d_.plugin_memory) s = x[k++];
+  for (double& s : d.slip) s = x[k++];
+  for (int c : m_.kernel.lag_cols) d.qdd_prev[c] = x[k++];
+  for (double& s : d.plugin_memory) s = x[k++];
 }
 
-void CarPeriodMap::pack(std::vector<double>& x) const {
+void CarPeriodMap::pack(const std::vector<double>& y, const Data& d, std::vector<double>& x) const {
   const int ni = m_.ni;
   x.resize(n_);
-  for (int j = 0; j < ni; ++j) x[j] = y_[m_.indep_full[j]], x[ni + j] = y_[m_.nq + m_.indep_full[j]];
+  for (int j = 0; j < ni; ++j) x[j] = y[m_.indep_full[j]], x[ni + j] = y[m_.nq + m_.indep_full[j]];
   size_t k = 2 * ni;
-  for (double s : d_.slip) x[k++] = s;
-  for (int c : m_.kernel.lag_cols) x[k++] = d_.qdd_prev[c];
-  for (double s : d_.plugin_memory) x[k++] = s;
+  for (double s : d.slip) x[k++] = s;
+  for (int c : m_.kernel.lag_cols) x[k++] = d.qdd_prev[c];
+  for (double s : d.plugin_memory) x[k++] = s;
+}
+
+bool CarPeriodMap::sane(const std::vector<double>& y) const {
+  for (int i = 0; i < 2 * m_.nq; ++i)
+    if (!std::isfinite(y[i]) || std::abs(y[i]) > 1e3) return false;  // far beyond any car: runaway
+  return true;
 }
 
 bool CarPeriodMap::one_period(const StepObserver& observer) {
-  double t = t0_;
-  sample_rail(d_, *rail_, t, true);
-  for (long k = 0; k < steps_; ++k) {
-    rk4_.step(m_, d_, *rail_, t, y_.data(), h_, false);
-    if (observer) observer((k + 1) * h_, y_, d_);
+  double t = leg_.t0;
+  sample_rail(d_, *leg_.rail, t, true);
+  for (long k = 0; k < leg_.steps; ++k) {
+    rk4_.step(m_, d_, *leg_.rail, t, y_.data(), leg_.h, false);
+    if (observer) observer((k + 1) * leg_.h, y_, d_);
   }
-  steps_taken_ += steps_;
-  for (int i = 0; i < 2 * m_.nq; ++i)
-    if (!std::isfinite(y_[i]) || std::abs(y_[i]) > 1e3) return false;  // far beyond any car: runaway
+  steps_taken_ += leg_.steps;
+  return sane(y_);
+}
+
+/// A speed the track cannot be run at (a corrector step can overshoot to one): a failed integration, not an error.
+static bool runnable(double speed, double wavelength) { return speed >= 0.1 * wavelength / 10.0 && speed <= 200.0; }
+
+bool CarPeriodMap::advance(double speed, int periods, std::vector<double>& x) {
+  if (!runnable(speed, wavelength_)) return false;
+  use_speed(speed, leg_);
+  for (int p = 0; p < periods; ++p) {
+    unpack(x, y_, d_);
+    if (!one_period({})) return false;
+    pack(y_, d_, x);
+  }
   return true;
 }
 
-bool CarPeriodMap::advance(double speed, int periods, std::vector<double>& x) {
-  // A corrector step can overshoot to a speed the track cannot be run at: a failed integration, not an error.
-  if (!(speed >= 0.1 * wavelength_ / 10.0 && speed <= 200.0)) return false;
-  use_speed(speed);
-  for (int p = 0; p < periods; ++p) {
-    unpack(x);
-    if (!one_period({})) return false;
-    pack(x);
+CarPeriodMap::Lanes* CarPeriodMap::lanes_of(int w) {
+  const int i = w == 8 ? 1 : 0;
+  if (!lanes_tried_[i]) {
+    lanes_tried_[i] = true;
+    std::string why;
+    std::shared_ptr<const LaneKernel> kernel;
+    if (!m_.compiled_kernel) why = "the generic kernel has no lanes";
+    else kernel = compile_lane_kernel(m_, w, &why, LaneConstants::shared);  // every lane is this one car
+    if (!kernel) {
+      if (lanes_note_.empty()) lanes_note_ = "no lane kernel of " + std::to_string(w) + " lanes: " + why;
+      return nullptr;
+    }
+    auto l = std::make_unique<Lanes>();
+    l->kernel = kernel;
+    l->batch = std::make_unique<LaneBatch>(kernel, std::vector<const Model*>(static_cast<size_t>(w), &m_));
+    l->rk4 = std::make_unique<LaneRk4>(*l->batch);
+    l->legs.resize(w);
+    l->data.assign(w, Data(m_));
+    l->y.assign(w, std::vector<double>(2 * m_.nq, 0.0));
+    lanes_by_width_[i] = std::move(l);
   }
-  return true;
+  return lanes_by_width_[i].get();
+}
+
+void CarPeriodMap::advance_all(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                               std::vector<char>& ok) {
+  const size_t C = xs.size();
+  ok.assign(C, 0);
+  // In turn, chunk by chunk (each chunk's lanes in turn: their use_speed
+  // calls in advance()'s order), up to the first that fails.
+  for (size_t first = 0; first < C;) {
+    const size_t left = C - first;
+    // A chunk in W lanes costs about as much as a full one: W x 0.67 (8
+    // lanes) or W x 0.73 (4 lanes) of a period integration on its own
+    // (bench/periodic_lanes_bench.cpp, the corrected car, docs/periodic.md
+    // "Lanes"). So 8 lanes take a chunk of at least 6, 4 lanes one of at
+    // least 3, and fewer run one at a time.
+    Lanes* lanes = nullptr;
+    if (lanes_ == 8 && left >= 6) lanes = lanes_of(8);
+    if (!lanes && lanes_ >= 4 && left >= 3) lanes = lanes_of(4);
+    if (!lanes && lanes_ == 8 && left >= 3) lanes = lanes_of(8);  // no 4-lane kernel: 8 lanes, part empty
+    if (!lanes) {
+      ok[first] = advance(speeds[first], periods, xs[first]);
+      if (!ok[first]) return;
+      ++first;
+      continue;
+    }
+    const size_t count = std::min(left, static_cast<size_t>(lanes->batch->lanes()));
+    advance_lanes(*lanes, speeds, periods, xs, first, count, ok);
+    for (size_t i = first; i < first + count; ++i)
+      if (!ok[i]) return;
+    first += count;
+  }
+}
+
+void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, int periods,
+                                 std::vector<std::vector<double>>& xs, size_t first, size_t count,
+                                 std::vector<char>& ok) {
+  LaneBatch& b = *L.batch;
+  const int W = b.lanes(), n = 2 * m_.nq, C = static_cast<int>(count);
+  // The discretisation and rail of each lane, as advance() would set them in
+  // turn: a lane whose speed cannot be run ends the turn there (advance()
+  // returns false before its use_speed).
+  int runs = C;
+  std::vector<long> held_after(C);
+  for (int l = 0; l < C; ++l) {
+    if (!runnable(speeds[first + l], wavelength_)) {
+      runs = l;
+      break;
+    }
+    use_speed(speeds[first + l], L.legs[l]);
+    held_after[l] = held_steps_;
+  }
+  std::vector<double> Y(static_cast<size_t>(n) * W, 0.0), t(W, 0.0), h(W, 0.0);
+  std::vector<RailInput*> rails(W, nullptr);
+  std::vector<Data*> data(W, nullptr);
+  std::vector<std::exception_ptr> error(W);
+  std::vector<char> alive(W, 0);
+  for (int l = 0; l < runs; ++l) alive[l] = 1, rails[l] = L.legs[l].rail.get(), data[l] = &L.data[l];
+  std::vector<long> taken(W, 0);  // each lane's steps (cost accounting)
+  for (int p = 0; p < periods; ++p) {
+    // Each lane from its packed state at t0, as advance() starts a period.
+    b.active = 0;
+    long steps = 0;
+    for (int l = 0; l < runs; ++l) {
+      if (!alive[l]) continue;
+      Leg& g = L.legs[l];
+      unpack(xs[first + l], L.y[l], L.data[l]);
+      t[l] = g.t0;
+      h[l] = g.h;
+      try {
+        sample_rail(L.data[l], *g.rail, t[l], true);
+      } catch (...) {
+        error[l] = std::current_exception();
+        alive[l] = 0;
+        continue;
+      }
+      b.gather(l, L.data[l]);
+      for (int i = 0; i < n; ++i) Y[static_cast<size_t>(i) * W + l] = L.y[l][i];
+      b.active |= 1u << l;
+      steps = std::max(steps, g.steps);
+    }
+    // The lanes without an integration carry a live lane's state and step:
+    // finite values, never read.
+    int donor = -1;
+    for (int l = 0; l < W && donor < 0; ++l)
+      if (b.active >> l & 1u) donor = l;
+    if (donor < 0) break;
+    for (int l = 0; l < W; ++l) {
+      if (b.active >> l & 1u) continue;
+      for (int i = 0; i < n; ++i) Y[static_cast<size_t>(i) * W + l] = Y[static_cast<size_t>(i) * W + donor];
+      t[l] = t[donor], h[l] = h[donor];
+    }
+    // A lane leaves the batch after its own steps (the held discretisation
+    // makes them the same for every lane of one speed); its state is taken
+    // out then, since the stages go on updating every lane's values.
+    auto take_out = [&](int l) {
+      for (int i = 0; i < n; ++i) L.y[l][i] = Y[static_cast<size_t>(i) * W + l];
+      b.scatter(l, L.data[l]);
+      b.active &= ~(1u << l);
+      taken[l] += L.legs[l].steps;
+      if (!sane(L.y[l])) {
+        alive[l] = 0;
+        return;
+      }
+      pack(L.y[l], L.data[l], xs[first + l]);
+    };
+    for (long k = 0; k < steps && b.active; ++k) {
+      L.rk4->step(b, t.data(), Y.data(), h.data(), rails, data, error);
+      ++batch_steps_taken_;
+      for (int l = 0; l < runs; ++l) {
+        if (error[l]) alive[l] = 0;  // its rail input or plugin law threw: it left the batch
+        else if ((b.active >> l & 1u) && k + 1 == L.legs[l].steps) take_out(l);
+      }
+    }
+  }
+  // Per lane in turn, as advance() would have ended: an exception thrown is
+  // advance()'s; else each lane's verdict, up to the first that fails.
+  for (int l = 0; l < runs; ++l) {
+    steps_taken_ += taken[l];
+    lane_steps_taken_ += taken[l];
+    if (error[l]) std::rethrow_exception(error[l]);
+    ok[first + l] = alive[l];
+    if (!alive[l]) {
+      held_steps_ = held_after[l];  // advance() in turn stops here
+      break;
+    }
+  }
 }
 
 std::vector<double> CarPeriodMap::rest_state() const {
@@ -180,9 +344,9 @@ std::vector<double> CarPeriodMap::rest_state() const {
 PeriodMeasures CarPeriodMap::measure(double speed, const std::vector<double>& x, int periods) {
   const long held = held_steps_;
   held_steps_ = steps_per_period(speed);
-  use_speed(speed);
+  use_speed(speed, leg_);
   held_steps_ = held;
-  unpack(x);
+  unpack(x, y_, d_);
   RunMetrics metrics(m_, metrics_);
   PeriodMeasures out;
   const double T = period(speed);
@@ -190,8 +354,8 @@ PeriodMeasures CarPeriodMap::measure(double speed, const std::vector<double>& x,
     // Each period is integrated from t0 (the track repeats); the metrics see one time line.
     if (p > 0) {
       std::vector<double> xp;
-      pack(xp);
-      unpack(xp);
+      pack(y_, d_, xp);
+      unpack(xp, y_, d_);
     }
     if (!one_period([&](double t, const std::vector<double>& y, const Data& d) { metrics.record(p * T + t, y, d); })) {
       out.roll_p2p_deg = out.wheel_load_ratio_min = out.sidebearer_contact_fraction = NAN;

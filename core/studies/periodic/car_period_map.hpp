@@ -18,6 +18,13 @@
 // stuck wedge's force lives there), the accelerations the `listing` numerics
 // lag by one evaluation (Model::kernel.lag_cols) and the plugin connectors'
 // memories.
+//
+// Lanes (advance_all, docs/periodic.md "Lanes"): a batch of integrations of
+// this one car (the monodromy's columns, a perturbation check's runs) is run
+// W = 4 or 8 at a time in the lanes of the car's lane kernel
+// (core/kernel/lane_batch.hpp, core/integrator/lane_rk4.hpp), each lane with
+// its own state, slider memories, speed and rail input, and each lane's
+// result advance()'s bit for bit.
 #pragma once
 
 #include <memory>
@@ -26,11 +33,17 @@
 
 #include "core/studies/periodic/periodic_system.hpp"
 #include "core/assembler/model.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/rail_input.hpp"
 #include "core/integrator/rk4.hpp"
 #include "core/run/run.hpp"
 #include "core/run/run_metrics.hpp"
 #include "core/spec/assembly_spec.hpp"
+
+namespace railcar {
+class LaneBatch;
+struct LaneRk4;
+}  // namespace railcar
 
 namespace railcar::periodic {
 
@@ -50,11 +63,29 @@ class CarPeriodMap : public PeriodicSystem {
  public:
   /// `m`: the assembled car (its kernel attached); `metrics`: the static
   /// reference and carbodies for the measures (case_metrics_options). Throws
-  /// std::invalid_argument as track_wavelength.
-  CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics);
+  /// std::invalid_argument as track_wavelength. `lanes`: how advance_all
+  /// runs its integrations: 1 one at a time, 4 or 8 that many at once in the
+  /// lanes of m's lane kernel, 0 auto (auto_lanes: the CPU's width where the
+  /// lanes pay, else 1). Where the lane kernel cannot be had (the generic
+  /// kernel, RAILCAR_COMPILED_KERNEL=0, a compiler failure) one at a time,
+  /// and lanes_note() says why.
+  CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes = 1);
+  ~CarPeriodMap() override;
   int dimension() const override { return n_; }
   double period(double speed) const override { return wavelength_ / speed; }
   bool advance(double speed, int periods, std::vector<double>& x) override;
+  /// advance() of each xs[i] at speeds[i] in turn, up to the first that fails
+  /// (periodic_system.hpp), run in lanes where lanes() > 1: chunks of up to
+  /// lanes() integrations in the lane kernel (a chunk of one on its own, of
+  /// up to 4 in 4 lanes where the kernel is 8 wide), each lane's state
+  /// advance()'s bit for bit, and the held discretisation and the step count
+  /// after it what advance() in turn leaves.
+  void advance_all(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                   std::vector<char>& ok) override;
+  /// The lanes advance_all runs in (1, 4 or 8; auto resolved).
+  int lanes() const { return lanes_; }
+  /// Why lanes() is 1 where more were asked for or auto chose 1 ("" if it is not).
+  const std::string& lanes_note() const { return lanes_note_; }
   std::vector<double> scale() const override { return scale_; }
   /// The friction sliders' memories (Data::slip): a stuck wedge's comes back bit for bit.
   std::vector<int> memory_components() const override;
@@ -74,14 +105,44 @@ class CarPeriodMap : public PeriodicSystem {
   /// to 2 % below (a continuation step's corrector moves p by less).
   long steps_per_period(double speed) const;
   double wavelength() const { return wavelength_; }
-  /// RK4 steps taken so far (cost accounting, bench/).
+  /// RK4 steps taken so far (cost accounting, bench/), in lanes or not.
   long steps_taken() const { return steps_taken_; }
+  /// Of those, the steps taken in lanes, and the lane-batch steps that took
+  /// them (each advances up to lanes() lanes; its cost is what a lane step
+  /// saves, docs/performance.md "The lane kernel").
+  long lane_steps_taken() const { return lane_steps_taken_; }
+  long batch_steps_taken() const { return batch_steps_taken_; }
 
  private:
-  void use_speed(double speed);
-  void unpack(const std::vector<double>& x);
-  void pack(std::vector<double>& x) const;
+  /// One integration's setting at a speed: t0, the step, the steps per
+  /// period, and the rail (remade when the speed changes).
+  struct Leg {
+    double speed = 0, t0 = 0, h = 0;
+    long steps = 0;
+    std::unique_ptr<RailInput> rail;
+  };
+  /// W lanes of the lane kernel, with each lane's leg, Data and state.
+  struct Lanes {
+    std::shared_ptr<const LaneKernel> kernel;
+    std::unique_ptr<LaneBatch> batch;
+    std::unique_ptr<LaneRk4> rk4;
+    std::vector<Leg> legs;
+    std::vector<Data> data;
+    std::vector<std::vector<double>> y;
+  };
+  /// The held discretisation at `speed` (held_steps_, as fix_discretisation
+  /// documents) into `leg`, its rail remade if the speed changed.
+  void use_speed(double speed, Leg& leg);
+  void unpack(const std::vector<double>& x, std::vector<double>& y, Data& d) const;
+  void pack(const std::vector<double>& y, const Data& d, std::vector<double>& x) const;
   bool one_period(const StepObserver& observer);
+  /// |y| within the runaway bound and finite (a period's end).
+  bool sane(const std::vector<double>& y) const;
+  /// advance() of xs[first + i], i < count (at most lanes.batch's width), in the lanes of `lanes`; ok as advance().
+  void advance_lanes(Lanes& lanes, const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                     size_t first, size_t count, std::vector<char>& ok);
+  /// The lanes of width w (4 or 8), made when first asked for; nullptr where the lane kernel cannot be had.
+  Lanes* lanes_of(int w);
 
   AssemblySpec spec_;
   const Model& m_;
@@ -92,10 +153,12 @@ class CarPeriodMap : public PeriodicSystem {
   Data d_;
   Rk4 rk4_;
   std::vector<double> y_;
-  // The rail of the current speed, t0 and the step.
-  double speed_ = 0, t0_ = 0, h_ = 0;
-  long steps_ = 0, steps_taken_ = 0, held_steps_ = 0;
-  std::unique_ptr<RailInput> rail_;
+  Leg leg_;  // the scalar integration's
+  long steps_taken_ = 0, held_steps_ = 0, lane_steps_taken_ = 0, batch_steps_taken_ = 0;
+  int lanes_ = 1;
+  std::string lanes_note_;
+  std::unique_ptr<Lanes> lanes_by_width_[2];  // 4 and 8 lanes
+  bool lanes_tried_[2] = {false, false};
 };
 
 }  // namespace railcar::periodic

@@ -38,16 +38,29 @@ Linearisation linearise(PeriodicSystem& sys, double p, const std::vector<double>
   const std::vector<double> s = sys.scale();
   Linearisation l;
   l.held = held_memories(sys, x, phi);
-  l.M = known_monodromy ? *known_monodromy : monodromy(sys, p, x, phi, o.shooting);
+  // The monodromy's columns (unless known) and the parameter's, made together
+  // (difference_columns: the car's lanes), in that order.
+  std::vector<int> js;
+  std::vector<double> hs;
+  if (!known_monodromy)
+    for (int j = 0; j < n; ++j) js.push_back(j), hs.push_back(o.shooting.fd_step * s[j]);
+  js.push_back(n), hs.push_back(o.shooting.fd_step * o.parameter_scale);
+  const std::vector<std::vector<double>> c = difference_columns(sys, p, x, phi, js, hs, o.shooting, [n](int j) {
+    return j == n ? std::string("the finite-difference step of the parameter")
+                  : "a finite-difference step of state " + std::to_string(j);
+  });
+  if (known_monodromy) l.M = *known_monodromy;
+  else {
+    l.M.resize(n, n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) l.M(i, j) = c[j][i];
+  }
   l.A.resize(n, n + 1);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) l.A(i, j) = l.M(i, j) * s[j] / s[i];
     l.A(i, i) -= 1.0;
   }
-  const double dp = o.shooting.fd_step * o.parameter_scale;
-  const std::vector<double> c =
-      difference_column(sys, p, x, phi, n, dp, o.shooting, "the finite-difference step of the parameter");
-  for (int i = 0; i < n; ++i) l.A(i, n) = c[i] * parameter_scale / s[i];
+  for (int i = 0; i < n; ++i) l.A(i, n) = c.back()[i] * parameter_scale / s[i];
   return l;
 }
 

@@ -26,22 +26,28 @@ void zero_rows(Eigen::MatrixXd& A, const std::vector<int>& held) {
     if (k < A.rows()) A.row(k).setZero();
 }
 
-/// M v (scaled) by a forward difference along v: one period integration. The
-/// step puts v's largest component at fd_step of its scale, as a column of
-/// the full monodromy (shooting.hpp): a unit vector's components are of order
-/// 1 / sqrt(n), and a step of fd_step along it would move each component by
-/// less than the map's roughness on the car (1e-3 of the scales).
-Eigen::VectorXd product(PeriodicSystem& sys, double p, const std::vector<double>& x, const std::vector<double>& phi_x,
-                        const Eigen::VectorXd& v, const std::vector<double>& s, const ShootingOptions& o) {
-  const int n = static_cast<int>(x.size());
-  std::vector<double> xp = x;
-  const double h = o.fd_step / std::max(v.lpNorm<Eigen::Infinity>(), 1e-300);
-  for (int i = 0; i < n; ++i) xp[i] += h * v(i) * s[i];
-  if (!integrate_periods(sys, p, o.periods, xp))
-    throw std::runtime_error("the integration failed on a directional derivative of the dominant subspace");
-  Eigen::VectorXd w(n);
-  for (int i = 0; i < n; ++i) w(i) = (xp[i] - phi_x[i]) / (h * s[i]);
-  return w;
+/// M V (scaled) by forward differences along V's columns: one period
+/// integration each, made together (integrate_all: the car's lanes). Each
+/// step puts its column's largest component at fd_step of its scale, as a
+/// column of the full monodromy (shooting.hpp): a unit vector's components
+/// are of order 1 / sqrt(n), and a step of fd_step along it would move each
+/// component by less than the map's roughness on the car (1e-3 of the scales).
+Eigen::MatrixXd products(PeriodicSystem& sys, double p, const std::vector<double>& x, const std::vector<double>& phi_x,
+                         const Eigen::MatrixXd& V, const std::vector<double>& s, const ShootingOptions& o) {
+  const int n = static_cast<int>(x.size()), m = static_cast<int>(V.cols());
+  std::vector<std::vector<double>> xs(m, x);
+  std::vector<double> steps(m);
+  for (int j = 0; j < m; ++j) {
+    steps[j] = o.fd_step / std::max(V.col(j).lpNorm<Eigen::Infinity>(), 1e-300);
+    for (int i = 0; i < n; ++i) xs[j][i] += steps[j] * V(i, j) * s[i];
+  }
+  const std::vector<char> ok = integrate_all(sys, std::vector<double>(m, p), o.periods, xs);
+  Eigen::MatrixXd W(n, m);
+  for (int j = 0; j < m; ++j) {
+    if (!ok[j]) throw std::runtime_error("the integration failed on a directional derivative of the dominant subspace");
+    for (int i = 0; i < n; ++i) W(i, j) = (xs[j][i] - phi_x[i]) / (steps[j] * s[i]);
+  }
+  return W;
 }
 
 /// A real basis (orthonormal, in the columns' space of `vectors`) of the
@@ -109,8 +115,7 @@ void refresh_subspace(PeriodicSystem& sys, double p, const std::vector<double>& 
   std::vector<std::complex<double>> previous;
   for (int sweep = 0;; ++sweep) {
     const int m = sub.dimension();
-    sub.W.resize(n, m);
-    for (int j = 0; j < m; ++j) sub.W.col(j) = product(sys, p, x, phi_x, sub.V.col(j), s, o);
+    sub.W = products(sys, p, x, phi_x, sub.V, s, o);
     sub.products += m;
     zero_rows(sub.W, held);
     const Eigen::MatrixXd S = sub.V.transpose() * sub.W;

@@ -22,6 +22,20 @@ class PeriodicSystem {
   /// x <- the state after `periods` forcing periods from x, at parameter p.
   /// False when the integration failed (non-finite or runaway state); x is then unspecified.
   virtual bool advance(double p, int periods, std::vector<double>& x) = 0;
+  /// advance(ps[i], periods, xs[i]) for each i in turn, up to the first that
+  /// fails: ok[i] its result (false past it, xs[i] unspecified there). The
+  /// engine's batches of integrations that do not depend on each other (the
+  /// monodromy's columns, a perturbation check's runs, Newton-Picard's
+  /// directional derivatives) come here, so that a system may run them
+  /// together (the car: in the lanes of its lane kernel, car_period_map.hpp)
+  /// as long as every result, and what the system holds after the call (its
+  /// discretisation), are those of advance() in turn.
+  virtual void advance_all(const std::vector<double>& ps, int periods, std::vector<std::vector<double>>& xs,
+                           std::vector<char>& ok) {
+    ok.assign(xs.size(), 0);
+    for (size_t i = 0; i < xs.size(); ++i)
+      if (!(ok[i] = advance(ps[i], periods, xs[i]))) return;
+  }
   /// Keeps the discretisation chosen for parameter p (the car: its RK4 steps
   /// per period) until the next call, so that the map stays continuous in p
   /// while the engine differentiates and corrects about p. The engine calls it

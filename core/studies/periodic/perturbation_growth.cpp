@@ -42,37 +42,68 @@ void check_by_perturbation(PeriodicSystem& sys, double p, int k, const std::vect
     if (es.eigenvalues()(i).imag() > 0) directions.push_back(es.eigenvectors().col(i).imag());
   }
   // The unperturbed orbit, followed alongside: the perturbation is measured
-  // against it, not against x (which is periodic only to the shooting's tolerance).
-  std::vector<std::vector<double>> reference(o.periods + 1, x);
-  for (int j = 1; j <= o.periods; ++j) {
-    reference[j] = reference[j - 1];
-    if (!integrate_periods(sys, p, k, reference[j])) throw std::runtime_error("the integration of the orbit failed");
-  }
-  const int half = o.periods / 2;
-  // The largest distance to the orbit over the first half (the perturbation's
-  // own size included) and over the second, of a perturbation of size a along d.
-  auto follow = [&](const Eigen::VectorXd& d, double a, double& first, double& second) {
-    const double size = d.lpNorm<Eigen::Infinity>();
-    std::vector<double> y = x;
-    for (int i = 0; i < m; ++i) y[kept[i]] += a * d(i) / size * s[kept[i]];
-    first = a, second = 0;
-    for (int j = 1; j <= o.periods; ++j) {
-      if (!integrate_periods(sys, p, k, y)) throw std::runtime_error("the integration of a perturbed orbit failed");
-      const double e = scaled_distance(y, reference[j], s);
-      if (!std::isfinite(e)) {
-        second = 1e300;
-        return;
-      }
-      (j <= half ? first : second) = std::max(j <= half ? first : second, e);
-    }
+  // against it, not against x (which is periodic only to the shooting's
+  // tolerance). Each direction d gets a perturbation of size a and one of
+  // size a * kLinearityRatio: the largest distance to the orbit over the
+  // first half of the periods (the perturbation's own size included) and over
+  // the second. The orbit and the perturbed runs are integrated together, a
+  // period at a time (integrate_all: the car's lanes), the orbit first.
+  struct Follow {
+    int direction;
+    double first, second;
+    std::vector<double> y;
   };
+  std::vector<Follow> runs;
+  std::vector<int> used;  // the directions followed
+  for (int c = 0; c < static_cast<int>(directions.size()); ++c) {
+    const Eigen::VectorXd& d = directions[c];
+    const double size = d.lpNorm<Eigen::Infinity>();
+    if (!(size > 0)) continue;
+    used.push_back(c);
+    for (const double a : {o.amplitude, o.amplitude * kLinearityRatio}) {
+      std::vector<double> y = x;
+      for (int i = 0; i < m; ++i) y[kept[i]] += a * d(i) / size * s[kept[i]];
+      runs.push_back({c, a, 0.0, std::move(y)});
+    }
+  }
+  std::vector<double> reference = x;
+  std::vector<char> live(runs.size(), 1);
+  const int half = o.periods / 2;
+  for (int j = 1; j <= o.periods; ++j) {
+    std::vector<std::vector<double>> xs{reference};
+    std::vector<size_t> lane;  // xs[1 + i] is runs[lane[i]]
+    for (size_t r = 0; r < runs.size(); ++r)
+      if (live[r]) xs.push_back(runs[r].y), lane.push_back(r);
+    const std::vector<char> ok = integrate_all(sys, std::vector<double>(xs.size(), p), k, xs);
+    if (!ok[0]) throw std::runtime_error("the integration of the orbit failed");
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {
+      // A perturbed run failed: as one after the other, the orbit's own failure
+      // later on is the one reported (it is integrated first, and whole).
+      reference = xs[0];
+      for (int i = j + 1; i <= o.periods; ++i)
+        if (!integrate_periods(sys, p, k, reference)) throw std::runtime_error("the integration of the orbit failed");
+      throw std::runtime_error("the integration of a perturbed orbit failed");
+    }
+    reference = std::move(xs[0]);
+    for (size_t i = 0; i < lane.size(); ++i) {
+      Follow& r = runs[lane[i]];
+      r.y = std::move(xs[1 + i]);
+      const double e = scaled_distance(r.y, reference, s);
+      if (!std::isfinite(e)) {
+        r.second = 1e300;
+        live[lane[i]] = 0;
+        continue;
+      }
+      double& part = j <= half ? r.first : r.second;
+      part = std::max(part, e);
+    }
+  }
   double worst = 0;
   bool growing = false;
-  for (const Eigen::VectorXd& d : directions) {
-    if (!(d.lpNorm<Eigen::Infinity>() > 0)) continue;
-    double first = 0, second = 0, first_small = 0, second_small = 0;
-    follow(d, o.amplitude, first, second);
-    follow(d, o.amplitude * kLinearityRatio, first_small, second_small);
+  for (size_t u = 0; u < used.size(); ++u) {
+    const Follow& big = runs[2 * u];
+    const Follow& small = runs[2 * u + 1];
+    const double first = big.first, second = big.second, second_small = small.second;
     const double g = std::pow(second / first, 1.0 / (o.periods - half));
     worst = std::max(worst, g);
     // Linear at this size: the small perturbation's second half in proportion (within a factor of 2).

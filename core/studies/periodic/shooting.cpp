@@ -1,5 +1,6 @@
 #include "core/studies/periodic/shooting.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <iterator>
 #include <cmath>
@@ -15,6 +16,17 @@ std::atomic<long> g_integrations{0};
 bool integrate_periods(PeriodicSystem& sys, double p, int periods, std::vector<double>& x) {
   g_integrations += periods;
   return sys.advance(p, periods, x);
+}
+
+std::vector<char> integrate_all(PeriodicSystem& sys, const std::vector<double>& ps, int periods,
+                                std::vector<std::vector<double>>& xs) {
+  std::vector<char> ok;
+  sys.advance_all(ps, periods, xs, ok);
+  // As integrate_periods in turn: up to and including the first that failed.
+  size_t made = 0;
+  while (made < xs.size() && ok[made]) ++made;
+  g_integrations += static_cast<long>(std::min(made + 1, xs.size())) * periods;
+  return ok;
 }
 
 long period_integrations() { return g_integrations.load(); }
@@ -42,38 +54,57 @@ void hold_rows(Eigen::MatrixXd& J, const std::vector<int>& held) {
   }
 }
 
+std::vector<std::vector<double>> difference_columns(PeriodicSystem& sys, double p, const std::vector<double>& x,
+                                                    const std::vector<double>& phi_x, const std::vector<int>& js,
+                                                    const std::vector<double>& hs, const ShootingOptions& o,
+                                                    const std::function<std::string(int)>& what) {
+  const int n = sys.dimension();
+  const int sides = o.central_differences ? 2 : 1;
+  // The points stepped by +h (and -h) along each j: state component j, or the
+  // parameter (j == n); in the order one column after the other steps them.
+  std::vector<std::vector<double>> xs;
+  std::vector<double> ps;
+  for (size_t c = 0; c < js.size(); ++c)
+    for (int side = 0; side < sides; ++side) {
+      const double sign = side == 0 ? 1.0 : -1.0;
+      xs.push_back(x);
+      ps.push_back(p);
+      if (js[c] == n) ps.back() = p + sign * hs[c];
+      else xs.back()[js[c]] += sign * hs[c];
+    }
+  const std::vector<char> ok = integrate_all(sys, ps, o.periods, xs);
+  std::vector<std::vector<double>> columns(js.size());
+  for (size_t c = 0; c < js.size(); ++c) {
+    for (int side = 0; side < sides; ++side)
+      if (!ok[c * sides + side]) throw std::runtime_error("the integration failed on " + what(js[c]));
+    const std::vector<double>& xp = xs[c * sides];
+    const std::vector<double>& base = o.central_differences ? xs[c * sides + 1] : phi_x;
+    const double width = o.central_differences ? 2 * hs[c] : hs[c];
+    std::vector<double>& column = columns[c];
+    column.resize(n);
+    for (int i = 0; i < n; ++i) column[i] = (xp[i] - base[i]) / width;
+  }
+  return columns;
+}
+
 std::vector<double> difference_column(PeriodicSystem& sys, double p, const std::vector<double>& x,
                                       const std::vector<double>& phi_x, int j, double h, const ShootingOptions& o,
                                       const std::string& what) {
-  const int n = sys.dimension();
-  // The point stepped by sign h along j: state component j, or the parameter (j == n).
-  auto stepped = [&](double sign, std::vector<double>& xs) {
-    xs = x;
-    double ps = p;
-    if (j == n) ps = p + sign * h;
-    else xs[j] += sign * h;
-    if (!integrate_periods(sys, ps, o.periods, xs)) throw std::runtime_error("the integration failed on " + what);
-  };
-  std::vector<double> xp, xm;
-  stepped(1.0, xp);
-  if (o.central_differences) stepped(-1.0, xm);
-  const std::vector<double>& base = o.central_differences ? xm : phi_x;
-  const double width = o.central_differences ? 2 * h : h;
-  std::vector<double> column(n);
-  for (int i = 0; i < n; ++i) column[i] = (xp[i] - base[i]) / width;
-  return column;
+  return difference_columns(sys, p, x, phi_x, {j}, {h}, o, [&](int) { return what; })[0];
 }
 
 Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<double>& x,
                           const std::vector<double>& phi_x, const ShootingOptions& o) {
   const int n = sys.dimension();
   const std::vector<double> s = sys.scale();
+  std::vector<int> js(n);
+  std::vector<double> hs(n);
+  for (int j = 0; j < n; ++j) js[j] = j, hs[j] = o.fd_step * s[j];
+  const std::vector<std::vector<double>> c = difference_columns(
+      sys, p, x, phi_x, js, hs, o, [](int j) { return "a finite-difference step of state " + std::to_string(j); });
   Eigen::MatrixXd M(n, n);
-  for (int j = 0; j < n; ++j) {
-    const std::vector<double> c =
-        difference_column(sys, p, x, phi_x, j, o.fd_step * s[j], o, "a finite-difference step of state " + std::to_string(j));
-    for (int i = 0; i < n; ++i) M(i, j) = c[i];
-  }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) M(i, j) = c[j][i];
   return M;
 }
 

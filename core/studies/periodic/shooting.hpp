@@ -38,6 +38,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -152,6 +153,16 @@ std::vector<double> difference_column(PeriodicSystem& sys, double p, const std::
                                       const std::vector<double>& phi_x, int j, double h, const ShootingOptions& o,
                                       const std::string& what);
 
+/// Columns js[c] stepped by hs[c] (each as difference_column), their
+/// integrations made together (integrate_all: the car's lanes), in the order
+/// difference_column one column after the other would make them. Throws as
+/// the first column (in js's order) whose integration failed would, what(j)
+/// naming it.
+std::vector<std::vector<double>> difference_columns(PeriodicSystem& sys, double p, const std::vector<double>& x,
+                                                    const std::vector<double>& phi_x, const std::vector<int>& js,
+                                                    const std::vector<double>& hs, const ShootingOptions& o,
+                                                    const std::function<std::string(int)>& what);
+
 /// The monodromy by forward differences (central with o.central_differences) about x, whose image phi_x = phi_kT(x) is given.
 /// Throws std::runtime_error if a perturbed integration fails.
 Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<double>& x,
@@ -182,6 +193,11 @@ bool iteration_ends(Orbit& orbit, int it, double r, const std::vector<double>& x
 
 /// sys.advance, counted in period_integrations(): every integration the engine makes goes through it.
 bool integrate_periods(PeriodicSystem& sys, double p, int periods, std::vector<double>& x);
+
+/// sys.advance_all of each xs[i] at ps[i] (up to the first that fails),
+/// counted as integrate_periods would count them one after the other.
+std::vector<char> integrate_all(PeriodicSystem& sys, const std::vector<double>& ps, int periods,
+                                std::vector<std::vector<double>>& xs);
 
 /// Counts the period integrations the engine asked for (cost reports, bench/).
 long period_integrations();

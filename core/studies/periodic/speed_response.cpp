@@ -8,6 +8,11 @@ namespace railcar::periodic {
 SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   SpeedResponse out;
   const long before = period_integrations(), steps_before = map.steps_taken();
+  const long lane_before = map.lane_steps_taken(), batch_before = map.batch_steps_taken();
+  auto count_lanes = [&] {
+    out.lane_steps = map.lane_steps_taken() - lane_before;
+    out.batch_steps = map.batch_steps_taken() - batch_before;
+  };
   ShootingOptions so;
   so.periods = o.periods;
   so.tolerance = o.tolerance;
@@ -21,6 +26,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     out.reason = "no periodic response found at " + std::to_string(o.first) + " m/s: " + start.reason;
     out.integrations = period_integrations() - before;
     out.steps = map.steps_taken() - steps_before;
+    count_lanes();
     return out;
   }
   out.converged = true;
@@ -191,6 +197,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   }
   out.integrations = period_integrations() - before + static_cast<long>(c.points.size()) * o.periods;  // + the measures
   out.steps = map.steps_taken() - steps_before;
+  count_lanes();
   return out;
 }
 

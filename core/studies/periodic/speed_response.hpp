@@ -87,6 +87,9 @@ struct SpeedResponse {
   std::string stop;     // how the continuation ended
   int arclength_points = 0;  // the first points, by pseudo-arclength; the rest by sequential shooting
   long integrations = 0, steps = 0;  // period integrations, and RK4 steps, spent
+  /// Of the RK4 steps, those taken in lanes (CarPeriodMap::advance_all), and
+  /// the lane-batch steps that took them (each up to map.lanes() lanes).
+  long lane_steps = 0, batch_steps = 0;
   bool converged = false;  // the first shooting converged
   std::string reason;      // why not
   /// Where the shooting stopped short of `last` (the first speed if the first

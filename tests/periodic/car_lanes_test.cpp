@@ -1,0 +1,148 @@
+// The car's period map in lanes (core/studies/periodic/car_period_map.hpp,
+// CarPeriodMap::advance_all; docs/periodic.md "Lanes"): the batches of period
+// integrations the engine makes (the monodromy's columns, the continuation's
+// parameter column, central differences, the perturbation check's runs) run
+// 8 at a time in the car's lane kernel, and every result is the one-at-a-time
+// map's bit for bit, the held slider memories included (each lane carries its
+// own). The corrected car on 12.7 mm twist_roll joints at 12.5 m/s, where all
+// four wedges stick all period (docs/periodic.md, "Held memories"), from two
+// periods after rest: about 2 s of CPU (one monodromy each way, a short
+// perturbation check).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/case/case_options.hpp"
+#include "core/case/case_run.hpp"
+#include "core/studies/periodic/car_period_map.hpp"
+#include "core/studies/periodic/floquet.hpp"
+#include "core/studies/periodic/perturbation_growth.hpp"
+#include "core/studies/periodic/shooting.hpp"
+
+namespace railcar::periodic {
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+bool same_bits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         (a.size() == 0 || std::memcmp(a.data(), b.data(), static_cast<size_t>(a.size()) * sizeof(double)) == 0);
+}
+
+struct Car {
+  LoadedCase lc;
+  Car() {
+    CaseOptions o;
+    o.file = std::string(RAILCAR_ASSEMBLIES_DIR) + "/listing_car_corrected.toml";
+    o.load.track = "harmonic";
+    o.load.track_params = {"input=twist_roll", "amplitude=0.0127"};
+    lc = load_case(o);
+  }
+  std::unique_ptr<CarPeriodMap> map(int lanes) const {
+    return std::make_unique<CarPeriodMap>(lc.spec, *lc.model,
+                                          case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes);
+  }
+};
+
+constexpr double kSpeed = 12.5;
+
+TEST(CarLanes, EveryBatchOfIntegrationsInLanesIsTheOneAtATimeMapsBitForBit) {
+  const Car car;
+  const std::unique_ptr<CarPeriodMap> one = car.map(1), lanes = car.map(8);
+  if (lanes->lanes() != 8) GTEST_SKIP() << "no lane kernel here: " << lanes->lanes_note();
+  // Two periods from rest, then the image of one more: the state the engine differentiates about.
+  std::vector<double> x = one->rest_state();
+  one->fix_discretisation(kSpeed), lanes->fix_discretisation(kSpeed);
+  ASSERT_TRUE(one->advance(kSpeed, 2, x));
+  std::vector<double> phi = x;
+  ASSERT_TRUE(one->advance(kSpeed, 1, phi));
+  // The memories are held: all four wedges stuck all period, so every lane of
+  // a memory's column carries a memory of its own that comes back bit for bit.
+  const std::vector<int> held = held_memories(*one, x, phi);
+  ASSERT_EQ(held.size(), 4u);
+
+  ShootingOptions so;
+  so.fd_step = 1e-2;  // SpeedResponseOptions' step
+  const long integrations = period_integrations();
+  const long steps_one = one->steps_taken();
+  const Eigen::MatrixXd M1 = monodromy(*one, kSpeed, x, phi, so);
+  const long counted_one = period_integrations() - integrations;
+  const Eigen::MatrixXd M8 = monodromy(*lanes, kSpeed, x, phi, so);
+  EXPECT_TRUE(same_bits(M1, M8));
+  EXPECT_EQ(period_integrations() - integrations, 2 * counted_one);  // counted as one at a time
+  EXPECT_EQ(counted_one, one->dimension());
+  EXPECT_EQ(lanes->steps_taken(), one->steps_taken() - steps_one);
+  // Most columns in lanes (a short last chunk may run on its own), by fewer batch steps than lane steps.
+  EXPECT_GT(lanes->lane_steps_taken(), lanes->steps_taken() / 2);
+  EXPECT_LE(lanes->lane_steps_taken(), lanes->steps_taken());
+  EXPECT_GT(lanes->batch_steps_taken(), 0);
+  EXPECT_LT(lanes->batch_steps_taken(), lanes->lane_steps_taken() / 4);
+  // A held memory's column: its lane's memory, stepped by h, comes back
+  // exactly, and the other held memories (their own values in that lane) too.
+  for (int k : held) {
+    const double h = so.fd_step * one->scale()[k];
+    EXPECT_EQ(M8(k, k), ((x[k] + h) - phi[k]) / h) << "memory " << k;
+    for (int k2 : held) {
+      if (k2 == k) continue;
+      EXPECT_EQ(M8(k2, k), 0.0) << "memory " << k2 << " in memory " << k << "'s column";
+    }
+  }
+
+  // Central differences with the parameter's column (the continuation's
+  // linearisation): each column's + and - runs, the speed stepped in the last.
+  so.central_differences = true;
+  const int n = one->dimension();
+  const std::vector<int> js = {held[0], 0, n};
+  const std::vector<double> hs = {1e-5, 1e-5, 1e-4};
+  auto what = [](int j) { return "column " + std::to_string(j); };
+  const auto c1 = difference_columns(*one, kSpeed, x, phi, js, hs, so, what);
+  const auto c8 = difference_columns(*lanes, kSpeed, x, phi, js, hs, so, what);
+  for (size_t c = 0; c < js.size(); ++c) EXPECT_TRUE(same_bits(c1[c], c8[c])) << "column " << js[c];
+
+  // The perturbation check's runs (the orbit and two sizes along each
+  // direction the differences call unstable), a period at a time together.
+  // Here the differences call the state stable (max |mu| 0.66), so the check
+  // is given 2 M: the same directions, their multipliers outside the unit
+  // circle, so that it runs (its verdict is not what is compared, its runs are).
+  const Eigen::MatrixXd M2 = 2.0 * M1;
+  Floquet f1 = floquet(M2, held), f8 = f1;
+  ASSERT_FALSE(f1.stable) << "max |mu| " << f1.max_modulus;
+  GrowthOptions go;
+  go.periods = 4;  // the default 24 in a test would be 120 period integrations a map
+  const long before_check = period_integrations();
+  check_by_perturbation(*one, kSpeed, 1, x, M2, held, f1, go);
+  const long check_one = period_integrations() - before_check;
+  check_by_perturbation(*lanes, kSpeed, 1, x, M2, held, f8, go);
+  EXPECT_EQ(period_integrations() - before_check, 2 * check_one);
+  EXPECT_EQ(check_one, go.periods * (1 + 2 * go.max_directions));  // the orbit, and two sizes along two directions
+  EXPECT_GT(f1.growth, 0);
+  EXPECT_EQ(std::memcmp(&f1.growth, &f8.growth, sizeof(double)), 0);
+  EXPECT_EQ(f1.stable, f8.stable);
+}
+
+// A batch that fails part way (a speed the track cannot be run at) ends
+// there, as advance() in turn: the ones before it are advance()'s, the verdict
+// false from it on, and the steps counted those of the runs made.
+TEST(CarLanes, ABatchEndsAtItsFirstFailureAsOneAtATime) {
+  const Car car;
+  const std::unique_ptr<CarPeriodMap> one = car.map(1), lanes = car.map(8);
+  if (lanes->lanes() != 8) GTEST_SKIP() << "no lane kernel here: " << lanes->lanes_note();
+  const std::vector<double> x = one->rest_state();
+  one->fix_discretisation(kSpeed), lanes->fix_discretisation(kSpeed);
+  std::vector<std::vector<double>> a(5, x);
+  for (int l = 0; l < 5; ++l) a[l][l] += 1e-4;
+  std::vector<std::vector<double>> b = a;
+  const std::vector<double> speeds = {kSpeed, kSpeed, kSpeed + 1e-4, 1e4, kSpeed};
+  std::vector<char> ok1, ok8;
+  one->advance_all(speeds, 1, a, ok1);  // PeriodicSystem's: advance() in turn
+  lanes->advance_all(speeds, 1, b, ok8);
+  EXPECT_EQ(ok1, (std::vector<char>{1, 1, 1, 0, 0}));
+  EXPECT_EQ(ok8, ok1);
+  for (int l = 0; l < 3; ++l) EXPECT_TRUE(same_bits(a[l], b[l])) << "lane " << l;
+  EXPECT_EQ(lanes->steps_taken(), one->steps_taken());
+}
+
+}  // namespace
+}  // namespace railcar::periodic
