@@ -24,6 +24,8 @@
 #   nice -n 10 bench/periodic_speed_bench.sh
 #   CAR=assemblies/listing_car_corrected.toml DEPTH=0.003 SPEEDS=14.5:16.5 POINTS=60 STABILITY="10 1" \
 #     SHOOTINGS="newton newton-picard" LANES="1 auto" bench/periodic_speed_bench.sh
+# PREDICTOR=N passes --predictor-periods N to every continuation (default 0:
+# Newton from the secant predictor; give such a run its own OUT).
 # Needs build/railcar and python3. OUT (default build/periodic-speed-bench) keeps the runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,6 +40,7 @@ STABILITY=${STABILITY:-"10 1"}
 SHOOTINGS=${SHOOTINGS:-"newton newton-picard"}
 ACCURACY_DEG=${ACCURACY_DEG:-2.3e-4}
 LANES=${LANES:-"1 auto"}
+PREDICTOR=${PREDICTOR:-0}
 mkdir -p "$OUT"
 # "wall W" and "cpu U S" (user and system seconds) of a command, appended to FILE.
 timed() {
@@ -57,7 +60,8 @@ for m in $SHOOTINGS; do
       run="periodic-$m-k$k-l$l"
       if [ ! -e "$OUT/$run/periodic.csv" ]; then
         timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
-          --stability-every "$k" --shooting "$m" --lanes "$l" --force --out "$OUT/$run" > "$OUT/$run.txt"
+          --stability-every "$k" --shooting "$m" --lanes "$l" --predictor-periods "$PREDICTOR" --force --out "$OUT/$run" \
+          > "$OUT/$run.txt"
       fi
     done
   done

@@ -41,7 +41,7 @@ namespace {
 struct PeriodicOptions {
   CaseOptions c;
   std::string speeds, out;
-  int points = 60, periods = 1, settle = 30, stability_every = 1;
+  int points = 60, periods = 1, settle = 30, stability_every = 1, predictor_periods = 0;
   std::string shooting = "newton";
   std::string lanes = "auto";  // --lanes: auto, 1, 4 or 8
   std::string classify_start = "rest";  // --classify-start: rest at every speed, or carried from the previous speed
@@ -210,6 +210,7 @@ int periodic_main(const PeriodicOptions& o) {
   periodic::SpeedResponseOptions so;
   so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
   so.stability_every = o.stability_every;
+  so.predictor_periods = o.predictor_periods;
   periodic::shooting_method_named(o.shooting, so.shooting);  // --shooting is checked to be one of the names
   so.scale_from_slope = o.arclength_scale == "slope";     // each of these three is checked to be one of its two names
   so.secant_tangent = o.tangent == "secant";
@@ -374,6 +375,11 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(periodic::kShootingMethodNames),
                                                      std::end(periodic::kShootingMethodNames))))
       ->type_name("METHOD");
+  cmd->add_option("--predictor-periods", o->predictor_periods,
+                  "along the sequential shooting, periods of time integration from each point's predicted orbit "
+                  "before Newton (default 0: Newton from the prediction; docs/periodic.md \"Between the points\")")
+      ->check(count_in(0, 1000))
+      ->type_name("N");
   cmd->add_option("--lanes", o->lanes,
                   "period integrations of one batch (the monodromy's columns, the perturbation check's runs, "
                   "Newton-Picard's directional derivatives) run together in one thread's SIMD lanes (the lane "

@@ -51,6 +51,12 @@ def test_periodic_arclength_options_are_checked_as_the_command_line_checks_them(
         car.periodic(speeds=(12, 13), track="harmonic", periods=0)
     with pytest.raises(railcar.BadInput, match="periods"):
         car.periodic(speeds=(12, 13), track="harmonic", periods=17)  # the command's bound, 16
+    with pytest.raises(railcar.BadInput, match='lanes: expected "auto", 1, 4 or 8'):
+        car.periodic(speeds=(12, 13), track="harmonic", lanes=3)
+    with pytest.raises(railcar.BadInput, match='lanes: expected "auto", 1, 4 or 8'):
+        car.periodic(speeds=(12, 13), track="harmonic", lanes="eight")
+    with pytest.raises(railcar.BadInput, match="predictor_periods"):
+        car.periodic(speeds=(12, 13), track="harmonic", predictor_periods=-1)
 
 
 PARITY = dict(speeds=(13, 13.01), points=2, settle_periods=5, periods=1, arclength_scale="slope", tangent="secant",
@@ -59,10 +65,13 @@ PARITY = dict(speeds=(13, 13.01), points=2, settle_periods=5, periods=1, arcleng
 
 def test_periodic_gives_the_commands_numbers_with_its_arclength_options(tmp_path):
     """One short case both ways (the options not the defaults, the numbers
-    compared exactly: the same code from the same inputs gives the same doubles)."""
+    compared exactly: the same code from the same inputs gives the same doubles),
+    Python's one period integration at a time (lanes=1), the command's in lanes
+    (--lanes auto): the lanes change no bit (docs/periodic.md, "Lanes")."""
     from conftest import railcar_cli, read_csv
     car = railcar.load(CORRECTED)
-    r = car.periodic(track="harmonic", track_params={"amplitude": 0.0127}, **PARITY)
+    r = car.periodic(track="harmonic", track_params={"amplitude": 0.0127}, lanes=1, **PARITY)
+    assert r["lanes"] == 1 and r["lane_steps"] == 0 and r["batch_steps"] == 0
     out = tmp_path / "p"
     railcar_cli("periodic", CORRECTED, "--track", "harmonic", "--track-param", "amplitude=0.0127",
                 "--speeds", "13:13.01", "--points", "2", "--settle-periods", "5", "--periods", "1",

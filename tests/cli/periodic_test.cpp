@@ -34,6 +34,8 @@ TEST(CliPeriodic, BadInputIsExitTwoNamingTheProblem) {
       {{"--track", "harmonic", "--speeds", "4:12", "--arclength-scale", "balanced"}, "--arclength-scale"},
       {{"--track", "harmonic", "--speeds", "4:12", "--tangent", "chord"}, "--tangent"},
       {{"--track", "harmonic", "--speeds", "4:12", "--differences", "backward"}, "--differences"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--lanes", "3"}, "--lanes"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--predictor-periods", "-1"}, "--predictor-periods"},
       {{"--track", "harmonic", "--speeds", "4:12", "--plot"}, "--plot: needs --out"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check-settle", "5"}, "only with --check"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check", "--check-measure", "0"}, "--check-measure"},

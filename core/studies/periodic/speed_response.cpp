@@ -89,7 +89,9 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       if (std::abs(h) >= std::abs(step) * (1 - 1e-9)) p = o.first + (std::floor((done - o.first) / step + 1e-9) + 1) * step;
       if ((o.last - p) * step < 0) p = o.last;
       ShootingOptions ss = so;
-      ss.settle_periods = 0;
+      // Periods of time integration from the predicted orbit before Newton
+      // (predictor_periods; 0: none, the default).
+      ss.settle_periods = o.predictor_periods;
       ss.broyden = true;
       if (M.size()) ss.initial_monodromy = &M;
       ss.method = o.shooting;

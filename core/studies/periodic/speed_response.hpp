@@ -44,6 +44,11 @@ struct SpeedResponseOptions {
   /// (newton_picard.hpp). The first shooting from rest and the arclength
   /// corrector are Newton either way.
   ShootingMethod shooting = ShootingMethod::newton;
+  /// Along the sequential shooting, this many periods of time integration
+  /// from the secant predictor's guess before Newton (docs/periodic.md,
+  /// "Between the points"): the fast components the predictor leaves decay
+  /// by themselves. 0 (the default): Newton from the guess.
+  int predictor_periods = 0;
   /// The arclength continuation's options (continuation.hpp; docs/periodic.md,
   /// "Passing the fold on the car"): the speed's weight from the branch's own
   /// slope instead of one speed step, the secant predictor instead of the null
