@@ -10,6 +10,7 @@
 #include "core/integrator/rk4.hpp"
 #include "core/kernel/lane_batch.hpp"
 #include "core/plugins/periodic_generators.hpp"
+#include "core/rail/profile_rail.hpp"
 #include "core/rail/reference_tracks.hpp"
 
 namespace railcar::periodic {
@@ -24,6 +25,71 @@ double number(const ParameterValues& v, const std::string& key) {
   if (it == v.numbers.end()) throw std::invalid_argument("the harmonic track has no '" + key + "'");
   return it->second;
 }
+/// A lane's rail input in a batch of the period map: its own input for its
+/// first call and its own updates, and in a lane update (LaneRk4's stages)
+/// the lanes at one speed and one time sampled once, the values written into
+/// each of them. The lanes of a monodromy are all at the same speed, t0 and
+/// step, so at the same times on the same track: one profile sample a stage
+/// instead of one a lane. Only for a ProfileRail without the listing's index
+/// pattern (whose updates are a function of t alone); else each lane on its
+/// own, as without it. Each lane gets its own update()'s bits (the same
+/// input type, speed and t: the same values; RailInput::update_lanes).
+class SharedRail : public RailInput {
+ public:
+  SharedRail(RailInput* inner, const double* speed, int channels)
+      : inner_(inner), speed_(speed), channels_(channels) {}
+  void update(double t, bool first_call, double* z, double* zd) override { inner_->update(t, first_call, z, zd); }
+  void update_with_lateral(double t, bool first_call, double* z, double* zd, double* y, double* yd,
+                           int channels) override {
+    inner_->update_with_lateral(t, first_call, z, zd, y, yd, channels);
+  }
+  bool update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
+                    std::exception_ptr* error) override {
+    const int W = out.lanes;
+    auto lane = [&](int l) { return static_cast<SharedRail*>(inputs[l]); };
+    for (int l = 0; l < W; ++l) {
+      if (!(active >> l & 1u)) continue;
+      const auto* p = dynamic_cast<const ProfileRail*>(lane(l)->inner_);
+      if (!p || p->listing_indices()) return false;
+    }
+    unsigned left = active;
+    for (int l0 = 0; l0 < W; ++l0) {
+      if (!(left >> l0 & 1u)) continue;
+      SharedRail& r = *lane(l0);
+      z_.resize(r.channels_), zd_.resize(r.channels_), y_.resize(r.channels_), yd_.resize(r.channels_);
+      std::exception_ptr failed;
+      try {
+        if (out.y) r.inner_->update_with_lateral(t[l0], false, z_.data(), zd_.data(), y_.data(), yd_.data(), r.channels_);
+        else r.inner_->update(t[l0], false, z_.data(), zd_.data());
+      } catch (...) {
+        failed = std::current_exception();
+      }
+      // Every lane left at l0's speed and time (bit for bit) takes these values.
+      for (int l = l0; l < W; ++l) {
+        if (!(left >> l & 1u) || *lane(l)->speed_ != *r.speed_ || t[l] != t[l0]) continue;
+        left &= ~(1u << l);
+        if (failed) {
+          error[l] = failed;
+          active &= ~(1u << l);
+          continue;
+        }
+        for (int c = 0; c < r.channels_; ++c) {
+          const int j = c * W + l;
+          out.z[j] = z_[c], out.zd[j] = zd_[c];
+          if (out.y) out.y[j] = y_[c], out.yd[j] = yd_[c];
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  RailInput* inner_;
+  const double* speed_;  // the lane's leg's speed
+  int channels_;
+  std::vector<double> z_, zd_, y_, yd_;  // update_lanes' scratch (on the first active lane's input)
+};
+
 }  // namespace
 
 double track_wavelength(const AssemblySpec& spec) {
@@ -215,13 +281,13 @@ void CarPeriodMap::advance_all(const std::vector<double>& speeds, int periods, s
   // calls in advance()'s order), up to the first that fails.
   for (size_t first = 0; first < C;) {
     const size_t left = C - first;
-    // A chunk in W lanes costs about as much as a full one: W x 0.67 (8
-    // lanes) or W x 0.73 (4 lanes) of a period integration on its own
+    // A chunk in W lanes costs about as much as a full one: W x 0.31 (8
+    // lanes) or W x 0.49 (4 lanes) of a period integration on its own
     // (bench/periodic_lanes_bench.cpp, the corrected car, docs/periodic.md
-    // "Lanes"). So 8 lanes take a chunk of at least 6, 4 lanes one of at
-    // least 3, and fewer run one at a time.
+    // "Lanes"). So 8 lanes take a chunk of at least 5, 4 lanes one of 3 or
+    // 4, and 1 or 2 run one at a time.
     Lanes* lanes = nullptr;
-    if (lanes_ == 8 && left >= 6) lanes = lanes_of(8);
+    if (lanes_ == 8 && left >= 5) lanes = lanes_of(8);
     if (!lanes && lanes_ >= 4 && left >= 3) lanes = lanes_of(4);
     if (!lanes && lanes_ == 8 && left >= 3) lanes = lanes_of(8);  // no 4-lane kernel: 8 lanes, part empty
     if (!lanes) {
@@ -261,7 +327,12 @@ void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, in
   std::vector<Data*> data(W, nullptr);
   std::vector<std::exception_ptr> error(W);
   std::vector<char> alive(W, 0);
-  for (int l = 0; l < runs; ++l) alive[l] = 1, rails[l] = L.legs[l].rail.get(), data[l] = &L.data[l];
+  std::vector<std::unique_ptr<SharedRail>> shared(runs);
+  for (int l = 0; l < runs; ++l) {
+    shared[l] = std::make_unique<SharedRail>(L.legs[l].rail.get(), &L.legs[l].speed,
+                                             static_cast<int>(L.data[l].rail_z.size()));
+    alive[l] = 1, rails[l] = shared[l].get(), data[l] = &L.data[l];
+  }
   std::vector<long> taken(W, 0);  // each lane's steps (cost accounting)
   for (int p = 0; p < periods; ++p) {
     // Each lane from its packed state at t0, as advance() starts a period.
