@@ -8,6 +8,11 @@ namespace railcar::periodic {
 SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   SpeedResponse out;
   const long before = period_integrations(), steps_before = map.steps_taken();
+  const long lane_before = map.lane_steps_taken(), batch_before = map.batch_steps_taken();
+  auto count_lanes = [&] {
+    out.lane_steps = map.lane_steps_taken() - lane_before;
+    out.batch_steps = map.batch_steps_taken() - batch_before;
+  };
   ShootingOptions so;
   so.periods = o.periods;
   so.tolerance = o.tolerance;
@@ -21,6 +26,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     out.reason = "no periodic response found at " + std::to_string(o.first) + " m/s: " + start.reason;
     out.integrations = period_integrations() - before;
     out.steps = map.steps_taken() - steps_before;
+    count_lanes();
     return out;
   }
   out.converged = true;
@@ -83,7 +89,9 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       if (std::abs(h) >= std::abs(step) * (1 - 1e-9)) p = o.first + (std::floor((done - o.first) / step + 1e-9) + 1) * step;
       if ((o.last - p) * step < 0) p = o.last;
       ShootingOptions ss = so;
-      ss.settle_periods = 0;
+      // Periods of time integration from the predicted orbit before Newton
+      // (predictor_periods; 0: none, the default).
+      ss.settle_periods = o.predictor_periods;
       ss.broyden = true;
       if (M.size()) ss.initial_monodromy = &M;
       ss.method = o.shooting;
@@ -191,6 +199,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   }
   out.integrations = period_integrations() - before + static_cast<long>(c.points.size()) * o.periods;  // + the measures
   out.steps = map.steps_taken() - steps_before;
+  count_lanes();
   return out;
 }
 

@@ -44,6 +44,11 @@ struct SpeedResponseOptions {
   /// (newton_picard.hpp). The first shooting from rest and the arclength
   /// corrector are Newton either way.
   ShootingMethod shooting = ShootingMethod::newton;
+  /// Along the sequential shooting, this many periods of time integration
+  /// from the secant predictor's guess before Newton (docs/periodic.md,
+  /// "Between the points"): the fast components the predictor leaves decay
+  /// by themselves. 0 (the default): Newton from the guess.
+  int predictor_periods = 0;
   /// The arclength continuation's options (continuation.hpp; docs/periodic.md,
   /// "Passing the fold on the car"): the speed's weight from the branch's own
   /// slope instead of one speed step, the secant predictor instead of the null
@@ -87,6 +92,9 @@ struct SpeedResponse {
   std::string stop;     // how the continuation ended
   int arclength_points = 0;  // the first points, by pseudo-arclength; the rest by sequential shooting
   long integrations = 0, steps = 0;  // period integrations, and RK4 steps, spent
+  /// Of the RK4 steps, those taken in lanes (CarPeriodMap::advance_all), and
+  /// the lane-batch steps that took them (each up to map.lanes() lanes).
+  long lane_steps = 0, batch_steps = 0;
   bool converged = false;  // the first shooting converged
   std::string reason;      // why not
   /// Where the shooting stopped short of `last` (the first speed if the first
