@@ -56,6 +56,8 @@ class ProfileRail : public RailInput {
                     std::exception_ptr* error) override;
 
   bool listing_indices() const { return listing_; }
+  /// The listing's index pattern advances from call to call; otherwise a sample at s_i(t).
+  bool stateless_updates() const override { return !listing_; }
   /// Listing pattern: each axle's current sample index.
   const std::vector<long>& indices() const { return k_; }
   /// Listing pattern: the largest index a run of `duration` reaches (for sizing checks).

@@ -55,6 +55,13 @@ class RailInput {
                             const LaneRails& /*out*/, std::exception_ptr* /*error*/) {
     return false;
   }
+  /// True where a later update's values are a function of t alone, with no
+  /// state carried from one call to the next: then two inputs built from one
+  /// track at one speed give the same bits at the same t, and a caller running
+  /// several copies of one case (the period map's lanes,
+  /// core/studies/periodic/car_period_map.cpp) may sample one for all. The
+  /// default: not known to be.
+  virtual bool stateless_updates() const { return false; }
 };
 
 /// Level, fixed rails.

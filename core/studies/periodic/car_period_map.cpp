@@ -4,13 +4,13 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "core/analysis/rest_start.hpp"
 #include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
 #include "core/kernel/lane_batch.hpp"
 #include "core/plugins/periodic_generators.hpp"
-#include "core/rail/profile_rail.hpp"
 #include "core/rail/reference_tracks.hpp"
 
 namespace railcar::periodic {
@@ -30,8 +30,9 @@ double number(const ParameterValues& v, const std::string& key) {
 /// the lanes at one speed and one time sampled once, the values written into
 /// each of them. The lanes of a monodromy are all at the same speed, t0 and
 /// step, so at the same times on the same track: one profile sample a stage
-/// instead of one a lane. Only for a ProfileRail without the listing's index
-/// pattern (whose updates are a function of t alone); else each lane on its
+/// instead of one a lane. Only where the lanes' inputs are of one type whose
+/// updates are a function of t alone (RailInput::stateless_updates: a
+/// ProfileRail without the listing's index pattern); else each lane on its
 /// own, as without it. Each lane gets its own update()'s bits (the same
 /// input type, speed and t: the same values; RailInput::update_lanes).
 class SharedRail : public RailInput {
@@ -47,10 +48,12 @@ class SharedRail : public RailInput {
                     std::exception_ptr* error) override {
     const int W = out.lanes;
     auto lane = [&](int l) { return static_cast<SharedRail*>(inputs[l]); };
+    const RailInput* first = nullptr;  // the first active lane's input: every other of its type
     for (int l = 0; l < W; ++l) {
       if (!(active >> l & 1u)) continue;
-      const auto* p = dynamic_cast<const ProfileRail*>(lane(l)->inner_);
-      if (!p || p->listing_indices()) return false;
+      const RailInput& p = *lane(l)->inner_;
+      if (!first) first = &p;
+      if (!p.stateless_updates() || typeid(p) != typeid(*first)) return false;
     }
     unsigned left = active;
     for (int l0 = 0; l0 < W; ++l0) {
