@@ -278,12 +278,16 @@ CaseRunner::CaseRunner(const AssemblySpec& spec, const Model& m, const CaseIo& i
     for (const auto& c : *io.channels) h << ',' << csv_header(c.name, c.unit);
     h << '\n';
     const bool accelerations = needs_acceleration(*io.channels);
-    observer_ = [&h, &io, &m, accelerations, probe = AccelerationProbe()](double t, const std::vector<double>& y,
-                                                                          const Data& d) mutable {
+    // A row is made in one buffer and written at once: exact_number's text
+    // (write_csv_number), without a string per number or a stream insertion each.
+    std::vector<char> row(static_cast<size_t>(kCsvNumberChars + 1) * (io.channels->size() + 1));
+    observer_ = [&h, &io, &m, accelerations, probe = AccelerationProbe(), row = std::move(row)](
+                    double t, const std::vector<double>& y, const Data& d) mutable {
       const double* ydot = accelerations ? probe(m, d, y).data() : nullptr;
-      h << exact_number(t);
-      for (const auto& c : *io.channels) h << ',' << exact_number(c.value(y, d, ydot));
-      h << '\n';
+      char* p = write_csv_number(row.data(), t);
+      for (const auto& c : *io.channels) *p++ = ',', p = write_csv_number(p, c.value(y, d, ydot));
+      *p++ = '\n';
+      h.write(row.data(), p - row.data());
       if (io.sample) io.sample(t, y, d);
     };
   } else if (io.sample) {

@@ -26,6 +26,14 @@ enum class NumberForm { csv, gnuplot, shortest, json };
 
 std::string exact_number(double v, NumberForm form = NumberForm::csv);
 
+/// The longest text of the csv form: "-1.2345678901234567e-308" is 24 characters.
+inline constexpr int kCsvNumberChars = 32;
+
+/// exact_number(v, NumberForm::csv)'s text written at out (room for
+/// kCsvNumberChars characters, no terminating NUL): a pointer past its end.
+/// For writers of many numbers (history.csv's rows), without a string each.
+char* write_csv_number(char* out, double v);
+
 /// The number a whole text spells (strtod's grammar, so every form above but
 /// JSON's null: "0.1", "1e-05", "nan", "NaN", "inf"); nullopt if the text is
 /// empty or anything follows the number. Callers that need a finite value check it.

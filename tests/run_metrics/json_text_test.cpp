@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "core/output/json_text.hpp"
 #include "core/util/exact_number.hpp"
@@ -95,6 +97,61 @@ TEST(ExactNumber, CsvTextIsPrintfs17gByteForByte) {
   }
   for (int i = 0; i < 20000; ++i) values.push_back(std::ldexp(static_cast<double>(rng() >> 11), -60 + i % 80));
   for (double v : values) ASSERT_EQ(exact_number(v, NumberForm::csv), printf17(v)) << printf17(v);
+}
+
+TEST(ExactNumber, TheFastCsvTextIsPrintfs17gInEveryRangeAndTie) {
+  // write_csv_number computes the 17 digits by integer arithmetic for
+  // 1e-39 < |v| < 1e17 and hands the rest to to_chars: the same text as
+  // snprintf's "%.17g" (and as exact_number's string) in every binade of that
+  // range and across its edges, at every power of ten and its neighbours
+  // (where the rounding carries into a new digit, 9.99...e-5 to 0.0001), and
+  // on exact ties of the 17th digit (v = n / 2^j whose exact decimal text has
+  // 18 significant digits ending in 5: rounded to even), counted so that the
+  // test cannot pass without them.
+  auto printf17 = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return std::string(buf);
+  };
+  auto written = [](double v) {
+    char buf[kCsvNumberChars];
+    return std::string(buf, write_csv_number(buf, v));
+  };
+  std::vector<double> values = {0.0, -0.0, 1.0, 0.5, 1e-4, 9.9999999999999991e-05, 1e17, 99999999999999984.0,
+                                1e16, 9999999999999998.0, 1e-39, 1e-40, 0.13080000000000191,
+                                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  std::mt19937_64 rng(2612);
+  for (int e = -140; e <= 60; ++e)  // every binade from 2^-140 (1.4e-42) to 2^60 (1.2e18), 400 mantissas each
+    for (int i = 0; i < 400; ++i) values.push_back(std::ldexp(1.0 + static_cast<double>(rng() >> 12) * 0x1p-52, e));
+  for (int k = -45; k <= 20; ++k) {
+    double p = std::strtod(("1e" + std::to_string(k)).c_str(), nullptr);
+    for (int j = 0; j < 4; ++j) values.push_back(p), p = std::nextafter(p, 0.0);
+    p = std::strtod(("1e" + std::to_string(k)).c_str(), nullptr);
+    for (int j = 0; j < 4; ++j) p = std::nextafter(p, 1e300), values.push_back(p);
+  }
+  int ties = 0;
+  for (int i = 0; i < 40000; ++i) {
+    // n odd, 2^51 <= n < 2^53, j in 1..12: n / 2^j has j decimals (its text is exact at %.40g).
+    const std::uint64_t n = ((rng() >> 11) | (std::uint64_t{1} << 51)) | 1;
+    const double v = std::ldexp(static_cast<double>(n), -(1 + i % 12));
+    char exact[64];
+    std::snprintf(exact, sizeof exact, "%.40g", v);
+    std::string digits;
+    for (const char* c = exact; *c; ++c)
+      if (*c >= '0' && *c <= '9') digits += *c;
+    digits.erase(0, digits.find_first_not_of('0'));
+    digits.erase(digits.find_last_not_of('0') + 1);
+    if (digits.size() == 18 && digits.back() == '5') ++ties;
+    values.push_back(v);
+  }
+  EXPECT_GT(ties, 1000);
+  for (double v : std::vector<double>(values)) values.push_back(-v);
+  for (double v : values) {
+    ASSERT_EQ(written(v), printf17(v)) << printf17(v);
+    ASSERT_EQ(exact_number(v, NumberForm::csv), printf17(v)) << printf17(v);
+  }
+  EXPECT_EQ(written(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(written(-std::numeric_limits<double>::quiet_NaN()), "nan");
 }
 
 }  // namespace
