@@ -111,6 +111,16 @@ inline void put_axle(const RailPoint& __restrict p, double V, size_t right, size
     y[left] = p.left_y, yd[left] = V * p.left_y_slope;
   }
 }
+
+/// put_axle for axles 0 .. n - 1 (channels 2i, 2i + 1), in a function of its
+/// own so that the compiler knows its outputs overlap neither the samples nor
+/// each other: inlined into fill(), whose z and zd could be its members, the
+/// loop was versioned on run-time overlap tests (docs/performance.md,
+/// 2026-12-25).
+[[gnu::noinline]] void put_axles(const RailPoint* __restrict p, int n, double V, double* __restrict z,
+                                 double* __restrict zd, double* __restrict y, double* __restrict yd) {
+  for (int i = 0; i < n; ++i) put_axle(p[i], V, 2 * static_cast<size_t>(i), 2 * static_cast<size_t>(i) + 1, z, zd, y, yd);
+}
 }  // namespace
 
 void ProfileRail::fill(double t, bool first_call, double* z, double* zd, double* y, double* yd) {
@@ -134,7 +144,7 @@ void ProfileRail::fill(double t, bool first_call, double* z, double* zd, double*
     // Every axle in one call (RailProfile::sample): one virtual call per update.
     for (int i = 0; i < n; ++i) s_[i] = axle_distance(t, i);
     profile_->sample(s_.data(), n, points_.data());
-    for (int i = 0; i < n; ++i) put_axle(points_[i], speed_, 2 * i, 2 * i + 1, z, zd, y, yd);
+    put_axles(points_.data(), n, speed_, z, zd, y, yd);
   } catch (const std::exception& e) {
     throw failure(t, e);
   }
