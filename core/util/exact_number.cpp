@@ -67,6 +67,19 @@ bool scaled(std::uint64_t m, int p, int t, std::uint64_t& q, bool& half, bool& s
   return true;
 }
 
+// "00" "01" ... "99": two digits a lookup.
+constexpr std::array<char, 200> kPairs = [] {
+  std::array<char, 200> a{};
+  for (int i = 0; i < 100; ++i) a[static_cast<size_t>(2 * i)] = static_cast<char>('0' + i / 10), a[static_cast<size_t>(2 * i + 1)] = static_cast<char>('0' + i % 10);
+  return a;
+}();
+
+/// x < 10000 as four digits at p.
+inline void put4(char* p, std::uint32_t x) {
+  std::memcpy(p, kPairs.data() + 2 * (x / 100), 2);
+  std::memcpy(p + 2, kPairs.data() + 2 * (x % 100), 2);
+}
+
 /// printf's "%.17g" of v: v's 17 significant digits correctly rounded (to
 /// nearest, ties to even, as glibc's printf and to_chars), by exact integer
 /// arithmetic on v = m 2^e for 1e-39 < |v| < 1e17 (every value a run's history
@@ -95,17 +108,22 @@ char* write_g17(char* out, double v) {
   if (!found) return to_chars_g17(out, v);
   std::uint64_t n = q + (half && (sticky || (q & 1)));
   if (n == kTen17) n = kTen16, ++k;  // rounded up to the next power of ten
-  char d[17];
-  for (int j = 16; j >= 0; --j) d[j] = static_cast<char>('0' + n % 10), n /= 10;
+  // The 17 digits in four independent groups of four (and the first), each
+  // group as two pairs from a table: no chain of 17 dependent divisions. The
+  // rest of d is '0's, so that the copies below can be of fixed lengths.
+  char d[48];
+  std::memset(d, '0', sizeof d);
+  d[0] = static_cast<char>('0' + n / kTen16);
+  const std::uint64_t r = n % kTen16;
+  const auto hi = static_cast<std::uint32_t>(r / 100000000), lo = static_cast<std::uint32_t>(r % 100000000);
+  put4(d + 1, hi / 10000), put4(d + 5, hi % 10000), put4(d + 9, lo / 10000), put4(d + 13, lo % 10000);
   int last = 16;  // the last digit kept: trailing zeros go
+  while (last > 0 && d[last] == '0') --last;
   if (v < 0) *out++ = '-';
   if (k < -4 || k >= 17) {  // %e style: d.dddde+XX
-    while (last > 0 && d[last] == '0') --last;
-    *out++ = d[0];
-    if (last > 0) {
-      *out++ = '.';
-      for (int j = 1; j <= last; ++j) *out++ = d[j];
-    }
+    out[0] = d[0], out[1] = '.';
+    std::memcpy(out + 2, d + 1, 16);
+    out += last > 0 ? last + 2 : 1;
     *out++ = 'e';
     *out++ = k < 0 ? '-' : '+';
     const int x = k < 0 ? -k : k;
@@ -115,20 +133,14 @@ char* write_g17(char* out, double v) {
     return out;
   }
   if (k >= 0) {  // %f style, digits 0..k before the point
-    while (last > k && d[last] == '0') --last;
-    for (int j = 0; j <= k; ++j) *out++ = d[j];
-    if (last > k) {
-      *out++ = '.';
-      for (int j = k + 1; j <= last; ++j) *out++ = d[j];
-    }
-    return out;
+    std::memcpy(out, d, 17);
+    out[k + 1] = '.';
+    std::memcpy(out + k + 2, d + k + 1, 16);
+    return out + (last > k ? last + 2 : k + 1);
   }
-  while (d[last] == '0') --last;  // d[0] is not 0
-  *out++ = '0';
-  *out++ = '.';
-  for (int j = 0; j < -k - 1; ++j) *out++ = '0';
-  for (int j = 0; j <= last; ++j) *out++ = d[j];
-  return out;
+  std::memcpy(out, "0.000", 5);  // 0.ddd for k = -1 up to 0.000ddd for k = -4
+  std::memcpy(out + 1 - k, d, 17);
+  return out + 2 - k + last;
 }
 
 std::string g17(double v) {

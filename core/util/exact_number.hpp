@@ -26,11 +26,14 @@ enum class NumberForm { csv, gnuplot, shortest, json };
 
 std::string exact_number(double v, NumberForm form = NumberForm::csv);
 
-/// The longest text of the csv form: "-1.2345678901234567e-308" is 24 characters.
-inline constexpr int kCsvNumberChars = 32;
+/// The room write_csv_number needs at out: the longest text of the csv form,
+/// "-1.2345678901234567e-308", is 24 characters, and the writer copies its
+/// digits in fixed lengths, up to 35 characters from out.
+inline constexpr int kCsvNumberChars = 48;
 
 /// exact_number(v, NumberForm::csv)'s text written at out (room for
-/// kCsvNumberChars characters, no terminating NUL): a pointer past its end.
+/// kCsvNumberChars characters, no terminating NUL): a pointer past its end;
+/// what lies beyond it within that room is scratch.
 /// For writers of many numbers (history.csv's rows), without a string each.
 char* write_csv_number(char* out, double v);
 
