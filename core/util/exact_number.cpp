@@ -107,9 +107,8 @@ char* write_g17(char* out, double v) {
   }
   if (!found) return to_chars_g17(out, v);
   std::uint64_t n = q + (half && (sticky || (q & 1)));
-  // Rounded up to the next power of ten: v within 5e-18 of it, relatively,
-  // closer than a double's spacing there for every power in this range; kept
-  // so that the digits never depend on that.
+  // Rounded up to the next power of ten (v within 5e-18 of it, relatively):
+  // the double nearest 1e-14 is below it, 9.99999999999999998...e-15.
   if (n == kTen17) n = kTen16, ++k;
   // The 17 digits in four independent groups of four (and the first), each
   // group as two pairs from a table: no chain of 17 dependent divisions. The

@@ -104,7 +104,8 @@ TEST(ExactNumber, TheFastCsvTextIsPrintfs17gInEveryRangeAndTie) {
   // 1e-39 < |v| < 1e17 and hands the rest to to_chars: the same text as
   // snprintf's "%.17g" (and as exact_number's string) in every binade of that
   // range and across its edges, at every power of ten and its neighbours
-  // (where the rounding carries into a new digit, 9.99...e-5 to 0.0001), and
+  // (where the rounding can carry into a new digit: the double nearest 1e-14,
+  // 9.99999999999999998...e-15, is "1e-14"), and
   // on exact ties of the 17th digit (v = n / 2^j whose exact decimal text has
   // 18 significant digits ending in 5: rounded to even), counted so that the
   // test cannot pass without them.
@@ -145,6 +146,12 @@ TEST(ExactNumber, TheFastCsvTextIsPrintfs17gInEveryRangeAndTie) {
     values.push_back(v);
   }
   EXPECT_GT(ties, 1000);
+  {  // the carry: 1e-14's double is below 10^-14, and its 17 digits round up to it
+    char exact[40];
+    std::snprintf(exact, sizeof exact, "%.20g", 1e-14);
+    EXPECT_EQ(std::string(exact), "9.9999999999999999882e-15");
+    EXPECT_EQ(written(1e-14), "1e-14");
+  }
   for (double v : std::vector<double>(values)) values.push_back(-v);
   for (double v : values) {
     ASSERT_EQ(written(v), printf17(v)) << printf17(v);
