@@ -245,7 +245,9 @@ CaseRunner::CaseRunner(const AssemblySpec& spec, const Model& m, const CaseIo& i
   // (RunSettings::on_values).
   s.metrics = &metrics_;
   s.count = &count_;  // the step count the recorders and finish() read, kept by the run
-  if (io.progress || io.report) {
+  // A quiet progress (Mode::none) shows nothing, so it is no reason for a call a step.
+  const bool shows_progress = io.progress && io.progress->mode() != Progress::Mode::none;
+  if (shows_progress || io.report) {
     // A run that reports its progress (every 256 steps) decides in a call.
     s.on_values = [this, expected_steps](double t, const StepValues&) {
       const long k = count_.steps;
@@ -256,7 +258,7 @@ CaseRunner::CaseRunner(const AssemblySpec& spec, const Model& m, const CaseIo& i
       return ride_->samples(k, t) || lateral_->samples(k, t) || derailment_->samples(k, t);
     };
   } else {
-    // Without one (a sweep's cases), the recorders' samples() declared
+    // Without one (a sweep's cases, a quiet run), the recorders' samples() declared
     // (RunSettings::state_every, state_after), so no call a step: every
     // recorder samples every `every` steps (one period, from the run's
     // step), the ride and lateral ones after the settling time, the
