@@ -211,6 +211,90 @@ TEST(WheelRailProfile, AWideTableFollowsTheFlangeClimbThatTheContactGeometryFind
   EXPECT_TRUE(P::wheels(wide.data(), 0, {{-0.0251, 0.0}, {0.0, 0.0}, 0.0}).beyond_table[0]);
 }
 
+// The `beyond_table` hook (what the run asks at every step, docs/metrics.md
+// "Wheel climb") against the flag of the law's full evaluation, wheels(), as
+// the type list gives both to the run (connector_info), on a grid of states:
+// the wheelset's y across both tables' ends (+-16 mm, on the 12 mm table, in
+// 0.25 mm steps, plus each wheel's exact end of the table), yaw and rates;
+// the rails centred, apart (gauge 6 mm wider), closer (4 mm narrower) and
+// offset with rates; tangent track, a constant curve (set_track_curve's
+// slots: k = 1/175 m, the 10-degree curve, with the wheelset 1.5 m ahead of
+// the car's centre: offset k x^2/2, heading k x) and a run on track geometry
+// (LawInput::curve: frame curvature, the track's offset 5 mm, heading and
+// offset rate); every saturation and normal-load mode. The law's rows are its
+// wheelset's lateral and yaw, so a roll of the wheelset reaches it only
+// through them (the model's coordinate terms: BeyondTableProbe's test in
+// tests/analysis/beyond_table_probe_test.cpp). They must agree everywhere
+// (one placement, where()); the grid must also have each wheel past its table
+// and not, and the gauge and the curves must move the flag somewhere, or it
+// checks nothing.
+TEST(WheelRailProfile, TheBeyondTableHookIsTheFullEvaluationsFlagOnTheGrid) {
+  const ConnectorTypeInfo& info = connector_info(ConnectorType::wheel_rail_profile);
+  ASSERT_NE(info.beyond_table, nullptr);
+  ASSERT_NE(info.wheels, nullptr);
+  struct Rails {
+    double y[2], yd[2];  // right, left
+  };
+  const Rails rails[] = {{{0.0, 0.0}, {0.0, 0.0}},
+                         {{-0.003, 0.003}, {0.0, 0.0}},        // gauge 6 mm wider
+                         {{0.002, -0.002}, {0.01, -0.01}},     // 4 mm narrower, narrowing
+                         {{0.004, 0.006}, {0.1, 0.3}},         // offset 5 mm, 2 mm wider, with rates
+                         {{-0.0015, 0.0045}, {-0.05, 0.02}}};  // offset 1.5 mm, 6 mm wider
+  constexpr double k = 1.0 / 175.0, x = 1.5;
+  const int modes[] = {0, P::kSaturation, P::kFastsim, P::kWheelLoads, P::kWheelLoads | P::kSaturation,
+                       P::kMomentBalance, P::kMomentBalance | P::kFastsim};
+  for (const char* wheel : {"aar_1b_wheel.csv", "aar_1_20_wheel.csv"}) {
+    const std::vector<double> base = profile_law_parameters(wheel, "136re_rail.csv", 1.4351, 40.0, 0.012, kV);
+    const double half = base[P::kHalfWidth];
+    int past[2] = {0, 0}, inside[2] = {0, 0}, points = 0, moved_by_gauge = 0, moved_by_curve = 0;
+    for (int curve = 0; curve < 3; ++curve) {
+      std::vector<double> p = base;
+      if (curve == 1) p[P::kCurve] = k, p[P::kCurve + 1] = 0.5 * k * x * x, p[P::kCurve + 2] = k * x;
+      std::vector<double> ys;
+      for (int i = -64; i <= 64; ++i) ys.push_back(0.00025 * i);
+      for (const Rails& r : rails) {
+        // Each wheel exactly at its end of the table, and one step past it.
+        const double yt = 0.5 * (r.y[0] + r.y[1]), hg = 0.5 * (r.y[1] - r.y[0]);
+        const double off = curve == 1 ? 0.5 * k * x * x : (curve == 2 ? 0.005 : 0.0);
+        for (double end : {half + hg, -half - hg})
+          for (double e : {0.0, 1e-9}) ys.push_back(yt + off + end + std::copysign(e, end));
+      }
+      for (const Rails& r : rails)
+        for (double y : ys)
+          for (double psi : {-0.02, 0.0, 0.015})
+            for (double rate : {0.0, 0.3}) {
+              LawInput<2> in{{-y, -psi}, {-rate, 0.5 * rate}, 0.0, {r.y[0], r.y[1]}, {r.yd[0], r.yd[1]}, {0.8 * kW, 0.3 * kW}};
+              if (curve == 2) in.curve[0] = k, in.curve[1] = 0.005, in.curve[2] = k * x, in.curve[3] = 0.02;
+              for (int mode : modes) {
+                bool hook[2] = {true, true};
+                info.beyond_table(p.data(), mode, in, hook);
+                const WheelPairForces w = info.wheels(p.data(), mode, in);
+                for (int s = 0; s < 2; ++s) {
+                  ASSERT_EQ(hook[s], w.beyond_table[s]) << wheel << " side " << s << " y " << y << " psi " << psi
+                                                        << " rails " << r.y[0] << "," << r.y[1] << " curve " << curve
+                                                        << " mode " << mode;
+                  ++(hook[s] ? past : inside)[s];
+                }
+                ++points;
+              }
+              // The same state on centred tangent rails: the flag the gauge, offset and curve moved.
+              bool plain[2] = {false, false};
+              info.beyond_table(base.data(), 0, LawInput<2>{{-y, -psi}, {-rate, 0.5 * rate}, 0.0}, plain);
+              bool here[2] = {false, false};
+              info.beyond_table(p.data(), 0, in, here);
+              if (plain[0] != here[0] || plain[1] != here[1]) ++(curve == 0 ? moved_by_gauge : moved_by_curve);
+            }
+    }
+    EXPECT_GT(points, 10000) << wheel;
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_GT(past[s], 0) << wheel << " side " << s;
+      EXPECT_GT(inside[s], 0) << wheel << " side " << s;
+    }
+    EXPECT_GT(moved_by_gauge, 0) << wheel;
+    EXPECT_GT(moved_by_curve, 0) << wheel;
+  }
+}
+
 TEST(WheelRailProfile, RefusesABadProfileNamingTheFile) {
   std::vector<double> p(P::stored, 0.0);
   const double keys[] = {kMu, kE, kNu, kW, 2.0 * kB, 1.3462, kR0, 0.0, 0.012, kCrown};
