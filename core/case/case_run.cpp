@@ -136,6 +136,7 @@ struct DerailmentRecorder {
   std::vector<BeyondTableProbe> beyond;
   std::vector<char> every_step;
   bool any_every_step = false;
+  std::string first_every_step;  // the first such law, "'name' (type)"
   double t_step = 0, t_sample = 0;  // the end of the last step and of the last sampled step seen
   DerailmentRecorder(const Model& model, double step, double settle_time, double running_speed)
       : m(model), every(ride_sample_every(step)), settle(settle_time), speed(running_speed), sets(wheelset_sources(model)),
@@ -147,6 +148,7 @@ struct DerailmentRecorder {
       // Only a judged wheel (a flange) needs its flag at every step.
       beyond.emplace_back(m, w.law);
       every_step.push_back(beyond.back().declared() && !std::isnan(rest.flange_angle));
+      if (every_step.back() && !any_every_step) first_every_step = "'" + w.law.name + "' (" + info.name + ")";
       any_every_step = any_every_step || every_step.back();
       for (int side = 0; side < 2; ++side) {
         WheelRecord r;
@@ -292,6 +294,12 @@ CaseRunner::CaseRunner(const AssemblySpec& spec, const Model& m, const CaseIo& i
 }
 
 CaseRunner::~CaseRunner() = default;
+
+std::string CaseRunner::every_step_state() const {
+  if (settings_.state_every != 1 || !derailment_->any_every_step) return "";
+  return "the wheel-climb flag of law " + derailment_->first_every_step +
+         " is read at every step (its beyond_table hook, docs/metrics.md \"Wheel climb\")";
+}
 
 CaseRun CaseRunner::finish(RunOutput output) {
   CaseRun c;

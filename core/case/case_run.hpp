@@ -112,6 +112,11 @@ class CaseRunner {
   CaseRunner& operator=(const CaseRunner&) = delete;
   const RunSettings& settings() const { return settings_; }
   const StepObserver& observer() const { return observer_; }
+  /// Why on_state sees every step's state in a run without progress reports
+  /// (settings().state_every == 1: a law's wheel-climb flag asked at every
+  /// step, which a lane run serves by copying the case's y and Data out of its
+  /// batch at every step); "" where it does not.
+  std::string every_step_state() const;
   /// The case run by run() on `rail`: run_case().
   CaseRun run(RailInput& rail);
   CaseRun finish(RunOutput output);

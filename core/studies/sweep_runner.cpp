@@ -378,6 +378,13 @@ std::vector<SweepRow> SweepPlan::run_batch(const std::vector<size_t>& indices, i
     if (!kernel) say_once("sweep: the cases run one at a time, not in " + std::to_string(lanes) + " lanes: " + why);
   }
   if (kernel) {
+    // The lanes save the copies of each case's state out of the batch except
+    // at the steps a recorder reads it: a car whose recorder reads every step
+    // copies at every step (docs/metrics.md "Wheel climb"; the cost in
+    // docs/performance.md): said once, as a case that cannot join is.
+    if (const std::string why = prepared[lane[0]]->runner->every_step_state(); !why.empty())
+      say_once("sweep: the cases in " + std::to_string(lanes) + " lanes copy their state out of the batch at every step: " +
+               why);
     for (size_t k : lane) {
       PreparedCase& p = *prepared[k];
       cases.push_back({&p.m, p.rail.get(), p.runner->settings(), p.runner->observer()});

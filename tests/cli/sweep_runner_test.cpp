@@ -280,6 +280,13 @@ TEST(CaseFiles, ACaseMakesItsFilesAndOneFunctionWritesThemOrFailsTheCase) {
   fs::remove_all(d);
 }
 
+/// How many times `what` occurs in `text`.
+size_t count_of(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
 /// Every row's bytes and every case file of a sweep run with `lanes`, the
 /// summaries' wall times taken out (the one thing that may differ).
 std::string sweep_bytes(SweepOptions o, int lanes) {
@@ -332,6 +339,38 @@ TEST(SweepLanes, TheRideRecordsAndTheMetricsAreTheSameWhateverTheLanes) {
   EXPECT_NE(scalar.find("\"samples\": 18"), std::string::npos);  // the ride records sampled (t in (0.01, 0.06])
   EXPECT_EQ(sweep_bytes(o, 4), scalar);
   EXPECT_EQ(sweep_bytes(o, 8), scalar);
+}
+
+// A car with the profile law (not lane ready: lanes only when asked) whose
+// recorder asks the wheel-climb flag at every step (docs/metrics.md "Wheel
+// climb"): its lane run copies each case's state out of the batch at every
+// step, and says so once; the rows and case files are the scalar run's. The
+// sprung AAR-1B wheelset started 12.2 mm off centre climbs past its 12 mm
+// table within 2 ms (CliDerailment.AClimbShorterThanASampleIntervalIsCaught),
+// so the flag is set in every case, not only asked.
+TEST(SweepLanes, AProfileCarsWheelClimbIsTheSameWhateverTheLanesAndTheSweepSaysItCopiesEveryStep) {
+  SweepOptions o;
+  o.c.file = RAILCAR_ASSEMBLIES_DIR "/wheelset_aar1b.toml";
+  o.c.kernel = "compiled";
+  o.c.duration = 0.01;
+  o.c.settle_time_s = 0.005;
+  o.c.load.sets = {"initial_state.\"wheelset.lateral\"=0.0122"};
+  o.speeds = "20,25,30";
+  const std::string scalar = sweep_bytes(o, 1);
+  EXPECT_NE(scalar.find("completed"), std::string::npos);
+  EXPECT_EQ(count_of(scalar, "\"wheel_climb_at\": \"contact.left\""), 3) << "no climb: the set-up does not reach it";
+  for (int lanes : {4, 8}) {
+    ::testing::internal::CaptureStderr();
+    const std::string in_lanes = sweep_bytes(o, lanes);
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(in_lanes, scalar) << lanes << " lanes";
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_NE(err.find("railcar: note: sweep: the cases in " + std::to_string(lanes) +
+                       " lanes copy their state out of the batch at every step: the wheel-climb flag of law 'contact' "
+                       "(wheel_rail_profile) is read at every step"),
+              std::string::npos)
+        << err;
+  }
 }
 
 TEST(SweepLanes, CasesThatCannotJoinRunOnTheirOwnAndTheSweepSaysSoOnce) {
