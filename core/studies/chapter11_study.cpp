@@ -106,6 +106,9 @@ std::vector<Figure> chapter11_figures(const std::vector<const Chapter11Regime*>&
     f.title = "Chapter XI " + (g->title.empty() ? g->name : g->title);
     f.note = g->perturbation_verified() ? "" : "perturbation UNVERIFIED (docs/chapter11.md)";
     f.file = g->name + ".png";
+    // The legend in a slot of its own: on the first panel (top left, opaque) it
+    // hid the limit's label there, e.g. yaw and sway's truck side L/V 0.6.
+    f.legend_slot = true;
     std::vector<std::string> loads;
     for (const Chapter11Row& row : rows)
       if (row.c->regime == g && std::find(loads.begin(), loads.end(), row.c->load) == loads.end())

@@ -201,6 +201,15 @@ TEST(Chapter11Report, TheRegimesFigureHasAWheelClimbPanelWithItsLimitAndVerdicts
   const std::vector<Chapter11Case> plain{completed(g, 0.2, 0.3, 0.9)};
   const std::vector<Chapter11Row> plain_rows = judge_chapter11(plain);
   EXPECT_EQ(chapter11_figures({&g}, plain_rows)[0].panels.size(), 2u);
+  // The legend in its own slot, not over the first panel, where it hid that panel's limit label
+  // (drawn at the panel's left, graph 0.02): no key is set before the last plot, the legend's.
+  EXPECT_TRUE(f[0].legend_slot);
+  const std::string script = figure_script(f[0], "pngcairo");
+  const size_t key = script.find("\nset key");  // not "unset key", which every panel has
+  ASSERT_NE(key, std::string::npos) << script;
+  EXPECT_EQ(script.find("\nset key center center"), key) << script;
+  EXPECT_EQ(script.find("\nset key", key + 1), std::string::npos) << script;
+  EXPECT_LT(script.rfind("set label 1 'limit "), key) << script;
 }
 
 TEST(Chapter11Regimen, TheShippedFileReadsAndEveryNumberHasASource) {
