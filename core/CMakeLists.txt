@@ -164,21 +164,22 @@ add_library(railcar_case STATIC
   case/recorded_defaults.cpp)
 target_link_libraries(railcar_case PUBLIC railcar_plotting railcar_run railcar_analysis railcar_loader railcar_output
                                           CLI11::CLI11)
-# summary.json's "reproduce" record (case/run_record.cpp): the version and the git
-# revision at configure time (a commit after configuring is not seen until the
-# next configure; "unknown" outside a git checkout). On that one file only, so
-# that a new revision recompiles nothing else.
+# summary.json's "reproduce" record (case/run_record.cpp): the version (at
+# configure time) and the git revision of HEAD at build time: a custom target
+# that runs at every build rewrites a one-function source
+# (cmake/git_revision.cmake) only where the revision changed, so a build after
+# a commit recompiles that file and relinks, and any other build touches
+# nothing ("unknown" outside a git checkout or without git).
 find_package(Git QUIET)
-set(RAILCAR_GIT_REVISION "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE _railcar_rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _railcar_rev_rc)
-  if(_railcar_rev_rc EQUAL 0)
-    set(RAILCAR_GIT_REVISION "${_railcar_rev}")
-  endif()
-endif()
-set_source_files_properties(case/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "RAILCAR_GIT_REVISION=\"${RAILCAR_GIT_REVISION}\";RAILCAR_VERSION=\"${PROJECT_VERSION}\"")
+set(RAILCAR_GIT_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
+set(_railcar_git_revision_command ${CMAKE_COMMAND} "-DGIT=${GIT_EXECUTABLE}" "-DSOURCE=${PROJECT_SOURCE_DIR}"
+    "-DOUT=${RAILCAR_GIT_REVISION_SOURCE}" -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake)
+execute_process(COMMAND ${_railcar_git_revision_command})  # so that the source exists from the configure on
+add_custom_target(railcar_git_revision COMMAND ${_railcar_git_revision_command}
+                  BYPRODUCTS ${RAILCAR_GIT_REVISION_SOURCE} COMMENT "" VERBATIM)
+target_sources(railcar_case PRIVATE ${RAILCAR_GIT_REVISION_SOURCE})
+add_dependencies(railcar_case railcar_git_revision)
+set_source_files_properties(case/run_record.cpp PROPERTIES COMPILE_DEFINITIONS "RAILCAR_VERSION=\"${PROJECT_VERSION}\"")
 
 # ---- core/studies: many cases: the sweep (grid, plan, runner, rows, outputs,
 # statistics over seeds, MPI transport), the stepped speed sweep, and the

@@ -13,14 +13,15 @@
 #include "core/util/exact_number.hpp"
 #include "core/util/file_text.hpp"
 
-#ifndef RAILCAR_GIT_REVISION
-#define RAILCAR_GIT_REVISION "unknown"
-#endif
 #ifndef RAILCAR_VERSION
 #define RAILCAR_VERSION "unknown"
 #endif
 
 namespace railcar {
+
+/// The git revision of HEAD at the last build (the generated source of
+/// cmake/git_revision.cmake, core/CMakeLists.txt).
+const char* git_revision_text();
 
 namespace {
 
@@ -48,7 +49,7 @@ Json plugin_entry(const std::string& provides, const std::string& library, const
 }  // namespace
 
 std::string railcar_version() { return RAILCAR_VERSION; }
-std::string railcar_git_revision() { return RAILCAR_GIT_REVISION; }
+std::string railcar_git_revision() { return git_revision_text(); }
 
 std::string file_fnv1a64(const std::string& path, std::string* why_not) {
   std::uint64_t h = kFnvBasis;
@@ -133,7 +134,7 @@ Json reproduce_record(const CaseOptions& o, const AssemblySpec& spec, const std:
 
   Json r;
   r["railcar_version"] = RAILCAR_VERSION;
-  r["git_revision"] = RAILCAR_GIT_REVISION;
+  r["git_revision"] = railcar_git_revision();
   r["command"] = command.command;
   r["cwd"] = ec ? std::string() : cwd.string();
   r["arguments"] = arguments;

@@ -18,7 +18,8 @@
 
 namespace railcar {
 
-/// This build's version and git revision (CMake configure time; "unknown" outside a git checkout).
+/// This build's version (CMake configure time) and git revision (HEAD when it was
+/// built: cmake/git_revision.cmake; "unknown" outside a git checkout).
 std::string railcar_version();
 std::string railcar_git_revision();
 

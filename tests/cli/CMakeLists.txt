@@ -56,3 +56,14 @@ if(RAILCAR_GNUPLOT AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   set_tests_properties(make_figures_quick PROPERTIES ENVIRONMENT
     "RAILCAR=$<TARGET_FILE:railcar>;FIGURES_WORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/figures-quick;RAILCAR_CACHE_DIR=${PROJECT_BINARY_DIR}/kernel-cache")
 endif()
+
+# summary.json's git_revision follows HEAD at build time (cmake/git_revision.cmake,
+# core/CMakeLists.txt): in a scratch repository, the generated source holds HEAD,
+# is not rewritten while HEAD stays (so an incremental build recompiles nothing
+# for it) and holds the new HEAD after a commit; "unknown" outside a checkout.
+find_package(Git QUIET)
+if(GIT_FOUND)
+  add_test(NAME git_revision_follows_head
+           COMMAND ${CMAKE_COMMAND} "-DGIT=${GIT_EXECUTABLE}" "-DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake"
+                   "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/git_revision_test" -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision_test.cmake)
+endif()
