@@ -39,9 +39,13 @@ git(rev-parse HEAD)
 set(first "${git_out}")
 revision("${WORK}/repo" "${out}")
 expect_revision("${out}" "${first}")
+# HEAD unchanged: not rewritten. The file's time set back to 2001 (GNU touch; else a
+# second's wait) would show a write.
+execute_process(COMMAND touch -d @1000000000 "${out}" RESULT_VARIABLE touched OUTPUT_QUIET ERROR_QUIET)
+if(NOT touched EQUAL 0)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E sleep 1.1)
+endif()
 file(TIMESTAMP "${out}" written "%s")
-# HEAD unchanged: not rewritten (a second later its time would show a write).
-execute_process(COMMAND "${CMAKE_COMMAND}" -E sleep 1.1)
 revision("${WORK}/repo" "${out}")
 file(TIMESTAMP "${out}" again "%s")
 if(NOT again STREQUAL written)

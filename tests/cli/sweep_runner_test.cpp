@@ -364,6 +364,8 @@ TEST(SweepLanes, AProfileCarsWheelClimbIsTheSameWhateverTheLanesAndTheSweepSaysI
     const std::string in_lanes = sweep_bytes(o, lanes);
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(in_lanes, scalar) << lanes << " lanes";
+    if (err.find("run one at a time, not in") != std::string::npos)  // no lane kernel here: nothing copied
+      GTEST_SKIP() << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
     EXPECT_NE(err.find("railcar: note: sweep: the cases in " + std::to_string(lanes) +
                        " lanes copy their state out of the batch at every step: the wheel-climb flag of law 'contact' "

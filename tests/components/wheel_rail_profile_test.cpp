@@ -241,8 +241,8 @@ TEST(WheelRailProfile, TheBeyondTableHookIsTheFullEvaluationsFlagOnTheGrid) {
                          {{0.004, 0.006}, {0.1, 0.3}},         // offset 5 mm, 2 mm wider, with rates
                          {{-0.0015, 0.0045}, {-0.05, 0.02}}};  // offset 1.5 mm, 6 mm wider
   constexpr double k = 1.0 / 175.0, x = 1.5;
-  const int modes[] = {0, P::kSaturation, P::kFastsim, P::kWheelLoads, P::kWheelLoads | P::kSaturation,
-                       P::kMomentBalance, P::kMomentBalance | P::kFastsim};
+  // Every saturation and normal-load choice once (FASTSIM, the costly one, once).
+  const int modes[] = {0, P::kSaturation, P::kWheelLoads | P::kSaturation, P::kMomentBalance | P::kFastsim};
   for (const char* wheel : {"aar_1b_wheel.csv", "aar_1_20_wheel.csv"}) {
     const std::vector<double> base = profile_law_parameters(wheel, "136re_rail.csv", 1.4351, 40.0, 0.012, kV);
     const double half = base[P::kHalfWidth];
