@@ -93,6 +93,29 @@ inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __
   }
 }
 
+/// RunLoop::after_step's wheel-force extremes for every lane whose bit of
+/// `on` is set: for wheel w, F = its force row rows[w] of the lane,
+/// max = std::max(max, F) and min = std::min(min, F), written as those
+/// functions are defined ((max < F) ? F : max, (F < min) ? F : min: the
+/// same value whatever F, NaN included), a row of 4 lanes at once; the other
+/// lanes keep theirs. max and min are [wheel][lane].
+template <int W>
+inline __attribute__((always_inline)) void wheel_pass_of(const double* __restrict force, const int* __restrict rows,
+                                                         int wheels, unsigned on, double* __restrict max,
+                                                         double* __restrict min) {
+  I4 lane_on[W / 4];
+  for (int q = 0; q < W / 4; ++q)
+    for (int k = 0; k < 4; ++k) lane_on[q][k] = (on >> (4 * q + k) & 1u) ? -1 : 0;
+  for (int w = 0; w < wheels; ++w)
+    for (int q = 0; q < W / 4; ++q) {
+      const int j = w * W + 4 * q;
+      const D4 F = load4(force + static_cast<size_t>(rows[w]) * W + 4 * q), a = load4(max + j), b = load4(min + j);
+      const I4 up = lane_on[q] & (a < F), down = lane_on[q] & (F < b);
+      store4(max + j, (D4)(((I4)F & up) | ((I4)a & ~up)));
+      store4(min + j, (D4)(((I4)F & down) | ((I4)b & ~down)));
+    }
+}
+
 #define RAILCAR_LANE_PASSES(W)                                                                                     \
   RAILCAR_WIDE_LOOP void check_lanes##W(const double* y, const double* y0, const double* bound,                    \
                                         const double* ymax_abs, int n, std::int64_t* oob, std::int64_t* reach) {   \
@@ -102,6 +125,10 @@ inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __
                                               const std::int64_t* take, int n, unsigned rows, double* ymax,        \
                                               double* ymax_abs, double* tmax) {                                    \
     update_ymax_lanes_of<W>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                        \
+  }                                                                                                                 \
+  RAILCAR_WIDE_LOOP void wheel_pass##W(const double* force, const int* rows, int wheels, unsigned on, double* max, \
+                                       double* min) {                                                             \
+    wheel_pass_of<W>(force, rows, wheels, on, max, min);                                                          \
   }
 RAILCAR_LANE_PASSES(4)
 RAILCAR_LANE_PASSES(8)
@@ -162,6 +189,18 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   }
   auto check = W == 8 ? &check_lanes8 : &check_lanes4;
   auto update_ymax = W == 8 ? &update_ymax_lanes8 : &update_ymax_lanes4;
+  auto wheel_pass = W == 8 ? &wheel_pass8 : &wheel_pass4;
+  // The wheel-force extremes, [wheel][lane], from each case's RunLoop (every
+  // case's wheels are the same rows: one layout), back into it when the case leaves.
+  const std::vector<int>& wheel_rows = loop[0]->wheel_rows();
+  const int wheels = static_cast<int>(wheel_rows.size());
+  std::vector<double> wheel_max(static_cast<size_t>(wheels) * W), wheel_min(wheel_max.size());
+  for (int l = 0; l < W; ++l)
+    for (int w = 0; w < wheels; ++w) {
+      const RunOutput& out = loop[l < C ? l : 0]->out;
+      wheel_max[static_cast<size_t>(w) * W + l] = out.wheel_force_max[w];
+      wheel_min[static_cast<size_t>(w) * W + l] = out.wheel_force_min[w];
+    }
   // A case's y and Data out of the batch, once a step, only when something
   // reads them (RunLoop::after_lane_step): the observer, on_state, a
   // failure's report, the end of its run.
@@ -186,6 +225,10 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       const size_t j = static_cast<size_t>(i) * W + l;
       out.ymax[i] = ymax[j];
       out.tmax[i] = tmax[j];
+    }
+    for (int w = 0; w < wheels; ++w) {
+      out.wheel_force_max[w] = wheel_max[static_cast<size_t>(w) * W + l];
+      out.wheel_force_min[w] = wheel_min[static_cast<size_t>(w) * W + l];
     }
   };
   const int rail_channels = static_cast<int>(batch.rail_z.size()) / W;
@@ -215,6 +258,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       fetched[l] = 0;
     }
     if (rows) update_ymax(y.data(), y0, t_new, take, n, rows, ymax, ymax_abs, tmax);
+    wheel_pass(batch.force.data(), wheel_rows.data(), wheels, within, wheel_max.data(), wheel_min.data());
     if (lane_metrics) metrics.record(t_new, within, y.data(), batch.force.data(), batch.rail_z.data(), rail_channels);
     for (int l = 0; l < C; ++l) {
       if (!(batch.active >> l & 1u)) continue;
@@ -225,7 +269,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
         } else {
           const StepValues v{y.data() + l, batch.force.data() + l,
                              rail_channels > 0 ? batch.rail_z.data() + l : nullptr, rail_channels, W};
-          more = loop[l]->after_lane_step(v, fetch[l], lane_metrics);
+          more = loop[l]->after_lane_step(v, fetch[l], lane_metrics, true);
         }
         if (!more) leave(l);
       } catch (...) {  // an observer that throws ends its case, as it ends run()

@@ -207,22 +207,23 @@ bool RunLoop::after_step(const std::vector<double>& y) {
     return more_ = false;
   }
   if (check.new_ymax) update_ymax(y.data(), y0_.data(), t_new_, n, out.ymax.data(), ymax_abs_.data(), out.tmax.data());
-  return after_checked(StepValues::of(y, d_), [&y]() -> const std::vector<double>& { return y; }, false);
+  return after_checked(StepValues::of(y, d_), [&y]() -> const std::vector<double>& { return y; }, false, false);
 }
 
 bool RunLoop::after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch,
-                              bool metrics_recorded) {
-  return after_checked(v, fetch, metrics_recorded);
+                              bool metrics_recorded, bool wheels_recorded) {
+  return after_checked(v, fetch, metrics_recorded, wheels_recorded);
 }
 
 template <class Fetch>
-bool RunLoop::after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded) {
+bool RunLoop::after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded, bool wheels_recorded) {
   ++out.steps;
-  for (size_t w = 0; w < wheel_.size(); ++w) {
-    const double F = v.force_row(wheel_[w]);
-    out.wheel_force_max[w] = std::max(out.wheel_force_max[w], F);
-    out.wheel_force_min[w] = std::min(out.wheel_force_min[w], F);
-  }
+  if (!wheels_recorded)
+    for (size_t w = 0; w < wheel_.size(); ++w) {
+      const double F = v.force_row(wheel_[w]);
+      out.wheel_force_max[w] = std::max(out.wheel_force_max[w], F);
+      out.wheel_force_min[w] = std::min(out.wheel_force_min[w], F);
+    }
   if (s_.metrics && !metrics_recorded) s_.metrics->record(t_new_, v);
   if (s_.count) s_.count->steps = out.steps, s_.count->t = t_new_;
   if (s_.on_values) {

@@ -162,8 +162,15 @@ class RunLoop {
   /// case's RunState and returns that y, called only for a consumer that reads
   /// them (on_step, on_state, the observer). `metrics_recorded`: the lane
   /// run has recorded this step into the settings' metrics already (LaneMetrics).
+  /// `wheels_recorded`: the lane run keeps this case's wheel-force extremes
+  /// itself (its lane-wide pass, the law of after_step's, into `out` when the
+  /// case leaves the batch).
   bool after_lane_step(const StepValues& v, const std::function<const std::vector<double>&()>& fetch,
-                       bool metrics_recorded);
+                       bool metrics_recorded, bool wheels_recorded);
+  /// The wheels' force rows in ConnectorForces::all() (the wheel_load metric
+  /// role, row 0 of each), whose extremes over the steps are `out`'s
+  /// wheel_force_max and wheel_force_min.
+  const std::vector<int>& wheel_rows() const { return wheel_; }
   /// The reference state of the bounds and YMAX (initial_state) and the bound on each |y - y0|.
   const std::vector<double>& y0() const { return y0_; }
   const std::vector<double>& bounds() const { return bound_; }
@@ -172,7 +179,7 @@ class RunLoop {
 
  private:
   template <class Fetch>
-  bool after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded);
+  bool after_checked(const StepValues& v, const Fetch& fetch, bool metrics_recorded, bool wheels_recorded);
 
   const Model& m_;
   const RunSettings& s_;
