@@ -22,8 +22,6 @@ namespace {
 /// scalar run's. A row of W lanes is one GCC vector (the lanes side by side,
 /// each lane's operations its own), so that the pass costs a lane less than
 /// the scalar pass costs its run, and no case's y is copied out of the batch for it.
-/// out_of_bounds[l] < 0: lane l left its bounds (or became NaN); reaches[l] < 0:
-/// some state of lane l reached its |YMAX|.
 // Four lanes are one GCC vector (an AVX2 register in that clone): a row of 8
 // lanes is two of them, since GCC lowers a wider vector's compare element by
 // element where the registers are narrower.
@@ -44,53 +42,62 @@ inline __attribute__((always_inline)) I4 load4(const std::int64_t* a) {
 }
 inline __attribute__((always_inline)) void store4(double* a, D4 v) { std::memcpy(a, &v, sizeof v); }
 
+/// The pass for every lane at once: check_step's bound test (out_of_bounds[l]
+/// < 0: lane l left its bounds or became NaN) and update_ymax's selects (e =
+/// |dy| as std::abs, the sign bit cleared; larger where e >= |YMAX|, an
+/// ordered compare, false on NaN, as __builtin_isgreaterequal), each lane at
+/// its own time t[l]. One pass, not a check and then an update: for a lane
+/// within its bounds (no NaN, so the bit order of |dy| and |YMAX| is their
+/// value order) some e >= |YMAX| exactly where check_step's reaches_ymax
+/// test holds, so updating every element where e >= |YMAX| is update_ymax
+/// where the scalar run calls it and nothing where it does not. A group of 4
+/// lanes none of whose elements is larger (most of them, once a run has
+/// settled) is not stored. A lane that left its bounds keeps the YMAX it had
+/// (the scalar run does not update it on its failed step): each group that
+/// is stored is logged first (its index at undo_at, its YMAX, |YMAX| and TMAX
+/// before, 12 doubles, at undo), so that the caller can put that lane's back
+/// (undo_lanes). Returns the number logged. A lane that is not active is
+/// updated too, and never read again.
 template <int W>
-inline __attribute__((always_inline)) void check_lanes_of(const double* __restrict y, const double* __restrict y0,
-                                                          const double* __restrict bound,
-                                                          const double* __restrict ymax_abs, int n,
-                                                          std::int64_t* __restrict out_of_bounds,
-                                                          std::int64_t* __restrict reaches) {
-  I4 oob[W / 4] = {}, reach[W / 4] = {};
+inline __attribute__((always_inline)) int state_pass_of(const double* __restrict y, const double* __restrict y0,
+                                                        const double* __restrict bound, const double* __restrict t,
+                                                        int n, double* __restrict ymax, double* __restrict ymax_abs,
+                                                        double* __restrict tmax, double* __restrict undo,
+                                                        int* __restrict undo_at,
+                                                        std::int64_t* __restrict out_of_bounds) {
+  I4 oob[W / 4] = {}, tv[W / 4];
+  for (int q = 0; q < W / 4; ++q) tv[q] = (I4)load4(t + 4 * q);
+  int logged = 0;
   for (int i = 0; i < n; ++i)
     for (int q = 0; q < W / 4; ++q) {
       const int j = i * W + 4 * q;
-      const I4 magnitude = (I4)(load4(y + j) - load4(y0 + j)) & INT64_MAX;  // |dy|, bit for bit
-      oob[q] |= (I4)load4(bound + j) - magnitude;
-      reach[q] |= (I4)load4(ymax_abs + j) - magnitude - 1;
-    }
-  std::memcpy(out_of_bounds, oob, sizeof oob);
-  std::memcpy(reaches, reach, sizeof reach);
-}
-
-/// update_ymax for the lanes whose `take[l]` is -1 (0: the lane is left as
-/// it is), each at its own time t[l]: e = |dy| as std::abs (the sign bit
-/// cleared), larger where e >= |YMAX| (an ordered compare: false on NaN, as
-/// __builtin_isgreaterequal), the three selects as bit masks. Only the rows
-/// of 4 lanes q with bit q of `rows` set: a row none of whose lanes takes
-/// would be left as it is, so it is skipped (with 8 lanes, some lane reaches
-/// its YMAX on nearly every step, each row's lanes less often).
-template <int W>
-inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __restrict y,
-                                                                const double* __restrict y0,
-                                                                const double* __restrict t,
-                                                                const std::int64_t* __restrict take, int n,
-                                                                unsigned rows, double* __restrict ymax,
-                                                                double* __restrict ymax_abs,
-                                                                double* __restrict tmax) {
-  for (int q = 0; q < W / 4; ++q) {
-    if (!(rows >> q & 1u)) continue;
-    const I4 taken = load4(take + 4 * q), tv = (I4)load4(t + 4 * q);
-    for (int i = 0; i < n; ++i) {
-      const int j = i * W + 4 * q;
       const D4 dy = load4(y + j) - load4(y0 + j);
-      const D4 e = (D4)((I4)dy & INT64_MAX);
-      const D4 old = load4(ymax + j), old_abs = load4(ymax_abs + j), old_t = load4(tmax + j);
-      const I4 larger = taken & (e >= old_abs);
+      const I4 magnitude = (I4)dy & INT64_MAX;  // |dy|, bit for bit
+      oob[q] |= (I4)load4(bound + j) - magnitude;
+      const D4 e = (D4)magnitude, old_abs = load4(ymax_abs + j);
+      const I4 larger = e >= old_abs;
+      if (!((larger[0] | larger[1]) | (larger[2] | larger[3]))) continue;
+      const D4 old = load4(ymax + j), old_t = load4(tmax + j);
+      store4(undo + 12 * logged, old), store4(undo + 12 * logged + 4, old_abs), store4(undo + 12 * logged + 8, old_t);
+      undo_at[logged++] = j;
       store4(ymax + j, (D4)(((I4)dy & larger) | ((I4)old & ~larger)));
       store4(ymax_abs + j, (D4)(((I4)e & larger) | ((I4)old_abs & ~larger)));
-      store4(tmax + j, (D4)((tv & larger) | ((I4)old_t & ~larger)));
+      store4(tmax + j, (D4)((tv[q] & larger) | ((I4)old_t & ~larger)));
     }
-  }
+  std::memcpy(out_of_bounds, oob, sizeof oob);
+  return logged;
+}
+
+/// The lanes of `lanes` (bit l) back to their YMAX, |YMAX| and TMAX before
+/// the pass that logged `logged` groups (state_pass_of).
+void undo_lanes(unsigned lanes, int W, int logged, const double* undo, const int* undo_at, double* ymax,
+                double* ymax_abs, double* tmax) {
+  for (int k = 0; k < logged; ++k)
+    for (int c = 0; c < 4; ++c) {
+      const int j = undo_at[k] + c;
+      if (!(lanes >> (j % W) & 1u)) continue;
+      ymax[j] = undo[12 * k + c], ymax_abs[j] = undo[12 * k + 4 + c], tmax[j] = undo[12 * k + 8 + c];
+    }
 }
 
 /// RunLoop::after_step's wheel-force extremes for every lane whose bit of
@@ -116,16 +123,12 @@ inline __attribute__((always_inline)) void wheel_pass_of(const double* __restric
     }
 }
 
-#define RAILCAR_LANE_PASSES(W)                                                                                     \
-  RAILCAR_WIDE_LOOP void check_lanes##W(const double* y, const double* y0, const double* bound,                    \
-                                        const double* ymax_abs, int n, std::int64_t* oob, std::int64_t* reach) {   \
-    check_lanes_of<W>(y, y0, bound, ymax_abs, n, oob, reach);                                                      \
-  }                                                                                                                \
-  RAILCAR_WIDE_LOOP void update_ymax_lanes##W(const double* y, const double* y0, const double* t,                  \
-                                              const std::int64_t* take, int n, unsigned rows, double* ymax,        \
-                                              double* ymax_abs, double* tmax) {                                    \
-    update_ymax_lanes_of<W>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                        \
-  }                                                                                                                 \
+#define RAILCAR_LANE_PASSES(W)                                                                                    \
+  RAILCAR_WIDE_LOOP int state_pass##W(const double* y, const double* y0, const double* bound, const double* t,    \
+                                      int n, double* ymax, double* ymax_abs, double* tmax, double* undo,          \
+                                      int* undo_at, std::int64_t* oob) {                                          \
+    return state_pass_of<W>(y, y0, bound, t, n, ymax, ymax_abs, tmax, undo, undo_at, oob);                        \
+  }                                                                                                               \
   RAILCAR_WIDE_LOOP void wheel_pass##W(const double* force, const int* rows, int wheels, unsigned on, double* max, \
                                        double* min) {                                                             \
     wheel_pass_of<W>(force, rows, wheels, on, max, min);                                                          \
@@ -177,6 +180,9 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   double* const ymax = bound + y.size();
   double* const ymax_abs = ymax + y.size();
   double* const tmax = ymax_abs + y.size();
+  // The pass's log of the groups it stored (state_pass_of): at most every group of 4 lanes.
+  std::vector<double> undo(3 * y.size());
+  std::vector<int> undo_at(y.size() / 4);
   for (int l = 0; l < W; ++l) {
     const int c = l < C ? l : 0;
     const std::vector<double>& yl = state[c]->y;
@@ -187,8 +193,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       bound[j] = loop[c]->bounds()[i];
     }
   }
-  auto check = W == 8 ? &check_lanes8 : &check_lanes4;
-  auto update_ymax = W == 8 ? &update_ymax_lanes8 : &update_ymax_lanes4;
+  auto state_pass = W == 8 ? &state_pass8 : &state_pass4;
   auto wheel_pass = W == 8 ? &wheel_pass8 : &wheel_pass4;
   // The wheel-force extremes, [wheel][lane], from each case's RunLoop (every
   // case's wheels are the same rows: one layout), back into it when the case leaves.
@@ -217,6 +222,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       return yl;
     });
   // A case that leaves the batch: its end state and its YMAX into its RunLoop.
+  std::int64_t out_of_bounds[8];
   auto leave = [&](int l) {
     batch.active &= ~(1u << l);
     fetch[l]();
@@ -241,23 +247,21 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   LaneMetrics metrics(run_metrics, W);
   const bool lane_metrics = metrics.usable();
   LaneRk4 rk4(batch);
-  std::int64_t out_of_bounds[8], reaches[8], take[8];
   double t_new[8];
   while (batch.active) {
     for (int l = 0; l < C; ++l) t[l] = loop[l]->t();
     rk4.step(batch, t.data(), y.data(), h.data(), rails, data, error);
-    check(y.data(), y0, bound, ymax_abs, n, out_of_bounds, reaches);
-    unsigned rows = 0;  // bit q: some lane of the row 4q .. 4q + 3 takes a new YMAX
+    for (int l = 0; l < W; ++l) t_new[l] = l < C && (batch.active >> l & 1u) ? loop[l]->t_new() : 0.0;
+    const int logged =
+        state_pass(y.data(), y0, bound, t_new, n, ymax, ymax_abs, tmax, undo.data(), undo_at.data(), out_of_bounds);
     unsigned within = 0;  // bit l: lane l stepped and stayed within its bounds (its RunLoop goes on to after_lane_step)
+    unsigned failed = 0;  // bit l: lane l stepped and left its bounds (its YMAX goes back to before the step)
     for (int l = 0; l < W; ++l) {
-      const bool active = l < C && (batch.active >> l & 1u);
-      take[l] = active && out_of_bounds[l] >= 0 && reaches[l] < 0 ? -1 : 0;
-      t_new[l] = active ? loop[l]->t_new() : 0.0;
-      if (take[l]) rows |= 1u << (l / 4);
-      if (active && out_of_bounds[l] >= 0) within |= 1u << l;
+      const bool stepped = l < C && (batch.active >> l & 1u);
+      if (stepped) (out_of_bounds[l] >= 0 ? within : failed) |= 1u << l;
       fetched[l] = 0;
     }
-    if (rows) update_ymax(y.data(), y0, t_new, take, n, rows, ymax, ymax_abs, tmax);
+    if (failed) undo_lanes(failed, W, logged, undo.data(), undo_at.data(), ymax, ymax_abs, tmax);
     wheel_pass(batch.force.data(), wheel_rows.data(), wheels, within, wheel_max.data(), wheel_min.data());
     if (lane_metrics) metrics.record(t_new, within, y.data(), batch.force.data(), batch.rail_z.data(), rail_channels);
     for (int l = 0; l < C; ++l) {
