@@ -6,6 +6,10 @@
 #include <cstring>
 #include <functional>
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#include <immintrin.h>
+#endif
+
 #include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
 #include "core/integrator/wide_loop.hpp"
@@ -54,17 +58,20 @@ inline __attribute__((always_inline)) void store4(double* a, D4 v) { std::memcpy
 /// lanes none of whose elements is larger (most of them, once a run has
 /// settled) is not stored. A lane that left its bounds keeps the YMAX it had
 /// (the scalar run does not update it on its failed step): each group that
-/// is stored is logged first (its index at undo_at, its YMAX, |YMAX| and TMAX
-/// before, 12 doubles, at undo), so that the caller can put that lane's back
-/// (undo_lanes). Returns the number logged. A lane that is not active is
+/// is stored is logged first (its index at undo_at[k], its YMAX, |YMAX| and
+/// TMAX before at undo[0], undo[1], undo[2] + 4 k), so that the caller can
+/// put that lane's back (undo_lanes). Returns the number logged. A lane that is not active is
 /// updated too, and never read again.
 template <int W>
 inline __attribute__((always_inline)) int state_pass_of(const double* __restrict y, const double* __restrict y0,
                                                         const double* __restrict bound, const double* __restrict t,
                                                         int n, double* __restrict ymax, double* __restrict ymax_abs,
-                                                        double* __restrict tmax, double* __restrict undo,
+                                                        double* __restrict tmax, double* const* undo,
                                                         int* __restrict undo_at,
                                                         std::int64_t* __restrict out_of_bounds) {
+  double* __restrict undo_y = undo[0];
+  double* __restrict undo_abs = undo[1];
+  double* __restrict undo_t = undo[2];
   I4 oob[W / 4] = {}, tv[W / 4];
   for (int q = 0; q < W / 4; ++q) tv[q] = (I4)load4(t + 4 * q);
   int logged = 0;
@@ -78,7 +85,7 @@ inline __attribute__((always_inline)) int state_pass_of(const double* __restrict
       const I4 larger = e >= old_abs;
       if (!((larger[0] | larger[1]) | (larger[2] | larger[3]))) continue;
       const D4 old = load4(ymax + j), old_t = load4(tmax + j);
-      store4(undo + 12 * logged, old), store4(undo + 12 * logged + 4, old_abs), store4(undo + 12 * logged + 8, old_t);
+      store4(undo_y + 4 * logged, old), store4(undo_abs + 4 * logged, old_abs), store4(undo_t + 4 * logged, old_t);
       undo_at[logged++] = j;
       store4(ymax + j, (D4)(((I4)dy & larger) | ((I4)old & ~larger)));
       store4(ymax_abs + j, (D4)(((I4)e & larger) | ((I4)old_abs & ~larger)));
@@ -88,15 +95,56 @@ inline __attribute__((always_inline)) int state_pass_of(const double* __restrict
   return logged;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define RAILCAR_LANE_AVX512 1
+/// state_pass_of<8> on an AVX-512 CPU: a row of 8 lanes is one register and
+/// the test for a new YMAX one mask (GCC compiles the 4-lane vectors above
+/// into two registers and four extracts a test). The same operations on each
+/// element: the difference, the sign bit cleared, the bit-pattern bound test,
+/// the ordered e >= |YMAX| compare (false on NaN), the three selects; and the
+/// same log, a row as its two groups of 4 lanes.
+__attribute__((target("avx512f"))) int state_pass8_avx512(const double* __restrict y, const double* __restrict y0,
+                                                          const double* __restrict bound, const double* __restrict t,
+                                                          int n, double* __restrict ymax,
+                                                          double* __restrict ymax_abs, double* __restrict tmax,
+                                                          double* const* undo, int* __restrict undo_at,
+                                                          std::int64_t* __restrict out_of_bounds) {
+  const __m512i sign_off = _mm512_set1_epi64(INT64_MAX);
+  const __m512d tv = _mm512_loadu_pd(t);
+  __m512i oob = _mm512_setzero_si512();
+  int logged = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = 8 * i;
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(y + j), _mm512_loadu_pd(y0 + j));
+    const __m512i magnitude = _mm512_and_si512(_mm512_castpd_si512(dy), sign_off);  // |dy|, bit for bit
+    oob = _mm512_or_si512(oob, _mm512_sub_epi64(_mm512_loadu_si512(bound + j), magnitude));
+    const __m512d e = _mm512_castsi512_pd(magnitude), old_abs = _mm512_loadu_pd(ymax_abs + j);
+    const __mmask8 larger = _mm512_cmp_pd_mask(e, old_abs, _CMP_GE_OQ);
+    if (!larger) continue;
+    const __m512d old = _mm512_loadu_pd(ymax + j), old_t = _mm512_loadu_pd(tmax + j);
+    _mm512_storeu_pd(undo[0] + 4 * logged, old);
+    _mm512_storeu_pd(undo[1] + 4 * logged, old_abs);
+    _mm512_storeu_pd(undo[2] + 4 * logged, old_t);
+    undo_at[logged] = j, undo_at[logged + 1] = j + 4;
+    logged += 2;
+    _mm512_storeu_pd(ymax + j, _mm512_mask_blend_pd(larger, old, dy));
+    _mm512_storeu_pd(ymax_abs + j, _mm512_mask_blend_pd(larger, old_abs, e));
+    _mm512_storeu_pd(tmax + j, _mm512_mask_blend_pd(larger, old_t, tv));
+  }
+  _mm512_storeu_si512(out_of_bounds, oob);
+  return logged;
+}
+#endif
+
 /// The lanes of `lanes` (bit l) back to their YMAX, |YMAX| and TMAX before
 /// the pass that logged `logged` groups (state_pass_of).
-void undo_lanes(unsigned lanes, int W, int logged, const double* undo, const int* undo_at, double* ymax,
+void undo_lanes(unsigned lanes, int W, int logged, double* const* undo, const int* undo_at, double* ymax,
                 double* ymax_abs, double* tmax) {
   for (int k = 0; k < logged; ++k)
     for (int c = 0; c < 4; ++c) {
       const int j = undo_at[k] + c;
       if (!(lanes >> (j % W) & 1u)) continue;
-      ymax[j] = undo[12 * k + c], ymax_abs[j] = undo[12 * k + 4 + c], tmax[j] = undo[12 * k + 8 + c];
+      ymax[j] = undo[0][4 * k + c], ymax_abs[j] = undo[1][4 * k + c], tmax[j] = undo[2][4 * k + c];
     }
 }
 
@@ -125,7 +173,7 @@ inline __attribute__((always_inline)) void wheel_pass_of(const double* __restric
 
 #define RAILCAR_LANE_PASSES(W)                                                                                    \
   RAILCAR_WIDE_LOOP int state_pass##W(const double* y, const double* y0, const double* bound, const double* t,    \
-                                      int n, double* ymax, double* ymax_abs, double* tmax, double* undo,          \
+                                      int n, double* ymax, double* ymax_abs, double* tmax, double* const* undo,   \
                                       int* undo_at, std::int64_t* oob) {                                          \
     return state_pass_of<W>(y, y0, bound, t, n, ymax, ymax_abs, tmax, undo, undo_at, oob);                        \
   }                                                                                                               \
@@ -181,7 +229,8 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   double* const ymax_abs = ymax + y.size();
   double* const tmax = ymax_abs + y.size();
   // The pass's log of the groups it stored (state_pass_of): at most every group of 4 lanes.
-  std::vector<double> undo(3 * y.size());
+  std::vector<double> undo_log(3 * y.size());
+  double* const undo[3] = {undo_log.data(), undo_log.data() + y.size(), undo_log.data() + 2 * y.size()};
   std::vector<int> undo_at(y.size() / 4);
   for (int l = 0; l < W; ++l) {
     const int c = l < C ? l : 0;
@@ -194,6 +243,9 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     }
   }
   auto state_pass = W == 8 ? &state_pass8 : &state_pass4;
+#ifdef RAILCAR_LANE_AVX512
+  if (W == 8 && __builtin_cpu_supports("avx512f")) state_pass = &state_pass8_avx512;
+#endif
   auto wheel_pass = W == 8 ? &wheel_pass8 : &wheel_pass4;
   // The wheel-force extremes, [wheel][lane], from each case's RunLoop (every
   // case's wheels are the same rows: one layout), back into it when the case leaves.
@@ -253,7 +305,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     rk4.step(batch, t.data(), y.data(), h.data(), rails, data, error);
     for (int l = 0; l < W; ++l) t_new[l] = l < C && (batch.active >> l & 1u) ? loop[l]->t_new() : 0.0;
     const int logged =
-        state_pass(y.data(), y0, bound, t_new, n, ymax, ymax_abs, tmax, undo.data(), undo_at.data(), out_of_bounds);
+        state_pass(y.data(), y0, bound, t_new, n, ymax, ymax_abs, tmax, undo, undo_at.data(), out_of_bounds);
     unsigned within = 0;  // bit l: lane l stepped and stayed within its bounds (its RunLoop goes on to after_lane_step)
     unsigned failed = 0;  // bit l: lane l stepped and left its bounds (its YMAX goes back to before the step)
     for (int l = 0; l < W; ++l) {
@@ -261,7 +313,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       if (stepped) (out_of_bounds[l] >= 0 ? within : failed) |= 1u << l;
       fetched[l] = 0;
     }
-    if (failed) undo_lanes(failed, W, logged, undo.data(), undo_at.data(), ymax, ymax_abs, tmax);
+    if (failed) undo_lanes(failed, W, logged, undo, undo_at.data(), ymax, ymax_abs, tmax);
     wheel_pass(batch.force.data(), wheel_rows.data(), wheels, within, wheel_max.data(), wheel_min.data());
     if (lane_metrics) metrics.record(t_new, within, y.data(), batch.force.data(), batch.rail_z.data(), rail_channels);
     for (int l = 0; l < C; ++l) {
