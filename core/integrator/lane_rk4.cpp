@@ -51,6 +51,19 @@ inline __attribute__((always_inline)) void combine_of(double* __restrict y, cons
 RAILCAR_LANE_STAGES(4)
 RAILCAR_LANE_STAGES(8)
 #undef RAILCAR_LANE_STAGES
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+// The 8-lane loops with a row of 8 lanes one AVX-512 register (wide_loop.hpp).
+RAILCAR_AVX512_LOOP void half_stage8z(double* yt, const double* y, const double* k, const double* h, int n) {
+  half_stage_of<8>(yt, y, k, h, n);
+}
+RAILCAR_AVX512_LOOP void full_stage8z(double* yt, const double* y, const double* k, const double* h, int n) {
+  full_stage_of<8>(yt, y, k, h, n);
+}
+RAILCAR_AVX512_LOOP void combine8z(double* y, const double* a, const double* b, const double* c, const double* e,
+                                   const double* h, int n) {
+  combine_of<8>(y, a, b, c, e, h, n);
+}
+#endif
 
 using Stage = void (*)(double*, const double*, const double*, const double*, int);
 using Combine = void (*)(double*, const double*, const double*, const double*, const double*, const double*, int);
@@ -67,8 +80,11 @@ LaneRk4::LaneRk4(const LaneBatch& b) {
 void LaneRk4::step(LaneBatch& b, double* t, double* y, const double* h, const std::vector<RailInput*>& rails,
                    const std::vector<Data*>& data, std::vector<std::exception_ptr>& error) {
   const int W = b.lanes(), n = 2 * b.model(0).nq;
-  const Stage half = W == 8 ? &half_stage8 : &half_stage4, full = W == 8 ? &full_stage8 : &full_stage4;
-  const Combine comb = W == 8 ? &combine8 : &combine4;
+  Stage half = W == 8 ? &half_stage8 : &half_stage4, full = W == 8 ? &full_stage8 : &full_stage4;
+  Combine comb = W == 8 ? &combine8 : &combine4;
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+  if (W == 8 && railcar_avx512()) half = &half_stage8z, full = &full_stage8z, comb = &combine8z;
+#endif
   // A lane that failed (its plugin law or rail input threw) leaves the batch.
   auto leave_failed = [&] {
     for (int l = 0; l < b.cases(); ++l)

@@ -6,13 +6,13 @@
 #include <cstring>
 #include <functional>
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#include "core/integrator/wide_loop.hpp"
+#ifdef RAILCAR_HAVE_AVX512_LOOP
 #include <immintrin.h>
 #endif
 
 #include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
-#include "core/integrator/wide_loop.hpp"
 #include "core/kernel/lane_batch.hpp"
 #include "core/run/run_metrics.hpp"
 
@@ -95,15 +95,14 @@ inline __attribute__((always_inline)) int state_pass_of(const double* __restrict
   return logged;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
-#define RAILCAR_LANE_AVX512 1
+#ifdef RAILCAR_HAVE_AVX512_LOOP
 /// state_pass_of<8> on an AVX-512 CPU: a row of 8 lanes is one register and
 /// the test for a new YMAX one mask (GCC compiles the 4-lane vectors above
 /// into two registers and four extracts a test). The same operations on each
 /// element: the difference, the sign bit cleared, the bit-pattern bound test,
 /// the ordered e >= |YMAX| compare (false on NaN), the three selects; and the
 /// same log, a row as its two groups of 4 lanes.
-__attribute__((target("avx512f"))) int state_pass8_avx512(const double* __restrict y, const double* __restrict y0,
+RAILCAR_AVX512_LOOP int state_pass8_avx512(const double* __restrict y, const double* __restrict y0,
                                                           const double* __restrict bound, const double* __restrict t,
                                                           int n, double* __restrict ymax,
                                                           double* __restrict ymax_abs, double* __restrict tmax,
@@ -243,8 +242,8 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
     }
   }
   auto state_pass = W == 8 ? &state_pass8 : &state_pass4;
-#ifdef RAILCAR_LANE_AVX512
-  if (W == 8 && __builtin_cpu_supports("avx512f")) state_pass = &state_pass8_avx512;
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+  if (W == 8 && railcar_avx512()) state_pass = &state_pass8_avx512;
 #endif
   auto wheel_pass = W == 8 ? &wheel_pass8 : &wheel_pass4;
   // The wheel-force extremes, [wheel][lane], from each case's RunLoop (every
