@@ -87,6 +87,7 @@ void LaneRk4::step(LaneBatch& b, double* t, double* y, const double* h, const st
 #endif
   // A lane that failed (its plugin law or rail input threw) leaves the batch.
   auto leave_failed = [&] {
+    if (!(b.failed_lanes() & b.active)) return;
     for (int l = 0; l < b.cases(); ++l)
       if ((b.active >> l & 1u) && b.failed_connector(l) >= 0) {
         try {
@@ -100,13 +101,19 @@ void LaneRk4::step(LaneBatch& b, double* t, double* y, const double* h, const st
   // Each active lane's rail at its time: every lane in one call where the
   // inputs have a lane form (RailInput::update_lanes: straight into the batch),
   // else rails[l] into data[l], then the batch.
-  RailInput* first = nullptr;
-  bool one_kind = true;
-  for (int l = 0; l < b.cases() && one_kind; ++l) {
-    if (!(b.active >> l & 1u)) continue;
-    if (!first) first = rails[l];
-    one_kind = typeid(*rails[l]) == typeid(*first) && data[l]->track_curve.empty();
+  // (The test is made again only where the lanes, their inputs or their Data are not the last step's.)
+  if (kind.active != b.active || kind.rails != rails || kind.data != data) {
+    kind.active = b.active, kind.rails = rails, kind.data = data;
+    kind.first = nullptr;
+    kind.one_kind = true;
+    for (int l = 0; l < b.cases() && kind.one_kind; ++l) {
+      if (!(b.active >> l & 1u)) continue;
+      if (!kind.first) kind.first = rails[l];
+      kind.one_kind = typeid(*rails[l]) == typeid(*kind.first) && data[l]->track_curve.empty();
+    }
   }
+  RailInput* const first = kind.first;
+  const bool one_kind = kind.one_kind;
   const bool lateral = !b.rail_y.empty();
   const LaneRails into{W, b.rail_z.data(), b.rail_zd.data(), lateral ? b.rail_y.data() : nullptr,
                        lateral ? b.rail_yd.data() : nullptr};

@@ -17,6 +17,15 @@ struct LaneRk4 {
   std::vector<double> k1, k2, k3, k4, ytemp;  // [index][lane]
   std::vector<double> s0, r1, r2, r3;          // integrated slider memories, [slot][lane]
   explicit LaneRk4(const LaneBatch& b);
+  // Whether the last step's active lanes' rail inputs had one type and no
+  // track curve (their lane form may be called), for those inputs and Data.
+  struct RailKind {
+    unsigned active = 0;
+    std::vector<RailInput*> rails;
+    std::vector<Data*> data;
+    RailInput* first = nullptr;
+    bool one_kind = false;
+  } kind;
 
   /// One step of every active lane l of `b` from (t[l], y) of size h[l]; t[l]
   /// is advanced by h[l]. y is [index][lane]. rails[l] is lane l's rail input,

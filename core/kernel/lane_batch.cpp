@@ -128,6 +128,7 @@ void LaneBatch::caught(void* host, int lane, int connector) {
   auto* b = static_cast<LaneBatch*>(host);
   if (b->failed_[lane] >= 0) return;  // the first failure is the one the scalar kernel reports
   b->failed_[lane] = connector;
+  b->failed_lanes_ |= 1u << lane;
   b->failure_[lane] = std::current_exception();
 }
 

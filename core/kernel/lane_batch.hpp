@@ -78,6 +78,8 @@ class LaneBatch {
   /// none), and the exception, as the scalar kernel would rethrow it
   /// (rethrow_failure).
   int failed_connector(int l) const { return failed_[l]; }
+  /// Bit l: lane l has a plugin failure (failed_connector(l) >= 0).
+  unsigned failed_lanes() const { return failed_lanes_; }
   [[noreturn]] void rethrow_failure(int l) const;
 
   // [index][lane], as Data's arrays of the same names.
@@ -96,6 +98,7 @@ class LaneBatch {
   std::vector<const double*> pack_ptr_, plugin_params_;
   std::vector<double*> plugin_memory_ptr_;
   std::vector<int> failed_;
+  unsigned failed_lanes_ = 0;
   std::vector<std::exception_ptr> failure_;
   RailcarLaneData data_{};
 };
