@@ -184,6 +184,7 @@ RunLoop::RunLoop(const Model& m, RailInput& rail, const RunSettings& s, RunState
   ymax_abs_.assign(n_, 0.0);
   t_new_ = t_ + s.step;
   more_ = t_new_ <= s.duration;
+  state_next_ = s.state_every;
 }
 
 bool RunLoop::after_step(const std::vector<double>& y) {
@@ -229,7 +230,11 @@ bool RunLoop::after_checked(const StepValues& v, const Fetch& fetch, bool metric
   if (s_.on_values) {
     if (s_.on_values(t_new_, v) && s_.on_state) s_.on_state(t_new_, fetch(), d_);
   } else if (s_.state_every > 0) {
-    if (out.steps % s_.state_every == 0 && t_new_ > s_.state_after && s_.on_state) s_.on_state(t_new_, fetch(), d_);
+    // out.steps % state_every == 0, counted (out.steps goes 1, 2, ...): no division a step.
+    if (out.steps == state_next_) {
+      state_next_ += s_.state_every;
+      if (t_new_ > s_.state_after && s_.on_state) s_.on_state(t_new_, fetch(), d_);
+    }
   } else if (s_.on_step) {
     s_.on_step(t_new_, fetch(), d_);
   }

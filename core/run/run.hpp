@@ -191,6 +191,7 @@ class RunLoop {
   std::vector<double> y0_, bound_, ymax_abs_;
   std::vector<int> wheel_;  // the wheels' force rows in ConnectorForces::all()
   double t_ = 0.0, t_new_ = 0.0;
+  long state_next_ = 0;  // the next step count that is a multiple of s_.state_every
 };
 
 }  // namespace railcar
