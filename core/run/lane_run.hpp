@@ -2,9 +2,10 @@
 // each case's RunLoop (core/run/run.hpp) around one lane of a lane batch
 // stepped by LaneRk4 (core/integrator/lane_rk4.hpp). The per-step work is
 // lane-wide where it can be: the bounds and YMAX for every lane in one pass
-// over the interleaved state, the summary metrics of every lane in one pass
+// over the interleaved state, the wheel-force extremes of every lane in one
+// pass, the summary metrics of every lane in one pass
 // (RunSettings::metrics: one LaneMetrics, core/run/run_metrics.hpp, for the
-// batch), and the wheel-force extremes read from the batch's arrays
+// batch), and the rest of a case's step read from the batch's arrays
 // (RunSettings::on_values, StepValues); a case's own
 // y and Data are filled from the batch only at the steps where something
 // reads them (the observer, on_state, on_step, a failure, its end), and then
