@@ -6,9 +6,13 @@
 #include <cstring>
 #include <functional>
 
+#include "core/integrator/wide_loop.hpp"
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+#include <immintrin.h>
+#endif
+
 #include "core/integrator/lane_rk4.hpp"
 #include "core/integrator/rk4.hpp"
-#include "core/integrator/wide_loop.hpp"
 #include "core/kernel/lane_batch.hpp"
 #include "core/run/run_metrics.hpp"
 
@@ -22,8 +26,6 @@ namespace {
 /// scalar run's. A row of W lanes is one GCC vector (the lanes side by side,
 /// each lane's operations its own), so that the pass costs a lane less than
 /// the scalar pass costs its run, and no case's y is copied out of the batch for it.
-/// out_of_bounds[l] < 0: lane l left its bounds (or became NaN); reaches[l] < 0:
-/// some state of lane l reached its |YMAX|.
 // Four lanes are one GCC vector (an AVX2 register in that clone): a row of 8
 // lanes is two of them, since GCC lowers a wider vector's compare element by
 // element where the registers are narrower.
@@ -44,64 +46,139 @@ inline __attribute__((always_inline)) I4 load4(const std::int64_t* a) {
 }
 inline __attribute__((always_inline)) void store4(double* a, D4 v) { std::memcpy(a, &v, sizeof v); }
 
+/// The pass for every lane at once: check_step's bound test (out_of_bounds[l]
+/// < 0: lane l left its bounds or became NaN) and update_ymax's selects (e =
+/// |dy| as std::abs, the sign bit cleared; larger where e >= |YMAX|, an
+/// ordered compare, false on NaN, as __builtin_isgreaterequal), each lane at
+/// its own time t[l]. One pass, not a check and then an update: for a lane
+/// within its bounds (no NaN, so the bit order of |dy| and |YMAX| is their
+/// value order) some e >= |YMAX| exactly where check_step's reaches_ymax
+/// test holds, so updating every element where e >= |YMAX| is update_ymax
+/// where the scalar run calls it and nothing where it does not. A group of 4
+/// lanes none of whose elements is larger (most of them, once a run has
+/// settled) is not stored. A lane that left its bounds keeps the YMAX it had
+/// (the scalar run does not update it on its failed step): each group that
+/// is stored is logged first (its index at undo_at[k], its YMAX, |YMAX| and
+/// TMAX before at undo[0], undo[1], undo[2] + 4 k), so that the caller can
+/// put that lane's back (undo_lanes). Returns the number logged. A lane that is not active is
+/// updated too, and never read again.
 template <int W>
-inline __attribute__((always_inline)) void check_lanes_of(const double* __restrict y, const double* __restrict y0,
-                                                          const double* __restrict bound,
-                                                          const double* __restrict ymax_abs, int n,
-                                                          std::int64_t* __restrict out_of_bounds,
-                                                          std::int64_t* __restrict reaches) {
-  I4 oob[W / 4] = {}, reach[W / 4] = {};
+inline __attribute__((always_inline)) int state_pass_of(const double* __restrict y, const double* __restrict y0,
+                                                        const double* __restrict bound, const double* __restrict t,
+                                                        int n, double* __restrict ymax, double* __restrict ymax_abs,
+                                                        double* __restrict tmax, double* const* undo,
+                                                        int* __restrict undo_at,
+                                                        std::int64_t* __restrict out_of_bounds) {
+  double* __restrict undo_y = undo[0];
+  double* __restrict undo_abs = undo[1];
+  double* __restrict undo_t = undo[2];
+  I4 oob[W / 4] = {}, tv[W / 4];
+  for (int q = 0; q < W / 4; ++q) tv[q] = (I4)load4(t + 4 * q);
+  int logged = 0;
   for (int i = 0; i < n; ++i)
     for (int q = 0; q < W / 4; ++q) {
       const int j = i * W + 4 * q;
-      const I4 magnitude = (I4)(load4(y + j) - load4(y0 + j)) & INT64_MAX;  // |dy|, bit for bit
-      oob[q] |= (I4)load4(bound + j) - magnitude;
-      reach[q] |= (I4)load4(ymax_abs + j) - magnitude - 1;
-    }
-  std::memcpy(out_of_bounds, oob, sizeof oob);
-  std::memcpy(reaches, reach, sizeof reach);
-}
-
-/// update_ymax for the lanes whose `take[l]` is -1 (0: the lane is left as
-/// it is), each at its own time t[l]: e = |dy| as std::abs (the sign bit
-/// cleared), larger where e >= |YMAX| (an ordered compare: false on NaN, as
-/// __builtin_isgreaterequal), the three selects as bit masks. Only the rows
-/// of 4 lanes q with bit q of `rows` set: a row none of whose lanes takes
-/// would be left as it is, so it is skipped (with 8 lanes, some lane reaches
-/// its YMAX on nearly every step, each row's lanes less often).
-template <int W>
-inline __attribute__((always_inline)) void update_ymax_lanes_of(const double* __restrict y,
-                                                                const double* __restrict y0,
-                                                                const double* __restrict t,
-                                                                const std::int64_t* __restrict take, int n,
-                                                                unsigned rows, double* __restrict ymax,
-                                                                double* __restrict ymax_abs,
-                                                                double* __restrict tmax) {
-  for (int q = 0; q < W / 4; ++q) {
-    if (!(rows >> q & 1u)) continue;
-    const I4 taken = load4(take + 4 * q), tv = (I4)load4(t + 4 * q);
-    for (int i = 0; i < n; ++i) {
-      const int j = i * W + 4 * q;
       const D4 dy = load4(y + j) - load4(y0 + j);
-      const D4 e = (D4)((I4)dy & INT64_MAX);
-      const D4 old = load4(ymax + j), old_abs = load4(ymax_abs + j), old_t = load4(tmax + j);
-      const I4 larger = taken & (e >= old_abs);
+      const I4 magnitude = (I4)dy & INT64_MAX;  // |dy|, bit for bit
+      oob[q] |= (I4)load4(bound + j) - magnitude;
+      const D4 e = (D4)magnitude, old_abs = load4(ymax_abs + j);
+      const I4 larger = e >= old_abs;
+      if (!((larger[0] | larger[1]) | (larger[2] | larger[3]))) continue;
+      const D4 old = load4(ymax + j), old_t = load4(tmax + j);
+      store4(undo_y + 4 * logged, old), store4(undo_abs + 4 * logged, old_abs), store4(undo_t + 4 * logged, old_t);
+      undo_at[logged++] = j;
       store4(ymax + j, (D4)(((I4)dy & larger) | ((I4)old & ~larger)));
       store4(ymax_abs + j, (D4)(((I4)e & larger) | ((I4)old_abs & ~larger)));
-      store4(tmax + j, (D4)((tv & larger) | ((I4)old_t & ~larger)));
+      store4(tmax + j, (D4)((tv[q] & larger) | ((I4)old_t & ~larger)));
     }
-  }
+  std::memcpy(out_of_bounds, oob, sizeof oob);
+  return logged;
 }
 
-#define RAILCAR_LANE_PASSES(W)                                                                                     \
-  RAILCAR_WIDE_LOOP void check_lanes##W(const double* y, const double* y0, const double* bound,                    \
-                                        const double* ymax_abs, int n, std::int64_t* oob, std::int64_t* reach) {   \
-    check_lanes_of<W>(y, y0, bound, ymax_abs, n, oob, reach);                                                      \
-  }                                                                                                                \
-  RAILCAR_WIDE_LOOP void update_ymax_lanes##W(const double* y, const double* y0, const double* t,                  \
-                                              const std::int64_t* take, int n, unsigned rows, double* ymax,        \
-                                              double* ymax_abs, double* tmax) {                                    \
-    update_ymax_lanes_of<W>(y, y0, t, take, n, rows, ymax, ymax_abs, tmax);                                        \
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+/// state_pass_of<8> on an AVX-512 CPU: a row of 8 lanes is one register and
+/// the test for a new YMAX one mask (GCC compiles the 4-lane vectors above
+/// into two registers and four extracts a test). The same operations on each
+/// element: the difference, the sign bit cleared, the bit-pattern bound test,
+/// the ordered e >= |YMAX| compare (false on NaN), the three selects; and the
+/// same log, a row as its two groups of 4 lanes.
+RAILCAR_AVX512_LOOP int state_pass8_avx512(const double* __restrict y, const double* __restrict y0,
+                                                          const double* __restrict bound, const double* __restrict t,
+                                                          int n, double* __restrict ymax,
+                                                          double* __restrict ymax_abs, double* __restrict tmax,
+                                                          double* const* undo, int* __restrict undo_at,
+                                                          std::int64_t* __restrict out_of_bounds) {
+  const __m512i sign_off = _mm512_set1_epi64(INT64_MAX);
+  const __m512d tv = _mm512_loadu_pd(t);
+  __m512i oob = _mm512_setzero_si512();
+  int logged = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = 8 * i;
+    const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(y + j), _mm512_loadu_pd(y0 + j));
+    const __m512i magnitude = _mm512_and_si512(_mm512_castpd_si512(dy), sign_off);  // |dy|, bit for bit
+    oob = _mm512_or_si512(oob, _mm512_sub_epi64(_mm512_loadu_si512(bound + j), magnitude));
+    const __m512d e = _mm512_castsi512_pd(magnitude), old_abs = _mm512_loadu_pd(ymax_abs + j);
+    const __mmask8 larger = _mm512_cmp_pd_mask(e, old_abs, _CMP_GE_OQ);
+    if (!larger) continue;
+    const __m512d old = _mm512_loadu_pd(ymax + j), old_t = _mm512_loadu_pd(tmax + j);
+    _mm512_storeu_pd(undo[0] + 4 * logged, old);
+    _mm512_storeu_pd(undo[1] + 4 * logged, old_abs);
+    _mm512_storeu_pd(undo[2] + 4 * logged, old_t);
+    undo_at[logged] = j, undo_at[logged + 1] = j + 4;
+    logged += 2;
+    _mm512_storeu_pd(ymax + j, _mm512_mask_blend_pd(larger, old, dy));
+    _mm512_storeu_pd(ymax_abs + j, _mm512_mask_blend_pd(larger, old_abs, e));
+    _mm512_storeu_pd(tmax + j, _mm512_mask_blend_pd(larger, old_t, tv));
+  }
+  _mm512_storeu_si512(out_of_bounds, oob);
+  return logged;
+}
+#endif
+
+/// The lanes of `lanes` (bit l) back to their YMAX, |YMAX| and TMAX before
+/// the pass that logged `logged` groups (state_pass_of).
+void undo_lanes(unsigned lanes, int W, int logged, double* const* undo, const int* undo_at, double* ymax,
+                double* ymax_abs, double* tmax) {
+  for (int k = 0; k < logged; ++k)
+    for (int c = 0; c < 4; ++c) {
+      const int j = undo_at[k] + c;
+      if (!(lanes >> (j % W) & 1u)) continue;
+      ymax[j] = undo[0][4 * k + c], ymax_abs[j] = undo[1][4 * k + c], tmax[j] = undo[2][4 * k + c];
+    }
+}
+
+/// RunLoop::after_step's wheel-force extremes for every lane whose bit of
+/// `on` is set: for wheel w, F = its force row rows[w] of the lane,
+/// max = std::max(max, F) and min = std::min(min, F), written as those
+/// functions are defined ((max < F) ? F : max, (F < min) ? F : min: the
+/// same value whatever F, NaN included), a row of 4 lanes at once; the other
+/// lanes keep theirs. max and min are [wheel][lane].
+template <int W>
+inline __attribute__((always_inline)) void wheel_pass_of(const double* __restrict force, const int* __restrict rows,
+                                                         int wheels, unsigned on, double* __restrict max,
+                                                         double* __restrict min) {
+  I4 lane_on[W / 4];
+  for (int q = 0; q < W / 4; ++q)
+    for (int k = 0; k < 4; ++k) lane_on[q][k] = (on >> (4 * q + k) & 1u) ? -1 : 0;
+  for (int w = 0; w < wheels; ++w)
+    for (int q = 0; q < W / 4; ++q) {
+      const int j = w * W + 4 * q;
+      const D4 F = load4(force + static_cast<size_t>(rows[w]) * W + 4 * q), a = load4(max + j), b = load4(min + j);
+      const I4 up = lane_on[q] & (a < F), down = lane_on[q] & (F < b);
+      store4(max + j, (D4)(((I4)F & up) | ((I4)a & ~up)));
+      store4(min + j, (D4)(((I4)F & down) | ((I4)b & ~down)));
+    }
+}
+
+#define RAILCAR_LANE_PASSES(W)                                                                                    \
+  RAILCAR_WIDE_LOOP int state_pass##W(const double* y, const double* y0, const double* bound, const double* t,    \
+                                      int n, double* ymax, double* ymax_abs, double* tmax, double* const* undo,   \
+                                      int* undo_at, std::int64_t* oob) {                                          \
+    return state_pass_of<W>(y, y0, bound, t, n, ymax, ymax_abs, tmax, undo, undo_at, oob);                        \
+  }                                                                                                               \
+  RAILCAR_WIDE_LOOP void wheel_pass##W(const double* force, const int* rows, int wheels, unsigned on, double* max, \
+                                       double* min) {                                                             \
+    wheel_pass_of<W>(force, rows, wheels, on, max, min);                                                          \
   }
 RAILCAR_LANE_PASSES(4)
 RAILCAR_LANE_PASSES(8)
@@ -150,6 +227,10 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   double* const ymax = bound + y.size();
   double* const ymax_abs = ymax + y.size();
   double* const tmax = ymax_abs + y.size();
+  // The pass's log of the groups it stored (state_pass_of): at most every group of 4 lanes.
+  std::vector<double> undo_log(3 * y.size());
+  double* const undo[3] = {undo_log.data(), undo_log.data() + y.size(), undo_log.data() + 2 * y.size()};
+  std::vector<int> undo_at(y.size() / 4);
   for (int l = 0; l < W; ++l) {
     const int c = l < C ? l : 0;
     const std::vector<double>& yl = state[c]->y;
@@ -160,8 +241,22 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       bound[j] = loop[c]->bounds()[i];
     }
   }
-  auto check = W == 8 ? &check_lanes8 : &check_lanes4;
-  auto update_ymax = W == 8 ? &update_ymax_lanes8 : &update_ymax_lanes4;
+  auto state_pass = W == 8 ? &state_pass8 : &state_pass4;
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+  if (W == 8 && railcar_avx512()) state_pass = &state_pass8_avx512;
+#endif
+  auto wheel_pass = W == 8 ? &wheel_pass8 : &wheel_pass4;
+  // The wheel-force extremes, [wheel][lane], from each case's RunLoop (every
+  // case's wheels are the same rows: one layout), back into it when the case leaves.
+  const std::vector<int>& wheel_rows = loop[0]->wheel_rows();
+  const int wheels = static_cast<int>(wheel_rows.size());
+  std::vector<double> wheel_max(static_cast<size_t>(wheels) * W), wheel_min(wheel_max.size());
+  for (int l = 0; l < W; ++l)
+    for (int w = 0; w < wheels; ++w) {
+      const RunOutput& out = loop[l < C ? l : 0]->out;
+      wheel_max[static_cast<size_t>(w) * W + l] = out.wheel_force_max[w];
+      wheel_min[static_cast<size_t>(w) * W + l] = out.wheel_force_min[w];
+    }
   // A case's y and Data out of the batch, once a step, only when something
   // reads them (RunLoop::after_lane_step): the observer, on_state, a
   // failure's report, the end of its run.
@@ -178,6 +273,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       return yl;
     });
   // A case that leaves the batch: its end state and its YMAX into its RunLoop.
+  std::int64_t out_of_bounds[8];
   auto leave = [&](int l) {
     batch.active &= ~(1u << l);
     fetch[l]();
@@ -186,6 +282,10 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
       const size_t j = static_cast<size_t>(i) * W + l;
       out.ymax[i] = ymax[j];
       out.tmax[i] = tmax[j];
+    }
+    for (int w = 0; w < wheels; ++w) {
+      out.wheel_force_max[w] = wheel_max[static_cast<size_t>(w) * W + l];
+      out.wheel_force_min[w] = wheel_min[static_cast<size_t>(w) * W + l];
     }
   };
   const int rail_channels = static_cast<int>(batch.rail_z.size()) / W;
@@ -198,23 +298,22 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
   LaneMetrics metrics(run_metrics, W);
   const bool lane_metrics = metrics.usable();
   LaneRk4 rk4(batch);
-  std::int64_t out_of_bounds[8], reaches[8], take[8];
   double t_new[8];
   while (batch.active) {
     for (int l = 0; l < C; ++l) t[l] = loop[l]->t();
     rk4.step(batch, t.data(), y.data(), h.data(), rails, data, error);
-    check(y.data(), y0, bound, ymax_abs, n, out_of_bounds, reaches);
-    unsigned rows = 0;  // bit q: some lane of the row 4q .. 4q + 3 takes a new YMAX
+    for (int l = 0; l < W; ++l) t_new[l] = l < C && (batch.active >> l & 1u) ? loop[l]->t_new() : 0.0;
+    const int logged =
+        state_pass(y.data(), y0, bound, t_new, n, ymax, ymax_abs, tmax, undo, undo_at.data(), out_of_bounds);
     unsigned within = 0;  // bit l: lane l stepped and stayed within its bounds (its RunLoop goes on to after_lane_step)
+    unsigned failed = 0;  // bit l: lane l stepped and left its bounds (its YMAX goes back to before the step)
     for (int l = 0; l < W; ++l) {
-      const bool active = l < C && (batch.active >> l & 1u);
-      take[l] = active && out_of_bounds[l] >= 0 && reaches[l] < 0 ? -1 : 0;
-      t_new[l] = active ? loop[l]->t_new() : 0.0;
-      if (take[l]) rows |= 1u << (l / 4);
-      if (active && out_of_bounds[l] >= 0) within |= 1u << l;
+      const bool stepped = l < C && (batch.active >> l & 1u);
+      if (stepped) (out_of_bounds[l] >= 0 ? within : failed) |= 1u << l;
       fetched[l] = 0;
     }
-    if (rows) update_ymax(y.data(), y0, t_new, take, n, rows, ymax, ymax_abs, tmax);
+    if (failed) undo_lanes(failed, W, logged, undo, undo_at.data(), ymax, ymax_abs, tmax);
+    wheel_pass(batch.force.data(), wheel_rows.data(), wheels, within, wheel_max.data(), wheel_min.data());
     if (lane_metrics) metrics.record(t_new, within, y.data(), batch.force.data(), batch.rail_z.data(), rail_channels);
     for (int l = 0; l < C; ++l) {
       if (!(batch.active >> l & 1u)) continue;
@@ -225,7 +324,7 @@ std::vector<LaneCaseEnd> run_lanes(const std::shared_ptr<const LaneKernel>& kern
         } else {
           const StepValues v{y.data() + l, batch.force.data() + l,
                              rail_channels > 0 ? batch.rail_z.data() + l : nullptr, rail_channels, W};
-          more = loop[l]->after_lane_step(v, fetch[l], lane_metrics);
+          more = loop[l]->after_lane_step(v, fetch[l], lane_metrics, true);
         }
         if (!more) leave(l);
       } catch (...) {  // an observer that throws ends its case, as it ends run()
