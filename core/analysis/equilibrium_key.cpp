@@ -161,7 +161,7 @@ std::string equilibrium_key(const Model& m, const EquilibriumOptions& o) {
   k.value(L.gravity), k.value(L.body_coef), k.value(L.lag_coef), k.value(L.diag_inv), k.value(L.dense_inv), k.value(L.lag_cols);
   for (const ConnectorBatch& b : m.batches) {
     k.value(b.type), k.value(b.count), k.value(b.rows_per), k.value(b.stride);
-    k.value(b.coord), k.value(b.rail), k.value(b.params), k.value(b.law), k.value(b.memory), k.value(b.names);
+    k.value(b.coord), k.value(b.rail), k.value(b.lateral_rail), k.value(b.params), k.value(b.law), k.value(b.memory), k.value(b.names);
   }
   const PluginConnectorBatch& pb = m.plugin_connectors;
   k.value(pb.count), k.value(pb.coord), k.value(pb.param_start), k.value(pb.memory_start), k.value(pb.params);

@@ -328,21 +328,23 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
       const AxisCoefficients rb = b ? along_row(b->model, c.position, ax) : AxisCoefficients{};
       batch.coord.push_back(coordinate(&ra, a->start, b ? &rb : nullptr, bs, info.reads_rate));
     }
-    int rail = -1;
+    int rail = -1, lateral_rail = -1;
     if (info.uses_rail) {
       const int body = body_index.at(c.a);
       const int axle = static_cast<int>(std::find(axle_bodies.begin(), axle_bodies.end(), body) - axle_bodies.begin());
       rail = 2 * axle + (c.rail == "right" ? 0 : 1);
-    } else if (info.uses_lateral_rail) {
+    }
+    if (info.uses_lateral_rail) {
       // The axle's right channel (its left is the next), if the wheelset is on
       // the rails (carries a wheel_rail_contact); else no lateral input (-1).
       const auto at = std::find(axle_bodies.begin(), axle_bodies.end(), body_index.at(c.a));
       if (at != axle_bodies.end()) {
-        rail = 2 * static_cast<int>(at - axle_bodies.begin());
+        lateral_rail = 2 * static_cast<int>(at - axle_bodies.begin());
         m.lateral_rail = true;
       }
     }
     batch.rail.push_back(rail);
+    batch.lateral_rail.push_back(lateral_rail);
     // Parameters in the order the law reads them, then what it derives.
     const size_t at = batch.params.size();
     batch.params.resize(at + info.stored, 0.0);

@@ -79,7 +79,11 @@ struct ConnectorBatch {
   int rows_per = 1;
   int stride = 0;                  // doubles per instance (the law's `stored`)
   std::vector<int> coord;          // per row
-  std::vector<int> rail;           // rail channel per connector, -1 if none
+  std::vector<int> rail;           // rail channel per connector (uses_rail: its row 0's rail), -1 if none
+  /// The axle's right lateral rail channel per connector (uses_lateral_rail:
+  /// Data::rail_y, rail_yd, track_curve; its left is the next), -1 if none. A
+  /// law may have both rail and lateral_rail (a wheel's elastic contact).
+  std::vector<int> lateral_rail;
   std::vector<double> params;      // per connector, `stride` each
   std::vector<int> law;            // the law's mode per connector (ClearanceLaw, SliderMemory, ...)
   std::vector<int> memory;         // friction laws: index into Data::slip; else -1

@@ -93,7 +93,8 @@ WheelPairForces law_wheels(const Model& m, const MetricSource& law, const double
   // The axle's rails and curve as the kernels give them (lateral_law_input), so
   // that the wheels' forces are the run's on alignment, gauge variation and curves.
   const LawInput<2> in =
-      lateral_law_input(rows, y, static_cast<size_t>(m.nq), d, b.rail[static_cast<size_t>(law.index)], b.loads(law.index));
+      lateral_law_input(rows, y, static_cast<size_t>(m.nq), d, b.lateral_rail[static_cast<size_t>(law.index)],
+                        b.loads(law.index));
   return connector_info(law.type).wheels(b.p(law.index), b.law[static_cast<size_t>(law.index)], in);
 }
 
@@ -105,7 +106,7 @@ BeyondTableProbe::BeyondTableProbe(const Model& m, const MetricSource& law) {
   rows_[1] = coordinate_terms(m, b.coord[static_cast<size_t>(law.offset + 1)]);
   p_ = b.p(law.index);
   mode_ = b.law[static_cast<size_t>(law.index)];
-  rail_ = b.rail[static_cast<size_t>(law.index)];  // no loads: the placement reads the coordinates, rails and curve
+  rail_ = b.lateral_rail[static_cast<size_t>(law.index)];  // no loads: the placement reads the coordinates, rails and curve
   speed_slot_ = info.speed_slot;
   nq_ = static_cast<size_t>(m.nq);
 }

@@ -166,7 +166,7 @@ void evaluate_batch(const ConnectorBatch& b, Data& d, bool commit, bool accumula
       in.v[0] = d.rail_zd[rl] + v[c[0]];
     }
     if constexpr (Law::uses_lateral_rail) {
-      const int a = b.rail[i];  // the axle's right lateral channel, -1 off the rails
+      const int a = b.lateral_rail[i];  // the axle's right lateral channel, -1 off the rails
       if (a >= 0 && !d.rail_y.empty()) {
         in.rail_y[0] = d.rail_y[a], in.rail_y[1] = d.rail_y[a + 1];
         in.rail_yd[0] = d.rail_yd[a], in.rail_yd[1] = d.rail_yd[a + 1];

@@ -255,8 +255,8 @@ class Generator {
     }
     // A lateral law on an axle reads its rails' lateral channels (LawInput::rail_y, rail_yd).
     std::string lateral;
-    if (info.uses_lateral_rail && b.rail[i] >= 0 && m_.lateral_rail) {
-      const int a = b.rail[i];
+    if (info.uses_lateral_rail && b.lateral_rail[i] >= 0 && m_.lateral_rail) {
+      const int a = b.lateral_rail[i];
       lateral = ", {" + lane_element("rail_y", a) + ", " + lane_element("rail_y", a + 1) + "}, {" +
                 lane_element("rail_yd", a) + ", " + lane_element("rail_yd", a + 1) + "}";
     }

@@ -114,7 +114,7 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
         }
         c->params.assign(b.p(w.law.index), b.p(w.law.index) + b.stride);
         c->side = side;
-        c->rail = b.rail[static_cast<size_t>(w.law.index)];
+        c->rail = b.lateral_rail[static_cast<size_t>(w.law.index)];
         if (const int* lf = b.loads(w.law.index)) c->loads.assign(lf, lf + 4);
         c->vertical = vertical;
         if (w.contact[side] >= 0) {
