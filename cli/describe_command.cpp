@@ -110,7 +110,7 @@ int describe_main(const DescribeOptions& o) {
   std::map<std::string, double> load;
   std::vector<std::string> order;
   for (const auto& r : eq.connectors)
-    if (r.group == ReportGroup::wheel_rail_contact) {  // the wheels, by their law's declared group
+    if (r.group == ReportGroup::wheel_rail_contact && r.row_index == 0) {  // the wheels' loads, by their law's declared group
       const std::string& axle = axle_of[r.name];
       if (!load.count(axle)) order.push_back(axle);
       load[axle] += r.force;

@@ -12,6 +12,7 @@ add_library(railcar_components STATIC
   connectors/connector_types.cpp
   connectors/row_kinematics.cpp
   connectors/wheel_rail_profile.cpp
+  connectors/wheel_rail_elastic.cpp
   constraints/sideframe_on_wheelsets.cpp
   registry.cpp
   schema/components_doc.cpp

@@ -20,11 +20,19 @@
 //                     relative yaw of a bolster (a) and a sideframe (b) (wedge_warp);
 //                     `railcar curving` reports a truck's warp as the mean of the rows
 //                     that share its bolster (core/analysis/curving.cpp)
+//   rail_side_slot    (optional, a uses_rail law) where in p[] the assembler writes
+//                     the side of the instance's `rail`: +1 left, -1 right (a law
+//                     whose geometry is one wheel's: wheel_rail_elastic)
+//   whole_wheel       (optional) the instance carries its wheel's whole contact
+//                     (vertical and lateral): the assembler refuses, at key `a`,
+//                     another connector with metric_role wheel_load on the same
+//                     wheelset and rail, or with axle_lateral on the same wheelset
 //   reads_rate        the law reads the coordinates' rates (the assembler evaluates them)
 //   reads_position    the law reads the coordinates themselves (default true)
 //   uses_rail         row 0 is measured against the rail input (d = z_rail + x)
 //   uses_lateral_rail the law reads its axle's lateral rail input (LawInput::
-//                     rail_y, rail_yd: the wheelset creep laws, track_relative.hpp)
+//                     rail_y, rail_yd: the wheelset creep laws, track_relative.hpp);
+//                     a law may have both (ConnectorBatch::rail, lateral_rail)
 //   reads_wheel_loads(mode) (optional, default false) the instance of this mode
 //                     reads its wheels' vertical loads (LawInput::load): the
 //                     row-0 forces of the two connectors with metric_role

@@ -32,6 +32,7 @@
 #include "components/connectors/wedge_warp.hpp"
 #include "components/connectors/wheel_rail_contact.hpp"
 #include "components/connectors/wheel_rail_creep.hpp"
+#include "components/connectors/wheel_rail_elastic.hpp"
 #include "components/connectors/wheel_rail_profile.hpp"
 
 // X(enum name, law struct)
@@ -61,7 +62,8 @@
   X(control_spring_wedge, ControlSpringWedgeVertical)          \
   X(control_spring_wedge_lateral, ControlSpringWedgeLateral)   \
   X(control_spring_wedge_warp, ControlSpringWedgeWarp)     \
-  X(warp_stop, WarpStop)
+  X(warp_stop, WarpStop)                                       \
+  X(wheel_rail_elastic, WheelRailElastic)
 
 namespace railcar {
 #define RAILCAR_COUNT_ONE(name, Law) +1

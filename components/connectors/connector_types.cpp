@@ -25,6 +25,11 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
     static_assert(Law::curve_slot + 3 <= Law::stored, "the curve's three slots are among the law's stored doubles");
   }
   if constexpr (requires { Law::truck_warp; }) i.truck_warp = Law::truck_warp;
+  if constexpr (requires { Law::rail_side_slot; }) {
+    static_assert(Law::uses_rail && Law::rail_side_slot < Law::stored, "the side slot is a rail law's stored double");
+    i.rail_side_slot = Law::rail_side_slot;
+  }
+  if constexpr (requires { Law::whole_wheel; }) i.whole_wheel = Law::whole_wheel;
   for (const char* k : Law::keys) i.keys.push_back(k);
   i.stored = Law::stored;
   if constexpr (requires { Law::row_names; }) {

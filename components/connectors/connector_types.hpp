@@ -35,6 +35,8 @@ struct ConnectorTypeInfo {
   bool lane_ready = false;                  // evaluate is generic over the value type (lane kernel vectors)
   int curve_slot = -1;                      // p[curve_slot..+2]: the track's curvature, offset, heading (-1: none)
   bool truck_warp = false;                  // its row is a truck's warp (bolster a, sideframe b): `railcar curving`
+  int rail_side_slot = -1;                  // p[rail_side_slot] = +1 on the left rail, -1 on the right (-1: none)
+  bool whole_wheel = false;                 // carries its wheel's whole contact: no other wheel/rail law on that wheel
   std::vector<std::string> keys = {};       // schema keys in the order the law reads p[]
   int stored = 0;                           // doubles per instance (keys, then derived)
   std::vector<std::string> row_names = {};  // "" for a one-row law

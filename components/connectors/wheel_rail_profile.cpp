@@ -58,17 +58,8 @@ std::vector<double> compute_table(const std::string& wheel_file, const std::stri
   const Profile rail = read_profile(rail_file);
   if (wheel.kind != ProfileKind::wheel) throw std::invalid_argument("wheel_profile '" + wheel_file + "' is a rail profile (# kind: rail)");
   if (rail.kind != ProfileKind::rail) throw std::invalid_argument("rail_profile '" + rail_file + "' is a wheel profile (# kind: wheel)");
-  const double gauge = p[4], back_to_back = p[5], r_nominal = p[6], inclination = p[7], half = p[8];
-  const double cant = inclination > 0.0 ? std::atan(1.0 / inclination) : 0.0;
-  ContactSetup setup;
-  if (rail.knife_edge()) {
-    // No gauge face: the tape lines stand over the knife edges, gauge apart (as `railcar contact`).
-    setup.nominal_radius = r_nominal;
-    setup.rail_half_distance = setup.tape_line_half_distance = 0.5 * gauge;
-    setup.rail_cant = cant;
-  } else {
-    setup = placement_from_gauge(wheel, rail, gauge, back_to_back, 0.0159, r_nominal, cant);
-  }
+  const double half = p[8];
+  const ContactSetup setup = placement_for_law(wheel, rail, p[4], p[5], p[6], p[7]);
   constexpr int n = WheelRailProfile::kRows;
   const ContactTable table = tabulate_contact(wheel, rail, setup, {half, 2.0 * half / (n - 1)});
   // A table cut short by flange climb: resampled over its own (centred) range.

@@ -266,30 +266,35 @@ struct WheelRailProfile : ConnectorLawBase<2> {
       f11l *= a.f, f22l *= a.f, f23l *= a.f23, nl *= a.normal, axl = a.axis, scale_l = a.normal;
       f11r *= b.f, f22r *= b.f, f23r *= b.f23, nr *= b.normal, axr = b.axis, scale_r = b.normal;
     }
-    double fxl = -f11l * xl, fyl = -f22l * xi_y - f23l * sl;
-    double mzl = f23l * xi_y;
-    double fxr = -f11r * xr, fyr = -f22r * xi_y - f23r * sr;
-    double mzr = f23r * xi_y;
+    // A lifted wheel (N = 0) has no ellipse and no force (its linear forces are 0 already).
+    const WheelCreep l = wheel_creep(mode, loads && !(nl > 0.0), at(p, L.i, L.t, kSemiAL) * axl,
+                                     at(p, L.i, L.t, kSemiBL) * axl, f11l, f22l, f23l, xl, xi_y, sl, p[0] * nl);
+    const WheelCreep r = wheel_creep(mode, loads && !(nr > 0.0), at(p, R.i, R.t, kSemiAR) * axr,
+                                     at(p, R.i, R.t, kSemiBR) * axr, f11r, f22r, f23r, xr, xi_y, sr, p[0] * nr);
+    return {L, R, rel.half_g, l.fx, l.fy, l.mz, r.fx, r.fy, r.mz, scale_l, scale_r};
+  }
+
+  /// One contact's creep forces, the one creep path of this law and of the
+  /// elastic wheel law (wheel_rail_elastic.hpp): Kalker's linear F_x = -f11 xi,
+  /// F_y = -f22 eta - f23 phi and spin moment M_z = f23 eta, saturated as the
+  /// mode says, by FASTSIM on the Hertz ellipse (semi-axes a along the rolling
+  /// direction, b lateral) or by Shen-Hedrick-Elkins, against mu N = mu_n;
+  /// `lifted`: the contact carries no normal force, its linear forces stand.
+  struct WheelCreep {
+    double fx, fy, mz;
+  };
+  static WheelCreep wheel_creep(int mode, bool lifted, double a, double b, double f11, double f22, double f23,
+                                double xi, double eta, double phi, double mu_n) {
+    WheelCreep w{-f11 * xi, -f22 * eta - f23 * phi, f23 * eta};
     if (mode & kFastsim) {
-      // A lifted wheel (N = 0) has no ellipse and no force (its linear forces are 0 already).
-      if (!loads || nl > 0.0)
-        fastsim_wheel(at(p, L.i, L.t, kSemiAL) * axl, at(p, L.i, L.t, kSemiBL) * axl, f11l, f22l, f23l, xl, xi_y, sl,
-                      p[0] * nl, fxl, fyl, mzl);
-      if (!loads || nr > 0.0)
-        fastsim_wheel(at(p, R.i, R.t, kSemiAR) * axr, at(p, R.i, R.t, kSemiBR) * axr, f11r, f22r, f23r, xr, xi_y, sr,
-                      p[0] * nr, fxr, fyr, mzr);
+      if (!lifted) fastsim_wheel(a, b, f11, f22, f23, xi, eta, phi, mu_n, w.fx, w.fy, w.mz);
     } else if (mode & kSaturation) {
-      const double mu = p[0];
-      const double el = loads && !(nl > 0.0) ? 1.0 : WheelRailCreep::saturation_factor(std::sqrt(fxl * fxl + fyl * fyl), mu * nl);
-      const double er = loads && !(nr > 0.0) ? 1.0 : WheelRailCreep::saturation_factor(std::sqrt(fxr * fxr + fyr * fyr), mu * nr);
-      fxl *= el;
-      fyl *= el;
-      mzl *= el;
-      fxr *= er;
-      fyr *= er;
-      mzr *= er;
+      const double e = lifted ? 1.0 : WheelRailCreep::saturation_factor(std::sqrt(w.fx * w.fx + w.fy * w.fy), mu_n);
+      w.fx *= e;
+      w.fy *= e;
+      w.mz *= e;
     }
-    return {L, R, rel.half_g, fxl, fyl, mzl, fxr, fyr, mzr, scale_l, scale_r};
+    return w;
   }
 
   /// The normal forces' push: the tabulated difference where both wheels

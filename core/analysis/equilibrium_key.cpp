@@ -108,7 +108,7 @@ struct KeyReader {
     }
   }
   void value(ConnectorRest& c) {
-    value(c.name), value(c.type), value(c.group), value(c.role), value(c.row);
+    value(c.name), value(c.type), value(c.group), value(c.role), value(c.row), value(c.row_index);
     value(c.deflection), value(c.force), value(c.clearance), value(c.gap_element), value(c.in_contact);
   }
   void value(HeldElement& h) {
@@ -117,7 +117,7 @@ struct KeyReader {
 };
 
 void write_connector(KeyWriter& k, const ConnectorRest& c) {
-  k.value(c.name), k.value(c.type), k.value(c.group), k.value(c.role), k.value(c.row);
+  k.value(c.name), k.value(c.type), k.value(c.group), k.value(c.role), k.value(c.row), k.value(c.row_index);
   k.value(c.deflection), k.value(c.force), k.value(c.clearance), k.value(c.gap_element), k.value(c.in_contact);
 }
 

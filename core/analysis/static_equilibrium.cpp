@@ -348,6 +348,7 @@ EquilibriumResult solve_equilibrium(const Model& m, const EquilibriumOptions& o)
         c.group = info.report_group;
         c.role = info.metric_role;
         c.row = info.row_names[r];
+        c.row_index = r;
         const int coord = b.coord[i * b.rows_per + r];
         c.deflection = ev.data.coord_x[coord];
         // A wheel's compression is the rail height plus its relative coordinate (force_kernel.cpp).
@@ -482,7 +483,7 @@ std::string equilibrium_report(const Model& m, const EquilibriumResult& r) {
   double wheels = 0.0;
   o << "  wheel loads [N]:\n";
   for (const auto& c : r.connectors)
-    if (c.group == ReportGroup::wheel_rail_contact) {
+    if (c.group == ReportGroup::wheel_rail_contact && c.row_index == 0) {  // its load; further rows are its own
       std::snprintf(line, sizeof line, "    %-36s %12.2f  (compression %.6f m)\n", c.name.c_str(), c.force, c.deflection);
       o << line;
       wheels += c.force;

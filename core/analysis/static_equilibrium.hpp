@@ -93,6 +93,7 @@ struct ConnectorRest {
   ReportGroup group = ReportGroup::none;  // its law's declarations (plugin laws: none)
   MetricRole role = MetricRole::none;
   std::string row;            // "vertical" or "lateral" (centreplate rows), else ""
+  int row_index = 0;          // the row's index in its law (a wheel's load is row 0 of its wheel_rail_contact group)
   double deflection = 0.0;    // d [m]
   double force = 0.0;         // F [N] (+F on body a)
   double clearance = 0.0;     // gap left before contact [m] (gap elements; <= 0 in contact)

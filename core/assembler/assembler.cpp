@@ -350,6 +350,7 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
     batch.params.resize(at + info.stored, 0.0);
     for (size_t k = 0; k < info.keys.size(); ++k) batch.params[at + k] = c.values.at(info.keys[k]);
     info.derive(batch.params.data() + at);
+    if (info.rail_side_slot >= 0) batch.params[at + static_cast<size_t>(info.rail_side_slot)] = c.rail == "right" ? -1.0 : 1.0;
     if (info.tabulate) {
       const std::string wrong = info.tabulate(batch.params.data() + at, c.values);
       if (!wrong.empty()) diag.error(c.pos, subject, wrong);
@@ -387,6 +388,22 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   }
   m.coords.rated = rated;
   add_points(spec, bodies, m);
+  // A law that carries its wheel whole (connector_law.hpp whole_wheel): no other
+  // wheel/rail law on that wheel (a vertical contact on its rail, or a lateral
+  // law of its wheelset, which has both wheels).
+  for (const auto& w : spec.connectors) {
+    if (!connector_info(w.entry->connector).whole_wheel) continue;
+    for (const auto& o : spec.connectors) {
+      if (&o == &w || o.a != w.a) continue;
+      const ConnectorTypeInfo& oi = connector_info(o.entry->connector);
+      const bool same_wheel = oi.metric_role == MetricRole::wheel_load && o.rail == w.rail;
+      if (!same_wheel && oi.metric_role != MetricRole::axle_lateral) continue;
+      diag.error(o.a_pos, "connector '" + o.name + "'",
+                 "key 'a': '" + o.a + "'" + (same_wheel ? "'s " + w.rail + " wheel" : "") + " is carried whole by '" +
+                     w.name + "' (" + w.entry->schema->type + "), which is its wheel/rail contact; a " +
+                     o.entry->schema->type + " on it too would count its contact twice");
+    }
+  }
   // Laws that read their wheels' loads (connector_law.hpp reads_wheel_loads): their sources.
   for (const auto& [name, wrong] : resolve_wheel_loads(m)) {
     for (const auto& c : spec.connectors)

@@ -15,7 +15,8 @@ StaticReference static_reference(const Model& m, const EquilibriumResult& r) {
     return ref;
   }
   std::map<std::string, double> force;
-  for (const ConnectorRest& c : r.connectors) force[c.name] = c.force;  // connector names are unique
+  // Connector names are unique; a wheel's load is its law's row 0 (the first of its rows).
+  for (const ConnectorRest& c : r.connectors) force.emplace(c.name, c.force);
   for (const MetricSource& w : metric_sources(m, MetricRole::wheel_load)) {
     const auto f = force.find(w.name);
     if (f == force.end()) throw std::logic_error("static reference: no rest force for wheel '" + w.name + "'");

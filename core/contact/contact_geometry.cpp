@@ -361,6 +361,17 @@ RelativeCurvatures relative_curvatures(const ContactPoint& c) {
   return {0.5 * c.rolling_curvature, 0.5 * (c.wheel_curvature + c.rail_curvature)};
 }
 
+ContactSetup placement_for_law(const Profile& wheel, const Profile& rail, double gauge, double back_to_back,
+                               double nominal_radius, double rail_inclination) {
+  const double cant = rail_inclination > 0.0 ? std::atan(1.0 / rail_inclination) : 0.0;
+  if (!rail.knife_edge()) return placement_from_gauge(wheel, rail, gauge, back_to_back, 0.0159, nominal_radius, cant);
+  ContactSetup setup;
+  setup.nominal_radius = nominal_radius;
+  setup.rail_half_distance = setup.tape_line_half_distance = 0.5 * gauge;
+  setup.rail_cant = cant;
+  return setup;
+}
+
 ContactSetup placement_from_gauge(const Profile& wheel, const Profile& rail, double gauge, double back_to_back,
                                   double gauge_depth, double nominal_radius, double rail_cant) {
   if (rail.knife_edge()) throw std::invalid_argument("a knife-edge rail has no gauge face: give the placement");

@@ -40,6 +40,14 @@ struct ContactSetup {
 ContactSetup placement_from_gauge(const Profile& wheel, const Profile& rail, double gauge, double back_to_back,
                                   double gauge_depth, double nominal_radius, double rail_cant);
 
+/// The placement of a profile pair as the profile contact laws take it
+/// (wheel_rail_profile, wheel_rail_elastic): placement_from_gauge at 15.9 mm
+/// (5/8 in) below the crown; on a knife-edge rail (no gauge face) the tape
+/// lines stand over the knife edges, `gauge` apart (as `railcar contact`).
+/// rail_inclination is 1:N (0: upright rails).
+ContactSetup placement_for_law(const Profile& wheel, const Profile& rail, double gauge, double back_to_back,
+                               double nominal_radius, double rail_inclination);
+
 /// One wheel's contact with its rail.
 struct ContactPoint {
   double lateral = 0;            ///< y of the point in the track frame [m] (left positive)

@@ -120,5 +120,30 @@ TEST(Klingel, ProfileLawConeOnKnifeEdgesRollsWithKlingelsWavelength) {
   RecordProperty("relative_error", std::to_string(wavelength / klingel - 1.0));
 }
 
+// The same with the elastic wheel law (assemblies/wheelset_elastic_cone.toml:
+// the cone on knife edges, each wheel on its own Hertz contacts with the
+// wheelset's height and roll free): the roll follows y through the
+// contacts, not the rigid table, and the wavelength is still Klingel's with
+// the pair's effective conicity. Step 1e-4 s (the law's stable-step estimate at
+// its stated largest load, 1e5 N, is about 1e-3 s).
+TEST(Klingel, ElasticWheelLawConeOnKnifeEdgesRollsWithKlingelsWavelength) {
+  const Model m = test::assembled(
+      load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "wheelset_elastic_cone.toml", LoadOptions{}));
+  const double b = 0.715, r0 = 0.4572, V = 3.0;
+  ASSERT_EQ(m.batch(ConnectorType::wheel_rail_elastic).count, 2);
+  using namespace contact;
+  const std::string dir = std::string(RAILCAR_ASSEMBLIES_DIR) + "/profiles/";
+  ContactSetup setup;
+  setup.nominal_radius = r0;
+  setup.rail_half_distance = setup.tape_line_half_distance = b;
+  const ContactTable table = tabulate_contact(read_profile(dir + "conical_wheel.csv"),
+                                              read_profile(dir + "knife_edge_rail.csv"), setup, {0.004, 1e-4});
+  const double lambda = equivalent_conicity(table, 0.001);
+  const double klingel = 2.0 * kPi * std::sqrt(b * r0 / lambda);  // 15.81 m
+  const double wavelength = travelled_per_period(m, V, 1e-4, 12.0);
+  EXPECT_NEAR(wavelength / klingel, 1.0, 0.005) << "wavelength " << wavelength << " m, Klingel " << klingel << " m";
+  RecordProperty("relative_error", std::to_string(wavelength / klingel - 1.0));
+}
+
 }  // namespace
 }  // namespace railcar

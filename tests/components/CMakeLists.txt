@@ -15,6 +15,7 @@ add_executable(railcar_component_tests
   wheel_rail_profile_test.cpp
   wheel_rail_profile_loads_test.cpp
   wheel_rail_profile_gravity_test.cpp
+  wheel_rail_elastic_test.cpp
   track_relative_test.cpp
   wheel_pair_forces_test.cpp
   truck_lateral_laws_test.cpp

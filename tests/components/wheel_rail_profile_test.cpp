@@ -58,8 +58,9 @@ TEST(WheelRailProfile, IsInTheTypeListWithATabulatedTableAndTheProfileTexts) {
   EXPECT_EQ(info.speed_slot, P::kSpeed);
   ASSERT_EQ(info.schema().texts.size(), 2u);
   EXPECT_TRUE(info.schema().texts[0].is_path);
+  // The two laws read from profile files (the elastic wheel law's per-wheel table: wheel_rail_elastic_test.cpp).
   for (const ConnectorTypeInfo& t : connector_types())
-    if (t.type != ConnectorType::wheel_rail_profile) {
+    if (t.type != ConnectorType::wheel_rail_profile && t.type != ConnectorType::wheel_rail_elastic) {
       EXPECT_EQ(t.tabulate, nullptr) << t.name;
     }
 }

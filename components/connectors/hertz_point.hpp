@@ -1,0 +1,38 @@
+// One elastic contact point's Hertz normal force and its resultant at the
+// axle centre (docs/lateral.md, "Elastic normal contact"): the one place of
+// the formula for core/contact's elastic_normal_forces and the elastic wheel
+// law (wheel_rail_elastic.hpp), which the generated kernel compiles (so
+// <cmath> only). Johnson, Contact Mechanics (1985), section 4.2: the approach
+// of distant points grows as N^(2/3), so N = (dn / c)^(3/2), c the approach at
+// 1 N from the point's own curvatures (core/contact/hertz.hpp).
+#pragma once
+
+#include <cmath>
+
+namespace railcar {
+
+struct HertzPointForce {
+  double normal_penetration;  // dn = dv cos(theta) [m]
+  double normal;              // N [N]
+  double fy, fz, mx;          // at the axle centre, track frame [N, N, N m]
+};
+
+/// A point with vertical penetration dv > 0 [m] at contact angle theta (from
+/// the track vertical, towards the track centre: the left wheel's push is
+/// -N sin(theta) laterally, the right's +N sin(theta)), Hertz's approach at
+/// 1 N `approach` [m], the point `arm` [m] lateral (Y - y) and `lever` [m]
+/// vertical (Z - h) from the axle centre: Fy, Fz = N cos(theta) and the roll
+/// moment Mx = arm Fz - lever Fy.
+inline HertzPointForce hertz_point_force(double dv, double theta, double approach, bool left, double arm,
+                                         double lever) {
+  HertzPointForce f;
+  f.normal_penetration = dv * std::cos(theta);
+  const double r = f.normal_penetration / approach;
+  f.normal = r * std::sqrt(r);
+  f.fy = (left ? -1.0 : 1.0) * f.normal * std::sin(theta);
+  f.fz = f.normal * std::cos(theta);
+  f.mx = arm * f.fz - lever * f.fy;
+  return f;
+}
+
+}  // namespace railcar

@@ -1,0 +1,216 @@
+// Elastic (penetration) wheel/rail contact of ONE wheel from a real wheel and
+// rail profile pair (issue 25, docs/lateral.md "The elastic wheel law"): the
+// wheelset's height, roll, lateral displacement and yaw are its own DOFs, and
+// each contact branch of the wheel (tread, flange, field side: core/contact's
+// WheelGapTable::branch) that penetrates its rail carries a Hertz normal force
+// along its own normal (hertz_point.hpp, Johnson 1985 section 4.2) and creep
+// forces at its own ellipse and load (Kalker's coefficients, saturated as
+// wheel_rail_profile's creep path does, WheelRailProfile::wheel_creep). The
+// elastic contact of Shabana, Zaazaa & Sugiyama, Railroad Vehicle Dynamics: A
+// Computational Approach (CRC 2008), with one Hertz force per contact point.
+//
+// One instance per wheel, at the wheelset's centre, a = the wheelset (a body
+// with vertical, lateral, roll and yaw freedoms), against its rail (`rail`):
+//   vertical  d = z_rail - z   [m]    (uses_rail)  its force F_z on the wheelset [N]
+//   lateral   d = -y           [m]                 F_y [N]
+//   roll      d = -phi         [rad]               M_x [N m]
+//   yaw       d = -psi         [rad]               M_z [N m]
+// The wheel's side (+1 left, -1 right) is written by the assembler from
+// `rail` (rail_side_slot). The two instances of a wheelset sum to the
+// wheelset's contact; each carries its own wheel whole, so the assembler
+// refuses another wheel/rail law on the same wheel (whole_wheel).
+//
+// Per branch k of the wheel, read from the instance's table at (s y_w, s phi)
+// (s the side; the right wheel is the left one mirrored), y_w = y -+ g/2 the
+// wheel against its own rail (gauge variation; track_relative.hpp):
+//   g_k      the least vertical distance with the axle centre at the crowns' height
+//   h        = h0 - d_0, the axle centre above this wheel's rail crown
+//            (h0 = -g_tread(0, 0): at z = 0 the centred tread just touches)
+//   dv_k     = -(g_k + h) > 0: the branch penetrates
+//   N_k      = (dv_k cos(theta_k) / c_k)^(3/2), along the branch's normal
+//   creep:   xi_x = -(r_k - r0)/r0 - s b_k psi'/V, xi_y = (y' - l_k phi')/V - psi
+//            (the contact point's lateral velocity: l_k = Z_k - h its height
+//            below the axle centre, so a roll rate moves it by -l_k phi'),
+//            spin = psi'/V - s sin(theta_k)/r0, with f11 = k11 N^(2/3),
+//            f22 = k22 N^(2/3), f23 = k23 N (the ellipse's semi-axes ~ N^(1/3),
+//            Johnson eq. 4.5 with the curvatures fixed by the place), k's
+//            and c from Hertz and Kalker at 1 N when the car is assembled.
+// The creep forces act in the track plane at the contact, as the profile law's
+// (a flange's creep force is misdirected by its contact angle; docs).
+// On a constant curve (set_track_curve) y and psi are read against the track
+// under the wheelset and psi'/V becomes psi'/V + k, as wheel_rail_profile.
+#pragma once
+
+#include "components/connectors/connector_law.hpp"
+#include "components/connectors/hertz_point.hpp"
+#include "components/connectors/track_relative.hpp"
+#include "components/connectors/wheel_rail_profile.hpp"
+
+namespace railcar {
+
+struct WheelRailElastic : ConnectorLawBase<4> {
+  static constexpr const char* name = "wheel_rail_elastic";
+  static constexpr bool reads_rate = true;
+  static constexpr bool uses_rail = true;
+  static constexpr bool uses_lateral_rail = true;
+  /// The law carries its wheel's whole contact (vertical and lateral): the
+  /// assembler refuses another wheel_load or axle_lateral law on that wheel.
+  static constexpr bool whole_wheel = true;
+  static constexpr ReportGroup report_group = ReportGroup::wheel_rail_contact;
+  /// Row 0 is the wheel's vertical load (the wheel-load metrics, the wheel report).
+  static constexpr MetricRole metric_role = MetricRole::wheel_load;
+  static constexpr bool default_channel = true;
+  static constexpr const char* keys[] = {"friction_coefficient", "young_modulus",    "poisson_ratio",
+                                         "gauge",                "back_to_back",     "nominal_radius",
+                                         "rail_inclination",     "table_half_width", "roll_half_width",
+                                         "knife_edge_crown_radius", "largest_wheel_load"};
+  // After the keys: V, the side, r0, h0, the table's half widths and steps as tabulated, then the table.
+  static constexpr int kSpeed = 11, kSide = 12, kR0 = 13, kH0 = 14, kYMax = 15, kYStep = 16, kRollMax = 17,
+                       kRollStep = 18, kTable = 19;
+  /// The table: y nodes by roll nodes, three branches (flange, tread, field).
+  static constexpr int kNy = 97, kNr = 33, kBranches = 3;
+  enum Column : int {
+    kValid,     // 1: the branch has a minimum at the node with a Hertz ellipse, else 0
+    kGap,       // g [m], the axle centre at the crowns' height (left wheel)
+    kAngle,     // theta [rad], towards the track centre positive
+    kArm,       // Y - y [m]: the contact's lateral distance from the axle centre
+    kHeight,    // Z [m]: the contact's height (the axle centre at the crowns' height)
+    kRadius,    // (r - r0) / r0
+    kApproach,  // Hertz's approach at 1 N [m]
+    kSemiA, kSemiB,  // the ellipse's semi-axes at 1 N [m] (a rolling direction, b lateral)
+    kK11, kK22, kK23,  // f11, f22 at 1 N [N], f23 at 1 N [N m]: f11 = k11 N^(2/3), f23 = k23 N
+    kColumns
+  };
+  static constexpr int kCurve = kTable + kNy * kNr * kBranches * kColumns;
+  static constexpr int stored = kCurve + 3;
+  static constexpr int speed_slot = kSpeed;
+  static constexpr int curve_slot = kCurve;
+  /// Where the assembler writes the wheel's side from `rail`: +1 left, -1 right.
+  static constexpr int rail_side_slot = kSide;
+  static constexpr const char* row_names[] = {"vertical", "lateral", "roll", "yaw"};
+  static constexpr RowAxis row_axes[] = {RowAxis::vertical, RowAxis::lateral, RowAxis::roll, RowAxis::yaw};
+
+  /// The value of column c of branch k at node (i, j).
+  static double node(const double* p, int k, int i, int j, int c) {
+    return p[kTable + ((k * kNy + i) * kNr + j) * kColumns + c];
+  }
+  /// Where (y, roll) (left wheel's coordinates) falls: the cell (i, j) and
+  /// the fractions (s, t), clamped to the table (end values beyond it).
+  struct Cell {
+    int i, j;
+    double s, t;
+  };
+  static Cell cell(const double* p, double y, double roll) {
+    double u = (y + p[kYMax]) / p[kYStep], w = (roll + p[kRollMax]) / p[kRollStep];
+    u = u < 0.0 ? 0.0 : (u > kNy - 1 ? kNy - 1 : u);
+    w = w < 0.0 ? 0.0 : (w > kNr - 1 ? kNr - 1 : w);
+    const int i = static_cast<int>(std::fmin(std::floor(u), kNy - 2.0));
+    const int j = static_cast<int>(std::fmin(std::floor(w), kNr - 2.0));
+    return {i, j, u - i, w - j};
+  }
+  /// Bilinear in the cell; valid where all four corners are.
+  static bool valid(const double* p, int k, const Cell& q) {
+    return node(p, k, q.i, q.j, kValid) == 1.0 && node(p, k, q.i + 1, q.j, kValid) == 1.0 &&
+           node(p, k, q.i, q.j + 1, kValid) == 1.0 && node(p, k, q.i + 1, q.j + 1, kValid) == 1.0;
+  }
+  static double value(const double* p, int k, const Cell& q, int c) {
+    const double a = node(p, k, q.i, q.j, c), b = node(p, k, q.i + 1, q.j, c);
+    const double e = node(p, k, q.i, q.j + 1, c), f = node(p, k, q.i + 1, q.j + 1, c);
+    return (1.0 - q.t) * ((1.0 - q.s) * a + q.s * b) + q.t * ((1.0 - q.s) * e + q.s * f);
+  }
+
+  /// One wheel's forces at one state, per row (vertical, lateral, roll, yaw),
+  /// and what its branches carry (for the reports): the sum of its normal
+  /// forces' vertical parts and the largest branch's contact angle.
+  struct Wheel {
+    double f[4];
+    double vertical, lateral, angle;
+  };
+  static Wheel wheel(const double* p, int mode, const LawInput<4>& in) {
+    const double V = p[kSpeed], side = p[kSide], r0 = p[kR0];
+    const bool left = side > 0.0;
+    LawInput<2> lat{};  // the lateral and yaw rows with the axle's rails, as the profile law reads them
+    lat.x[0] = in.x[1], lat.x[1] = in.x[3], lat.v[0] = in.v[1], lat.v[1] = in.v[3];
+    for (int k = 0; k < 2; ++k) lat.rail_y[k] = in.rail_y[k], lat.rail_yd[k] = in.rail_yd[k];
+    for (int k = 0; k < 4; ++k) lat.curve[k] = in.curve[k];
+    TrackRelative rel = track_relative(lat, V);
+    const TrackCurve on = on_track_curve(rel, p + kCurve, lat);
+    const double turn = on.on ? rel.psid / V + on.k : rel.psid / V;
+    const double roll = -in.x[2], roll_rate = -in.v[2];
+    const double h = p[kH0] - in.x[0];  // the axle centre above this wheel's rail crown
+    // This wheel against its own rail, in the left wheel's coordinates (the mirror).
+    const Cell q = cell(p, side * (rel.y - side * rel.half_g), side * roll);
+    Wheel w{{0.0, 0.0, 0.0, 0.0}, 0.0, 0.0, 0.0};
+    double largest = 0.0;
+    for (int k = 0; k < kBranches; ++k) {
+      if (!valid(p, k, q)) continue;
+      const double dv = -(value(p, k, q, kGap) + h);
+      if (!(dv > 0.0)) continue;
+      const double theta = value(p, k, q, kAngle), arm = value(p, k, q, kArm), lever = value(p, k, q, kHeight) - h;
+      const HertzPointForce n = hertz_point_force(dv, theta, value(p, k, q, kApproach), left, side * arm, lever);
+      const double c = std::cbrt(n.normal), c2 = c * c;
+      const double xi = -value(p, k, q, kRadius) - side * arm * turn;
+      const double xi_y = (rel.yd - lever * roll_rate) / V - rel.psi;  // the contact point's lateral creepage
+      const double spin = turn - side * std::sin(theta) / r0;
+      const WheelRailProfile::WheelCreep t = WheelRailProfile::wheel_creep(
+          mode, false, value(p, k, q, kSemiA) * c, value(p, k, q, kSemiB) * c, value(p, k, q, kK11) * c2,
+          value(p, k, q, kK22) * c2, value(p, k, q, kK23) * n.normal, xi, xi_y, spin, p[0] * n.normal);
+      w.f[0] += n.fz;
+      w.f[1] += n.fy + t.fy;
+      w.f[2] += n.mx - lever * t.fy;
+      w.f[3] += -side * arm * t.fx + t.mz;
+      w.vertical += n.fz;
+      w.lateral += n.fy + t.fy;
+      if (n.normal > largest) largest = n.normal, w.angle = theta;
+    }
+    return w;
+  }
+  static LawOutput<4> evaluate(const double* p, int mode, const LawInput<4>& in) {
+    const Wheel w = wheel(p, mode, in);
+    return {{w.f[0], w.f[1], w.f[2], w.f[3]}};
+  }
+  /// The steepest stiffness and damping of each row (stable step), at the
+  /// largest wheel load stated (largest_wheel_load, N_max): the Hertz normal
+  /// stiffness dN/d(dn) = 1.5 N^(1/3) / c at the table's least approach c,
+  /// vertically and laterally (a normal may point either way), times the
+  /// largest arm squared in roll; the creep damping f22 / V laterally, f22 l^2
+  /// / V in roll (l the contact's depth below the axle) and f11 b^2 / V in yaw
+  /// at N_max (no yaw stiffness: creep only).
+  static LawTangent tangent(const double* p, int, int row) {
+    const double V = p[kSpeed], n = p[10], c = std::cbrt(n);
+    double k = 0.0, d = 0.0;
+    for (int b = 0; b < kBranches; ++b)
+      for (int i = 0; i < kNy; ++i)
+        for (int j = 0; j < kNr; ++j) {
+          if (node(p, b, i, j, kValid) != 1.0) continue;
+          const double kn = 1.5 * c / node(p, b, i, j, kApproach), arm = node(p, b, i, j, kArm);
+          const double lever = std::fabs(node(p, b, i, j, kHeight)) + std::fabs(p[kH0]);
+          if (row == 0 || row == 1) k = std::fmax(k, kn);
+          if (row == 2) k = std::fmax(k, kn * (arm * arm + lever * lever));
+          if (row == 1) d = std::fmax(d, node(p, b, i, j, kK22) * c * c / V);
+          if (row == 2) d = std::fmax(d, node(p, b, i, j, kK22) * c * c * lever * lever / V);
+          if (row == 3) d = std::fmax(d, node(p, b, i, j, kK11) * c * c * arm * arm / V);
+        }
+    return {k, d};
+  }
+  static const char* linearisation_note(const LinearisationChoice&) {
+    return "wheel_rail_elastic: each wheel's Hertz contacts about their rest penetration (their stiffness "
+           "1.5 N^(1/3)/c) and Kalker's creep at each contact's load, saturated if chosen; the table is bilinear "
+           "between nodes 0.25 mm and 0.5 mrad apart at the default widths, so the linearisation is a cell's slope; "
+           "the creep damping falls as 1/V";
+  }
+#ifndef RAILCAR_GENERATED_KERNEL
+  static int mode(const std::map<std::string, std::string>& w) {
+    const auto it = w.find("saturation");
+    if (it == w.end()) return 0;
+    return it->second == "shen_hedrick_elkins" ? WheelRailProfile::kSaturation
+                                               : (it->second == "fastsim" ? WheelRailProfile::kFastsim : 0);
+  }
+  /// Fills r0, h0, the ranges and the table from the profile files and the
+  /// keys (p[0..10] set). Returns "" or what is wrong with the input.
+  static std::string tabulate(double* p, const ParameterValues& values);
+  static const ComponentSchema& schema();
+#endif
+};
+
+}  // namespace railcar

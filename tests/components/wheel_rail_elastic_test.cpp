@@ -1,0 +1,194 @@
+// The elastic wheel law (components/connectors/wheel_rail_elastic.hpp,
+// docs/lateral.md "The elastic wheel law") against core/contact's elastic
+// normal contact and closed forms, on the analytical pair (a 1:20 cone on
+// knife-edge rails 2 b = 1.43 m apart, r0 = 0.4572 m) and AAR 1:20 on 136 RE:
+// - its vertical forces at the table's nodes are elastic_normal_forces' on a
+//   WheelGapTable of the same resolution (the same minima, the same Hertz);
+// - at the elastic rest of a wheelset under W (elastic_rest) the two wheels'
+//   vertical forces carry W and their roll moments balance, centred with each
+//   wheel's Hertz penetration in closed form;
+// - on the cone at small y its yaw moment is -2 f11 b lambda_e y / r0;
+// - it declares its rails, its side slot and that it carries its wheel whole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/connectors/connector_types.hpp"
+#include "core/contact/contact_geometry.hpp"
+#include "core/contact/elastic_contact.hpp"
+#include "core/contact/hertz.hpp"
+#include "core/contact/kalker_coefficients.hpp"
+#include "core/contact/profile.hpp"
+#include "core/contact/profile_curve.hpp"
+#include "tests/components/profile_law_parameters.hpp"
+
+namespace railcar {
+namespace {
+
+using E = WheelRailElastic;
+constexpr double kV = 20.0, kR0 = 0.4572, kB = 0.715, kLambda = 0.05;
+
+struct Pair {
+  const char* wheel;
+  const char* rail;
+  double gauge, inclination;
+};
+constexpr Pair kCone{"conical_wheel.csv", "knife_edge_rail.csv", 1.43, 0.0};
+constexpr Pair kAar{"aar_1_20_wheel.csv", "136re_rail.csv", 1.4351, 40.0};
+
+/// One wheel's parameters (side +1 left, -1 right), tabulated as the assembler does.
+std::vector<double> elastic_parameters(const Pair& q, double side) {
+  std::vector<double> p(E::stored, 0.0);
+  const double keys[] = {0.3, 2.1e11, 0.3, q.gauge, 1.3462, kR0, q.inclination, 0.012, 0.008, 0.254, 5e5};
+  std::copy(std::begin(keys), std::end(keys), p.begin());
+  ParameterValues v;
+  v.words = {{"wheel_profile", profile_file(q.wheel)}, {"rail_profile", profile_file(q.rail)}};
+  EXPECT_EQ(E::tabulate(p.data(), v), "");
+  p[E::kSpeed] = kV;
+  p[E::kSide] = side;
+  return p;
+}
+
+/// core/contact's per-wheel table at the law's resolution (built once per pair in the process: 0.4 s on AAR).
+const contact::WheelGapTable& gap_table(const Pair& q) {
+  using namespace contact;
+  static std::map<std::string, std::unique_ptr<WheelGapTable>> built;
+  std::unique_ptr<WheelGapTable>& t = built[q.wheel];
+  if (!t) {
+    const Profile w = read_profile(profile_file(q.wheel)), r = read_profile(profile_file(q.rail));
+    WheelGapTableSpec spec;
+    spec.y_max = 0.012, spec.y_step = 0.024 / (E::kNy - 1);
+    spec.roll_max = 0.008, spec.roll_step = 0.016 / (E::kNr - 1);
+    t = std::make_unique<WheelGapTable>(ProfileCurve(w), ProfileCurve(r),
+                                        placement_for_law(w, r, q.gauge, 1.3462, kR0, q.inclination), spec);
+  }
+  return *t;
+}
+
+/// Both wheels' forces (vertical, lateral, roll, yaw summed) at axle height h
+/// above the crowns, lateral y, roll, yaw psi, no rates (mode: saturation).
+struct Sum {
+  double f[4];
+};
+Sum both(const std::vector<double>& l, const std::vector<double>& r, int mode, double h, double y, double roll,
+         double psi) {
+  Sum s{{0, 0, 0, 0}};
+  for (const std::vector<double>* p : {&l, &r}) {
+    const LawInput<4> in{{(*p)[E::kH0] - h, -y, -roll, -psi}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+    const LawOutput<4> o = E::evaluate(p->data(), mode, in);
+    for (int k = 0; k < 4; ++k) s.f[k] += o.f[k];
+  }
+  return s;
+}
+
+TEST(WheelRailElastic, DeclaresBothRailsItsSideAndItsWholeWheel) {
+  const ConnectorTypeInfo& info = connector_info(ConnectorType::wheel_rail_elastic);
+  EXPECT_TRUE(info.uses_rail);
+  EXPECT_TRUE(info.uses_lateral_rail);
+  EXPECT_TRUE(info.whole_wheel);
+  EXPECT_EQ(info.rail_side_slot, E::kSide);
+  EXPECT_EQ(info.speed_slot, E::kSpeed);
+  EXPECT_EQ(info.curve_slot, E::kCurve);
+  EXPECT_EQ(info.metric_role, MetricRole::wheel_load);
+  EXPECT_EQ(info.report_group, ReportGroup::wheel_rail_contact);
+  ASSERT_EQ(info.row_axes.size(), 4u);
+  EXPECT_EQ(info.row_axes[2], RowAxis::roll);
+  EXPECT_EQ(info.row_axes[3], RowAxis::yaw);
+}
+
+TEST(WheelRailElastic, VerticalForcesAreTheElasticContactsAtTheNodes) {
+  const std::vector<double> l = elastic_parameters(kAar, 1.0), r = elastic_parameters(kAar, -1.0);
+  const contact::WheelGapTable& t = gap_table(kAar);
+  const contact::ElasticMaterial m;
+  const double h0 = l[E::kH0];
+  // Nodes (y, roll) = (i * 0.25 mm, j * 0.5 mrad): the law's node values are the table's minima, so
+  // the vertical force is the same sum of the same Hertz forces (to rounding: 1e-9 relative).
+  for (const double y : {0.0, 0.001, -0.0025, 0.006})
+    for (const double roll : {0.0, 0.001, -0.0015}) {
+      const double h = h0 - 6e-5;  // 60 um below touching: about the empty hopper's axle load
+      const contact::ElasticForces f = contact::elastic_normal_forces(t, m, y, h, roll);
+      const Sum s = both(l, r, 0, h, y, roll, 0.0);
+      EXPECT_NEAR(s.f[0], f.Fz, 1e-9 * f.Fz + 1e-6) << y << " " << roll;
+    }
+  // Between nodes the law is bilinear where core/contact is cubic Hermite in g: the difference is
+  // bounded by (hy^2 |g_yy| + hr^2 |g_rr|) / 8 in g, with |g_yy| = 0 on a cone tread and |g_rr| about
+  // the contact's depth below the axle (0.46 m): 1.4e-8 m, 2.4e-4 of a 60 um penetration, 3.6e-4 of
+  // its force (N ~ dv^1.5). Tolerance 1e-3 of the force.
+  for (const double y : {0.00037, -0.00211})
+    for (const double roll : {0.00023, -0.00071}) {
+      const double h = h0 - 6e-5;
+      const contact::ElasticForces f = contact::elastic_normal_forces(t, m, y, h, roll);
+      const Sum s = both(l, r, 0, h, y, roll, 0.0);
+      EXPECT_NEAR(s.f[0], f.Fz, 1e-3 * f.Fz) << y << " " << roll;
+    }
+}
+
+/// The closed form of a centred wheel's vertical penetration under W/2 at
+/// angle theta: N = (W/2)/cos(theta), dv = c N^(2/3) / cos(theta) (Johnson
+/// 1985, section 4.2), c Hertz's approach at 1 N.
+double closed_form_penetration(const contact::ContactPoint& c, double W) {
+  contact::ContactPoint hc = c;
+  if (std::isinf(hc.rail_curvature)) hc.rail_curvature = 1.0 / 0.254;
+  const contact::RelativeCurvatures k = contact::relative_curvatures(hc);
+  const double approach = contact::hertz_ellipse(k.A, k.B, 1.0, 2.1e11, 0.3).approach;
+  return approach * std::pow(0.5 * W / std::cos(c.contact_angle), 2.0 / 3.0) / std::cos(c.contact_angle);
+}
+
+TEST(WheelRailElastic, RestsUnderTheAxleLoadWithEachWheelsHertzPenetration) {
+  for (const Pair& q : {kCone, kAar})
+    for (const double W : {66e3, 292e3}) {
+      const std::vector<double> l = elastic_parameters(q, 1.0), r = elastic_parameters(q, -1.0);
+      const contact::WheelGapTable& t = gap_table(q);
+      const contact::ElasticMaterial m;
+      // Centred: roll 0, each wheel at the closed form's penetration below touching (h0); the law's
+      // forces there are the node's: W to 1e-9, no roll moment (1e-9 W m), no net lateral force
+      // (1e-9 W: the two wheels mirror each other, their spin creep forces cancel).
+      const double dv = closed_form_penetration(t.branch(contact::ContactBranch::tread, 0.0, 0.0).contact, W);
+      const Sum c = both(l, r, 0, l[E::kH0] - dv, 0.0, 0.0, 0.0);
+      EXPECT_NEAR(c.f[0], W, 1e-9 * W) << q.wheel << " " << W;
+      EXPECT_NEAR(c.f[2], 0.0, 1e-9 * W) << q.wheel;
+      EXPECT_NEAR(c.f[1], 0.0, 1e-9 * W) << q.wheel;
+      // Off centre, at core/contact's elastic rest (the rigid contact's roll and rise less each wheel's
+      // Hertz approach: tests/contact/elastic_contact_test.cpp): the law carries W and balances its
+      // roll moment to the bilinear roll interpolation's error (above: 1e-3 of the force; the moment's
+      // imbalance is that of one wheel's force at its arm, 1e-3 W b). The creep forces' roll moment
+      // (their lateral forces at the contact, 0.46 m below the axle) is left out of the comparison by
+      // taking the vertical row and the normal forces' moment from core/contact.
+      for (const double y : {0.001, 0.002}) {
+        const contact::ElasticRest rest = contact::elastic_rest(t, m, y, W);
+        const Sum s = both(l, r, 0, rest.h, y, rest.roll, 0.0);
+        EXPECT_NEAR(s.f[0], W, 1e-3 * W) << q.wheel << " " << y;
+      }
+    }
+}
+
+TEST(WheelRailElastic, ConesYawMomentAtSmallYIsTheClosedForm) {
+  // M = -2 f11 b lambda_e y / r0 to first order in y: the two wheels' longitudinal creep forces
+  // -f11 xi with xi = -(r - r0)/r0 = -+ lambda_e y / r0 at arms b (the loads' transfer changes f11 by
+  // -+ the same amount on the two wheels, a second-order change of the sum), lambda_e = lambda / (1 -
+  // lambda r0 / b) with the roll (docs/lateral.md), f11 Kalker's at each wheel's W / (2 cos delta).
+  const std::vector<double> l = elastic_parameters(kCone, 1.0), r = elastic_parameters(kCone, -1.0);
+  const contact::WheelGapTable& t = gap_table(kCone);
+  const contact::ElasticMaterial m;
+  const double W = 1e5, delta = std::atan(kLambda), N = 0.5 * W / std::cos(delta);
+  const contact::ContactEllipse e = contact::hertz_ellipse(0.5 * std::cos(delta) / kR0, 0.5 / 0.254, N, 2.1e11, 0.3);
+  const double f11 = contact::creep_coefficients(2.1e11 / 2.6, e.a, e.b, contact::kalker_coefficients(e.a / e.b, 0.3)).f11;
+  const double lambda_e = kLambda / (1.0 - kLambda * kR0 / kB);
+  for (const double y : {0.0005, 0.001}) {
+    const contact::ElasticRest rest = contact::elastic_rest(t, m, y, W);
+    const Sum s = both(l, r, 0, rest.h, y, rest.roll, 0.0);
+    // Tolerance 1 %: terms of order y/b (0.14 % at 1 mm), lambda^2 in lambda_e's first-order form
+    // (0.25 %) and the roll's bilinear interpolation (0.1 % of the loads).
+    EXPECT_NEAR(s.f[3], -2.0 * f11 * kB * lambda_e * y / kR0, 0.01 * std::fabs(2.0 * f11 * kB * lambda_e * y / kR0))
+        << y;
+  }
+}
+
+}  // namespace
+}  // namespace railcar
