@@ -1,8 +1,9 @@
 // One elastic contact point's Hertz normal force and its resultant at the
-// axle centre (docs/lateral.md, "Elastic normal contact"): the one place of
-// the formula for core/contact's elastic_normal_forces and the elastic wheel
-// law (wheel_rail_elastic.hpp), which the generated kernel compiles (so
-// <cmath> only). Johnson, Contact Mechanics (1985), section 4.2: the approach
+// axle centre (docs/lateral.md, "Elastic normal contact"), for the elastic
+// wheel law (wheel_rail_elastic.hpp), which the generated kernel compiles (so
+// <cmath> only). The same few lines as core/contact's elastic_normal_forces
+// (elastic_contact.cpp), which may not include a connector header (the source
+// layering); wheel_rail_elastic_test.cpp checks the two against each other. Johnson, Contact Mechanics (1985), section 4.2: the approach
 // of distant points grows as N^(2/3), so N = (dn / c)^(3/2), c the approach at
 // 1 N from the point's own curvatures (core/contact/hertz.hpp).
 #pragma once

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "components/connectors/hertz_point.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/illinois.hpp"
 
@@ -28,7 +27,7 @@ ElasticForces elastic_normal_forces(const WheelGapTable& table, const ElasticMat
       q.contact = v.contact;
       q.vertical_penetration = dv;
       const double th = v.contact.contact_angle;
-      q.normal_penetration = dv * std::cos(th);  // as hertz_point_force below
+      q.normal_penetration = dv * std::cos(th);
       ContactPoint hc = v.contact;
       if (std::isinf(hc.rail_curvature)) hc.rail_curvature = 1.0 / material.knife_edge_crown_radius;
       const RelativeCurvatures k = relative_curvatures(hc);
@@ -38,12 +37,12 @@ ElasticForces elastic_normal_forces(const WheelGapTable& table, const ElasticMat
         continue;
       }
       q.approach_per_newton = hertz_ellipse(k.A, k.B, 1.0, material.young, material.poisson).approach;
-      const HertzPointForce p =
-          hertz_point_force(dv, th, q.approach_per_newton, left, v.contact.lateral - y, v.contact.height - h);
-      q.normal_force = p.normal;
-      f.Fy += p.fy;
-      f.Fz += p.fz;
-      f.Mx += p.mx;
+      const double r = q.normal_penetration / q.approach_per_newton;
+      q.normal_force = r * std::sqrt(r);
+      const double fy = (left ? -1.0 : 1.0) * q.normal_force * std::sin(th), fz = q.normal_force * std::cos(th);
+      f.Fy += fy;
+      f.Fz += fz;
+      f.Mx += (v.contact.lateral - y) * fz - (v.contact.height - h) * fy;
       f.points.push_back(q);
     }
   }

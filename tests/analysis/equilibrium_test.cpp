@@ -387,7 +387,7 @@ TEST(EquilibriumCache, TheKeyNamesEveryFieldOfTheModelAndTheOptions) {
   EXPECT_EQ(sizeof(EquilibriumResult), 184u)
       << "EquilibriumResult has changed: add its new field to equilibrium_result_bytes and its reader "
          "(core/analysis/equilibrium_key.cpp)";
-  EXPECT_EQ(sizeof(ConnectorRest), 136u) << "ConnectorRest has changed: add its new field to equilibrium_result_bytes";
+  EXPECT_EQ(sizeof(ConnectorRest), 144u) << "ConnectorRest has changed: add its new field to equilibrium_result_bytes";
   EXPECT_EQ(sizeof(HeldElement), 80u) << "HeldElement has changed: add its new field to equilibrium_result_bytes";
 }
 

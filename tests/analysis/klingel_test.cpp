@@ -122,10 +122,18 @@ TEST(Klingel, ProfileLawConeOnKnifeEdgesRollsWithKlingelsWavelength) {
 
 // The same with the elastic wheel law (assemblies/wheelset_elastic_cone.toml:
 // the cone on knife edges, each wheel on its own Hertz contacts with the
-// wheelset's height and roll free): the roll follows y through the
-// contacts, not the rigid table, and the wavelength is still Klingel's with
-// the pair's effective conicity. Step 1e-4 s (the law's stable-step estimate at
-// its stated largest load, 1e5 N, is about 1e-3 s).
+// wheelset's height and roll free). Its lateral creepage is the contact
+// point's, (y' + r0 phi')/V - psi (the roll rate moves the contact, r0 below
+// the axle), which the profile law, with no roll of its own, leaves out. With
+// the wheels on the rails phi = lambda y / b', b' = b - r0 lambda (the rigid
+// contact's roll, docs/lateral.md "Gravitational stiffness"), so pure rolling
+// gives psi = (1 + r0 lambda / b') y'/V, and the longitudinal creepages give
+// psi' = -V lambda_e y / (b r0), lambda_e = lambda / (1 - lambda r0 / b) =
+// lambda b / b'. Together y'' = -V^2 (lambda_e / (1 + r0 lambda / b')) y /
+// (b r0) = -V^2 lambda y / (b r0): the two roll corrections cancel, and the
+// wavelength is Klingel's with the taper, 2 pi sqrt(b r0 / lambda) = 16.066 m
+// (our derivation). Step 1e-4 s (the law's stable-step estimate at its stated
+// largest load, 1e5 N, is about 1e-3 s).
 TEST(Klingel, ElasticWheelLawConeOnKnifeEdgesRollsWithKlingelsWavelength) {
   const Model m = test::assembled(
       load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "wheelset_elastic_cone.toml", LoadOptions{}));
@@ -138,8 +146,9 @@ TEST(Klingel, ElasticWheelLawConeOnKnifeEdgesRollsWithKlingelsWavelength) {
   setup.rail_half_distance = setup.tape_line_half_distance = b;
   const ContactTable table = tabulate_contact(read_profile(dir + "conical_wheel.csv"),
                                               read_profile(dir + "knife_edge_rail.csv"), setup, {0.004, 1e-4});
-  const double lambda = equivalent_conicity(table, 0.001);
-  const double klingel = 2.0 * kPi * std::sqrt(b * r0 / lambda);  // 15.81 m
+  // The pair's effective conicity is lambda_e (the profile law's Klingel above); the taper is lambda.
+  EXPECT_NEAR(equivalent_conicity(table, 0.001) / (0.05 / (1.0 - 0.05 * r0 / b)), 1.0, 1e-3);
+  const double klingel = 2.0 * kPi * std::sqrt(b * r0 / 0.05);  // 16.066 m
   const double wavelength = travelled_per_period(m, V, 1e-4, 12.0);
   EXPECT_NEAR(wavelength / klingel, 1.0, 0.005) << "wavelength " << wavelength << " m, Klingel " << klingel << " m";
   RecordProperty("relative_error", std::to_string(wavelength / klingel - 1.0));

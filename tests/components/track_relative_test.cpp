@@ -178,7 +178,8 @@ TEST(WheelRailProfileOnTrack, AWiderGaugeOnACentredWheelsetLeavesNoNetForceByThe
 
 TEST(TrackRelative, TheLateralLawsDeclareTheirRailAndNoOtherLawDoes) {
   for (const ConnectorTypeInfo& t : connector_types()) {
-    const bool lateral = t.type == ConnectorType::wheel_rail_creep || t.type == ConnectorType::wheel_rail_profile;
+    const bool lateral = t.type == ConnectorType::wheel_rail_creep || t.type == ConnectorType::wheel_rail_profile ||
+                         t.type == ConnectorType::wheel_rail_elastic;
     EXPECT_EQ(t.uses_lateral_rail, lateral) << t.name;
   }
 }
