@@ -328,26 +328,29 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
       const AxisCoefficients rb = b ? along_row(b->model, c.position, ax) : AxisCoefficients{};
       batch.coord.push_back(coordinate(&ra, a->start, b ? &rb : nullptr, bs, info.reads_rate));
     }
-    int rail = -1;
+    int rail = -1, lateral_rail = -1;
     if (info.uses_rail) {
       const int body = body_index.at(c.a);
       const int axle = static_cast<int>(std::find(axle_bodies.begin(), axle_bodies.end(), body) - axle_bodies.begin());
       rail = 2 * axle + (c.rail == "right" ? 0 : 1);
-    } else if (info.uses_lateral_rail) {
+    }
+    if (info.uses_lateral_rail) {
       // The axle's right channel (its left is the next), if the wheelset is on
       // the rails (carries a wheel_rail_contact); else no lateral input (-1).
       const auto at = std::find(axle_bodies.begin(), axle_bodies.end(), body_index.at(c.a));
       if (at != axle_bodies.end()) {
-        rail = 2 * static_cast<int>(at - axle_bodies.begin());
+        lateral_rail = 2 * static_cast<int>(at - axle_bodies.begin());
         m.lateral_rail = true;
       }
     }
     batch.rail.push_back(rail);
+    batch.lateral_rail.push_back(lateral_rail);
     // Parameters in the order the law reads them, then what it derives.
     const size_t at = batch.params.size();
     batch.params.resize(at + info.stored, 0.0);
     for (size_t k = 0; k < info.keys.size(); ++k) batch.params[at + k] = c.values.at(info.keys[k]);
     info.derive(batch.params.data() + at);
+    if (info.rail_side_slot >= 0) batch.params[at + static_cast<size_t>(info.rail_side_slot)] = c.rail == "right" ? -1.0 : 1.0;
     if (info.tabulate) {
       const std::string wrong = info.tabulate(batch.params.data() + at, c.values);
       if (!wrong.empty()) diag.error(c.pos, subject, wrong);
@@ -385,6 +388,22 @@ std::optional<Model> assemble(const AssemblySpec& spec, Diagnostics& diag) {
   }
   m.coords.rated = rated;
   add_points(spec, bodies, m);
+  // A law that carries its wheel whole (connector_law.hpp whole_wheel): no other
+  // wheel/rail law on that wheel (a vertical contact on its rail, or a lateral
+  // law of its wheelset, which has both wheels).
+  for (const auto& w : spec.connectors) {
+    if (!connector_info(w.entry->connector).whole_wheel) continue;
+    for (const auto& o : spec.connectors) {
+      if (&o == &w || o.a != w.a) continue;
+      const ConnectorTypeInfo& oi = connector_info(o.entry->connector);
+      const bool same_wheel = oi.metric_role == MetricRole::wheel_load && o.rail == w.rail;
+      if (!same_wheel && oi.metric_role != MetricRole::axle_lateral) continue;
+      diag.error(o.a_pos, "connector '" + o.name + "'",
+                 "key 'a': '" + o.a + "'" + (same_wheel ? "'s " + w.rail + " wheel" : "") + " is carried whole by '" +
+                     w.name + "' (" + w.entry->schema->type + "), which is its wheel/rail contact; a " +
+                     o.entry->schema->type + " on it too would count its contact twice");
+    }
+  }
   // Laws that read their wheels' loads (connector_law.hpp reads_wheel_loads): their sources.
   for (const auto& [name, wrong] : resolve_wheel_loads(m)) {
     for (const auto& c : spec.connectors)
