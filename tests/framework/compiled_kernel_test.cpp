@@ -205,8 +205,11 @@ TEST_P(CompiledKernelBits, DerivativeIsBitIdenticalOnRandomStates) {
     // A law that carries its wheel whole (wheel_rail_elastic) cannot sit beside the listing car's wheel
     // contacts (the assembler refuses it); its bits are the every-assembly cars' (wheelset_elastic_cone,
     // hopper_3d_elastic).
-    for (const ConnectorBatch& b : generic.batches)
-      if (!connector_info(b.type).whole_wheel) EXPECT_GT(b.count, 0) << connector_info(b.type).name;
+    for (const ConnectorBatch& b : generic.batches) {
+      if (!connector_info(b.type).whole_wheel) {
+        EXPECT_GT(b.count, 0) << connector_info(b.type).name;
+      }
+    }
   }
 
   Data dg(generic), dc(compiled), probe(generic);
