@@ -5,16 +5,14 @@
 #include "components/connectors/wheel_rail_elastic.hpp"
 
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
 #include "core/contact/contact_geometry.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
 #include "core/contact/profile.hpp"
+#include "core/contact/profile_table_cache.hpp"
 #include "core/contact/profile_curve.hpp"
 
 namespace railcar {
@@ -22,7 +20,6 @@ namespace railcar {
 namespace {
 
 using Law = WheelRailElastic;
-using Key = std::tuple<std::string, std::string, std::vector<double>>;
 
 /// From kR0 on: r0, h0, y_max, y_step, roll_max, roll_step, then the table.
 std::vector<double> compute_table(const std::string& wheel_file, const std::string& rail_file, const double* p) {
@@ -85,30 +82,12 @@ std::vector<double> compute_table(const std::string& wheel_file, const std::stri
 }  // namespace
 
 std::string WheelRailElastic::tabulate(double* p, const ParameterValues& values) {
-  static std::mutex guard;
-  static std::map<Key, std::vector<double>> known;
+  static ProfileTableCache cache;
   const std::string& wheel = values.word("wheel_profile");
   const std::string& rail = values.word("rail_profile");
-  Key key{wheel, rail, std::vector<double>(p, p + 10)};  // every key the table depends on (not largest_wheel_load)
-  std::vector<double> table;
-  {
-    std::lock_guard<std::mutex> lock(guard);
-    const auto it = known.find(key);
-    if (it != known.end()) table = it->second;
-  }
-  if (table.empty()) {
-    try {
-      table = compute_table(wheel, rail, p);
-    } catch (const contact::BadProfile& e) {
-      return e.what();
-    } catch (const std::exception& e) {
-      return std::string("the profiles '") + wheel + "' and '" + rail + "' as placed: " + e.what();
-    }
-    std::lock_guard<std::mutex> lock(guard);
-    known.emplace(key, table);
-  }
-  std::copy(table.begin(), table.end(), p + kR0);
-  return "";
+  // every key the table depends on (not largest_wheel_load)
+  return cache.fill(wheel, rail, std::vector<double>(p, p + 10), [&] { return compute_table(wheel, rail, p); },
+                    p + kR0);
 }
 
 const ComponentSchema& WheelRailElastic::schema() {

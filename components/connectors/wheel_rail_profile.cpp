@@ -5,22 +5,19 @@
 #include "components/connectors/wheel_rail_profile.hpp"
 
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
 #include "core/contact/contact_geometry.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
 #include "core/contact/profile.hpp"
+#include "core/contact/profile_table_cache.hpp"
 
 namespace railcar {
 
 namespace {
 
-using Key = std::tuple<std::string, std::string, std::vector<double>>;
 
 /// One wheel's columns of a row: its contact, normal force and creep coefficients.
 struct WheelColumns {
@@ -87,30 +84,11 @@ std::vector<double> compute_table(const std::string& wheel_file, const std::stri
 }  // namespace
 
 std::string WheelRailProfile::tabulate(double* p, const ParameterValues& values) {
-  static std::mutex guard;
-  static std::map<Key, std::vector<double>> known;
+  static ProfileTableCache cache;
   const std::string& wheel = values.word("wheel_profile");
   const std::string& rail = values.word("rail_profile");
-  Key key{wheel, rail, std::vector<double>(p, p + kSpeed)};
-  std::vector<double> table;
-  {
-    std::lock_guard<std::mutex> lock(guard);
-    const auto it = known.find(key);
-    if (it != known.end()) table = it->second;
-  }
-  if (table.empty()) {
-    try {
-      table = compute_table(wheel, rail, p);
-    } catch (const contact::BadProfile& e) {
-      return e.what();
-    } catch (const std::exception& e) {
-      return std::string("the profiles '") + wheel + "' and '" + rail + "' as placed: " + e.what();
-    }
-    std::lock_guard<std::mutex> lock(guard);
-    known.emplace(key, table);
-  }
-  std::copy(table.begin(), table.end(), p + kHalfWidth);
-  return "";
+  return cache.fill(wheel, rail, std::vector<double>(p, p + kSpeed), [&] { return compute_table(wheel, rail, p); },
+                    p + kHalfWidth);
 }
 
 const ComponentSchema& WheelRailProfile::schema() {
