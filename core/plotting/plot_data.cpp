@@ -739,6 +739,7 @@ std::string figure_script(const Figure& f, const std::string& terminal_name) {
     // (none where no curve of the figure's first panel has a legend entry: a panel title says what it is)
     bool entries = false;
     for (const auto& c : f.panels.front().curves) entries = entries || !c.title.empty();
+    const bool key_here = pi == 0 && !f.legend_slot && entries && f.panels.size() > 1;  // top left, opaque
     if (pi == 0 && !f.legend_slot && entries)
       g << (f.panels.size() > 1 ? "set key top left box opaque noenhanced\n" : "set key below noenhanced\n");
     else g << "unset key\n";
@@ -770,12 +771,15 @@ std::string figure_script(const Figure& f, const std::string& terminal_name) {
       items.push_back(std::string("NaN with") + kPassMark + " title 'pass'");
       items.push_back(std::string("NaN with") + kFailMark + " title 'FAIL'");
     }
-    // Each limit line says what it is beside it (only the first panel has a legend).
+    // Each limit line says what it is beside it, at its left end; at its right
+    // end on the panel that carries the legend (top left, opaque), which would
+    // hide it there (a limit in a sweep figure's first panel).
     int label = 0;
     for (const LimitLine& l : p.limits) {
       const bool upper = l.value > (ylo + yhi) / 2;  // the text on the panel's side of the line
-      g << "set label " << ++label << " " << gnuplot_string(l.label) << " at graph 0.02, first " << num_text(l.value)
-        << (upper ? " offset 0,-0.7" : " offset 0,0.7") << " tc rgb '#c00000' noenhanced\n";
+      g << "set label " << ++label << " " << gnuplot_string(l.label)
+        << (key_here ? " at graph 0.98, first " : " at graph 0.02, first ") << num_text(l.value)
+        << (key_here ? " right" : "") << (upper ? " offset 0,-0.7" : " offset 0,0.7") << " tc rgb '#c00000' noenhanced\n";
       items.push_back(num_text(l.value) + " with lines dt 2 lw 2 lc rgb '#c00000' notitle");
     }
     // Each vertical mark: a dotted line across the panel, its text (if any) beside its top, on the

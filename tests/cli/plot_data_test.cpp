@@ -61,6 +61,29 @@ TEST(PlotData, ASweepIsOneFigureOfTheKeyMetricsWithTheirUnits) {
   EXPECT_NE(g.find("set yrange [0.065"), std::string::npos) << g;  // 0.1 .. 0.8, 5 % on either side
 }
 
+TEST(PlotData, ALimitOnThePanelThatCarriesTheLegendIsLabelledAtItsRightEnd) {
+  // The legend sits top left on the first panel, opaque: a limit's label at the
+  // left end there would be under it. The limit first (the panels keep the
+  // table's order), another panel after it.
+  const Figure f = sweep_figure({sweep_input("run-a",
+                                             "speed [m/s],status,steps [1],metrics.roll_p2p_deg [deg],"
+                                             "metrics.wheel_load_ratio_min [1],reason\n"
+                                             "6,completed,10,5.5,0.8,\n7,completed,10,6.5,0.6,\n")},
+                                {});
+  ASSERT_EQ(f.panels.size(), 2u);
+  ASSERT_EQ(f.panels[0].limits.size(), 1u);
+  ASSERT_EQ(f.panels[1].limits.size(), 1u);
+  const std::string g = figure_script(f, "pngcairo");
+  const size_t second = g.find("set title " + std::string("'") + f.panels[1].title);
+  ASSERT_NE(second, std::string::npos) << g;
+  const size_t first_label = g.find("set label 1 'AAR Chapter XI limit, 6 deg' at graph 0.98, first 6 right");
+  EXPECT_LT(first_label, second) << g;  // on the first panel, at the right end
+  // The other panel has no legend: its label stays at the left end.
+  EXPECT_NE(g.find("set label 1 'AAR Chapter XI limit, 0.1' at graph 0.02, first 0.10000000000000001", second),
+            std::string::npos)
+      << g;
+}
+
 TEST(PlotData, RollPeakToPeakOfTheCarAndOfEachCarbodyHasTheRollLimit) {
   for (const char* name : {"metrics.roll_p2p_deg", "metrics.carbody.carbody_front.roll_p2p_deg"}) {
     const auto l = aar_limit(name);
