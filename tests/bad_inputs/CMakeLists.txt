@@ -17,15 +17,7 @@ gtest_discover_tests(railcar_bad_inputs_tests PROPERTIES ENVIRONMENT "RAILCAR_CA
 add_executable(railcar_mutation_tests mutation_test.cpp)
 target_link_libraries(railcar_mutation_tests PRIVATE railcar_loader railcar_run GTest::gtest_main)
 target_compile_definitions(railcar_mutation_tests PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
-# GCC 12 at -O1 with the sanitizers (preset sanitize) warns -Wmaybe-uninitialized
-# inside libstdc++'s <regex> (bits/regex_automaton.h/.tcc: the std::function
-# of an _NFA state moved into the NFA, in _M_insert_subexpr_begin/_end,
-# _M_insert_repeat, _M_insert_backref and _Compiler::_M_disjunction; ten
-# warnings, 2026-12-25): a false positive in the library's code, instantiated
-# here by std::regex, not in this file. Silenced for this file only and on GCC
-# only (the regex tests' own code is checked by every other warning).
-set_source_files_properties(mutation_test.cpp PROPERTIES COMPILE_OPTIONS
-                            "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+railcar_uses_std_regex(mutation_test.cpp bad_inputs_test.cpp)
 # One ctest test for the whole corpus: 1 341 cases as separate processes cost
 # minutes under the sanitizers for nothing (a failure still names its case).
 add_test(NAME bad_input_mutations COMMAND railcar_mutation_tests)

@@ -17,6 +17,7 @@ add_executable(railcar_framework_tests
   repeat_blocks_test.cpp
   consist_test.cpp
   shared_random_track_test.cpp)
+railcar_uses_std_regex(repeat_blocks_test.cpp)  # tests/CMakeLists.txt: GCC 12's <regex> false positive
 target_link_libraries(railcar_framework_tests PRIVATE railcar_loader railcar_run term_reference_lib
                       GTest::gtest_main)
 target_compile_definitions(railcar_framework_tests PRIVATE
