@@ -41,7 +41,7 @@ namespace {
 struct PeriodicOptions {
   CaseOptions c;
   std::string speeds, out;
-  int points = 60, periods = 1, settle = 30, stability_every = 1, predictor_periods = 0;
+  int points = 60, periods = 1, settle = 30, stability_every = 1, predictor_periods = 0, block = 1;
   std::string shooting = "newton";
   std::string lanes = "auto";  // --lanes: auto, 1, 4 or 8
   std::string classify_start = "rest";  // --classify-start: rest at every speed, or carried from the previous speed
@@ -195,6 +195,9 @@ int classify_main(const PeriodicOptions& o, double first, double last, periodic:
 
 int periodic_main(const PeriodicOptions& o) {
   const auto [first, last] = speed_range(o.speeds);
+  if (o.block > 1 && o.shooting != "newton")
+    throw BadInput("--block " + std::to_string(o.block) + ": block shooting is Newton's (--shooting newton), not " +
+                   o.shooting);
   LoadedCase lc = load_case(o.c);
   const Model& m = *lc.model;
   double wavelength = 0;
@@ -211,6 +214,7 @@ int periodic_main(const PeriodicOptions& o) {
   so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
   so.stability_every = o.stability_every;
   so.predictor_periods = o.predictor_periods;
+  so.block = o.block;
   periodic::shooting_method_named(o.shooting, so.shooting);  // --shooting is checked to be one of the names
   so.scale_from_slope = o.arclength_scale == "slope";     // each of these three is checked to be one of its two names
   so.secant_tangent = o.tangent == "secant";
@@ -320,6 +324,9 @@ int periodic_main(const PeriodicOptions& o) {
   if (map.lanes() > 1)
     std::printf("  lanes: %ld of the %ld RK4 steps in lanes, by %ld lane-batch steps of up to %d lanes\n", r.lane_steps,
                 r.steps, r.batch_steps, map.lanes());
+  if (o.block > 1)
+    std::printf("  block shooting: %d blocks of up to %d speeds gave %d of the points\n", r.blocks, o.block,
+                r.block_points);
   classify_stop();
   if (r.peak_roll_p2p_deg > 0)
     std::printf("  peak of the stable response: roll p-p %.4f deg at %.4f m/s\n", r.peak_roll_p2p_deg, r.peak_speed);
@@ -380,6 +387,12 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
                   "before Newton (default 0: Newton from the prediction; docs/periodic.md \"Between the points\")")
       ->check(count_in(0, 1000))
       ->type_name("N");
+  cmd->add_option("--block", o->block,
+                  "along the sequential shooting, W speeds of the grid at once: each predicted on the secant through "
+                  "the last two orbits, their Newton steps together (in lanes, each at its own speed); default 1 (one "
+                  "at a time); needs --shooting newton (docs/periodic.md \"Block shooting\")")
+      ->check(count_in(1, 64))
+      ->type_name("W");
   cmd->add_option("--lanes", o->lanes,
                   "period integrations of one batch (the monodromy's columns, the perturbation check's runs, "
                   "Newton-Picard's directional derivatives) run together in one thread's SIMD lanes (the lane "

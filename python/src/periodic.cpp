@@ -65,6 +65,8 @@ py::dict response_dict(const periodic::SpeedResponse& r) {
   d["steps"] = r.steps;
   d["lane_steps"] = r.lane_steps;
   d["batch_steps"] = r.batch_steps;
+  d["blocks"] = r.blocks;
+  d["block_points"] = r.block_points;
   return d;
 }
 
@@ -104,7 +106,8 @@ void bind_periodic(py::class_<PyModel>& c) {
       [](const PyModel& self, const py::object& speeds, const py::object& points, const py::object& periods,
          const py::object& settle_periods, const py::object& stability_every, const std::string& shooting,
          const std::string& arclength_scale, const std::string& tangent, const std::string& differences,
-         const py::object& lanes_arg, const py::object& predictor_periods, const py::object& check_flag,
+         const py::object& lanes_arg, const py::object& predictor_periods, const py::object& block,
+         const py::object& check_flag,
          const py::object& check_settle,
          const py::object& check_measure, const py::kwargs& kw) {
         const std::vector<double> range = numbers_argument(speeds, "speeds");
@@ -122,6 +125,7 @@ void bind_periodic(py::class_<PyModel>& c) {
         so.settle_periods = static_cast<int>(whole_argument(settle_periods, "settle_periods", 0, 100000));
         so.stability_every = static_cast<int>(whole_argument(stability_every, "stability_every", 1, 10000));
         so.predictor_periods = static_cast<int>(whole_argument(predictor_periods, "predictor_periods", 0, 1000));
+        so.block = static_cast<int>(whole_argument(block, "block", 1, 64));
         if (!periodic::shooting_method_named(shooting, so.shooting))
           throw BadInput("shooting: expected newton or newton-picard (the sequential shooting's method), got '" + shooting +
                          "'");
@@ -135,6 +139,8 @@ void bind_periodic(py::class_<PyModel>& c) {
         if (differences != "forward" && differences != "central")
           throw BadInput("differences: expected forward or central (every monodromy's differences), got '" + differences +
                          "'");
+        if (so.block > 1 && so.shooting != periodic::ShootingMethod::newton)
+          throw BadInput("block: block shooting is Newton's (shooting='newton'), not '" + shooting + "'");
         so.scale_from_slope = arclength_scale == "slope";
         so.secant_tangent = tangent == "secant";
         so.central_differences = differences == "central";
@@ -187,7 +193,7 @@ void bind_periodic(py::class_<PyModel>& c) {
       py::arg("speeds"), py::arg("points") = 60, py::arg("periods") = 1, py::arg("settle_periods") = 30,
       py::arg("stability_every") = 1, py::arg("shooting") = "newton",
       py::arg("arclength_scale") = "step", py::arg("tangent") = "null-vector", py::arg("differences") = "forward",
-      py::arg("lanes") = "auto", py::arg("predictor_periods") = 0, py::arg("check") = false, py::arg("check_settle") = py::none(),
+      py::arg("lanes") = "auto", py::arg("predictor_periods") = 0, py::arg("block") = 1, py::arg("check") = false, py::arg("check_settle") = py::none(),
       py::arg("check_measure") = py::none(),
       "The car's periodic responses on periodic track (track='harmonic'), by shooting, continued in speed over "
       "speeds=(FIRST, LAST), as `railcar periodic` (docs/periodic.md): per branch point speed, branch, stable, "
@@ -197,7 +203,8 @@ void bind_periodic(py::class_<PyModel>& c) {
       "lanes ('auto', 1, 4 or 8, as --lanes: the batches of period integrations in the lane kernel's SIMD lanes, the "
       "same results bit for bit; the result's 'lanes' is the number used, 'lane_steps' and 'batch_steps' the RK4 steps "
       "taken in lanes and the lane-batch steps that took them); predictor_periods (as --predictor-periods: periods "
-      "of time integration from each sequential point's predicted orbit before Newton, default 0); "
+      "of time integration from each sequential point's predicted orbit before Newton, default 0); block (as --block: "
+      "W speeds of the grid shot at once, default 1; the result's 'blocks' and 'block_points' count them); "
       "jumps, peak_speed, peak_roll_p2p_deg. check=True (as --check; check_settle 20 s and check_measure 5 s per speed by "
       "default) adds 'check': the stepped sweep up and down over the same speeds (sweep: direction, speed, roll_p2p_deg, "
       "wheel_load_ratio_min, sidebearer_contact_fraction, status) and the comparison (peaks, compared, "

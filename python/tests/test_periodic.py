@@ -57,6 +57,10 @@ def test_periodic_arclength_options_are_checked_as_the_command_line_checks_them(
         car.periodic(speeds=(12, 13), track="harmonic", lanes="eight")
     with pytest.raises(railcar.BadInput, match="predictor_periods"):
         car.periodic(speeds=(12, 13), track="harmonic", predictor_periods=-1)
+    with pytest.raises(railcar.BadInput, match="block"):
+        car.periodic(speeds=(12, 13), track="harmonic", block=0)
+    with pytest.raises(railcar.BadInput, match="block: block shooting is Newton's"):
+        car.periodic(speeds=(12, 13), track="harmonic", block=4, shooting="newton-picard")
 
 
 PARITY = dict(speeds=(13, 13.01), points=2, settle_periods=5, periods=1, arclength_scale="slope", tangent="secant",

@@ -36,6 +36,8 @@ TEST(CliPeriodic, BadInputIsExitTwoNamingTheProblem) {
       {{"--track", "harmonic", "--speeds", "4:12", "--differences", "backward"}, "--differences"},
       {{"--track", "harmonic", "--speeds", "4:12", "--lanes", "3"}, "--lanes"},
       {{"--track", "harmonic", "--speeds", "4:12", "--predictor-periods", "-1"}, "--predictor-periods"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--block", "0"}, "--block"},
+      {{"--track", "harmonic", "--speeds", "4:12", "--block", "4", "--shooting", "newton-picard"}, "--block 4"},
       {{"--track", "harmonic", "--speeds", "4:12", "--plot"}, "--plot: needs --out"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check-settle", "5"}, "only with --check"},
       {{"--track", "harmonic", "--speeds", "4:12", "--check", "--check-measure", "0"}, "--check-measure"},

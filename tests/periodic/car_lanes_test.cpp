@@ -144,5 +144,42 @@ TEST(CarLanes, ABatchEndsAtItsFirstFailureAsOneAtATime) {
   EXPECT_EQ(lanes->steps_taken(), one->steps_taken());
 }
 
+// Block shooting's integrations (advance_each, docs/periodic.md "Block
+// shooting"): eight states at eight speeds of a grid (0.0339 m/s apart, the
+// bench's step) in one batch, each lane with the discretisation fixed at its
+// own speed, are the one-at-a-time map's fix_discretisation then advance()
+// bit for bit, every lane's verdict its own (a speed the track cannot be run
+// at fails alone), and the steps counted those of the runs made.
+TEST(CarLanes, IntegrationsAtTheirOwnSpeedsInLanesAreEachOnesOwnBitForBit) {
+  const Car car;
+  const std::unique_ptr<CarPeriodMap> one = car.map(1), lanes = car.map(8);
+  if (lanes->lanes() != 8) GTEST_SKIP() << "no lane kernel here: " << lanes->lanes_note();
+  const std::vector<double> x = one->rest_state();
+  std::vector<double> speeds;
+  std::vector<std::vector<double>> a;
+  for (int l = 0; l < 8; ++l) {
+    speeds.push_back(kSpeed + 0.0339 * l);
+    a.push_back(x);
+    a.back()[l] += 1e-4;
+  }
+  speeds[5] = 1e4;  // cannot be run: fails alone
+  // Their step counts differ: the lanes leave the batch after their own steps.
+  ASSERT_NE(one->steps_per_period(speeds[0]), one->steps_per_period(speeds[7]));
+  std::vector<std::vector<double>> b = a;
+  std::vector<char> ok1(8, 0), ok8;
+  for (int l = 0; l < 8; ++l) {
+    one->fix_discretisation(speeds[l]);
+    ok1[l] = one->advance(speeds[l], 1, a[l]);
+  }
+  lanes->fix_discretisation(kSpeed + 1);  // another discretisation held: each lane fixes its own
+  lanes->advance_each(speeds, 1, b, ok8);
+  EXPECT_EQ(ok1, (std::vector<char>{1, 1, 1, 1, 1, 0, 1, 1}));
+  EXPECT_EQ(ok8, ok1);
+  for (int l = 0; l < 8; ++l)
+    if (ok1[l]) EXPECT_TRUE(same_bits(a[l], b[l])) << "lane " << l;
+  EXPECT_EQ(lanes->steps_taken(), one->steps_taken());
+  EXPECT_EQ(lanes->lane_steps_taken(), lanes->steps_taken());  // seven in lanes, none on its own
+}
+
 }  // namespace
 }  // namespace railcar::periodic

@@ -303,6 +303,77 @@ TEST(Shooting, BroydenFromANeighboursMonodromyFindsTheSameOrbitWithoutAFreshOne)
   EXPECT_LT(updated.iterations, chord.iterations);
 }
 
+// Block shooting (shoot_block, docs/periodic.md "Block shooting"): the next
+// four frequencies of a grid on the Duffing oscillator's resonant branch,
+// each predicted on the secant through the last two orbits, shot together.
+// (1) Each point is shoot()'s from the same guess, bit for bit: the block only
+// batches the integrations. (2) Each is the orbit the sequential path (one
+// frequency after the other, each from the secant through its two
+// predecessors, the Broyden chord carried) finds at that frequency, within
+// what the tolerance allows: both satisfy |phi(x) - x| < tol in every
+// component, and phi(x) - x = (M - I)(x - x*) to first order about the orbit
+// x*, so two such points are at most 2 tol ||(M - I)^-1||_inf apart; the
+// bound is that with M the difference monodromy at the orbit (relative error
+// about fd_step = 1e-6), widened by 10 % for it and for the second-order
+// term (of order |x - x*|^2 = 1e-18 here). (3) A lane given its neighbour's
+// frequency (one grid step off) would be 1e4 times further off than that.
+TEST(Shooting, ABlockOfFrequenciesFindsTheSequentialOrbitsEachItsOwnShootBitForBit) {
+  const double zeta = 0.05, g = 0.5, F = 0.1, dw = 0.01;
+  ForcedOscillator osc([&](double x, double v) { return -x - 2 * zeta * v - g * x * x * x; }, F, 200);
+  ShootingOptions o;
+  o.tolerance = 1e-10;
+  o.settle_periods = 400;  // onto the large (resonant) response from rest, below its fold
+  const Orbit a = shoot(osc, 1.10, {0.0, 0.0}, o);
+  ASSERT_TRUE(a.converged) << a.reason;
+  o.settle_periods = 0;
+  o.broyden = true;
+  o.initial_monodromy = &a.monodromy;
+  const Orbit b = shoot(osc, 1.10 + dw, a.x, o);
+  ASSERT_TRUE(b.converged) << b.reason;
+  o.initial_monodromy = &b.monodromy;
+  // The sequential path over the next five frequencies.
+  std::vector<Orbit> seq = {a, b};
+  for (int k = 2; k < 7; ++k) {
+    const Orbit& last = seq[k - 1];
+    const Orbit& before = seq[k - 2];
+    ShootingOptions sk = o;
+    sk.initial_monodromy = &last.monodromy;
+    seq.push_back(shoot(osc, 1.10 + k * dw, secant_guess(last.x, last.p, before.x, before.p, 1.10 + k * dw, last.held), sk));
+    ASSERT_TRUE(seq.back().converged) << seq.back().reason;
+  }
+  // The block: the next four from a and b.
+  std::vector<double> ps;
+  std::vector<std::vector<double>> guesses;
+  for (int j = 0; j < 4; ++j) {
+    ps.push_back(1.10 + (2 + j) * dw);
+    guesses.push_back(secant_guess(b.x, b.p, a.x, a.p, ps.back(), b.held));
+  }
+  const std::vector<Orbit> block = shoot_block(osc, ps, guesses, o, std::vector<char>(4, 1));
+  ASSERT_EQ(block.size(), 4u);
+  for (int j = 0; j < 4; ++j) {
+    const Orbit& q = block[j];
+    ASSERT_TRUE(q.converged) << "w = " << ps[j] << ": " << q.reason;
+    EXPECT_EQ(q.p, ps[j]);
+    const Orbit alone = shoot(osc, ps[j], guesses[j], o);
+    ASSERT_TRUE(alone.converged) << alone.reason;
+    EXPECT_EQ(q.x, alone.x) << "w = " << ps[j];  // bit for bit (operator== on doubles)
+    EXPECT_EQ(q.iterations, alone.iterations);
+    EXPECT_EQ(q.jacobians, alone.jacobians);
+    EXPECT_TRUE(q.monodromy_at_x);
+    EXPECT_EQ(q.monodromy, alone.monodromy);
+    const Orbit& s = seq[2 + j];
+    ASSERT_EQ(s.p, ps[j]);
+    const Eigen::MatrixXd inv = (s.monodromy - Eigen::MatrixXd::Identity(2, 2)).inverse();
+    const double bound = 1.1 * 2 * o.tolerance * inv.cwiseAbs().rowwise().sum().maxCoeff();
+    EXPECT_LE(scaled_distance(q.x, s.x, {1.0, 1.0}), bound) << "w = " << ps[j];
+    // Sensitivity: the orbit one grid step further is far outside the bound.
+    EXPECT_GT(scaled_distance(q.x, seq[3 + j].x, {1.0, 1.0}), 1e4 * bound) << "w = " << ps[j];
+  }
+  // Further than the sequential path's one step: the block's guesses are farther off, and still converge.
+  EXPECT_GT(scaled_distance(guesses[3], seq[5].x, {1.0, 1.0}), scaled_distance(
+      secant_guess(seq[4].x, seq[4].p, seq[3].x, seq[3].p, ps[3], {}), seq[5].x, {1.0, 1.0}));
+}
+
 // The describing function of x'' + 2 zeta x' + x + g x^3 + f sgn(x') = F cos(w t)
 // (the friction's fundamental, an equivalent viscous force 4 f / pi in phase
 // with the velocity, and the cubic's 3 g a^2 / 4):

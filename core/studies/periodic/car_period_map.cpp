@@ -283,23 +283,14 @@ void CarPeriodMap::advance_all(const std::vector<double>& speeds, int periods, s
   // In turn, chunk by chunk (each chunk's lanes in turn: their use_speed
   // calls in advance()'s order), up to the first that fails.
   for (size_t first = 0; first < C;) {
-    const size_t left = C - first;
-    // A chunk in W lanes costs about as much as a full one: W x 0.31 (8
-    // lanes) or W x 0.49 (4 lanes) of a period integration on its own
-    // (bench/periodic_lanes_bench.cpp, the corrected car, docs/periodic.md
-    // "Lanes"). So 8 lanes take a chunk of at least 5, 4 lanes one of 3 or
-    // 4, and 1 or 2 run one at a time.
-    Lanes* lanes = nullptr;
-    if (lanes_ == 8 && left >= 5) lanes = lanes_of(8);
-    if (!lanes && lanes_ >= 4 && left >= 3) lanes = lanes_of(4);
-    if (!lanes && lanes_ == 8 && left >= 3) lanes = lanes_of(8);  // no 4-lane kernel: 8 lanes, part empty
+    Lanes* lanes = chunk_lanes(C - first);
     if (!lanes) {
       ok[first] = advance(speeds[first], periods, xs[first]);
       if (!ok[first]) return;
       ++first;
       continue;
     }
-    const size_t count = std::min(left, static_cast<size_t>(lanes->batch->lanes()));
+    const size_t count = std::min(C - first, static_cast<size_t>(lanes->batch->lanes()));
     advance_lanes(*lanes, speeds, periods, xs, first, count, ok);
     for (size_t i = first; i < first + count; ++i)
       if (!ok[i]) return;
@@ -307,21 +298,57 @@ void CarPeriodMap::advance_all(const std::vector<double>& speeds, int periods, s
   }
 }
 
+CarPeriodMap::Lanes* CarPeriodMap::chunk_lanes(size_t left) {
+  // A chunk in W lanes costs about as much as a full one: W x 0.31 (8
+  // lanes) or W x 0.49 (4 lanes) of a period integration on its own
+  // (bench/periodic_lanes_bench.cpp, the corrected car, docs/periodic.md
+  // "Lanes"). So 8 lanes take a chunk of at least 5, 4 lanes one of 3 or
+  // 4, and 1 or 2 run one at a time.
+  Lanes* lanes = nullptr;
+  if (lanes_ == 8 && left >= 5) lanes = lanes_of(8);
+  if (!lanes && lanes_ >= 4 && left >= 3) lanes = lanes_of(4);
+  if (!lanes && lanes_ == 8 && left >= 3) lanes = lanes_of(8);  // no 4-lane kernel: 8 lanes, part empty
+  return lanes;
+}
+
+void CarPeriodMap::advance_each(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                                std::vector<char>& ok) {
+  const size_t C = xs.size();
+  ok.assign(C, 0);
+  for (size_t first = 0; first < C;) {
+    Lanes* lanes = chunk_lanes(C - first);
+    if (!lanes) {
+      fix_discretisation(speeds[first]);
+      ok[first] = advance(speeds[first], periods, xs[first]);
+      ++first;
+      continue;
+    }
+    const size_t count = std::min(C - first, static_cast<size_t>(lanes->batch->lanes()));
+    advance_lanes(*lanes, speeds, periods, xs, first, count, ok, true);
+    first += count;
+  }
+}
+
 void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, int periods,
                                  std::vector<std::vector<double>>& xs, size_t first, size_t count,
-                                 std::vector<char>& ok) {
+                                 std::vector<char>& ok, bool own_discretisation) {
   LaneBatch& b = *L.batch;
   const int W = b.lanes(), n = 2 * m_.nq, C = static_cast<int>(count);
   // The discretisation and rail of each lane, as advance() would set them in
   // turn: a lane whose speed cannot be run ends the turn there (advance()
-  // returns false before its use_speed).
+  // returns false before its use_speed); with own_discretisation each lane's
+  // is fixed at its own speed, and a lane that cannot be run fails alone.
   int runs = C;
   std::vector<long> held_after(C);
+  std::vector<char> can(C, 1);
   for (int l = 0; l < C; ++l) {
     if (!runnable(speeds[first + l], wavelength_)) {
+      can[l] = 0;
+      if (own_discretisation) continue;
       runs = l;
       break;
     }
+    if (own_discretisation) fix_discretisation(speeds[first + l]);
     use_speed(speeds[first + l], L.legs[l]);
     held_after[l] = held_steps_;
   }
@@ -332,6 +359,7 @@ void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, in
   std::vector<char> alive(W, 0);
   std::vector<std::unique_ptr<SharedRail>> shared(runs);
   for (int l = 0; l < runs; ++l) {
+    if (!can[l]) continue;
     shared[l] = std::make_unique<SharedRail>(L.legs[l].rail.get(), &L.legs[l].speed,
                                              static_cast<int>(L.data[l].rail_z.size()));
     alive[l] = 1, rails[l] = shared[l].get(), data[l] = &L.data[l];
@@ -400,7 +428,7 @@ void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, in
     lane_steps_taken_ += taken[l];
     if (error[l]) std::rethrow_exception(error[l]);
     ok[first + l] = alive[l];
-    if (!alive[l]) {
+    if (!alive[l] && !own_discretisation) {
       held_steps_ = held_after[l];  // advance() in turn stops here
       break;
     }

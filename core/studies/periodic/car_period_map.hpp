@@ -82,6 +82,14 @@ class CarPeriodMap : public PeriodicSystem {
   /// after it what advance() in turn leaves.
   void advance_all(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
                    std::vector<char>& ok) override;
+  /// advance() of each xs[i] at speeds[i] with the discretisation fixed at
+  /// speeds[i], every one of them (periodic_system.hpp; block shooting): in
+  /// lanes as advance_all, each lane at its own speed, step count, t0 and
+  /// rail, each lane's state fix_discretisation(speeds[i]) then advance()'s
+  /// bit for bit. The lanes at one speed share their rail samples
+  /// (SharedRail); lanes at different speeds sample each their own.
+  void advance_each(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                    std::vector<char>& ok) override;
   /// The lanes advance_all runs in (1, 4 or 8; auto resolved).
   int lanes() const { return lanes_; }
   /// Why lanes() is 1 where more were asked for or auto chose 1 ("" if it is not).
@@ -138,9 +146,13 @@ class CarPeriodMap : public PeriodicSystem {
   bool one_period(const StepObserver& observer);
   /// |y| within the runaway bound and finite (a period's end).
   bool sane(const std::vector<double>& y) const;
-  /// advance() of xs[first + i], i < count (at most lanes.batch's width), in the lanes of `lanes`; ok as advance().
+  /// advance() of xs[first + i], i < count (at most lanes.batch's width), in the lanes of `lanes`; ok as advance()
+  /// in turn, up to the first that fails. With `own_discretisation` each lane's discretisation is fixed at its
+  /// own speed (fix_discretisation(speeds[first + i]) then advance()), and every lane's ok is its own.
   void advance_lanes(Lanes& lanes, const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
-                     size_t first, size_t count, std::vector<char>& ok);
+                     size_t first, size_t count, std::vector<char>& ok, bool own_discretisation = false);
+  /// The lanes a chunk of `left` integrations runs in (advance_all, advance_each); nullptr: one on its own.
+  Lanes* chunk_lanes(size_t left);
   /// The lanes of width w (4 or 8), made when first asked for; nullptr where the lane kernel cannot be had.
   Lanes* lanes_of(int w);
 

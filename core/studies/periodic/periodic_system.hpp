@@ -36,6 +36,24 @@ class PeriodicSystem {
     for (size_t i = 0; i < xs.size(); ++i)
       if (!(ok[i] = advance(ps[i], periods, xs[i]))) return;
   }
+  /// Integrations at several parameters at once, each on its own (block
+  /// shooting, shoot_block in shooting.hpp: one point of a speed grid per
+  /// integration): xs[i] <- the state after `periods` periods from xs[i] at
+  /// ps[i], with the discretisation fix_discretisation(ps[i]) holds, as
+  /// fix_discretisation(ps[i]) then advance(ps[i], periods, xs[i]) would give
+  /// it, for every i whatever the others' results (ok[i] its result, xs[i]
+  /// unspecified where it failed). What the system holds after the call is
+  /// unspecified: a caller fixes its discretisation again before advance().
+  /// A system may run them together (the car: in lanes, each lane at its own
+  /// speed) as long as every result is the one above.
+  virtual void advance_each(const std::vector<double>& ps, int periods, std::vector<std::vector<double>>& xs,
+                            std::vector<char>& ok) {
+    ok.assign(xs.size(), 0);
+    for (size_t i = 0; i < xs.size(); ++i) {
+      fix_discretisation(ps[i]);
+      ok[i] = advance(ps[i], periods, xs[i]);
+    }
+  }
   /// Keeps the discretisation chosen for parameter p (the car: its RK4 steps
   /// per period) until the next call, so that the map stays continuous in p
   /// while the engine differentiates and corrects about p. The engine calls it

@@ -29,6 +29,14 @@ std::vector<char> integrate_all(PeriodicSystem& sys, const std::vector<double>& 
   return ok;
 }
 
+std::vector<char> integrate_each(PeriodicSystem& sys, const std::vector<double>& ps, int periods,
+                                 std::vector<std::vector<double>>& xs) {
+  std::vector<char> ok;
+  sys.advance_each(ps, periods, xs, ok);
+  g_integrations += static_cast<long>(xs.size()) * periods;
+  return ok;
+}
+
 long period_integrations() { return g_integrations.load(); }
 
 double scaled_distance(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& s) {
@@ -131,7 +139,57 @@ bool image_of(PeriodicSystem& sys, double p, const std::vector<double>& x, std::
   return true;
 }
 
+/// Newton's step in the scaled unknowns (u = x / s: the components' units do
+/// not weigh the solve) from x, whose image is phi, with the monodromy `chord`:
+/// (M - I) du = -(phi - x), each held memory's row du_k = 0.
+Eigen::VectorXd newton_direction(const PeriodicSystem& sys, const Eigen::MatrixXd& chord, const std::vector<double>& x,
+                                 const std::vector<double>& phi, const std::vector<double>& s) {
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd J = chord;
+  Eigen::VectorXd F(n);
+  for (int i = 0; i < n; ++i) {
+    F(i) = (phi[i] - x[i]) / s[i];
+    for (int j = 0; j < n; ++j) J(i, j) *= s[j] / s[i];
+    J(i, i) -= 1.0;
+  }
+  const std::vector<int> held = held_memories(sys, x, phi);
+  hold_rows(J, held);
+  for (int k : held) F(k) = 0.0;
+  return Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).solve(-F);
+}
+
+/// Broyden's update of the monodromy `chord`, in the scaled unknowns: the
+/// secant pair (xa - x_old, pa - phi_old) of a step, a tried step that did not
+/// help included (what it failed by is what the chord got wrong).
+void broyden_update(Eigen::MatrixXd& chord, const std::vector<double>& x_old, const std::vector<double>& phi_old,
+                    const std::vector<double>& xa, const std::vector<double>& pa, const std::vector<double>& s) {
+  const int n = static_cast<int>(x_old.size());
+  if (pa.size() != static_cast<size_t>(n)) return;
+  Eigen::VectorXd dx(n), dphi(n);
+  for (int i = 0; i < n; ++i) dx(i) = (xa[i] - x_old[i]) / s[i], dphi(i) = (pa[i] - phi_old[i]) / s[i];
+  const double dd = dx.squaredNorm();
+  if (dd > 0 && dphi.allFinite()) {
+    Eigen::MatrixXd Ms = chord;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) Ms(i, j) *= s[j] / s[i];
+    Ms += (dphi - Ms * dx) * dx.transpose() / dd;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) chord(i, j) = Ms(i, j) * s[i] / s[j];
+  }
+}
+
 }  // namespace
+
+std::vector<double> secant_guess(const std::vector<double>& x, double p_x, const std::vector<double>& x_before,
+                                 double p_before, double p, const std::vector<int>& held) {
+  std::vector<double> guess = x;
+  if (!x_before.empty() && p_x != p_before) {
+    const double a = (p - p_x) / (p_x - p_before);
+    for (size_t i = 0; i < guess.size(); ++i) guess[i] += a * (x[i] - x_before[i]);
+    for (int k : held) guess[k] = x[k];
+  }
+  return guess;
+}
 
 bool start_orbit(PeriodicSystem& sys, double p, std::vector<double>& x, std::vector<double>& phi, double& r,
                  const ShootingOptions& o, Orbit& orbit) {
@@ -196,19 +254,8 @@ Orbit shoot(PeriodicSystem& sys, double p, std::vector<double> x, const Shooting
       ++orbit.jacobians;
       stalls = 0;
     }
-    Eigen::MatrixXd J = chord;
     r_prev = r;
-    // Scaled unknowns (u = x / s): the components' units do not weigh the solve.
-    Eigen::VectorXd F(n);
-    for (int i = 0; i < n; ++i) {
-      F(i) = (phi[i] - x[i]) / s[i];
-      for (int j = 0; j < n; ++j) J(i, j) *= s[j] / s[i];
-      J(i, i) -= 1.0;
-    }
-    const std::vector<int> held = held_memories(sys, x, phi);
-    hold_rows(J, held);
-    for (int k : held) F(k) = 0.0;
-    const Eigen::VectorXd du = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(J).solve(-F);
+    const Eigen::VectorXd du = newton_direction(sys, chord, x, phi, s);
     bool improved = false;
     const std::vector<double> x_old = x, phi_old = phi;
     std::vector<double> xt(n), pt;
@@ -230,24 +277,7 @@ Orbit shoot(PeriodicSystem& sys, double p, std::vector<double> x, const Shooting
     }
     if (o.broyden) {
       stalls = r <= 0.5 * r_prev ? 0 : stalls + 1;
-      // Broyden's update of the monodromy, in the scaled unknowns: the secant
-      // pair (x - x_old, phi - phi_old) of this step, a tried step that did
-      // not help included (what it failed by is what the chord got wrong).
-      const std::vector<double>& xa = improved ? x : xt;
-      const std::vector<double>& pa = improved ? phi : pt;
-      if (pa.size() == static_cast<size_t>(n)) {
-        Eigen::VectorXd dx(n), dphi(n);
-        for (int i = 0; i < n; ++i) dx(i) = (xa[i] - x_old[i]) / s[i], dphi(i) = (pa[i] - phi_old[i]) / s[i];
-        const double dd = dx.squaredNorm();
-        if (dd > 0 && dphi.allFinite()) {
-          Eigen::MatrixXd Ms = chord;
-          for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j) Ms(i, j) *= s[j] / s[i];
-          Ms += (dphi - Ms * dx) * dx.transpose() / dd;
-          for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j) chord(i, j) = Ms(i, j) * s[i] / s[j];
-        }
-      }
+      broyden_update(chord, x_old, phi_old, improved ? x : xt, improved ? phi : pt, s);
     }
   }
   orbit.x = x;
@@ -265,6 +295,158 @@ Orbit shoot(PeriodicSystem& sys, double p, std::vector<double> x, const Shooting
     orbit.reason = e.what();
   }
   return orbit;
+}
+
+std::vector<Orbit> shoot_block(PeriodicSystem& sys, const std::vector<double>& ps,
+                               std::vector<std::vector<double>> x0s, const ShootingOptions& o,
+                               const std::vector<char>& at_solution) {
+  if (!o.broyden || o.method != ShootingMethod::newton)
+    throw std::invalid_argument("shoot_block: Newton with the Broyden chord only");
+  const int n = sys.dimension();
+  const size_t W = ps.size();
+  const std::vector<double> s = sys.scale();
+  // Each point's state in shoot()'s loop, and what it is waiting for.
+  struct Point {
+    std::vector<double> x, phi, x_old, phi_old, xt, pt;
+    double r = 0, r_prev = 0, lambda = 1;
+    Eigen::MatrixXd chord;
+    Eigen::VectorXd du;
+    int stalls = 0, it = 0;
+    bool finished = false, trying = false, improved = false;
+  };
+  std::vector<Orbit> orbits(W);
+  std::vector<Point> pts(W);
+  for (size_t i = 0; i < W; ++i) orbits[i].p = ps[i], pts[i].x = std::move(x0s[i]);
+  // One integration of `periods` periods of the points `who` together: from
+  // each one's state that `from` picks, into that `into` picks; false where it failed.
+  auto batch = [&](const std::vector<size_t>& who, int periods, auto from, auto into) {
+    std::vector<double> pb;
+    std::vector<std::vector<double>> xb;
+    for (size_t i : who) pb.push_back(ps[i]), xb.push_back(from(pts[i]));
+    const std::vector<char> ok = integrate_each(sys, pb, periods, xb);
+    std::vector<char> good(W, 0);
+    for (size_t c = 0; c < who.size(); ++c) into(pts[who[c]]) = std::move(xb[c]), good[who[c]] = ok[c];
+    return good;
+  };
+  auto unfinished = [&](auto&& pred) {
+    std::vector<size_t> who;
+    for (size_t i = 0; i < W; ++i)
+      if (!pts[i].finished && pred(pts[i])) who.push_back(i);
+    return who;
+  };
+  auto all = [](const Point&) { return true; };
+  auto fail = [&](size_t i, const std::string& why) {
+    orbits[i].reason = why;
+    pts[i].finished = true;
+  };
+  // start_orbit: the settle, then the image of each start.
+  if (o.settle_periods > 0) {
+    const std::vector<size_t> who = unfinished(all);
+    const std::vector<char> ok =
+        batch(who, o.settle_periods * o.periods, [](Point& q) { return q.x; }, [](Point& q) -> auto& { return q.x; });
+    for (size_t i : who)
+      if (!ok[i]) fail(i, "the time integration before shooting failed");
+  }
+  // The image of each point's x into its phi, and r; the points whose integration failed are finished (`why`).
+  auto images = [&](const std::vector<size_t>& who, const std::string& why) {
+    const std::vector<char> ok = batch(who, o.periods, [](Point& q) { return q.x; }, [](Point& q) -> auto& { return q.phi; });
+    for (size_t i : who) {
+      if (!ok[i]) fail(i, why);
+      else pts[i].r = scaled_distance(pts[i].phi, pts[i].x, s);
+    }
+  };
+  images(unfinished(all), "the integration over one period failed");
+  for (Point& q : pts) {
+    if (o.initial_monodromy) q.chord = *o.initial_monodromy;
+    q.r_prev = o.initial_monodromy ? 2 * q.r : 0;  // the given one is tried first
+  }
+  for (;;) {
+    // Each point's step, as shoot()'s: converged or out of steps, a fresh
+    // monodromy where the chord has stalled, Newton's direction.
+    for (size_t i = 0; i < W; ++i) {
+      Point& q = pts[i];
+      if (q.finished) continue;
+      if (iteration_ends(orbits[i], q.it, q.r, q.x, o, "Newton")) {
+        q.finished = true;
+        if (!(q.r < o.tolerance)) continue;
+        Orbit& orbit = orbits[i];
+        orbit.x = q.x;
+        orbit.held = held_memories(sys, q.x, q.phi);
+        orbit.converged = true;
+        if (!at_solution[i]) {
+          orbit.monodromy = q.chord;
+          continue;
+        }
+        orbit.monodromy_at_x = true;
+        sys.fix_discretisation(ps[i]);
+        try {
+          orbit.monodromy = monodromy(sys, ps[i], q.x, q.phi, o);
+        } catch (const std::runtime_error& e) {
+          orbit.converged = false;
+          orbit.reason = e.what();
+        }
+        continue;
+      }
+      if (!(q.chord.size() && q.stalls < o.broyden_stalls)) {
+        sys.fix_discretisation(ps[i]);
+        try {
+          q.chord = monodromy(sys, ps[i], q.x, q.phi, o);
+        } catch (const std::runtime_error& e) {
+          orbits[i].x = q.x;
+          fail(i, e.what());
+          continue;
+        }
+        ++orbits[i].jacobians;
+        q.stalls = 0;
+      }
+      q.r_prev = q.r;
+      q.du = newton_direction(sys, q.chord, q.x, q.phi, s);
+      q.x_old = q.x, q.phi_old = q.phi;
+      q.xt.assign(n, 0.0);
+      q.lambda = 1.0, q.trying = true, q.improved = false;
+    }
+    if (unfinished(all).empty()) break;
+    // The trial steps, all together: a full step (no line search with
+    // Broyden), halved only where the integration failed, as in shoot().
+    for (std::vector<size_t> who; !(who = unfinished([](const Point& q) { return q.trying; })).empty();) {
+      for (size_t i : who) {
+        Point& q = pts[i];
+        for (int k = 0; k < n; ++k) q.xt[k] = q.x[k] + q.lambda * q.du(k) * s[k];
+      }
+      const std::vector<char> ok = batch(who, o.periods, [](Point& q) { return q.xt; }, [](Point& q) -> auto& { return q.pt; });
+      for (size_t i : who) {
+        Point& q = pts[i];
+        if (!ok[i]) {
+          q.lambda *= 0.5;
+          q.trying = q.lambda >= 1.0 / 32;
+          continue;
+        }
+        q.trying = false;
+        const double rt = scaled_distance(q.pt, q.xt, s);
+        if (rt < q.r) q.x = q.xt, q.phi = q.pt, q.r = rt, q.improved = true;
+      }
+    }
+    // Where Newton's direction did not help: the dynamics bring the state
+    // nearer the (stable) orbit (settle_between_steps), all such points together.
+    const std::vector<size_t> stuck = unfinished([](const Point& q) { return !q.improved; });
+    if (!stuck.empty()) {
+      const std::vector<char> ok = batch(stuck, o.fallback_periods * o.periods, [](Point& q) { return q.phi; },
+                                         [](Point& q) -> auto& { return q.x; });
+      std::vector<size_t> settled;
+      for (size_t i : stuck) {
+        if (!ok[i]) fail(i, "the time integration between Newton steps failed");
+        else settled.push_back(i);
+      }
+      images(settled, "the integration over one period failed");
+    }
+    for (size_t i : unfinished(all)) {
+      Point& q = pts[i];
+      q.stalls = q.r <= 0.5 * q.r_prev ? 0 : q.stalls + 1;
+      broyden_update(q.chord, q.x_old, q.phi_old, q.improved ? q.x : q.xt, q.improved ? q.phi : q.pt, s);
+      ++q.it;
+    }
+  }
+  return orbits;
 }
 
 }  // namespace railcar::periodic

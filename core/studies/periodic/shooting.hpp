@@ -173,6 +173,30 @@ Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<doubl
 /// With o.method == newton_picard, shoot_newton_picard (newton_picard.hpp).
 Orbit shoot(PeriodicSystem& sys, double p, std::vector<double> x0, const ShootingOptions& o = {});
 
+/// shoot() with o.broyden (Newton with the Broyden chord; o.method newton) at
+/// every ps[i] from x0s[i] together: block shooting, several points of a
+/// branch at once (docs/periodic.md, "Block shooting"). Each point's iteration
+/// is shoot()'s, step for step, each integration made at its own parameter
+/// with the discretisation fixed there, so each orbit is what
+/// shoot(sys, ps[i], x0s[i], o) gives (with o.monodromy_at_solution =
+/// at_solution[i]) bit for bit where the system's advance_each keeps its
+/// promise; but the integrations of one step of all the points not yet
+/// finished go through one integrate_each call (the car: in its lanes, each
+/// at its own speed), and a finished point leaves the batch. A fresh monodromy
+/// (after o.broyden_stalls steps that did not halve the residual, or at an
+/// orbit) is made for one point at a time, its columns together as always.
+/// Throws std::invalid_argument unless o.broyden and o.method == newton.
+std::vector<Orbit> shoot_block(PeriodicSystem& sys, const std::vector<double>& ps,
+                               std::vector<std::vector<double>> x0s, const ShootingOptions& o,
+                               const std::vector<char>& at_solution);
+
+/// The secant predictor along a branch: the guess at p on the line through
+/// the orbits x_before (at p_before) and x (at p_x), the memories `held` at x
+/// keeping their value (a stuck wedge keeps its force, as in a sweep); x
+/// itself where there is no x_before (empty) or p_before == p_x.
+std::vector<double> secant_guess(const std::vector<double>& x, double p_x, const std::vector<double>& x_before,
+                                 double p_before, double p, const std::vector<int>& held);
+
 /// The start both shooting methods share: o.settle_periods of time
 /// integration from x, then phi = the image of x over one period, and r their
 /// scaled distance. On a failed integration, orbit.reason says which and false.
@@ -198,6 +222,11 @@ bool integrate_periods(PeriodicSystem& sys, double p, int periods, std::vector<d
 /// counted as integrate_periods would count them one after the other.
 std::vector<char> integrate_all(PeriodicSystem& sys, const std::vector<double>& ps, int periods,
                                 std::vector<std::vector<double>>& xs);
+
+/// sys.advance_each of each xs[i] at ps[i] (all of them), counted as
+/// integrate_periods would count them one after the other.
+std::vector<char> integrate_each(PeriodicSystem& sys, const std::vector<double>& ps, int periods,
+                                 std::vector<std::vector<double>>& xs);
 
 /// Counts the period integrations the engine asked for (cost reports, bench/).
 long period_integrations();

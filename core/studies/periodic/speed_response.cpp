@@ -81,58 +81,43 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     int since_judged = 0;
     if (c.points.size() == 1) M = start.monodromy;  // the corrector gave up at once: the first orbit's
     double done = tail->p, h = step;  // h: the speed step, halved where shooting fails (down to step / 8)
-    while ((o.last - done) * step > 1e-12) {
-      // A full step goes to the next speed of the grid first + k step (where
-      // a sweep of the same resolution runs: points comparable speed by speed,
-      // whatever speed the corrector stopped at); a halved one h further.
-      double p = done + h;
-      if (std::abs(h) >= std::abs(step) * (1 - 1e-9)) p = o.first + (std::floor((done - o.first) / step + 1e-9) + 1) * step;
+    // The next speed after `at` with the step h: a full step goes to the next
+    // speed of the grid first + k step (where a sweep of the same resolution
+    // runs: points comparable speed by speed, whatever speed the corrector
+    // stopped at); a halved one h further; never past the last.
+    auto next_speed = [&](double at, double h_at) {
+      double p = at + h_at;
+      if (std::abs(h_at) >= std::abs(step) * (1 - 1e-9)) p = o.first + (std::floor((at - o.first) / step + 1e-9) + 1) * step;
       if ((o.last - p) * step < 0) p = o.last;
-      ShootingOptions ss = so;
-      // Periods of time integration from the predicted orbit before Newton
-      // (predictor_periods; 0: none, the default).
-      ss.settle_periods = o.predictor_periods;
-      ss.broyden = true;
-      if (M.size()) ss.initial_monodromy = &M;
-      ss.method = o.shooting;
-      if (o.shooting == ShootingMethod::newton_picard && sub.dimension() > 0) ss.initial_subspace = &sub;
-      const bool last_point = std::abs(p - o.last) <= 1e-12 * std::max(1.0, std::abs(o.last));
-      const bool judge = o.stability_every <= 1 || last_point || since_judged + 1 >= o.stability_every;
-      ss.monodromy_at_solution = judge;
-      // Secant predictor: the guess at p on the line through the last two
-      // orbits (Newton then starts within the step's curvature, not its
-      // slope), except the memories held at the last orbit, which keep their
-      // value (a stuck wedge keeps its force, as in a sweep).
-      std::vector<double> guess = x;
-      if (!x_before.empty() && done != p_before) {
-        const double a = (p - done) / (done - p_before);
-        for (size_t i = 0; i < guess.size(); ++i) guess[i] += a * (x[i] - x_before[i]);
-        for (int k : held_last) guess[k] = x[k];
-      }
-      const Orbit orbit = shoot(map, p, guess, ss);
-      if (!orbit.converged) {
-        if (std::abs(h) > std::abs(step) / 8 * 1.0001) {
-          h *= 0.5;  // from the last orbit again, half as far
-          continue;
-        }
-        out.stop += "; stopped at " + std::to_string(p) + " m/s: " + orbit.reason;
-        out.failed_speed = p, out.failed_from = x;
-        break;
-      }
-
+      return p;
+    };
+    auto is_last = [&](double p) { return std::abs(p - o.last) <= 1e-12 * std::max(1.0, std::abs(o.last)); };
+    auto judged_at = [&](double p, int since) { return o.stability_every <= 1 || is_last(p) || since + 1 >= o.stability_every; };
+    ShootingOptions ss = so;
+    // Periods of time integration from the predicted orbit before Newton
+    // (predictor_periods; 0: none, the default).
+    ss.settle_periods = o.predictor_periods;
+    ss.broyden = true;
+    ss.method = o.shooting;
+    // A converged orbit at p: judged (or carrying the last verdict), put on
+    // the branch, and the one the next prediction starts from. False where
+    // judging it failed (the branch stops there).
+    auto accept = [&](double p, const Orbit& orbit, bool judge) {
       x_before = x, p_before = done;
       done = p;
       h = std::abs(2 * h) >= std::abs(step) ? step : 2 * h;
       BranchPoint b;
       const double judged_before = judged_speed;
       if (judge) {
+        // The discretisation the orbit was shot with (a block leaves another one held).
+        map.fix_discretisation(p);
         try {
           b.floquet = o.shooting == ShootingMethod::newton_picard
                           ? judged_dominant(map, p, o.periods, orbit.x, orbit.subspace, orbit.held, co.growth)
                           : judged_floquet(map, p, o.periods, orbit.x, orbit.monodromy, orbit.held, co.growth);
         } catch (const std::runtime_error& e) {
           out.stop += "; stopped at " + std::to_string(p) + " m/s: " + e.what();
-          break;
+          return false;
         }
         judged = b.floquet, judged_speed = p, since_judged = 0;
       } else {
@@ -155,6 +140,61 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       held_last = orbit.held;
       if (orbit.monodromy.size()) M = orbit.monodromy;
       if (orbit.subspace.dimension() > 0) sub = orbit.subspace;
+      return true;
+    };
+    bool stopped = false, one_next = false;
+    while (!stopped && (o.last - done) * step > 1e-12) {
+      // Block shooting (o.block > 1): the next o.block speeds of the grid at
+      // once, each predicted on the secant through the last two orbits, their
+      // Newton steps together (shoot_block; the car's lanes, each at its own
+      // speed). Only with full steps and a secant to predict from; the
+      // converged points up to the first that is not are kept, and that one is
+      // shot again on its own from the last of them (with the halving below).
+      if (o.block > 1 && o.shooting == ShootingMethod::newton && h == step && !x_before.empty() && !one_next) {
+        std::vector<double> ps;
+        for (double at = done; static_cast<int>(ps.size()) < o.block && (o.last - at) * step > 1e-12;)
+          ps.push_back(at = next_speed(at, step));
+        if (ps.size() >= 2) {
+          std::vector<std::vector<double>> guesses;
+          std::vector<char> judge(ps.size());
+          for (size_t j = 0, since = since_judged; j < ps.size(); ++j) {
+            guesses.push_back(secant_guess(x, done, x_before, p_before, ps[j], held_last));
+            judge[j] = judged_at(ps[j], static_cast<int>(since));
+            since = judge[j] ? 0 : since + 1;
+          }
+          ShootingOptions sb = ss;
+          if (M.size()) sb.initial_monodromy = &M;  // every point's first chord
+          const std::vector<Orbit> orbits = shoot_block(map, ps, guesses, sb, judge);
+          size_t kept = 0;
+          for (; !stopped && kept < orbits.size() && orbits[kept].converged; ++kept)
+            stopped = !accept(ps[kept], orbits[kept], judge[kept]);
+          out.block_points += static_cast<int>(kept) - (stopped ? 1 : 0);
+          ++out.blocks;
+          one_next = kept < orbits.size();  // the first that did not converge: on its own next
+          continue;
+        }
+      }
+      one_next = false;
+      const double p = next_speed(done, h);
+      if (M.size()) ss.initial_monodromy = &M;
+      if (o.shooting == ShootingMethod::newton_picard && sub.dimension() > 0) ss.initial_subspace = &sub;
+      const bool judge = judged_at(p, since_judged);
+      ss.monodromy_at_solution = judge;
+      // Secant predictor: the guess at p on the line through the last two
+      // orbits (Newton then starts within the step's curvature, not its
+      // slope), except the memories held at the last orbit, which keep their
+      // value (a stuck wedge keeps its force, as in a sweep).
+      const Orbit orbit = shoot(map, p, secant_guess(x, done, x_before, p_before, p, held_last), ss);
+      if (!orbit.converged) {
+        if (std::abs(h) > std::abs(step) / 8 * 1.0001) {
+          h *= 0.5;  // from the last orbit again, half as far
+          continue;
+        }
+        out.stop += "; stopped at " + std::to_string(p) + " m/s: " + orbit.reason;
+        out.failed_speed = p, out.failed_from = x;
+        break;
+      }
+      if (!accept(p, orbit, judge)) break;
     }
   }
   int branch = 0;

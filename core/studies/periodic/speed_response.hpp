@@ -49,6 +49,12 @@ struct SpeedResponseOptions {
   /// "Between the points"): the fast components the predictor leaves decay
   /// by themselves. 0 (the default): Newton from the guess.
   int predictor_periods = 0;
+  /// Block shooting (docs/periodic.md, "Block shooting"): along the
+  /// sequential shooting with Newton, this many speeds of the grid at once,
+  /// each predicted on the secant through the last two orbits, their Newton
+  /// steps together (shoot_block: in the car's lanes, each at its own speed).
+  /// 1 (the default): one speed at a time.
+  int block = 1;
   /// The arclength continuation's options (continuation.hpp; docs/periodic.md,
   /// "Passing the fold on the car"): the speed's weight from the branch's own
   /// slope instead of one speed step, the secant predictor instead of the null
@@ -95,6 +101,8 @@ struct SpeedResponse {
   /// Of the RK4 steps, those taken in lanes (CarPeriodMap::advance_all), and
   /// the lane-batch steps that took them (each up to map.lanes() lanes).
   long lane_steps = 0, batch_steps = 0;
+  /// Block shooting: the blocks shot, and the points of the branch they gave.
+  int blocks = 0, block_points = 0;
   bool converged = false;  // the first shooting converged
   std::string reason;      // why not
   /// Where the shooting stopped short of `last` (the first speed if the first
