@@ -26,6 +26,11 @@
 #     SHOOTINGS="newton newton-picard" LANES="1 auto" bench/periodic_speed_bench.sh
 # PREDICTOR=N passes --predictor-periods N to every continuation (default 0:
 # Newton from the secant predictor; give such a run its own OUT).
+# BLOCKS (default "1") runs each Newton continuation with each --block W in it
+# (W > 1: block shooting, W speeds of the grid at once; docs/periodic.md
+# "Block shooting"; Newton-Picard runs take 1 only); a block run is scored
+# against its sequential run (W = 1) as well as against the sweeps, and each
+# run's roll p-p against the cheapest accurate sweep is printed.
 # Needs build/railcar and python3. OUT (default build/periodic-speed-bench) keeps the runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -41,6 +46,7 @@ SHOOTINGS=${SHOOTINGS:-"newton newton-picard"}
 ACCURACY_DEG=${ACCURACY_DEG:-2.3e-4}
 LANES=${LANES:-"1 auto"}
 PREDICTOR=${PREDICTOR:-0}
+BLOCKS=${BLOCKS:-1}
 mkdir -p "$OUT"
 # "wall W" and "cpu U S" (user and system seconds) of a command, appended to FILE.
 timed() {
@@ -57,12 +63,16 @@ step=$(python3 -c "print(repr(($b - $a) / ($POINTS - 1)))")
 for m in $SHOOTINGS; do
   for k in $STABILITY; do
     for l in $LANES; do
-      run="periodic-$m-k$k-l$l"
-      if [ ! -e "$OUT/$run/periodic.csv" ]; then
-        timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
-          --stability-every "$k" --shooting "$m" --lanes "$l" --predictor-periods "$PREDICTOR" --force --out "$OUT/$run" \
-          > "$OUT/$run.txt"
-      fi
+      for w in $BLOCKS; do
+        if [ "$w" != 1 ] && [ "$m" != newton ]; then continue; fi
+        run="periodic-$m-k$k-l$l"
+        if [ "$w" != 1 ]; then run="$run-b$w"; fi
+        if [ ! -e "$OUT/$run/periodic.csv" ]; then
+          timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
+            --stability-every "$k" --shooting "$m" --lanes "$l" --predictor-periods "$PREDICTOR" --block "$w" --force \
+            --out "$OUT/$run" > "$OUT/$run.txt"
+        fi
+      done
     done
   done
 done
@@ -72,7 +82,7 @@ for s in $SETTLES; do
       --settle "$s" --measure 1 --quiet --force --out "$OUT/sweep-$s" > "$OUT/sweep-$s.txt"
   fi
 done
-OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" LANES="$LANES" ACCURACY_DEG="$ACCURACY_DEG" \
+OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" LANES="$LANES" ACCURACY_DEG="$ACCURACY_DEG" BLOCKS="$BLOCKS" \
   STEP_S=0.0001 python3 - <<'EOF2'
 import csv, math, os, re
 out, acc = os.environ["OUT"], float(os.environ["ACCURACY_DEG"])
@@ -83,11 +93,20 @@ def times(path):
     return w, float(u) + float(s)
 runs = {}
 lanes = os.environ["LANES"].split()
+blocks = os.environ["BLOCKS"].split()
 keys = [(m, k, l) for m in os.environ["SHOOTINGS"].split() for k in os.environ["STABILITY"].split() for l in lanes]
+# Block runs (W > 1) are keyed (method, K, lanes, "bW"); the sequential ones as before.
+keys += [(m, k, l, f"b{w}") for m in os.environ["SHOOTINGS"].split() if m == "newton"
+         for k in os.environ["STABILITY"].split() for l in lanes for w in blocks if w != "1"]
+if "1" not in blocks:
+    keys = [key for key in keys if len(key) == 4]
 for key in keys:
-    m_, k, l = key
-    name = f"--shooting {m_} --stability-every {k} --lanes {l}"
-    path = f"{out}/periodic-{m_}-k{k}-l{l}"
+    m_, k, l = key[:3]
+    name = f"--shooting {m_} --stability-every {k} --lanes {l}" + (f" --block {key[3][1:]}" if len(key) == 4 else "")
+    path = f"{out}/periodic-{m_}-k{k}-l{l}" + (f"-{key[3]}" if len(key) == 4 else "")
+    if not os.path.exists(f"{path}.txt"):
+        print(f"periodic {name}: not run")
+        continue
     txt = open(f"{path}.txt").read()
     m = re.search(r"(\d+) points, (\d+) period integrations \((\d+) RK4 steps\)", txt)
     if not m:
@@ -103,25 +122,40 @@ for key in keys:
                      lane=(int(ln.group(1)), int(ln.group(2)), int(ln.group(3))) if ln else None)
     r = runs[key]
     lane_text = f", {r['lane'][0]} in {r['lane'][2]} lanes by {r['lane'][1]} batch steps" if r["lane"] else ", no lanes"
+    bl = re.search(r"block shooting: (\d+) blocks of up to (\d+) speeds gave (\d+) of the points", txt)
+    if bl:
+        lane_text += f", {bl.group(3)} points by {bl.group(1)} blocks of up to {bl.group(2)}"
     print(f"periodic {name}: {r['points']} points, {r['integrations']} period integrations, {r['steps']} RK4 steps"
           f"{lane_text}, {cpu:.1f} s CPU, {wall:.1f} s wall ({stop})")
 if not runs:
     raise SystemExit("no continuation finished")
 # The lanes change no output: periodic.csv the same bytes as the first --lanes run's of the same method and K.
-for (m_, k, l), r in runs.items():
+for key, r in runs.items():
+    m_, k, l = key[:3]
     base = runs.get((m_, k, lanes[0]))
+    if len(key) == 4:
+        # A block run against its sequential run (the same method, K and lanes): another path, the same tolerance.
+        seq = runs.get((m_, k, l))
+        if seq:
+            common = [v for v in r["per"] if v in seq["per"]]
+            if common:
+                d = max(abs(r["per"][v] - seq["per"][v]) for v in common)
+                print(f"  --shooting {m_} --stability-every {k} --lanes {l} --block {key[3][1:]} against --block 1: roll p-p "
+                      f"within {d:.2e} deg at {len(common)} speeds; RK4 steps {r['steps'] / seq['steps']:.3f} times, "
+                      f"CPU {r['cpu'] / seq['cpu']:.3f} times")
+        continue
     if base and l != lanes[0]:
         same = base["csv"] == r["csv"] and base["steps"] == r["steps"] and base["integrations"] == r["integrations"]
         print(f"  --shooting {m_} --stability-every {k}: --lanes {l} against --lanes {lanes[0]}: periodic.csv "
               f"{'the same bytes' if base['csv'] == r['csv'] else 'DIFFERENT'}, RK4 steps and integrations "
               f"{'the same' if same else 'DIFFERENT'}; CPU {r['cpu'] / base['cpu']:.3f} times, wall {r['wall'] / base['wall']:.3f} times")
 # The sweep is scored against the first method's most often judged run (its first --lanes).
-ref_k = sorted(runs, key=lambda key: (keys.index(key) // (len(os.environ["STABILITY"].split()) * len(lanes)),
+ref_k = sorted(runs, key=lambda key: (len(key) == 4, keys.index(key) // (len(os.environ["STABILITY"].split()) * len(lanes)),
                                       int(key[1]), lanes.index(key[2])))[0]
 per = runs[ref_k]["per"]
 for k, r in runs.items():
     common = [v for v in r["per"] if v in per]
-    if common and k[:2] != ref_k[:2] and k[2] == ref_k[2]:
+    if common and len(k) == 3 and k[:2] != ref_k[:2] and k[2] == ref_k[2]:
         print(f"  --shooting {k[0]} --stability-every {k[1]} against {ref_k[0]}, {ref_k[1]}: roll p-p within "
               f"{max(abs(r['per'][v] - per[v]) for v in common):.2e} deg at {len(common)} speeds")
 best = None
@@ -142,12 +176,19 @@ for s in os.environ["SETTLES"].split():
     if worst <= acc and best is None:
         best = dict(settle=s, steps=steps, wall=w, cpu=c, speeds=len(rows))
 if best:
+    sweep = {round(float(r["speed [m/s]"]), 6): float(r["roll_p2p [deg]"])
+             for r in csv.DictReader(open(f"{out}/sweep-{best['settle']}/stepped-sweep.csv"))}
     for k, r in runs.items():
-        # Scalar-step equivalents: this run's CPU over the CPU per RK4 step of the same method and K one at a time.
-        base = runs.get((k[0], k[1], "1"))
+        # Scalar-step equivalents: this run's CPU over the CPU per RK4 step of the same method and K one at a time
+        # (for a block run: its own --lanes 1 run if there is one, else the sequential --lanes 1 run's).
+        base = runs.get(k[:2] + ("1",) + k[3:]) or runs.get((k[0], k[1], "1"))
         equiv = r["cpu"] * base["steps"] / base["cpu"] if base else math.nan
+        diffs = [abs(x - u) for v, x in r["per"].items() for s_, u in sweep.items() if abs(s_ - v) <= 5e-4]
+        block = f" --block {k[3][1:]}" if len(k) == 4 else ""
+        print(f"  --shooting {k[0]} --stability-every {k[1]} --lanes {k[2]}{block}: roll p-p within "
+              f"{max(diffs) if diffs else math.nan:.2e} deg of the {best['settle']} s sweep at {len(diffs)} speeds")
         print(f"cheapest sweep within {acc:g} deg: settle {best['settle']} s; continuation (--shooting {k[0]} "
-              f"--stability-every {k[1]} --lanes {k[2]}) / sweep = {r['steps'] / best['steps']:.2f} in RK4 steps, "
+              f"--stability-every {k[1]} --lanes {k[2]}{block}) / sweep = {r['steps'] / best['steps']:.2f} in RK4 steps, "
               f"{r['cpu'] / best['cpu']:.2f} in CPU time, {equiv / best['steps']:.2f} in scalar-step equivalents "
               f"({equiv / 1e6:.1f} M), {r['wall'] / best['wall']:.2f} in wall time ({r['points']} points, {best['speeds']} speeds)")
 else:
