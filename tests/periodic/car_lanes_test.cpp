@@ -175,8 +175,11 @@ TEST(CarLanes, IntegrationsAtTheirOwnSpeedsInLanesAreEachOnesOwnBitForBit) {
   lanes->advance_each(speeds, 1, b, ok8);
   EXPECT_EQ(ok1, (std::vector<char>{1, 1, 1, 1, 1, 0, 1, 1}));
   EXPECT_EQ(ok8, ok1);
-  for (int l = 0; l < 8; ++l)
-    if (ok1[l]) EXPECT_TRUE(same_bits(a[l], b[l])) << "lane " << l;
+  for (int l = 0; l < 8; ++l) {
+    if (ok1[l]) {
+      EXPECT_TRUE(same_bits(a[l], b[l])) << "lane " << l;
+    }
+  }
   EXPECT_EQ(lanes->steps_taken(), one->steps_taken());
   EXPECT_EQ(lanes->lane_steps_taken(), lanes->steps_taken());  // seven in lanes, none on its own
 }
