@@ -19,6 +19,7 @@
 #include "core/kernel/force_kernel.hpp"
 #include "core/loader/toml_loader.hpp"
 #include "core/rail/rail_input.hpp"
+#include "core/run/run_metrics.hpp"
 #include "term_funct.hpp"
 #include "term_run.hpp"
 
@@ -251,6 +252,47 @@ BENCHMARK(lane_over_scalar<4, railcar::LaneConstants::shared>)
     ->Name("BM_Rk4StepRatio_Lanes4SharedConstantsPerCaseOverScalar");
 BENCHMARK(lane_over_scalar<8, railcar::LaneConstants::shared>)
     ->Name("BM_Rk4StepRatio_Lanes8SharedConstantsPerCaseOverScalar");
+
+/// One LaneMetrics record of 8 lanes of the listing car (every lane
+/// recorded, after its settling time), on the values of a lane step on level
+/// rails: `form` as LaneMetrics::Form (core/run/run_metrics.hpp).
+struct LaneMetricsRecord {
+  std::vector<railcar::RunMetrics> runs;
+  std::unique_ptr<railcar::LaneMetrics> metrics;
+  const std::vector<double>& y;
+  const std::vector<double>& force;
+  std::vector<double> rail_z, t = std::vector<double>(8, 0.0);
+  LaneMetricsRecord(const railcar::Model& m, const LaneRk4Step<8>& step, railcar::LaneMetrics::Form form)
+      : y(step.y), force(step.batch->force), rail_z(step.batch->rail_z.size(), 0.0) {
+    railcar::MetricsOptions o;
+    o.carbodies = {"carbody"};
+    o.settle_time_s = 0.0;
+    for (int l = 0; l < 8; ++l) runs.emplace_back(m, o);
+    std::vector<railcar::RunMetrics*> lanes;
+    for (railcar::RunMetrics& r : runs) lanes.push_back(&r);
+    metrics = std::make_unique<railcar::LaneMetrics>(lanes, 8, form);
+  }
+  void operator()() {
+    for (double& x : t) x += 1e-4;
+    metrics->record(t.data(), 0xffu, y.data(), force.data(), rail_z.data(), static_cast<int>(rail_z.size()) / 8);
+    benchmark::DoNotOptimize(t.data());
+  }
+};
+
+/// The 8-lane metrics record as one AVX-512 pass (Form::best, on a CPU with
+/// AVX-512F) paired with the same record as two rows of 4 (Form::rows_of_4):
+/// the ratio of their times (docs/performance.md).
+void lane_metrics_avx512_over_rows_of_4(benchmark::State& st) {
+  const railcar::Model* m = compiled_model();
+  if (!m) return st.SkipWithError("the compiled kernel is unavailable");
+  LaneRk4Step<8> step{*m};
+  if (!step.kernel) return st.SkipWithError("the lane kernel is unavailable");
+  step();  // the batch's forces of a step
+  LaneMetricsRecord best{*m, step, railcar::LaneMetrics::Form::best};
+  LaneMetricsRecord rows{*m, step, railcar::LaneMetrics::Form::rows_of_4};
+  paired_ratio(st, best, rows);
+}
+BENCHMARK(lane_metrics_avx512_over_rows_of_4)->Name("BM_LaneMetricsRatio_Lanes8BestOverRowsOf4");
 
 }  // namespace
 

@@ -129,6 +129,34 @@ RAILCAR_INLINE D4 lane_min(D4 a, D4 b) { return b < a ? b : a; }
 RAILCAR_INLINE double splat(double, double x) { return x; }
 RAILCAR_INLINE D4 splat(D4, double x) { return D4{x, x, x, x}; }
 
+// A row of 8 lanes as one GCC vector, for the pass compiled for AVX-512
+// (record_lanes8_avx512: there a D8 is one register and its compare one
+// mask; under AVX2 GCC would lower it element by element, hence the rows of
+// 4 elsewhere). The same operations on each lane as D4's.
+typedef double D8 __attribute__((vector_size(64)));
+typedef std::int64_t I8 __attribute__((vector_size(64)));
+RAILCAR_INLINE D8 load_as(D8, const double* p) {
+  D8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+RAILCAR_INLINE void store_to(double* p, D8 x) { std::memcpy(p, &x, sizeof x); }
+RAILCAR_INLINE bool any_lane(I8 m) {
+  const I4 x = __builtin_shufflevector(m, m, 0, 1, 2, 3) | __builtin_shufflevector(m, m, 4, 5, 6, 7);
+  return (x[0] | x[1] | x[2] | x[3]) != 0;
+}
+RAILCAR_INLINE I8 lane_not(I8 m) { return ~m; }
+RAILCAR_INLINE D8 lane_abs(D8 x) { return (D8)((I8)x & INT64_MAX); }
+/// m ? x : y per lane, as bits (m is each lane's all-ones or zero): not as
+/// GCC's vector ?:, which in the law (a function compiled without AVX-512,
+/// inlined into the AVX-512 pass) GCC 12 lowers element by element, with a
+/// scalar compare and branch a lane; the comparisons themselves, as values,
+/// stay one instruction (checked in the pass's disassembly).
+RAILCAR_INLINE D8 lane_select(I8 m, D8 x, D8 y) { return (D8)(((I8)x & m) | ((I8)y & ~m)); }
+RAILCAR_INLINE D8 lane_max(D8 a, D8 b) { return lane_select(a < b, b, a); }
+RAILCAR_INLINE D8 lane_min(D8 a, D8 b) { return lane_select(b < a, b, a); }
+RAILCAR_INLINE D8 splat(D8, double x) { return D8{x, x, x, x, x, x, x, x}; }
+
 /// A run's block (T = double: stride 1) or a row of 4 lanes of the lanes'
 /// blocks ([slot][lane], stride W): slot s of the row at p[s * stride].
 template <class T>
@@ -146,6 +174,8 @@ struct Slots {
   RAILCAR_INLINE void set_if(Mask<T> m, int s, T x) const {
     if constexpr (std::is_same_v<T, double>) {
       if (m) set(s, x);
+    } else if constexpr (std::is_same_v<T, D8>) {
+      set(s, lane_select(m, x, (*this)[s]));  // not ?: (lane_select)
     } else {
       set(s, m ? x : (*this)[s]);
     }
@@ -442,9 +472,28 @@ RAILCAR_WIDE_LOOP void record_lanes8(const RunMetrics::Layout& L, double* block,
   record_lanes_of<8>(L, block, t, on, y, force, rail_z, rail_channels);
 }
 
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+/// record_lanes8 on an AVX-512 CPU (core/integrator/wide_loop.hpp): the row
+/// of 8 lanes as one call of the law on D8, each lane's operations those of
+/// the rows of 4 (the same selects on the same comparisons), so its bits.
+/// The branches on a whole row (no lane counted, no lane's plate unloaded)
+/// test 8 lanes instead of 4: they only skip work whose results the selects
+/// would drop.
+RAILCAR_AVX512_LOOP void record_lanes8_avx512(const RunMetrics::Layout& L, double* block, const double* t,
+                                             unsigned on, const double* y, const double* force, const double* rail_z,
+                                             int rail_channels) {
+  if (!(on & 0xffu)) return;
+  I8 lanes;
+  for (int k = 0; k < 8; ++k) lanes[k] = -static_cast<std::int64_t>(on >> k & 1u);
+  const StepValues v{y, force, rail_channels > 0 ? rail_z : nullptr, rail_channels, 8};
+  record_run<D8>(L, Slots<D8>{block, 8}, load_as(D8{}, t), lanes, v);
+}
+#endif
+
 }  // namespace
 
-LaneMetrics::LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes) : runs_(runs), lanes_(lanes) {
+LaneMetrics::LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes, Form form)
+    : runs_(runs), lanes_(lanes), form_(form) {
   runs_.resize(static_cast<size_t>(lanes), nullptr);
   const RunMetrics* first = nullptr;
   for (const RunMetrics* r : runs_)
@@ -471,8 +520,11 @@ LaneMetrics::LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes) : runs
 
 void LaneMetrics::record(const double* t, unsigned on, const double* y, const double* force, const double* rail_z,
                          int rail_channels) {
-  (lanes_ == 8 ? record_lanes8 : record_lanes4)(*layout_, block_.data(), t, on & present_, y, force, rail_z,
-                                                rail_channels);
+  auto pass = lanes_ == 8 ? &record_lanes8 : &record_lanes4;
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+  if (lanes_ == 8 && form_ == Form::best && railcar_avx512()) pass = &record_lanes8_avx512;
+#endif
+  pass(*layout_, block_.data(), t, on & present_, y, force, rail_z, rail_channels);
 }
 
 void LaneMetrics::store() const {

@@ -202,16 +202,23 @@ class RunMetrics {
 /// The metrics of the W runs of a lane run (core/run/lane_run.hpp) as one
 /// object: one Layout for every lane and the runs' blocks interleaved
 /// ([slot][lane]: slot s of lane l at s * W + l), recorded in one pass with
-/// RunMetrics::record's law written on a row of 4 lanes (each update a select
+/// RunMetrics::record's law written on a row of 4 lanes, or of 8 in one
+/// AVX-512 register a value (Form; each update a select
 /// per lane, no branch on one lane's values), each lane from its lane of the
 /// batch's interleaved arrays. Each lane's block starts as its run's and goes
 /// back into it with store(), so each run's summary() is what recording it
 /// alone would give, bit for bit. W is 4 or 8 (else usable() is false).
 class LaneMetrics {
  public:
+  /// How a row of 8 lanes is recorded: `best`, as one AVX-512 register a
+  /// value where the CPU has AVX-512F (and the build the form:
+  /// core/integrator/wide_loop.hpp), else as two rows of 4; `rows_of_4`,
+  /// always as two rows of 4 (the form of a CPU without AVX-512: for tests).
+  /// The same bits either way.
+  enum class Form { best, rows_of_4 };
   /// `runs[l]`: lane l's metrics (null: none; lanes beyond runs.size() are
   /// never recorded). usable() is false unless every run has one layout.
-  LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes);
+  LaneMetrics(const std::vector<RunMetrics*>& runs, int lanes, Form form = Form::best);
   bool usable() const { return usable_; }
   /// One step of the lanes whose bit l of `on` is set, lane l at time t[l]
   /// (t has W entries), from the batch's arrays (y[i * W + l], force[row * W + l], rail_z[c * W + l]).
@@ -223,6 +230,7 @@ class LaneMetrics {
  private:
   std::vector<RunMetrics*> runs_;
   int lanes_;
+  Form form_;
   bool usable_ = false;
   unsigned present_ = 0;  // bit l: lane l has a run
   const RunMetrics::Layout* layout_ = nullptr;

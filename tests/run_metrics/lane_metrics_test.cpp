@@ -44,7 +44,8 @@ double draw(std::mt19937_64& rng, double scale) {
 
 /// W lanes of m's metrics (lane `absent` without a run, -1: none), `steps`
 /// steps of random values, against W scalar RunMetrics fed each lane's values.
-void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodies, int W, int absent, int steps) {
+void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodies, int W, int absent, int steps,
+                        LaneMetrics::Form form = LaneMetrics::Form::best) {
   std::mt19937_64 rng(26);
   std::vector<RunMetrics> lane_runs, scalar_runs;
   for (int l = 0; l < W; ++l) {
@@ -56,7 +57,7 @@ void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodie
   }
   std::vector<RunMetrics*> runs;
   for (int l = 0; l < W; ++l) runs.push_back(l == absent ? nullptr : &lane_runs[l]);
-  LaneMetrics lanes(runs, W);
+  LaneMetrics lanes(runs, W, form);
   ASSERT_TRUE(lanes.usable());
 
   const Data d(m);
@@ -101,9 +102,14 @@ void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodie
 }
 
 // The listing car: a carbody, 8 wheels, sidebearers, centreplate edges,
-// spring nests and bump stops; lane 5 has no run, the 8 lanes are two rows.
+// spring nests and bump stops; lane 5 has no run. The 8 lanes are one row
+// of AVX-512 registers where the CPU has it, else two rows of 4; the second
+// test is the rows of 4 on every CPU (a CPU without AVX-512 runs both so).
 TEST(LaneMetrics, EachLaneIsItsScalarRecordListingCarEightLanes) {
   check_lane_metrics(test::listing_car(), {"carbody"}, 8, 5, 3000);
+}
+TEST(LaneMetrics, EachLaneIsItsScalarRecordListingCarEightLanesAsRowsOfFour) {
+  check_lane_metrics(test::listing_car(), {"carbody"}, 8, 5, 3000, LaneMetrics::Form::rows_of_4);
 }
 TEST(LaneMetrics, EachLaneIsItsScalarRecordListingCarFourLanes) {
   check_lane_metrics(test::listing_car(), {"carbody"}, 4, -1, 3000);
