@@ -1,6 +1,7 @@
 #include "core/rail/profile_rail.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <list>
 #include <mutex>
@@ -58,10 +59,15 @@ std::shared_ptr<const RailProfile> made_profile(const PluginTrackGenerator& g, c
 }
 }  // namespace
 
+namespace {
+std::atomic<unsigned long> next_serial{0};
+}  // namespace
+
 ProfileRail::ProfileRail(std::shared_ptr<const RailProfile> profile, std::vector<double> axle_x, double speed,
                          double step, double start_distance, bool listing_indices, std::string label)
     : profile_(std::move(profile)), axle_x_(std::move(axle_x)), speed_(speed), step_(step), s0_(start_distance),
-      listing_(listing_indices && profile_->sample_count() > 0), label_(std::move(label)) {
+      listing_(listing_indices && profile_->sample_count() > 0), label_(std::move(label)),
+      serial_(next_serial.fetch_add(1, std::memory_order_relaxed)) {
   // Construction errors carry no label: make_generator_rail puts the
   // generator's position and label in front of them (label_ is for run time).
   if (axle_x_.empty()) throw std::invalid_argument("the car has no axle on the rails (no wheel_rail_contact)");
@@ -155,32 +161,100 @@ std::runtime_error ProfileRail::failure(double t, const std::exception& e) const
   return std::runtime_error(label_ + " at t = " + num(t) + " s: " + e.what());
 }
 
+bool ProfileRail::plan_is_for(RailInput* const* inputs, int W, unsigned active) const {
+  const LanePlan& p = plan_;
+  if (p.active != active || p.lanes != W) return false;
+  const ProfileRail* const* key = p.inputs.data();
+  const unsigned long* serial = p.serials.data();
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    // Every active input is a ProfileRail (the caller's contract: this one's type).
+    const auto* r = static_cast<const ProfileRail*>(inputs[l]);
+    if (key[l] != r || serial[l] != r->serial_) return false;
+  }
+  return true;
+}
+
+const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, int W, unsigned active) {
+  auto rail = [&](int l) { return static_cast<const ProfileRail*>(inputs[l]); };
+  LanePlan& p = plan_;
+  p.lanes = W;
+  const int n = static_cast<int>(axle_x_.size());
+  p.active = active;
+  p.inputs.assign(static_cast<size_t>(W), nullptr);
+  p.serials.assign(static_cast<size_t>(W), 0);
+  p.s0.assign(static_cast<size_t>(W), 0.0);
+  p.speed.assign(static_cast<size_t>(W), 0.0);
+  p.behind.assign(static_cast<size_t>(W) * n, 0.0);
+  p.profiles.assign(static_cast<size_t>(W), nullptr);
+  p.lane_form = true;
+  p.first = nullptr;
+  p.one_type = true;
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const ProfileRail& r = *rail(l);
+    p.inputs[static_cast<size_t>(l)] = &r;
+    p.serials[static_cast<size_t>(l)] = r.serial_;
+    if (r.listing_ || static_cast<int>(r.axle_x_.size()) != n) {
+      p.lane_form = false;
+      continue;
+    }
+    p.s0[static_cast<size_t>(l)] = r.s0_;
+    p.speed[static_cast<size_t>(l)] = r.speed_;
+    std::copy(r.behind_.begin(), r.behind_.end(), p.behind.begin() + static_cast<long>(l) * n);
+    const RailProfile* profile = r.profile_.get();
+    if (!p.first) p.first = profile;
+    else p.one_type = p.one_type && typeid(*profile) == typeid(*p.first);
+    p.profiles[static_cast<size_t>(l)] = profile;
+  }
+  return p;
+}
+
+namespace {
+/// The rails of `lanes` lanes of n axles each into the batch, channel c of
+/// lane l at [c W + l] (put_axle's values): in a function of its own, as
+/// put_axles, so that the compiler knows the outputs overlap nothing else.
+[[gnu::noinline]] void put_lanes(const RailPoint* __restrict points, const double* __restrict speed, int W, int n,
+                                 unsigned active, double* __restrict z, double* __restrict zd, double* __restrict y,
+                                 double* __restrict yd) {
+  const size_t step = 2 * static_cast<size_t>(W);  // from one axle's channels to the next's
+  for (int l = 0; l < W; ++l) {
+    if (!(active >> l & 1u)) continue;
+    const double V = speed[l];
+    const RailPoint* p = points + static_cast<size_t>(l) * n;
+    // Lane l's channel 2i (right) at [2i W + l], 2i + 1 (left) at [(2i + 1) W + l].
+    double* __restrict zl = z + l;
+    double* __restrict zdl = zd + l;
+    if (!y) {
+      for (int i = 0; i < n; ++i, zl += step, zdl += step) {
+        zl[0] = p[i].right_z, zdl[0] = V * p[i].right_slope;
+        zl[W] = p[i].left_z, zdl[W] = V * p[i].left_slope;
+      }
+      continue;
+    }
+    for (int i = 0; i < n; ++i) {
+      const size_t right = static_cast<size_t>(2 * i) * W + l;
+      put_axle(p[i], V, right, right + W, z, zd, y, yd);
+    }
+  }
+}
+}  // namespace
+
 bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
                                std::exception_ptr* error) {
   const int W = out.lanes, n = static_cast<int>(axle_x_.size());
-  // Every active input is a ProfileRail (the caller's contract: this one's type).
-  auto rail = [&](int l) -> ProfileRail& { return *static_cast<ProfileRail*>(inputs[l]); };
-  for (int l = 0; l < W; ++l)
-    if ((active >> l & 1u) && (rail(l).listing_ || static_cast<int>(rail(l).axle_x_.size()) != n)) return false;
+  const LanePlan& plan = plan_is_for(inputs, W, active) ? plan_ : lane_plan(inputs, W, active);
+  if (!plan.lane_form) return false;
   lane_s_.resize(static_cast<size_t>(W) * n);
   lane_points_.resize(lane_s_.size());
-  lane_profiles_.resize(static_cast<size_t>(W));
   // The positions of every lane's axles (fill's s_i(t) = (s_0 + V t) - behind_i,
-  // each lane its own s_0, V and t), and each lane's profile (null: not active).
+  // each lane its own s_0, V and t).
   double* __restrict s = lane_s_.data();
-  const RailProfile* first = nullptr;
-  bool one_type = true;
+  const double* behind = plan.behind.data();
   for (int l = 0; l < W; ++l) {
-    lane_profiles_[static_cast<size_t>(l)] = nullptr;
     if (!(active >> l & 1u)) continue;
-    const ProfileRail& r = rail(l);
-    const double lead = r.s0_ + r.speed_ * t[l];
-    const double* behind = r.behind_.data();
-    for (int i = 0; i < n; ++i) s[static_cast<size_t>(l) * n + i] = lead - behind[i];
-    const RailProfile* p = r.profile_.get();
-    if (!first) first = p;
-    else one_type = one_type && typeid(*p) == typeid(*first);
-    lane_profiles_[static_cast<size_t>(l)] = p;
+    const double lead = plan.s0[static_cast<size_t>(l)] + plan.speed[static_cast<size_t>(l)] * t[l];
+    for (int i = 0; i < n; ++i) s[static_cast<size_t>(l) * n + i] = lead - behind[static_cast<size_t>(l) * n + i];
   }
   // Every lane's profile in one call where they are of one type
   // (RailProfile::sample_lanes: a generator may share work between the
@@ -188,16 +262,16 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   // its axles (one virtual call a lane), so that only a lane whose own
   // sampling throws fails.
   bool sampled = false;
-  if (first && one_type) {
+  if (plan.first && plan.one_type) {
     try {
-      first->sample_lanes(lane_profiles_.data(), W, lane_s_.data(), n, lane_points_.data());
+      plan.first->sample_lanes(plan.profiles.data(), W, lane_s_.data(), n, lane_points_.data());
       sampled = true;
     } catch (const std::exception&) {  // each lane on its own below names the lanes that throw
     }
   }
   for (int l = 0; l < W && !sampled; ++l) {
     if (!(active >> l & 1u)) continue;
-    const ProfileRail& r = rail(l);
+    const ProfileRail& r = *static_cast<const ProfileRail*>(inputs[l]);
     try {
       r.profile_->sample(&lane_s_[static_cast<size_t>(l) * n], n, &lane_points_[static_cast<size_t>(l) * n]);
     } catch (const std::exception& e) {
@@ -206,16 +280,7 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
     }
   }
   // The rails into the batch, channel c of lane l at [c W + l]: fill()'s values.
-  const RailPoint* points = lane_points_.data();
-  for (int l = 0; l < W; ++l) {
-    if (!(active >> l & 1u)) continue;
-    const double V = rail(l).speed_;
-    const RailPoint* p = points + static_cast<size_t>(l) * n;
-    for (int i = 0; i < n; ++i) {
-      const size_t right = static_cast<size_t>(2 * i) * W + l;
-      put_axle(p[i], V, right, right + W, out.z, out.zd, out.y, out.yd);
-    }
-  }
+  put_lanes(lane_points_.data(), plan.speed.data(), W, n, active, out.z, out.zd, out.y, out.yd);
   return true;
 }
 

@@ -81,7 +81,29 @@ class ProfileRail : public RailInput {
   std::vector<RailPoint> points_; // and its rails
   std::vector<double> lane_s_;         // update_lanes' scratch: [lane][axle] distances
   std::vector<RailPoint> lane_points_; // and rails
-  std::vector<const RailProfile*> lane_profiles_;  // and each lane's profile (null: not active)
+  /// What update_lanes needs of each lane's input besides t, made once for a
+  /// set of lanes (the lanes' inputs, by address and serial, and `active`)
+  /// and reused while the call's set is that one: a lane run calls it twice
+  /// a step with the same lanes (the inputs never change: a ProfileRail's
+  /// profile, axles, speed and s_0 are fixed at construction).
+  struct LanePlan {
+    std::vector<const ProfileRail*> inputs;  // null: not active
+    std::vector<unsigned long> serials;
+    int lanes = 0;  // W
+    unsigned active = 0;
+    bool lane_form = false;  // every active input has n axles and is not the listing pattern
+    const RailProfile* first = nullptr;  // the first active lane's profile
+    bool one_type = true;                // every active lane's profile of first's type
+    std::vector<double> s0, speed;       // per lane
+    std::vector<double> behind;          // [lane][axle], each lane's behind_
+    std::vector<const RailProfile*> profiles;  // per lane (null: not active)
+  };
+  /// Whether plan_ is these lanes' (the same inputs, serials and active lanes).
+  bool plan_is_for(RailInput* const* inputs, int W, unsigned active) const;
+  /// plan_ made for these lanes.
+  const LanePlan& lane_plan(RailInput* const* inputs, int W, unsigned active);
+  LanePlan plan_;
+  unsigned long serial_;  // unique in the process: a plan's key, so that an input made at a freed one's address is not taken for it
 };
 
 /// s_0 for a rail spec and axle layout: spec.start_distance or x_lead - x_rear.

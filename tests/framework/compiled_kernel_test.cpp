@@ -1065,6 +1065,59 @@ TEST(LaneRails, ProfileRailLanesAreEachLanesUpdate) { check_profile_rail_lanes("
 TEST(LaneRails, ProfileRailLanesOnOneSeedAtSeveralSpeedsAreEachLanesUpdate) {
   check_profile_rail_lanes("listing_car.toml", fra_psd_speeds(5));
 }
+// The lane form keeps what it needs of each lane's input from call to call
+// (ProfileRail's lane plan) only while the lanes' inputs are those of the
+// last call: one input called first with two sets of other lanes in turn
+// (seeds 1-4, then seeds 1 and 5-7 at other speeds, then the first set again,
+// lane 2 out) gives each lane its own input's bits every time.
+TEST(LaneRails, ProfileRailLanesFollowTheirInputsFromCallToCall) {
+  const int W = 4;
+  std::vector<LoadOptions> first = fra_psd_seeds(W), second = fra_psd_seeds(2 * W);
+  second.erase(second.begin() + 1, second.begin() + W);  // seed 1, then seeds 5 .. 7
+  for (int l = 1; l < W; ++l) second[l].sets = {"solver.speed=" + std::to_string(5.0 + l)};
+  std::vector<Model> models;
+  models.reserve(2 * W);
+  std::vector<std::unique_ptr<RailInput>> inputs, own;
+  for (const std::vector<LoadOptions>* set : {&first, &second})
+    for (const LoadOptions& o : *set) {
+      LoadResult r = load_assembly(path_of("listing_car.toml"), o);
+      ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+      Diagnostics diag;
+      auto m = assemble(r.spec, diag);
+      ASSERT_TRUE(m) << diag.text();
+      models.push_back(std::move(*m));
+      inputs.push_back(make_rail_input(r.spec, models.back()));
+      own.push_back(make_rail_input(r.spec, models.back()));
+    }
+  const int C = models[0].rail_channels;
+  // Lane 0 is the first set's lane 0 in both calls (the same object: its plan is the one kept).
+  const std::vector<int> sets[3] = {{0, 1, 2, 3}, {0, 5, 6, 7}, {0, 1, 2, 3}};
+  std::vector<double> z(static_cast<size_t>(C) * W), zd = z, oz(C), ozd(C);
+  std::vector<std::exception_ptr> error(W);
+  for (int call = 0; call < 3; ++call) {
+    std::vector<RailInput*> lanes;
+    for (int k : sets[call]) lanes.push_back(inputs[k].get());
+    const double t[W] = {0.21 + 0.1 * call, 0.33, 0.47 + 0.05 * call, 0.52};
+    unsigned active = call == 2 ? 0b1011u : 0b1111u;
+    const unsigned asked = active;
+    std::fill(z.begin(), z.end(), -7.0);
+    ASSERT_TRUE(lanes[0]->update_lanes(lanes.data(), t, active, {W, z.data(), zd.data(), nullptr, nullptr},
+                                       error.data()));
+    EXPECT_EQ(active, asked);
+    for (int l = 0; l < W; ++l) {
+      SCOPED_TRACE("call " + std::to_string(call) + ", lane " + std::to_string(l));
+      if (!(asked >> l & 1u)) {
+        for (int c = 0; c < C; ++c) EXPECT_EQ(z[static_cast<size_t>(c) * W + l], -7.0);
+        continue;
+      }
+      own[sets[call][l]]->update(t[l], false, oz.data(), ozd.data());
+      for (int c = 0; c < C; ++c) {
+        const size_t j = static_cast<size_t>(c) * W + l;
+        EXPECT_TRUE(same(z[j], oz[c]) && same(zd[j], ozd[c])) << "channel " << c;
+      }
+    }
+  }
+}
 // Level rails (the per-lane-step benchmark's): every active lane's channels,
 // lateral ones too, 0 as update_with_lateral's; a lane left out untouched.
 TEST(LaneRails, FlatRailLanesAreEachLanesUpdate) {
