@@ -217,7 +217,6 @@ namespace {
 [[gnu::noinline]] void put_lanes(const RailPoint* __restrict points, const double* __restrict speed, int W, int n,
                                  unsigned active, double* __restrict z, double* __restrict zd, double* __restrict y,
                                  double* __restrict yd) {
-  const size_t step = 2 * static_cast<size_t>(W);  // from one axle's channels to the next's
   for (int l = 0; l < W; ++l) {
     if (!(active >> l & 1u)) continue;
     const double V = speed[l];
@@ -226,9 +225,10 @@ namespace {
     double* __restrict zl = z + l;
     double* __restrict zdl = zd + l;
     if (!y) {
-      for (int i = 0; i < n; ++i, zl += step, zdl += step) {
-        zl[0] = p[i].right_z, zdl[0] = V * p[i].right_slope;
-        zl[W] = p[i].left_z, zdl[W] = V * p[i].left_slope;
+      for (int i = 0; i < n; ++i) {
+        const size_t right = 2 * static_cast<size_t>(i) * W;
+        zl[right] = p[i].right_z, zdl[right] = V * p[i].right_slope;
+        zl[right + W] = p[i].left_z, zdl[right + W] = V * p[i].left_slope;
       }
       continue;
     }
