@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "components/connectors/profile_law_schema.hpp"
 #include "core/contact/contact_geometry.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
@@ -105,31 +106,18 @@ const ComponentSchema& WheelRailElastic::schema() {
         "bilinear between them. Rows vertical (against `rail`), lateral, roll and yaw at the wheelset centre; "
         "a = the wheelset (vertical, lateral, roll and yaw freedoms). It carries its wheel whole: no other "
         "wheel/rail law on the same wheel (opt-in; replaces wheel_rail_contact and wheel_rail_profile there).",
-        {with_default("friction_coefficient", "1", 0.3, kMinPositive, 10.0,
-                      "mu, the adhesion limit mu N per contact (saturation)"),
-         with_default("young_modulus", "N/m^2", 2.1e11, 1e9, 1e13, "E of wheel and rail steel (Hertz)"),
-         with_default("poisson_ratio", "1", 0.3, 0.0, 0.5, "nu of wheel and rail steel (Hertz, Kalker)"),
-         with_default("gauge", "m", 1.4351, 0.5, 2.0,
-                      "track gauge between the gauge faces 15.9 mm below the crown (56.5 in); on knife-edge rails "
-                      "the distance between the knife edges"),
-         with_default("back_to_back", "m", 1.3462, 0.5, 2.0, "the wheels' back-to-back distance (53 in)"),
-         with_default("nominal_radius", "m", 0.4572, kMinPositive, kMaxLength,
-                      "the wheels' rolling radius at the tape line (36 in wheels)"),
-         with_default("rail_inclination", "1", 40.0, 0.0, 1000.0,
-                      "rail cant as 1:N (0: upright rails), the rails' inward inclination"),
-         with_default("table_half_width", "m", 0.012, 1e-3, 0.03,
-                      "the table's lateral range +-y (end values beyond it)"),
-         with_default("roll_half_width", "rad", 0.008, 1e-3, 0.015,
-                      "the table's roll range +-phi (end values beyond it)"),
-         with_default("knife_edge_crown_radius", "m", 0.254, 1e-3, 10.0,
-                      "on a knife-edge rail only: the rail's lateral radius for the Hertz ellipse (10 in)"),
-         with_default("largest_wheel_load", "N", 5e5, kMinPositive, kMaxForce,
-                      "the largest normal force a contact is expected to carry: the stable-step estimate takes "
-                      "the Hertz stiffness there (a step stable at a smaller load may not be at a larger one)")},
+        profile_law_parameters(
+            "mu, the adhesion limit mu N per contact (saturation)", {},
+            {with_default("table_half_width", "m", 0.012, 1e-3, 0.03,
+                          "the table's lateral range +-y (end values beyond it)"),
+             with_default("roll_half_width", "rad", 0.008, 1e-3, 0.015,
+                          "the table's roll range +-phi (end values beyond it)")},
+            {with_default("largest_wheel_load", "N", 5e5, kMinPositive, kMaxForce,
+                          "the largest normal force a contact is expected to carry: the stable-step estimate takes "
+                          "the Hertz stiffness there (a step stable at a smaller load may not be at a larger one)")}),
         ConnectorAxes::vertical_to_rail,
         {{"saturation", {"shen_hedrick_elkins", "none", "fastsim"}}}};
-    c.texts = {{"wheel_profile", std::nullopt, "the wheel profile file (docs/lateral.md, \"Profile files\")", true},
-               {"rail_profile", std::nullopt, "the rail profile file", true}};
+    c.texts = profile_law_texts();
     return c;
   }();
   return s;

@@ -119,12 +119,9 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     return (1.0 - q.t) * ((1.0 - q.s) * a + q.s * b) + q.t * ((1.0 - q.s) * e + q.s * f);
   }
 
-  /// One wheel's forces at one state, per row (vertical, lateral, roll, yaw),
-  /// and what its branches carry (for the reports): the sum of its normal
-  /// forces' vertical parts and the largest branch's contact angle.
+  /// One wheel's forces at one state, per row (vertical, lateral, roll, yaw).
   struct Wheel {
     double f[4];
-    double vertical, lateral, angle;
   };
   static Wheel wheel(const double* p, int mode, const LawInput<4>& in) {
     const double V = p[kSpeed], side = p[kSide], r0 = p[kR0];
@@ -140,8 +137,7 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     const double h = p[kH0] - in.x[0];  // the axle centre above this wheel's rail crown
     // This wheel against its own rail, in the left wheel's coordinates (the mirror).
     const Cell q = cell(p, side * (rel.y - side * rel.half_g), side * roll);
-    Wheel w{{0.0, 0.0, 0.0, 0.0}, 0.0, 0.0, 0.0};
-    double largest = 0.0;
+    Wheel w{{0.0, 0.0, 0.0, 0.0}};
     for (int k = 0; k < kBranches; ++k) {
       if (!valid(p, k, q)) continue;
       const double dv = -(value(p, k, q, kGap) + h);
@@ -159,9 +155,6 @@ struct WheelRailElastic : ConnectorLawBase<4> {
       w.f[1] += n.fy + t.fy;
       w.f[2] += n.mx - lever * t.fy;
       w.f[3] += -side * arm * t.fx + t.mz;
-      w.vertical += n.fz;
-      w.lateral += n.fy + t.fy;
-      if (n.normal > largest) largest = n.normal, w.angle = theta;
     }
     return w;
   }
@@ -200,12 +193,7 @@ struct WheelRailElastic : ConnectorLawBase<4> {
            "the creep damping falls as 1/V";
   }
 #ifndef RAILCAR_GENERATED_KERNEL
-  static int mode(const std::map<std::string, std::string>& w) {
-    const auto it = w.find("saturation");
-    if (it == w.end()) return 0;
-    return it->second == "shen_hedrick_elkins" ? WheelRailProfile::kSaturation
-                                               : (it->second == "fastsim" ? WheelRailProfile::kFastsim : 0);
-  }
+  static int mode(const std::map<std::string, std::string>& w) { return WheelRailProfile::saturation_mode(w); }
   /// Fills r0, h0, the ranges and the table from the profile files and the
   /// keys (p[0..10] set). Returns "" or what is wrong with the input.
   static std::string tabulate(double* p, const ParameterValues& values);

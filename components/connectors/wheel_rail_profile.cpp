@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "components/connectors/profile_law_schema.hpp"
 #include "core/contact/contact_geometry.hpp"
 #include "core/contact/hertz.hpp"
 #include "core/contact/kalker_coefficients.hpp"
@@ -116,29 +117,17 @@ const ComponentSchema& WheelRailProfile::schema() {
         "has and the equal loads leave out (opt-in; docs/lateral.md \"Gravitational stiffness\"). Rows lateral, yaw "
         "at the wheelset "
         "centre; a = the wheelset (a body with lateral and yaw freedoms), b = \"ground\".",
-        {with_default("friction_coefficient", "1", 0.3, kMinPositive, 10.0,
-                      "mu, the adhesion limit mu N per wheel (saturation)"),
-         with_default("young_modulus", "N/m^2", 2.1e11, 1e9, 1e13, "E of wheel and rail steel (Hertz)"),
-         with_default("poisson_ratio", "1", 0.3, 0.0, 0.5, "nu of wheel and rail steel (Hertz, Kalker)"),
-         required("axle_load", "N", kMinPositive, kMaxForce,
-                  "W, the static vertical load of the axle on the rails, W/2 per wheel (normal forces, ellipses)"),
-         with_default("gauge", "m", 1.4351, 0.5, 2.0,
-                      "track gauge between the gauge faces 15.9 mm below the crown (56.5 in); on knife-edge rails "
-                      "the distance between the knife edges"),
-         with_default("back_to_back", "m", 1.3462, 0.5, 2.0, "the wheels' back-to-back distance (53 in)"),
-         with_default("nominal_radius", "m", 0.4572, kMinPositive, kMaxLength,
-                      "the wheels' rolling radius at the tape line (36 in wheels)"),
-         with_default("rail_inclination", "1", 40.0, 0.0, 1000.0,
-                      "rail cant as 1:N (0: upright rails), the rails' inward inclination"),
-         with_default("table_half_width", "m", 0.012, 1e-4, 0.05,
-                      "the lateral range +-y of the contact table (cut short where a flange climbs)"),
-         with_default("knife_edge_crown_radius", "m", 0.254, 1e-3, 10.0,
-                      "on a knife-edge rail only: the rail's lateral radius for the Hertz ellipse (10 in)")},
+        profile_law_parameters(
+            "mu, the adhesion limit mu N per wheel (saturation)",
+            {required("axle_load", "N", kMinPositive, kMaxForce,
+                      "W, the static vertical load of the axle on the rails, W/2 per wheel (normal forces, ellipses)")},
+            {with_default("table_half_width", "m", 0.012, 1e-4, 0.05,
+                          "the lateral range +-y of the contact table (cut short where a flange climbs)")},
+            {}),
         ConnectorAxes::vertical_and_lateral,
         {{"saturation", {"shen_hedrick_elkins", "none", "fastsim"}},
          {"normal_load", {"axle_load", "wheel_loads", "moment_balance"}}}};
-    c.texts = {{"wheel_profile", std::nullopt, "the wheel profile file (docs/lateral.md, \"Profile files\")", true},
-               {"rail_profile", std::nullopt, "the rail profile file", true}};
+    c.texts = profile_law_texts();
     return c;
   }();
   return s;

@@ -400,14 +400,19 @@ struct WheelRailProfile : ConnectorLawBase<2> {
            "width, so the linearisation is the slope across the centre row; the creep damping falls as 1/V";
   }
 #ifndef RAILCAR_GENERATED_KERNEL
-  static int mode(const std::map<std::string, std::string>& w) {
+  /// The `saturation` word's mode bits (kSaturation, kFastsim; 0 for "none" or
+  /// no word), the one parse of this law and of the elastic wheel law.
+  static int saturation_mode(const std::map<std::string, std::string>& w) {
     const auto it = w.find("saturation");
+    if (it == w.end()) return 0;
+    return it->second == "shen_hedrick_elkins" ? kSaturation : (it->second == "fastsim" ? kFastsim : 0);
+  }
+  static int mode(const std::map<std::string, std::string>& w) {
     const auto n = w.find("normal_load");
     const int loads = n == w.end() ? 0
                       : n->second == "wheel_loads" ? kWheelLoads
                       : n->second == "moment_balance" ? kMomentBalance : 0;
-    if (it == w.end()) return loads;
-    return loads | (it->second == "shen_hedrick_elkins" ? kSaturation : (it->second == "fastsim" ? kFastsim : 0));
+    return loads | saturation_mode(w);
   }
   /// A wheel's contact angle [rad] from the track vertical at y (against the
   /// track): its size from the normal force, N = (W/2)/cos(delta), its sign
