@@ -103,7 +103,7 @@ void BM_BeyondTable(benchmark::State& st) {
   Hopper& h = hopper();
   Settled x;
   std::vector<railcar::BeyondTableProbe> probes;  // prepared once, as the run's recorder does
-  for (const railcar::WheelsetSource& w : h.sets) probes.emplace_back(h.model, w.law);
+  for (const railcar::WheelsetSource& w : h.sets) probes.emplace_back(h.model, w);
   bool out[2];
   for (auto _ : st) {
     for (const railcar::BeyondTableProbe& probe : probes) {
@@ -132,7 +132,7 @@ struct EveryStepRun {
   std::vector<railcar::BeyondTableProbe> probes;
   long past = 0;
   EveryStepRun(int w, long e, std::shared_ptr<const railcar::LaneKernel> k) : lanes(w), every(e), kernel(std::move(k)) {
-    for (const railcar::WheelsetSource& s : hopper().sets) probes.emplace_back(hopper().model, s.law);
+    for (const railcar::WheelsetSource& s : hopper().sets) probes.emplace_back(hopper().model, s);
   }
   railcar::RunSettings settings() {
     railcar::RunSettings s;

@@ -294,6 +294,24 @@ struct WheelPairForces {
   bool beyond_table[2] = {false, false};
 };
 
+/// One wheel as a law that carries it whole, one instance per wheel
+/// (whole_wheel, four rows vertical, lateral, roll, yaw: wheel_rail_elastic),
+/// sees it at one state: the law's `wheel_side(p, mode, in)` hook, which
+/// core/assembler/wheel_forces.cpp pairs by axle (the two instances on one
+/// wheelset body, left and right rail) into the wheelset's WheelPairForces, so
+/// that the derailment quotients, the wheel channels and the reports read a
+/// per-wheel law as they read a wheelset law. The law's
+/// `wheel_beyond_table(p, mode, in)` gives `beyond_table` alone, cheaply (the
+/// run asks it at every step, as WheelPairForces' beyond_table hook).
+struct WheelSideForces {
+  double lateral;        // [N] the rail's lateral force on the wheel along +y (track frame)
+  double vertical;       // [N] its vertical force
+  double contact_angle;  // [rad] of its contact carrying the most normal load, flange-ward positive; NaN: none
+  double flange_angle;   // [rad] the wheel's flange angle (Nadal's delta); NaN where the law has no flange
+  double friction;       // mu
+  bool beyond_table = false;  // past the law's contact table on its flange's side (WheelPairForces)
+};
+
 /// The `law` choice of the clearance elements (first word: the default).
 inline const std::map<std::string, std::vector<std::string>>& clearance_law_choice() {
   static const std::map<std::string, std::vector<std::string>> c = {{"law", {"continuous", "listing"}}};

@@ -63,6 +63,11 @@ ConnectorTypeInfo info_of(ConnectorType t, const char* law) {
   else i.wheels = nullptr;
   if constexpr (requires { &Law::beyond_table; }) i.beyond_table = &Law::beyond_table;
   else i.beyond_table = nullptr;
+  if constexpr (requires { &Law::wheel_side; }) {
+    static_assert(Law::rows == 4 && Law::whole_wheel, "a wheel_side law carries its wheel whole, in four rows");
+    i.wheel_side = &Law::wheel_side;
+    i.wheel_beyond_table = &Law::wheel_beyond_table;
+  }
   if constexpr (Law::memory_slots > 0) {
     i.memory_for_force = &Law::memory_for_force;
     i.force_of_memory = &Law::force_of_memory;

@@ -68,6 +68,11 @@ struct ConnectorTypeInfo {
   /// without its forces, cheap enough for every step; nullptr: the law declares
   /// none (no table: its wheels are never past one).
   void (*beyond_table)(const double* p, int mode, const LawInput<2>& in, bool out[2]) = nullptr;
+  /// A law that carries one wheel whole (connector_law.hpp WheelSideForces):
+  /// that wheel at one state, and whether it stands past the law's table; the
+  /// machinery pairs the two wheels of an axle. nullptr: the law declares none.
+  WheelSideForces (*wheel_side)(const double* p, int mode, const LawInput<4>& in) = nullptr;
+  bool (*wheel_beyond_table)(const double* p, int mode, const LawInput<4>& in) = nullptr;
   // Friction laws (memory_slots == 1) only; nullptr otherwise.
   double (*memory_for_force)(const double* p, double d, double F) = nullptr;
   double (*force_of_memory)(const double* p, double d, double s) = nullptr;

@@ -22,7 +22,7 @@ namespace {
 
 using Law = WheelRailElastic;
 
-/// From kR0 on: r0, h0, y_max, y_step, roll_max, roll_step, then the table.
+/// From kR0 on: r0, h0, y_max, y_step, roll_max, roll_step, the table, then tan of the flange angle.
 std::vector<double> compute_table(const std::string& wheel_file, const std::string& rail_file, const double* p) {
   using namespace contact;
   const Profile wheel = read_profile(wheel_file);
@@ -77,6 +77,7 @@ std::vector<double> compute_table(const std::string& wheel_file, const std::stri
         n[Law::kK23] = f.f23;
       }
   }
+  out.push_back(std::tan(flange_angle(wheel)));  // kFlangeTan: the derailment quotients' Nadal limit
   return out;
 }
 

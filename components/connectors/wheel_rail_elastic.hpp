@@ -81,7 +81,11 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     kK11, kK22, kK23,  // f11, f22 at 1 N [N], f23 at 1 N [N m]: f11 = k11 N^(2/3), f23 = k23 N
     kColumns
   };
-  static constexpr int kCurve = kTable + kNy * kNr * kBranches * kColumns;
+  /// After the table: tan of the wheel profile's flange angle (Nadal's delta,
+  /// contact::flange_angle, as wheel_rail_profile's), for the derailment
+  /// quotients only; then the curve (set_track_curve).
+  static constexpr int kFlangeTan = kTable + kNy * kNr * kBranches * kColumns;
+  static constexpr int kCurve = kFlangeTan + 1;
   static constexpr int stored = kCurve + 3;
   static constexpr int speed_slot = kSpeed;
   static constexpr int curve_slot = kCurve;
@@ -119,17 +123,26 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     return (1.0 - q.t) * ((1.0 - q.s) * a + q.s * b) + q.t * ((1.0 - q.s) * e + q.s * f);
   }
 
-  /// One wheel's forces at one state, per row (vertical, lateral, roll, yaw).
+  /// One wheel's forces at one state, per row (vertical, lateral, roll, yaw),
+  /// and the contact angle of its branch carrying the largest normal force
+  /// (NaN where none penetrates; the derailment quotients, wheel_side).
   struct Wheel {
     double f[4];
+    double angle;
   };
-  static Wheel wheel(const double* p, int mode, const LawInput<4>& in) {
-    const double V = p[kSpeed], side = p[kSide], r0 = p[kR0];
-    const bool left = side > 0.0;
-    LawInput<2> lat{};  // the lateral and yaw rows with the axle's rails, as the profile law reads them
+  /// The lateral and yaw rows with the axle's rails and curve, as the profile
+  /// law reads them (track_relative.hpp).
+  static LawInput<2> lateral_rows(const LawInput<4>& in) {
+    LawInput<2> lat{};
     lat.x[0] = in.x[1], lat.x[1] = in.x[3], lat.v[0] = in.v[1], lat.v[1] = in.v[3];
     for (int k = 0; k < 2; ++k) lat.rail_y[k] = in.rail_y[k], lat.rail_yd[k] = in.rail_yd[k];
     for (int k = 0; k < 4; ++k) lat.curve[k] = in.curve[k];
+    return lat;
+  }
+  static Wheel wheel(const double* p, int mode, const LawInput<4>& in) {
+    const double V = p[kSpeed], side = p[kSide], r0 = p[kR0];
+    const bool left = side > 0.0;
+    const LawInput<2> lat = lateral_rows(in);
     TrackRelative rel = track_relative(lat, V);
     const TrackCurve on = on_track_curve(rel, p + kCurve, lat);
     const double turn = on.on ? rel.psid / V + on.k : rel.psid / V;
@@ -137,7 +150,8 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     const double h = p[kH0] - in.x[0];  // the axle centre above this wheel's rail crown
     // This wheel against its own rail, in the left wheel's coordinates (the mirror).
     const Cell q = cell(p, side * (rel.y - side * rel.half_g), side * roll);
-    Wheel w{{0.0, 0.0, 0.0, 0.0}};
+    Wheel w{{0.0, 0.0, 0.0, 0.0}, NAN};
+    double largest = 0.0;
     for (int k = 0; k < kBranches; ++k) {
       if (!valid(p, k, q)) continue;
       const double dv = -(value(p, k, q, kGap) + h);
@@ -155,6 +169,7 @@ struct WheelRailElastic : ConnectorLawBase<4> {
       w.f[1] += n.fy + t.fy;
       w.f[2] += n.mx - lever * t.fy;
       w.f[3] += -side * arm * t.fx + t.mz;
+      if (n.normal > largest) largest = n.normal, w.angle = theta;
     }
     return w;
   }
@@ -194,6 +209,28 @@ struct WheelRailElastic : ConnectorLawBase<4> {
   }
 #ifndef RAILCAR_GENERATED_KERNEL
   static int mode(const std::map<std::string, std::string>& w) { return WheelRailProfile::saturation_mode(w); }
+  /// Whether the wheel stands past the table on its flange's side at one
+  /// state: its place against its own rail, in the left wheel's coordinates
+  /// (as wheel() reads the table), beyond +table_half_width, where the table's
+  /// geometry is held at its end values (a flange climbed past what the table
+  /// covers). The placement of wheel() without its forces (the
+  /// wheel_beyond_table hook, asked at every step of a run).
+  static bool wheel_beyond_table(const double* p, int, const LawInput<4>& in) {
+    const double side = p[kSide];
+    const LawInput<2> lat = lateral_rows(in);
+    TrackRelative rel = track_relative(lat, p[kSpeed]);
+    on_track_curve(rel, p + kCurve, lat);
+    return side * (rel.y - side * rel.half_g) > p[kYMax];
+  }
+  /// The wheel at one state for the derailment quotients (connector_law.hpp
+  /// WheelSideForces): L = its lateral row (the normal forces' lateral parts and
+  /// the creep forces, in the track plane, as the law applies them), V = its
+  /// vertical row, the contact angle of its most loaded branch, the wheel
+  /// profile's flange angle and mu.
+  static WheelSideForces wheel_side(const double* p, int mode, const LawInput<4>& in) {
+    const Wheel w = wheel(p, mode, in);
+    return {w.f[1], w.f[0], w.angle, std::atan(p[kFlangeTan]), p[0], wheel_beyond_table(p, mode, in)};
+  }
   /// Fills r0, h0, the ranges and the table from the profile files and the
   /// keys (p[0..10] set). Returns "" or what is wrong with the input.
   static std::string tabulate(double* p, const ParameterValues& values);

@@ -106,14 +106,14 @@ CurvingPoint curving_at(const Model& m, double speed, double curvature, double c
     const int slot = connector_info(source.law.type).curve_slot;
     const double* p = b.p(source.law.index);
     WheelsetCurving w;
-    w.law = source.law.name;
+    w.law = source.name;
     const std::set<int> bodies = bodies_of(at, b.coord[static_cast<size_t>(source.law.offset)]);
     if (!bodies.empty()) {
       w.body = at.body_names[static_cast<size_t>(*bodies.begin())];
       w.x = at.body_x[static_cast<size_t>(*bodies.begin())];
     }
-    const ConnectorRest* lat = row_of(out.equilibrium, w.law, "lateral");
-    const ConnectorRest* yaw = row_of(out.equilibrium, w.law, "yaw");
+    const ConnectorRest* lat = row_of(out.equilibrium, source.law.name, "lateral");
+    const ConnectorRest* yaw = row_of(out.equilibrium, source.law.name, "yaw");
     if (!lat || !yaw) continue;
     // As the law reads them: d = -y and -psi in the car's frame, less the track under the wheelset.
     w.lateral = -lat->deflection - (slot >= 0 ? p[slot + 1] : 0.0);
@@ -121,6 +121,13 @@ CurvingPoint curving_at(const Model& m, double speed, double curvature, double c
     w.angle_of_attack = outward * w.yaw_from_radial;
     w.lateral_force = lat->force;
     w.yaw_moment = yaw->force;
+    if (source.per_wheel) {  // the wheelset's force and moment: its two wheels' rows (both read -y and -psi)
+      const ConnectorRest* lat_r = row_of(out.equilibrium, source.wheel[1].name, "lateral");
+      const ConnectorRest* yaw_r = row_of(out.equilibrium, source.wheel[1].name, "yaw");
+      if (!lat_r || !yaw_r) continue;
+      w.lateral_force += lat_r->force;
+      w.yaw_moment += yaw_r->force;
+    }
     const WheelsetForces f = wheelset_forces(at, source, contacts, y.data(), d);
     for (int side = 0; side < 2; ++side) {
       w.wheel_lateral[side] = f.lateral[side];

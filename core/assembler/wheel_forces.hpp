@@ -13,16 +13,25 @@
 
 namespace railcar {
 
-/// A wheelset's lateral wheel/rail law (role axle_lateral, with a `wheels`
-/// hook) and the vertical contacts (role wheel_load) of its two wheels: those
-/// on the same body, the left wheel on an odd rail channel, the right on an even one.
+/// A wheelset's wheel/rail law and the vertical contacts (role wheel_load) of
+/// its two wheels: those on the same body, the left wheel on an odd rail
+/// channel, the right on an even one. The law is either the wheelset's lateral
+/// law (role axle_lateral, with a `wheels` hook: wheel_rail_profile,
+/// wheel_rail_creep) or, for a law that carries one wheel whole (a
+/// `wheel_side` hook: wheel_rail_elastic), its two instances on that body,
+/// paired here by the same rule as the contacts (and themselves the contacts).
 struct WheelsetSource {
-  MetricSource law;
+  MetricSource law;           // the wheelset law (per_wheel: the left wheel's instance)
+  bool per_wheel = false;     // the law carries one wheel (wheel[0] left, wheel[1] right)
+  MetricSource wheel[2];
   int contact[2] = {-1, -1};  // left, right: index into metric_sources(m, wheel_load); -1: none
   std::string body;           // the wheelset body
+  std::string name;           // its name in the reports: the wheelset law's, or (per_wheel) the body's
 };
 
-/// Every lateral wheel/rail law with a `wheels` hook, in metric_sources order.
+/// Every lateral wheel/rail law with a `wheels` hook, in metric_sources order,
+/// then every wheelset whose two wheels have a per-wheel law with a
+/// `wheel_side` hook, in the order of its first wheel in metric_sources.
 std::vector<WheelsetSource> wheelset_sources(const Model& m);
 
 /// Fills ConnectorBatch::load_from of every connector whose law reads its
@@ -49,10 +58,21 @@ struct WheelsetForces {
 WheelsetForces wheelset_forces(const Model& m, const WheelsetSource& w, const std::vector<MetricSource>& contacts,
                                const double* y, const Data& d);
 
-/// The law's wheels at state y (its coordinates from y) and, where d is given
-/// and the car reads lateral rails, d's lateral rail channels; a history
-/// channel evaluates it without d (the channel may outlive the run's Data).
-WheelPairForces law_wheels(const Model& m, const MetricSource& law, const double* y, const Data* d = nullptr);
+/// The wheelset's wheels at state y (its law's coordinates from y) and, where
+/// d is given, d's rail channels and curve as the kernels give them; a
+/// history channel evaluates it without d (the channel may outlive the run's
+/// Data). A per-wheel law's two wheel_side hooks, paired.
+WheelPairForces law_wheels(const Model& m, const WheelsetSource& w, const double* y, const Data* d = nullptr);
+
+/// The wheelset's wheels at the law's zero input (every coordinate, rate and
+/// rail 0): what a law states whatever the state, its flange angle and mu, and
+/// its own load at rest (a wheelset law's W/2; a per-wheel law's, 0, replaced
+/// by its own row 0 as the wheel's contact).
+WheelPairForces wheelset_rest(const Model& m, const WheelsetSource& w);
+
+/// A per-wheel law's instance `wheel` at state y: its four rows from y, its
+/// rails and curve from d (may be null), its wheel_side hook.
+WheelSideForces wheel_side_at(const Model& m, const MetricSource& wheel, const double* y, const Data* d);
 
 /// A law's beyond_table hook, prepared once for the steps of a run (its rows'
 /// terms, parameters, mode and rails looked up here, not at every step):
@@ -60,22 +80,34 @@ WheelPairForces law_wheels(const Model& m, const MetricSource& law, const double
 /// state y (its coordinates from y, d's lateral rail channels and curve as
 /// law_wheels reads them), the flags of law_wheels at that state without the
 /// forces. The model must outlive it.
+/// A per-wheel law's two instances each ask their wheel_beyond_table hook
+/// (their four rows, rails and curve as law_wheels reads them).
 class BeyondTableProbe {
  public:
-  BeyondTableProbe(const Model& m, const MetricSource& law);
+  BeyondTableProbe(const Model& m, const WheelsetSource& w);
   /// The law declares the hook (else operator() leaves out untouched).
-  bool declared() const { return hook_ != nullptr; }
+  bool declared() const { return hook_ != nullptr || wheel_hook_ != nullptr; }
   void operator()(const double* y, const Data* d, bool out[2]) const {
-    if (hook_ == nullptr) return;
-    hook_(p_, mode_, lateral_law_input(rows_, y, nq_, d, rail_), out);
+    if (hook_ != nullptr) hook_(p_, mode_, lateral_law_input(rows_, y, nq_, d, rail_), out);
+    if (wheel_hook_ == nullptr) return;
+    for (int s = 0; s < 2; ++s)
+      out[s] = wheel_hook_(wheels_[s].p, wheels_[s].mode,
+                           law_input<4>(wheels_[s].rows, y, nq_, d, wheels_[s].vertical_rail, wheels_[s].rail));
   }
   /// The law's running speed V (its speed slot), NaN where it reads none.
   double speed() const;
 
  private:
   void (*hook_)(const double* p, int mode, const LawInput<2>& in, bool out[2]) = nullptr;
-  CoordinateTerms rows_[2];
-  const double* p_;
+  bool (*wheel_hook_)(const double* p, int mode, const LawInput<4>& in) = nullptr;
+  CoordinateTerms rows_[2] = {};
+  struct Wheel {
+    CoordinateTerms rows[4] = {};
+    const double* p = nullptr;
+    int mode = 0, vertical_rail = -1, rail = -1;
+  };
+  Wheel wheels_[2];
+  const double* p_ = nullptr;
   int mode_, rail_, speed_slot_;
   size_t nq_;
 };

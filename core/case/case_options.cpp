@@ -151,7 +151,7 @@ std::shared_ptr<const TrackGeometry> case_geometry(const CaseOptions& o, const M
                    "assembly with its own rail_inclination): remove it, or set the law's rail_inclination with --set");
   if (!m.lateral_rail)
     throw BadInput("--geometry " + o.geometry + ": " + o.file +
-                   " has no lateral wheel/rail law on an axle (wheel_rail_creep or wheel_rail_profile): a run on "
+                   " has no lateral wheel/rail law on an axle (wheel_rail_creep, wheel_rail_profile or wheel_rail_elastic): a run on "
                    "curves needs wheelsets that steer");
   return std::make_shared<const TrackGeometry>(std::move(*g));
 }

@@ -82,7 +82,8 @@ struct RideRecorder {
 };
 
 /// The lateral accelerations of every body with a lateral DOF, on a car whose
-/// wheelsets have lateral wheel/rail laws (role axle_lateral); nothing otherwise,
+/// wheelsets have lateral wheel/rail laws (wheelset_sources: role axle_lateral,
+/// or a per-wheel law's wheel_side); nothing otherwise,
 /// so that a vertical car's outputs are unchanged.
 struct LateralRecorder {
   const Model& m;
@@ -94,7 +95,7 @@ struct LateralRecorder {
   AccelerationProbe probe;
   LateralRecorder(const Model& model, double step, double settle_time, double running_speed)
       : m(model), every(ride_sample_every(step)), settle(settle_time), speed(running_speed) {
-    if (metric_sources(m, MetricRole::axle_lateral).empty()) return;
+    if (wheelset_sources(m).empty()) return;
     for (const std::string& b : m.body_names) {
       const int k = m.body_dof(b, DofKind::translation(Axis::y));
       if (k >= 0) dofs.push_back(k);
@@ -142,25 +143,25 @@ struct DerailmentRecorder {
       : m(model), every(ride_sample_every(step)), settle(settle_time), speed(running_speed), sets(wheelset_sources(model)),
         contacts(metric_sources(model, MetricRole::wheel_load)) {
     for (const WheelsetSource& w : sets) {
-      const ConnectorBatch& b = m.batches[static_cast<size_t>(w.law.type)];
-      const ConnectorTypeInfo& info = connector_info(b.type);
-      const WheelPairForces rest = info.wheels(b.p(w.law.index), b.law[static_cast<size_t>(w.law.index)], LawInput<2>{});
+      const ConnectorTypeInfo& info = connector_info(w.law.type);
+      const WheelPairForces rest = wheelset_rest(m, w);
       // Only a judged wheel (a flange) needs its flag at every step.
-      beyond.emplace_back(m, w.law);
+      beyond.emplace_back(m, w);
       every_step.push_back(beyond.back().declared() && !std::isnan(rest.flange_angle));
-      if (every_step.back() && !any_every_step) first_every_step = "'" + w.law.name + "' (" + info.name + ")";
+      if (every_step.back() && !any_every_step) first_every_step = "'" + w.name + "' (" + info.name + ")";
       any_every_step = any_every_step || every_step.back();
       for (int side = 0; side < 2; ++side) {
         WheelRecord r;
         r.flange_angle = rest.flange_angle;
         r.friction = rest.friction;
         r.static_load_N = rest.vertical[side];  // the law's own load at rest (replaced by the contact's where V is one)
-        r.name = w.law.name + (side == 0 ? ".left" : ".right");
-        r.axle = w.law.name;
+        r.name = w.name + (side == 0 ? ".left" : ".right");
+        r.axle = w.name;
         // The truck: the suffix the truck expansion appends ("creep_front_lead" -> "lead"), plot's one rule.
-        r.truck = truck_suffix(w.law.name.substr(std::min(w.law.name.find('_'), w.law.name.size())));
+        r.truck = truck_suffix(w.name.substr(std::min(w.name.find('_'), w.name.size())));
         r.side = side;
-        r.vertical_source = w.contact[side] >= 0 ? "wheel_rail_contact " + contacts[static_cast<size_t>(w.contact[side])].name
+        r.vertical_source = w.contact[side] >= 0 ? std::string(connector_info(contacts[static_cast<size_t>(w.contact[side])].type).name) +
+                                                       " " + contacts[static_cast<size_t>(w.contact[side])].name
                                                  : "the law's own vertical load";
         wheels.push_back(r);
       }

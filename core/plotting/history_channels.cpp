@@ -36,11 +36,20 @@ double HistoryChannel::value(const std::vector<double>& y, const Data& d, const 
 
 double WheelChannel::value(const std::vector<double>& y, const Data& d) const {
   if (vertical && contact_type >= 0) return d.force[static_cast<size_t>(contact_type)][static_cast<size_t>(contact_offset)];
-  const CoordinateTerms rows[2] = {{dof[0].data(), coeff[0].data(), dof[0].size()},
-                                   {dof[1].data(), coeff[1].data(), dof[1].size()}};
+  const auto terms = [&](int r) { return CoordinateTerms{dof[r].data(), coeff[r].data(), dof[r].size()}; };
+  const CoordinateTerms rows[2] = {terms(place_rows[0]), terms(place_rows[1])};
   // As the kernels give the law its rails and curve (core/assembler/lateral_law_input.hpp).
   const LawInput<2> in = lateral_law_input(rows, y.data(), y.size() / 2, &d, rail, loads.empty() ? nullptr : loads.data());
   const ConnectorTypeInfo& info = connector_info(static_cast<ConnectorType>(law_type));
+  if (per_wheel && quantity != Quantity::position && quantity != Quantity::yaw &&
+      quantity != Quantity::angle_of_attack) {
+    const CoordinateTerms all[4] = {terms(0), terms(1), terms(2), terms(3)};
+    const WheelSideForces f =
+        info.wheel_side(params.data(), mode, law_input<4>(all, y.data(), y.size() / 2, &d, vertical_rail, rail));
+    if (quantity == Quantity::contact_angle) return f.contact_angle;
+    if (quantity == Quantity::wheel_climb) return f.beyond_table ? 1.0 : 0.0;
+    return vertical ? f.vertical : f.lateral;
+  }
   if (quantity == Quantity::position || quantity == Quantity::yaw || quantity == Quantity::angle_of_attack) {
     // As the law reads its wheelset (track_relative.hpp): against the rails and the curve under the axle.
     TrackRelative r = track_relative(in, params[static_cast<size_t>(info.speed_slot)]);
@@ -99,44 +108,52 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
                    HistoryChannel::Source::plugin_force, 0, i});
   const std::vector<MetricSource> contacts = metric_sources(m, MetricRole::wheel_load);
   for (const WheelsetSource& w : wheelset_sources(m)) {
-    const ConnectorBatch& b = m.batches[static_cast<size_t>(w.law.type)];
     for (int side = 0; side < 2; ++side)
       for (bool vertical : {false, true}) {
+        // The wheelset's law, or a per-wheel law's instance on this wheel.
+        const MetricSource& law = w.per_wheel ? w.wheel[side] : w.law;
+        const ConnectorBatch& b = m.batches[static_cast<size_t>(law.type)];
+        const ConnectorTypeInfo& info = connector_info(law.type);
         auto c = std::make_shared<WheelChannel>();
-        c->law_type = static_cast<int>(w.law.type);
-        c->mode = b.law[static_cast<size_t>(w.law.index)];
-        for (int r = 0; r < 2; ++r) {
-          const int coord = b.coord[static_cast<size_t>(w.law.offset + r)];
+        c->law_type = static_cast<int>(law.type);
+        c->mode = b.law[static_cast<size_t>(law.index)];
+        c->per_wheel = w.per_wheel;
+        for (int r = 0; r < (w.per_wheel ? 4 : 2); ++r) {
+          const int coord = b.coord[static_cast<size_t>(law.offset + r)];
           for (int k = m.coords.start[coord]; k < m.coords.start[coord + 1]; ++k) {
             c->dof[r].push_back(m.coords.dof[static_cast<size_t>(k)]);
             c->coeff[r].push_back(m.coords.coeff[static_cast<size_t>(k)]);
           }
+          // A per-wheel law's rows that place the wheelset, by their declared axes.
+          if (w.per_wheel && info.row_axes[static_cast<size_t>(r)] == RowAxis::lateral) c->place_rows[0] = r;
+          if (w.per_wheel && info.row_axes[static_cast<size_t>(r)] == RowAxis::yaw) c->place_rows[1] = r;
         }
-        c->params.assign(b.p(w.law.index), b.p(w.law.index) + b.stride);
+        if (w.per_wheel && info.uses_rail) c->vertical_rail = b.rail[static_cast<size_t>(law.index)];
+        c->params.assign(b.p(law.index), b.p(law.index) + b.stride);
         c->side = side;
-        c->rail = b.lateral_rail[static_cast<size_t>(w.law.index)];
-        if (const int* lf = b.loads(w.law.index)) c->loads.assign(lf, lf + 4);
+        c->rail = b.lateral_rail[static_cast<size_t>(law.index)];
+        if (const int* lf = b.loads(law.index)) c->loads.assign(lf, lf + 4);
         c->vertical = vertical;
         if (w.contact[side] >= 0) {
           const MetricSource& k = contacts[static_cast<size_t>(w.contact[side])];
           c->contact_type = static_cast<int>(k.type);
           c->contact_offset = k.offset;
         }
-        HistoryChannel h{"wheel." + w.law.name + (side == 0 ? ".left" : ".right") + (vertical ? ".vertical" : ".lateral"),
+        HistoryChannel h{"wheel." + w.name + (side == 0 ? ".left" : ".right") + (vertical ? ".vertical" : ".lateral"),
                          "N", HistoryChannel::Source::wheel};
         h.wheel = c;
         out.push_back(std::move(h));
         if (vertical) continue;
         auto a = std::make_shared<WheelChannel>(*c);  // the same law and wheel: its contact angle
         a->quantity = WheelChannel::Quantity::contact_angle;
-        HistoryChannel ha{"wheel." + w.law.name + (side == 0 ? ".left" : ".right") + ".contact_angle", "rad",
+        HistoryChannel ha{"wheel." + w.name + (side == 0 ? ".left" : ".right") + ".contact_angle", "rad",
                           HistoryChannel::Source::wheel};
         ha.wheel = std::move(a);
         out.push_back(std::move(ha));
         // Whether it stands past its law's contact table on its flange's side (1, else 0): a wheel climb.
         auto wc = std::make_shared<WheelChannel>(*c);
         wc->quantity = WheelChannel::Quantity::wheel_climb;
-        HistoryChannel hw{"wheel." + w.law.name + (side == 0 ? ".left" : ".right") + ".wheel_climb", "1",
+        HistoryChannel hw{"wheel." + w.name + (side == 0 ? ".left" : ".right") + ".wheel_climb", "1",
                           HistoryChannel::Source::wheel};
         hw.wheel = std::move(wc);
         out.push_back(std::move(hw));
@@ -149,7 +166,7 @@ std::vector<HistoryChannel> all_history_channels(const Model& m) {
         for (const auto& [q, word] : places) {
           auto p = std::make_shared<WheelChannel>(*c);
           p->quantity = q;
-          HistoryChannel hp{"wheelset." + w.law.name + "." + word, q == WheelChannel::Quantity::position ? "m" : "rad",
+          HistoryChannel hp{"wheelset." + w.name + "." + word, q == WheelChannel::Quantity::position ? "m" : "rad",
                             HistoryChannel::Source::wheel};
           hp.wheel = std::move(p);
           out.push_back(std::move(hp));

@@ -26,14 +26,19 @@ namespace railcar {
 
 /// A wheel's L or V channel: a copy of its law's parameters and coordinate
 /// terms (core/assembler/wheel_forces.hpp law_wheels), so that the channel may outlive the Model.
+/// A per-wheel law (wheel_side: wheel_rail_elastic): the channel's wheel's own
+/// instance, its four rows, and for the wheelset's place its lateral and yaw rows.
 struct WheelChannel {
   int law_type = 0, mode = 0;
   std::vector<double> params;
-  std::vector<int> dof[2];       // each row's coordinate terms: d = sum coeff q[dof]
-  std::vector<double> coeff[2];
+  std::vector<int> dof[4];       // each row's coordinate terms: d = sum coeff q[dof] (a wheelset law: rows 0, 1)
+  std::vector<double> coeff[4];
+  bool per_wheel = false;     // the law carries this wheel alone (its four rows; wheel_side)
+  int place_rows[2] = {0, 1};  // the rows that place the wheelset (lateral, yaw): track_relative's input
+  int vertical_rail = -1;     // a per-wheel law's row-0 rail channel (uses_rail), -1 none
   int side = 0;               // 0 left, 1 right
   bool vertical = false;      // V rather than L
-  int contact_type = -1, contact_offset = 0;  // the wheel's wheel_rail_contact force, -1: the law's own load
+  int contact_type = -1, contact_offset = 0;  // the wheel's wheel_load contact's force, -1: the law's own load
   int rail = -1;  // the axle's right lateral rail channel in Data::rail_y (the law's uses_lateral_rail), -1 none
   std::vector<int> loads;  // the law's wheel-load sources (ConnectorBatch::loads), empty if it reads none
   /// What the channel gives: the wheel's L or V (by `vertical`), its contact

@@ -46,8 +46,8 @@ double CurveStatement::unbalanced(const CurvingPoint& p) const { return sense(cu
 
 void require_wheelsets(const Model& m, const std::string& file) {
   if (wheelset_sources(m).empty())
-    throw BadInput(file + ": no lateral wheel/rail law (wheel_rail_creep or wheel_rail_profile): curving needs "
-                          "them (docs/lateral.md)");
+    throw BadInput(file + ": no lateral wheel/rail law (wheel_rail_creep, wheel_rail_profile or wheel_rail_elastic): "
+                          "curving needs them (docs/lateral.md)");
 }
 
 double wheel_l_over_v(const WheelsetCurving& w, int side) {

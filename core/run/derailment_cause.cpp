@@ -14,13 +14,11 @@ std::string derailment_cause(const Model& m, int state) {
   if (m.body_dof(name, DofKind::translation(Axis::y)) != state) return "";
   for (const WheelsetSource& w : wheelset_sources(m)) {
     if (w.body != name) continue;
-    const ConnectorBatch& b = m.batches[static_cast<size_t>(w.law.type)];
-    const WheelPairForces rest =
-        connector_info(b.type).wheels(b.p(w.law.index), b.law[static_cast<size_t>(w.law.index)], LawInput<2>{});
+    const WheelPairForces rest = wheelset_rest(m, w);
     if (!std::isfinite(rest.flange_angle)) return "";  // no flange: a plain runaway
     return "likely cause: a derailment in the model: the wheelset is off its rails, far beyond its flangeway, where its "
            "wheel/rail law '" + w.law.name + "' is not valid (the run stops there); its place against the track and its "
-           "wheels' contact angles (history channels wheelset." + w.law.name + ".lateral, wheel." + w.law.name +
+           "wheels' contact angles (history channels wheelset." + w.name + ".lateral, wheel." + w.name +
            ".<left|right>.contact_angle; .wheel_climb is 1 once the wheel is past its contact table) show how it climbed (docs/chapter11.md, \"The empty hopper's yaw-and-sway runaway\")";
   }
   return "";

@@ -3,7 +3,8 @@
 // flag of the law's full evaluation at the same state (law_wheels, what the
 // L and V samples, the curving report and the history channels read), on the
 // shipped cars with the profile law: the 3-D hopper (four wheelsets) and the
-// sprung AAR-1B wheelset. The state grid moves each wheelset's lateral, yaw
+// sprung AAR-1B wheelset; and with the elastic wheel law, hopper_3d_elastic
+// (each wheel's own instance and hook, paired by axle: wheel_forces.cpp). The state grid moves each wheelset's lateral, yaw
 // and roll DOFs (roll reaches the law only through its rows' coordinate terms,
 // which both paths read; on these cars the law acts at the wheelset centre, so
 // its rows are -lateral and -yaw alone and roll moves neither), on centred rails, with the lateral rail channels
@@ -29,8 +30,8 @@ int agree_on_the_grid(const Model& m, bool track_curve) {
   const std::vector<WheelsetSource> sets = wheelset_sources(m);
   EXPECT_FALSE(sets.empty());
   for (const WheelsetSource& w : sets) {
-    const BeyondTableProbe probe(m, w.law);
-    EXPECT_TRUE(probe.declared()) << w.law.name;
+    const BeyondTableProbe probe(m, w);
+    EXPECT_TRUE(probe.declared()) << w.name;
     const int lateral = m.dof(w.body + ".lateral"), yaw = m.dof(w.body + ".yaw"), roll = m.dof(w.body + ".roll");
     EXPECT_GE(lateral, 0) << w.body;
     EXPECT_GE(yaw, 0) << w.body;
@@ -60,9 +61,9 @@ int agree_on_the_grid(const Model& m, bool track_curve) {
             y[static_cast<size_t>(m.nq + roll)] = -0.1;
             bool hook[2] = {true, true};
             probe(y.data(), &d, hook);
-            const WheelPairForces f = law_wheels(m, w.law, y.data(), &d);
+            const WheelPairForces f = law_wheels(m, w, y.data(), &d);
             for (int s = 0; s < 2; ++s)
-              EXPECT_EQ(hook[s], f.beyond_table[s]) << w.law.name << " side " << s << " y " << y[lateral] << " psi "
+              EXPECT_EQ(hook[s], f.beyond_table[s]) << w.name << " side " << s << " y " << y[lateral] << " psi "
                                                      << psi << " roll " << phi << " rails " << r[0] << "," << r[1];
             if (hook[0] || hook[1]) ++past;
           }
@@ -72,7 +73,7 @@ int agree_on_the_grid(const Model& m, bool track_curve) {
 }
 
 TEST(BeyondTableProbe, IsTheLawsFullEvaluationsFlagOnTheShippedProfileCars) {
-  for (const char* car : {"hopper_3d.toml", "wheelset_aar1b.toml"}) {
+  for (const char* car : {"hopper_3d.toml", "wheelset_aar1b.toml", "hopper_3d_elastic.toml"}) {
     const Model m = test::shipped(car);
     EXPECT_GT(agree_on_the_grid(m, false), 0) << car;
     EXPECT_GT(agree_on_the_grid(m, true), 0) << car << " on a run's track curve";

@@ -10,7 +10,9 @@
 #include <fstream>
 
 #include "command.hpp"
+#include "core/contact/profile.hpp"
 #include "core/output/json_text.hpp"
+#include "core/run/derailment_quotients.hpp"
 #include "core/plotting/plot_data.hpp"
 #include "csv_column.hpp"
 
@@ -192,6 +194,52 @@ TEST(CliDerailment, ASweepsCaseCatchesAClimbShorterThanASampleInterval) {
   EXPECT_EQ(wb.at("wheel_climb_m").get<double>(), wa.at("wheel_climb_m").get<double>());
   EXPECT_EQ(wb.at("wheel_climb_first_time_s").get<double>(), wa.at("wheel_climb_first_time_s").get<double>());
   EXPECT_FALSE(rb.at("wheel_climb").at("pass").get<bool>());
+}
+
+// The elastic wheel law (one instance per wheel, wheel_rail_elastic): its wheels paired by axle into
+// the same channels and quotients (core/assembler/wheel_forces.cpp wheelset_sources), named by the
+// wheelset body; each wheel's L is its own lateral row and V its own vertical row (the law's
+// wheel_side hook at the output step's state, force.* at its last RK4 stage: within one step of it),
+// Nadal's limit at AAR 1:20's flange angle and the law's mu. The generic kernel: no compile in a test.
+TEST(CliDerailment, TheElasticWheelLawsWheelsArePairedByAxle) {
+  const fs::path d = scratch("derailment_elastic");
+  const Result r = railcar({"run", kCars + "/hopper_3d_elastic.toml", "--duration", "0.5", "--settle-time", "0.1",
+                            "--kernel", "generic", "--channels", "force.wheel_front_lead_*", "--channels",
+                            "wheel.wheelset_front_lead.*", "--quiet", "--out", (d / "o").string()},
+                           d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CsvTable t = parse_csv(slurp(d / "o" / "history.csv"));
+  for (const char* side : {"left", "right"}) {
+    const std::string law = std::string("force.wheel_front_lead_") + side, wheel = std::string("wheel.wheelset_front_lead.") + side;
+    const std::vector<double> fl = column(t, law + ".lateral"), fv = column(t, law + ".vertical");
+    const std::vector<double> wl = column(t, wheel + ".lateral"), wv = column(t, wheel + ".vertical");
+    const std::vector<double> angle = column(t, wheel + ".contact_angle");
+    ASSERT_GT(fl.size(), 10u);
+    ASSERT_EQ(wl.size(), fl.size());
+    for (size_t i = 0; i < fl.size(); ++i) {
+      // V is the law's own row 0 (the wheel's wheel_load contact), exactly; L the hook at the step's
+      // state against the row at the last stage (its change over a step, here well under 1e-2 of the
+      // wheel's L, which a missing creep or normal part would exceed: at rest the tread's normal force
+      // pushes 6.2 kN and the spin's creep force -4.7 kN, a 1.5 kN row).
+      EXPECT_EQ(wv[i], fv[i]) << side << " " << i;
+      EXPECT_NEAR(wl[i], fl[i], 1e-2 * std::fabs(fl[i]) + 50.0) << side << " " << i;
+      EXPECT_GT(angle[i], 0.0);  // a loaded tread contact: its angle flange-ward positive (NaN: no contact)
+    }
+  }
+  const std::string json = slurp(d / "o" / "summary.json");
+  for (const char* key : {"\"derailment\"", "\"wheelset_front_lead.left\"", "\"wheelset_rear_trailing.right\"",
+                          "\"vertical_source\": \"wheel_rail_elastic wheel_front_lead_left\"", "\"cfr238_appendix_c\"",
+                          "\"single_wheel_l_v\"", "\"net_axle_lateral\"", "\"truck_side_l_v\"", "\"wheel_climb\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key << json;
+  // Nadal at AAR 1:20's flange (contact::flange_angle of its file) and mu 0.3, on all eight wheels (the
+  // document's number against the same closed form: 1e-12, the text's 17 digits and one tan each).
+  const double delta = contact::flange_angle(contact::read_profile(kCars + "/profiles/aar_1_20_wheel.csv"));
+  const Json& wheels = Json::parse(json).at("derailment").at("wheels");
+  ASSERT_EQ(wheels.size(), 8u);
+  for (const Json& w : wheels)
+    EXPECT_NEAR(w.at("nadal_limit").get<double>(), nadal_limit(delta, 0.3), 1e-12) << w.at("wheel").get<std::string>();
+  // The hunting accelerations: a car with lateral wheel/rail laws, per-wheel ones included.
+  EXPECT_NE(json.find("\"lateral\""), std::string::npos) << json;
 }
 
 TEST(CliDerailment, AVerticalCarHasNone) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -188,6 +189,93 @@ TEST(WheelRailElastic, ConesYawMomentAtSmallYIsTheClosedForm) {
     EXPECT_NEAR(s.f[3], -2.0 * f11 * kB * lambda_e * y / kR0, 0.01 * std::fabs(2.0 * f11 * kB * lambda_e * y / kR0))
         << y;
   }
+}
+
+/// A copy of p with the creep coefficients of `columns` zeroed at every node of every branch: no
+/// creep force of that kind at any load (f = k N^(2/3) or k N), the closed forms' "no creepage".
+std::vector<double> without_creep(std::vector<double> p, std::initializer_list<int> columns) {
+  for (int k = 0; k < E::kBranches; ++k)
+    for (int i = 0; i < E::kNy; ++i)
+      for (int j = 0; j < E::kNr; ++j)
+        for (int c : columns) p[static_cast<size_t>(E::kTable + ((k * E::kNy + i) * E::kNr + j) * E::kColumns + c)] = 0.0;
+  return p;
+}
+
+TEST(WheelRailElastic, ItsWheelsQuotientsAreTheClosedFormsOnTheTreadAndSaturatedOnTheFlange) {
+  // The wheel_side hook (the derailment quotients' L, V and contact angle of one wheel), AAR 1:20 on
+  // 136 RE, each wheel at a node of the law's table (y, roll = 0), whose node values are core/contact's
+  // WheelGapTable's (VerticalForcesAreTheElasticContactsAtTheNodes; read here from the law's table, so
+  // that this test does not build the WheelGapTable again: the law's is cached).
+  const std::vector<double> l = elastic_parameters(kAar, 1.0), r = elastic_parameters(kAar, -1.0);
+  const double* p0 = l.data();
+  enum { kFlange = 0, kTread = 1, kField = 2 };  // the law's branches
+  const int ic = (E::kNy - 1) / 2, jc = (E::kNr - 1) / 2;
+  const double h0 = l[E::kH0];
+  // The flange angle: the wheel profile's (Nadal's delta, as wheel_rail_profile states it).
+  const double flange = contact::flange_angle(contact::read_profile(profile_file(kAar.wheel)));
+  // 1. Centred on the treads, 60 um below touching, at rest and without creep forces (every creep
+  // coefficient zeroed: the centred wheel's contact-angle spin -+ sin(delta)/r0 would otherwise give
+  // a lateral f23 spin): each wheel's only force is its tread's normal force, so its L/V (L towards
+  // the field side, -L on the left wheel) is tan(delta_tread) to rounding (1e-12 relative: one sin,
+  // cos and division each way); V = N cos(delta) > 0.
+  const double tread = E::node(p0, kTread, ic, jc, E::kAngle);
+  // Where the centred wheel touches, AAR 1:20's tread is its 1:20 cone (its file): delta = atan(1/20);
+  // 1e-9 rad: the slope of the file's straight tread from its points' printed digits, with margin.
+  EXPECT_NEAR(tread, std::atan(1.0 / 20.0), 1e-9);
+  for (const std::vector<double>* p : {&l, &r}) {
+    const double side = (*p)[E::kSide];
+    const std::vector<double> q = without_creep(*p, {E::kK11, E::kK22, E::kK23});
+    const LawInput<4> in{{6e-5, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+    const WheelSideForces w = E::wheel_side(q.data(), WheelRailProfile::kSaturation, in);
+    ASSERT_GT(w.vertical, 0.0) << side;
+    EXPECT_NEAR(side * -w.lateral / w.vertical, std::tan(tread), 1e-12 * std::tan(tread)) << side;
+    EXPECT_NEAR(w.contact_angle, tread, 1e-12) << side;
+    EXPECT_NEAR(w.flange_angle, flange, 1e-12) << side;
+    EXPECT_EQ(w.friction, 0.3);
+    EXPECT_FALSE(w.beyond_table);
+  }
+  // 2. The left wheel on its flange alone, its lateral creepage saturated towards the field side
+  // (the climbing direction: the rail's creep force on the wheel along +y, xi_y = -psi < 0) with no
+  // longitudinal or spin creep force (f11 and f23 zeroed): Shen-Hedrick-Elkins above 3 mu N gives
+  // exactly mu N (f_lin / beta), so with the creep force in the track plane, as the law applies it
+  // (docs/lateral.md: not rotated into the contact plane), L = -N sin(d) + mu N, V = N cos(d):
+  //   L/V = tan(d) - mu / cos(d),
+  // to rounding (1e-12 relative). Nadal's (tan d - mu) / (1 + mu tan d) is the quotient with the
+  // friction force in the contact plane (its vertical part mu N sin(d) added to V, its lateral part
+  // mu N cos(d)); the law's differs from it by the creep force's direction, checked below as a
+  // difference of that size, not a match.
+  int best = -1;
+  for (int i = ic; i + 1 < E::kNy; ++i) {
+    bool ok = true;
+    for (int a = i - 1; a <= i + 1; ++a)
+      for (int b = jc - 1; b <= jc + 1; ++b) ok = ok && E::node(p0, kFlange, a, b, E::kValid) == 1.0;
+    if (!ok) continue;
+    const double g = E::node(p0, kFlange, i, jc, E::kGap);
+    for (int k : {kTread, kField})  // the flange alone penetrates
+      for (int a = i - 1; a <= i + 1 && ok; ++a)
+        for (int b = jc - 1; b <= jc + 1 && ok; ++b)
+          ok = E::node(p0, k, a, b, E::kValid) != 1.0 || E::node(p0, k, a, b, E::kGap) > g + 2e-4;
+    if (ok && (best < 0 || E::node(p0, kFlange, i, jc, E::kAngle) > E::node(p0, kFlange, best, jc, E::kAngle)))
+      best = i;
+  }
+  ASSERT_GE(best, 0) << "no node with the flange alone in contact";
+  const double d = E::node(p0, kFlange, best, jc, E::kAngle), gap = E::node(p0, kFlange, best, jc, E::kGap), mu = 0.3;
+  EXPECT_GT(d, 1.0) << "a flange contact, not the throat";  // 64.3 deg on AAR 1:20 (the node found)
+  const double y = -0.012 + best * (0.024 / (E::kNy - 1));
+  const std::vector<double> q = without_creep(l, {E::kK11, E::kK23});
+  // 50 um below the flange's touching height; yaw psi = 0.05 rad: xi_y = -0.05, f22 |xi_y| many times mu N.
+  const LawInput<4> in{{h0 + gap + 5e-5, -y, 0.0, -0.05}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+  const WheelSideForces w = E::wheel_side(q.data(), WheelRailProfile::kSaturation, in);
+  ASSERT_GT(w.vertical, 0.0);
+  EXPECT_NEAR(w.contact_angle, d, 1e-12);
+  const double law = std::tan(d) - mu / std::cos(d), nadal = (std::tan(d) - mu) / (1.0 + mu * std::tan(d));
+  EXPECT_NEAR(-w.lateral / w.vertical, law, 1e-12 * law) << "at " << d * 180.0 / 3.14159265358979 << " deg";
+  // The law's track-plane creep force against Nadal's contact-plane friction: at the node found (64.3
+  // deg: the steepest flange contact alone at a node of roll 0 within the +-12 mm table) and mu 0.3 its L/V
+  // is 1.386 against Nadal's 1.095, 27 % above (at the 70 deg face: 1.87 against 1.34): the law's
+  // flange can hold an L/V above Nadal's limit without climbing (docs/lateral.md). Checked as more
+  // than 20 % above, so that a law made to give Nadal's identity fails here and this is revisited.
+  EXPECT_GT(-w.lateral / w.vertical, 1.2 * nadal) << "law " << law << " Nadal " << nadal << " at " << d;
 }
 
 }  // namespace
