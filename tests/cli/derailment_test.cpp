@@ -234,7 +234,8 @@ TEST(CliDerailment, TheElasticWheelLawsWheelsArePairedByAxle) {
   // Nadal at AAR 1:20's flange (contact::flange_angle of its file) and mu 0.3, on all eight wheels (the
   // document's number against the same closed form: 1e-12, the text's 17 digits and one tan each).
   const double delta = contact::flange_angle(contact::read_profile(kCars + "/profiles/aar_1_20_wheel.csv"));
-  const Json& wheels = Json::parse(json).at("derailment").at("wheels");
+  const Json doc = Json::parse(json);
+  const Json& wheels = doc.at("derailment").at("wheels");
   ASSERT_EQ(wheels.size(), 8u);
   for (const Json& w : wheels)
     EXPECT_NEAR(w.at("nadal_limit").get<double>(), nadal_limit(delta, 0.3), 1e-12) << w.at("wheel").get<std::string>();
