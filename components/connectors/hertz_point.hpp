@@ -18,6 +18,19 @@ struct HertzPointForce {
   double fy, fz, mx;          // at the axle centre, track frame [N, N, N m]
 };
 
+/// A normal force N [N] at a point with normal penetration dn [m], contact
+/// angle theta, `arm` and `lever` as below: its resultant at the axle centre.
+inline HertzPointForce point_force_resultant(double dn, double N, double theta, bool left, double arm,
+                                             double lever) {
+  HertzPointForce f;
+  f.normal_penetration = dn;
+  f.normal = N;
+  f.fy = (left ? -1.0 : 1.0) * f.normal * std::sin(theta);
+  f.fz = f.normal * std::cos(theta);
+  f.mx = arm * f.fz - lever * f.fy;
+  return f;
+}
+
 /// A point with vertical penetration dv > 0 [m] at contact angle theta (from
 /// the track vertical, towards the track centre: the left wheel's push is
 /// -N sin(theta) laterally, the right's +N sin(theta)), Hertz's approach at
@@ -26,14 +39,8 @@ struct HertzPointForce {
 /// moment Mx = arm Fz - lever Fy.
 inline HertzPointForce hertz_point_force(double dv, double theta, double approach, bool left, double arm,
                                          double lever) {
-  HertzPointForce f;
-  f.normal_penetration = dv * std::cos(theta);
-  const double r = f.normal_penetration / approach;
-  f.normal = r * std::sqrt(r);
-  f.fy = (left ? -1.0 : 1.0) * f.normal * std::sin(theta);
-  f.fz = f.normal * std::cos(theta);
-  f.mx = arm * f.fz - lever * f.fy;
-  return f;
+  const double dn = dv * std::cos(theta), r = dn / approach;
+  return point_force_resultant(dn, r * std::sqrt(r), theta, left, arm, lever);
 }
 
 }  // namespace railcar

@@ -83,6 +83,11 @@ std::vector<double> compute_table(const std::string& wheel_file, const std::stri
 }  // namespace
 
 std::string WheelRailElastic::tabulate(double* p, const ParameterValues& values) {
+  // A damper under a rigid rail would not move (track_in_series.hpp): refused, not ignored.
+  if (p[kTrackC] > 0.0 && !(p[kTrackK] > 0.0))
+    return "track_damping needs track_stiffness (a rigid track's damper does not move)";
+  if (p[kTrackLateralC] > 0.0 && !(p[kTrackLateralK] > 0.0))
+    return "track_lateral_damping needs track_lateral_stiffness (a rigid track's damper does not move)";
   static ProfileTableCache cache;
   const std::string& wheel = values.word("wheel_profile");
   const std::string& rail = values.word("rail_profile");
@@ -105,7 +110,9 @@ const ComponentSchema& WheelRailElastic::schema() {
         "tabulated when the car is assembled, 97 x 33 nodes over +-table_half_width and +-roll_half_width, "
         "bilinear between them. Rows vertical (against `rail`), lateral, roll and yaw at the wheelset centre; "
         "a = the wheelset (vertical, lateral, roll and yaw freedoms). It carries its wheel whole: no other "
-        "wheel/rail law on the same wheel (opt-in; replaces wheel_rail_contact and wheel_rail_profile there).",
+        "wheel/rail law on the same wheel (opt-in; replaces wheel_rail_contact and wheel_rail_profile there). "
+        "The rail may stand on a support in series with the contact (track_stiffness, track_damping and their "
+        "lateral pair; docs/lateral.md, \"The track in series\"): 0, a rigid track, by default.",
         profile_law_parameters(
             "mu, the adhesion limit mu N per contact (saturation)", {},
             {with_default("table_half_width", "m", 0.012, 1e-3, 0.03,
@@ -114,7 +121,17 @@ const ComponentSchema& WheelRailElastic::schema() {
                           "the table's roll range +-phi (end values beyond it)")},
             {with_default("largest_wheel_load", "N", 5e5, kMinPositive, kMaxForce,
                           "the largest normal force a contact is expected to carry: the stable-step estimate takes "
-                          "the Hertz stiffness there (a step stable at a smaller load may not be at a larger one)")}),
+                          "the Hertz stiffness there (a step stable at a smaller load may not be at a larger one)"),
+             with_default("track_stiffness", "N/m", 0.0, 0.0, kMaxStiffness,
+                          "the rail's vertical support stiffness per wheel, in series with the contact (listing "
+                          "KRAIL; 0: a rigid track, Hertz alone)"),
+             with_default("track_damping", "N s/m", 0.0, 0.0, kMaxDamping,
+                          "the rail's vertical support damping per wheel, along each contact's normal (listing "
+                          "CRAIL; needs track_stiffness)"),
+             with_default("track_lateral_stiffness", "N/m", 0.0, 0.0, kMaxStiffness,
+                          "the rail's lateral support stiffness per wheel, in series with the contact (0: rigid)"),
+             with_default("track_lateral_damping", "N s/m", 0.0, 0.0, kMaxDamping,
+                          "the rail's lateral support damping per wheel (needs track_lateral_stiffness)")}),
         ConnectorAxes::vertical_to_rail,
         {{"saturation", {"shen_hedrick_elkins", "none", "fastsim"}}}};
     c.texts = profile_law_texts();

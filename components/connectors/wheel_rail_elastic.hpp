@@ -27,7 +27,10 @@
 //   h        = h0 - d_0, the axle centre above this wheel's rail crown
 //            (h0 = -g_tread(0, 0): at z = 0 the centred tread just touches)
 //   dv_k     = -(g_k + h) > 0: the branch penetrates
-//   N_k      = (dv_k cos(theta_k) / c_k)^(3/2), along the branch's normal
+//   N_k      = (dv_k cos(theta_k) / c_k)^(3/2), along the branch's normal; on a
+//            track in series (track_stiffness..., track_in_series.hpp) the
+//            root of dv_k cos(theta_k) = c_k N^(2/3) + lambda N, plus the
+//            support's normal damping C_n at the point's approach rate, >= 0
 //   creep:   xi_x = -(r_k - r0)/r0 - s b_k psi'/V, xi_y = (y' - l_k phi')/V - psi
 //            (the contact point's lateral velocity: l_k = Z_k - h its height
 //            below the axle centre, so a roll rate moves it by -l_k phi'),
@@ -43,6 +46,7 @@
 
 #include "components/connectors/connector_law.hpp"
 #include "components/connectors/hertz_point.hpp"
+#include "components/connectors/track_in_series.hpp"
 #include "components/connectors/track_relative.hpp"
 #include "components/connectors/wheel_rail_profile.hpp"
 
@@ -63,10 +67,14 @@ struct WheelRailElastic : ConnectorLawBase<4> {
   static constexpr const char* keys[] = {"friction_coefficient", "young_modulus",    "poisson_ratio",
                                          "gauge",                "back_to_back",     "nominal_radius",
                                          "rail_inclination",     "table_half_width", "roll_half_width",
-                                         "knife_edge_crown_radius", "largest_wheel_load"};
+                                         "knife_edge_crown_radius", "largest_wheel_load",
+                                         "track_stiffness", "track_damping", "track_lateral_stiffness",
+                                         "track_lateral_damping"};
+  /// The track's support in series with the contact (track_in_series.hpp): its keys' slots.
+  static constexpr int kTrackK = 11, kTrackC = 12, kTrackLateralK = 13, kTrackLateralC = 14;
   // After the keys: V, the side, r0, h0, the table's half widths and steps as tabulated, then the table.
-  static constexpr int kSpeed = 11, kSide = 12, kR0 = 13, kH0 = 14, kYMax = 15, kYStep = 16, kRollMax = 17,
-                       kRollStep = 18, kTable = 19;
+  static constexpr int kSpeed = 15, kSide = 16, kR0 = 17, kH0 = 18, kYMax = 19, kYStep = 20, kRollMax = 21,
+                       kRollStep = 22, kTable = 23;
   /// The table: y nodes by roll nodes, three branches (flange, tread, field).
   static constexpr int kNy = 97, kNr = 33, kBranches = 3;
   enum Column : int {
@@ -137,13 +145,21 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     const double h = p[kH0] - in.x[0];  // the axle centre above this wheel's rail crown
     // This wheel against its own rail, in the left wheel's coordinates (the mirror).
     const Cell q = cell(p, side * (rel.y - side * rel.half_g), side * roll);
+    // The track in series (track_in_series.hpp): the support's compliances (0: rigid) and the wheel's
+    // velocity against its own rail (the gauge's rate moves each rail by -+ half of it).
+    const double a_y = p[kTrackLateralK] > 0.0 ? 1.0 / p[kTrackLateralK] : 0.0;
+    const double a_z = p[kTrackK] > 0.0 ? 1.0 / p[kTrackK] : 0.0;
+    const double yw_rate = rel.yd - side * 0.5 * (lat.rail_yd[1] - lat.rail_yd[0]);
     Wheel w{{0.0, 0.0, 0.0, 0.0}};
     for (int k = 0; k < kBranches; ++k) {
       if (!valid(p, k, q)) continue;
       const double dv = -(value(p, k, q, kGap) + h);
       if (!(dv > 0.0)) continue;
       const double theta = value(p, k, q, kAngle), arm = value(p, k, q, kArm), lever = value(p, k, q, kHeight) - h;
-      const HertzPointForce n = hertz_point_force(dv, theta, value(p, k, q, kApproach), left, side * arm, lever);
+      const HertzPointForce n = normal_force(p, dv, theta, value(p, k, q, kApproach), left, side * arm, lever,
+                                             a_y, a_z, yw_rate - lever * roll_rate,
+                                             -in.v[0] + roll_rate * side * arm);
+      if (!(n.normal > 0.0)) continue;  // the support's damper holds the rail back: the wheel leaves it
       const double c = std::cbrt(n.normal), c2 = c * c;
       const double xi = -value(p, k, q, kRadius) - side * arm * turn;
       const double xi_y = (rel.yd - lever * roll_rate) / V - rel.psi;  // the contact point's lateral creepage
@@ -158,6 +174,20 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     }
     return w;
   }
+  /// A branch's normal force and its resultant: Hertz alone on a rigid track
+  /// (hertz_point_force, the bits of the law without a track), else Hertz in
+  /// series with the support's normal compliance plus its normal damping at
+  /// the point's approach rate (track_in_series.hpp), at the point's velocity
+  /// (vy, vz) against its rail; not below 0 (a contact does not pull).
+  static HertzPointForce normal_force(const double* p, double dv, double theta, double approach, bool left,
+                                      double arm, double lever, double a_y, double a_z, double vy, double vz) {
+    if (a_y == 0.0 && a_z == 0.0) return hertz_point_force(dv, theta, approach, left, arm, lever);
+    const NormalSupport t = normal_support(theta, a_y, a_z, p[kTrackLateralC], p[kTrackC]);
+    const double dn = dv * std::cos(theta);
+    double N = series_normal_force(dn, approach, t.compliance);
+    if (t.damping > 0.0) N += t.damping * normal_approach_rate(left ? 1.0 : -1.0, theta, vy, vz);
+    return point_force_resultant(dn, N > 0.0 ? N : 0.0, theta, left, arm, lever);
+  }
   static LawOutput<4> evaluate(const double* p, int mode, const LawInput<4>& in) {
     const Wheel w = wheel(p, mode, in);
     return {{w.f[0], w.f[1], w.f[2], w.f[3]}};
@@ -168,20 +198,30 @@ struct WheelRailElastic : ConnectorLawBase<4> {
   /// vertically and laterally (a normal may point either way), times the
   /// largest arm squared in roll; the creep damping f22 / V laterally, f22 l^2
   /// / V in roll (l the contact's depth below the axle) and f11 b^2 / V in yaw
-  /// at N_max (no yaw stiffness: creep only).
+  /// at N_max (no yaw stiffness: creep only). With a track in series the
+  /// normal stiffness is the series one, kn / (1 + kn lambda), and the
+  /// support's normal damping C_n adds to the vertical and lateral rows (times
+  /// the arm squared in roll), lambda and C_n at the node's contact angle.
   static LawTangent tangent(const double* p, int, int row) {
     const double V = p[kSpeed], n = p[10], c = std::cbrt(n);
+    const double a_y = p[kTrackLateralK] > 0.0 ? 1.0 / p[kTrackLateralK] : 0.0;
+    const double a_z = p[kTrackK] > 0.0 ? 1.0 / p[kTrackK] : 0.0;
     double k = 0.0, d = 0.0;
     for (int b = 0; b < kBranches; ++b)
       for (int i = 0; i < kNy; ++i)
         for (int j = 0; j < kNr; ++j) {
           if (node(p, b, i, j, kValid) != 1.0) continue;
-          const double kn = 1.5 * c / node(p, b, i, j, kApproach), arm = node(p, b, i, j, kArm);
+          const NormalSupport t = normal_support(node(p, b, i, j, kAngle), a_y, a_z, p[kTrackLateralC], p[kTrackC]);
+          const double hertz = 1.5 * c / node(p, b, i, j, kApproach), arm = node(p, b, i, j, kArm);
+          const double kn = hertz / (1.0 + hertz * t.compliance);
           const double lever = std::fabs(node(p, b, i, j, kHeight)) + std::fabs(p[kH0]);
           if (row == 0 || row == 1) k = std::fmax(k, kn);
           if (row == 2) k = std::fmax(k, kn * (arm * arm + lever * lever));
-          if (row == 1) d = std::fmax(d, node(p, b, i, j, kK22) * c * c / V);
-          if (row == 2) d = std::fmax(d, node(p, b, i, j, kK22) * c * c * lever * lever / V);
+          if (row == 0) d = std::fmax(d, t.damping);
+          if (row == 1) d = std::fmax(d, node(p, b, i, j, kK22) * c * c / V + t.damping);
+          if (row == 2)
+            d = std::fmax(d, node(p, b, i, j, kK22) * c * c * lever * lever / V +
+                                 t.damping * (arm * arm + lever * lever));
           if (row == 3) d = std::fmax(d, node(p, b, i, j, kK11) * c * c * arm * arm / V);
         }
     return {k, d};
@@ -190,7 +230,8 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     return "wheel_rail_elastic: each wheel's Hertz contacts about their rest penetration (their stiffness "
            "1.5 N^(1/3)/c) and Kalker's creep at each contact's load, saturated if chosen; the table is bilinear "
            "between nodes 0.25 mm and 0.5 mrad apart at the default widths, so the linearisation is a cell's slope; "
-           "the creep damping falls as 1/V";
+           "the creep damping falls as 1/V; with a track in series (track_stiffness, track_lateral_stiffness) "
+           "the normal stiffness is the series one and the support's damping C_n acts along each normal";
   }
 #ifndef RAILCAR_GENERATED_KERNEL
   static int mode(const std::map<std::string, std::string>& w) { return WheelRailProfile::saturation_mode(w); }

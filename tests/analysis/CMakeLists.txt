@@ -9,7 +9,7 @@ add_executable(railcar_analysis_tests equilibrium_test.cpp modes_test.cpp freque
                stepped_sweep_test.cpp rest_gaps_test.cpp
                klingel_test.cpp wickens_test.cpp declared_groups_test.cpp nonlinear_critical_speed_test.cpp
                hopper_3d_test.cpp alignment_step_test.cpp track_geometry_test.cpp curving_test.cpp
-               rest_cache_test.cpp beyond_table_probe_test.cpp)
+               rest_cache_test.cpp beyond_table_probe_test.cpp elastic_track_test.cpp)
 # declared_kinds_test reads the history channels and case columns (railcar_plotting, railcar_case);
 # modes_test and frequency_response_test call the commands in process (railcar_cli).
 target_link_libraries(railcar_analysis_tests PRIVATE railcar_analysis railcar_studies railcar_cli

@@ -8,7 +8,11 @@
 //   vertical forces carry W and their roll moments balance, centred with each
 //   wheel's Hertz penetration in closed form;
 // - on the cone at small y its yaw moment is -2 f11 b lambda_e y / r0;
-// - it declares its rails, its side slot and that it carries its wheel whole.
+// - it declares its rails, its side slot and that it carries its wheel whole;
+// - with a track in series (track_in_series.hpp): at rest each wheel's
+//   penetration is its Hertz approach plus the support's give under its load
+//   (by hand), the vertical damping is the support's, and a wheel leaving its
+//   rail faster than the damper lets the rail follow carries nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,10 +46,17 @@ struct Pair {
 constexpr Pair kCone{"conical_wheel.csv", "knife_edge_rail.csv", 1.43, 0.0};
 constexpr Pair kAar{"aar_1_20_wheel.csv", "136re_rail.csv", 1.4351, 40.0};
 
+/// The track under a wheel: vertical and lateral support stiffness and damping (0: rigid, none).
+struct Track {
+  double k = 0.0, c = 0.0, k_lateral = 0.0, c_lateral = 0.0;
+};
+
 /// One wheel's parameters (side +1 left, -1 right), tabulated as the assembler does.
-std::vector<double> elastic_parameters(const Pair& q, double side) {
+std::vector<double> elastic_parameters(const Pair& q, double side, const Track& track = {}) {
   std::vector<double> p(E::stored, 0.0);
-  const double keys[] = {0.3, 2.1e11, 0.3, q.gauge, 1.3462, kR0, q.inclination, 0.012, 0.008, 0.254, 5e5};
+  const double keys[] = {0.3, 2.1e11, 0.3, q.gauge, 1.3462, kR0, q.inclination, 0.012, 0.008, 0.254, 5e5,
+                         track.k, track.c, track.k_lateral, track.c_lateral};
+  static_assert(std::size(keys) == std::size(E::keys));
   std::copy(std::begin(keys), std::end(keys), p.begin());
   ParameterValues v;
   v.words = {{"wheel_profile", profile_file(q.wheel)}, {"rail_profile", profile_file(q.rail)}};
@@ -77,10 +88,10 @@ struct Sum {
   double f[4];
 };
 Sum both(const std::vector<double>& l, const std::vector<double>& r, int mode, double h, double y, double roll,
-         double psi) {
+         double psi, double h_rate = 0.0) {
   Sum s{{0, 0, 0, 0}};
   for (const std::vector<double>* p : {&l, &r}) {
-    const LawInput<4> in{{(*p)[E::kH0] - h, -y, -roll, -psi}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+    const LawInput<4> in{{(*p)[E::kH0] - h, -y, -roll, -psi}, {-h_rate, 0.0, 0.0, 0.0}, 0.0};
     const LawOutput<4> o = E::evaluate(p->data(), mode, in);
     for (int k = 0; k < 4; ++k) s.f[k] += o.f[k];
   }
@@ -187,6 +198,83 @@ TEST(WheelRailElastic, ConesYawMomentAtSmallYIsTheClosedForm) {
     // (0.25 %) and the roll's bilinear interpolation (0.1 % of the loads).
     EXPECT_NEAR(s.f[3], -2.0 * f11 * kB * lambda_e * y / kR0, 0.01 * std::fabs(2.0 * f11 * kB * lambda_e * y / kR0))
         << y;
+  }
+}
+
+// The track in series (track_in_series.hpp, docs/lateral.md "The track in
+// series"): a centred wheel under W/2 at contact angle theta carries N = (W/2)
+// / cos(theta) along its normal, which the Hertz spring takes with an approach
+// c N^(2/3) and the support with a give N lambda along the normal, lambda =
+// sin^2 / K_y + cos^2 / K_z; the vertical penetration is their sum over
+// cos(theta). With a rigid lateral support that is the Hertz penetration plus
+// W / (2 K_z): the track's deflection under the wheel load. The listing's
+// KRAIL 1.75e7 N/m; the lateral 4e7 N/m only a second value to test the
+// projection with (no source claimed).
+TEST(WheelRailElastic, TrackInSeriesRestsAtTheHertzApproachPlusTheTracksDeflection) {
+  const contact::ElasticMaterial m;
+  for (const Pair& q : {kCone, kAar})
+    for (const Track& track : {Track{1.75e7, 0.0, 0.0, 0.0}, Track{1.75e7, 0.0, 4e7, 0.0}})
+      for (const double W : {66e3, 292e3}) {
+        const std::vector<double> l = elastic_parameters(q, 1.0, track), r = elastic_parameters(q, -1.0, track);
+        const contact::ContactPoint& c = gap_table(q).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
+        const double theta = c.contact_angle, N = 0.5 * W / std::cos(theta);
+        const double give = N * (std::pow(std::sin(theta), 2) * (track.k_lateral > 0.0 ? 1.0 / track.k_lateral : 0.0) +
+                                 std::pow(std::cos(theta), 2) / track.k);
+        const double dv = closed_form_penetration(c, W) + give / std::cos(theta);
+        if (track.k_lateral == 0.0) EXPECT_NEAR(give / std::cos(theta), 0.5 * W / track.k, 1e-15) << q.wheel;
+        // The series is solved to rounding (Newton until it stops falling): W to 1e-9, as Hertz alone above.
+        const Sum s = both(l, r, 0, l[E::kH0] - dv, 0.0, 0.0, 0.0);
+        EXPECT_NEAR(s.f[0], W, 1e-9 * W) << q.wheel << " " << W << " " << track.k_lateral;
+        EXPECT_NEAR(s.f[1], 0.0, 1e-9 * W) << q.wheel;
+        EXPECT_NEAR(s.f[2], 0.0, 1e-9 * W) << q.wheel;
+        // The track's give dominates on the listing's KRAIL: 7 mm at 124.6 kN against Hertz's 0.1 mm.
+        EXPECT_GT(give, 10.0 * closed_form_penetration(c, W) * std::cos(theta)) << q.wheel << " " << W;
+      }
+}
+
+// The support's damping: on a vertical support (rigid laterally) the normal
+// damping is C_z / cos^2(theta) and the approach rate cos(theta) h', so the
+// vertical force's rate part is C_z h' per wheel whatever the contact angle
+// (track_in_series.hpp); with a lateral support too it is C_n cos^2(theta),
+// C_n = (sin^2 C_y / K_y^2 + cos^2 C_z / K_z^2) / lambda^2. Both exact to
+// rounding (1e-9 relative: the rest force is subtracted). A wheel rising
+// faster than the damper's force can follow (C v > the spring's N) carries
+// nothing: the law's force is never a pull (the listing's K d + C v may be).
+TEST(WheelRailElastic, TrackInSeriesDampsTheApproachRateAndNeverPulls) {
+  const double W = 124.6e3 * 2.0, K = 1.75e7, C = 22500.0, rate = 0.01;
+  for (const Pair& q : {kCone, kAar}) {
+    const contact::ContactPoint& c = gap_table(q).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
+    const double theta = c.contact_angle, sn = std::sin(theta), cs = std::cos(theta);
+    for (const Track& track : {Track{K, C, 0.0, 0.0}, Track{K, C, 4e7, 6e4}}) {
+      const std::vector<double> l = elastic_parameters(q, 1.0, track), r = elastic_parameters(q, -1.0, track);
+      const double h = l[E::kH0] - 0.5 * W / K;
+      const Sum rest = both(l, r, 0, h, 0.0, 0.0, 0.0);
+      const Sum moving = both(l, r, 0, h, 0.0, 0.0, 0.0, -rate);  // falling: h' < 0, the approach grows
+      double per_wheel = C;
+      if (track.k_lateral > 0.0) {
+        const double ay = 1.0 / track.k_lateral, az = 1.0 / K, lambda = sn * sn * ay + cs * cs * az;
+        per_wheel = cs * cs * (sn * sn * track.c_lateral * ay * ay + cs * cs * C * az * az) / (lambda * lambda);
+      }
+      EXPECT_NEAR(moving.f[0] - rest.f[0], 2.0 * per_wheel * rate, 1e-9 * rest.f[0]) << q.wheel;
+      // Rising at 10 m/s: C v = 225 kN per wheel against the spring's 125 kN.
+      const Sum leaving = both(l, r, 0, h, 0.0, 0.0, 0.0, 10.0);
+      EXPECT_EQ(leaving.f[0], 0.0) << q.wheel;
+    }
+  }
+}
+
+// A track damping without its stiffness would be a damper under a rigid rail,
+// which does not move: the law refuses it when tabulated (the assembler's
+// file:line:col error), rather than dropping it silently.
+TEST(WheelRailElastic, TrackDampingWithoutItsStiffnessIsRefused) {
+  for (const Track& track : {Track{0.0, 22500.0, 0.0, 0.0}, Track{1.75e7, 0.0, 0.0, 1e4}}) {
+    std::vector<double> p(E::stored, 0.0);
+    const double keys[] = {0.3, 2.1e11, 0.3, kCone.gauge, 1.3462, kR0, 0.0, 0.012, 0.008, 0.254, 5e5,
+                           track.k, track.c, track.k_lateral, track.c_lateral};
+    std::copy(std::begin(keys), std::end(keys), p.begin());
+    ParameterValues v;
+    v.words = {{"wheel_profile", profile_file(kCone.wheel)}, {"rail_profile", profile_file(kCone.rail)}};
+    EXPECT_NE(E::tabulate(p.data(), v).find("needs track"), std::string::npos);
   }
 }
 
