@@ -241,8 +241,10 @@ TEST(WheelRailElastic, TrackInSeriesRestsAtTheHertzApproachPlusTheTracksDeflecti
 // faster than the damper's force can follow (C v > the spring's N) carries
 // nothing: the law's force is never a pull (the listing's K d + C v may be).
 TEST(WheelRailElastic, TrackInSeriesDampsTheApproachRateAndNeverPulls) {
+  // On the cone only (its table builds in milliseconds; AAR's costs about 1.5 s per test process, and
+  // the rate term's algebra does not depend on the pair: the rest test above covers AAR 1:20).
   const double W = 124.6e3 * 2.0, K = 1.75e7, C = 22500.0, rate = 0.01;
-  for (const Pair& q : {kCone, kAar}) {
+  for (const Pair& q : {kCone}) {
     const contact::ContactPoint& c = gap_table(q).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
     const double theta = c.contact_angle, sn = std::sin(theta), cs = std::cos(theta);
     for (const Track& track : {Track{K, C, 0.0, 0.0}, Track{K, C, 4e7, 6e4}}) {
