@@ -278,22 +278,34 @@ CarPeriodMap::Lanes* CarPeriodMap::lanes_of(int w) {
 
 void CarPeriodMap::advance_all(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
                                std::vector<char>& ok) {
+  advance_chunks(speeds, periods, xs, ok, false);
+}
+
+void CarPeriodMap::advance_each(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                                std::vector<char>& ok) {
+  advance_chunks(speeds, periods, xs, ok, true);
+}
+
+void CarPeriodMap::advance_chunks(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                                  std::vector<char>& ok, bool own_speeds) {
   const size_t C = xs.size();
   ok.assign(C, 0);
-  // In turn, chunk by chunk (each chunk's lanes in turn: their use_speed
-  // calls in advance()'s order), up to the first that fails.
+  // Chunk by chunk (each chunk's lanes in turn: their use_speed calls in
+  // advance()'s order). advance_all stops at the first that fails;
+  // advance_each (own_speeds) runs every integration at its own speed and
+  // discretisation, and a failure is only its own.
   for (size_t first = 0; first < C;) {
     Lanes* lanes = chunk_lanes(C - first);
-    if (!lanes) {
+    const size_t count = lanes ? std::min(C - first, static_cast<size_t>(lanes->batch->lanes())) : 1;
+    if (lanes) {
+      advance_lanes(*lanes, speeds, periods, xs, first, count, ok, own_speeds);
+    } else {
+      if (own_speeds) fix_discretisation(speeds[first]);
       ok[first] = advance(speeds[first], periods, xs[first]);
-      if (!ok[first]) return;
-      ++first;
-      continue;
     }
-    const size_t count = std::min(C - first, static_cast<size_t>(lanes->batch->lanes()));
-    advance_lanes(*lanes, speeds, periods, xs, first, count, ok);
-    for (size_t i = first; i < first + count; ++i)
-      if (!ok[i]) return;
+    if (!own_speeds)
+      for (size_t i = first; i < first + count; ++i)
+        if (!ok[i]) return;
     first += count;
   }
 }
@@ -311,23 +323,6 @@ CarPeriodMap::Lanes* CarPeriodMap::chunk_lanes(size_t left) {
   return lanes;
 }
 
-void CarPeriodMap::advance_each(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
-                                std::vector<char>& ok) {
-  const size_t C = xs.size();
-  ok.assign(C, 0);
-  for (size_t first = 0; first < C;) {
-    Lanes* lanes = chunk_lanes(C - first);
-    if (!lanes) {
-      fix_discretisation(speeds[first]);
-      ok[first] = advance(speeds[first], periods, xs[first]);
-      ++first;
-      continue;
-    }
-    const size_t count = std::min(C - first, static_cast<size_t>(lanes->batch->lanes()));
-    advance_lanes(*lanes, speeds, periods, xs, first, count, ok, true);
-    first += count;
-  }
-}
 
 void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, int periods,
                                  std::vector<std::vector<double>>& xs, size_t first, size_t count,

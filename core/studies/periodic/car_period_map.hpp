@@ -151,6 +151,9 @@ class CarPeriodMap : public PeriodicSystem {
   /// own speed (fix_discretisation(speeds[first + i]) then advance()), and every lane's ok is its own.
   void advance_lanes(Lanes& lanes, const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
                      size_t first, size_t count, std::vector<char>& ok, bool own_discretisation = false);
+  /// advance_all (own_speeds false) and advance_each (true), chunk by chunk.
+  void advance_chunks(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
+                      std::vector<char>& ok, bool own_speeds);
   /// The lanes a chunk of `left` integrations runs in (advance_all, advance_each); nullptr: one on its own.
   Lanes* chunk_lanes(size_t left);
   /// The lanes of width w (4 or 8), made when first asked for; nullptr where the lane kernel cannot be had.
