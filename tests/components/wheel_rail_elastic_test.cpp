@@ -309,7 +309,9 @@ TEST(WheelRailElastic, TrackInSeriesRestsAtTheHertzApproachPlusTheTracksDeflecti
         const double give = N * (std::pow(std::sin(theta), 2) * (track.k_lateral > 0.0 ? 1.0 / track.k_lateral : 0.0) +
                                  std::pow(std::cos(theta), 2) / track.k);
         const double dv = closed_form_penetration(c, W) + give / std::cos(theta);
-        if (track.k_lateral == 0.0) EXPECT_NEAR(give / std::cos(theta), 0.5 * W / track.k, 1e-15) << q.wheel;
+        if (track.k_lateral == 0.0) {
+          EXPECT_NEAR(give / std::cos(theta), 0.5 * W / track.k, 1e-15) << q.wheel;
+        }
         // The series is solved to rounding (Newton until it stops falling): W to 1e-9, as Hertz alone above.
         const Sum s = both(l, r, 0, l[E::kH0] - dv, 0.0, 0.0, 0.0);
         EXPECT_NEAR(s.f[0], W, 1e-9 * W) << q.wheel << " " << W << " " << track.k_lateral;
