@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "command.hpp"
 
@@ -128,6 +129,57 @@ TEST(CliPeriodic, TheCorrectedCarHoldsItsStuckWedgesAndMatchesTheSweepAtOneSpeed
   EXPECT_EQ(std::stod(fields(srows[2])[1]), 12.51);
   const double roll_sweep2 = std::stod(fields(srows[2])[static_cast<size_t>(it - sh.begin())]);
   EXPECT_NEAR(std::stod(second[roll_col]), roll_sweep2, 0.02 * roll_sweep2);
+}
+
+// Block shooting in speed (--block, docs/periodic.md "Block shooting") through
+// the command's speed loop: the corrected car on 12.7 mm joints, 12.5-12.53
+// m/s in 4 points (stability judged at the last), one speed at a time and with
+// --block 2. The first two points are the start and one sequential point (a
+// block needs a secant through two orbits), so the block takes the last two,
+// and the command says so. Each point's roll p-p matches the sequential run's
+// within 2.3e-4 deg, the continuation's own uncertainty (docs/periodic.md
+// "Cost": its tolerance, 2e-3 of the scales, allows 2 urad of roll at each end
+// of the peak to peak; the two paths may hold the stuck wedges' memories at
+// other values, "Held memories"; found: 0 at 12.52 m/s, the block's first
+// point, which starts as the sequential one does, and 1.3e-5 deg at 12.53),
+// at the same speeds, with the same verdict. This checks the command's loop
+// (the grid, the block's bookkeeping, the output); a lane integrated at
+// another point's speed is caught by Shooting.ABlockOfFrequencies... and
+// CarLanes.IntegrationsAtTheirOwnSpeeds... (here it changed the last point by
+// 5e-9 deg only: the 12.52 m/s point converged first, and 12.53 then ran alone).
+TEST(CliPeriodic, ABlockOfSpeedsGivesTheSequentialPointsAtTheSameSpeeds) {
+  const fs::path d = scratch("periodic_block");
+  std::map<std::string, std::vector<std::vector<std::string>>> runs;
+  for (const std::string block : {"1", "2"}) {
+    const std::vector<std::string> a = {"periodic", kCorrected, "--speeds", "12.5:12.53", "--points", "4",
+                                        "--settle-periods", "5", "--stability-every", "4", "--block", block,
+                                        "--track", "harmonic", "--track-param", "input=twist_roll",
+                                        "--track-param", "amplitude=0.0127", "--out", (d / block).string()};
+    const Result r = railcar(a, d);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_EQ(r.out.find("block shooting:") != std::string::npos, block == "2") << r.out;
+    if (block == "2") {
+      EXPECT_NE(r.out.find("gave 2 of the points"), std::string::npos) << r.out;
+    }
+    for (const std::string& row : lines(slurp(d / block / "periodic.csv"))) runs[block].push_back(fields(row));
+  }
+  ASSERT_EQ(runs["1"].size(), 5u);
+  ASSERT_EQ(runs["2"].size(), 5u);
+  const std::vector<std::string> h = names(runs["1"][0]);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(h.begin(), h.end(), name);
+    EXPECT_NE(it, h.end()) << name;
+    return static_cast<size_t>(it - h.begin());
+  };
+  const size_t speed = col("speed"), roll = col("roll_p2p"), stable = col("stable");
+  for (size_t i = 1; i < 5; ++i) {
+    const std::vector<std::string>& one = runs["1"][i];
+    const std::vector<std::string>& two = runs["2"][i];
+    ASSERT_LT(std::max({speed, roll, stable}), std::min(one.size(), two.size()));
+    EXPECT_EQ(std::stod(two[speed]), std::stod(one[speed])) << i;
+    EXPECT_NEAR(std::stod(two[roll]), std::stod(one[roll]), 2.3e-4) << i;
+    EXPECT_EQ(two[stable], one[stable]) << i;
+  }
 }
 
 }  // namespace
