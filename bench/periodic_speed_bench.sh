@@ -31,6 +31,14 @@
 # "Block shooting"; Newton-Picard runs take 1 only); a block run is scored
 # against its sequential run (W = 1) as well as against the sweeps, and each
 # run's roll p-p against the cheapest accurate sweep is printed.
+# SHARED (default "0") runs each Newton continuation with each of 0 (as
+# before) and 1 (--shared-rail-samples: step counts per period rounded up to a
+# multiple of 128 and the rails of lanes at one step count sampled once,
+# docs/periodic.md "Shared rail samples"); a shared run is keyed and named
+# with an "s" after its block ("-b4s", "-b1s") and scored against the same
+# block's unshared run (the discretisation's effect and the path's) as well
+# as against the sweeps; its scalar-step equivalents are over its own
+# --lanes 1 run's CPU per step where there is one.
 # Needs build/railcar and python3. OUT (default build/periodic-speed-bench) keeps the runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,6 +55,7 @@ ACCURACY_DEG=${ACCURACY_DEG:-2.3e-4}
 LANES=${LANES:-"1 auto"}
 PREDICTOR=${PREDICTOR:-0}
 BLOCKS=${BLOCKS:-1}
+SHARED=${SHARED:-0}
 mkdir -p "$OUT"
 # "wall W" and "cpu U S" (user and system seconds) of a command, appended to FILE.
 timed() {
@@ -64,14 +73,18 @@ for m in $SHOOTINGS; do
   for k in $STABILITY; do
     for l in $LANES; do
       for w in $BLOCKS; do
-        if [ "$w" != 1 ] && [ "$m" != newton ]; then continue; fi
-        run="periodic-$m-k$k-l$l"
-        if [ "$w" != 1 ]; then run="$run-b$w"; fi
-        if [ ! -e "$OUT/$run/periodic.csv" ]; then
-          timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
-            --stability-every "$k" --shooting "$m" --lanes "$l" --predictor-periods "$PREDICTOR" --block "$w" --force \
-            --out "$OUT/$run" > "$OUT/$run.txt"
-        fi
+        for sh in $SHARED; do
+          if { [ "$w" != 1 ] || [ "$sh" != 0 ]; } && [ "$m" != newton ]; then continue; fi
+          run="periodic-$m-k$k-l$l"
+          extra=()
+          if [ "$w" != 1 ] || [ "$sh" != 0 ]; then run="$run-b$w"; fi
+          if [ "$sh" != 0 ]; then run="${run}s"; extra=(--shared-rail-samples); fi
+          if [ ! -e "$OUT/$run/periodic.csv" ]; then
+            timed "$OUT/$run.txt" "$RAILCAR" periodic "$CAR" "${track[@]}" --speeds "$SPEEDS" --points "$POINTS" \
+              --stability-every "$k" --shooting "$m" --lanes "$l" --predictor-periods "$PREDICTOR" --block "$w" \
+              "${extra[@]}" --force --out "$OUT/$run" > "$OUT/$run.txt"
+          fi
+        done
       done
     done
   done
@@ -82,7 +95,7 @@ for s in $SETTLES; do
       --settle "$s" --measure 1 --quiet --force --out "$OUT/sweep-$s" > "$OUT/sweep-$s.txt"
   fi
 done
-OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" LANES="$LANES" ACCURACY_DEG="$ACCURACY_DEG" BLOCKS="$BLOCKS" \
+OUT="$OUT" SETTLES="$SETTLES" STABILITY="$STABILITY" SHOOTINGS="$SHOOTINGS" LANES="$LANES" ACCURACY_DEG="$ACCURACY_DEG" BLOCKS="$BLOCKS" SHARED="$SHARED" \
   STEP_S=0.0001 python3 - <<'EOF2'
 import csv, math, os, re
 out, acc = os.environ["OUT"], float(os.environ["ACCURACY_DEG"])
@@ -94,15 +107,20 @@ def times(path):
 runs = {}
 lanes = os.environ["LANES"].split()
 blocks = os.environ["BLOCKS"].split()
+shared = os.environ["SHARED"].split()
 keys = [(m, k, l) for m in os.environ["SHOOTINGS"].split() for k in os.environ["STABILITY"].split() for l in lanes]
-# Block runs (W > 1) are keyed (method, K, lanes, "bW"); the sequential ones as before.
-keys += [(m, k, l, f"b{w}") for m in os.environ["SHOOTINGS"].split() if m == "newton"
-         for k in os.environ["STABILITY"].split() for l in lanes for w in blocks if w != "1"]
-if "1" not in blocks:
+# Block runs (W > 1) are keyed (method, K, lanes, "bW"), shared-sample runs (method, K, lanes, "bWs");
+# the sequential unshared ones as before.
+keys += [(m, k, l, f"b{w}" + ("s" if sh != "0" else "")) for m in os.environ["SHOOTINGS"].split() if m == "newton"
+         for k in os.environ["STABILITY"].split() for l in lanes for w in blocks for sh in shared
+         if w != "1" or sh != "0"]
+if "1" not in blocks or "0" not in shared:
     keys = [key for key in keys if len(key) == 4]
 for key in keys:
     m_, k, l = key[:3]
-    name = f"--shooting {m_} --stability-every {k} --lanes {l}" + (f" --block {key[3][1:]}" if len(key) == 4 else "")
+    name = f"--shooting {m_} --stability-every {k} --lanes {l}" + (
+        f" --block {key[3][1:].rstrip('s')}" + (" --shared-rail-samples" if key[3].endswith("s") else "")
+        if len(key) == 4 else "")
     path = f"{out}/periodic-{m_}-k{k}-l{l}" + (f"-{key[3]}" if len(key) == 4 else "")
     if not os.path.exists(f"{path}.txt"):
         print(f"periodic {name}: not run")
@@ -134,15 +152,29 @@ for key, r in runs.items():
     m_, k, l = key[:3]
     base = runs.get((m_, k, lanes[0]))
     if len(key) == 4:
-        # A block run against its sequential run (the same method, K and lanes): another path, the same tolerance.
-        seq = runs.get((m_, k, l))
-        if seq:
+        # A block run against its sequential run (the same method, K and lanes): another path, the same tolerance;
+        # a shared-sample run also against the same block unshared (another discretisation, and path).
+        tag = key[3]
+        against = [((m_, k, l), "--block 1")]
+        if tag.endswith("s"):
+            w_ = tag[1:-1]
+            against.append(((m_, k, l) if w_ == "1" else (m_, k, l, f"b{w_}"), f"--block {w_} unshared"))
+            if w_ != "1":
+                against.append(((m_, k, l, "b1s"), "--block 1 --shared-rail-samples"))
+        for other, what in against:
+            seq = runs.get(other)
+            if not seq or seq is r:
+                continue
             common = [v for v in r["per"] if v in seq["per"]]
             if common:
                 d = max(abs(r["per"][v] - seq["per"][v]) for v in common)
-                print(f"  --shooting {m_} --stability-every {k} --lanes {l} --block {key[3][1:]} against --block 1: roll p-p "
+                print(f"  {name} against {what}: roll p-p "
                       f"within {d:.2e} deg at {len(common)} speeds; RK4 steps {r['steps'] / seq['steps']:.3f} times, "
                       f"CPU {r['cpu'] / seq['cpu']:.3f} times")
+        lane1 = runs.get((m_, k, lanes[0], tag))
+        if lane1 and l != lanes[0]:
+            print(f"  {name} against --lanes {lanes[0]}: periodic.csv "
+                  f"{'the same bytes' if lane1['csv'] == r['csv'] else 'different bytes (shared samples: rounding)'}")
         continue
     if base and l != lanes[0]:
         same = base["csv"] == r["csv"] and base["steps"] == r["steps"] and base["integrations"] == r["integrations"]
@@ -184,7 +216,7 @@ if best:
         base = runs.get(k[:2] + ("1",) + k[3:]) or runs.get((k[0], k[1], "1"))
         equiv = r["cpu"] * base["steps"] / base["cpu"] if base else math.nan
         diffs = [abs(x - u) for v, x in r["per"].items() for s_, u in sweep.items() if abs(s_ - v) <= 5e-4]
-        block = f" --block {k[3][1:]}" if len(k) == 4 else ""
+        block = (f" --block {k[3][1:].rstrip('s')}" + (" --shared-rail-samples" if k[3].endswith("s") else "")) if len(k) == 4 else ""
         print(f"  --shooting {k[0]} --stability-every {k[1]} --lanes {k[2]}{block}: roll p-p within "
               f"{max(diffs) if diffs else math.nan:.2e} deg of the {best['settle']} s sweep at {len(diffs)} speeds")
         print(f"cheapest sweep within {acc:g} deg: settle {best['settle']} s; continuation (--shooting {k[0]} "

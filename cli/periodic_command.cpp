@@ -47,6 +47,7 @@ struct PeriodicOptions {
   std::string classify_start = "rest";  // --classify-start: rest at every speed, or carried from the previous speed
   std::string arclength_scale = "step", tangent = "null-vector", differences = "forward";
   bool force = false, quiet = false, check = false, plot = false, classify = false;
+  bool shared_rail_samples = false;  // --shared-rail-samples
   bool settle_given = false;  // --settle-periods on the command line (--classify's default is 200, not 30)
   double check_settle = 20.0, check_measure = 5.0;  // [s] per speed of the --check sweep
 };
@@ -209,7 +210,8 @@ int periodic_main(const PeriodicOptions& o) {
   std::unique_ptr<StagedOutput> out;
   if (!o.out.empty()) out = std::make_unique<StagedOutput>(o.out, o.force);
   periodic::CarPeriodMap map(lc.spec, m, case_metrics_options(lc.spec, m, AarCase::none, 0.0),
-                            o.lanes == "auto" ? 0 : std::stoi(o.lanes));  // one of auto, 1, 4, 8 (checked)
+                            o.lanes == "auto" ? 0 : std::stoi(o.lanes),  // one of auto, 1, 4, 8 (checked)
+                            o.shared_rail_samples);
   periodic::SpeedResponseOptions so;
   so.first = first, so.last = last, so.points = o.points, so.periods = o.periods, so.settle_periods = o.settle;
   so.stability_every = o.stability_every;
@@ -229,10 +231,14 @@ int periodic_main(const PeriodicOptions& o) {
               "joints); listing_car has no periodic response to find (docs/periodic.md)\n");
   std::printf("  state: %d components; shooting on %d period(s) of the input, step at most %g s; sequential shooting by %s\n",
               map.dimension(), o.periods, lc.spec.solver.step, o.shooting.c_str());
+  if (map.shared_samples())
+    std::printf("  shared rail samples: %ld steps per period rounded up to a multiple of %ld, the rails of lanes at one "
+                "step count sampled once a stage (results as --lanes 1 up to rounding, not bit for bit)\n",
+                map.steps_per_period(first), periodic::CarPeriodMap::kSharedStepQuantum);
   if (map.lanes() > 1)
     std::printf("  lanes: %d (each batch of period integrations, the monodromy's columns and the perturbation check's "
-                "runs, %d at a time in the lane kernel; the same results as --lanes 1)\n",
-                map.lanes(), map.lanes());
+                "runs, %d at a time in the lane kernel; %s)\n",
+                map.lanes(), map.lanes(), map.shared_samples() ? "the rails shared across speeds" : "the same results as --lanes 1");
   else
     std::printf("  lanes: 1 (one period integration at a time%s%s)\n", map.lanes_note().empty() ? "" : ": ",
                 map.lanes_note().c_str());
@@ -393,6 +399,11 @@ void add_periodic_command(CLI::App& app, CommandAction& action) {
                   "at a time); needs --shooting newton (docs/periodic.md \"Block shooting\")")
       ->check(count_in(1, 64))
       ->type_name("W");
+  cmd->add_flag("--shared-rail-samples", o->shared_rail_samples,
+                "every period integration takes a step count per period rounded up to a multiple of 128, so that "
+                "lanes at neighbouring speeds (--block's) are at the same distances along the track and their rails "
+                "are sampled once a stage, each lane's rates scaled by its speed; results within rounding of the "
+                "same step counts without it, not bit for bit (docs/periodic.md \"Shared rail samples\")");
   cmd->add_option("--lanes", o->lanes,
                   "period integrations of one batch (the monodromy's columns, the perturbation check's runs, "
                   "Newton-Picard's directional derivatives) run together in one thread's SIMD lanes (the lane "

@@ -284,6 +284,37 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   return true;
 }
 
+bool ProfileRail::update_lanes_at_distance(double t, const ProfileRail* const* rails, unsigned lanes, unsigned& active,
+                                           const LaneRails& out, std::exception_ptr* error) {
+  const int W = out.lanes, n = static_cast<int>(axle_x_.size());
+  if (listing_) return false;
+  for (int l = 0; l < W; ++l) {
+    if (!(lanes >> l & 1u)) continue;
+    const ProfileRail* r = rails[l];
+    if (!r || r->listing_ || r->profile_ != profile_ || r->s0_ != s0_ || r->behind_ != behind_) return false;
+  }
+  // This input's axle distances (fill()'s s_i(t)), sampled once.
+  for (int i = 0; i < n; ++i) s_[static_cast<size_t>(i)] = axle_distance(t, i);
+  try {
+    profile_->sample(s_.data(), n, points_.data());
+  } catch (const std::exception& e) {
+    const std::exception_ptr failed = std::make_exception_ptr(failure(t, e));
+    for (int l = 0; l < W; ++l)
+      if (lanes >> l & 1u) error[l] = failed, active &= ~(1u << l);
+    return true;
+  }
+  // Each lane's channels from the samples at its own speed (put_axle: fill()'s law).
+  for (int l = 0; l < W; ++l) {
+    if (!(lanes >> l & 1u)) continue;
+    const double V = rails[l]->speed_;
+    for (int i = 0; i < n; ++i) {
+      const size_t right = static_cast<size_t>(2 * i) * W + l;
+      put_axle(points_[static_cast<size_t>(i)], V, right, right + W, out.z, out.zd, out.y, out.yd);
+    }
+  }
+  return true;
+}
+
 double start_distance(const RailSpec& rail, const std::vector<double>& axle_x) {
   if (rail.start_distance) return *rail.start_distance;
   return axle_x.empty() ? 0.0 : axle_x.front() - axle_x.back();

@@ -56,6 +56,23 @@ class ProfileRail : public RailInput {
   bool update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
                     std::exception_ptr* error) override;
 
+  /// A lane form for lanes that are at one distance along the track though
+  /// at their own speeds (the period map's lanes of one step count per
+  /// period: core/studies/periodic/car_period_map.cpp, "shared rail
+  /// samples"): this input, lane `lead` of out, at t; and every lane l with
+  /// bit l set in `lanes`, rails[l] a ProfileRail on this one's profile (the
+  /// same object), axles and s_0. The profile is sampled once, at this
+  /// input's axle distances s_i(t), and each lane's rails written from those
+  /// samples with its own speed (z the sample, zd = V_l times its slope: the
+  /// law of update()). So lane l gets its own update()'s values up to the
+  /// rounding of its distance s_0 + V_l t_l against this one's (this one's
+  /// own bits, and any lane's at this speed and t). Where the profile throws,
+  /// every lane of `lanes` gets that error in error[l] and leaves `active`.
+  /// False, having done nothing, where a lane's input is not of this profile,
+  /// axles and s_0, or either uses the listing's index pattern. Added for the
+  /// period map; update_lanes is unchanged.
+  bool update_lanes_at_distance(double t, const ProfileRail* const* rails, unsigned lanes, unsigned& active,
+                                const LaneRails& out, std::exception_ptr* error);
   bool listing_indices() const { return listing_; }
   /// The listing's index pattern advances from call to call; otherwise a sample at s_i(t).
   bool stateless_updates() const override { return !listing_; }

@@ -107,7 +107,7 @@ void bind_periodic(py::class_<PyModel>& c) {
          const py::object& settle_periods, const py::object& stability_every, const std::string& shooting,
          const std::string& arclength_scale, const std::string& tangent, const std::string& differences,
          const py::object& lanes_arg, const py::object& predictor_periods, const py::object& block,
-         const py::object& check_flag,
+         const py::object& shared_rail_samples, const py::object& check_flag,
          const py::object& check_settle,
          const py::object& check_measure, const py::kwargs& kw) {
         const std::vector<double> range = numbers_argument(speeds, "speeds");
@@ -153,6 +153,7 @@ void bind_periodic(py::class_<PyModel>& c) {
           if (lanes != 1 && lanes != 4 && lanes != 8)
             throw BadInput("lanes: expected \"auto\", 1, 4 or 8, got " + std::to_string(lanes));
         }
+        const bool shared = flag_argument(shared_rail_samples, "shared_rail_samples");  // as --shared-rail-samples
         // As --check, --check-settle and --check-measure (cli/periodic_command.cpp).
         const bool check = flag_argument(check_flag, "check");
         if (!check && (!check_settle.is_none() || !check_measure.is_none()))
@@ -176,7 +177,7 @@ void bind_periodic(py::class_<PyModel>& c) {
           std::unique_ptr<periodic::CarPeriodMap> map;
           try {
             map = std::make_unique<periodic::CarPeriodMap>(
-                lc.spec, *lc.model, case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes);
+                lc.spec, *lc.model, case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes, shared);
           } catch (const std::invalid_argument& e) {
             throw BadInput(o.file + ": " + e.what());
           }
@@ -193,7 +194,8 @@ void bind_periodic(py::class_<PyModel>& c) {
       py::arg("speeds"), py::arg("points") = 60, py::arg("periods") = 1, py::arg("settle_periods") = 30,
       py::arg("stability_every") = 1, py::arg("shooting") = "newton",
       py::arg("arclength_scale") = "step", py::arg("tangent") = "null-vector", py::arg("differences") = "forward",
-      py::arg("lanes") = "auto", py::arg("predictor_periods") = 0, py::arg("block") = 1, py::arg("check") = false, py::arg("check_settle") = py::none(),
+      py::arg("lanes") = "auto", py::arg("predictor_periods") = 0, py::arg("block") = 1,
+      py::arg("shared_rail_samples") = false, py::arg("check") = false, py::arg("check_settle") = py::none(),
       py::arg("check_measure") = py::none(),
       "The car's periodic responses on periodic track (track='harmonic'), by shooting, continued in speed over "
       "speeds=(FIRST, LAST), as `railcar periodic` (docs/periodic.md): per branch point speed, branch, stable, "
@@ -205,6 +207,8 @@ void bind_periodic(py::class_<PyModel>& c) {
       "taken in lanes and the lane-batch steps that took them); predictor_periods (as --predictor-periods: periods "
       "of time integration from each sequential point's predicted orbit before Newton, default 0); block (as --block: "
       "W speeds of the grid shot at once, default 1; the result's 'blocks' and 'block_points' count them); "
+      "shared_rail_samples (as --shared-rail-samples: step counts per period rounded up to a multiple of 128 and the "
+      "rails of lanes at one step count sampled once, results within rounding, default False); "
       "jumps, peak_speed, peak_roll_p2p_deg. check=True (as --check; check_settle 20 s and check_measure 5 s per speed by "
       "default) adds 'check': the stepped sweep up and down over the same speeds (sweep: direction, speed, roll_p2p_deg, "
       "wheel_load_ratio_min, sidebearer_contact_fraction, status) and the comparison (peaks, compared, "

@@ -10,7 +10,10 @@
 // perturbation check).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+
+#include "core/rail/profile_rail.hpp"
 
 #include "core/case/case_options.hpp"
 #include "core/case/case_run.hpp"
@@ -40,9 +43,10 @@ struct Car {
     o.load.track_params = {"input=twist_roll", "amplitude=0.0127"};
     lc = load_case(o);
   }
-  std::unique_ptr<CarPeriodMap> map(int lanes) const {
+  std::unique_ptr<CarPeriodMap> map(int lanes, bool shared_samples = false) const {
     return std::make_unique<CarPeriodMap>(lc.spec, *lc.model,
-                                          case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes);
+                                          case_metrics_options(lc.spec, *lc.model, AarCase::none, 0.0), lanes,
+                                          shared_samples);
   }
 };
 
@@ -182,6 +186,130 @@ TEST(CarLanes, IntegrationsAtTheirOwnSpeedsInLanesAreEachOnesOwnBitForBit) {
   }
   EXPECT_EQ(lanes->steps_taken(), one->steps_taken());
   EXPECT_EQ(lanes->lane_steps_taken(), lanes->steps_taken());  // seven in lanes, none on its own
+}
+
+// Shared rail samples (docs/periodic.md, "Shared rail samples"): the rails
+// of lanes at their own speeds but one step count per period, sampled once at
+// the first lane's distances, each lane's rates scaled by its own speed
+// (ProfileRail::update_lanes_at_distance), against each lane's own update().
+// Four ProfileRails on one harmonic profile at four speeds 0.0339 m/s apart
+// (the bench's grid step), each at stage c of step k of a period of N steps
+// from t0 = n0 T: at one distance in exact arithmetic.
+TEST(SharedRailSamples, LanesAtOneDistanceGetTheirOwnRailsToTheRoundingOfTheirDistances) {
+  const Car car;
+  const Model& m = *car.lc.model;
+  const std::shared_ptr<const RailProfile> profile =
+      make_generator_profile(car.lc.spec.rail, car.lc.spec.solver, m.axle_x);
+  const double L = track_wavelength(car.lc.spec), s0 = start_distance(car.lc.spec.rail, m.axle_x);
+  constexpr int W = 4;
+  constexpr long N = 9728, n0 = 3;
+  const int channels = static_cast<int>(m.axle_x.size()) * 2;
+  std::vector<std::unique_ptr<ProfileRail>> rails;
+  std::vector<const ProfileRail*> ptr(W);
+  for (int l = 0; l < W; ++l) {
+    const double V = kSpeed + 0.0339 * l;
+    rails.push_back(std::make_unique<ProfileRail>(profile, m.axle_x, V, L / V / N, s0, false, "harmonic"));
+    ptr[l] = rails.back().get();
+  }
+  std::vector<double> z(channels * W), zd(channels * W), own_z(channels), own_zd(channels);
+  double worst_z = 0, worst_zd = 0;
+  int compared = 0;
+  // Stages 2 and 4 (c = 1/2, 1) of a few steps over the period, the rails in every phase of the joints.
+  for (long k = 0; k < N; k += 97)
+    for (double c : {0.5, 1.0}) {
+      std::vector<double> t(W);
+      for (int l = 0; l < W; ++l) {
+        const double T = L / (kSpeed + 0.0339 * l), h = T / N;
+        t[l] = n0 * T + (k + c) * h;
+      }
+      unsigned active = (1u << W) - 1;
+      std::vector<std::exception_ptr> error(W);
+      const LaneRails out{W, z.data(), zd.data(), nullptr, nullptr};
+      ASSERT_TRUE(rails[0]->update_lanes_at_distance(t[0], ptr.data(), active, active, out, error.data()));
+      ASSERT_EQ(active, (1u << W) - 1);
+      for (int l = 0; l < W; ++l) {
+        rails[l]->update(t[l], false, own_z.data(), own_zd.data());
+        for (int ch = 0; ch < channels; ++ch) {
+          const double dz = std::abs(z[ch * W + l] - own_z[ch]), dzd = std::abs(zd[ch * W + l] - own_zd[ch]);
+          if (l == 0) {
+            // The lead lane's own distances: its own update's bits.
+            EXPECT_EQ(dz, 0.0);
+            EXPECT_EQ(dzd, 0.0);
+          }
+          worst_z = std::max(worst_z, dz), worst_zd = std::max(worst_zd, dzd);
+          ++compared;
+        }
+      }
+    }
+  // The distances s_0 + V_l t_l (about 50 m) agree to a few ulps of 50 m
+  // (7e-15 m each: |ds| <= 3e-14 m): z differs by at most the slope (A pi / L
+  // = 3.4e-3 at 12.7 mm) times that, 1e-16 m, and zd = V slope by V A (pi /
+  // L)^2 |ds| = 3.4e-16 m/s (or by the jump of the slope where a sample is
+  // within |ds| of a cusp: none at these k). Found 6.8e-17 m and 2.3e-16 m/s;
+  // the bounds below are ten times the estimates. A lane whose rates are
+  // scaled by the lead lane's speed (0.27-0.81 % off) is 3.4e-4 m/s off.
+  EXPECT_LE(worst_z, 1e-15);
+  EXPECT_LE(worst_zd, 3e-15);
+  EXPECT_GT(compared, 0);
+  // Another profile object (or axles, or s_0) is not at one distance: no lane form.
+  const auto other = std::make_unique<ProfileRail>(
+      make_generator_profile(car.lc.spec.rail, car.lc.spec.solver, m.axle_x), m.axle_x, kSpeed, 1e-4, s0 + 1.0,
+      false, "harmonic");
+  ptr[2] = other.get();
+  unsigned active = (1u << W) - 1;
+  std::vector<std::exception_ptr> error(W);
+  const LaneRails out{W, z.data(), zd.data(), nullptr, nullptr};
+  EXPECT_FALSE(rails[0]->update_lanes_at_distance(1.0, ptr.data(), active, active, out, error.data()));
+}
+
+// The car's period map with shared rail samples: one period of four states
+// at four speeds of one step count, in four lanes (advance_each, the block's
+// batch), against each state on its own (fix_discretisation then advance(),
+// its own rail samples at the same step count). The lane that leads the
+// group (its own distances) and a lane at its speed are advance()'s bit for
+// bit; the others within the rounding of their distances carried through a
+// period.
+TEST(SharedRailSamples, ABlocksLanesAtTheirOwnSpeedsAreEachOnesOwnToRounding) {
+  const Car car;
+  const std::unique_ptr<CarPeriodMap> one = car.map(1, true), lanes = car.map(4, true);
+  if (lanes->lanes() != 4) GTEST_SKIP() << "no lane kernel here: " << lanes->lanes_note();
+  std::vector<double> x = one->rest_state();
+  one->fix_discretisation(kSpeed);
+  ASSERT_TRUE(one->advance(kSpeed, 2, x));
+  const std::vector<double> speeds = {kSpeed, kSpeed, kSpeed + 0.0339, kSpeed + 2 * 0.0339};
+  // One step count: the unshared counts differ, the shared ones are one multiple of 128.
+  const std::unique_ptr<CarPeriodMap> plain = car.map(1);
+  ASSERT_NE(plain->steps_per_period(speeds[0]), plain->steps_per_period(speeds[3]));
+  for (double v : speeds) {
+    ASSERT_EQ(one->steps_per_period(v), one->steps_per_period(speeds[0]));
+    ASSERT_EQ(one->steps_per_period(v) % CarPeriodMap::kSharedStepQuantum, 0);
+    ASSERT_GE(one->steps_per_period(v), plain->steps_per_period(v));
+  }
+  std::vector<std::vector<double>> a(4, x);
+  a[1][3] += 1e-4, a[2][5] += 1e-4;
+  std::vector<std::vector<double>> b = a;
+  std::vector<char> ok1(4, 0), ok4;
+  for (int l = 0; l < 4; ++l) {
+    one->fix_discretisation(speeds[l]);
+    ok1[l] = one->advance(speeds[l], 1, a[l]);
+  }
+  lanes->advance_each(speeds, 1, b, ok4);
+  ASSERT_EQ(ok1, (std::vector<char>{1, 1, 1, 1}));
+  ASSERT_EQ(ok4, ok1);
+  EXPECT_TRUE(same_bits(a[0], b[0]));
+  EXPECT_TRUE(same_bits(a[1], b[1]));
+  const std::vector<double> s = one->scale();
+  for (int l = 2; l < 4; ++l) {
+    EXPECT_FALSE(same_bits(a[l], b[l])) << "lane " << l << " (another speed: not its own distances' bits)";
+    // Rails within 1e-16 m of the lane's own (the test above) carried
+    // through one period of 9728 steps: found 2.3e-11 and 7.1e-12 of the
+    // scales (lanes 2 and 3). 1e-8 leaves a factor of 400 for another
+    // compiler's rounding and is 1e-5 of the shooting's tolerance (2e-3); a
+    // lane whose rates are scaled by the lead lane's speed is 1.5e-3 and
+    // 3.7e-3 of the scales off (made to fail so).
+    EXPECT_LE(scaled_distance(a[l], b[l], s), 1e-8) << "lane " << l;
+  }
+  EXPECT_EQ(lanes->lane_steps_taken(), lanes->steps_taken());
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include "core/integrator/rk4.hpp"
 #include "core/kernel/lane_batch.hpp"
 #include "core/plugins/periodic_generators.hpp"
+#include "core/plugins/plugin_registry.hpp"
+#include "core/rail/profile_rail.hpp"
 #include "core/rail/reference_tracks.hpp"
 
 namespace railcar::periodic {
@@ -35,10 +37,23 @@ double number(const ParameterValues& v, const std::string& key) {
 /// ProfileRail without the listing's index pattern); else each lane on its
 /// own, as without it. Each lane gets its own update()'s bits (the same
 /// input type, speed and t: the same values; RailInput::update_lanes).
+///
+/// Across speeds (`across`: the map's shared rail samples, CarPeriodMap's
+/// `shared_samples`): the lanes of one step count N per period and one t0
+/// (t0 = n0 T, n0 the same at every speed) are at one distance along the
+/// track at every stage of a batch step, whatever their speeds (lane l at
+/// step k is at s_0 + V_l (n0 + (k + c) / N) T_l = s_0 + (n0 + (k + c) / N) L),
+/// so their inputs, ProfileRails on one profile, are sampled once, at the
+/// first such lane's distances, and each lane's rates scaled by its own speed
+/// (ProfileRail::update_lanes_at_distance): each lane's own values up to the
+/// rounding of its distance (the first lane's and any lane's at its speed
+/// and time bit for bit).
 class SharedRail : public RailInput {
  public:
-  SharedRail(RailInput* inner, const double* speed, int channels)
-      : inner_(inner), speed_(speed), channels_(channels) {}
+  SharedRail(RailInput* inner, const double* speed, int channels, const long* steps = nullptr,
+             const long* t0_periods = nullptr, bool across = false)
+      : inner_(inner), speed_(speed), channels_(channels), steps_(steps), t0_periods_(t0_periods),
+        profile_(across && steps && t0_periods ? dynamic_cast<ProfileRail*>(inner) : nullptr) {}
   void update(double t, bool first_call, double* z, double* zd) override { inner_->update(t, first_call, z, zd); }
   void update_with_lateral(double t, bool first_call, double* z, double* zd, double* y, double* yd,
                            int channels) override {
@@ -59,6 +74,21 @@ class SharedRail : public RailInput {
     for (int l0 = 0; l0 < W; ++l0) {
       if (!(left >> l0 & 1u)) continue;
       SharedRail& r = *lane(l0);
+      if (r.profile_) {
+        // Every lane left at l0's step count and t0: at l0's distances.
+        unsigned group = 0;
+        const ProfileRail* rails[8] = {};
+        for (int l = l0; l < W && l < 8; ++l) {
+          const SharedRail& q = *lane(l);
+          if (!(left >> l & 1u) || !q.profile_ || *q.steps_ != *r.steps_ || *q.t0_periods_ != *r.t0_periods_) continue;
+          group |= 1u << l;
+          rails[l] = q.profile_;
+        }
+        if (r.profile_->update_lanes_at_distance(t[l0], rails, group, active, out, error)) {
+          left &= ~group;
+          continue;
+        }
+      }
       z_.resize(r.channels_), zd_.resize(r.channels_), y_.resize(r.channels_), yd_.resize(r.channels_);
       std::exception_ptr failed;
       try {
@@ -90,6 +120,8 @@ class SharedRail : public RailInput {
   RailInput* inner_;
   const double* speed_;  // the lane's leg's speed
   int channels_;
+  const long *steps_, *t0_periods_;  // the lane's leg's steps per period and t0 / T
+  ProfileRail* profile_;             // inner_ where the lanes share samples across speeds, else null
   std::vector<double> z_, zd_, y_, yd_;  // update_lanes' scratch (on the first active lane's input)
 };
 
@@ -107,8 +139,10 @@ double track_wavelength(const AssemblySpec& spec) {
   return number(r.generator_values, "rail_length");
 }
 
-CarPeriodMap::CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes)
-    : spec_(spec), m_(m), metrics_(std::move(metrics)), d_(m), rk4_(2 * m.nq), y_(2 * m.nq) {
+CarPeriodMap::CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes,
+                           bool shared_samples)
+    : spec_(spec), m_(m), metrics_(std::move(metrics)), d_(m), rk4_(2 * m.nq), y_(2 * m.nq),
+      shared_samples_(shared_samples) {
   if (lanes != 0 && lanes != 1 && lanes != 4 && lanes != 8)
     throw std::invalid_argument("lanes: expected 0 (auto), 1, 4 or 8, not " + std::to_string(lanes));
   lanes_ = lanes == 0 ? auto_lanes(m_, &lanes_note_) : lanes;
@@ -162,7 +196,11 @@ std::vector<int> CarPeriodMap::lateral_components() const {
 CarPeriodMap::~CarPeriodMap() = default;
 
 long CarPeriodMap::steps_per_period(double speed) const {
-  return std::max(1L, static_cast<long>(std::ceil(1.02 * period(speed) / spec_.solver.step)));
+  const long n = std::max(1L, static_cast<long>(std::ceil(1.02 * period(speed) / spec_.solver.step)));
+  if (!shared_samples_) return n;
+  // Shared rail samples: the next multiple of kSharedStepQuantum, one step
+  // count over a band of speeds (docs/periodic.md, "Shared rail samples").
+  return (n + kSharedStepQuantum - 1) / kSharedStepQuantum * kSharedStepQuantum;
 }
 
 void CarPeriodMap::use_speed(double speed, Leg& leg) {
@@ -179,7 +217,8 @@ void CarPeriodMap::use_speed(double speed, Leg& leg) {
   const double spread = m_.axle_x.front() - m_.axle_x.back();
   const double s0 = spec_.rail.start_distance ? *spec_.rail.start_distance : spread;
   const double rear0 = s0 - spread;
-  leg.t0 = std::max(0.0, std::ceil((lead_distance_ - rear0) / wavelength_)) * T;
+  leg.t0_periods = static_cast<long>(std::max(0.0, std::ceil((lead_distance_ - rear0) / wavelength_)));
+  leg.t0 = static_cast<double>(leg.t0_periods) * T;
   AssemblySpec s = spec_;
   s.solver.speed = speed;
   s.solver.step = leg.h;
@@ -189,6 +228,18 @@ void CarPeriodMap::use_speed(double speed, Leg& leg) {
   double& cycles = s.rail.generator_values.numbers["cycles"];
   cycles = std::max(cycles, std::ceil(lead_end / wavelength_) + 2);
   leg.rail = make_rail_input(s, m_, 0.0);
+  if (!shared_samples_) return;
+  // Shared rail samples: every leg's ProfileRail on one profile object (a
+  // periodic track is a function of distance alone: the harmonic generator
+  // reads no speed), made again only if the rails it must cover change.
+  const auto* own = dynamic_cast<const ProfileRail*>(leg.rail.get());
+  if (!own || own->listing_indices() || !s.rail.generator_entry) return;
+  if (!one_profile_ || one_profile_cycles_ != cycles) {
+    one_profile_ = make_generator_profile(s.rail, s.solver, m_.axle_x);
+    one_profile_cycles_ = cycles;
+  }
+  leg.rail = std::make_unique<ProfileRail>(one_profile_, m_.axle_x, speed, leg.h, start_distance(s.rail, m_.axle_x),
+                                           false, s.rail.generator_entry->label());
 }
 
 void CarPeriodMap::unpack(const std::vector<double>& x, std::vector<double>& y, Data& d) const {
@@ -356,7 +407,8 @@ void CarPeriodMap::advance_lanes(Lanes& L, const std::vector<double>& speeds, in
   for (int l = 0; l < runs; ++l) {
     if (!can[l]) continue;
     shared[l] = std::make_unique<SharedRail>(L.legs[l].rail.get(), &L.legs[l].speed,
-                                             static_cast<int>(L.data[l].rail_z.size()));
+                                             static_cast<int>(L.data[l].rail_z.size()), &L.legs[l].steps,
+                                             &L.legs[l].t0_periods, shared_samples_);
     alive[l] = 1, rails[l] = shared[l].get(), data[l] = &L.data[l];
   }
   std::vector<long> taken(W, 0);  // each lane's steps (cost accounting)

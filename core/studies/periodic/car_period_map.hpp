@@ -42,6 +42,7 @@
 
 namespace railcar {
 class LaneBatch;
+class RailProfile;
 struct LaneRk4;
 }  // namespace railcar
 
@@ -69,7 +70,18 @@ class CarPeriodMap : public PeriodicSystem {
   /// lanes pay, else 1). Where the lane kernel cannot be had (the generic
   /// kernel, RAILCAR_COMPILED_KERNEL=0, a compiler failure) one at a time,
   /// and lanes_note() says why.
-  CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes = 1);
+  ///
+  /// `shared_samples` (docs/periodic.md, "Shared rail samples"; off: every
+  /// result as before, bit for bit): the steps per period are rounded up to a
+  /// multiple of kSharedStepQuantum (steps_per_period), so that integrations
+  /// at neighbouring speeds (a block's) take the same N and their lanes are at
+  /// the same distances along the track at every stage; those lanes' rails
+  /// are then sampled once a stage and each lane's rates scaled by its speed
+  /// (every leg's rail on one profile object). A lane's result is then
+  /// advance()'s up to the rounding of its distances, not bit for bit, where
+  /// a lane at another speed leads its group.
+  CarPeriodMap(const AssemblySpec& spec, const Model& m, MetricsOptions metrics, int lanes = 1,
+               bool shared_samples = false);
   ~CarPeriodMap() override;
   int dimension() const override { return n_; }
   double period(double speed) const override { return wavelength_ / speed; }
@@ -90,6 +102,11 @@ class CarPeriodMap : public PeriodicSystem {
   /// (SharedRail); lanes at different speeds sample each their own.
   void advance_each(const std::vector<double>& speeds, int periods, std::vector<std::vector<double>>& xs,
                     std::vector<char>& ok) override;
+  /// The step quantum of shared rail samples: 128 steps, 1.5 % of the corrected
+  /// car's period at 15.5 m/s with the file's step of 1e-4 s (its N changes
+  /// by 128 over about 0.25 m/s there).
+  static constexpr long kSharedStepQuantum = 128;
+  bool shared_samples() const { return shared_samples_; }
   /// The lanes advance_all runs in (1, 4 or 8; auto resolved).
   int lanes() const { return lanes_; }
   /// Why lanes() is 1 where more were asked for or auto chose 1 ("" if it is not).
@@ -110,7 +127,8 @@ class CarPeriodMap : public PeriodicSystem {
   PeriodMeasures measure(double speed, const std::vector<double>& x, int periods = 1);
   /// The RK4 steps per period chosen at `speed`: ceil(1.02 T / step), so
   /// that the step T(p') / N stays within the file's step for speeds p' down
-  /// to 2 % below (a continuation step's corrector moves p by less).
+  /// to 2 % below (a continuation step's corrector moves p by less); with
+  /// shared samples that rounded up to a multiple of kSharedStepQuantum.
   long steps_per_period(double speed) const;
   double wavelength() const { return wavelength_; }
   /// RK4 steps taken so far (cost accounting, bench/), in lanes or not.
@@ -126,7 +144,7 @@ class CarPeriodMap : public PeriodicSystem {
   /// period, and the rail (remade when the speed changes).
   struct Leg {
     double speed = 0, t0 = 0, h = 0;
-    long steps = 0;
+    long steps = 0, t0_periods = 0;  // t0 = t0_periods T
     std::unique_ptr<RailInput> rail;
   };
   /// W lanes of the lane kernel, with each lane's leg, Data and state.
@@ -171,6 +189,9 @@ class CarPeriodMap : public PeriodicSystem {
   Leg leg_;  // the scalar integration's
   long steps_taken_ = 0, held_steps_ = 0, lane_steps_taken_ = 0, batch_steps_taken_ = 0;
   int lanes_ = 1;
+  bool shared_samples_ = false;
+  std::shared_ptr<const RailProfile> one_profile_;  // shared samples: every leg's profile
+  double one_profile_cycles_ = 0;                   // the cycles it was made for
   std::string lanes_note_;
   std::unique_ptr<Lanes> lanes_by_width_[2];  // 4 and 8 lanes
   bool lanes_tried_[2] = {false, false};
