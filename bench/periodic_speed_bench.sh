@@ -151,6 +151,9 @@ if not runs:
 for key, r in runs.items():
     m_, k, l = key[:3]
     base = runs.get((m_, k, lanes[0]))
+    name = f"--shooting {m_} --stability-every {k} --lanes {l}" + (
+        f" --block {key[3][1:].rstrip('s')}" + (" --shared-rail-samples" if key[3].endswith("s") else "")
+        if len(key) == 4 else "")
     if len(key) == 4:
         # A block run against its sequential run (the same method, K and lanes): another path, the same tolerance;
         # a shared-sample run also against the same block unshared (another discretisation, and path).

@@ -333,6 +333,24 @@ int periodic_main(const PeriodicOptions& o) {
   if (o.block > 1)
     std::printf("  block shooting: %d blocks of up to %d speeds gave %d of the points\n", r.blocks, o.block,
                 r.block_points);
+  {
+    // Where the cost went (docs/periodic.md, "Where a point's cost goes").
+    auto part = [](const char* name, const periodic::SpeedResponse::CostPart& c) {
+      std::printf(" %s %ld (%.2f M RK4 steps, %.2f M in lanes);", name, c.integrations, c.steps / 1e6, c.lane_steps / 1e6);
+    };
+    std::printf("  cost by part, period integrations:");
+    part("start", r.cost_start);
+    part("arclength corrector", r.cost_arclength);
+    part("sequential shooting", r.cost_sequential);
+    part("judging", r.cost_judging);
+    part("measures", r.cost_measures);
+    std::printf(" the sequential shooting's %d points: %.1f a point, %.1f of them in monodromies\n", r.sequential_points,
+                r.sequential_points ? static_cast<double>(r.cost_sequential.integrations) / r.sequential_points : 0.0,
+                r.sequential_points ? static_cast<double>(r.sequential_monodromy_integrations) / r.sequential_points
+                                    : 0.0);
+    std::printf("  sequential shooting: %d shots (%d did not converge), %ld Newton steps, %ld settles between steps\n",
+                r.shots, r.failed_shots, r.newton_steps, r.settles);
+  }
   classify_stop();
   if (r.peak_roll_p2p_deg > 0)
     std::printf("  peak of the stable response: roll p-p %.4f deg at %.4f m/s\n", r.peak_roll_p2p_deg, r.peak_speed);

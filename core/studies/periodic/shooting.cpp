@@ -10,6 +10,7 @@ namespace railcar::periodic {
 
 namespace {
 std::atomic<long> g_integrations{0};
+std::atomic<long> g_monodromy_integrations{0};
 
 }  // namespace
 
@@ -38,6 +39,8 @@ std::vector<char> integrate_each(PeriodicSystem& sys, const std::vector<double>&
 }
 
 long period_integrations() { return g_integrations.load(); }
+
+long monodromy_integrations() { return g_monodromy_integrations.load(); }
 
 double scaled_distance(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& s) {
   double r = 0;
@@ -108,6 +111,11 @@ Eigen::MatrixXd monodromy(PeriodicSystem& sys, double p, const std::vector<doubl
   std::vector<int> js(n);
   std::vector<double> hs(n);
   for (int j = 0; j < n; ++j) js[j] = j, hs[j] = o.fd_step * s[j];
+  const long before = period_integrations();
+  struct Count {  // counted whether the columns' integrations succeed or throw
+    long before;
+    ~Count() { g_monodromy_integrations += period_integrations() - before; }
+  } count{before};
   const std::vector<std::vector<double>> c = difference_columns(
       sys, p, x, phi_x, js, hs, o, [](int j) { return "a finite-difference step of state " + std::to_string(j); });
   Eigen::MatrixXd M(n, n);
@@ -202,6 +210,7 @@ bool start_orbit(PeriodicSystem& sys, double p, std::vector<double>& x, std::vec
 
 bool settle_between_steps(PeriodicSystem& sys, double p, std::vector<double>& x, std::vector<double>& phi, double& r,
                           const ShootingOptions& o, Orbit& orbit, const std::string& method) {
+  ++orbit.settles;
   x = phi;
   if (!integrate_periods(sys, p, o.fallback_periods * o.periods, x)) {
     orbit.reason = "the time integration between " + method + " steps failed";
@@ -433,6 +442,7 @@ std::vector<Orbit> shoot_block(PeriodicSystem& sys, const std::vector<double>& p
       const std::vector<char> ok = batch(stuck, o.fallback_periods * o.periods, [](Point& q) { return q.phi; },
                                          [](Point& q) -> auto& { return q.x; });
       std::vector<size_t> settled;
+      for (size_t i : stuck) ++orbits[i].settles;
       for (size_t i : stuck) {
         if (!ok[i]) fail(i, "the time integration between Newton steps failed");
         else settled.push_back(i);

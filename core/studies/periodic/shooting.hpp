@@ -124,6 +124,7 @@ struct Orbit {
   double residual = 0;         // max_i |phi(x)_i - x_i| / scale_i
   int iterations = 0;
   int jacobians = 0;           // finite-difference monodromies made during Newton (Newton-Picard: basis refreshes)
+  int settles = 0;             // times a step did not help and o.fallback_periods of time integration were taken
   /// Newton-Picard: the basis and its image (at x when monodromy_at_x), and
   /// `monodromy` its rank-p dominant_monodromy.
   DominantSubspace subspace;
@@ -230,5 +231,9 @@ std::vector<char> integrate_each(PeriodicSystem& sys, const std::vector<double>&
 
 /// Counts the period integrations the engine asked for (cost reports, bench/).
 long period_integrations();
+
+/// Of those, the ones monodromy() asked for (its columns; cost reports:
+/// speed_response.hpp's breakdown).
+long monodromy_integrations();
 
 }  // namespace railcar::periodic

@@ -13,13 +13,26 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     out.lane_steps = map.lane_steps_taken() - lane_before;
     out.batch_steps = map.batch_steps_taken() - batch_before;
   };
+  // A part's cost: what the counters moved by since `from`, added to `part`.
+  struct Mark {
+    long integrations, steps, lane_steps;
+  };
+  auto mark = [&] { return Mark{period_integrations(), map.steps_taken(), map.lane_steps_taken()}; };
+  auto add_since = [&](const Mark& from, SpeedResponse::CostPart& part) {
+    const Mark now = mark();
+    part.integrations += now.integrations - from.integrations;
+    part.steps += now.steps - from.steps;
+    part.lane_steps += now.lane_steps - from.lane_steps;
+  };
   ShootingOptions so;
   so.periods = o.periods;
   so.tolerance = o.tolerance;
   so.fd_step = o.fd_step;
   so.settle_periods = o.settle_periods;
   so.central_differences = o.central_differences;
+  const Mark start_mark = mark();
   const Orbit start = shoot(map, o.first, map.rest_state(), so);
+  add_since(start_mark, out.cost_start);
   if (!start.converged) {
     out.failed_speed = o.first;
     out.failed_from = map.rest_state();
@@ -51,7 +64,12 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
   co.secant_tangent = o.secant_tangent;
   co.shooting = so;
   co.shooting.settle_periods = 0;
+  const Mark arclength_mark = mark();
   ContinuationResult c = continue_branch(map, start, co);
+  add_since(arclength_mark, out.cost_arclength);
+  const Mark sequential_mark = mark();
+  const long monodromies_before = monodromy_integrations();
+  const size_t arclength_points = c.points.size();
   out.stop = c.stop;
   out.arclength_points = static_cast<int>(c.points.size());
   // Where the arclength corrector gives up before the end of the range (on
@@ -102,6 +120,13 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
     // A converged orbit at p: judged (or carrying the last verdict), put on
     // the branch, and the one the next prediction starts from. False where
     // judging it failed (the branch stops there).
+    long judged_monodromies = 0;  // monodromy() integrations made while judging (Newton-Picard's)
+    auto count_shot = [&](const Orbit& b) {
+      ++out.shots;
+      if (!b.converged) ++out.failed_shots;
+      out.newton_steps += b.iterations;
+      out.settles += b.settles;
+    };
     auto accept = [&](double p, const Orbit& orbit, bool judge) {
       x_before = x, p_before = done;
       done = p;
@@ -111,14 +136,20 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       if (judge) {
         // The discretisation the orbit was shot with (a block leaves another one held).
         map.fix_discretisation(p);
+        const Mark judging_mark = mark();
+        const long judging_monodromies = monodromy_integrations();
         try {
           b.floquet = o.shooting == ShootingMethod::newton_picard
                           ? judged_dominant(map, p, o.periods, orbit.x, orbit.subspace, orbit.held, co.growth)
                           : judged_floquet(map, p, o.periods, orbit.x, orbit.monodromy, orbit.held, co.growth);
         } catch (const std::runtime_error& e) {
+          add_since(judging_mark, out.cost_judging);
+          judged_monodromies += monodromy_integrations() - judging_monodromies;
           out.stop += "; stopped at " + std::to_string(p) + " m/s: " + e.what();
           return false;
         }
+        add_since(judging_mark, out.cost_judging);
+        judged_monodromies += monodromy_integrations() - judging_monodromies;
         judged = b.floquet, judged_speed = p, since_judged = 0;
       } else {
         b.floquet = judged;
@@ -165,6 +196,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
           ShootingOptions sb = ss;
           if (M.size()) sb.initial_monodromy = &M;  // every point's first chord
           const std::vector<Orbit> orbits = shoot_block(map, ps, guesses, sb, judge);
+          for (const Orbit& b : orbits) count_shot(b);
           size_t kept = 0;
           for (; !stopped && kept < orbits.size() && orbits[kept].converged; ++kept)
             stopped = !accept(ps[kept], orbits[kept], judge[kept]);
@@ -185,6 +217,7 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       // slope), except the memories held at the last orbit, which keep their
       // value (a stuck wedge keeps its force, as in a sweep).
       const Orbit orbit = shoot(map, p, secant_guess(x, done, x_before, p_before, p, held_last), ss);
+      count_shot(orbit);
       if (!orbit.converged) {
         if (std::abs(h) > std::abs(step) / 8 * 1.0001) {
           h *= 0.5;  // from the last orbit again, half as far
@@ -196,7 +229,15 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       }
       if (!accept(p, orbit, judge)) break;
     }
+    // The sequential part: everything since the corrector, less the judging.
+    add_since(sequential_mark, out.cost_sequential);
+    out.cost_sequential.integrations -= out.cost_judging.integrations;
+    out.cost_sequential.steps -= out.cost_judging.steps;
+    out.cost_sequential.lane_steps -= out.cost_judging.lane_steps;
+    out.sequential_monodromy_integrations = monodromy_integrations() - monodromies_before - judged_monodromies;
+    out.sequential_points = static_cast<int>(c.points.size() - arclength_points);
   }
+  const Mark measures_mark = mark();
   int branch = 0;
   for (size_t i = 0; i < c.points.size(); ++i) {
     const BranchPoint& b = c.points[i];
@@ -237,6 +278,8 @@ SpeedResponse speed_response(CarPeriodMap& map, const SpeedResponseOptions& o) {
       out.peak_roll_p2p_deg = r.measures.roll_p2p_deg, out.peak_speed = r.speed;
     out.points.push_back(r);
   }
+  add_since(measures_mark, out.cost_measures);
+  out.cost_measures.integrations = static_cast<long>(c.points.size()) * o.periods;  // measure() is not counted there
   out.integrations = period_integrations() - before + static_cast<long>(c.points.size()) * o.periods;  // + the measures
   out.steps = map.steps_taken() - steps_before;
   count_lanes();

@@ -49,6 +49,7 @@ struct SpeedResponseOptions {
   /// "Between the points"): the fast components the predictor leaves decay
   /// by themselves. 0 (the default): Newton from the guess.
   int predictor_periods = 0;
+
   /// Block shooting (docs/periodic.md, "Block shooting"): along the
   /// sequential shooting with Newton, this many speeds of the grid at once,
   /// each predicted on the secant through the last two orbits, their Newton
@@ -103,6 +104,26 @@ struct SpeedResponse {
   long lane_steps = 0, batch_steps = 0;
   /// Block shooting: the blocks shot, and the points of the branch they gave.
   int blocks = 0, block_points = 0;
+  /// Where the cost went (the console's "cost by part"; docs/periodic.md
+  /// "Where a point's cost goes"): period integrations, RK4 steps and those
+  /// in lanes of each part. start: the settle and the first shooting (its
+  /// monodromies); arclength: the corrector's attempts; sequential: the
+  /// sequential and block shooting (predictor periods, Newton's trial
+  /// steps, the settles between them, fresh monodromies, the monodromies at
+  /// the judged orbits); judging: the judged points' stability (the
+  /// perturbation checks); measures: one response's periods per point.
+  struct CostPart {
+    long integrations = 0, steps = 0, lane_steps = 0;
+  };
+  CostPart cost_start, cost_arclength, cost_sequential, cost_judging, cost_measures;
+  long sequential_monodromy_integrations = 0;  // of cost_sequential's, those of monodromies
+  int sequential_points = 0;                   // the points the sequential and block shooting gave
+  /// The sequential and block shooting's shots (every point shot, converged
+  /// or not: a block's points after its first failure are shot again), of
+  /// them those that did not converge, and their Newton steps and settles
+  /// between steps (o.fallback_periods + 1 integrations each), summed.
+  int shots = 0, failed_shots = 0;
+  long newton_steps = 0, settles = 0;
   bool converged = false;  // the first shooting converged
   std::string reason;      // why not
   /// Where the shooting stopped short of `last` (the first speed if the first
