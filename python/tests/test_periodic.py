@@ -61,6 +61,8 @@ def test_periodic_arclength_options_are_checked_as_the_command_line_checks_them(
         car.periodic(speeds=(12, 13), track="harmonic", block=0)
     with pytest.raises(railcar.BadInput, match="block: block shooting is Newton's"):
         car.periodic(speeds=(12, 13), track="harmonic", block=4, shooting="newton-picard")
+    with pytest.raises(TypeError, match="shared_rail_samples: expected True or False"):
+        car.periodic(speeds=(12, 13), track="harmonic", shared_rail_samples="yes")
 
 
 PARITY = dict(speeds=(13, 13.01), points=2, settle_periods=5, periods=1, arclength_scale="slope", tangent="secant",
