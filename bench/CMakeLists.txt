@@ -93,3 +93,7 @@ target_compile_definitions(railcar_periodic_lanes_bench PRIVATE RAILCAR_ASSEMBLI
 add_executable(railcar_wheel_climb_bench wheel_climb_bench.cpp)
 target_link_libraries(railcar_wheel_climb_bench PRIVATE railcar_loader railcar_run benchmark::benchmark)
 target_compile_definitions(railcar_wheel_climb_bench PRIVATE RAILCAR_ASSEMBLIES_DIR="${PROJECT_SOURCE_DIR}/assemblies")
+# Where the elastic wheel law's contact branches enter and leave the table, and
+# how deep, with the track in series and without (elastic_track_branch_probe.cpp, docs/lateral.md).
+add_executable(railcar_elastic_track_branch_probe elastic_track_branch_probe.cpp)
+target_link_libraries(railcar_elastic_track_branch_probe PRIVATE railcar_analysis railcar_loader)

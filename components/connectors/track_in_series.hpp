@@ -62,6 +62,44 @@ inline double series_normal_force(double dn, double c, double lambda) {
   return x * x * x;
 }
 
+/// One rail per wheel (docs/lateral.md, "The track in series"): the rail's
+/// vertical give u [m] under all n of a wheel's contact branches at once, the
+/// rail on a vertical support of compliance a_z = 1/K_z > 0. Branch k
+/// penetrates the undeflected rail by dv_k vertically (cs_k = cos(theta_k) >
+/// 0, Hertz's approach at 1 N c_k, its own lateral give lam_k = sin^2(theta_k)
+/// a_y: the lateral support stays per contact point); the rail pushed down by
+/// u leaves it the normal approach (dv_k - u) cs_k, on which it carries N_k =
+/// series_normal_force((dv_k - u) cs_k, c_k, lam_k) (0 where dv_k <= u). u is
+/// the root of f(u) = u / a_z - sum_k N_k cs_k, the rail's vertical balance.
+/// Each N_k is convex and nondecreasing in its approach (the inverse of the
+/// concave, increasing c N^(2/3) + lam N; N = 0 below contact joins it with
+/// slope 0), the approach falls linearly in u, so f is increasing and
+/// concave, and f(0) = -sum N_k(dv_k cs_k) cs_k <= 0: Newton from u = 0 never
+/// passes the root (a concave function lies below its tangents) and rises
+/// monotonically to it; it stops when a step no longer raises u (the root to
+/// rounding, as series_normal_force's). With one branch the root is that
+/// of dv cs = c N^(2/3) + (lam + cs^2 a_z) N: series_normal_force with the
+/// full normal compliance, to round-off.
+inline double shared_rail_give(int n, const double* dv, const double* cs, const double* c, const double* lam,
+                               double a_z) {
+  if (n <= 0 || !(a_z > 0.0)) return 0.0;
+  double u = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    double f = u / a_z, df = 1.0 / a_z;
+    for (int k = 0; k < n; ++k) {
+      const double dn = (dv[k] - u) * cs[k];
+      if (!(dn > 0.0)) continue;
+      const double N = series_normal_force(dn, c[k], lam[k]), x = std::cbrt(N);
+      f -= N * cs[k];
+      df += cs[k] * cs[k] * x / (2.0 / 3.0 * c[k] + lam[k] * x);  // dN/d(dn) = 1 / ((2/3) c N^(-1/3) + lam)
+    }
+    const double next = u - f / df;
+    if (!(next > u)) break;
+    u = next;
+  }
+  return u;
+}
+
 /// The rate of the normal approach of a contact point: the wheel's contact
 /// point moves against its rail at (v_y, v_z) (track frame, y to the left, z
 /// up), the normal on the wheel is (-s sin(theta), cos(theta)), so dn' =

@@ -28,8 +28,10 @@
 //            (h0 = -g_tread(0, 0): at z = 0 the centred tread just touches)
 //   dv_k     = -(g_k + h) > 0: the branch penetrates
 //   N_k      = (dv_k cos(theta_k) / c_k)^(3/2), along the branch's normal; on a
-//            track in series (track_stiffness..., track_in_series.hpp) the
-//            root of dv_k cos(theta_k) = c_k N^(2/3) + lambda N, plus the
+//            track in series (track_stiffness..., track_in_series.hpp) one
+//            rail per wheel, pushed down by u under all its branches (K_z u =
+//            sum N_k cos(theta_k)), N_k the root of (dv_k - u) cos(theta_k) =
+//            c_k N^(2/3) + sin^2(theta_k) N / K_y, plus its share of the
 //            support's normal damping C_n at the point's approach rate, >= 0
 //   creep:   xi_x = -(r_k - r0)/r0 - s b_k psi'/V, xi_y = (y' - l_k phi')/V - psi
 //            (the contact point's lateral velocity: l_k = Z_k - h its height
@@ -163,6 +165,7 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     const double a_y = p[kTrackLateralK] > 0.0 ? 1.0 / p[kTrackLateralK] : 0.0;
     const double a_z = p[kTrackK] > 0.0 ? 1.0 / p[kTrackK] : 0.0;
     const double yw_rate = rel.yd - side * 0.5 * (lat.rail_yd[1] - lat.rail_yd[0]);
+    const RailGive give = rail_give(p, q, h, a_y, a_z);
     Wheel w{{0.0, 0.0, 0.0, 0.0}, NAN};
     double largest = 0.0;
     for (int k = 0; k < kBranches; ++k) {
@@ -171,7 +174,7 @@ struct WheelRailElastic : ConnectorLawBase<4> {
       if (!(dv > 0.0)) continue;
       const double theta = value(p, k, q, kAngle), arm = value(p, k, q, kArm), lever = value(p, k, q, kHeight) - h;
       const HertzPointForce n = normal_force(p, dv, theta, value(p, k, q, kApproach), left, side * arm, lever,
-                                             a_y, a_z, yw_rate - lever * roll_rate,
+                                             a_y, a_z, give, k, yw_rate - lever * roll_rate,
                                              -in.v[0] + roll_rate * side * arm);
       if (!(n.normal > 0.0)) continue;  // the support's damper holds the rail back: the wheel leaves it
       const double c = std::cbrt(n.normal), c2 = c * c;
@@ -189,18 +192,56 @@ struct WheelRailElastic : ConnectorLawBase<4> {
     }
     return w;
   }
+  /// One rail per wheel (track_in_series.hpp shared_rail_give): on a
+  /// vertical support the wheel's rail gives way by u under all its
+  /// penetrating branches together, and each branch carries its elastic
+  /// force N_k at (dv_k - u) cos(theta_k) (its own lateral give in series);
+  /// `share` is its part of the rail's vertical load, N_k cos(theta_k) / (u
+  /// K_z), which it takes of the support's one damper. Without a vertical
+  /// support u = 0 and each branch is on its own (lateral) support, share 1.
+  struct RailGive {
+    double u;
+    double elastic[kBranches];  // N_k without the damper [N]
+    double share[kBranches];
+  };
+  static RailGive rail_give(const double* p, const Cell& q, double h, double a_y, double a_z) {
+    RailGive g{0.0, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0}};
+    if (a_y == 0.0 && a_z == 0.0) return g;  // a rigid track: Hertz alone (normal_force)
+    double dv[kBranches], cs[kBranches], c[kBranches], lam[kBranches];
+    int at[kBranches], n = 0;
+    for (int k = 0; k < kBranches; ++k) {
+      if (!valid(p, k, q)) continue;
+      const double d = -(value(p, k, q, kGap) + h);
+      if (!(d > 0.0)) continue;
+      const double theta = value(p, k, q, kAngle), s = std::sin(theta);
+      dv[n] = d, cs[n] = std::cos(theta), c[n] = value(p, k, q, kApproach), lam[n] = s * s * a_y, at[n++] = k;
+    }
+    g.u = shared_rail_give(n, dv, cs, c, lam, a_z);
+    double vertical = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double dn = (dv[j] - g.u) * cs[j];
+      const double N = dn > 0.0 ? series_normal_force(dn, c[j], lam[j]) : 0.0;
+      g.elastic[at[j]] = N;
+      vertical += N * cs[j];
+    }
+    if (a_z > 0.0)
+      for (int j = 0; j < n; ++j) g.share[at[j]] = vertical > 0.0 ? g.elastic[at[j]] * cs[j] / vertical : 0.0;
+    return g;
+  }
   /// A branch's normal force and its resultant: Hertz alone on a rigid track
-  /// (hertz_point_force, the bits of the law without a track), else Hertz in
-  /// series with the support's normal compliance plus its normal damping at
-  /// the point's approach rate (track_in_series.hpp), at the point's velocity
-  /// (vy, vz) against its rail; not below 0 (a contact does not pull).
+  /// (hertz_point_force, the bits of the law without a track), else its
+  /// elastic force on the wheel's rail (rail_give) plus its share of the
+  /// support's normal damping at the point's approach rate
+  /// (track_in_series.hpp), at the point's velocity (vy, vz) against its
+  /// rail; not below 0 (a contact does not pull).
   static HertzPointForce normal_force(const double* p, double dv, double theta, double approach, bool left,
-                                      double arm, double lever, double a_y, double a_z, double vy, double vz) {
+                                      double arm, double lever, double a_y, double a_z, const RailGive& give, int k,
+                                      double vy, double vz) {
     if (a_y == 0.0 && a_z == 0.0) return hertz_point_force(dv, theta, approach, left, arm, lever);
     const NormalSupport t = normal_support(theta, a_y, a_z, p[kTrackLateralC], p[kTrackC]);
     const double dn = dv * std::cos(theta);
-    double N = series_normal_force(dn, approach, t.compliance);
-    if (t.damping > 0.0) N += t.damping * normal_approach_rate(left ? 1.0 : -1.0, theta, vy, vz);
+    double N = give.elastic[k];
+    if (t.damping > 0.0) N += give.share[k] * t.damping * normal_approach_rate(left ? 1.0 : -1.0, theta, vy, vz);
     return point_force_resultant(dn, N > 0.0 ? N : 0.0, theta, left, arm, lever);
   }
   static LawOutput<4> evaluate(const double* p, int mode, const LawInput<4>& in) {

@@ -575,6 +575,72 @@ TEST(Curving, HoppersConvergeWithFrictionHoldingOnASixDegreeCurve) {
   expect_true_equilibrium(empty, curving_at(empty, 15.0, k, theta, holding), 15.0, k, theta);
 }
 
+// The shipped elastic car (hopper_3d_elastic: wheel_rail_elastic, the
+// listing's KRAIL and CRAIL in series with each wheel's contacts) on a 1000 m
+// curve, 50 mm cant, 15 m/s, friction holding (docs/curving.md, "With the
+// elastic wheel law"). With one rail per contact point the solve stalled at
+// 0.235 of the curve (residual 49.8 N): the front lead wheelset's outer flange
+// entered the table 6.9 mm deep against a rail its tread had pushed down, a
+// jump of 1.39e5 N in the residual over a 1e-11 m step (docs/curving.md,
+// bench/elastic_track_branch_probe.cpp). With one rail per wheel it converges;
+// checked as an equilibrium independently of the friction clamp (as on six
+// degrees above: the generalised forces with every friction element held at
+// the result's memory within the solver's 1e-11 of the weight, every force
+// within its breakaway, the sliding ones at it), and the balance: the rails'
+// net lateral forces on the four wheelsets sum to the car's mass times the
+// curve's lateral acceleration in the track plane, m (V^2 k cos(theta) - g
+// sin(theta)) (every body's curve force; the sum over the 51 DOFs' residuals
+// of 1e-11 of the weight each is below 1e-9 of it, as in
+// HopperNetLateralForceAtTheBalanceSpeed). The lead axle flanges on the outer
+// (right) rail, its front outwards, within the table (the table's +-20 mm).
+TEST(Curving, ElasticCarWithTheTrackInSeriesConvergesWithFrictionHolding) {
+  const Model m = test::shipped("hopper_3d_elastic.toml");
+  const double V = 15.0, k = 1.0 / 1000.0, theta = std::asin(0.05 / 1.5);
+  CurvingOptions holding;
+  holding.friction_holds = true;
+  const CurvingPoint p = curving_at(m, V, k, theta, holding);
+  ASSERT_TRUE(p.equilibrium.found) << p.equilibrium.status;
+  Model at = m;
+  set_running_speed(at, V);
+  set_track_curve(at, k, theta, V);
+  ForceEvaluation ev(at);
+  for (const FrictionElement& f : ev.friction) {
+    ev.hold(f);
+    ev.slider_fixed[f.slot] = 1;
+    ev.slider_memory[f.slot] = p.equilibrium.slip[static_cast<size_t>(f.slot)];
+  }
+  Eigen::VectorXd qi(at.ni);
+  for (int j = 0; j < at.ni; ++j) qi[j] = p.equilibrium.q[static_cast<size_t>(at.indep_full[static_cast<size_t>(j)])];
+  const Eigen::VectorXd Q = ev.forces(qi, Eigen::VectorXd::Zero(at.ni));
+  EXPECT_LE(Q.cwiseAbs().maxCoeff(), 1e-11 * p.equilibrium.total_weight);
+  const Eigen::VectorXd q = ev.full(qi);
+  for (const FrictionElement& f : ev.friction) {
+    const ConnectorTypeInfo& info = connector_info(f.type);
+    const double* par = m.batch(f.type).p(f.index);
+    const double d = ev.coordinate(f.coord, q);
+    const double force = info.force_of_memory(par, d, p.equilibrium.slip[static_cast<size_t>(f.slot)]);
+    const double limit = info.capacity(par, d);
+    const int state = p.equilibrium.friction_sliding[static_cast<size_t>(f.slot)];
+    EXPECT_LE(std::fabs(force), limit * (1.0 + 1e-9)) << m.batch(f.type).names[static_cast<size_t>(f.index)];
+    if (state != 0) EXPECT_NEAR(force, state * limit, 1e-9 * limit) << m.batch(f.type).names[static_cast<size_t>(f.index)];
+  }
+  Eigen::VectorXd uy = Eigen::VectorXd::Zero(m.nq);  // every body moved 1 m to the left
+  for (int r = 0; r < m.nq; ++r)
+    if (m.dof_kinds[static_cast<size_t>(r)] == DofKind::translation(Axis::y)) uy[r] = 1.0;
+  const double mass = uy.dot(m.mass * uy);
+  ASSERT_EQ(p.wheelsets.size(), 4u);
+  double sum = 0.0;
+  for (const WheelsetCurving& w : p.wheelsets) {
+    sum += w.lateral_force;
+    EXPECT_LT(std::fabs(w.lateral), 0.02) << w.body;  // within the table
+  }
+  EXPECT_NEAR(sum, mass * (V * V * k * std::cos(theta) - m.gravity * std::sin(theta)), 1e-9 * m.gravity * mass);
+  const WheelsetCurving& lead = p.wheelsets.front();
+  EXPECT_EQ(lead.body, "wheelset_front_lead");
+  EXPECT_TRUE(lead.flange[1] && !lead.flange[0]);
+  EXPECT_GT(lead.angle_of_attack, 0.0);
+}
+
 // The warp stop on a 10 degree curve (R = 174.6 m, 50 mm cant, 10 m/s;
 // docs/curving.md "The warp stop on 6 and 10 degrees"). Without it the loaded
 // hopper's trucks lozenge to -106 and -134 mrad once the wedges' warp breaks

@@ -12,7 +12,10 @@
 // - with a track in series (track_in_series.hpp): at rest each wheel's
 //   penetration is its Hertz approach plus the support's give under its load
 //   (by hand), the vertical damping is the support's, and a wheel leaving its
-//   rail faster than the damper lets the rail follow carries nothing.
+//   rail faster than the damper lets the rail follow carries nothing;
+// - one rail per wheel: the rail's give carries the sum of the wheel's
+//   branches (built by hand), and in two-point contact on AAR 1:20 the
+//   wheel's force is the support's K_z u, the flange entering unloaded.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -353,6 +356,84 @@ TEST(WheelRailElastic, TrackInSeriesDampsTheApproachRateAndNeverPulls) {
       EXPECT_EQ(leaving.f[0], 0.0) << q.wheel;
     }
   }
+}
+
+// One rail per wheel (track_in_series.hpp shared_rail_give, docs/lateral.md
+// "The track in series"): a wheel's branches share one rail on the vertical
+// support, pushed down by u, K_z u = sum N_k cos(theta_k), each branch's
+// approach into it (dv_k - u) cos(theta_k) = c_k N_k^(2/3) + lam_k N_k. Built
+// backwards by hand: choose u and the branches' forces (a tread at 3 degrees
+// and a flange at 69, 90 and 40 kN: a flanging wheel's split), then each
+// branch's penetration dv_k into the undeflected rail and K_z follow in closed
+// form, and the solve must return that u: to 1e-12 relative (the root to
+// rounding; u's terms are of its own size, the slope K_z plus the Hertz
+// stiffnesses). With lateral gives lam_k too (a 4e7 N/m support: a test
+// value). With one branch the root is the series with the whole normal
+// compliance lam + cos^2 / K_z (series_normal_force), as the per-point model
+// had it: the same force to 1e-12.
+TEST(WheelRailElastic, OneRailPerWheelCarriesTheSumOfItsBranchesByHand) {
+  const double theta[] = {0.0524, 1.2043}, N[] = {90e3, 40e3}, c[] = {5.1e-8, 3.7e-8}, u = 7.1e-3;
+  for (const double a_y : {0.0, 1.0 / 4e7}) {
+    double dv[2], cs[2], lam[2], load = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      cs[k] = std::cos(theta[k]), lam[k] = std::pow(std::sin(theta[k]), 2) * a_y;
+      dv[k] = u + (c[k] * std::cbrt(N[k] * N[k]) + lam[k] * N[k]) / cs[k];
+      load += N[k] * cs[k];
+    }
+    const double a_z = u / load;  // K_z u carries the sum
+    EXPECT_NEAR(shared_rail_give(2, dv, cs, c, lam, a_z), u, 1e-12 * u) << a_y;
+    for (int k = 0; k < 2; ++k)
+      EXPECT_NEAR(series_normal_force((dv[k] - u) * cs[k], c[k], lam[k]), N[k], 1e-12 * N[k]) << k;
+    // A branch clear of the rail as pushed down (dv below u) carries nothing and does not move it.
+    const double dv3[] = {dv[0], dv[1], 0.5 * u}, cs3[] = {cs[0], cs[1], 1.0}, c3[] = {c[0], c[1], 5e-8},
+                 lam3[] = {lam[0], lam[1], 0.0};
+    EXPECT_NEAR(shared_rail_give(3, dv3, cs3, c3, lam3, a_z), u, 1e-12 * u) << a_y;
+    // One branch: the per-point series with the whole normal compliance.
+    const double one = shared_rail_give(1, dv, cs, c, lam, a_z);
+    EXPECT_NEAR(series_normal_force((dv[0] - one) * cs[0], c[0], lam[0]),
+                series_normal_force(dv[0] * cs[0], c[0], lam[0] + cs[0] * cs[0] * a_z), 1e-12 * N[0]);
+  }
+  const double dv0[] = {1e-3, 1e-3}, cs0[] = {1.0, 1.0}, c0[] = {5e-8, 5e-8}, lam0[] = {0.0, 0.0};
+  EXPECT_EQ(shared_rail_give(2, dv0, cs0, c0, lam0, 0.0), 0.0);  // a rigid vertical support does not give
+}
+
+// The same in the law, in two-point contact on AAR 1:20 / 136 RE (the shipped
+// elastic car's pair) on the listing's KRAIL: the wheel at its rest height
+// under 124.6 kN (Hertz plus the track's W/2K), moved towards its flange until
+// both tread and flange carry load. The wheel's vertical force is the rail's
+// support force K_z u (by hand: the rail's deflection carries the sum), each
+// branch's approach into the rail as pushed down is its own Hertz approach
+// c N^(2/3) (rigid laterally), and the flange carries nothing where it enters
+// the table (its gap function gains a minimum there): with a rail per contact
+// point it entered 6.9 mm deep against a rail the tread had not pushed down, a
+// 120 kN jump in the wheel's force (bench/elastic_track_branch_probe.cpp,
+// docs/curving.md), which the curving solver could not cross.
+TEST(WheelRailElastic, OneRailPerWheelInTwoPointContactOnAar120) {
+  const double K = 1.75e7, W = 2.0 * 124.6e3;
+  const std::vector<double> l = elastic_parameters(kAar, 1.0, Track{K, 0.0, 0.0, 0.0});
+  const double* p = l.data();
+  const contact::ContactPoint& c = gap_table(kAar).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
+  const double h = p[E::kH0] - closed_form_penetration(c, W) - 0.5 * W / K;
+  int two_point = 0;
+  bool flange_was_valid = false;
+  for (double y = 0.0; y <= 0.012; y += 2e-5) {
+    const E::Cell q = E::cell(p, y, 0.0);
+    const E::RailGive g = E::rail_give(p, q, h, 0.0, 1.0 / K);
+    const bool flange_valid = E::valid(p, 0, q);  // branch 0: the flange
+    if (flange_valid && !flange_was_valid) EXPECT_EQ(g.elastic[0], 0.0) << "the flange enters loaded at " << y;
+    flange_was_valid = flange_valid;
+    const LawInput<4> in{{p[E::kH0] - h, -y, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+    const LawOutput<4> o = E::evaluate(p, 0, in);
+    EXPECT_NEAR(o.f[0], K * g.u, 1e-9 * W) << y;
+    if (!(g.elastic[0] > 0.0 && g.elastic[1] > 0.0)) continue;
+    ++two_point;
+    for (int k : {0, 1}) {
+      const double dv = -(E::value(p, k, q, E::kGap) + h), cs = std::cos(E::value(p, k, q, E::kAngle));
+      const double approach = E::value(p, k, q, E::kApproach) * std::cbrt(g.elastic[k] * g.elastic[k]);
+      EXPECT_NEAR((dv - g.u) * cs, approach, 1e-12) << k << " at " << y;
+    }
+  }
+  EXPECT_GT(two_point, 5);  // the scan crosses a range of two-point contact
 }
 
 // A track damping without its stiffness would be a damper under a rigid rail,
