@@ -33,7 +33,7 @@ struct CurvingCommandOptions {
   std::string file, numerics, speeds, out, friction = "unloaded";
   std::vector<std::string> sets, unsets;
   bool force = false, report = false;
-  double radius = 0.0, cant = 0.0, rail_spacing = 1.5, flange_angle = 20.0;
+  double radius = 0.0, cant = 0.0, rail_spacing = 1.5, flange_angle = 20.0, max_step = 0.0;
 };
 
 int curving_main(const CurvingCommandOptions& o) {
@@ -52,6 +52,7 @@ int curving_main(const CurvingCommandOptions& o) {
   CurvingOptions co;
   co.flange_contact_angle = o.flange_angle * kPi / 180.0;
   co.friction_holds = o.friction == "holding";
+  co.equilibrium.max_step = o.max_step;
   std::vector<CurvingPoint> points;
   bool all = true;
   for (double v : speeds) {
@@ -102,6 +103,12 @@ void add_curving_command(CLI::App& app, CommandAction& action) {
                   "track's state up to their breakaway and slide at it beyond (docs/curving.md)")
       ->check(CLI::IsMember({"holding", "unloaded"}))
       ->type_name("MODE");
+  cmd->add_option("--max-step", o->max_step,
+                  "with --friction holding: no DOF moves by more than this in one Newton step [m or rad] (a trust "
+                  "region; default unbounded). 0.002 lets the elastic wheel law's car (hopper_3d_elastic) converge "
+                  "on 400 and 291.1 m (docs/curving.md)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->type_name("M");
   cmd->add_option("--numerics", o->numerics, "listing or exact (default: [solver] numerics)")
       ->check(CLI::IsMember({"listing", "exact"}));
   cmd->add_option("--set", o->sets, "override a key by dotted path, as for run (repeatable)")->type_name("PATH=VALUE");

@@ -183,7 +183,8 @@ std::string equilibrium_key(const Model& m, const EquilibriumOptions& o) {
   k.value(m.body_x), k.value(m.gravity), k.value(m.curvature), k.value(m.cant_angle), k.value(m.level_gravity);
 
   k.value(o.max_iterations), k.value(o.tolerance), k.value(o.fd_step), k.value(o.friction_may_hold);
-  k.value(o.pin_inside), k.value(o.rail_z), k.value(o.start), k.value(o.from_nearby_state), k.value(o.stuck_memory);
+  k.value(o.pin_inside), k.value(o.rail_z), k.value(o.start), k.value(o.from_nearby_state), k.value(o.max_step),
+      k.value(o.stuck_memory);
   return std::move(k.out);
 }
 

@@ -133,6 +133,8 @@ Solve newton(ForceEvaluation& ev, const std::vector<Pin>& pins, Eigen::VectorXd 
           }
         }
         dx = A.completeOrthogonalDecomposition().solve(r);
+        const double largest = dx.size() ? dx.cwiseAbs().maxCoeff() : 0.0;
+        if (o.max_step > 0.0 && largest > o.max_step) dx *= o.max_step / largest;  // the trust region
         for (double h = 1.0; h >= smallest; h *= 0.5)
           if (downhill(dx, h)) {
             step = h;

@@ -79,6 +79,14 @@ struct EquilibriumOptions {
   /// another branch (docs/curving.md, "Why friction holding did not converge").
   /// Quasi-static curving with friction holding sets it after its tangent step.
   bool from_nearby_state = false;
+  /// With from_nearby_state, a trust region: each Newton direction is scaled down, before the
+  /// line search, so that no DOF moves by more than this [m or rad] in one step; 0 (the
+  /// default): unbounded. The elastic wheel law's contacts cannot pull, so an iterate that lifts
+  /// a wheel leaves its wheelset's vertical and roll with almost no stiffness, and the Newton
+  /// direction there moves DOFs by metres or radians; the halving line search only shortens it
+  /// by powers of two, and can accept a point far off the branch (docs/curving.md, "With the
+  /// elastic wheel law"). `railcar curving --max-step`.
+  double max_step = 0.0;
   /// Friction that holds (see the top): per friction memory slot (Model::slider_count),
   /// the memory each friction element sticks at; empty: the rule at rest, every
   /// friction element unloaded. A sliding element's memory in the result

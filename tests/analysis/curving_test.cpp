@@ -622,7 +622,9 @@ TEST(Curving, ElasticCarWithTheTrackInSeriesConvergesWithFrictionHolding) {
     const double limit = info.capacity(par, d);
     const int state = p.equilibrium.friction_sliding[static_cast<size_t>(f.slot)];
     EXPECT_LE(std::fabs(force), limit * (1.0 + 1e-9)) << m.batch(f.type).names[static_cast<size_t>(f.index)];
-    if (state != 0) EXPECT_NEAR(force, state * limit, 1e-9 * limit) << m.batch(f.type).names[static_cast<size_t>(f.index)];
+    if (state != 0) {
+      EXPECT_NEAR(force, state * limit, 1e-9 * limit) << m.batch(f.type).names[static_cast<size_t>(f.index)];
+    }
   }
   Eigen::VectorXd uy = Eigen::VectorXd::Zero(m.nq);  // every body moved 1 m to the left
   for (int r = 0; r < m.nq; ++r)

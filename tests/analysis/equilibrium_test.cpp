@@ -353,6 +353,9 @@ TEST(EquilibriumCache, AnyChangeOfTheCarOrTheOptionsIsAnotherKey) {
   EquilibriumOptions nearby;  // curving's Newton from a converged state (curvhold)
   nearby.from_nearby_state = true;
   EXPECT_NE(equilibrium_key(a, nearby), key);
+  EquilibriumOptions bounded = nearby;  // its Newton steps bounded (curving --max-step)
+  bounded.max_step = 2e-3;
+  EXPECT_NE(equilibrium_key(a, bounded), equilibrium_key(a, nearby));
   EXPECT_EQ(equilibrium_key(Model(a), {}), key);
 }
 
@@ -381,7 +384,7 @@ TEST(EquilibriumCache, TheKeyNamesEveryFieldOfTheModelAndTheOptions) {
   // new field: the size checked is the rest of Model.
   EXPECT_EQ(sizeof(Model) - sizeof(Model::batches), 1584u)
       << "Model has changed: add its new field to equilibrium_key (core/analysis/equilibrium_key.cpp)";
-  EXPECT_EQ(sizeof(EquilibriumOptions), 120u)
+  EXPECT_EQ(sizeof(EquilibriumOptions), 128u)
       << "EquilibriumOptions has changed: add its new field to equilibrium_key (core/analysis/equilibrium_key.cpp)";
   // The rests kept across processes (RestCache.*) are every field of the result.
   EXPECT_EQ(sizeof(EquilibriumResult), 184u)
