@@ -80,17 +80,12 @@ int native_lanes();
 /// Back to the generic kernel.
 inline void detach_compiled_kernel(Model& m) { m.compiled_kernel.reset(); }
 
-/// d's binding to m's compiled kernel: the pointers the generated functions
-/// read, into m and d, and the packed constants. Made when d first meets m
-/// (or m's kernel; a copy of d is unbound), then reused: the run holds m const, and
-/// binding per call cost an eighth of the derivative.
-inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
-  GeneratedBinding& b = d.kernel_binding;
-  if (b.model == &m && b.kernel == m.compiled_kernel.get()) return b.data;
-  b.constants = pack_kernel_constants(m);
-  RailcarGeneratedData& g = b.data;
-  g = RailcarGeneratedData{};
-  g.constants = b.constants.data();
+/// g pointed into m and d: the pointers the generated functions read (d's
+/// arrays, m's plugin laws), with `constants` the pack. The one list of them:
+/// bind_generated_data sets them, rebind_after_copy compares them.
+inline RailcarGeneratedData generated_data_of(const Model& m, Data& d, const double* constants) {
+  RailcarGeneratedData g{};
+  g.constants = constants;
   g.slip = d.slip.data();
   g.slip_trial = d.slip_trial.data();
   g.slip_rate = d.slip_rate.data();
@@ -105,9 +100,46 @@ inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
   g.plugin_params = m.plugin_connectors.params.data();
   g.plugin_law = m.plugin_connectors.force.data();
   g.plugin_failed = -1;
+  return g;
+}
+
+/// d's binding to m's compiled kernel: the pointers the generated functions
+/// read, into m and d, and the packed constants. Made when d first meets m
+/// (or m's kernel; a copy of d is unbound), then reused: the run holds m const, and
+/// binding per call cost an eighth of the derivative.
+inline RailcarGeneratedData& bind_generated_data(const Model& m, Data& d) {
+  GeneratedBinding& b = d.kernel_binding;
+  if (b.model == &m && b.kernel == m.compiled_kernel.get()) return b.data;
+  b.constants = pack_kernel_constants(m);
+  b.data = generated_data_of(m, d, b.constants.data());
   b.model = &m;
   b.kernel = m.compiled_kernel.get();
-  return g;
+  return b.data;
+}
+
+/// After d was copy-assigned (which unbinds it, kernel_binding.hpp, but
+/// leaves its pack and pointers as they were): d bound again to m as
+/// bind_generated_data bound it before the copy, without packing m's
+/// constants again, where it was bound to m and m's kernel then (`model`,
+/// `kernel`: d.kernel_binding's model and kernel before the copy) and none
+/// of the pointers has moved (the same list as bind_generated_data's: none of
+/// d's arrays reallocated by the copy). Returns whether it did; else d stays
+/// unbound and the next derivative binds it. For a Data copied once a sample
+/// from a run's own (AccelerationProbe), whose Model stays as it is.
+inline bool rebind_after_copy(const Model& m, Data& d, const void* model, const void* kernel) {
+  GeneratedBinding& b = d.kernel_binding;
+  if (model != &m || !kernel || kernel != m.compiled_kernel.get() || b.constants.empty()) return false;
+  const RailcarGeneratedData now = generated_data_of(m, d, b.constants.data()), &g = b.data;
+  const bool holds = g.constants == now.constants && g.slip == now.slip && g.slip_trial == now.slip_trial &&
+                     g.slip_rate == now.slip_rate && g.qdd_prev == now.qdd_prev && g.rail_z == now.rail_z &&
+                     g.rail_zd == now.rail_zd && g.rail_y == now.rail_y && g.rail_yd == now.rail_yd &&
+                     g.force == now.force && g.plugin_memory == now.plugin_memory &&
+                     g.plugin_force == now.plugin_force && g.plugin_params == now.plugin_params &&
+                     g.plugin_law == now.plugin_law && g.plugin_failed == -1;
+  if (!holds) return false;
+  b.model = &m;
+  b.kernel = kernel;
+  return true;
 }
 
 /// Called in a handler: rethrows the current exception as the generic kernel

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/integrator/rk4.hpp"
+#include "core/kernel/compiled_kernel.hpp"
 #include "core/rail/reference_tracks.hpp"
 #include "core/run/acceleration.hpp"
 #include "metrics_test_util.hpp"
@@ -14,12 +15,16 @@
 namespace railcar {
 namespace {
 
-void check(const std::string& car) {
+void check(const std::string& car, bool compiled = false) {
   LoadResult r = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / car);
   ASSERT_TRUE(r.ok()) << r.diagnostics.text();
   Diagnostics diag;
-  const std::optional<Model> built = assemble(r.spec, diag);
+  std::optional<Model> built = assemble(r.spec, diag);
   ASSERT_TRUE(built) << diag.text();
+  if (compiled) {
+    std::string why;
+    ASSERT_TRUE(attach_compiled_kernel(*built, &why)) << why;
+  }
   const Model& m = *built;
   const int n = 2 * m.nq;
   auto rail_a = make_rail_input(r.spec, m), rail_b = make_rail_input(r.spec, m);
@@ -48,6 +53,45 @@ TEST(AccelerationProbe, IsTheNextRk4StageOneAndLeavesTheRunAloneIntegratedMemori
   check("listing_car_corrected.toml");
 }
 TEST(AccelerationProbe, IsTheNextRk4StageOneAndLeavesTheRunAloneExactNumerics) { check("six_axle_car.toml"); }
+// The compiled kernel: the probe's copy of the run's Data keeps its binding
+// from sample to sample (rebind_after_copy), its pointers still its own.
+TEST(AccelerationProbe, IsTheNextRk4StageOneAndLeavesTheRunAloneCompiledKernel) {
+  check("listing_car.toml", true);
+  check("six_axle_car.toml", true);
+}
+
+// One probe on two models of one layout (one compiled kernel) that differ in
+// a value: the binding of the first is not kept for the second, so each
+// sample is its own model's derivative (a fresh probe's), bit for bit.
+TEST(AccelerationProbe, AProbeMovedToAnotherModelBindsItsOwnConstants) {
+  LoadResult r = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "listing_car.toml");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.text();
+  LoadOptions heavier;
+  heavier.sets = {"parameters.MC=95000.0"};
+  LoadResult r2 = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "listing_car.toml", heavier);
+  ASSERT_TRUE(r2.ok()) << r2.diagnostics.text();
+  Diagnostics diag;
+  std::optional<Model> a = assemble(r.spec, diag), b = assemble(r2.spec, diag);
+  ASSERT_TRUE(a && b) << diag.text();
+  std::string why;
+  ASSERT_TRUE(attach_compiled_kernel(*a, &why)) << why;
+  // One layout: one kernel, the values read from each model; shared, so that
+  // only the model tells the two bindings apart.
+  b->compiled_kernel = a->compiled_kernel;
+  const Data da(*a), db(*b);
+  const std::vector<double> y = initial_state(*a);
+  AccelerationProbe shared;
+  for (int round = 0; round < 3; ++round)
+    for (const Model* m : {&*a, &*b}) {
+      AccelerationProbe fresh;
+      const std::vector<double> want = fresh(*m, m == &*a ? da : db, y);
+      const std::vector<double>& got = shared(*m, m == &*a ? da : db, y);
+      for (size_t i = 0; i < want.size(); ++i)
+        ASSERT_EQ(got[i], want[i]) << "state " << i << (m == &*a ? " of the first model" : " of the second");
+    }
+  AccelerationProbe fresh;
+  EXPECT_NE(fresh(*a, da, y), AccelerationProbe()(*b, db, y));  // the value changes the derivative
+}
 
 }  // namespace
 }  // namespace railcar
