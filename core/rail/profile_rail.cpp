@@ -9,6 +9,7 @@
 #include <typeinfo>
 
 #include "components/schema/number_format.hpp"
+#include "core/integrator/wide_loop.hpp"
 #include "core/plugins/plugin_registry.hpp"
 
 namespace railcar {
@@ -188,6 +189,7 @@ const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, in
   p.behind.assign(static_cast<size_t>(W) * n, 0.0);
   p.profiles.assign(static_cast<size_t>(W), nullptr);
   p.lane_form = true;
+  p.rows = true;
   p.first = nullptr;
   p.one_type = true;
   for (int l = 0; l < W; ++l) {
@@ -240,6 +242,30 @@ namespace {
 }
 }  // namespace
 
+namespace {
+/// The rates of the rows sample_lane_rows left in zd (and yd): channel c of
+/// lane l becomes V_l times its slope, put_axle's product, for the active
+/// lanes; where every lane is active (a lane run's usual step), a row of W
+/// lanes at once (W a constant: one or two vectors a row, AVX2 where the CPU
+/// has it, core/integrator/wide_loop.hpp; the same product on each element).
+template <int W>
+inline __attribute__((always_inline)) void rates_of(double* __restrict zd, const double* __restrict speed,
+                                                    int channels) {
+  double V[W];
+  for (int l = 0; l < W; ++l) V[l] = speed[l];
+  for (int c = 0; c < channels; ++c)
+    for (int l = 0; l < W; ++l) zd[c * W + l] = V[l] * zd[c * W + l];
+}
+RAILCAR_WIDE_LOOP void rates4(double* zd, const double* speed, int channels) { rates_of<4>(zd, speed, channels); }
+RAILCAR_WIDE_LOOP void rates8(double* zd, const double* speed, int channels) { rates_of<8>(zd, speed, channels); }
+void rates_of_slopes(double* __restrict zd, const double* __restrict speed, int W, int channels, unsigned active) {
+  if (active == (1u << W) - 1u && (W == 4 || W == 8)) return (W == 8 ? rates8 : rates4)(zd, speed, channels);
+  for (int c = 0; c < channels; ++c)
+    for (int l = 0; l < W; ++l)
+      if (active >> l & 1u) zd[c * W + l] = speed[l] * zd[c * W + l];
+}
+}  // namespace
+
 bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
                                std::exception_ptr* error) {
   const int W = out.lanes, n = static_cast<int>(axle_x_.size());
@@ -247,10 +273,42 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   if (!plan.lane_form) return false;
   lane_s_.resize(static_cast<size_t>(W) * n);
   lane_points_.resize(lane_s_.size());
+  const double* behind = plan.behind.data();
+  // Every lane's profile in one call as rows of lanes, straight into the
+  // batch (RailProfile::sample_lane_rows: the distances [axle][lane], the
+  // slopes into zd and yd, then times each lane's V), where the profiles
+  // are of one type and have that form. Channel 2i (axle i's right rail) of
+  // lane l is at [2i W + l], 2i + 1 (its left) at [(2i + 1) W + l].
+  bool rows_threw = false;
+  if (plan.first && plan.one_type && plan.rows) {
+    double* __restrict s = lane_s_.data();
+    for (int l = 0; l < W; ++l) {
+      if (!(active >> l & 1u)) continue;
+      const double lead = plan.s0[static_cast<size_t>(l)] + plan.speed[static_cast<size_t>(l)] * t[l];
+      for (int i = 0; i < n; ++i) s[static_cast<size_t>(i) * W + l] = lead - behind[static_cast<size_t>(l) * n + i];
+    }
+    RailRows rows;
+    rows.right_z = out.z, rows.left_z = out.z + W;
+    rows.right_slope = out.zd, rows.left_slope = out.zd + W;
+    if (out.y) {
+      rows.right_y = out.y, rows.left_y = out.y + W;
+      rows.right_y_slope = out.yd, rows.left_y_slope = out.yd + W;
+    }
+    rows.axle_stride = 2L * W;
+    try {
+      if (plan.first->sample_lane_rows(plan.profiles.data(), W, s, n, rows)) {
+        rates_of_slopes(out.zd, plan.speed.data(), W, 2 * n, active);
+        if (out.y) rates_of_slopes(out.yd, plan.speed.data(), W, 2 * n, active);
+        return true;
+      }
+      plan_.rows = false;  // no row form: sample_lanes from now on, for these lanes
+    } catch (const std::exception&) {  // each lane on its own below names the lanes that throw
+      rows_threw = true;
+    }
+  }
   // The positions of every lane's axles (fill's s_i(t) = (s_0 + V t) - behind_i,
   // each lane its own s_0, V and t).
   double* __restrict s = lane_s_.data();
-  const double* behind = plan.behind.data();
   for (int l = 0; l < W; ++l) {
     if (!(active >> l & 1u)) continue;
     const double lead = plan.s0[static_cast<size_t>(l)] + plan.speed[static_cast<size_t>(l)] * t[l];
@@ -262,7 +320,7 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   // its axles (one virtual call a lane), so that only a lane whose own
   // sampling throws fails.
   bool sampled = false;
-  if (plan.first && plan.one_type) {
+  if (plan.first && plan.one_type && !rows_threw) {
     try {
       plan.first->sample_lanes(plan.profiles.data(), W, lane_s_.data(), n, lane_points_.data());
       sampled = true;

@@ -49,9 +49,11 @@ class ProfileRail : public RailInput {
                            int channels) override;
 
   /// Every lane's axle positions in one pass, every lane's profile sampled in
-  /// one call (RailProfile::sample_lanes, where the lanes' profiles are of one
-  /// type; else each lane's once for all its axles), and the rails written
-  /// straight into the lane batch: fill()'s arithmetic on each lane, so its
+  /// one call where the lanes' profiles are of one type (as rows of lanes
+  /// straight into the lane batch, RailProfile::sample_lane_rows, then each
+  /// lane's slopes times its V; where the profile has no row form,
+  /// RailProfile::sample_lanes and the samples put into the batch; else each
+  /// lane's once for all its axles): fill()'s arithmetic on each lane, so its
   /// bits. Not for the listing pattern (false: each lane on its own).
   bool update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
                     std::exception_ptr* error) override;
@@ -79,7 +81,7 @@ class ProfileRail : public RailInput {
   std::vector<long> k_, k0_;
   std::vector<double> s_;         // update's scratch: each axle's distance s_i(t)
   std::vector<RailPoint> points_; // and its rails
-  std::vector<double> lane_s_;         // update_lanes' scratch: [lane][axle] distances
+  std::vector<double> lane_s_;         // update_lanes' scratch: [axle][lane] distances (rows), else [lane][axle]
   std::vector<RailPoint> lane_points_; // and rails
   /// What update_lanes needs of each lane's input besides t, made once for a
   /// set of lanes (the lanes' inputs, by address and serial, and `active`)
@@ -94,6 +96,7 @@ class ProfileRail : public RailInput {
     bool lane_form = false;  // every active input has n axles and is not the listing pattern
     const RailProfile* first = nullptr;  // the first active lane's profile
     bool one_type = true;                // every active lane's profile of first's type
+    bool rows = true;  // first's sample_lane_rows has not declined (RailProfile: false, no row form)
     std::vector<double> s0, speed;       // per lane
     std::vector<double> behind;          // [lane][axle], each lane's behind_
     std::vector<const RailProfile*> profiles;  // per lane (null: not active)

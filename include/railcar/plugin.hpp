@@ -42,7 +42,11 @@ namespace railcar::plugin {
 /// (a new virtual function: RailProfile's table of virtual functions changed,
 /// so a version-4 plugin is refused and must be rebuilt; a rebuilt one needs
 /// no change, it gets the default, which calls each lane's `sample`).
-inline constexpr std::uint32_t kAbiVersion = 5;
+/// Version 6: RailProfile::sample_lane_rows, the lanes' samples written as
+/// rows of lanes (RailRows; another virtual function, so a version-5 plugin
+/// is refused and must be rebuilt; a rebuilt one needs no change, it gets the
+/// default, which declines, and the host calls sample_lanes as before).
+inline constexpr std::uint32_t kAbiVersion = 6;
 
 /// The alias names (fixed: the host looks them up by these strings).
 inline constexpr const char* kAbiVersionAlias = "railcar_plugin_abi_version";

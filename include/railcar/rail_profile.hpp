@@ -23,6 +23,23 @@ struct RailPoint {
   double right_y = 0, right_y_slope = 0;
 };
 
+/// Where RailProfile::sample_lane_rows writes (ABI version 6): one row of
+/// lanes a field and axle, field f of axle i of lane l at f[i * axle_stride + l]
+/// (the host passes its lane batch's own arrays). A null lateral field is
+/// not wanted (a car without lateral rail channels); the four vertical ones
+/// are never null.
+struct RailRows {
+  double* left_z = nullptr;
+  double* left_slope = nullptr;
+  double* right_z = nullptr;
+  double* right_slope = nullptr;
+  double* left_y = nullptr;
+  double* left_y_slope = nullptr;
+  double* right_y = nullptr;
+  double* right_y_slope = nullptr;
+  long axle_stride = 0;
+};
+
 class RailProfile {
  public:
   virtual ~RailProfile() = default;
@@ -52,6 +69,22 @@ class RailProfile {
                             RailPoint* out) const {
     for (int l = 0; l < lanes; ++l)
       if (profiles[l]) profiles[l]->sample(s + static_cast<long>(l) * n, n, out + static_cast<long>(l) * n);
+  }
+  /// sample_lanes with the lanes side by side, as a lane run keeps them: the
+  /// distances axle by axle, lane l's axle i at s[i lanes + l], and each
+  /// field of the samples written as rows of lanes (RailRows), so that a
+  /// generator may evaluate the lanes of one axle as one vector and the host
+  /// needs no transpose. Each lane's values must be its sample()'s bit for
+  /// bit; a lane whose profiles[l] is null is not written. The host calls it
+  /// as sample_lanes (one lane's profile, every non-null one of its dynamic
+  /// type) and first: returning false, having written nothing, says the
+  /// generator has no such form, and the host calls sample_lanes instead (the
+  /// default: false). If it throws, the host samples each lane on its own
+  /// (sample), as for sample_lanes. Added in ABI version 6.
+  virtual bool sample_lane_rows(const RailProfile* const* profiles, int lanes, const double* s, int n,
+                                const RailRows& out) const {
+    (void)profiles, (void)lanes, (void)s, (void)n, (void)out;
+    return false;
   }
   /// The range of s over which the profile is defined [m]; outside it `at`
   /// may throw std::out_of_range. Generators defined everywhere keep the defaults.

@@ -434,6 +434,207 @@ void FraPsdWindow::sample_lanes(const RailProfile* const* profiles, int lanes, c
   }
 }
 
+namespace {
+
+/// The rows from lane `offset` on (a null field stays null).
+RailRows rows_from(const RailRows& r, long offset) {
+  auto at = [offset](double* p) { return p ? p + offset : nullptr; };
+  return {at(r.left_z),   at(r.left_slope),   at(r.right_z),   at(r.right_slope), at(r.left_y),
+          at(r.left_y_slope), at(r.right_y), at(r.right_y_slope), r.axle_stride};
+}
+
+/// The lateral rows of `at` on: a vertical window's 0, as sample()'s RailPoint
+/// leaves them, where they are wanted; `width` lanes.
+inline void zero_lateral(const RailRows& out, long at, int width) {
+  for (double* p : {out.left_y, out.left_y_slope, out.right_y, out.right_y_slope})
+    if (p) std::fill(p + at, p + at + width, 0.0);
+}
+
+}  // namespace
+
+void FraPsdWindow::row_entry(const FraPsdWindow& w, double s, long at, const RailRows& out) {
+  const RailPoint p = w.t_->evaluate(s, w.cells_.data(), w.first_, w.count_);  // at()'s own
+  out.left_z[at] = p.left_z, out.left_slope[at] = p.left_slope;
+  out.right_z[at] = p.right_z, out.right_slope[at] = p.right_slope;
+  if (out.left_y) out.left_y[at] = p.left_y;
+  if (out.left_y_slope) out.left_y_slope[at] = p.left_y_slope;
+  if (out.right_y) out.right_y[at] = p.right_y;
+  if (out.right_y_slope) out.right_y_slope[at] = p.right_y_slope;
+}
+
+// A row of 4 lanes of one axle: each lane's distance u = s / h in its own
+// window (else evaluate() for the row's lanes, one by one), its cell's 8
+// coefficients loaded whole (two vectors of 4: c0, c1 of the left and right
+// rails, then c2, c3) and the 4 lanes' cells transposed, so that each
+// coefficient of each rail is one vector of the 4 lanes; then evaluate()'s
+// Horner forms on them, each lane its own t and 1/h. The same operations as
+// evaluate() on each lane (-ffp-contract=off holds in both clones).
+FRA_PSD_WIDE_LOOP void FraPsdWindow::rows4(const FraPsdWindow* const* w, const double* s, long s_stride, int n,
+                                           const RailRows& out) {
+  D4 inv_h, lo, hi;
+  const double* cells[4];
+  long first[4];
+  for (int k = 0; k < 4; ++k) {
+    inv_h[k] = w[k]->t_->inv_h_;
+    first[k] = w[k]->first_;
+    lo[k] = static_cast<double>(w[k]->first_), hi[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
+    cells[k] = w[k]->cells_.data();
+  }
+  double* __restrict left_z = out.left_z;
+  double* __restrict left_slope = out.left_slope;
+  double* __restrict right_z = out.right_z;
+  double* __restrict right_slope = out.right_slope;
+  const long stride = out.axle_stride;
+  auto load = [](const double* p) {
+    D4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  auto store = [](double* p, D4 v) { std::memcpy(p, &v, sizeof v); };
+  // [r0[i], r1[i], r2[i], r3[i]] for i = 0..3: the 4 x 4 transpose.
+  auto transpose = [](D4 r0, D4 r1, D4 r2, D4 r3, D4& c0, D4& c1, D4& c2, D4& c3) {
+    const D4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6), t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+    const D4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6), t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+    c0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), c1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    c2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7), c3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+  };
+  for (int i = 0; i < n; ++i) {
+    const double* si = s + i * s_stride;
+    const long at = i * stride;
+    const D4 u = load(si) * inv_h;
+    const auto inside = (u >= lo) & (u < hi);
+    if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
+      for (int k = 0; k < 4; ++k) row_entry(*w[k], si[k], at + k, out);
+      continue;
+    }
+    // 0 <= u < M <= 2^26: truncation to int32 is (long)u's (sample_cells).
+    const J4 j = __builtin_convertvector(u, J4);
+    const D4 t = u - __builtin_convertvector(j, D4);
+    const double* a0 = cells[0] + 8 * (static_cast<long>(j[0]) - first[0]);
+    const double* a1 = cells[1] + 8 * (static_cast<long>(j[1]) - first[1]);
+    const double* a2 = cells[2] + 8 * (static_cast<long>(j[2]) - first[2]);
+    const double* a3 = cells[3] + 8 * (static_cast<long>(j[3]) - first[3]);
+    // c[p]: slot p of the lanes' cells (2 q: c_q of the left rail, 2 q + 1: of the right).
+    D4 c[8];
+    transpose(load(a0), load(a1), load(a2), load(a3), c[0], c[1], c[2], c[3]);
+    transpose(load(a0 + 4), load(a1 + 4), load(a2 + 4), load(a3 + 4), c[4], c[5], c[6], c[7]);
+    store(left_z + at, c[0] + t * (c[2] + t * (c[4] + t * c[6])));
+    store(right_z + at, c[1] + t * (c[3] + t * (c[5] + t * c[7])));
+    store(left_slope + at, (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h);
+    store(right_slope + at, (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h);
+  }
+  for (int i = 0; i < n; ++i) zero_lateral(out, i * stride, 4);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define FRA_PSD_HAVE_AVX512 1
+// rows4's pass on a row of 8 lanes, one AVX-512 register (512-bit vectors,
+// as the host's RAILCAR_AVX512_LOOP passes: core/integrator/wide_loop.hpp),
+// called only where the CPU has AVX-512F. AVX-512F has fused multiply-adds;
+// -ffp-contract=off keeps every product and sum rounded on its own here too.
+typedef double D8 __attribute__((vector_size(8 * sizeof(double))));
+typedef std::int32_t J8 __attribute__((vector_size(8 * sizeof(std::int32_t))));
+typedef std::int64_t I8 __attribute__((vector_size(8 * sizeof(std::int64_t))));
+__attribute__((target("avx512f,prefer-vector-width=512"))) void FraPsdWindow::rows8_avx512(
+    const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out) {
+  D8 inv_h, lo, hi;
+  const double* cells[8];
+  long first[8];
+  for (int k = 0; k < 8; ++k) {
+    inv_h[k] = w[k]->t_->inv_h_;
+    first[k] = w[k]->first_;
+    lo[k] = static_cast<double>(w[k]->first_), hi[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
+    cells[k] = w[k]->cells_.data();
+  }
+  double* __restrict left_z = out.left_z;
+  double* __restrict left_slope = out.left_slope;
+  double* __restrict right_z = out.right_z;
+  double* __restrict right_slope = out.right_slope;
+  const long stride = out.axle_stride;
+  auto load = [](const double* p) {
+    D8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
+  auto store = [](double* p, D8 v) { std::memcpy(p, &v, sizeof v); };
+  for (int i = 0; i < n; ++i) {
+    const double* si = s + i * s_stride;
+    const long at = i * stride;
+    const D8 u = load(si) * inv_h;
+    // Every lane inside its window: u >= lo and u < hi, ordered (false on NaN), as rows4's test.
+    const I8 inside = (u >= lo) & (u < hi);
+    const I8 half = inside & __builtin_shufflevector(inside, inside, 4, 5, 6, 7, 0, 1, 2, 3);
+    if (!(half[0] & half[1] & half[2] & half[3])) {
+      for (int k = 0; k < 8; ++k) row_entry(*w[k], si[k], at + k, out);
+      continue;
+    }
+    const J8 j = __builtin_convertvector(u, J8);
+    const D8 t = u - __builtin_convertvector(j, D8);
+    D8 r[8];  // lane k's cell
+    for (int k = 0; k < 8; ++k) r[k] = load(cells[k] + 8 * (static_cast<long>(j[k]) - first[k]));
+    // The 8 x 8 transpose: c[p] = slot p of every lane's cell.
+    D8 a[8], b[8], c[8];
+    for (int k = 0; k < 8; k += 2) {
+      a[k] = __builtin_shufflevector(r[k], r[k + 1], 0, 8, 2, 10, 4, 12, 6, 14);
+      a[k + 1] = __builtin_shufflevector(r[k], r[k + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+    }
+    for (int k = 0; k < 8; k += 4)
+      for (int q = 0; q < 2; ++q) {
+        b[k + q] = __builtin_shufflevector(a[k + q], a[k + q + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+        b[k + q + 2] = __builtin_shufflevector(a[k + q], a[k + q + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+      }
+    for (int q = 0; q < 4; ++q) {
+      c[q] = __builtin_shufflevector(b[q], b[q + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+      c[q + 4] = __builtin_shufflevector(b[q], b[q + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+    }
+    store(left_z + at, c[0] + t * (c[2] + t * (c[4] + t * c[6])));
+    store(right_z + at, c[1] + t * (c[3] + t * (c[5] + t * c[7])));
+    store(left_slope + at, (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h);
+    store(right_slope + at, (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h);
+  }
+  for (int i = 0; i < n; ++i) zero_lateral(out, i * stride, 8);
+}
+#endif
+
+void FraPsdWindow::rows_of(const FraPsdWindow* const* w, int m, const double* s, long s_stride, int n,
+                           const RailRows& out) {
+  auto all = [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k)
+      if (!w[k]) return false;
+    return true;
+  };
+#ifdef FRA_PSD_HAVE_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (m == 8 && avx512 && all(0, 8)) return rows8_avx512(w, s, s_stride, n, out);
+#endif
+  int k = 0;
+  for (; k + 4 <= m; k += 4)
+    if (all(k, k + 4)) rows4(w + k, s + k, s_stride, n, rows_from(out, k));
+    else
+      for (int q = k; q < k + 4; ++q)
+        if (w[q])
+          for (int i = 0; i < n; ++i) row_entry(*w[q], s[i * s_stride + q], i * out.axle_stride + q, out);
+  for (; k < m; ++k)
+    if (w[k])
+      for (int i = 0; i < n; ++i) row_entry(*w[k], s[i * s_stride + k], i * out.axle_stride + k, out);
+}
+
+bool FraPsdWindow::sample_lane_rows(const RailProfile* const* profiles, int lanes, const double* s, int n,
+                                    const RailRows& out) const {
+  // Each lane through its own window (a cell is the track's whichever window
+  // holds it, so each lane gets its sample()'s bits), 8 lanes at a time.
+  for (int l0 = 0; l0 < lanes; l0 += 8) {
+    const int m = std::min(8, lanes - l0);
+    const FraPsdWindow* w[8] = {};
+    for (int k = 0; k < m; ++k) {
+      w[k] = static_cast<const FraPsdWindow*>(profiles[l0 + k]);  // the host's contract: this class (or null)
+      if (w[k]) w[k]->form();
+    }
+    rows_of(w, m, s + l0, lanes, n, rows_from(out, l0));
+  }
+  return true;
+}
+
 // The lateral track's evaluate() gives left = a - g/2, right = a + g/2 (the
 // crosslevel convention c = right - left); the gauge widens to the left, so
 // y_left = a + g/2 is its right lane and y_right = a - g/2 its left.

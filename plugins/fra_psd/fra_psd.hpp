@@ -163,6 +163,16 @@ class FraPsdWindow : public RailProfile {
   /// lane's sample() bit for bit.
   void sample_lanes(const RailProfile* const* profiles, int lanes, const double* s, int n,
                     RailPoint* out) const override;
+  /// The same as rows of lanes (RailProfile::sample_lane_rows): the lanes of
+  /// one axle as one vector, each lane through its own window (a row of 8
+  /// lanes one AVX-512 register where the CPU has it, else rows of 4, AVX2
+  /// where the CPU has it: each lane's cell loaded whole and the lanes'
+  /// cells transposed into one vector a coefficient); a lane whose distance
+  /// is outside its window, or a row with a lane left out, through at()'s
+  /// evaluate() lane by lane. The same operations in the same order as at()
+  /// on each lane, so its bits; the lateral rows are 0, as sample()'s.
+  bool sample_lane_rows(const RailProfile* const* profiles, int lanes, const double* s, int n,
+                        const RailRows& out) const override;
   long first_cell() const { return first_; }
   long cell_count() const { return count_; }
 
@@ -174,6 +184,15 @@ class FraPsdWindow : public RailProfile {
   /// evaluate() itself for the others. sample() and sample_lanes() both.
   static void sample_cells(const FraPsdTrack& t, const double* cells, long first, long count, const double* s, int n,
                            RailPoint* out);
+  /// sample_lane_rows for up to 8 lanes w[0 .. m) (null: left out), their
+  /// distances s[i s_stride + k], the rows `out` from lane w[0]'s entries on.
+  static void rows_of(const FraPsdWindow* const* w, int m, const double* s, long s_stride, int n, const RailRows& out);
+  /// A row of 4 lanes (none left out), all n axles: the vector pass.
+  static void rows4(const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out);
+  /// A row of 8 (none left out) as one AVX-512 register (the CPU has AVX-512F).
+  static void rows8_avx512(const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out);
+  /// One lane's axle through evaluate(), into entry `at` of the rows.
+  static void row_entry(const FraPsdWindow& w, double s, long at, const RailRows& out);
   std::shared_ptr<const FraPsdTrack> t_;
   long first_ = 0, count_ = 0;  // cells first_ .. first_ + count_ - 1 of the period (no wrap)
   // formed_ is read on every sampling: a plain acquire load (std::call_once

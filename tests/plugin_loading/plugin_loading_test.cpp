@@ -112,13 +112,14 @@ TEST(PluginLoading, AbiMismatchNamesTheFileAndBothVersionsBeforeCallingAnything)
                                           std::to_string(plugin::kAbiVersion) + " (rebuild the plugin against this railcar)");
 }
 
-// ABI 5 added a virtual function to RailProfile (sample_lanes): a plugin
-// built against ABI 4 has the old table of virtual functions and is refused.
+// ABI 6 added a virtual function to RailProfile (sample_lane_rows), as ABI 5
+// did (sample_lanes): a plugin built against ABI 5 has the old table of
+// virtual functions and is refused.
 TEST(PluginLoading, APluginOfThePreviousAbiIsRefused) {
-  static_assert(plugin::kAbiVersion == 5);
+  static_assert(plugin::kAbiVersion == 6);
   auto r = registry();
   EXPECT_EQ(load_error(r, "old_abi"), "plugin library '" + kBad +
-                                          "/old_abi.so': plugin ABI version 4, but this railcar needs ABI version 5 "
+                                          "/old_abi.so': plugin ABI version 5, but this railcar needs ABI version 6 "
                                           "(rebuild the plugin against this railcar)");
 }
 

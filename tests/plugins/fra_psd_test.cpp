@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <numbers>
@@ -300,6 +301,122 @@ TEST(FraPsd, SamplingEveryLaneInOneCallGivesEachLanesOwnBits) {
   }
   s.resize(9);
   expect_lanes_are_each_lanes_sample(with_lateral, s, n);
+}
+
+/// RailProfile::sample_lane_rows against each lane's own sample() and at(),
+/// bit for bit (memcmp: -0.0 is not 0.0 here): the distances given lane by
+/// lane, s[l n + i], passed axle by axle, s[i W + l]; the rows laid out as the
+/// host lays them (axle i's fields at i * 2W, a second field W further on,
+/// the way its right and left channels interleave), with the lateral rows
+/// wanted or not; a lane left out (null) and the entries between the rows
+/// keep what they held.
+void expect_rows_are_each_lanes_sample(const std::vector<const railcar::RailProfile*>& lanes,
+                                       const std::vector<double>& s, int n, bool lateral) {
+  const int W = static_cast<int>(lanes.size());
+  const long stride = 2L * W;
+  std::vector<double> rows_s(s.size());
+  for (int l = 0; l < W; ++l)
+    for (int i = 0; i < n; ++i) rows_s[static_cast<std::size_t>(i) * W + l] = s[static_cast<std::size_t>(l) * n + i];
+  constexpr double kUntouched = -7.0;
+  std::vector<double> z(static_cast<std::size_t>(stride) * n, kUntouched), zd(z), y(z), yd(z);
+  railcar::RailRows out;
+  out.right_z = z.data(), out.left_z = z.data() + W, out.right_slope = zd.data(), out.left_slope = zd.data() + W;
+  if (lateral) out.right_y = y.data(), out.left_y = y.data() + W, out.right_y_slope = yd.data(), out.left_y_slope = yd.data() + W;
+  out.axle_stride = stride;
+  const railcar::RailProfile* first = nullptr;
+  for (const auto* p : lanes) first = first ? first : p;
+  ASSERT_TRUE(first->sample_lane_rows(lanes.data(), W, rows_s.data(), n, out));
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  std::vector<railcar::RailPoint> own(static_cast<std::size_t>(n));
+  for (int l = 0; l < W; ++l) {
+    if (lanes[l]) lanes[l]->sample(s.data() + l * n, n, own.data());
+    for (int i = 0; i < n; ++i) {
+      const long right = i * stride + l, left = right + W;
+      if (!lanes[l]) {
+        for (const auto* a : {&z, &zd, &y, &yd})
+          EXPECT_EQ((*a)[right], kUntouched) << "lane " << l << " was left out";
+        continue;
+      }
+      const double x = s[static_cast<std::size_t>(l) * n + i];
+      for (const auto& p : {own[i], lanes[l]->at(x)}) {
+        EXPECT_TRUE(same(z[left], p.left_z)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(z[right], p.right_z)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(zd[left], p.left_slope)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(zd[right], p.right_slope)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(y[left], lateral ? p.left_y : kUntouched)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(y[right], lateral ? p.right_y : kUntouched)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(yd[left], lateral ? p.left_y_slope : kUntouched)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(yd[right], lateral ? p.right_y_slope : kUntouched)) << "lane " << l << ", s = " << x;
+      }
+    }
+  }
+}
+
+TEST(FraPsd, SamplingEveryLaneAsRowsGivesEachLanesOwnBits) {
+  // 8 lanes on one seed (a row of 8: one AVX-512 register where the CPU has
+  // it), windows of several lengths, 4 axles; then a lane's distance outside
+  // its own window (before 0, in the second period, beyond its window: that
+  // axle's row lane by lane through evaluate()), a lane left out (the rows of
+  // 4 and a lane on its own), 5 lanes (a row of 4 and one on its own), and a
+  // Monte Carlo batch across a seed boundary (each lane its own track).
+  FraPsdOptions o;
+  o.repeat_length = 1000.0;
+  o.seed = 11;
+  auto track = std::make_shared<const FraPsdTrack>(o);
+  std::vector<std::unique_ptr<railcar::fra_psd::FraPsdWindow>> windows;
+  for (double last : {40.0, 90.0, 60.0, 120.0, 30.0, 75.0, 100.0, 55.0})
+    windows.push_back(std::make_unique<railcar::fra_psd::FraPsdWindow>(track, 0.0, last));
+  std::vector<const railcar::RailProfile*> lanes;
+  for (const auto& w : windows) lanes.push_back(w.get());
+  const int n = 4;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> in(0.0, 29.0);  // inside every window
+  std::vector<double> s;
+  for (int l = 0; l < 8; ++l)
+    for (int i = 0; i < n; ++i) s.push_back(in(rng));
+  for (bool lateral : {false, true}) {
+    SCOPED_TRACE(lateral ? "lateral rows wanted" : "no lateral rows");
+    expect_rows_are_each_lanes_sample(lanes, s, n, lateral);
+    std::vector<double> out_of = s;
+    out_of[1 * n + 0] = -2.5;                    // lane 1, axle 0: before 0
+    out_of[3 * n + 2] = 1.5 * track->period();   // lane 3, axle 2: the second period
+    out_of[4 * n + 3] = 45.0;                    // lane 4 (window to 30 m), axle 3: beyond its window
+    expect_rows_are_each_lanes_sample(lanes, out_of, n, lateral);
+    std::vector<const railcar::RailProfile*> gap = lanes;
+    gap[2] = nullptr;
+    expect_rows_are_each_lanes_sample(gap, out_of, n, lateral);
+    std::vector<const railcar::RailProfile*> five(lanes.begin(), lanes.begin() + 5);
+    expect_rows_are_each_lanes_sample(five, std::vector<double>(out_of.begin(), out_of.begin() + 5 * n), n, lateral);
+  }
+  std::vector<std::unique_ptr<railcar::fra_psd::FraPsdWindow>> seeds;
+  std::vector<const railcar::RailProfile*> mixed = lanes;
+  for (int l = 5; l < 8; ++l) {
+    FraPsdOptions q = o;
+    q.seed = 20 + l;
+    seeds.push_back(std::make_unique<railcar::fra_psd::FraPsdWindow>(std::make_shared<const FraPsdTrack>(q), 0.0, 50.0));
+    mixed[l] = seeds.back().get();
+  }
+  expect_rows_are_each_lanes_sample(mixed, s, n, true);
+}
+
+TEST(FraPsd, TheLateralRailsHaveNoRowFormAndWriteNothing) {
+  // FraPsdRails keeps sample_lanes (RailProfile's default sample_lane_rows
+  // declines): the host then calls sample_lanes, as before ABI 6.
+  FraPsdOptions o;
+  o.repeat_length = 1000.0;
+  auto vertical = std::make_shared<const FraPsdTrack>(o);
+  o.lateral = true;
+  auto lateral = std::make_shared<const FraPsdTrack>(o);
+  railcar::fra_psd::FraPsdRails rails(std::make_unique<railcar::fra_psd::FraPsdWindow>(vertical, 0.0, 50.0),
+                                      std::make_unique<railcar::fra_psd::FraPsdWindow>(lateral, 0.0, 50.0));
+  const railcar::RailProfile* lanes[1] = {&rails};
+  const double s[1] = {10.0};
+  double z[2] = {-7.0, -7.0}, zd[2] = {-7.0, -7.0};
+  railcar::RailRows out;
+  out.right_z = z, out.left_z = z + 1, out.right_slope = zd, out.left_slope = zd + 1, out.axle_stride = 2;
+  EXPECT_FALSE(rails.sample_lane_rows(lanes, 1, s, 1, out));
+  EXPECT_EQ(z[0], -7.0);
+  EXPECT_EQ(zd[1], -7.0);
 }
 
 struct WelchCase {

@@ -9,7 +9,7 @@
 
 namespace {
 // old_abi (OLD_ABI defined): the version before this one, a plugin built
-// against the previous railcar (ABI 4 before RailProfile::sample_lanes).
+// against the previous railcar (ABI 5 before RailProfile::sample_lane_rows).
 #ifdef OLD_ABI
 const std::uint32_t version = railcar::plugin::kAbiVersion - 1;
 #else
