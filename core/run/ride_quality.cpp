@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -52,6 +53,30 @@ double iso2631_weighting(double f, RideAxis axis) {
   return std::abs(high_pass * low_pass * transition * step);
 }
 
+namespace {
+
+/// iso2631_weighting(k / (n dt), axis) for k = 0 .. n/2 (k = 0 unused), for
+/// the last n and dt this thread asked for on that axis: a sweep's cases have
+/// records of one length and interval, so each case's ride indices reuse the
+/// weights (the same calls with the same arguments, so the same bits) and
+/// only the first case of a thread makes them.
+const std::vector<double>& iso2631_weights(int n, double dt, RideAxis axis) {
+  struct Weights {
+    int n = -1;
+    double dt = 0;
+    std::vector<double> w;
+  };
+  thread_local Weights by_axis[2];
+  Weights& t = by_axis[axis == RideAxis::vertical ? 0 : 1];
+  if (t.n == n && std::memcmp(&t.dt, &dt, sizeof dt) == 0) return t.w;
+  t.w.assign(static_cast<size_t>(n / 2 + 1), 0.0);
+  for (int k = 1; k <= n / 2; ++k) t.w[static_cast<size_t>(k)] = iso2631_weighting(k / (n * dt), axis);
+  t.n = n, t.dt = dt;
+  return t.w;
+}
+
+}  // namespace
+
 int ride_record_length(int n) {
   for (int m = n; m > 0; --m) {
     int r = m;
@@ -76,6 +101,7 @@ RideIndices ride_indices(const std::vector<double>& a, double dt, RideAxis axis)
   mean /= n;
   for (double& v : x) v -= mean;
   const std::vector<std::complex<double>> X = dft(x);
+  const std::vector<double>& weight = iso2631_weights(n, dt, axis);
   double wz10 = 0, aw2 = 0;
   for (int k = 1; k <= n / 2; ++k) {
     const double f = k / (n * dt);
@@ -83,7 +109,7 @@ RideIndices ride_indices(const std::vector<double>& a, double dt, RideAxis axis)
     // Peak amplitude of the component; its mean square is a^2 / 2 (the Nyquist bin: |X|^2 / n^2).
     const double amp = (nyquist ? 1.0 : 2.0) * std::abs(X[static_cast<size_t>(k)]) / n;
     const double power = nyquist ? amp * amp : amp * amp / 2.0;
-    const double w = iso2631_weighting(f, axis);
+    const double w = weight[static_cast<size_t>(k)];  // iso2631_weighting(f, axis)
     aw2 += w * w * power;
     if (f >= 0.5 && f <= 30.0) {
       const double a_cm = 100.0 * amp;  // Sperling's a is in cm/s^2

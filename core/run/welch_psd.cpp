@@ -9,8 +9,16 @@
 namespace railcar {
 
 std::vector<std::complex<double>> dft(const std::vector<double>& x) {
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  // One FFT object a thread, kept: it keeps its plans (the twiddles, a sine
+  // and cosine each, which cost about what the transform costs) for each
+  // length it has seen, so that a sweep's cases, whose records have one
+  // length, make them once. A plan is the same numbers whenever it is made,
+  // so the transform's bits are those of a new object's.
+  thread_local Eigen::FFT<double> fft = [] {
+    Eigen::FFT<double> f;
+    f.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    return f;
+  }();
   std::vector<std::complex<double>> out;
   fft.fwd(out, x);  // bins 0 .. N/2 (the others are their conjugates)
   return out;
