@@ -42,10 +42,24 @@ double draw(std::mt19937_64& rng, double scale) {
   return scale * std::normal_distribution<double>()(rng);
 }
 
+/// The signs of the values a test draws: any, or only those of one sign and
+/// the zeros of both (a value of the other sign flipped, NaN kept), so that a
+/// maximum (a minimum) stays at a zero for the whole run and 0.0 meets -0.0
+/// at the extreme again and again: std::max(0.0, -0.0) is 0.0 and
+/// std::max(-0.0, 0.0) is -0.0 (the first unless the second is larger), which
+/// a select on <= instead of < would turn round. The random signs cannot
+/// reach that tie once an extreme has moved off zero (docs/performance.md).
+enum class Signs { any, not_positive, not_negative };
+double signed_as(Signs s, double x) {
+  if (s == Signs::not_positive && x > 0.0) return -x;
+  if (s == Signs::not_negative && x < 0.0) return -x;
+  return x;
+}
+
 /// W lanes of m's metrics (lane `absent` without a run, -1: none), `steps`
 /// steps of random values, against W scalar RunMetrics fed each lane's values.
 void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodies, int W, int absent, int steps,
-                        LaneMetrics::Form form = LaneMetrics::Form::best) {
+                        LaneMetrics::Form form = LaneMetrics::Form::best, Signs signs = Signs::any) {
   std::mt19937_64 rng(26);
   std::vector<RunMetrics> lane_runs, scalar_runs;
   for (int l = 0; l < W; ++l) {
@@ -67,9 +81,9 @@ void check_lane_metrics(const Model& m, const std::vector<std::string>& carbodie
   for (int l = 0; l < W; ++l) h[l] = 1e-4 * (1.0 + 0.01 * l);
   std::vector<long> recorded(W, 0);
   for (int k = 0; k < steps; ++k) {
-    for (double& x : y) x = draw(rng, 0.01);
-    for (double& x : force) x = draw(rng, 1e5);
-    for (double& x : rail) x = draw(rng, 0.002);
+    for (double& x : y) x = signed_as(signs, draw(rng, 0.01));
+    for (double& x : force) x = signed_as(signs, draw(rng, 1e5));
+    for (double& x : rail) x = signed_as(signs, draw(rng, 0.002));
     unsigned on = 0;
     for (int l = 0; l < W; ++l)
       if (std::uniform_int_distribution<int>(0, 9)(rng) != 0) {
@@ -113,6 +127,22 @@ TEST(LaneMetrics, EachLaneIsItsScalarRecordListingCarEightLanesAsRowsOfFour) {
 }
 TEST(LaneMetrics, EachLaneIsItsScalarRecordListingCarFourLanes) {
   check_lane_metrics(test::listing_car(), {"carbody"}, 4, -1, 3000);
+}
+// The tie of 0.0 and -0.0 at a maximum (roll, pitch, wheel force: every
+// value not positive) and at a minimum (every value not negative), in each
+// form of the pass: each lane keeps the zero its scalar run keeps.
+TEST(LaneMetrics, ASignedZeroTieAtAnExtremeIsTheScalarRunsEightLanes) {
+  for (Signs s : {Signs::not_positive, Signs::not_negative}) {
+    SCOPED_TRACE(s == Signs::not_positive ? "values not positive" : "values not negative");
+    check_lane_metrics(test::listing_car(), {"carbody"}, 8, -1, 3000, LaneMetrics::Form::best, s);
+    check_lane_metrics(test::listing_car(), {"carbody"}, 8, -1, 3000, LaneMetrics::Form::rows_of_4, s);
+  }
+}
+TEST(LaneMetrics, ASignedZeroTieAtAnExtremeIsTheScalarRunsFourLanes) {
+  for (Signs s : {Signs::not_positive, Signs::not_negative}) {
+    SCOPED_TRACE(s == Signs::not_positive ? "values not positive" : "values not negative");
+    check_lane_metrics(test::listing_car(), {"carbody"}, 4, -1, 3000, LaneMetrics::Form::best, s);
+  }
 }
 // A wheelset with lateral wheel/rail laws: the axles' force extremes and their times.
 TEST(LaneMetrics, EachLaneIsItsScalarRecordAxleLateral) {
