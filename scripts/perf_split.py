@@ -12,7 +12,8 @@ PARTS = [
     ("lane layout copies (scatter, y)", r"LaneBatch::scatter|run_lanes|LaneBatch::gather\b"),
     ("integrator (RK4 stages, step)", r"LaneRk4|half_stage|full_stage|combine|Rk4::step|start_run"),
     ("run loop (bounds, YMAX, after_step)", r"check_step|check_lanes|state_pass|wheel_pass|after_step|after_checked|after_lane_step|update_ymax|RunLoop|run_from"),
-    ("rail sampling", r"FraPsdWindow::sample|FraPsdRails::sample|ProfileRail|put_lanes|RampInRail|gather_rails|sample_rail"),
+    ("rail sampling", r"FraPsdWindow::sample|FraPsdRails::sample|FraPsdWindow::rows|FraPsdWindow::row_entry|rates_of_slopes|rates4|rates8|"
+                       r"ProfileRail|put_lanes|RampInRail|gather_rails|sample_rail"),
     ("track tables", r"kiss|fft|FraPsdTrack|chirp|sincos|__sin|__cos|fra_psd|dft|__divdc3"),
     ("metrics (summary, ride, recorders)", r"RunMetrics|LaneMetrics|record_run|record_lanes|hypot|RideRecorder|LateralRecorder|Derailment|CaseRunner|"
                                            r"AccelerationProbe|ride_|iso2631|welch|_Function_handler"),

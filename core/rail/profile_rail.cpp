@@ -187,6 +187,7 @@ const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, in
   p.s0.assign(static_cast<size_t>(W), 0.0);
   p.speed.assign(static_cast<size_t>(W), 0.0);
   p.behind.assign(static_cast<size_t>(W) * n, 0.0);
+  p.behind_rows.assign(p.behind.size(), 0.0);
   p.profiles.assign(static_cast<size_t>(W), nullptr);
   p.lane_form = true;
   p.rows = true;
@@ -204,6 +205,7 @@ const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, in
     p.s0[static_cast<size_t>(l)] = r.s0_;
     p.speed[static_cast<size_t>(l)] = r.speed_;
     std::copy(r.behind_.begin(), r.behind_.end(), p.behind.begin() + static_cast<long>(l) * n);
+    for (int i = 0; i < n; ++i) p.behind_rows[static_cast<size_t>(i) * W + l] = r.behind_[static_cast<size_t>(i)];
     const RailProfile* profile = r.profile_.get();
     if (!p.first) p.first = profile;
     else p.one_type = p.one_type && typeid(*profile) == typeid(*p.first);
@@ -243,26 +245,46 @@ namespace {
 }  // namespace
 
 namespace {
-/// The rates of the rows sample_lane_rows left in zd (and yd): channel c of
-/// lane l becomes V_l times its slope, put_axle's product, for the active
-/// lanes; where every lane is active (a lane run's usual step), a row of W
-/// lanes at once (W a constant: one or two vectors a row, AVX2 where the CPU
-/// has it, core/integrator/wide_loop.hpp; the same product on each element).
+/// Every lane's axle positions as rows of lanes, s[i W + l] = (s_0 + V t) -
+/// behind_i of lane l (fill's s_i(t), each lane its own s_0, V and t; a lane
+/// that is not active gets a value never sampled): a row one vector store
+/// (W a constant; AVX-512 or AVX2 where the CPU has it,
+/// core/integrator/wide_loop.hpp), so that the plugin's load of the row
+/// (one vector, sample_lane_rows) is fed from one store, not from W.
 template <int W>
-inline __attribute__((always_inline)) void rates_of(double* __restrict zd, const double* __restrict speed,
-                                                    int channels) {
-  double V[W];
-  for (int l = 0; l < W; ++l) V[l] = speed[l];
-  for (int c = 0; c < channels; ++c)
-    for (int l = 0; l < W; ++l) zd[c * W + l] = V[l] * zd[c * W + l];
+inline __attribute__((always_inline)) void axle_rows_of(const double* __restrict s0, const double* __restrict V,
+                                                        const double* __restrict t,
+                                                        const double* __restrict behind, int n,
+                                                        double* __restrict s) {
+  double lead[W];
+  for (int l = 0; l < W; ++l) lead[l] = s0[l] + V[l] * t[l];
+  for (int i = 0; i < n; ++i)
+    for (int l = 0; l < W; ++l) s[i * W + l] = lead[l] - behind[i * W + l];
 }
-RAILCAR_WIDE_LOOP void rates4(double* zd, const double* speed, int channels) { rates_of<4>(zd, speed, channels); }
-RAILCAR_WIDE_LOOP void rates8(double* zd, const double* speed, int channels) { rates_of<8>(zd, speed, channels); }
-void rates_of_slopes(double* __restrict zd, const double* __restrict speed, int W, int channels, unsigned active) {
-  if (active == (1u << W) - 1u && (W == 4 || W == 8)) return (W == 8 ? rates8 : rates4)(zd, speed, channels);
-  for (int c = 0; c < channels; ++c)
-    for (int l = 0; l < W; ++l)
-      if (active >> l & 1u) zd[c * W + l] = speed[l] * zd[c * W + l];
+RAILCAR_WIDE_LOOP void axle_rows4(const double* s0, const double* V, const double* t, const double* behind, int n,
+                                  double* s) {
+  axle_rows_of<4>(s0, V, t, behind, n, s);
+}
+RAILCAR_WIDE_LOOP void axle_rows8(const double* s0, const double* V, const double* t, const double* behind, int n,
+                                  double* s) {
+  axle_rows_of<8>(s0, V, t, behind, n, s);
+}
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+RAILCAR_AVX512_LOOP void axle_rows8z(const double* s0, const double* V, const double* t, const double* behind, int n,
+                                     double* s) {
+  axle_rows_of<8>(s0, V, t, behind, n, s);
+}
+#endif
+void axle_rows(const double* s0, const double* V, const double* t, const double* behind, int W, int n, double* s) {
+#ifdef RAILCAR_HAVE_AVX512_LOOP
+  if (W == 8 && railcar_avx512()) return axle_rows8z(s0, V, t, behind, n, s);
+#endif
+  if (W == 8) return axle_rows8(s0, V, t, behind, n, s);
+  if (W == 4) return axle_rows4(s0, V, t, behind, n, s);
+  for (int l = 0; l < W; ++l) {
+    const double lead = s0[l] + V[l] * t[l];
+    for (int i = 0; i < n; ++i) s[static_cast<size_t>(i) * W + l] = lead - behind[static_cast<size_t>(i) * W + l];
+  }
 }
 }  // namespace
 
@@ -276,18 +298,15 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   const double* behind = plan.behind.data();
   // Every lane's profile in one call as rows of lanes, straight into the
   // batch (RailProfile::sample_lane_rows: the distances [axle][lane], the
-  // slopes into zd and yd, then times each lane's V), where the profiles
-  // are of one type and have that form. Channel 2i (axle i's right rail) of
+  // slopes times each lane's V into zd and yd), where the profiles are of
+  // one type and have that form. Channel 2i (axle i's right rail) of
   // lane l is at [2i W + l], 2i + 1 (its left) at [(2i + 1) W + l].
   bool rows_threw = false;
   if (plan.first && plan.one_type && plan.rows) {
     double* __restrict s = lane_s_.data();
-    for (int l = 0; l < W; ++l) {
-      if (!(active >> l & 1u)) continue;
-      const double lead = plan.s0[static_cast<size_t>(l)] + plan.speed[static_cast<size_t>(l)] * t[l];
-      for (int i = 0; i < n; ++i) s[static_cast<size_t>(i) * W + l] = lead - behind[static_cast<size_t>(l) * n + i];
-    }
+    axle_rows(plan.s0.data(), plan.speed.data(), t, plan.behind_rows.data(), W, n, s);
     RailRows rows;
+    rows.rate = plan.speed.data();  // each slope times its lane's V: put_axle's rates
     rows.right_z = out.z, rows.left_z = out.z + W;
     rows.right_slope = out.zd, rows.left_slope = out.zd + W;
     if (out.y) {
@@ -296,11 +315,7 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
     }
     rows.axle_stride = 2L * W;
     try {
-      if (plan.first->sample_lane_rows(plan.profiles.data(), W, s, n, rows)) {
-        rates_of_slopes(out.zd, plan.speed.data(), W, 2 * n, active);
-        if (out.y) rates_of_slopes(out.yd, plan.speed.data(), W, 2 * n, active);
-        return true;
-      }
+      if (plan.first->sample_lane_rows(plan.profiles.data(), W, s, n, rows)) return true;
       plan_.rows = false;  // no row form: sample_lanes from now on, for these lanes
     } catch (const std::exception&) {  // each lane on its own below names the lanes that throw
       rows_threw = true;

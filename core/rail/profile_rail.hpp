@@ -50,7 +50,7 @@ class ProfileRail : public RailInput {
 
   /// Every lane's axle positions in one pass, every lane's profile sampled in
   /// one call where the lanes' profiles are of one type (as rows of lanes
-  /// straight into the lane batch, RailProfile::sample_lane_rows, then each
+  /// straight into the lane batch, RailProfile::sample_lane_rows, each
   /// lane's slopes times its V; where the profile has no row form,
   /// RailProfile::sample_lanes and the samples put into the batch; else each
   /// lane's once for all its axles): fill()'s arithmetic on each lane, so its
@@ -99,6 +99,7 @@ class ProfileRail : public RailInput {
     bool rows = true;  // first's sample_lane_rows has not declined (RailProfile: false, no row form)
     std::vector<double> s0, speed;       // per lane
     std::vector<double> behind;          // [lane][axle], each lane's behind_
+    std::vector<double> behind_rows;     // the same [axle][lane] (sample_lane_rows' distances)
     std::vector<const RailProfile*> profiles;  // per lane (null: not active)
   };
   /// Whether plan_ is these lanes' (the same inputs, serials and active lanes).

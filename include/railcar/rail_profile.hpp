@@ -27,8 +27,11 @@ struct RailPoint {
 /// lanes a field and axle, field f of axle i of lane l at f[i * axle_stride + l]
 /// (the host passes its lane batch's own arrays). A null lateral field is
 /// not wanted (a car without lateral rail channels); the four vertical ones
-/// are never null.
+/// are never null. Where `rate` is given, each slope field holds
+/// rate[l] * slope (that product: the host's rail rate V * dz/ds, so that
+/// the host need not go over the rows again); else the slopes themselves.
 struct RailRows {
+  const double* rate = nullptr;
   double* left_z = nullptr;
   double* left_slope = nullptr;
   double* right_z = nullptr;

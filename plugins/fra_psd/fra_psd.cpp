@@ -439,27 +439,41 @@ namespace {
 /// The rows from lane `offset` on (a null field stays null).
 RailRows rows_from(const RailRows& r, long offset) {
   auto at = [offset](double* p) { return p ? p + offset : nullptr; };
-  return {at(r.left_z),   at(r.left_slope),   at(r.right_z),   at(r.right_slope), at(r.left_y),
-          at(r.left_y_slope), at(r.right_y), at(r.right_y_slope), r.axle_stride};
+  return {r.rate ? r.rate + offset : nullptr,
+          at(r.left_z),
+          at(r.left_slope),
+          at(r.right_z),
+          at(r.right_slope),
+          at(r.left_y),
+          at(r.left_y_slope),
+          at(r.right_y),
+          at(r.right_y_slope),
+          r.axle_stride};
 }
 
-/// The lateral rows of `at` on: a vertical window's 0, as sample()'s RailPoint
-/// leaves them, where they are wanted; `width` lanes.
+/// The lateral rows of `at` on, `width` lanes, where they are wanted: a
+/// vertical window's 0 (sample()'s RailPoint), the slopes' times the lanes'
+/// rates where given (rate[l] * 0.0, the product the host would form).
 inline void zero_lateral(const RailRows& out, long at, int width) {
-  for (double* p : {out.left_y, out.left_y_slope, out.right_y, out.right_y_slope})
+  for (double* p : {out.left_y, out.right_y})
     if (p) std::fill(p + at, p + at + width, 0.0);
+  for (double* p : {out.left_y_slope, out.right_y_slope})
+    if (p)
+      for (int k = 0; k < width; ++k) p[at + k] = out.rate ? out.rate[k] * 0.0 : 0.0;
 }
 
 }  // namespace
 
-void FraPsdWindow::row_entry(const FraPsdWindow& w, double s, long at, const RailRows& out) {
+void FraPsdWindow::row_entry(const FraPsdWindow& w, double s, int i, int k, const RailRows& out) {
   const RailPoint p = w.t_->evaluate(s, w.cells_.data(), w.first_, w.count_);  // at()'s own
-  out.left_z[at] = p.left_z, out.left_slope[at] = p.left_slope;
-  out.right_z[at] = p.right_z, out.right_slope[at] = p.right_slope;
+  const long at = i * out.axle_stride + k;
+  auto rated = [&](double slope) { return out.rate ? out.rate[k] * slope : slope; };
+  out.left_z[at] = p.left_z, out.left_slope[at] = rated(p.left_slope);
+  out.right_z[at] = p.right_z, out.right_slope[at] = rated(p.right_slope);
   if (out.left_y) out.left_y[at] = p.left_y;
-  if (out.left_y_slope) out.left_y_slope[at] = p.left_y_slope;
+  if (out.left_y_slope) out.left_y_slope[at] = rated(p.left_y_slope);
   if (out.right_y) out.right_y[at] = p.right_y;
-  if (out.right_y_slope) out.right_y_slope[at] = p.right_y_slope;
+  if (out.right_y_slope) out.right_y_slope[at] = rated(p.right_y_slope);
 }
 
 // A row of 4 lanes of one axle: each lane's distance u = s / h in its own
@@ -471,15 +485,24 @@ void FraPsdWindow::row_entry(const FraPsdWindow& w, double s, long at, const Rai
 // evaluate() on each lane (-ffp-contract=off holds in both clones).
 FRA_PSD_WIDE_LOOP void FraPsdWindow::rows4(const FraPsdWindow* const* w, const double* s, long s_stride, int n,
                                            const RailRows& out) {
-  D4 inv_h, lo, hi;
+  // Each lane's 1/h, window and cells, as arrays first (then one load a
+  // vector: element by element into a register is a chain of inserts).
+  double inv_h_of[4], lo_of[4], hi_of[4], rate_of[4];
   const double* cells[4];
   long first[4];
   for (int k = 0; k < 4; ++k) {
-    inv_h[k] = w[k]->t_->inv_h_;
+    inv_h_of[k] = w[k]->t_->inv_h_;
     first[k] = w[k]->first_;
-    lo[k] = static_cast<double>(w[k]->first_), hi[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
+    lo_of[k] = static_cast<double>(w[k]->first_), hi_of[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
     cells[k] = w[k]->cells_.data();
+    rate_of[k] = out.rate ? out.rate[k] : 1.0;
   }
+  D4 inv_h, lo, hi, rate;
+  std::memcpy(&inv_h, inv_h_of, sizeof inv_h);
+  std::memcpy(&lo, lo_of, sizeof lo);
+  std::memcpy(&hi, hi_of, sizeof hi);
+  std::memcpy(&rate, rate_of, sizeof rate);
+  const bool rated = out.rate != nullptr;
   double* __restrict left_z = out.left_z;
   double* __restrict left_slope = out.left_slope;
   double* __restrict right_z = out.right_z;
@@ -504,7 +527,7 @@ FRA_PSD_WIDE_LOOP void FraPsdWindow::rows4(const FraPsdWindow* const* w, const d
     const D4 u = load(si) * inv_h;
     const auto inside = (u >= lo) & (u < hi);
     if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
-      for (int k = 0; k < 4; ++k) row_entry(*w[k], si[k], at + k, out);
+      for (int k = 0; k < 4; ++k) row_entry(*w[k], si[k], i, k, out);
       continue;
     }
     // 0 <= u < M <= 2^26: truncation to int32 is (long)u's (sample_cells).
@@ -520,8 +543,10 @@ FRA_PSD_WIDE_LOOP void FraPsdWindow::rows4(const FraPsdWindow* const* w, const d
     transpose(load(a0 + 4), load(a1 + 4), load(a2 + 4), load(a3 + 4), c[4], c[5], c[6], c[7]);
     store(left_z + at, c[0] + t * (c[2] + t * (c[4] + t * c[6])));
     store(right_z + at, c[1] + t * (c[3] + t * (c[5] + t * c[7])));
-    store(left_slope + at, (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h);
-    store(right_slope + at, (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h);
+    const D4 slope_left = (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h;
+    const D4 slope_right = (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h;
+    store(left_slope + at, rated ? rate * slope_left : slope_left);
+    store(right_slope + at, rated ? rate * slope_right : slope_right);
   }
   for (int i = 0; i < n; ++i) zero_lateral(out, i * stride, 4);
 }
@@ -537,15 +562,24 @@ typedef std::int32_t J8 __attribute__((vector_size(8 * sizeof(std::int32_t))));
 typedef std::int64_t I8 __attribute__((vector_size(8 * sizeof(std::int64_t))));
 __attribute__((target("avx512f,prefer-vector-width=512"))) void FraPsdWindow::rows8_avx512(
     const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out) {
-  D8 inv_h, lo, hi;
+  // Each lane's 1/h, window and cells, as arrays first (then one load a
+  // vector: element by element into a register is a chain of inserts).
+  double inv_h_of[8], lo_of[8], hi_of[8], rate_of[8];
   const double* cells[8];
   long first[8];
   for (int k = 0; k < 8; ++k) {
-    inv_h[k] = w[k]->t_->inv_h_;
+    inv_h_of[k] = w[k]->t_->inv_h_;
     first[k] = w[k]->first_;
-    lo[k] = static_cast<double>(w[k]->first_), hi[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
+    lo_of[k] = static_cast<double>(w[k]->first_), hi_of[k] = static_cast<double>(w[k]->first_ + w[k]->count_);
     cells[k] = w[k]->cells_.data();
+    rate_of[k] = out.rate ? out.rate[k] : 1.0;
   }
+  D8 inv_h, lo, hi, rate;
+  std::memcpy(&inv_h, inv_h_of, sizeof inv_h);
+  std::memcpy(&lo, lo_of, sizeof lo);
+  std::memcpy(&hi, hi_of, sizeof hi);
+  std::memcpy(&rate, rate_of, sizeof rate);
+  const bool rated = out.rate != nullptr;
   double* __restrict left_z = out.left_z;
   double* __restrict left_slope = out.left_slope;
   double* __restrict right_z = out.right_z;
@@ -565,7 +599,7 @@ __attribute__((target("avx512f,prefer-vector-width=512"))) void FraPsdWindow::ro
     const I8 inside = (u >= lo) & (u < hi);
     const I8 half = inside & __builtin_shufflevector(inside, inside, 4, 5, 6, 7, 0, 1, 2, 3);
     if (!(half[0] & half[1] & half[2] & half[3])) {
-      for (int k = 0; k < 8; ++k) row_entry(*w[k], si[k], at + k, out);
+      for (int k = 0; k < 8; ++k) row_entry(*w[k], si[k], i, k, out);
       continue;
     }
     const J8 j = __builtin_convertvector(u, J8);
@@ -589,8 +623,10 @@ __attribute__((target("avx512f,prefer-vector-width=512"))) void FraPsdWindow::ro
     }
     store(left_z + at, c[0] + t * (c[2] + t * (c[4] + t * c[6])));
     store(right_z + at, c[1] + t * (c[3] + t * (c[5] + t * c[7])));
-    store(left_slope + at, (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h);
-    store(right_slope + at, (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h);
+    const D8 slope_left = (c[2] + t * (2.0 * c[4] + 3.0 * c[6] * t)) * inv_h;
+    const D8 slope_right = (c[3] + t * (2.0 * c[5] + 3.0 * c[7] * t)) * inv_h;
+    store(left_slope + at, rated ? rate * slope_left : slope_left);
+    store(right_slope + at, rated ? rate * slope_right : slope_right);
   }
   for (int i = 0; i < n; ++i) zero_lateral(out, i * stride, 8);
 }
@@ -613,10 +649,10 @@ void FraPsdWindow::rows_of(const FraPsdWindow* const* w, int m, const double* s,
     else
       for (int q = k; q < k + 4; ++q)
         if (w[q])
-          for (int i = 0; i < n; ++i) row_entry(*w[q], s[i * s_stride + q], i * out.axle_stride + q, out);
+          for (int i = 0; i < n; ++i) row_entry(*w[q], s[i * s_stride + q], i, q, out);
   for (; k < m; ++k)
     if (w[k])
-      for (int i = 0; i < n; ++i) row_entry(*w[k], s[i * s_stride + k], i * out.axle_stride + k, out);
+      for (int i = 0; i < n; ++i) row_entry(*w[k], s[i * s_stride + k], i, k, out);
 }
 
 bool FraPsdWindow::sample_lane_rows(const RailProfile* const* profiles, int lanes, const double* s, int n,

@@ -191,8 +191,8 @@ class FraPsdWindow : public RailProfile {
   static void rows4(const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out);
   /// A row of 8 (none left out) as one AVX-512 register (the CPU has AVX-512F).
   static void rows8_avx512(const FraPsdWindow* const* w, const double* s, long s_stride, int n, const RailRows& out);
-  /// One lane's axle through evaluate(), into entry `at` of the rows.
-  static void row_entry(const FraPsdWindow& w, double s, long at, const RailRows& out);
+  /// Lane k's axle i through evaluate(), into its entries of the rows.
+  static void row_entry(const FraPsdWindow& w, double s, int i, int k, const RailRows& out);
   std::shared_ptr<const FraPsdTrack> t_;
   long first_ = 0, count_ = 0;  // cells first_ .. first_ + count_ - 1 of the period (no wrap)
   // formed_ is read on every sampling: a plain acquire load (std::call_once

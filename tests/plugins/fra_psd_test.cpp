@@ -311,7 +311,7 @@ TEST(FraPsd, SamplingEveryLaneInOneCallGivesEachLanesOwnBits) {
 /// wanted or not; a lane left out (null) and the entries between the rows
 /// keep what they held.
 void expect_rows_are_each_lanes_sample(const std::vector<const railcar::RailProfile*>& lanes,
-                                       const std::vector<double>& s, int n, bool lateral) {
+                                       const std::vector<double>& s, int n, bool lateral, bool rated = false) {
   const int W = static_cast<int>(lanes.size());
   const long stride = 2L * W;
   std::vector<double> rows_s(s.size());
@@ -323,6 +323,11 @@ void expect_rows_are_each_lanes_sample(const std::vector<const railcar::RailProf
   out.right_z = z.data(), out.left_z = z.data() + W, out.right_slope = zd.data(), out.left_slope = zd.data() + W;
   if (lateral) out.right_y = y.data(), out.left_y = y.data() + W, out.right_y_slope = yd.data(), out.left_y_slope = yd.data() + W;
   out.axle_stride = stride;
+  std::vector<double> V(static_cast<std::size_t>(W));
+  for (int l = 0; l < W; ++l) V[static_cast<std::size_t>(l)] = 4.0 + 0.37 * l;  // each lane's speed [m/s]
+  if (rated) out.rate = V.data();
+  // What the slopes' rows hold: V_l * slope (the host's rail rate), or the slope.
+  auto rate = [&](int l, double slope) { return rated ? V[static_cast<std::size_t>(l)] * slope : slope; };
   const railcar::RailProfile* first = nullptr;
   for (const auto* p : lanes) first = first ? first : p;
   ASSERT_TRUE(first->sample_lane_rows(lanes.data(), W, rows_s.data(), n, out));
@@ -341,12 +346,12 @@ void expect_rows_are_each_lanes_sample(const std::vector<const railcar::RailProf
       for (const auto& p : {own[i], lanes[l]->at(x)}) {
         EXPECT_TRUE(same(z[left], p.left_z)) << "lane " << l << ", s = " << x;
         EXPECT_TRUE(same(z[right], p.right_z)) << "lane " << l << ", s = " << x;
-        EXPECT_TRUE(same(zd[left], p.left_slope)) << "lane " << l << ", s = " << x;
-        EXPECT_TRUE(same(zd[right], p.right_slope)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(zd[left], rate(l, p.left_slope))) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(zd[right], rate(l, p.right_slope))) << "lane " << l << ", s = " << x;
         EXPECT_TRUE(same(y[left], lateral ? p.left_y : kUntouched)) << "lane " << l << ", s = " << x;
         EXPECT_TRUE(same(y[right], lateral ? p.right_y : kUntouched)) << "lane " << l << ", s = " << x;
-        EXPECT_TRUE(same(yd[left], lateral ? p.left_y_slope : kUntouched)) << "lane " << l << ", s = " << x;
-        EXPECT_TRUE(same(yd[right], lateral ? p.right_y_slope : kUntouched)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(yd[left], lateral ? rate(l, p.left_y_slope) : kUntouched)) << "lane " << l << ", s = " << x;
+        EXPECT_TRUE(same(yd[right], lateral ? rate(l, p.right_y_slope) : kUntouched)) << "lane " << l << ", s = " << x;
       }
     }
   }
@@ -374,20 +379,22 @@ TEST(FraPsd, SamplingEveryLaneAsRowsGivesEachLanesOwnBits) {
   std::vector<double> s;
   for (int l = 0; l < 8; ++l)
     for (int i = 0; i < n; ++i) s.push_back(in(rng));
-  for (bool lateral : {false, true}) {
-    SCOPED_TRACE(lateral ? "lateral rows wanted" : "no lateral rows");
-    expect_rows_are_each_lanes_sample(lanes, s, n, lateral);
-    std::vector<double> out_of = s;
-    out_of[1 * n + 0] = -2.5;                    // lane 1, axle 0: before 0
-    out_of[3 * n + 2] = 1.5 * track->period();   // lane 3, axle 2: the second period
-    out_of[4 * n + 3] = 45.0;                    // lane 4 (window to 30 m), axle 3: beyond its window
-    expect_rows_are_each_lanes_sample(lanes, out_of, n, lateral);
-    std::vector<const railcar::RailProfile*> gap = lanes;
-    gap[2] = nullptr;
-    expect_rows_are_each_lanes_sample(gap, out_of, n, lateral);
-    std::vector<const railcar::RailProfile*> five(lanes.begin(), lanes.begin() + 5);
-    expect_rows_are_each_lanes_sample(five, std::vector<double>(out_of.begin(), out_of.begin() + 5 * n), n, lateral);
-  }
+  for (bool rated : {false, true})
+    for (bool lateral : {false, true}) {
+      SCOPED_TRACE(std::string(lateral ? "lateral rows wanted" : "no lateral rows") + (rated ? ", rates" : ", slopes"));
+      expect_rows_are_each_lanes_sample(lanes, s, n, lateral, rated);
+      std::vector<double> out_of = s;
+      out_of[1 * n + 0] = -2.5;                    // lane 1, axle 0: before 0
+      out_of[3 * n + 2] = 1.5 * track->period();   // lane 3, axle 2: the second period
+      out_of[4 * n + 3] = 45.0;                    // lane 4 (window to 30 m), axle 3: beyond its window
+      expect_rows_are_each_lanes_sample(lanes, out_of, n, lateral, rated);
+      std::vector<const railcar::RailProfile*> gap = lanes;
+      gap[2] = nullptr;
+      expect_rows_are_each_lanes_sample(gap, out_of, n, lateral, rated);
+      std::vector<const railcar::RailProfile*> five(lanes.begin(), lanes.begin() + 5);
+      expect_rows_are_each_lanes_sample(five, std::vector<double>(out_of.begin(), out_of.begin() + 5 * n), n, lateral,
+                                        rated);
+    }
   std::vector<std::unique_ptr<railcar::fra_psd::FraPsdWindow>> seeds;
   std::vector<const railcar::RailProfile*> mixed = lanes;
   for (int l = 5; l < 8; ++l) {
@@ -396,7 +403,7 @@ TEST(FraPsd, SamplingEveryLaneAsRowsGivesEachLanesOwnBits) {
     seeds.push_back(std::make_unique<railcar::fra_psd::FraPsdWindow>(std::make_shared<const FraPsdTrack>(q), 0.0, 50.0));
     mixed[l] = seeds.back().get();
   }
-  expect_rows_are_each_lanes_sample(mixed, s, n, true);
+  expect_rows_are_each_lanes_sample(mixed, s, n, true, true);
 }
 
 TEST(FraPsd, TheLateralRailsHaveNoRowFormAndWriteNothing) {
