@@ -9,7 +9,6 @@
 #include <typeinfo>
 
 #include "components/schema/number_format.hpp"
-#include "core/integrator/wide_loop.hpp"
 #include "core/plugins/plugin_registry.hpp"
 
 namespace railcar {
@@ -247,40 +246,20 @@ namespace {
 namespace {
 /// Every lane's axle positions as rows of lanes, s[i W + l] = (s_0 + V t) -
 /// behind_i of lane l (fill's s_i(t), each lane its own s_0, V and t; a lane
-/// that is not active gets a value never sampled): a row one vector store
-/// (W a constant; AVX-512 or AVX2 where the CPU has it,
-/// core/integrator/wide_loop.hpp), so that the plugin's load of the row
-/// (one vector, sample_lane_rows) is fed from one store, not from W.
+/// that is not active gets a value never sampled): W a constant, so that a
+/// row is stored as vectors, not lane by lane, before the plugin loads it as
+/// one (sample_lane_rows).
 template <int W>
-inline __attribute__((always_inline)) void axle_rows_of(const double* __restrict s0, const double* __restrict V,
-                                                        const double* __restrict t,
-                                                        const double* __restrict behind, int n,
-                                                        double* __restrict s) {
+void axle_rows_of(const double* __restrict s0, const double* __restrict V, const double* __restrict t,
+                  const double* __restrict behind, int n, double* __restrict s) {
   double lead[W];
   for (int l = 0; l < W; ++l) lead[l] = s0[l] + V[l] * t[l];
   for (int i = 0; i < n; ++i)
     for (int l = 0; l < W; ++l) s[i * W + l] = lead[l] - behind[i * W + l];
 }
-RAILCAR_WIDE_LOOP void axle_rows4(const double* s0, const double* V, const double* t, const double* behind, int n,
-                                  double* s) {
-  axle_rows_of<4>(s0, V, t, behind, n, s);
-}
-RAILCAR_WIDE_LOOP void axle_rows8(const double* s0, const double* V, const double* t, const double* behind, int n,
-                                  double* s) {
-  axle_rows_of<8>(s0, V, t, behind, n, s);
-}
-#ifdef RAILCAR_HAVE_AVX512_LOOP
-RAILCAR_AVX512_LOOP void axle_rows8z(const double* s0, const double* V, const double* t, const double* behind, int n,
-                                     double* s) {
-  axle_rows_of<8>(s0, V, t, behind, n, s);
-}
-#endif
 void axle_rows(const double* s0, const double* V, const double* t, const double* behind, int W, int n, double* s) {
-#ifdef RAILCAR_HAVE_AVX512_LOOP
-  if (W == 8 && railcar_avx512()) return axle_rows8z(s0, V, t, behind, n, s);
-#endif
-  if (W == 8) return axle_rows8(s0, V, t, behind, n, s);
-  if (W == 4) return axle_rows4(s0, V, t, behind, n, s);
+  if (W == 8) return axle_rows_of<8>(s0, V, t, behind, n, s);
+  if (W == 4) return axle_rows_of<4>(s0, V, t, behind, n, s);
   for (int l = 0; l < W; ++l) {
     const double lead = s0[l] + V[l] * t[l];
     for (int i = 0; i < n; ++i) s[static_cast<size_t>(i) * W + l] = lead - behind[static_cast<size_t>(i) * W + l];
