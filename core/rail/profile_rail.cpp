@@ -186,8 +186,10 @@ const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, in
   p.s0.assign(static_cast<size_t>(W), 0.0);
   p.speed.assign(static_cast<size_t>(W), 0.0);
   p.behind.assign(static_cast<size_t>(W) * n, 0.0);
+  p.behind_rows.assign(p.behind.size(), 0.0);
   p.profiles.assign(static_cast<size_t>(W), nullptr);
   p.lane_form = true;
+  p.rows = true;
   p.first = nullptr;
   p.one_type = true;
   for (int l = 0; l < W; ++l) {
@@ -202,6 +204,7 @@ const ProfileRail::LanePlan& ProfileRail::lane_plan(RailInput* const* inputs, in
     p.s0[static_cast<size_t>(l)] = r.s0_;
     p.speed[static_cast<size_t>(l)] = r.speed_;
     std::copy(r.behind_.begin(), r.behind_.end(), p.behind.begin() + static_cast<long>(l) * n);
+    for (int i = 0; i < n; ++i) p.behind_rows[static_cast<size_t>(i) * W + l] = r.behind_[static_cast<size_t>(i)];
     const RailProfile* profile = r.profile_.get();
     if (!p.first) p.first = profile;
     else p.one_type = p.one_type && typeid(*profile) == typeid(*p.first);
@@ -240,6 +243,30 @@ namespace {
 }
 }  // namespace
 
+namespace {
+/// Every lane's axle positions as rows of lanes, s[i W + l] = (s_0 + V t) -
+/// behind_i of lane l (fill's s_i(t), each lane its own s_0, V and t; a lane
+/// that is not active gets a value never sampled): W a constant, so that a
+/// row is stored as vectors, not lane by lane, before the plugin loads it as
+/// one (sample_lane_rows).
+template <int W>
+void axle_rows_of(const double* __restrict s0, const double* __restrict V, const double* __restrict t,
+                  const double* __restrict behind, int n, double* __restrict s) {
+  double lead[W];
+  for (int l = 0; l < W; ++l) lead[l] = s0[l] + V[l] * t[l];
+  for (int i = 0; i < n; ++i)
+    for (int l = 0; l < W; ++l) s[i * W + l] = lead[l] - behind[i * W + l];
+}
+void axle_rows(const double* s0, const double* V, const double* t, const double* behind, int W, int n, double* s) {
+  if (W == 8) return axle_rows_of<8>(s0, V, t, behind, n, s);
+  if (W == 4) return axle_rows_of<4>(s0, V, t, behind, n, s);
+  for (int l = 0; l < W; ++l) {
+    const double lead = s0[l] + V[l] * t[l];
+    for (int i = 0; i < n; ++i) s[static_cast<size_t>(i) * W + l] = lead - behind[static_cast<size_t>(i) * W + l];
+  }
+}
+}  // namespace
+
 bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsigned& active, const LaneRails& out,
                                std::exception_ptr* error) {
   const int W = out.lanes, n = static_cast<int>(axle_x_.size());
@@ -247,10 +274,35 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   if (!plan.lane_form) return false;
   lane_s_.resize(static_cast<size_t>(W) * n);
   lane_points_.resize(lane_s_.size());
+  const double* behind = plan.behind.data();
+  // Every lane's profile in one call as rows of lanes, straight into the
+  // batch (RailProfile::sample_lane_rows: the distances [axle][lane], the
+  // slopes times each lane's V into zd and yd), where the profiles are of
+  // one type and have that form. Channel 2i (axle i's right rail) of
+  // lane l is at [2i W + l], 2i + 1 (its left) at [(2i + 1) W + l].
+  bool rows_threw = false;
+  if (plan.first && plan.one_type && plan.rows) {
+    double* __restrict s = lane_s_.data();
+    axle_rows(plan.s0.data(), plan.speed.data(), t, plan.behind_rows.data(), W, n, s);
+    RailRows rows;
+    rows.rate = plan.speed.data();  // each slope times its lane's V: put_axle's rates
+    rows.right_z = out.z, rows.left_z = out.z + W;
+    rows.right_slope = out.zd, rows.left_slope = out.zd + W;
+    if (out.y) {
+      rows.right_y = out.y, rows.left_y = out.y + W;
+      rows.right_y_slope = out.yd, rows.left_y_slope = out.yd + W;
+    }
+    rows.axle_stride = 2L * W;
+    try {
+      if (plan.first->sample_lane_rows(plan.profiles.data(), W, s, n, rows)) return true;
+      plan_.rows = false;  // no row form: sample_lanes from now on, for these lanes
+    } catch (const std::exception&) {  // each lane on its own below names the lanes that throw
+      rows_threw = true;
+    }
+  }
   // The positions of every lane's axles (fill's s_i(t) = (s_0 + V t) - behind_i,
   // each lane its own s_0, V and t).
   double* __restrict s = lane_s_.data();
-  const double* behind = plan.behind.data();
   for (int l = 0; l < W; ++l) {
     if (!(active >> l & 1u)) continue;
     const double lead = plan.s0[static_cast<size_t>(l)] + plan.speed[static_cast<size_t>(l)] * t[l];
@@ -262,7 +314,7 @@ bool ProfileRail::update_lanes(RailInput* const* inputs, const double* t, unsign
   // its axles (one virtual call a lane), so that only a lane whose own
   // sampling throws fails.
   bool sampled = false;
-  if (plan.first && plan.one_type) {
+  if (plan.first && plan.one_type && !rows_threw) {
     try {
       plan.first->sample_lanes(plan.profiles.data(), W, lane_s_.data(), n, lane_points_.data());
       sampled = true;
