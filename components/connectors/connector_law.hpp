@@ -292,6 +292,11 @@ struct WheelPairForces {
   /// flags alone from the same placement, without the forces: the run asks it
   /// at every step (docs/metrics.md "Wheel climb").
   bool beyond_table[2] = {false, false};
+  /// [N] the part of `vertical` that is the creep force's vertical part (the
+  /// lateral creep force in the contact plane, contact_plane.hpp), which a
+  /// law without a vertical row does not apply: the quotients add it to a
+  /// vertical contact's load where they read V from one (wheel_forces.cpp).
+  double creep_vertical[2] = {0.0, 0.0};
 };
 
 /// One wheel as a law that carries it whole, one instance per wheel

@@ -31,20 +31,28 @@
 //            track in series (track_stiffness..., track_in_series.hpp) the
 //            root of dv_k cos(theta_k) = c_k N^(2/3) + lambda N, plus the
 //            support's normal damping C_n at the point's approach rate, >= 0
-//   creep:   xi_x = -(r_k - r0)/r0 - s b_k psi'/V, xi_y = (y' - l_k phi')/V - psi
-//            (the contact point's lateral velocity: l_k = Z_k - h its height
-//            below the axle centre, so a roll rate moves it by -l_k phi'),
+//   creep:   xi_x = -(r_k - r0)/r0 - s b_k psi'/V, and in the contact's plane
+//            (contact_plane.hpp) the lateral creepage along the patch's
+//            lateral tangent t = (cos theta_k, s sin theta_k):
+//              eta = (v_y cos theta_k + s v_z sin theta_k)/V - psi cos theta_k,
+//            v_y = y' - l_k phi', v_z = z' - z_rail' + s b_k phi' the contact
+//            point's velocity against its rail (l_k = Z_k - h its height
+//            relative to the axle centre, so a roll rate moves it by -l_k phi'
+//            laterally and by s b_k phi' vertically),
 //            spin = psi'/V - s sin(theta_k)/r0, with f11 = k11 N^(2/3),
 //            f22 = k22 N^(2/3), f23 = k23 N (the ellipse's semi-axes ~ N^(1/3),
 //            Johnson eq. 4.5 with the curvatures fixed by the place), k's
 //            and c from Hertz and Kalker at 1 N when the car is assembled.
-// The creep forces act in the track plane at the contact, as the profile law's
-// (a flange's creep force is misdirected by its contact angle; docs).
+// The lateral creep force F_t acts along t at the contact: laterally F_t cos
+// theta, vertically s F_t sin theta (so a saturated flange's L/V is Nadal's),
+// with its roll moment s b F_z - l F_y; the longitudinal force along x; the
+// spin moment about the yaw axis as before (docs/lateral.md).
 // On a constant curve (set_track_curve) y and psi are read against the track
 // under the wheelset and psi'/V becomes psi'/V + k, as wheel_rail_profile.
 #pragma once
 
 #include "components/connectors/connector_law.hpp"
+#include "components/connectors/contact_plane.hpp"
 #include "components/connectors/hertz_point.hpp"
 #include "components/connectors/track_in_series.hpp"
 #include "components/connectors/track_relative.hpp"
@@ -170,20 +178,24 @@ struct WheelRailElastic : ConnectorLawBase<4> {
       const double dv = -(value(p, k, q, kGap) + h);
       if (!(dv > 0.0)) continue;
       const double theta = value(p, k, q, kAngle), arm = value(p, k, q, kArm), lever = value(p, k, q, kHeight) - h;
+      const double vz = -in.v[0] + roll_rate * side * arm;  // the contact point's vertical velocity on its rail
       const HertzPointForce n = normal_force(p, dv, theta, value(p, k, q, kApproach), left, side * arm, lever,
-                                             a_y, a_z, yw_rate - lever * roll_rate,
-                                             -in.v[0] + roll_rate * side * arm);
+                                             a_y, a_z, yw_rate - lever * roll_rate, vz);
       if (!(n.normal > 0.0)) continue;  // the support's damper holds the rail back: the wheel leaves it
       const double c = std::cbrt(n.normal), c2 = c * c;
       const double xi = -value(p, k, q, kRadius) - side * arm * turn;
-      const double xi_y = (rel.yd - lever * roll_rate) / V - rel.psi;  // the contact point's lateral creepage
+      // The lateral creepage in the contact's plane (contact_plane.hpp), from the contact point's
+      // lateral and vertical velocity.
+      const ContactTangent tangent = contact_tangent(theta, side);
+      const double eta = contact_lateral_creepage(tangent, rel.yd - lever * roll_rate, vz, V, rel.psi);
       const double spin = turn - side * std::sin(theta) / r0;
       const WheelRailProfile::WheelCreep t = WheelRailProfile::wheel_creep(
           mode, false, value(p, k, q, kSemiA) * c, value(p, k, q, kSemiB) * c, value(p, k, q, kK11) * c2,
-          value(p, k, q, kK22) * c2, value(p, k, q, kK23) * n.normal, xi, xi_y, spin, p[0] * n.normal);
-      w.f[0] += n.fz;
-      w.f[1] += n.fy + t.fy;
-      w.f[2] += n.mx - lever * t.fy;
+          value(p, k, q, kK22) * c2, value(p, k, q, kK23) * n.normal, xi, eta, spin, p[0] * n.normal);
+      const TrackComponents g = contact_tangent_force(tangent, t.fy);  // F_t along t in the track frame
+      w.f[0] += n.fz + g.fz;
+      w.f[1] += n.fy + g.fy;
+      w.f[2] += n.mx + side * arm * g.fz - lever * g.fy;
       w.f[3] += -side * arm * t.fx + t.mz;
       if (n.normal > largest) largest = n.normal, w.angle = theta;
     }
@@ -211,9 +223,12 @@ struct WheelRailElastic : ConnectorLawBase<4> {
   /// largest wheel load stated (largest_wheel_load, N_max): the Hertz normal
   /// stiffness dN/d(dn) = 1.5 N^(1/3) / c at the table's least approach c,
   /// vertically and laterally (a normal may point either way), times the
-  /// largest arm squared in roll; the creep damping f22 / V laterally, f22 l^2
-  /// / V in roll (l the contact's depth below the axle) and f11 b^2 / V in yaw
-  /// at N_max (no yaw stiffness: creep only). With a track in series the
+  /// largest arm squared in roll; the creep damping of the lateral creep force
+  /// along the contact's tangent (contact_plane.hpp), f22 t t^T / V: f22 / V
+  /// laterally (cos^2 theta <= 1), f22 sin^2(theta) / V vertically, f22 (|b|
+  /// sin theta + l cos theta)^2 / V in roll (l the contact's depth below the
+  /// axle, b its arm), and f11 b^2 / V in yaw at N_max (no yaw stiffness:
+  /// creep only). With a track in series the
   /// normal stiffness is the series one, kn / (1 + kn lambda), and the
   /// support's normal damping C_n adds to the vertical and lateral rows (times
   /// the arm squared in roll), lambda and C_n at the node's contact angle.
@@ -230,13 +245,13 @@ struct WheelRailElastic : ConnectorLawBase<4> {
           const double hertz = 1.5 * c / node(p, b, i, j, kApproach), arm = node(p, b, i, j, kArm);
           const double kn = hertz / (1.0 + hertz * t.compliance);
           const double lever = std::fabs(node(p, b, i, j, kHeight)) + std::fabs(p[kH0]);
+          const double sn = std::fabs(std::sin(node(p, b, i, j, kAngle))), cs = std::fabs(std::cos(node(p, b, i, j, kAngle)));
+          const double creep = node(p, b, i, j, kK22) * c * c / V, roll_arm = std::fabs(arm) * sn + lever * cs;
           if (row == 0 || row == 1) k = std::fmax(k, kn);
           if (row == 2) k = std::fmax(k, kn * (arm * arm + lever * lever));
-          if (row == 0) d = std::fmax(d, t.damping);
-          if (row == 1) d = std::fmax(d, node(p, b, i, j, kK22) * c * c / V + t.damping);
-          if (row == 2)
-            d = std::fmax(d, node(p, b, i, j, kK22) * c * c * lever * lever / V +
-                                 t.damping * (arm * arm + lever * lever));
+          if (row == 0) d = std::fmax(d, creep * sn * sn + t.damping);
+          if (row == 1) d = std::fmax(d, creep + t.damping);
+          if (row == 2) d = std::fmax(d, creep * roll_arm * roll_arm + t.damping * (arm * arm + lever * lever));
           if (row == 3) d = std::fmax(d, node(p, b, i, j, kK11) * c * c * arm * arm / V);
         }
     return {k, d};
@@ -265,8 +280,8 @@ struct WheelRailElastic : ConnectorLawBase<4> {
   }
   /// The wheel at one state for the derailment quotients (connector_law.hpp
   /// WheelSideForces): L = its lateral row (the normal forces' lateral parts and
-  /// the creep forces, in the track plane, as the law applies them), V = its
-  /// vertical row, the contact angle of its most loaded branch, the wheel
+  /// the creep forces' lateral parts, as the law applies them), V = its
+  /// vertical row (with the creep forces' vertical parts, contact_plane.hpp), the contact angle of its most loaded branch, the wheel
   /// profile's flange angle and mu.
   static WheelSideForces wheel_side(const double* p, int mode, const LawInput<4>& in) {
     const Wheel w = wheel(p, mode, in);

@@ -18,13 +18,22 @@
 // coefficients f11_i, f22_i, f23_i, at the running speed V and nominal
 // rolling radius r0 (the axle turns at V / r0):
 //   xi_x,L = -(r_L - r0)/r0 - b_L psi'/V,   xi_x,R = -(r_R - r0)/r0 + b_R psi'/V
-//   xi_y   = y'/V - psi  (both)
+//   eta_i  = y'/(V cos delta_i) - psi cos delta_i   (the lateral creepage in
+//            the contact plane, contact_plane.hpp: the contact point slides
+//            along its rail's surface, v_z = s tan(delta) y', since the
+//            wheelset's rise and roll follow y through the geometry)
 //   spin_L = psi'/V - sin(delta_L)/r0,      spin_R = psi'/V + sin(delta_R)/r0
-//   F_x = -f11 xi_x,  F_y = -f22 xi_y - f23 spin,  M_z = f23 xi_y  (f33: see docs)
+//   F_x = -f11 xi_x,  F_t = -f22 eta - f23 spin,  M_z = f23 eta  (f33: see docs)
+//   F_t along the patch's lateral tangent: lateral F_y = F_t cos delta,
+//   vertical s F_t sin delta (s = +1 left, -1 right), the vertical part not
+//   applied (no vertical row: the vertical dynamics are wheel_rail_contact's)
+//   and counted in the wheel's V for the derailment quotients (wheels()).
 // summed: F = F_y,L + F_y,R + (W/2)(tan delta_R - tan delta_L),
 //         M = -b_L F_x,L + b_R F_x,R + M_z,L + M_z,R.
 // On a cone on knife-edge rails at y = 0 this is wheel_rail_creep with spin
-// and f33 = 0 (tests/components/wheel_rail_profile_test.cpp).
+// and f33 = 0 to the small-angle order: its yaw's lateral creepage psi by
+// cos^2(delta), the spin's force by cos(delta), the spin moment's y' by
+// 1/cos(delta) (tests/components/wheel_rail_profile_test.cpp).
 // On a track with lateral geometry (track_relative.hpp): y, psi relative to
 // the track centreline at the axle, psi' absolute, and each wheel's columns
 // read where it stands on its own rail, the left at y - y_L = y - g/2, the
@@ -38,6 +47,7 @@
 #pragma once
 
 #include "components/connectors/connector_law.hpp"
+#include "components/connectors/contact_plane.hpp"
 #include "components/connectors/fastsim.hpp"
 #include "components/connectors/track_relative.hpp"
 #include "components/connectors/wheel_rail_creep.hpp"
@@ -231,9 +241,17 @@ struct WheelRailProfile : ConnectorLawBase<2> {
   struct Creep {
     Place L, R;
     double half_g;
-    double fxl, fyl, mzl, fxr, fyr, mzr;
+    double fxl, fyl, mzl, fxr, fyr, mzr;  // F_y: the lateral creep force's lateral part, F_t cos(delta)
     double sl, sr;  // each wheel's load over W/2 (normal_load = "wheel_loads" or "moment_balance"), else 1
+    double fzl, fzr;  // its vertical part s F_t sin(delta), not applied (wheels(): the quotients' V)
   };
+  /// A wheel's lateral tangent (contact_plane.hpp) at its place, from the
+  /// tan(delta) of its push column (the unscaled W/2 column: kPushL =
+  /// -(W/2) tan delta_L, kPushR = +(W/2) tan delta_R), read as the push is.
+  static ContactTangent tangent_at(const double* p, const Place& q, int side) {
+    const double t = at(p, q.i, q.t, side == 0 ? kPushL : kPushR) / (0.5 * p[3]);
+    return contact_tangent_from_tan(side == 0 ? -t : t, side == 0 ? 1.0 : -1.0);
+  }
   static Creep creep(const double* p, int mode, const LawInput<2>& in) {
     const double V = p[kSpeed];
     // Relative to the track at the axle, each wheel on its own rail
@@ -247,7 +265,11 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     const double psi = rel.psi, yd = rel.yd, psid = rel.psid;
     const double turn = curve ? psid / V + on.k : psid / V;  // the yaw rate over V
     const Place L = w.L, R = w.R;
-    const double xi_y = yd / V - psi;
+    // Each wheel's lateral creepage in its contact plane (contact_plane.hpp), the contact point
+    // sliding along its rail (v_z = s tan(delta) y': this law's wheelset follows the rail rigidly).
+    const ContactTangent tl = tangent_at(p, L, 0), tr = tangent_at(p, R, 1);
+    const double eta_l = contact_lateral_creepage(tl, yd, contact_constrained_rise_rate(tl, yd), V, psi);
+    const double eta_r = contact_lateral_creepage(tr, yd, contact_constrained_rise_rate(tr, yd), V, psi);
     const double xl = -at(p, L.i, L.t, kRadiusL) - (curve ? at(p, L.i, L.t, kArmL) * turn : at(p, L.i, L.t, kArmL) * psid / V);
     const double xr = -at(p, R.i, R.t, kRadiusR) + (curve ? at(p, R.i, R.t, kArmR) * turn : at(p, R.i, R.t, kArmR) * psid / V);
     const double sl = turn + at(p, L.i, L.t, kSpinL), sr = turn + at(p, R.i, R.t, kSpinR);
@@ -268,10 +290,11 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     }
     // A lifted wheel (N = 0) has no ellipse and no force (its linear forces are 0 already).
     const WheelCreep l = wheel_creep(mode, loads && !(nl > 0.0), at(p, L.i, L.t, kSemiAL) * axl,
-                                     at(p, L.i, L.t, kSemiBL) * axl, f11l, f22l, f23l, xl, xi_y, sl, p[0] * nl);
+                                     at(p, L.i, L.t, kSemiBL) * axl, f11l, f22l, f23l, xl, eta_l, sl, p[0] * nl);
     const WheelCreep r = wheel_creep(mode, loads && !(nr > 0.0), at(p, R.i, R.t, kSemiAR) * axr,
-                                     at(p, R.i, R.t, kSemiBR) * axr, f11r, f22r, f23r, xr, xi_y, sr, p[0] * nr);
-    return {L, R, rel.half_g, l.fx, l.fy, l.mz, r.fx, r.fy, r.mz, scale_l, scale_r};
+                                     at(p, R.i, R.t, kSemiBR) * axr, f11r, f22r, f23r, xr, eta_r, sr, p[0] * nr);
+    const TrackComponents gl = contact_tangent_force(tl, l.fy), gr = contact_tangent_force(tr, r.fy);
+    return {L, R, rel.half_g, l.fx, gl.fy, l.mz, r.fx, gr.fy, r.mz, scale_l, scale_r, gl.fz, gr.fz};
   }
 
   /// One contact's creep forces, the one creep path of this law and of the
@@ -323,11 +346,16 @@ struct WheelRailProfile : ConnectorLawBase<2> {
     return (side == 0 ? -spin : spin) < 0.0 ? -magnitude : magnitude;
   }
   /// Each wheel's lateral force at one state (docs/metrics.md, "Derailment
-  /// quotients"): its creep force F_y plus its normal force's lateral part,
-  /// -(W/2) tan(delta_L) on the left wheel and +(W/2) tan(delta_R) on the right,
-  /// tan(delta) interpolated between the table's rows as the push is (so the
-  /// two sum to row 0's force, up to rounding); each wheel carries W/2
-  /// vertically, or with the wheels' loads its load Q (Q tan(delta) laterally).
+  /// quotients"): its creep force's lateral part F_t cos(delta) plus its normal
+  /// force's lateral part, -(W/2) tan(delta_L) on the left wheel and +(W/2)
+  /// tan(delta_R) on the right, tan(delta) interpolated between the table's
+  /// rows as the push is (so the two sum to row 0's force, up to rounding);
+  /// its vertical force is its normal force's vertical part, W/2 (or with the
+  /// wheels' loads its load Q, Q tan(delta) laterally), plus its creep force's
+  /// vertical part s F_t sin(delta), which the law does not apply (no vertical
+  /// row) but which the contact carries: with it a saturated flange's L/V is
+  /// Nadal's (contact_plane.hpp). `creep_vertical` is that part alone, added
+  /// to a vertical contact's load where the quotients read V from one.
   static WheelPairForces wheels(const double* p, int mode, const LawInput<2>& in) {
     const Creep c = creep(p, mode, in);
     const double half = 0.5 * p[3];
@@ -339,8 +367,11 @@ struct WheelRailProfile : ConnectorLawBase<2> {
       lateral_tan[side] = a + at_rail.t_out * (b - a);
       angle[side] = std::atan(a + at_rail.t * (b - a));
     }
-    return {{c.fyl - vl * lateral_tan[0], c.fyr + vr * lateral_tan[1]}, {vl, vr}, {angle[0], angle[1]},
-            std::atan(p[kFlangeTan]), p[0], {beyond(c.L, 0), beyond(c.R, 1)}};
+    WheelPairForces f{{c.fyl - vl * lateral_tan[0], c.fyr + vr * lateral_tan[1]}, {vl + c.fzl, vr + c.fzr},
+                      {angle[0], angle[1]}, std::atan(p[kFlangeTan]), p[0], {beyond(c.L, 0), beyond(c.R, 1)}};
+    f.creep_vertical[0] = c.fzl;
+    f.creep_vertical[1] = c.fzr;
+    return f;
   }
 #endif
   /// Steepest stiffness and damping of each row (stable step): the normal

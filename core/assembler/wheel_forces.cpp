@@ -219,7 +219,10 @@ WheelsetForces wheelset_forces(const Model& m, const WheelsetSource& w, const st
     out.contact_angle[s] = f.contact_angle[s];
     out.from_contact[s] = w.contact[s] >= 0;
     out.beyond_table[s] = f.beyond_table[s];
-    out.vertical[s] = out.from_contact[s] ? *contacts[static_cast<size_t>(w.contact[s])].force(d) : f.vertical[s];
+    // V: the vertical contact's load plus the creep force's vertical part that the lateral law does
+    // not apply (WheelPairForces::creep_vertical), else the law's own vertical force (which has it).
+    out.vertical[s] = out.from_contact[s] ? *contacts[static_cast<size_t>(w.contact[s])].force(d) + f.creep_vertical[s]
+                                          : f.vertical[s];
   }
   out.flange_angle = f.flange_angle;
   out.friction = f.friction;

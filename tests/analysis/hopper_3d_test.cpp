@@ -181,20 +181,23 @@ TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
     // The centred run: zero displacements and rates.
     const LawInput<2> centred{{0.0, 0.0}, {0.0, 0.0}, 0.0};
     const P::Creep lin = P::creep(p, 0, centred), sat = P::creep(p, P::kSaturation, centred);
-    // 1e-8: the hand inputs are the geometry's ten printed digits.
-    EXPECT_NEAR(lin.fyl / (f23 * spin), 1.0, 1e-8) << car.file;
-    EXPECT_NEAR(lin.fyr / (-f23 * spin), 1.0, 1e-8) << car.file;
+    // 1e-8: the hand inputs are the geometry's ten printed digits. The creep force acts along the
+    // contact's lateral tangent (contact_plane.hpp): its lateral part is cos(delta) of it.
+    const double c = std::cos(car.c.delta);
+    EXPECT_NEAR(lin.fyl / (f23 * spin * c), 1.0, 1e-8) << car.file;
+    EXPECT_NEAR(lin.fyr / (-f23 * spin * c), 1.0, 1e-8) << car.file;
     EXPECT_NEAR(sat.fyl / lin.fyl, factor, 1e-8) << car.file;
     EXPECT_NEAR(sat.fyr / lin.fyr, factor, 1e-8) << car.file;
     EXPECT_LT(factor, 1.0);
-    // The slope about it: a yaw of +-h (xi_y = -+h) by central differences.
+    // The slope about it: a yaw of +-h (eta = -+h cos(delta) in the contact plane, of which cos(delta)
+    // acts laterally: the lateral force's slope f22 cos^2(delta) times SHE's) by central differences.
     // 1e-6: the difference's error is of order (f22 h / mu N)^2 ~ 1e-7 at h = 1e-6.
     const double h = 1e-6, f22 = P::at(p, P::kRows / 2, 0.0, P::kF22L);
     const LawInput<2> plus{{0.0, -h}, {0.0, 0.0}, 0.0}, minus{{0.0, h}, {0.0, 0.0}, 0.0};
     const double dfyl = (P::creep(p, P::kSaturation, plus).fyl - P::creep(p, P::kSaturation, minus).fyl) / (2.0 * h);
     const double dfyr = (P::creep(p, P::kSaturation, plus).fyr - P::creep(p, P::kSaturation, minus).fyr) / (2.0 * h);
-    EXPECT_NEAR(dfyl / f22, slope, 1e-6) << car.file;
-    EXPECT_NEAR(dfyr / f22, slope, 1e-6) << car.file;
+    EXPECT_NEAR(dfyl / (f22 * c * c), slope, 1e-6) << car.file;
+    EXPECT_NEAR(dfyr / (f22 * c * c), slope, 1e-6) << car.file;
     // FASTSIM at the same creepages (its own saturation of the spin): recorded, and below 1 too.
     const P::Creep fs = P::creep(p, P::kFastsim, centred);
     EXPECT_LT(fs.fyl / lin.fyl, 1.0) << car.file;

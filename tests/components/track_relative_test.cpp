@@ -134,7 +134,14 @@ TEST(WheelRailProfileOnTrack, SaturatedSpinTurnsTheThroatsOutwardForceRestoring)
     const double fastsim = P::evaluate(p.data(), P::kFastsim, in).f[0];
     const P::Creep c = P::creep(p.data(), P::kFastsim, in);
     const double mu_n = p[0] * P::at(p.data(), c.L.i, c.L.t, P::kNormalL);
-    EXPECT_GT(linear, 100.0) << mm;
+    // Linear, the throat's outward force is left at 8 and 10 mm only: since the creep force acts along
+    // the contact's lateral tangent (contact_plane.hpp, 2026-12-25) the spin creep force's lateral part
+    // is cos(delta) of it, and at 3-6 mm the normal forces' push now outweighs it (docs/lateral.md).
+    if (mm >= 8.0) {
+      EXPECT_GT(linear, 100.0) << mm;
+    } else {
+      EXPECT_LT(linear, 0.0) << mm;
+    }
     EXPECT_LT(fastsim, -5e3) << mm;
     EXPECT_LT(std::hypot(c.fxl, c.fyl), mu_n * (1 + 1e-12)) << mm;
     const std::string at = std::to_string(static_cast<int>(mm)) + "mm";
@@ -154,12 +161,17 @@ TEST(WheelRailProfileOnTrack, EachWheelReadsItsColumnsWhereItStandsOnItsOwnRail)
   const double d = 0.003;
   const LawOutput<2> o = P::evaluate(p.data(), 0, on_track(0.0, 0.0, 0.0, 0.0, d, 0.0, 0.0, 0.0));
   const P::Place L = P::place(p.data(), 0.0), R = P::place(p.data(), -d);
-  // Standing still in yaw and sideways, the creepages are the radius terms only.
+  // Standing still in yaw and sideways, the creepages are the radius terms only; each wheel's spin
+  // creep force acts along its contact's lateral tangent, cos(delta) of it laterally (contact_plane.hpp),
+  // delta from each wheel's own normal-force column, N = (W/2)/cos(delta), at its own place.
   const double xl = -P::at(p.data(), L.i, L.t, P::kRadiusL), xr = -P::at(p.data(), R.i, R.t, P::kRadiusR);
-  const double fyl = -P::at(p.data(), L.i, L.t, P::kF23L) * P::at(p.data(), L.i, L.t, P::kSpinL);
-  const double fyr = -P::at(p.data(), R.i, R.t, P::kF23R) * P::at(p.data(), R.i, R.t, P::kSpinR);
+  const double cl = 0.5 * p[3] / P::at(p.data(), L.i, L.t, P::kNormalL), cr = 0.5 * p[3] / P::at(p.data(), R.i, R.t, P::kNormalR);
+  const double fyl = -P::at(p.data(), L.i, L.t, P::kF23L) * P::at(p.data(), L.i, L.t, P::kSpinL) * cl;
+  const double fyr = -P::at(p.data(), R.i, R.t, P::kF23R) * P::at(p.data(), R.i, R.t, P::kSpinR) * cr;
   const double push = P::at(p.data(), L.i, L.t_out, P::kPushL) + P::at(p.data(), R.i, R.t_out, P::kPushR);
-  EXPECT_DOUBLE_EQ(o.f[0], fyl + fyr + push);
+  // 1e-9 of the terms: the law's cos(delta) is from the push column's tan, this one from the normal
+  // force's; the two columns are one contact angle's to rounding at a row, and these places are rows.
+  EXPECT_NEAR(o.f[0], fyl + fyr + push, 1e-9 * (std::fabs(fyl) + std::fabs(fyr) + std::fabs(push)));
   const double m = -P::at(p.data(), L.i, L.t, P::kArmL) * (-P::at(p.data(), L.i, L.t, P::kF11L) * xl) +
                    P::at(p.data(), R.i, R.t, P::kArmR) * (-P::at(p.data(), R.i, R.t, P::kF11R) * xr);
   EXPECT_DOUBLE_EQ(o.f[1], m);

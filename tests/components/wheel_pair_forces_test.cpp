@@ -7,8 +7,9 @@
 // - wheel_rail_profile on the 1:20 cone over knife edges: the two wheels'
 //   lateral forces sum to row 0 (to rounding) at any state, centred each
 //   wheel's contact angle is the cone's atan(1/20), its lateral force the normal
-//   force's -(W/2)/20 plus the contact angle's spin creep f23 sin(delta)/r0, and
-//   each wheel carries W/2;
+//   force's -(W/2)/20 plus the contact angle's spin creep f23 sin(delta)/r0 resolved
+//   along the contact's tangent (times cos(delta)), and each wheel's V is W/2
+//   plus that creep force's vertical part (times s sin(delta), up on both);
 // - the flange angle of the shipped AAR-1B wheel (75 deg published; ours a
 //   construction, its face straight at that angle) and of the cone (its tread).
 #include <gtest/gtest.h>
@@ -66,18 +67,25 @@ TEST(WheelPairForces, TheProfileLawsWheelsSumToItsLateralRow) {
       const WheelPairForces f = P::wheels(p.data(), mode, in);
       const double row0 = P::evaluate(p.data(), mode, in).f[0];
       EXPECT_NEAR(f.lateral[0] + f.lateral[1], row0, 1e-9 * (std::fabs(f.lateral[0]) + std::fabs(f.lateral[1]))) << in.x[0];
-      EXPECT_EQ(f.vertical[0], 0.5 * W);
-      EXPECT_EQ(f.vertical[1], 0.5 * W);
+      // Each wheel's V: its normal force's W/2 and its creep force's vertical part (contact_plane.hpp).
+      EXPECT_EQ(f.vertical[0], 0.5 * W + f.creep_vertical[0]);
+      EXPECT_EQ(f.vertical[1], 0.5 * W + f.creep_vertical[1]);
     }
   const WheelPairForces c = P::wheels(p.data(), 0, {{0.0, 0.0}, {0.0, 0.0}, 0.0});
   EXPECT_NEAR(c.contact_angle[0], std::atan(0.05), 1e-9);
   EXPECT_NEAR(c.contact_angle[1], std::atan(0.05), 1e-9);
   // Centred and at rest: the normal force's lateral part -(W/2) tan(delta) on the
-  // cone's tan(delta) = 1/20, besides the contact angle's spin creep -f23 (-sin(delta) / r0).
+  // cone's tan(delta) = 1/20, besides the contact angle's spin creep F_t = -f23 (-sin(delta) / r0)
+  // along the contact's lateral tangent: cos(delta) F_t laterally, s sin(delta) F_t vertically (up on
+  // both wheels: the right wheel's F_t is the mirror's, -F_t, and its s is -1).
   const P::Creep k = P::creep(p.data(), 0, {{0.0, 0.0}, {0.0, 0.0}, 0.0});
-  EXPECT_NEAR(k.fyl, P::row_value(p.data(), 60, P::kF23L) * std::sin(std::atan(0.05)) / 0.4572, 1e-6);
+  const double delta = std::atan(0.05), ft = P::row_value(p.data(), 60, P::kF23L) * std::sin(delta) / 0.4572;
+  EXPECT_NEAR(k.fyl, ft * std::cos(delta), 1e-6);
   EXPECT_NEAR(c.lateral[0], k.fyl - 0.5 * W * 0.05, 1e-6);
   EXPECT_NEAR(c.lateral[1], -c.lateral[0], 1e-6);  // the mirror wheel
+  EXPECT_NEAR(c.creep_vertical[0], ft * std::sin(delta), 1e-6);
+  EXPECT_NEAR(c.creep_vertical[1], ft * std::sin(delta), 1e-6);
+  EXPECT_GT(c.creep_vertical[0], 0.0);
   EXPECT_NEAR(c.flange_angle, std::atan(0.05), 1e-9);  // the cone's tread: it has no flange
   EXPECT_EQ(c.friction, 0.3);
 }

@@ -114,8 +114,16 @@ TEST(WheelRailElastic, DeclaresBothRailsItsSideAndItsWholeWheel) {
   EXPECT_EQ(info.row_axes[3], RowAxis::yaw);
 }
 
+// Declared here, defined below: a copy of p without the creep coefficients of `columns`.
+std::vector<double> without_creep(std::vector<double> p, std::initializer_list<int> columns);
+
 TEST(WheelRailElastic, VerticalForcesAreTheElasticContactsAtTheNodes) {
-  const std::vector<double> l = elastic_parameters(kAar, 1.0), r = elastic_parameters(kAar, -1.0);
+  // The normal forces alone: the contact-angle spin's creep force F_t = -f23 spin, which the law
+  // resolves in the contact plane with a vertical part s F_t sin(theta) (contact_plane.hpp; checked by
+  // hand in RestsUnderTheAxleLoadWithEachWheelsHertzPenetration), is zeroed (f23 = 0; at no rates and
+  // no yaw the other creep forces have no vertical part).
+  const std::vector<double> l = without_creep(elastic_parameters(kAar, 1.0), {E::kK23}),
+                            r = without_creep(elastic_parameters(kAar, -1.0), {E::kK23});
   const contact::WheelGapTable& t = gap_table(kAar);
   const contact::ElasticMaterial m;
   const double h0 = l[E::kH0];
@@ -155,17 +163,35 @@ double closed_form_penetration(const contact::ContactPoint& c, double W) {
 TEST(WheelRailElastic, RestsUnderTheAxleLoadWithEachWheelsHertzPenetration) {
   for (const Pair& q : {kCone, kAar})
     for (const double W : {66e3, 292e3}) {
-      const std::vector<double> l = elastic_parameters(q, 1.0), r = elastic_parameters(q, -1.0);
+      const std::vector<double> lc = elastic_parameters(q, 1.0), rc = elastic_parameters(q, -1.0);
+      // The normal forces alone (f23 zeroed: the contact-angle spin's creep force has a vertical
+      // part, checked by hand below); at no rates and no yaw no other creep force has one.
+      const std::vector<double> l = without_creep(lc, {E::kK23}), r = without_creep(rc, {E::kK23});
       const contact::WheelGapTable& t = gap_table(q);
       const contact::ElasticMaterial m;
       // Centred: roll 0, each wheel at the closed form's penetration below touching (h0); the law's
       // forces there are the node's: W to 1e-9, no roll moment (1e-9 W m), no net lateral force
       // (1e-9 W: the two wheels mirror each other, their spin creep forces cancel).
-      const double dv = closed_form_penetration(t.branch(contact::ContactBranch::tread, 0.0, 0.0).contact, W);
+      const contact::ContactPoint tread = t.branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
+      const double dv = closed_form_penetration(tread, W);
       const Sum c = both(l, r, 0, l[E::kH0] - dv, 0.0, 0.0, 0.0);
       EXPECT_NEAR(c.f[0], W, 1e-9 * W) << q.wheel << " " << W;
       EXPECT_NEAR(c.f[2], 0.0, 1e-9 * W) << q.wheel;
       EXPECT_NEAR(c.f[1], 0.0, 1e-9 * W) << q.wheel;
+      // With the spin's creep force: each wheel's F_t = -f23 (-+ sin(theta)/r0) = +- f23 sin(theta)/r0
+      // along its lateral tangent (cos theta, s sin theta) has the vertical part f23 sin^2(theta)/r0, up
+      // on both wheels (f23 = k23 N at N = (W/2)/cos theta, k23 the centred tread node's, r0 the law's,
+      // the pair's centred rolling radius), so the
+      // wheelset carries W + 2 f23 sin^2(theta)/r0 (0.2 % more than W on these pairs), its lateral
+      // parts and roll moments cancelling as the mirror's. 1e-9: the node's values and rounding.
+      const double theta = tread.contact_angle;
+      const double k23 = E::node(lc.data(), /* tread */ 1, (E::kNy - 1) / 2, (E::kNr - 1) / 2, E::kK23);
+      const double up = 2.0 * k23 * (0.5 * W / std::cos(theta)) * std::sin(theta) * std::sin(theta) / lc[E::kR0];
+      const Sum cs = both(lc, rc, 0, lc[E::kH0] - dv, 0.0, 0.0, 0.0);
+      EXPECT_NEAR(cs.f[0], W + up, 1e-9 * W) << q.wheel << " " << W;
+      EXPECT_GT(up, 1e-4 * W) << q.wheel;  // there, and far above the tolerance
+      EXPECT_NEAR(cs.f[2], 0.0, 1e-9 * W) << q.wheel;
+      EXPECT_NEAR(cs.f[1], 0.0, 1e-9 * W) << q.wheel;
       // Off centre, at core/contact's elastic rest (the rigid contact's roll and rise less each wheel's
       // Hertz approach: tests/contact/elastic_contact_test.cpp): the law carries W and balances its
       // roll moment to the bilinear roll interpolation's error (above: 1e-3 of the force; the moment's
@@ -246,15 +272,16 @@ TEST(WheelRailElastic, ItsWheelsQuotientsAreTheClosedFormsOnTheTreadAndSaturated
     EXPECT_FALSE(w.beyond_table);
   }
   // 2. The left wheel on its flange alone, its lateral creepage saturated towards the field side
-  // (the climbing direction: the rail's creep force on the wheel along +y, xi_y = -psi < 0) with no
-  // longitudinal or spin creep force (f11 and f23 zeroed): Shen-Hedrick-Elkins above 3 mu N gives
-  // exactly mu N (f_lin / beta), so with the creep force in the track plane, as the law applies it
-  // (docs/lateral.md: not rotated into the contact plane), L = -N sin(d) + mu N, V = N cos(d):
-  //   L/V = tan(d) - mu / cos(d),
-  // to rounding (1e-12 relative). Nadal's (tan d - mu) / (1 + mu tan d) is the quotient with the
-  // friction force in the contact plane (its vertical part mu N sin(d) added to V, its lateral part
-  // mu N cos(d)); the law's differs from it by the creep force's direction, checked below as a
-  // difference of that size, not a match.
+  // (the climbing direction: the rail's creep force on the wheel up the flange, along the contact's
+  // lateral tangent t = (cos d, sin d), eta = -psi cos d < 0) with no longitudinal or spin creep force
+  // (f11 and f23 zeroed): Shen-Hedrick-Elkins above 3 mu N gives exactly mu N (f_lin / beta), and the
+  // law resolves it in the contact plane (contact_plane.hpp), so L = -N sin(d) + mu N cos(d),
+  // V = N cos(d) + mu N sin(d):
+  //   L/V = (tan d - mu) / (1 + mu tan d), Nadal's,
+  // to rounding (1e-12 relative). Until 2026-12-25 the law's creep force acted in the track plane and
+  // this test expected tan(d) - mu / cos(d) (1.386 against Nadal's 1.095 at the node's 64.3 deg): the
+  // flange could hold an L/V above Nadal's limit without climbing. That value, a flipped vertical part
+  // and a cos for the sin in the vertical part are checked below to be far from the law's.
   int best = -1;
   for (int i = ic; i + 1 < E::kNy; ++i) {
     bool ok = true;
@@ -274,19 +301,22 @@ TEST(WheelRailElastic, ItsWheelsQuotientsAreTheClosedFormsOnTheTreadAndSaturated
   EXPECT_GT(d, 1.0) << "a flange contact, not the throat";  // 64.3 deg on AAR 1:20 (the node found)
   const double y = -0.012 + best * (0.024 / (E::kNy - 1));
   const std::vector<double> q = without_creep(l, {E::kK11, E::kK23});
-  // 50 um below the flange's touching height; yaw psi = 0.05 rad: xi_y = -0.05, f22 |xi_y| many times mu N.
-  const LawInput<4> in{{h0 + gap + 5e-5, -y, 0.0, -0.05}, {0.0, 0.0, 0.0, 0.0}, 0.0};
-  const WheelSideForces w = E::wheel_side(q.data(), WheelRailProfile::kSaturation, in);
-  ASSERT_GT(w.vertical, 0.0);
-  EXPECT_NEAR(w.contact_angle, d, 1e-12);
-  const double law = std::tan(d) - mu / std::cos(d), nadal = (std::tan(d) - mu) / (1.0 + mu * std::tan(d));
-  EXPECT_NEAR(-w.lateral / w.vertical, law, 1e-12 * law) << "at " << d * 180.0 / 3.14159265358979 << " deg";
-  // The law's track-plane creep force against Nadal's contact-plane friction: at the node found (64.3
-  // deg: the steepest flange contact alone at a node of roll 0 within the +-12 mm table) and mu 0.3 its L/V
-  // is 1.386 against Nadal's 1.095, 27 % above (at the 70 deg face: 1.87 against 1.34): the law's
-  // flange can hold an L/V above Nadal's limit without climbing (docs/lateral.md). Checked as more
-  // than 20 % above, so that a law made to give Nadal's identity fails here and this is revisited.
-  EXPECT_GT(-w.lateral / w.vertical, 1.2 * nadal) << "law " << law << " Nadal " << nadal << " at " << d;
+  // 50 um below the flange's touching height; yaw psi = 0.05 rad: eta = -0.05 cos(d), f22 |eta| many times
+  // mu N; saturated, so psi = 0.1 gives the same quotient (to rounding).
+  const double nadal = (std::tan(d) - mu) / (1.0 + mu * std::tan(d));
+  double quotient[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    const LawInput<4> in{{h0 + gap + 5e-5, -y, 0.0, k == 0 ? -0.05 : -0.1}, {0.0, 0.0, 0.0, 0.0}, 0.0};
+    const WheelSideForces w = E::wheel_side(q.data(), WheelRailProfile::kSaturation, in);
+    ASSERT_GT(w.vertical, 0.0);
+    EXPECT_NEAR(w.contact_angle, d, 1e-12);
+    quotient[k] = -w.lateral / w.vertical;
+    EXPECT_NEAR(quotient[k], nadal, 1e-12 * nadal) << "at " << d * 180.0 / 3.14159265358979 << " deg";
+  }
+  EXPECT_NEAR(quotient[1], quotient[0], 1e-12 * nadal);
+  const double t = std::tan(d);
+  for (const double wrong : {t - mu / std::cos(d), (t - mu) / (1.0 - mu * t), (t - mu) / (1.0 + mu)})
+    EXPECT_GT(std::fabs(wrong - quotient[0]), 0.05 * nadal) << wrong;
 }
 
 // The track in series (track_in_series.hpp, docs/lateral.md "The track in
@@ -303,7 +333,10 @@ TEST(WheelRailElastic, TrackInSeriesRestsAtTheHertzApproachPlusTheTracksDeflecti
   for (const Pair& q : {kCone, kAar})
     for (const Track& track : {Track{1.75e7, 0.0, 0.0, 0.0}, Track{1.75e7, 0.0, 4e7, 0.0}})
       for (const double W : {66e3, 292e3}) {
-        const std::vector<double> l = elastic_parameters(q, 1.0, track), r = elastic_parameters(q, -1.0, track);
+        // The normal forces alone: f23 zeroed, as in the rest test above (the spin's creep force has a
+        // vertical part, checked there by hand).
+        const std::vector<double> l = without_creep(elastic_parameters(q, 1.0, track), {E::kK23}),
+                                  r = without_creep(elastic_parameters(q, -1.0, track), {E::kK23});
         const contact::ContactPoint& c = gap_table(q).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
         const double theta = c.contact_angle, N = 0.5 * W / std::cos(theta);
         const double give = N * (std::pow(std::sin(theta), 2) * (track.k_lateral > 0.0 ? 1.0 / track.k_lateral : 0.0) +
@@ -338,7 +371,11 @@ TEST(WheelRailElastic, TrackInSeriesDampsTheApproachRateAndNeverPulls) {
     const contact::ContactPoint& c = gap_table(q).branch(contact::ContactBranch::tread, 0.0, 0.0).contact;
     const double theta = c.contact_angle, sn = std::sin(theta), cs = std::cos(theta);
     for (const Track& track : {Track{K, C, 0.0, 0.0}, Track{K, C, 4e7, 6e4}}) {
-      const std::vector<double> l = elastic_parameters(q, 1.0, track), r = elastic_parameters(q, -1.0, track);
+      // The support's damping alone: the creep forces zeroed (the lateral creepage in the contact plane
+      // has the vertical rate's part s v_z sin(theta)/V, contact_plane.hpp, so a falling wheelset's creep
+      // force has a vertical part f22 sin^2(theta) h'/V: creep damping, not the track's).
+      const std::vector<double> l = without_creep(elastic_parameters(q, 1.0, track), {E::kK11, E::kK22, E::kK23}),
+                                r = without_creep(elastic_parameters(q, -1.0, track), {E::kK11, E::kK22, E::kK23});
       const double h = l[E::kH0] - 0.5 * W / K;
       const Sum rest = both(l, r, 0, h, 0.0, 0.0, 0.0);
       const Sum moving = both(l, r, 0, h, 0.0, 0.0, 0.0, -rate);  // falling: h' < 0, the approach grows

@@ -101,7 +101,10 @@ TEST(WheelRailProfileLoads, ALiftedWheelHasNoForce) {
       const WheelPairForces w = P::wheels(p.data(), mode | kLoads, in);
       EXPECT_EQ(w.lateral[0], 0.0) << mode;
       EXPECT_EQ(w.vertical[0], 0.0) << mode;
-      EXPECT_NEAR(w.vertical[1], 0.6 * kW, 1e-9);
+      // Its V: its load and its creep force's vertical part (contact_plane.hpp), which is there.
+      EXPECT_NEAR(w.vertical[1], 0.6 * kW + w.creep_vertical[1], 1e-9);
+      EXPECT_NE(w.creep_vertical[1], 0.0) << mode;
+      EXPECT_EQ(w.creep_vertical[0], 0.0) << mode;
       // The axle's force is the right wheel's alone: its creep and its push, and its yaw moment.
       const LawOutput<2> o = P::evaluate(p.data(), mode | kLoads, in);
       EXPECT_EQ(o.f[0], c.fyr + P::at(p.data(), c.R.i, c.R.t_out, P::kPushR) * c.sr) << mode;
@@ -126,9 +129,11 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
   EXPECT_NEAR(P::evaluate(p.data(), kLoads, off).f[0] - c.fyl - c.fyr, push, 1e-9 * std::fabs(push));
 
   // Centred, each wheel's coefficients from its own creepages: f23 from the contact-angle spin
-  // alone (psi = 0: F_y = -f23 spin, spin = -+sin(delta)/r0), f22 from a yaw's lateral creepage,
-  // f11 from a yaw rate's longitudinal creepage (xi_x = -+b psi'/V at the centre).
-  const double delta = std::atan(kLambda), spin = std::sin(delta) / kR0;
+  // alone (psi = 0: F_t = -f23 spin, spin = -+sin(delta)/r0), f22 from a yaw's lateral creepage,
+  // f11 from a yaw rate's longitudinal creepage (xi_x = -+b psi'/V at the centre). The creep force
+  // F_t acts along the contact's lateral tangent, its lateral part cd F_t (cd = cos delta), and a yaw psi
+  // gives the creepage eta = -psi cd there (contact_plane.hpp): so F_t = F_y / cd and f22 = dF_y / (cd^2 dpsi).
+  const double delta = std::atan(kLambda), spin = std::sin(delta) / kR0, cd = std::cos(delta);
   const P::Creep c0 = P::creep(p.data(), kLoads, state(0.0, 0.0, 0.0, 0.0, ql, qr));
   const P::Creep cy = P::creep(p.data(), kLoads, state(0.0, 1e-4, 0.0, 0.0, ql, qr));  // xi_y = -1e-4
   const P::Creep cr = P::creep(p.data(), kLoads, state(0.0, 0.0, 0.0, 0.01, ql, qr));
@@ -136,8 +141,8 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
   for (int side = 0; side < 2; ++side) {
     const double q = side == 0 ? ql : qr;
     const Hand h = at_normal(delta, q / std::cos(delta));
-    const double f23 = side == 0 ? c0.fyl / spin : -c0.fyr / spin;
-    const double f22 = ((side == 0 ? cy.fyl : cy.fyr) - (side == 0 ? c0.fyl : c0.fyr)) / 1e-4;
+    const double f23 = side == 0 ? c0.fyl / (spin * cd) : -c0.fyr / (spin * cd);
+    const double f22 = ((side == 0 ? cy.fyl : cy.fyr) - (side == 0 ? c0.fyl : c0.fyr)) / (1e-4 * cd * cd);
     const double f11 = (side == 0 ? cr.fxl : -cr.fxr) / (arm[side] * 0.01 / kV);
     // 1e-9: the table's centre row is these formulas at W/2 to the geometry's digits, and Hertz's
     // semi-axes at a fixed place scale exactly as N^(1/3) (the ellipse's shape does not depend on N).
@@ -151,18 +156,18 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
     EXPECT_NEAR(h.f.f23 / ref.f.f23, s_, 1e-12);
   }
 
-  // Saturation on each wheel's own mu N: a large lateral creepage, xi_y = -0.02.
+  // Saturation on each wheel's own mu N: a large lateral creepage, eta = -0.02 cd.
   const P::Creep lin = P::creep(p.data(), kLoads, state(0.0, 0.02, 0.0, 0.0, ql, qr));
   const P::Creep sat = P::creep(p.data(), P::kSaturation | kLoads, state(0.0, 0.02, 0.0, 0.0, ql, qr));
   for (int side = 0; side < 2; ++side) {
     const double q = side == 0 ? ql : qr, N = q / std::cos(delta);
     const double fy = side == 0 ? lin.fyl : lin.fyr, fx = side == 0 ? lin.fxl : lin.fxr;
-    const double beta = std::hypot(fx, fy) / (kMu * N);
+    const double beta = std::hypot(fx, fy / cd) / (kMu * N);  // on the tangential force F_t = F_y / cd
     ASSERT_GT(beta, 1.0);  // well into saturation at both loads
     const double factor = beta > 3.0 ? 1.0 / beta : 1.0 - beta / 3.0 + beta * beta / 27.0;
     // 1e-12: the same Shen-Hedrick-Elkins factor on the same numbers.
     EXPECT_NEAR((side == 0 ? sat.fyl : sat.fyr) / fy, factor, 1e-12) << side;
-    EXPECT_LE(std::fabs(side == 0 ? sat.fyl : sat.fyr), kMu * N * (1.0 + 1e-12)) << side;
+    EXPECT_LE(std::fabs(side == 0 ? sat.fyl : sat.fyr), kMu * N * cd * (1.0 + 1e-12)) << side;
   }
 
   // FASTSIM on the wheel's own ellipse and coefficients.
@@ -172,9 +177,9 @@ TEST(WheelRailProfileLoads, ALoadTransferGivesTheHandPushCoefficientsAndSaturati
     const Hand h = at_normal(delta, q / std::cos(delta));
     const double phi = side == 0 ? -spin : spin;
     const FastsimForces f =
-        fastsim(h.e.a, h.e.b, h.f.f11, h.f.f22, h.f.f23, 0.0, -0.004, phi, kMu * q / std::cos(delta), P::kFastsimStrips);
-    // 1e-8: FASTSIM's inputs agree to 1e-9 (above); its forces are continuous in them.
-    EXPECT_NEAR((side == 0 ? fs.fyl : fs.fyr) / f.fy, 1.0, 1e-8) << side;
+        fastsim(h.e.a, h.e.b, h.f.f11, h.f.f22, h.f.f23, 0.0, -0.004 * cd, phi, kMu * q / std::cos(delta), P::kFastsimStrips);
+    // 1e-8: FASTSIM's inputs agree to 1e-9 (above); its forces are continuous in them. F_y = cd F_t.
+    EXPECT_NEAR((side == 0 ? fs.fyl : fs.fyr) / (cd * f.fy), 1.0, 1e-8) << side;
   }
 }
 

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -80,24 +81,49 @@ TEST(WheelRailProfile, CentreRowHasKalkersCoefficientsOnTheHertzEllipse) {
   EXPECT_NEAR(P::at(p.data(), centre, 0.0, P::kPush), 0.0, 1e-9);
 }
 
-TEST(WheelRailProfile, CentredItIsTheLinearCreepLawWithSpin) {
+// Centred on the cone the law is wheel_rail_creep with spin (its creep in the
+// track plane) up to the contact plane's small-angle terms (contact_plane.hpp),
+// derived here with c = cos(delta), delta = atan(lambda) on both wheels, the
+// contact-angle spins -+ sin(delta)/r0 cancelling in the sums as before:
+//   eta = y'/(V c) - psi c on both wheels (the contact point sliding along its
+//   rail), F_t = -f22 eta - f23 (psi'/V -+ sin(delta)/r0), lateral c F_t:
+//   F = -2 f22 (y'/V - psi c^2) - 2 f23 c psi'/V,
+//   M = (wheel_rail_creep's longitudinal part) + 2 f23 (y'/(V c) - psi c),
+// so the law less wheel_rail_creep is exactly
+//   dF = 2 f22 psi (c^2 - 1) + 2 f23 (1 - c) psi'/V,
+//   dM = 2 f23 (y'/V (1/c - 1) + psi (1 - c)):
+// terms of order delta^2 = 2.5e-3 (1 - c^2 = sin^2 delta = 2.49e-3, 1 - c =
+// 1.25e-3, 1/c - 1 = 1.25e-3 on the 1:20 cone), which the sums below carry to
+// the old test's 1e-9 (rounding in the table's coefficients and the sums).
+TEST(WheelRailProfile, CentredItIsTheLinearCreepLawWithSpinToTheContactPlanesSmallAngleOrder) {
   const std::vector<double> p = cone_parameters();
   const contact::CreepCoefficients f = cone_coefficients();
+  const double c = std::cos(std::atan(kLambda));
   // wheel_rail_creep's parameters: f11, f22, f23, f33 = 0, lambda, r0, b, W, mu, V.
   const double q[] = {f.f11, f.f22, f.f23, 0.0, kLambda, kR0, kB, kW, kMu, kV};
+  int moved = 0;
   for (const auto& m : {std::vector<double>{0.0, 0.002, 0.1, 0.0}, std::vector<double>{0.0, 0.0, 0.0, 0.04},
                         std::vector<double>{0.0, -0.001, 0.05, -0.02}}) {
-    const LawOutput<2> got = forces(p, 0, m[0], m[1], m[2], m[3]);
+    const double psi = m[1], yd = m[2], psid = m[3];
+    const LawOutput<2> got = forces(p, 0, m[0], psi, yd, psid);
     const LawOutput<2> lin = call_law<WheelRailCreep>({q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], q[8], q[9]},
                                                       WheelRailCreep::kSpin | WheelRailCreep::kGravitational,
-                                                      {{-m[0], -m[1]}, {-m[2], -m[3]}, 0.0});
-    EXPECT_NEAR(got.f[0], lin.f[0], 1e-9 * std::fabs(lin.f[0]) + 1e-6);
-    EXPECT_NEAR(got.f[1], lin.f[1], 1e-9 * std::fabs(lin.f[1]) + 1e-6);
+                                                      {{-m[0], -psi}, {-yd, -psid}, 0.0});
+    const double dF = 2.0 * f.f22 * psi * (c * c - 1.0) + 2.0 * f.f23 * (1.0 - c) * psid / kV;
+    const double dM = 2.0 * f.f23 * (yd / kV * (1.0 / c - 1.0) + psi * (1.0 - c));
+    EXPECT_NEAR(got.f[0], lin.f[0] + dF, 1e-9 * std::fabs(lin.f[0]) + 1e-6);
+    EXPECT_NEAR(got.f[1], lin.f[1] + dM, 1e-9 * std::fabs(lin.f[1]) + 1e-6);
+    // The small-angle terms are there, and of the derived order: at most sin^2(delta) of the force.
+    EXPECT_LE(std::fabs(dF), (1.0 - c * c) * std::fabs(lin.f[0]) + 1e-6);
+    if (std::fabs(dF) > 1e3 * (1e-9 * std::fabs(lin.f[0]) + 1e-6)) ++moved;
   }
-  // By hand: psi = 0.002, y' = 0.1: xi_y = 0.003, F_y = -2 f22 0.003, M_z = 2 f23 0.003.
+  EXPECT_EQ(moved, 3);  // each state's lateral force moves by far more than the tolerance
+  // By hand: psi = 0.002, y' = 0.1: eta = 0.1/(20 c) - 0.002 c per wheel, F = 2 c F_t = -2 f22 (0.005 -
+  // 0.002 c^2), M = 2 f23 eta.
   const LawOutput<2> o = forces(p, 0, 0.0, 0.002, 0.1, 0.0);
-  EXPECT_NEAR(o.f[0], -2.0 * f.f22 * 0.003, 1e-9 * 2.0 * f.f22 * 0.003);
-  EXPECT_NEAR(o.f[1], 2.0 * f.f23 * 0.003, 1e-6);
+  const double F = -2.0 * f.f22 * (0.005 - 0.002 * c * c), eta = 0.1 / (kV * c) - 0.002 * c;
+  EXPECT_NEAR(o.f[0], F, 1e-9 * std::fabs(F));
+  EXPECT_NEAR(o.f[1], 2.0 * f.f23 * eta, 1e-6);
 }
 
 /// Kalker's coefficients of one contact point, by hand from its curvatures and normal load.
@@ -116,9 +142,11 @@ TEST(WheelRailProfile, OffCentreTheRollingRadiiContactAnglesAndSpinFromTheGeomet
   const contact::ContactPoint &L = s.left.contact, &R = s.right.contact;
   const contact::CreepCoefficients fl = point_coefficients(L), fr = point_coefficients(R);
   // Lateral: the normal forces' push and the spin creep of the contact angles (psi' = 0):
-  // F_y,L = -f23,L (-sin delta_L / r0), F_y,R = -f23,R (sin delta_R / r0).
+  // F_t,L = -f23,L (-sin delta_L / r0), F_t,R = -f23,R (sin delta_R / r0), each along its contact's
+  // lateral tangent, so cos(delta) of it laterally (contact_plane.hpp).
   const double push = 0.5 * kW * (std::tan(R.contact_angle) - std::tan(L.contact_angle));
-  const double spin = fl.f23 * std::sin(L.contact_angle) / kR0 - fr.f23 * std::sin(R.contact_angle) / kR0;
+  const double spin = fl.f23 * std::sin(L.contact_angle) * std::cos(L.contact_angle) / kR0 -
+                      fr.f23 * std::sin(R.contact_angle) * std::cos(R.contact_angle) / kR0;
   // Yaw: xi_x = -(r - r0) / r0 on each wheel, M_z = -b_L F_x,L + b_R F_x,R, F_x = -f11 xi_x.
   const double fxl = fl.f11 * (L.rolling_radius - kR0) / kR0, fxr = fr.f11 * (R.rolling_radius - kR0) / kR0;
   const double yaw = -(L.lateral - y) * fxl + (y - R.lateral) * fxr;
@@ -140,14 +168,73 @@ TEST(WheelRailProfile, OffCentreTheRollingRadiiContactAnglesAndSpinFromTheGeomet
 TEST(WheelRailProfile, SaturatesEachWheelOnMuN) {
   const std::vector<double> p = cone_parameters();
   const contact::CreepCoefficients f = cone_coefficients();
-  // A large lateral creepage, xi_y = -0.02 (psi = 0.02): linear force 2 f22 0.02 per axle.
+  // A large lateral creepage, psi = 0.02: eta = -0.02 c in each contact's plane (c = cos delta), the
+  // tangential force f22 0.02 c per wheel, of which c acts laterally (contact_plane.hpp).
   const LawOutput<2> lin = forces(p, 0, 0.0, 0.02, 0.0, 0.0);
   const LawOutput<2> sat = forces(p, P::kSaturation, 0.0, 0.02, 0.0, 0.0);
-  const double N = 0.5 * kW / std::cos(std::atan(kLambda));
-  const double beta = f.f22 * 0.02 / (kMu * N);  // per wheel
+  const double c = std::cos(std::atan(kLambda)), N = 0.5 * kW / c;
+  EXPECT_NEAR(lin.f[0], 2.0 * f.f22 * 0.02 * c * c, 1e-9 * std::fabs(lin.f[0]));
+  const double beta = f.f22 * 0.02 * c / (kMu * N);  // per wheel, on the tangential force
   const double factor = beta > 3.0 ? 1.0 / beta : 1.0 - beta / 3.0 + beta * beta / 27.0;
   EXPECT_NEAR(sat.f[0], lin.f[0] * factor, 1e-9 * std::fabs(lin.f[0]));
-  EXPECT_LE(std::fabs(sat.f[0]), 2.0 * kMu * N * (1.0 + 1e-12));
+  EXPECT_LE(std::fabs(sat.f[0]), 2.0 * kMu * N * c * (1.0 + 1e-12));
+}
+
+// A saturated flange's L/V is Nadal's (contact_plane.hpp; docs/lateral.md
+// "Creepages and creep forces in the contact plane"): the new AAR-1B on 136 RE,
+// the wheelset at the table's row where the left wheel's contact is steepest
+// (on its flange, 64 deg), the lateral creepage saturated towards the field
+// side (the rail's creep force on the wheel up the flange: psi = 0.05, eta =
+// -psi cos(delta)) with f11 and f23 zeroed (no longitudinal or spin creep
+// force), Shen-Hedrick-Elkins above beta = 3 gives |F_t| = mu N exactly, so
+// with N = (W/2)/cos(delta) along the normal and F_t along the tangent:
+//   L = N sin d - mu N cos d (flange-ward),  V = N cos d + mu N sin d,
+//   L/V = (tan d - mu) / (1 + mu tan d),
+// to rounding (1e-12 relative: a few products and one sqrt each way). The
+// right wheel the mirror (-y, -psi). Nadal's identity holds only with the
+// vertical part s F_t sin(d) in V and the lateral part F_t cos(d) in L: the
+// track-plane law (before 2026-12-25) gave tan d - mu / cos d, and a flipped
+// vertical sign (1 - mu tan d) or a cos for the sin give values many percent
+// off, checked below to be far outside the tolerance.
+TEST(WheelRailProfile, ASaturatedFlangesQuotientIsNadals) {
+  std::vector<double> p = profile_law_parameters("aar_1b_wheel.csv", "136re_rail.csv", 1.4351, 40.0, 0.012, kV);
+  for (int i = 0; i < P::kRows; ++i)
+    for (int c : {P::kF11L, P::kF11R, P::kF23L, P::kF23R}) p[P::kTable + i * P::kColumns + c] = 0.0;
+  int best = -1;
+  for (int i = P::kRows / 2; i < P::kRows; ++i)
+    if (best < 0 || P::row_tan(p.data(), i, 0) > P::row_tan(p.data(), best, 0)) best = i;
+  const double y = -p[P::kHalfWidth] + best * p[P::kStep];
+  const double d = std::atan(P::row_tan(p.data(), best, 0)), mu = 0.3, half = 0.5 * kW;
+  ASSERT_GT(d, 1.0) << "the steepest row is on the flange";  // 64.2 deg near 10.7 mm (docs/lateral.md)
+  const double nadal = (std::tan(d) - mu) / (1.0 + mu * std::tan(d));
+  for (int side = 0; side < 2; ++side) {
+    const double s = side == 0 ? 1.0 : -1.0;  // the right wheel on its flange: the mirror state
+    const LawInput<2> in{{-s * y, -s * 0.05}, {0.0, 0.0}, 0.0};
+    // Saturated: beta = f22 |eta| / (mu N) above 3 (SHE's plateau), from the row's own coefficient
+    // (the right wheel's at the mirror row).
+    const int row = side == 0 ? best : P::kRows - 1 - best;
+    const double N = P::row_value(p.data(), row, side == 0 ? P::kNormalL : P::kNormalR);
+    ASSERT_NEAR(N, half / std::cos(d), 1e-9 * N);
+    const double beta = P::row_value(p.data(), row, side == 0 ? P::kF22L : P::kF22R) * 0.05 * std::cos(d) / (mu * N);
+    ASSERT_GT(beta, 3.0);
+    // The mirror row: the right wheel's steepest contact at -y (the table's symmetry, to its rounding).
+    ASSERT_NEAR(std::atan(P::row_tan(p.data(), P::kRows - 1 - best, 1)), d, 1e-9);
+    const WheelPairForces w = P::wheels(p.data(), P::kSaturation, in);
+    const double L = -s * w.lateral[side], V = w.vertical[side];  // L flange-ward
+    const double dw = w.contact_angle[side];
+    const double nadal_here = (std::tan(dw) - mu) / (1.0 + mu * std::tan(dw));
+    EXPECT_NEAR(L / V, nadal_here, 1e-12 * nadal_here) << "side " << side << " at " << dw * 180.0 / std::numbers::pi << " deg";
+    EXPECT_NEAR(nadal_here, nadal, 1e-9);
+    // Its creep force's vertical part is the one V adds to W/2, and what the quotients add to a
+    // vertical contact's load (wheel_forces.cpp): mu N sin(d), up.
+    EXPECT_NEAR(w.creep_vertical[side], mu * N * std::sin(dw), 1e-9 * mu * N);
+    EXPECT_NEAR(V, half + w.creep_vertical[side], 1e-9 * half);
+    // The alternatives a slip of the law would give, far outside 1e-12: the track-plane creep force,
+    // a flipped vertical part, a cos for the sin in the vertical part.
+    const double t = std::tan(dw);
+    for (const double wrong : {t - mu / std::cos(dw), (t - mu) / (1.0 - mu * t), (t - mu) / (1.0 + mu)})
+      EXPECT_GT(std::fabs(wrong - L / V), 0.05 * nadal) << wrong;
+  }
 }
 
 /// The law's parameters for the new AAR-1B wheel on 136 RE rail (the hoppers'
