@@ -15,6 +15,22 @@
 // damping C / cos^2(theta) at the approach rate cos(theta) z'). So
 // omega_n^2 = 2 k_v / m and zeta = 2 C / (2 sqrt(2 k_v m)), here 24.56 Hz and
 // 0.102 (the track alone: 24.93 Hz): the damped frequency omega_n sqrt(1 - zeta^2).
+// With the creep forces in the contact plane (contact_plane.hpp, 2026-12-25) two
+// terms join, both derived here: (1) at rest each wheel's contact-angle spin
+// creep force, e f23 sin(theta)/r0 along its lateral tangent (e the
+// Shen-Hedrick-Elkins factor at beta = f23 sin(theta) / (r0 mu N), which does
+// not depend on N since f23 = k23 N), has the vertical part e k23 N
+// sin^2(theta)/r0, up, proportional to N: so each wheel's vertical force is
+// N (cos(theta) + e k23 sin^2(theta)/r0), the rest's N is W/2 over that, and the
+// stiffness is k_v (1 + eps), eps = e k23 sin^2(theta) / (r0 cos(theta));
+// (2) a vertical velocity z' slides each contact along its lateral tangent at
+// s z' sin(theta), a creep force -f22 s z' sin(theta)/V times SHE's slope
+// 1 - 2 beta/3 + beta^2/9 along the spin force, whose vertical part is a
+// damping f22 sin^2(theta) slope / V per wheel (the lateral parts cancel). The
+// support's damping C acts on N, so the spin force's vertical part takes (1 + eps) of it too: the
+// bounce is m z'' + 2 ((1 + eps) C + c_creep) z' + 2 k_v (1 + eps) z = 0: 24.58 Hz,
+// zeta 0.110 at 3 m/s. (The creepage's z' is the wheel's against its rail's
+// input, not against the rail as its support gives: docs/lateral.md.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,6 +39,7 @@
 
 #include "core/analysis/modes.hpp"
 #include "core/contact/hertz.hpp"
+#include "core/contact/kalker_coefficients.hpp"
 #include "test_util.hpp"
 
 namespace railcar {
@@ -38,12 +55,26 @@ TEST(ElasticTrack, ConeWheelsetBouncesOnItsTwoContactsAtTheSeriesFrequencyAndDam
       load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "wheelset_elastic_cone.toml", o));
   const ModalResult r = modal_analysis(model);
   ASSERT_TRUE(r.equilibrium.found) << r.equilibrium.status;
-  const double m = 1427.0, W = m * 9.80665, K = 1.75e7, C = 22500.0, r0 = 0.4572;
-  const double theta = std::atan(0.05), N = 0.5 * W / std::cos(theta);
-  const double c = contact::hertz_ellipse(0.5 * std::cos(theta) / r0, 0.5 / 0.254, 1.0, 2.1e11, 0.3).approach;
+  const double m = 1427.0, W = m * 9.80665, K = 1.75e7, C = 22500.0, r0 = 0.4572, V = 3.0, mu = 0.3;
+  const double theta = std::atan(0.05), sn = std::sin(theta);
+  const double A = 0.5 * std::cos(theta) / r0, B = 0.5 / 0.254, E = 2.1e11, nu = 0.3, G = E / (2.0 * (1.0 + nu));
+  // Kalker's coefficients at 1 N (f22 = k22 N^(2/3), f23 = k23 N: the semi-axes ~ N^(1/3) at a place).
+  const contact::ContactEllipse e1 = contact::hertz_ellipse(A, B, 1.0, E, nu);
+  const contact::CreepCoefficients k1 =
+      contact::creep_coefficients(G, e1.a, e1.b, contact::kalker_coefficients(e1.a / e1.b, nu));
+  const double beta = k1.f23 * sn / (r0 * mu);  // = f23 sin(theta) / (r0 mu N) at any N
+  const double she = 1.0 - beta / 3.0 + beta * beta / 27.0, slope = 1.0 - 2.0 * beta / 3.0 + beta * beta / 9.0;
+  ASSERT_LT(beta, 3.0);
+  const double N = 0.5 * W / (std::cos(theta) + she * k1.f23 * sn * sn / r0);
+  const double eps = she * k1.f23 * sn * sn / (r0 * std::cos(theta));
+  const double c_creep = k1.f22 * std::pow(N, 2.0 / 3.0) * sn * sn * slope / V;
+  const double c = e1.approach;
   const double c2 = std::cos(theta) * std::cos(theta);
-  const double kv = c2 / (2.0 / 3.0 * c * std::pow(N, -1.0 / 3.0) + c2 / K);
-  const double wn = std::sqrt(2.0 * kv / m), zeta = C / std::sqrt(2.0 * kv * m);
+  const double kv = (1.0 + eps) * c2 / (2.0 / 3.0 * c * std::pow(N, -1.0 / 3.0) + c2 / K);
+  const double wn = std::sqrt(2.0 * kv / m), zeta = ((1.0 + eps) * C + c_creep) / std::sqrt(2.0 * kv * m);
+  // Both terms are there and matter at the test's tolerance (the creep damping is about 8 % of C here).
+  EXPECT_GT(eps, 1e-4);
+  EXPECT_GT(c_creep, 0.01 * C);
   // The bounce: the mode whose largest share is the wheelset's vertical DOF.
   const Mode* bounce = nullptr;
   for (const Mode& mode : r.modes)

@@ -218,11 +218,14 @@ TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
 // centreplate and sidebearers stuck on their friction springs: the
 // small-amplitude car), creep coefficients from each car's load: new AAR-1B
 // wheels are stable to 80 m/s; with the hollow-worn wheels the loaded car
-// hunts from 44.39 m/s and the empty one only from 85.47 m/s (the empty car's
+// hunts from 45.51 m/s and the empty one only from 88.34 m/s (the empty car's
 // smaller contact ellipses, hence creep coefficients: the field's order is
 // the other way round), and the frame brace lowers the empty worn car's to
-// 67.47 m/s. docs/lateral.md gives the figures and what they do not show;
-// these pin them, so that a change to the truck is seen.
+// 69.70 m/s. docs/lateral.md gives the figures and what they do not show;
+// these pin them, so that a change to the truck is seen. (Until 2026-12-25,
+// with the creep forces in the track plane: 44.39, 85.47 and 67.47 m/s; the
+// contact plane multiplies the yaw's lateral creep by cos^2(delta) = 0.973 on
+// the worn wheels' centred delta = 0.164 rad, and the speeds rose 2.5-3.4 %.)
 StabilityResult locked_scan(const char* file, const std::vector<double>& speeds, bool worn = false) {
   StabilityOptions o;
   o.modal.friction = FrictionLinearisation::locked;
@@ -241,13 +244,13 @@ TEST(Hopper3dStability, LockedFrictionCriticalSpeeds) {
   EXPECT_EQ(fresh.critical.kind, CriticalSpeed::Kind::stable_throughout);
   const StabilityResult loaded_worn = locked_scan("hopper_3d.toml", {40.0, 50.0}, true);
   ASSERT_EQ(loaded_worn.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(loaded_worn.critical.speed, 44.39, 0.05);
+  EXPECT_NEAR(loaded_worn.critical.speed, 45.51, 0.05);
   const StabilityResult worn = locked_scan("hopper_3d_empty_worn.toml", {80.0, 90.0});
   ASSERT_EQ(worn.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(worn.critical.speed, 85.47, 0.05);
+  EXPECT_NEAR(worn.critical.speed, 88.34, 0.05);
   const StabilityResult braced = locked_scan("hopper_3d_braced.toml", {55.0, 75.0});
   ASSERT_EQ(braced.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(braced.critical.speed, 67.47, 0.05);
+  EXPECT_NEAR(braced.critical.speed, 69.70, 0.05);
 }
 
 // The loaded car on FRA class-4 track with its alignment (the shipped
