@@ -223,12 +223,17 @@ TEST(DisturbanceVerdict, TheLawOnExactEnvelopes) {
 // The car case that the growth test got wrong (docs/lateral.md, "The
 // variable-damping wedge"): the loaded control-wedge hopper with worn wheels,
 // its lead wheelset disturbed by 6 mm from the centred run (as `stability
-// --nonlinear` starts it), 8 s at the assembly's step. At 40 m/s it settles on
-// a limit cycle of about 5.9 mm on the flanges whose growth is just under 1
-// (0.9986: the old test's "decays"); the verdict is sustained, its asymptote
+// --nonlinear` starts it), 8 s at the assembly's step. At 46 m/s it settles on
+// a limit cycle of about 5.2 mm on the flanges whose growth is under 1
+// (0.908: the old test's "decays"); the verdict is sustained, its asymptote
 // the cycle (over 5 mm, well above a tenth of the disturbance). At 35 m/s the
 // disturbance dies out (its last quarter under a tenth of it). About 1.5 s.
-TEST(DisturbanceVerdict, LoadedControlWedgeHopperSettlesOnALimitCycleAt40) {
+// (Until 2026-12-25 this was at 40 m/s, a 5.9 mm cycle of growth 0.9986; with
+// the creep forces in each contact's plane the car's nonlinear critical speed
+// for this disturbance rose from 39.65 to 41.09 m/s and at 40 m/s the
+// disturbance decays: `railcar stability assemblies/hopper_3d_worn_control_wedge.toml
+// --speeds 40:50:2 --nonlinear 6e-3 --dof wheelset_front_lead.lateral`.)
+TEST(DisturbanceVerdict, LoadedControlWedgeHopperSettlesOnALimitCycleAt46) {
   LoadResult car = load_assembly(std::filesystem::path(RAILCAR_ASSEMBLIES_DIR) / "hopper_3d_worn_control_wedge.toml");
   DisturbedRunOptions d;
   d.step = car.spec.solver.step;  // the assembly's step, as the command takes it
@@ -236,7 +241,7 @@ TEST(DisturbanceVerdict, LoadedControlWedgeHopperSettlesOnALimitCycleAt40) {
   d.dof = "wheelset_front_lead.lateral";
   d.disturbance = 6e-3;
   d.duration = 8.0;
-  const DisturbedRun at40 = disturbed_run(m, 40.0, d);
+  const DisturbedRun at40 = disturbed_run(m, 46.0, d);  // (named at40 for the 40 m/s case it was before)
   ASSERT_FALSE(at40.failed) << at40.reason;
   EXPECT_LT(at40.growth, 1.0);
   EXPECT_EQ(at40.verdict, DisturbanceVerdict::sustained);

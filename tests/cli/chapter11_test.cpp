@@ -130,7 +130,10 @@ TEST(CliChapter11, BadInputExitsTwoNamingTheOption) {
 
 TEST(CliChapter11, TheBadCarFailsTwistAndRollAndHunting) {
   const fs::path d = scratch("chapter11_badcar");
-  // The regimen's twist and roll and hunting, reduced to one speed each and shorter runs.
+  // The regimen's twist and roll and hunting, reduced to one speed each and shorter runs. Hunting at
+  // 31.3 m/s, the regimen's top speed: since the creep forces act in each contact's plane (2026-12-25)
+  // the bad car hunts there (truck frame 0.86 g r.m.s. after the kink, 250 m) and not at 26.8 m/s
+  // (0.021 g), where it did before (0.80 g; at 31.3 m/s then 0.023 g): docs/chapter11.md.
   const fs::path f = d / "reduced.toml";
   std::ofstream(f) << R"([[regime]]
 name = "twist_and_roll"
@@ -154,7 +157,7 @@ params.shape = "kink"
 params.amplitude = { value = 0.005, source = "choice: as the shipped regimen" }
 params.length = { value = 6.0, source = "choice" }
 params.at = { value = 20.0, source = "choice" }
-speeds = { value = [26.8224], source = "unverified: as the shipped regimen" }
+speeds = { value = [31.2928], source = "unverified: as the shipped regimen" }
 distance = { value = 250.0, source = "choice: reduced" }
 [[regime.criterion]]
 name = "carbody lateral acceleration peak-to-peak"
