@@ -181,20 +181,23 @@ TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
     // The centred run: zero displacements and rates.
     const LawInput<2> centred{{0.0, 0.0}, {0.0, 0.0}, 0.0};
     const P::Creep lin = P::creep(p, 0, centred), sat = P::creep(p, P::kSaturation, centred);
-    // 1e-8: the hand inputs are the geometry's ten printed digits.
-    EXPECT_NEAR(lin.fyl / (f23 * spin), 1.0, 1e-8) << car.file;
-    EXPECT_NEAR(lin.fyr / (-f23 * spin), 1.0, 1e-8) << car.file;
+    // 1e-8: the hand inputs are the geometry's ten printed digits. The creep force acts along the
+    // contact's lateral tangent (contact_plane.hpp): its lateral part is cos(delta) of it.
+    const double c = std::cos(car.c.delta);
+    EXPECT_NEAR(lin.fyl / (f23 * spin * c), 1.0, 1e-8) << car.file;
+    EXPECT_NEAR(lin.fyr / (-f23 * spin * c), 1.0, 1e-8) << car.file;
     EXPECT_NEAR(sat.fyl / lin.fyl, factor, 1e-8) << car.file;
     EXPECT_NEAR(sat.fyr / lin.fyr, factor, 1e-8) << car.file;
     EXPECT_LT(factor, 1.0);
-    // The slope about it: a yaw of +-h (xi_y = -+h) by central differences.
+    // The slope about it: a yaw of +-h (eta = -+h cos(delta) in the contact plane, of which cos(delta)
+    // acts laterally: the lateral force's slope f22 cos^2(delta) times SHE's) by central differences.
     // 1e-6: the difference's error is of order (f22 h / mu N)^2 ~ 1e-7 at h = 1e-6.
     const double h = 1e-6, f22 = P::at(p, P::kRows / 2, 0.0, P::kF22L);
     const LawInput<2> plus{{0.0, -h}, {0.0, 0.0}, 0.0}, minus{{0.0, h}, {0.0, 0.0}, 0.0};
     const double dfyl = (P::creep(p, P::kSaturation, plus).fyl - P::creep(p, P::kSaturation, minus).fyl) / (2.0 * h);
     const double dfyr = (P::creep(p, P::kSaturation, plus).fyr - P::creep(p, P::kSaturation, minus).fyr) / (2.0 * h);
-    EXPECT_NEAR(dfyl / f22, slope, 1e-6) << car.file;
-    EXPECT_NEAR(dfyr / f22, slope, 1e-6) << car.file;
+    EXPECT_NEAR(dfyl / (f22 * c * c), slope, 1e-6) << car.file;
+    EXPECT_NEAR(dfyr / (f22 * c * c), slope, 1e-6) << car.file;
     // FASTSIM at the same creepages (its own saturation of the spin): recorded, and below 1 too.
     const P::Creep fs = P::creep(p, P::kFastsim, centred);
     EXPECT_LT(fs.fyl / lin.fyl, 1.0) << car.file;
@@ -215,11 +218,14 @@ TEST(Hopper3dCreep, SaturationAtTheCentredRunIsBelowOne) {
 // centreplate and sidebearers stuck on their friction springs: the
 // small-amplitude car), creep coefficients from each car's load: new AAR-1B
 // wheels are stable to 80 m/s; with the hollow-worn wheels the loaded car
-// hunts from 44.39 m/s and the empty one only from 85.47 m/s (the empty car's
+// hunts from 45.51 m/s and the empty one only from 88.34 m/s (the empty car's
 // smaller contact ellipses, hence creep coefficients: the field's order is
 // the other way round), and the frame brace lowers the empty worn car's to
-// 67.47 m/s. docs/lateral.md gives the figures and what they do not show;
-// these pin them, so that a change to the truck is seen.
+// 69.70 m/s. docs/lateral.md gives the figures and what they do not show;
+// these pin them, so that a change to the truck is seen. (Until 2026-12-25,
+// with the creep forces in the track plane: 44.39, 85.47 and 67.47 m/s; the
+// contact plane multiplies the yaw's lateral creep by cos^2(delta) = 0.973 on
+// the worn wheels' centred delta = 0.164 rad, and the speeds rose 2.5-3.4 %.)
 StabilityResult locked_scan(const char* file, const std::vector<double>& speeds, bool worn = false) {
   StabilityOptions o;
   o.modal.friction = FrictionLinearisation::locked;
@@ -238,13 +244,13 @@ TEST(Hopper3dStability, LockedFrictionCriticalSpeeds) {
   EXPECT_EQ(fresh.critical.kind, CriticalSpeed::Kind::stable_throughout);
   const StabilityResult loaded_worn = locked_scan("hopper_3d.toml", {40.0, 50.0}, true);
   ASSERT_EQ(loaded_worn.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(loaded_worn.critical.speed, 44.39, 0.05);
+  EXPECT_NEAR(loaded_worn.critical.speed, 45.51, 0.05);
   const StabilityResult worn = locked_scan("hopper_3d_empty_worn.toml", {80.0, 90.0});
   ASSERT_EQ(worn.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(worn.critical.speed, 85.47, 0.05);
+  EXPECT_NEAR(worn.critical.speed, 88.34, 0.05);
   const StabilityResult braced = locked_scan("hopper_3d_braced.toml", {55.0, 75.0});
   ASSERT_EQ(braced.critical.kind, CriticalSpeed::Kind::found);
-  EXPECT_NEAR(braced.critical.speed, 67.47, 0.05);
+  EXPECT_NEAR(braced.critical.speed, 69.70, 0.05);
 }
 
 // The loaded car on FRA class-4 track with its alignment (the shipped
