@@ -460,7 +460,9 @@ TEST(WheelRailElastic, OneRailPerWheelInTwoPointContactOnAar120) {
     const E::Cell q = E::cell(p, y, 0.0);
     const E::RailGive g = E::rail_give(p, q, h, 0.0, 1.0 / K);
     const bool flange_valid = E::valid(p, 0, q);  // branch 0: the flange
-    if (flange_valid && !flange_was_valid) EXPECT_EQ(g.elastic[0], 0.0) << "the flange enters loaded at " << y;
+    if (flange_valid && !flange_was_valid) {
+      EXPECT_EQ(g.elastic[0], 0.0) << "the flange enters loaded at " << y;
+    }
     flange_was_valid = flange_valid;
     const LawInput<4> in{{p[E::kH0] - h, -y, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0};
     const LawOutput<4> o = E::evaluate(p, 0, in);
